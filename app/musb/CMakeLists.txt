@@ -1,0 +1,3 @@
+add_executable(musb main.cpp)
+target_link_libraries(musb PRIVATE musb_command)
+install(TARGETS musb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

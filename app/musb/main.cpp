@@ -1,0 +1,6 @@
+#include "command/command.h"
+
+int main(int argc, char *argv[])
+{
+    return musb::command::run(argc, argv);
+}
