@@ -6,7 +6,9 @@
 #include "home.h"
 #include "types.h"
 
+#include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace musb {
@@ -75,7 +77,20 @@ public:
     /// Connected components of the doorway graph (closed doors included), one label per region.
     const std::vector<int> &components() const { return m_component; }
 
+    /// The wall segments: region edges with the doorway openings cut out (shared walls included).
+    const std::vector<Segment> &walls() const;
+
 private:
+    struct Index; ///< point location, walls and in-region paths; immutable, so copies share it
+    void buildDrives(const Home &home);
+    void buildDistances();
+    void buildComponents();
+    bool insideSomeRegion(const Point &p, Real tolerance) const;
+
+    std::shared_ptr<const Index> m_index;
+    std::unordered_map<std::string, RegionIndex> m_lookup;
+    /// Per region: neighbour → shortest len over all its doorways (closed ones included).
+    std::vector<std::unordered_map<RegionIndex, Real>> m_allLength;
     std::vector<std::string> m_ids;
     std::vector<Polygon> m_polygons;
     std::vector<Real> m_area;
