@@ -120,9 +120,17 @@ struct Plan final
     /// β_p(t) per queried resident (rows) and step (columns).
     Matrix availability;
     double planMs = 0;
+    /// The waypoints plus the drive paths' corners (door midpoints) passed between them, with
+    /// their times: straight segments that stay inside the floor (SPEC §3), for drawing and
+    /// positionAt. Empty if the plan was not made by Planner (positionAt then uses the waypoints).
+    std::vector<Waypoint> track;
 
-    /// The planned position at time t (clamped to the plan's window).
+    /// The planned position at time t (clamped to the plan's window): linear along the track,
+    /// which equals the waypoints at every step boundary.
     Point positionAt(Seconds t) const;
+    /// π_p(t) of the query's resident at queryIndex: the value of the step containing t, 0
+    /// outside the window (SPEC §6).
+    Real priorityAt(int queryIndex, Seconds t) const;
 };
 
 /// Plans queries against one Precomputation; cheap to construct, reusable, not thread-safe per
@@ -135,9 +143,16 @@ public:
     Planner(const Planner &) = delete;
     Planner &operator=(const Planner &) = delete;
 
-    /// Throws InputError for an unknown or absent resident, an unknown region, a deadline not
-    /// after the start or after 24:00.
+    /// Throws InputError (one Issue per fault) for no or an unknown, repeated or absent resident,
+    /// an unknown start region or detection, a start outside the day, a deadline not after the
+    /// start or after 24:00, and "no plan: …" when every action from the start is barred until
+    /// the deadline. Plans for the Precomputation's date (Plan::query.date is set to it). Warns
+    /// about a resident whose private room the robot cannot reach (or may never enter) and one
+    /// who is not available at any step of the window.
     Plan plan(const Query &query);
+    /// The same into result, reusing its buffers: with the same horizon and query size nothing
+    /// is allocated again (for benchmarks, simulations and replanning loops).
+    void plan(const Query &query, Plan &result);
 
 private:
     struct Workspace;

@@ -1,0 +1,1 @@
+musb_add_test(tst_scheduleanalyzer SOURCES tst_scheduleanalyzer.cpp LIBS musb_planner TIMEOUT 120)
