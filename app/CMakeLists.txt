@@ -1,1 +1,5 @@
 add_subdirectory(musb)
+add_subdirectory(tools)
+if(TARGET musb_ui)
+  add_subdirectory(studio)
+endif()

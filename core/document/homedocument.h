@@ -4,28 +4,58 @@
 
 #include "planner/home.h"
 
+#include <QHash>
 #include <QJsonObject>
 #include <QString>
-#include <QHash>
+
+#include <optional>
 
 namespace musb::doc {
 
 /// The home model of a file or a database row, lossless for everything the file format holds.
+///
+/// Every extra* object holds the members of one JSON object of the file that the loader did not
+/// understand, verbatim; the writer puts them back into the same object. Keys of the hashes:
+/// - extraFeature, extraFeatureProperties, extraGeometry: the feature id;
+/// - extraQuiet: "region-id#index" (index into Region::robotQuiet);
+/// - extraClass: the room class id;
+/// - extraResident: the resident id;
+/// - extraScheduleItem: "resident-id#index" (index into Resident::schedule);
+/// - extraAbsence: "resident-id#index" (index into Resident::absent).
+/// Empty objects are never stored, so two documents compare equal member by member.
 struct HomeDocument final
 {
     musb::Home home;
-    /// Unknown members, kept verbatim: of the FeatureCollection, of "musb", of each feature
-    /// (keyed by feature id; the feature object minus what we understand, properties included),
-    /// of each room class, resident and schedule item (keyed "resident-id" and "resident-id#index").
-    QJsonObject extraTop;
-    QJsonObject extraMusb;
-    QHash<QString, QJsonObject> extraFeature;
-    QHash<QString, QJsonObject> extraFeatureProperties;
+    QJsonObject extraTop;        ///< of the FeatureCollection
+    QJsonObject extraMusb;       ///< of "musb"
+    QJsonObject extraRobot;      ///< of "musb.robot"
+    QJsonObject extraParameters; ///< of "musb.parameters"
+    QHash<QString, QJsonObject> extraFeature;           ///< of the feature object itself
+    QHash<QString, QJsonObject> extraFeatureProperties; ///< of its "properties"
+    QHash<QString, QJsonObject> extraGeometry;          ///< of its "geometry"
+    QHash<QString, QJsonObject> extraQuiet;
     QHash<QString, QJsonObject> extraClass;
     QHash<QString, QJsonObject> extraResident;
     QHash<QString, QJsonObject> extraScheduleItem;
+    QHash<QString, QJsonObject> extraAbsence;
     /// musb.map: path of a nav2 map.yaml relative to the home file (empty if none).
     QString mapPath;
+
+    /// The key of an indexed sub-object in the extra* hashes: "owner#index".
+    static QString itemKey(const std::string &owner, qsizetype index)
+    {
+        return QString::fromStdString(owner) + QLatin1Char('#') + QString::number(index);
+    }
+
+    /// Moves every unknown member kept for feature `from` (feature, properties, geometry,
+    /// robot_quiet windows) to the id `to`, as a rename in the editor needs.
+    void renameFeatureExtras(const QString &from, const QString &to);
+    /// Moves every unknown member kept for resident `from` (resident, schedule items, absences).
+    void renameResidentExtras(const QString &from, const QString &to);
 };
+
+/// The first difference between two documents (the Home member by member, then the unknown
+/// members and the map path), or nullopt if they are equal: round trips are checked with it.
+std::optional<QString> documentDifference(const HomeDocument &a, const HomeDocument &b);
 
 } // namespace musb::doc

@@ -1,0 +1,243 @@
+#include "homefile.h"
+
+#include "homefilereader.h"
+#include "jsonwriter.h"
+
+#include "planner/validation.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace musb::doc {
+
+namespace {
+
+QString q(const std::string &s) { return QString::fromStdString(s); }
+
+/// The order members are written in, wherever they occur; anything else follows alphabetically.
+const QStringList &memberOrder()
+{
+    static const QStringList order{
+        "type", "id", "format", "version", "kind", "name", "class", "between", "closed",
+        "robot_allowed", "robot_quiet", "room", "speed", "sensing_range", "start_region",
+        "schedule", "absent", "start", "end", "region", "available", "title", "days", "date",
+        "from", "to", "reason", "spare_time_weight", "private", "color", "room_classes",
+        "own_room_weight", "robot", "parameters", "map", "properties", "geometry", "coordinates",
+        "musb", "features", "residents",
+        "dt", "analyzer_dt", "learned_slot", "p_a", "a", "b", "gamma", "alpha", "cooldown",
+        "search_seconds_per_m2", "h_drives"};
+    return order;
+}
+
+QJsonArray position(const Point &p) { return QJsonArray{fileCoordinate(p.x()), fileCoordinate(p.y())}; }
+
+QString timeText(Seconds t)
+{
+    const long s = std::lround(t);
+    const QString hm = QStringLiteral("%1:%2").arg(s / 3600, 2, 10, QLatin1Char('0')).arg((s / 60) % 60, 2, 10, QLatin1Char('0'));
+    return s % 60 == 0 ? hm : hm + QStringLiteral(":%1").arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+/// o with the unknown members of extra added back (known members win on a clash).
+QJsonObject withExtra(QJsonObject o, const QJsonObject &extra)
+{
+    for (auto it = extra.begin(); it != extra.end(); ++it)
+        if (!o.contains(it.key()))
+            o.insert(it.key(), it.value());
+    return o;
+}
+
+QJsonObject extraOf(const QHash<QString, QJsonObject> &hash, const QString &key)
+{
+    return hash.value(key);
+}
+
+QJsonObject musbObject(const HomeDocument &doc)
+{
+    const Home &home = doc.home;
+    QJsonArray classes;
+    for (const RoomClass &c : home.classes) {
+        QJsonObject o{{"id", q(c.id)}, {"name", q(c.name)}, {"spare_time_weight", c.spareTimeWeight}};
+        if (c.isPrivate)
+            o.insert("private", true);
+        if (!c.color.empty())
+            o.insert("color", q(c.color));
+        classes.append(withExtra(o, extraOf(doc.extraClass, q(c.id))));
+    }
+    const Parameters &p = home.params;
+    const QJsonObject robot{{"speed", p.robotSpeed}, {"sensing_range", p.sensingRange},
+                            {"start_region", q(home.robotStartRegion)}};
+    const QJsonObject params{{"dt", p.dt}, {"analyzer_dt", p.analyzerDt}, {"learned_slot", p.learnedSlot},
+                             {"p_a", p.pA}, {"a", p.a}, {"b", p.b}, {"gamma", p.gamma}, {"alpha", p.alpha},
+                             {"cooldown", p.cooldown}, {"search_seconds_per_m2", p.searchSecondsPerM2},
+                             {"h_drives", p.hDrives}};
+    QJsonObject musb{{"format", "musb-home"}, {"version", 1}, {"name", q(home.name)},
+                     {"room_classes", classes}, {"own_room_weight", home.ownRoomWeight},
+                     {"robot", withExtra(robot, doc.extraRobot)},
+                     {"parameters", withExtra(params, doc.extraParameters)}};
+    if (!doc.mapPath.isEmpty())
+        musb.insert("map", doc.mapPath);
+    return withExtra(musb, doc.extraMusb);
+}
+
+QJsonObject feature(const HomeDocument &doc, const QString &id, const QJsonObject &props, const QJsonObject &geometry)
+{
+    return withExtra(QJsonObject{{"type", "Feature"},
+                                 {"id", id},
+                                 {"properties", withExtra(props, extraOf(doc.extraFeatureProperties, id))},
+                                 {"geometry", withExtra(geometry, extraOf(doc.extraGeometry, id))}},
+                     extraOf(doc.extraFeature, id));
+}
+
+QJsonObject regionFeature(const HomeDocument &doc, const Region &r)
+{
+    const QString id = q(r.id);
+    QJsonObject props{{"kind", "region"}, {"class", q(r.classId)}};
+    if (!r.name.empty())
+        props.insert("name", q(r.name));
+    if (!r.robotAllowed)
+        props.insert("robot_allowed", false);
+    if (!r.robotQuiet.empty()) {
+        QJsonArray quiet;
+        for (size_t i = 0; i < r.robotQuiet.size(); ++i)
+            quiet.append(withExtra({{"start", timeText(r.robotQuiet[i].start)}, {"end", timeText(r.robotQuiet[i].end)}},
+                                   extraOf(doc.extraQuiet, HomeDocument::itemKey(r.id, qsizetype(i)))));
+        props.insert("robot_quiet", quiet);
+    }
+    QJsonArray ring;
+    for (const Point &p : r.polygon.outer())
+        ring.append(position(p));
+    return feature(doc, id, props, {{"type", "Polygon"}, {"coordinates", QJsonArray{ring}}});
+}
+
+QJsonObject doorwayFeature(const HomeDocument &doc, const Doorway &d)
+{
+    QJsonObject props{{"kind", "doorway"}, {"between", QJsonArray{q(d.between[0]), q(d.between[1])}}};
+    if (d.closed)
+        props.insert("closed", true);
+    return feature(doc, q(d.id), props, {{"type", "LineString"}, {"coordinates", QJsonArray{position(d.a), position(d.b)}}});
+}
+
+QJsonObject scheduleItem(const HomeDocument &doc, const Resident &p, size_t index)
+{
+    const ScheduleItem &item = p.schedule[index];
+    QJsonObject o{{"start", timeText(item.start)}, {"end", timeText(item.end)}, {"region", q(item.region)},
+                  {"available", item.available}};
+    if (!item.title.empty())
+        o.insert("title", q(item.title));
+    if (!item.days.empty()) {
+        QJsonArray days;
+        for (Weekday d : item.days)
+            days.append(QString::fromLatin1(weekdayName(d).data(), qsizetype(weekdayName(d).size())));
+        o.insert("days", days);
+    }
+    if (item.date)
+        o.insert("date", q(item.date->toString()));
+    return withExtra(o, extraOf(doc.extraScheduleItem, HomeDocument::itemKey(p.id, qsizetype(index))));
+}
+
+QJsonObject resident(const HomeDocument &doc, const Resident &p)
+{
+    QJsonArray schedule;
+    for (size_t i = 0; i < p.schedule.size(); ++i)
+        schedule.append(scheduleItem(doc, p, i));
+    QJsonObject o{{"id", q(p.id)}, {"name", q(p.name)}, {"room", q(p.room)}, {"speed", p.speed},
+                  {"schedule", schedule}};
+    if (!p.absent.empty()) {
+        QJsonArray absent;
+        for (size_t i = 0; i < p.absent.size(); ++i) {
+            const Absence &a = p.absent[i];
+            QJsonObject e{{"from", q(a.from.toString())}, {"to", q(a.to.toString())}};
+            if (!a.reason.empty())
+                e.insert("reason", q(a.reason));
+            absent.append(withExtra(e, extraOf(doc.extraAbsence, HomeDocument::itemKey(p.id, qsizetype(i)))));
+        }
+        o.insert("absent", absent);
+    }
+    return withExtra(o, extraOf(doc.extraResident, q(p.id)));
+}
+
+} // namespace
+
+LoadResult loadHomeFile(const QString &path)
+{
+    const QFileInfo info(path);
+    if (info.isDir())
+        return {std::nullopt, {Issue::error("", "cannot read the home file: it is a folder")}};
+    if (info.exists() && info.size() > kMaxHomeFileBytes)
+        return {std::nullopt,
+                {Issue::error("", QStringLiteral("the file is %1 MiB; home files over %2 MiB are refused")
+                                      .arg(double(info.size()) / (1024 * 1024), 0, 'f', 1)
+                                      .arg(kMaxHomeFileBytes / (1024 * 1024))
+                                      .toStdString())}};
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {std::nullopt, {Issue::error("", "cannot read the home file: " + file.errorString().toStdString())}};
+    // Read at most one byte more than allowed: a file that grew since the check is still refused.
+    const QByteArray bytes = file.read(kMaxHomeFileBytes + 1);
+    if (file.error() != QFileDevice::NoError)
+        return {std::nullopt, {Issue::error("", "cannot read the home file: " + file.errorString().toStdString())}};
+    return parseHome(bytes, path);
+}
+
+LoadResult parseHome(const QByteArray &json, const QString &)
+{
+    return HomeFileReader().read(json);
+}
+
+QByteArray serializeHome(const HomeDocument &doc)
+{
+    QJsonArray features;
+    for (const Region &r : doc.home.regions)
+        features.append(regionFeature(doc, r));
+    for (const Doorway &d : doc.home.doorways)
+        features.append(doorwayFeature(doc, d));
+    QJsonArray residents;
+    for (const Resident &p : doc.home.residents)
+        residents.append(resident(doc, p));
+    const QJsonObject top = withExtra(
+        {{"type", "FeatureCollection"}, {"musb", musbObject(doc)}, {"features", features}, {"residents", residents}},
+        doc.extraTop);
+    return JsonWriter(memberOrder()).write(top);
+}
+
+bool saveHomeFile(const HomeDocument &doc, const QString &path, QString *error)
+{
+    const auto fail = [&](const QString &why) {
+        if (error)
+            *error = QStringLiteral("cannot save %1: %2").arg(path, why);
+        return false;
+    };
+    if (QFileInfo(path).isDir())
+        return fail(QStringLiteral("it is a folder"));
+    const QByteArray bytes = serializeHome(doc);
+    QSaveFile file(path); // writes a temporary file and renames it over the old one on commit
+    if (!file.open(QIODevice::WriteOnly))
+        return fail(file.errorString());
+    if (file.write(bytes) != bytes.size()) {
+        const QString why = file.errorString();
+        file.cancelWriting();
+        return fail(why);
+    }
+    if (!file.commit())
+        return fail(file.errorString());
+    return true;
+}
+
+musb::Issues checkHome(const HomeDocument &doc)
+{
+    return musb::validate(doc.home);
+}
+
+HomeDocument documentFor(musb::Home home)
+{
+    HomeDocument doc;
+    doc.home = std::move(home);
+    return doc;
+}
+
+} // namespace musb::doc

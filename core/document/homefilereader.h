@@ -1,0 +1,74 @@
+#pragma once
+// The parser of home files (SPEC §9): JSON → HomeDocument, collecting every fault on the way.
+
+#include "document/homefile.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QJsonValue>
+
+#include <optional>
+
+namespace musb::doc {
+
+/// Reads one home file's JSON; each fault becomes an Issue naming its feature, and reading goes on
+/// past it (the faulty member is skipped) so that one pass reports everything.
+class HomeFileReader final
+{
+public:
+    LoadResult read(const QByteArray &json);
+
+private:
+    /// Where a member lives, for messages: the feature (region, resident, class or member path)
+    /// and a description of the object ("schedule item 3 (Lunch)"), possibly empty.
+    struct Context final
+    {
+        QString feature;
+        QString object;
+    };
+
+    bool readTop(const QJsonObject &top);
+    bool readMusb(const QJsonObject &musb);
+    void readClasses(const QJsonValue &value);
+    void readRobot(const QJsonObject &robot);
+    void readParameters(const QJsonObject &params);
+    void readFeatures(const QJsonArray &features);
+    void readFeature(const QJsonObject &feature, qsizetype index);
+    void readRegion(const QString &id, const QJsonObject &feature, const QJsonObject &props);
+    void readDoorway(const QString &id, const QJsonObject &feature, const QJsonObject &props);
+    std::optional<Polygon> readPolygon(const Context &c, const QJsonObject &geometry);
+    std::optional<std::pair<Point, Point>> readSegment(const Context &c, const QJsonObject &geometry);
+    std::optional<Point> readPosition(const Context &c, const QJsonValue &v, const QString &what);
+    void readQuiet(Region &region, const QJsonValue &value);
+    void readResidents(const QJsonValue &value);
+    void readResident(const QJsonObject &o, qsizetype index);
+    void readScheduleItem(Resident &p, const QJsonObject &o, qsizetype index);
+    void readAbsence(Resident &p, const QJsonObject &o, qsizetype index);
+
+    // Typed members: absent → nullopt silently; present with the wrong type → nullopt and a fault.
+    std::optional<QString> string(const Context &c, const QJsonObject &o, const char *key);
+    std::optional<double> number(const Context &c, const QJsonObject &o, const char *key);
+    std::optional<bool> boolean(const Context &c, const QJsonObject &o, const char *key);
+    std::optional<QJsonArray> array(const Context &c, const QJsonObject &o, const char *key);
+    std::optional<QJsonObject> object(const Context &c, const QJsonObject &o, const char *key);
+    std::optional<Seconds> time(const Context &c, const QJsonObject &o, const char *key, bool required);
+    std::optional<Date> date(const Context &c, const QJsonObject &o, const char *key, bool required);
+    /// A required member that is missing: one fault.
+    void missing(const Context &c, const char *key);
+    void wrongType(const Context &c, const char *key, const char *expected, const QJsonValue &v);
+
+    void fault(const QString &feature, const QString &message);
+    void fault(const Context &c, const QString &message);
+
+    HomeDocument m_doc;
+    Issues m_issues;
+};
+
+/// A coordinate at the file's precision: 6 decimals (a micrometre). Applied on reading and on
+/// writing, so that a home read from any file equals the one read back after saving it.
+double fileCoordinate(double v);
+
+/// "a string", "a number", "an array", … — for messages.
+QString describeJsonType(const QJsonValue &v);
+
+} // namespace musb::doc
