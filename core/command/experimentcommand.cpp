@@ -1,0 +1,227 @@
+// `musb experiment HOME` (SPEC §7, §10): the paper's comparison of M-USB with the Weighted Informed
+// Walk and the Random Walk — Table 2, the success rates of Fig. 5, a CSV of every run and a chart.
+
+#include "context.h"
+
+#include "document/experimentchart.h"
+#include "planner/experiment.h"
+#include "planner/floor.h"
+#include "planner/planner.h"
+#include "planner/strategy.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QSaveFile>
+
+#include <chrono>
+#include <cmath>
+
+namespace musb::command {
+
+namespace {
+
+/// The paper's Table 2 (SPEC §7), printed beside ours: time N = 5, 10, 15; regions N = 5, 10, 15.
+struct PaperRow final
+{
+    const char *strategy;
+    double time[3];
+    int regions[3];
+};
+constexpr PaperRow kPaperTable2[] = {{"musb", {10.3, 12.1, 16.5}, {48, 55, 68}},
+                                     {"wiw", {15.5, 18.1, 23.2}, {176, 194, 202}},
+                                     {"random", {14.6, 15.9, 24.0}, {119, 137, 214}}};
+
+void declareOptions(Context &ctx)
+{
+    ctx.addHomeOptions();
+    ctx.addValueOption(QStringLiteral("runs"), QStringLiteral("N"), QStringLiteral("runs per N and deadline"), QStringLiteral("20"));
+    ctx.addValueOption(QStringLiteral("n"), QStringLiteral("LIST"), QStringLiteral("numbers of residents to find"), QStringLiteral("5,10,15"));
+    ctx.addValueOption(QStringLiteral("deadlines"), QStringLiteral("LIST"), QStringLiteral("deadlines in minutes after --at"),
+                       QStringLiteral("10,20,30,45,60,90,120"));
+    ctx.addValueOption(QStringLiteral("at"), QStringLiteral("TIME"), QStringLiteral("start of every query"), QStringLiteral("13:30"));
+    ctx.addValueOption(QStringLiteral("from"), QStringLiteral("REGION"), QStringLiteral("the robot's start (default robot.start_region)"));
+    ctx.addValueOption(QStringLiteral("strategies"), QStringLiteral("LIST"),
+                       QStringLiteral("musb, musb-memory (this project's improvement), wiw, random"), QStringLiteral("musb,wiw,random"));
+    ctx.addValueOption(QStringLiteral("seed"), QStringLiteral("S"), QStringLiteral("the experiment's seed; every run's derives from it"), QStringLiteral("1"));
+    ctx.addValueOption(QStringLiteral("threads"), QStringLiteral("N"), QStringLiteral("worker threads (default: all cores); the results do not depend on it"));
+    ctx.addValueOption(QStringLiteral("csv"), QStringLiteral("FILE"), QStringLiteral("one row per run"));
+    ctx.addValueOption(QStringLiteral("png"), QStringLiteral("FILE"), QStringLiteral("the success rates as a chart (Fig. 5)"));
+    ctx.addDateOption();
+    ctx.addJsonOption();
+}
+
+std::vector<std::string> strategies(const Context &ctx)
+{
+    const std::vector<std::string> known = strategyNames();
+    std::vector<std::string> chosen;
+    for (const QString &s : ctx.list(QStringLiteral("strategies"))) {
+        if (std::find(known.begin(), known.end(), s.toStdString()) == known.end())
+            throw CommandExit::usage(QStringLiteral("--strategies: unknown strategy '%1' (known: musb, musb-memory, wiw, random)").arg(s));
+        chosen.push_back(s.toStdString());
+    }
+    if (chosen.empty())
+        throw CommandExit::usage(QStringLiteral("--strategies is empty"));
+    return chosen;
+}
+
+QJsonValue number(double value)
+{
+    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject toJson(const ExperimentResult &r)
+{
+    QJsonArray rows;
+    for (const ExperimentCell &c : r.cells)
+        rows.append(QJsonObject{{QStringLiteral("strategy"), qs(c.strategy)},
+                                {QStringLiteral("n"), c.n},
+                                {QStringLiteral("deadline_min"), c.deadlineMin},
+                                {QStringLiteral("runs"), c.runs},
+                                {QStringLiteral("success_rate"), c.successRate},
+                                {QStringLiteral("success_rate_se"), c.successRateSe},
+                                {QStringLiteral("mean_search_time_min"), number(c.meanSearchTimeMin)},
+                                {QStringLiteral("visited_regions"), c.visitedRegions}});
+    QJsonArray table2;
+    for (const Table2Row &t : r.table2)
+        table2.append(QJsonObject{{QStringLiteral("strategy"), qs(t.strategy)},
+                                  {QStringLiteral("n"), t.n},
+                                  {QStringLiteral("mean_search_time_min"), number(t.meanSearchTimeMin)},
+                                  {QStringLiteral("visited_regions"), t.visitedRegions},
+                                  {QStringLiteral("success_rate"), t.successRate}});
+    return {{QStringLiteral("rows"), rows},
+            {QStringLiteral("table2"), table2},
+            {QStringLiteral("runs"), int(r.runs.size())},
+            {QStringLiteral("seed"), static_cast<qint64>(r.options.seed)},
+            {QStringLiteral("plans"), r.plans},
+            {QStringLiteral("precompute_ms"), r.precomputeMs},
+            {QStringLiteral("mean_plan_ms"), r.meanPlanMs},
+            {QStringLiteral("seconds"), r.seconds}};
+}
+
+QString cellText(const ExperimentCell &c)
+{
+    return (QString::number(c.successRate, 'f', 2) + QStringLiteral("±") + QString::number(c.successRateSe, 'f', 2))
+        .rightJustified(11);
+}
+
+void printSuccessRates(QTextStream &out, const ExperimentResult &r)
+{
+    out << "Success rate (Fig. 5): share of the queried found by the deadline, mean ± standard error of "
+        << r.options.runs << " runs\n";
+    for (int n : r.options.ns) {
+        out << "  N = " << QString::number(n).leftJustified(8);
+        for (int d : r.options.deadlinesMin)
+            out << QStringLiteral("%1 min").arg(d).rightJustified(11);
+        out << QStringLiteral("mean").rightJustified(8) << '\n';
+        for (const std::string &s : r.options.strategies) {
+            out << "    " << qs(s).leftJustified(10);
+            for (const ExperimentCell &c : r.cells)
+                if (c.strategy == s && c.n == n)
+                    out << cellText(c);
+            for (const Table2Row &t : r.table2)
+                if (t.strategy == s && t.n == n)
+                    out << QString::number(t.successRate, 'f', 3).rightJustified(8);
+            out << '\n';
+        }
+    }
+}
+
+QString minutes(double m) { return std::isfinite(m) ? QString::number(m, 'f', 1) : QStringLiteral("–"); }
+
+void printTable2(QTextStream &out, const ExperimentResult &r)
+{
+    out << "\nTable 2: mean search time per found person (min) | visited regions per run (mean)\n  "
+        << QStringLiteral("approach").leftJustified(14);
+    for (int n : r.options.ns)
+        out << QStringLiteral("N=%1").arg(n).rightJustified(7);
+    out << "  |";
+    for (int n : r.options.ns)
+        out << QStringLiteral("N=%1").arg(n).rightJustified(7);
+    out << '\n';
+    for (const std::string &s : r.options.strategies) {
+        out << "  " << qs(s).leftJustified(14);
+        for (int n : r.options.ns)
+            for (const Table2Row &t : r.table2)
+                if (t.strategy == s && t.n == n)
+                    out << minutes(t.meanSearchTimeMin).rightJustified(7);
+        out << "  |";
+        for (int n : r.options.ns)
+            for (const Table2Row &t : r.table2)
+                if (t.strategy == s && t.n == n)
+                    out << QString::number(t.visitedRegions, 'f', 1).rightJustified(7);
+        out << '\n';
+    }
+    out << "  paper (N = 5, 10, 15):";
+    for (const PaperRow &p : kPaperTable2)
+        out << "  " << p.strategy << ' ' << p.time[0] << '/' << p.time[1] << '/' << p.time[2] << " min, "
+            << p.regions[0] << '/' << p.regions[1] << '/' << p.regions[2] << " regions;";
+    out << '\n';
+}
+
+void writeOutputs(Context &ctx, const ExperimentResult &result)
+{
+    QStringList faults;
+    if (ctx.isSet(QStringLiteral("csv"))) {
+        QSaveFile file(ctx.value(QStringLiteral("csv")));
+        const QByteArray csv = QByteArray::fromStdString(result.csv());
+        if (!file.open(QIODevice::WriteOnly) || file.write(csv) != csv.size() || !file.commit())
+            faults << ctx.value(QStringLiteral("csv")) + QStringLiteral(": ") + file.errorString();
+    }
+    QString error;
+    if (ctx.isSet(QStringLiteral("png")) && !doc::ExperimentChart(result).writePng(ctx.value(QStringLiteral("png")), &error))
+        faults << ctx.value(QStringLiteral("png")) + QStringLiteral(": ") + error;
+    if (!faults.isEmpty())
+        throw CommandExit::input(faults);
+}
+
+} // namespace
+
+int experimentCommand(Context &ctx)
+{
+    declareOptions(ctx);
+    ctx.parse();
+    ExperimentOptions options;
+    options.runs = ctx.integer(QStringLiteral("runs"), 20, 1);
+    options.ns = ctx.intList(QStringLiteral("n"), options.ns);
+    options.deadlinesMin = ctx.intList(QStringLiteral("deadlines"), options.deadlinesMin);
+    if (ctx.isSet(QStringLiteral("at")))
+        options.at = ctx.time(QStringLiteral("at")); // else the paper's 13:30
+    options.strategies = strategies(ctx);
+    options.seed = static_cast<std::uint64_t>(ctx.integer(QStringLiteral("seed"), 1, 0));
+    options.threads = ctx.integer(QStringLiteral("threads"), 0, 1);
+    const Date date = ctx.date();
+    const LoadedHome loaded = ctx.loadHome(date);
+    const Home &home = loaded.home();
+    const std::string from = ctx.region(home, QStringLiteral("from"), home.robotStartRegion);
+
+    const Precomputation pre(home, date, loaded.learned.get());
+    options.from = pre.floor().indexOf(from);
+    options.simulation = SimulationOptions::forHome(home);
+    QTextStream &err = ctx.err();
+    const auto started = std::chrono::steady_clock::now();
+    options.progress = [&err, started](int done, int total) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        err << "\rexperiment: " << done << '/' << total << " runs, " << QString::number(s, 'f', 1) << " s"
+            << (done == total ? "\n" : "") << Qt::flush;
+    };
+    Experiment experiment(pre, options);
+    const ExperimentResult result = experiment.run();
+    writeOutputs(ctx, result);
+
+    if (ctx.json()) {
+        ctx.writeJson(toJson(result));
+        return ExitOk;
+    }
+    QTextStream &out = ctx.out();
+    out << "Experiment on " << ctx.homeName() << " (" << qs(date.toString()) << "): " << result.runs.size()
+        << " runs from " << qs(from) << " at " << timeString(options.at) << ", seed " << options.seed << "\n\n";
+    printSuccessRates(out, result);
+    printTable2(out, result);
+    out << "\nPre-computation " << QString::number(result.precomputeMs, 'f', 1) << " ms; " << result.plans
+        << " plans, mean " << QString::number(result.meanPlanMs, 'f', 2)
+        << " ms (paper: 40.51 s and 4.8 s for K = 15, 120 min); " << QString::number(result.seconds, 'f', 1)
+        << " s in all\n";
+    return ExitOk;
+}
+
+} // namespace musb::command

@@ -1,0 +1,57 @@
+#include "storeaccess.h"
+
+#include "store/location.h"
+#include "store/store.h"
+
+#include <QFileInfo>
+
+namespace musb::command {
+
+namespace {
+
+/// The default home the user's database is seeded with: installed, else the source tree's.
+QString seedHomeFile()
+{
+    for (const char *folder : {MUSB_INSTALL_FLOORPLANS, MUSB_SOURCE_FLOORPLANS}) {
+        const QString path = QString::fromUtf8(folder) + QStringLiteral("/default-home.json");
+        if (QFileInfo::exists(path))
+            return path;
+    }
+    return {};
+}
+
+} // namespace
+
+void addDatabaseOptions(Context &ctx, bool withHome)
+{
+    ctx.addValueOption(QStringLiteral("db"), QStringLiteral("DB"),
+                       QStringLiteral("the database: a file or postgresql://user[:password]@host:port/dbname "
+                                      "(default: %1)")
+                           .arg(store::Location::defaultSqlite().path));
+    if (withHome)
+        ctx.addValueOption(QStringLiteral("home"), QStringLiteral("NAME"), QStringLiteral("the home's name in the database"));
+}
+
+std::unique_ptr<store::Store> openStore(const Context &ctx, bool create)
+{
+    if (!ctx.isSet(QStringLiteral("db")))
+        return storeCall([] { return store::Store::openDefault(seedHomeFile()); });
+    const QString db = ctx.value(QStringLiteral("db"));
+    try {
+        store::OpenOptions options;
+        options.create = create;
+        return std::make_unique<store::Store>(db, options);
+    } catch (const store::StoreError &error) {
+        QString message = error.message();
+        if (error.kind() == store::StoreError::Kind::Unavailable && !create && message.startsWith(u"there is no database"))
+            message += QStringLiteral(" (musb db init --db %1 creates one)").arg(db);
+        throw CommandExit::input(message);
+    }
+}
+
+QString requireHome(const Context &ctx)
+{
+    return ctx.required(QStringLiteral("home"));
+}
+
+} // namespace musb::command

@@ -1,0 +1,55 @@
+#include "plansequence.h"
+
+namespace musb::doc {
+
+const char *actionName(ActionKind kind)
+{
+    switch (kind) {
+    case ActionKind::Rest: return "rest";
+    case ActionKind::Search: return "search";
+    case ActionKind::Drive: return "drive";
+    }
+    return "rest";
+}
+
+namespace {
+
+bool continues(const PlanSequence &s, const PlannedAction &a)
+{
+    if (a.kind != s.kind)
+        return false;
+    if (a.kind == ActionKind::Rest)
+        return a.region == s.region;
+    return a.phase > 0 && a.phase == s.steps && (a.kind != ActionKind::Drive || a.to == s.to);
+}
+
+} // namespace
+
+std::vector<PlanSequence> planSequences(const Plan &plan)
+{
+    std::vector<PlanSequence> sequences;
+    RegionIndex current = plan.from; // a drive's origin: region(α) is already l when T^{d,cross} = 0
+    for (const PlannedAction &a : plan.actions) {
+        if (sequences.empty() || !continues(sequences.back(), a)) {
+            PlanSequence s;
+            s.kind = a.kind;
+            s.region = a.kind == ActionKind::Drive ? current : a.region;
+            s.to = a.to;
+            s.firstStep = a.step;
+            s.length = a.kind == ActionKind::Rest ? 0 : a.length;
+            s.start = a.time;
+            sequences.push_back(s);
+            if (a.kind == ActionKind::Drive)
+                current = a.to;
+        }
+        PlanSequence &s = sequences.back();
+        ++s.steps;
+        if (s.kind == ActionKind::Rest)
+            s.length = s.steps;
+        s.end = a.time + plan.dt;
+        s.reward += a.reward;
+    }
+    return sequences;
+}
+
+} // namespace musb::doc

@@ -1,0 +1,33 @@
+#pragma once
+// A plan's steps grouped into the sequences a person reads (rest, search, drive), for tables,
+// timelines and drawings of the trajectory.
+
+#include "planner/planner.h"
+
+#include <vector>
+
+namespace musb::doc {
+
+/// Consecutive steps of one action sequence: a full or cut search, a drive, or a run of rests.
+struct PlanSequence final
+{
+    ActionKind kind = ActionKind::Rest;
+    RegionIndex region = -1; ///< where it happens; a drive's origin k
+    RegionIndex to = -1;     ///< a drive's target l
+    int firstStep = 0;
+    int steps = 0;           ///< steps of the plan it covers
+    int length = 1;          ///< T^s or T^d (rests: steps); steps < length when cut at the horizon
+    Seconds start = 0;
+    Seconds end = 0;
+    Real reward = 0;         ///< Σ R′ over its steps (undiscounted)
+
+    bool isCut() const { return kind != ActionKind::Rest && steps < length; }
+};
+
+/// The plan's sequences in order; rests in one region are merged into one sequence.
+std::vector<PlanSequence> planSequences(const Plan &plan);
+
+/// "rest", "search" or "drive".
+const char *actionName(ActionKind kind);
+
+} // namespace musb::doc
