@@ -1,0 +1,252 @@
+#include "experiment.h"
+
+#include "error.h"
+#include "floor.h"
+#include "planner.h"
+#include "queryorder.h"
+#include "simworld.h"
+#include "threadpool.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+
+namespace musb {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Sum final
+{
+    double searchTime = 0;
+    int persons = 0;
+    double visited = 0;
+    double success = 0;
+    double successSquares = 0;
+    int runs = 0;
+
+    void add(const ExperimentRun &run)
+    {
+        for (double m : run.searchTimesMin)
+            searchTime += m;
+        persons += static_cast<int>(run.searchTimesMin.size());
+        visited += run.visitedRegions;
+        success += run.successRate;
+        successSquares += run.successRate * run.successRate;
+        ++runs;
+    }
+    double meanSearchTime() const { return persons ? searchTime / persons : kNaN; }
+};
+
+std::string formatNumber(double value, int decimals)
+{
+    if (!std::isfinite(value))
+        return {};
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    return buffer;
+}
+
+} // namespace
+
+Experiment::Experiment(const Precomputation &pre, ExperimentOptions options)
+    : m_pre(pre)
+    , m_options(std::move(options))
+    , m_world(std::make_unique<SimWorld>(pre))
+{
+    Issues issues;
+    const std::vector<std::string> known = strategyNames();
+    for (const std::string &s : m_options.strategies)
+        if (std::find(known.begin(), known.end(), s) == known.end())
+            issues.push_back(Issue::error(s, "unknown strategy \"" + s + "\""));
+    int present = 0;
+    for (int r = 0; r < m_world->residentCount(); ++r)
+        present += m_world->resident(r).absent ? 0 : 1;
+    for (int n : m_options.ns)
+        if (n < 1 || n > present)
+            issues.push_back(Issue::error("n", "cannot query " + std::to_string(n) + " residents: the home has "
+                                                   + std::to_string(present) + " present"));
+    for (int d : m_options.deadlinesMin)
+        if (d <= 0 || m_options.at + d * 60.0 > kDaySeconds)
+            issues.push_back(Issue::error("deadline", "a deadline of " + std::to_string(d)
+                                                          + " minutes does not fit into the day"));
+    if (m_options.runs < 1)
+        issues.push_back(Issue::error("runs", "at least one run is needed"));
+    if (m_options.from < 0)
+        m_options.from = pre.floor().indexOf(pre.home().robotStartRegion);
+    if (m_options.from < 0)
+        issues.push_back(Issue::error("from", "the robot has no start region"));
+    if (!issues.empty())
+        throw InputError(issues);
+}
+
+Experiment::~Experiment() = default;
+
+std::uint64_t Experiment::runSeed(int n, int deadlineMin, int run) const
+{
+    std::uint64_t s = mixSeed(m_options.seed, static_cast<std::uint64_t>(n));
+    s = mixSeed(s, static_cast<std::uint64_t>(deadlineMin));
+    return mixSeed(s, static_cast<std::uint64_t>(run));
+}
+
+SimQuery Experiment::query(int n, int deadlineMin, int run) const
+{
+    SimRandom random(mixSeed(runSeed(n, deadlineMin, run), 7));
+    std::vector<int> pool;
+    for (int r = 0; r < m_world->residentCount(); ++r)
+        if (!m_world->resident(r).absent)
+            pool.push_back(r);
+    for (int i = 0; i < n; ++i) // a partial Fisher–Yates shuffle: the first n are the draw
+        std::swap(pool[static_cast<size_t>(i)],
+                  pool[static_cast<size_t>(i + random.below(static_cast<int>(pool.size()) - i))]);
+    pool.resize(static_cast<size_t>(n));
+
+    SimQuery q;
+    q.start = m_options.at;
+    q.deadline = m_options.at + deadlineMin * 60.0;
+    q.from = m_options.from;
+    q.residents = earliestAvailableFirst(m_pre, pool, q.start, q.deadline);
+    return q;
+}
+
+ExperimentResult Experiment::run()
+{
+    const auto started = std::chrono::steady_clock::now();
+    struct Job final
+    {
+        size_t strategy;
+        int n;
+        int deadlineMin;
+        int run;
+    };
+    std::vector<Job> jobs;
+    for (size_t s = 0; s < m_options.strategies.size(); ++s)
+        for (int n : m_options.ns)
+            for (int d : m_options.deadlinesMin)
+                for (int r = 0; r < m_options.runs; ++r)
+                    jobs.push_back({s, n, d, r});
+
+    ExperimentResult result;
+    result.options = m_options;
+    result.options.progress = nullptr;
+    result.runs.resize(jobs.size());
+    const int threads = effectiveThreads(m_options.threads, static_cast<int>(jobs.size()));
+    std::vector<std::unique_ptr<Planner>> planners(static_cast<size_t>(threads));
+    std::mutex progressMutex;
+    int done = 0;
+
+    parallelFor(static_cast<int>(jobs.size()), threads, [&](int worker, int item) {
+        const Job &job = jobs[static_cast<size_t>(item)];
+        std::unique_ptr<Planner> &planner = planners[static_cast<size_t>(worker)];
+        if (!planner)
+            planner = std::make_unique<Planner>(m_pre);
+        const std::uint64_t seed = runSeed(job.n, job.deadlineMin, job.run);
+        const SimQuery q = query(job.n, job.deadlineMin, job.run);
+
+        StrategyContext context;
+        context.world = m_world.get();
+        context.planner = planner.get();
+        context.queried = q.residents;
+        context.start = q.start;
+        context.deadline = q.deadline;
+        context.seed = mixSeed(seed, 2);
+        std::unique_ptr<Strategy> strategy = makeStrategy(m_options.strategies[job.strategy], context);
+        Simulator simulator(*m_world, q, m_options.simulation, seed);
+        const SimulationResult sim = simulator.run(*strategy);
+
+        ExperimentRun &out = result.runs[static_cast<size_t>(item)];
+        out.strategy = m_options.strategies[job.strategy];
+        out.n = job.n;
+        out.deadlineMin = job.deadlineMin;
+        out.run = job.run;
+        out.seed = seed;
+        out.queried = q.residents;
+        out.found = static_cast<int>(sim.found.size());
+        out.successRate = sim.successRate();
+        out.searchTimesMin = sim.searchTimesMinutes();
+        out.meanSearchTimeMin = sim.meanSearchTimeMinutes();
+        out.visitedRegions = sim.visitedRegions();
+        out.plans = sim.plans;
+        out.planMs = sim.planMs;
+        if (m_options.progress) {
+            const std::lock_guard<std::mutex> lock(progressMutex);
+            m_options.progress(++done, static_cast<int>(jobs.size()));
+        }
+    });
+
+    result.cells = summarise(result.runs);
+    result.table2 = table2(result.runs);
+    result.precomputeMs = m_pre.milliseconds();
+    double planMs = 0;
+    for (const ExperimentRun &r : result.runs) {
+        result.plans += r.plans;
+        planMs += r.planMs;
+    }
+    result.meanPlanMs = result.plans ? planMs / result.plans : 0;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return result;
+}
+
+std::vector<ExperimentCell> Experiment::summarise(const std::vector<ExperimentRun> &runs)
+{
+    // runs are grouped by (strategy, n, deadline) already, in the grid's order.
+    std::vector<ExperimentCell> cells;
+    for (size_t i = 0; i < runs.size();) {
+        Sum sum;
+        size_t j = i;
+        for (; j < runs.size() && runs[j].strategy == runs[i].strategy && runs[j].n == runs[i].n
+               && runs[j].deadlineMin == runs[i].deadlineMin;
+             ++j)
+            sum.add(runs[j]);
+        ExperimentCell c;
+        c.strategy = runs[i].strategy;
+        c.n = runs[i].n;
+        c.deadlineMin = runs[i].deadlineMin;
+        c.runs = sum.runs;
+        c.successRate = sum.success / sum.runs;
+        const double variance = sum.runs > 1
+            ? std::max(0.0, (sum.successSquares - sum.success * sum.success / sum.runs) / (sum.runs - 1))
+            : 0.0;
+        c.successRateSe = std::sqrt(variance / sum.runs);
+        c.meanSearchTimeMin = sum.meanSearchTime();
+        c.visitedRegions = sum.visited / sum.runs;
+        cells.push_back(c);
+        i = j;
+    }
+    return cells;
+}
+
+std::vector<Table2Row> Experiment::table2(const std::vector<ExperimentRun> &runs)
+{
+    std::vector<Table2Row> rows;
+    for (size_t i = 0; i < runs.size();) {
+        Sum sum;
+        size_t j = i;
+        for (; j < runs.size() && runs[j].strategy == runs[i].strategy && runs[j].n == runs[i].n; ++j)
+            sum.add(runs[j]);
+        rows.push_back({runs[i].strategy, runs[i].n, sum.meanSearchTime(), sum.visited / sum.runs,
+                        sum.success / sum.runs});
+        i = j;
+    }
+    return rows;
+}
+
+std::string ExperimentResult::csv() const
+{
+    std::ostringstream out;
+    out << "strategy,n,deadline_min,run,seed,found,success_rate,mean_search_time_min,visited_regions\n";
+    for (const ExperimentRun &r : runs)
+        out << r.strategy << ',' << r.n << ',' << r.deadlineMin << ',' << r.run << ',' << r.seed << ','
+            << r.found << ',' << formatNumber(r.successRate, 4) << ','
+            << formatNumber(r.meanSearchTimeMin, 3) << ',' << r.visitedRegions << '\n';
+    return out.str();
+}
+
+} // namespace musb

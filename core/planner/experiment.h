@@ -1,0 +1,114 @@
+#pragma once
+// The paper's comparison (§3, SPEC §7): every strategy on a grid of N × deadline × runs, in
+// parallel, with results that do not depend on the number of threads.
+
+#include "simulator.h"
+#include "types.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace musb {
+
+class Precomputation;
+
+struct ExperimentOptions final
+{
+    std::vector<std::string> strategies{"musb", "wiw", "random"};
+    std::vector<int> ns{5, 10, 15};
+    std::vector<int> deadlinesMin{10, 20, 30, 45, 60, 90, 120};
+    int runs = 20;
+    Seconds at = 13 * 3600 + 30 * 60;
+    RegionIndex from = -1;   ///< −1: the home's robot.start_region
+    std::uint64_t seed = 1;
+    int threads = 0;         ///< 0: all cores
+    SimulationOptions simulation;
+    /// Called after each run with (runs done, runs in all), from the worker threads, serialised.
+    std::function<void(int, int)> progress;
+};
+
+/// One run of one strategy (one CSV row).
+struct ExperimentRun final
+{
+    std::string strategy;
+    int n = 0;
+    int deadlineMin = 0;
+    int run = 0;
+    std::uint64_t seed = 0;
+    std::vector<int> queried;
+    int found = 0;
+    double successRate = 0;
+    double meanSearchTimeMin = 0; ///< NaN if nobody was found
+    int visitedRegions = 0;
+    std::vector<double> searchTimesMin;
+    int plans = 0;
+    double planMs = 0;
+};
+
+/// The runs of one strategy, N and deadline together (a point of Fig. 5).
+struct ExperimentCell final
+{
+    std::string strategy;
+    int n = 0;
+    int deadlineMin = 0;
+    int runs = 0;
+    double successRate = 0;   ///< mean over the runs
+    double successRateSe = 0; ///< its standard error
+    double meanSearchTimeMin = 0; ///< over the found persons of all runs; NaN if none
+    double visitedRegions = 0;    ///< mean per run
+};
+
+/// A row of Table 2: one strategy and N over all deadlines' runs.
+struct Table2Row final
+{
+    std::string strategy;
+    int n = 0;
+    double meanSearchTimeMin = 0;
+    double visitedRegions = 0;
+    double successRate = 0;
+};
+
+struct ExperimentResult final
+{
+    ExperimentOptions options;
+    std::vector<ExperimentRun> runs; ///< strategy-major, then N, deadline, run
+    std::vector<ExperimentCell> cells;
+    std::vector<Table2Row> table2;
+    double precomputeMs = 0;
+    double meanPlanMs = 0;
+    int plans = 0;
+    double seconds = 0;
+
+    /// One row per run: strategy, n, deadline_min, run, seed, found, success_rate,
+    /// mean_search_time_min, visited_regions.
+    std::string csv() const;
+};
+
+/// Runs the comparison over one shared Precomputation (each worker has its own Planner).
+class Experiment final
+{
+public:
+    /// Throws InputError for an unknown strategy or an impossible grid.
+    Experiment(const Precomputation &pre, ExperimentOptions options);
+    ~Experiment();
+
+    ExperimentResult run();
+
+    /// The seed of one (N, deadline, run), from the experiment's seed only.
+    std::uint64_t runSeed(int n, int deadlineMin, int run) const;
+    /// The query of one (N, deadline, run): N residents drawn at random, earliest available first.
+    SimQuery query(int n, int deadlineMin, int run) const;
+
+private:
+    static std::vector<ExperimentCell> summarise(const std::vector<ExperimentRun> &runs);
+    static std::vector<Table2Row> table2(const std::vector<ExperimentRun> &runs);
+
+    const Precomputation &m_pre;
+    ExperimentOptions m_options;
+    std::unique_ptr<SimWorld> m_world;
+};
+
+} // namespace musb

@@ -1,0 +1,146 @@
+// `musb simulate` over the default home (SPEC §7, §10): the run's JSON with its trace, actions,
+// detections and metrics; the same seed gives the same run; the PNG of the robot's path.
+
+#include "../musbprocess.h"
+
+#include <QImage>
+#include <QJsonArray>
+#include <QSet>
+#include <QTest>
+
+#include <cmath>
+
+using namespace musbtest;
+
+namespace {
+
+QStringList simulate(const QString &strategy, const QString &seed)
+{
+    return {QStringLiteral("simulate"), defaultHome(), QStringLiteral("--strategy"), strategy,
+            QStringLiteral("--find"), QStringLiteral("r01,r06,r12"), QStringLiteral("--at"), QStringLiteral("13:30"),
+            QStringLiteral("--deadline"), QStringLiteral("+20"), QStringLiteral("--seed"), seed,
+            QStringLiteral("--date"), QStringLiteral("2024-05-06"), QStringLiteral("--json")};
+}
+
+QJsonObject withoutTimings(QJsonObject o)
+{
+    o.remove(QStringLiteral("plan_ms"));
+    return o;
+}
+
+int seconds(const QString &hhmmss)
+{
+    const QStringList p = hhmmss.split(u':');
+    return p.size() == 3 ? p[0].toInt() * 3600 + p[1].toInt() * 60 + p[2].toInt() : -1;
+}
+
+} // namespace
+
+class TestSimulateCommand : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void shape_data();
+    void shape();
+    void sameSeedSameRun();
+    void png();
+    void badArguments();
+};
+
+void TestSimulateCommand::shape_data()
+{
+    QTest::addColumn<QString>("strategy");
+    for (const char *s : {"musb", "musb-memory", "wiw", "random"})
+        QTest::newRow(s) << QString::fromLatin1(s);
+}
+
+void TestSimulateCommand::shape()
+{
+    QFETCH(QString, strategy);
+    const Run run = musb(simulate(strategy, QStringLiteral("4")));
+    QCOMPARE(run.exitCode, 0);
+    QVERIFY(run.isJson());
+    const QJsonObject json = run.json();
+    for (const char *key : {"query", "strategy", "seed", "found", "success_rate", "mean_search_time_min",
+                            "visited_regions", "actions", "visits", "detections", "trace"})
+        QVERIFY2(json.contains(QLatin1String(key)), key);
+    QCOMPARE(json.value(QStringLiteral("strategy")).toString(), strategy);
+
+    const QJsonArray found = json.value(QStringLiteral("found")).toArray();
+    const QSet<QString> queried{QStringLiteral("r01"), QStringLiteral("r06"), QStringLiteral("r12")};
+    for (const QJsonValue &f : found)
+        QVERIFY(queried.contains(f.toObject().value(QStringLiteral("resident")).toString()));
+    QVERIFY(std::abs(json.value(QStringLiteral("success_rate")).toDouble() - found.size() / 3.0) < 1e-12);
+    QCOMPARE(json.value(QStringLiteral("visited_regions")).toInt(), json.value(QStringLiteral("visits")).toArray().size());
+
+    // A frame every 10 s from 13:30 until the run ends, each with the robot and all 25 residents.
+    const QJsonArray trace = json.value(QStringLiteral("trace")).toArray();
+    const int end = seconds(json.value(QStringLiteral("end")).toString());
+    QCOMPARE(trace.size(), (end - 13 * 3600 - 30 * 60) / 10 + 1);
+    int last = -1;
+    for (const QJsonValue &v : trace) {
+        const QJsonObject frame = v.toObject();
+        const int t = seconds(frame.value(QStringLiteral("time")).toString());
+        QVERIFY(t > last);
+        last = t;
+        QVERIFY(frame.value(QStringLiteral("robot")).toObject().contains(QStringLiteral("x")));
+        QCOMPARE(frame.value(QStringLiteral("residents")).toArray().size(), 25);
+    }
+    // Actions in order of their start and inside the window.
+    int previous = 0;
+    for (const QJsonValue &v : json.value(QStringLiteral("actions")).toArray()) {
+        const QJsonObject a = v.toObject();
+        const int start = seconds(a.value(QStringLiteral("start")).toString());
+        QVERIFY(start >= 13 * 3600 + 30 * 60 && start <= end);
+        if (a.value(QStringLiteral("action")).toString() != QStringLiteral("interact"))
+            QVERIFY(start >= previous);
+        if (a.value(QStringLiteral("action")).toString() != QStringLiteral("interact"))
+            previous = start;
+        QCOMPARE(a.contains(QStringLiteral("to")), a.value(QStringLiteral("action")).toString() == QStringLiteral("drive"));
+    }
+}
+
+void TestSimulateCommand::sameSeedSameRun()
+{
+    const Run a = musb(simulate(QStringLiteral("wiw"), QStringLiteral("11")));
+    const Run b = musb(simulate(QStringLiteral("wiw"), QStringLiteral("11")));
+    const Run c = musb(simulate(QStringLiteral("wiw"), QStringLiteral("12")));
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(withoutTimings(a.json()), withoutTimings(b.json()));
+    QVERIFY(a.json().value(QStringLiteral("trace")) != c.json().value(QStringLiteral("trace")));
+}
+
+void TestSimulateCommand::png()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("run.png"));
+    QStringList args = simulate(QStringLiteral("musb"), QStringLiteral("2"));
+    args.removeLast(); // no --json: the human form
+    const Run run = musb(args + QStringList{QStringLiteral("--png"), path});
+    QCOMPARE(run.exitCode, 0);
+    QVERIFY(run.out.contains("Success rate"));
+    const QImage image(path);
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.width(), 1600);
+    // The robot's path is drawn in its blue: some pixels are clearly blue.
+    int blue = 0;
+    for (int y = 0; y < image.height(); y += 2)
+        for (int x = 0; x < image.width(); x += 2) {
+            const QColor c = image.pixelColor(x, y);
+            blue += c.blue() > 150 && c.red() < 120 && c.green() < 150 ? 1 : 0;
+        }
+    QVERIFY(blue > 50);
+}
+
+void TestSimulateCommand::badArguments()
+{
+    QStringList args = simulate(QStringLiteral("greedy"), QStringLiteral("1"));
+    QCOMPARE(musb(args).exitCode, 2);
+    args = simulate(QStringLiteral("wiw"), QStringLiteral("1"));
+    args[args.indexOf(QStringLiteral("r01,r06,r12"))] = QStringLiteral("r01,nobody");
+    QCOMPARE(musb(args).exitCode, 1);
+}
+
+QTEST_GUILESS_MAIN(TestSimulateCommand)
+#include "tst_simulatecommand.moc"

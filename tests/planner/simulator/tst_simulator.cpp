@@ -1,0 +1,328 @@
+// The simulator (SPEC §7, paper §3): residents keep their appointments, walls block detection, the
+// robot drives only through doorways and never into a barred room, and a seed fixes the whole run.
+
+#include "simtesthomes.h"
+
+#include "planner/floor.h"
+#include "planner/planner.h"
+#include "planner/residentagent.h"
+#include "planner/simrandom.h"
+#include "planner/simworld.h"
+#include "planner/validation.h"
+
+#include <boost/geometry/algorithms/within.hpp>
+
+#include <QtTest>
+
+#include <memory>
+
+using namespace musb;
+using namespace musb::simtest;
+
+namespace {
+
+constexpr Seconds kAt = 13.5 * 3600;
+
+/// Everything one simulated run needs, built from a home that must be valid.
+struct Fixture
+{
+    explicit Fixture(const Home &home)
+        : pre(home, testDate())
+        , world(pre)
+        , planner(pre)
+    {}
+    SimQuery query(std::vector<std::string> find, Seconds minutes) const
+    {
+        SimQuery q;
+        for (const std::string &id : find)
+            q.residents.push_back(pre.home().residentIndex(id));
+        q.start = kAt;
+        q.deadline = kAt + minutes * 60;
+        q.from = pre.floor().indexOf(pre.home().robotStartRegion);
+        return q;
+    }
+    SimulationResult run(const std::string &strategy, const SimQuery &q, std::uint64_t seed,
+                         SimulationOptions options)
+    {
+        StrategyContext context;
+        context.world = &world;
+        context.planner = &planner;
+        context.queried = q.residents;
+        context.start = q.start;
+        context.deadline = q.deadline;
+        context.seed = mixSeed(seed, 2);
+        std::unique_ptr<Strategy> s = strategy == "rest" ? std::make_unique<RestingStrategy>()
+                                                         : makeStrategy(strategy, context);
+        Simulator simulator(world, q, options, seed);
+        return simulator.run(*s);
+    }
+
+    Precomputation pre;
+    SimWorld world;
+    Planner planner;
+};
+
+bool valid(const Home &home)
+{
+    for (const Issue &issue : validate(home))
+        if (issue.isError()) {
+            qWarning("%s: %s", issue.feature.c_str(), issue.message.c_str());
+            return false;
+        }
+    return true;
+}
+
+bool samePoint(const Point &a, const Point &b)
+{
+    return a.x() == b.x() && a.y() == b.y();
+}
+
+} // namespace
+
+class TestSimulator : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void residentKeepsAppointments_data();
+    void residentKeepsAppointments();
+    void residentsWalkThroughDoorways();
+    void wallsBlockDetection_data();
+    void wallsBlockDetection();
+    void robotPathCrossesOnlyDoorways_data();
+    void robotPathCrossesOnlyDoorways();
+    void sameSeedSameRun_data();
+    void sameSeedSameRun();
+    void robotNeverEntersBarredRegion_data();
+    void robotNeverEntersBarredRegion();
+    void metrics();
+};
+
+void TestSimulator::residentKeepsAppointments_data()
+{
+    QTest::addColumn<double>("pMiss");
+    QTest::addColumn<int>("seed");
+    QTest::newRow("kept, seed 1") << 0.0 << 1;
+    QTest::newRow("kept, seed 2") << 0.0 << 2;
+    QTest::newRow("kept, seed 3") << 0.0 << 3;
+    QTest::newRow("skipped") << 1.0 << 4;
+}
+
+void TestSimulator::residentKeepsAppointments()
+{
+    QFETCH(double, pMiss);
+    QFETCH(int, seed);
+    Home home = ringHome();
+    // Away from the own room c, one at the window's start, with short gaps between them.
+    home.residents[0].schedule = {item(13.5, 13.75, "b", false), item(14.0, 14.25, "d", true),
+                                  item(14.5, 14.75, "a", false)};
+    QVERIFY(valid(home));
+    Fixture f(home);
+    ResidentBehaviour behaviour;
+    behaviour.pMiss = pMiss;
+    behaviour.spareDwellMean = 120; // restless, so that it is elsewhere when an item is due
+    ResidentAgent agent(f.world, 0, behaviour, static_cast<std::uint64_t>(seed));
+    const Floor &floor = f.pre.floor();
+    const auto &items = home.residents[0].schedule;
+    agent.start(12 * 3600);
+    int checked = 0;
+    for (Seconds t = 12 * 3600; t < 15 * 3600; t += 1) {
+        agent.update(t, 1);
+        const Seconds now = t + 1;
+        for (size_t i = 0; i < items.size(); ++i) {
+            if (now < items[i].start || now >= items[i].end)
+                continue;
+            QCOMPARE(agent.skips(i), pMiss > 0.5);
+            QCOMPARE(agent.available(now), items[i].available || agent.skips(i));
+            if (!agent.skips(i)) {
+                QCOMPARE(floor.regionId(agent.region()), items[i].region);
+                ++checked;
+            }
+        }
+    }
+    QCOMPARE(checked, pMiss > 0.5 ? 0 : 3 * 15 * 60); // every second of the three items
+}
+
+void TestSimulator::residentsWalkThroughDoorways()
+{
+    Home home = ringHome();
+    QVERIFY(valid(home));
+    Fixture f(home);
+    ResidentBehaviour behaviour;
+    behaviour.spareDwellMean = 30;
+    behaviour.uniformSpareTime = true;
+    const Floor &floor = f.pre.floor();
+    for (int r = 0; r < 2; ++r) {
+        ResidentAgent agent(f.world, r, behaviour, 11 + static_cast<std::uint64_t>(r));
+        agent.start(kAt);
+        Point last = agent.position();
+        int moves = 0;
+        for (Seconds t = kAt; t < kAt + 3600; t += 1) {
+            agent.update(t, 1);
+            QVERIFY2(floor.insideFloor(last, agent.position()), "a resident walked through a wall");
+            moves += samePoint(last, agent.position()) ? 0 : 1;
+            last = agent.position();
+        }
+        QVERIFY(moves > 600); // it did walk around
+    }
+}
+
+void TestSimulator::wallsBlockDetection_data()
+{
+    QTest::addColumn<bool>("door");
+    QTest::newRow("wall between") << false;
+    QTest::newRow("doorway between") << true;
+}
+
+void TestSimulator::wallsBlockDetection()
+{
+    QFETCH(bool, door);
+    const Home home = wallHome(door);
+    QVERIFY(valid(home));
+    Fixture f(home);
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.residents.pMiss = 0;
+    const SimulationResult result = f.run("rest", f.query({"r1"}, 5), 1, options);
+    // r1 stands somewhere in c, at most 1.61 m from the robot at rep(a): only a wall can hide her.
+    QCOMPARE(result.detections.empty(), !door);
+    QCOMPARE(result.found.size(), door ? size_t(1) : size_t(0));
+    if (door) {
+        QCOMPARE(result.found.front().time, kAt);
+        QCOMPARE(result.successRate(), 1.0);
+        QCOMPARE(result.meanSearchTimeMinutes(), 0.0);
+    }
+}
+
+void TestSimulator::robotPathCrossesOnlyDoorways_data()
+{
+    QTest::addColumn<QString>("strategy");
+    QTest::addColumn<int>("seed");
+    for (const char *s : {"musb", "musb-memory", "wiw", "random"})
+        for (int seed : {1, 2})
+            QTest::addRow("%s, seed %d", s, seed) << QString::fromLatin1(s) << seed;
+}
+
+void TestSimulator::robotPathCrossesOnlyDoorways()
+{
+    QFETCH(QString, strategy);
+    QFETCH(int, seed);
+    Home home = ringHome();
+    // r2 waits in d, unavailable until 13:40 and available after: every strategy has to drive.
+    home.residents[1].schedule = {item(13, 13 + 40 / 60.0, "d", false), item(13 + 40 / 60.0, 15, "d", true)};
+    QVERIFY(valid(home));
+    Fixture f(home);
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.recordPath = true;
+    const SimulationResult result = f.run(strategy.toStdString(), f.query({"r1", "r2"}, 20), static_cast<std::uint64_t>(seed), options);
+    const Floor &floor = f.pre.floor();
+    QVERIFY(result.robotPath.size() > 100);
+    QVERIFY(!result.visits.empty());
+    for (size_t i = 1; i < result.robotPath.size(); ++i)
+        QVERIFY2(floor.insideFloor(result.robotPath[i - 1], result.robotPath[i]), "the robot crossed a wall");
+    RegionIndex at = f.pre.floor().indexOf("a");
+    for (const SimVisit &v : result.visits) {
+        QVERIFY2(floor.drive(at, v.region), "entered a region that is no robot neighbour");
+        at = v.region;
+    }
+}
+
+void TestSimulator::sameSeedSameRun_data()
+{
+    QTest::addColumn<QString>("strategy");
+    QTest::newRow("musb") << "musb";
+    QTest::newRow("wiw") << "wiw";
+    QTest::newRow("random") << "random";
+}
+
+void TestSimulator::sameSeedSameRun()
+{
+    QFETCH(QString, strategy);
+    Home home = ringHome();
+    QVERIFY(valid(home));
+    Fixture f(home);
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.traceInterval = 1;
+    options.residents.spareDwellMean = 120;
+    const SimQuery q = f.query({"r1", "r2"}, 15);
+    const SimulationResult a = f.run(strategy.toStdString(), q, 7, options);
+    const SimulationResult b = f.run(strategy.toStdString(), q, 7, options);
+    const SimulationResult c = f.run(strategy.toStdString(), q, 8, options);
+    QCOMPARE(a.trace.size(), b.trace.size());
+    QVERIFY(a.trace.size() > 10);
+    bool differs = false;
+    for (size_t i = 0; i < a.trace.size(); ++i) {
+        QVERIFY(samePoint(a.trace[i].robot, b.trace[i].robot));
+        for (size_t r = 0; r < a.trace[i].residents.size(); ++r)
+            QVERIFY(samePoint(a.trace[i].residents[r], b.trace[i].residents[r]));
+        if (i < c.trace.size())
+            differs = differs || !samePoint(a.trace[i].residents[0], c.trace[i].residents[0]);
+    }
+    QVERIFY2(differs, "another seed gave the same residents' day");
+    QCOMPARE(a.actions.size(), b.actions.size());
+    for (size_t i = 0; i < a.actions.size(); ++i) {
+        QCOMPARE(a.actions[i].start, b.actions[i].start);
+        QCOMPARE(a.actions[i].region, b.actions[i].region);
+    }
+    QCOMPARE(a.detections.size(), b.detections.size());
+    QCOMPARE(a.found.size(), b.found.size());
+}
+
+void TestSimulator::robotNeverEntersBarredRegion_data()
+{
+    QTest::addColumn<QString>("strategy");
+    QTest::addColumn<bool>("quiet");
+    for (const char *s : {"musb", "musb-memory", "wiw", "random"}) {
+        QTest::addRow("%s, robot_allowed false", s) << QString::fromLatin1(s) << false;
+        QTest::addRow("%s, robot_quiet", s) << QString::fromLatin1(s) << true;
+    }
+}
+
+void TestSimulator::robotNeverEntersBarredRegion()
+{
+    QFETCH(QString, strategy);
+    QFETCH(bool, quiet);
+    Home home = ringHome();
+    Region &c = home.regions[2];
+    QCOMPARE(c.id, std::string("c"));
+    if (quiet)
+        c.robotQuiet = {{13 * 3600, 15 * 3600}};
+    else
+        c.robotAllowed = false;
+    QVERIFY(valid(home));
+    Fixture f(home);
+    const RegionIndex barred = f.pre.floor().indexOf("c");
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.recordPath = true;
+    options.traceInterval = 1;
+    size_t visits = 0;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        // r1 lives in c, where the robot may not go: the search for her goes on to the deadline.
+        const SimulationResult result = f.run(strategy.toStdString(), f.query({"r1", "r2"}, 20), seed, options);
+        visits += result.visits.size();
+        for (const SimVisit &v : result.visits)
+            QVERIFY(v.region != barred);
+        for (const TraceFrame &frame : result.trace)
+            QVERIFY(frame.robotRegion != barred);
+        for (const Point &p : result.robotPath)
+            QVERIFY2(!boost::geometry::within(p, f.pre.floor().polygon(barred)), "the robot stood in a barred region");
+    }
+    QVERIFY(visits > 0); // it did drive around
+}
+
+void TestSimulator::metrics()
+{
+    // Hand-built result: 2 of 4 found, after 3 and 6 minutes; 5 entries.
+    SimulationResult r;
+    r.query.residents = {0, 1, 2, 3};
+    r.query.start = kAt;
+    r.found = {{0, 0, kAt + 180}, {2, 1, kAt + 360}};
+    r.visits.resize(5);
+    QCOMPARE(r.successRate(), 0.5);
+    QCOMPARE(r.meanSearchTimeMinutes(), 4.5);
+    QCOMPARE(r.visitedRegions(), 5);
+    r.found.clear();
+    QVERIFY(std::isnan(r.meanSearchTimeMinutes()));
+}
+
+QTEST_GUILESS_MAIN(TestSimulator)
+#include "tst_simulator.moc"
