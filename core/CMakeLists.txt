@@ -2,3 +2,5 @@
 add_subdirectory(planner)
 add_subdirectory(document)
 add_subdirectory(command)
+add_subdirectory(robotlink)
+add_subdirectory(store)

@@ -1,0 +1,584 @@
+#include "hometables.h"
+
+#include "connection.h"
+#include "storeerror.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSet>
+#include <QSqlError>
+#include <QSqlQuery>
+
+namespace musb::store {
+
+namespace {
+
+using doc::HomeDocument;
+
+/// Never a null QString: Qt SQL binds a null string as NULL, and these columns are NOT NULL.
+QString nonNull(QString text)
+{
+    return text.isNull() ? QStringLiteral("") : text;
+}
+
+QString qs(const std::string &text)
+{
+    return nonNull(QString::fromStdString(text));
+}
+
+std::string ss(const QVariant &value)
+{
+    return value.toString().toStdString();
+}
+
+QVariant nullText()
+{
+    return QVariant(QMetaType::fromType<QString>());
+}
+
+QString compact(const QJsonObject &object)
+{
+    return QString::fromUtf8(QJsonDocument(object).toJson(QJsonDocument::Compact));
+}
+
+QString compact(const QJsonArray &array)
+{
+    return QString::fromUtf8(QJsonDocument(array).toJson(QJsonDocument::Compact));
+}
+
+/// NULL for no unknown members, so that "none" and "an empty object" never blur.
+QVariant objectColumn(const QJsonObject &object)
+{
+    return object.isEmpty() ? nullText() : QVariant(compact(object));
+}
+
+QVariant hashColumn(const QHash<QString, QJsonObject> &hash, const QString &key)
+{
+    const auto it = hash.constFind(key);
+    return it == hash.constEnd() ? nullText() : QVariant(compact(*it));
+}
+
+[[noreturn]] void damaged(const QString &home, const QString &what)
+{
+    throw StoreError(StoreError::Kind::Damaged, QStringLiteral("home \"%1\" in the database: %2").arg(home, what));
+}
+
+QJsonDocument parseJson(const QVariant &column, const QString &home, const QString &what)
+{
+    QJsonParseError error;
+    QJsonDocument document = QJsonDocument::fromJson(column.toString().toUtf8(), &error);
+    if (error.error != QJsonParseError::NoError)
+        damaged(home, what + QStringLiteral(" is not valid JSON (") + error.errorString() + u')');
+    return document;
+}
+
+QJsonObject objectFrom(const QVariant &column, const QString &home, const QString &what)
+{
+    if (column.isNull())
+        return {};
+    const QJsonDocument document = parseJson(column, home, what);
+    if (!document.isObject())
+        damaged(home, what + QStringLiteral(" is not a JSON object"));
+    return document.object();
+}
+
+QJsonArray arrayFrom(const QVariant &column, const QString &home, const QString &what)
+{
+    const QJsonDocument document = parseJson(column, home, what);
+    if (!document.isArray())
+        damaged(home, what + QStringLiteral(" is not a JSON array"));
+    return document.array();
+}
+
+/// Reads [[a, b], …] of numbers.
+std::vector<std::pair<double, double>> pairsFrom(const QVariant &column, const QString &home, const QString &what)
+{
+    std::vector<std::pair<double, double>> pairs;
+    for (const QJsonValue &item : arrayFrom(column, home, what)) {
+        const QJsonArray pair = item.toArray();
+        if (pair.size() != 2 || !pair[0].isDouble() || !pair[1].isDouble())
+            damaged(home, what + QStringLiteral(" holds something else than pairs of numbers"));
+        pairs.emplace_back(pair[0].toDouble(), pair[1].toDouble());
+    }
+    return pairs;
+}
+
+QString polygonText(const Polygon &polygon)
+{
+    QJsonArray ring;
+    for (const Point &p : polygon.outer())
+        ring.append(QJsonArray{p.x(), p.y()});
+    return compact(ring);
+}
+
+QString windowsText(const std::vector<TimeWindow> &windows)
+{
+    QJsonArray array;
+    for (const TimeWindow &w : windows)
+        array.append(QJsonArray{w.start, w.end});
+    return compact(array);
+}
+
+QString daysText(const std::vector<Weekday> &days)
+{
+    QStringList names;
+    for (Weekday d : days)
+        names << QString::fromLatin1(weekdayName(d).data(), qsizetype(weekdayName(d).size()));
+    return nonNull(names.join(u','));
+}
+
+// ---- unknown members -------------------------------------------------------------------------
+
+/// The extra* hashes of HomeDocument, by the name they have in homes.extra_other.
+struct ExtraHash final
+{
+    const char *name;
+    QHash<QString, QJsonObject> HomeDocument::*member;
+};
+
+constexpr ExtraHash kExtraHashes[] = {
+    {"feature", &HomeDocument::extraFeature},   {"feature_properties", &HomeDocument::extraFeatureProperties},
+    {"geometry", &HomeDocument::extraGeometry}, {"quiet", &HomeDocument::extraQuiet},
+    {"class", &HomeDocument::extraClass},       {"resident", &HomeDocument::extraResident},
+    {"schedule_item", &HomeDocument::extraScheduleItem}, {"absence", &HomeDocument::extraAbsence},
+};
+
+/// The keys that have a row to live in, per extra hash (in kExtraHashes order).
+std::array<QSet<QString>, std::size(kExtraHashes)> ownedKeys(const HomeDocument &d)
+{
+    QSet<QString> features, quiet, classes, residents, items, absences;
+    for (const Region &r : d.home.regions) {
+        features << qs(r.id);
+        for (size_t i = 0; i < r.robotQuiet.size(); ++i)
+            quiet << HomeDocument::itemKey(r.id, qsizetype(i));
+    }
+    for (const Doorway &w : d.home.doorways)
+        features << qs(w.id);
+    for (const RoomClass &c : d.home.classes)
+        classes << qs(c.id);
+    for (const Resident &r : d.home.residents) {
+        residents << qs(r.id);
+        for (size_t i = 0; i < r.schedule.size(); ++i)
+            items << HomeDocument::itemKey(r.id, qsizetype(i));
+        for (size_t i = 0; i < r.absent.size(); ++i)
+            absences << HomeDocument::itemKey(r.id, qsizetype(i));
+    }
+    return {features, features, features, quiet, classes, residents, items, absences};
+}
+
+/// Unknown members whose owner is not in the home: kept all the same (lossless, whatever the keys).
+QJsonObject otherExtras(const HomeDocument &d)
+{
+    const auto owned = ownedKeys(d);
+    QJsonObject other;
+    for (size_t h = 0; h < std::size(kExtraHashes); ++h) {
+        QJsonObject orphans;
+        const QHash<QString, QJsonObject> &hash = d.*kExtraHashes[h].member;
+        for (auto it = hash.constBegin(); it != hash.constEnd(); ++it)
+            if (!owned[h].contains(it.key()))
+                orphans.insert(it.key(), *it);
+        if (!orphans.isEmpty())
+            other.insert(QLatin1String(kExtraHashes[h].name), orphans);
+    }
+    return other;
+}
+
+void mergeOtherExtras(const QJsonObject &other, HomeDocument &d)
+{
+    for (const ExtraHash &extra : kExtraHashes) {
+        const QJsonObject orphans = other.value(QLatin1String(extra.name)).toObject();
+        for (auto it = orphans.constBegin(); it != orphans.constEnd(); ++it)
+            (d.*extra.member).insert(it.key(), it.value().toObject());
+    }
+}
+
+/// The extraQuiet entries of one region as {index: {…}} (NULL: none).
+QVariant quietExtras(const HomeDocument &d, const Region &r)
+{
+    QJsonObject byIndex;
+    for (size_t i = 0; i < r.robotQuiet.size(); ++i) {
+        const auto it = d.extraQuiet.constFind(HomeDocument::itemKey(r.id, qsizetype(i)));
+        if (it != d.extraQuiet.constEnd())
+            byIndex.insert(QString::number(i), *it);
+    }
+    return objectColumn(byIndex);
+}
+
+// ---- the homes row ---------------------------------------------------------------------------
+
+const QStringList kHomeColumns{
+    QStringLiteral("name"),        QStringLiteral("own_room_weight"), QStringLiteral("robot_start_region"),
+    QStringLiteral("robot_speed"), QStringLiteral("sensing_range"),   QStringLiteral("dt"),
+    QStringLiteral("analyzer_dt"), QStringLiteral("learned_slot"),    QStringLiteral("p_a"),
+    QStringLiteral("a"),           QStringLiteral("b"),               QStringLiteral("gamma"),
+    QStringLiteral("alpha"),       QStringLiteral("cooldown"),        QStringLiteral("search_seconds_per_m2"),
+    QStringLiteral("h_drives"),    QStringLiteral("map_path"),        QStringLiteral("extra_top"),
+    QStringLiteral("extra_musb"),  QStringLiteral("extra_robot"),     QStringLiteral("extra_parameters"),
+    QStringLiteral("extra_other"),
+};
+
+/// The values of kHomeColumns, in order.
+QVariantList homeValues(const HomeDocument &d)
+{
+    const Home &h = d.home;
+    const Parameters &p = h.params;
+    return {qs(h.name), h.ownRoomWeight, qs(h.robotStartRegion), p.robotSpeed, p.sensingRange, p.dt,
+            p.analyzerDt, p.learnedSlot, p.pA, p.a, p.b, p.gamma, p.alpha, p.cooldown, p.searchSecondsPerM2,
+            int(p.hDrives), nonNull(d.mapPath), objectColumn(d.extraTop), objectColumn(d.extraMusb),
+            objectColumn(d.extraRobot), objectColumn(d.extraParameters), objectColumn(otherExtras(d))};
+}
+
+void readHomeRow(const QSqlQuery &q, HomeDocument &d)
+{
+    Home &h = d.home;
+    Parameters &p = h.params;
+    int c = 0;
+    h.name = ss(q.value(c++));
+    const QString name = qs(h.name);
+    h.ownRoomWeight = q.value(c++).toDouble();
+    h.robotStartRegion = ss(q.value(c++));
+    for (double *field : {&p.robotSpeed, &p.sensingRange, &p.dt, &p.analyzerDt, &p.learnedSlot, &p.pA, &p.a,
+                          &p.b, &p.gamma, &p.alpha})
+        *field = q.value(c++).toDouble();
+    p.cooldown = q.value(c++).toInt();
+    p.searchSecondsPerM2 = q.value(c++).toDouble();
+    p.hDrives = q.value(c++).toInt() != 0;
+    d.mapPath = q.value(c++).toString();
+    d.extraTop = objectFrom(q.value(c++), name, QStringLiteral("extra_top"));
+    d.extraMusb = objectFrom(q.value(c++), name, QStringLiteral("extra_musb"));
+    d.extraRobot = objectFrom(q.value(c++), name, QStringLiteral("extra_robot"));
+    d.extraParameters = objectFrom(q.value(c++), name, QStringLiteral("extra_parameters"));
+    mergeOtherExtras(objectFrom(q.value(c++), name, QStringLiteral("extra_other")), d);
+}
+
+/// Counts rows written and reports them.
+class RowCounter final
+{
+public:
+    RowCounter(const HomeDocument &d, const HomeTables::Progress &progress)
+        : m_progress(progress)
+    {
+        const Home &h = d.home;
+        m_total = qsizetype(h.classes.size() + h.regions.size() + h.doorways.size() + h.residents.size());
+        for (const Resident &r : h.residents)
+            m_total += qsizetype(r.schedule.size() + r.absent.size());
+    }
+    void operator()()
+    {
+        ++m_done;
+        if (m_progress)
+            m_progress(m_done, m_total);
+    }
+
+private:
+    const HomeTables::Progress &m_progress;
+    qsizetype m_done = 0;
+    qsizetype m_total = 0;
+};
+
+/// Runs a prepared statement with values bound in order.
+void run(const Connection &c, QSqlQuery &query, const QVariantList &values)
+{
+    for (int i = 0; i < values.size(); ++i)
+        query.bindValue(i, values[i]);
+    c.exec(query);
+}
+
+} // namespace
+
+qint64 HomeTables::insertHome(const HomeDocument &document, const QString &identity, qint64 nowMs) const
+{
+    QStringList marks;
+    for (qsizetype i = 0; i < kHomeColumns.size() + 4; ++i)
+        marks << QStringLiteral("?");
+    QVariantList values = homeValues(document);
+    values << nowMs << nonNull(identity) << nowMs << qint64(1);
+    QSqlQuery query = m_connection.exec(
+        QStringLiteral("INSERT INTO homes (%1, created_at, updated_by, updated_at, row_version) VALUES (%2) RETURNING id")
+            .arg(kHomeColumns.join(u", "), marks.join(u", ")),
+        values);
+    if (!query.next())
+        m_connection.fail(query.lastError(), QStringLiteral("INSERT INTO homes"));
+    return query.value(0).toLongLong();
+}
+
+bool HomeTables::updateHome(qint64 id, const HomeDocument &document, const QString &identity, qint64 nowMs,
+                            std::optional<qint64> expectedVersion) const
+{
+    QString sets;
+    for (const QString &column : kHomeColumns)
+        sets += column + QStringLiteral(" = ?, ");
+    QVariantList values = homeValues(document);
+    values << nonNull(identity) << nowMs << id;
+    QString sql = QStringLiteral("UPDATE homes SET %1updated_by = ?, updated_at = ?, row_version = row_version + 1 "
+                                 "WHERE id = ?")
+                      .arg(sets);
+    if (expectedVersion) {
+        sql += QStringLiteral(" AND row_version = ?");
+        values << *expectedVersion;
+    }
+    return m_connection.exec(sql, values).numRowsAffected() == 1;
+}
+
+void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress &progress) const
+{
+    const Connection &c = m_connection;
+    // Residents first: their schedule items and absences go with them (ON DELETE CASCADE).
+    for (const char *table : {"residents", "doorways", "regions", "room_classes"})
+        c.exec(QStringLiteral("DELETE FROM %1 WHERE home_id = ?").arg(QLatin1String(table)), {id});
+    RowCounter row(d, progress);
+
+    QSqlQuery cls = c.prepare(QStringLiteral("INSERT INTO room_classes (home_id, class_key, ord, name, "
+                                             "spare_time_weight, is_private, color, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?)"));
+    for (size_t i = 0; i < d.home.classes.size(); ++i, row()) {
+        const RoomClass &k = d.home.classes[i];
+        run(c, cls, {id, qs(k.id), int(i), qs(k.name), k.spareTimeWeight, int(k.isPrivate), qs(k.color),
+                     hashColumn(d.extraClass, qs(k.id))});
+    }
+
+    QSqlQuery region = c.prepare(QStringLiteral(
+        "INSERT INTO regions (home_id, region_key, ord, name, class_key, polygon, robot_allowed, robot_quiet, "
+        "extra, extra_properties, extra_geometry, extra_quiet) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+    for (size_t i = 0; i < d.home.regions.size(); ++i, row()) {
+        const Region &r = d.home.regions[i];
+        const QString key = qs(r.id);
+        run(c, region, {id, key, int(i), qs(r.name), qs(r.classId), polygonText(r.polygon), int(r.robotAllowed),
+                        windowsText(r.robotQuiet), hashColumn(d.extraFeature, key),
+                        hashColumn(d.extraFeatureProperties, key), hashColumn(d.extraGeometry, key),
+                        quietExtras(d, r)});
+    }
+
+    QSqlQuery door = c.prepare(QStringLiteral(
+        "INSERT INTO doorways (home_id, doorway_key, ord, region_a, region_b, a_x, a_y, b_x, b_y, closed, extra, "
+        "extra_properties, extra_geometry) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+    for (size_t i = 0; i < d.home.doorways.size(); ++i, row()) {
+        const Doorway &w = d.home.doorways[i];
+        const QString key = qs(w.id);
+        run(c, door, {id, key, int(i), qs(w.between[0]), qs(w.between[1]), w.a.x(), w.a.y(), w.b.x(), w.b.y(),
+                      int(w.closed), hashColumn(d.extraFeature, key), hashColumn(d.extraFeatureProperties, key),
+                      hashColumn(d.extraGeometry, key)});
+    }
+
+    QSqlQuery resident = c.prepare(QStringLiteral("INSERT INTO residents (home_id, resident_key, ord, name, room, "
+                                                  "speed, extra) VALUES (?, ?, ?, ?, ?, ?, ?)"));
+    QSqlQuery item = c.prepare(QStringLiteral(
+        "INSERT INTO schedule_items (home_id, resident_key, ord, start_time, end_time, region, available, title, "
+        "days, on_date, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+    QSqlQuery absence = c.prepare(QStringLiteral("INSERT INTO absences (home_id, resident_key, ord, from_date, "
+                                                 "to_date, reason, extra) VALUES (?, ?, ?, ?, ?, ?, ?)"));
+    for (size_t i = 0; i < d.home.residents.size(); ++i, row()) {
+        const Resident &r = d.home.residents[i];
+        const QString key = qs(r.id);
+        run(c, resident, {id, key, int(i), qs(r.name), qs(r.room), r.speed, hashColumn(d.extraResident, key)});
+        for (size_t j = 0; j < r.schedule.size(); ++j, row()) {
+            const ScheduleItem &s = r.schedule[j];
+            run(c, item, {id, key, int(j), s.start, s.end, qs(s.region), int(s.available), qs(s.title),
+                          daysText(s.days), qs(s.date ? s.date->toString() : std::string()),
+                          hashColumn(d.extraScheduleItem, HomeDocument::itemKey(r.id, qsizetype(j)))});
+        }
+        for (size_t j = 0; j < r.absent.size(); ++j, row()) {
+            const Absence &a = r.absent[j];
+            run(c, absence, {id, key, int(j), qs(a.from.toString()), qs(a.to.toString()), qs(a.reason),
+                             hashColumn(d.extraAbsence, HomeDocument::itemKey(r.id, qsizetype(j)))});
+        }
+    }
+}
+
+void HomeTables::writeMap(qint64 id, const std::optional<MapUnderlay> &map) const
+{
+    m_connection.exec(QStringLiteral("DELETE FROM map_underlays WHERE home_id = ?"), {id});
+    if (map)
+        m_connection.exec(QStringLiteral("INSERT INTO map_underlays (home_id, yaml, image_name, image) VALUES (?, ?, ?, ?)"),
+                          {id, map->yaml.isNull() ? QByteArray("") : map->yaml, nonNull(map->imageName), map->image});
+}
+
+std::optional<MapUnderlay> HomeTables::readMap(qint64 id) const
+{
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT yaml, image_name, image FROM map_underlays WHERE home_id = ?"), {id});
+    if (!q.next())
+        return std::nullopt;
+    return MapUnderlay{q.value(0).toByteArray(), q.value(1).toString(), q.value(2).toByteArray()};
+}
+
+HomeDocument HomeTables::read(qint64 id) const
+{
+    HomeDocument d;
+    {
+        QSqlQuery q = m_connection.exec(QStringLiteral("SELECT %1 FROM homes WHERE id = ?").arg(kHomeColumns.join(u", ")), {id});
+        if (!q.next())
+            throw StoreError(StoreError::Kind::NotFound, QStringLiteral("home %1 is gone").arg(id));
+        readHomeRow(q, d);
+    }
+    readClasses(id, d);
+    readRegions(id, d);
+    readDoorways(id, d);
+    readResidents(id, d);
+    readScheduleItems(id, d);
+    readAbsences(id, d);
+    return d;
+}
+
+void HomeTables::readClasses(qint64 id, HomeDocument &d) const
+{
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT class_key, name, spare_time_weight, is_private, color, "
+                                                   "extra FROM room_classes WHERE home_id = ? ORDER BY ord"), {id});
+    const QString home = qs(d.home.name);
+    while (q.next()) {
+        RoomClass k{ss(q.value(0)), ss(q.value(1)), q.value(2).toDouble(), q.value(3).toInt() != 0, ss(q.value(4))};
+        if (!q.value(5).isNull())
+            d.extraClass.insert(qs(k.id), objectFrom(q.value(5), home, QStringLiteral("class ") + qs(k.id)));
+        d.home.classes.push_back(std::move(k));
+    }
+}
+
+void HomeTables::readRegions(qint64 id, HomeDocument &d) const
+{
+    QSqlQuery q = m_connection.exec(
+        QStringLiteral("SELECT region_key, name, class_key, polygon, robot_allowed, robot_quiet, extra, "
+                       "extra_properties, extra_geometry, extra_quiet FROM regions WHERE home_id = ? ORDER BY ord"),
+        {id});
+    const QString home = qs(d.home.name);
+    while (q.next()) {
+        Region r;
+        r.id = ss(q.value(0));
+        const QString key = qs(r.id);
+        const QString what = QStringLiteral("region ") + key;
+        r.name = ss(q.value(1));
+        r.classId = ss(q.value(2));
+        for (const auto &[x, y] : pairsFrom(q.value(3), home, what + QStringLiteral("'s polygon")))
+            r.polygon.outer().push_back(Point(x, y));
+        r.robotAllowed = q.value(4).toInt() != 0;
+        for (const auto &[start, end] : pairsFrom(q.value(5), home, what + QStringLiteral("'s robot_quiet")))
+            r.robotQuiet.push_back({start, end});
+        if (!q.value(6).isNull())
+            d.extraFeature.insert(key, objectFrom(q.value(6), home, what));
+        if (!q.value(7).isNull())
+            d.extraFeatureProperties.insert(key, objectFrom(q.value(7), home, what));
+        if (!q.value(8).isNull())
+            d.extraGeometry.insert(key, objectFrom(q.value(8), home, what));
+        const QJsonObject quiet = objectFrom(q.value(9), home, what);
+        for (auto it = quiet.constBegin(); it != quiet.constEnd(); ++it)
+            d.extraQuiet.insert(HomeDocument::itemKey(r.id, it.key().toLongLong()), it.value().toObject());
+        d.home.regions.push_back(std::move(r));
+    }
+}
+
+void HomeTables::readDoorways(qint64 id, HomeDocument &d) const
+{
+    QSqlQuery q = m_connection.exec(
+        QStringLiteral("SELECT doorway_key, region_a, region_b, a_x, a_y, b_x, b_y, closed, extra, "
+                       "extra_properties, extra_geometry FROM doorways WHERE home_id = ? ORDER BY ord"),
+        {id});
+    const QString home = qs(d.home.name);
+    while (q.next()) {
+        Doorway w;
+        w.id = ss(q.value(0));
+        const QString key = qs(w.id);
+        w.between[0] = ss(q.value(1));
+        w.between[1] = ss(q.value(2));
+        w.a = Point(q.value(3).toDouble(), q.value(4).toDouble());
+        w.b = Point(q.value(5).toDouble(), q.value(6).toDouble());
+        w.closed = q.value(7).toInt() != 0;
+        const QString what = QStringLiteral("doorway ") + key;
+        if (!q.value(8).isNull())
+            d.extraFeature.insert(key, objectFrom(q.value(8), home, what));
+        if (!q.value(9).isNull())
+            d.extraFeatureProperties.insert(key, objectFrom(q.value(9), home, what));
+        if (!q.value(10).isNull())
+            d.extraGeometry.insert(key, objectFrom(q.value(10), home, what));
+        d.home.doorways.push_back(std::move(w));
+    }
+}
+
+void HomeTables::readResidents(qint64 id, HomeDocument &d) const
+{
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident_key, name, room, speed, extra FROM residents "
+                                                   "WHERE home_id = ? ORDER BY ord"), {id});
+    const QString home = qs(d.home.name);
+    while (q.next()) {
+        Resident r;
+        r.id = ss(q.value(0));
+        r.name = ss(q.value(1));
+        r.room = ss(q.value(2));
+        r.speed = q.value(3).toDouble();
+        if (!q.value(4).isNull())
+            d.extraResident.insert(qs(r.id), objectFrom(q.value(4), home, QStringLiteral("resident ") + qs(r.id)));
+        d.home.residents.push_back(std::move(r));
+    }
+}
+
+namespace {
+
+/// Resident rows by key, for their schedule items and absences.
+QHash<QString, Resident *> residentsByKey(HomeDocument &d)
+{
+    QHash<QString, Resident *> byKey;
+    for (Resident &r : d.home.residents)
+        byKey.insert(qs(r.id), &r);
+    return byKey;
+}
+
+Date dateFrom(const QVariant &column, const QString &home, const QString &what)
+{
+    const std::optional<Date> date = Date::parse(column.toString().toStdString());
+    if (!date)
+        damaged(home, what + QStringLiteral(": \"") + column.toString() + QStringLiteral("\" is not a date"));
+    return *date;
+}
+
+} // namespace
+
+void HomeTables::readScheduleItems(qint64 id, HomeDocument &d) const
+{
+    QSqlQuery q = m_connection.exec(
+        QStringLiteral("SELECT resident_key, start_time, end_time, region, available, title, days, on_date, extra "
+                       "FROM schedule_items WHERE home_id = ? ORDER BY resident_key, ord"),
+        {id});
+    const QString home = qs(d.home.name);
+    const QHash<QString, Resident *> residents = residentsByKey(d);
+    while (q.next()) {
+        Resident *r = residents.value(q.value(0).toString());
+        const QString what = QStringLiteral("a schedule item of ") + q.value(0).toString();
+        if (!r)
+            damaged(home, what + QStringLiteral(": no such resident"));
+        ScheduleItem s;
+        s.start = q.value(1).toDouble();
+        s.end = q.value(2).toDouble();
+        s.region = ss(q.value(3));
+        s.available = q.value(4).toInt() != 0;
+        s.title = ss(q.value(5));
+        for (const QString &name : q.value(6).toString().split(u',', Qt::SkipEmptyParts)) {
+            const std::optional<Weekday> day = parseWeekday(name.toStdString());
+            if (!day)
+                damaged(home, what + QStringLiteral(": \"") + name + QStringLiteral("\" is not a weekday"));
+            s.days.push_back(*day);
+        }
+        if (!q.value(7).toString().isEmpty())
+            s.date = dateFrom(q.value(7), home, what);
+        if (!q.value(8).isNull())
+            d.extraScheduleItem.insert(HomeDocument::itemKey(r->id, qsizetype(r->schedule.size())),
+                                       objectFrom(q.value(8), home, what));
+        r->schedule.push_back(std::move(s));
+    }
+}
+
+void HomeTables::readAbsences(qint64 id, HomeDocument &d) const
+{
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident_key, from_date, to_date, reason, extra FROM absences "
+                                                   "WHERE home_id = ? ORDER BY resident_key, ord"), {id});
+    const QString home = qs(d.home.name);
+    const QHash<QString, Resident *> residents = residentsByKey(d);
+    while (q.next()) {
+        Resident *r = residents.value(q.value(0).toString());
+        const QString what = QStringLiteral("an absence of ") + q.value(0).toString();
+        if (!r)
+            damaged(home, what + QStringLiteral(": no such resident"));
+        Absence a{dateFrom(q.value(1), home, what), dateFrom(q.value(2), home, what), ss(q.value(3))};
+        if (!q.value(4).isNull())
+            d.extraAbsence.insert(HomeDocument::itemKey(r->id, qsizetype(r->absent.size())),
+                                  objectFrom(q.value(4), home, what));
+        r->absent.push_back(std::move(a));
+    }
+}
+
+} // namespace musb::store

@@ -1,0 +1,53 @@
+#pragma once
+// The home model in normalised tables (homes, room_classes, regions, doorways, residents,
+// schedule_items, absences, map_underlays), written and read back losslessly.
+
+#include "mapunderlay.h"
+
+#include "document/homedocument.h"
+
+#include <QString>
+
+#include <functional>
+#include <optional>
+
+namespace musb::store {
+
+class Connection;
+
+/// Writes a HomeDocument's rows and reads them back; the caller holds the transaction. Unknown
+/// members go, as JSON text, into the row they belong to (or homes.extra_other if none).
+class HomeTables final
+{
+public:
+    using Progress = std::function<void(qsizetype done, qsizetype total)>;
+
+    explicit HomeTables(const Connection &connection) : m_connection(connection) {}
+
+    /// A new homes row at version 1; returns its id.
+    qint64 insertHome(const doc::HomeDocument &document, const QString &identity, qint64 nowMs) const;
+    /// Rewrites the homes row and bumps its version — if it still has expectedVersion, when given.
+    /// False when it had another version (nothing written).
+    bool updateHome(qint64 id, const doc::HomeDocument &document, const QString &identity, qint64 nowMs,
+                    std::optional<qint64> expectedVersion) const;
+    /// Replaces the home's classes, regions, doorways, residents, schedules and absences.
+    void writeContents(qint64 id, const doc::HomeDocument &document, const Progress &progress = {}) const;
+    /// Replaces (or, with nullopt, removes) the home's map underlay.
+    void writeMap(qint64 id, const std::optional<MapUnderlay> &map) const;
+
+    /// The document of home id; throws StoreError (Damaged) for rows that do not hold.
+    doc::HomeDocument read(qint64 id) const;
+    std::optional<MapUnderlay> readMap(qint64 id) const;
+
+private:
+    void readClasses(qint64 id, doc::HomeDocument &document) const;
+    void readRegions(qint64 id, doc::HomeDocument &document) const;
+    void readDoorways(qint64 id, doc::HomeDocument &document) const;
+    void readResidents(qint64 id, doc::HomeDocument &document) const;
+    void readScheduleItems(qint64 id, doc::HomeDocument &document) const;
+    void readAbsences(qint64 id, doc::HomeDocument &document) const;
+
+    const Connection &m_connection;
+};
+
+} // namespace musb::store

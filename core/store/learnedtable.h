@@ -1,0 +1,42 @@
+#pragma once
+// L_l (Eq. 5–6) in the learned table: one row per resident and region, keyed by their ids so
+// that the tables survive edits of the floor, holding the value of every slot.
+
+#include "planner/home.h"
+#include "planner/learnedbehaviour.h"
+
+#include <QtGlobal>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace musb::store {
+
+class Connection;
+
+/// The learned behaviour of one home with, per resident, which slots have ever been learned.
+struct LearnedState final
+{
+    LearnedBehaviour behaviour;
+    std::map<std::string, std::vector<bool>> learnedSlots; ///< per resident, per slot
+};
+
+/// Reads and writes a home's L_l rows; the caller holds the transaction.
+class LearnedTable final
+{
+public:
+    explicit LearnedTable(const Connection &connection) : m_connection(connection) {}
+
+    /// L_l over home's regions. A learned slot whose regions changed since (a room added or
+    /// removed) gives the new room the uniform value and is normalised again; rows of another
+    /// slot length are ignored (uniform).
+    LearnedState read(qint64 homeId, const Home &home) const;
+    /// Replaces resident's rows by their table in state (unlearned slots stored as NaN).
+    void write(qint64 homeId, const Home &home, const LearnedState &state, const std::string &resident) const;
+
+private:
+    const Connection &m_connection;
+};
+
+} // namespace musb::store

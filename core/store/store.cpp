@@ -1,0 +1,530 @@
+#include "store.h"
+
+#include "connection.h"
+#include "hometables.h"
+#include "learnedtable.h"
+#include "schema.h"
+#include "storeerror.h"
+#include "transaction.h"
+
+#include "document/homefile.h"
+
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSet>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QSysInfo>
+
+#include <cmath>
+#include <map>
+
+namespace musb::store {
+
+namespace {
+
+constexpr int kDefaultRetentionDays = 30;
+constexpr int kMaxRetentionDays = 36500;
+constexpr qint64 kDayMs = 24LL * 3600 * 1000;
+
+QString qs(const std::string &text)
+{
+    return QString::fromStdString(text);
+}
+
+QString dayText(const Date &date)
+{
+    return qs(date.toString());
+}
+
+Date dateOf(const QDate &date)
+{
+    return Date{date.year(), date.month(), date.day()};
+}
+
+QDateTime instant(const QVariant &ms)
+{
+    return QDateTime::fromMSecsSinceEpoch(ms.toLongLong());
+}
+
+QString when(const QDateTime &time)
+{
+    return time.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
+}
+
+/// The oldest day whose detections are kept when today is today.
+Date firstKeptDay(const QDate &today, int retentionDays)
+{
+    return Date::fromDaysSinceEpoch(dateOf(today).daysSinceEpoch() - retentionDays);
+}
+
+} // namespace
+
+QString defaultIdentity()
+{
+    QString user = qEnvironmentVariable("USER");
+    if (user.isEmpty())
+        user = qEnvironmentVariable("USERNAME", QStringLiteral("unknown"));
+    return user + u'@' + QSysInfo::machineHostName();
+}
+
+Store::Store(const QString &db, const OpenOptions &options)
+    : Store(Location::parse(db), options)
+{}
+
+Store::Store(const Location &location, const OpenOptions &options)
+    : m_connection(std::make_unique<Connection>(location, options.create))
+    , m_identity(options.identity.isEmpty() ? defaultIdentity() : options.identity)
+{
+    open(options);
+}
+
+Store::~Store() = default;
+
+void Store::open(const OpenOptions &options)
+{
+    m_openedVersion = Schema::migrate(*m_connection, options.create);
+    m_connection->enableWal(); // only now: the file is known to be ours and current
+    if (options.purge)
+        purge();
+}
+
+std::unique_ptr<Store> Store::openDefault(const QString &seedHomeFile, OpenOptions options)
+{
+    const Location location = Location::defaultSqlite();
+    const bool firstUse = !QFileInfo::exists(location.path);
+    options.create = true;
+    auto store = std::make_unique<Store>(location, options);
+    if (!firstUse || !store->homes().empty())
+        return store;
+    doc::LoadResult seed = doc::loadHomeFile(seedHomeFile);
+    if (seed.ok()) {
+        ImportOptions import;
+        QStringList warnings; // a seed without its map is still a seed
+        if (!seed.document->mapPath.isEmpty())
+            import.map = readMapUnderlay(seedHomeFile, seed.document->mapPath, &warnings);
+        store->importHome(*seed.document, import);
+    }
+    return store;
+}
+
+const Location &Store::location() const
+{
+    return m_connection->location();
+}
+
+QString Store::display() const
+{
+    return location().display();
+}
+
+int Store::schemaVersion() const
+{
+    return Schema::version(*m_connection);
+}
+
+qint64 Store::homeId(const QString &name) const
+{
+    const QVariant id = m_connection->scalar(QStringLiteral("SELECT id FROM homes WHERE name = ?"), {name});
+    if (!id.isNull())
+        return id.toLongLong();
+    QStringList names;
+    QSqlQuery q = m_connection->exec(QStringLiteral("SELECT name FROM homes ORDER BY name"));
+    while (q.next())
+        names << u'"' + q.value(0).toString() + u'"';
+    throw StoreError(StoreError::Kind::NotFound,
+                     QStringLiteral("there is no home \"%1\" in %2 (%3)")
+                         .arg(name, display(),
+                              names.isEmpty() ? QStringLiteral("it holds no home")
+                                              : QStringLiteral("homes: ") + names.join(u", ")));
+}
+
+// ---- homes -----------------------------------------------------------------------------------
+
+std::vector<HomeSummary> Store::homes() const
+{
+    QSqlQuery q = m_connection->exec(QStringLiteral(
+        "SELECT name, row_version, updated_by, updated_at, "
+        "(SELECT count(*) FROM regions r WHERE r.home_id = h.id), "
+        "(SELECT count(*) FROM residents p WHERE p.home_id = h.id) FROM homes h ORDER BY name"));
+    std::vector<HomeSummary> homes;
+    while (q.next())
+        homes.push_back({q.value(0).toString(), q.value(1).toLongLong(), q.value(4).toInt(), q.value(5).toInt(),
+                         q.value(2).toString(), instant(q.value(3))});
+    return homes;
+}
+
+bool Store::hasHome(const QString &name) const
+{
+    return !m_connection->scalar(QStringLiteral("SELECT id FROM homes WHERE name = ?"), {name}).isNull();
+}
+
+qint64 Store::importHome(const doc::HomeDocument &document, const ImportOptions &options)
+{
+    const QString name = qs(document.home.name);
+    if (name.isEmpty())
+        throw StoreError(StoreError::Kind::Invalid, QStringLiteral("the home has no name (musb.name)"));
+    const HomeTables tables(*m_connection);
+    Transaction transaction(*m_connection);
+    const QVariant existing = m_connection->scalar(QStringLiteral("SELECT id FROM homes WHERE name = ?"), {name});
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    qint64 id = 0;
+    if (existing.isNull()) {
+        id = tables.insertHome(document, m_identity, now);
+    } else {
+        if (!options.replace)
+            throw StoreError(StoreError::Kind::Exists,
+                             QStringLiteral("%1 already holds a home named \"%2\": replace it to overwrite it")
+                                 .arg(display(), name));
+        id = existing.toLongLong();
+        tables.updateHome(id, document, m_identity, now, std::nullopt);
+    }
+    tables.writeContents(id, document, options.progress);
+    tables.writeMap(id, options.map);
+    const qint64 version = m_connection->scalar(QStringLiteral("SELECT row_version FROM homes WHERE id = ?"), {id}).toLongLong();
+    transaction.commit();
+    return version;
+}
+
+StoredHome Store::loadHome(const QString &name) const
+{
+    Transaction snapshot(*m_connection, Transaction::Mode::Read);
+    const qint64 id = homeId(name);
+    StoredHome stored;
+    stored.document = HomeTables(*m_connection).read(id);
+    QSqlQuery q = m_connection->exec(QStringLiteral("SELECT row_version, updated_by, updated_at FROM homes WHERE id = ?"), {id});
+    if (q.next()) {
+        stored.version = q.value(0).toLongLong();
+        stored.updatedBy = q.value(1).toString();
+        stored.updatedAt = instant(q.value(2));
+    }
+    q.finish();
+    snapshot.commit();
+    return stored;
+}
+
+std::optional<MapUnderlay> Store::mapUnderlay(const QString &name) const
+{
+    Transaction snapshot(*m_connection, Transaction::Mode::Read);
+    std::optional<MapUnderlay> map = HomeTables(*m_connection).readMap(homeId(name));
+    snapshot.commit();
+    return map;
+}
+
+qint64 Store::saveHome(const QString &storedName, const doc::HomeDocument &document, qint64 baseVersion)
+{
+    const QString name = qs(document.home.name);
+    if (name.isEmpty())
+        throw StoreError(StoreError::Kind::Invalid, QStringLiteral("the home has no name (musb.name)"));
+    const HomeTables tables(*m_connection);
+    Transaction transaction(*m_connection);
+    const qint64 id = homeId(storedName);
+    if (name != storedName && hasHome(name))
+        throw StoreError(StoreError::Kind::Exists,
+                         QStringLiteral("%1 already holds a home named \"%2\"").arg(display(), name));
+    // Compare-and-set on the row version: of two workstations saving the same version, one wins.
+    if (!tables.updateHome(id, document, m_identity, QDateTime::currentMSecsSinceEpoch(), baseVersion)) {
+        QSqlQuery q = m_connection->exec(QStringLiteral("SELECT row_version, updated_by, updated_at FROM homes WHERE id = ?"), {id});
+        q.next();
+        const qint64 stored = q.value(0).toLongLong();
+        const QString by = q.value(1).toString();
+        const QDateTime at = instant(q.value(2));
+        throw ConflictError(QStringLiteral("home \"%1\" was changed by %2 at %3 (it is now version %4, your copy is "
+                                           "version %5): not saved; reload it and make your change again")
+                                .arg(storedName, by.isEmpty() ? QStringLiteral("someone") : by, when(at))
+                                .arg(stored)
+                                .arg(baseVersion),
+                            stored, by, at);
+    }
+    tables.writeContents(id, document);
+    if (document.mapPath.isEmpty())
+        tables.writeMap(id, std::nullopt);
+    transaction.commit();
+    return baseVersion + 1;
+}
+
+void Store::removeHome(const QString &name)
+{
+    Transaction transaction(*m_connection);
+    m_connection->exec(QStringLiteral("DELETE FROM homes WHERE id = ?"), {homeId(name)});
+    transaction.commit();
+}
+
+// ---- detections and L_l ----------------------------------------------------------------------
+
+namespace {
+
+QSet<QString> keys(const Connection &c, const QString &sql, qint64 id)
+{
+    QSet<QString> result;
+    QSqlQuery q = c.exec(sql, {id});
+    while (q.next())
+        result << q.value(0).toString();
+    return result;
+}
+
+std::vector<Detection> readDetections(const Connection &c, qint64 id, const Date &date)
+{
+    QSqlQuery q = c.exec(QStringLiteral("SELECT resident, region, time_of_day FROM detections WHERE home_id = ? "
+                                        "AND day = ? ORDER BY time_of_day, id"),
+                         {id, dayText(date)});
+    std::vector<Detection> detections;
+    while (q.next())
+        detections.push_back({q.value(0).toString().toStdString(), q.value(1).toString().toStdString(),
+                              q.value(2).toDouble()});
+    return detections;
+}
+
+} // namespace
+
+void Store::addDetections(const QString &home, const Date &date, const std::vector<Detection> &detections)
+{
+    const int days = retentionDays();
+    if (date < firstKeptDay(QDate::currentDate(), days))
+        throw StoreError(StoreError::Kind::Invalid,
+                         QStringLiteral("detections of %1 are older than the %2 days %3 keeps them: not recorded")
+                             .arg(dayText(date)).arg(days).arg(display()));
+    Transaction transaction(*m_connection);
+    const qint64 id = homeId(home);
+    const QSet<QString> residents = keys(*m_connection, QStringLiteral("SELECT resident_key FROM residents WHERE home_id = ?"), id);
+    const QSet<QString> regions = keys(*m_connection, QStringLiteral("SELECT region_key FROM regions WHERE home_id = ?"), id);
+    QSqlQuery insert = m_connection->prepare(QStringLiteral(
+        "INSERT INTO detections (home_id, resident, region, day, time_of_day, recorded_at) VALUES (?, ?, ?, ?, ?, ?)"));
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    for (const Detection &d : detections) {
+        if (!residents.contains(qs(d.resident)))
+            throw StoreError(StoreError::Kind::Invalid, QStringLiteral("home \"%1\" has no resident \"%2\"").arg(home, qs(d.resident)));
+        if (!regions.contains(qs(d.region)))
+            throw StoreError(StoreError::Kind::Invalid, QStringLiteral("home \"%1\" has no region \"%2\"").arg(home, qs(d.region)));
+        if (!std::isfinite(d.time) || d.time < 0 || d.time > kDaySeconds)
+            throw StoreError(StoreError::Kind::Invalid, QStringLiteral("a detection of %1 at %2 s is not inside the day")
+                                                            .arg(qs(d.resident)).arg(d.time));
+        for (const QVariant &value : QVariantList{id, qs(d.resident), qs(d.region), dayText(date), d.time, now})
+            insert.addBindValue(value);
+        m_connection->exec(insert);
+    }
+    transaction.commit();
+}
+
+std::vector<Detection> Store::detections(const QString &home, const Date &date) const
+{
+    Transaction snapshot(*m_connection, Transaction::Mode::Read);
+    std::vector<Detection> result = readDetections(*m_connection, homeId(home), date);
+    snapshot.commit();
+    return result;
+}
+
+LearnedBehaviour Store::learnedBehaviour(const QString &name, const Home &home) const
+{
+    Transaction snapshot(*m_connection, Transaction::Mode::Read);
+    LearnedState state = LearnedTable(*m_connection).read(homeId(name), home);
+    snapshot.commit();
+    return std::move(state.behaviour);
+}
+
+LearnOutcome Store::learn(const QString &home, const Date &date)
+{
+    const Date today = dateOf(QDate::currentDate());
+    if (today < date)
+        throw StoreError(StoreError::Kind::Invalid,
+                         QStringLiteral("%1 has not ended yet: it cannot be learned").arg(dayText(date)));
+    Transaction transaction(*m_connection);
+    const qint64 id = homeId(home);
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    // Claim the day first: a second learner of the same day waits here, then finds it taken.
+    QSqlQuery claim = m_connection->exec(QStringLiteral("INSERT INTO learned_days (home_id, day, learned_at, detections) "
+                                                        "VALUES (?, ?, ?, 0) ON CONFLICT (home_id, day) DO NOTHING"),
+                                         {id, dayText(date), now});
+    if (claim.numRowsAffected() == 0) {
+        const QVariant at = m_connection->scalar(
+            QStringLiteral("SELECT learned_at FROM learned_days WHERE home_id = ? AND day = ?"), {id, dayText(date)});
+        return LearnOutcome{false, 0, 0, instant(at)}; // nothing changed: the guard rolls back
+    }
+    const doc::HomeDocument stored = HomeTables(*m_connection).read(id);
+    const Home &h = stored.home;
+    const LearnedTable table(*m_connection);
+    LearnedState state = table.read(id, h);
+
+    std::map<std::string, std::vector<LearnedBehaviour::Observation>> days;
+    int counted = 0;
+    for (const Detection &d : readDetections(*m_connection, id, date)) {
+        const int region = h.regionIndex(d.region);
+        if (region < 0 || !h.findResident(d.resident))
+            continue; // a room or resident removed since: nothing to learn about them
+        days[d.resident].push_back({d.time, region});
+        ++counted;
+    }
+    for (const auto &[resident, observations] : days) {
+        std::vector<bool> &learned = state.learnedSlots[resident];
+        learned.resize(size_t(state.behaviour.slotCount()), false);
+        for (const LearnedBehaviour::Observation &o : observations)
+            learned[size_t(state.behaviour.slotOf(o.time))] = true;
+        state.behaviour.update(resident, observations, h.params.alpha); // Eq. 5–6
+        table.write(id, h, state, resident);
+    }
+    m_connection->exec(QStringLiteral("UPDATE learned_days SET detections = ? WHERE home_id = ? AND day = ?"),
+                       {counted, id, dayText(date)});
+    transaction.commit();
+    return LearnOutcome{true, counted, int(days.size()), instant(now)};
+}
+
+// ---- plans -----------------------------------------------------------------------------------
+
+qint64 Store::recordPlan(const QString &home, const Date &date, const std::vector<std::string> &residents,
+                         const QByteArray &planJson, const QString &robot)
+{
+    Transaction transaction(*m_connection);
+    const qint64 id = homeId(home);
+    QSqlQuery insert = m_connection->exec(
+        QStringLiteral("INSERT INTO plan_history (home_id, day, sent_at, sent_by, robot, plan) VALUES (?, ?, ?, ?, ?, ?) "
+                       "RETURNING id"),
+        {id, dayText(date), QDateTime::currentMSecsSinceEpoch(), m_identity, robot.isNull() ? QStringLiteral("") : robot,
+         QString::fromUtf8(planJson)});
+    if (!insert.next())
+        m_connection->fail(insert.lastError(), QStringLiteral("INSERT INTO plan_history"));
+    const qint64 plan = insert.value(0).toLongLong();
+    insert.finish();
+    QSet<QString> seen;
+    for (const std::string &resident : residents)
+        if (!seen.contains(qs(resident))) {
+            seen << qs(resident);
+            m_connection->exec(QStringLiteral("INSERT INTO plan_residents (plan_id, resident) VALUES (?, ?)"),
+                               {plan, qs(resident)});
+        }
+    transaction.commit();
+    return plan;
+}
+
+std::vector<PlanRecord> Store::plans(const QString &home) const
+{
+    Transaction snapshot(*m_connection, Transaction::Mode::Read);
+    const qint64 id = homeId(home);
+    std::vector<PlanRecord> plans;
+    std::map<qint64, size_t> byId;
+    QSqlQuery q = m_connection->exec(QStringLiteral("SELECT id, day, sent_at, sent_by, robot, plan FROM plan_history "
+                                                    "WHERE home_id = ? ORDER BY sent_at, id"), {id});
+    while (q.next()) {
+        PlanRecord record;
+        record.id = q.value(0).toLongLong();
+        record.date = Date::parse(q.value(1).toString().toStdString()).value_or(Date{});
+        record.sentAt = instant(q.value(2));
+        record.sentBy = q.value(3).toString();
+        record.robot = q.value(4).toString();
+        record.plan = q.value(5).toString().toUtf8();
+        byId[record.id] = plans.size();
+        plans.push_back(std::move(record));
+    }
+    QSqlQuery r = m_connection->exec(QStringLiteral("SELECT r.plan_id, r.resident FROM plan_residents r JOIN plan_history p "
+                                                    "ON p.id = r.plan_id WHERE p.home_id = ? ORDER BY r.plan_id, r.resident"), {id});
+    while (r.next())
+        plans[byId.at(r.value(0).toLongLong())].residents.push_back(r.value(1).toString().toStdString());
+    q.finish();
+    r.finish();
+    snapshot.commit();
+    return plans;
+}
+
+// ---- personal data ---------------------------------------------------------------------------
+
+int Store::retentionDays() const
+{
+    bool ok = false;
+    const int days = m_connection->scalar(QStringLiteral("SELECT value FROM musb_meta WHERE key = 'retention_days'"))
+                         .toString()
+                         .toInt(&ok);
+    return ok ? days : kDefaultRetentionDays;
+}
+
+void Store::setRetentionDays(int days)
+{
+    if (days < 0 || days > kMaxRetentionDays)
+        throw StoreError(StoreError::Kind::Invalid,
+                         QStringLiteral("a retention of %1 days is out of range (0 … %2)").arg(days).arg(kMaxRetentionDays));
+    Transaction transaction(*m_connection);
+    QSqlQuery update = m_connection->exec(QStringLiteral("UPDATE musb_meta SET value = ? WHERE key = 'retention_days'"),
+                                          {QString::number(days)});
+    if (update.numRowsAffected() == 0)
+        m_connection->exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('retention_days', ?)"),
+                           {QString::number(days)});
+    transaction.commit();
+}
+
+Purged Store::purge(const QDateTime &now)
+{
+    const int days = retentionDays();
+    const QString firstKept = dayText(firstKeptDay(now.date(), days));
+    const qint64 firstKeptMs = now.toMSecsSinceEpoch() - days * kDayMs;
+    // Look before writing: most opens have nothing to purge and should not take the write lock.
+    const bool expired =
+        !m_connection->scalar(QStringLiteral("SELECT 1 FROM detections WHERE day < ? LIMIT 1"), {firstKept}).isNull()
+        || !m_connection->scalar(QStringLiteral("SELECT 1 FROM plan_history WHERE sent_at < ? LIMIT 1"), {firstKeptMs}).isNull();
+    if (!expired)
+        return {};
+    Transaction transaction(*m_connection);
+    Purged purged;
+    purged.detections = m_connection->exec(QStringLiteral("DELETE FROM detections WHERE day < ?"), {firstKept}).numRowsAffected();
+    purged.plans = m_connection->exec(QStringLiteral("DELETE FROM plan_history WHERE sent_at < ?"), {firstKeptMs}).numRowsAffected();
+    transaction.commit();
+    return purged;
+}
+
+namespace {
+
+/// Removes the resident's entries from homes.extra_other (members kept for owners not in the home).
+void forgetOtherExtras(const Connection &c, qint64 id, const QString &resident)
+{
+    const QVariant column = c.scalar(QStringLiteral("SELECT extra_other FROM homes WHERE id = ?"), {id});
+    if (column.isNull())
+        return;
+    QJsonObject other = QJsonDocument::fromJson(column.toString().toUtf8()).object();
+    bool changed = false;
+    for (const QString &scope : {QStringLiteral("resident"), QStringLiteral("schedule_item"), QStringLiteral("absence")}) {
+        QJsonObject entries = other.value(scope).toObject();
+        for (const QString &key : entries.keys())
+            if (key == resident || key.startsWith(resident + u'#')) {
+                entries.remove(key);
+                changed = true;
+            }
+        if (entries.isEmpty())
+            other.remove(scope);
+        else
+            other.insert(scope, entries);
+    }
+    if (changed)
+        c.exec(QStringLiteral("UPDATE homes SET extra_other = ? WHERE id = ?"),
+               {other.isEmpty() ? QVariant(QMetaType::fromType<QString>())
+                                : QVariant(QString::fromUtf8(QJsonDocument(other).toJson(QJsonDocument::Compact))),
+                id});
+}
+
+} // namespace
+
+Forgotten Store::forget(const QString &home, const QString &resident)
+{
+    Transaction transaction(*m_connection);
+    const qint64 id = homeId(home);
+    const Connection &c = *m_connection;
+    Forgotten gone;
+    gone.resident = c.exec(QStringLiteral("DELETE FROM residents WHERE home_id = ? AND resident_key = ?"), {id, resident})
+                        .numRowsAffected() > 0;
+    gone.detections = c.exec(QStringLiteral("DELETE FROM detections WHERE home_id = ? AND resident = ?"), {id, resident})
+                          .numRowsAffected();
+    gone.learnedRows = c.exec(QStringLiteral("DELETE FROM learned WHERE home_id = ? AND resident = ?"), {id, resident})
+                           .numRowsAffected();
+    gone.plans = c.exec(QStringLiteral("DELETE FROM plan_history WHERE home_id = ? AND id IN "
+                                       "(SELECT plan_id FROM plan_residents WHERE resident = ?)"),
+                        {id, resident})
+                     .numRowsAffected();
+    if (!gone.resident && gone.detections == 0 && gone.learnedRows == 0 && gone.plans == 0)
+        throw StoreError(StoreError::Kind::NotFound,
+                         QStringLiteral("home \"%1\" has no resident \"%2\" and nothing about them").arg(home, resident));
+    forgetOtherExtras(c, id, resident);
+    if (gone.resident) // the home itself changed: other workstations must reload before saving
+        c.exec(QStringLiteral("UPDATE homes SET row_version = row_version + 1, updated_by = ?, updated_at = ? WHERE id = ?"),
+               {m_identity, QDateTime::currentMSecsSinceEpoch(), id});
+    transaction.commit();
+    return gone;
+}
+
+} // namespace musb::store

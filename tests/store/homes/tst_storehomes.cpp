@@ -1,0 +1,262 @@
+// The store's homes (SPEC §8): lossless import and export, unique names, the shared-use conflict,
+// the map underlay — on SQLite and on PostgreSQL.
+
+#include "storetestsupport.h"
+
+#include "document/homefile.h"
+#include "store/store.h"
+#include "store/storeerror.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace musb;
+using namespace musb::store;
+
+class TestStoreHomes : public QObject
+{
+    Q_OBJECT
+
+private:
+    /// A fresh, empty database of the row's backend (skips the row without PostgreSQL).
+    QString freshDatabase(QString *skipReason)
+    {
+        QFETCH(QString, backend);
+        if (backend == u"sqlite")
+            return m_dir.filePath(QStringLiteral("db%1.sqlite").arg(++m_count));
+        const QString why = m_pg.unavailable();
+        if (!why.isEmpty()) {
+            *skipReason = QStringLiteral("PostgreSQL test skipped: ") + why;
+            return {};
+        }
+        return m_pg.freshDatabase();
+    }
+
+    static std::unique_ptr<Store> open(const QString &db, const QString &identity = {})
+    {
+        OpenOptions options;
+        options.create = true;
+        options.identity = identity;
+        return std::make_unique<Store>(db, options);
+    }
+
+    static doc::HomeDocument richHome()
+    {
+        doc::HomeDocument d = storetest::corridorHome("Maple Grove, floor 2", 8);
+        storetest::addUnknownMembers(d);
+        return d;
+    }
+
+    QTemporaryDir m_dir;
+    storetest::PgServer m_pg;
+    int m_count = 0;
+
+private slots:
+    void initTestCase() { QVERIFY(m_dir.isValid()); }
+
+    void importThenLoadGivesTheSameHome_data() { storetest::addBackendRows(); }
+    void importThenLoadGivesTheSameHome()
+    {
+        STORETEST_DATABASE(db);
+        const doc::HomeDocument home = richHome();
+        {
+            auto store = open(db);
+            QCOMPARE(store->importHome(home), qint64(1));
+        }
+        auto store = open(db); // a new connection: nothing cached
+        const StoredHome stored = store->loadHome(QStringLiteral("Maple Grove, floor 2"));
+        QCOMPARE(storetest::difference(home, stored.document), QString());
+        QCOMPARE(stored.version, qint64(1));
+    }
+
+    void defaultHomeSurvivesImportAndExport_data() { storetest::addBackendRows(); }
+    void defaultHomeSurvivesImportAndExport()
+    {
+        STORETEST_DATABASE(db);
+        const doc::LoadResult file = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
+        QVERIFY2(file.ok(), "the default home loads");
+        auto store = open(db);
+        store->importHome(*file.document);
+        const StoredHome stored = store->loadHome(QString::fromStdString(file.document->home.name));
+        QCOMPARE(storetest::difference(*file.document, stored.document), QString());
+
+        // Out to a file and in again: the same model as the original file's.
+        const QString exported = m_dir.filePath(QStringLiteral("exported%1.json").arg(++m_count));
+        QString error;
+        QVERIFY2(doc::saveHomeFile(stored.document, exported, &error), qPrintable(error));
+        const doc::LoadResult again = doc::loadHomeFile(exported);
+        QVERIFY(again.ok());
+        QCOMPARE(storetest::difference(*file.document, *again.document), QString());
+    }
+
+    void unknownMembersSurviveAFileRoundTrip_data() { storetest::addBackendRows(); }
+    void unknownMembersSurviveAFileRoundTrip()
+    {
+        STORETEST_DATABASE(db);
+        doc::HomeDocument rich = richHome();
+        rich.extraResident.remove(QStringLiteral("r-gone")); // a file has no place for an orphan
+        const QString original = m_dir.filePath(QStringLiteral("rich%1.json").arg(++m_count));
+        QVERIFY(doc::saveHomeFile(rich, original));
+        const doc::LoadResult file = doc::loadHomeFile(original);
+        QVERIFY(file.ok());
+        auto store = open(db);
+        store->importHome(*file.document);
+        const QString exported = m_dir.filePath(QStringLiteral("rich-out%1.json").arg(m_count));
+        QVERIFY(doc::saveHomeFile(store->loadHome(QStringLiteral("Maple Grove, floor 2")).document, exported));
+        const doc::LoadResult back = doc::loadHomeFile(exported);
+        QVERIFY(back.ok());
+        QCOMPARE(storetest::difference(*file.document, *back.document), QString());
+        QVERIFY(back.document->extraParameters.contains(QStringLiteral("future_knob")));
+    }
+
+    void namesAreUniqueUnlessReplaced_data() { storetest::addBackendRows(); }
+    void namesAreUniqueUnlessReplaced()
+    {
+        STORETEST_DATABASE(db);
+        auto store = open(db);
+        const doc::HomeDocument first = richHome();
+        store->importHome(first);
+        doc::HomeDocument second = storetest::corridorHome("Maple Grove, floor 2", 3);
+        try {
+            store->importHome(second);
+            QFAIL("a second home of the same name was imported");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::Exists);
+            QVERIFY2(e.message().contains(u"Maple Grove, floor 2") && e.message().contains(u"replace"), qPrintable(e.message()));
+        }
+        QCOMPARE(storetest::difference(first, store->loadHome(QStringLiteral("Maple Grove, floor 2")).document), QString());
+
+        ImportOptions replace;
+        replace.replace = true;
+        QCOMPARE(store->importHome(second, replace), qint64(2));
+        QCOMPARE(storetest::difference(second, store->loadHome(QStringLiteral("Maple Grove, floor 2")).document), QString());
+        QCOMPARE(store->homes().size(), size_t(1));
+    }
+
+    void aSaveOverAnotherWorkstationsChangeIsRefused_data() { storetest::addBackendRows(); }
+    void aSaveOverAnotherWorkstationsChangeIsRefused()
+    {
+        STORETEST_DATABASE(db);
+        const QString name = QStringLiteral("Maple Grove, floor 2");
+        auto nurse = open(db, QStringLiteral("alice@nurse-station"));
+        auto office = open(db, QStringLiteral("bob@office"));
+        nurse->importHome(richHome());
+
+        StoredHome mine = nurse->loadHome(name);
+        StoredHome theirs = office->loadHome(name);
+        QCOMPARE(mine.version, qint64(1));
+        theirs.document.home.residents[0].name = "Renamed by the office";
+        const QDateTime before = QDateTime::currentDateTime().addSecs(-1);
+        QCOMPARE(office->saveHome(name, theirs.document, theirs.version), qint64(2));
+
+        mine.document.home.regions[1].name = "Lounge, renamed by the nurse";
+        try {
+            nurse->saveHome(name, mine.document, mine.version);
+            QFAIL("the stale save went through");
+        } catch (const ConflictError &e) {
+            QCOMPARE(e.storedVersion(), qint64(2));
+            QCOMPARE(e.changedBy(), QStringLiteral("bob@office"));
+            QVERIFY(e.changedAt() >= before && e.changedAt() <= QDateTime::currentDateTime().addSecs(1));
+            QVERIFY2(e.message().contains(u"bob@office") && e.message().contains(e.changedAt().toString(u"yyyy-MM-dd HH:mm:ss")),
+                     qPrintable(e.message()));
+        }
+        // The office's change stands, untouched by the refused save.
+        const StoredHome now = nurse->loadHome(name);
+        QCOMPARE(storetest::difference(theirs.document, now.document), QString());
+        QCOMPARE(now.version, qint64(2));
+        QCOMPARE(now.updatedBy, QStringLiteral("bob@office"));
+
+        // After reloading, the nurse's change goes in.
+        StoredHome reloaded = nurse->loadHome(name);
+        reloaded.document.home.regions[1].name = "Lounge, renamed by the nurse";
+        QCOMPARE(nurse->saveHome(name, reloaded.document, reloaded.version), qint64(3));
+        QCOMPARE(office->loadHome(name).document.home.regions[1].name, std::string("Lounge, renamed by the nurse"));
+    }
+
+    void theMapUnderlayIsKeptByteForByte_data() { storetest::addBackendRows(); }
+    void theMapUnderlayIsKeptByteForByte()
+    {
+        STORETEST_DATABASE(db);
+        QTemporaryDir source, target;
+        QVERIFY(QDir(source.path()).mkpath(QStringLiteral("maps")));
+        const QByteArray yaml = "image: floor.pgm\nresolution: 0.05\norigin: [-1.0, -2.0, 0.0]\nnegate: 0\n"
+                                "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+        QByteArray pgm = "P5\n4 3\n255\n";
+        for (int i = 0; i < 12; ++i)
+            pgm.append(char(i * 20));
+        for (const auto &[name, bytes] : {std::pair{QStringLiteral("maps/floor.yaml"), yaml}, {QStringLiteral("maps/floor.pgm"), pgm}}) {
+            QFile f(source.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(bytes);
+        }
+        const doc::HomeDocument home = richHome(); // mapPath "maps/floor.yaml"
+        QStringList warnings;
+        const std::optional<MapUnderlay> map = readMapUnderlay(source.filePath(QStringLiteral("home.json")), home.mapPath, &warnings);
+        QVERIFY(map);
+        QCOMPARE(warnings, QStringList());
+        QCOMPARE(map->imageName, QStringLiteral("floor.pgm"));
+
+        auto store = open(db);
+        ImportOptions options;
+        options.map = map;
+        store->importHome(home, options);
+        const std::optional<MapUnderlay> stored = store->mapUnderlay(QStringLiteral("Maple Grove, floor 2"));
+        QVERIFY(stored);
+        QVERIFY(*stored == *map);
+
+        QString error;
+        QVERIFY(writeMapUnderlay(target.filePath(QStringLiteral("out.json")), home.mapPath, *stored, &warnings, &error));
+        QCOMPARE(storetest::fileHash(target.filePath(QStringLiteral("maps/floor.pgm"))),
+                 storetest::fileHash(source.filePath(QStringLiteral("maps/floor.pgm"))));
+        QCOMPARE(storetest::fileHash(target.filePath(QStringLiteral("maps/floor.yaml"))),
+                 storetest::fileHash(source.filePath(QStringLiteral("maps/floor.yaml"))));
+
+        // A different file already there is kept, with a warning.
+        QFile edited(target.filePath(QStringLiteral("maps/floor.yaml")));
+        QVERIFY(edited.open(QIODevice::WriteOnly));
+        edited.write("image: other.pgm\n");
+        edited.close();
+        const QByteArray hash = storetest::fileHash(edited.fileName());
+        QVERIFY(writeMapUnderlay(target.filePath(QStringLiteral("out.json")), home.mapPath, *stored, &warnings, &error));
+        QCOMPARE(storetest::fileHash(edited.fileName()), hash);
+        QCOMPARE(warnings.size(), 1);
+        QVERIFY(warnings[0].contains(u"kept"));
+    }
+
+    void listAndRemove_data() { storetest::addBackendRows(); }
+    void listAndRemove()
+    {
+        STORETEST_DATABASE(db);
+        auto store = open(db, QStringLiteral("carol@lab"));
+        store->importHome(storetest::corridorHome("B home", 2));
+        store->importHome(storetest::corridorHome("A home", 5));
+        const std::vector<HomeSummary> homes = store->homes();
+        QCOMPARE(homes.size(), size_t(2));
+        QCOMPARE(homes[0].name, QStringLiteral("A home"));
+        QCOMPARE(homes[0].regions, 5 + 2);
+        QCOMPARE(homes[0].residents, 5);
+        QCOMPARE(homes[0].updatedBy, QStringLiteral("carol@lab"));
+        QCOMPARE(homes[1].regions, 2 + 2);
+
+        store->removeHome(QStringLiteral("A home"));
+        QVERIFY(!store->hasHome(QStringLiteral("A home")));
+        try {
+            store->loadHome(QStringLiteral("A home"));
+            QFAIL("a removed home loaded");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::NotFound);
+            QVERIFY2(e.message().contains(u"\"B home\""), qPrintable(e.message())); // names what there is
+        }
+    }
+
+    void aHomeWithoutNameIsRefused()
+    {
+        Store store(m_dir.filePath(QStringLiteral("noname.sqlite")), OpenOptions{true, {}, true});
+        doc::HomeDocument home = storetest::corridorHome("", 1);
+        QVERIFY_THROWS_EXCEPTION(StoreError, store.importHome(home));
+        QVERIFY(store.homes().empty());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestStoreHomes)
+#include "tst_storehomes.moc"

@@ -1,0 +1,2 @@
+musb_add_test(tst_storepersonal SOURCES tst_storepersonal.cpp LIBS musb_store)
+target_include_directories(tst_storepersonal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

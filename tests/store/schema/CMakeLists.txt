@@ -1,0 +1,2 @@
+musb_add_test(tst_storeschema SOURCES tst_storeschema.cpp LIBS musb_store)
+target_include_directories(tst_storeschema PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

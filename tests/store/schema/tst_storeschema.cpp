@@ -1,0 +1,405 @@
+// Opening a store (SPEC §8): locations, the migration from the shipped version-1 schema, and every
+// database that must be refused with a clear message and left untouched.
+
+#include "storetestsupport.h"
+
+#include "store/location.h"
+#include "store/schema.h"
+#include "store/store.h"
+#include "store/storeerror.h"
+
+#include <QElapsedTimer>
+#include <QRandomGenerator>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace musb;
+using namespace musb::store;
+
+namespace {
+
+/// A plain Qt SQL connection beside the store, to build or inspect a database by hand.
+class RawDatabase final
+{
+public:
+    explicit RawDatabase(const QString &db)
+    {
+        const Location l = Location::parse(db);
+        m_db = QSqlDatabase::addDatabase(l.backend == Backend::Sqlite ? QStringLiteral("QSQLITE") : QStringLiteral("QPSQL"), m_name);
+        m_db.setDatabaseName(l.backend == Backend::Sqlite ? l.path : l.database);
+        m_db.setHostName(l.host);
+        m_db.setPort(l.port);
+        m_db.setUserName(l.user);
+        m_db.setPassword(l.password);
+        if (!m_db.open())
+            qFatal("raw connection: %s", qPrintable(m_db.lastError().text()));
+    }
+    ~RawDatabase()
+    {
+        m_db.close();
+        m_db = QSqlDatabase();
+        QSqlDatabase::removeDatabase(m_name);
+    }
+    bool exec(const QString &sql, const QVariantList &values = {})
+    {
+        QSqlQuery q(m_db);
+        if (!values.isEmpty()) { // PostgreSQL cannot PREPARE DDL
+            q.prepare(sql);
+            for (const QVariant &v : values)
+                q.addBindValue(v);
+        }
+        if (values.isEmpty() ? !q.exec(sql) : !q.exec()) {
+            qWarning("%s: %s", qPrintable(sql), qPrintable(q.lastError().text()));
+            return false;
+        }
+        return true;
+    }
+    QVariant scalar(const QString &sql)
+    {
+        QSqlQuery q(m_db);
+        return q.exec(sql) && q.next() ? q.value(0) : QVariant();
+    }
+
+private:
+    QString m_name = QStringLiteral("raw-%1").arg(++s_count);
+    QSqlDatabase m_db;
+    static inline int s_count = 0;
+};
+
+QByteArray readFile(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void writeFile(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(bytes);
+}
+
+} // namespace
+
+class TestStoreSchema : public QObject
+{
+    Q_OBJECT
+
+private:
+    QString freshDatabase(QString *skipReason)
+    {
+        QFETCH(QString, backend);
+        if (backend == u"sqlite")
+            return m_dir.filePath(QStringLiteral("db%1.sqlite").arg(++m_count));
+        const QString why = m_pg.unavailable();
+        if (!why.isEmpty()) {
+            *skipReason = QStringLiteral("PostgreSQL test skipped: ") + why;
+            return {};
+        }
+        return m_pg.freshDatabase();
+    }
+
+    /// A valid SQLite store with one home, closed (its WAL folded back into the file).
+    QString validSqliteFile(int rooms)
+    {
+        const QString path = m_dir.filePath(QStringLiteral("valid%1.sqlite").arg(++m_count));
+        Store store(path, OpenOptions{true, {}, true});
+        store.importHome(storetest::corridorHome("Maple", rooms));
+        return path;
+    }
+
+    QTemporaryDir m_dir;
+    storetest::PgServer m_pg;
+    int m_count = 0;
+
+private slots:
+    void initTestCase() { QVERIFY(m_dir.isValid()); }
+
+    void locations_data()
+    {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<bool>("postgres");
+        QTest::addColumn<QString>("host");
+        QTest::addColumn<int>("port");
+        QTest::addColumn<QString>("database");
+        QTest::addColumn<QString>("user");
+        QTest::addColumn<QString>("password");
+        QTest::addColumn<QString>("options");
+        QTest::addColumn<QString>("display");
+        QTest::newRow("url") << "postgresql://musb:s3cret@db.example:5433/care" << true << "db.example" << 5433
+                             << "care" << "musb" << "s3cret" << "" << "postgresql://musb@db.example:5433/care";
+        QTest::newRow("short scheme, default port") << "postgres://nurse@10.0.0.2/home" << true << "10.0.0.2" << 5432
+                                                    << "home" << "nurse" << "" << "" << "postgresql://nurse@10.0.0.2:5432/home";
+        QTest::newRow("escaped password") << "postgresql://u:p%40ss%2Fw@h/d" << true << "h" << 5432 << "d" << "u"
+                                          << "p@ss/w" << "" << "postgresql://u@h:5432/d";
+        QTest::newRow("options") << "postgresql://u@h:1/d?sslmode=verify-full&connect_timeout=2" << true << "h" << 1
+                                 << "d" << "u" << "" << "sslmode=verify-full;connect_timeout=2" << "postgresql://u@h:1/d";
+    }
+    void locations()
+    {
+        QFETCH(QString, text);
+        QFETCH(bool, postgres);
+        qunsetenv("PGPASSWORD");
+        const Location l = Location::parse(text);
+        QCOMPARE(l.backend == Backend::Postgres, postgres);
+        QTEST(l.host, "host");
+        QTEST(l.port, "port");
+        QTEST(l.database, "database");
+        QTEST(l.user, "user");
+        QTEST(l.password, "password");
+        QTEST(l.options, "options");
+        QTEST(l.display(), "display");
+        QVERIFY(!l.display().contains(u"s3cret"));
+    }
+
+    void passwordFromTheEnvironment()
+    {
+        qputenv("PGPASSWORD", "from-env");
+        QCOMPARE(Location::parse(QStringLiteral("postgresql://u@h/d")).password, QStringLiteral("from-env"));
+        QCOMPARE(Location::parse(QStringLiteral("postgresql://u:given@h/d")).password, QStringLiteral("given"));
+        qunsetenv("PGPASSWORD");
+    }
+
+    void aFileLocationIsAbsolute()
+    {
+        const Location l = Location::parse(QStringLiteral("care.sqlite"));
+        QCOMPARE(l.backend, Backend::Sqlite);
+        QCOMPARE(l.path, QDir::current().absoluteFilePath(QStringLiteral("care.sqlite")));
+        QVERIFY(Location::defaultSqlite().path.endsWith(u"/musb-studio/musb.sqlite"));
+    }
+
+    void badLocations_data()
+    {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("no database") << "postgresql://u:pw@h:5432" << "names no database";
+        QTest::newRow("no host") << "postgresql:///d" << "names no host";
+        QTest::newRow("unknown option") << "postgresql://u@h/d?colour=red" << "unknown option \"colour\"";
+        QTest::newRow("other scheme") << "mysql://u@h/d" << "unknown kind of database \"mysql\"";
+        QTest::newRow("empty") << "" << "no database given";
+    }
+    void badLocations()
+    {
+        QFETCH(QString, text);
+        QFETCH(QString, message);
+        try {
+            Location::parse(text);
+            QFAIL("parsed");
+        } catch (const StoreError &e) {
+            QVERIFY2(e.message().contains(message), qPrintable(e.message()));
+            QVERIFY(!e.message().contains(u"pw@"));
+        }
+    }
+
+    void theShippedScripts()
+    {
+        QVERIFY(Schema::latest() >= 2);
+        const QStringList v1 = Schema::statements(1, Backend::Sqlite);
+        QVERIFY(v1.size() >= 10);
+        for (const QString &statement : v1) {
+            QVERIFY2(!statement.contains(u"--") && !statement.contains(u"{{"), qPrintable(statement));
+            QVERIFY(!statement.endsWith(u';'));
+        }
+        QVERIFY(Schema::statements(1, Backend::Postgres).join(u' ').contains(u"BIGSERIAL PRIMARY KEY"));
+        QVERIFY(Schema::statements(Schema::latest() + 1, Backend::Sqlite).isEmpty());
+    }
+
+    void aVersion1DatabaseIsUpgraded_data() { storetest::addBackendRows(); }
+    void aVersion1DatabaseIsUpgraded()
+    {
+        STORETEST_DATABASE(db);
+        const Backend backend = Location::parse(db).backend;
+        {
+            // The database as version 1 of the program left it: its script and rows in its layout.
+            RawDatabase raw(db);
+            for (const QString &statement : Schema::statements(1, backend))
+                QVERIFY(raw.exec(statement));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('schema_version', '1')")));
+            QVERIFY(raw.exec(QStringLiteral(
+                "INSERT INTO homes (name, own_room_weight, robot_start_region, robot_speed, sensing_range, dt, "
+                "analyzer_dt, learned_slot, p_a, a, b, gamma, alpha, cooldown, search_seconds_per_m2, h_drives, map_path, "
+                "created_at) VALUES ('Old home', 0.4, 'hall', 0.6, 1.8, 10, 30, 300, 0.9, 0.7, 0.9, 0.99, 0.1, 4, 1, 1, '', "
+                "1700000000000)")));
+            const qint64 id = raw.scalar(QStringLiteral("SELECT id FROM homes")).toLongLong();
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'private', 0, 'Private', 0.6, 1, '', NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'common', 1, 'Common', 0.4, 0, '', NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions VALUES (?, 'hall', 0, 'Hall', 'common', "
+                                            "'[[0,0],[5,0],[5,4],[0,4],[0,0]]', 1, '[]', NULL, NULL, NULL, NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions VALUES (?, 'p1', 1, 'Room 1', 'private', "
+                                            "'[[5,0],[9,0],[9,4],[5,4],[5,0]]', 1, '[]', NULL, NULL, NULL, NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO doorways VALUES (?, 'd1', 0, 'hall', 'p1', 5, 1, 5, 2, 0, NULL, NULL, NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO residents VALUES (?, 'r1', 0, 'Alice', 'p1', 0.15, NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO schedule_items VALUES (?, 'r1', 0, 28800, 32400, 'hall', 1, "
+                                            "'Breakfast', 'mon,fri', '', NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO detections (home_id, resident, region, day, time_of_day, recorded_at) "
+                                            "VALUES (?, 'r1', 'hall', ?, 36000, 1700000000000)"),
+                             {id, QDate::currentDate().toString(Qt::ISODate)}));
+        }
+        Store store(db);
+        QCOMPARE(store.schemaVersion(), Schema::latest());
+        const StoredHome home = store.loadHome(QStringLiteral("Old home"));
+        QCOMPARE(home.version, qint64(1)); // v2's row version starts at 1 for existing homes
+        QCOMPARE(home.updatedAt, QDateTime::fromMSecsSinceEpoch(1700000000000));
+        QCOMPARE(home.document.home.regions.size(), size_t(2));
+        QCOMPARE(home.document.home.residents[0].schedule[0].days, (std::vector<Weekday>{Weekday::Mon, Weekday::Fri}));
+        QCOMPARE(store.detections(QStringLiteral("Old home"), storetest::dateOf(QDate::currentDate())).size(), size_t(1));
+        QCOMPARE(store.retentionDays(), 30);
+        // What version 2 added works.
+        store.recordPlan(QStringLiteral("Old home"), Date{2024, 5, 1}, {"r1"}, "{}", QStringLiteral("ws://robot"));
+        QCOMPARE(store.plans(QStringLiteral("Old home")).size(), size_t(1));
+        StoredHome edited = home;
+        edited.document.home.regions[0].name = "Entrance hall";
+        QCOMPARE(store.saveHome(QStringLiteral("Old home"), edited.document, home.version), qint64(2));
+    }
+
+    void aNewerDatabaseIsRefusedAndLeftUntouched_data() { storetest::addBackendRows(); }
+    void aNewerDatabaseIsRefusedAndLeftUntouched()
+    {
+        STORETEST_DATABASE(db);
+        {
+            Store store(db, OpenOptions{true, {}, true});
+            store.importHome(storetest::corridorHome("Maple", 3));
+            // Expired personal data: an open that went ahead would purge it.
+            store.setRetentionDays(36500);
+            store.addDetections(QStringLiteral("Maple"), Date{2001, 1, 1}, {{"r1", "lounge", 600}});
+            store.setRetentionDays(30);
+        }
+        {
+            RawDatabase raw(db);
+            QVERIFY(raw.exec(QStringLiteral("UPDATE musb_meta SET value = '99' WHERE key = 'schema_version'")));
+        }
+        const Location location = Location::parse(db);
+        const QByteArray before = location.backend == Backend::Sqlite ? storetest::fileHash(location.path) : QByteArray();
+        for (bool create : {false, true}) {
+            try {
+                Store store(db, OpenOptions{create, {}, true});
+                QFAIL("a newer database was opened");
+            } catch (const StoreError &e) {
+                QCOMPARE(e.kind(), StoreError::Kind::Newer);
+                QVERIFY2(e.message().contains(u"99") && e.message().contains(u"newer") && e.message().contains(u"untouched"),
+                         qPrintable(e.message()));
+            }
+        }
+        if (location.backend == Backend::Sqlite)
+            QCOMPARE(storetest::fileHash(location.path), before);
+        RawDatabase raw(db);
+        QCOMPARE(raw.scalar(QStringLiteral("SELECT value FROM musb_meta WHERE key = 'schema_version'")).toString(), QStringLiteral("99"));
+        QCOMPARE(raw.scalar(QStringLiteral("SELECT count(*) FROM detections")).toInt(), 1);
+    }
+
+    void aDamagedFileIsRefusedAndLeftUntouched_data()
+    {
+        QTest::addColumn<QString>("damage");
+        QTest::newRow("random bytes") << "random";
+        QTest::newRow("a text file") << "text";
+        QTest::newRow("truncated to half") << "half";
+        QTest::newRow("truncated inside a page") << "ragged";
+        QTest::newRow("pages zeroed") << "zeroed";
+        QTest::newRow("header overwritten") << "header";
+    }
+    void aDamagedFileIsRefusedAndLeftUntouched()
+    {
+        QFETCH(QString, damage);
+        const QString path = validSqliteFile(60);
+        QByteArray bytes = readFile(path);
+        QVERIFY(bytes.size() >= 8 * 4096);
+        if (damage == u"random") {
+            for (char &c : bytes)
+                c = char(QRandomGenerator::global()->bounded(256));
+        } else if (damage == u"text") {
+            bytes = "{\"type\": \"FeatureCollection\", \"features\": []}\n";
+        } else if (damage == u"half") {
+            bytes.truncate(bytes.size() / 2 / 4096 * 4096);
+        } else if (damage == u"ragged") {
+            bytes.truncate(bytes.size() - 1000);
+        } else if (damage == u"zeroed") {
+            std::fill(bytes.begin() + 4096, bytes.begin() + 6 * 4096, '\0');
+        } else {
+            std::fill(bytes.begin(), bytes.begin() + 16, 'x');
+        }
+        writeFile(path, bytes);
+        const QByteArray before = storetest::fileHash(path);
+        for (bool create : {false, true}) {
+            try {
+                Store store(path, OpenOptions{create, {}, true});
+                QFAIL("a damaged file was opened");
+            } catch (const StoreError &e) {
+                QCOMPARE(e.kind(), StoreError::Kind::Damaged);
+                QVERIFY2(e.message().startsWith(path), qPrintable(e.message()));
+            }
+            QCOMPARE(storetest::fileHash(path), before);
+            QVERIFY(!QFile::exists(path + QStringLiteral("-wal")) || QFileInfo(path + QStringLiteral("-wal")).size() == 0);
+        }
+    }
+
+    void otherFilesAreRefused()
+    {
+        const QString foreign = m_dir.filePath(QStringLiteral("foreign.sqlite"));
+        {
+            RawDatabase raw(foreign);
+            QVERIFY(raw.exec(QStringLiteral("CREATE TABLE invoices (id INTEGER PRIMARY KEY, total REAL)")));
+        }
+        const QByteArray hash = storetest::fileHash(foreign);
+        try {
+            Store store(foreign, OpenOptions{true, {}, true});
+            QFAIL("a foreign database was opened");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::Damaged);
+            QVERIFY2(e.message().contains(u"not an M-USB Studio database"), qPrintable(e.message()));
+        }
+        QCOMPARE(storetest::fileHash(foreign), hash);
+
+        const QString missing = m_dir.filePath(QStringLiteral("missing.sqlite"));
+        try {
+            Store store(missing);
+            QFAIL("a missing file was opened");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::Unavailable);
+            QVERIFY2(e.message().contains(u"there is no database at"), qPrintable(e.message()));
+        }
+        QVERIFY(!QFile::exists(missing));
+
+        const QString empty = m_dir.filePath(QStringLiteral("empty.sqlite"));
+        writeFile(empty, {});
+        QVERIFY_THROWS_EXCEPTION(StoreError, Store{empty});
+        QCOMPARE(QFileInfo(empty).size(), 0);
+        Store created(empty, OpenOptions{true, {}, true}); // nothing to lose: init may use it
+        QCOMPARE(created.schemaVersion(), Schema::latest());
+    }
+
+    void aWrongPasswordIsReported()
+    {
+        const QString why = m_pg.unavailable();
+        if (!why.isEmpty())
+            QSKIP(qPrintable(QStringLiteral("PostgreSQL test skipped: ") + why));
+        QUrl url(m_pg.baseUrl());
+        url.setPassword(QStringLiteral("certainly-wrong"));
+        try {
+            Store store(url.toString());
+            QFAIL("connected with a wrong password");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::Unavailable);
+            QVERIFY2(e.message().contains(u"password authentication failed"), qPrintable(e.message()));
+            QVERIFY(!e.message().contains(u"certainly-wrong"));
+        }
+    }
+
+    void anUnreachableServerIsReported()
+    {
+        // Port 1 on loopback: nothing listens there, the connection is refused at once.
+        QElapsedTimer timer;
+        timer.start();
+        try {
+            Store store(QStringLiteral("postgresql://musb:pw@127.0.0.1:1/musb"));
+            QFAIL("connected to nothing");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::Unavailable);
+            QVERIFY2(e.message().startsWith(u"cannot connect to postgresql://musb@127.0.0.1:1/musb"), qPrintable(e.message()));
+            QVERIFY2(e.message().contains(u"refused"), qPrintable(e.message()));
+        }
+        QVERIFY(timer.elapsed() < 6000);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestStoreSchema)
+#include "tst_storeschema.moc"

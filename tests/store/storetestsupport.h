@@ -1,0 +1,329 @@
+#pragma once
+// What the store's tests share: a throwaway PostgreSQL database per test run, homes built in code,
+// and a field-by-field comparison of two home models.
+
+#include "document/homedocument.h"
+#include "planner/home.h"
+
+#include <QCryptographicHash>
+#include <QDate>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QProcessEnvironment>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QStringList>
+#include <QTest>
+#include <QUrl>
+
+#include <cmath>
+#include <sstream>
+
+/// In a test function of a backend row: a fresh database, or the row skipped (PostgreSQL absent).
+/// The test class provides QString freshDatabase(QString *skipReason).
+#define STORETEST_DATABASE(db)                                                                     \
+    QString db##SkipReason;                                                                        \
+    const QString db = freshDatabase(&db##SkipReason);                                             \
+    if (db.isEmpty())                                                                              \
+        QSKIP(qPrintable(db##SkipReason))
+
+namespace storetest {
+
+using namespace musb;
+
+/// The backends a data-driven test runs on.
+inline void addBackendRows()
+{
+    QTest::addColumn<QString>("backend");
+    QTest::newRow("sqlite") << QStringLiteral("sqlite");
+    QTest::newRow("postgresql") << QStringLiteral("postgresql");
+}
+
+/// A database of its own on the server of MUSB_TEST_PG_URL (created on demand, dropped at the end),
+/// so that tests running at the same time never see each other's rows.
+class PgServer final
+{
+public:
+    ~PgServer()
+    {
+        for (const QString &name : m_created)
+            admin([&](QSqlQuery &q) { q.exec(QStringLiteral("DROP DATABASE IF EXISTS %1 WITH (FORCE)").arg(name)); });
+        QSqlDatabase::removeDatabase(QStringLiteral("storetest-admin"));
+    }
+
+    /// Why PostgreSQL tests cannot run here; empty when they can.
+    QString unavailable()
+    {
+        if (m_url.isEmpty())
+            return QStringLiteral("MUSB_TEST_PG_URL is not set (source .ci/postgres; musb_pg_start)");
+        QString why;
+        admin([&](QSqlQuery &) {}, &why);
+        return why;
+    }
+
+    /// The URL of a fresh, empty database.
+    QString freshDatabase()
+    {
+        const QString name = QStringLiteral("musb_test_%1_%2").arg(QCoreApplication::applicationPid()).arg(m_created.size());
+        QString why;
+        admin([&](QSqlQuery &q) {
+            if (!q.exec(QStringLiteral("CREATE DATABASE %1").arg(name)))
+                why = q.lastError().text();
+        }, &why);
+        if (!why.isEmpty())
+            qFatal("cannot create a test database: %s", qPrintable(why));
+        m_created << name;
+        QUrl url(m_url);
+        url.setPath(u'/' + name);
+        return url.toString();
+    }
+
+    QString baseUrl() const { return m_url; }
+
+private:
+    template<typename F>
+    void admin(F &&work, QString *why = nullptr)
+    {
+        const QUrl url(m_url);
+        {
+            QSqlDatabase db = QSqlDatabase::contains(QStringLiteral("storetest-admin"))
+                                  ? QSqlDatabase::database(QStringLiteral("storetest-admin"), false)
+                                  : QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), QStringLiteral("storetest-admin"));
+            db.setHostName(url.host());
+            db.setPort(url.port(5432));
+            db.setUserName(url.userName());
+            db.setPassword(url.password());
+            db.setDatabaseName(url.path().mid(1));
+            db.setConnectOptions(QStringLiteral("connect_timeout=3"));
+            if (!db.isOpen() && !db.open()) {
+                if (why)
+                    *why = QStringLiteral("PostgreSQL at %1:%2 is unreachable: %3")
+                               .arg(url.host()).arg(url.port()).arg(db.lastError().text());
+                return;
+            }
+            QSqlQuery q(db);
+            work(q);
+        }
+    }
+
+    QString m_url = qEnvironmentVariable("MUSB_TEST_PG_URL");
+    QStringList m_created;
+};
+
+/// A rectangle region, counter-clockwise and closed as the loader normalises them.
+inline Region rectangle(const std::string &id, const std::string &cls, double x0, double y0, double x1, double y1)
+{
+    Region r;
+    r.id = id;
+    r.name = "Room " + id;
+    r.classId = cls;
+    for (const Point &p : {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1), Point(x0, y0)})
+        r.polygon.outer().push_back(p);
+    return r;
+}
+
+/// A valid home of a corridor with `rooms` private rooms on one side, a common room at the end,
+/// one resident per room with a schedule; optional members and unknown members everywhere.
+inline doc::HomeDocument corridorHome(const std::string &name, int rooms)
+{
+    doc::HomeDocument d;
+    Home &h = d.home;
+    h.name = name;
+    h.classes = {{"common", "Common room", 0.35, false, "#ffcc00"},
+                 {"corridor", "Corridor", 0.05, false, ""},
+                 {"private", "Private room", 0.2, true, "#88aaff"}};
+    h.ownRoomWeight = 0.4;
+    h.robotStartRegion = "lounge";
+    h.params.dt = 15;
+    h.params.alpha = 0.2;
+    h.params.cooldown = 3;
+    h.params.hDrives = false;
+    h.params.robotSpeed = 0.55;
+    const double width = 4;
+    h.regions.push_back(rectangle("corridor", "corridor", 0, 0, width * rooms, 2.5));
+    h.regions.push_back(rectangle("lounge", "common", width * rooms, 0, width * rooms + 8, 7.5));
+    h.regions.back().robotQuiet = {{0, 6 * 3600.0}, {22 * 3600.0, 24 * 3600.0}};
+    h.doorways.push_back({"door-lounge", {"corridor", "lounge"}, Point(width * rooms, 0.5), Point(width * rooms, 2), false});
+    for (int i = 0; i < rooms; ++i) {
+        const std::string room = "p" + std::to_string(i + 1);
+        h.regions.push_back(rectangle(room, "private", width * i, 2.5, width * (i + 1), 7.5));
+        h.doorways.push_back({"door-" + room, {"corridor", room}, Point(width * i + 1, 2.5), Point(width * i + 1.9, 2.5), i % 7 == 3});
+        Resident r;
+        r.id = "r" + std::to_string(i + 1);
+        r.name = "Resident " + std::to_string(i + 1) + " (née Ünal)";
+        r.room = room;
+        r.speed = 0.1 + 0.001 * i;
+        r.schedule.push_back({8 * 3600.0, 9 * 3600.0, "lounge", true, "Breakfast", {}, std::nullopt});
+        r.schedule.push_back({10 * 3600.0 + 30, 10 * 3600.0 + 1800.5, room, false, "Nurse visit",
+                              {Weekday::Mon, Weekday::Thu}, std::nullopt});
+        r.schedule.push_back({15 * 3600.0, 16 * 3600.0, "lounge", true, "Bingo", {}, Date{2024, 5, 17}});
+        if (i % 5 == 0)
+            r.absent.push_back({Date{2024, 6, 1}, Date{2024, 6, 14}, "Holiday"});
+        h.residents.push_back(std::move(r));
+    }
+    return d;
+}
+
+/// Unknown members at every level the file format has.
+inline void addUnknownMembers(doc::HomeDocument &d)
+{
+    d.extraTop.insert(QStringLiteral("bbox"), QJsonArray{0, 0, 10, 10});
+    d.extraMusb.insert(QStringLiteral("architect"), QStringLiteral("Ödön & Co"));
+    d.extraRobot.insert(QStringLiteral("model"), QStringLiteral("TIAGo"));
+    d.extraParameters.insert(QStringLiteral("future_knob"), 3.25);
+    d.extraFeature.insert(QStringLiteral("lounge"), {{QStringLiteral("bbox"), QJsonArray{1, 2, 3, 4}}});
+    d.extraFeatureProperties.insert(QStringLiteral("lounge"), {{QStringLiteral("carpet"), true}});
+    d.extraFeatureProperties.insert(QStringLiteral("door-p1"), {{QStringLiteral("width_label"), QStringLiteral("90 cm")}});
+    d.extraGeometry.insert(QStringLiteral("corridor"), {{QStringLiteral("crs"), QStringLiteral("map")}});
+    d.extraQuiet.insert(QStringLiteral("lounge#1"), {{QStringLiteral("why"), QStringLiteral("night")}});
+    d.extraClass.insert(QStringLiteral("private"), {{QStringLiteral("icon"), QStringLiteral("bed")}});
+    d.extraResident.insert(QStringLiteral("r1"), {{QStringLiteral("diet"), QJsonObject{{QStringLiteral("salt"), false}}}});
+    d.extraScheduleItem.insert(QStringLiteral("r1#2"), {{QStringLiteral("organiser"), QStringLiteral("Anna")}});
+    d.extraAbsence.insert(QStringLiteral("r1#0"), {{QStringLiteral("contact"), QStringLiteral("+41 00")}});
+    // Keys whose owner is not in the home are kept too.
+    d.extraResident.insert(QStringLiteral("r-gone"), {{QStringLiteral("note"), QStringLiteral("moved out")}});
+    d.mapPath = QStringLiteral("maps/floor.yaml");
+}
+
+// ---- comparing models --------------------------------------------------------------------------
+
+/// The first difference between two documents ("" if none), named so that a failure says where.
+class Diff final
+{
+public:
+    template<typename T>
+    void same(const T &a, const T &b, const std::string &where)
+    {
+        if (m_text.empty() && !(a == b))
+            m_text = where;
+    }
+    void same(double a, double b, const std::string &where)
+    {
+        if (m_text.empty() && !(a == b || (std::isnan(a) && std::isnan(b)))) {
+            std::ostringstream s;
+            s.precision(17);
+            s << where << ": " << a << " != " << b;
+            m_text = s.str();
+        }
+    }
+    QString text() const { return QString::fromStdString(m_text); }
+
+private:
+    std::string m_text;
+};
+
+inline QString difference(const doc::HomeDocument &x, const doc::HomeDocument &y)
+{
+    Diff d;
+    const Home &a = x.home;
+    const Home &b = y.home;
+    d.same(a.name, b.name, "name");
+    d.same(a.ownRoomWeight, b.ownRoomWeight, "own_room_weight");
+    d.same(a.robotStartRegion, b.robotStartRegion, "start_region");
+    const Parameters &p = a.params, &q = b.params;
+    for (auto [u, v, n] : {std::tuple{p.dt, q.dt, "dt"}, {p.analyzerDt, q.analyzerDt, "analyzer_dt"},
+                           {p.learnedSlot, q.learnedSlot, "learned_slot"}, {p.pA, q.pA, "p_a"}, {p.a, q.a, "a"},
+                           {p.b, q.b, "b"}, {p.gamma, q.gamma, "gamma"}, {p.alpha, q.alpha, "alpha"},
+                           {p.searchSecondsPerM2, q.searchSecondsPerM2, "search_seconds_per_m2"},
+                           {p.robotSpeed, q.robotSpeed, "robot.speed"}, {p.sensingRange, q.sensingRange, "sensing_range"}})
+        d.same(u, v, std::string("parameters.") + n);
+    d.same(p.cooldown, q.cooldown, "cooldown");
+    d.same(p.hDrives, q.hDrives, "h_drives");
+    d.same(a.classes.size(), b.classes.size(), "class count");
+    for (size_t i = 0; i < std::min(a.classes.size(), b.classes.size()); ++i) {
+        const RoomClass &c = a.classes[i], &e = b.classes[i];
+        d.same(c.id, e.id, "class id " + c.id);
+        d.same(c.name, e.name, "class name " + c.id);
+        d.same(c.spareTimeWeight, e.spareTimeWeight, "class weight " + c.id);
+        d.same(c.isPrivate, e.isPrivate, "class private " + c.id);
+        d.same(c.color, e.color, "class color " + c.id);
+    }
+    d.same(a.regions.size(), b.regions.size(), "region count");
+    for (size_t i = 0; i < std::min(a.regions.size(), b.regions.size()); ++i) {
+        const Region &r = a.regions[i], &s = b.regions[i];
+        d.same(r.id, s.id, "region id at " + std::to_string(i));
+        d.same(r.name, s.name, "region name " + r.id);
+        d.same(r.classId, s.classId, "region class " + r.id);
+        d.same(r.robotAllowed, s.robotAllowed, "robot_allowed " + r.id);
+        d.same(r.polygon.outer().size(), s.polygon.outer().size(), "polygon size " + r.id);
+        for (size_t k = 0; k < std::min(r.polygon.outer().size(), s.polygon.outer().size()); ++k) {
+            d.same(r.polygon.outer()[k].x(), s.polygon.outer()[k].x(), "polygon x " + r.id);
+            d.same(r.polygon.outer()[k].y(), s.polygon.outer()[k].y(), "polygon y " + r.id);
+        }
+        d.same(r.robotQuiet.size(), s.robotQuiet.size(), "robot_quiet count " + r.id);
+        for (size_t k = 0; k < std::min(r.robotQuiet.size(), s.robotQuiet.size()); ++k) {
+            d.same(r.robotQuiet[k].start, s.robotQuiet[k].start, "robot_quiet start " + r.id);
+            d.same(r.robotQuiet[k].end, s.robotQuiet[k].end, "robot_quiet end " + r.id);
+        }
+    }
+    d.same(a.doorways.size(), b.doorways.size(), "doorway count");
+    for (size_t i = 0; i < std::min(a.doorways.size(), b.doorways.size()); ++i) {
+        const Doorway &w = a.doorways[i], &v = b.doorways[i];
+        d.same(w.id, v.id, "doorway id at " + std::to_string(i));
+        d.same(w.between[0], v.between[0], "between " + w.id);
+        d.same(w.between[1], v.between[1], "between " + w.id);
+        d.same(w.a.x(), v.a.x(), "doorway a.x " + w.id);
+        d.same(w.a.y(), v.a.y(), "doorway a.y " + w.id);
+        d.same(w.b.x(), v.b.x(), "doorway b.x " + w.id);
+        d.same(w.b.y(), v.b.y(), "doorway b.y " + w.id);
+        d.same(w.closed, v.closed, "closed " + w.id);
+    }
+    d.same(a.residents.size(), b.residents.size(), "resident count");
+    for (size_t i = 0; i < std::min(a.residents.size(), b.residents.size()); ++i) {
+        const Resident &r = a.residents[i], &s = b.residents[i];
+        d.same(r.id, s.id, "resident id at " + std::to_string(i));
+        d.same(r.name, s.name, "resident name " + r.id);
+        d.same(r.room, s.room, "resident room " + r.id);
+        d.same(r.speed, s.speed, "resident speed " + r.id);
+        d.same(r.schedule.size(), s.schedule.size(), "schedule size " + r.id);
+        for (size_t k = 0; k < std::min(r.schedule.size(), s.schedule.size()); ++k) {
+            const ScheduleItem &e = r.schedule[k], &f = s.schedule[k];
+            const std::string where = "schedule " + r.id + "#" + std::to_string(k);
+            d.same(e.start, f.start, where + " start");
+            d.same(e.end, f.end, where + " end");
+            d.same(e.region, f.region, where + " region");
+            d.same(e.available, f.available, where + " available");
+            d.same(e.title, f.title, where + " title");
+            d.same(e.days, f.days, where + " days");
+            d.same(e.date, f.date, where + " date");
+        }
+        d.same(r.absent.size(), s.absent.size(), "absences " + r.id);
+        for (size_t k = 0; k < std::min(r.absent.size(), s.absent.size()); ++k) {
+            d.same(r.absent[k].from, s.absent[k].from, "absence from " + r.id);
+            d.same(r.absent[k].to, s.absent[k].to, "absence to " + r.id);
+            d.same(r.absent[k].reason, s.absent[k].reason, "absence reason " + r.id);
+        }
+    }
+    d.same(x.extraTop, y.extraTop, "extraTop");
+    d.same(x.extraMusb, y.extraMusb, "extraMusb");
+    d.same(x.extraRobot, y.extraRobot, "extraRobot");
+    d.same(x.extraParameters, y.extraParameters, "extraParameters");
+    d.same(x.extraFeature, y.extraFeature, "extraFeature");
+    d.same(x.extraFeatureProperties, y.extraFeatureProperties, "extraFeatureProperties");
+    d.same(x.extraGeometry, y.extraGeometry, "extraGeometry");
+    d.same(x.extraQuiet, y.extraQuiet, "extraQuiet");
+    d.same(x.extraClass, y.extraClass, "extraClass");
+    d.same(x.extraResident, y.extraResident, "extraResident");
+    d.same(x.extraScheduleItem, y.extraScheduleItem, "extraScheduleItem");
+    d.same(x.extraAbsence, y.extraAbsence, "extraAbsence");
+    d.same(x.mapPath, y.mapPath, "mapPath");
+    return d.text();
+}
+
+inline Date dateOf(const QDate &d)
+{
+    return Date{d.year(), d.month(), d.day()};
+}
+
+/// The bytes of a file, hashed: "nothing overwritten" means the hash did not change.
+inline QByteArray fileHash(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return QCryptographicHash::hash(file.readAll(), QCryptographicHash::Sha256).toHex();
+}
+
+} // namespace storetest
