@@ -1,0 +1,20 @@
+#include "plandispatch.h"
+
+#include "nav2goal.h"
+
+#include "document/planjson.h"
+
+namespace musb::robot {
+
+PlanDispatch PlanDispatch::build(const Plan &plan, const Floor &floor, const QString &planId,
+                                 Nav2Layout nav2, Real sweepSpacing, double precomputeMs)
+{
+    PlanDispatch d;
+    d.plan = {planId, doc::planToJson(plan, floor, precomputeMs)};
+    d.path = planPath(plan);
+    if (nav2 != Nav2Layout::Off)
+        d.goal = Nav2Goal::goal(Nav2Goal::poses(plan, floor, sweepSpacing), nav2);
+    return d;
+}
+
+} // namespace musb::robot

@@ -1,0 +1,99 @@
+#pragma once
+// `musb robot-sim` (SPEC §11): a simulated robot behind a rosbridge server. It executes the
+// /musb/plan it receives (or drives a navigate_through_poses goal's poses) in the simulated home on
+// a clock that starts at the plan's start time and runs `speedup` times faster than real time, and
+// publishes its pose at 2 Hz of real time, the residents it sees, its progress, and the goal's
+// feedback and result.
+
+#include "livesimulation.h"
+#include "receivedplan.h"
+#include "rosbridgeserver.h"
+
+#include "planner/home.h"
+#include "planner/simulator.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+
+namespace musb {
+class Precomputation;
+class SimWorld;
+}
+
+namespace musb::robot {
+
+/// The simulated robot: a RosbridgeServer, a LiveSimulation and their clock.
+class RobotSimServer final : public QObject
+{
+    Q_OBJECT
+
+public:
+    struct Options final
+    {
+        RosbridgeServer::Options server;
+        double speedup = 1;          ///< simulated seconds per real second
+        std::uint64_t seed = 1;
+        int poseIntervalMs = 500;    ///< /amcl_pose, /musb/status and goal feedback: 2 Hz
+        int tickIntervalMs = 50;     ///< how often the simulation catches up with real time
+        Date date;                   ///< the day simulated until a plan names another
+    };
+
+    /// home must be valid.
+    explicit RobotSimServer(Home home, QObject *parent = nullptr);
+    ~RobotSimServer() override;
+
+    /// Builds the simulation and starts listening; false with *error when it cannot bind.
+    bool start(const Options &options, QString *error = nullptr);
+    void stop();
+
+    RosbridgeServer &server() { return m_server; }
+    const LiveSimulation &simulation() const { return *m_sim; }
+    /// The plan being executed ("" if none).
+    QString planId() const { return m_plan ? m_plan->planId : QString(); }
+    bool clockRunning() const { return m_running; }
+
+signals:
+    void log(const QString &line);
+    void planStarted(const QString &planId);
+    void detectionPublished(const QString &resident, const QString &region, musb::Seconds time);
+
+private:
+    void build(const Date &date);
+    void onReceived(RosbridgeServer::ClientId client, const RosbridgeMessage &message);
+    void onPlan(RosbridgeServer::ClientId client, const PlanMessage &message);
+    void onCancel(const QString &planId);
+    void onGoal(RosbridgeServer::ClientId client, const RosbridgeMessage &message);
+    void onCancelGoal(RosbridgeServer::ClientId client, const QString &goalId);
+    void onTick();
+    void onReport();
+    void publishSightings();
+    void publishStatus(PlanStatus::State state);
+    void endPlan(PlanStatus::State state);
+    void endGoal(int goalStatus, bool success);
+    double stamp() const;
+
+    Home m_home;
+    Options m_options;
+    RosbridgeServer m_server;
+    std::unique_ptr<Precomputation> m_pre;
+    std::unique_ptr<SimWorld> m_world;
+    std::unique_ptr<LiveSimulation> m_sim;
+    Date m_date;
+    bool m_running = false;        ///< the clock runs once a plan or goal has arrived
+    QTimer m_tick;
+    QTimer m_report;
+    QElapsedTimer m_realClock;
+    qint64 m_lastTickMs = 0;
+
+    std::optional<ReceivedPlan> m_plan;
+    QString m_goalId;
+    QString m_endedGoalId;         ///< the last goal that ended, whose cancel is not an error
+    RosbridgeServer::ClientId m_goalClient = 0;
+    Seconds m_goalStart = 0;
+};
+
+} // namespace musb::robot

@@ -1,0 +1,170 @@
+#pragma once
+// One rosbridge v2 frame as typed data (SPEC §11): the ops and topics M-USB speaks, parsed from
+// bytes by a pure function that turns every malformed input into a clear error (it is fuzzed), and
+// built back into compact JSON frames.
+
+#include "planner/types.h"
+
+#include <QByteArray>
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+#include <variant>
+#include <vector>
+
+namespace musb::robot {
+
+/// Frames above 1 MiB are refused; a WebSocket peer closes with 1009 (SPEC §11).
+constexpr qsizetype kMaxFrameBytes = 1024 * 1024;
+
+enum class Op {
+    Advertise,
+    Unadvertise,
+    Publish,
+    Subscribe,
+    Unsubscribe,
+    Status,
+    SendActionGoal,
+    CancelActionGoal,
+    ActionFeedback,
+    ActionResult,
+};
+
+/// The topics and the nav2 action of SPEC §11, with their ROS 2 types.
+namespace topic {
+inline constexpr const char *plan = "/musb/plan";
+inline constexpr const char *planPath = "/musb/plan_path";
+inline constexpr const char *cancel = "/musb/cancel";
+inline constexpr const char *pose = "/amcl_pose";
+inline constexpr const char *detections = "/musb/detections";
+inline constexpr const char *status = "/musb/status";
+inline constexpr const char *navigateAction = "/navigate_through_poses";
+inline constexpr const char *navigateActionType = "nav2_msgs/action/NavigateThroughPoses";
+} // namespace topic
+
+/// The ROS 2 type of a known topic ("std_msgs/msg/String", …), or an empty string.
+QString topicType(const QString &topicName);
+
+/// A planar pose in a frame: what /amcl_pose, /musb/plan_path and nav2 goals carry.
+struct PlanarPose final
+{
+    double x = 0;
+    double y = 0;
+    double yaw = 0; ///< radians, counter-clockwise from +x
+};
+
+/// /amcl_pose (geometry_msgs/msg/PoseWithCovarianceStamped), reduced to the plane.
+struct RobotPose final
+{
+    PlanarPose pose;
+    QString frame;
+    double stamp = 0; ///< header stamp, seconds
+};
+
+/// /musb/detections: a resident seen in a region at a time of day.
+struct DetectionReport final
+{
+    QString resident;
+    QString region;
+    Seconds time = 0;
+};
+
+/// /musb/status: how far the robot got with a plan.
+struct PlanStatus final
+{
+    enum class State { Running, Done, Cancelled, Aborted };
+    QString planId;
+    int step = 0;
+    State state = State::Running;
+};
+
+/// /musb/plan: the plan JSON of SPEC §10 with its plan_id.
+struct PlanMessage final
+{
+    QString planId;
+    QJsonObject plan;
+};
+
+/// /musb/plan_path (nav_msgs/msg/Path).
+struct PathMessage final
+{
+    QString frame;
+    std::vector<PlanarPose> poses;
+};
+
+/// /musb/cancel: the id of the plan to stop.
+struct CancelMessage final
+{
+    QString planId;
+};
+
+/// A publish's message, typed by its topic.
+using TopicPayload = std::variant<std::monostate, PlanMessage, PathMessage, CancelMessage,
+                                  RobotPose, DetectionReport, PlanStatus>;
+
+/// One rosbridge operation; which members are meaningful depends on op.
+struct RosbridgeMessage final
+{
+    Op op = Op::Status;
+    QString id;            ///< optional on most ops (an integer id is kept as its decimal text)
+    QString topic;         ///< advertise, unadvertise, publish, subscribe, unsubscribe
+    QString type;          ///< advertise, subscribe: the topic's type
+    QJsonObject msg;       ///< publish: the message as sent
+    TopicPayload payload;  ///< publish: the same, typed
+    int throttleRate = 0;  ///< subscribe, ms
+    int queueLength = 0;   ///< subscribe
+    QString level;         ///< status: "info", "warning", "error" or "none"
+    QString text;          ///< status: its msg
+    QString action;        ///< action ops
+    QString actionType;    ///< send_action_goal
+    QJsonObject args;      ///< send_action_goal: the goal
+    bool feedback = false; ///< send_action_goal: whether feedback is wanted
+    QJsonObject values;    ///< action_feedback, action_result
+    int goalStatus = 0;    ///< action_result: action_msgs/msg/GoalStatus (4 succeeded, 5 canceled, 6 aborted)
+    bool result = false;   ///< action_result: success
+};
+
+/// What parsing one frame gave: a message, or why not (and the frame's id, to echo in a reply).
+struct ParseResult final
+{
+    std::optional<RosbridgeMessage> message;
+    QString error;
+    QString id;
+    bool tooBig = false;
+    bool ok() const { return message.has_value(); }
+};
+
+/// Parses and validates one text frame. Pure: the same bytes always give the same result.
+ParseResult parseRosbridgeFrame(const QByteArray &bytes);
+
+/// The frame of a message, compact JSON. Publish sends msg (fill it with the encoders below).
+QByteArray toFrame(const RosbridgeMessage &message);
+
+/// The op's name on the wire ("publish", "send_action_goal", …).
+QString opName(Op op);
+
+// Builders of the frames the two sides send.
+RosbridgeMessage makeAdvertise(const QString &topicName);
+RosbridgeMessage makeSubscribe(const QString &topicName, const QString &id = {});
+RosbridgeMessage makeUnsubscribe(const QString &topicName, const QString &id = {});
+RosbridgeMessage makePublish(const QString &topicName, const QJsonObject &msg);
+RosbridgeMessage makeStatus(const QString &level, const QString &text, const QString &id = {});
+RosbridgeMessage makeSendActionGoal(const QString &goalId, const QJsonObject &goal);
+RosbridgeMessage makeCancelActionGoal(const QString &goalId);
+RosbridgeMessage makeActionFeedback(const QString &goalId, const QJsonObject &values);
+RosbridgeMessage makeActionResult(const QString &goalId, int goalStatus, bool success,
+                                  const QJsonObject &values = {});
+
+// Message encoders, the inverse of what the parser reads.
+QJsonObject encodeString(const QString &data);                       ///< std_msgs/msg/String
+QJsonObject encodePlan(const PlanMessage &plan);                     ///< data = plan JSON + plan_id
+QJsonObject encodeCancel(const CancelMessage &cancel);
+QJsonObject encodePose(const RobotPose &pose);                       ///< PoseWithCovarianceStamped
+QJsonObject encodePoseStamped(const PlanarPose &pose, const QString &frame, double stamp = 0);
+QJsonObject encodePath(const PathMessage &path);                     ///< nav_msgs/msg/Path
+QJsonObject encodeDetection(const DetectionReport &detection);
+QJsonObject encodeStatus(const PlanStatus &status);
+QString planStateName(PlanStatus::State state);
+
+} // namespace musb::robot

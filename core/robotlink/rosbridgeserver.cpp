@@ -1,0 +1,292 @@
+#include "rosbridgeserver.h"
+
+#include <QSslServer>
+#include <QSslSocket>
+#include <QTcpServer>
+#include <QTcpSocket>
+#include <QTimer>
+#include <QWebSocket>
+#include <QWebSocketServer>
+
+namespace musb::robot {
+
+namespace {
+
+constexpr qsizetype kMaxUpgradeHeader = 16 * 1024;
+constexpr int kUpgradeTimeoutMs = 10000;
+constexpr qint64 kMaxUnsentBytes = 4 * 1024 * 1024;
+
+bool isRobotTopic(const QString &name)
+{
+    return name == QLatin1String(topic::pose) || name == QLatin1String(topic::detections)
+           || name == QLatin1String(topic::status);
+}
+
+// Compares without an early exit, so that the time taken does not tell how much of a guess matched.
+bool sameSecret(const QByteArray &a, const QByteArray &b)
+{
+    if (a.size() != b.size())
+        return false;
+    unsigned char diff = 0;
+    for (qsizetype i = 0; i < a.size(); ++i)
+        diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+    return diff == 0;
+}
+
+} // namespace
+
+RosbridgeServer::RosbridgeServer(QObject *parent)
+    : QObject(parent)
+    , m_ws(new QWebSocketServer(QStringLiteral("musb robot-sim"), QWebSocketServer::NonSecureMode, this))
+{
+    connect(m_ws, &QWebSocketServer::newConnection, this, &RosbridgeServer::onWebSocket);
+}
+
+RosbridgeServer::~RosbridgeServer()
+{
+    close();
+}
+
+bool RosbridgeServer::listen(const Options &options, QString *error)
+{
+    close();
+    delete m_tcp;
+    m_token = options.token;
+    if (options.tls) {
+        auto *ssl = new QSslServer(this);
+        ssl->setSslConfiguration(*options.tls);
+        connect(ssl, &QSslServer::errorOccurred, this, [this](QSslSocket *, QAbstractSocket::SocketError) {
+            emit log(QStringLiteral("a TLS handshake failed"));
+        });
+        m_tcp = ssl;
+    } else {
+        m_tcp = new QTcpServer(this);
+    }
+    // The token is checked on the HTTP upgrade before QWebSocketServer sees the connection, which
+    // lets us answer 401 (QWebSocketServer itself can only drop a request it does not like).
+    connect(m_tcp, &QTcpServer::pendingConnectionAvailable, this, &RosbridgeServer::onPendingConnection);
+    if (!m_tcp->listen(options.address, options.port)) {
+        if (error)
+            *error = QStringLiteral("cannot listen on %1:%2: %3")
+                         .arg(options.address.toString())
+                         .arg(options.port)
+                         .arg(m_tcp->errorString());
+        return false;
+    }
+    return true;
+}
+
+void RosbridgeServer::close()
+{
+    if (m_tcp)
+        m_tcp->close();
+    const auto clients = m_clients;
+    m_clients.clear();
+    for (const Client &c : clients) {
+        c.socket->disconnect(this);
+        c.socket->abort();
+        c.socket->deleteLater();
+    }
+}
+
+bool RosbridgeServer::isListening() const
+{
+    return m_tcp && m_tcp->isListening();
+}
+
+quint16 RosbridgeServer::port() const
+{
+    return m_tcp ? m_tcp->serverPort() : 0;
+}
+
+QHostAddress RosbridgeServer::address() const
+{
+    return m_tcp ? m_tcp->serverAddress() : QHostAddress();
+}
+
+void RosbridgeServer::onPendingConnection()
+{
+    while (m_tcp->hasPendingConnections()) {
+        QTcpSocket *socket = m_tcp->nextPendingConnection();
+        auto *timeout = new QTimer(socket);
+        timeout->setObjectName(QStringLiteral("musbUpgradeTimeout"));
+        timeout->setSingleShot(true);
+        connect(timeout, &QTimer::timeout, socket, &QTcpSocket::abort);
+        timeout->start(kUpgradeTimeoutMs);
+        connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
+        connect(socket, &QTcpSocket::readyRead, this, [this, socket] { readUpgrade(socket); });
+        if (socket->bytesAvailable() > 0)
+            readUpgrade(socket);
+    }
+}
+
+void RosbridgeServer::readUpgrade(QTcpSocket *socket)
+{
+    // peek, not read: QWebSocketServer reads the same request again.
+    const QByteArray head = socket->peek(kMaxUpgradeHeader + 4);
+    const qsizetype end = head.indexOf("\r\n\r\n");
+    if (end < 0) {
+        if (head.size() > kMaxUpgradeHeader)
+            refuse(socket, "431 Request Header Fields Too Large");
+        return;
+    }
+    socket->disconnect(this);
+    if (!m_token.isEmpty() && !authorised(head.left(end))) {
+        emit log(QStringLiteral("refused a connection from %1: wrong or missing bearer token")
+                     .arg(socket->peerAddress().toString()));
+        refuse(socket, "401 Unauthorized");
+        return;
+    }
+    delete socket->findChild<QTimer *>(QStringLiteral("musbUpgradeTimeout"));
+    m_ws->handleConnection(socket);
+}
+
+bool RosbridgeServer::authorised(const QByteArray &header) const
+{
+    for (const QByteArray &line : header.split('\n')) {
+        const qsizetype colon = line.indexOf(':');
+        if (colon < 0 || line.left(colon).trimmed().toLower() != "authorization")
+            continue;
+        const QByteArray value = line.mid(colon + 1).trimmed();
+        if (value.size() < 7 || value.left(7).toLower() != "bearer ")
+            return false;
+        return sameSecret(value.mid(7).trimmed(), m_token);
+    }
+    return false;
+}
+
+void RosbridgeServer::refuse(QTcpSocket *socket, const QByteArray &status)
+{
+    QByteArray reply = "HTTP/1.1 " + status + "\r\n";
+    if (status.startsWith("401"))
+        reply += "WWW-Authenticate: Bearer realm=\"musb\"\r\n";
+    reply += "Content-Length: 0\r\nConnection: close\r\n\r\n";
+    socket->disconnect(this);
+    socket->write(reply);
+    socket->disconnectFromHost(); // after the reply is written
+}
+
+void RosbridgeServer::onWebSocket()
+{
+    while (QWebSocket *socket = m_ws->nextPendingConnection()) {
+        socket->setParent(this);
+        socket->setMaxAllowedIncomingMessageSize(kMaxFrameBytes);
+        socket->setMaxAllowedIncomingFrameSize(kMaxFrameBytes);
+        const ClientId id = m_nextId++;
+        m_clients.insert(id, Client{socket, {}, 0});
+        connect(socket, &QWebSocket::textMessageReceived, this,
+                [this, id](const QString &text) { onText(id, text); });
+        connect(socket, &QWebSocket::binaryMessageReceived, this, [this, id](const QByteArray &) {
+            replyError(id, QStringLiteral("binary frames (CBOR) are not supported"), {});
+        });
+        connect(socket, &QWebSocket::bytesWritten, this, [this, id](qint64 n) {
+            auto it = m_clients.find(id);
+            if (it != m_clients.end())
+                it->unsent = std::max<qint64>(0, it->unsent - n);
+        });
+        connect(socket, &QWebSocket::disconnected, this, [this, id, socket] {
+            if (!m_clients.remove(id))
+                return;
+            emit log(QStringLiteral("client %1 disconnected (close code %2%3)")
+                         .arg(id)
+                         .arg(int(socket->closeCode()))
+                         .arg(socket->closeReason().isEmpty() ? QString() : u' ' + socket->closeReason()));
+            socket->deleteLater();
+            emit clientDisconnected(id);
+        });
+        emit log(QStringLiteral("client %1 connected from %2").arg(id).arg(socket->peerAddress().toString()));
+        emit clientConnected(id);
+    }
+}
+
+void RosbridgeServer::onText(ClientId client, const QString &text)
+{
+    const ParseResult parsed = parseRosbridgeFrame(text.toUtf8());
+    if (!parsed.ok()) {
+        replyError(client, parsed.error, parsed.id);
+        return;
+    }
+    handle(client, *parsed.message);
+}
+
+void RosbridgeServer::handle(ClientId client, const RosbridgeMessage &m)
+{
+    auto it = m_clients.find(client);
+    if (it == m_clients.end())
+        return;
+    switch (m.op) {
+    case Op::Subscribe:
+        it->subscriptions.insert(m.topic);
+        break;
+    case Op::Unsubscribe:
+        it->subscriptions.remove(m.topic);
+        break;
+    case Op::Advertise:
+        if (isRobotTopic(m.topic))
+            replyError(client, QStringLiteral("advertise: %1 is published by the robot").arg(m.topic), m.id);
+        break;
+    case Op::Unadvertise:
+        break;
+    case Op::Publish:
+        if (isRobotTopic(m.topic)) {
+            replyError(client, QStringLiteral("publish: %1 is published by the robot").arg(m.topic), m.id);
+            break;
+        }
+        publish(m.topic, m.msg); // rosbridge relays to every subscriber
+        emit received(client, m);
+        break;
+    case Op::SendActionGoal:
+    case Op::CancelActionGoal:
+        emit received(client, m);
+        break;
+    case Op::ActionFeedback:
+    case Op::ActionResult:
+        replyError(client, QStringLiteral("%1: the robot's action server sends these").arg(opName(m.op)), m.id);
+        break;
+    case Op::Status:
+        emit log(QStringLiteral("client %1 says (%2): %3").arg(client).arg(m.level, m.text));
+        break;
+    }
+}
+
+void RosbridgeServer::replyError(ClientId client, const QString &why, const QString &id)
+{
+    emit log(QStringLiteral("client %1: dropped a message: %2").arg(client).arg(why));
+    auto it = m_clients.find(client);
+    if (it != m_clients.end())
+        sendFrame(*it, toFrame(makeStatus(QStringLiteral("error"), why, id)), true);
+}
+
+void RosbridgeServer::publish(const QString &topicName, const QJsonObject &msg)
+{
+    const QByteArray frame = toFrame(makePublish(topicName, msg));
+    for (Client &c : m_clients)
+        if (c.subscriptions.contains(topicName))
+            sendFrame(c, frame, true);
+}
+
+void RosbridgeServer::send(ClientId client, const RosbridgeMessage &message)
+{
+    auto it = m_clients.find(client);
+    if (it != m_clients.end())
+        sendFrame(*it, toFrame(message), false);
+}
+
+void RosbridgeServer::broadcastRaw(const QByteArray &frame)
+{
+    for (Client &c : m_clients)
+        sendFrame(c, frame, false);
+}
+
+void RosbridgeServer::sendFrame(Client &client, const QByteArray &frame, bool droppable)
+{
+    // A client that does not read must not make the robot's memory grow: drop what can be dropped.
+    if (droppable && client.unsent > kMaxUnsentBytes) {
+        ++m_dropped;
+        return;
+    }
+    client.unsent += frame.size();
+    client.socket->sendTextMessage(QString::fromUtf8(frame));
+}
+
+} // namespace musb::robot

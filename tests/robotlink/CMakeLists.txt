@@ -1,0 +1,5 @@
+# The robot link's tests: loopback, real sockets, no mocks of the link.
+add_subdirectory(rosbridgemessage)
+add_subdirectory(rosbridgelink)
+add_subdirectory(robotsim)
+add_subdirectory(dispatch)

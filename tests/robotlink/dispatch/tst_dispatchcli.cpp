@@ -1,0 +1,294 @@
+// `musb dispatch` against `musb robot-sim`, two real processes on loopback: a followed search to
+// the end (with the database), the robot killed mid-plan and restarted, a wrong bearer token,
+// wss:// with a CA file, and usage errors.
+
+#include "store/store.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTcpServer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+
+namespace {
+
+const QString kMusb = QStringLiteral(MUSB_BINARY_DIR "/app/musb/musb");
+const QString kHome = QStringLiteral(MUSB_FLOORPLANS "/default-home.json");
+const QString kDate = QStringLiteral("2024-03-12");
+
+quint16 freePort()
+{
+    QTcpServer probe;
+    probe.listen(QHostAddress::LocalHost, 0);
+    return probe.serverPort();
+}
+
+/// A child process whose output is collected as it comes.
+class Child final
+{
+public:
+    explicit Child(const QStringList &arguments)
+    {
+        m_process.setProgram(kMusb);
+        m_process.setArguments(arguments);
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        m_process.setProcessEnvironment(env);
+        m_process.start();
+    }
+    ~Child()
+    {
+        if (m_process.state() != QProcess::NotRunning) {
+            m_process.kill();
+            m_process.waitForFinished(5000);
+        }
+    }
+    QString out()
+    {
+        m_out += QString::fromUtf8(m_process.readAllStandardOutput());
+        return m_out;
+    }
+    QString err()
+    {
+        m_err += QString::fromUtf8(m_process.readAllStandardError());
+        return m_err;
+    }
+    QProcess &process() { return m_process; }
+    bool finished(int ms)
+    {
+        const bool done = m_process.state() == QProcess::NotRunning || m_process.waitForFinished(ms);
+        out();
+        err();
+        return done;
+    }
+
+private:
+    QProcess m_process;
+    QString m_out;
+    QString m_err;
+};
+
+std::unique_ptr<Child> robotSim(quint16 port, const QStringList &extra = {}, double speedup = 120)
+{
+    auto sim = std::make_unique<Child>(QStringList{QStringLiteral("robot-sim"), kHome, QStringLiteral("--listen"),
+                                                   QStringLiteral("127.0.0.1:%1").arg(port), QStringLiteral("--speedup"),
+                                                   QString::number(speedup), QStringLiteral("--seed"), QStringLiteral("7"),
+                                                   QStringLiteral("--date"), kDate}
+                                       + extra);
+    return sim;
+}
+
+QStringList dispatchArgs(const QString &url, const QString &find, int minutes)
+{
+    return {QStringLiteral("dispatch"), kHome,
+            QStringLiteral("--robot"), url,
+            QStringLiteral("--find"), find,
+            QStringLiteral("--at"), QStringLiteral("14:00"),
+            QStringLiteral("--deadline"), QStringLiteral("+%1").arg(minutes),
+            QStringLiteral("--date"), kDate};
+}
+
+} // namespace
+
+class TestDispatchCli : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void followsToTheEnd();
+    void robotKilledAndBack();
+    void wrongToken();
+    void wssWithCaFile();
+    void usageErrors_data();
+    void usageErrors();
+};
+
+void TestDispatchCli::initTestCase()
+{
+    QVERIFY2(QFile::exists(kMusb), qPrintable(kMusb));
+}
+
+void TestDispatchCli::followsToTheEnd()
+{
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("musb.sqlite"));
+    QProcess setup;
+    setup.start(kMusb, {QStringLiteral("db"), QStringLiteral("init"), QStringLiteral("--db"), db});
+    QVERIFY(setup.waitForFinished(30000));
+    QCOMPARE(setup.exitCode(), 0);
+    setup.start(kMusb, {QStringLiteral("db"), QStringLiteral("import"), QStringLiteral("--db"), db, kHome});
+    QVERIFY(setup.waitForFinished(30000));
+    QVERIFY2(setup.exitCode() == 0, setup.readAllStandardError().constData());
+    QString homeName;
+    {
+        musb::store::Store store(db);
+        QCOMPARE(store.homes().size(), size_t(1));
+        homeName = store.homes().front().name;
+    }
+
+    const quint16 port = freePort();
+    auto sim = robotSim(port);
+    QTRY_VERIFY_WITH_TIMEOUT(sim->out().contains(QStringLiteral("listening on ws://127.0.0.1:%1").arg(port)), 20000);
+
+    QStringList args = dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r24,r23,r17"), 45);
+    args.removeAt(1); // HOME → the database's home
+    args << QStringLiteral("--db") << db << QStringLiteral("--home") << homeName << QStringLiteral("--follow")
+         << QStringLiteral("--json");
+    Child dispatch(args);
+    QVERIFY2(dispatch.finished(120000), qPrintable(dispatch.err()));
+    QVERIFY2(dispatch.process().exitCode() == 0, qPrintable(dispatch.err()));
+    qInfo("%s", qPrintable(dispatch.err()));
+
+    QJsonParseError error;
+    const QJsonObject report = QJsonDocument::fromJson(dispatch.out().toUtf8(), &error).object();
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(dispatch.out()));
+    QCOMPARE(report.value(QStringLiteral("reason")).toString(), QStringLiteral("everyone was found"));
+    const QJsonArray found = report.value(QStringLiteral("found")).toArray();
+    QCOMPARE(found.size(), 3);
+    for (const QJsonValue &f : found) {
+        QVERIFY(!f.toObject().value(QStringLiteral("name")).toString().isEmpty());
+        QVERIFY(!f.toObject().value(QStringLiteral("region")).toString().isEmpty());
+        QVERIFY(f.toObject().value(QStringLiteral("time")).toString() >= QStringLiteral("14:00:00"));
+    }
+    QVERIFY(report.value(QStringLiteral("not_found")).toArray().isEmpty());
+    QCOMPARE(report.value(QStringLiteral("plans")).toInt(), 3);
+    const QJsonArray replanMs = report.value(QStringLiteral("replan_ms")).toArray();
+    const QJsonArray plannerMs = report.value(QStringLiteral("replan_planner_ms")).toArray();
+    QCOMPARE(replanMs.size(), 2);
+    QCOMPARE(plannerMs.size(), 2);
+    for (qsizetype i = 0; i < replanMs.size(); ++i)
+        QVERIFY2(replanMs.at(i).toDouble() - plannerMs.at(i).toDouble() <= 15,
+                 qPrintable(QStringLiteral("%1 ms, the planner %2 ms").arg(replanMs.at(i).toDouble()).arg(plannerMs.at(i).toDouble())));
+    // Events went to stderr, the report alone to stdout.
+    QVERIFY(dispatch.err().contains(QStringLiteral("found r24")));
+
+    musb::store::Store store(db);
+    const auto detections = store.detections(homeName, *musb::Date::parse(kDate.toStdString()));
+    QVERIFY(detections.size() >= 3);
+    QCOMPARE(store.plans(homeName).size(), size_t(3));
+}
+
+void TestDispatchCli::robotKilledAndBack()
+{
+    const quint16 port = freePort();
+    auto sim = robotSim(port, {}, 10);
+    QTRY_VERIFY_WITH_TIMEOUT(sim->out().contains(QStringLiteral("listening")), 20000);
+    Child dispatch(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r13,r25"), 60)
+                   << QStringLiteral("--follow"));
+    QTRY_VERIFY_WITH_TIMEOUT(dispatch.out().contains(QStringLiteral("robot: connected")), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("executing plan")), 10000);
+    const QString line = dispatch.out().section(QStringLiteral("dispatched plan "), 1).section(u'\n', 0, 0);
+    const QString planId = line.section(u' ', 0, 0);
+    QVERIFY(!planId.isEmpty());
+
+    sim->process().kill(); // SIGKILL mid-plan
+    sim->finished(5000);
+    QTRY_VERIFY_WITH_TIMEOUT(dispatch.out().contains(QStringLiteral("robot: disconnected")), 10000);
+    QTest::qWait(1500);
+    QCOMPARE(dispatch.process().state(), QProcess::Running);
+
+    sim = robotSim(port, {}, 10);
+    QTRY_VERIFY_WITH_TIMEOUT(dispatch.out().contains(QStringLiteral("re-dispatched plan ") + planId), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("executing plan ") + planId), 10000);
+    QCOMPARE(dispatch.out().count(QStringLiteral("robot: connected")), 2);
+
+    dispatch.process().terminate(); // as Ctrl-C: the report, exit 0
+    QVERIFY(dispatch.finished(10000));
+    QCOMPARE(dispatch.process().exitCode(), 0);
+    QVERIFY2(dispatch.out().contains(QStringLiteral("stopped by the user")), qPrintable(dispatch.out()));
+    QVERIFY(dispatch.out().contains(QStringLiteral("Not found")));
+    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("cancelled")), 10000);
+}
+
+void TestDispatchCli::wrongToken()
+{
+    const quint16 port = freePort();
+    auto sim = robotSim(port, {QStringLiteral("--token"), QStringLiteral("right-one")});
+    QTRY_VERIFY_WITH_TIMEOUT(sim->out().contains(QStringLiteral("bearer token required")), 20000);
+    Child dispatch(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r18"), 10)
+                   << QStringLiteral("--token") << QStringLiteral("wrong-one") << QStringLiteral("--connect-timeout")
+                   << QStringLiteral("3"));
+    QVERIFY(dispatch.finished(30000));
+    QCOMPARE(dispatch.process().exitCode(), 1);
+    QVERIFY2(dispatch.err().contains(QStringLiteral("the robot refused the token (HTTP 401)")), qPrintable(dispatch.err()));
+    QVERIFY(sim->err().contains(QStringLiteral("wrong or missing bearer token")));
+
+    Child right(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r18"), 10)
+                << QStringLiteral("--token") << QStringLiteral("right-one"));
+    QVERIFY(right.finished(30000));
+    QVERIFY2(right.process().exitCode() == 0, qPrintable(right.err()));
+    QVERIFY(right.out().contains(QStringLiteral("sent; not following")));
+}
+
+void TestDispatchCli::wssWithCaFile()
+{
+    const QString openssl = QStandardPaths::findExecutable(QStringLiteral("openssl"));
+    if (openssl.isEmpty())
+        QSKIP("openssl is not installed: no test certificates");
+    QTemporaryDir dir;
+    const auto run = [&](const QStringList &args) {
+        QProcess p;
+        p.setWorkingDirectory(dir.path());
+        p.start(openssl, args);
+        p.waitForFinished(30000);
+        return p.exitCode() == 0;
+    };
+    QFile ext(dir.filePath(QStringLiteral("ext.cnf")));
+    QVERIFY(ext.open(QIODevice::WriteOnly));
+    ext.write("subjectAltName=IP:127.0.0.1\n");
+    ext.close();
+    QVERIFY(run({"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", "ca.key", "-out", "ca.pem", "-days", "2", "-subj", "/CN=test CA"}));
+    QVERIFY(run({"req", "-newkey", "rsa:2048", "-nodes", "-keyout", "robot.key", "-out", "robot.csr", "-subj", "/CN=robot"}));
+    QVERIFY(run({"x509", "-req", "-in", "robot.csr", "-CA", "ca.pem", "-CAkey", "ca.key", "-CAcreateserial", "-out", "robot.pem", "-days", "2", "-extfile", "ext.cnf"}));
+
+    const quint16 port = freePort();
+    auto sim = robotSim(port, {QStringLiteral("--cert"), dir.filePath(QStringLiteral("robot.pem")),
+                               QStringLiteral("--key"), dir.filePath(QStringLiteral("robot.key"))});
+    QTRY_VERIFY_WITH_TIMEOUT(sim->out().contains(QStringLiteral("listening on wss://")), 20000);
+    Child dispatch(dispatchArgs(QStringLiteral("wss://127.0.0.1:%1").arg(port), QStringLiteral("r18"), 10)
+                   << QStringLiteral("--ca") << dir.filePath(QStringLiteral("ca.pem")));
+    QVERIFY(dispatch.finished(30000));
+    QVERIFY2(dispatch.process().exitCode() == 0, qPrintable(dispatch.err()));
+    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("executing plan")), 10000);
+}
+
+void TestDispatchCli::usageErrors_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("http robot") << (dispatchArgs(QStringLiteral("http://127.0.0.1:1"), QStringLiteral("r18"), 10)) << 2 << "--robot must be ws://";
+    QTest::newRow("no robot") << QStringList{QStringLiteral("dispatch"), kHome, QStringLiteral("--find"), QStringLiteral("r18"),
+                                             QStringLiteral("--at"), QStringLiteral("14:00"), QStringLiteral("--deadline"), QStringLiteral("+10")}
+                              << 2 << "--robot";
+    QTest::newRow("nav2 foxy") << (dispatchArgs(QStringLiteral("ws://127.0.0.1:1"), QStringLiteral("r18"), 10) << QStringLiteral("--nav2") << QStringLiteral("foxy"))
+                               << 2 << "--nav2 must be off, humble or kilted";
+    QTest::newRow("unknown resident") << dispatchArgs(QStringLiteral("ws://127.0.0.1:1"), QStringLiteral("r99"), 10) << 1 << "r99";
+    QTest::newRow("listen nonsense") << QStringList{QStringLiteral("robot-sim"), kHome, QStringLiteral("--listen"), QStringLiteral("nowhere")}
+                                     << 2 << "--listen 'nowhere' is not HOST:PORT";
+    QTest::newRow("cert without key") << QStringList{QStringLiteral("robot-sim"), kHome, QStringLiteral("--cert"), QStringLiteral("x.pem")}
+                                      << 2 << "--cert and --key go together";
+    QTest::newRow("speedup zero") << QStringList{QStringLiteral("robot-sim"), kHome, QStringLiteral("--speedup"), QStringLiteral("0")}
+                                  << 2 << "--speedup";
+}
+
+void TestDispatchCli::usageErrors()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(int, exitCode);
+    QFETCH(QString, message);
+    Child c(arguments);
+    QVERIFY(c.finished(30000));
+    QCOMPARE(c.process().exitCode(), exitCode);
+    QVERIFY2(c.err().contains(message), qPrintable(c.err()));
+}
+
+QTEST_GUILESS_MAIN(TestDispatchCli)
+#include "tst_dispatchcli.moc"

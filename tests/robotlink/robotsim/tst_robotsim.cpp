@@ -1,0 +1,416 @@
+// The simulated robot and the plan follower end to end on the default home, over loopback: the
+// queried residents are found with a replan after each detection, the database holds the
+// detections and the plans; the robot killed mid-plan and back; bad plans refused; nav2 goals.
+
+#include "robotlink/databaserecorder.h"
+#include "robotlink/nav2goal.h"
+#include "robotlink/planfollower.h"
+#include "robotlink/robotsimserver.h"
+#include "robotlink/roomsweep.h"
+
+#include "document/homefile.h"
+#include "document/planjson.h"
+#include "planner/floor.h"
+#include "planner/planner.h"
+#include "store/store.h"
+
+#include <QSignalSpy>
+#include <QTcpServer>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QWebSocket>
+
+#include <boost/geometry/algorithms/correct.hpp>
+#include <boost/geometry/algorithms/covered_by.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace musb;
+using namespace musb::robot;
+using State = RosbridgeClient::State;
+
+namespace {
+
+constexpr Seconds kHour = 3600;
+
+Home defaultHome()
+{
+    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
+    if (!r.ok())
+        qFatal("the default home does not load");
+    return r.document->home;
+}
+
+Date testDate()
+{
+    return *Date::parse("2024-03-12"); // a Tuesday
+}
+
+quint16 freePort()
+{
+    QTcpServer probe;
+    probe.listen(QHostAddress::LocalHost, 0);
+    return probe.serverPort();
+}
+
+RobotSimServer::Options simOptions(quint16 port, double speedup)
+{
+    RobotSimServer::Options o;
+    o.server.port = port;
+    o.speedup = speedup;
+    o.seed = 7;
+    o.date = testDate();
+    return o;
+}
+
+RosbridgeClient::Settings clientSettings(quint16 port)
+{
+    RosbridgeClient::Settings s;
+    s.url = QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(port));
+    s.firstRetryMs = 100;
+    s.maxRetryMs = 500;
+    return s;
+}
+
+Query query(std::vector<std::string> find, Seconds at, Seconds minutes)
+{
+    Query q;
+    q.find = std::move(find);
+    q.start = at;
+    q.deadline = at + minutes * 60;
+    q.from = "games";
+    q.date = testDate();
+    return q;
+}
+
+Polygon rectangle(double x0, double y0, double x1, double y1)
+{
+    Polygon p;
+    for (auto [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}})
+        p.outer().emplace_back(x, y);
+    return p;
+}
+
+/// Two rooms: a 6 × 4 m rectangle and an L-shaped one beside it, with a doorway.
+Home twoRooms()
+{
+    Home h;
+    h.name = "two rooms";
+    h.classes = {{"common", "Common", 0.5, false, ""}, {"private", "Private", 0.5, true, ""}};
+    h.robotStartRegion = "a";
+    Region a{"a", "A", "common", rectangle(0, 0, 6, 4), true, {}};
+    Region l{"l", "L", "common", {}, true, {}};
+    for (auto [x, y] : {std::pair{6.0, 0.0}, {12.0, 0.0}, {12.0, 2.0}, {8.0, 2.0}, {8.0, 8.0}, {6.0, 8.0}, {6.0, 0.0}})
+        l.polygon.outer().emplace_back(x, y);
+    boost::geometry::correct(l.polygon);
+    h.regions = {a, l};
+    h.doorways = {{"door", {"a", "l"}, Point(6, 1), Point(6, 2), false}};
+    return h;
+}
+
+} // namespace
+
+class TestRobotSim : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void sweepRectangle();
+    void sweepStaysInside();
+    void nav2Layouts();
+    void findsResidentsAndReplans();
+    void robotKilledMidPlan();
+    void badPlanRefused();
+    void nav2GoalDriven();
+    void unavailableResidentOnlySeen();
+
+private:
+    std::unique_ptr<Precomputation> m_pre;
+};
+
+void TestRobotSim::initTestCase()
+{
+    m_pre = std::make_unique<Precomputation>(defaultHome(), testDate());
+}
+
+void TestRobotSim::sweepRectangle()
+{
+    // 6 × 4 m, lanes 1.8 m apart: ⌊4 / 1.8⌋ = 2 lanes centred in the height, y = 1.1 and 2.9;
+    // each 0.3 m from the walls: x from 0.3 to 5.7. From the origin the nearest corner starts it.
+    const Home home = twoRooms();
+    const Floor floor(home);
+    const RoomSweep sweep(floor, 1.8);
+    const std::vector<Point> points = sweep.sweep(0, Point(0, 0));
+    const std::vector<Point> expected = {{0.3, 1.1}, {5.7, 1.1}, {5.7, 2.9}, {0.3, 2.9}};
+    QCOMPARE(points.size(), expected.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+        QVERIFY2(std::abs(points[i].x() - expected[i].x()) < 1e-9, qPrintable(QString::number(points[i].x())));
+        QVERIFY2(std::abs(points[i].y() - expected[i].y()) < 1e-9, qPrintable(QString::number(points[i].y())));
+    }
+    // From the top right corner it runs the other way round.
+    const std::vector<Point> other = sweep.sweep(0, Point(6, 4));
+    QVERIFY(std::abs(other.front().x() - 5.7) < 1e-9 && std::abs(other.front().y() - 2.9) < 1e-9);
+}
+
+void TestRobotSim::sweepStaysInside()
+{
+    // The L-shaped room: every waypoint and every leg between them lies inside its polygon.
+    const Home home = twoRooms();
+    const Floor floor(home);
+    const RoomSweep sweep(floor, 1.8);
+    const std::vector<Point> points = sweep.sweep(1, floor.rep(1));
+    QVERIFY(points.size() >= 4);
+    for (size_t i = 0; i < points.size(); ++i) {
+        QVERIFY(boost::geometry::covered_by(points[i], floor.polygon(1)));
+        if (i > 0)
+            QVERIFY2(floor.pathInside(1, points[i - 1], points[i]).size() == 2,
+                     "consecutive sweep points must see each other inside the room");
+    }
+    // Lanes cover the whole height of the L: 8 m / 1.8 → 4 lanes.
+    QCOMPARE(sweep.lanes(1).size(), size_t(4));
+    // And over the whole default home, every region's sweep stays inside it.
+    const Floor &f = m_pre->floor();
+    const RoomSweep big(f, 1.8);
+    for (RegionIndex r = 0; r < f.regionCount(); ++r)
+        for (const Point &p : big.sweep(r, f.rep(r)))
+            QVERIFY2(boost::geometry::covered_by(p, f.polygon(r)), f.regionId(r).c_str());
+}
+
+void TestRobotSim::nav2Layouts()
+{
+    Planner planner(*m_pre);
+    const Plan plan = planner.plan(query({"r18", "r16"}, 14 * kHour, 20));
+    const std::vector<PlanarPose> poses = Nav2Goal::poses(plan, m_pre->floor(), 1.8);
+    QVERIFY(!poses.empty());
+    for (const PlanarPose &p : poses)
+        QVERIFY(m_pre->floor().regionAt(Point(p.x, p.y)) >= 0);
+    const QJsonObject humble = Nav2Goal::goal(poses, Nav2Layout::Humble);
+    const QJsonObject kilted = Nav2Goal::goal(poses, Nav2Layout::Kilted);
+    QVERIFY(humble.value(QStringLiteral("poses")).isArray());
+    QVERIFY(kilted.value(QStringLiteral("poses")).toObject().value(QStringLiteral("goals")).isArray());
+    QCOMPARE(kilted.value(QStringLiteral("poses")).toObject().value(QStringLiteral("header")).toObject()
+                 .value(QStringLiteral("frame_id")).toString(), QStringLiteral("map"));
+    QVERIFY(Nav2Goal::goal(poses, Nav2Layout::Off).isEmpty());
+    for (const QJsonObject &goal : {humble, kilted}) {
+        QString error;
+        const auto back = Nav2Goal::read(goal, &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->size(), poses.size());
+        QVERIFY(std::abs(back->back().x - poses.back().x) < 1e-9);
+    }
+    // Each searched region is swept: the lanes of its sweep are among the poses.
+    const RoomSweep sweep(m_pre->floor(), 1.8);
+    for (const PlannedAction &a : plan.actions) {
+        if (a.kind != ActionKind::Search || a.phase != 0)
+            continue;
+        int inside = 0;
+        for (const PlanarPose &p : poses)
+            inside += boost::geometry::covered_by(Point(p.x, p.y), m_pre->floor().polygon(a.region)) ? 1 : 0;
+        QVERIFY2(inside >= int(sweep.sweep(a.region, m_pre->floor().rep(a.region)).size()),
+                 m_pre->floor().regionId(a.region).c_str());
+    }
+}
+
+void TestRobotSim::findsResidentsAndReplans()
+{
+    QTemporaryDir dir;
+    store::OpenOptions open;
+    open.create = true;
+    store::Store db(dir.filePath(QStringLiteral("musb.sqlite")), open);
+    doc::HomeDocument document = doc::documentFor(defaultHome());
+    db.importHome(document);
+    const QString homeName = QString::fromStdString(document.home.name);
+    DatabaseRecorder recorder(db, homeName, QStringLiteral("ws://test"));
+
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 120)));
+    RosbridgeClient client;
+    client.setSettings(clientSettings(port));
+    PlanFollower follower(*m_pre, client, &recorder);
+    QSignalSpy finished(&follower, &PlanFollower::finished);
+    QSignalSpy found(&follower, &PlanFollower::residentFound);
+    QSignalSpy dispatched(&follower, &PlanFollower::dispatched);
+    QSignalSpy started(&sim, &RobotSimServer::planStarted);
+
+    // r24 and r17 in the garden, r23 in the dining hall, all available at 14:00.
+    follower.start(query({"r24", "r23", "r17"}, 14 * kHour, 45));
+    client.open();
+    QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 60000);
+    const PlanFollower::Report report = finished.at(0).at(0).value<PlanFollower::Report>();
+    qInfo("%s at %s; found %d, plans %d", qPrintable(report.reason), formatTimeOfDay(report.end).c_str(),
+          int(report.found.size()), report.plans);
+    for (const PlanFollower::Found &f : report.found)
+        qInfo("  found %s in %s at %s", f.resident.c_str(), f.region.c_str(), formatTimeOfDay(f.time).c_str());
+    const std::vector<double> &ms = follower.replanMilliseconds();
+    const std::vector<double> &planner = follower.replanPlannerMilliseconds();
+    for (size_t i = 0; i < ms.size(); ++i)
+        qInfo("  replan: detection to new plan sent %.2f ms, of which the planner %.2f ms", ms[i], planner[i]);
+
+    QCOMPARE(report.reason, QStringLiteral("everyone was found"));
+    QCOMPARE(report.found.size(), size_t(3));
+    QVERIFY(report.notFound.empty());
+    // One plan at the start and one after each find but the last.
+    QCOMPARE(report.plans, 3);
+    QCOMPARE(dispatched.count(), 3);
+    QCOMPARE(ms.size(), size_t(2));
+    QTRY_COMPARE_WITH_TIMEOUT(started.count(), 3, 5000); // the robot executed every plan
+    for (const PlanFollower::Found &f : report.found) {
+        QVERIFY(f.time >= 14 * kHour && f.time < 14.75 * kHour);
+        QVERIFY(m_pre->floor().indexOf(f.region) >= 0);
+    }
+    // The link's own share (the plan's JSON, path, frames, cancel) is small beside the planner's;
+    // the total is SPEC's 50 ms on an idle machine (reported above, measured under load).
+    for (size_t i = 0; i < ms.size(); ++i)
+        QVERIFY2(ms[i] - planner[i] <= 15, qPrintable(QStringLiteral("replan took %1 ms, the planner %2 ms").arg(ms[i]).arg(planner[i])));
+
+    // The database holds the detections and the plans.
+    const std::vector<Detection> kept = db.detections(homeName, testDate());
+    QCOMPARE(kept.size(), follower.detections().size());
+    for (const PlanFollower::Found &f : report.found)
+        QVERIFY(std::any_of(kept.begin(), kept.end(), [&](const Detection &d) {
+            return d.resident == f.resident && d.region == f.region && std::abs(d.time - f.time) < 1;
+        }));
+    const std::vector<store::PlanRecord> plans = db.plans(homeName);
+    QCOMPARE(int(plans.size()), 3);
+    // Each later plan searches for fewer residents.
+    std::vector<size_t> sizes;
+    for (const store::PlanRecord &p : plans)
+        sizes.push_back(p.residents.size());
+    std::sort(sizes.begin(), sizes.end());
+    QCOMPARE(sizes, (std::vector<size_t>{1, 2, 3}));
+    client.close();
+}
+
+void TestRobotSim::robotKilledMidPlan()
+{
+    const quint16 port = freePort();
+    auto sim = std::make_unique<RobotSimServer>(defaultHome());
+    QVERIFY(sim->start(simOptions(port, 20)));
+    RosbridgeClient client;
+    client.setSettings(clientSettings(port));
+    PlanFollower follower(*m_pre, client);
+    QSignalSpy states(&client, &RosbridgeClient::stateChanged);
+    // Nobody to be found quickly: r13 has no appointments today (spare time anywhere).
+    follower.start(query({"r13", "r25"}, 14 * kHour, 60));
+    client.open();
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(sim->planId(), follower.planId(), 5000);
+    const QString planId = follower.planId();
+    QTest::qWait(500);
+
+    sim.reset(); // the robot side goes away mid-plan
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Disconnected, 5000);
+    QVERIFY(!client.lastError().isEmpty());
+    QVERIFY(follower.isActive());
+    QTest::qWait(1000); // a few failed attempts
+
+    sim = std::make_unique<RobotSimServer>(defaultHome());
+    QSignalSpy started(sim.get(), &RobotSimServer::planStarted);
+    QVERIFY(sim->start(simOptions(port, 20)));
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 5000);
+    QCOMPARE(started.at(0).at(0).toString(), planId); // the same plan, re-dispatched
+    QCOMPARE(follower.planId(), planId);
+    QVERIFY(follower.isActive());
+    follower.stop();
+    client.close();
+}
+
+void TestRobotSim::badPlanRefused()
+{
+    // A plan naming a region the robot's home does not have: a status error, the link stays up.
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 1)));
+    QWebSocket raw;
+    QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
+    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(port)));
+    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 5000);
+    Planner planner(*m_pre);
+    QJsonObject json = doc::planToJson(planner.plan(query({"r18"}, 14 * kHour, 10)), m_pre->floor(), 0);
+    QJsonObject q = json.value(QStringLiteral("query")).toObject();
+    q.insert(QStringLiteral("from"), QStringLiteral("attic"));
+    json.insert(QStringLiteral("query"), q);
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makePublish(QLatin1String(topic::plan), encodePlan({QStringLiteral("bad"), json})))));
+    QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 1, 5000);
+    const ParseResult r = parseRosbridgeFrame(replies.at(0).at(0).toString().toUtf8());
+    QVERIFY(r.ok());
+    QCOMPARE(r.message->op, Op::Status);
+    QCOMPARE(r.message->level, QStringLiteral("error"));
+    QVERIFY2(r.message->text.contains(QStringLiteral("unknown region attic")), qPrintable(r.message->text));
+    QVERIFY(sim.planId().isEmpty());
+    QCOMPARE(raw.state(), QAbstractSocket::ConnectedState);
+}
+
+void TestRobotSim::nav2GoalDriven()
+{
+    // With nav2 on, the robot drives the goal's poses: feedback with fewer poses left, then success.
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 100)));
+    RosbridgeClient client;
+    client.setSettings(clientSettings(port));
+    PlanFollower follower(*m_pre, client);
+    follower.setOptions({Nav2Layout::Kilted, true, 0});
+    QSignalSpy feedback(&client, &RosbridgeClient::feedbackReceived);
+    QSignalSpy results(&client, &RosbridgeClient::resultReceived);
+    QSignalSpy poses(&client, &RosbridgeClient::poseChanged);
+    // r03 is at a visit, not available, 14:25–15:25: never found, so the robot drives on.
+    follower.start(query({"r03"}, 14.5 * kHour, 20));
+    client.open();
+    QTRY_VERIFY_WITH_TIMEOUT(feedback.count() >= 3, 10000);
+    const int first = feedback.first().at(1).toJsonObject().value(QStringLiteral("number_of_poses_remaining")).toInt();
+    const int later = feedback.last().at(1).toJsonObject().value(QStringLiteral("number_of_poses_remaining")).toInt();
+    QVERIFY2(later < first, qPrintable(QStringLiteral("%1 then %2").arg(first).arg(later)));
+    QCOMPARE(feedback.first().at(0).toString(), QStringLiteral("musb-goal-") + follower.planId());
+    // The robot stays on the floor while driving the sweeps.
+    for (const QList<QVariant> &p : poses) {
+        const RobotPose pose = p.at(0).value<RobotPose>();
+        QVERIFY(m_pre->floor().regionAt(Point(pose.pose.x, pose.pose.y)) >= 0);
+    }
+    follower.stop();
+    QTRY_COMPARE_WITH_TIMEOUT(results.count(), 1, 5000); // cancelled with the plan
+    QCOMPARE(results.at(0).at(1).toInt(), 5);
+    client.close();
+}
+
+void TestRobotSim::unavailableResidentOnlySeen()
+{
+    // A detection of a queried resident during an appointment with available: false is kept but
+    // does not count as found (SPEC §7); found only when available.
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 1)));
+    RosbridgeClient client;
+    client.setSettings(clientSettings(port));
+    PlanFollower follower(*m_pre, client);
+    QSignalSpy found(&follower, &PlanFollower::residentFound);
+    QSignalSpy detected(&follower, &PlanFollower::detected);
+    follower.start(query({"r03", "r18"}, 14.5 * kHour, 30)); // r03: a visit, not available, 14:25–15:25
+    client.open();
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(sim.server().clientCount(), 1, 5000);
+    sim.server().publish(QLatin1String(topic::detections),
+                         encodeDetection({QStringLiteral("r03"), QStringLiteral("visit"), 14.6 * kHour}));
+    const auto seen = [&](const char *resident) {
+        return std::any_of(detected.begin(), detected.end(), [&](const QList<QVariant> &d) {
+            return d.at(0).value<Detection>().resident == resident;
+        });
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(seen("r03"), 5000);
+    QCOMPARE(found.count(), 0);
+    QCOMPARE(follower.report().notFound.size(), size_t(2));
+    sim.server().publish(QLatin1String(topic::detections),
+                         encodeDetection({QStringLiteral("r18"), QStringLiteral("tv"), 14.7 * kHour}));
+    QTRY_COMPARE_WITH_TIMEOUT(found.count(), 1, 5000);
+    QCOMPARE(follower.report().notFound, (std::vector<std::string>{"r03"}));
+    QCOMPARE(follower.replanMilliseconds().size(), size_t(1));
+    follower.stop();
+    client.close();
+}
+
+QTEST_GUILESS_MAIN(TestRobotSim)
+#include "tst_robotsim.moc"

@@ -1,0 +1,1 @@
+musb_add_test(tst_rosbridgemessage SOURCES tst_rosbridgemessage.cpp LIBS musb_robotlink)
