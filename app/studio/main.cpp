@@ -1,0 +1,34 @@
+// musb-studio: the care staff's editor of the floor, the residents and their schedules.
+
+#include "ui/mainwindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("M-USB"));
+    QApplication::setApplicationName(QStringLiteral("musb-studio"));
+    QApplication::setApplicationDisplayName(QStringLiteral("M-USB Studio"));
+    QApplication::setApplicationVersion(QStringLiteral(PROJECT_VERSION));
+    QApplication::setDesktopFileName(QStringLiteral("musb-studio"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "Edit a care home's floor, residents and schedules."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("home"), QApplication::translate("main", "A home file to open (default: the database)."));
+    parser.process(app);
+
+    musb::ui::MainWindow window;
+    window.show();
+    const QStringList files = parser.positionalArguments();
+    if (!window.offerRecovery()) {
+        if (files.isEmpty())
+            window.openDefault();
+        else if (!window.openFile(files.front()))
+            window.openDefault();
+    }
+    return app.exec();
+}

@@ -1,0 +1,43 @@
+#include "changeresident.h"
+
+#include "editordocument.h"
+
+namespace musb::doc {
+
+ChangeResident::ChangeResident(EditorDocument *doc, const QString &text, int index,
+                               musb::Resident after, int mergeKey, QUndoCommand *parent)
+    : QUndoCommand(text, parent)
+    , m_doc(doc)
+    , m_index(index)
+    , m_before(doc->home().residents.at(static_cast<size_t>(index)))
+    , m_after(std::move(after))
+    , m_mergeKey(mergeKey)
+{
+    // The schedule is the appointment commands' business: keep whatever it is now.
+    m_after.schedule = m_before.schedule;
+}
+
+void ChangeResident::redo()
+{
+    musb::Resident r = m_after;
+    r.schedule = m_doc->home().residents.at(static_cast<size_t>(m_index)).schedule;
+    m_doc->setResident(m_index, std::move(r));
+}
+
+void ChangeResident::undo()
+{
+    musb::Resident r = m_before;
+    r.schedule = m_doc->home().residents.at(static_cast<size_t>(m_index)).schedule;
+    m_doc->setResident(m_index, std::move(r));
+}
+
+bool ChangeResident::mergeWith(const QUndoCommand *other)
+{
+    const auto *o = static_cast<const ChangeResident *>(other);
+    if (m_mergeKey < 0 || o->m_mergeKey != m_mergeKey || o->m_index != m_index)
+        return false;
+    m_after = o->m_after;
+    return true;
+}
+
+} // namespace musb::doc

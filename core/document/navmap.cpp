@@ -1,0 +1,132 @@
+#include "navmap.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QHash>
+#include <QImageReader>
+#include <QRegularExpression>
+
+#include <cmath>
+
+namespace musb::doc {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("musb::doc::NavMap", text);
+}
+
+QString unquote(QString value)
+{
+    value = value.trimmed();
+    if (value.size() >= 2 && (value.front() == QLatin1Char('"') || value.front() == QLatin1Char('\''))
+        && value.back() == value.front())
+        return value.mid(1, value.size() - 2);
+    return value;
+}
+
+/// "key: value" lines; comments and blank lines skipped. nav2's map.yaml needs no more of YAML.
+QHash<QString, QString> readFlatYaml(const QByteArray &bytes)
+{
+    QHash<QString, QString> values;
+    for (const QByteArray &raw : bytes.split('\n')) {
+        QString line = QString::fromUtf8(raw);
+        const int hash = line.indexOf(QLatin1Char('#'));
+        if (hash >= 0 && line.left(hash).count(QLatin1Char('"')) % 2 == 0)
+            line = line.left(hash);
+        const int colon = line.indexOf(QLatin1Char(':'));
+        if (colon <= 0)
+            continue;
+        values.insert(line.left(colon).trimmed(), unquote(line.mid(colon + 1)));
+    }
+    return values;
+}
+
+std::optional<double> number(const QString &text)
+{
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    return ok && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+/// The pixel as nav2 reads it: occupancy probability p, then trinary/scale/raw to a grey level.
+uchar drawnGrey(int value, const NavMap &m)
+{
+    if (m.mode == QLatin1String("raw"))
+        return static_cast<uchar>(value);
+    const double p = m.negate ? value / 255.0 : (255 - value) / 255.0;
+    if (p > m.occupiedThresh)
+        return 0;
+    if (p < m.freeThresh)
+        return 254;
+    if (m.mode == QLatin1String("scale"))
+        return static_cast<uchar>(std::lround(254 * (1 - (p - m.freeThresh) / (m.occupiedThresh - m.freeThresh))));
+    return 205;
+}
+
+} // namespace
+
+QTransform NavMap::pixelToWorld() const
+{
+    const double c = std::cos(yaw) * resolution;
+    const double s = std::sin(yaw) * resolution;
+    const double h = image.height();
+    return QTransform(c, s, s, -c, origin.x() - h * s, origin.y() + h * c);
+}
+
+QRectF NavMap::worldBounds() const
+{
+    return pixelToWorld().mapRect(QRectF(0, 0, image.width(), image.height()));
+}
+
+NavMapResult loadNavMap(const QString &yamlPath)
+{
+    QFile file(yamlPath);
+    if (!file.open(QIODevice::ReadOnly))
+        return {std::nullopt, tr("%1: cannot be read: %2").arg(yamlPath, file.errorString())};
+    const QHash<QString, QString> yaml = readFlatYaml(file.read(1 << 20));
+    NavMap map;
+    const QString image = yaml.value(QStringLiteral("image"));
+    if (image.isEmpty())
+        return {std::nullopt, tr("%1: no \"image\"").arg(yamlPath)};
+    map.imagePath = QFileInfo(image).isAbsolute()
+                        ? image
+                        : QFileInfo(yamlPath).absoluteDir().absoluteFilePath(image);
+    const auto res = number(yaml.value(QStringLiteral("resolution")));
+    if (!res || *res <= 0)
+        return {std::nullopt, tr("%1: \"resolution\" must be a positive number").arg(yamlPath)};
+    map.resolution = *res;
+    static const QRegularExpression sep(QStringLiteral("[\\[\\],\\s]+"));
+    const QStringList origin = yaml.value(QStringLiteral("origin")).split(sep, Qt::SkipEmptyParts);
+    const auto ox = origin.size() == 3 ? number(origin[0]) : std::nullopt;
+    const auto oy = origin.size() == 3 ? number(origin[1]) : std::nullopt;
+    const auto oyaw = origin.size() == 3 ? number(origin[2]) : std::nullopt;
+    if (!ox || !oy || !oyaw)
+        return {std::nullopt, tr("%1: \"origin\" must be [x, y, yaw]").arg(yamlPath)};
+    map.origin = QPointF(*ox, *oy);
+    map.yaw = *oyaw;
+    map.negate = number(yaml.value(QStringLiteral("negate"), QStringLiteral("0"))).value_or(0) != 0;
+    map.occupiedThresh = number(yaml.value(QStringLiteral("occupied_thresh"))).value_or(0.65);
+    map.freeThresh = number(yaml.value(QStringLiteral("free_thresh"))).value_or(0.196);
+    map.mode = yaml.value(QStringLiteral("mode"), QStringLiteral("trinary"));
+
+    QImageReader reader(map.imagePath);
+    QImage raw = reader.read();
+    if (raw.isNull())
+        return {std::nullopt, tr("%1: the image %2 cannot be read: %3")
+                                  .arg(yamlPath, map.imagePath, reader.errorString())};
+    raw = raw.convertToFormat(QImage::Format_Grayscale8);
+    map.image = QImage(raw.size(), QImage::Format_Grayscale8);
+    for (int y = 0; y < raw.height(); ++y) {
+        const uchar *in = raw.constScanLine(y);
+        uchar *out = map.image.scanLine(y);
+        for (int x = 0; x < raw.width(); ++x)
+            out[x] = drawnGrey(in[x], map);
+    }
+    return {std::move(map), {}};
+}
+
+} // namespace musb::doc

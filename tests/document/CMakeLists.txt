@@ -1,0 +1,5 @@
+# One folder per document-layer unit; append one add_subdirectory line per unit.
+add_subdirectory(planrenderer)
+add_subdirectory(editordocument)
+add_subdirectory(navmap)
+add_subdirectory(homefile)

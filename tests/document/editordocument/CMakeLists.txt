@@ -1,0 +1,1 @@
+musb_add_test(tst_editordocument SOURCES tst_editordocument.cpp LIBS musb_document)

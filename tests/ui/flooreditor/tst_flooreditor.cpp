@@ -1,0 +1,384 @@
+// The floor editor driven like a user: synthetic mouse and key events at map coordinates on the
+// real canvas, then the model and the undo stack are checked (QGIS's vertex-tool tests).
+
+#include "../studiotesthomes.h"
+
+#include "canvas/floorscene.h"
+#include "canvas/floorview.h"
+#include "canvas/regionitem.h"
+#include "panels/problemspanel.h"
+#include "panels/propertiespanel.h"
+#include "panels/roomclassespanel.h"
+#include "document/setmapunderlay.h"
+#include "canvas/snapper.h"
+#include "document/editordocument.h"
+#include "mainwindow.h"
+#include "planner/floor.h"
+#include "tools/doorwaytool.h"
+#include "tools/measuretool.h"
+#include "tools/polygontool.h"
+#include "tools/rectangletool.h"
+#include "tools/selecttool.h"
+#include "tools/vertextool.h"
+
+#include <boost/geometry/algorithms/area.hpp>
+
+#include <QImage>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <memory>
+
+using namespace musb;
+using namespace musb::ui;
+
+namespace {
+constexpr double kTol = 1e-9;
+
+bool hasVertex(const Region &r, QPointF p, double tol = 1e-6)
+{
+    return std::any_of(r.polygon.outer().begin(), r.polygon.outer().end(),
+                       [&](const Point &q) { return std::abs(q.x() - p.x()) < tol && std::abs(q.y() - p.y()) < tol; });
+}
+} // namespace
+
+class TestFloorEditor : public QObject
+{
+    Q_OBJECT
+
+    std::unique_ptr<MainWindow> m_window;
+    doc::EditorDocument *doc() const { return m_window->document(); }
+    FloorView *view() const { return m_window->view(); }
+    QWidget *viewport() const { return view()->viewport(); }
+    const Home &home() const { return doc()->home(); }
+    int undoIndex() const { return m_window->document()->undoStack()->index(); }
+    QPoint at(QPointF map) const { return view()->mapFromScene(map); }
+
+    void click(QPointF map, Qt::KeyboardModifiers mods = {}) { QTest::mouseClick(viewport(), Qt::LeftButton, mods, at(map)); }
+    void drag(QPointF from, QPointF to, Qt::KeyboardModifiers mods = {}, bool release = true)
+    {
+        QTest::mousePress(viewport(), Qt::LeftButton, mods, at(from));
+        for (int i = 1; i <= 5; ++i)
+            QTest::mouseMove(viewport(), at(from + (to - from) * (i / 5.0)));
+        if (release)
+            QTest::mouseRelease(viewport(), Qt::LeftButton, mods, at(to));
+    }
+    void key(Qt::Key k, Qt::KeyboardModifiers mods = {}) { QTest::keyClick(viewport(), k, mods); }
+    template <class T> void use() { m_window->setCurrentTool(m_window->tool<T>()); }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void init()
+    {
+        m_window = std::make_unique<MainWindow>();
+        m_window->setInteractive(false);
+        m_window->resize(1280, 860);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        doc()->reset(test::twoRooms());
+        m_window->snapper()->setGridSize(0.5);
+        view()->setPixelsPerMetre(40);
+        view()->centerOn(QPointF(6, 3));
+        viewport()->setFocus();
+    }
+
+    void cleanup() { m_window.reset(); }
+
+    void drawPolygonRoom()
+    {
+        use<PolygonTool>();
+        for (QPointF p : {QPointF(10, 0), QPointF(14, 0), QPointF(14, 3), QPointF(10, 3)})
+            click(p);
+        QCOMPARE(home().regions.size(), size_t(2)); // not closed yet
+        click(QPointF(10.05, 0.05));                 // on the first corner: closes
+        QCOMPARE(home().regions.size(), size_t(3));
+        QCOMPARE(undoIndex(), 1);
+        const Region &r = home().regions.back();
+        QCOMPARE(r.polygon.outer().size(), size_t(5)); // 4 corners, closed
+        for (QPointF p : {QPointF(10, 0), QPointF(14, 0), QPointF(14, 3), QPointF(10, 3)})
+            QVERIFY(hasVertex(r, p));
+        QCOMPARE(boost::geometry::area(r.polygon), 12.0); // 4 m × 3 m, counter-clockwise
+        QCOMPARE(QString::fromStdString(r.classId), m_window->toolSettings().newRoomClass);
+
+        doc()->undoStack()->undo();
+        QCOMPARE(home().regions.size(), size_t(2));
+        QCOMPARE(undoIndex(), 0);
+        doc()->undoStack()->redo();
+        QCOMPARE(home().regions.size(), size_t(3));
+    }
+
+    void polygonEnterBackspaceEsc()
+    {
+        use<PolygonTool>();
+        for (QPointF p : {QPointF(10, 0), QPointF(13, 0), QPointF(13, 4), QPointF(12, 6)})
+            click(p);
+        key(Qt::Key_Backspace); // drops (12, 6)
+        key(Qt::Key_Return);
+        QCOMPARE(home().regions.size(), size_t(3));
+        QCOMPARE(boost::geometry::area(home().regions.back().polygon), 6.0); // the triangle 3 × 4 / 2
+
+        click(QPointF(20, 0));
+        click(QPointF(22, 0));
+        key(Qt::Key_Escape);
+        QVERIFY(m_window->tool<PolygonTool>()->points().isEmpty());
+        key(Qt::Key_Return); // nothing left to close
+        QCOMPARE(home().regions.size(), size_t(3));
+        QCOMPARE(undoIndex(), 1);
+    }
+
+    void drawRectangle()
+    {
+        use<RectangleTool>();
+        drag(QPointF(10, 5), QPointF(13, 7));
+        QCOMPARE(home().regions.size(), size_t(3));
+        QCOMPARE(boost::geometry::area(home().regions.back().polygon), 6.0);
+        QVERIFY(hasVertex(home().regions.back(), QPointF(13, 7)));
+        // Click–click works as well.
+        click(QPointF(20, 0));
+        click(QPointF(21, 2));
+        QCOMPARE(home().regions.size(), size_t(4));
+        QCOMPARE(boost::geometry::area(home().regions.back().polygon), 2.0);
+        QCOMPARE(undoIndex(), 2);
+    }
+
+    void moveSharedVertexMovesBothRooms()
+    {
+        use<VertexTool>();
+        drag(QPointF(4, 4), QPointF(4.5, 5));
+        const Region &a = home().regions[0], &b = home().regions[1];
+        QVERIFY(hasVertex(a, QPointF(4.5, 5)));
+        QVERIFY(hasVertex(b, QPointF(4.5, 5)));
+        QVERIFY(!hasVertex(a, QPointF(4, 4)));
+        QVERIFY(!hasVertex(b, QPointF(4, 4)));
+        QCOMPARE(undoIndex(), 1); // five mouse moves, one undo step
+        QCOMPARE(doc()->undoStack()->count(), 1);
+        doc()->undoStack()->undo();
+        QVERIFY(hasVertex(home().regions[0], QPointF(4, 4)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4, 4)));
+        QCOMPARE(undoIndex(), 0);
+    }
+
+    void detachModifierMovesOneRoom()
+    {
+        use<VertexTool>();
+        // Pressed just inside "a": a's corner is the one pulled out of the shared corner.
+        drag(QPointF(3.97, 3.97), QPointF(3.47, 4.97), Qt::ControlModifier | Qt::ShiftModifier);
+        QVERIFY(hasVertex(home().regions[0], QPointF(3.5, 5)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4, 4)));
+        QCOMPARE(undoIndex(), 1);
+    }
+
+    void escAbortsVertexDrag()
+    {
+        use<VertexTool>();
+        drag(QPointF(4, 4), QPointF(5, 6), {}, false);
+        QVERIFY(hasVertex(home().regions[0], QPointF(5, 6)));
+        key(Qt::Key_Escape);
+        QTest::mouseRelease(viewport(), Qt::LeftButton, {}, at(QPointF(5, 6)));
+        QVERIFY(hasVertex(home().regions[0], QPointF(4, 4)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4, 4)));
+        QCOMPARE(doc()->undoStack()->count(), 0); // the aborted drag left no step behind
+    }
+
+    void insertAndDeleteVertexOnSharedWall()
+    {
+        use<VertexTool>();
+        QTest::mouseDClick(viewport(), Qt::LeftButton, {}, at(QPointF(4, 1)));
+        QCOMPARE(home().regions[0].polygon.outer().size(), size_t(6));
+        QCOMPARE(home().regions[1].polygon.outer().size(), size_t(6));
+        QVERIFY(hasVertex(home().regions[0], QPointF(4, 1), 0.03));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4, 1), 0.03));
+        QCOMPARE(undoIndex(), 1);
+        key(Qt::Key_Delete); // the new vertex is selected; its twin goes too
+        QCOMPARE(home().regions[0].polygon.outer().size(), size_t(5));
+        QCOMPARE(home().regions[1].polygon.outer().size(), size_t(5));
+        QCOMPARE(undoIndex(), 2);
+    }
+
+    void placeDoorwayJoinsNeighbours()
+    {
+        use<DoorwayTool>();
+        m_window->toolSettings().doorWidth = 0.9;
+        click(QPointF(4.02, 2));
+        QCOMPARE(home().doorways.size(), size_t(1));
+        const Doorway &d = home().doorways.front();
+        QCOMPARE(QSet<QString>({QString::fromStdString(d.between[0]), QString::fromStdString(d.between[1])}),
+                 QSet<QString>({QStringLiteral("a"), QStringLiteral("b")}));
+        // Centred at the cursor's place along the wall: y = 2 ± 0.45, on x = 4.
+        QVERIFY(std::abs(d.a.x() - 4) < kTol && std::abs(d.b.x() - 4) < kTol);
+        QCOMPARE(std::min(d.a.y(), d.b.y()), 1.55);
+        QCOMPARE(std::max(d.a.y(), d.b.y()), 2.45);
+        QCOMPARE(undoIndex(), 1);
+        Floor floor(home());
+        QCOMPARE(floor.neighbours(floor.indexOf("a")), std::vector<RegionIndex>{floor.indexOf("b")});
+        QCOMPARE(floor.neighbours(floor.indexOf("b")), std::vector<RegionIndex>{floor.indexOf("a")});
+        doc()->undoStack()->undo();
+        QVERIFY(home().doorways.empty());
+    }
+
+    void shiftClickOpensWholeEdge()
+    {
+        use<DoorwayTool>();
+        click(QPointF(4, 3), Qt::ShiftModifier);
+        QCOMPARE(home().doorways.size(), size_t(1));
+        const Doorway &d = home().doorways.front();
+        QCOMPARE(std::min(d.a.y(), d.b.y()), 0.0);
+        QCOMPARE(std::max(d.a.y(), d.b.y()), 4.0);
+        click(QPointF(2, 2)); // inside a room, no shared wall: nothing
+        QCOMPARE(home().doorways.size(), size_t(1));
+    }
+
+    void doorwayEndDragsAlongWall()
+    {
+        use<DoorwayTool>();
+        click(QPointF(4, 2));
+        const Doorway before = home().doorways.front();
+        const QPointF top = before.a.y() > before.b.y() ? QPointF(before.a.x(), before.a.y()) : QPointF(before.b.x(), before.b.y());
+        drag(top, QPointF(4.6, 3.5)); // off the wall: projected back onto x = 4
+        const Doorway &d = home().doorways.front();
+        QCOMPARE(std::max(d.a.y(), d.b.y()), 3.5);
+        QVERIFY(std::abs(d.a.x() - 4) < kTol && std::abs(d.b.x() - 4) < kTol);
+        QCOMPARE(undoIndex(), 2);
+    }
+
+    void selectMoveNudgeDelete()
+    {
+        use<SelectTool>();
+        click(QPointF(6, 2));
+        QCOMPARE(m_window->scene()->selectedRegions(), QSet<QString>{QStringLiteral("b")});
+        drag(QPointF(6, 2), QPointF(7, 3));
+        QVERIFY(hasVertex(home().regions[1], QPointF(5, 1)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(9, 5)));
+        QVERIFY(hasVertex(home().regions[0], QPointF(4, 4))); // "a" stays
+        QCOMPARE(undoIndex(), 1);
+        key(Qt::Key_Right); // one grid step
+        QVERIFY(hasVertex(home().regions[1], QPointF(5.5, 1)));
+        QCOMPARE(undoIndex(), 2);
+        click(QPointF(2, 2), Qt::ShiftModifier);
+        QCOMPARE(m_window->scene()->selectedRegions().size(), 2);
+        key(Qt::Key_Delete);
+        QVERIFY(home().regions.empty());
+        doc()->undoStack()->undo();
+        QCOMPARE(home().regions.size(), size_t(2));
+        QCOMPARE(home().regions[0].id, std::string("a"));
+    }
+
+    void rubberBandSelects()
+    {
+        use<SelectTool>();
+        drag(QPointF(-1, -1), QPointF(9, 5));
+        QCOMPARE(m_window->scene()->selectedRegions().size(), 2);
+        key(Qt::Key_Escape);
+        QVERIFY(m_window->scene()->selectedRegions().isEmpty());
+        QCOMPARE(undoIndex(), 0);
+    }
+
+    void measureDistance()
+    {
+        use<MeasureTool>();
+        drag(QPointF(10.1, 0.1), QPointF(12.9, 4.1)); // away from the rooms: the grid, (10, 0) and (13, 4)
+        QCOMPARE(m_window->tool<MeasureTool>()->length(), 5.0);
+        QCOMPARE(undoIndex(), 0);
+        key(Qt::Key_Escape);
+        QCOMPARE(m_window->tool<MeasureTool>()->length(), 0.0);
+    }
+
+    void snappingToggleAndModifier()
+    {
+        use<RectangleTool>();
+        m_window->snapper()->setEnabled(false);
+        drag(QPointF(10.13, 5.07), QPointF(12.13, 6.07));
+        QVERIFY(!hasVertex(home().regions.back(), QPointF(10, 5), 1e-3)); // off: where the cursor was
+        m_window->snapper()->setEnabled(true);
+        drag(QPointF(20.13, 5.07), QPointF(22.13, 6.07), Qt::ControlModifier); // Ctrl inverts: off again
+        QVERIFY(!hasVertex(home().regions.back(), QPointF(20, 5), 1e-3));
+        drag(QPointF(30.13, 5.07), QPointF(32.13, 6.07)); // on: the grid
+        QVERIFY(hasVertex(home().regions.back(), QPointF(30, 5)));
+        QVERIFY(hasVertex(home().regions.back(), QPointF(32, 6)));
+    }
+
+    void propertiesPanelEditsVerticesAndFlags()
+    {
+        use<SelectTool>();
+        click(QPointF(2, 2));
+        PropertiesPanel *panel = m_window->propertiesPanel();
+        QTableWidget *table = panel->vertexTable();
+        QCOMPARE(table->rowCount(), 4);
+        // The row holding (4, 4): set its x to 3.5 by typing.
+        int row = -1;
+        for (int i = 0; i < table->rowCount(); ++i)
+            if (table->item(i, 0)->text().toDouble() == 4 && table->item(i, 1)->text().toDouble() == 4)
+                row = i;
+        QVERIFY(row >= 0);
+        table->item(row, 0)->setText(QStringLiteral("3.5"));
+        QVERIFY(hasVertex(home().regions[0], QPointF(3.5, 4)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4, 4))); // typed numbers move one room only
+        QCOMPARE(undoIndex(), 1);
+        panel->robotAllowedBox()->setChecked(false);
+        QVERIFY(!home().regions[0].robotAllowed);
+        panel->quietEdit()->setText(QStringLiteral("22:00-24:00, 00:00-07:30"));
+        QMetaObject::invokeMethod(panel->quietEdit(), "editingFinished");
+        QCOMPARE(home().regions[0].robotQuiet.size(), size_t(2));
+        QCOMPARE(home().regions[0].robotQuiet[1].end, 7.5 * 3600);
+        QCOMPARE(undoIndex(), 3);
+        QCOMPARE(PropertiesPanel::parseWindows(QStringLiteral("07:00-06:00")).has_value(), false);
+    }
+
+    void roomClassInUseIsNotRemoved()
+    {
+        RoomClassesPanel *panel = m_window->roomClassesPanel();
+        QSignalSpy message(panel, &RoomClassesPanel::message);
+        QVERIFY(!panel->removeClass(0)); // "private" holds room "a"
+        QCOMPARE(message.count(), 1);
+        QVERIFY(message.front().at(0).toString().contains(QStringLiteral("a")));
+        panel->addClass();
+        QCOMPARE(home().classes.size(), size_t(3));
+        QVERIFY(panel->removeClass(2));
+        QCOMPARE(home().classes.size(), size_t(2));
+        QCOMPARE(undoIndex(), 2);
+        // Normalised over the classes present: private has one room only (the own room), so
+        // common 0.35 / (0.35 + own 0.4).
+        QCOMPARE(panel->table()->item(1, RoomClassesPanel::Normalised)->text(), QString::number(0.35 / 0.75, 'f', 3));
+    }
+
+    void mapUnderlayIsDrawnUnderTheFloor()
+    {
+        QTemporaryDir dir;
+        QImage image(40, 20, QImage::Format_Grayscale8);
+        image.fill(254);
+        QVERIFY(image.save(dir.filePath(QStringLiteral("map.pgm"))));
+        QFile yaml(dir.filePath(QStringLiteral("map.yaml")));
+        QVERIFY(yaml.open(QIODevice::WriteOnly));
+        yaml.write("image: map.pgm\nresolution: 0.25\norigin: [-1, -1, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        yaml.close();
+        doc()->undoStack()->push(new doc::SetMapUnderlay(doc(), yaml.fileName()));
+        QVERIFY(m_window->scene()->hasUnderlay());
+        // 40 × 20 px at 0.25 m from (−1, −1): the floor's bounds now reach (9, 4).
+        QCOMPARE(m_window->scene()->floorBounds(), QRectF(-1, -1, 10, 5));
+        doc()->undoStack()->undo();
+        QVERIFY(!m_window->scene()->hasUnderlay());
+    }
+
+    void invalidFeatureDrawnAndListed()
+    {
+        use<SelectTool>();
+        click(QPointF(6, 2));
+        drag(QPointF(6, 2), QPointF(4, 2)); // "b" now overlaps "a" by 2 m × 4 m
+        m_window->problemsPanel()->validateNow();
+        bool listed = false;
+        for (const Issue &i : m_window->problemsPanel()->issues())
+            listed = listed || (i.isError() && (i.feature == "a" || i.feature == "b"));
+        QVERIFY(listed);
+        const auto *item = m_window->scene()->regionItem(1);
+        const auto *other = m_window->scene()->regionItem(0);
+        QVERIFY(item->problem() == RegionItem::Problem::Error || other->problem() == RegionItem::Problem::Error);
+    }
+};
+
+QTEST_MAIN(TestFloorEditor)
+#include "tst_flooreditor.moc"

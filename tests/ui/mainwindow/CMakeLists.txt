@@ -1,0 +1,1 @@
+musb_add_test(tst_mainwindow SOURCES tst_mainwindow.cpp LIBS musb_ui)

@@ -1,0 +1,143 @@
+// The main window as a document editor: save, reopen, compare; the modified marker; the
+// autosave recovery file; a screenshot of the default home as a test artefact.
+
+#include "../studiotesthomes.h"
+
+#include "autosaver.h"
+#include "canvas/floorscene.h"
+#include "canvas/floorview.h"
+#include "document/editordocument.h"
+#include "document/homefile.h"
+#include "homesource.h"
+#include "mainwindow.h"
+#include "planner/floorgenerator.h"
+#include "tools/doorwaytool.h"
+#include "tools/rectangletool.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QSet>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace musb;
+using namespace musb::ui;
+
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+    std::unique_ptr<MainWindow> newWindow()
+    {
+        auto w = std::make_unique<MainWindow>();
+        w->setInteractive(false);
+        w->resize(1400, 900);
+        w->show();
+        if (!QTest::qWaitForWindowExposed(w.get()))
+            qWarning("window not exposed");
+        return w;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(m_dir.isValid());
+    }
+
+    void saveReopenCompare()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("edited.json"));
+        auto w = newWindow();
+        w->document()->reset(test::twoRooms());
+        w->view()->setPixelsPerMetre(40);
+        w->view()->centerOn(QPointF(6, 3));
+        QVERIFY(!w->isWindowModified());
+        // Edit with the tools: a doorway and a new room.
+        w->setCurrentTool(w->tool<DoorwayTool>());
+        QTest::mouseClick(w->view()->viewport(), Qt::LeftButton, {}, w->view()->mapFromScene(QPointF(4, 2)));
+        w->setCurrentTool(w->tool<RectangleTool>());
+        QTest::mousePress(w->view()->viewport(), Qt::LeftButton, {}, w->view()->mapFromScene(QPointF(8, 0)));
+        QTest::mouseMove(w->view()->viewport(), w->view()->mapFromScene(QPointF(9, 2)));
+        QTest::mouseRelease(w->view()->viewport(), Qt::LeftButton, {}, w->view()->mapFromScene(QPointF(10, 4)));
+        QCOMPARE(w->document()->undoStack()->index(), 2);
+        QVERIFY(w->isWindowModified());
+        QVERIFY(w->windowTitle().contains(QStringLiteral("[*]")));
+
+        QVERIFY(w->saveToFile(path));
+        QVERIFY(!w->isWindowModified());
+        QVERIFY(!w->document()->isModified());
+        const QByteArray saved = doc::serializeHome(w->document()->document());
+
+        auto reopened = newWindow();
+        QVERIFY(reopened->openFile(path));
+        const Home &a = w->document()->home();
+        const Home &b = reopened->document()->home();
+        QCOMPARE(b.regions.size(), size_t(3));
+        QCOMPARE(b.doorways.size(), size_t(1));
+        QCOMPARE(b.doorways[0].between[0], a.doorways[0].between[0]);
+        QCOMPARE(b.regions[2].polygon.outer().size(), a.regions[2].polygon.outer().size());
+        QCOMPARE(doc::serializeHome(reopened->document()->document()), saved);
+        QVERIFY(!reopened->isWindowModified());
+        QCOMPARE(reopened->document()->filePath(), QFileInfo(path).absoluteFilePath());
+    }
+
+    void autosaveWritesRecovery()
+    {
+        auto w = newWindow();
+        w->document()->reset(test::twoRooms(), m_dir.filePath(QStringLiteral("source.json")));
+        Autosaver saver(w->document());
+        saver.setSourcePath(w->document()->filePath());
+        QVERIFY(!saver.writeNow()); // nothing unsaved yet
+        w->setCurrentTool(w->tool<DoorwayTool>());
+        w->view()->setPixelsPerMetre(40);
+        w->view()->centerOn(QPointF(4, 2));
+        QTest::mouseClick(w->view()->viewport(), Qt::LeftButton, {}, w->view()->mapFromScene(QPointF(4, 2)));
+        QVERIFY(w->document()->isModified());
+        QVERIFY(saver.writeNow());
+        bool found = false;
+        for (const Autosaver::Recovery &r : Autosaver::leftOver())
+            if (r.sourcePath == w->document()->filePath()) {
+                found = true;
+                doc::LoadResult loaded = doc::loadHomeFile(r.recoveryFile);
+                QVERIFY(loaded.document);
+                QCOMPARE(loaded.document->home.doorways.size(), size_t(1));
+            }
+        QVERIFY(found);
+        saver.discard();
+        for (const Autosaver::Recovery &r : Autosaver::leftOver())
+            QVERIFY(r.sourcePath != w->document()->filePath());
+    }
+
+    void screenshotOfDefaultHome()
+    {
+        auto w = newWindow();
+        QVERIFY(w->openDefault());
+        QVERIFY(w->document()->home().regions.size() >= 10);
+        QTest::qWait(50);
+        const QImage shot = w->grab().toImage();
+        const QString dir = QStringLiteral(MUSB_BINARY_DIR) + QStringLiteral("/test-artefacts");
+        QDir().mkpath(dir);
+        QVERIFY(shot.save(dir + QStringLiteral("/studio-main-window.png")));
+        // Not blank: many colours, and the canvas is not one flat background.
+        QSet<QRgb> colours;
+        for (int y = 0; y < shot.height(); y += 3)
+            for (int x = 0; x < shot.width(); x += 3)
+                colours.insert(shot.pixel(x, y));
+        QVERIFY2(colours.size() > 40, qPrintable(QString::number(colours.size())));
+        const QImage canvas = w->view()->viewport()->grab().toImage();
+        const QRgb background = canvas.pixel(2, 2);
+        int other = 0, total = 0;
+        for (int y = 0; y < canvas.height(); y += 4)
+            for (int x = 0; x < canvas.width(); x += 4, ++total)
+                other += canvas.pixel(x, y) != background;
+        QVERIFY2(other > total / 5, qPrintable(QStringLiteral("%1 of %2").arg(other).arg(total)));
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"

@@ -1,0 +1,38 @@
+#pragma once
+// Small planar helpers the tools share: rings as QPolygonF, projections, shared walls.
+
+#include "planner/home.h"
+
+#include <QLineF>
+#include <QPolygonF>
+
+#include <optional>
+
+namespace musb::ui {
+
+/// The region's vertices without the closing repeat.
+QPolygonF openRing(const musb::Region &region);
+/// region with its ring replaced by vertices (closed again; orientation kept as given).
+musb::Region withRing(musb::Region region, const QPolygonF &vertices);
+/// A new region's ring: closed and made counter-clockwise (SPEC §3 normalises on load).
+musb::Polygon normalisedPolygon(const QPolygonF &vertices);
+double polygonArea(const musb::Region &region);
+
+/// The point of segment s nearest to p, and its parameter t ∈ [0, 1].
+QPointF project(QPointF p, const QLineF &s, double *t = nullptr);
+double distance(QPointF a, QPointF b);
+
+/// A piece of wall two regions share (collinear, overlapping edges), where a doorway can go.
+struct SharedWall final
+{
+    int a = -1;
+    int b = -1;
+    QLineF segment;
+};
+
+/// The shared wall nearest to p within tolerance metres.
+std::optional<SharedWall> sharedWallNear(const musb::Home &home, QPointF p, double tolerance);
+/// The shared wall of regions a and b that passes within tolerance of p (for doorway ends).
+std::optional<SharedWall> sharedWallOf(const musb::Home &home, int a, int b, QPointF p, double tolerance);
+
+} // namespace musb::ui

@@ -1,0 +1,79 @@
+#pragma once
+// The floor's graphics scene: one item per region and doorway, the map underlay, the selection.
+
+#include "document/changeevent.h"
+#include "planner/issue.h"
+
+#include <QGraphicsScene>
+#include <QHash>
+#include <QSet>
+
+#include <vector>
+
+namespace musb::doc {
+class EditorDocument;
+struct NavMap;
+}
+
+namespace musb::ui {
+
+class DoorwayItem;
+class RegionItem;
+
+/// Mirrors an EditorDocument (Tiled's MapScene): rebuilt on reset, updated per feature on small
+/// changes. Holds the selection by feature id so that it survives index shifts.
+class FloorScene final : public QGraphicsScene
+{
+    Q_OBJECT
+public:
+    explicit FloorScene(doc::EditorDocument *document, QObject *parent = nullptr);
+
+    doc::EditorDocument *document() const { return m_doc; }
+    RegionItem *regionItem(int index) const { return m_regions.at(static_cast<size_t>(index)); }
+    DoorwayItem *doorwayItem(int index) const { return m_doorways.at(static_cast<size_t>(index)); }
+
+    /// The region containing p (topmost, i.e. the last in file order), or −1.
+    int regionAt(QPointF p) const;
+    /// The doorway nearest to p within tolerance metres, or −1.
+    int doorwayNear(QPointF p, double tolerance) const;
+    /// The bounding rectangle of all regions (and the underlay, if any).
+    QRectF floorBounds() const;
+    QColor classColor(const QString &classId) const;
+
+    const QSet<QString> &selectedRegions() const { return m_selRegions; }
+    const QSet<QString> &selectedDoorways() const { return m_selDoorways; }
+    /// Indices of the selected regions, ascending.
+    std::vector<int> selectedRegionIndices() const;
+    std::vector<int> selectedDoorwayIndices() const;
+    void setSelection(const QSet<QString> &regions, const QSet<QString> &doorways);
+    void clearFeatureSelection() { setSelection({}, {}); }
+
+    /// Marks the features validation complains about.
+    void setIssues(const musb::Issues &issues);
+
+    void setUnderlay(const doc::NavMap *map);
+    bool hasUnderlay() const { return m_underlay != nullptr; }
+    void setUnderlayOpacity(double opacity);
+    double underlayOpacity() const { return m_underlayOpacity; }
+
+signals:
+    void featureSelectionChanged();
+
+private:
+    void onChanged(const doc::ChangeEvent &event);
+    void rebuild();
+    void syncRegion(int index);
+    void syncDoorway(int index);
+    void applySelectionAndIssues();
+    QString subtitleFor(const std::string &regionId) const;
+
+    doc::EditorDocument *m_doc;
+    std::vector<RegionItem *> m_regions;
+    std::vector<DoorwayItem *> m_doorways;
+    QGraphicsPixmapItem *m_underlay = nullptr;
+    double m_underlayOpacity = 0.6;
+    QSet<QString> m_selRegions, m_selDoorways;
+    QHash<QString, musb::Issue::Severity> m_issues;
+};
+
+} // namespace musb::ui

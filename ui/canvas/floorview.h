@@ -1,0 +1,58 @@
+#pragma once
+// The floor canvas: map coordinates with y up, wheel zoom, middle-button and Space-drag pan,
+// a scale bar, a grid, and the current tool receiving the mouse and keys.
+
+#include <QGraphicsView>
+#include <QPointer>
+
+namespace musb::ui {
+
+class AbstractTool;
+class Snapper;
+
+/// The QGraphicsView of the floor; it owns no model state, it forwards input to the current tool.
+class FloorView final : public QGraphicsView
+{
+    Q_OBJECT
+public:
+    explicit FloorView(QWidget *parent = nullptr);
+
+    void setTool(AbstractTool *tool);
+    AbstractTool *tool() const { return m_tool; }
+    void setSnapper(Snapper *snapper);
+
+    double pixelsPerMetre() const { return transform().m11(); }
+    /// Zoom so that 1 m is this many pixels, keeping the view centre.
+    void setPixelsPerMetre(double ppm);
+    void zoomBy(double factor, QPoint anchor);
+    void fitRect(const QRectF &rect);
+    QPointF viewCentre() const;
+
+signals:
+    void cursorMoved(QPointF mapPosition);
+    void zoomChanged(double pixelsPerMetre);
+
+protected:
+    void wheelEvent(QWheelEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void keyReleaseEvent(QKeyEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+    void drawBackground(QPainter *painter, const QRectF &rect) override;
+    void drawForeground(QPainter *painter, const QRectF &rect) override;
+
+private:
+    void startPan(QPoint at);
+    void drawScaleBar(QPainter *painter);
+
+    QPointer<AbstractTool> m_tool;
+    Snapper *m_snapper = nullptr;
+    bool m_panning = false;
+    bool m_spaceHeld = false;
+    QPoint m_panLast;
+};
+
+} // namespace musb::ui

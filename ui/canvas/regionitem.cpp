@@ -1,0 +1,120 @@
+#include "regionitem.h"
+
+#include "planner/home.h"
+
+#include <QFontMetrics>
+#include <QPainter>
+
+namespace musb::ui {
+
+RegionItem::RegionItem()
+{
+    setAcceptedMouseButtons(Qt::NoButton);
+}
+
+void RegionItem::sync(const musb::Region &region, const QColor &fill, const QString &subtitle)
+{
+    QPolygonF polygon;
+    const auto &ring = region.polygon.outer();
+    for (size_t i = 0; i + 1 < ring.size(); ++i)
+        polygon << QPointF(ring[i].x(), ring[i].y());
+    prepareGeometryChange();
+    m_polygon = polygon;
+    m_bounds = polygon.boundingRect();
+    m_fill = fill;
+    m_id = QString::fromStdString(region.id);
+    m_label = region.name.empty() ? m_id : QString::fromStdString(region.name);
+    m_subtitle = subtitle;
+    m_barred = !region.robotAllowed;
+    m_quiet = !region.robotQuiet.empty();
+    update();
+}
+
+void RegionItem::setSelectedState(bool selected)
+{
+    if (selected == m_selected)
+        return;
+    m_selected = selected;
+    setZValue(selected ? 1 : 0);
+    update();
+}
+
+void RegionItem::setProblem(Problem problem)
+{
+    if (problem == m_problem)
+        return;
+    m_problem = problem;
+    update();
+}
+
+bool RegionItem::contains(const QPointF &point) const
+{
+    return m_bounds.contains(point) && m_polygon.containsPoint(point, Qt::OddEvenFill);
+}
+
+QRectF RegionItem::boundingRect() const
+{
+    // Cosmetic outlines reach a few pixels outside the polygon.
+    return m_bounds.adjusted(-0.25, -0.25, 0.25, 0.25);
+}
+
+QPainterPath RegionItem::shape() const
+{
+    QPainterPath path;
+    path.addPolygon(m_polygon);
+    path.closeSubpath();
+    return path;
+}
+
+void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
+{
+    painter->setBrush(m_fill);
+    QPen pen(QColor(60, 60, 60), 1);
+    pen.setCosmetic(true);
+    painter->setPen(pen);
+    painter->drawPolygon(m_polygon);
+    if (m_barred || m_quiet) {
+        QBrush hatch(QColor(90, 90, 90, m_barred ? 200 : 120),
+                     m_barred ? Qt::DiagCrossPattern : Qt::BDiagPattern);
+        hatch.setTransform(QTransform::fromScale(1 / painter->worldTransform().m11(),
+                                                 1 / painter->worldTransform().m22()));
+        painter->setBrush(hatch);
+        painter->setPen(Qt::NoPen);
+        painter->drawPolygon(m_polygon);
+    }
+    if (m_problem != Problem::None || m_selected) {
+        QPen outline(m_problem == Problem::Error ? QColor(220, 20, 20) : QColor(245, 140, 0),
+                     m_problem == Problem::Error ? 3 : 2.5, Qt::DashLine);
+        if (m_selected)
+            outline = QPen(QColor(30, 100, 255), 3);
+        outline.setCosmetic(true);
+        painter->setPen(outline);
+        painter->setBrush(Qt::NoBrush);
+        painter->drawPolygon(m_polygon);
+    }
+
+    // Labels in screen pixels, only where they fit inside the room.
+    const QTransform toDevice = painter->worldTransform();
+    const QRectF device = toDevice.mapRect(m_bounds);
+    const QFontMetrics fm(painter->font());
+    if (device.width() < fm.horizontalAdvance(m_label) + 4 || device.height() < fm.height() + 2)
+        return;
+    painter->save();
+    painter->resetTransform();
+    painter->setPen(QColor(20, 20, 20));
+    const bool two = !m_subtitle.isEmpty() && device.height() > 2 * fm.height() + 4
+                     && device.width() > fm.horizontalAdvance(m_subtitle) + 4;
+    QRectF text = QRectF(device.center() - QPointF(device.width() / 2, fm.height() * (two ? 1.0 : 0.5)),
+                         QSizeF(device.width(), fm.height()));
+    painter->drawText(text, Qt::AlignCenter, m_label);
+    if (two) {
+        QFont small = painter->font();
+        small.setItalic(true);
+        painter->setFont(small);
+        painter->setPen(QColor(70, 70, 70));
+        painter->drawText(text.translated(0, fm.height()), Qt::AlignCenter, m_subtitle);
+    }
+    painter->restore();
+}
+
+} // namespace musb::ui

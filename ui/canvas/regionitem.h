@@ -1,0 +1,54 @@
+#pragma once
+// A region of the floor as the canvas draws it.
+
+#include <QColor>
+#include <QGraphicsItem>
+#include <QPolygonF>
+#include <QString>
+
+namespace musb {
+struct Region;
+}
+
+namespace musb::ui {
+
+/// The view of one musb::Region: filled with its class colour, hatched where the robot is barred,
+/// outlined red or orange while validation finds a fault or a warning, labelled when it fits.
+class RegionItem final : public QGraphicsItem
+{
+public:
+    enum class Problem { None, Warning, Error };
+    enum { Type = UserType + 1 };
+
+    RegionItem();
+    int type() const override { return Type; }
+
+    /// Copies what it draws from the model (call again after the region changed).
+    void sync(const musb::Region &region, const QColor &fill, const QString &subtitle);
+    void setSelectedState(bool selected);
+    void setProblem(Problem problem);
+
+    const QPolygonF &polygon() const { return m_polygon; }
+    QString regionId() const { return m_id; }
+    bool isSelectedState() const { return m_selected; }
+    Problem problem() const { return m_problem; }
+    bool contains(const QPointF &point) const override;
+
+    QRectF boundingRect() const override;
+    QPainterPath shape() const override;
+    void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
+
+private:
+    QPolygonF m_polygon;
+    QRectF m_bounds;
+    QColor m_fill;
+    QString m_id;
+    QString m_label;
+    QString m_subtitle;
+    bool m_barred = false;
+    bool m_quiet = false;
+    bool m_selected = false;
+    Problem m_problem = Problem::None;
+};
+
+} // namespace musb::ui

@@ -1,0 +1,623 @@
+#include "mainwindow.h"
+
+#include "autosaver.h"
+#include "canvas/floorscene.h"
+#include "canvas/floorview.h"
+#include "canvas/regionitem.h"
+#include "canvas/snapper.h"
+#include "canvas/tooloverlay.h"
+#include "homesource.h"
+#include "panels/problemspanel.h"
+#include "panels/propertiespanel.h"
+#include "panels/residentspanel.h"
+#include "panels/roomclassespanel.h"
+#include "panels/scheduleeditor.h"
+#include "tools/doorwaytool.h"
+#include "tools/measuretool.h"
+#include "tools/polygontool.h"
+#include "tools/rectangletool.h"
+#include "tools/selecttool.h"
+#include "tools/vertextool.h"
+
+#include "document/editordocument.h"
+#include "document/homefile.h"
+#include "document/navmap.h"
+#include "document/setmapunderlay.h"
+#include "planner/floorgenerator.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSlider>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoView>
+
+static void initStudioResources()
+{
+    Q_INIT_RESOURCE(musb_studio);
+}
+
+namespace musb::ui {
+
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent)
+    , m_doc(new doc::EditorDocument(this))
+    , m_scene(new FloorScene(m_doc, this))
+    , m_view(new FloorView(this))
+    , m_snapper(new Snapper(this))
+    , m_overlay(new ToolOverlay)
+{
+    initStudioResources();
+    setObjectName(QStringLiteral("MainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/icons/musb-studio.svg")));
+    m_scene->addItem(m_overlay);
+    m_view->setScene(m_scene);
+    m_view->setSnapper(m_snapper);
+    setCentralWidget(m_view);
+    m_autosaver = new Autosaver(m_doc, this);
+
+    createTools();
+    createActions();
+    createToolBars();
+    createDocks();
+    createStatusBar();
+
+    connect(m_doc, &doc::EditorDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &doc::EditorDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &doc::EditorDocument::changed, this, [this](const doc::ChangeEvent &e) {
+        if (e.kind == doc::ChangeEvent::Kind::MapChanged || e.kind == doc::ChangeEvent::Kind::Reset)
+            reloadUnderlay();
+        if (e.kind == doc::ChangeEvent::Kind::ClassesChanged || e.kind == doc::ChangeEvent::Kind::Reset)
+            refreshClassCombo();
+    });
+    connect(m_view, &FloorView::zoomChanged, this, [this](double ppm) {
+        m_overlay->setPixelSize(1 / ppm);
+        updateStatus();
+    });
+    connect(m_view, &FloorView::cursorMoved, this, [this](QPointF p) {
+        m_cursorLabel->setText(tr("x %1 m  y %2 m").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2));
+    });
+    connect(m_snapper, &Snapper::changed, this, &MainWindow::updateStatus);
+
+    readSettings();
+    updateTitle();
+    updateStatus();
+    m_overlay->setPixelSize(1 / m_view->pixelsPerMetre());
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createTools()
+{
+    EditorContext ctx{m_doc, m_scene, m_view, m_snapper, m_overlay, &m_settings};
+    m_tools = {new SelectTool(ctx, this), new PolygonTool(ctx, this), new RectangleTool(ctx, this),
+               new VertexTool(ctx, this), new DoorwayTool(ctx, this), new MeasureTool(ctx, this)};
+    for (AbstractTool *t : m_tools)
+        connect(t, &AbstractTool::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 8000); });
+}
+
+void MainWindow::setCurrentTool(AbstractTool *tool)
+{
+    m_view->setTool(tool);
+    for (QAction *a : m_toolGroup->actions())
+        if (a->data().value<QObject *>() == tool)
+            a->setChecked(true);
+    statusBar()->showMessage(tool->name(), 3000);
+}
+
+void MainWindow::createActions()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-new")), tr("&New home"), QKeySequence::New, this, &MainWindow::newHome);
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open home file…"), QKeySequence::Open, this, &MainWindow::open);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    file->addAction(tr("Open the care home &database"), this, [this] { if (maybeSave()) openDefault(); });
+    file->addSeparator();
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-save")), tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-save-as")), tr("Save &as home file…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addSeparator();
+    m_openUnderlayAction = file->addAction(tr("Open map &underlay (nav2 map.yaml)…"), this, &MainWindow::openUnderlay);
+    m_removeUnderlayAction = file->addAction(tr("Remove map underlay"), this, &MainWindow::removeUnderlay);
+    file->addSeparator();
+    file->addAction(QIcon::fromTheme(QStringLiteral("application-exit")), tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction *redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("Select &all rooms"), QKeySequence::SelectAll, this, [this] {
+        QSet<QString> all;
+        for (const musb::Region &r : m_doc->home().regions)
+            all.insert(QString::fromStdString(r.id));
+        m_scene->setSelection(all, {});
+    });
+    edit->addAction(tr("&Delete selection"), this, [this] { tool<SelectTool>()->deleteSelection(); });
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    m_viewMenu->addAction(QIcon(QStringLiteral(":/icons/zoom-fit.svg")), tr("&Fit to floor"), QKeySequence(Qt::Key_F), this, &MainWindow::fitToFloor);
+    m_viewMenu->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { m_view->zoomBy(1.25, m_view->viewport()->rect().center()); });
+    m_viewMenu->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { m_view->zoomBy(0.8, m_view->viewport()->rect().center()); });
+    m_viewMenu->addSeparator();
+
+    QMenu *tools = menuBar()->addMenu(tr("&Tools"));
+    m_toolGroup = new QActionGroup(this);
+    for (AbstractTool *t : m_tools) {
+        QAction *a = tools->addAction(t->icon(), t->name());
+        a->setShortcut(t->shortcut());
+        a->setCheckable(true);
+        a->setData(QVariant::fromValue<QObject *>(t));
+        a->setToolTip(tr("%1 (%2)").arg(t->name(), t->shortcut().toString(QKeySequence::NativeText)));
+        m_toolGroup->addAction(a);
+        connect(a, &QAction::triggered, this, [this, t] { setCurrentTool(t); });
+    }
+    m_toolGroup->actions().front()->setChecked(true);
+    m_view->setTool(m_tools.front());
+}
+
+void MainWindow::createToolBars()
+{
+    QToolBar *tools = addToolBar(tr("Tools"));
+    tools->setObjectName(QStringLiteral("ToolsToolBar"));
+    tools->addActions(m_toolGroup->actions());
+    tools->addSeparator();
+    tools->addAction(m_viewMenu->actions().front());
+
+    QToolBar *snap = addToolBar(tr("Snapping"));
+    snap->setObjectName(QStringLiteral("SnappingToolBar"));
+    auto toggle = [&](const QString &icon, const QString &text, bool on, auto setter) {
+        QAction *a = snap->addAction(QIcon(icon), text);
+        a->setCheckable(true);
+        a->setChecked(on);
+        connect(a, &QAction::toggled, m_snapper, setter);
+        return a;
+    };
+    m_snapAction = toggle(QStringLiteral(":/icons/snap.svg"), tr("Snapping (hold Ctrl to invert)"), m_snapper->isEnabled(), &Snapper::setEnabled);
+    m_snapAction->setShortcut(QKeySequence(Qt::Key_N));
+    toggle(QStringLiteral(":/icons/snap-grid.svg"), tr("Snap to grid"), m_snapper->gridEnabled(), &Snapper::setGridEnabled);
+    toggle(QStringLiteral(":/icons/snap-vertex.svg"), tr("Snap to vertices"), m_snapper->vertexEnabled(), &Snapper::setVertexEnabled);
+    toggle(QStringLiteral(":/icons/snap-edge.svg"), tr("Snap to edges"), m_snapper->edgeEnabled(), &Snapper::setEdgeEnabled);
+    m_gridSize = new QDoubleSpinBox;
+    m_gridSize->setRange(0.01, 10);
+    m_gridSize->setDecimals(2);
+    m_gridSize->setSingleStep(0.05);
+    m_gridSize->setSuffix(tr(" m"));
+    m_gridSize->setValue(m_snapper->gridSize());
+    m_gridSize->setToolTip(tr("Grid size"));
+    connect(m_gridSize, &QDoubleSpinBox::valueChanged, m_snapper, &Snapper::setGridSize);
+    snap->addWidget(m_gridSize);
+
+    QToolBar *room = addToolBar(tr("New features"));
+    room->setObjectName(QStringLiteral("FeatureToolBar"));
+    room->addWidget(new QLabel(tr(" New room: ")));
+    m_classCombo = new QComboBox;
+    m_classCombo->setToolTip(tr("The class of the rooms you draw"));
+    connect(m_classCombo, &QComboBox::currentIndexChanged, this,
+            [this] { m_settings.newRoomClass = m_classCombo->currentData().toString(); });
+    room->addWidget(m_classCombo);
+    room->addWidget(new QLabel(tr(" Doorway: ")));
+    m_doorWidth = new QDoubleSpinBox;
+    m_doorWidth->setRange(0.3, 5);
+    m_doorWidth->setDecimals(2);
+    m_doorWidth->setSingleStep(0.1);
+    m_doorWidth->setSuffix(tr(" m"));
+    m_doorWidth->setValue(m_settings.doorWidth);
+    m_doorWidth->setToolTip(tr("Width of a doorway placed with a click"));
+    connect(m_doorWidth, &QDoubleSpinBox::valueChanged, this, [this](double w) { m_settings.doorWidth = w; });
+    room->addWidget(m_doorWidth);
+
+    QToolBar *underlay = addToolBar(tr("Map underlay"));
+    underlay->setObjectName(QStringLiteral("UnderlayToolBar"));
+    underlay->addAction(QIcon(QStringLiteral(":/icons/underlay.svg")), tr("Open map underlay…"), this, &MainWindow::openUnderlay);
+    underlay->addWidget(new QLabel(tr(" Opacity ")));
+    m_underlayOpacity = new QSlider(Qt::Horizontal);
+    m_underlayOpacity->setRange(0, 100);
+    m_underlayOpacity->setValue(60);
+    m_underlayOpacity->setMaximumWidth(110);
+    connect(m_underlayOpacity, &QSlider::valueChanged, this, [this](int v) { m_scene->setUnderlayOpacity(v / 100.0); });
+    underlay->addWidget(m_underlayOpacity);
+    m_underlayLock = new QCheckBox(tr("Lock"));
+    m_underlayLock->setToolTip(tr("A locked underlay cannot be replaced, removed or faded by accident"));
+    connect(m_underlayLock, &QCheckBox::toggled, this, [this](bool locked) {
+        m_underlayOpacity->setEnabled(!locked);
+        m_openUnderlayAction->setEnabled(!locked);
+        m_removeUnderlayAction->setEnabled(!locked && m_scene->hasUnderlay());
+    });
+    underlay->addWidget(m_underlayLock);
+}
+
+void MainWindow::createDocks()
+{
+    auto dock = [&](QWidget *w, const QString &title, const QString &name, Qt::DockWidgetArea area) {
+        auto *d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        m_viewMenu->addAction(d->toggleViewAction());
+        return d;
+    };
+    m_properties = new PropertiesPanel(m_doc, m_scene);
+    m_classes = new RoomClassesPanel(m_doc, this);
+    m_residents = new ResidentsPanel(m_doc, m_scene);
+    m_schedule = new ScheduleEditor(m_doc);
+    m_problems = new ProblemsPanel(m_doc, m_scene);
+    auto *history = new QUndoView(m_doc->undoStack());
+    history->setEmptyLabel(tr("<opened>"));
+
+    QDockWidget *props = dock(m_properties, tr("Properties"), QStringLiteral("PropertiesDock"), Qt::RightDockWidgetArea);
+    QDockWidget *classes = dock(m_classes, tr("Room classes"), QStringLiteral("ClassesDock"), Qt::RightDockWidgetArea);
+    QDockWidget *hist = dock(history, tr("History"), QStringLiteral("HistoryDock"), Qt::RightDockWidgetArea);
+    tabifyDockWidget(props, classes);
+    tabifyDockWidget(classes, hist);
+    props->raise();
+    QDockWidget *residents = dock(m_residents, tr("Residents"), QStringLiteral("ResidentsDock"), Qt::LeftDockWidgetArea);
+    QDockWidget *schedule = dock(m_schedule, tr("Schedule"), QStringLiteral("ScheduleDock"), Qt::BottomDockWidgetArea);
+    QDockWidget *problems = dock(m_problems, tr("Problems"), QStringLiteral("ProblemsDock"), Qt::BottomDockWidgetArea);
+    splitDockWidget(schedule, problems, Qt::Horizontal);
+    Q_UNUSED(residents);
+
+    connect(m_problems, &ProblemsPanel::featureActivated, this, &MainWindow::showFeature);
+    connect(m_residents, &ResidentsPanel::currentResidentChanged, m_schedule, &ScheduleEditor::setResident);
+    connect(m_schedule, &ScheduleEditor::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+    connect(m_residents, &ResidentsPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+    connect(m_properties, &PropertiesPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+    connect(m_classes, &RoomClassesPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+}
+
+void MainWindow::createStatusBar()
+{
+    m_cursorLabel = new QLabel;
+    m_zoomLabel = new QLabel;
+    m_snapLabel = new QLabel;
+    m_cursorLabel->setMinimumWidth(190);
+    statusBar()->addPermanentWidget(m_cursorLabel);
+    statusBar()->addPermanentWidget(m_zoomLabel);
+    statusBar()->addPermanentWidget(m_snapLabel);
+}
+
+void MainWindow::updateStatus()
+{
+    m_zoomLabel->setText(tr("zoom %1 px/m").arg(m_view->pixelsPerMetre(), 0, 'f', 1));
+    m_snapLabel->setText(tr("snap: %1").arg(m_snapper->describe()));
+    if (m_gridSize && m_gridSize->value() != m_snapper->gridSize())
+        m_gridSize->setValue(m_snapper->gridSize());
+}
+
+void MainWindow::updateTitle()
+{
+    setWindowTitle(tr("%1[*] — M-USB Studio").arg(m_doc->displayName()));
+    setWindowModified(m_doc->isModified());
+}
+
+void MainWindow::refreshClassCombo()
+{
+    const QString keep = m_settings.newRoomClass;
+    QSignalBlocker block(m_classCombo);
+    m_classCombo->clear();
+    for (const musb::RoomClass &c : m_doc->home().classes)
+        m_classCombo->addItem(QString::fromStdString(c.name.empty() ? c.id : c.name), QString::fromStdString(c.id));
+    int index = m_classCombo->findData(keep);
+    if (index < 0)
+        index = std::max(0, m_classCombo->findData(QStringLiteral("common")));
+    m_classCombo->setCurrentIndex(index);
+    m_settings.newRoomClass = m_classCombo->currentData().toString();
+}
+
+void MainWindow::report(const QString &title, const QString &message)
+{
+    if (m_interactive)
+        QMessageBox::warning(this, title, message);
+    else
+        qWarning("%s: %s", qPrintable(title), qPrintable(message));
+    statusBar()->showMessage(message, 15000);
+}
+
+void MainWindow::adoptDocument(const QString &path)
+{
+    if (!path.isEmpty())
+        addRecentFile(path);
+    fitToFloor();
+    const QList<QVariant> last = QSettings().value(QStringLiteral("view/") + QString::fromUtf8(m_doc->displayName().toUtf8().toBase64())).toList();
+    if (last.size() == 3) {
+        m_view->setPixelsPerMetre(last[2].toDouble());
+        m_view->centerOn(last[0].toDouble(), last[1].toDouble());
+    }
+    m_autosaver->setSourcePath(path);
+}
+
+bool MainWindow::openFile(const QString &path)
+{
+    doc::LoadResult loaded = doc::loadHomeFile(path);
+    QStringList faults;
+    for (const musb::Issue &i : loaded.issues)
+        faults << (i.feature.empty() ? QString::fromStdString(i.message)
+                                     : QStringLiteral("%1: %2").arg(QString::fromStdString(i.feature), QString::fromStdString(i.message)));
+    if (!loaded.document) {
+        report(tr("Cannot open %1").arg(QFileInfo(path).fileName()), faults.join(QLatin1Char('\n')));
+        return false;
+    }
+    m_fromDatabase = false;
+    m_doc->reset(std::move(*loaded.document), QFileInfo(path).absoluteFilePath());
+    adoptDocument(m_doc->filePath());
+    if (!faults.isEmpty())
+        report(tr("%1 has faults").arg(QFileInfo(path).fileName()),
+               tr("The home was opened as far as it could be read; fix these and save:\n%1")
+                   .arg(faults.mid(0, 30).join(QLatin1Char('\n'))));
+    else
+        statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+bool MainWindow::saveToFile(const QString &path)
+{
+    QString error;
+    if (!doc::saveHomeFile(m_doc->document(), path, &error)) {
+        report(tr("Cannot save %1").arg(QFileInfo(path).fileName()), error);
+        return false;
+    }
+    m_fromDatabase = false;
+    m_doc->setFilePath(QFileInfo(path).absoluteFilePath());
+    m_doc->markSaved();
+    m_autosaver->discard();
+    m_autosaver->setSourcePath(m_doc->filePath());
+    addRecentFile(m_doc->filePath());
+    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+bool MainWindow::openDefault()
+{
+    QString error;
+    if (std::optional<doc::HomeDocument> fromDb = HomeSource::loadDefaultDatabase(&error)) {
+        m_fromDatabase = true;
+        m_doc->reset(std::move(*fromDb));
+        adoptDocument({});
+        statusBar()->showMessage(tr("Opened %1 from the database %2")
+                                     .arg(m_doc->displayName(), HomeSource::defaultDatabasePath()), 8000);
+        return true;
+    }
+    const QString file = HomeSource::defaultHomeFile();
+    if (!file.isEmpty() && openFile(file))
+        return true;
+    // Nothing on disk: the generated default home (the paper's Fig. 1) still lets the user work.
+    m_doc->reset(doc::documentFor(musb::generateDefaultHome()));
+    adoptDocument({});
+    if (!error.isEmpty())
+        statusBar()->showMessage(error, 10000);
+    return true;
+}
+
+void MainWindow::newHome()
+{
+    if (!maybeSave())
+        return;
+    musb::Home home;
+    home.name = tr("New home").toStdString();
+    home.classes = musb::defaultRoomClasses();
+    m_fromDatabase = false;
+    m_doc->reset(doc::documentFor(std::move(home)));
+    adoptDocument({});
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open home file"), settings.value(QStringLiteral("lastDir")).toString(),
+                                                      tr("Home files (*.json *.geojson);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
+    openFile(path);
+}
+
+bool MainWindow::save()
+{
+    if (m_fromDatabase) {
+        QString error;
+        if (HomeSource::saveToDefaultDatabase(m_doc->document(), &error)) {
+            m_doc->markSaved();
+            m_autosaver->discard();
+            statusBar()->showMessage(tr("Saved to the database"), 5000);
+            return true;
+        }
+        report(tr("Cannot save to the database"), error);
+        return false;
+    }
+    if (m_doc->filePath().isEmpty())
+        return saveAs();
+    return saveToFile(m_doc->filePath());
+}
+
+bool MainWindow::saveAs()
+{
+    QSettings settings;
+    const QString suggested = m_doc->filePath().isEmpty()
+                                  ? QDir(settings.value(QStringLiteral("lastDir")).toString()).filePath(m_doc->displayName() + QStringLiteral(".json"))
+                                  : m_doc->filePath();
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save home file"), suggested, tr("Home files (*.json *.geojson)"));
+    if (path.isEmpty())
+        return false;
+    settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
+    return saveToFile(path);
+}
+
+void MainWindow::openUnderlay()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open nav2 map"), QFileInfo(m_doc->filePath()).absolutePath(),
+                                                      tr("nav2 maps (*.yaml *.yml)"));
+    if (path.isEmpty())
+        return;
+    const doc::NavMapResult loaded = doc::loadNavMap(path);
+    if (!loaded.map) {
+        report(tr("Cannot open the map"), loaded.error);
+        return;
+    }
+    // musb.map is relative to the home file (SPEC §9) when there is one.
+    const QString stored = m_doc->filePath().isEmpty() ? QFileInfo(path).absoluteFilePath()
+                                                       : QFileInfo(m_doc->filePath()).absoluteDir().relativeFilePath(path);
+    m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, stored));
+}
+
+void MainWindow::removeUnderlay()
+{
+    if (!m_doc->document().mapPath.isEmpty())
+        m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, QString()));
+}
+
+void MainWindow::reloadUnderlay()
+{
+    m_scene->setUnderlay(nullptr);
+    m_map.reset();
+    const QString rel = m_doc->document().mapPath;
+    if (!rel.isEmpty()) {
+        const QString path = QFileInfo(rel).isAbsolute() || m_doc->filePath().isEmpty()
+                                 ? rel
+                                 : QFileInfo(m_doc->filePath()).absoluteDir().absoluteFilePath(rel);
+        doc::NavMapResult loaded = doc::loadNavMap(path);
+        if (loaded.map) {
+            m_map = std::make_unique<doc::NavMap>(std::move(*loaded.map));
+            m_scene->setUnderlay(m_map.get());
+        } else {
+            statusBar()->showMessage(loaded.error, 10000);
+        }
+    }
+    m_removeUnderlayAction->setEnabled(m_scene->hasUnderlay() && !m_underlayLock->isChecked());
+}
+
+bool MainWindow::offerRecovery()
+{
+    const std::vector<Autosaver::Recovery> left = Autosaver::leftOver();
+    if (left.empty() || !m_interactive)
+        return false;
+    const Autosaver::Recovery &r = left.front();
+    const QString what = r.sourcePath.isEmpty() ? tr("an untitled home") : QDir::toNativeSeparators(r.sourcePath);
+    const auto answer = QMessageBox::question(this, tr("Recover unsaved changes?"),
+                                              tr("M-USB Studio did not close properly. Changes to %1 were saved for "
+                                                 "recovery at %2. Open them?")
+                                                  .arg(what, QLocale().toString(r.written, QLocale::ShortFormat)),
+                                              QMessageBox::Open | QMessageBox::Discard | QMessageBox::Ignore);
+    if (answer == QMessageBox::Discard)
+        Autosaver::remove(r);
+    if (answer != QMessageBox::Open)
+        return false;
+    doc::LoadResult loaded = doc::loadHomeFile(r.recoveryFile);
+    if (!loaded.document) {
+        report(tr("Cannot recover"), tr("The recovery file %1 cannot be read.").arg(r.recoveryFile));
+        return false;
+    }
+    m_doc->reset(std::move(*loaded.document), r.sourcePath);
+    m_doc->markUnsaved();
+    adoptDocument(r.sourcePath);
+    Autosaver::remove(r);
+    m_autosaver->writeNow();
+    return true;
+}
+
+void MainWindow::fitToFloor()
+{
+    m_view->fitRect(m_scene->floorBounds());
+}
+
+void MainWindow::showFeature(const QString &id)
+{
+    const int region = m_doc->regionIndex(id);
+    const int door = m_doc->doorwayIndex(id);
+    if (region >= 0) {
+        m_scene->setSelection({id}, {});
+        m_view->fitRect(m_scene->regionItem(region)->boundingRect().adjusted(-3, -3, 3, 3));
+    } else if (door >= 0) {
+        m_scene->setSelection({}, {id});
+        const musb::Doorway &d = m_doc->home().doorways[static_cast<size_t>(door)];
+        m_view->fitRect(QRectF(QPointF(d.a.x(), d.a.y()), QPointF(d.b.x(), d.b.y())).normalized().adjusted(-4, -4, 4, 4));
+    } else if (m_doc->residentIndex(id) >= 0) {
+        m_residents->setCurrentResident(m_doc->residentIndex(id));
+    }
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!m_doc->isModified() || !m_interactive)
+        return true;
+    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                             tr("%1 has unsaved changes. Save them?").arg(m_doc->displayName()),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    writeSettings();
+    m_autosaver->discard();
+    event->accept();
+}
+
+void MainWindow::addRecentFile(const QString &path)
+{
+    QSettings settings;
+    QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    settings.setValue(QStringLiteral("recentFiles"), recent.mid(0, 10));
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString &path : recent)
+        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave())
+                openFile(path);
+        })->setToolTip(path);
+    m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::readSettings()
+{
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_snapper->setGridSize(settings.value(QStringLiteral("snap/grid"), 0.5).toDouble());
+    m_settings.doorWidth = settings.value(QStringLiteral("doorWidth"), 0.9).toDouble();
+    m_doorWidth->setValue(m_settings.doorWidth);
+    updateRecentMenu();
+}
+
+void MainWindow::writeSettings()
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("snap/grid"), m_snapper->gridSize());
+    settings.setValue(QStringLiteral("doorWidth"), m_settings.doorWidth);
+    // The last view, per home, so that reopening shows the same part of the floor.
+    const QString key = QStringLiteral("view/") + QString::fromUtf8(m_doc->displayName().toUtf8().toBase64());
+    const QPointF c = m_view->viewCentre();
+    settings.setValue(key, QList<QVariant>{c.x(), c.y(), m_view->pixelsPerMetre()});
+}
+
+} // namespace musb::ui

@@ -1,0 +1,72 @@
+#include "problemspanel.h"
+
+#include "canvas/floorscene.h"
+#include "document/editordocument.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+namespace musb::ui {
+
+ProblemsPanel::ProblemsPanel(doc::EditorDocument *document, FloorScene *scene, QWidget *parent)
+    : QWidget(parent)
+    , m_doc(document)
+    , m_scene(scene)
+    , m_list(new QTreeWidget)
+    , m_summary(new QLabel)
+{
+    m_list->setColumnCount(3);
+    m_list->setHeaderLabels({tr("Severity"), tr("Feature"), tr("Problem")});
+    m_list->setRootIsDecorated(false);
+    m_list->setAlternatingRowColors(true);
+    m_list->header()->setSectionResizeMode(2, QHeaderView::Stretch);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(m_summary);
+    layout->addWidget(m_list);
+
+    m_timer.setSingleShot(true);
+    m_timer.setInterval(120);
+    connect(&m_timer, &QTimer::timeout, this, &ProblemsPanel::validateNow);
+    connect(m_doc, &doc::EditorDocument::changed, this, [this](const doc::ChangeEvent &e) {
+        if (e.kind == doc::ChangeEvent::Kind::Reset)
+            validateNow();
+        else
+            m_timer.start();
+    });
+    connect(m_list, &QTreeWidget::itemClicked, this,
+            [this](QTreeWidgetItem *item) { emit featureActivated(item->text(1)); });
+    validateNow();
+}
+
+void ProblemsPanel::validateNow()
+{
+    m_timer.stop();
+    m_issues = m_doc->validate(&m_ms);
+    m_scene->setIssues(m_issues);
+    m_list->setUpdatesEnabled(false);
+    m_list->clear();
+    int errors = 0;
+    QList<QTreeWidgetItem *> items;
+    for (const musb::Issue &issue : m_issues) {
+        auto *item = new QTreeWidgetItem;
+        const bool error = issue.isError();
+        errors += error ? 1 : 0;
+        item->setText(0, error ? tr("error") : tr("warning"));
+        item->setIcon(0, style()->standardIcon(error ? QStyle::SP_MessageBoxCritical : QStyle::SP_MessageBoxWarning));
+        item->setText(1, QString::fromStdString(issue.feature));
+        item->setText(2, QString::fromStdString(issue.message));
+        item->setToolTip(2, item->text(2));
+        items << item;
+    }
+    m_list->addTopLevelItems(items);
+    m_list->setUpdatesEnabled(true);
+    const int warnings = static_cast<int>(m_issues.size()) - errors;
+    m_summary->setText(m_issues.empty() ? tr("No problems (checked in %1 ms).").arg(m_ms, 0, 'f', 1)
+                                        : tr("%n error(s), ", nullptr, errors) + tr("%n warning(s)", nullptr, warnings)
+                                              + tr(" (checked in %1 ms)").arg(m_ms, 0, 'f', 1));
+}
+
+} // namespace musb::ui

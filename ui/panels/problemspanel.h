@@ -1,0 +1,48 @@
+#pragma once
+// The problems panel: every fault and warning of the home, live as you edit.
+
+#include "document/changeevent.h"
+#include "planner/issue.h"
+
+#include <QTimer>
+#include <QWidget>
+
+class QLabel;
+class QTreeWidget;
+
+namespace musb::doc {
+class EditorDocument;
+}
+
+namespace musb::ui {
+
+class FloorScene;
+
+/// Lists musb::validate()'s issues (SPEC §3–§4); revalidates shortly after each change (drags
+/// coalesce), marks the features on the canvas, and a click asks to show the feature.
+class ProblemsPanel final : public QWidget
+{
+    Q_OBJECT
+public:
+    ProblemsPanel(doc::EditorDocument *document, FloorScene *scene, QWidget *parent = nullptr);
+
+    /// Validates at once (the timer does it 120 ms after the last change otherwise).
+    void validateNow();
+    const musb::Issues &issues() const { return m_issues; }
+    double lastMilliseconds() const { return m_ms; }
+    QTreeWidget *list() const { return m_list; }
+
+signals:
+    void featureActivated(const QString &id);
+
+private:
+    doc::EditorDocument *m_doc;
+    FloorScene *m_scene;
+    QTreeWidget *m_list;
+    QLabel *m_summary;
+    QTimer m_timer;
+    musb::Issues m_issues;
+    double m_ms = 0;
+};
+
+} // namespace musb::ui

@@ -1,0 +1,239 @@
+#include "residentspanel.h"
+
+#include "canvas/floorscene.h"
+#include "document/addresident.h"
+#include "document/changeresident.h"
+#include "document/editordocument.h"
+#include "document/featureedit.h"
+#include "document/removeresident.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace musb::ui {
+
+ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene, QWidget *parent)
+    : QWidget(parent)
+    , m_doc(document)
+    , m_scene(scene)
+    , m_list(new QListWidget)
+    , m_id(new QLineEdit)
+    , m_name(new QLineEdit)
+    , m_speed(new QDoubleSpinBox)
+    , m_room(new QComboBox)
+    , m_pick(new QToolButton)
+    , m_absences(new QTableWidget(0, 3))
+{
+    m_speed->setRange(0.01, 3);
+    m_speed->setDecimals(2);
+    m_speed->setSingleStep(0.05);
+    m_speed->setSuffix(tr(" m/s"));
+    m_pick->setText(tr("Pick on floor"));
+    m_pick->setCheckable(true);
+    m_pick->setToolTip(tr("Then click the resident's room on the floor"));
+    m_absences->setHorizontalHeaderLabels({tr("From"), tr("To"), tr("Reason")});
+    m_absences->horizontalHeader()->setSectionResizeMode(Reason, QHeaderView::Stretch);
+    m_absences->verticalHeader()->hide();
+    auto *add = new QPushButton(tr("Add"));
+    auto *remove = new QPushButton(tr("Remove"));
+    auto *addAbsence = new QPushButton(tr("Add absence"));
+    auto *removeAbsence = new QPushButton(tr("Remove absence"));
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(add);
+    buttons->addWidget(remove);
+    buttons->addStretch();
+    auto *roomRow = new QHBoxLayout;
+    roomRow->addWidget(m_room, 1);
+    roomRow->addWidget(m_pick);
+    auto *form = new QFormLayout;
+    form->addRow(tr("Id"), m_id);
+    form->addRow(tr("Name"), m_name);
+    form->addRow(tr("Speed"), m_speed);
+    form->addRow(tr("Private room"), roomRow);
+    auto *absenceButtons = new QHBoxLayout;
+    absenceButtons->addWidget(addAbsence);
+    absenceButtons->addWidget(removeAbsence);
+    absenceButtons->addStretch();
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_list, 2);
+    layout->addLayout(buttons);
+    layout->addLayout(form);
+    layout->addWidget(m_absences, 1);
+    layout->addLayout(absenceButtons);
+
+    connect(m_list, &QListWidget::currentRowChanged, this, [this](int row) {
+        if (!m_updating)
+            setCurrentResident(row);
+    });
+    connect(add, &QPushButton::clicked, this, &ResidentsPanel::addResident);
+    connect(remove, &QPushButton::clicked, this, &ResidentsPanel::removeCurrent);
+    connect(m_name, &QLineEdit::editingFinished, this, [this] {
+        const std::string name = m_name->text().trimmed().toStdString();
+        commit(tr("Rename resident"), [&](musb::Resident &r) { r.name = name; });
+    });
+    connect(m_id, &QLineEdit::editingFinished, this, [this] {
+        const QString id = m_id->text().trimmed();
+        if (m_current < 0 || id.toStdString() == m_doc->home().residents[static_cast<size_t>(m_current)].id)
+            return;
+        if (id.isEmpty() || m_doc->residentIndex(id) >= 0) {
+            emit message(tr("Resident ids are unique and not empty."));
+            return refreshForm();
+        }
+        commit(tr("Change resident id"), [&](musb::Resident &r) { r.id = id.toStdString(); });
+    });
+    const int speedKey = doc::FeatureEdit::newMergeKey();
+    connect(m_speed, &QDoubleSpinBox::valueChanged, this, [this, speedKey](double v) {
+        commit(tr("Change walking speed"), [&](musb::Resident &r) { r.speed = v; }, speedKey + 1000000 * m_current);
+    });
+    connect(m_room, &QComboBox::activated, this, [this] {
+        const std::string room = m_room->currentData().toString().toStdString();
+        commit(tr("Change private room"), [&](musb::Resident &r) { r.room = room; });
+    });
+    connect(m_scene, &FloorScene::featureSelectionChanged, this, [this] {
+        const auto regions = m_scene->selectedRegionIndices();
+        if (!m_pick->isChecked() || regions.size() != 1)
+            return;
+        m_pick->setChecked(false);
+        const std::string room = m_doc->home().regions[static_cast<size_t>(regions.front())].id;
+        commit(tr("Change private room"), [&](musb::Resident &r) { r.room = room; });
+    });
+    connect(addAbsence, &QPushButton::clicked, this, [this] {
+        const QDate today = QDate::currentDate();
+        const musb::Date d{today.year(), today.month(), today.day()};
+        commit(tr("Add absence"), [&](musb::Resident &r) { r.absent.push_back({d, d, tr("away").toStdString()}); });
+    });
+    connect(removeAbsence, &QPushButton::clicked, this, [this] {
+        const int row = m_absences->currentRow();
+        if (row >= 0)
+            commit(tr("Remove absence"), [&](musb::Resident &r) { r.absent.erase(r.absent.begin() + row); });
+    });
+    connect(m_absences, &QTableWidget::cellChanged, this, &ResidentsPanel::commitAbsences);
+    connect(m_doc, &doc::EditorDocument::changed, this, [this](const doc::ChangeEvent &e) {
+        // Region geometry does not show here: a vertex drag must not rebuild the list each move.
+        using Kind = doc::ChangeEvent::Kind;
+        if (e.kind == Kind::Reset || e.isResident() || e.kind == Kind::RegionInserted || e.kind == Kind::RegionRemoved)
+            refreshList();
+        if (e.kind == Kind::Reset) // a new home: show the first resident's day at once
+            setCurrentResident(m_doc->home().residents.empty() ? -1 : 0);
+    });
+    refreshList();
+}
+
+void ResidentsPanel::setCurrentResident(int index)
+{
+    const int count = static_cast<int>(m_doc->home().residents.size());
+    m_current = index >= 0 && index < count ? index : -1;
+    m_updating = true;
+    m_list->setCurrentRow(m_current);
+    m_updating = false;
+    refreshForm();
+    emit currentResidentChanged(m_current);
+}
+
+void ResidentsPanel::refreshList()
+{
+    m_updating = true;
+    const auto &residents = m_doc->home().residents;
+    m_list->clear();
+    for (const musb::Resident &r : residents)
+        m_list->addItem(QStringLiteral("%1 (%2) — %3").arg(QString::fromStdString(r.name), QString::fromStdString(r.id),
+                                                           r.room.empty() ? tr("no room") : QString::fromStdString(r.room)));
+    if (m_current >= static_cast<int>(residents.size()))
+        m_current = static_cast<int>(residents.size()) - 1;
+    m_list->setCurrentRow(m_current);
+    m_updating = false;
+    refreshForm();
+}
+
+void ResidentsPanel::refreshForm()
+{
+    m_updating = true;
+    const musb::Home &home = m_doc->home();
+    const bool valid = m_current >= 0;
+    for (QWidget *w : std::initializer_list<QWidget *>{m_id, m_name, m_speed, m_room, m_pick, m_absences})
+        w->setEnabled(valid);
+    m_room->clear();
+    m_absences->setRowCount(0);
+    if (valid) {
+        const musb::Resident &r = home.residents[static_cast<size_t>(m_current)];
+        m_id->setText(QString::fromStdString(r.id));
+        m_name->setText(QString::fromStdString(r.name));
+        m_speed->setValue(r.speed);
+        m_room->addItem(tr("(none)"), QString());
+        // Private rooms first: a resident's room must be of the private class (SPEC §4).
+        for (int pass = 0; pass < 2; ++pass)
+            for (const musb::Region &region : home.regions) {
+                const musb::RoomClass *c = home.findClass(region.classId);
+                if ((c && c->isPrivate) == (pass == 0))
+                    m_room->addItem(QStringLiteral("%1 — %2").arg(QString::fromStdString(region.id), QString::fromStdString(region.name)),
+                                    QString::fromStdString(region.id));
+            }
+        m_room->setCurrentIndex(std::max(0, m_room->findData(QString::fromStdString(r.room))));
+        m_absences->setRowCount(static_cast<int>(r.absent.size()));
+        for (size_t i = 0; i < r.absent.size(); ++i) {
+            const int row = static_cast<int>(i);
+            m_absences->setItem(row, From, new QTableWidgetItem(QString::fromStdString(r.absent[i].from.toString())));
+            m_absences->setItem(row, To, new QTableWidgetItem(QString::fromStdString(r.absent[i].to.toString())));
+            m_absences->setItem(row, Reason, new QTableWidgetItem(QString::fromStdString(r.absent[i].reason)));
+        }
+    } else {
+        m_id->clear();
+        m_name->clear();
+    }
+    m_updating = false;
+}
+
+void ResidentsPanel::commit(const QString &text, const std::function<void(musb::Resident &)> &change, int mergeKey)
+{
+    if (m_updating || m_current < 0)
+        return;
+    musb::Resident r = m_doc->home().residents[static_cast<size_t>(m_current)];
+    change(r);
+    m_doc->undoStack()->push(new doc::ChangeResident(m_doc, text, m_current, std::move(r), mergeKey));
+}
+
+void ResidentsPanel::commitAbsences()
+{
+    if (m_updating || m_current < 0)
+        return;
+    std::vector<musb::Absence> absences;
+    for (int row = 0; row < m_absences->rowCount(); ++row) {
+        const auto from = musb::Date::parse(m_absences->item(row, From)->text().trimmed().toStdString());
+        const auto to = musb::Date::parse(m_absences->item(row, To)->text().trimmed().toStdString());
+        if (!from || !to || *to < *from) {
+            emit message(tr("Absences run from a date to a date, YYYY-MM-DD, the end not before the start."));
+            return refreshForm();
+        }
+        absences.push_back({*from, *to, m_absences->item(row, Reason)->text().trimmed().toStdString()});
+    }
+    commit(tr("Change absences"), [&](musb::Resident &r) { r.absent = absences; });
+}
+
+void ResidentsPanel::addResident()
+{
+    musb::Resident r;
+    r.id = m_doc->uniqueResidentId(QStringLiteral("r")).toStdString();
+    r.name = tr("New resident").toStdString();
+    m_doc->undoStack()->push(new doc::AddResident(m_doc, std::move(r)));
+    setCurrentResident(static_cast<int>(m_doc->home().residents.size()) - 1);
+}
+
+void ResidentsPanel::removeCurrent()
+{
+    if (m_current < 0)
+        return;
+    m_doc->undoStack()->push(new doc::RemoveResident(m_doc, m_current));
+    setCurrentResident(std::min(m_current, static_cast<int>(m_doc->home().residents.size()) - 1));
+}
+
+} // namespace musb::ui

@@ -1,0 +1,63 @@
+#pragma once
+// Edit the vertices of rooms, QGIS's vertex tool style.
+
+#include "abstracttool.h"
+
+#include "document/changeevent.h"
+
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+
+namespace musb::ui {
+
+/// Click or rubber-band vertices (Shift adds), drag them (shared vertices of adjacent rooms move
+/// with them unless Ctrl+Shift is held when the drag starts), double-click a segment to insert a
+/// vertex, Delete removes the selected ones, Esc cancels a drag or clears the selection.
+class VertexTool final : public AbstractTool
+{
+    Q_OBJECT
+public:
+    using VertexRef = std::pair<int, int>; ///< (region index, vertex index)
+
+    VertexTool(EditorContext context, QObject *parent = nullptr);
+
+    void mousePressed(const ToolEvent &event) override;
+    void mouseMoved(const ToolEvent &event) override;
+    void mouseReleased(const ToolEvent &event) override;
+    void mouseDoubleClicked(const ToolEvent &event) override;
+    bool keyPressed(QKeyEvent *event) override;
+    void abort() override;
+
+    const std::set<VertexRef> &selection() const { return m_selected; }
+    /// Whether these modifiers detach a vertex from its neighbours' (not Alt: desktops take it).
+    static bool detaches(Qt::KeyboardModifiers modifiers);
+
+private:
+    enum class State { Idle, Pressed, Dragging, RubberBand };
+    std::optional<VertexRef> vertexNear(QPointF p, double tolerance) const;
+    /// The vertices that move with the given ones: every coincident vertex, unless detached.
+    std::set<VertexRef> withShared(const std::set<VertexRef> &vertices, bool detach) const;
+    void beginDrag(bool detach);
+    void pushDrag(QPointF delta);
+    void insertVertexAt(QPointF p, double tolerance);
+    void deleteSelected(bool detach);
+    void redraw();
+    void onDocumentChanged(const doc::ChangeEvent &event);
+
+    State m_state = State::Idle;
+    std::set<VertexRef> m_selected;
+    std::optional<VertexRef> m_hover;
+    int m_hoverRegion = -1;
+    QPointF m_press;
+    QPointF m_grab;             ///< original position of the vertex under the cursor
+    QPointF m_bandEnd;
+    int m_mergeKey = -1;
+    std::set<VertexRef> m_moving;
+    std::vector<QPointF> m_movingPoints;
+    std::map<int, musb::Region> m_startRegions;
+    std::map<int, musb::Doorway> m_startDoors;
+};
+
+} // namespace musb::ui
