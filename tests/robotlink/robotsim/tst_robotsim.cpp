@@ -125,6 +125,7 @@ private slots:
     void badPlanRefused();
     void nav2GoalDriven();
     void unavailableResidentOnlySeen();
+    void severalClients();
 
 private:
     std::unique_ptr<Precomputation> m_pre;
@@ -410,6 +411,36 @@ void TestRobotSim::unavailableResidentOnlySeen()
     QCOMPARE(follower.replanMilliseconds().size(), size_t(1));
     follower.stop();
     client.close();
+}
+
+void TestRobotSim::severalClients()
+{
+    // A monitor and the app at once: both hear the pose at 2 Hz and the plan's progress.
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 30)));
+    RosbridgeClient app;
+    RosbridgeClient monitor;
+    app.setSettings(clientSettings(port));
+    monitor.setSettings(clientSettings(port));
+    QSignalSpy appPoses(&app, &RosbridgeClient::poseChanged);
+    QSignalSpy monitorPoses(&monitor, &RosbridgeClient::poseChanged);
+    QSignalSpy monitorStatus(&monitor, &RosbridgeClient::planStatusReceived);
+    PlanFollower follower(*m_pre, app);
+    follower.start(query({"r03"}, 14.5 * kHour, 20));
+    app.open();
+    monitor.open();
+    QTRY_COMPARE_WITH_TIMEOUT(sim.server().clientCount(), 2, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(appPoses.count() >= 3 && monitorPoses.count() >= 3, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!monitorStatus.isEmpty(), 5000);
+    QCOMPARE(monitorStatus.last().at(0).value<PlanStatus>().planId, follower.planId());
+    // 2 Hz of real time: about 2 poses a second, not one per tick.
+    appPoses.clear();
+    QTest::qWait(2000);
+    QVERIFY2(appPoses.count() >= 3 && appPoses.count() <= 6, qPrintable(QString::number(appPoses.count())));
+    follower.stop();
+    app.close();
+    monitor.close();
 }
 
 QTEST_GUILESS_MAIN(TestRobotSim)

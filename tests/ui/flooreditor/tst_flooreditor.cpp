@@ -23,7 +23,9 @@
 
 #include <boost/geometry/algorithms/area.hpp>
 
+#include <QCheckBox>
 #include <QImage>
+#include <QLineEdit>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
