@@ -72,7 +72,7 @@ void report(const char *what, const Figures &f, double budget)
 void benchBackend(const char *label, const std::function<QString()> &fresh, int runs, const doc::HomeDocument &home)
 {
     std::printf("%s\n", label);
-    std::vector<QString> dbs(size_t(runs));
+    std::vector<QString> dbs(static_cast<size_t>(runs));
     const Figures import = measure(
         runs, [&](int i) { dbs[size_t(i)] = fresh(); Store(dbs[size_t(i)], OpenOptions{true, {}, true}); },
         [&](int i) {
