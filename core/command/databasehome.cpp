@@ -14,7 +14,9 @@ HomeSource readDatabaseHome(const QString &db, const QString &name, const Date &
 {
     HomeSource source;
     try {
-        store::Store store(db);
+        store::OpenOptions options;
+        options.readOnly = true; // planning reads: no scan of the whole file, no purge
+        store::Store store(db, options);
         store::StoredHome stored = store.loadHome(name);
         source.issues = doc::checkHome(stored.document);
         LoadedHome loaded{std::move(stored.document), store.display(), store.detections(name, date), nullptr, {}};

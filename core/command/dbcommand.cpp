@@ -33,7 +33,7 @@ int initCommand(Context &ctx)
     ctx.addJsonOption();
     ctx.parse();
     const int retention = ctx.integer(QStringLiteral("retention-days"), -1, 0);
-    const std::unique_ptr<Store> db = openStore(ctx, true);
+    const std::unique_ptr<Store> db = openStore(ctx, Access::Create);
     if (retention >= 0)
         storeCall([&] { db->setRetentionDays(retention); });
     const int before = db->openedVersion();
@@ -85,7 +85,7 @@ int importCommand(Context &ctx)
     for (const QString &warning : warnings)
         ctx.err() << "warning: " << warning << '\n';
 
-    const std::unique_ptr<Store> db = openStore(ctx, true);
+    const std::unique_ptr<Store> db = openStore(ctx, Access::Create);
     const QString name = qs(home.home.name);
     const bool existed = storeCall([&] { return db->hasHome(name); });
     QElapsedTimer timer;
@@ -113,7 +113,7 @@ int exportCommand(Context &ctx)
     ctx.parse();
     const QString name = requireHome(ctx);
     const QString output = ctx.required(QStringLiteral("output"));
-    const std::unique_ptr<Store> db = openStore(ctx);
+    const std::unique_ptr<Store> db = openStore(ctx, Access::Read);
     const store::StoredHome stored = storeCall([&] { return db->loadHome(name); });
     const std::optional<store::MapUnderlay> map = storeCall([&] { return db->mapUnderlay(name); });
     QString error;
@@ -140,7 +140,7 @@ int listCommand(Context &ctx)
     addDatabaseOptions(ctx, false);
     ctx.addJsonOption();
     ctx.parse();
-    const std::unique_ptr<Store> db = openStore(ctx);
+    const std::unique_ptr<Store> db = openStore(ctx, Access::Read);
     const std::vector<store::HomeSummary> homes = storeCall([&] { return db->homes(); });
     if (ctx.json()) {
         QJsonArray list;
@@ -170,17 +170,18 @@ int forgetCommand(Context &ctx)
     ctx.parse();
     const QString name = requireHome(ctx);
     const QString resident = ctx.positional().value(0);
-    const std::unique_ptr<Store> db = openStore(ctx);
+    const std::unique_ptr<Store> db = openStore(ctx, Access::Write);
     const store::Forgotten gone = storeCall([&] { return db->forget(name, resident); });
     if (ctx.json()) {
         ctx.writeJson({{QStringLiteral("home"), name}, {QStringLiteral("resident"), resident},
                        {QStringLiteral("removed_from_home"), gone.resident}, {QStringLiteral("detections"), gone.detections},
-                       {QStringLiteral("learned_rows"), gone.learnedRows}, {QStringLiteral("plans"), gone.plans}});
+                       {QStringLiteral("learned"), gone.learned}, {QStringLiteral("plans"), gone.plans}});
         return ExitOk;
     }
     ctx.out() << "forgot " << resident << " in \"" << name << "\": "
-              << (gone.resident ? "removed from the home with their schedule and absences, " : "") << gone.detections
-              << " detections, " << gone.learnedRows << " learned rows, " << gone.plans << " plans\n";
+              << (gone.resident ? "removed from the home with their schedule and absences, " : "")
+              << gone.detections << " detections, " << (gone.learned ? "their learned behaviour, " : "") << gone.plans
+              << " plans\n";
     return ExitOk;
 }
 

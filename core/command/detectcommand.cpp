@@ -44,7 +44,7 @@ int detectCommand(Context &ctx)
     if (arguments.isEmpty())
         throw CommandExit::usage(QStringLiteral("missing argument RESIDENT@REGION@TIME"));
     const Date date = ctx.date();
-    const std::unique_ptr<store::Store> db = openStore(ctx);
+    const std::unique_ptr<store::Store> db = openStore(ctx, Access::Write);
     const Home home = storeCall([&] { return db->loadHome(name); }).document.home;
     const std::vector<Detection> detections = detectionArguments(arguments, home);
     storeCall([&] { db->addDetections(name, date, detections); });

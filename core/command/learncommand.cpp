@@ -16,7 +16,7 @@ int learnCommand(Context &ctx)
     const QString name = requireHome(ctx);
     ctx.required(QStringLiteral("date"));
     const Date date = ctx.date();
-    const std::unique_ptr<store::Store> db = openStore(ctx);
+    const std::unique_ptr<store::Store> db = openStore(ctx, Access::Write);
     const store::LearnOutcome outcome = storeCall([&] { return db->learn(name, date); });
     const QString day = qs(date.toString());
     if (ctx.json()) {

@@ -32,18 +32,19 @@ void addDatabaseOptions(Context &ctx, bool withHome)
         ctx.addValueOption(QStringLiteral("home"), QStringLiteral("NAME"), QStringLiteral("the home's name in the database"));
 }
 
-std::unique_ptr<store::Store> openStore(const Context &ctx, bool create)
+std::unique_ptr<store::Store> openStore(const Context &ctx, Access access)
 {
+    store::OpenOptions options;
+    options.create = access == Access::Create;
+    options.readOnly = access == Access::Read;
     if (!ctx.isSet(QStringLiteral("db")))
-        return storeCall([] { return store::Store::openDefault(seedHomeFile()); });
+        return storeCall([&] { return store::Store::openDefault(seedHomeFile(), options); });
     const QString db = ctx.value(QStringLiteral("db"));
     try {
-        store::OpenOptions options;
-        options.create = create;
         return std::make_unique<store::Store>(db, options);
     } catch (const store::StoreError &error) {
         QString message = error.message();
-        if (error.kind() == store::StoreError::Kind::Unavailable && !create && message.startsWith(u"there is no database"))
+        if (error.kind() == store::StoreError::Kind::Unavailable && message.startsWith(u"there is no database"))
             message += QStringLiteral(" (musb db init --db %1 creates one)").arg(db);
         throw CommandExit::input(message);
     }

@@ -17,8 +17,15 @@ namespace musb::command {
 /// Declares --db DB (optional: the user's database, created and seeded with the default home on
 /// first use) and, if withHome, --home NAME (required when parsed with requireHome()).
 void addDatabaseOptions(Context &ctx, bool withHome);
-/// Opens --db (or the user's database); create: make it if it does not exist. Faults exit 1.
-std::unique_ptr<store::Store> openStore(const Context &ctx, bool create = false);
+/// What a subcommand does with the database.
+enum class Access {
+    Read,   ///< reads only
+    Write,  ///< writes; the database must exist
+    Create, ///< writes, creating the database if it does not exist
+};
+
+/// Opens --db (or the user's database) for access. Faults exit 1.
+std::unique_ptr<store::Store> openStore(const Context &ctx, Access access = Access::Write);
 /// --home NAME; a usage error when missing.
 QString requireHome(const Context &ctx);
 

@@ -1,7 +1,9 @@
 #pragma once
 // The M-USB Search as a strategy (paper §2–3): plan at the start and after every found queried
 // resident, from the robot's current region, with all of the day's detections in L_lkr; execute the
-// plan's actions step by step, keeping its timing.
+// plan's actions step by step, keeping its timing. That is `musb`, literal. `musb-memory` is this
+// project's improvement, named apart: in simulation the literal model re-checks rooms it has just
+// seen empty (it has no negative information), so the variant remembers where the robot looked.
 
 #include "planner.h"
 #include "strategy.h"

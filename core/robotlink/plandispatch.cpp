@@ -11,6 +11,7 @@ PlanDispatch PlanDispatch::build(const Plan &plan, const Floor &floor, const QSt
 {
     PlanDispatch d;
     d.plan = {planId, doc::planToJson(plan, floor, precomputeMs)};
+    d.plan.plan.insert(QStringLiteral("plan_id"), planId);
     d.path = planPath(plan);
     if (nav2 != Nav2Layout::Off)
         d.goal = Nav2Goal::goal(Nav2Goal::poses(plan, floor, sweepSpacing), nav2);

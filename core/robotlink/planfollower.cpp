@@ -94,15 +94,16 @@ void PlanFollower::dispatchPlan(Plan plan)
     m_plan = std::move(plan);
     m_redispatch = false;
     emit dispatched(id, m_plans);
-    if (m_store) {
-        QJsonObject json = m_dispatch.plan.plan;
-        json.insert(QStringLiteral("plan_id"), id);
+    if (!m_store)
+        return;
+    // Kept once this event is handled: the database's transaction is not on the way to the robot.
+    QTimer::singleShot(0, this, [this, id, residents = m_remaining, date = m_query.date, json = m_dispatch.plan.plan] {
         try {
-            m_store->recordPlan(m_query.date, m_remaining, QJsonDocument(json).toJson(QJsonDocument::Compact));
+            m_store->recordPlan(date, residents, QJsonDocument(json).toJson(QJsonDocument::Compact));
         } catch (const std::exception &e) {
             say(LogLevel::Error, QStringLiteral("could not keep plan %1: %2").arg(id, QString::fromUtf8(e.what())));
         }
-    }
+    });
 }
 
 void PlanFollower::onDetection(const DetectionReport &report)

@@ -355,6 +355,12 @@ bool RosbridgeClient::send(const RosbridgeMessage &message, const QString &repla
                                  .arg(opName(message.op)).arg(frame.size()));
         return false;
     }
+    enqueue(std::move(frame), replaceKey);
+    return true;
+}
+
+void RosbridgeClient::enqueue(QByteArray frame, const QString &replaceKey)
+{
     if (!replaceKey.isEmpty())
         std::erase_if(m_queue, [&](const Queued &q) { return q.key == replaceKey; });
     m_queue.push_back({std::move(frame), replaceKey});
@@ -365,7 +371,6 @@ bool RosbridgeClient::send(const RosbridgeMessage &message, const QString &repla
     }
     if (m_state == State::Ready)
         flush();
-    return true;
 }
 
 void RosbridgeClient::flush()
@@ -386,14 +391,15 @@ void RosbridgeClient::sendNow(const QByteArray &frame)
 
 bool RosbridgeClient::dispatch(const PlanMessage &plan, const PathMessage &path, const QJsonObject &goal)
 {
-    const RosbridgeMessage planFrame = makePublish(QLatin1String(topic::plan), encodePlan(plan));
-    const RosbridgeMessage pathFrame = makePublish(QLatin1String(topic::planPath), encodePath(path));
-    if (toFrame(planFrame).size() > kMaxFrameBytes || toFrame(pathFrame).size() > kMaxFrameBytes) {
+    // Each frame is serialised once: a replan's time to the robot is mostly this (SPEC: ≤ 50 ms).
+    QByteArray planFrame = toFrame(makePublish(QLatin1String(topic::plan), encodePlan(plan)));
+    QByteArray pathFrame = toFrame(makePublish(QLatin1String(topic::planPath), encodePath(path)));
+    if (planFrame.size() > kMaxFrameBytes || pathFrame.size() > kMaxFrameBytes) {
         say(LogLevel::Error, QStringLiteral("plan %1 is over the 1 MiB limit: not sent").arg(plan.planId));
         return false;
     }
-    send(planFrame, QStringLiteral("plan"));
-    send(pathFrame, QStringLiteral("path"));
+    enqueue(std::move(planFrame), QStringLiteral("plan"));
+    enqueue(std::move(pathFrame), QStringLiteral("path"));
     if (!goal.isEmpty()) {
         m_goalId = goalIdFor(plan.planId);
         send(makeSendActionGoal(m_goalId, goal), QStringLiteral("goal"));

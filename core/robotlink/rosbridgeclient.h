@@ -134,6 +134,7 @@ private:
     void fail(const QString &why);
     void setState(State state);
     void scheduleRetry();
+    void enqueue(QByteArray frame, const QString &replaceKey);
     void flush();
     void sendNow(const QByteArray &frame);
     void dropSocket();

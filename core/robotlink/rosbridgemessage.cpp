@@ -728,6 +728,8 @@ QJsonObject encodePlanarPose(const PlanarPose &p)
 
 QJsonObject encodePlan(const PlanMessage &plan)
 {
+    if (plan.plan.value(QLatin1String("plan_id")).toString() == plan.planId)
+        return encodeString(compactJson(plan.plan)); // no copy of a large plan
     QJsonObject data = plan.plan;
     data.insert(QStringLiteral("plan_id"), plan.planId);
     return encodeString(compactJson(data));

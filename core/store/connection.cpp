@@ -112,12 +112,16 @@ void Connection::openSqlite(bool create)
         throw StoreError(StoreError::Kind::Unavailable,
                          QStringLiteral("cannot open %1: %2").arg(path, oneLine(m_db.lastError().text())));
     exec(QStringLiteral("PRAGMA foreign_keys = ON"));
-    if (info.exists() && info.size() > 0) {
-        // The header looked right; make sure the pages behind it do too before trusting them.
-        const QString check = scalar(QStringLiteral("PRAGMA quick_check(1)")).toString();
-        if (check != u"ok")
-            throw StoreError(StoreError::Kind::Damaged, QStringLiteral("%1 is damaged: %2").arg(path, check));
-    }
+    exec(QStringLiteral("PRAGMA cell_size_check = ON")); // damaged pages fail when read, not later
+}
+
+void Connection::verify() const
+{
+    if (!isSqlite())
+        return;
+    const QString check = scalar(QStringLiteral("PRAGMA quick_check(1)")).toString();
+    if (check != u"ok")
+        throw StoreError(StoreError::Kind::Damaged, QStringLiteral("%1 is damaged: %2").arg(m_location.path, check));
 }
 
 void Connection::openPostgres()

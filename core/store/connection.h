@@ -17,7 +17,7 @@ namespace musb::store {
 class Connection final
 {
 public:
-    /// SQLite: checks the file before opening (missing, empty, not SQLite, truncated, damaged) and
+    /// SQLite: checks the file's header before opening (missing, empty, not SQLite, truncated) and
     /// sets foreign keys and a busy timeout; creates the file only if create. PostgreSQL: connects.
     Connection(const Location &location, bool create);
     ~Connection();
@@ -38,6 +38,9 @@ public:
 
     /// The tables of the database (SQLite) or of its current schema (PostgreSQL).
     QStringList tables() const;
+    /// SQLite: reads every page (PRAGMA quick_check) and throws Damaged unless all is well — the
+    /// cost grows with the file, so only before writing. A no-op for PostgreSQL.
+    void verify() const;
     /// Switches SQLite to write-ahead logging (persistent; a no-op for PostgreSQL). Only once the
     /// file is known to be ours and current: it rewrites the file's header.
     void enableWal() const;

@@ -3,6 +3,8 @@
 #include "connection.h"
 
 #include <QByteArray>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QSqlQuery>
 #include <QtEndian>
 
@@ -14,40 +16,36 @@ namespace musb::store {
 
 namespace {
 
-constexpr double kNotLearned = std::numeric_limits<double>::quiet_NaN();
-
-/// One region's column of a table: slotCount little-endian doubles.
-QByteArray encodeColumn(const Matrix &table, int column, const std::vector<bool> &learned)
+/// For each stored region (the row's JSON array of ids), its index in home, or -1 if it is gone.
+std::vector<int> columnsOf(const QString &regionsJson, const std::unordered_map<std::string, int> &index)
 {
-    QByteArray bytes(table.rows() * qsizetype(sizeof(double)), Qt::Uninitialized);
-    auto *out = reinterpret_cast<uchar *>(bytes.data());
-    for (Eigen::Index k = 0; k < table.rows(); ++k)
-        qToLittleEndian<double>(learned[size_t(k)] ? table(k, column) : kNotLearned, out + k * 8);
-    return bytes;
-}
-
-void decodeColumn(const QByteArray &bytes, Matrix &table, int column)
-{
-    const auto *in = reinterpret_cast<const uchar *>(bytes.constData());
-    for (Eigen::Index k = 0; k < table.rows(); ++k)
-        table(k, column) = qFromLittleEndian<double>(in + k * 8);
-}
-
-/// A slot with some stored value is learned: fill the regions without one with the uniform value
-/// and normalise (exact when the floor did not change); a slot with none is uniform.
-std::vector<bool> completeSlots(Matrix &table)
-{
-    const Eigen::Index regions = table.cols();
-    std::vector<bool> learned(size_t(table.rows()), false);
-    for (Eigen::Index k = 0; k < table.rows(); ++k) {
-        auto row = table.row(k);
-        learned[size_t(k)] = row.unaryExpr([](double v) { return std::isfinite(v) ? 1.0 : 0.0; }).sum() > 0;
-        row = row.unaryExpr([&](double v) { return std::isfinite(v) && v >= 0 ? v : 1.0 / double(regions); });
-        const double sum = row.sum();
-        if (learned[size_t(k)] && sum > 0)
-            row /= sum;
+    std::vector<int> columns;
+    for (const QJsonValue &id : QJsonDocument::fromJson(regionsJson.toUtf8()).array()) {
+        const auto it = index.find(id.toString().toStdString());
+        columns.push_back(it == index.end() ? -1 : it->second);
     }
-    return learned;
+    return columns;
+}
+
+/// A stored slot onto the home's regions: regions without a value (new rooms) take the uniform
+/// value, and the slot is normalised again — the identity when the floor did not change.
+void restoreSlot(Eigen::Ref<RowVector> row, const uchar *values, const std::vector<int> &columns)
+{
+    const double uniform = 1.0 / double(row.size());
+    row.setConstant(std::numeric_limits<double>::quiet_NaN());
+    for (size_t j = 0; j < columns.size(); ++j)
+        if (columns[j] >= 0)
+            row[columns[j]] = qFromLittleEndian<double>(values + j * sizeof(double));
+    row = row.unaryExpr([uniform](double v) { return std::isfinite(v) && v >= 0 ? v : uniform; });
+    row /= row.sum();
+}
+
+QString regionsJson(const Home &home)
+{
+    QJsonArray ids;
+    for (const Region &r : home.regions)
+        ids.append(QString::fromStdString(r.id));
+    return QString::fromUtf8(QJsonDocument(ids).toJson(QJsonDocument::Compact));
 }
 
 } // namespace
@@ -62,25 +60,31 @@ LearnedState LearnedTable::read(qint64 homeId, const Home &home) const
     for (int r = 0; r < regions; ++r)
         regionIndex.emplace(home.regions[size_t(r)].id, r);
     const int slotCount = state.behaviour.slotCount();
-    const qsizetype expectedBytes = qsizetype(slotCount) * qsizetype(sizeof(double));
 
-    std::map<std::string, Matrix> tables;
-    QSqlQuery q = m_connection.exec(
-        QStringLiteral("SELECT resident, region, slot_seconds, slot_values FROM learned WHERE home_id = ?"), {homeId});
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident, slot_seconds, regions, slot_indices, slot_values "
+                                                   "FROM learned WHERE home_id = ?"),
+                                    {homeId});
     while (q.next()) {
         const std::string resident = q.value(0).toString().toStdString();
-        const auto region = regionIndex.find(q.value(1).toString().toStdString());
-        const QByteArray values = q.value(3).toByteArray();
-        if (!home.findResident(resident) || region == regionIndex.end()
-            || q.value(2).toDouble() != home.params.learnedSlot || values.size() != expectedBytes)
-            continue; // a resident or room gone, or another slot length: not this floor's knowledge
-        auto [it, inserted] = tables.try_emplace(resident);
-        if (inserted)
-            it->second = Matrix::Constant(slotCount, regions, kNotLearned);
-        decodeColumn(values, it->second, region->second);
-    }
-    for (auto &[resident, table] : tables) {
-        std::vector<bool> learned = completeSlots(table);
+        if (!home.findResident(resident) || q.value(1).toDouble() != home.params.learnedSlot)
+            continue; // a resident gone, or another slot length: not this home's knowledge any more
+        const std::vector<int> columns = columnsOf(q.value(2).toString(), regionIndex);
+        const QByteArray slots = q.value(3).toByteArray();
+        const QByteArray values = q.value(4).toByteArray();
+        const qsizetype slotBytes = qsizetype(columns.size() * sizeof(double));
+        if (values.size() != slots.size() / 2 * slotBytes)
+            continue; // not of this layout
+        Matrix table = Matrix::Constant(slotCount, regions, 1.0 / regions);
+        std::vector<bool> learned(size_t(slotCount), false);
+        const auto *slot = reinterpret_cast<const uchar *>(slots.constData());
+        const auto *value = reinterpret_cast<const uchar *>(values.constData());
+        for (qsizetype i = 0; i < slots.size() / 2; ++i) {
+            const int k = qFromLittleEndian<quint16>(slot + 2 * i);
+            if (k < slotCount) {
+                restoreSlot(table.row(k), value + i * slotBytes, columns);
+                learned[size_t(k)] = true;
+            }
+        }
         state.behaviour.setTable(resident, std::move(table));
         state.learnedSlots.emplace(resident, std::move(learned));
     }
@@ -95,16 +99,24 @@ void LearnedTable::write(qint64 homeId, const Home &home, const LearnedState &st
     if (learned == state.learnedSlots.end())
         return;
     const Matrix table = state.behaviour.table(resident);
-    QSqlQuery insert = m_connection.prepare(QStringLiteral(
-        "INSERT INTO learned (home_id, resident, region, slot_seconds, slot_values) VALUES (?, ?, ?, ?, ?)"));
-    for (int r = 0; r < int(home.regions.size()); ++r) {
-        insert.bindValue(0, homeId);
-        insert.bindValue(1, key);
-        insert.bindValue(2, QString::fromStdString(home.regions[size_t(r)].id));
-        insert.bindValue(3, home.params.learnedSlot);
-        insert.bindValue(4, encodeColumn(table, r, learned->second));
-        m_connection.exec(insert);
+    QByteArray slots, values;
+    for (Eigen::Index k = 0; k < table.rows(); ++k) {
+        if (!learned->second[size_t(k)])
+            continue;
+        uchar slot[2];
+        qToLittleEndian<quint16>(quint16(k), slot);
+        slots.append(reinterpret_cast<const char *>(slot), 2);
+        for (Eigen::Index r = 0; r < table.cols(); ++r) {
+            uchar v[sizeof(double)];
+            qToLittleEndian<double>(table(k, r), v);
+            values.append(reinterpret_cast<const char *>(v), sizeof v);
+        }
     }
+    if (slots.isEmpty())
+        return;
+    m_connection.exec(QStringLiteral("INSERT INTO learned (home_id, resident, slot_seconds, regions, slot_indices, "
+                                     "slot_values) VALUES (?, ?, ?, ?, ?, ?)"),
+                      {homeId, key, home.params.learnedSlot, regionsJson(home), slots, values});
 }
 
 } // namespace musb::store

@@ -1,6 +1,6 @@
 #pragma once
-// L_l (Eq. 5–6) in the learned table: one row per resident and region, keyed by their ids so
-// that the tables survive edits of the floor, holding the value of every slot.
+// L_l (Eq. 5–6) in the learned table: per resident the slots learned so far, each slot's
+// distribution keyed by region id, so that the tables survive edits of the floor.
 
 #include "planner/home.h"
 #include "planner/learnedbehaviour.h"
@@ -22,17 +22,18 @@ struct LearnedState final
     std::map<std::string, std::vector<bool>> learnedSlots; ///< per resident, per slot
 };
 
-/// Reads and writes a home's L_l rows; the caller holds the transaction.
+/// Reads and writes a home's L_l rows; the caller holds the transaction. Only learned slots are
+/// stored (the others are uniform): a few kilobytes per resident, read in milliseconds.
 class LearnedTable final
 {
 public:
     explicit LearnedTable(const Connection &connection) : m_connection(connection) {}
 
     /// L_l over home's regions. A learned slot whose regions changed since (a room added or
-    /// removed) gives the new room the uniform value and is normalised again; rows of another
-    /// slot length are ignored (uniform).
+    /// removed) gives the new room the uniform value and is normalised again; a row of another
+    /// slot length is ignored (uniform).
     LearnedState read(qint64 homeId, const Home &home) const;
-    /// Replaces resident's rows by their table in state (unlearned slots stored as NaN).
+    /// Replaces resident's row by their learned slots in state.
     void write(qint64 homeId, const Home &home, const LearnedState &state, const std::string &resident) const;
 
 private:

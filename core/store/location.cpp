@@ -96,7 +96,7 @@ QString Location::display() const
     QString text = QStringLiteral("postgresql://");
     if (!user.isEmpty())
         text += user + u'@';
-    text += host + u':' + QString::number(port) + u'/' + database;
+    text += (host.contains(u':') ? u'[' + host + u']' : host) + u':' + QString::number(port) + u'/' + database;
     return text;
 }
 

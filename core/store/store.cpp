@@ -84,7 +84,12 @@ Store::~Store() = default;
 
 void Store::open(const OpenOptions &options)
 {
+    // Whatever will write must first know the whole file sound: never write into damage.
+    if (!options.readOnly || Schema::version(*m_connection) != Schema::latest())
+        m_connection->verify();
     m_openedVersion = Schema::migrate(*m_connection, options.create);
+    if (options.readOnly)
+        return;
     m_connection->enableWal(); // only now: the file is known to be ours and current
     if (options.purge)
         purge();
@@ -95,6 +100,7 @@ std::unique_ptr<Store> Store::openDefault(const QString &seedHomeFile, OpenOptio
     const Location location = Location::defaultSqlite();
     const bool firstUse = !QFileInfo::exists(location.path);
     options.create = true;
+    options.readOnly = options.readOnly && !firstUse; // seeding writes
     auto store = std::make_unique<Store>(location, options);
     if (!firstUse || !store->homes().empty())
         return store;
@@ -510,13 +516,13 @@ Forgotten Store::forget(const QString &home, const QString &resident)
                         .numRowsAffected() > 0;
     gone.detections = c.exec(QStringLiteral("DELETE FROM detections WHERE home_id = ? AND resident = ?"), {id, resident})
                           .numRowsAffected();
-    gone.learnedRows = c.exec(QStringLiteral("DELETE FROM learned WHERE home_id = ? AND resident = ?"), {id, resident})
-                           .numRowsAffected();
+    gone.learned = c.exec(QStringLiteral("DELETE FROM learned WHERE home_id = ? AND resident = ?"), {id, resident})
+                       .numRowsAffected() > 0;
     gone.plans = c.exec(QStringLiteral("DELETE FROM plan_history WHERE home_id = ? AND id IN "
                                        "(SELECT plan_id FROM plan_residents WHERE resident = ?)"),
                         {id, resident})
                      .numRowsAffected();
-    if (!gone.resident && gone.detections == 0 && gone.learnedRows == 0 && gone.plans == 0)
+    if (!gone.resident && gone.detections == 0 && !gone.learned && gone.plans == 0)
         throw StoreError(StoreError::Kind::NotFound,
                          QStringLiteral("home \"%1\" has no resident \"%2\" and nothing about them").arg(home, resident));
     forgetOtherExtras(c, id, resident);

@@ -89,7 +89,7 @@ struct Forgotten final
 {
     bool resident = false; ///< the resident (schedule, absences) was in the home
     int detections = 0;
-    int learnedRows = 0;
+    bool learned = false;  ///< they had a learned behaviour
     int plans = 0;
 };
 
@@ -99,6 +99,9 @@ struct OpenOptions final
     bool create = false;  ///< create the database (schema only) when the file is missing or empty
     QString identity;     ///< who saves, "user@host"; empty: this machine's user and host name
     bool purge = true;    ///< purge expired detections and plans on open
+    /// Only reads will follow: no scan of the whole file for damage (SQLite reports damaged pages
+    /// when it reads them), no purge, no switch to WAL — unless the schema must be upgraded.
+    bool readOnly = false;
 };
 
 /// One open database. Each Store has its own connection: use one per thread (or process), never

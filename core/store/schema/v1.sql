@@ -149,15 +149,18 @@ CREATE TABLE detections (
 CREATE INDEX detections_by_day ON detections (home_id, day);
 CREATE INDEX detections_by_resident ON detections (home_id, resident);
 
--- L_l (Eq. 5–6): one row per resident and region, slot_values the value in that region for every
--- slot of slot_seconds (little-endian doubles; NaN for a slot never learned, i.e. uniform).
+-- L_l (Eq. 5–6): one row per resident, keyed inside by slot and region id: the slots learned so
+-- far (slot_indices, little-endian 16-bit slot numbers of slot_seconds each; a slot not listed is
+-- uniform) and, slot after slot, the distribution over the regions named in regions (a JSON
+-- array of region ids) as little-endian doubles.
 CREATE TABLE learned (
     home_id      BIGINT NOT NULL REFERENCES homes (id) ON DELETE CASCADE,
     resident     TEXT NOT NULL,
-    region       TEXT NOT NULL,
     slot_seconds DOUBLE PRECISION NOT NULL,
+    regions      TEXT NOT NULL,
+    slot_indices {{BLOB}} NOT NULL,
     slot_values  {{BLOB}} NOT NULL,
-    PRIMARY KEY (home_id, resident, region)
+    PRIMARY KEY (home_id, resident)
 );
 
 -- The days whose detections have updated L_l: each day once.

@@ -2,7 +2,8 @@
 -- - A row version per home, with who saved it and when, so that a save based on an older version
 --   is refused instead of overwriting another workstation's change.
 -- - The history of the plans sent to the robot, with the residents each one searched for.
--- - How many days detections and plans are kept (a setting of the database).
+-- - How many days detections and plans are kept (a setting of the database), and the indexes
+--   that find the expired ones without reading them all.
 
 ALTER TABLE homes ADD COLUMN row_version BIGINT NOT NULL DEFAULT 1;
 ALTER TABLE homes ADD COLUMN updated_by TEXT NOT NULL DEFAULT '';
@@ -19,6 +20,7 @@ CREATE TABLE plan_history (
     plan    TEXT NOT NULL
 );
 CREATE INDEX plan_history_by_home ON plan_history (home_id, sent_at);
+CREATE INDEX plan_history_by_age ON plan_history (sent_at);
 
 CREATE TABLE plan_residents (
     plan_id  BIGINT NOT NULL REFERENCES plan_history (id) ON DELETE CASCADE,
@@ -26,5 +28,7 @@ CREATE TABLE plan_residents (
     PRIMARY KEY (plan_id, resident)
 );
 CREATE INDEX plan_residents_by_resident ON plan_residents (resident);
+
+CREATE INDEX detections_by_age ON detections (day);
 
 INSERT INTO musb_meta (key, value) VALUES ('retention_days', '30');

@@ -136,7 +136,7 @@ void TestExperimentCommand::jsonAgreesWithCsv()
         const QString cell = row.value(QStringLiteral("strategy")).toString() + u'/'
                              + QString::number(row.value(QStringLiteral("deadline_min")).toInt());
         QCOMPARE(row.value(QStringLiteral("runs")).toInt(), 2);
-        const auto mean = [](const QList<double> &v) { return (v[0] + v[1]) / 2; };
+        const auto mean = [](const QList<double> &pair) { return (pair[0] + pair[1]) / 2; };
         QVERIFY(std::abs(row.value(QStringLiteral("success_rate")).toDouble() - mean(success[cell])) < 1e-4);
         QVERIFY(std::abs(row.value(QStringLiteral("visited_regions")).toDouble() - mean(visited[cell])) < 1e-9);
     }

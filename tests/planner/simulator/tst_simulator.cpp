@@ -315,7 +315,12 @@ void TestSimulator::metrics()
     SimulationResult r;
     r.query.residents = {0, 1, 2, 3};
     r.query.start = kAt;
-    r.found = {{0, 0, kAt + 180}, {2, 1, kAt + 360}};
+    SimFound first, second;
+    first.resident = 0;
+    first.time = kAt + 180;
+    second.resident = 2;
+    second.time = kAt + 360;
+    r.found = {first, second};
     r.visits.resize(5);
     QCOMPARE(r.successRate(), 0.5);
     QCOMPARE(r.meanSearchTimeMinutes(), 4.5);

@@ -164,7 +164,7 @@ void TestDispatchCli::followsToTheEnd()
     QCOMPARE(replanMs.size(), 2);
     QCOMPARE(plannerMs.size(), 2);
     for (qsizetype i = 0; i < replanMs.size(); ++i)
-        QVERIFY2(replanMs.at(i).toDouble() - plannerMs.at(i).toDouble() <= 15,
+        QVERIFY2(replanMs.at(i).toDouble() <= 50, // SPEC: detection to new plan sent ≤ 50 ms
                  qPrintable(QStringLiteral("%1 ms, the planner %2 ms").arg(replanMs.at(i).toDouble()).arg(plannerMs.at(i).toDouble())));
     // Events went to stderr, the report alone to stdout.
     QVERIFY(dispatch.err().contains(QStringLiteral("found r24")));

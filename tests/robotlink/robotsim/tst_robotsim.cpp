@@ -4,6 +4,7 @@
 
 #include "robotlink/databaserecorder.h"
 #include "robotlink/nav2goal.h"
+#include "robotlink/plandispatch.h"
 #include "robotlink/planfollower.h"
 #include "robotlink/robotsimserver.h"
 #include "robotlink/roomsweep.h"
@@ -14,6 +15,7 @@
 #include "planner/planner.h"
 #include "store/store.h"
 
+#include <QJsonArray>
 #include <QSignalSpy>
 #include <QTcpServer>
 #include <QTemporaryDir>
@@ -262,10 +264,9 @@ void TestRobotSim::findsResidentsAndReplans()
         QVERIFY(f.time >= 14 * kHour && f.time < 14.75 * kHour);
         QVERIFY(m_pre->floor().indexOf(f.region) >= 0);
     }
-    // The link's own share (the plan's JSON, path, frames, cancel) is small beside the planner's;
-    // the total is SPEC's 50 ms on an idle machine (reported above, measured under load).
+    // SPEC: from the detection arriving to the new plan sent, at most 50 ms on the default home.
     for (size_t i = 0; i < ms.size(); ++i)
-        QVERIFY2(ms[i] - planner[i] <= 15, qPrintable(QStringLiteral("replan took %1 ms, the planner %2 ms").arg(ms[i]).arg(planner[i])));
+        QVERIFY2(ms[i] <= 50, qPrintable(QStringLiteral("replan took %1 ms, the planner %2 ms").arg(ms[i]).arg(planner[i])));
 
     // The database holds the detections and the plans.
     const std::vector<Detection> kept = db.detections(homeName, testDate());
@@ -348,33 +349,37 @@ void TestRobotSim::badPlanRefused()
 
 void TestRobotSim::nav2GoalDriven()
 {
-    // With nav2 on, the robot drives the goal's poses: feedback with fewer poses left, then success.
+    // With nav2 on, the robot drives the goal's poses (sweeps included): feedback with fewer poses
+    // left as it goes; cancelling the plan cancels the goal (status 5).
     const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
-    QVERIFY(sim.start(simOptions(port, 100)));
+    QVERIFY(sim.start(simOptions(port, 60)));
     RosbridgeClient client;
     client.setSettings(clientSettings(port));
-    PlanFollower follower(*m_pre, client);
-    follower.setOptions({Nav2Layout::Kilted, true, 0});
     QSignalSpy feedback(&client, &RosbridgeClient::feedbackReceived);
     QSignalSpy results(&client, &RosbridgeClient::resultReceived);
     QSignalSpy poses(&client, &RosbridgeClient::poseChanged);
-    // r03 is at a visit, not available, 14:25–15:25: never found, so the robot drives on.
-    follower.start(query({"r03"}, 14.5 * kHour, 20));
+    Planner planner(*m_pre);
+    const Plan plan = planner.plan(query({"r13", "r25"}, 14 * kHour, 30));
+    const PlanDispatch d = PlanDispatch::build(plan, m_pre->floor(), QStringLiteral("nav"), Nav2Layout::Kilted, 1.8);
+    QVERIFY(d.goal.value(QStringLiteral("poses")).toObject().value(QStringLiteral("goals")).toArray().size() > 10);
+    client.dispatch(d.plan, d.path, d.goal);
     client.open();
-    QTRY_VERIFY_WITH_TIMEOUT(feedback.count() >= 3, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(feedback.count() >= 4, 15000);
+    QCOMPARE(feedback.first().at(0).toString(), QStringLiteral("musb-goal-nav"));
     const int first = feedback.first().at(1).toJsonObject().value(QStringLiteral("number_of_poses_remaining")).toInt();
     const int later = feedback.last().at(1).toJsonObject().value(QStringLiteral("number_of_poses_remaining")).toInt();
     QVERIFY2(later < first, qPrintable(QStringLiteral("%1 then %2").arg(first).arg(later)));
-    QCOMPARE(feedback.first().at(0).toString(), QStringLiteral("musb-goal-") + follower.planId());
     // The robot stays on the floor while driving the sweeps.
     for (const QList<QVariant> &p : poses) {
         const RobotPose pose = p.at(0).value<RobotPose>();
         QVERIFY(m_pre->floor().regionAt(Point(pose.pose.x, pose.pose.y)) >= 0);
     }
-    follower.stop();
-    QTRY_COMPARE_WITH_TIMEOUT(results.count(), 1, 5000); // cancelled with the plan
+    client.cancel(QStringLiteral("nav"));
+    QTRY_COMPARE_WITH_TIMEOUT(results.count(), 1, 5000);
+    QCOMPARE(results.at(0).at(0).toString(), QStringLiteral("musb-goal-nav"));
     QCOMPARE(results.at(0).at(1).toInt(), 5);
+    QVERIFY(!results.at(0).at(2).toBool());
     client.close();
 }
 

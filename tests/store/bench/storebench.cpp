@@ -96,6 +96,15 @@ void benchBackend(const char *label, const std::function<QString()> &fresh, int 
             qFatal("the learned behaviour did not load");
     });
     report("open + load home, detections, L_l", load, 50);
+    // Where the time goes, step by step.
+    std::unique_ptr<Store> store;
+    StoredHome stored;
+    report("  open (checks, schema version, purge)", measure(runs, [&](int) { store.reset(); }, [&](int) {
+        store = std::make_unique<Store>(db);
+    }), 50);
+    report("  loadHome", measure(runs, [](int) {}, [&](int) { stored = store->loadHome(name); }), 50);
+    report("  the day's detections", measure(runs, [](int) {}, [&](int) { store->detections(name, today); }), 50);
+    report("  L_l", measure(runs, [](int) {}, [&](int) { store->learnedBehaviour(name, stored.document.home); }), 50);
     std::printf("  (%zu detections today, L_l learned for %zu residents over 30 days)\n", detections,
                 home.home.residents.size());
 }

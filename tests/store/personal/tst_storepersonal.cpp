@@ -219,7 +219,7 @@ private slots:
         const Forgotten gone = store->forget(kHome, QStringLiteral("r1"));
         QVERIFY(gone.resident);
         QCOMPARE(gone.detections, 2);
-        QCOMPARE(gone.learnedRows, 4); // one per region
+        QVERIFY(gone.learned);
         QCOMPARE(gone.plans, 2);
 
         const StoredHome after = store->loadHome(kHome);

@@ -132,6 +132,8 @@ private slots:
                                                     << "home" << "nurse" << "" << "" << "postgresql://nurse@10.0.0.2:5432/home";
         QTest::newRow("escaped password") << "postgresql://u:p%40ss%2Fw@h/d" << true << "h" << 5432 << "d" << "u"
                                           << "p@ss/w" << "" << "postgresql://u@h:5432/d";
+        QTest::newRow("IPv6") << "postgresql://u@[::1]:5433/d" << true << "::1" << 5433 << "d" << "u" << "" << ""
+                              << "postgresql://u@[::1]:5433/d";
         QTest::newRow("options") << "postgresql://u@h:1/d?sslmode=verify-full&connect_timeout=2" << true << "h" << 1
                                  << "d" << "u" << "" << "sslmode=verify-full;connect_timeout=2" << "postgresql://u@h:1/d";
     }
@@ -330,6 +332,17 @@ private slots:
             QCOMPARE(storetest::fileHash(path), before);
             QVERIFY(!QFile::exists(path + QStringLiteral("-wal")) || QFileInfo(path + QStringLiteral("-wal")).size() == 0);
         }
+        // Opened for reading only (no scan of the whole file), the damage shows when it is read.
+        try {
+            OpenOptions read;
+            read.readOnly = true;
+            Store store(path, read);
+            store.loadHome(QStringLiteral("Maple"));
+            QFAIL("a damaged file was read");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::Damaged);
+        }
+        QCOMPARE(storetest::fileHash(path), before);
     }
 
     void otherFilesAreRefused()
