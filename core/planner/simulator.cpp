@@ -69,42 +69,46 @@ Simulator::Simulator(const SimWorld &world, SimQuery query, const SimulationOpti
 
 Simulator::~Simulator() = default;
 
-SimulationResult Simulator::run(Strategy &strategy)
+void Simulator::updateResidents(Seconds t, Seconds dt)
 {
-    m_strategy = &strategy;
-    m_result = SimulationResult();
-    m_result.query = m_query;
-    const Floor &floor = m_world.floor();
-    const Seconds tick = m_options.tick;
+    for (ResidentAgent &r : m_residents)
+        if (!m_world.resident(r.index()).absent)
+            r.update(t, dt);
+}
 
-    // The residents' day up to t0.
+void Simulator::warmUp()
+{
+    // The residents live their day from warmup before t0, so that t0 finds them mid-day.
     const Seconds warmStart = std::max(0.0, m_query.start - m_options.warmup);
     for (ResidentAgent &r : m_residents)
         if (!m_world.resident(r.index()).absent)
             r.start(warmStart);
     for (long k = 0;; ++k) {
-        const Seconds t = warmStart + static_cast<double>(k) * tick;
+        const Seconds t = warmStart + static_cast<double>(k) * m_options.tick;
         if (t >= m_query.start - kTimeEpsilon)
             break;
-        const Seconds dt = std::min(tick, m_query.start - t);
-        for (ResidentAgent &r : m_residents)
-            if (!m_world.resident(r.index()).absent)
-                r.update(t, dt);
+        updateResidents(t, std::min(m_options.tick, m_query.start - t));
     }
+}
 
-    m_position = floor.rep(m_query.from);
+SimulationResult Simulator::run(Strategy &strategy)
+{
+    m_strategy = &strategy;
+    m_result = SimulationResult();
+    m_result.query = m_query;
+    warmUp();
+    m_position = m_world.floor().rep(m_query.from);
     m_region = m_query.from;
     m_seen = m_query.seen;
     m_nextFrame = m_query.start;
     detect(m_query.start);
     record(m_query.start);
 
+    // Ticks counted from t0 (not summed), so that times stay exact.
     Seconds t = m_query.start;
     for (long k = 1; t < m_query.deadline - kTimeEpsilon && m_result.found.size() < m_query.residents.size(); ++k) {
-        const Seconds next = std::min(m_query.start + static_cast<double>(k) * tick, m_query.deadline);
-        for (ResidentAgent &r : m_residents)
-            if (!m_world.resident(r.index()).absent)
-                r.update(t, next - t);
+        const Seconds next = std::min(m_query.start + static_cast<double>(k) * m_options.tick, m_query.deadline);
+        updateResidents(t, next - t);
         advanceRobot(t, next - t);
         t = next;
         detect(t);
@@ -135,39 +139,47 @@ RobotView Simulator::view(Seconds t) const
 
 void Simulator::detect(Seconds t)
 {
+    // Every resident within the sensing range, with a line of sight inside the floor.
     const Floor &floor = m_world.floor();
-    const Home &home = m_world.home();
-    const Real range = home.params.sensingRange;
+    const Real range = m_world.home().params.sensingRange;
     for (ResidentAgent &agent : m_residents) {
         const size_t i = static_cast<size_t>(agent.index());
         if (m_world.resident(agent.index()).absent)
             continue;
-        const bool visible = distance(m_position, agent.position()) <= range
-                             && floor.insideFloor(m_position, agent.position());
-        if (!visible) {
+        if (distance(m_position, agent.position()) > range || !floor.insideFloor(m_position, agent.position())) {
             m_sighting[i] = -1;
             continue;
         }
-        const int s = m_sighting[i];
-        if (s >= 0 && m_result.detections[static_cast<size_t>(s)].region == agent.region()) {
-            m_result.detections[static_cast<size_t>(s)].last = t;
-            m_seen[m_query.seen.size() + static_cast<size_t>(s)].time = t; // after the prior ones
-        } else {
-            const bool available = agent.available(t);
-            m_sighting[i] = static_cast<int>(m_result.detections.size());
-            m_result.detections.push_back({agent.index(), agent.region(), t, t, available, m_queriedRank[i] >= 0});
-            m_seen.push_back({home.residents[i].id, floor.regionId(agent.region()), t});
-        }
-        if (m_queriedRank[i] < 0 || m_found[i] || !agent.available(t))
-            continue;
-        // Found: stop for the interaction, and tell the strategy.
-        m_found[i] = true;
-        m_result.found.push_back({agent.index(), agent.region(), t, agent.position(), m_position});
-        m_resume = m_strategy->found(view(t), agent.index()) && m_resume;
-        const Seconds begin = std::max(m_interactUntil, t);
-        m_interactUntil = begin + m_options.interaction;
-        m_result.actions.push_back({SimAction::Kind::Interact, begin, m_interactUntil, m_region, -1, true});
+        sight(agent, t);
+        if (m_queriedRank[i] >= 0 && !m_found[i] && agent.available(t))
+            find(agent, t);
     }
+}
+
+void Simulator::sight(const ResidentAgent &agent, Seconds t)
+{
+    // One detection per sighting: while in view in the same region, only its time moves on.
+    const size_t i = static_cast<size_t>(agent.index());
+    const int s = m_sighting[i];
+    if (s >= 0 && m_result.detections[static_cast<size_t>(s)].region == agent.region()) {
+        m_result.detections[static_cast<size_t>(s)].last = t;
+        m_seen[m_query.seen.size() + static_cast<size_t>(s)].time = t; // after the prior ones
+        return;
+    }
+    m_sighting[i] = static_cast<int>(m_result.detections.size());
+    m_result.detections.push_back({agent.index(), agent.region(), t, t, agent.available(t), m_queriedRank[i] >= 0});
+    m_seen.push_back({m_world.home().residents[i].id, m_world.floor().regionId(agent.region()), t});
+}
+
+void Simulator::find(const ResidentAgent &agent, Seconds t)
+{
+    // Found: the robot stops for the interaction, and the strategy hears of it.
+    m_found[static_cast<size_t>(agent.index())] = true;
+    m_result.found.push_back({agent.index(), agent.region(), t, agent.position(), m_position});
+    m_resume = m_strategy->found(view(t), agent.index()) && m_resume;
+    const Seconds begin = std::max(m_interactUntil, t);
+    m_interactUntil = begin + m_options.interaction;
+    m_result.actions.push_back({SimAction::Kind::Interact, begin, m_interactUntil, m_region, -1, true});
 }
 
 void Simulator::record(Seconds t)
@@ -288,8 +300,6 @@ void Simulator::finishActivity(Seconds now, bool completed)
 
 Seconds Simulator::stepActivity(Seconds now, Seconds budget)
 {
-    const Floor &floor = m_world.floor();
-    const Real speed = m_world.home().params.robotSpeed;
     switch (m_activity) {
     case Activity::Idle:
         return 0;
@@ -299,45 +309,54 @@ Seconds Simulator::stepActivity(Seconds now, Seconds budget)
             finishActivity(m_activityEnd, true);
         return dt;
     }
-    case Activity::Search: {
-        // The local search: a random walk from random point to random point inside the region.
-        const Seconds dt = std::min(budget, m_activityEnd - now);
-        Real metres = speed * dt;
-        for (int legs = 0; metres > kTimeEpsilon && legs < 16; ++legs) {
-            metres -= m_follower.advance(metres);
-            if (m_follower.done())
-                newSearchLeg();
-        }
-        m_position = m_follower.position();
-        if (now + dt >= m_activityEnd - kTimeEpsilon)
-            finishActivity(m_activityEnd, true);
-        return dt;
-    }
-    case Activity::Drive: {
-        const Seconds dt = m_follower.advance(speed * budget) / speed;
-        m_position = m_follower.position();
-        if (m_follower.atCrossing()) {
-            const RegionIndex ahead = m_follower.regionAhead();
-            if (!floor.robotAllowedAt(ahead, now + dt)) {
-                finishActivity(now + dt, false); // stop at the door of a barred region
-                return dt;
-            }
-            m_follower.cross();
-            m_region = ahead;
-            m_result.visits.push_back({ahead, now + dt});
-        }
-        if (m_follower.done()) {
-            finishActivity(now + dt, true);
-            if (!m_hops.empty()) {
-                const RegionIndex next = m_hops.front();
-                m_hops.erase(m_hops.begin());
-                startDrive(next, now + dt);
-            }
-        }
-        return dt;
-    }
+    case Activity::Search:
+        return stepSearch(now, budget);
+    case Activity::Drive:
+        return stepDrive(now, budget);
     }
     return 0;
+}
+
+Seconds Simulator::stepSearch(Seconds now, Seconds budget)
+{
+    // The local search: a random walk from random point to random point inside the region.
+    const Seconds dt = std::min(budget, m_activityEnd - now);
+    Real metres = m_world.home().params.robotSpeed * dt;
+    for (int legs = 0; metres > kTimeEpsilon && legs < 16; ++legs) {
+        metres -= m_follower.advance(metres);
+        if (m_follower.done())
+            newSearchLeg();
+    }
+    m_position = m_follower.position();
+    if (now + dt >= m_activityEnd - kTimeEpsilon)
+        finishActivity(m_activityEnd, true);
+    return dt;
+}
+
+Seconds Simulator::stepDrive(Seconds now, Seconds budget)
+{
+    const Real speed = m_world.home().params.robotSpeed;
+    const Seconds dt = m_follower.advance(speed * budget) / speed;
+    m_position = m_follower.position();
+    if (m_follower.atCrossing()) {
+        const RegionIndex ahead = m_follower.regionAhead();
+        if (!m_world.floor().robotAllowedAt(ahead, now + dt)) {
+            finishActivity(now + dt, false); // stop at the door of a barred region
+            return dt;
+        }
+        m_follower.cross();
+        m_region = ahead;
+        m_result.visits.push_back({ahead, now + dt});
+    }
+    if (m_follower.done()) {
+        finishActivity(now + dt, true);
+        if (!m_hops.empty()) { // the next drive of a GoTo
+            const RegionIndex next = m_hops.front();
+            m_hops.erase(m_hops.begin());
+            startDrive(next, now + dt);
+        }
+    }
+    return dt;
 }
 
 } // namespace musb

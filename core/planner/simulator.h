@@ -126,9 +126,15 @@ public:
 private:
     enum class Activity { Idle, Rest, Search, Drive };
 
+    void warmUp();
+    void updateResidents(Seconds t, Seconds dt);
     void detect(Seconds t);
+    void sight(const ResidentAgent &agent, Seconds t);
+    void find(const ResidentAgent &agent, Seconds t);
     void advanceRobot(Seconds t, Seconds budget);
     Seconds stepActivity(Seconds now, Seconds budget);
+    Seconds stepSearch(Seconds now, Seconds budget);
+    Seconds stepDrive(Seconds now, Seconds budget);
     bool startCommand(const RobotCommand &command, Seconds now);
     void startDrive(RegionIndex to, Seconds now);
     void finishActivity(Seconds now, bool completed);

@@ -69,16 +69,16 @@ LearnedState LearnedTable::read(qint64 homeId, const Home &home) const
         if (!home.findResident(resident) || q.value(1).toDouble() != home.params.learnedSlot)
             continue; // a resident gone, or another slot length: not this home's knowledge any more
         const std::vector<int> columns = columnsOf(q.value(2).toString(), regionIndex);
-        const QByteArray slots = q.value(3).toByteArray();
+        const QByteArray slotIndices = q.value(3).toByteArray();
         const QByteArray values = q.value(4).toByteArray();
         const qsizetype slotBytes = qsizetype(columns.size() * sizeof(double));
-        if (values.size() != slots.size() / 2 * slotBytes)
+        if (values.size() != slotIndices.size() / 2 * slotBytes)
             continue; // not of this layout
         Matrix table = Matrix::Constant(slotCount, regions, 1.0 / regions);
         std::vector<bool> learned(size_t(slotCount), false);
-        const auto *slot = reinterpret_cast<const uchar *>(slots.constData());
+        const auto *slot = reinterpret_cast<const uchar *>(slotIndices.constData());
         const auto *value = reinterpret_cast<const uchar *>(values.constData());
-        for (qsizetype i = 0; i < slots.size() / 2; ++i) {
+        for (qsizetype i = 0; i < slotIndices.size() / 2; ++i) {
             const int k = qFromLittleEndian<quint16>(slot + 2 * i);
             if (k < slotCount) {
                 restoreSlot(table.row(k), value + i * slotBytes, columns);
@@ -99,24 +99,24 @@ void LearnedTable::write(qint64 homeId, const Home &home, const LearnedState &st
     if (learned == state.learnedSlots.end())
         return;
     const Matrix table = state.behaviour.table(resident);
-    QByteArray slots, values;
+    QByteArray slotIndices, values;
     for (Eigen::Index k = 0; k < table.rows(); ++k) {
         if (!learned->second[size_t(k)])
             continue;
         uchar slot[2];
         qToLittleEndian<quint16>(quint16(k), slot);
-        slots.append(reinterpret_cast<const char *>(slot), 2);
+        slotIndices.append(reinterpret_cast<const char *>(slot), 2);
         for (Eigen::Index r = 0; r < table.cols(); ++r) {
             uchar v[sizeof(double)];
             qToLittleEndian<double>(table(k, r), v);
             values.append(reinterpret_cast<const char *>(v), sizeof v);
         }
     }
-    if (slots.isEmpty())
+    if (slotIndices.isEmpty())
         return;
     m_connection.exec(QStringLiteral("INSERT INTO learned (home_id, resident, slot_seconds, regions, slot_indices, "
                                      "slot_values) VALUES (?, ?, ?, ?, ?, ?)"),
-                      {homeId, key, home.params.learnedSlot, regionsJson(home), slots, values});
+                      {homeId, key, home.params.learnedSlot, regionsJson(home), slotIndices, values});
 }
 
 } // namespace musb::store
