@@ -3,12 +3,15 @@
 #include "planrenderer.h"
 
 #include <QFont>
+#include <QFontMetricsF>
 #include <QImage>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPen>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace musb::doc {
 
@@ -68,14 +71,23 @@ void SimulationImage::paint(QPainter &p, const QRectF &target) const
     font.setPixelSize(int(std::lround(15 * unit)));
     font.setBold(true);
     p.setFont(font);
+    const QFontMetricsF metrics(font);
+    std::vector<QRectF> labels; // placed so far: a label moves down until it overlaps none
     for (const SimFound &f : m_result.found) {
         const QPointF q = world.map(QPointF(f.position.x(), f.position.y()));
         p.setPen(QPen(Qt::white, 2 * unit));
         p.setBrush(kFound);
         p.drawEllipse(q, 7 * unit, 7 * unit);
-        p.setPen(kFound.darker(130));
         const QString label = QString::fromStdString(m_home.residents[size_t(f.resident)].id) + u' ' + hhmm(f.time);
-        p.drawText(q + QPointF(10 * unit, -8 * unit), label);
+        QRectF box(q + QPointF(10 * unit, -metrics.height()), QSizeF(metrics.horizontalAdvance(label) + 6 * unit, metrics.height()));
+        for (int tries = 0; tries < 12 && std::any_of(labels.begin(), labels.end(), [&](const QRectF &r) { return r.intersects(box); }); ++tries)
+            box.translate(0, metrics.height());
+        labels.push_back(box);
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(255, 255, 255, 210));
+        p.drawRect(box);
+        p.setPen(kFound.darker(130));
+        p.drawText(box, Qt::AlignCenter, label);
     }
     p.restore();
 }

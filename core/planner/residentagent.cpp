@@ -76,7 +76,6 @@ RegionIndex ResidentAgent::drawSpareRegion()
 void ResidentAgent::settle(RegionIndex r)
 {
     m_region = r;
-    m_goal = r;
     m_position = m_world.randomPointIn(r, m_random);
     m_walking = false;
 }
@@ -97,7 +96,6 @@ void ResidentAgent::start(Seconds t)
 
 void ResidentAgent::goTo(RegionIndex target)
 {
-    m_goal = target;
     const Point q = m_world.randomPointIn(target, m_random);
     if (target == m_region && !m_walking)
         return; // already there: stay where one stands

@@ -61,7 +61,6 @@ private:
     RegionIndex m_region = -1;
     bool m_walking = false;
     PathFollower m_walk;
-    RegionIndex m_goal = -1;          ///< where the resident is or is heading
     std::optional<size_t> m_heading;  ///< the appointment being kept, if any
     Seconds m_nextSpareChoice = 0;
 };
