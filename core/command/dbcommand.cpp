@@ -180,8 +180,8 @@ int forgetCommand(Context &ctx)
     }
     ctx.out() << "forgot " << resident << " in \"" << name << "\": "
               << (gone.resident ? "removed from the home with their schedule and absences, " : "")
-              << gone.detections << " detections, " << (gone.learned ? "their learned behaviour, " : "") << gone.plans
-              << " plans\n";
+              << gone.detections << (gone.detections == 1 ? " detection, " : " detections, ")
+              << (gone.learned ? "their learned behaviour, " : "") << gone.plans << (gone.plans == 1 ? " plan\n" : " plans\n");
     return ExitOk;
 }
 

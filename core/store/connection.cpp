@@ -6,7 +6,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QSqlError>
-#include <QSqlRecord>
 #include <QtEndian>
 
 #include <atomic>

@@ -9,6 +9,9 @@
 #include <QSqlError>
 #include <QSqlQuery>
 
+#include <array>
+#include <iterator>
+
 namespace musb::store {
 
 namespace {

@@ -9,6 +9,7 @@
 
 #include "document/homefile.h"
 
+#include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -63,9 +64,12 @@ Date firstKeptDay(const QDate &today, int retentionDays)
 
 QString defaultIdentity()
 {
-    QString user = qEnvironmentVariable("USER");
+    QString user;
+    for (const char *name : {"USER", "LOGNAME", "USERNAME"})
+        if (user.isEmpty())
+            user = qEnvironmentVariable(name);
     if (user.isEmpty())
-        user = qEnvironmentVariable("USERNAME", QStringLiteral("unknown"));
+        user = QDir::home().dirName(); // e.g. a service without a login environment
     return user + u'@' + QSysInfo::machineHostName();
 }
 

@@ -19,6 +19,7 @@
 #include <QUrl>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 /// In a test function of a backend row: a fresh database, or the row skipped (PostgreSQL absent).
@@ -29,16 +30,53 @@
     if (db.isEmpty())                                                                              \
         QSKIP(qPrintable(db##SkipReason))
 
+/// A test of no backend in particular (files, URLs): it runs in the SQLite half.
+#define STORETEST_SQLITE_HALF()                                                                    \
+    if (!storetest::backends().contains(QStringLiteral("sqlite")))                                 \
+    QSKIP("runs with the SQLite half of this test")
+
+/// A test that needs PostgreSQL and nothing else: it runs in the PostgreSQL half.
+#define STORETEST_POSTGRES_HALF()                                                                  \
+    if (!storetest::backends().contains(QStringLiteral("postgresql")))                             \
+    QSKIP("runs with the PostgreSQL half of this test")
+
+/// The test object's main, as QTEST_GUILESS_MAIN, but exit code 77 (skipped) for the PostgreSQL
+/// half without a server.
+#define STORETEST_MAIN(TestObject)                                                                 \
+    int main(int argc, char *argv[])                                                               \
+    {                                                                                              \
+        QCoreApplication app(argc, argv);                                                          \
+        if (storetest::backends() == QStringList{QStringLiteral("postgresql")}) {                  \
+            const QString why = storetest::PgServer().unavailable();                               \
+            if (!why.isEmpty()) {                                                                  \
+                std::fprintf(stderr, "SKIP: the PostgreSQL tests: %s\n", qPrintable(why));         \
+                return 77;                                                                         \
+            }                                                                                      \
+        }                                                                                          \
+        TestObject test;                                                                           \
+        QTEST_SET_MAIN_SOURCE_PATH                                                                 \
+        return QTest::qExec(&test, argc, argv);                                                    \
+    }
+
 namespace storetest {
 
 using namespace musb;
+
+/// The backends this run tests: MUSB_STORE_BACKEND=sqlite or postgresql, both if unset. CMake
+/// registers each store test twice, once per backend, so that ctest reports the PostgreSQL half
+/// as skipped (exit code 77) when there is no server, never as passed.
+inline QStringList backends()
+{
+    const QString only = qEnvironmentVariable("MUSB_STORE_BACKEND");
+    return only.isEmpty() ? QStringList{QStringLiteral("sqlite"), QStringLiteral("postgresql")} : QStringList{only};
+}
 
 /// The backends a data-driven test runs on.
 inline void addBackendRows()
 {
     QTest::addColumn<QString>("backend");
-    QTest::newRow("sqlite") << QStringLiteral("sqlite");
-    QTest::newRow("postgresql") << QStringLiteral("postgresql");
+    for (const QString &backend : backends())
+        QTest::newRow(qPrintable(backend)) << backend;
 }
 
 /// A database of its own on the server of MUSB_TEST_PG_URL (created on demand, dropped at the end),

@@ -1,8 +1,9 @@
 // store_bench [--runs N]: the store's timings on the default home, SQLite and (with
 // MUSB_TEST_PG_URL) PostgreSQL — the median and the worst of N runs.
 //   import: a fresh database, importHome of the default home (one transaction);
-//   open + load for planning: Store(db) (schema check, purge), loadHome, the day's detections and
-//   L_l, on a database with 30 days of detections learned for every resident.
+//   open + load for planning: Store(db) for reading, as `musb plan --db` does, loadHome, the day's
+//   detections and L_l, on a database with 30 days of detections learned for every resident;
+//   open for writing: the same open with the scan of the whole file for damage and the purge.
 
 #include "storetestsupport.h"
 
@@ -87,8 +88,10 @@ void benchBackend(const char *label, const std::function<QString()> &fresh, int 
     const QDate d = QDate::currentDate();
     const Date today{d.year(), d.month(), d.day()};
     size_t detections = 0;
+    OpenOptions forPlanning; // as `musb plan --db` opens it
+    forPlanning.readOnly = true;
     const Figures load = measure(runs, [](int) {}, [&](int) {
-        Store store(db);
+        Store store(db, forPlanning);
         const StoredHome stored = store.loadHome(name);
         detections = store.detections(name, today).size();
         const LearnedBehaviour learned = store.learnedBehaviour(name, stored.document.home);
@@ -99,14 +102,18 @@ void benchBackend(const char *label, const std::function<QString()> &fresh, int 
     // Where the time goes, step by step.
     std::unique_ptr<Store> store;
     StoredHome stored;
-    report("  open (checks, schema version, purge)", measure(runs, [&](int) { store.reset(); }, [&](int) {
-        store = std::make_unique<Store>(db);
+    report("  open for reading (header, schema version)", measure(runs, [&](int) { store.reset(); }, [&](int) {
+        store = std::make_unique<Store>(db, forPlanning);
     }), 50);
     report("  loadHome", measure(runs, [](int) {}, [&](int) { stored = store->loadHome(name); }), 50);
     report("  the day's detections", measure(runs, [](int) {}, [&](int) { store->detections(name, today); }), 50);
     report("  L_l", measure(runs, [](int) {}, [&](int) { store->learnedBehaviour(name, stored.document.home); }), 50);
     std::printf("  (%zu detections today, L_l learned for %zu residents over 30 days)\n", detections,
                 home.home.residents.size());
+    store.reset();
+    report("open for writing (+ quick_check, purge)", measure(runs, [&](int) { store.reset(); }, [&](int) {
+        store = std::make_unique<Store>(db);
+    }), 50);
 }
 
 } // namespace

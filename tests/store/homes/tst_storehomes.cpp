@@ -251,6 +251,7 @@ private slots:
 
     void aHomeWithoutNameIsRefused()
     {
+        STORETEST_SQLITE_HALF();
         Store store(m_dir.filePath(QStringLiteral("noname.sqlite")), OpenOptions{true, {}, true});
         doc::HomeDocument home = storetest::corridorHome("", 1);
         QVERIFY_THROWS_EXCEPTION(StoreError, store.importHome(home));
@@ -258,5 +259,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestStoreHomes)
+STORETEST_MAIN(TestStoreHomes)
 #include "tst_storehomes.moc"

@@ -107,11 +107,11 @@ private slots:
         QTest::addColumn<QString>("region");
         QTest::addColumn<double>("time");
         QTest::addColumn<QString>("message");
-        for (const char *backend : {"sqlite", "postgresql"}) {
-            QTest::addRow("%s: unknown resident", backend) << backend << "r9" << "lounge" << 600.0 << "no resident \"r9\"";
-            QTest::addRow("%s: unknown region", backend) << backend << "r1" << "attic" << 600.0 << "no region \"attic\"";
-            QTest::addRow("%s: before the day", backend) << backend << "r1" << "lounge" << -1.0 << "not inside the day";
-            QTest::addRow("%s: after the day", backend) << backend << "r1" << "lounge" << 90000.0 << "not inside the day";
+        for (const QString &backend : storetest::backends()) {
+            QTest::addRow("%s: unknown resident", qPrintable(backend)) << backend << "r9" << "lounge" << 600.0 << "no resident \"r9\"";
+            QTest::addRow("%s: unknown region", qPrintable(backend)) << backend << "r1" << "attic" << 600.0 << "no region \"attic\"";
+            QTest::addRow("%s: before the day", qPrintable(backend)) << backend << "r1" << "lounge" << -1.0 << "not inside the day";
+            QTest::addRow("%s: after the day", qPrintable(backend)) << backend << "r1" << "lounge" << 90000.0 << "not inside the day";
         }
     }
     void aBadDetectionWritesNoneOfItsBatch()
@@ -191,6 +191,7 @@ private slots:
 
     void aDayThatHasNotEndedCannotBeLearned()
     {
+        STORETEST_SQLITE_HALF();
         Store store(m_dir.filePath(QStringLiteral("future.sqlite")), OpenOptions{true, {}, true});
         store.importHome(smallHome());
         const QDate tomorrow = QDate::currentDate().addDays(1);
@@ -291,5 +292,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestStorePersonal)
+STORETEST_MAIN(TestStorePersonal)
 #include "tst_storepersonal.moc"

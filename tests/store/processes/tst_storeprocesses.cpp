@@ -58,9 +58,9 @@ private slots:
     {
         QTest::addColumn<QString>("backend");
         QTest::addColumn<bool>("replace");
-        for (const char *backend : {"sqlite", "postgresql"}) {
-            QTest::addRow("%s: new home", backend) << backend << false;
-            QTest::addRow("%s: replacing a home", backend) << backend << true;
+        for (const QString &backend : storetest::backends()) {
+            QTest::addRow("%s: new home", qPrintable(backend)) << backend << false;
+            QTest::addRow("%s: replacing a home", qPrintable(backend)) << backend << true;
         }
     }
     void aKilledImportLeavesTheDatabaseAsItWas()
@@ -162,5 +162,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestStoreProcesses)
+STORETEST_MAIN(TestStoreProcesses)
 #include "tst_storeprocesses.moc"

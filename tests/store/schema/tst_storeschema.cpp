@@ -139,6 +139,7 @@ private slots:
     }
     void locations()
     {
+        STORETEST_SQLITE_HALF();
         QFETCH(QString, text);
         QFETCH(bool, postgres);
         qunsetenv("PGPASSWORD");
@@ -156,6 +157,7 @@ private slots:
 
     void passwordFromTheEnvironment()
     {
+        STORETEST_SQLITE_HALF();
         qputenv("PGPASSWORD", "from-env");
         QCOMPARE(Location::parse(QStringLiteral("postgresql://u@h/d")).password, QStringLiteral("from-env"));
         QCOMPARE(Location::parse(QStringLiteral("postgresql://u:given@h/d")).password, QStringLiteral("given"));
@@ -164,6 +166,7 @@ private slots:
 
     void aFileLocationIsAbsolute()
     {
+        STORETEST_SQLITE_HALF();
         const Location l = Location::parse(QStringLiteral("care.sqlite"));
         QCOMPARE(l.backend, Backend::Sqlite);
         QCOMPARE(l.path, QDir::current().absoluteFilePath(QStringLiteral("care.sqlite")));
@@ -182,6 +185,7 @@ private slots:
     }
     void badLocations()
     {
+        STORETEST_SQLITE_HALF();
         QFETCH(QString, text);
         QFETCH(QString, message);
         try {
@@ -195,6 +199,7 @@ private slots:
 
     void theShippedScripts()
     {
+        STORETEST_SQLITE_HALF();
         QVERIFY(Schema::latest() >= 2);
         const QStringList v1 = Schema::statements(1, Backend::Sqlite);
         QVERIFY(v1.size() >= 10);
@@ -301,6 +306,7 @@ private slots:
     }
     void aDamagedFileIsRefusedAndLeftUntouched()
     {
+        STORETEST_SQLITE_HALF();
         QFETCH(QString, damage);
         const QString path = validSqliteFile(60);
         QByteArray bytes = readFile(path);
@@ -347,6 +353,7 @@ private slots:
 
     void otherFilesAreRefused()
     {
+        STORETEST_SQLITE_HALF();
         const QString foreign = m_dir.filePath(QStringLiteral("foreign.sqlite"));
         {
             RawDatabase raw(foreign);
@@ -382,6 +389,7 @@ private slots:
 
     void aWrongPasswordIsReported()
     {
+        STORETEST_POSTGRES_HALF();
         const QString why = m_pg.unavailable();
         if (!why.isEmpty())
             QSKIP(qPrintable(QStringLiteral("PostgreSQL test skipped: ") + why));
@@ -399,6 +407,7 @@ private slots:
 
     void anUnreachableServerIsReported()
     {
+        STORETEST_SQLITE_HALF();
         // Port 1 on loopback: nothing listens there, the connection is refused at once.
         QElapsedTimer timer;
         timer.start();
@@ -414,5 +423,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestStoreSchema)
+STORETEST_MAIN(TestStoreSchema)
 #include "tst_storeschema.moc"
