@@ -176,12 +176,15 @@ private slots:
     {
         QTest::addColumn<QString>("kind");
         QTest::addColumn<QString>("message");
-        QTest::newRow("random bytes") << "random" << "is not an SQLite database";
-        QTest::newRow("truncated") << "truncated" << "is truncated";
-        QTest::newRow("newer schema") << "newer" << "newer than this program's";
-        QTest::newRow("missing") << "missing" << "there is no database at";
-        QTest::newRow("unreachable server") << "unreachable" << "cannot connect to postgresql://musb@127.0.0.1:1/musb";
-        QTest::newRow("wrong password") << "password" << "password authentication failed";
+        if (storetest::backends().contains(QStringLiteral("sqlite"))) {
+            QTest::newRow("random bytes") << "random" << "is not an SQLite database";
+            QTest::newRow("truncated") << "truncated" << "is truncated";
+            QTest::newRow("newer schema") << "newer" << "newer than this program's";
+            QTest::newRow("missing") << "missing" << "there is no database at";
+            QTest::newRow("unreachable server") << "unreachable" << "cannot connect to postgresql://musb@127.0.0.1:1/musb";
+        }
+        if (storetest::backends().contains(QStringLiteral("postgresql")))
+            QTest::newRow("wrong password") << "password" << "password authentication failed";
     }
     void unusableDatabasesAreReportedAndLeftUntouched()
     {
@@ -247,6 +250,7 @@ private slots:
 
     void usageErrors()
     {
+        STORETEST_SQLITE_HALF();
         const QString db = m_dir.filePath(QStringLiteral("usage.sqlite"));
         importDefault(db);
         QCOMPARE(cli({"db"}).exitCode, 2);
@@ -271,6 +275,7 @@ private slots:
 
     void theUsersDatabaseIsCreatedAndSeededOnFirstUse()
     {
+        STORETEST_SQLITE_HALF();
         const QString path = m_dir.filePath(QStringLiteral("data/musb-studio/musb.sqlite"));
         QVERIFY(!QFile::exists(path));
         const musbtest::Run run = cli({"db", "list", "--json"});
@@ -284,5 +289,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestDbCommand)
+STORETEST_MAIN(TestDbCommand)
 #include "tst_dbcommand.moc"
