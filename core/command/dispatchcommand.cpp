@@ -15,6 +15,7 @@
 
 #include <QCoreApplication>
 #include <QJsonArray>
+#include <QSslCertificate>
 #include <QTimer>
 
 #include <algorithm>
@@ -107,6 +108,8 @@ RosbridgeClient::Settings clientSettings(const Context &ctx)
         throw CommandExit::usage(QStringLiteral("--robot must be ws://HOST:PORT or wss://HOST:PORT"));
     s.token = ctx.value(QStringLiteral("token")).toUtf8();
     s.caFile = ctx.value(QStringLiteral("ca"));
+    if (!s.caFile.isEmpty() && QSslCertificate::fromPath(s.caFile).isEmpty())
+        throw CommandExit::input(s.caFile + QStringLiteral(": no PEM certificate in it"));
     s.pinnedSha256 = ctx.value(QStringLiteral("pin")).toLatin1();
     const std::optional<robot::Nav2Layout> nav2 = robot::parseNav2Layout(ctx.value(QStringLiteral("nav2")));
     if (!nav2)

@@ -15,6 +15,7 @@ namespace {
 
 constexpr Seconds kEpsilon = 1e-9;
 constexpr int kMaxStartsPerTick = 16; ///< orders that end at once cannot hang a tick
+constexpr Seconds kSightingGap = 60;   ///< out of view this long ends a sighting
 
 Real distanceBetween(const Point &a, const Point &b)
 {
@@ -62,6 +63,7 @@ void LiveSimulation::reset(Seconds t, RegionIndex robotRegion)
     m_queried.assign(size_t(n), false);
     m_found.assign(size_t(n), false);
     m_sighting.assign(size_t(n), -1);
+    m_lastSeen.assign(size_t(n), 0);
     m_sightings.clear();
     m_time = t;
     m_carry = 0;
@@ -106,10 +108,14 @@ void LiveSimulation::detect()
             continue;
         const bool visible = distanceBetween(m_position, agent.position()) <= range
                              && floor.insideFloor(m_position, agent.position());
+        // A resident at the edge of the sensor's range flickers in and out of view: out of view
+        // for less than kSightingGap, it is the same sighting (one detection, not dozens).
         if (!visible) {
-            m_sighting[i] = -1;
+            if (m_sighting[i] >= 0 && m_time - m_lastSeen[i] > kSightingGap)
+                m_sighting[i] = -1;
             continue;
         }
+        m_lastSeen[i] = m_time;
         if (m_sighting[i] == agent.region())
             continue;
         m_sighting[i] = agent.region();

@@ -27,7 +27,8 @@ namespace musb::robot {
 class LiveSimulation final
 {
 public:
-    /// A resident coming into view (a new sighting: first seen, or seen in another region).
+    /// A resident coming into view (a new sighting: first seen, seen in another region, or seen
+    /// again after a minute out of view).
     struct Sighting final
     {
         int resident = -1;
@@ -105,6 +106,7 @@ private:
     std::vector<bool> m_queried;
     std::vector<bool> m_found;
     std::vector<RegionIndex> m_sighting; ///< per resident: region of the running sighting, or −1
+    std::vector<Seconds> m_lastSeen;     ///< per resident: when last in view
     std::vector<Sighting> m_sightings;
 
     Seconds m_time = 0;

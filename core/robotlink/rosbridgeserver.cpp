@@ -113,7 +113,9 @@ void RosbridgeServer::onPendingConnection()
         timeout->setSingleShot(true);
         connect(timeout, &QTimer::timeout, socket, &QTcpSocket::abort);
         timeout->start(kUpgradeTimeoutMs);
-        connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
+        // Connected with this as context, so that handing the socket over drops it: from then on
+        // QWebSocketServer owns the socket.
+        connect(socket, &QTcpSocket::disconnected, this, [socket] { socket->deleteLater(); });
         connect(socket, &QTcpSocket::readyRead, this, [this, socket] { readUpgrade(socket); });
         if (socket->bytesAvailable() > 0)
             readUpgrade(socket);
@@ -162,6 +164,7 @@ void RosbridgeServer::refuse(QTcpSocket *socket, const QByteArray &status)
         reply += "WWW-Authenticate: Bearer realm=\"musb\"\r\n";
     reply += "Content-Length: 0\r\nConnection: close\r\n\r\n";
     socket->disconnect(this);
+    connect(socket, &QTcpSocket::disconnected, socket, &QObject::deleteLater);
     socket->write(reply);
     socket->disconnectFromHost(); // after the reply is written
 }

@@ -131,6 +131,7 @@ void TestDispatchCli::followsToTheEnd()
         musb::store::Store store(db);
         QCOMPARE(store.homes().size(), size_t(1));
         homeName = store.homes().front().name;
+        store.setRetentionDays(36500); // the test's fixed date would be purged as personal data otherwise
     }
 
     const quint16 port = freePort();
@@ -218,7 +219,7 @@ void TestDispatchCli::wrongToken()
     QVERIFY(dispatch.finished(30000));
     QCOMPARE(dispatch.process().exitCode(), 1);
     QVERIFY2(dispatch.err().contains(QStringLiteral("the robot refused the token (HTTP 401)")), qPrintable(dispatch.err()));
-    QVERIFY(sim->err().contains(QStringLiteral("wrong or missing bearer token")));
+    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("wrong or missing bearer token")), 5000);
 
     Child right(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r18"), 10)
                 << QStringLiteral("--token") << QStringLiteral("right-one"));

@@ -222,6 +222,7 @@ void TestRobotSim::findsResidentsAndReplans()
     store::OpenOptions open;
     open.create = true;
     store::Store db(dir.filePath(QStringLiteral("musb.sqlite")), open);
+    db.setRetentionDays(36500); // the test's fixed date would be purged as personal data otherwise
     doc::HomeDocument document = doc::documentFor(defaultHome());
     db.importHome(document);
     const QString homeName = QString::fromStdString(document.home.name);
@@ -233,6 +234,10 @@ void TestRobotSim::findsResidentsAndReplans()
     RosbridgeClient client;
     client.setSettings(clientSettings(port));
     PlanFollower follower(*m_pre, client, &recorder);
+    connect(&follower, &PlanFollower::log, this, [](LogLevel level, const QString &line) {
+        if (level == LogLevel::Error)
+            qWarning("follower: %s", qPrintable(line));
+    });
     QSignalSpy finished(&follower, &PlanFollower::finished);
     QSignalSpy found(&follower, &PlanFollower::residentFound);
     QSignalSpy dispatched(&follower, &PlanFollower::dispatched);
