@@ -188,18 +188,9 @@ void EditorDocument::setClasses(std::vector<musb::RoomClass> classes, musb::Real
 void EditorDocument::setResident(int index, musb::Resident resident)
 {
     auto &slot = m_doc.home.residents.at(static_cast<size_t>(index));
-    if (slot.id != resident.id) {
-        const QString from = QString::fromStdString(slot.id);
-        const QString to = QString::fromStdString(resident.id);
-        if (m_doc.extraResident.contains(from))
-            m_doc.extraResident.insert(to, m_doc.extraResident.take(from));
-        for (size_t i = 0; i < slot.schedule.size(); ++i) {
-            const QString key = from + QLatin1Char('#') + QString::number(i);
-            if (m_doc.extraScheduleItem.contains(key))
-                m_doc.extraScheduleItem.insert(to + QLatin1Char('#') + QString::number(i),
-                                               m_doc.extraScheduleItem.take(key));
-        }
-    }
+    if (slot.id != resident.id)
+        m_doc.renameResidentExtras(QString::fromStdString(slot.id),
+                                   QString::fromStdString(resident.id));
     slot = std::move(resident);
     emitChange(ChangeEvent::Kind::ResidentChanged, index);
 }
@@ -234,10 +225,7 @@ void EditorDocument::setMapPath(const QString &path)
 
 void EditorDocument::renameExtraKey(const QString &from, const QString &to)
 {
-    if (m_doc.extraFeature.contains(from))
-        m_doc.extraFeature.insert(to, m_doc.extraFeature.take(from));
-    if (m_doc.extraFeatureProperties.contains(from))
-        m_doc.extraFeatureProperties.insert(to, m_doc.extraFeatureProperties.take(from));
+    m_doc.renameFeatureExtras(from, to);
 }
 
 QString EditorDocument::scheduleKey(int resident, int index) const
