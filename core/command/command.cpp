@@ -4,10 +4,16 @@
 #include "planner/error.h"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFile>
 #include <QGuiApplication>
 #include <QTextStream>
 
 #include <exception>
+
+#include <cerrno>
+#include <sys/stat.h>
+#include <unistd.h>
 
 // The subcommands, in the order `musb --help` lists them: X(function, name, synopsis, description).
 //
@@ -134,6 +140,18 @@ int dispatch(QStringList arguments, QTextStream &out, QTextStream &err)
                          out, err);
 }
 
+// Without a login session (cron, ssh, CI) XDG_RUNTIME_DIR is unset and Qt warns on every run
+// before falling back to <tmp>/runtime-<uid>; make that fallback ourselves, quietly, so that
+// stderr holds only what the command has to say. Qt still checks the folder's owner and mode.
+void ensureRuntimeDir()
+{
+    if (!qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR"))
+        return;
+    const QByteArray dir = QFile::encodeName(QDir::tempPath()) + "/runtime-" + QByteArray::number(getuid());
+    if (::mkdir(dir.constData(), 0700) == 0 || errno == EEXIST)
+        qputenv("XDG_RUNTIME_DIR", dir);
+}
+
 } // namespace
 
 int run(int argc, char *argv[])
@@ -141,6 +159,7 @@ int run(int argc, char *argv[])
     // Headless: images are painted offscreen; a QGuiApplication is needed for fonts.
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    ensureRuntimeDir();
     QGuiApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("musb"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MUSB_VERSION));

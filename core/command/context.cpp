@@ -1,6 +1,8 @@
 #include "context.h"
 
 #include "document/homefile.h"
+#include "store/location.h"
+#include "store/storeerror.h"
 #include "planner/date.h"
 #include "planner/validation.h"
 
@@ -409,7 +411,16 @@ QStringList Context::issueLines(const QString &source, const Issues &issues) con
 
 QString Context::homeName() const
 {
-    return isSet(kDb) ? value(kDb) : m_parser.positionalArguments().value(0);
+    if (!isSet(kDb))
+        return m_parser.positionalArguments().value(0);
+    // Messages name the database without its password (SPEC §8); the home's name follows.
+    QString db = value(kDb);
+    try {
+        db = store::Location::parse(db).display();
+    } catch (const store::StoreError &) {
+        db = QStringLiteral("the database");
+    }
+    return isSet(kHomeName) ? db + QStringLiteral(" home '") + value(kHomeName) + u'\'' : db;
 }
 
 LoadedHome Context::loadHome(const Date &date)

@@ -14,6 +14,7 @@
 #include <QSaveFile>
 
 #include <chrono>
+#include <unistd.h>
 #include <cmath>
 
 namespace musb::command {
@@ -199,10 +200,21 @@ int experimentCommand(Context &ctx)
     options.simulation = SimulationOptions::forHome(home);
     QTextStream &err = ctx.err();
     const auto started = std::chrono::steady_clock::now();
-    options.progress = [&err, started](int done, int total) {
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        err << "\rexperiment: " << done << '/' << total << " runs, " << QString::number(s, 'f', 1) << " s"
-            << (done == total ? "\n" : "") << Qt::flush;
+    // On a terminal one line rewritten in place; into a file or a pipe (CI logs) a line per tenth.
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    int lastTenth = -1;
+    auto lastShown = started;
+    options.progress = [&err, started, terminal, lastTenth, lastShown](int done, int total) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        const int tenth = total > 0 ? done * 10 / total : 10;
+        if (terminal ? (done != total && now - lastShown < std::chrono::milliseconds(200))
+                     : tenth == lastTenth)
+            return;
+        lastShown = now;
+        lastTenth = tenth;
+        const double s = std::chrono::duration<double>(now - started).count();
+        err << (terminal ? "\r" : "") << "experiment: " << done << '/' << total << " runs, "
+            << QString::number(s, 'f', 1) << " s" << (terminal && done != total ? "" : "\n") << Qt::flush;
     };
     Experiment experiment(pre, options);
     const ExperimentResult result = experiment.run();

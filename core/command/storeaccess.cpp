@@ -45,7 +45,7 @@ std::unique_ptr<store::Store> openStore(const Context &ctx, Access access)
     } catch (const store::StoreError &error) {
         QString message = error.message();
         if (error.kind() == store::StoreError::Kind::Unavailable && message.startsWith(u"there is no database"))
-            message += QStringLiteral(" (musb db init --db %1 creates one)").arg(db);
+            message += QStringLiteral(" (musb db init --db %1 creates one)").arg(store::Location::parse(db).display());
         throw CommandExit::input(message);
     }
 }

@@ -242,8 +242,8 @@ private slots:
             QVERIFY2(run.exitCode == 1, qPrintable(command.join(u' ') + QStringLiteral(" exited %1").arg(run.exitCode)));
             QVERIFY2(stderrOf(run).contains(message), qPrintable(command.join(u' ') + QStringLiteral(": ") + stderrOf(run)));
             QCOMPARE(storetest::fileHash(db), before);
-            if (command[0] != u"plan") // plan prefixes its messages with --db as given (context.cpp)
-                QVERIFY2(!stderrOf(run).contains(u"topsecret"), qPrintable(stderrOf(run)));
+            // Every message names the database without its password (SPEC §8).
+            QVERIFY2(!stderrOf(run).contains(u"topsecret"), qPrintable(stderrOf(run)));
         }
         QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("never.json"))));
     }
