@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 
 namespace musb::command {
@@ -24,8 +25,10 @@ struct Cell final
 {
     int k = 0;
     int horizonMinutes = 0;
-    double medianMs = 0;
+    double medianMs = 0;     ///< warm: one Planner reused, as the studio and the robot link do
     int repeats = 0;
+    double coldMedianMs = 0; ///< cold: a fresh Planner each time (its workspace not yet touched)
+    double cpuMedianMs = 0;  ///< warm, the thread's CPU time: what a busy machine does not inflate
 };
 
 double median(std::vector<double> v)
@@ -33,6 +36,20 @@ double median(std::vector<double> v)
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n == 0 ? 0 : n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+double threadCpuMs()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) / 1e6;
+}
+
+double cpuMillisecondsOf(const std::function<void()> &run)
+{
+    const double begin = threadCpuMs();
+    run();
+    return threadCpuMs() - begin;
 }
 
 double millisecondsOf(const std::function<void()> &run)
@@ -69,13 +86,10 @@ std::vector<std::string> firstResidents(const Home &home, const Date &date, int 
 
 QString milliseconds(double ms) { return QString::number(ms, 'f', ms < 10 ? 2 : 1); }
 
-void printTable(QTextStream &out, double precomputeMs, int precomputeRepeats, const std::vector<Cell> &cells,
-                const std::vector<int> &ks, const std::vector<int> &horizons)
+void printCells(QTextStream &out, const std::vector<Cell> &cells, const std::vector<int> &ks,
+                const std::vector<int> &horizons, double Cell::*value)
 {
-    out << "Pre-computation: " << milliseconds(precomputeMs) << " ms (median of " << precomputeRepeats
-        << ")   paper: " << QString::number(kPaperPrecomputeMs / 1000, 'f', 2) << " s\n\n"
-        << "Planning, median ms per plan (paper: " << QString::number(kPaperPlanMs / 1000, 'f', 1)
-        << " s for K = 15, 120 min):\n  " << QStringLiteral("K").leftJustified(6);
+    out << "  " << QStringLiteral("K").leftJustified(6);
     for (int h : horizons)
         out << QStringLiteral("%1 min").arg(h).rightJustified(11);
     out << '\n';
@@ -84,11 +98,25 @@ void printTable(QTextStream &out, double precomputeMs, int precomputeRepeats, co
         for (int h : horizons)
             for (const Cell &c : cells)
                 if (c.k == k && c.horizonMinutes == h)
-                    out << milliseconds(c.medianMs).rightJustified(11);
+                    out << milliseconds(c.*value).rightJustified(11);
         if (k == 15 && std::find(horizons.begin(), horizons.end(), 120) != horizons.end())
             out << "   paper (120 min): " << QString::number(kPaperPlanMs, 'f', 0);
         out << '\n';
     }
+}
+
+void printTable(QTextStream &out, double precomputeMs, int precomputeRepeats, const std::vector<Cell> &cells,
+                const std::vector<int> &ks, const std::vector<int> &horizons)
+{
+    out << "Pre-computation: " << milliseconds(precomputeMs) << " ms (median of " << precomputeRepeats
+        << ")   paper: " << QString::number(kPaperPrecomputeMs / 1000, 'f', 2) << " s\n\n"
+        << "Planning, median ms per plan (paper: " << QString::number(kPaperPlanMs / 1000, 'f', 1)
+        << " s for K = 15, 120 min), one Planner reused as the studio and the robot link do:\n";
+    printCells(out, cells, ks, horizons, &Cell::medianMs);
+    out << "\nThe same, CPU time of the planning thread (what a busy machine does not inflate):\n";
+    printCells(out, cells, ks, horizons, &Cell::cpuMedianMs);
+    out << "\nThe first plan of a fresh Planner (its workspace's memory not yet touched):\n";
+    printCells(out, cells, ks, horizons, &Cell::coldMedianMs);
 }
 
 } // namespace
@@ -133,12 +161,19 @@ int benchCommand(Context &ctx)
         query.seen = loaded.detections;
         for (int h : horizons) {
             query.deadline = at + h * 60.0;
-            // A fresh Planner each time, so that nothing of an identical earlier query is reused.
-            const auto [ms, n] = timeMedian(repeat, [&] {
+            // Warm: the Planner keeps only its workspace between plans (no result is reused);
+            // one plan first so that its memory is touched. Cold: a fresh Planner each time.
+            Planner warm(pre);
+            warm.plan(query);
+            const auto [ms, n] = timeMedian(repeat, [&] { return millisecondsOf([&] { warm.plan(query); }); });
+            const auto [coldMs, coldN] = timeMedian(repeat, [&] {
                 Planner planner(pre);
                 return millisecondsOf([&] { planner.plan(query); });
             });
-            cells.push_back(Cell{k, h, ms, n});
+            (void)coldN;
+            const auto [cpuMs, cpuN] = timeMedian(repeat, [&] { return cpuMillisecondsOf([&] { warm.plan(query); }); });
+            (void)cpuN;
+            cells.push_back(Cell{k, h, ms, n, coldMs, cpuMs});
         }
     }
 
@@ -151,6 +186,8 @@ int benchCommand(Context &ctx)
         plans.append(QJsonObject{{QStringLiteral("k"), c.k},
                                  {QStringLiteral("horizon_min"), c.horizonMinutes},
                                  {QStringLiteral("median_ms"), c.medianMs},
+                                 {QStringLiteral("cold_median_ms"), c.coldMedianMs},
+                                 {QStringLiteral("cpu_median_ms"), c.cpuMedianMs},
                                  {QStringLiteral("repeats"), c.repeats}});
     ctx.writeJson({{QStringLiteral("precompute_ms"), precomputeMs},
                    {QStringLiteral("precompute_repeats"), precomputeRepeats},
