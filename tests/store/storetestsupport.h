@@ -2,6 +2,7 @@
 // What the store's tests share: a throwaway PostgreSQL database per test run, homes built in code,
 // and a field-by-field comparison of two home models.
 
+#include <QTemporaryDir>
 #include "document/homedocument.h"
 #include "planner/home.h"
 
@@ -149,6 +150,21 @@ private:
     QString m_url = qEnvironmentVariable("MUSB_TEST_PG_URL");
     QStringList m_created;
 };
+
+/// A fresh, empty database of a data row's backend: a new SQLite file in dir, or a new database
+/// on the test server; empty with *skipReason set when the row needs PostgreSQL and there is none.
+inline QString freshDatabase(const QString &backend, const QTemporaryDir &dir, int &count, PgServer &pg,
+                             QString *skipReason)
+{
+    if (backend == u"sqlite")
+        return dir.filePath(QStringLiteral("db%1.sqlite").arg(++count));
+    const QString why = pg.unavailable();
+    if (!why.isEmpty()) {
+        *skipReason = QStringLiteral("PostgreSQL test skipped: ") + why;
+        return {};
+    }
+    return pg.freshDatabase();
+}
 
 /// A rectangle region, counter-clockwise and closed as the loader normalises them.
 inline Region rectangle(const std::string &id, const std::string &cls, double x0, double y0, double x1, double y1)

@@ -42,14 +42,7 @@ private:
     QString freshDatabase(QString *skipReason)
     {
         QFETCH(QString, backend);
-        if (backend == u"sqlite")
-            return m_dir.filePath(QStringLiteral("db%1.sqlite").arg(++m_count));
-        const QString why = m_pg.unavailable();
-        if (!why.isEmpty()) {
-            *skipReason = QStringLiteral("PostgreSQL test skipped: ") + why;
-            return {};
-        }
-        return m_pg.freshDatabase();
+        return storetest::freshDatabase(backend, m_dir, m_count, m_pg, skipReason);
     }
 
     /// A database holding the default home.
