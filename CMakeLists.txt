@@ -12,6 +12,8 @@ endif()
 
 option(MUSB_BUILD_TESTS "Build the Qt Test suites" ON)
 option(MUSB_BUILD_STUDIO "Build the Qt Widgets studio" ON)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(MusbSanitizers) # MUSB_SANITIZE, MUSB_FUZZ: before any target
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
                     -Wcast-align -Woverloaded-virtual -Wno-unused-parameter)
@@ -31,4 +33,7 @@ add_subdirectory(app)
 if(MUSB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(MUSB_FUZZ)
+  add_subdirectory(tests/fuzz) # the harnesses alone (with the tests, tests/ adds it)
 endif()
+include(MusbPackaging) # install rules of the shared files, CPack DEB

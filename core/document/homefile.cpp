@@ -111,7 +111,10 @@ QJsonObject regionFeature(const HomeDocument &doc, const Region &r)
     QJsonArray ring;
     for (const Point &p : r.polygon.outer())
         ring.append(position(p));
-    return feature(doc, id, props, {{"type", "Polygon"}, {"coordinates", QJsonArray{ring}}});
+    // QJsonArray{ring} would be a copy of ring with clang (CWG 1467), not [ring]: build it explicitly.
+    QJsonArray rings;
+    rings.append(ring);
+    return feature(doc, id, props, {{"type", "Polygon"}, {"coordinates", rings}});
 }
 
 QJsonObject doorwayFeature(const HomeDocument &doc, const Doorway &d)

@@ -3,6 +3,8 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 
+#include "planner/validation.h"
+
 #include <boost/geometry/algorithms/correct.hpp>
 
 #include <cmath>
@@ -387,6 +389,11 @@ std::optional<Polygon> HomeFileReader::readPolygon(const Context &c, const QJson
                                     : QStringLiteral("the polygon has %1 holes").arg(rings.size() - 1))
                      + QStringLiteral("; holes are not supported in version 1"));
     const QJsonArray outer = rings.at(0).toArray();
+    if (outer.size() > qsizetype(kMaxPolygonVertices) + 1) { // the ring repeats its first position
+        fault(c, QStringLiteral("the outer ring has %1 positions; a region may have at most %2 corners")
+                     .arg(outer.size()).arg(kMaxPolygonVertices));
+        return std::nullopt;
+    }
     Polygon polygon;
     bool complete = true;
     for (qsizetype i = 0; i < outer.size(); ++i) {

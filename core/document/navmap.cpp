@@ -14,6 +14,9 @@ namespace musb::doc {
 
 namespace {
 
+constexpr qint64 kMaxMapPixels = 64 * 1024 * 1024; ///< 64 megapixels: 400 m × 400 m at 5 cm
+constexpr qint64 kMaxYamlBytes = 1 << 20;
+
 QString tr(const char *text)
 {
     return QCoreApplication::translate("musb::doc::NavMap", text);
@@ -87,7 +90,9 @@ NavMapResult loadNavMap(const QString &yamlPath)
     QFile file(yamlPath);
     if (!file.open(QIODevice::ReadOnly))
         return {std::nullopt, tr("%1: cannot be read: %2").arg(yamlPath, file.errorString())};
-    const QHash<QString, QString> yaml = readFlatYaml(file.read(1 << 20));
+    if (file.size() > kMaxYamlBytes)
+        return {std::nullopt, tr("%1: the yaml is over 1 MiB; a nav2 map.yaml has a few lines").arg(yamlPath)};
+    const QHash<QString, QString> yaml = readFlatYaml(file.read(kMaxYamlBytes));
     NavMap map;
     const QString image = yaml.value(QStringLiteral("image"));
     if (image.isEmpty())
@@ -112,14 +117,23 @@ NavMapResult loadNavMap(const QString &yamlPath)
     map.occupiedThresh = number(yaml.value(QStringLiteral("occupied_thresh"))).value_or(0.65);
     map.freeThresh = number(yaml.value(QStringLiteral("free_thresh"))).value_or(0.196);
     map.mode = yaml.value(QStringLiteral("mode"), QStringLiteral("trinary"));
+    if (!(map.freeThresh >= 0 && map.freeThresh < map.occupiedThresh && map.occupiedThresh <= 1))
+        return {std::nullopt, tr("%1: \"free_thresh\" and \"occupied_thresh\" must satisfy 0 ≤ free < occupied ≤ 1")
+                                  .arg(yamlPath)};
 
     QImageReader reader(map.imagePath);
+    const QSize size = reader.size();
+    if (size.isValid() && qint64(size.width()) * size.height() > kMaxMapPixels)
+        return {std::nullopt, tr("%1: the image %2 has %3 × %4 pixels; maps over 64 megapixels are refused")
+                                  .arg(yamlPath, map.imagePath).arg(size.width()).arg(size.height())};
     QImage raw = reader.read();
     if (raw.isNull())
         return {std::nullopt, tr("%1: the image %2 cannot be read: %3")
                                   .arg(yamlPath, map.imagePath, reader.errorString())};
     raw = raw.convertToFormat(QImage::Format_Grayscale8);
     map.image = QImage(raw.size(), QImage::Format_Grayscale8);
+    if (raw.isNull() || map.image.isNull())
+        return {std::nullopt, tr("%1: the image %2 does not fit in memory").arg(yamlPath, map.imagePath)};
     for (int y = 0; y < raw.height(); ++y) {
         const uchar *in = raw.constScanLine(y);
         uchar *out = map.image.scanLine(y);

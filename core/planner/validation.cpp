@@ -86,8 +86,11 @@ private:
     void error(const std::string &feature, std::string message) { m_issues.push_back(Issue::error(feature, std::move(message))); }
     void warning(const std::string &feature, std::string message) { m_issues.push_back(Issue::warning(feature, std::move(message))); }
 
+    bool checkSizes();
     void checkParameters();
     void positive(const std::string &feature, const std::string &what, Real value);
+    void within(const std::string &feature, const std::string &what, Real value, Real low, Real high,
+                const char *unit);
     void unitInterval(const std::string &feature, const std::string &what, Real value);
     void checkClasses();
     void checkIds();
@@ -119,6 +122,8 @@ Issues Validator::run()
     for (size_t r = 0; r < m_home.regions.size(); ++r)
         m_regionIndex.emplace(m_home.regions[r].id, static_cast<int>(r)); // first wins
     checkParameters();
+    if (!checkSizes())
+        return std::move(m_issues);
     checkClasses();
     checkIds();
     checkRegions();
@@ -139,6 +144,29 @@ void Validator::positive(const std::string &feature, const std::string &what, Re
         error(feature, what + " is " + plain(value) + "; it must be a positive number.");
 }
 
+/// A number that must lie in [low, high]: beyond, steps or sequences would not fit in memory or int.
+void Validator::within(const std::string &feature, const std::string &what, Real value, Real low, Real high,
+                       const char *unit)
+{
+    if (value > 0 && std::isfinite(value) && !(value >= low && value <= high))
+        error(feature, what + " is " + plain(value) + " " + unit + "; it must lie between " + plain(low) + " and "
+                           + plain(high) + " " + unit + ".");
+}
+
+bool Validator::checkSizes()
+{
+    const auto tooMany = [&](const std::string &feature, size_t count, size_t limit, const char *what) {
+        if (count <= limit)
+            return false;
+        error(feature, "The home has " + std::to_string(count) + " " + what + "; at most " + std::to_string(limit)
+                           + " are supported.");
+        return true;
+    };
+    const bool regions = tooMany("features", m_home.regions.size(), kMaxRegions, "regions");
+    const bool residents = tooMany("residents", m_home.residents.size(), kMaxResidents, "residents");
+    return !regions && !residents;
+}
+
 void Validator::unitInterval(const std::string &feature, const std::string &what, Real value)
 {
     if (!(value >= 0 && value <= 1))
@@ -154,6 +182,13 @@ void Validator::checkParameters()
     positive("musb.parameters.search_seconds_per_m2", "The search time search_seconds_per_m2", p.searchSecondsPerM2);
     positive("musb.robot.speed", "The robot speed", p.robotSpeed);
     positive("musb.robot.sensing_range", "The robot's sensing range", p.sensingRange);
+    within("musb.parameters.dt", "The planner step dt", p.dt, 1, 3600, "s");
+    within("musb.parameters.analyzer_dt", "The schedule analyzer step analyzer_dt", p.analyzerDt, 1, 3600, "s");
+    within("musb.parameters.learned_slot", "The learned-behaviour slot learned_slot", p.learnedSlot, 1, kDaySeconds, "s");
+    within("musb.parameters.search_seconds_per_m2", "The search time search_seconds_per_m2", p.searchSecondsPerM2,
+           1e-3, 3600, "s/m²");
+    within("musb.robot.speed", "The robot speed", p.robotSpeed, 0.01, 10, "m/s");
+    within("musb.robot.sensing_range", "The robot's sensing range", p.sensingRange, 1e-3, 1000, "m");
     unitInterval("musb.parameters.p_a", "The probability p_a of keeping an appointment", p.pA);
     unitInterval("musb.parameters.a", "The rest attractivity factor a", p.a);
     unitInterval("musb.parameters.b", "The drive attractivity factor b", p.b);
@@ -251,6 +286,18 @@ void Validator::checkRegionGeometry(size_t r)
         error(region.id, name + " has a coordinate that is not a finite number.");
         return;
     }
+    if (region.polygon.outer().size() > kMaxPolygonVertices + 1) { // the ring repeats its first corner
+        error(region.id, name + " has " + std::to_string(region.polygon.outer().size()) + " corner points; at most "
+                             + std::to_string(kMaxPolygonVertices) + " are supported.");
+        return;
+    }
+    for (const Point &p : region.polygon.outer())
+        if (std::abs(p.x()) > kMaxCoordinate || std::abs(p.y()) > kMaxCoordinate) {
+            error(region.id, name + " has the corner (" + plain(p.x()) + ", " + plain(p.y())
+                                 + "), farther than " + plain(kMaxCoordinate / 1000)
+                                 + " km from the origin; coordinates are metres on one floor.");
+            return;
+        }
     if (!region.polygon.inners().empty())
         error(region.id, name + " has a hole; regions with holes are not supported, split it into simple polygons.");
     const std::vector<Point> ring = openVertices(region.polygon.outer());
@@ -437,6 +484,8 @@ void Validator::checkResidents()
         const std::string name = "Resident " + inQuotes(resident.id);
         if (!(resident.speed > 0) || !std::isfinite(resident.speed))
             error(resident.id, name + " has the speed " + plain(resident.speed) + " m/s; it must be positive.");
+        else
+            within(resident.id, name + "'s speed", resident.speed, 0.01, 10, "m/s");
         const Region *room = m_home.findRegion(resident.room);
         const RoomClass *cls = room ? m_home.findClass(room->classId) : nullptr;
         if (resident.room.empty())
