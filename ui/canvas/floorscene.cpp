@@ -100,6 +100,7 @@ void FloorScene::syncRegion(int index)
     RegionItem *item = m_regions.at(static_cast<size_t>(index));
     const QString oldId = item->regionId();
     item->sync(region, classColor(QString::fromStdString(region.classId)), subtitleFor(region.id));
+    item->setOverlayFill(m_overlay.value(item->regionId()));
     if (oldId != item->regionId())
         applySelectionAndIssues();
 }
@@ -222,6 +223,13 @@ void FloorScene::applySelectionAndIssues()
         item->setSelectedState(m_selDoorways.contains(item->doorwayId()));
         item->setProblem(static_cast<DoorwayItem::Problem>(problemOf(item->doorwayId())));
     }
+}
+
+void FloorScene::setRegionOverlay(const QHash<QString, QColor> &fills)
+{
+    m_overlay = fills;
+    for (RegionItem *item : m_regions)
+        item->setOverlayFill(m_overlay.value(item->regionId()));
 }
 
 void FloorScene::setUnderlay(const doc::NavMap *map)

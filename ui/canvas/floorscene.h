@@ -51,6 +51,10 @@ public:
     /// Marks the features validation complains about.
     void setIssues(const musb::Issues &issues);
 
+    /// The preview's heatmap: fills by region id, kept across edits until replaced; empty clears it.
+    void setRegionOverlay(const QHash<QString, QColor> &fills);
+    const QHash<QString, QColor> &regionOverlay() const { return m_overlay; }
+
     void setUnderlay(const doc::NavMap *map);
     bool hasUnderlay() const { return m_underlay != nullptr; }
     void setUnderlayOpacity(double opacity);
@@ -74,6 +78,7 @@ private:
     double m_underlayOpacity = 0.6;
     QSet<QString> m_selRegions, m_selDoorways;
     QHash<QString, musb::Issue::Severity> m_issues;
+    QHash<QString, QColor> m_overlay;
 };
 
 } // namespace musb::ui

@@ -47,6 +47,14 @@ void RegionItem::setProblem(Problem problem)
     update();
 }
 
+void RegionItem::setOverlayFill(const QColor &fill)
+{
+    if (fill == m_overlay)
+        return;
+    m_overlay = fill;
+    update();
+}
+
 bool RegionItem::contains(const QPointF &point) const
 {
     return m_bounds.contains(point) && m_polygon.containsPoint(point, Qt::OddEvenFill);
@@ -68,7 +76,7 @@ QPainterPath RegionItem::shape() const
 
 void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
 {
-    painter->setBrush(m_fill);
+    painter->setBrush(fill());
     QPen pen(QColor(60, 60, 60), 1);
     pen.setCosmetic(true);
     painter->setPen(pen);

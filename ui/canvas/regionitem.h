@@ -27,6 +27,12 @@ public:
     void sync(const musb::Region &region, const QColor &fill, const QString &subtitle);
     void setSelectedState(bool selected);
     void setProblem(Problem problem);
+    /// A preview overlay (the heatmap) fills the room instead of its class colour; an invalid
+    /// colour restores the class colour. sync() keeps it.
+    void setOverlayFill(const QColor &fill);
+    QColor overlayFill() const { return m_overlay; }
+    /// The colour the room is filled with now.
+    QColor fill() const { return m_overlay.isValid() ? m_overlay : m_fill; }
 
     const QPolygonF &polygon() const { return m_polygon; }
     QString regionId() const { return m_id; }
@@ -42,6 +48,7 @@ private:
     QPolygonF m_polygon;
     QRectF m_bounds;
     QColor m_fill;
+    QColor m_overlay;
     QString m_id;
     QString m_label;
     QString m_subtitle;

@@ -4,13 +4,23 @@
 
 #include "previewsnapshot.h"
 
+#include <QElapsedTimer>
 #include <QObject>
+#include <QTimer>
+
+#include <memory>
+
+class QThread;
 
 namespace musb::doc {
 class EditorDocument;
+struct ChangeEvent;
 }
 
 namespace musb::ui {
+
+class PreviewPlanner;
+struct PreviewJobSlot;
 
 /// Owns the query and the time; plans on a worker thread; emits only results newer than the
 /// one shown (a result for older input never replaces a newer one).
@@ -30,12 +40,54 @@ public:
     Seconds time() const;
     void setTime(Seconds t);
 
+    doc::EditorDocument *document() const { return m_doc; }
+    /// The generation of the newest input (home or query); current() catches up with it.
+    quint64 generation() const { return m_generation; }
+    /// True from an input change until the snapshot for it is shown.
+    bool isPlanning() const;
+    /// How long input must rest before planning starts (ms, default 30), and the longest a
+    /// continuous burst of changes (a drag) may postpone it (ms, default 250).
+    void setCoalesceInterval(int ms) { m_coalesce.setInterval(ms); }
+    void setMaxDelay(int ms) { m_maxDelay = ms; }
+    /// A query for "now": today, the current minute, one hour (or until midnight), nobody yet.
+    static Query defaultQuery();
+
+public slots:
+    /// Results arrive here (queued from the worker); one older than the one shown is dropped.
+    /// Returns whether it was shown.
+    bool acceptSnapshot(const musb::ui::SnapshotPtr &snapshot);
+    /// Plans again now for the current input (skipping the coalescing delay).
+    void replanNow();
+
 signals:
     /// A new plan (or a failure) for the newest input.
     void snapshotChanged(const musb::ui::SnapshotPtr &snapshot);
     void timeChanged(musb::Seconds t);
     /// Planning started for a new input (the view may show "planning…").
     void planningStarted(quint64 generation);
+    /// The query changed (by setQuery, or residents pruned after they left the home).
+    void queryChanged(const musb::Query &query);
+
+private:
+    void onDocumentChanged(const doc::ChangeEvent &event);
+    void inputChanged(bool homeChanged);
+    void dispatch();
+    bool pruneQuery();
+
+    doc::EditorDocument *m_doc;
+    Query m_query;
+    Seconds m_time = 0;
+    SnapshotPtr m_current;
+    quint64 m_generation = 0;
+    quint64 m_homeRevision = 0;
+    QTimer m_coalesce;
+    int m_maxDelay = 250;
+    QElapsedTimer m_clock;      ///< one clock for change and result times
+    qint64 m_changedNs = 0;     ///< when the newest input change happened
+    qint64 m_burstStartNs = -1; ///< when the pending (not yet dispatched) burst began
+    QThread *m_thread = nullptr;
+    PreviewPlanner *m_planner = nullptr;
+    std::shared_ptr<PreviewJobSlot> m_slot;
 };
 
 } // namespace musb::ui

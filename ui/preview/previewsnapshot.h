@@ -6,6 +6,7 @@
 #include "planner/issue.h"
 #include "planner/planner.h"
 
+#include <QMetaType>
 #include <QtGlobal>
 
 #include <memory>

@@ -1,0 +1,357 @@
+// The search preview (issue 6) on the default home, offscreen: one plan per query change, one
+// plan per burst of edits, the robot marker at the plan's waypoints, the heatmap's colour order,
+// late results for older input dropped; screenshots of the preview as test artefacts.
+
+#include "canvas/floorscene.h"
+#include "canvas/floorview.h"
+#include "tools/abstracttool.h"
+#include "canvas/regionitem.h"
+#include "document/changeregion.h"
+#include "document/editordocument.h"
+#include "mainwindow.h"
+#include "preview/heatlegend.h"
+#include "preview/plantimeline.h"
+#include "preview/previewcontroller.h"
+#include "preview/previewexport.h"
+#include "preview/previewoverlay.h"
+#include "preview/searchpanel.h"
+#include "preview/timebar.h"
+#include "preview/trajectoryitem.h"
+
+#include <QCheckBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QImage>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace musb;
+using namespace musb::ui;
+
+namespace {
+
+/// A Monday afternoon, as the paper's experiments (13:30, one hour).
+Query mondayQuery(std::vector<std::string> find, Seconds minutes = 60)
+{
+    Query q;
+    q.find = std::move(find);
+    q.date = Date{2024, 3, 4};
+    q.start = 13.5 * 3600;
+    q.deadline = q.start + minutes * 60;
+    return q;
+}
+
+QString shotsDir()
+{
+    const QString dir = QStringLiteral(MUSB_BINARY_DIR "/shots");
+    QDir().mkpath(dir);
+    return dir;
+}
+
+} // namespace
+
+class TestPreview : public QObject
+{
+    Q_OBJECT
+
+    std::unique_ptr<MainWindow> m_window;
+    QTemporaryDir m_dir;
+
+    PreviewController *preview() const { return m_window->preview(); }
+
+    /// Waits until the newest input is shown (the worker plans in the background).
+    bool waitShown(int timeoutMs = 10000)
+    {
+        return QTest::qWaitFor([&] { return !preview()->isPlanning(); }, timeoutMs);
+    }
+
+    const Plan &plan() const { return *preview()->current()->plan; }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        m_window = std::make_unique<MainWindow>();
+        m_window->setInteractive(false);
+        m_window->resize(1500, 950);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(m_window->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
+        QVERIFY(waitShown());
+        QVERIFY(preview()->current());
+        QVERIFY(preview()->current()->pre); // the default home is valid
+        QVERIFY(!preview()->current()->hasPlan()); // nobody to find yet
+    }
+
+    void queryChangeTriggersExactlyOnePlan()
+    {
+        QVERIFY(waitShown());
+        QSignalSpy started(preview(), &PreviewController::planningStarted);
+        QSignalSpy shown(preview(), &PreviewController::snapshotChanged);
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        QVERIFY(QTest::qWaitFor([&] { return shown.count() == 1; }, 10000));
+        QTest::qWait(200); // nothing else may follow
+        QCOMPARE(started.count(), 1);
+        QCOMPARE(shown.count(), 1);
+        const SnapshotPtr s = preview()->current();
+        QVERIFY2(s->hasPlan(), s->issues.empty() ? "" : s->issues.front().message.c_str());
+        QCOMPARE(s->query.find, (std::vector<std::string>{"r01", "r02", "r03"}));
+        // The view shows it: the path item has this plan and the rooms are coloured by the heat.
+        QVERIFY(m_window->previewOverlay()->trajectory()->hasPlan());
+        QCOMPARE(m_window->previewOverlay()->trajectory()->robotPosition(),
+                 QPointF(s->plan->waypoints.front().position.x(), s->plan->waypoints.front().position.y()));
+        QCOMPARE(m_window->scene()->regionOverlay().size(), qsizetype(s->pre->floor().regionCount()));
+    }
+
+    void searchPanelCheckTriggersOnePlan()
+    {
+        QVERIFY(waitShown());
+        QSignalSpy started(preview(), &PreviewController::planningStarted);
+        QListWidget *list = m_window->searchPanel()->residentList();
+        QListWidgetItem *item = nullptr;
+        for (int i = 0; i < list->count() && !item; ++i)
+            if (list->item(i)->checkState() == Qt::Unchecked)
+                item = list->item(i);
+        QVERIFY(item);
+        const std::string id = item->data(Qt::UserRole).toString().toStdString();
+        item->setCheckState(Qt::Checked); // what a click on the check box does
+        QVERIFY(waitShown());
+        QTest::qWait(100);
+        QCOMPARE(started.count(), 1);
+        const std::vector<std::string> &find = preview()->current()->query.find;
+        QVERIFY(std::find(find.begin(), find.end(), id) != find.end());
+        item->setCheckState(Qt::Unchecked);
+        QVERIFY(waitShown());
+        QCOMPARE(preview()->current()->query.find, (std::vector<std::string>{"r01", "r02", "r03"}));
+    }
+
+    void burstOfEditsProducesOnePlanForTheLastState()
+    {
+        QVERIFY(waitShown());
+        doc::EditorDocument *document = m_window->document();
+        QSignalSpy started(preview(), &PreviewController::planningStarted);
+        QSignalSpy shown(preview(), &PreviewController::snapshotChanged);
+        const int index = document->regionIndex(QStringLiteral("games"));
+        QVERIFY(index >= 0);
+        for (int k = 1; k <= 10; ++k) { // as fast as a user can type a name, faster
+            musb::Region r = document->home().regions[size_t(index)];
+            r.name = "Games room " + std::to_string(k);
+            document->undoStack()->push(new doc::ChangeRegion(document, QStringLiteral("rename"), {{index, r}}, {}));
+        }
+        QVERIFY(QTest::qWaitFor([&] { return shown.count() >= 1; }, 10000));
+        QTest::qWait(200);
+        QCOMPARE(started.count(), 1);
+        QCOMPARE(shown.count(), 1);
+        QCOMPARE(preview()->current()->pre->home().regions[size_t(index)].name, std::string("Games room 10"));
+        QVERIFY(preview()->current()->hasPlan());
+    }
+
+    void pacedBurstOfQueryChangesPlansOnce()
+    {
+        QVERIFY(waitShown());
+        preview()->setCoalesceInterval(300);
+        QSignalSpy started(preview(), &PreviewController::planningStarted);
+        for (int minutes = 30; minutes <= 45; minutes += 5) { // typing a deadline, key by key
+            preview()->setQuery(mondayQuery({"r01", "r02", "r03"}, minutes));
+            QTest::qWait(15);
+        }
+        QVERIFY(waitShown());
+        preview()->setCoalesceInterval(30);
+        QCOMPARE(started.count(), 1);
+        QCOMPARE(preview()->current()->query.deadline, 13.5 * 3600 + 45 * 60);
+        QCOMPARE(plan().steps, 45 * 60 / 10);
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        QVERIFY(waitShown());
+    }
+
+    void sliderPutsRobotAtWaypoint_data()
+    {
+        QTest::addColumn<double>("fraction");
+        for (double f : {0.0, 0.1, 0.25, 0.5, 0.77, 1.0})
+            QTest::addRow("%.2f", f) << f;
+    }
+
+    void sliderPutsRobotAtWaypoint()
+    {
+        QFETCH(double, fraction);
+        QVERIFY(waitShown());
+        const Plan &p = plan();
+        const size_t i = size_t(std::lround(fraction * double(p.waypoints.size() - 1)));
+        const Waypoint &w = p.waypoints[i];
+        QSlider *slider = m_window->timeBar()->slider();
+        slider->setValue(int(std::lround(w.time - p.query.start))); // as a drag of the handle ends
+        QCOMPARE(preview()->time(), w.time);
+        const QPointF at = m_window->previewOverlay()->trajectory()->robotPosition();
+        QVERIFY2(std::hypot(at.x() - w.position.x(), at.y() - w.position.y()) < 1e-6,
+                 qPrintable(QStringLiteral("marker at (%1, %2), waypoint (%3, %4)")
+                                .arg(at.x()).arg(at.y()).arg(w.position.x()).arg(w.position.y())));
+    }
+
+    void timelineClickMovesTheSlider()
+    {
+        QVERIFY(waitShown());
+        PlanTimeline *timeline = m_window->timeBar()->timeline();
+        const Seconds target = plan().query.start + 0.4 * (plan().query.deadline - plan().query.start);
+        QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(int(std::lround(timeline->xAt(target))), timeline->height() / 3));
+        QVERIFY(std::abs(preview()->time() - target) <= (plan().query.deadline - plan().query.start) / timeline->width() + 1);
+        QCOMPARE(m_window->timeBar()->slider()->value(), int(std::lround(preview()->time() - plan().query.start)));
+    }
+
+    void heatmapColourOrderFollowsReward_data()
+    {
+        QTest::addColumn<double>("minutes");
+        for (double m : {0.0, 7.0, 21.5, 40.0, 59.0})
+            QTest::addRow("+%.1f min", m) << m;
+    }
+
+    void heatmapColourOrderFollowsReward()
+    {
+        QFETCH(double, minutes);
+        QVERIFY(waitShown());
+        const SnapshotPtr s = preview()->current();
+        const Plan &p = *s->plan;
+        preview()->setTime(p.query.start + minutes * 60);
+        const int step = std::min(p.steps - 1, int(std::floor(minutes * 60 / p.dt)));
+        // Reward per m² (Eq. 17 before δ) from the plan's own matrix and the floor's areas.
+        const Floor &floor = s->pre->floor();
+        std::vector<std::pair<Real, int>> byReward;
+        for (RegionIndex r = 0; r < floor.regionCount(); ++r)
+            byReward.push_back({p.regionLikelihood(step, r) / floor.area(r), r});
+        std::sort(byReward.begin(), byReward.end());
+        // White → red: the green channel falls as the value rises.
+        auto green = [&](int r) {
+            const int item = m_window->document()->regionIndex(QString::fromStdString(floor.regionId(r)));
+            return m_window->scene()->regionItem(item)->fill().greenF();
+        };
+        const Real max = byReward.back().first;
+        QVERIFY(max > 0);
+        for (size_t k = 1; k < byReward.size(); ++k) {
+            const auto &[lo, rlo] = byReward[k - 1];
+            const auto &[hi, rhi] = byReward[k];
+            if (hi - lo > 1e-9 * max)
+                QVERIFY2(green(rhi) < green(rlo) + 1e-3,
+                         qPrintable(QStringLiteral("%1 (%2) is not redder than %3 (%4)")
+                                        .arg(QString::fromStdString(floor.regionId(rhi))).arg(hi)
+                                        .arg(QString::fromStdString(floor.regionId(rlo))).arg(lo)));
+        }
+        QCOMPARE(green(byReward.back().second), doc::PlanRenderer::heatColour(1, 1).greenF());
+    }
+
+    void lateResultForOlderInputIsNotShown()
+    {
+        QVERIFY(waitShown());
+        const SnapshotPtr shown = preview()->current();
+        auto older = std::make_shared<PreviewSnapshot>(*shown);
+        older->generation = shown->generation - 1;
+        older->plan.reset();
+        QSignalSpy changed(preview(), &PreviewController::snapshotChanged);
+        // Queued, as the worker delivers it.
+        QMetaObject::invokeMethod(preview(), "acceptSnapshot", Qt::QueuedConnection,
+                                  Q_ARG(musb::ui::SnapshotPtr, SnapshotPtr(older)));
+        QTest::qWait(50);
+        QCOMPARE(changed.count(), 0);
+        QCOMPARE(preview()->current(), shown);
+        QVERIFY(m_window->previewOverlay()->trajectory()->hasPlan());
+        // The same for input that is older than the newest although the worker has not answered yet.
+        preview()->setQuery(mondayQuery({"r02", "r01"}));
+        const SnapshotPtr stale = std::make_shared<PreviewSnapshot>(*shown); // for the old query
+        QVERIFY(QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000));
+        QVERIFY(!preview()->acceptSnapshot(stale));
+        QCOMPARE(preview()->current()->query.find, (std::vector<std::string>{"r02", "r01"}));
+        // A newer one is shown (the check above can fail).
+        auto newer = std::make_shared<PreviewSnapshot>(*preview()->current());
+        newer->generation = preview()->current()->generation + 1;
+        QVERIFY(preview()->acceptSnapshot(newer));
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        QVERIFY(waitShown());
+    }
+
+    void robotPositionCheckboxWaitsForTheRobot()
+    {
+        QCheckBox *use = m_window->searchPanel()->useRobotCheck();
+        QVERIFY(!use->isEnabled());
+        m_window->searchPanel()->setRobotRegion(QStringLiteral("dining"));
+        QVERIFY(use->isEnabled());
+        use->setChecked(true);
+        QCOMPARE(preview()->query().from, std::string("dining"));
+        QVERIFY(waitShown());
+        QCOMPARE(preview()->current()->plan->from, preview()->current()->pre->floor().indexOf("dining"));
+        m_window->searchPanel()->setRobotRegion(QStringLiteral("games"));
+        QCOMPARE(preview()->query().from, std::string("games"));
+        use->setChecked(false);
+        QVERIFY(waitShown());
+    }
+
+    void suggestedOrderIsEarliestAvailableFirst()
+    {
+        QVERIFY(waitShown());
+        SearchPanel *panel = m_window->searchPanel();
+        const QStringList chosen{"r07", "r03", "r12", "r01", "r20", "r15"};
+        panel->setResidents(chosen);
+        QVERIFY(waitShown());
+        panel->suggestOrder();
+        const QStringList ordered = panel->checkedResidents();
+        QCOMPARE(QSet<QString>(ordered.begin(), ordered.end()), QSet<QString>(chosen.begin(), chosen.end()));
+        const SnapshotPtr s = preview()->current();
+        const Query &q = preview()->query();
+        auto firstAvailable = [&](const QString &id) {
+            const int r = s->pre->home().residentIndex(id.toStdString());
+            for (Seconds t = q.start; t < q.deadline; t += 1)
+                if (s->pre->availability(r, t) > 0.5)
+                    return t;
+            return kDaySeconds;
+        };
+        for (qsizetype k = 1; k < ordered.size(); ++k)
+            QVERIFY2(firstAvailable(ordered[k - 1]) <= firstAvailable(ordered[k]) + 10, // Δt grid
+                     qPrintable(ordered.join(u',')));
+        panel->setResidents({"r01", "r02", "r03"});
+        QVERIFY(waitShown());
+    }
+
+    void screenshotsAndExports()
+    {
+        QVERIFY(waitShown());
+        preview()->setQuery(mondayQuery({"r01", "r04", "r09"}, 45));
+        QVERIFY(waitShown());
+        preview()->setTime(plan().query.start + 14 * 60);
+        // The preview as a nurse sees it: the editing docks closed, the floor filling the canvas.
+        for (const char *name : {"ScheduleDock", "ProblemsDock", "PropertiesDock", "ClassesDock", "HistoryDock"})
+            if (auto *dock = m_window->findChild<QDockWidget *>(QLatin1String(name)))
+                dock->hide();
+        m_window->resize(1700, 1000);
+        QTest::qWait(50);
+        m_window->fitToFloor();
+        QTest::qWait(100);
+        const QString dir = shotsDir();
+        QVERIFY(m_window->grab().save(dir + QStringLiteral("/preview-window.png")));
+        QVERIFY(m_window->centralWidget()->grab().save(dir + QStringLiteral("/preview-canvas.png")));
+        m_window->previewOverlay()->setMode(HeatMode::Combined);
+        QVERIFY(m_window->centralWidget()->grab().save(dir + QStringLiteral("/preview-likelihood.png")));
+        m_window->previewOverlay()->setMode(HeatMode::Reward);
+        for (const char *suffix : {"png", "svg", "pdf"}) {
+            const QString path = dir + QStringLiteral("/preview-export.") + QLatin1String(suffix);
+            QString error;
+            QVERIFY2(PreviewExport::write(*preview()->current(), preview()->time(), path, PreviewExport::formatOf(path), &error),
+                     qPrintable(error));
+            QVERIFY(QFileInfo(path).size() > 1000);
+        }
+        QImage exported(dir + QStringLiteral("/preview-export.png"));
+        QCOMPARE(exported.width(), int(doc::PlanRenderer::kSceneWidth));
+        // Hiding the overlays restores the class colours and hides the path.
+        m_window->previewOverlay()->setShown(false);
+        QVERIFY(m_window->scene()->regionOverlay().isEmpty());
+        QVERIFY(!m_window->previewOverlay()->trajectory()->isVisible());
+        m_window->previewOverlay()->setShown(true);
+        QVERIFY(!m_window->scene()->regionOverlay().isEmpty());
+    }
+};
+
+QTEST_MAIN(TestPreview)
+#include "tst_preview.moc"

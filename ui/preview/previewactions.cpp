@@ -1,0 +1,111 @@
+#include "previewactions.h"
+
+#include "heatmap.h"
+#include "previewcontroller.h"
+#include "previewoverlay.h"
+#include "timebar.h"
+
+#include "document/editordocument.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QComboBox>
+#include <QLabel>
+#include <QMenu>
+#include <QSignalBlocker>
+#include <QToolBar>
+
+#include <algorithm>
+
+namespace musb::ui {
+
+namespace {
+constexpr HeatMode kModes[] = {HeatMode::Reward,    HeatMode::Combined, HeatMode::Schedule,     HeatMode::LastKnown,
+                               HeatMode::Learned,   HeatMode::Environment, HeatMode::Availability};
+}
+
+PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *overlay, TimeBar *timeBar, QWidget *window)
+    : QObject(window)
+    , m_controller(controller)
+    , m_overlay(overlay)
+    , m_menu(new QMenu(tr("&Preview"), window))
+    , m_toolBar(new QToolBar(tr("Preview"), window))
+    , m_show(new QAction(tr("&Show the plan on the floor"), this))
+    , m_modes(new QActionGroup(this))
+    , m_modeCombo(new QComboBox)
+    , m_residentCombo(new QComboBox)
+{
+    m_toolBar->setObjectName(QStringLiteral("PreviewToolBar"));
+    m_show->setCheckable(true);
+    m_show->setChecked(overlay->isShown());
+    m_show->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_H));
+    m_show->setToolTip(tr("Show or hide the heatmap, the planned path and the legend"));
+    connect(m_show, &QAction::toggled, overlay, &PreviewOverlay::setShown);
+    m_menu->addAction(m_show);
+
+    QMenu *heat = m_menu->addMenu(tr("&Heatmap"));
+    for (HeatMode mode : kModes) {
+        QAction *a = heat->addAction(Heatmap::modeName(mode));
+        a->setCheckable(true);
+        a->setChecked(mode == overlay->mode());
+        a->setData(int(mode));
+        m_modes->addAction(a);
+        m_modeCombo->addItem(Heatmap::modeName(mode), int(mode));
+        connect(a, &QAction::triggered, this, [this, mode] { syncMode(int(mode)); });
+    }
+    connect(m_modeCombo, &QComboBox::currentIndexChanged, this,
+            [this] { syncMode(m_modeCombo->currentData().toInt()); });
+    m_modeCombo->setToolTip(tr("What the rooms are coloured by (red high, white low)"));
+    m_residentCombo->setToolTip(tr("Whose likelihood the heatmap shows"));
+    m_residentCombo->setEnabled(false);
+    connect(m_residentCombo, &QComboBox::currentIndexChanged, this,
+            [this] { m_overlay->setResident(m_residentCombo->currentData().toInt()); });
+
+    m_menu->addSeparator();
+    QAction *play = m_menu->addAction(tr("&Play / pause"), timeBar, &TimeBar::togglePlaying);
+    play->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
+    m_menu->addSeparator();
+    QAction *exportImage = m_menu->addAction(tr("&Export image (PNG, SVG, PDF)…"), this, &PreviewActions::exportRequested);
+    exportImage->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    QAction *print = m_menu->addAction(tr("P&rint…"), this, &PreviewActions::printRequested);
+    print->setShortcut(QKeySequence::Print);
+
+    m_toolBar->addAction(m_show);
+    m_toolBar->addWidget(new QLabel(tr(" Heatmap: ")));
+    m_toolBar->addWidget(m_modeCombo);
+    m_toolBar->addWidget(m_residentCombo);
+    m_toolBar->addAction(play);
+    m_toolBar->addAction(exportImage);
+
+    connect(controller->document(), &doc::EditorDocument::changed, this, &PreviewActions::refillResidents);
+    refillResidents();
+}
+
+void PreviewActions::syncMode(int mode)
+{
+    const HeatMode m = HeatMode(mode);
+    for (QAction *a : m_modes->actions())
+        a->setChecked(a->data().toInt() == mode);
+    {
+        const QSignalBlocker block(m_modeCombo);
+        m_modeCombo->setCurrentIndex(m_modeCombo->findData(mode));
+    }
+    m_residentCombo->setEnabled(Heatmap::needsResident(m));
+    m_overlay->setMode(m);
+}
+
+void PreviewActions::refillResidents()
+{
+    const QSignalBlocker block(m_residentCombo);
+    const int keep = m_residentCombo->currentData().toInt();
+    m_residentCombo->clear();
+    m_residentCombo->addItem(tr("first to find"), -1);
+    const Home &home = m_controller->document()->home();
+    for (size_t i = 0; i < home.residents.size(); ++i)
+        m_residentCombo->addItem(QString::fromStdString(home.residents[i].name.empty() ? home.residents[i].id
+                                                                                        : home.residents[i].name),
+                                 int(i));
+    m_residentCombo->setCurrentIndex(std::max(0, m_residentCombo->findData(keep)));
+}
+
+} // namespace musb::ui

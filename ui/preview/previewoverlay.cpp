@@ -1,0 +1,131 @@
+#include "previewoverlay.h"
+
+#include "heatlegend.h"
+#include "previewcontroller.h"
+#include "trajectoryitem.h"
+
+#include "canvas/floorscene.h"
+
+#include <QEvent>
+#include <QGraphicsView>
+
+#include <cmath>
+
+namespace musb::ui {
+
+PreviewOverlay::PreviewOverlay(PreviewController *controller, FloorScene *scene, QGraphicsView *view, QObject *parent)
+    : QObject(parent)
+    , m_controller(controller)
+    , m_scene(scene)
+    , m_view(view)
+    , m_trajectory(new TrajectoryItem)
+    , m_legend(new HeatLegend(view))
+{
+    m_scene->addItem(m_trajectory);
+    view->installEventFilter(this);
+    connect(controller, &PreviewController::snapshotChanged, this, &PreviewOverlay::onSnapshot);
+    connect(controller, &PreviewController::timeChanged, this, &PreviewOverlay::onTime);
+    connect(controller, &PreviewController::planningStarted, this, [this] { m_legend->setNote(note()); });
+    onSnapshot();
+}
+
+PreviewOverlay::~PreviewOverlay()
+{
+    if (m_scene) // else the scene has deleted its items, the trajectory among them
+        delete m_trajectory;
+}
+
+void PreviewOverlay::setMode(HeatMode mode)
+{
+    m_mode = mode;
+    refreshHeat(true);
+}
+
+void PreviewOverlay::setResident(int resident)
+{
+    m_resident = resident;
+    refreshHeat(true);
+}
+
+void PreviewOverlay::setShown(bool shown)
+{
+    m_shown = shown;
+    m_trajectory->setVisible(shown);
+    m_legend->setVisible(shown);
+    refreshHeat(true);
+}
+
+void PreviewOverlay::onSnapshot()
+{
+    const SnapshotPtr s = m_controller->current();
+    m_trajectory->setSnapshot(s);
+    m_trajectory->setTime(m_controller->time());
+    m_legend->setPathShown(s && s->plan);
+    m_legend->setNote(note());
+    refreshHeat(true);
+    placeLegend();
+}
+
+void PreviewOverlay::onTime()
+{
+    m_trajectory->setTime(m_controller->time());
+    m_legend->setTime(m_controller->time());
+    refreshHeat(false);
+}
+
+void PreviewOverlay::refreshHeat(bool force)
+{
+    const SnapshotPtr s = m_controller->current();
+    if (!m_shown || !s || !s->pre) {
+        m_heat = {};
+        m_heatStep = -1;
+        m_scene->setRegionOverlay({});
+        return;
+    }
+    // Reward and likelihoods change per planner step (Δt); evaluate once per step.
+    const Seconds t = m_controller->time();
+    const Seconds dt = s->pre->home().params.dt;
+    const long long step = static_cast<long long>(std::floor((t - s->query.start) / dt));
+    if (!force && step == m_heatStep)
+        return;
+    m_heatStep = step;
+    m_heat = Heatmap::evaluate(*s, m_mode, m_resident, s->query.start + std::max(0LL, step) * dt);
+    m_scene->setRegionOverlay(Heatmap::fills(*s, m_heat));
+    m_legend->setHeat(m_heat);
+    m_legend->setTime(t);
+    placeLegend();
+}
+
+QString PreviewOverlay::note() const
+{
+    const SnapshotPtr s = m_controller->current();
+    QStringList lines;
+    if (m_controller->isPlanning())
+        lines << tr("planning…");
+    if (s && !s->plan)
+        for (const Issue &issue : s->issues)
+            if (issue.isError() || s->issues.size() == 1) {
+                lines << QString::fromStdString(issue.message);
+                break;
+            }
+    return lines.join(QLatin1Char('\n'));
+}
+
+void PreviewOverlay::placeLegend()
+{
+    if (!m_view)
+        return;
+    m_legend->resize(m_legend->sizeHint());
+    const QRect area = m_view->viewport()->geometry();
+    m_legend->move(area.right() - m_legend->width() - 10, area.top() + 10);
+    m_legend->raise();
+}
+
+bool PreviewOverlay::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_view && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
+        placeLegend();
+    return QObject::eventFilter(watched, event);
+}
+
+} // namespace musb::ui

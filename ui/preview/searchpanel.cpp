@@ -1,0 +1,349 @@
+#include "searchpanel.h"
+
+#include "previewcontroller.h"
+
+#include "canvas/floorscene.h"
+#include "document/editordocument.h"
+#include "planner/queryorder.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QTimeEdit>
+#include <QToolButton>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace musb::ui {
+
+namespace {
+constexpr int kIdRole = Qt::UserRole;
+QString qs(const std::string &s) { return QString::fromStdString(s); }
+QTime timeOf(Seconds t) { return QTime(0, 0).addSecs(int(std::lround(std::min(t, kDaySeconds - 1)))); }
+Seconds secondsOf(const QTime &t) { return t.msecsSinceStartOfDay() / 1000.0; }
+Date dateOf(const QDate &d) { return Date{d.year(), d.month(), d.day()}; }
+} // namespace
+
+SearchPanel::SearchPanel(PreviewController *controller, FloorScene *scene, QWidget *parent)
+    : QWidget(parent)
+    , m_controller(controller)
+    , m_scene(scene)
+{
+    setObjectName(QStringLiteral("SearchPanel"));
+    buildUi();
+    refillResidents();
+    refillRegions();
+    applyQuery(m_controller->query());
+    connect(m_controller->document(), &doc::EditorDocument::changed, this, [this](const doc::ChangeEvent &e) {
+        if (e.isResident() || e.kind == doc::ChangeEvent::Kind::Reset)
+            refillResidents();
+        if (e.isRegion() || e.kind == doc::ChangeEvent::Kind::Reset || e.kind == doc::ChangeEvent::Kind::HomeChanged)
+            refillRegions();
+    });
+    connect(m_controller, &PreviewController::queryChanged, this, &SearchPanel::applyQuery);
+    connect(m_controller, &PreviewController::snapshotChanged, this, &SearchPanel::showSnapshot);
+    connect(m_controller, &PreviewController::planningStarted, this, [this] { m_status->setText(tr("Planning…")); });
+    connect(m_scene, &FloorScene::featureSelectionChanged, this, &SearchPanel::onSelectionForPick);
+}
+
+void SearchPanel::buildUi()
+{
+    m_filter = new QLineEdit;
+    m_filter->setPlaceholderText(tr("Search residents by name"));
+    m_filter->setClearButtonEnabled(true);
+    m_list = new QListWidget;
+    m_list->setObjectName(QStringLiteral("SearchResidents"));
+    m_list->setDragDropMode(QAbstractItemView::InternalMove);
+    m_list->setDefaultDropAction(Qt::MoveAction);
+    m_list->setToolTip(tr("Check whom to find; drag to set the order in which the robot looks for them"));
+    m_suggest = new QPushButton(tr("Suggest order"));
+    m_suggest->setToolTip(tr("Earliest available first, from their schedules (as the paper orders its queries)"));
+
+    m_date = new QDateEdit;
+    m_date->setCalendarPopup(true);
+    m_date->setDisplayFormat(QStringLiteral("yyyy-MM-dd ddd"));
+    m_start = new QTimeEdit;
+    m_start->setDisplayFormat(QStringLiteral("HH:mm"));
+    auto *now = new QPushButton(tr("Now"));
+    now->setToolTip(tr("Today, from the current time"));
+    m_byTime = new QRadioButton(tr("at"));
+    m_byMinutes = new QRadioButton(tr("after"));
+    m_deadline = new QTimeEdit;
+    m_deadline->setDisplayFormat(QStringLiteral("HH:mm"));
+    m_minutes = new QSpinBox;
+    m_minutes->setRange(1, 24 * 60);
+    m_minutes->setSuffix(tr(" min"));
+    m_byMinutes->setChecked(true);
+    auto *group = new QButtonGroup(this);
+    group->addButton(m_byTime);
+    group->addButton(m_byMinutes);
+
+    m_from = new QComboBox;
+    m_from->setObjectName(QStringLiteral("SearchFrom"));
+    m_pick = new QToolButton;
+    m_pick->setText(tr("Pick on floor"));
+    m_pick->setCheckable(true);
+    m_pick->setToolTip(tr("Click a room on the floor (with the select tool) to start the robot there"));
+    m_useRobot = new QCheckBox(tr("Use the robot's position"));
+    m_useRobot->setEnabled(false);
+    m_useRobot->setToolTip(tr("Start where the robot reports it is (needs a connected robot)"));
+    m_status = new QLabel;
+    m_status->setWordWrap(true);
+    m_status->setObjectName(QStringLiteral("SearchStatus"));
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    auto *startRow = new QHBoxLayout;
+    startRow->addWidget(m_start, 1);
+    startRow->addWidget(now);
+    auto *deadlineRow = new QHBoxLayout;
+    deadlineRow->addWidget(m_byMinutes);
+    deadlineRow->addWidget(m_minutes, 1);
+    deadlineRow->addWidget(m_byTime);
+    deadlineRow->addWidget(m_deadline, 1);
+    auto *fromRow = new QHBoxLayout;
+    fromRow->addWidget(m_from, 1);
+    fromRow->addWidget(m_pick);
+
+    auto *form = new QFormLayout;
+    form->addRow(tr("Date"), m_date);
+    form->addRow(tr("Start"), startRow);
+    form->addRow(tr("Deadline"), deadlineRow);
+    form->addRow(tr("Robot starts in"), fromRow);
+    form->addRow(QString(), m_useRobot);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(new QLabel(tr("<b>Find</b> (checked, top to bottom)")));
+    layout->addWidget(m_filter);
+    layout->addWidget(m_list, 1);
+    layout->addWidget(m_suggest);
+    layout->addLayout(form);
+    layout->addWidget(m_status);
+
+    connect(m_filter, &QLineEdit::textChanged, this, &SearchPanel::applyFilter);
+    connect(m_list, &QListWidget::itemChanged, this, &SearchPanel::pushQuery);
+    connect(m_list->model(), &QAbstractItemModel::rowsMoved, this, &SearchPanel::pushQuery);
+    connect(m_suggest, &QPushButton::clicked, this, &SearchPanel::suggestOrder);
+    connect(now, &QPushButton::clicked, this, &SearchPanel::setStartNow);
+    connect(m_date, &QDateEdit::dateChanged, this, &SearchPanel::pushQuery);
+    connect(m_start, &QTimeEdit::timeChanged, this, &SearchPanel::pushQuery);
+    connect(m_deadline, &QTimeEdit::timeChanged, this, [this] { m_byTime->setChecked(true); pushQuery(); });
+    connect(m_minutes, &QSpinBox::valueChanged, this, [this] { m_byMinutes->setChecked(true); pushQuery(); });
+    connect(m_byTime, &QRadioButton::toggled, this, &SearchPanel::pushQuery);
+    connect(m_from, &QComboBox::currentIndexChanged, this, &SearchPanel::pushQuery);
+    connect(m_useRobot, &QCheckBox::toggled, this, [this](bool on) {
+        m_from->setEnabled(!on);
+        m_pick->setEnabled(!on);
+        pushQuery();
+    });
+}
+
+QListWidgetItem *SearchPanel::itemFor(const QString &id) const
+{
+    for (int i = 0; i < m_list->count(); ++i)
+        if (m_list->item(i)->data(kIdRole).toString() == id)
+            return m_list->item(i);
+    return nullptr;
+}
+
+QStringList SearchPanel::checkedResidents() const
+{
+    QStringList ids;
+    for (int i = 0; i < m_list->count(); ++i)
+        if (m_list->item(i)->checkState() == Qt::Checked)
+            ids << m_list->item(i)->data(kIdRole).toString();
+    return ids;
+}
+
+void SearchPanel::refillResidents()
+{
+    // Keep the user's order and checks; new residents go to the end, unchecked.
+    QStringList order;
+    for (int i = 0; i < m_list->count(); ++i)
+        order << m_list->item(i)->data(kIdRole).toString();
+    const QStringList checked = checkedResidents();
+    const Home &home = m_controller->document()->home();
+    std::vector<const Resident *> residents;
+    for (const Resident &r : home.residents)
+        residents.push_back(&r);
+    std::stable_sort(residents.begin(), residents.end(), [&](const Resident *a, const Resident *b) {
+        const auto ia = order.indexOf(qs(a->id)), ib = order.indexOf(qs(b->id));
+        return (ia < 0 ? order.size() : ia) < (ib < 0 ? order.size() : ib);
+    });
+    const bool was = std::exchange(m_updating, true);
+    m_list->clear();
+    for (const Resident *r : residents) {
+        const QString id = qs(r->id);
+        auto *item = new QListWidgetItem(tr("%1  (%2, %3)").arg(qs(r->name.empty() ? r->id : r->name), id, qs(r->room)));
+        item->setData(kIdRole, id);
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable | Qt::ItemIsDragEnabled);
+        item->setCheckState(checked.contains(id) ? Qt::Checked : Qt::Unchecked);
+        m_list->addItem(item);
+    }
+    applyFilter();
+    m_updating = was;
+}
+
+void SearchPanel::refillRegions()
+{
+    const Home &home = m_controller->document()->home();
+    const QString keep = m_from->currentData().toString();
+    const bool was = std::exchange(m_updating, true);
+    m_from->clear();
+    const Region *start = home.findRegion(home.robotStartRegion);
+    m_from->addItem(start ? tr("Home's start: %1").arg(qs(start->name.empty() ? start->id : start->name))
+                          : tr("Home's start (none set)"),
+                    QString());
+    for (const Region &r : home.regions)
+        m_from->addItem(r.name.empty() || r.name == r.id ? qs(r.id) : tr("%1 (%2)").arg(qs(r.name), qs(r.id)), qs(r.id));
+    m_from->setCurrentIndex(std::max(0, m_from->findData(keep)));
+    m_updating = was;
+}
+
+void SearchPanel::applyFilter()
+{
+    const QString text = m_filter->text().trimmed();
+    for (int i = 0; i < m_list->count(); ++i)
+        m_list->item(i)->setHidden(!text.isEmpty() && !m_list->item(i)->text().contains(text, Qt::CaseInsensitive));
+}
+
+void SearchPanel::setResidents(const QStringList &ids)
+{
+    const bool was = std::exchange(m_updating, true);
+    for (int i = 0; i < m_list->count(); ++i)
+        m_list->item(i)->setCheckState(Qt::Unchecked);
+    for (qsizetype k = ids.size() - 1; k >= 0; --k)
+        if (QListWidgetItem *item = itemFor(ids[k])) {
+            m_list->insertItem(0, m_list->takeItem(m_list->row(item)));
+            item->setCheckState(Qt::Checked);
+        }
+    m_updating = was;
+    pushQuery();
+}
+
+void SearchPanel::applyQuery(const Query &q)
+{
+    if (m_updating)
+        return;
+    const bool was = std::exchange(m_updating, true);
+    QStringList ids;
+    for (const std::string &id : q.find)
+        ids << qs(id);
+    if (ids != checkedResidents()) {
+        m_updating = false;
+        setResidents(ids);
+        m_updating = true;
+    }
+    m_date->setDate(QDate(q.date.year, q.date.month, q.date.day));
+    m_start->setTime(timeOf(q.start));
+    m_deadline->setTime(timeOf(q.deadline));
+    m_minutes->setValue(int(std::lround((q.deadline - q.start) / 60)));
+    if (!m_useRobot->isChecked())
+        m_from->setCurrentIndex(std::max(0, m_from->findData(qs(q.from))));
+    m_updating = was;
+}
+
+void SearchPanel::pushQuery()
+{
+    if (m_updating)
+        return;
+    Query q = m_controller->query();
+    q.find.clear();
+    for (const QString &id : checkedResidents())
+        q.find.push_back(id.toStdString());
+    q.date = dateOf(m_date->date());
+    q.start = secondsOf(m_start->time());
+    q.deadline = m_byMinutes->isChecked() ? std::min(kDaySeconds, q.start + m_minutes->value() * 60.0)
+                                          : secondsOf(m_deadline->time());
+    q.from = (m_useRobot->isChecked() ? m_robotRegion : m_from->currentData().toString()).toStdString();
+    const bool was = std::exchange(m_updating, true);
+    // Keep the other deadline field in step so that switching between them keeps the deadline.
+    if (m_byMinutes->isChecked())
+        m_deadline->setTime(timeOf(q.deadline));
+    else if (q.deadline > q.start)
+        m_minutes->setValue(int(std::lround((q.deadline - q.start) / 60)));
+    m_controller->setQuery(q);
+    m_updating = was;
+}
+
+void SearchPanel::suggestOrder()
+{
+    const SnapshotPtr s = m_controller->current();
+    if (!s || !s->pre) {
+        emit message(tr("The order can be suggested once the home is planned without faults."));
+        return;
+    }
+    const Query &q = m_controller->query();
+    std::vector<int> residents;
+    for (const QString &id : checkedResidents())
+        if (const int index = s->pre->home().residentIndex(id.toStdString()); index >= 0)
+            residents.push_back(index);
+    QStringList ordered;
+    for (int r : earliestAvailableFirst(*s->pre, residents, q.start, q.deadline))
+        ordered << qs(s->pre->home().residents[size_t(r)].id);
+    setResidents(ordered);
+    emit message(tr("Ordered earliest available first: %1").arg(ordered.join(QStringLiteral(", "))));
+}
+
+void SearchPanel::setStartNow()
+{
+    const Query now = PreviewController::defaultQuery();
+    const bool was = std::exchange(m_updating, true);
+    m_date->setDate(QDate(now.date.year, now.date.month, now.date.day));
+    m_start->setTime(timeOf(now.start));
+    m_updating = was;
+    pushQuery();
+}
+
+void SearchPanel::setRobotRegion(const QString &regionId)
+{
+    m_robotRegion = regionId;
+    m_useRobot->setEnabled(true);
+    m_useRobot->setText(tr("Use the robot's position (%1)").arg(regionId));
+    if (m_useRobot->isChecked())
+        pushQuery();
+}
+
+void SearchPanel::onSelectionForPick()
+{
+    if (!m_pick->isChecked() || m_scene->selectedRegions().size() != 1)
+        return;
+    const int index = m_from->findData(*m_scene->selectedRegions().begin());
+    if (index >= 0)
+        m_from->setCurrentIndex(index);
+    m_pick->setChecked(false);
+}
+
+void SearchPanel::showSnapshot(const SnapshotPtr &s)
+{
+    if (!s)
+        return;
+    QStringList lines;
+    if (s->plan) {
+        int searches = 0;
+        for (const Visit &v : s->plan->visits)
+            searches += v.searchStart ? 1 : 0;
+        lines << tr("Plan: %1 rooms entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).")
+                     .arg(s->plan->visits.size()).arg(searches).arg(s->plan->steps)
+                     .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
+    }
+    int shown = 0;
+    for (const Issue &i : s->issues) {
+        if (++shown > 6)
+            break;
+        const QString text = i.feature.empty() ? qs(i.message) : tr("%1: %2").arg(qs(i.feature), qs(i.message));
+        lines << (i.isError() ? tr("⛔ %1") : tr("⚠ %1")).arg(text);
+    }
+    m_status->setText(lines.join(QLatin1Char('\n')));
+}
+
+} // namespace musb::ui

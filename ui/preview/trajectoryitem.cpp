@@ -1,0 +1,180 @@
+#include "trajectoryitem.h"
+
+#include <QPainter>
+#include <QFontMetricsF>
+#include <QPainterPath>
+
+#include <cmath>
+
+namespace musb::ui {
+
+namespace {
+
+const QColor kPath(0x1f, 0x5f, 0xbf);     // as PlanRenderer's path
+const QColor kPassed(0x6f, 0x7f, 0x99, 150);
+const QColor kStart(0x1a, 0x9e, 0x3a);
+const QColor kRobot(0x10, 0x30, 0x70);
+constexpr qreal kArrowSpacing = 70; // device pixels
+
+QPointF qp(const Point &p) { return QPointF(p.x(), p.y()); }
+
+void arrowHead(QPainter *p, const QPointF &at, const QPointF &direction, qreal size)
+{
+    const qreal len = std::hypot(direction.x(), direction.y());
+    if (len <= 0)
+        return;
+    const QPointF d = direction / len;
+    const QPointF n(-d.y(), d.x());
+    p->drawPolygon(QPolygonF{at + d * size * 0.6, at - d * size * 0.6 + n * size * 0.55,
+                             at - d * size * 0.6 - n * size * 0.55});
+}
+
+/// Arrows every kArrowSpacing pixels along a device-space polyline.
+void arrows(QPainter *p, const QPolygonF &line, qreal size)
+{
+    qreal next = kArrowSpacing / 2, walked = 0;
+    for (qsizetype i = 1; i < line.size(); ++i) {
+        const QLineF seg(line[i - 1], line[i]);
+        for (; next <= walked + seg.length(); next += kArrowSpacing)
+            arrowHead(p, seg.pointAt((next - walked) / seg.length()), seg.p2() - seg.p1(), size);
+        walked += seg.length();
+    }
+}
+
+} // namespace
+
+TrajectoryItem::TrajectoryItem()
+{
+    setAcceptedMouseButtons(Qt::NoButton);
+    setZValue(20); // above regions (0–1) and doorways (10), below the tools' overlay
+}
+
+void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
+{
+    prepareGeometryChange();
+    m_snapshot = snapshot;
+    m_track.clear();
+    m_badges.clear();
+    m_bounds = QRectF();
+    if (!hasPlan())
+        return;
+    const Plan &plan = *snapshot->plan;
+    const Floor &floor = snapshot->pre->floor();
+    m_track = plan.track.empty() ? plan.waypoints : plan.track;
+    m_start = plan.from >= 0 ? qp(floor.rep(plan.from)) : QPointF();
+    std::vector<int> badgeOf(size_t(floor.regionCount()), -1);
+    int number = 0;
+    for (const doc::PlanSequence &s : doc::planSequences(plan)) {
+        if (s.kind != ActionKind::Search)
+            continue;
+        int &b = badgeOf[size_t(s.region)];
+        if (b < 0) {
+            b = int(m_badges.size());
+            m_badges.push_back({qp(floor.rep(s.region)), {}, s.start, s.end, false});
+        }
+        Badge &badge = m_badges[size_t(b)];
+        badge.numbers << QString::number(++number);
+        badge.lastEnd = s.end;
+        badge.cut = badge.cut || s.isCut();
+    }
+    for (const Waypoint &w : m_track)
+        m_bounds = m_bounds.united(QRectF(qp(w.position), QSizeF(1e-3, 1e-3)));
+    m_bounds = m_bounds.adjusted(-5, -5, 5, 5); // badges and arrows are sized in pixels
+    update();
+}
+
+void TrajectoryItem::setTime(Seconds t)
+{
+    if (t == m_time)
+        return;
+    m_time = t;
+    update();
+}
+
+QPointF TrajectoryItem::robotPosition() const
+{
+    return hasPlan() ? qp(m_snapshot->plan->positionAt(m_time)) : QPointF();
+}
+
+QRectF TrajectoryItem::boundingRect() const { return m_bounds; }
+
+void TrajectoryItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
+{
+    if (!hasPlan() || m_track.empty())
+        return;
+    // Everything in device pixels so that widths, arrows and text stay the same at any zoom.
+    const QTransform toDevice = painter->worldTransform();
+    painter->save();
+    painter->resetTransform();
+    painter->setRenderHint(QPainter::Antialiasing);
+    paintPath(painter, toDevice);
+    paintBadges(painter, toDevice);
+    paintRobot(painter, toDevice);
+    painter->restore();
+}
+
+void TrajectoryItem::paintPath(QPainter *p, const QTransform &toDevice) const
+{
+    const QPointF now = toDevice.map(robotPosition());
+    QPolygonF passed, ahead;
+    for (const Waypoint &w : m_track)
+        (w.time <= m_time ? passed : ahead) << toDevice.map(qp(w.position));
+    passed << now;
+    ahead.prepend(now);
+
+    p->setBrush(Qt::NoBrush);
+    p->setPen(QPen(kPassed, 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p->drawPolyline(passed);
+    p->setPen(QPen(QColor(255, 255, 255, 210), 7.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p->drawPolyline(ahead);
+    p->setPen(QPen(kPath, 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p->drawPolyline(ahead);
+
+    p->setPen(QPen(Qt::white, 1));
+    p->setBrush(kPassed);
+    arrows(p, passed, 11);
+    p->setBrush(kPath);
+    arrows(p, ahead, 14);
+
+    p->setPen(QPen(kStart, 3.5));
+    p->setBrush(Qt::NoBrush);
+    p->drawEllipse(toDevice.map(m_start), 13, 13);
+}
+
+void TrajectoryItem::paintBadges(QPainter *p, const QTransform &toDevice) const
+{
+    QFont f = p->font();
+    f.setBold(true);
+    p->setFont(f);
+    const QFontMetricsF fm(f);
+    for (const Badge &b : m_badges) {
+        QStringList shown = b.numbers;
+        if (shown.size() > 4)
+            shown = shown.mid(0, 3) << QStringLiteral("…");
+        const QString text = shown.join(QLatin1Char(','));
+        const qreal w = std::max<qreal>(24, fm.horizontalAdvance(text) + 12);
+        const qreal h = std::max<qreal>(22, fm.height() + 6);
+        const QRectF r(toDevice.map(b.at) - QPointF(w / 2, h / 2), QSizeF(w, h));
+        const bool done = b.lastEnd <= m_time;
+        const bool active = b.firstStart <= m_time && m_time < b.lastEnd;
+        const QColor ink = done ? kPassed : kPath;
+        p->setPen(QPen(ink, active ? 4 : 2.5, b.cut ? Qt::DotLine : Qt::SolidLine));
+        p->setBrush(active ? QColor(0xff, 0xf0, 0xc0) : QColor(Qt::white));
+        p->drawRoundedRect(r, h / 2, h / 2);
+        p->setPen(ink);
+        p->drawText(r, Qt::AlignCenter, text);
+    }
+}
+
+void TrajectoryItem::paintRobot(QPainter *p, const QTransform &toDevice) const
+{
+    const QPointF at = toDevice.map(robotPosition());
+    p->setPen(QPen(QColor(255, 255, 255, 230), 3));
+    p->setBrush(kRobot);
+    p->drawEllipse(at, 9, 9);
+    p->setPen(QPen(kRobot, 2));
+    p->setBrush(Qt::NoBrush);
+    p->drawEllipse(at, 14, 14);
+}
+
+} // namespace musb::ui
