@@ -8,6 +8,7 @@
 #include "threadpool.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -136,13 +137,20 @@ ExperimentResult Experiment::run()
     ExperimentResult result;
     result.options = m_options;
     result.options.progress = nullptr;
+    result.options.cancelled = nullptr;
     result.runs.resize(jobs.size());
+    std::vector<char> finished(jobs.size(), 0);
+    std::atomic<bool> stopped{false};
     const int threads = effectiveThreads(m_options.threads, static_cast<int>(jobs.size()));
     std::vector<std::unique_ptr<Planner>> planners(static_cast<size_t>(threads));
     std::mutex progressMutex;
     int done = 0;
 
     parallelFor(static_cast<int>(jobs.size()), threads, [&](int worker, int item) {
+        if (stopped.load() || (m_options.cancelled && m_options.cancelled())) {
+            stopped.store(true);
+            return; // cancelled: the items not started are skipped, one check each
+        }
         const Job &job = jobs[static_cast<size_t>(item)];
         std::unique_ptr<Planner> &planner = planners[static_cast<size_t>(worker)];
         if (!planner)
@@ -175,12 +183,21 @@ ExperimentResult Experiment::run()
         out.visitedRegions = sim.visitedRegions();
         out.plans = sim.plans;
         out.planMs = sim.planMs;
+        finished[static_cast<size_t>(item)] = 1;
         if (m_options.progress) {
             const std::lock_guard<std::mutex> lock(progressMutex);
             m_options.progress(++done, static_cast<int>(jobs.size()));
         }
     });
 
+    if (stopped.load()) {
+        result.cancelled = true;
+        size_t kept = 0; // keep the finished runs, in the grid's order
+        for (size_t i = 0; i < result.runs.size(); ++i)
+            if (finished[i])
+                result.runs[kept++] = std::move(result.runs[i]);
+        result.runs.resize(kept);
+    }
     result.cells = summarise(result.runs);
     result.table2 = table2(result.runs);
     result.precomputeMs = m_pre.milliseconds();

@@ -28,6 +28,9 @@ struct ExperimentOptions final
     SimulationOptions simulation;
     /// Called after each run with (runs done, runs in all), from the worker threads, serialised.
     std::function<void(int, int)> progress;
+    /// Asked before each run, from the worker threads: once it returns true the runs not yet
+    /// started are skipped and run() returns the ones done, with ExperimentResult::cancelled set.
+    std::function<bool()> cancelled;
 };
 
 /// One run of one strategy (one CSV row).
@@ -81,6 +84,8 @@ struct ExperimentResult final
     double meanPlanMs = 0;
     int plans = 0;
     double seconds = 0;
+    /// Stopped by ExperimentOptions::cancelled: runs, cells and table2 hold the runs finished.
+    bool cancelled = false;
 
     /// One row per run: strategy, n, deadline_min, run, seed, found, success_rate,
     /// mean_search_time_min, visited_regions.

@@ -1,0 +1,30 @@
+#pragma once
+// The paper's Fig. 5 in a widget: doc::ExperimentChart scaled into the widget's rectangle.
+
+#include "planner/experiment.h"
+
+#include <QWidget>
+
+#include <memory>
+
+namespace musb::ui {
+
+/// Shows the success-rate chart of one experiment (or a hint before the first).
+class ExperimentChartWidget final : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit ExperimentChartWidget(QWidget *parent = nullptr);
+
+    void setResult(std::shared_ptr<const ExperimentResult> result);
+    QSize sizeHint() const override { return {900, 330}; }
+    QSize minimumSizeHint() const override { return {400, 200}; }
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+
+private:
+    std::shared_ptr<const ExperimentResult> m_result;
+};
+
+} // namespace musb::ui

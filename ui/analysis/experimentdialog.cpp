@@ -1,0 +1,415 @@
+#include "experimentdialog.h"
+
+#include "document/experimentchart.h"
+#include "experimentchartwidget.h"
+#include "planner/error.h"
+#include "planner/floor.h"
+#include "planner/planner.h"
+#include "planner/strategy.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QRegularExpression>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QThread>
+#include <QTimeEdit>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace musb::ui {
+
+namespace {
+
+/// The paper's Table 2 (SPEC §7) for N = 5, 10, 15, shown beside ours.
+struct PaperRow final
+{
+    const char *strategy;
+    double time[3];
+    int regions[3];
+};
+constexpr PaperRow kPaperTable2[] = {{"musb", {10.3, 12.1, 16.5}, {48, 55, 68}},
+                                     {"wiw", {15.5, 18.1, 23.2}, {176, 194, 202}},
+                                     {"random", {14.6, 15.9, 24.0}, {119, 137, 214}}};
+
+const PaperRow *paperRow(const std::string &strategy)
+{
+    for (const PaperRow &row : kPaperTable2)
+        if (strategy == row.strategy)
+            return &row;
+    return nullptr;
+}
+
+int paperColumn(int n) { return n == 5 ? 0 : n == 10 ? 1 : n == 15 ? 2 : -1; }
+
+/// "5, 10,15" → {5, 10, 15}; nullopt if any item is not a whole number.
+std::optional<std::vector<int>> parseList(const QString &text)
+{
+    std::vector<int> values;
+    for (const QString &item : text.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int v = item.toInt(&ok);
+        if (!ok)
+            return std::nullopt;
+        values.push_back(v);
+    }
+    if (values.empty())
+        return std::nullopt;
+    return values;
+}
+
+QString listText(const std::vector<int> &values)
+{
+    QStringList items;
+    for (int v : values)
+        items << QString::number(v);
+    return items.join(QStringLiteral(", "));
+}
+
+QTableWidgetItem *cell(const QString &text, bool number = true)
+{
+    auto *item = new QTableWidgetItem(text);
+    item->setTextAlignment((number ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignVCenter);
+    item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    return item;
+}
+
+QString decimal(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–"); }
+
+} // namespace
+
+ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QWidget *parent)
+    : QDialog(parent)
+    , m_pre(std::move(pre))
+    , m_ns(new QLineEdit(this))
+    , m_deadlines(new QLineEdit(this))
+    , m_runs(new QSpinBox(this))
+    , m_seed(new QSpinBox(this))
+    , m_at(new QTimeEdit(this))
+    , m_from(new QComboBox(this))
+    , m_runButton(new QPushButton(tr("&Run"), this))
+    , m_cancelButton(new QPushButton(tr("&Cancel run"), this))
+    , m_csvButton(new QPushButton(tr("Export C&SV…"), this))
+    , m_pngButton(new QPushButton(tr("Export &PNG…"), this))
+    , m_progress(new QProgressBar(this))
+    , m_status(new QLabel(this))
+    , m_chart(new ExperimentChartWidget(this))
+    , m_table(new QTableWidget(this))
+{
+    setWindowTitle(tr("Experiment: M-USB against the simple strategies"));
+    const ExperimentOptions defaults; // SPEC §7
+    m_ns->setText(listText(defaults.ns));
+    m_ns->setToolTip(tr("How many residents each query asks for, e.g. 5, 10, 15"));
+    m_deadlines->setText(listText(defaults.deadlinesMin));
+    m_deadlines->setToolTip(tr("Minutes after the start, e.g. 10, 20, 30, 45, 60, 90, 120"));
+    m_runs->setRange(1, 1000);
+    m_runs->setValue(defaults.runs);
+    m_seed->setRange(0, 1'000'000'000);
+    m_seed->setValue(int(defaults.seed));
+    m_at->setDisplayFormat(QStringLiteral("HH:mm"));
+    m_at->setTime(QTime(0, 0).addSecs(int(defaults.at)));
+    const Home &home = m_pre->home();
+    for (const Region &r : home.regions)
+        m_from->addItem(QString::fromStdString(r.name.empty() ? r.id : r.name), QString::fromStdString(r.id));
+    m_from->setCurrentIndex(qMax(0, m_from->findData(QString::fromStdString(home.robotStartRegion))));
+
+    auto *strategies = new QVBoxLayout;
+    for (const std::string &name : strategyNames()) {
+        auto *box = new QCheckBox(QString::fromStdString(name), this);
+        box->setObjectName(QString::fromStdString(name));
+        box->setChecked(std::find(defaults.strategies.begin(), defaults.strategies.end(), name) != defaults.strategies.end());
+        strategies->addWidget(box);
+        m_strategies.push_back(box);
+    }
+    auto *settings = new QGroupBox(tr("Grid"), this);
+    auto *form = new QFormLayout(settings);
+    form->addRow(tr("Residents &N:"), m_ns);
+    form->addRow(tr("&Deadlines (min):"), m_deadlines);
+    form->addRow(tr("R&uns per cell:"), m_runs);
+    form->addRow(tr("Strategies:"), strategies);
+    form->addRow(tr("Start &at:"), m_at);
+    form->addRow(tr("Robot &from:"), m_from);
+    form->addRow(tr("S&eed:"), m_seed);
+    auto *left = new QVBoxLayout;
+    left->addWidget(settings);
+    left->addWidget(m_runButton);
+    left->addWidget(m_cancelButton);
+    left->addStretch(1);
+    left->addWidget(m_csvButton);
+    left->addWidget(m_pngButton);
+
+    m_table->setColumnCount(7);
+    m_table->setHorizontalHeaderLabels({tr("Strategy"), tr("N"), tr("Mean search time\nper found (min)"),
+                                        tr("Visited regions\nper run"), tr("Success rate"), tr("Paper:\ntime (min)"),
+                                        tr("Paper:\nregions")});
+    m_table->verticalHeader()->hide();
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_table->setAlternatingRowColors(true);
+    m_table->setToolTip(tr("Table 2: over all deadlines' runs of each strategy and N"));
+    auto *results = new QSplitter(Qt::Vertical, this);
+    results->addWidget(m_chart);
+    results->addWidget(m_table);
+    results->setStretchFactor(0, 3);
+    results->setStretchFactor(1, 2);
+    results->setChildrenCollapsible(false);
+
+    auto *top = new QHBoxLayout;
+    top->addLayout(left);
+    top->addWidget(results, 1);
+    auto *bottom = new QHBoxLayout;
+    bottom->addWidget(m_progress, 1);
+    bottom->addWidget(m_status, 2);
+    auto *close = new QPushButton(tr("Close"), this);
+    bottom->addWidget(close);
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(top, 1);
+    layout->addLayout(bottom);
+    m_status->setWordWrap(true);
+    m_progress->setFormat(tr("%v of %m runs"));
+    m_progress->setValue(0);
+
+    connect(m_runButton, &QPushButton::clicked, this, &ExperimentDialog::start);
+    connect(m_cancelButton, &QPushButton::clicked, this, &ExperimentDialog::cancel);
+    connect(m_csvButton, &QPushButton::clicked, this, &ExperimentDialog::chooseCsv);
+    connect(m_pngButton, &QPushButton::clicked, this, &ExperimentDialog::choosePng);
+    connect(close, &QPushButton::clicked, this, &ExperimentDialog::reject);
+    m_runButton->setDefault(true);
+    setRunning(false);
+    resize(1200, 760);
+}
+
+ExperimentDialog::~ExperimentDialog()
+{
+    if (m_thread) {
+        m_cancel->store(true);
+        m_thread->wait(); // the runs under way finish (tens of ms each); the rest are skipped
+        delete m_thread;
+    }
+}
+
+QCheckBox *ExperimentDialog::strategyBox(const QString &name) const
+{
+    for (QCheckBox *box : m_strategies)
+        if (box->objectName() == name)
+            return box;
+    return nullptr;
+}
+
+std::optional<ExperimentOptions> ExperimentDialog::options(QString *error) const
+{
+    ExperimentOptions o;
+    const std::optional<std::vector<int>> ns = parseList(m_ns->text());
+    const std::optional<std::vector<int>> deadlines = parseList(m_deadlines->text());
+    QStringList faults;
+    if (!ns)
+        faults << tr("N: give whole numbers separated by commas, e.g. 5, 10, 15.");
+    if (!deadlines)
+        faults << tr("Deadlines: give minutes separated by commas, e.g. 10, 20, 30.");
+    o.strategies.clear();
+    for (QCheckBox *box : m_strategies)
+        if (box->isChecked())
+            o.strategies.push_back(box->objectName().toStdString());
+    if (o.strategies.empty())
+        faults << tr("Choose at least one strategy.");
+    if (!faults.isEmpty()) {
+        if (error)
+            *error = faults.join(QLatin1Char(' '));
+        return std::nullopt;
+    }
+    o.ns = *ns;
+    o.deadlinesMin = *deadlines;
+    o.runs = m_runs->value();
+    o.seed = static_cast<std::uint64_t>(m_seed->value());
+    o.at = m_at->time().msecsSinceStartOfDay() / 1000.0;
+    o.from = m_pre->floor().indexOf(m_from->currentData().toString().toStdString());
+    o.simulation = SimulationOptions::forHome(m_pre->home());
+    return o;
+}
+
+void ExperimentDialog::start()
+{
+    if (m_thread)
+        return;
+    QString error;
+    std::optional<ExperimentOptions> o = options(&error);
+    if (!o) {
+        m_status->setText(error);
+        return;
+    }
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    const std::shared_ptr<std::atomic<bool>> cancelFlag = m_cancel;
+    o->cancelled = [cancelFlag] { return cancelFlag->load(); };
+    o->progress = [this](int done, int total) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, done, total] {
+                m_progress->setRange(0, total);
+                m_progress->setValue(done);
+            },
+            Qt::QueuedConnection);
+    };
+    std::shared_ptr<Experiment> experiment;
+    try {
+        experiment = std::make_shared<Experiment>(*m_pre, *o); // checks the grid before the thread starts
+    } catch (const InputError &e) {
+        QStringList lines;
+        for (const Issue &issue : e.issues())
+            lines << QString::fromStdString(issue.message);
+        m_status->setText(lines.join(QLatin1Char('\n')));
+        return;
+    }
+    struct Outcome final
+    {
+        std::shared_ptr<const ExperimentResult> result;
+        QString error;
+    };
+    auto outcome = std::make_shared<Outcome>();
+    const std::shared_ptr<const Precomputation> pre = m_pre; // kept alive for the worker
+    m_thread = QThread::create([outcome, experiment, pre] {
+        try {
+            outcome->result = std::make_shared<ExperimentResult>(experiment->run());
+        } catch (const std::exception &e) {
+            outcome->error = QString::fromUtf8(e.what());
+        }
+    });
+    QThread *thread = m_thread;
+    connect(thread, &QThread::finished, this, [this, thread, outcome] {
+        m_thread = nullptr;
+        thread->deleteLater();
+        finished(outcome->result, outcome->error);
+    });
+    const int total = int(o->strategies.size() * o->ns.size() * o->deadlinesMin.size()) * o->runs;
+    m_progress->setRange(0, total);
+    m_progress->setValue(0);
+    m_status->setText(tr("Running %1 simulations…").arg(total));
+    setRunning(true);
+    thread->start();
+}
+
+void ExperimentDialog::cancel()
+{
+    if (!m_thread)
+        return;
+    m_cancel->store(true);
+    m_status->setText(tr("Cancelling…"));
+    m_cancelButton->setEnabled(false);
+}
+
+void ExperimentDialog::reject()
+{
+    cancel();
+    QDialog::reject();
+}
+
+void ExperimentDialog::finished(std::shared_ptr<const ExperimentResult> result, const QString &error)
+{
+    setRunning(false);
+    if (!result) {
+        m_status->setText(tr("The experiment failed: %1").arg(error));
+        return;
+    }
+    m_result = std::move(result);
+    m_chart->setResult(m_result);
+    fillTable();
+    m_csvButton->setEnabled(true);
+    m_pngButton->setEnabled(!m_result->cells.empty());
+    m_status->setText(m_result->cancelled
+                          ? tr("Cancelled after %1 runs: the chart and table show those.").arg(m_result->runs.size())
+                          : tr("%1 runs in %2 s; %3 plans, %4 ms each on average.")
+                                .arg(m_result->runs.size())
+                                .arg(m_result->seconds, 0, 'f', 1)
+                                .arg(m_result->plans)
+                                .arg(m_result->meanPlanMs, 0, 'f', 2));
+    emit experimentFinished();
+}
+
+void ExperimentDialog::fillTable()
+{
+    const std::vector<Table2Row> &rows = m_result->table2;
+    m_table->setRowCount(int(rows.size()));
+    for (int i = 0; i < int(rows.size()); ++i) {
+        const Table2Row &t = rows[size_t(i)];
+        m_table->setItem(i, 0, cell(QString::fromStdString(t.strategy), false));
+        m_table->setItem(i, 1, cell(QString::number(t.n)));
+        m_table->setItem(i, 2, cell(decimal(t.meanSearchTimeMin, 1)));
+        m_table->setItem(i, 3, cell(decimal(t.visitedRegions, 1)));
+        m_table->setItem(i, 4, cell(QStringLiteral("%1 %").arg(decimal(100 * t.successRate, 0))));
+        const PaperRow *paper = paperRow(t.strategy);
+        const int column = paperColumn(t.n);
+        const bool known = paper && column >= 0;
+        m_table->setItem(i, 5, cell(known ? QString::number(paper->time[column], 'f', 1) : QStringLiteral("–")));
+        m_table->setItem(i, 6, cell(known ? QString::number(paper->regions[column]) : QStringLiteral("–")));
+        const QColor colour = doc::ExperimentChart::strategyColour(t.strategy);
+        m_table->item(i, 0)->setForeground(colour.darker(120));
+    }
+}
+
+void ExperimentDialog::setRunning(bool running)
+{
+    m_runButton->setEnabled(!running);
+    m_cancelButton->setEnabled(running);
+    m_csvButton->setEnabled(!running && m_result);
+    m_pngButton->setEnabled(!running && m_result && !m_result->cells.empty());
+    for (QWidget *w : std::initializer_list<QWidget *>{m_ns, m_deadlines, m_runs, m_seed, m_at, m_from})
+        w->setEnabled(!running);
+    for (QCheckBox *box : m_strategies)
+        box->setEnabled(!running);
+}
+
+bool ExperimentDialog::exportCsv(const QString &path, QString *error) const
+{
+    if (!m_result) {
+        if (error)
+            *error = tr("no experiment yet");
+        return false;
+    }
+    QSaveFile file(path);
+    const QByteArray csv = QByteArray::fromStdString(m_result->csv());
+    if (file.open(QIODevice::WriteOnly) && file.write(csv) == csv.size() && file.commit())
+        return true;
+    if (error)
+        *error = file.errorString();
+    return false;
+}
+
+bool ExperimentDialog::exportPng(const QString &path, QString *error) const
+{
+    if (!m_result) {
+        if (error)
+            *error = tr("no experiment yet");
+        return false;
+    }
+    return doc::ExperimentChart(*m_result).writePng(path, error);
+}
+
+void ExperimentDialog::chooseCsv()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the runs as CSV"), QStringLiteral("experiment.csv"),
+                                                      tr("CSV files (*.csv)"));
+    QString error;
+    if (!path.isEmpty() && !exportCsv(path, &error))
+        m_status->setText(tr("Could not write %1: %2").arg(path, error));
+}
+
+void ExperimentDialog::choosePng()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the chart as PNG"), QStringLiteral("experiment.png"),
+                                                      tr("PNG images (*.png)"));
+    QString error;
+    if (!path.isEmpty() && !exportPng(path, &error))
+        m_status->setText(tr("Could not write %1: %2").arg(path, error));
+}
+
+} // namespace musb::ui

@@ -1,0 +1,218 @@
+#include "simulationoverlayitem.h"
+
+#include "planner/floor.h"
+
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+
+namespace musb::ui {
+
+namespace {
+
+constexpr qreal kResidentRadius = 0.3; // metres
+constexpr qreal kRobotRadius = 0.4;
+const QColor kRobot(0x1f, 0x4f, 0xd0);
+
+QPointF qt(const Point &p) { return {p.x(), p.y()}; }
+
+/// Text with a white halo, readable over any room colour.
+void haloText(QPainter *p, QPointF at, const QString &text, const QFont &font, const QColor &colour)
+{
+    QPainterPath path;
+    path.addText(at, font, text);
+    p->setPen(QPen(QColor(255, 255, 255, 230), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p->setBrush(Qt::NoBrush);
+    p->drawPath(path);
+    p->setPen(Qt::NoPen);
+    p->setBrush(colour);
+    p->drawPath(path);
+}
+
+} // namespace
+
+SimulationOverlayItem::SimulationOverlayItem(QGraphicsItem *parent)
+    : QGraphicsObject(parent)
+{
+    setZValue(40); // above the rooms, doorways and the preview's heatmap
+    setAcceptedMouseButtons(Qt::NoButton);
+}
+
+void SimulationOverlayItem::setRun(std::shared_ptr<const SimulationRun> run)
+{
+    prepareGeometryChange();
+    m_run = std::move(run);
+    m_trail.clear();
+    m_bounds = {};
+    if (m_run) {
+        for (const TraceFrame &f : m_run->result.trace)
+            m_trail << qt(f.robot);
+        for (const Region &r : m_run->home().regions)
+            for (const Point &p : r.polygon.outer())
+                m_bounds |= QRectF(qt(p), QSizeF(0.01, 0.01));
+        m_bounds.adjust(-4, -4, 4, 4); // the sensing disc and the labels reach past the walls
+        m_time = m_run->result.query.start;
+    }
+    update();
+}
+
+void SimulationOverlayItem::setTime(Seconds t)
+{
+    m_time = t;
+    update();
+}
+
+const TraceFrame *SimulationOverlayItem::frame() const
+{
+    return m_run ? m_run->frameAt(m_time) : nullptr;
+}
+
+QPointF SimulationOverlayItem::robotPosition() const
+{
+    const TraceFrame *f = frame();
+    return f ? qt(f->robot) : QPointF();
+}
+
+SimulationOverlayItem::Status SimulationOverlayItem::status(int resident) const
+{
+    if (!m_run)
+        return Status::NotQueried;
+    const SimulationResult &r = m_run->result;
+    if (std::find(r.query.residents.begin(), r.query.residents.end(), resident) == r.query.residents.end())
+        return Status::NotQueried;
+    for (const SimFound &f : r.found)
+        if (f.resident == resident && f.time <= m_time)
+            return Status::Found;
+    for (const SimDetection &d : r.detections)
+        if (d.resident == resident && !d.available && d.first <= m_time)
+            return Status::MetUnavailable;
+    return Status::Wanted;
+}
+
+QColor SimulationOverlayItem::statusColour(Status status)
+{
+    switch (status) {
+    case Status::Wanted:
+        return {0xd6, 0x27, 0x28};
+    case Status::MetUnavailable:
+        return {0xf0, 0x8c, 0x00};
+    case Status::Found:
+        return {0x2c, 0xa0, 0x2c};
+    case Status::NotQueried:
+        break;
+    }
+    return {0x9a, 0x9a, 0x9a};
+}
+
+QRectF SimulationOverlayItem::boundingRect() const
+{
+    return m_bounds;
+}
+
+void SimulationOverlayItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
+{
+    const TraceFrame *f = frame();
+    if (!f)
+        return;
+    painter->setRenderHint(QPainter::Antialiasing);
+    // The trail so far: the frames up to the one shown.
+    const qsizetype shown = qsizetype(f - m_run->result.trace.data()) + 1;
+    QPen trail(QColor(0x1f, 0x4f, 0xd0, 150), 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+    trail.setCosmetic(true);
+    painter->setPen(trail);
+    painter->setBrush(Qt::NoBrush);
+    painter->drawPolyline(m_trail.constData(), int(std::min(shown, m_trail.size())));
+    paintEvents(painter);
+    paintResidents(painter, *f);
+    paintRobot(painter, *f);
+    paintLabels(painter, *f);
+}
+
+void SimulationOverlayItem::paintEvents(QPainter *p) const
+{
+    // Where the robot met a queried resident who was unavailable (orange) or found one (green).
+    QPen ring(Qt::black, 3);
+    ring.setCosmetic(true);
+    p->setBrush(Qt::NoBrush);
+    for (const SimDetection &d : m_run->result.detections) {
+        if (!d.queried || d.available || d.first > m_time)
+            continue;
+        const TraceFrame *at = m_run->frameAt(d.first);
+        ring.setColor(statusColour(Status::MetUnavailable));
+        p->setPen(ring);
+        p->drawEllipse(qt(at->residents[size_t(d.resident)]), 0.7, 0.7);
+    }
+    for (const SimFound &found : m_run->result.found) {
+        if (found.time > m_time)
+            continue;
+        ring.setColor(statusColour(Status::Found));
+        p->setPen(ring);
+        p->drawEllipse(qt(found.position), 0.7, 0.7);
+    }
+}
+
+void SimulationOverlayItem::paintResidents(QPainter *p, const TraceFrame &f) const
+{
+    QPen outline(Qt::white, 1.5);
+    outline.setCosmetic(true);
+    p->setPen(outline);
+    for (size_t i = 0; i < f.residents.size(); ++i) {
+        if (f.residentRegions[i] < 0)
+            continue; // absent that day
+        const Status s = status(int(i));
+        p->setBrush(statusColour(s));
+        const qreal radius = s == Status::NotQueried ? kResidentRadius * 0.75 : kResidentRadius;
+        p->drawEllipse(qt(f.residents[i]), radius, radius);
+    }
+}
+
+void SimulationOverlayItem::paintRobot(QPainter *p, const TraceFrame &f) const
+{
+    const qreal range = m_run->home().params.sensingRange;
+    QPen dashed(QColor(0x1f, 0x4f, 0xd0, 160), 1.5, Qt::DashLine);
+    dashed.setCosmetic(true);
+    p->setPen(dashed);
+    p->setBrush(QColor(0x1f, 0x4f, 0xd0, 28));
+    p->drawEllipse(qt(f.robot), range, range);
+    QPen outline(Qt::white, 2);
+    outline.setCosmetic(true);
+    p->setPen(outline);
+    p->setBrush(kRobot);
+    p->drawEllipse(qt(f.robot), kRobotRadius, kRobotRadius);
+}
+
+void SimulationOverlayItem::paintLabels(QPainter *p, const TraceFrame &f) const
+{
+    const QTransform toDevice = p->worldTransform();
+    p->save();
+    p->resetTransform();
+    QFont wanted = p->font();
+    wanted.setBold(true);
+    QFont other = p->font();
+    other.setPointSizeF(other.pointSizeF() * 0.85);
+    const QFontMetricsF fm(wanted);
+    const qreal offset = std::max(6.0, toDevice.m11() * kResidentRadius + 3);
+    const Home &home = m_run->home();
+    for (size_t i = 0; i < f.residents.size(); ++i) {
+        if (f.residentRegions[i] < 0)
+            continue;
+        const Status s = status(int(i));
+        const Resident &r = home.residents[i];
+        QString label = QString::fromStdString(r.name.empty() ? r.id : r.name);
+        if (s == Status::NotQueried)
+            label = label.section(QLatin1Char(' '), 0, 0); // first names keep the crowd readable
+        else if (s == Status::Found)
+            label += tr(" ✓");
+        const QPointF at = toDevice.map(qt(f.residents[i])) + QPointF(offset, fm.ascent() / 2 - 1);
+        haloText(p, at, label, s == Status::NotQueried ? other : wanted,
+                 s == Status::NotQueried ? QColor(0x55, 0x55, 0x55) : statusColour(s).darker(130));
+    }
+    const QPointF robot = toDevice.map(qt(f.robot));
+    haloText(p, robot + QPointF(-fm.horizontalAdvance(tr("Robot")) / 2, -toDevice.m11() * kRobotRadius - 5), tr("Robot"),
+             wanted, kRobot);
+    p->restore();
+}
+
+} // namespace musb::ui
