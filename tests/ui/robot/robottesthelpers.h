@@ -1,0 +1,85 @@
+#pragma once
+// What the robot panel's tests share: the default home, a fixed date, a free port, a snapshot
+// made the way the preview makes one, a simulated robot's options.
+
+#include <QMetaType> // before previewsnapshot.h, whose Q_DECLARE_METATYPE needs it
+
+#include "preview/previewsnapshot.h"
+#include "robotlink/robotsimserver.h"
+#include "robotlink/rosbridgeclient.h"
+
+#include "document/homefile.h"
+#include "planner/planner.h"
+
+#include <QTcpServer>
+
+#include <memory>
+
+namespace musb::test {
+
+constexpr Seconds kHour = 3600;
+
+inline Home defaultHome()
+{
+    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
+    if (!r.ok())
+        qFatal("the default home does not load");
+    return r.document->home;
+}
+
+inline Date testDate()
+{
+    return *Date::parse("2024-03-12"); // a Tuesday
+}
+
+inline quint16 freePort()
+{
+    QTcpServer probe;
+    probe.listen(QHostAddress::LocalHost, 0);
+    return probe.serverPort();
+}
+
+inline Query query(std::vector<std::string> find, Seconds at, Seconds minutes)
+{
+    Query q;
+    q.find = std::move(find);
+    q.start = at;
+    q.deadline = at + minutes * 60;
+    q.from = "games";
+    q.date = testDate();
+    return q;
+}
+
+/// A snapshot as the preview's background planner gives one: the input and its plan.
+inline ui::SnapshotPtr snapshot(std::shared_ptr<const Precomputation> pre, const Query &q)
+{
+    auto s = std::make_shared<ui::PreviewSnapshot>();
+    s->generation = 1;
+    s->query = q;
+    Planner planner(*pre);
+    s->plan = std::make_shared<const Plan>(planner.plan(q));
+    s->pre = std::move(pre);
+    return s;
+}
+
+inline robot::RobotSimServer::Options simOptions(quint16 port, double speedup)
+{
+    robot::RobotSimServer::Options o;
+    o.server.port = port;
+    o.speedup = speedup;
+    o.seed = 7;
+    o.date = testDate();
+    return o;
+}
+
+/// Quick retries, so that a test sees a reconnection within a second or two.
+inline robot::RosbridgeClient::Settings fastLink()
+{
+    robot::RosbridgeClient::Settings s;
+    s.firstRetryMs = 100;
+    s.maxRetryMs = 500;
+    s.poseIntervalMs = 16;
+    return s;
+}
+
+} // namespace musb::test

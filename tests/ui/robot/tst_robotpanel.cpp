@@ -1,0 +1,549 @@
+// The robot panel end to end over loopback against the simulated robot (no mocks of the link):
+// a search on the default home found with a replan after each detection and kept in a database;
+// a refused token; the robot killed mid-plan and back; a replan waiting for the user; a pinned
+// self-signed certificate; a flood of poses; the settings kept.
+
+#include "robottesthelpers.h"
+
+#include "canvas/floorscene.h"
+#include "canvas/floorview.h"
+#include "document/editordocument.h"
+#include "robot/linklogview.h"
+#include "preview/previewcontroller.h"
+#include "robot/robotdock.h"
+#include "robot/robotpanel.h"
+#include "robot/robotposeitem.h"
+#include "robot/searchreportview.h"
+#include "tools/abstracttool.h"
+
+#include "planner/floor.h"
+#include "robotlink/rosbridgeserver.h"
+#include "store/store.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QMenuBar>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSslCertificate>
+#include <QSslKey>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace musb;
+using namespace musb::ui;
+using namespace musb::test;
+using robot::RobotSimServer;
+using State = robot::RosbridgeClient::State;
+using Light = RobotPanel::Light;
+
+namespace {
+
+QString shotsDir()
+{
+    const QString dir = QStringLiteral(MUSB_BINARY_DIR "/shots");
+    QDir().mkpath(dir);
+    return dir;
+}
+
+qint64 residentKiB()
+{
+    QFile f(QStringLiteral("/proc/self/status"));
+    if (!f.open(QIODevice::ReadOnly))
+        return 0;
+    for (const QByteArray &line : f.readAll().split('\n'))
+        if (line.startsWith("VmRSS:"))
+            return line.mid(6).trimmed().split(' ').value(0).toLongLong();
+    return 0;
+}
+
+QString run(const QString &program, const QStringList &args, const QString &dir)
+{
+    QProcess p;
+    p.setWorkingDirectory(dir);
+    p.start(program, args);
+    if (!p.waitForFinished(20000) || p.exitCode() != 0)
+        return QString::fromLocal8Bit(p.readAllStandardError());
+    return {};
+}
+
+} // namespace
+
+class TestRobotPanel : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void findsResidentsEndToEnd();
+    void wrongTokenRefused();
+    void badUrl();
+    void robotKilledMidPlan();
+    void replanWaitsForUser();
+    void progressFromNav2Feedback();
+    void selfSignedCertificatePinned();
+    void poseFloodKeepsGuiResponsive();
+    void settingsPersist();
+    void dockInstalled();
+
+private:
+    std::unique_ptr<RobotPanel> newPanel(quint16 port, const QString &scheme = QStringLiteral("ws"));
+    void useSnapshot(RobotPanel &panel, const Query &q);
+
+    std::shared_ptr<const Precomputation> m_pre;
+    QTemporaryDir m_dir;
+    bool m_haveCerts = false;
+};
+
+void TestRobotPanel::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("musb-tests"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_robotpanel"));
+    m_pre = std::make_shared<const Precomputation>(defaultHome(), testDate());
+    // A self-signed certificate for 127.0.0.1, made now (nothing secret is committed).
+    const QString openssl = QStandardPaths::findExecutable(QStringLiteral("openssl"));
+    if (openssl.isEmpty())
+        return;
+    const QString err = run(openssl, {"req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
+                                      "-keyout", "self.key", "-out", "self.pem", "-days", "2", "-subj", "/CN=robot",
+                                      "-addext", "subjectAltName=IP:127.0.0.1"}, m_dir.path());
+    QVERIFY2(err.isEmpty(), qPrintable(err));
+    m_haveCerts = true;
+}
+
+void TestRobotPanel::init()
+{
+    QSettings().clear();
+}
+
+std::unique_ptr<RobotPanel> TestRobotPanel::newPanel(quint16 port, const QString &scheme)
+{
+    auto panel = std::make_unique<RobotPanel>();
+    panel->setLinkTimings(fastLink());
+    panel->findChild<QLineEdit *>(QStringLiteral("robotUrl"))->setText(QStringLiteral("%1://127.0.0.1:%2").arg(scheme).arg(port));
+    panel->resize(440, 980);
+    panel->show();
+    return panel;
+}
+
+void TestRobotPanel::useSnapshot(RobotPanel &panel, const Query &q)
+{
+    const SnapshotPtr snap = snapshot(m_pre, q);
+    panel.setSnapshotSource([snap] { return snap; });
+}
+
+void TestRobotPanel::findsResidentsEndToEnd()
+{
+    // The care home's database with the default home in it.
+    const QString dbPath = m_dir.filePath(QStringLiteral("e2e.sqlite"));
+    QString homeName;
+    {
+        store::OpenOptions open;
+        open.create = true;
+        store::Store db(dbPath, open);
+        db.setRetentionDays(36500); // the test's fixed date would be purged as personal data otherwise
+        const doc::HomeDocument document = doc::documentFor(defaultHome());
+        db.importHome(document);
+        homeName = QString::fromStdString(document.home.name);
+    }
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 120)));
+    QSignalSpy started(&sim, &RobotSimServer::planStarted);
+
+    // The studio: the floor with the robot on it, and the panel beside it.
+    doc::EditorDocument document(doc::documentFor(defaultHome()));
+    FloorScene scene(&document);
+    auto *poseItem = new RobotPoseItem;
+    scene.addItem(poseItem);
+    QWidget studio;
+    auto *row = new QHBoxLayout(&studio);
+    auto *view = new FloorView;
+    view->setScene(&scene);
+    row->addWidget(view, 1);
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    panel->setDatabase(dbPath); // the home by the snapshot's name
+    row->addWidget(panel.get());
+    studio.resize(1300, 980);
+    studio.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&studio));
+    view->fitRect(scene.floorBounds());
+    connect(panel.get(), &RobotPanel::robotPoseChanged, poseItem, &RobotPoseItem::setPose);
+    connect(panel.get(), &RobotPanel::linkLive, poseItem, &RobotPoseItem::setLive);
+    QSignalSpy regions(panel.get(), &RobotPanel::robotRegionChanged);
+    QSignalSpy finished(panel.get(), &RobotPanel::searchFinished);
+
+    // r24 and r17 in the garden, r23 in the dining hall, all available at 14:00.
+    useSnapshot(*panel, query({"r24", "r23", "r17"}, 14 * kHour, 45));
+    QPushButton *dispatch = panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"));
+    QVERIFY(dispatch->isEnabled());
+    QTest::mouseClick(dispatch, Qt::LeftButton);
+    QVERIFY(panel->follower() && panel->follower()->isActive());
+    bool shotMid = false;
+    connect(panel->follower(), &robot::PlanFollower::residentFound, this, [&] {
+        if (shotMid)
+            return;
+        shotMid = true;
+        QTimer::singleShot(400, &studio, [&] { studio.grab().save(shotsDir() + QStringLiteral("/robot-mid-search.png")); });
+    });
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+    QVERIFY2(panel->statusText().startsWith(QStringLiteral("Ready")), qPrintable(panel->statusText()));
+    QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 360000);
+    QTest::qWait(300);
+    panel->logView()->flush();
+    studio.grab().save(shotsDir() + QStringLiteral("/robot-report.png"));
+
+    const auto report = finished.at(0).at(0).value<robot::PlanFollower::Report>();
+    for (double ms : panel->replanLatencies())
+        qInfo("studio replan: detection arriving to new plan sent %.2f ms", ms);
+    QCOMPARE(report.reason, QStringLiteral("everyone was found"));
+    QCOMPARE(report.found.size(), size_t(3));
+    QCOMPARE(report.plans, 3); // one at the start, one after each find but the last
+    QCOMPARE(panel->replanLatencies().size(), size_t(2));
+    QTRY_COMPARE_WITH_TIMEOUT(started.count(), 3, 20000); // the robot executed every plan
+    // The report names each resident, found, with a room and a time inside the search.
+    const QStringList rows = panel->reportView()->rows();
+    QCOMPARE(rows.size(), 3);
+    for (const QString &r : rows) {
+        const QStringList cells = r.split(QStringLiteral(" | "));
+        QCOMPARE(cells.value(1), QStringLiteral("found"));
+        QVERIFY(!cells.value(2).isEmpty());
+        const std::optional<Seconds> t = parseTimeOfDay(cells.value(3).toStdString());
+        QVERIFY2(t && *t >= 14 * kHour && *t <= 14.75 * kHour, qPrintable(r));
+    }
+    QVERIFY(!panel->findChild<QPushButton *>(QStringLiteral("robotCancel"))->isEnabled());
+
+    // The database holds the detections and the three plans.
+    store::Store db(dbPath);
+    const std::vector<Detection> kept = db.detections(homeName, testDate());
+    QCOMPARE(kept.size(), panel->follower()->detections().size());
+    for (const robot::PlanFollower::Found &f : report.found)
+        QVERIFY(std::any_of(kept.begin(), kept.end(), [&](const Detection &d) {
+            return d.resident == f.resident && d.region == f.region && std::abs(d.time - f.time) < 1;
+        }));
+    QTRY_COMPARE_WITH_TIMEOUT(int(db.plans(homeName).size()), 3, 8000);
+
+    // The robot moved through rooms, each a region of the floor; the last one is where it stands.
+    QVERIFY(regions.count() >= 2);
+    const Floor &floor = m_pre->floor();
+    for (const QList<QVariant> &r : regions)
+        QVERIFY(floor.indexOf(r.at(0).toString().toStdString()) >= 0);
+    const robot::RobotPose last = panel->client().latestPose();
+    QTRY_VERIFY_WITH_TIMEOUT(std::hypot(poseItem->shownPosition().x() - last.pose.x, poseItem->shownPosition().y() - last.pose.y) < 1e-9, 8000);
+    const RegionIndex at = floor.regionAt(Point(last.pose.x, last.pose.y));
+    if (at >= 0)
+        QCOMPARE(regions.last().at(0).toString(), QString::fromStdString(floor.regionId(at)));
+}
+
+void TestRobotPanel::wrongTokenRefused()
+{
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    RobotSimServer::Options o = simOptions(port, 1);
+    o.server.token = "the-right-one";
+    QVERIFY(sim.start(o));
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    panel->findChild<QLineEdit *>(QStringLiteral("robotToken"))->setText(QStringLiteral("a-wrong-one"));
+    QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("robotConnect")), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Failed, 20000);
+    QVERIFY2(panel->statusText().contains(QStringLiteral("HTTP 401")), qPrintable(panel->statusText()));
+    QVERIFY2(panel->statusText().contains(QStringLiteral("refused the token")), qPrintable(panel->statusText()));
+    panel->grab().save(shotsDir() + QStringLiteral("/robot-401.png"));
+    // A refused token does not fix itself: no retries hammering the robot.
+    const int reconnects = panel->client().stats().reconnects;
+    QTest::qWait(800);
+    QCOMPARE(panel->client().state(), State::Disconnected);
+    QVERIFY(panel->client().stats().reconnects <= reconnects + 1);
+    QCOMPARE(panel->findChild<QPushButton *>(QStringLiteral("robotConnect"))->text(), QStringLiteral("Connect"));
+    // The right token: ready.
+    panel->findChild<QLineEdit *>(QStringLiteral("robotToken"))->setText(QStringLiteral("the-right-one"));
+    panel->connectToRobot();
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+}
+
+void TestRobotPanel::badUrl()
+{
+    std::unique_ptr<RobotPanel> panel = newPanel(1);
+    panel->findChild<QLineEdit *>(QStringLiteral("robotUrl"))->setText(QStringLiteral("http://robot:9090"));
+    panel->connectToRobot();
+    QCOMPARE(panel->light(), Light::Failed);
+    QVERIFY2(panel->statusText().contains(QStringLiteral("ws://HOST:PORT")), qPrintable(panel->statusText()));
+    QCOMPARE(panel->client().state(), State::Disconnected);
+}
+
+void TestRobotPanel::robotKilledMidPlan()
+{
+    const quint16 port = freePort();
+    auto sim = std::make_unique<RobotSimServer>(defaultHome());
+    QVERIFY(sim->start(simOptions(port, 20)));
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    // Nobody to be found quickly: r13 has no appointments today (spare time anywhere).
+    useSnapshot(*panel, query({"r13", "r25"}, 14 * kHour, 60));
+    QVERIFY(panel->dispatchSearch());
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(sim->planId(), panel->follower()->planId(), 20000);
+    const QString planId = panel->follower()->planId();
+    QTest::qWait(500);
+
+    sim.reset(); // the robot goes away mid-plan
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Failed, 20000);
+    QVERIFY2(panel->statusText().startsWith(QStringLiteral("Disconnected")), qPrintable(panel->statusText()));
+    QVERIFY2(panel->statusText().contains(QStringLiteral("retrying")), qPrintable(panel->statusText()));
+    QVERIFY(panel->follower()->isActive());
+    QTest::qWait(1000); // a few failed attempts
+
+    sim = std::make_unique<RobotSimServer>(defaultHome());
+    QSignalSpy started(sim.get(), &RobotSimServer::planStarted);
+    QVERIFY(sim->start(simOptions(port, 20)));
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 40000);
+    QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 20000);
+    QCOMPARE(started.at(0).at(0).toString(), planId); // the same plan, re-dispatched
+    QVERIFY(panel->follower()->isActive());
+    panel->logView()->flush();
+    QVERIFY(panel->logView()->toPlainText().contains(QStringLiteral("sent again after reconnecting")));
+    panel->cancelSearch();
+    QVERIFY(!panel->follower()->isActive());
+    QVERIFY(panel->reportView()->rows().value(0).contains(QStringLiteral("NOT FOUND")));
+}
+
+void TestRobotPanel::replanWaitsForUser()
+{
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 1)));
+    QSignalSpy started(&sim, &RobotSimServer::planStarted);
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    panel->findChild<QCheckBox *>(QStringLiteral("robotAutoReplan"))->setChecked(false);
+    useSnapshot(*panel, query({"r18", "r13"}, 14.5 * kHour, 30));
+    QVERIFY(panel->dispatchSearch());
+    robot::PlanFollower *follower = panel->follower();
+    QVERIFY(!follower->options().autoReplan);
+    QTRY_COMPARE_WITH_TIMEOUT(sim.planId(), follower->planId(), 20000);
+    const QString first = follower->planId();
+
+    sim.server().publish(QLatin1String(robot::topic::detections),
+                         robot::encodeDetection({QStringLiteral("r18"), QStringLiteral("tv"), 14.6 * kHour}));
+    QPushButton *replanNow = panel->findChild<QPushButton *>(QStringLiteral("robotReplanNow"));
+    QTRY_VERIFY_WITH_TIMEOUT(replanNow->isVisible(), 20000);
+    QVERIFY(follower->replanPending());
+    QCOMPARE(follower->planId(), first); // nothing sent until the user says so
+    QVERIFY(panel->reportView()->rows().value(0).contains(QStringLiteral("| found |")));
+    panel->grab().save(shotsDir() + QStringLiteral("/robot-replan-waiting.png"));
+    QTest::qWait(300);
+    QCOMPARE(started.count(), 1);
+
+    QTest::mouseClick(replanNow, Qt::LeftButton);
+    QVERIFY(follower->planId() != first);
+    QVERIFY(!replanNow->isVisible());
+    QTRY_COMPARE_WITH_TIMEOUT(started.count(), 2, 20000);
+    QCOMPARE(started.last().at(0).toString(), follower->planId());
+    panel->cancelSearch();
+}
+
+void TestRobotPanel::progressFromNav2Feedback()
+{
+    // With nav2 on, the robot drives the goal's poses and its feedback counts them down.
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 60)));
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    auto *nav2 = panel->findChild<QComboBox *>(QStringLiteral("robotNav2"));
+    nav2->setCurrentIndex(nav2->findData(QStringLiteral("humble")));
+    useSnapshot(*panel, query({"r13", "r25"}, 14 * kHour, 30));
+    QVERIFY(panel->dispatchSearch());
+    static const QRegularExpression counted(QStringLiteral("^(\\d+) of (\\d+) waypoints"));
+    QTRY_VERIFY_WITH_TIMEOUT(counted.match(panel->progressText()).hasMatch()
+                                 && counted.match(panel->progressText()).captured(1).toInt() >= 2, 15000);
+    const QRegularExpressionMatch m = counted.match(panel->progressText());
+    QVERIFY2(m.captured(2).toInt() > 10, qPrintable(panel->progressText()));
+    QVERIFY(m.captured(1).toInt() < m.captured(2).toInt());
+    QCOMPARE(panel->progressValue(), m.captured(1).toInt());
+    panel->grab().save(shotsDir() + QStringLiteral("/robot-nav2-progress.png"));
+    panel->cancelSearch();
+}
+
+void TestRobotPanel::selfSignedCertificatePinned()
+{
+    if (!m_haveCerts)
+        QSKIP("no openssl to make a test certificate");
+    QSslConfiguration tls = QSslConfiguration::defaultConfiguration();
+    QFile key(m_dir.filePath(QStringLiteral("self.key")));
+    QVERIFY(key.open(QIODevice::ReadOnly));
+    tls.setPrivateKey(QSslKey(key.readAll(), QSsl::Ec));
+    const QSslCertificate cert = QSslCertificate::fromPath(m_dir.filePath(QStringLiteral("self.pem"))).value(0);
+    tls.setLocalCertificate(cert);
+    tls.setPeerVerifyMode(QSslSocket::VerifyNone);
+    const QByteArray fingerprint = cert.digest(QCryptographicHash::Sha256).toHex(':').toUpper();
+
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    RobotSimServer::Options o = simOptions(port, 1);
+    o.server.tls = tls;
+    QVERIFY(sim.start(o));
+    {
+        std::unique_ptr<RobotPanel> panel = newPanel(port, QStringLiteral("wss"));
+        panel->connectToRobot();
+        QTRY_COMPARE_WITH_TIMEOUT(panel->pendingCertificate(), fingerprint, 20000);
+        QCOMPARE(panel->light(), Light::Failed);
+        QPushButton *accept = panel->findChild<QPushButton *>(QStringLiteral("robotAcceptCertificate"));
+        QVERIFY(accept->isVisible());
+        panel->grab().save(shotsDir() + QStringLiteral("/robot-certificate.png"));
+        QTest::qWait(500);
+        QCOMPARE(panel->client().state(), State::Disconnected); // waits for the user, no retries
+        QTest::mouseClick(accept, Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+        QVERIFY(!accept->isVisible());
+    }
+    // Remembered: a new session trusts this robot's certificate at once.
+    std::unique_ptr<RobotPanel> again = std::make_unique<RobotPanel>();
+    again->setLinkTimings(fastLink());
+    QCOMPARE(again->findChild<QLineEdit *>(QStringLiteral("robotUrl"))->text(), QStringLiteral("wss://127.0.0.1:%1").arg(port));
+    again->connectToRobot();
+    QTRY_COMPARE_WITH_TIMEOUT(again->light(), Light::Ready, 20000);
+    QVERIFY(again->pendingCertificate().isEmpty());
+}
+
+void TestRobotPanel::poseFloodKeepsGuiResponsive()
+{
+#ifdef MUSB_SANITIZED
+    QSKIP("the flood measures event-loop latency and resident memory, which a sanitizer build changes");
+#endif
+    // A bare rosbridge server floods the panel: 2,000 poses and 400 malformed frames (each a log
+    // line) a second.
+    const quint16 port = freePort();
+    robot::RosbridgeServer server;
+    robot::RosbridgeServer::Options o;
+    o.port = port;
+    QVERIFY(server.listen(o));
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    useSnapshot(*panel, query({"r13"}, 14 * kHour, 30)); // the floor for robotRegionChanged
+    QGraphicsScene scene;
+    auto *item = new RobotPoseItem;
+    scene.addItem(item);
+    connect(panel.get(), &RobotPanel::robotPoseChanged, item, &RobotPoseItem::setPose);
+    panel->connectToRobot();
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+    const auto publishPose = [&](double x, double y, double yaw) {
+        server.publish(QLatin1String(robot::topic::pose), robot::encodePose({{x, y, yaw}, QStringLiteral("map"), 0}));
+    };
+    QTRY_VERIFY_WITH_TIMEOUT((publishPose(1, 1, 0), panel->client().hasPose()), 20000); // subscribed
+
+    const qint64 rssBefore = residentKiB();
+    int published = 0;
+    QTimer flood;
+    flood.setInterval(5);
+    QElapsedTimer floodClock;
+    connect(&flood, &QTimer::timeout, this, [&] {
+        // Catch up with 2,000 poses a second of wall time whatever the timer manages on a busy machine.
+        const int due = int(floodClock.elapsed() * 2);
+        for (; published < due; ++published) {
+            publishPose(published * 0.001, 2 + std::sin(published * 0.01), published * 0.01);
+            if (published % 5 == 0)
+                server.broadcastRaw(published % 10 == 0 ? "{\"op\": \"publish\", \"topic\": 42}" : "not json at all");
+        }
+    });
+    // The event loop's worst delay: a 10 ms timer's gaps beyond 10 ms.
+    QElapsedTimer clock;
+    qint64 lastTick = 0;
+    qint64 worstMs = 0;
+    QTimer probe;
+    probe.setTimerType(Qt::PreciseTimer);
+    probe.setInterval(10);
+    connect(&probe, &QTimer::timeout, this, [&] {
+        const qint64 now = clock.elapsed();
+        worstMs = std::max(worstMs, now - lastTick - 10);
+        lastTick = now;
+    });
+    const int movesBefore = item->moves();
+    clock.start();
+    floodClock.start();
+    flood.start();
+    probe.start();
+    QTest::qWait(3000);
+    flood.stop();
+    publishPose(12.5, 3.25, 1.0); // the last pose of all
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(item->shownPosition().x() - 12.5) < 1e-9 && std::abs(item->shownPosition().y() - 3.25) < 1e-9, 12000);
+    probe.stop();
+    QVERIFY(std::abs(item->shownYaw() - 1.0) < 1e-9);
+    panel->logView()->flush();
+    const qint64 rssAfter = residentKiB();
+    const quint64 received = panel->client().stats().posesReceived;
+    const int moves = item->moves() - movesBefore;
+    qInfo("pose flood: %d poses published, %llu received, %d item moves, worst event-loop delay %lld ms, "
+          "log %d lines (%llu dropped), resident memory %+lld KiB",
+          published, static_cast<unsigned long long>(received), moves, worstMs, panel->logView()->lineCount(),
+          static_cast<unsigned long long>(panel->logView()->dropped()), rssAfter - rssBefore);
+    QVERIFY2(worstMs < 250, qPrintable(QString::number(worstMs)));
+    QVERIFY2(received > 3000, qPrintable(QString::number(received)));
+    // Coalesced: the item moved at most about once per frame, far fewer times than poses came.
+    QVERIFY2(moves <= 4000 / 16 + 10, qPrintable(QString::number(moves)));
+    QVERIFY(moves > 10);
+    // Bounded: the log keeps its newest lines only; memory does not grow with the flood.
+    QVERIFY(panel->logView()->lineCount() <= panel->logView()->maxLines());
+    QVERIFY(panel->logView()->dropped() > 0);
+    QVERIFY2(rssAfter - rssBefore < 64 * 1024, qPrintable(QString::number(rssAfter - rssBefore)));
+    QCOMPARE(panel->light(), Light::Ready);
+}
+
+void TestRobotPanel::settingsPersist()
+{
+    {
+        RobotPanel panel;
+        panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->setText(QStringLiteral("wss://robot.local:9443"));
+        panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->setText(QStringLiteral("t0ken"));
+        panel.findChild<QLineEdit *>(QStringLiteral("robotCaFile"))->setText(QStringLiteral("/etc/robot/ca.pem"));
+        auto *nav2 = panel.findChild<QComboBox *>(QStringLiteral("robotNav2"));
+        nav2->setCurrentIndex(nav2->findData(QStringLiteral("kilted")));
+        panel.findChild<QCheckBox *>(QStringLiteral("robotAutoReplan"))->setChecked(false);
+        emit panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->editingFinished();
+    }
+    RobotPanel panel;
+    QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->text(), QStringLiteral("wss://robot.local:9443"));
+    QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text(), QStringLiteral("t0ken"));
+    QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotCaFile"))->text(), QStringLiteral("/etc/robot/ca.pem"));
+    QCOMPARE(panel.findChild<QComboBox *>(QStringLiteral("robotNav2"))->currentData().toString(), QStringLiteral("kilted"));
+    QVERIFY(!panel.findChild<QCheckBox *>(QStringLiteral("robotAutoReplan"))->isChecked());
+}
+
+void TestRobotPanel::dockInstalled()
+{
+    // In a window with a View menu: the dock, its toggle in the menu, the robot on the floor, and
+    // the preview's query in the panel once the background planner has planned it.
+    doc::EditorDocument document(doc::documentFor(defaultHome()));
+    FloorScene scene(&document);
+    PreviewController preview(&document);
+    QMainWindow window;
+    QMenu *view = window.menuBar()->addMenu(QStringLiteral("&View"));
+    QDockWidget *dock = installRobotDock(window, scene, preview);
+    QVERIFY(dock);
+    QCOMPARE(dock->objectName(), QStringLiteral("RobotDock"));
+    QVERIFY(view->actions().contains(dock->toggleViewAction()));
+    const QList<QGraphicsItem *> items = scene.items();
+    QCOMPARE(std::count_if(items.begin(), items.end(), [](QGraphicsItem *i) { return dynamic_cast<RobotPoseItem *>(i) != nullptr; }), 1);
+    auto *panel = dock->findChild<RobotPanel *>();
+    QVERIFY(panel);
+    Query q = query({"r13"}, 14 * kHour, 30);
+    preview.setQuery(q);
+    QTRY_VERIFY_WITH_TIMEOUT(preview.current() && preview.current()->hasPlan() && preview.current()->query.find == q.find, 80000);
+    QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QLabel *>(QStringLiteral("robotQuery"))->text().contains(QStringLiteral("14:30:00")), 20000);
+    QVERIFY(panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"))->isEnabled());
+}
+
+QTEST_MAIN(TestRobotPanel)
+#include "tst_robotpanel.moc"

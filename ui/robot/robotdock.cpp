@@ -1,0 +1,57 @@
+#include "robotdock.h"
+
+#include "canvas/floorscene.h"
+#include "homesource.h"
+#include "robotpanel.h"
+#include "robotposeitem.h"
+
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
+#include <QScrollArea>
+
+namespace musb::ui {
+
+namespace {
+
+QMenu *viewMenu(QMainWindow &window)
+{
+    for (QAction *a : window.menuBar()->actions())
+        if (a->menu() && a->text().remove(u'&') == QCoreApplication::translate("musb::ui::MainWindow", "View").remove(u'&'))
+            return a->menu();
+    for (QAction *a : window.menuBar()->actions())
+        if (a->menu() && a->text().remove(u'&') == QLatin1String("View"))
+            return a->menu();
+    return nullptr;
+}
+
+} // namespace
+
+QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewController &preview)
+{
+    auto *panel = new RobotPanel;
+    panel->setPreview(&preview);
+    // The studio's database, when it holds the previewed home (by name): detections and plans go there.
+    panel->setDatabase(HomeSource::defaultDatabasePath());
+
+    auto *scroll = new QScrollArea;
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto *dock = new QDockWidget(QCoreApplication::translate("musb::ui::RobotDock", "Robot"), &window);
+    dock->setObjectName(QStringLiteral("RobotDock"));
+    dock->setWidget(scroll);
+    window.addDockWidget(Qt::RightDockWidgetArea, dock);
+    if (QMenu *view = viewMenu(window))
+        view->addAction(dock->toggleViewAction());
+
+    // The item belongs to the scene (it outlives a rebuild of the rooms); the panel feeds it.
+    auto *pose = new RobotPoseItem;
+    scene.addItem(pose);
+    QObject::connect(panel, &RobotPanel::robotPoseChanged, pose, &RobotPoseItem::setPose);
+    QObject::connect(panel, &RobotPanel::linkLive, pose, &RobotPoseItem::setLive);
+    return dock;
+}
+
+} // namespace musb::ui

@@ -1,0 +1,17 @@
+#pragma once
+// Puts the robot panel into the studio: a dock reachable from the View menu, the robot's pose
+// drawn on the floor, the preview's query dispatched.
+
+class QDockWidget;
+class QMainWindow;
+
+namespace musb::ui {
+
+class FloorScene;
+class PreviewController;
+
+/// Creates the "Robot" dock (a RobotPanel) and the RobotPoseItem on scene; the panel dispatches
+/// preview's current query and keeps detections in the default database when it holds the home.
+QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewController &preview);
+
+} // namespace musb::ui

@@ -1,0 +1,705 @@
+#include "robotpanel.h"
+
+#include "linklogview.h"
+#include "searchreportview.h"
+
+#include "planner/floor.h"
+#include "robotlink/nav2goal.h"
+
+#ifdef MUSB_HAVE_STORE
+#include "robotlink/databaserecorder.h"
+#include "store/store.h"
+#endif
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QFrame>
+#include <QGroupBox>
+#include <QGuiApplication>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScreen>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace musb::ui {
+
+namespace {
+
+using robot::LogLevel;
+using robot::RosbridgeClient;
+
+QString qs(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+
+QPixmap lightPixmap(RobotPanel::Light light)
+{
+    QColor colour;
+    switch (light) {
+    case RobotPanel::Light::Off: colour = QColor(0x9a, 0x9a, 0x9a); break;
+    case RobotPanel::Light::Connecting: colour = QColor(0xf0, 0xa8, 0x00); break;
+    case RobotPanel::Light::Ready: colour = QColor(0x2e, 0xa0, 0x43); break;
+    case RobotPanel::Light::Failed: colour = QColor(0xd0, 0x2a, 0x2a); break;
+    }
+    QPixmap pixmap(16, 16);
+    pixmap.fill(Qt::transparent);
+    QPainter p(&pixmap);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(colour.darker(150), 1));
+    p.setBrush(colour);
+    p.drawEllipse(QRectF(1.5, 1.5, 13, 13));
+    return pixmap;
+}
+
+/// The colon-separated SHA-256 the client names when it refuses a certificate, or "".
+QByteArray fingerprintIn(const QString &text)
+{
+    static const QRegularExpression hex(QStringLiteral("(?:[0-9A-F]{2}:){31}[0-9A-F]{2}"));
+    return hex.match(text).captured(0).toLatin1();
+}
+
+QFrame *banner(QWidget *parent, const QColor &background)
+{
+    auto *frame = new QFrame(parent);
+    frame->setFrameShape(QFrame::StyledPanel);
+    frame->setAutoFillBackground(true);
+    QPalette pal = frame->palette();
+    pal.setColor(QPalette::Window, background);
+    frame->setPalette(pal);
+    frame->hide();
+    return frame;
+}
+
+/// The poses per second worth drawing: one per frame of the primary screen.
+int frameMs()
+{
+    const QScreen *screen = QGuiApplication::primaryScreen();
+    const double hz = screen ? screen->refreshRate() : 60.0;
+    return hz >= 10 && hz <= 1000 ? int(std::lround(1000.0 / hz)) : 16;
+}
+
+} // namespace
+
+RobotPanel::RobotPanel(QWidget *parent)
+    : QWidget(parent)
+    , m_client(std::make_unique<RosbridgeClient>())
+{
+    setObjectName(QStringLiteral("RobotPanel"));
+    m_timings.poseIntervalMs = frameMs();
+    buildForm();
+    // First among the detection's listeners, so that the replan latency starts when it arrives.
+    connect(m_client.get(), &RosbridgeClient::detectionReceived, this, &RobotPanel::onDetectionArrived);
+    connect(m_client.get(), &RosbridgeClient::stateChanged, this, &RobotPanel::onState);
+    connect(m_client.get(), &RosbridgeClient::poseChanged, this, &RobotPanel::onPose);
+    connect(m_client.get(), &RosbridgeClient::feedbackReceived, this, &RobotPanel::onFeedback);
+    connect(m_client.get(), &RosbridgeClient::planStatusReceived, this, &RobotPanel::onPlanStatus);
+    connect(m_client.get(), &RosbridgeClient::log, this, &RobotPanel::say);
+    setLight(Light::Off, tr("Disconnected"));
+    refreshQuery();
+}
+
+RobotPanel::~RobotPanel()
+{
+    // The follower refers to the client and the recorder: it goes first.
+    m_follower.reset();
+    m_client->close();
+}
+
+void RobotPanel::buildForm()
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(buildConnectionBox());
+    layout->addWidget(buildSearchBox());
+    m_log = new LinkLogView(500, this);
+    m_log->setMinimumHeight(90);
+    auto *logBox = new QGroupBox(tr("Messages"), this);
+    auto *logLayout = new QVBoxLayout(logBox);
+    logLayout->setContentsMargins(4, 4, 4, 4);
+    logLayout->addWidget(m_log);
+    layout->addWidget(logBox, 1);
+
+    const RobotLinkSettings s = RobotLinkSettings::load();
+    m_url->setText(s.url);
+    m_nav2->setCurrentIndex(m_nav2->findData(robot::nav2LayoutName(s.nav2)));
+    m_token->setText(s.token);
+    m_caFile->setText(s.caFile);
+    m_autoReplan->setChecked(s.autoReplan);
+    // Saved as the user goes: the settings survive a crash of the session.
+    for (QLineEdit *edit : {m_url, m_token, m_caFile})
+        connect(edit, &QLineEdit::editingFinished, this, &RobotPanel::saveForm);
+    connect(m_url, &QLineEdit::textChanged, this, &RobotPanel::updateButtons);
+    connect(m_nav2, &QComboBox::currentIndexChanged, this, &RobotPanel::saveForm);
+    connect(m_autoReplan, &QCheckBox::toggled, this, [this](bool on) {
+        saveForm();
+        if (m_follower) {
+            robot::PlanFollower::Options o = m_follower->options();
+            o.autoReplan = on;
+            m_follower->setOptions(o);
+        }
+    });
+}
+
+QWidget *RobotPanel::buildConnectionBox()
+{
+    auto *box = new QGroupBox(tr("Robot"), this);
+    auto *form = new QFormLayout(box);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    m_url = new QLineEdit(box);
+    m_url->setObjectName(QStringLiteral("robotUrl"));
+    m_url->setPlaceholderText(QStringLiteral("ws://HOST:9090 or wss://HOST:9090"));
+    form->addRow(tr("&URL"), m_url);
+    m_nav2 = new QComboBox(box);
+    m_nav2->setObjectName(QStringLiteral("robotNav2"));
+    m_nav2->addItem(tr("Off (M-USB plan only)"), QStringLiteral("off"));
+    m_nav2->addItem(tr("Humble / Jazzy goal"), QStringLiteral("humble"));
+    m_nav2->addItem(tr("Kilted and later goal"), QStringLiteral("kilted"));
+    m_nav2->setToolTip(tr("Also send nav2's navigate_through_poses goal, in this release's layout"));
+    form->addRow(tr("nav&2"), m_nav2);
+    m_token = new QLineEdit(box);
+    m_token->setObjectName(QStringLiteral("robotToken"));
+    m_token->setEchoMode(QLineEdit::PasswordEchoOnEdit);
+    m_token->setPlaceholderText(tr("none"));
+    form->addRow(tr("&Token"), m_token);
+
+    auto *ca = new QHBoxLayout;
+    m_caFile = new QLineEdit(box);
+    m_caFile->setObjectName(QStringLiteral("robotCaFile"));
+    m_caFile->setPlaceholderText(tr("the system's CAs"));
+    auto *browse = new QToolButton(box);
+    browse->setText(QStringLiteral("…"));
+    connect(browse, &QToolButton::clicked, this, [this] {
+        const QString f = QFileDialog::getOpenFileName(this, tr("CA certificates"), m_caFile->text(), tr("PEM files (*.pem *.crt);;All files (*)"));
+        if (!f.isEmpty()) {
+            m_caFile->setText(f);
+            saveForm();
+        }
+    });
+    ca->addWidget(m_caFile, 1);
+    ca->addWidget(browse);
+    form->addRow(tr("CA file"), ca);
+
+    auto *pin = new QHBoxLayout;
+    m_pinned = new QLabel(box);
+    m_pinned->setObjectName(QStringLiteral("robotPinned"));
+    m_pinned->setWordWrap(true);
+    m_pinned->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_forgetPin = new QPushButton(tr("Forget"), box);
+    connect(m_forgetPin, &QPushButton::clicked, this, [this] {
+        RobotLinkSettings::setPinnedCertificate(QUrl(m_url->text().trimmed()), {});
+        updateButtons();
+    });
+    pin->addWidget(m_pinned, 1);
+    pin->addWidget(m_forgetPin);
+    form->addRow(tr("Pinned"), pin);
+
+    auto *status = new QHBoxLayout;
+    m_lightIcon = new QLabel(box);
+    m_lightIcon->setObjectName(QStringLiteral("robotLight"));
+    m_status = new QLabel(box);
+    m_status->setObjectName(QStringLiteral("robotStatus"));
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_connect = new QPushButton(tr("Connect"), box);
+    m_connect->setObjectName(QStringLiteral("robotConnect"));
+    connect(m_connect, &QPushButton::clicked, this, [this] { m_wanted ? disconnectFromRobot() : connectToRobot(); });
+    status->addWidget(m_lightIcon, 0, Qt::AlignTop);
+    status->addWidget(m_status, 1);
+    status->addWidget(m_connect, 0, Qt::AlignTop);
+    form->addRow(status);
+
+    m_certBanner = banner(box, QColor(0xff, 0xf1, 0xd6));
+    auto *certLayout = new QVBoxLayout(m_certBanner);
+    m_certText = new QLabel(m_certBanner);
+    m_certText->setWordWrap(true);
+    m_certText->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *certButtons = new QHBoxLayout;
+    auto *accept = new QPushButton(tr("Accept this certificate"), m_certBanner);
+    accept->setObjectName(QStringLiteral("robotAcceptCertificate"));
+    auto *reject = new QPushButton(tr("Reject"), m_certBanner);
+    connect(accept, &QPushButton::clicked, this, &RobotPanel::acceptCertificate);
+    connect(reject, &QPushButton::clicked, this, &RobotPanel::rejectCertificate);
+    certButtons->addStretch();
+    certButtons->addWidget(reject);
+    certButtons->addWidget(accept);
+    certLayout->addWidget(m_certText);
+    certLayout->addLayout(certButtons);
+    form->addRow(m_certBanner);
+    return box;
+}
+
+QWidget *RobotPanel::buildSearchBox()
+{
+    auto *box = new QGroupBox(tr("Search"), this);
+    auto *layout = new QVBoxLayout(box);
+    m_query = new QLabel(box);
+    m_query->setObjectName(QStringLiteral("robotQuery"));
+    m_query->setWordWrap(true);
+    layout->addWidget(m_query);
+
+    m_autoReplan = new QCheckBox(tr("Replan &automatically when someone is found"), box);
+    m_autoReplan->setObjectName(QStringLiteral("robotAutoReplan"));
+    layout->addWidget(m_autoReplan);
+
+    auto *buttons = new QHBoxLayout;
+    m_dispatch = new QPushButton(tr("&Dispatch"), box);
+    m_dispatch->setObjectName(QStringLiteral("robotDispatch"));
+    m_cancel = new QPushButton(tr("&Cancel search"), box);
+    m_cancel->setObjectName(QStringLiteral("robotCancel"));
+    connect(m_dispatch, &QPushButton::clicked, this, &RobotPanel::dispatchSearch);
+    connect(m_cancel, &QPushButton::clicked, this, &RobotPanel::cancelSearch);
+    buttons->addWidget(m_dispatch);
+    buttons->addWidget(m_cancel);
+    buttons->addStretch();
+    layout->addLayout(buttons);
+
+    m_replanBanner = banner(box, QColor(0xe4, 0xf0, 0xff));
+    auto *replanLayout = new QHBoxLayout(m_replanBanner);
+    m_replanText = new QLabel(m_replanBanner);
+    m_replanText->setWordWrap(true);
+    auto *replan = new QPushButton(tr("&Replan now"), m_replanBanner);
+    replan->setObjectName(QStringLiteral("robotReplanNow"));
+    connect(replan, &QPushButton::clicked, this, [this] {
+        m_replanBanner->hide();
+        if (m_follower)
+            m_follower->confirmReplan();
+    });
+    replanLayout->addWidget(m_replanText, 1);
+    replanLayout->addWidget(replan);
+    layout->addWidget(m_replanBanner);
+
+    m_progress = new QProgressBar(box);
+    m_progress->setObjectName(QStringLiteral("robotProgress"));
+    m_progress->setTextVisible(false);
+    m_progress->setMaximumHeight(10);
+    m_progressText = new QLabel(box);
+    m_progressText->setObjectName(QStringLiteral("robotProgressText"));
+    layout->addWidget(m_progress);
+    layout->addWidget(m_progressText);
+
+    m_outcome = new QLabel(box);
+    m_outcome->setObjectName(QStringLiteral("robotOutcome"));
+    m_outcome->setWordWrap(true);
+    layout->addWidget(m_outcome);
+    m_report = new SearchReportView(box);
+    m_report->setMinimumHeight(110);
+    layout->addWidget(m_report);
+    return box;
+}
+
+RobotLinkSettings RobotPanel::formSettings() const
+{
+    RobotLinkSettings s;
+    s.url = m_url->text().trimmed();
+    s.nav2 = robot::parseNav2Layout(m_nav2->currentData().toString()).value_or(robot::Nav2Layout::Off);
+    s.token = m_token->text();
+    s.caFile = m_caFile->text().trimmed();
+    s.autoReplan = m_autoReplan->isChecked();
+    return s;
+}
+
+void RobotPanel::saveForm()
+{
+    formSettings().save();
+}
+
+void RobotPanel::setLinkTimings(const RosbridgeClient::Settings &timings)
+{
+    m_timings = timings;
+}
+
+RosbridgeClient::Settings RobotPanel::clientSettings(const RobotLinkSettings &form) const
+{
+    RosbridgeClient::Settings s = m_timings;
+    s.url = QUrl(form.url);
+    s.token = form.token.toUtf8();
+    s.caFile = form.caFile;
+    s.pinnedSha256 = RobotLinkSettings::pinnedCertificate(s.url);
+    s.nav2 = form.nav2;
+    return s;
+}
+
+void RobotPanel::setSnapshotSource(SnapshotSource source)
+{
+    m_source = std::move(source);
+    refreshQuery();
+}
+
+void RobotPanel::setDatabase(const QString &db, const QString &home)
+{
+    m_dbLocation = db;
+    m_dbHome = home;
+}
+
+QString RobotPanel::statusText() const
+{
+    return m_status->text();
+}
+
+QString RobotPanel::progressText() const
+{
+    return m_progressText->text();
+}
+
+int RobotPanel::progressValue() const
+{
+    return m_progress->value();
+}
+
+// --- the link -----------------------------------------------------------------------------------
+
+void RobotPanel::connectToRobot()
+{
+    const RobotLinkSettings form = formSettings();
+    if (const QString problem = form.urlProblem(); !problem.isEmpty()) {
+        setLight(Light::Failed, tr("Cannot connect: %1.").arg(problem));
+        return;
+    }
+    saveForm();
+    m_certBanner->hide();
+    m_pendingCertificate.clear();
+    m_client->close();
+    m_client->setSettings(clientSettings(form));
+    m_wanted = true;
+    m_client->open();
+    updateButtons();
+}
+
+void RobotPanel::disconnectFromRobot()
+{
+    m_wanted = false;
+    m_client->close();
+    setLight(Light::Off, tr("Disconnected"));
+    updateButtons();
+}
+
+void RobotPanel::onState(RosbridgeClient::State state)
+{
+    const QString url = m_client->settings().url.toDisplayString();
+    emit linkLive(state == RosbridgeClient::State::Ready);
+    if (state == RosbridgeClient::State::Connecting) {
+        setLight(Light::Connecting, tr("Connecting to %1…").arg(url));
+        return;
+    }
+    if (state == RosbridgeClient::State::Ready) {
+        setLight(Light::Ready, tr("Ready: connected to %1").arg(url));
+        return;
+    }
+    if (!m_wanted) {
+        setLight(Light::Off, tr("Disconnected"));
+        return;
+    }
+    const QString why = m_client->lastError();
+    // Neither a refused token nor an untrusted certificate fixes itself: stop retrying and ask.
+    const QByteArray fingerprint = fingerprintIn(why);
+    if (!fingerprint.isEmpty() && why.contains(QLatin1String("not trusted"))) {
+        m_pendingCertificate = fingerprint;
+        m_pendingCertificateUrl = m_client->settings().url;
+        m_certText->setText(tr("<b>The robot's certificate is not trusted.</b> Accept it only if this SHA-256 "
+                               "fingerprint is the one shown on the robot:<br><tt>%1</tt>")
+                                .arg(QString::fromLatin1(fingerprint)));
+        m_certBanner->show();
+        stopRetrying(tr("Failed: the robot's certificate is not trusted (see below)."));
+        return;
+    }
+    if (why.contains(QLatin1String("401"))) {
+        stopRetrying(tr("Failed — HTTP 401: the robot refused the token. Check the token and connect again."));
+        return;
+    }
+    const int retry = m_client->retryDelayMs();
+    setLight(Light::Failed, retry > 0 ? tr("Disconnected: %1 — retrying in %2 s").arg(why).arg(retry / 1000.0, 0, 'f', 1)
+                                      : tr("Disconnected: %1").arg(why));
+}
+
+void RobotPanel::stopRetrying(const QString &text)
+{
+    m_wanted = false;
+    setLight(Light::Failed, text);
+    updateButtons();
+    // Not from inside the client's own signal: it is still finishing the failed attempt.
+    QMetaObject::invokeMethod(this, [this] {
+        if (!m_wanted)
+            m_client->close();
+    }, Qt::QueuedConnection);
+}
+
+void RobotPanel::acceptCertificate()
+{
+    if (m_pendingCertificate.isEmpty())
+        return;
+    RobotLinkSettings::setPinnedCertificate(m_pendingCertificateUrl, m_pendingCertificate);
+    say(LogLevel::Info, tr("accepted the certificate %1 for %2").arg(QString::fromLatin1(m_pendingCertificate),
+                                                                    m_pendingCertificateUrl.authority()));
+    m_pendingCertificate.clear();
+    connectToRobot();
+}
+
+void RobotPanel::rejectCertificate()
+{
+    m_pendingCertificate.clear();
+    m_certBanner->hide();
+    setLight(Light::Failed, tr("Not connected: the robot's certificate was rejected."));
+}
+
+void RobotPanel::setLight(Light light, const QString &text)
+{
+    m_light = light;
+    m_lightIcon->setPixmap(lightPixmap(light));
+    m_status->setText(text);
+}
+
+void RobotPanel::onPose(const robot::RobotPose &pose)
+{
+    emit robotPoseChanged(pose.pose.x, pose.pose.y, pose.pose.yaw);
+    if (!m_pre)
+        return;
+    const Floor &floor = m_pre->floor();
+    const RegionIndex r = floor.regionAt(Point(pose.pose.x, pose.pose.y));
+    if (r < 0)
+        return; // between maps or off the floor: still in the last region as far as we know
+    const QString id = qs(floor.regionId(r));
+    if (id != m_region) {
+        m_region = id;
+        emit robotRegionChanged(id);
+    }
+}
+
+// --- the search ---------------------------------------------------------------------------------
+
+void RobotPanel::refreshQuery()
+{
+    const SnapshotPtr snap = m_source ? m_source() : nullptr;
+    const bool searching = m_follower && m_follower->isActive();
+    if (!searching && snap && snap->pre)
+        m_pre = snap->pre;
+    if (!snap || !snap->pre) {
+        m_query->setText(tr("No query previewed yet: ask for a search in the search panel."));
+    } else {
+        const Query &q = snap->query;
+        QStringList names;
+        for (const std::string &id : q.find)
+            names << residentName(id);
+        const std::string &from = q.from.empty() ? snap->pre->home().robotStartRegion : q.from;
+        QString text = tr("Find <b>%1</b> from %2 to %3, starting in %4 (%5).")
+                           .arg(names.join(QStringLiteral(", ")).toHtmlEscaped(), qs(formatTimeOfDay(q.start)),
+                                qs(formatTimeOfDay(q.deadline)), regionName(from).toHtmlEscaped(), qs(q.date.toString()));
+        if (!snap->hasPlan())
+            text += u' ' + tr("<span style='color:#b01c1c'>No plan: %1</span>")
+                               .arg(snap->issues.empty() ? tr("the planner failed") : qs(snap->issues.front().message).toHtmlEscaped());
+        m_query->setText(text);
+    }
+    updateButtons();
+}
+
+QString RobotPanel::residentName(const std::string &id) const
+{
+    const Resident *r = m_pre ? m_pre->home().findResident(id) : nullptr;
+    return r && !r->name.empty() ? qs(r->name) : qs(id);
+}
+
+QString RobotPanel::regionName(const std::string &id) const
+{
+    const Region *r = m_pre ? m_pre->home().findRegion(id) : nullptr;
+    return r && !r->name.empty() ? qs(r->name) : qs(id);
+}
+
+bool RobotPanel::dispatchSearch()
+{
+    const SnapshotPtr snap = m_source ? m_source() : nullptr;
+    if (!snap || !snap->pre || !snap->hasPlan()) {
+        say(LogLevel::Error, tr("nothing to dispatch: the preview has no plan for the query"));
+        return false;
+    }
+    if (m_follower && m_follower->isActive())
+        m_follower->stop(tr("replaced by a new search"));
+    m_follower.reset(); // before the recorder it may use
+    m_replanBanner->hide();
+    m_pre = snap->pre;
+    openDatabase(m_pre->home());
+    robot::FollowerStore *store = nullptr;
+#ifdef MUSB_HAVE_STORE
+    store = m_recorder.get();
+#endif
+    m_follower = std::make_unique<robot::PlanFollower>(*m_pre, *m_client, store);
+    m_follower->setOptions({formSettings().nav2, m_autoReplan->isChecked(), m_pre->milliseconds()});
+    // After the follower's own handler: a dispatch in between was the replan of this detection.
+    connect(m_client.get(), &RosbridgeClient::detectionReceived, m_follower.get(), [this] { m_detectionClock.invalidate(); });
+    connect(m_follower.get(), &robot::PlanFollower::dispatched, this, &RobotPanel::onDispatched);
+    connect(m_follower.get(), &robot::PlanFollower::redispatched, this, [this](const QString &id) {
+        say(LogLevel::Info, tr("plan %1 sent again after reconnecting").arg(id));
+    });
+    connect(m_follower.get(), &robot::PlanFollower::residentFound, this, &RobotPanel::onFound);
+    connect(m_follower.get(), &robot::PlanFollower::replanWaiting, this, &RobotPanel::onReplanWaiting);
+    connect(m_follower.get(), &robot::PlanFollower::finished, this, &RobotPanel::onFinished);
+    connect(m_follower.get(), &robot::PlanFollower::log, this, &RobotPanel::say);
+    m_report->startSearch(m_pre->home(), snap->query.find);
+    m_replanMs.clear();
+    m_outcome->setText(tr("Searching for %n resident(s)…", nullptr, int(snap->query.find.size())));
+    try {
+        m_follower->start(snap->query);
+    } catch (const std::exception &e) {
+        say(LogLevel::Error, tr("cannot plan the search: %1").arg(QString::fromUtf8(e.what())));
+        m_outcome->setText(tr("Not dispatched: %1").arg(QString::fromUtf8(e.what())));
+        m_follower.reset();
+        updateButtons();
+        return false;
+    }
+    if (!m_wanted)
+        connectToRobot();
+    updateButtons();
+    return true;
+}
+
+void RobotPanel::cancelSearch()
+{
+    if (m_follower && m_follower->isActive())
+        m_follower->stop(tr("cancelled by the user"));
+}
+
+void RobotPanel::openDatabase(const Home &home)
+{
+#ifdef MUSB_HAVE_STORE
+    m_recorder.reset();
+    m_store.reset();
+    if (m_dbLocation.isEmpty())
+        return;
+    const bool url = m_dbLocation.startsWith(QLatin1String("postgresql://"));
+    if (!url && !QFileInfo::exists(m_dbLocation))
+        return;
+    try {
+        auto db = std::make_unique<store::Store>(m_dbLocation);
+        const QString name = m_dbHome.isEmpty() ? qs(home.name) : m_dbHome;
+        if (!db->hasHome(name)) {
+            say(LogLevel::Warning, tr("the database %1 holds no home named \"%2\": detections and plans are not kept")
+                                       .arg(db->display(), name));
+            return;
+        }
+        m_recorder = std::make_unique<robot::DatabaseRecorder>(*db, name, m_url->text().trimmed());
+        m_store = std::move(db);
+        say(LogLevel::Info, tr("detections and plans are kept in %1").arg(m_store->display()));
+    } catch (const std::exception &e) {
+        say(LogLevel::Error, tr("cannot open the database, detections are not kept: %1").arg(QString::fromUtf8(e.what())));
+    }
+#else
+    Q_UNUSED(home);
+#endif
+}
+
+void RobotPanel::onDetectionArrived()
+{
+    m_detectionClock.start();
+}
+
+void RobotPanel::onDispatched(const QString &planId, int number)
+{
+    if (number > 1 && m_detectionClock.isValid()) {
+        m_replanMs.push_back(double(m_detectionClock.nsecsElapsed()) / 1e6);
+        m_detectionClock.invalidate();
+    }
+    const Plan *plan = m_follower->plan();
+    m_progressFromFeedback = false;
+    if (plan && m_follower->options().nav2 != robot::Nav2Layout::Off) {
+        m_progressTotal = int(robot::Nav2Goal::poses(*plan, m_pre->floor(), m_pre->home().params.sensingRange).size());
+        setProgress(0, m_progressTotal, tr("waypoints"));
+    } else if (plan) {
+        m_progressTotal = int(std::count_if(plan->visits.begin(), plan->visits.end(), [](const Visit &v) { return v.searchStart.has_value(); }));
+        setProgress(0, m_progressTotal, tr("rooms searched"));
+    }
+    if (number > 1) // the follower has logged the dispatch itself
+        say(LogLevel::Info, tr("replanned for the %n resident(s) left: plan %1", nullptr,
+                               int(m_follower->report().notFound.size())).arg(planId));
+}
+
+void RobotPanel::onFeedback(const QString &goalId, const QJsonObject &values)
+{
+    if (!m_follower || goalId != QStringLiteral("musb-goal-") + m_follower->planId())
+        return;
+    m_progressFromFeedback = true;
+    const int remaining = values.value(QStringLiteral("number_of_poses_remaining")).toInt(m_progressTotal);
+    setProgress(std::max(0, m_progressTotal - remaining), m_progressTotal, tr("waypoints"));
+}
+
+void RobotPanel::onPlanStatus(const robot::PlanStatus &status)
+{
+    if (!m_follower || m_progressFromFeedback || status.planId != m_follower->planId() || !m_follower->plan())
+        return;
+    const Plan &plan = *m_follower->plan();
+    const Seconds t = plan.query.start + status.step * plan.dt;
+    // Rooms searched: the plan's searches begun by the robot's step (nav2 off: no goal feedback).
+    const int searched = int(std::count_if(plan.visits.begin(), plan.visits.end(), [t](const Visit &v) {
+        return v.searchStart && *v.searchStart < t;
+    }));
+    setProgress(status.state == robot::PlanStatus::State::Done ? m_progressTotal : searched, m_progressTotal, tr("rooms searched"));
+}
+
+void RobotPanel::setProgress(int done, int total, const QString &unit)
+{
+    m_progress->setRange(0, std::max(1, total));
+    m_progress->setValue(std::clamp(done, 0, std::max(1, total)));
+    QString text = tr("%1 of %2 %3").arg(done).arg(total).arg(unit);
+    if (m_follower)
+        text += tr(" · robot's clock %1").arg(qs(formatTimeOfDay(m_follower->robotTime())));
+    m_progressText->setText(text);
+}
+
+void RobotPanel::onFound(const QString &resident, const QString &region, Seconds time)
+{
+    m_report->markFound(resident, region, time);
+    const robot::PlanFollower::Report r = m_follower->report();
+    m_outcome->setText(tr("Found %1 of %2: %3 in %4 at %5.")
+                           .arg(r.found.size()).arg(r.found.size() + r.notFound.size())
+                           .arg(residentName(resident.toStdString()), regionName(region.toStdString()), qs(formatTimeOfDay(time))));
+}
+
+void RobotPanel::onReplanWaiting(const QString &resident)
+{
+    const size_t left = m_follower ? m_follower->report().notFound.size() : 0;
+    m_replanText->setText(tr("Found %1. The robot keeps to its plan until you replan for the %n remaining.", nullptr, int(left))
+                              .arg(residentName(resident.toStdString())));
+    m_replanBanner->show();
+}
+
+void RobotPanel::onFinished(const robot::PlanFollower::Report &report)
+{
+    m_replanBanner->hide();
+    m_report->showReport(report);
+    m_outcome->setText(tr("<b>Search ended at %1: %2.</b> Found %3, not found %4 (%n plan(s) sent).", nullptr, report.plans)
+                           .arg(qs(formatTimeOfDay(report.end)), report.reason.toHtmlEscaped())
+                           .arg(report.found.size())
+                           .arg(report.notFound.size()));
+    updateButtons();
+    emit searchFinished(report);
+}
+
+void RobotPanel::updateButtons()
+{
+    m_connect->setText(m_wanted ? tr("Disconnect") : tr("Connect"));
+    const SnapshotPtr snap = m_source ? m_source() : nullptr;
+    m_dispatch->setEnabled(snap && snap->pre && snap->hasPlan());
+    m_cancel->setEnabled(m_follower && m_follower->isActive());
+    const QUrl url(m_url->text().trimmed());
+    const QByteArray pin = RobotLinkSettings::pinnedCertificate(url);
+    m_pinned->setText(pin.isEmpty() ? tr("none")
+                                    : tr("<tt>%1…%2</tt>").arg(QString::fromLatin1(pin.left(11)), QString::fromLatin1(pin.right(11))));
+    m_pinned->setToolTip(QString::fromLatin1(pin));
+    m_forgetPin->setEnabled(!pin.isEmpty());
+}
+
+void RobotPanel::say(LogLevel level, const QString &line)
+{
+    m_log->append(level, line);
+}
+
+} // namespace musb::ui

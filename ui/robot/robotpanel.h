@@ -1,0 +1,174 @@
+#pragma once
+// The studio's side of the robot link (SPEC §11, issue 7): connect to the robot's rosbridge, show
+// the link's state and log, dispatch the preview's query, follow it with replanning on detections,
+// and end with who was found, where and when, and who was not.
+
+#include <QMetaType> // before previewsnapshot.h, whose Q_DECLARE_METATYPE needs it
+
+#include "preview/previewsnapshot.h"
+#include "robotlinksettings.h"
+#include "robotlink/planfollower.h"
+#include "robotlink/rosbridgeclient.h"
+
+#include <QElapsedTimer>
+#include <QWidget>
+
+#include <functional>
+#include <memory>
+
+class QCheckBox;
+class QComboBox;
+class QFrame;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace musb::store {
+class Store;
+}
+namespace musb::robot {
+class DatabaseRecorder;
+}
+
+namespace musb::ui {
+
+class LinkLogView;
+class PreviewController;
+class SearchReportView;
+
+/// A dock's contents: the robot's connection settings, status light, log, Dispatch and Cancel,
+/// the plan's progress and the search's report. Owns the RosbridgeClient and, per search, a
+/// PlanFollower over the previewed snapshot's Precomputation.
+class RobotPanel final : public QWidget
+{
+    Q_OBJECT
+public:
+    /// What the status light shows.
+    enum class Light { Off, Connecting, Ready, Failed };
+    Q_ENUM(Light)
+
+    /// Where the query and its Precomputation come from (the preview; a test's own snapshot).
+    using SnapshotSource = std::function<SnapshotPtr()>;
+
+    explicit RobotPanel(QWidget *parent = nullptr);
+    ~RobotPanel() override;
+
+    /// Dispatch searches the preview's current query over its snapshot's Precomputation.
+    void setPreview(PreviewController *preview);
+    void setSnapshotSource(SnapshotSource source);
+    /// Re-reads the snapshot (the preview calls it on every new one): the query's summary.
+    void refreshQuery();
+
+    /// Keep detections and plans in this database (a file or postgresql:// URL) under home; an
+    /// empty home means the previewed home's name, used only if the database holds it. db "":
+    /// nothing is kept.
+    void setDatabase(const QString &db, const QString &home = {});
+    /// The link's timings (back-off, pings); URL, token, TLS and nav2 come from the form.
+    void setLinkTimings(const robot::RosbridgeClient::Settings &timings);
+
+    robot::RosbridgeClient &client() { return *m_client; }
+    /// The current or last search's follower (null before the first Dispatch).
+    robot::PlanFollower *follower() const { return m_follower.get(); }
+    Light light() const { return m_light; }
+    QString statusText() const;
+    /// The fingerprint of the certificate waiting for the user's decision ("" if none).
+    QByteArray pendingCertificate() const { return m_pendingCertificate; }
+    QString progressText() const;
+    int progressValue() const;
+    LinkLogView *logView() const { return m_log; }
+    SearchReportView *reportView() const { return m_report; }
+    /// detection handled by the panel → new plan handed to the socket, per replan (ms).
+    const std::vector<double> &replanLatencies() const { return m_replanMs; }
+
+public slots:
+    void connectToRobot();
+    void disconnectFromRobot();
+    /// Plans the preview's query and sends it (connecting first if needed); false if it cannot.
+    bool dispatchSearch();
+    void cancelSearch();
+    /// Trusts the certificate shown (remembered for this host and port) and connects again.
+    void acceptCertificate();
+    void rejectCertificate();
+
+signals:
+    /// The robot's pose entered another region of the floor.
+    void robotRegionChanged(const QString &regionId);
+    /// Every pose the link passes on (already coalesced by the client), map frame.
+    void robotPoseChanged(double x, double y, double yaw);
+    void linkLive(bool ready);
+    void searchFinished(const musb::robot::PlanFollower::Report &report);
+
+private:
+    void buildForm();
+    QWidget *buildConnectionBox();
+    QWidget *buildSearchBox();
+    RobotLinkSettings formSettings() const;
+    void saveForm();
+    robot::RosbridgeClient::Settings clientSettings(const RobotLinkSettings &form) const;
+    void onState(robot::RosbridgeClient::State state);
+    void onPose(const robot::RobotPose &pose);
+    void onDetectionArrived();
+    void onDispatched(const QString &planId, int number);
+    void onFeedback(const QString &goalId, const QJsonObject &values);
+    void onPlanStatus(const robot::PlanStatus &status);
+    void onFound(const QString &resident, const QString &region, Seconds time);
+    void onReplanWaiting(const QString &resident);
+    void onFinished(const robot::PlanFollower::Report &report);
+    void setLight(Light light, const QString &text);
+    void stopRetrying(const QString &text);
+    void setProgress(int done, int total, const QString &unit);
+    void updateButtons();
+    void openDatabase(const Home &home);
+    QString residentName(const std::string &id) const;
+    QString regionName(const std::string &id) const;
+    void say(robot::LogLevel level, const QString &line);
+
+    // Form
+    QLineEdit *m_url = nullptr;
+    QComboBox *m_nav2 = nullptr;
+    QLineEdit *m_token = nullptr;
+    QLineEdit *m_caFile = nullptr;
+    QLabel *m_pinned = nullptr;
+    QPushButton *m_forgetPin = nullptr;
+    QPushButton *m_connect = nullptr;
+    QLabel *m_lightIcon = nullptr;
+    QLabel *m_status = nullptr;
+    QFrame *m_certBanner = nullptr;
+    QLabel *m_certText = nullptr;
+    QLabel *m_query = nullptr;
+    QCheckBox *m_autoReplan = nullptr;
+    QPushButton *m_dispatch = nullptr;
+    QPushButton *m_cancel = nullptr;
+    QFrame *m_replanBanner = nullptr;
+    QLabel *m_replanText = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QLabel *m_progressText = nullptr;
+    QLabel *m_outcome = nullptr;
+    SearchReportView *m_report = nullptr;
+    LinkLogView *m_log = nullptr;
+
+    // Link and search
+    robot::RosbridgeClient::Settings m_timings;
+    std::unique_ptr<robot::RosbridgeClient> m_client;
+    bool m_wanted = false;
+    Light m_light = Light::Off;
+    QByteArray m_pendingCertificate;
+    QUrl m_pendingCertificateUrl;
+    SnapshotSource m_source;
+    std::shared_ptr<const Precomputation> m_pre;       ///< of the search (or the last snapshot)
+    QString m_dbLocation;
+    QString m_dbHome;
+#ifdef MUSB_HAVE_STORE
+    std::unique_ptr<store::Store> m_store;
+    std::unique_ptr<robot::DatabaseRecorder> m_recorder;
+#endif
+    std::unique_ptr<robot::PlanFollower> m_follower;
+    int m_progressTotal = 0;
+    bool m_progressFromFeedback = false;
+    QString m_region;                                   ///< the region the robot was last in
+    QElapsedTimer m_detectionClock;                     ///< since the last detection arrived
+    std::vector<double> m_replanMs;
+};
+
+} // namespace musb::ui
