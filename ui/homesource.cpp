@@ -68,8 +68,24 @@ std::optional<doc::HomeDocument> HomeSource::loadDefaultDatabase(QString *error)
     }
 }
 
-bool HomeSource::saveToDefaultDatabase(const doc::HomeDocument &document, QString *error)
+std::optional<doc::HomeDocument> HomeSource::reloadFromDefaultDatabase(QString *error)
 {
+    try {
+        const auto db = store::Store::openDefault(defaultHomeFile());
+        store::StoredHome home = db->loadHome(opened().name);
+        opened().version = home.version;
+        return std::move(home.document);
+    } catch (const store::StoreError &e) {
+        if (error)
+            *error = e.message();
+        return std::nullopt;
+    }
+}
+
+bool HomeSource::saveToDefaultDatabase(const doc::HomeDocument &document, QString *error, bool *conflict)
+{
+    if (conflict)
+        *conflict = false;
     try {
         const auto db = store::Store::openDefault(defaultHomeFile());
         // One transaction inside the store: the whole home or nothing.
@@ -77,9 +93,10 @@ bool HomeSource::saveToDefaultDatabase(const doc::HomeDocument &document, QStrin
         opened().name = QString::fromStdString(document.home.name);
         return true;
     } catch (const store::ConflictError &e) {
+        if (conflict)
+            *conflict = true;
         if (error)
-            *error = QCoreApplication::translate("musb::ui::HomeSource", "%1 saved this home on %2 since you opened it; "
-                                                                         "reopen it from the database and edit again.")
+            *error = QCoreApplication::translate("musb::ui::HomeSource", "%1 saved this home on %2 since you opened it.")
                          .arg(e.changedBy(), QLocale().toString(e.changedAt(), QLocale::ShortFormat));
         return false;
     } catch (const store::StoreError &e) {
@@ -96,8 +113,15 @@ std::optional<doc::HomeDocument> HomeSource::loadDefaultDatabase(QString *error)
     return std::nullopt;
 }
 
-bool HomeSource::saveToDefaultDatabase(const doc::HomeDocument &, QString *error)
+std::optional<doc::HomeDocument> HomeSource::reloadFromDefaultDatabase(QString *error)
 {
+    return loadDefaultDatabase(error);
+}
+
+bool HomeSource::saveToDefaultDatabase(const doc::HomeDocument &, QString *error, bool *conflict)
+{
+    if (conflict)
+        *conflict = false;
     if (error)
         *error = QCoreApplication::translate("musb::ui::HomeSource", "This build has no database support.");
     return false;

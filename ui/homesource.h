@@ -18,8 +18,11 @@ public:
     /// The first home of the default database, created and seeded on first use; nullopt (and
     /// *error) when this build has no database or it cannot be opened.
     static std::optional<doc::HomeDocument> loadDefaultDatabase(QString *error);
-    /// Writes the whole document to the default database in one transaction.
-    static bool saveToDefaultDatabase(const doc::HomeDocument &document, QString *error);
+    /// Writes the whole document to the default database in one transaction. *conflict (if
+    /// given) is set when another workstation saved the home since it was opened (SPEC §8).
+    static bool saveToDefaultDatabase(const doc::HomeDocument &document, QString *error, bool *conflict = nullptr);
+    /// The home last opened from the default database, as stored now (after a refused save).
+    static std::optional<doc::HomeDocument> reloadFromDefaultDatabase(QString *error);
     static QString defaultDatabasePath();
     /// floorplans/default-home.json next to the sources or installed; empty if neither exists.
     static QString defaultHomeFile();

@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "analysis/analysisdocks.h"
 #include "autosaver.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
@@ -12,6 +13,14 @@
 #include "panels/residentspanel.h"
 #include "panels/roomclassespanel.h"
 #include "panels/scheduleeditor.h"
+#include "preview/previewactions.h"
+#include "preview/previewcontroller.h"
+#include "preview/previewexport.h"
+#include "preview/previewoverlay.h"
+#include "preview/searchpanel.h"
+#include "preview/timebar.h"
+#include "robot/robotdock.h"
+#include "robot/robotpanel.h"
 #include "tools/doorwaytool.h"
 #include "tools/measuretool.h"
 #include "tools/polygontool.h"
@@ -28,6 +37,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QBoxLayout>
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -38,6 +48,8 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPrintDialog>
+#include <QPrinter>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -73,6 +85,7 @@ MainWindow::MainWindow(QWidget *parent)
     createToolBars();
     createDocks();
     createStatusBar();
+    createPreview();
 
     connect(m_doc, &doc::EditorDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &doc::EditorDocument::filePathChanged, this, &MainWindow::updateTitle);
@@ -279,6 +292,80 @@ void MainWindow::createDocks()
     connect(m_classes, &RoomClassesPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
 }
 
+void MainWindow::createPreview()
+{
+    m_preview = new PreviewController(m_doc, this);
+    m_previewOverlay = new PreviewOverlay(m_preview, m_scene, m_view, this);
+    m_search = new SearchPanel(m_preview, m_scene);
+    m_timeBar = new TimeBar(m_preview);
+    // The time bar and the plan's timeline sit under the canvas.
+    auto *centre = new QWidget;
+    auto *column = new QVBoxLayout(centre);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(0);
+    column->addWidget(takeCentralWidget(), 1);
+    column->addWidget(m_timeBar);
+    setCentralWidget(centre);
+
+    auto *dock = new QDockWidget(tr("Search"), this);
+    dock->setObjectName(QStringLiteral("SearchDock"));
+    dock->setWidget(m_search);
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+    if (auto *residents = findChild<QDockWidget *>(QStringLiteral("ResidentsDock")))
+        tabifyDockWidget(residents, dock);
+    dock->raise();
+    m_viewMenu->addAction(dock->toggleViewAction());
+
+    auto *actions = new PreviewActions(m_preview, m_previewOverlay, m_timeBar, this);
+    menuBar()->addMenu(actions->menu());
+    addToolBar(actions->toolBar());
+    connect(actions, &PreviewActions::exportRequested, this, &MainWindow::exportPreview);
+    connect(actions, &PreviewActions::printRequested, this, &MainWindow::printPreview);
+    connect(m_search, &SearchPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+
+    // The Fig. 2 plots, the simulation playback and the experiment; then the robot link, whose
+    // reported position can be the search's start region.
+    installAnalysisDocks(*this, *m_scene, *m_preview);
+    QDockWidget *robot = installRobotDock(*this, *m_scene, *m_preview);
+    if (auto *panel = robot->findChild<RobotPanel *>())
+        connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
+}
+
+void MainWindow::exportPreview()
+{
+    const SnapshotPtr s = m_preview->current();
+    if (!s || !s->plan) {
+        report(tr("Nothing to export"), tr("Choose the residents to find in the Search panel first."));
+        return;
+    }
+    QSettings settings;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the preview"),
+                                                      QDir(settings.value(QStringLiteral("lastDir")).toString()).filePath(QStringLiteral("plan.png")),
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
+    QString error;
+    if (!PreviewExport::write(*s, m_preview->time(), path, PreviewExport::formatOf(path), &error))
+        report(tr("Cannot export %1").arg(QFileInfo(path).fileName()), error);
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+}
+
+void MainWindow::printPreview()
+{
+    const SnapshotPtr s = m_preview->current();
+    if (!s || !s->plan) {
+        report(tr("Nothing to print"), tr("Choose the residents to find in the Search panel first."));
+        return;
+    }
+    QPrinter printer(QPrinter::HighResolution);
+    printer.setPageOrientation(QPageLayout::Landscape);
+    QPrintDialog dialog(&printer, this);
+    if (dialog.exec() == QDialog::Accepted && !PreviewExport::print(*s, m_preview->time(), printer))
+        report(tr("Cannot print"), tr("The printer could not be opened."));
+}
+
 void MainWindow::createStatusBar()
 {
     m_cursorLabel = new QLabel;
@@ -431,18 +518,55 @@ bool MainWindow::save()
 {
     if (m_fromDatabase) {
         QString error;
-        if (HomeSource::saveToDefaultDatabase(m_doc->document(), &error)) {
+        bool conflict = false;
+        if (HomeSource::saveToDefaultDatabase(m_doc->document(), &error, &conflict)) {
             m_doc->markSaved();
             m_autosaver->discard();
             statusBar()->showMessage(tr("Saved to the database"), 5000);
             return true;
         }
-        report(tr("Cannot save to the database"), error);
+        if (conflict && m_interactive)
+            return offerReload(error);
+        report(tr("Cannot save to the database"), conflict ? error + u' ' + tr("Reload it, or save your edits to a file.") : error);
         return false;
     }
     if (m_doc->filePath().isEmpty())
         return saveAs();
     return saveToFile(m_doc->filePath());
+}
+
+// SPEC §8: a save over another workstation's newer change is refused, never merged; the user
+// chooses between their edits (kept in a file) and the database's version.
+bool MainWindow::offerReload(const QString &why)
+{
+    QMessageBox box(QMessageBox::Warning, tr("The home changed in the database"),
+                    why + u' ' + tr("Your save was refused so that neither change is lost."), QMessageBox::NoButton, this);
+    QPushButton *reload = box.addButton(tr("Reload and discard my edits"), QMessageBox::DestructiveRole);
+    QPushButton *keep = box.addButton(tr("Save my edits to a file…"), QMessageBox::AcceptRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(keep);
+    box.exec();
+    if (box.clickedButton() == keep)
+        return saveAs();
+    if (box.clickedButton() == reload)
+        reloadFromDatabase();
+    return false;
+}
+
+bool MainWindow::reloadFromDatabase()
+{
+    QString error;
+    std::optional<doc::HomeDocument> stored = HomeSource::reloadFromDefaultDatabase(&error);
+    if (!stored) {
+        report(tr("Cannot reload from the database"), error);
+        return false;
+    }
+    m_fromDatabase = true;
+    m_doc->reset(std::move(*stored));
+    adoptDocument({});
+    m_autosaver->discard();
+    statusBar()->showMessage(tr("Reloaded %1 from the database").arg(m_doc->displayName()), 8000);
+    return true;
 }
 
 bool MainWindow::saveAs()

@@ -29,10 +29,14 @@ class AbstractTool;
 class FloorScene;
 class FloorView;
 class ProblemsPanel;
+class PreviewController;
+class PreviewOverlay;
 class PropertiesPanel;
 class ResidentsPanel;
 class RoomClassesPanel;
 class ScheduleEditor;
+class SearchPanel;
+class TimeBar;
 class Snapper;
 class ToolOverlay;
 class Autosaver;
@@ -65,6 +69,11 @@ public:
     ResidentsPanel *residentsPanel() const { return m_residents; }
     ScheduleEditor *scheduleEditor() const { return m_schedule; }
     RoomClassesPanel *roomClassesPanel() const { return m_classes; }
+    /// The search preview (issue 6): the query, the background plan and the scrubbed time.
+    PreviewController *preview() const { return m_preview; }
+    SearchPanel *searchPanel() const { return m_search; }
+    PreviewOverlay *previewOverlay() const { return m_previewOverlay; }
+    TimeBar *timeBar() const { return m_timeBar; }
 
     /// false: no dialogs (tests, benchmarks); errors go to the status bar and the log.
     void setInteractive(bool interactive) { m_interactive = interactive; }
@@ -73,6 +82,8 @@ public:
     bool saveToFile(const QString &path);
     /// Opens the default database's first home (SPEC §8), or the default home file without one.
     bool openDefault();
+    /// The home opened from the database, as stored now; the unsaved edits are dropped.
+    bool reloadFromDatabase();
     void fitToFloor();
     /// After a crash: offers the autosaved recovery files; true if one was opened.
     bool offerRecovery();
@@ -86,6 +97,9 @@ public slots:
     void open();
     void openUnderlay();
     void removeUnderlay();
+    /// The preview as PNG, SVG or PDF (by the chosen file's suffix), drawn by PlanRenderer.
+    void exportPreview();
+    void printPreview();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -96,6 +110,7 @@ private:
     void createToolBars();
     void createDocks();
     void createStatusBar();
+    void createPreview();
     void readSettings();
     void writeSettings();
     void updateTitle();
@@ -105,6 +120,7 @@ private:
     void updateRecentMenu();
     void refreshClassCombo();
     bool maybeSave();
+    bool offerReload(const QString &why);
     void report(const QString &title, const QString &message);
     void adoptDocument(const QString &path);
 
@@ -126,6 +142,10 @@ private:
     ResidentsPanel *m_residents = nullptr;
     ScheduleEditor *m_schedule = nullptr;
     RoomClassesPanel *m_classes = nullptr;
+    PreviewController *m_preview = nullptr;
+    PreviewOverlay *m_previewOverlay = nullptr;
+    SearchPanel *m_search = nullptr;
+    TimeBar *m_timeBar = nullptr;
 
     QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;

@@ -11,6 +11,7 @@
 #include "homesource.h"
 #include "mainwindow.h"
 #include "planner/floorgenerator.h"
+#include "store/store.h"
 #include "tools/doorwaytool.h"
 #include "tools/rectangletool.h"
 
@@ -111,6 +112,47 @@ private slots:
         saver.discard();
         for (const Autosaver::Recovery &r : Autosaver::leftOver())
             QVERIFY(r.sourcePath != w->document()->filePath());
+    }
+
+    // SPEC §8: a save over another workstation's newer change is refused, and the studio can
+    // reload the stored version instead of merging.
+    void aRefusedSharedSaveCanBeReloaded()
+    {
+        auto w = newWindow();
+        QVERIFY(w->openDefault());
+        const QString storedName = QString::fromStdString(w->document()->home().name);
+        const std::string original = w->document()->home().regions.front().name;
+
+        // Another workstation renames the first region and saves first.
+        {
+            const auto other = store::Store::openDefault(HomeSource::defaultHomeFile());
+            store::StoredHome theirs = other->loadHome(storedName);
+            theirs.document.home.regions.front().name = "Their name";
+            other->saveHome(storedName, theirs.document, theirs.version);
+        }
+
+        // Our edit of the same home, then a save: refused, our edit kept in the window.
+        musb::Region mine = w->document()->home().regions.front();
+        mine.name = "My name";
+        w->document()->setRegion(0, mine);
+        w->document()->markUnsaved();
+        QVERIFY(!w->save());
+        QCOMPARE(w->document()->home().regions.front().name, std::string("My name"));
+        QVERIFY(w->document()->isModified());
+        {
+            const auto check = store::Store::openDefault(HomeSource::defaultHomeFile());
+            QCOMPARE(check->loadHome(storedName).document.home.regions.front().name, std::string("Their name"));
+        }
+
+        // Reloading shows their version, and a save after it succeeds (no conflict any more).
+        QVERIFY(w->reloadFromDatabase());
+        QCOMPARE(w->document()->home().regions.front().name, std::string("Their name"));
+        QVERIFY(!w->document()->isModified());
+        mine = w->document()->home().regions.front();
+        mine.name = original;
+        w->document()->setRegion(0, mine);
+        w->document()->markUnsaved();
+        QVERIFY(w->save());
     }
 
     void screenshotOfDefaultHome()
