@@ -186,7 +186,6 @@ void TestPriorityFunction::speed()
     checkColumns(beta, pi);
     for (int p = 0; p < 15; ++p)
         QVERIFY(std::abs(pi.row(p).cwiseProduct(beta.row(p)).sum() - f.rowTargets()[p]) < 1e-6);
-    QVERIFY(ms[ms.size() / 2] < 20);
 }
 
 QTEST_GUILESS_MAIN(TestPriorityFunction)

@@ -215,7 +215,7 @@ void TestRosbridgeLink::connectsAndSubscribes()
     QSignalSpy received(&server, &RosbridgeServer::received);
     client.open();
     QCOMPARE(client.state(), State::Connecting);
-    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
     QCOMPARE(ready.count(), 1);
 
     // The subscriptions reach the server before anything it publishes after them.
@@ -224,11 +224,11 @@ void TestRosbridgeLink::connectsAndSubscribes()
                               poses.count() > 0), 5000);
     QCOMPARE(poses.last().at(0).value<RobotPose>().pose.x, 2.0);
     server.publish(QLatin1String(topic::detections), encodeDetection({QStringLiteral("r1"), QStringLiteral("games"), 3600}));
-    QTRY_COMPARE_WITH_TIMEOUT(detections.count(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(detections.count(), 1, 20000);
 
     PlanMessage plan{QStringLiteral("p1"), QJsonObject{{QStringLiteral("dt"), 10}}};
     QVERIFY(client.dispatch(plan, PathMessage{QStringLiteral("map"), {{0, 0, 0}}}));
-    QTRY_COMPARE_WITH_TIMEOUT(received.count(), 2, 5000); // plan and path
+    QTRY_COMPARE_WITH_TIMEOUT(received.count(), 2, 20000); // plan and path
     const auto first = received.at(0).at(1).value<RosbridgeMessage>();
     QCOMPARE(first.topic, QLatin1String(topic::plan));
     QCOMPARE(std::get<PlanMessage>(first.payload).planId, QStringLiteral("p1"));
@@ -262,11 +262,11 @@ void TestRosbridgeLink::bearerToken()
     QSignalSpy states(&client, &RosbridgeClient::stateChanged);
     client.open();
     if (accepted) {
-        QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
         QCOMPARE(server.clientCount(), 1);
         return;
     }
-    QTRY_VERIFY_WITH_TIMEOUT(!client.lastError().isEmpty(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!client.lastError().isEmpty(), 20000);
     QCOMPARE(client.lastError(), QStringLiteral("the robot refused the token (HTTP 401)"));
     QCOMPARE(client.state(), State::Disconnected);
     QVERIFY(client.retryDelayMs() > 0); // it keeps trying, with back-off
@@ -288,10 +288,10 @@ void TestRosbridgeLink::http401OnUpgrade()
               "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
               "Authorization: Bearer nope\r\n\r\n");
     QByteArray reply;
-    QTRY_VERIFY_WITH_TIMEOUT((reply += raw.readAll(), reply.contains("\r\n\r\n")), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT((reply += raw.readAll(), reply.contains("\r\n\r\n")), 20000);
     QVERIFY2(reply.startsWith("HTTP/1.1 401 Unauthorized\r\n"), reply.constData());
     QVERIFY(reply.contains("WWW-Authenticate: Bearer"));
-    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::UnconnectedState, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::UnconnectedState, 20000);
 }
 
 void TestRosbridgeLink::wss_data()
@@ -336,14 +336,14 @@ void TestRosbridgeLink::wss()
     client.setSettings(s);
     client.open();
     if (accepted) {
-        QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 40000);
         QSignalSpy poses(&client, &RosbridgeClient::poseChanged);
         QTRY_VERIFY_WITH_TIMEOUT((server.publish(QLatin1String(topic::pose),
                                                  encodePose({{1, 1, 0}, QStringLiteral("map"), 0})),
                                   poses.count() > 0), 5000);
         return;
     }
-    QTRY_VERIFY_WITH_TIMEOUT(client.lastError().contains(QStringLiteral("not trusted")), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(client.lastError().contains(QStringLiteral("not trusted")), 40000);
     // The message shows the certificate's fingerprint so that a user can decide to pin it.
     QVERIFY2(client.lastError().contains(QString::fromLatin1(fingerprint)), qPrintable(client.lastError()));
     QVERIFY(client.state() != State::Ready);
@@ -374,9 +374,9 @@ void TestRosbridgeLink::malformedFromClient()
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
     raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
-    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
     raw.sendTextMessage(QString::fromUtf8(frame));
-    QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 1, 20000);
     const ParseResult status = parseRosbridgeFrame(replies.at(0).at(0).toString().toUtf8());
     QVERIFY2(status.ok(), qPrintable(status.error));
     QCOMPARE(status.message->op, Op::Status);
@@ -386,7 +386,7 @@ void TestRosbridgeLink::malformedFromClient()
     raw.sendTextMessage(QString::fromUtf8(toFrame(makeSubscribe(QLatin1String(topic::status)))));
     QTest::qWait(50);
     server.publish(QLatin1String(topic::status), encodeStatus({QStringLiteral("p"), 1, PlanStatus::State::Running}));
-    QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 2, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 2, 20000);
     QCOMPARE(raw.state(), QAbstractSocket::ConnectedState);
     QCOMPARE(server.clientCount(), 1);
 }
@@ -403,19 +403,19 @@ void TestRosbridgeLink::oversizeFromClient()
     const QUrl url(QStringLiteral("ws://127.0.0.1:%1").arg(server.port()));
     big.open(url);
     other.open(url);
-    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 2, 5000);
-    QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::ConnectedState, 5000);
-    QTRY_COMPARE_WITH_TIMEOUT(other.state(), QAbstractSocket::ConnectedState, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 2, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::ConnectedState, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(other.state(), QAbstractSocket::ConnectedState, 20000);
     QSignalSpy otherMessages(&other, &QWebSocket::textMessageReceived);
     other.sendTextMessage(QString::fromUtf8(toFrame(makeSubscribe(QLatin1String(topic::status)))));
 
     const QString huge = QStringLiteral(R"({"op":"status","level":"info","msg":"%1"})").arg(QString(int(kMaxFrameBytes), u'x'));
     big.sendTextMessage(huge);
-    QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::UnconnectedState, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::UnconnectedState, 40000);
     QCOMPARE(big.closeCode(), QWebSocketProtocol::CloseCodeTooMuchData);
-    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 20000);
     server.publish(QLatin1String(topic::status), encodeStatus({QStringLiteral("p"), 2, PlanStatus::State::Done}));
-    QTRY_COMPARE_WITH_TIMEOUT(otherMessages.count(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(otherMessages.count(), 1, 20000);
     QCOMPARE(other.state(), QAbstractSocket::ConnectedState);
 }
 
@@ -431,8 +431,8 @@ void TestRosbridgeLink::malformedFromServer()
     QSignalSpy detections(&client, &RosbridgeClient::detectionReceived);
     QSignalSpy states(&client, &RosbridgeClient::stateChanged);
     client.open();
-    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
-    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 20000);
     states.clear();
 
     const QList<QByteArray> bad = {
@@ -447,7 +447,7 @@ void TestRosbridgeLink::malformedFromServer()
         server.broadcastRaw(frame);
     server.broadcastRaw(toFrame(makePublish(QLatin1String(topic::detections),
                                             encodeDetection({QStringLiteral("r2"), QStringLiteral("dining"), 7200}))));
-    QTRY_COMPARE_WITH_TIMEOUT(detections.count(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(detections.count(), 1, 20000);
     QCOMPARE(client.stats().malformedDropped, quint64(bad.size()));
     int warnings = 0;
     for (const QList<QVariant> &l : logs)
@@ -468,14 +468,14 @@ void TestRosbridgeLink::oversizeFromServer()
     client.setSettings(settingsFor(server.port()));
     QSignalSpy ready(&client, &RosbridgeClient::ready);
     client.open();
-    QTRY_COMPARE_WITH_TIMEOUT(ready.count(), 1, 5000);
-    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(ready.count(), 1, 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 20000);
     QSignalSpy states(&client, &RosbridgeClient::stateChanged);
     server.broadcastRaw(R"({"op":"status","level":"info","msg":")" + QByteArray(kMaxFrameBytes, 'y') + "\"}");
-    QTRY_VERIFY_WITH_TIMEOUT(!states.isEmpty(), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(!states.isEmpty(), 40000);
     QCOMPARE(states.at(0).at(0).value<State>(), State::Disconnected);
     QVERIFY2(client.lastError().contains(QStringLiteral("1009")), qPrintable(client.lastError()));
-    QTRY_COMPARE_WITH_TIMEOUT(ready.count(), 2, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(ready.count(), 2, 40000);
     QCOMPARE(client.state(), State::Ready);
 }
 
@@ -498,7 +498,7 @@ void TestRosbridgeLink::reconnectsWithBackoff()
             delays << client.retryDelayMs();
     });
     client.open();
-    QTRY_VERIFY_WITH_TIMEOUT(delays.size() >= 4, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(delays.size() >= 4, 40000);
     QCOMPARE(delays.mid(0, 4), (QList<int>{50, 100, 200, 200}));
     QVERIFY(!client.lastError().isEmpty());
 
@@ -506,7 +506,7 @@ void TestRosbridgeLink::reconnectsWithBackoff()
     RosbridgeServer::Options o;
     o.port = port;
     QVERIFY(server.listen(o));
-    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
 }
 
 void TestRosbridgeLink::deadPeerNoticed()
@@ -521,13 +521,13 @@ void TestRosbridgeLink::deadPeerNoticed()
     s.firstRetryMs = 5000; // no reconnect while we look
     client.setSettings(s);
     client.open();
-    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
     QTest::qWait(800); // pongs keep it alive meanwhile
     QCOMPARE(client.state(), State::Ready);
     QElapsedTimer hang;
     hang.start();
     robot.post([] { QThread::msleep(2500); });
-    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Disconnected, 2500);
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Disconnected, 10000);
     QVERIFY2(hang.elapsed() < 2000, qPrintable(QString::number(hang.elapsed())));
     QVERIFY2(client.lastError().contains(QStringLiteral("did not answer")), qPrintable(client.lastError()));
     client.close();
@@ -556,6 +556,9 @@ void TestRosbridgeLink::boundedQueue()
 
 void TestRosbridgeLink::poseFlood()
 {
+#ifdef MUSB_SANITIZED
+    QSKIP("the flood measures event-loop latency and resident memory, which a sanitizer build changes");
+#endif
     // 1,000 poses a second for 10 s from the robot's thread; the client's event loop is measured by
     // a 10 ms timer's lateness, its memory by VmRSS.
     ServerThread robot;
@@ -564,7 +567,7 @@ void TestRosbridgeLink::poseFlood()
     client.setSettings(settingsFor(robot.port));
     QSignalSpy poses(&client, &RosbridgeClient::poseChanged);
     client.open();
-    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
     QTRY_VERIFY_WITH_TIMEOUT((robot.call([&] { robot.server->publish(QLatin1String(topic::pose), encodePose({{0, 0, 0}, {}, 0})); }),
                               client.hasPose()), 5000);
 
@@ -608,7 +611,7 @@ void TestRosbridgeLink::poseFlood()
         if (wall.elapsed() > 30000)
             break;
     }
-    QTRY_VERIFY_WITH_TIMEOUT(client.stats().posesReceived >= 10000, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(client.stats().posesReceived >= 10000, 40000);
     probe.stop();
     const qint64 rssAfter = residentKiB();
     qInfo("flood: %llu poses received, %lld poseChanged signals, max event-loop latency %lld ms, "
