@@ -1,5 +1,7 @@
 #include "homesource.h"
 
+#include "planner/learnedbehaviour.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -68,6 +70,16 @@ std::optional<doc::HomeDocument> HomeSource::loadDefaultDatabase(QString *error)
     }
 }
 
+std::shared_ptr<const LearnedBehaviour> HomeSource::learnedForOpened(const Home &home)
+{
+    try {
+        const auto db = store::Store::openDefault(defaultHomeFile());
+        return std::make_shared<const LearnedBehaviour>(db->learnedBehaviour(opened().name, home));
+    } catch (const store::StoreError &) {
+        return nullptr; // the preview then plans with uniform L_l, as a home file does
+    }
+}
+
 std::optional<doc::HomeDocument> HomeSource::reloadFromDefaultDatabase(QString *error)
 {
     try {
@@ -116,6 +128,11 @@ std::optional<doc::HomeDocument> HomeSource::loadDefaultDatabase(QString *error)
 std::optional<doc::HomeDocument> HomeSource::reloadFromDefaultDatabase(QString *error)
 {
     return loadDefaultDatabase(error);
+}
+
+std::shared_ptr<const LearnedBehaviour> HomeSource::learnedForOpened(const Home &)
+{
+    return nullptr;
 }
 
 bool HomeSource::saveToDefaultDatabase(const doc::HomeDocument &, QString *error, bool *conflict)

@@ -6,7 +6,12 @@
 
 #include <QString>
 
+#include <memory>
 #include <optional>
+
+namespace musb {
+class LearnedBehaviour;
+}
 
 namespace musb::ui {
 
@@ -21,6 +26,8 @@ public:
     /// Writes the whole document to the default database in one transaction. *conflict (if
     /// given) is set when another workstation saved the home since it was opened (SPEC §8).
     static bool saveToDefaultDatabase(const doc::HomeDocument &document, QString *error, bool *conflict = nullptr);
+    /// L_l learned for the home last opened from the default database (null: none or no store).
+    static std::shared_ptr<const LearnedBehaviour> learnedForOpened(const Home &home);
     /// The home last opened from the default database, as stored now (after a refused save).
     static std::optional<doc::HomeDocument> reloadFromDefaultDatabase(QString *error);
     static QString defaultDatabasePath();

@@ -110,7 +110,12 @@ MainWindow::MainWindow(QWidget *parent)
     m_overlay->setPixelSize(1 / m_view->pixelsPerMetre());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The document is a child destroyed after this body: its undo stack's last cleanChanged
+    // must not reach updateTitle() on a MainWindow that is no longer one (UBSan: vptr).
+    disconnect(m_doc, nullptr, this, nullptr);
+}
 
 void MainWindow::createTools()
 {
@@ -425,6 +430,10 @@ void MainWindow::adoptDocument(const QString &path)
         m_view->centerOn(last[0].toDouble(), last[1].toDouble());
     }
     m_autosaver->setSourcePath(path);
+    // The preview plans with what the database learned of this home (Eq. 5–6), as musb plan --db
+    // and the robot link do; a home file carries no L_l.
+    if (m_preview)
+        m_preview->setLearnedBehaviour(m_fromDatabase ? HomeSource::learnedForOpened(m_doc->home()) : nullptr);
 }
 
 bool MainWindow::openFile(const QString &path)

@@ -124,6 +124,12 @@ void PreviewController::inputChanged(bool homeChanged)
         m_coalesce.start();
 }
 
+void PreviewController::setLearnedBehaviour(std::shared_ptr<const LearnedBehaviour> learned)
+{
+    m_learned = std::move(learned);
+    inputChanged(true);
+}
+
 void PreviewController::replanNow()
 {
     ++m_generation;
@@ -139,6 +145,9 @@ void PreviewController::dispatch()
     job.generation = m_generation;
     job.homeRevision = m_homeRevision;
     job.home = m_doc->home();
+    // Learned for other regions (the floor was edited since): plan with uniform L_l instead.
+    if (m_learned && m_learned->regionCount() == static_cast<int>(job.home.regions.size()))
+        job.learned = m_learned;
     job.query = m_query;
     job.changedNs = m_changedNs;
     {

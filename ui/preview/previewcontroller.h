@@ -51,6 +51,10 @@ public:
     void setMaxDelay(int ms) { m_maxDelay = ms; }
     /// A query for "now": today, the current minute, one hour (or until midnight), nobody yet.
     static Query defaultQuery();
+    /// L_l (Eq. 5–6) learned for this home, e.g. from the database it was opened from; null for
+    /// uniform. It must cover the home's regions; a floor edit that changes them drops it.
+    void setLearnedBehaviour(std::shared_ptr<const LearnedBehaviour> learned);
+    const std::shared_ptr<const LearnedBehaviour> &learnedBehaviour() const { return m_learned; }
 
 public slots:
     /// Results arrive here (queued from the worker); one older than the one shown is dropped.
@@ -75,6 +79,7 @@ private:
     bool pruneQuery();
 
     doc::EditorDocument *m_doc;
+    std::shared_ptr<const LearnedBehaviour> m_learned;
     Query m_query;
     Seconds m_time = 0;
     SnapshotPtr m_current;

@@ -14,6 +14,7 @@ struct PreviewPlanner::Cache final
 {
     quint64 revision = 0;
     Date date;
+    std::shared_ptr<const LearnedBehaviour> learned;
     Issues validation;
     std::shared_ptr<const Precomputation> pre;
     std::unique_ptr<Planner> planner; ///< over *pre; destroyed before pre is replaced
@@ -39,17 +40,19 @@ void PreviewPlanner::runPending()
 
 void PreviewPlanner::ensurePrecomputation(const PreviewJob &job)
 {
-    if (m_cache && m_cache->revision == job.homeRevision && m_cache->date == job.query.date)
+    if (m_cache && m_cache->revision == job.homeRevision && m_cache->date == job.query.date
+        && m_cache->learned == job.learned)
         return;
     auto cache = std::make_unique<Cache>();
     cache->revision = job.homeRevision;
     cache->date = job.query.date;
+    cache->learned = job.learned;
     // Reuse the validation when only the date changed: it does not depend on it.
     cache->validation = m_cache && m_cache->revision == job.homeRevision ? m_cache->validation : validate(job.home);
     m_cache.reset(); // the old Planner refers to the old Precomputation
     if (!hasErrors(cache->validation)) {
         try {
-            cache->pre = std::make_shared<const Precomputation>(job.home, job.query.date);
+            cache->pre = std::make_shared<const Precomputation>(job.home, job.query.date, job.learned.get());
             cache->planner = std::make_unique<Planner>(*cache->pre);
             ++m_builds;
         } catch (const InputError &e) {

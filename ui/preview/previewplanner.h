@@ -4,6 +4,8 @@
 
 #include "previewsnapshot.h"
 
+#include "planner/learnedbehaviour.h"
+
 #include <QObject>
 
 #include <functional>
@@ -21,6 +23,7 @@ struct PreviewJob final
     quint64 generation = 0;
     quint64 homeRevision = 0;
     Home home;
+    std::shared_ptr<const LearnedBehaviour> learned; ///< null: uniform L_l
     Query query;
     qint64 changedNs = 0;
 };

@@ -113,6 +113,10 @@ RobotPanel::RobotPanel(QWidget *parent)
 
 RobotPanel::~RobotPanel()
 {
+    // The child widgets outlive this destructor's body: a line edit losing focus as it is hidden
+    // would call saveForm() on a RobotPanel that is no longer one (UBSan: vptr).
+    for (QObject *child : findChildren<QObject *>())
+        disconnect(child, nullptr, this, nullptr);
     // The follower refers to the client and the recorder: it goes first.
     m_follower.reset();
     m_client->close();

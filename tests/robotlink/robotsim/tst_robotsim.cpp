@@ -407,14 +407,16 @@ void TestRobotSim::unavailableResidentOnlySeen()
     client.open();
     QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
     QTRY_COMPARE_WITH_TIMEOUT(sim.server().clientCount(), 1, 20000);
-    sim.server().publish(QLatin1String(topic::detections),
-                         encodeDetection({QStringLiteral("r03"), QStringLiteral("visit"), 14.6 * kHour}));
     const auto seen = [&](const char *resident) {
         return std::any_of(detected.begin(), detected.end(), [&](const QList<QVariant> &d) {
             return d.at(0).value<Detection>().resident == resident;
         });
     };
-    QTRY_VERIFY_WITH_TIMEOUT(seen("r03"), 20000);
+    // Published again until it arrives: the client's subscription may still be on its way.
+    QTRY_VERIFY_WITH_TIMEOUT((sim.server().publish(QLatin1String(topic::detections),
+                                                   encodeDetection({QStringLiteral("r03"), QStringLiteral("visit"), 14.6 * kHour})),
+                              seen("r03")),
+                             20000);
     QCOMPARE(found.count(), 0);
     QCOMPARE(follower.report().notFound.size(), size_t(2));
     sim.server().publish(QLatin1String(topic::detections),

@@ -17,6 +17,7 @@
 #include "preview/searchpanel.h"
 #include "preview/timebar.h"
 #include "preview/trajectoryitem.h"
+#include "planner/learnedbehaviour.h"
 
 #include <QCheckBox>
 #include <QDir>
@@ -130,6 +131,36 @@ private slots:
         item->setCheckState(Qt::Unchecked);
         QVERIFY(waitShown());
         QCOMPARE(preview()->current()->query.find, (std::vector<std::string>{"r01", "r02", "r03"}));
+    }
+
+    // The preview plans with the learned behaviour it is given (as musb plan --db does), and falls
+    // back to uniform L_l when the table no longer matches the floor.
+    void learnedBehaviourReachesThePlan()
+    {
+        QVERIFY(waitShown());
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        QVERIFY(waitShown());
+        const int regions = preview()->current()->pre->floor().regionCount();
+        const RegionIndex garden = preview()->current()->pre->floor().indexOf("garden");
+        QVERIFY(garden >= 0);
+        auto learned = std::make_shared<LearnedBehaviour>(regions);
+        Matrix table = Matrix::Zero(learned->slotCount(), regions);
+        table.col(garden).setOnes(); // r01 was always seen in the garden
+        learned->setTable("r01", table);
+        preview()->setLearnedBehaviour(learned);
+        QVERIFY(waitShown());
+        const SnapshotPtr s = preview()->current();
+        QVERIFY(s->hasPlan());
+        const Seconds t = s->query.start + 600;
+        QCOMPARE(s->pre->learned().distribution("r01", t)[garden], 1.0);
+        QCOMPARE(s->pre->likelihood(0, t, {}).learned[garden], 1.0);
+
+        // A table for another floor (one region fewer) is not used: uniform L_l again.
+        preview()->setLearnedBehaviour(std::make_shared<LearnedBehaviour>(regions - 1));
+        QVERIFY(waitShown());
+        QVERIFY(std::abs(preview()->current()->pre->learned().distribution("r01", t)[garden] - 1.0 / regions) < 1e-12);
+        preview()->setLearnedBehaviour(nullptr);
+        QVERIFY(waitShown());
     }
 
     void burstOfEditsProducesOnePlanForTheLastState()
