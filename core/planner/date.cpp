@@ -1,5 +1,6 @@
 #include "date.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -119,10 +120,11 @@ std::optional<double> parseTimeOfDay(std::string_view text)
 
 std::string formatTimeOfDay(double seconds)
 {
-    long total = std::lround(seconds);
-    if (total < 0)
-        total = 0;
-    char buf[16];
+    if (!std::isfinite(seconds))
+        return "--:--:--";
+    // Clamped to 0…100 days: beyond that a count of hours means nothing, and lround overflows.
+    long total = std::lround(std::clamp(seconds, 0.0, 100 * 86400.0));
+    char buf[32]; // room for any long: no truncation
     std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", total / 3600, (total / 60) % 60, total % 60);
     return buf;
 }
