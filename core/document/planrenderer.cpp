@@ -1,5 +1,6 @@
 #include "planrenderer.h"
 
+#include "pngimage.h"
 #include "plansequence.h"
 
 #include <QFile>
@@ -573,21 +574,15 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
 bool writePlanImage(const PlanRenderer &renderer, const QString &path, ImageFormat format, QString *error)
 {
     const QSizeF scene = renderer.sceneSize();
-    const QSize size(int(std::ceil(scene.width())), int(std::ceil(scene.height())));
+    const QSize size = pixelSize(scene);
     auto fail = [&](const QString &why) {
         if (error)
             *error = why;
         return false;
     };
-    if (format == ImageFormat::Png) {
-        QImage image(size, QImage::Format_ARGB32_Premultiplied);
-        image.fill(Qt::white);
-        {
-            QPainter p(&image);
-            renderer.paint(p, QRectF(QPointF(0, 0), scene));
-        }
-        return image.save(path, "PNG") || fail(QStringLiteral("cannot write the PNG image"));
-    }
+    if (format == ImageFormat::Png)
+        return writePngImage(size, [&](QPainter &p, const QRectF &) { renderer.paint(p, QRectF(QPointF(0, 0), scene)); },
+                             path, error);
     QFile file(path);
     if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
         return fail(file.errorString());

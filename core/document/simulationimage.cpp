@@ -1,5 +1,6 @@
 #include "simulationimage.h"
 
+#include "pngimage.h"
 #include "planrenderer.h"
 
 #include <QFont>
@@ -95,17 +96,8 @@ void SimulationImage::paint(QPainter &p, const QRectF &target) const
 bool SimulationImage::writePng(const QString &path, QString *error) const
 {
     const QSizeF scene = sceneSize();
-    QImage image(QSize(int(std::ceil(scene.width())), int(std::ceil(scene.height()))), QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
-    {
-        QPainter p(&image);
-        paint(p, QRectF(QPointF(0, 0), scene));
-    }
-    if (image.save(path, "PNG"))
-        return true;
-    if (error)
-        *error = QStringLiteral("cannot write the PNG image");
-    return false;
+    return writePngImage(pixelSize(scene), [&](QPainter &p, const QRectF &) { paint(p, QRectF(QPointF(0, 0), scene)); },
+                         path, error);
 }
 
 } // namespace musb::doc

@@ -1,5 +1,6 @@
 #include "timeplot.h"
 
+#include "pngimage.h"
 #include <QFont>
 #include <QFontMetricsF>
 #include <QImage>
@@ -303,17 +304,7 @@ void TimePlot::paintLegend(QPainter &p, const QRectF &target) const
 
 bool TimePlot::writePng(const QString &path, QSize size, QString *error) const
 {
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
-    {
-        QPainter p(&image);
-        paint(p, QRectF(QPointF(0, 0), QSizeF(size)));
-    }
-    if (image.save(path, "PNG"))
-        return true;
-    if (error)
-        *error = QStringLiteral("cannot write the image");
-    return false;
+    return writePngImage(size, [this](QPainter &p, const QRectF &target) { paint(p, target); }, path, error);
 }
 
 } // namespace musb::doc
