@@ -37,16 +37,30 @@ QString HomeSource::defaultHomeFile()
 
 #ifdef MUSB_HAVE_STORE
 namespace {
-/// The home loaded from the default database: its stored name and row version, for the save.
+/// The home loaded from the default database: its stored name and row version, for the save,
+/// and its L_l, read with the home so that the database is opened once.
 struct Opened
 {
     QString name;
     qint64 version = 0;
+    std::shared_ptr<const LearnedBehaviour> learned;
 };
 Opened &opened()
 {
     static Opened o;
     return o;
+}
+
+/// Keeps name, version and L_l of the home just loaded from db.
+void remember(const store::Store &db, const QString &name, const store::StoredHome &home)
+{
+    opened().name = name;
+    opened().version = home.version;
+    try {
+        opened().learned = std::make_shared<const LearnedBehaviour>(db.learnedBehaviour(name, home.document.home));
+    } catch (const store::StoreError &) {
+        opened().learned = nullptr; // the preview then plans with uniform L_l, as a home file does
+    }
 }
 } // namespace
 
@@ -61,7 +75,7 @@ std::optional<doc::HomeDocument> HomeSource::loadDefaultDatabase(QString *error)
             return std::nullopt;
         }
         store::StoredHome home = db->loadHome(homes.front().name);
-        opened() = {homes.front().name, home.version};
+        remember(*db, homes.front().name, home);
         return std::move(home.document);
     } catch (const store::StoreError &e) {
         if (error)
@@ -72,12 +86,9 @@ std::optional<doc::HomeDocument> HomeSource::loadDefaultDatabase(QString *error)
 
 std::shared_ptr<const LearnedBehaviour> HomeSource::learnedForOpened(const Home &home)
 {
-    try {
-        const auto db = store::Store::openDefault(defaultHomeFile());
-        return std::make_shared<const LearnedBehaviour>(db->learnedBehaviour(opened().name, home));
-    } catch (const store::StoreError &) {
-        return nullptr; // the preview then plans with uniform L_l, as a home file does
-    }
+    // Read with the home; null (uniform L_l) if it was not, or if the floor no longer matches.
+    const auto &learned = opened().learned;
+    return learned && learned->regionCount() == static_cast<int>(home.regions.size()) ? learned : nullptr;
 }
 
 std::optional<doc::HomeDocument> HomeSource::reloadFromDefaultDatabase(QString *error)
@@ -85,7 +96,7 @@ std::optional<doc::HomeDocument> HomeSource::reloadFromDefaultDatabase(QString *
     try {
         const auto db = store::Store::openDefault(defaultHomeFile());
         store::StoredHome home = db->loadHome(opened().name);
-        opened().version = home.version;
+        remember(*db, opened().name, home);
         return std::move(home.document);
     } catch (const store::StoreError &e) {
         if (error)
