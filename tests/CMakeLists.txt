@@ -2,13 +2,43 @@
 set(MUSB_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(MUSB_FLOORPLANS ${PROJECT_SOURCE_DIR}/floorplans)
 
+# The checkout's absolute paths (MUSB_TEST_DATA, MUSB_FLOORPLANS, MUSB_BINARY_DIR) are defined
+# only for the sources that use them, directly or through a header of their folder or tests/*/,
+# so that every other object is the same in each checkout and a compiler cache shares it.
+function(musb_test_paths)
+  foreach(src ${ARGN})
+    get_filename_component(path ${src} ABSOLUTE)
+    get_filename_component(dir ${path} DIRECTORY)
+    set(files ${path})
+    file(STRINGS ${path} includes REGEX "^#include \"")
+    foreach(line ${includes})
+      string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" header "${line}")
+      foreach(candidate ${dir}/${header} ${dir}/../${header} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/${header})
+        if(EXISTS ${candidate})
+          list(APPEND files ${candidate})
+        endif()
+      endforeach()
+    endforeach()
+    set(uses OFF)
+    foreach(file ${files})
+      file(STRINGS ${file} hits REGEX "MUSB_(TEST_DATA|FLOORPLANS|BINARY_DIR)")
+      if(hits)
+        set(uses ON)
+      endif()
+    endforeach()
+    if(uses)
+      set_property(SOURCE ${path} APPEND PROPERTY COMPILE_DEFINITIONS
+        MUSB_TEST_DATA="${MUSB_TEST_DATA}" MUSB_FLOORPLANS="${MUSB_FLOORPLANS}"
+        MUSB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    endif()
+  endforeach()
+endfunction()
+
 function(musb_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} Qt6::Test)
-  target_compile_definitions(${name} PRIVATE
-    MUSB_TEST_DATA="${MUSB_TEST_DATA}" MUSB_FLOORPLANS="${MUSB_FLOORPLANS}"
-    MUSB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  musb_test_paths(${T_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   if(T_TIMEOUT)

@@ -15,8 +15,8 @@ if(TARGET musb_store)
   target_link_libraries(musb_ui PUBLIC musb_store)
   target_compile_definitions(musb_ui PUBLIC MUSB_HAVE_STORE)
 endif()
-target_compile_definitions(musb_ui PRIVATE
-  MUSB_SOURCE_FLOORPLANS="${PROJECT_SOURCE_DIR}/floorplans"
-  MUSB_INSTALL_FLOORPLANS="${CMAKE_INSTALL_FULL_DATADIR}/musb-studio/floorplans")
+# Absolute paths only where they are used (see core/command/CMakeLists.txt).
+set_source_files_properties(homesource.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_DEFINITIONS
+  "MUSB_SOURCE_FLOORPLANS=\"${PROJECT_SOURCE_DIR}/floorplans\";MUSB_INSTALL_FLOORPLANS=\"${CMAKE_INSTALL_FULL_DATADIR}/musb-studio/floorplans\"")
 # Boost.Geometry and Qt Widgets headers dominate compile time on this 2-core machine.
 target_precompile_headers(musb_ui PRIVATE <QtWidgets/QtWidgets> <planner/home.h>)
