@@ -19,4 +19,4 @@ endif()
 set_source_files_properties(homesource.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_DEFINITIONS
   "MUSB_SOURCE_FLOORPLANS=\"${PROJECT_SOURCE_DIR}/floorplans\";MUSB_INSTALL_FLOORPLANS=\"${CMAKE_INSTALL_FULL_DATADIR}/musb-studio/floorplans\"")
 # Boost.Geometry and Qt Widgets headers dominate compile time on this 2-core machine.
-target_precompile_headers(musb_ui PRIVATE <QtWidgets/QtWidgets> <planner/home.h>)
+musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} <QtWidgets/QtWidgets>)

@@ -10,3 +10,4 @@ set_source_files_properties(storeaccess.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSIO
   "MUSB_SOURCE_FLOORPLANS=\"${PROJECT_SOURCE_DIR}/floorplans\";MUSB_INSTALL_FLOORPLANS=\"${CMAKE_INSTALL_FULL_DATADIR}/musb-studio/floorplans\"")
 target_link_libraries(musb_command PUBLIC musb_store)
 target_link_libraries(musb_command PUBLIC musb_robotlink)
+musb_build_speed(musb_command PCH ${MUSB_PCH_QT})

@@ -3,3 +3,4 @@ file(GLOB MUSB_DOCUMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(musb_document STATIC ${MUSB_DOCUMENT_SOURCES})
 target_include_directories(musb_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(musb_document PUBLIC musb_planner Qt6::Core Qt6::Gui Qt6::Svg)
+musb_build_speed(musb_document PCH ${MUSB_PCH_QT})

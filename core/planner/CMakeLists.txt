@@ -7,3 +7,4 @@ target_compile_definitions(musb_planner PUBLIC EIGEN_NO_AUTOMATIC_RESIZING)
 set_target_properties(musb_planner PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 # Qt stays out of the planner: a Qt header reachable from here is a build error.
 target_compile_definitions(musb_planner PRIVATE QT_NO_KEYWORDS MUSB_PLANNER_NO_QT)
+musb_build_speed(musb_planner PCH ${MUSB_PCH_PLANNER})

@@ -1,5 +1,6 @@
-# libFuzzer harnesses (MUSB_FUZZ=ON, clang; preset fuzz) and, in every other build, a replay test
-# per harness that runs its seed corpus tests/fuzz/<harness>/ (regression inputs included).
+# libFuzzer harnesses and a replay test per harness that runs its seed corpus tests/fuzz/<harness>/
+# (regression inputs included). With MUSB_FUZZ (clang; the preset asan) the harness links libFuzzer
+# and replays the corpus itself (-runs=0); in every other build a small main() replays it.
 set(MUSB_FUZZ_HARNESSES homefile cliparse navmap rosbridgeserver rosbridgeclient)
 set(MUSB_FUZZ_LIBS_homefile musb_document)
 set(MUSB_FUZZ_LIBS_cliparse musb_command)
@@ -8,14 +9,20 @@ set(MUSB_FUZZ_LIBS_rosbridgeserver musb_robotlink)
 set(MUSB_FUZZ_LIBS_rosbridgeclient musb_robotlink)
 
 foreach(harness ${MUSB_FUZZ_HARNESSES})
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/${harness})
   if(MUSB_FUZZ)
     set(target fuzz-${harness})
     add_executable(${target} ${harness}.cpp)
+    target_compile_options(${target} PRIVATE ${MUSB_FUZZ_COMPILE_OPTIONS})
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    set(replay ${target} -runs=0 -max_len=65536 ${corpus})
   else()
     set(target fuzz-replay-${harness})
     add_executable(${target} ${harness}.cpp replaymain.cpp)
-    add_test(NAME fuzz-replay-${harness} COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/${harness})
+    set(replay ${target} ${corpus})
+  endif()
+  if(MUSB_BUILD_TESTS)
+    add_test(NAME fuzz-replay-${harness} COMMAND ${replay})
     set_tests_properties(fuzz-replay-${harness} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS fuzz)
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,7 +5,8 @@ function(musb_store_test_halves name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MUSB_STORE_BACKEND=sqlite")
   add_test(NAME ${name}_postgresql COMMAND ${name})
   set_tests_properties(${name}_postgresql PROPERTIES
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MUSB_STORE_BACKEND=postgresql" SKIP_RETURN_CODE 77)
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MUSB_STORE_BACKEND=postgresql" SKIP_RETURN_CODE 77
+    RESOURCE_LOCK musb_postgresql) # one database for all: never two of these at once (ctest -j)
   get_test_property(${name} TIMEOUT timeout)
   if(timeout)
     set_tests_properties(${name}_postgresql PROPERTIES TIMEOUT ${timeout})
