@@ -11,3 +11,4 @@ set_source_files_properties(storeaccess.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSIO
 target_link_libraries(musb_command PUBLIC musb_store)
 target_link_libraries(musb_command PUBLIC musb_robotlink)
 musb_build_speed(musb_command PCH ${MUSB_PCH_QT})
+target_link_libraries(musb_command PUBLIC musb_calendar)

@@ -1,0 +1,1 @@
+musb_add_test(tst_icalendarreader SOURCES tst_icalendarreader.cpp LIBS musb_calendar)

@@ -1,0 +1,1 @@
+musb_add_test(tst_scheduleimport SOURCES tst_scheduleimport.cpp LIBS musb_calendar)
