@@ -332,7 +332,7 @@ void ResidentMerge::items(const std::vector<NewItem> &incoming)
         if (const auto why = doc::scheduleConflict(check, item)) {
             const ItemSource source = sourceOf(kept[f].second);
             m_preview.problems.push_back({Problem::Severity::Error, source.file, source.uid, qs(item.title),
-                                          whenOf(item), QStringLiteral("for %1: %2").arg(qs(p.name), *why)});
+                                          whenOf(item), *why});
         }
         check.schedule.push_back(item);
     }

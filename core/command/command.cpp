@@ -40,7 +40,8 @@
     X(detectCommand, "detect", "[--db DB] --home NAME RESIDENT@REGION@TIME… [--date D]", "Record detections.") \
     X(robotSimCommand, "robot-sim", "HOME [--listen 127.0.0.1:9090] [--speedup N] [--seed S] [--token T] [--cert F --key F]", "A simulated robot speaking rosbridge v2 (SPEC §11).") \
     X(dispatchCommand, "dispatch", "HOME --robot ws://HOST:PORT --find IDS --at TIME --deadline TIME [--follow] [--token T] [--ca F] [--nav2 L]", "Send a plan to the robot and follow it, replanning on detections.") \
-    X(learnCommand, "learn", "[--db DB] --home NAME --date D", "Learn a day's detections into L_l (Eq. 5–6), once.")
+    X(learnCommand, "learn", "[--db DB] --home NAME --date D", "Learn a day's detections into L_l (Eq. 5–6), once.") \
+    X(scheduleCommand, "schedule", "import|export|template …", "Schedules from the home's calendars (.ics, .csv) and back (musb schedule --help).")
 
 namespace musb::command {
 
