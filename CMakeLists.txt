@@ -14,7 +14,7 @@ option(MUSB_BUILD_TESTS "Build the Qt Test suites" ON)
 option(MUSB_BUILD_STUDIO "Build the Qt Widgets studio" ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(MusbSanitizers) # MUSB_SANITIZE, MUSB_FUZZ: before any target
-include(MusbBuildSpeed) # MUSB_PCH, MUSB_UNITY: musb_build_speed()
+include(MusbBuildSpeed) # MUSB_PCH: musb_build_speed()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
                     -Wcast-align -Woverloaded-virtual -Wno-unused-parameter)
