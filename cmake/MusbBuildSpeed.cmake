@@ -12,8 +12,9 @@ option(MUSB_PCH "Precompile each layer's heavy headers" OFF)
 # The planner's vocabulary (Eigen, Boost.Geometry's models) and the standard library.
 set(MUSB_PCH_PLANNER <algorithm> <cmath> <functional> <limits> <memory> <optional> <string>
     <vector> <planner/types.h>)
-# The document layer and everything above it: QtCore, QtGui and the home model.
-set(MUSB_PCH_QT <QtCore/QtCore> <QtGui/QtGui> ${MUSB_PCH_PLANNER} <planner/home.h>)
+# The document layer and everything above it: QtCore and QtGui. Only headers that seldom change
+# (types.h holds typedefs), so that an edit to the model does not invalidate every object.
+set(MUSB_PCH_QT <QtCore/QtCore> <QtGui/QtGui> ${MUSB_PCH_PLANNER})
 
 # musb_build_speed(TARGET PCH header…): a library's precompiled header.
 function(musb_build_speed target)
