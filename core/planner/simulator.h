@@ -2,14 +2,15 @@
 // The simulator of the paper's experiments (§3, SPEC §7): residents living their day and a robot
 // executing a Strategy, in fixed ticks, seeded and reproducible.
 
-#include "pathfollower.h"
 #include "residentagent.h"
-#include "simrandom.h"
+#include "simresidents.h"
+#include "simrobot.h"
 #include "strategy.h"
 #include "types.h"
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace musb {
@@ -60,25 +61,6 @@ struct SimDetection final
     bool queried = false;
 };
 
-/// One action the robot performed (drives one by one).
-struct SimAction final
-{
-    enum class Kind { Rest, Search, Drive, Interact };
-    Kind kind = Kind::Rest;
-    Seconds start = 0;
-    Seconds end = 0;
-    RegionIndex region = -1; ///< where it started
-    RegionIndex to = -1;     ///< drives only
-    bool completed = true;   ///< false if cut short (found someone, barred region, deadline)
-};
-
-/// The robot entering a region.
-struct SimVisit final
-{
-    RegionIndex region = -1;
-    Seconds time = 0;
-};
-
 /// Everybody's position at one time.
 struct TraceFrame final
 {
@@ -113,57 +95,33 @@ struct SimulationResult final
     int visitedRegions() const { return static_cast<int>(visits.size()); }
 };
 
-/// One run: build, run() once.
-class Simulator final
+/// One run: build, run() once. The residents and the robot are SimResidents and a SimRobot; the
+/// run gives the robot the strategy's commands.
+class Simulator final : private SimRobot::Commander
 {
 public:
     Simulator(const SimWorld &world, SimQuery query, const SimulationOptions &options,
               std::uint64_t seed);
-    ~Simulator();
+    ~Simulator() override;
 
     SimulationResult run(Strategy &strategy);
 
 private:
-    enum class Activity { Idle, Rest, Search, Drive };
-
-    void warmUp();
-    void updateResidents(Seconds t, Seconds dt);
+    bool next(SimRobot &robot, Seconds now) override;
     void detect(Seconds t);
-    void sight(const ResidentAgent &agent, Seconds t);
-    void find(const ResidentAgent &agent, Seconds t);
-    void advanceRobot(Seconds t, Seconds budget);
-    Seconds stepActivity(Seconds now, Seconds budget);
-    Seconds stepSearch(Seconds now, Seconds budget);
-    Seconds stepDrive(Seconds now, Seconds budget);
-    bool startCommand(const RobotCommand &command, Seconds now);
-    void startDrive(RegionIndex to, Seconds now);
-    void finishActivity(Seconds now, bool completed);
-    void newSearchLeg();
     void record(Seconds t);
     RobotView view(Seconds t) const;
 
     const SimWorld &m_world;
     SimQuery m_query;
     SimulationOptions m_options;
-    SimRandom m_random; ///< the robot's local search
-    std::vector<ResidentAgent> m_residents;
-    std::vector<int> m_queriedRank;  ///< per resident: position in the query, or −1
-    std::vector<bool> m_found;       ///< per resident
-    std::vector<int> m_sighting;     ///< per resident: index of the running sighting, or −1
-    std::vector<Detection> m_seen;   ///< the detections as the planner reads them
+    std::uint64_t m_seed;
+    SimResidents m_residents;
+    std::optional<SimRobot> m_robot;
+    std::vector<int> m_sighting;   ///< per resident: index in m_result.detections of its latest sighting
+    std::vector<Detection> m_seen; ///< the detections as the planner reads them
     Strategy *m_strategy = nullptr;
     SimulationResult m_result;
-
-    // The robot.
-    Point m_position;
-    RegionIndex m_region = -1;
-    Activity m_activity = Activity::Idle;
-    Seconds m_activityEnd = 0;
-    PathFollower m_follower;
-    std::vector<RegionIndex> m_hops; ///< the rest of a GoTo, after the drive under way
-    size_t m_action = 0;             ///< index in m_result.actions of the activity under way
-    Seconds m_interactUntil = 0;
-    bool m_resume = true;
     Seconds m_nextFrame = 0;
 };
 

@@ -1,20 +1,23 @@
 #pragma once
 // The simulated home of `musb robot-sim`, advanced a little at a time as real time passes: the
-// residents of the simulator (SimWorld, ResidentAgent) living their day, and a robot executing the
-// orders it received — a plan's sequences or a nav2 goal's poses — and reporting whom it sees.
+// simulator's residents (SimResidents) living their day, and its robot (SimRobot) carrying out
+// the orders it received — a plan's sequences or a nav2 goal's poses — and reporting whom it sees.
 //
-// musb::Simulator runs a whole query in one call, which a live robot cannot; this class reuses its
-// parts (residents, navigator, path follower, the detection rule of SPEC §7) tick by tick.
+// musb::Simulator runs a whole query in one call, giving the robot a Strategy's commands; this
+// class gives the same robot its received orders, tick by tick. The residents, the sensing rule
+// and the robot's moves are the simulator's own (tests/robotlink/livesimulation checks that both
+// give the same trace for the same orders and seed).
 
 #include "receivedplan.h"
 
-#include "planner/pathfollower.h"
-#include "planner/residentagent.h"
+#include "planner/simresidents.h"
+#include "planner/simrobot.h"
 #include "planner/simulator.h"
 #include "planner/types.h"
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <vector>
 
 namespace musb {
@@ -24,11 +27,11 @@ class SimWorld;
 namespace musb::robot {
 
 /// A simulated home and robot whose clock the caller advances.
-class LiveSimulation final
+class LiveSimulation final : private SimRobot::Commander
 {
 public:
-    /// A resident coming into view (a new sighting: first seen, seen in another region, or seen
-    /// again after a minute out of view).
+    /// A resident coming into view (a new sighting: first seen, or seen in another region), or a
+    /// queried resident found in a running one.
     struct Sighting final
     {
         int resident = -1;
@@ -39,10 +42,11 @@ public:
     };
 
     LiveSimulation(const SimWorld &world, const SimulationOptions &options, std::uint64_t seed);
-    ~LiveSimulation();
+    ~LiveSimulation() override;
 
     /// Everyone as at time t: the residents lived the warm-up before it; the robot stands at
-    /// rep(robotRegion) with no orders; nobody is found yet.
+    /// rep(robotRegion) with no orders; nobody is found yet. The robot first looks around at the
+    /// next advance(), with the orders it has then.
     void reset(Seconds t, RegionIndex robotRegion);
     Seconds time() const { return m_time; }
     /// Advances the clock by dt in ticks; what the robot saw is kept for takeSightings().
@@ -52,78 +56,64 @@ public:
     void follow(const ReceivedPlan &plan);
     /// Replaces the robot's orders with driving through these points (a nav2 goal's poses).
     void followPoses(const std::vector<Point> &poses);
+    /// Replaces the robot's orders with these commands, carried out as Simulator::run carries out
+    /// a strategy's (a search lasts A · search_seconds_per_m2); `queried` are looked for.
+    void followCommands(const std::vector<RobotCommand> &commands, const std::vector<int> &queried);
     /// Drops the orders; the robot stands still.
     void stop();
     /// Whether orders remain (or one is under way).
-    bool busy() const { return m_activity != Activity::Idle || !m_orders.empty(); }
+    bool busy() const { return !m_robot->idle() || !m_orders.empty(); }
 
     /// The step of the followed plan the robot is at.
-    int planStep() const { return m_step; }
+    int planStep() const;
     int posesRemaining() const;
     Real distanceRemaining() const;
 
-    const Point &position() const { return m_position; }
-    Real yaw() const { return m_yaw; }
-    RegionIndex region() const { return m_region; }
+    const Point &position() const { return m_robot->position(); }
+    Real yaw() const { return m_robot->yaw(); }
+    RegionIndex region() const { return m_robot->region(); }
     /// Regions the robot entered since reset (drives), in order.
-    const std::vector<SimVisit> &visits() const { return m_visits; }
+    const std::vector<SimVisit> &visits() const { return m_robot->visits(); }
+    const SimResidents &residents() const { return *m_residents; }
     std::vector<Sighting> takeSightings();
 
 private:
-    enum class Activity { Idle, Rest, Search, Move };
-
-    /// One order: a rest, a search, a drive k→l, or going to a point.
+    /// One order: a command, or going to a point; a plan's orders keep to the plan's clock.
     struct Order final
     {
-        Activity kind = Activity::Rest;
-        RegionIndex region = -1;
-        RegionIndex to = -1;   ///< drives
-        Seconds duration = 0;  ///< rests and searches
-        Point point;           ///< points
+        RobotCommand command;
+        Seconds searchFor = 0;   ///< a plan's search: its T^s steps; 0: A · search_seconds_per_m2
+        RegionIndex region = -1; ///< where a plan's rest or search is done (the robot goes there first)
+        Point point;
+        bool isPoint = false;
+        bool planned = false;    ///< done early, the robot waits until its steps are over
         int firstStep = 0;
         int steps = 1;
-        bool isPoint = false;
     };
 
-    void tick(Seconds dt);
+    bool next(SimRobot &robot, Seconds now) override;
+    void startOrder(SimRobot &robot, Seconds now);
+    void tick();
     void detect();
-    void advanceRobot(Seconds budget);
-    bool startOrder(Seconds now);
-    void startRoute(Route route);
-    void goToRegion(RegionIndex target, Seconds now);
-    Route routeToPoint(const Point &target, Seconds now) const;
-    Seconds stepActivity(Seconds now, Seconds budget);
-    Seconds stepMove(Seconds now, Seconds budget);
-    void newSearchLeg();
-    void finish(Seconds now);
-    void moveTo(const Point &p);
 
     const SimWorld &m_world;
     SimulationOptions m_options;
     std::uint64_t m_seed;
-    SimRandom m_random;
-    std::vector<ResidentAgent> m_residents;
-    std::vector<bool> m_queried;
-    std::vector<bool> m_found;
-    std::vector<RegionIndex> m_sighting; ///< per resident: region of the running sighting, or −1
-    std::vector<Seconds> m_lastSeen;     ///< per resident: when last in view
+    std::optional<SimResidents> m_residents;
+    std::optional<SimRobot> m_robot;
     std::vector<Sighting> m_sightings;
+    bool m_looked = false;             ///< whether the robot looked around at the start
 
+    Seconds m_start = 0;
+    long m_ticks = 0;                  ///< since m_start: the clock counts ticks, it does not sum them
     Seconds m_time = 0;
     Seconds m_carry = 0;               ///< sub-tick time not yet simulated
-    Point m_position;
-    Real m_yaw = 0;
-    RegionIndex m_region = -1;
-    std::vector<SimVisit> m_visits;
 
     std::deque<Order> m_orders;
-    Activity m_activity = Activity::Idle;
-    Order m_current;                   ///< the order under way
+    std::optional<Order> m_current;    ///< the order under way (or last done)
     Seconds m_orderStart = 0;
-    Seconds m_activityEnd = 0;
-    PathFollower m_follower;
-    bool m_detour = false;             ///< driving to the region of m_current first
-    Seconds m_interactUntil = 0;
+    bool m_detour = false;             ///< going to the region of m_current first
+    bool m_waited = false;             ///< m_current has had its wait until its steps are over
     Seconds m_dt = 10;                 ///< the followed plan's Δt
     int m_step = 0;
 };
