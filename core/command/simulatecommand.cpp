@@ -5,11 +5,10 @@
 #include "context.h"
 
 #include "document/simulationimage.h"
+#include "planner/error.h"
 #include "planner/floor.h"
 #include "planner/planner.h"
-#include "planner/simrandom.h"
-#include "planner/simulator.h"
-#include "planner/simworld.h"
+#include "planner/simulate.h"
 #include "planner/strategy.h"
 
 #include <QJsonArray>
@@ -183,28 +182,19 @@ int simulateCommand(Context &ctx)
 
     const Precomputation pre(home, date, loaded.learned.get());
     const Floor &floor = pre.floor();
-    const SimWorld world(pre);
-    Planner planner(pre);
-    SimQuery q;
-    for (const std::string &id : query.find)
-        q.residents.push_back(home.residentIndex(id));
-    q.start = query.start;
-    q.deadline = query.deadline;
-    q.from = floor.indexOf(query.from);
-    q.seen = query.seen;
-    StrategyContext context;
-    context.world = &world;
-    context.planner = &planner;
-    context.queried = q.residents;
-    context.start = q.start;
-    context.deadline = q.deadline;
-    context.seed = mixSeed(static_cast<std::uint64_t>(seed), 2);
-    const std::unique_ptr<Strategy> s = makeStrategy(strategy, context);
     SimulationOptions options = SimulationOptions::forHome(home);
     options.traceInterval = traceStep;
     options.recordPath = ctx.isSet(QStringLiteral("png"));
-    Simulator simulator(world, q, options, static_cast<std::uint64_t>(seed));
-    const SimulationResult result = simulator.run(*s);
+    SimulationResult result;
+    try {
+        result = simulate(pre, query, strategy, static_cast<std::uint64_t>(seed), options);
+    } catch (const InputError &error) {
+        QStringList lines;
+        for (const Issue &issue : error.issues())
+            lines << issueText(issue);
+        throw CommandExit::input(lines);
+    }
+    const SimQuery &q = result.query;
 
     if (ctx.isSet(QStringLiteral("png"))) {
         doc::SimulationImage image(home, floor, result);

@@ -4,6 +4,7 @@
 #include "floor.h"
 #include "planner.h"
 #include "queryorder.h"
+#include "simulate.h"
 #include "simworld.h"
 #include "threadpool.h"
 
@@ -158,16 +159,8 @@ ExperimentResult Experiment::run()
         const std::uint64_t seed = runSeed(job.n, job.deadlineMin, job.run);
         const SimQuery q = query(job.n, job.deadlineMin, job.run);
 
-        StrategyContext context;
-        context.world = m_world.get();
-        context.planner = planner.get();
-        context.queried = q.residents;
-        context.start = q.start;
-        context.deadline = q.deadline;
-        context.seed = mixSeed(seed, 2);
-        std::unique_ptr<Strategy> strategy = makeStrategy(m_options.strategies[job.strategy], context);
-        Simulator simulator(*m_world, q, m_options.simulation, seed);
-        const SimulationResult sim = simulator.run(*strategy);
+        const SimulationResult sim = simulate(*m_world, *planner, q, m_options.strategies[job.strategy], seed,
+                                              m_options.simulation);
 
         ExperimentRun &out = result.runs[static_cast<size_t>(item)];
         out.strategy = m_options.strategies[job.strategy];
