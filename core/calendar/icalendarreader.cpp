@@ -243,6 +243,7 @@ bool ICalendarReader::describe(icalcomponent *e, const QString &uid, CalendarEnt
          p = icalcomponent_get_next_property(e, ICAL_CATEGORIES_PROPERTY))
         for (const QString &c : text(icalproperty_get_categories(p)).split(u',', Qt::SkipEmptyParts))
             entry.categories << c.trimmed();
+    bool reason = false;
     for (icalproperty *p = icalcomponent_get_first_property(e, ICAL_X_PROPERTY); p;
          p = icalcomponent_get_next_property(e, ICAL_X_PROPERTY)) {
         const QString name = text(icalproperty_get_x_name(p)).toUpper();
@@ -253,9 +254,14 @@ bool ICalendarReader::describe(icalcomponent *e, const QString &uid, CalendarEnt
             entry.region = value;
         else if (name == u"X-MUSB-AVAILABLE")
             entry.available = value.compare(QLatin1String("TRUE"), Qt::CaseInsensitive) == 0;
-        else if (name == u"X-MUSB-REASON")
+        else if (name == u"X-MUSB-REASON") {
+            reason = true;
             entry.summary = value;
+        }
     }
+    // Our own export of an absence without a reason (libical drops empty values).
+    if (!entry.residents.isEmpty() && !reason && icalcomponent_get_dtstart(e).is_date)
+        entry.summary.clear();
     return true;
 }
 

@@ -143,7 +143,8 @@ QByteArray writeICalendar(const doc::HomeDocument &home, const ExportOptions &op
             icalcomponent_add_property(e, icalproperty_new_dtend(civil(Date::fromDaysSinceEpoch(a.to.daysSinceEpoch() + 1), 0, true)));
             icalcomponent_add_property(e, icalproperty_new_transp(ICAL_TRANSP_TRANSPARENT));
             addX(e, "X-MUSB-RESIDENT", QString::fromStdString(p.id));
-            addX(e, "X-MUSB-REASON", a.reason.empty() ? QStringLiteral("-") : QString::fromStdString(a.reason));
+            if (!a.reason.empty()) // libical drops empty values; no X-MUSB-REASON reads back as ""
+                addX(e, "X-MUSB-REASON", QString::fromStdString(a.reason));
             icalcomponent_add_component(cal, e);
         }
     }

@@ -217,6 +217,12 @@ void EditorDocument::setHome(musb::Home home)
     emitChange(ChangeEvent::Kind::Reset);
 }
 
+void EditorDocument::setContent(HomeDocument document)
+{
+    m_doc = std::move(document);
+    emitChange(ChangeEvent::Kind::Reset);
+}
+
 void EditorDocument::setMapPath(const QString &path)
 {
     m_doc.mapPath = path;

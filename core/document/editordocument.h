@@ -60,6 +60,8 @@ public:
     musb::Resident takeResident(int index);
     /// Replaces the whole Home (renames that touch references everywhere); emits Reset.
     void setHome(musb::Home home);
+    /// Replaces the home with its unknown members (a bulk edit such as a schedule import); emits Reset.
+    void setContent(HomeDocument document);
     void setMapPath(const QString &path);
     /// Moves the unknown members kept under one key to another (an id changed).
     void renameExtraKey(const QString &from, const QString &to);

@@ -324,6 +324,19 @@ private slots:
         QVERIFY(!same.changesAnything());
     }
 
+    void absencesWithAndWithoutReasonReadBack()
+    {
+        doc::HomeDocument home = defaultHome(false);
+        home.home.residents[0].absent.push_back({Date{2026, 3, 3}, Date{2026, 3, 3}, ""});
+        home.home.residents[1].absent.push_back({Date{2026, 3, 4}, Date{2026, 3, 8}, "Family, Munich"});
+        for (const ImportSource &file : {ImportSource{QStringLiteral("export.ics"), writeICalendar(home, {{}, kWindow.from})},
+                                         ImportSource{QStringLiteral("export.csv"), writeCsv(home)}}) {
+            const ImportPreview back = import(defaultHome(false), {file}, CalendarMapping{});
+            QVERIFY2(back.ok(), qPrintable(errorTexts(back).join(u'\n')));
+            QCOMPARE(scheduleLines(back.result), scheduleLines(home));
+        }
+    }
+
     void oneResidentsExport()
     {
         const doc::HomeDocument home = defaultHome(true);
