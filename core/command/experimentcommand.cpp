@@ -21,17 +21,6 @@ namespace musb::command {
 
 namespace {
 
-/// The paper's Table 2 (SPEC §7), printed beside ours: time N = 5, 10, 15; regions N = 5, 10, 15.
-struct PaperRow final
-{
-    const char *strategy;
-    double time[3];
-    int regions[3];
-};
-constexpr PaperRow kPaperTable2[] = {{"musb", {10.3, 12.1, 16.5}, {48, 55, 68}},
-                                     {"wiw", {15.5, 18.1, 23.2}, {176, 194, 202}},
-                                     {"random", {14.6, 15.9, 24.0}, {119, 137, 214}}};
-
 void declareOptions(Context &ctx)
 {
     ctx.addHomeOptions();
@@ -153,8 +142,8 @@ void printTable2(QTextStream &out, const ExperimentResult &r)
         out << '\n';
     }
     out << "  paper (N = 5, 10, 15):";
-    for (const PaperRow &p : kPaperTable2)
-        out << "  " << p.strategy << ' ' << p.time[0] << '/' << p.time[1] << '/' << p.time[2] << " min, "
+    for (const PaperTable2Row &p : paperTable2())
+        out << "  " << p.strategy << ' ' << p.timeMin[0] << '/' << p.timeMin[1] << '/' << p.timeMin[2] << " min, "
             << p.regions[0] << '/' << p.regions[1] << '/' << p.regions[2] << " regions;";
     out << '\n';
 }

@@ -56,7 +56,24 @@ std::string formatNumber(double value, int decimals)
     return buffer;
 }
 
+constexpr PaperTable2Row kPaperTable2[] = {{"musb", {10.3, 12.1, 16.5}, {48, 55, 68}},
+                                          {"wiw", {15.5, 18.1, 23.2}, {176, 194, 202}},
+                                          {"random", {14.6, 15.9, 24.0}, {119, 137, 214}}};
+
 } // namespace
+
+std::span<const PaperTable2Row> paperTable2()
+{
+    return kPaperTable2;
+}
+
+const PaperTable2Row *paperTable2Row(const std::string &strategy)
+{
+    for (const PaperTable2Row &row : kPaperTable2)
+        if (strategy == row.strategy)
+            return &row;
+    return nullptr;
+}
 
 Experiment::Experiment(const Precomputation &pre, ExperimentOptions options)
     : m_pre(pre)

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,23 @@ struct Table2Row final
     double visitedRegions = 0;
     double successRate = 0;
 };
+
+/// A row of the paper's Table 2 (SPEC §7), shown beside ours: mean search time per found person
+/// (min) and visited regions per run, for N = 5, 10, 15.
+struct PaperTable2Row final
+{
+    const char *strategy;
+    double timeMin[3];
+    int regions[3];
+
+    /// The column of N in the paper's table, or −1 for an N it does not have.
+    static int column(int n) { return n == 5 ? 0 : n == 10 ? 1 : n == 15 ? 2 : -1; }
+};
+
+/// The paper's Table 2: musb, wiw, random, in its order.
+std::span<const PaperTable2Row> paperTable2();
+/// The paper's row for strategy, or null where the paper has none.
+const PaperTable2Row *paperTable2Row(const std::string &strategy);
 
 struct ExperimentResult final
 {

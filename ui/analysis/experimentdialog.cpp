@@ -33,27 +33,6 @@ namespace musb::ui {
 
 namespace {
 
-/// The paper's Table 2 (SPEC §7) for N = 5, 10, 15, shown beside ours.
-struct PaperRow final
-{
-    const char *strategy;
-    double time[3];
-    int regions[3];
-};
-constexpr PaperRow kPaperTable2[] = {{"musb", {10.3, 12.1, 16.5}, {48, 55, 68}},
-                                     {"wiw", {15.5, 18.1, 23.2}, {176, 194, 202}},
-                                     {"random", {14.6, 15.9, 24.0}, {119, 137, 214}}};
-
-const PaperRow *paperRow(const std::string &strategy)
-{
-    for (const PaperRow &row : kPaperTable2)
-        if (strategy == row.strategy)
-            return &row;
-    return nullptr;
-}
-
-int paperColumn(int n) { return n == 5 ? 0 : n == 10 ? 1 : n == 15 ? 2 : -1; }
-
 /// "5, 10,15" → {5, 10, 15}; nullopt if any item is not a whole number.
 std::optional<std::vector<int>> parseList(const QString &text)
 {
@@ -346,10 +325,10 @@ void ExperimentDialog::fillTable()
         m_table->setItem(i, 2, cell(decimal(t.meanSearchTimeMin, 1)));
         m_table->setItem(i, 3, cell(decimal(t.visitedRegions, 1)));
         m_table->setItem(i, 4, cell(QStringLiteral("%1 %").arg(decimal(100 * t.successRate, 0))));
-        const PaperRow *paper = paperRow(t.strategy);
-        const int column = paperColumn(t.n);
+        const PaperTable2Row *paper = paperTable2Row(t.strategy);
+        const int column = PaperTable2Row::column(t.n);
         const bool known = paper && column >= 0;
-        m_table->setItem(i, 5, cell(known ? QString::number(paper->time[column], 'f', 1) : QStringLiteral("–")));
+        m_table->setItem(i, 5, cell(known ? QString::number(paper->timeMin[column], 'f', 1) : QStringLiteral("–")));
         m_table->setItem(i, 6, cell(known ? QString::number(paper->regions[column]) : QStringLiteral("–")));
         const QColor colour = doc::ExperimentChart::strategyColour(t.strategy);
         m_table->item(i, 0)->setForeground(colour.darker(120));
