@@ -15,8 +15,5 @@ if(TARGET musb_store)
   target_link_libraries(musb_ui PUBLIC musb_store)
   target_compile_definitions(musb_ui PUBLIC MUSB_HAVE_STORE)
 endif()
-# Absolute paths only where they are used (see core/command/CMakeLists.txt).
-set_source_files_properties(homesource.cpp PROPERTIES COMPILE_DEFINITIONS
-  "MUSB_SOURCE_FLOORPLANS=\"${PROJECT_SOURCE_DIR}/floorplans\";MUSB_INSTALL_FLOORPLANS=\"${CMAKE_INSTALL_FULL_DATADIR}/musb-studio/floorplans\"")
 # Boost.Geometry and Qt Widgets headers dominate compile time on this 2-core machine.
 musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} <QtWidgets/QtWidgets>)

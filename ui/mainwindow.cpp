@@ -7,7 +7,6 @@
 #include "canvas/regionitem.h"
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
-#include "homesource.h"
 #include "panels/problemspanel.h"
 #include "panels/propertiespanel.h"
 #include "panels/residentspanel.h"
@@ -33,6 +32,8 @@
 #include "document/navmap.h"
 #include "document/setmapunderlay.h"
 #include "planner/floorgenerator.h"
+#include "store/homeloader.h"
+#include "store/storeerror.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -62,6 +63,25 @@ static void initStudioResources()
 }
 
 namespace musb::ui {
+
+namespace {
+
+/// "feature: message" per fault.
+QStringList issueLines(const musb::Issues &issues)
+{
+    QStringList lines;
+    for (const musb::Issue &i : issues)
+        lines << (i.feature.empty() ? QString::fromStdString(i.message)
+                                    : QStringLiteral("%1: %2").arg(QString::fromStdString(i.feature), QString::fromStdString(i.message)));
+    return lines;
+}
+
+QString issuesText(const musb::Issues &issues)
+{
+    return issueLines(issues).join(QLatin1Char('\n'));
+}
+
+} // namespace
 
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent)
@@ -433,21 +453,17 @@ void MainWindow::adoptDocument(const QString &path)
     // The preview plans with what the database learned of this home (Eq. 5–6), as musb plan --db
     // and the robot link do; a home file carries no L_l.
     if (m_preview)
-        m_preview->setLearnedBehaviour(m_fromDatabase ? HomeSource::learnedForOpened(m_doc->home()) : nullptr);
+        m_preview->setLearnedBehaviour(m_doc->learnedBehaviour());
 }
 
 bool MainWindow::openFile(const QString &path)
 {
     doc::LoadResult loaded = doc::loadHomeFile(path);
-    QStringList faults;
-    for (const musb::Issue &i : loaded.issues)
-        faults << (i.feature.empty() ? QString::fromStdString(i.message)
-                                     : QStringLiteral("%1: %2").arg(QString::fromStdString(i.feature), QString::fromStdString(i.message)));
+    const QStringList faults = issueLines(loaded.issues);
     if (!loaded.document) {
         report(tr("Cannot open %1").arg(QFileInfo(path).fileName()), faults.join(QLatin1Char('\n')));
         return false;
     }
-    m_fromDatabase = false;
     m_doc->reset(std::move(*loaded.document), QFileInfo(path).absoluteFilePath());
     adoptDocument(m_doc->filePath());
     if (!faults.isEmpty())
@@ -466,7 +482,6 @@ bool MainWindow::saveToFile(const QString &path)
         report(tr("Cannot save %1").arg(QFileInfo(path).fileName()), error);
         return false;
     }
-    m_fromDatabase = false;
     m_doc->setFilePath(QFileInfo(path).absoluteFilePath());
     m_doc->markSaved();
     m_autosaver->discard();
@@ -478,16 +493,17 @@ bool MainWindow::saveToFile(const QString &path)
 
 bool MainWindow::openDefault()
 {
-    QString error;
-    if (std::optional<doc::HomeDocument> fromDb = HomeSource::loadDefaultDatabase(&error)) {
-        m_fromDatabase = true;
-        m_doc->reset(std::move(*fromDb));
+    store::HomeRead fromDb = store::HomeLoader::readDatabase({}, {});
+    if (fromDb.home) {
+        m_doc->reset(std::move(fromDb.home->document), fromDb.home->location);
+        m_doc->setLearnedBehaviour(fromDb.home->learned);
         adoptDocument({});
         statusBar()->showMessage(tr("Opened %1 from the database %2")
-                                     .arg(m_doc->displayName(), HomeSource::defaultDatabasePath()), 8000);
+                                     .arg(m_doc->displayName(), store::HomeLoader::defaultDatabase()), 8000);
         return true;
     }
-    const QString file = HomeSource::defaultHomeFile();
+    const QString error = issuesText(fromDb.issues);
+    const QString file = doc::defaultHomeFile();
     if (!file.isEmpty() && openFile(file))
         return true;
     // Nothing on disk: the generated default home (the paper's Fig. 1) still lets the user work.
@@ -505,7 +521,6 @@ void MainWindow::newHome()
     musb::Home home;
     home.name = tr("New home").toStdString();
     home.classes = musb::defaultRoomClasses();
-    m_fromDatabase = false;
     m_doc->reset(doc::documentFor(std::move(home)));
     adoptDocument({});
 }
@@ -525,14 +540,21 @@ void MainWindow::open()
 
 bool MainWindow::save()
 {
-    if (m_fromDatabase) {
+    if (m_doc->location().isDatabase()) {
         QString error;
         bool conflict = false;
-        if (HomeSource::saveToDefaultDatabase(m_doc->document(), &error, &conflict)) {
+        try {
+            m_doc->setLocation(store::HomeLoader::saveToDatabase(m_doc->document(), m_doc->location()));
             m_doc->markSaved();
             m_autosaver->discard();
             statusBar()->showMessage(tr("Saved to the database"), 5000);
             return true;
+        } catch (const store::ConflictError &e) {
+            conflict = true;
+            error = tr("%1 saved this home on %2 since you opened it.")
+                        .arg(e.changedBy(), QLocale().toString(e.changedAt(), QLocale::ShortFormat));
+        } catch (const store::StoreError &e) {
+            error = e.message();
         }
         if (conflict && m_interactive)
             return offerReload(error);
@@ -564,14 +586,13 @@ bool MainWindow::offerReload(const QString &why)
 
 bool MainWindow::reloadFromDatabase()
 {
-    QString error;
-    std::optional<doc::HomeDocument> stored = HomeSource::reloadFromDefaultDatabase(&error);
-    if (!stored) {
-        report(tr("Cannot reload from the database"), error);
+    store::HomeRead stored = store::HomeLoader::read(m_doc->location());
+    if (!stored.home) {
+        report(tr("Cannot reload from the database"), issuesText(stored.issues));
         return false;
     }
-    m_fromDatabase = true;
-    m_doc->reset(std::move(*stored));
+    m_doc->reset(std::move(stored.home->document), stored.home->location);
+    m_doc->setLearnedBehaviour(stored.home->learned);
     adoptDocument({});
     m_autosaver->discard();
     statusBar()->showMessage(tr("Reloaded %1 from the database").arg(m_doc->displayName()), 8000);

@@ -135,7 +135,6 @@ private:
     std::unique_ptr<doc::NavMap> m_map;
     Autosaver *m_autosaver = nullptr;
     bool m_interactive = true;
-    bool m_fromDatabase = false;
 
     ProblemsPanel *m_problems = nullptr;
     PropertiesPanel *m_properties = nullptr;

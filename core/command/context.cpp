@@ -1,6 +1,7 @@
 #include "context.h"
 
 #include "document/homefile.h"
+#include "document/qtstring.h"
 #include "store/location.h"
 #include "store/storeerror.h"
 #include "planner/date.h"
@@ -23,8 +24,6 @@ const QString kHomeName = QStringLiteral("home");
 QString quoted(const QString &text) { return QLatin1Char('\'') + text + QLatin1Char('\''); }
 
 } // namespace
-
-QString qs(const std::string &text) { return QString::fromStdString(text); }
 
 QString timeString(Seconds t) { return qs(formatTimeOfDay(t)); }
 
@@ -385,19 +384,11 @@ std::string Context::region(const Home &home, const QString &name, const std::st
 
 HomeSource Context::readHome(const Date &date) const
 {
-    if (isSet(kDb))
-        return readDatabaseHome(value(kDb), value(kHomeName), date);
-    const QString path = m_parser.positionalArguments().value(0);
-    doc::LoadResult file = doc::loadHomeFile(path);
-    HomeSource source;
-    source.issues = std::move(file.issues);
-    if (!file.document)
-        return source;
-    // Validation goes on over a home with parse faults: it reports what the parser could not.
-    for (Issue &issue : doc::checkHome(*file.document))
-        source.issues.push_back(std::move(issue));
-    source.home = LoadedHome{std::move(*file.document), path, {}, nullptr, {}};
-    return source;
+    if (!isSet(kDb))
+        return store::HomeLoader::readFile(m_parser.positionalArguments().value(0));
+    store::OpenOptions options;
+    options.readOnly = true; // planning reads: no scan of the whole file, no purge
+    return store::HomeLoader::readDatabase(value(kDb), value(kHomeName), date, options);
 }
 
 QStringList Context::issueLines(const QString &source, const Issues &issues) const

@@ -3,6 +3,8 @@
 // codes, loading a home from a file or a database, times, dates, detections, lists, and JSON.
 
 #include "document/homedocument.h"
+#include "document/qtstring.h"
+#include "store/homeloader.h"
 #include "planner/home.h"
 #include "planner/issue.h"
 
@@ -48,28 +50,11 @@ private:
     QStringList m_messages;
 };
 
-/// A home read from a file or a database, with what a database adds for the query's date.
-struct LoadedHome final
-{
-    doc::HomeDocument document;
-    QString source;                                  ///< file path or database; prefixes messages
-    std::vector<Detection> detections;               ///< the database's detections of --date
-    std::shared_ptr<const LearnedBehaviour> learned; ///< the database's L_l; null: uniform
-    Issues warnings;                                 ///< validation warnings (printed on load)
-
-    const Home &home() const { return document.home; }
-};
-
+/// A home read from a file or a database, with what a database adds for the query's date
+/// (store::HomeLoader, which the studio uses too).
+using LoadedHome = store::LoadedHome;
 /// What reading a home gives before it is trusted: the home if it parsed, and every fault.
-struct HomeSource final
-{
-    std::optional<LoadedHome> home;
-    Issues issues;
-};
-
-/// Reads `--db DB --home NAME` for date. The seam for the store: until it exists this reports
-/// "the database is not available in this build yet" (databasehome.cpp, to be replaced).
-HomeSource readDatabaseHome(const QString &db, const QString &name, const Date &date);
+using HomeSource = store::HomeRead;
 
 /// One subcommand's name and help, as the dispatch table in command.cpp lists it.
 struct CommandInfo final
@@ -168,7 +153,6 @@ private:
 };
 
 // Small conversions every subcommand needs.
-QString qs(const std::string &text);
 QString timeString(Seconds t); ///< "HH:MM:SS"
 QString issueText(const Issue &issue); ///< "FEATURE: message" (or the message alone)
 QJsonArray issuesJson(const Issues &issues, bool errors);

@@ -1,26 +1,10 @@
 #include "storeaccess.h"
 
+#include "document/homelocation.h"
 #include "store/location.h"
 #include "store/store.h"
 
-#include <QFileInfo>
-
 namespace musb::command {
-
-namespace {
-
-/// The default home the user's database is seeded with: installed, else the source tree's.
-QString seedHomeFile()
-{
-    for (const char *folder : {MUSB_INSTALL_FLOORPLANS, MUSB_SOURCE_FLOORPLANS}) {
-        const QString path = QString::fromUtf8(folder) + QStringLiteral("/default-home.json");
-        if (QFileInfo::exists(path))
-            return path;
-    }
-    return {};
-}
-
-} // namespace
 
 void addDatabaseOptions(Context &ctx, bool withHome)
 {
@@ -38,7 +22,7 @@ std::unique_ptr<store::Store> openStore(const Context &ctx, Access access)
     options.create = access == Access::Create;
     options.readOnly = access == Access::Read;
     if (!ctx.isSet(QStringLiteral("db")))
-        return storeCall([&] { return store::Store::openDefault(seedHomeFile(), options); });
+        return storeCall([&] { return store::Store::openDefault(doc::defaultHomeFile(), options); });
     const QString db = ctx.value(QStringLiteral("db"));
     try {
         return std::make_unique<store::Store>(db, options);

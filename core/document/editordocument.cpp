@@ -1,5 +1,6 @@
 #include "editordocument.h"
 
+#include "planner/learnedbehaviour.h"
 #include "planner/validation.h"
 
 #include <QElapsedTimer>
@@ -23,26 +24,42 @@ EditorDocument::EditorDocument(HomeDocument document, QObject *parent)
 
 void EditorDocument::reset(HomeDocument document, const QString &filePath)
 {
+    reset(std::move(document), filePath.isEmpty() ? HomeLocation() : HomeLocation::file(filePath));
+}
+
+void EditorDocument::reset(HomeDocument document, const HomeLocation &location)
+{
     m_undo.clear();
     m_doc = std::move(document);
-    setFilePath(filePath);
+    m_learned.reset();
+    setLocation(location);
     m_undo.setClean();
     emitChange(ChangeEvent::Kind::Reset);
     emit modifiedChanged(false);
 }
 
+void EditorDocument::setLocation(const HomeLocation &location)
+{
+    const QString before = filePath();
+    m_location = location;
+    if (filePath() != before)
+        emit filePathChanged(filePath());
+}
+
 void EditorDocument::setFilePath(const QString &path)
 {
-    if (path == m_filePath)
-        return;
-    m_filePath = path;
-    emit filePathChanged(path);
+    setLocation(path.isEmpty() ? HomeLocation() : HomeLocation::file(path));
+}
+
+std::shared_ptr<const musb::LearnedBehaviour> EditorDocument::learnedBehaviour() const
+{
+    return m_learned && m_learned->regionCount() == static_cast<int>(m_doc.home.regions.size()) ? m_learned : nullptr;
 }
 
 QString EditorDocument::displayName() const
 {
-    if (!m_filePath.isEmpty())
-        return QFileInfo(m_filePath).fileName();
+    if (!filePath().isEmpty())
+        return QFileInfo(filePath()).fileName();
     if (!m_doc.home.name.empty())
         return QString::fromStdString(m_doc.home.name);
     return tr("Untitled home");

@@ -1,13 +1,20 @@
 #pragma once
-// The home being edited: a HomeDocument with its undo stack, file path and modified state.
+// The home being edited: a HomeDocument with its undo stack, its location and modified state.
 
 #include "changeevent.h"
 #include "homedocument.h"
+#include "homelocation.h"
 #include "planner/issue.h"
 
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+
+#include <memory>
+
+namespace musb {
+class LearnedBehaviour;
+}
 
 namespace musb::doc {
 
@@ -26,9 +33,19 @@ public:
 
     /// Replaces everything, clears the undo history and marks the document clean.
     void reset(HomeDocument document, const QString &filePath = {});
+    void reset(HomeDocument document, const HomeLocation &location);
 
-    QString filePath() const { return m_filePath; }
+    /// Where the home lives: its file, its database, or nowhere yet.
+    const HomeLocation &location() const { return m_location; }
+    void setLocation(const HomeLocation &location);
+    /// The home file, if the home lives in one; else empty.
+    QString filePath() const { return m_location.isFile() ? m_location.path : QString(); }
+    /// Makes the home live in that file (or, given "", nowhere).
     void setFilePath(const QString &path);
+    /// L_l (Eq. 5–6) as the home's database has learned it, read with the home (reset() drops
+    /// it); null for a home file, or once the floor no longer has the regions it was learned over.
+    std::shared_ptr<const musb::LearnedBehaviour> learnedBehaviour() const;
+    void setLearnedBehaviour(std::shared_ptr<const musb::LearnedBehaviour> learned) { m_learned = std::move(learned); }
     /// The label the title bar shows: the file name, or the home's name.
     QString displayName() const;
     bool isModified() const { return !m_undo.isClean(); }
@@ -81,7 +98,8 @@ private:
 
     HomeDocument m_doc;
     QUndoStack m_undo;
-    QString m_filePath;
+    HomeLocation m_location;
+    std::shared_ptr<const musb::LearnedBehaviour> m_learned;
 };
 
 } // namespace musb::doc

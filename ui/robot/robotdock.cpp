@@ -1,7 +1,7 @@
 #include "robotdock.h"
 
 #include "canvas/floorscene.h"
-#include "homesource.h"
+#include "store/homeloader.h"
 #include "robotpanel.h"
 #include "robotposeitem.h"
 
@@ -33,7 +33,7 @@ QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewCon
     auto *panel = new RobotPanel;
     panel->setPreview(&preview);
     // The studio's database, when it holds the previewed home (by name): detections and plans go there.
-    panel->setDatabase(HomeSource::defaultDatabasePath());
+    panel->setDatabase(store::HomeLoader::defaultDatabase());
 
     auto *scroll = new QScrollArea;
     scroll->setWidget(panel);

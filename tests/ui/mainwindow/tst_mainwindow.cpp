@@ -8,7 +8,7 @@
 #include "canvas/floorview.h"
 #include "document/editordocument.h"
 #include "document/homefile.h"
-#include "homesource.h"
+#include "document/homelocation.h"
 #include "mainwindow.h"
 #include "planner/floorgenerator.h"
 #include "store/store.h"
@@ -125,7 +125,7 @@ private slots:
 
         // Another workstation renames the first region and saves first.
         {
-            const auto other = store::Store::openDefault(HomeSource::defaultHomeFile());
+            const auto other = store::Store::openDefault(doc::defaultHomeFile());
             store::StoredHome theirs = other->loadHome(storedName);
             theirs.document.home.regions.front().name = "Their name";
             other->saveHome(storedName, theirs.document, theirs.version);
@@ -140,7 +140,7 @@ private slots:
         QCOMPARE(w->document()->home().regions.front().name, std::string("My name"));
         QVERIFY(w->document()->isModified());
         {
-            const auto check = store::Store::openDefault(HomeSource::defaultHomeFile());
+            const auto check = store::Store::openDefault(doc::defaultHomeFile());
             QCOMPARE(check->loadHome(storedName).document.home.regions.front().name, std::string("Their name"));
         }
 
