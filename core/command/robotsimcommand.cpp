@@ -1,5 +1,7 @@
-// `musb robot-sim HOME --listen HOST:PORT [--speedup N] [--seed S] [--token T] [--cert F --key F]`
-// (SPEC §10–§11): a simulated robot speaking rosbridge v2, until Ctrl-C.
+// `musb robot-sim HOME --listen HOST:PORT [--speedup N] [--seed S] [--token T] [--cert F --key F]
+// [--nav2 any|humble|jazzy|kilted] [--goals-in-new-thread] [--status-ops] [--goal-fault F]`
+// (SPEC §10–§11): a simulated robot speaking rosbridge v2 as ROS 2's rosbridge_server and nav2 do,
+// until Ctrl-C.
 
 #include "context.h"
 #include "signalquit.h"
@@ -31,6 +33,34 @@ void declareOptions(Context &ctx)
                        QStringLiteral("require this bearer token on the WebSocket upgrade (else HTTP 401)"));
     ctx.addValueOption(QStringLiteral("cert"), QStringLiteral("FILE"), QStringLiteral("serve wss:// with this PEM certificate"));
     ctx.addValueOption(QStringLiteral("key"), QStringLiteral("FILE"), QStringLiteral("the certificate's PEM private key"));
+    ctx.addValueOption(QStringLiteral("nav2"), QStringLiteral("any|humble|jazzy|kilted"),
+                       QStringLiteral("answer nav2 goals as this release (its goal layout, result and feedback); any: either layout"),
+                       QStringLiteral("any"));
+    ctx.addFlag(QStringLiteral("goals-in-new-thread"),
+                QStringLiteral("as rosbridge's send_action_goals_in_new_thread:=true; by default a goal holds its connection until it ends"));
+    ctx.addFlag(QStringLiteral("status-ops"),
+                QStringLiteral("answer bad frames with a status op (ROS 2's rosbridge only logs them)"));
+    ctx.addValueOption(QStringLiteral("goal-fault"), QStringLiteral("none|reject|abort:SECONDS"),
+                       QStringLiteral("play a failing nav2: reject every goal (no answer), or abort each after SECONDS of simulated time"),
+                       QStringLiteral("none"));
+}
+
+void goalFault(const Context &ctx, robot::RobotSimServer::Options &options)
+{
+    using Fault = robot::RobotSimServer::GoalFault;
+    const QString text = ctx.value(QStringLiteral("goal-fault"));
+    if (text == u"none")
+        return;
+    if (text == u"reject") {
+        options.fault = Fault::Reject;
+        return;
+    }
+    bool ok = false;
+    const double after = text.startsWith(QLatin1String("abort:")) ? text.mid(6).toDouble(&ok) : 0;
+    if (!ok || !(after >= 0 && after <= 86400))
+        throw CommandExit::usage(QStringLiteral("--goal-fault must be none, reject or abort:SECONDS, not '%1'").arg(text));
+    options.fault = Fault::Abort;
+    options.faultAfter = after;
 }
 
 /// "HOST:PORT", "[v6]:PORT".
@@ -86,6 +116,13 @@ int robotSimCommand(Context &ctx)
         throw CommandExit::usage(QStringLiteral("--speedup must be a number in (0, 10000]"));
     options.seed = std::uint64_t(ctx.integer(QStringLiteral("seed"), 1, 0));
     options.server.token = ctx.value(QStringLiteral("token")).toUtf8();
+    options.server.statusOps = ctx.isSet(QStringLiteral("status-ops"));
+    options.server.goalsInNewThread = ctx.isSet(QStringLiteral("goals-in-new-thread"));
+    const auto release = robot::parseNav2Release(ctx.value(QStringLiteral("nav2")));
+    if (!release)
+        throw CommandExit::usage(QStringLiteral("--nav2 must be any, humble, jazzy or kilted"));
+    options.nav2 = *release;
+    goalFault(ctx, options);
     options.date = date;
     if (ctx.isSet(QStringLiteral("cert")) != ctx.isSet(QStringLiteral("key")))
         throw CommandExit::usage(QStringLiteral("--cert and --key go together"));
@@ -106,7 +143,9 @@ int robotSimCommand(Context &ctx)
     const QString host = bound.protocol() == QAbstractSocket::IPv6Protocol ? u'[' + bound.toString() + u']' : bound.toString();
     ctx.out() << "musb robot-sim: listening on " << scheme << "://" << host << ':' << sim.server().port()
               << " (speedup " << options.speedup << ", seed " << options.seed
-              << (options.server.token.isEmpty() ? "" : ", bearer token required") << ')' << Qt::endl;
+              << (options.server.token.isEmpty() ? "" : ", bearer token required")
+              << (options.server.goalsInNewThread ? ", goals in new threads" : ", a goal holds its connection")
+              << ')' << Qt::endl;
     onTerminationSignal(&sim, [] { QCoreApplication::quit(); });
     QCoreApplication::exec();
     sim.stop();

@@ -14,7 +14,9 @@ PlanDispatch PlanDispatch::build(const Plan &plan, const Floor &floor, const QSt
     d.plan.plan.insert(QStringLiteral("plan_id"), planId);
     d.path = planPath(plan);
     if (nav2 != Nav2Layout::Off)
-        d.goal = Nav2Goal::goal(Nav2Goal::poses(plan, floor, sweepSpacing), nav2);
+        d.goalPoses = Nav2Goal::poses(plan, floor, sweepSpacing);
+    if (!d.goalPoses.empty())
+        d.goal = Nav2Goal::goal(d.goalPoses, nav2);
     return d;
 }
 

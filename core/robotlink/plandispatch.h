@@ -9,6 +9,8 @@
 
 #include <QJsonObject>
 
+#include <vector>
+
 namespace musb::robot {
 
 /// One plan ready to send: RosbridgeClient::dispatch(plan, path, goal).
@@ -16,7 +18,8 @@ struct PlanDispatch final
 {
     PlanMessage plan;
     PathMessage path;
-    QJsonObject goal; ///< empty when nav2 is off
+    QJsonObject goal; ///< empty when nav2 is off or the plan has no poses (never a goal without)
+    std::vector<PlanarPose> goalPoses; ///< the goal's poses
 
     /// sweepSpacing: lane spacing of the in-room sweeps (the robot's sensing range).
     static PlanDispatch build(const Plan &plan, const Floor &floor, const QString &planId,

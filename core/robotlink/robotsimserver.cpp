@@ -7,17 +7,20 @@
 #include "planner/simworld.h"
 
 #include <QDateTime>
+#include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace musb::robot {
 
 namespace {
 
-/// action_msgs/msg/GoalStatus.
-constexpr int kGoalSucceeded = 4;
-constexpr int kGoalCanceled = 5;
-constexpr int kGoalAborted = 6;
+constexpr int kGoalSucceeded = goal_status::succeeded;
+constexpr int kGoalCanceled = goal_status::canceled;
+constexpr int kGoalAborted = goal_status::aborted;
+constexpr int kNav2Unknown = 9100; ///< NavigateThroughPoses's UNKNOWN error code (Kilted)
 
 /// A plan whose start is this close to the running clock continues the robot's day (a replan);
 /// any other resets the simulated home to the plan's start.
@@ -30,6 +33,16 @@ QString qs(const std::string &s)
 }
 
 } // namespace
+
+std::optional<RobotSimServer::Nav2Release> parseNav2Release(const QString &name)
+{
+    using R = RobotSimServer::Nav2Release;
+    static const std::pair<const char *, R> names[] = {{"any", R::Any}, {"humble", R::Humble}, {"jazzy", R::Jazzy}, {"kilted", R::Kilted}};
+    for (const auto &[n, r] : names)
+        if (name == QLatin1String(n))
+            return r;
+    return std::nullopt;
+}
 
 RobotSimServer::RobotSimServer(Home home, QObject *parent)
     : QObject(parent)
@@ -102,7 +115,8 @@ void RobotSimServer::onPlan(RosbridgeServer::ClientId client, const PlanMessage 
     std::optional<ReceivedPlan> plan = ReceivedPlan::read(message.planId, message.plan, m_home, m_pre->floor(), &error);
     if (!plan) {
         emit log(QStringLiteral("refused: %1").arg(error));
-        m_server.send(client, makeStatus(QStringLiteral("error"), error));
+        if (m_options.server.statusOps)
+            m_server.send(client, makeStatus(QStringLiteral("error"), error));
         return;
     }
     if (m_plan)
@@ -133,44 +147,67 @@ void RobotSimServer::onCancel(const QString &planId)
         return; // not ours, or over already
     m_sim->stop();
     if (!m_goalId.isEmpty())
-        endGoal(kGoalCanceled, false);
+        endGoal(kGoalCanceled);
     endPlan(PlanStatus::State::Cancelled);
 }
 
 void RobotSimServer::onGoal(RosbridgeServer::ClientId client, const RosbridgeMessage &m)
 {
-    if (!m.id.isEmpty() && m.id == m_goalId)
-        return; // re-sent after a reconnect: already under way
+    const QString goalId = m.id.isEmpty() ? QStringLiteral("goal") : m.id;
+    if (goalId == m_goalId) {
+        m_goalClient = client; // re-sent after a reconnect: under way, answered on the new connection
+        return;
+    }
+    // rosbridge converts the goal into the release's NavigateThroughPoses first; a layout that
+    // does not fit is its exception's text in a result-false action_result.
+    const bool kilted = m.args.value(QStringLiteral("poses")).isObject();
+    const bool fits = m_options.nav2 == Nav2Release::Any || (kilted == (m_options.nav2 == Nav2Release::Kilted));
     QString error;
-    const std::optional<std::vector<PlanarPose>> poses = Nav2Goal::read(m.args, &error);
+    const std::optional<std::vector<PlanarPose>> poses = fits ? Nav2Goal::read(m.args, &error) : std::nullopt;
     if (!poses) {
-        m_server.send(client, makeStatus(QStringLiteral("error"), error, m.id));
-        m_server.send(client, makeActionResult(m.id, kGoalAborted, false));
+        if (!fits) // rosbridge's FieldTypeMismatchException, as message_conversion words it
+            error = QStringLiteral("nav2_msgs/action/NavigateThroughPoses_Goal message requires a %1 for field poses, but got a %2")
+                        .arg(kilted ? QStringLiteral("sequence<geometry_msgs/PoseStamped>") : QStringLiteral("nav_msgs/Goals"),
+                             kilted ? QStringLiteral("<class 'dict'>") : QStringLiteral("<class 'list'>"));
+        emit log(QStringLiteral("goal %1 refused: %2").arg(goalId, error));
+        m_server.send(client, makeActionResult(m.id, goal_status::unknown, false, error));
         return;
     }
     if (!m_goalId.isEmpty())
-        endGoal(kGoalCanceled, false); // preempted by the new goal
+        endGoal(kGoalAborted, QStringLiteral("preempted by goal %1").arg(goalId)); // nav2 aborts the old one
+    if (m_options.fault == GoalFault::Reject) {
+        // nav2's handle_goal says no; rosbridge's send_goal waits for a result that never comes.
+        emit log(QStringLiteral("goal %1 rejected (--goal-fault reject): no answer, the connection stays held").arg(goalId));
+        return;
+    }
     std::vector<Point> points;
     for (const PlanarPose &p : *poses)
         points.emplace_back(p.x, p.y);
-    m_sim->followPoses(points);
-    m_goalId = m.id.isEmpty() ? QStringLiteral("goal") : m.id;
+    m_goalId = goalId;
     m_goalClient = client;
+    m_goalKilted = kilted;
     m_goalStart = m_sim->time();
     m_running = true;
+    emit goalStarted(goalId);
+    if (points.empty()) {
+        // nav2 accepts it and its behaviour tree fails at once: no path through no poses.
+        endGoal(kGoalAborted, QStringLiteral("the goal has no poses"));
+        return;
+    }
+    m_sim->followPoses(points);
     emit log(QStringLiteral("driving goal %1 through %2 poses").arg(m_goalId).arg(points.size()));
 }
 
 void RobotSimServer::onCancelGoal(RosbridgeServer::ClientId client, const QString &goalId)
 {
-    if (goalId == m_endedGoalId)
-        return; // over already (e.g. cancelled with its plan a moment ago)
-    if (goalId != m_goalId || m_goalId.isEmpty()) {
-        m_server.send(client, makeStatus(QStringLiteral("warning"), QStringLiteral("no goal %1 under way").arg(goalId), goalId));
+    // rosbridge finds the goal by id, whichever connection sent it; an unknown id is ignored.
+    Q_UNUSED(client);
+    if (goalId.isEmpty() || goalId != m_goalId) {
+        emit log(QStringLiteral("cancel of goal %1: none under way").arg(goalId));
         return;
     }
     m_sim->stop();
-    endGoal(kGoalCanceled, false);
+    endGoal(kGoalCanceled);
 }
 
 void RobotSimServer::onTick()
@@ -186,11 +223,15 @@ void RobotSimServer::onTick()
     if (m_plan && m_sim->time() >= m_plan->deadline) {
         m_sim->stop();
         if (!m_goalId.isEmpty())
-            endGoal(kGoalCanceled, false);
+            endGoal(kGoalCanceled);
         endPlan(PlanStatus::State::Done);
     }
+    if (!m_goalId.isEmpty() && m_options.fault == GoalFault::Abort && m_sim->time() >= m_goalStart + m_options.faultAfter) {
+        m_sim->stop();
+        endGoal(kGoalAborted, QStringLiteral("the controller failed (--goal-fault abort)"));
+    }
     if (!m_goalId.isEmpty() && !m_sim->busy())
-        endGoal(kGoalSucceeded, true);
+        endGoal(kGoalSucceeded);
 }
 
 void RobotSimServer::publishSightings()
@@ -213,12 +254,21 @@ void RobotSimServer::onReport()
         publishStatus(PlanStatus::State::Running);
     if (!m_goalId.isEmpty()) {
         const Seconds elapsed = m_sim->time() - m_goalStart;
-        const QJsonObject values{
+        // NavigateThroughPoses's feedback (every release; Kilted adds waypoint_statuses).
+        const auto duration = [](Seconds s) {
+            const qint64 sec = qint64(std::max(0.0, s));
+            return QJsonObject{{QStringLiteral("sec"), sec}, {QStringLiteral("nanosec"), qint64((std::max(0.0, s) - double(sec)) * 1e9)}};
+        };
+        const double speed = std::max(0.01, m_home.params.robotSpeed);
+        QJsonObject values{
             {QStringLiteral("current_pose"), encodePoseStamped(pose.pose, QStringLiteral("map"), pose.stamp)},
-            {QStringLiteral("navigation_time"), QJsonObject{{QStringLiteral("sec"), int(elapsed)}, {QStringLiteral("nanosec"), 0}}},
-            {QStringLiteral("number_of_poses_remaining"), m_sim->posesRemaining()},
+            {QStringLiteral("navigation_time"), duration(elapsed)},
+            {QStringLiteral("estimated_time_remaining"), duration(m_sim->distanceRemaining() / speed)},
+            {QStringLiteral("number_of_recoveries"), 0},
             {QStringLiteral("distance_remaining"), m_sim->distanceRemaining()},
-            {QStringLiteral("number_of_recoveries"), 0}};
+            {QStringLiteral("number_of_poses_remaining"), m_sim->posesRemaining()}};
+        if (kiltedShape())
+            values.insert(QStringLiteral("waypoint_statuses"), QJsonArray());
         m_server.send(m_goalClient, makeActionFeedback(m_goalId, values));
     }
 }
@@ -238,13 +288,36 @@ void RobotSimServer::endPlan(PlanStatus::State state)
     m_plan.reset();
 }
 
-void RobotSimServer::endGoal(int goalStatus, bool success)
+bool RobotSimServer::kiltedShape() const
 {
-    m_server.send(m_goalClient, makeActionResult(m_goalId, goalStatus, success,
-                                                 {{QStringLiteral("error_code"), 0}, {QStringLiteral("error_msg"), QString()}}));
-    emit log(QStringLiteral("goal %1 %2").arg(m_goalId, success ? QStringLiteral("succeeded") : QStringLiteral("ended")));
-    m_endedGoalId = m_goalId;
-    m_goalId.clear();
+    return m_options.nav2 == Nav2Release::Kilted || (m_options.nav2 == Nav2Release::Any && m_goalKilted);
+}
+
+QJsonObject RobotSimServer::resultValues(int goalStatus, const QString &errorText) const
+{
+    // rosbridge's values are GetResult's `result` member: Humble's result is one std_msgs/Empty
+    // named result; Jazzy's is error_code and error_msg; Kilted adds waypoint_statuses.
+    const bool humble = m_options.nav2 == Nav2Release::Humble || (m_options.nav2 == Nav2Release::Any && !m_goalKilted);
+    if (humble)
+        return {{QStringLiteral("result"), QJsonObject()}};
+    const bool error = goalStatus == kGoalAborted;
+    QJsonObject values{{QStringLiteral("error_code"), error ? kNav2Unknown : 0},
+                       {QStringLiteral("error_msg"), error ? errorText : QString()}};
+    if (kiltedShape())
+        values.insert(QStringLiteral("waypoint_statuses"), QJsonArray());
+    return values;
+}
+
+void RobotSimServer::endGoal(int goalStatus, const QString &errorText)
+{
+    // rosbridge's _success: every final status is result true, with nav2's result object.
+    m_server.send(m_goalClient, makeActionResult(m_goalId, goalStatus, true, resultValues(goalStatus, errorText)));
+    const QString what = goalStatus == kGoalSucceeded ? QStringLiteral("succeeded")
+                         : goalStatus == kGoalCanceled ? QStringLiteral("was cancelled")
+                                                       : QStringLiteral("was aborted: %1").arg(errorText);
+    emit log(QStringLiteral("goal %1 %2").arg(m_goalId, what));
+    const QString ended = std::exchange(m_goalId, QString());
+    emit goalEnded(ended, goalStatus);
 }
 
 double RobotSimServer::stamp() const

@@ -3,7 +3,9 @@
 // /musb/plan it receives (or drives a navigate_through_poses goal's poses) in the simulated home on
 // a clock that starts at the plan's start time and runs `speedup` times faster than real time, and
 // publishes its pose at 2 Hz of real time, the residents it sees, its progress, and the goal's
-// feedback and result.
+// feedback and result — as rosbridge_server and nav2 send them: an action_result for every goal
+// (status 4, 5 or 6 with result true and nav2's result object for the release; result false with
+// rosbridge's error text for a goal it cannot convert), feedback in the release's fields.
 
 #include "livesimulation.h"
 #include "receivedplan.h"
@@ -32,9 +34,22 @@ class RobotSimServer final : public QObject
     Q_OBJECT
 
 public:
+    /// Which nav2 release to answer as (the result's and the feedback's fields; which goal
+    /// layout converts). Any: either layout, answered in the shape that goes with it.
+    enum class Nav2Release { Any, Humble, Jazzy, Kilted };
+    /// A fault to play, for trying a client against a robot whose nav2 fails.
+    enum class GoalFault {
+        None,
+        Abort,  ///< every goal is aborted (status 6) after faultAfter simulated seconds
+        Reject, ///< nav2 rejects every goal: rosbridge never answers, the connection stays held
+    };
+
     struct Options final
     {
         RosbridgeServer::Options server;
+        Nav2Release nav2 = Nav2Release::Any;
+        GoalFault fault = GoalFault::None;
+        Seconds faultAfter = 0;
         double speedup = 1;          ///< simulated seconds per real second
         std::uint64_t seed = 1;
         int poseIntervalMs = 500;    ///< /amcl_pose, /musb/status and goal feedback: 2 Hz
@@ -60,6 +75,9 @@ signals:
     void log(const QString &line);
     void planStarted(const QString &planId);
     void detectionPublished(const QString &resident, const QString &region, musb::Seconds time);
+    /// A nav2 goal accepted and under way; ended with its action_msgs/GoalStatus (4, 5, 6).
+    void goalStarted(const QString &goalId);
+    void goalEnded(const QString &goalId, int goalStatus);
 
 private:
     void build(const Date &date);
@@ -73,7 +91,9 @@ private:
     void publishSightings();
     void publishStatus(PlanStatus::State state);
     void endPlan(PlanStatus::State state);
-    void endGoal(int goalStatus, bool success);
+    void endGoal(int goalStatus, const QString &errorText = {});
+    QJsonObject resultValues(int goalStatus, const QString &errorText) const;
+    bool kiltedShape() const;
     double stamp() const;
 
     Home m_home;
@@ -91,9 +111,12 @@ private:
 
     std::optional<ReceivedPlan> m_plan;
     QString m_goalId;
-    QString m_endedGoalId;         ///< the last goal that ended, whose cancel is not an error
     RosbridgeServer::ClientId m_goalClient = 0;
     Seconds m_goalStart = 0;
+    bool m_goalKilted = false;     ///< the running goal came in Kilted's layout
 };
+
+/// "any", "humble", "jazzy", "kilted"; nullopt for anything else.
+std::optional<RobotSimServer::Nav2Release> parseNav2Release(const QString &name);
 
 } // namespace musb::robot

@@ -2,6 +2,8 @@
 
 #include <QCryptographicHash>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QNetworkRequest>
 #include <QSslCertificate>
 #include <QSslConfiguration>
@@ -30,12 +32,84 @@ QString fingerprintText(const QSslCertificate &cert)
     return QString::fromLatin1(cert.digest(QCryptographicHash::Sha256).toHex(':').toUpper());
 }
 
-QString goalIdFor(const QString &planId)
+QNetworkRequest upgradeRequest(const RosbridgeClient::Settings &settings)
 {
-    return QStringLiteral("musb-goal-") + planId;
+    QNetworkRequest request(settings.url);
+    if (!settings.token.isEmpty())
+        request.setRawHeader("Authorization", "Bearer " + settings.token);
+    return request;
+}
+
+QString hostPort(const QUrl &url)
+{
+    return QStringLiteral("%1:%2").arg(url.host()).arg(url.port(url.scheme() == u"wss" ? 443 : 80));
+}
+
+// nav2's result (Jazzy+: error_code, error_msg) in words, or "" (Humble's result is empty).
+QString nav2Error(const QJsonValue &values)
+{
+    const QJsonObject o = values.toObject();
+    const int code = o.value(QStringLiteral("error_code")).toInt();
+    const QString msg = o.value(QStringLiteral("error_msg")).toString();
+    if (code == 0 && msg.isEmpty())
+        return {};
+    return msg.isEmpty() ? QStringLiteral("error %1").arg(code) : QStringLiteral("error %1: %2").arg(code).arg(msg);
 }
 
 } // namespace
+
+/// One goal's own WebSocket: opened for the goal, closed when it ends.
+struct RosbridgeClient::GoalChannel final
+{
+    QString goalId;
+    QByteArray frame;       ///< the send_action_goal, written once connected
+    QWebSocket *socket = nullptr;
+    QTimer silence;         ///< restarted by every word about the goal
+    QTimer retire;          ///< a cancelled goal's connection is closed after this at the latest
+    LinkFailure failure;    ///< e.g. an untrusted certificate on this socket
+    bool cancelled = false; ///< superseded or cancelled by us: its end is no news
+    bool sent = false;
+};
+
+GoalOutcome GoalOutcome::fromResult(const QString &goalId, int status, bool result, const QJsonValue &values)
+{
+    GoalOutcome o;
+    o.goalId = goalId;
+    o.status = status;
+    if (!result) {
+        // rosbridge could not send the goal (a field it cannot convert, an unknown action type):
+        // values is the exception's text.
+        o.kind = Kind::Refused;
+        const QString text = values.isString() ? values.toString() : QString::fromUtf8(QJsonDocument(QJsonArray{values}).toJson(QJsonDocument::Compact));
+        o.why = QStringLiteral("rosbridge could not send the goal: %1").arg(text);
+        return o;
+    }
+    const QString error = nav2Error(values);
+    switch (status) {
+    case goal_status::succeeded:
+        o.kind = Kind::Succeeded;
+        o.why = QStringLiteral("nav2 reached the goal's last pose");
+        break;
+    case goal_status::canceled:
+        o.kind = Kind::Canceled;
+        o.why = error.isEmpty() ? QStringLiteral("the goal was cancelled") : QStringLiteral("the goal was cancelled (%1)").arg(error);
+        break;
+    case goal_status::aborted:
+        o.kind = Kind::Aborted;
+        o.why = error.isEmpty() ? QStringLiteral("nav2 aborted the goal") : QStringLiteral("nav2 aborted the goal (%1)").arg(error);
+        break;
+    default:
+        o.kind = Kind::Aborted;
+        o.why = QStringLiteral("the goal ended with status %1%2").arg(status).arg(error.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(error));
+        break;
+    }
+    return o;
+}
+
+QString RosbridgeClient::goalIdFor(const QString &planId)
+{
+    return QStringLiteral("musb-goal-") + planId;
+}
 
 QString nav2LayoutName(Nav2Layout layout)
 {
@@ -63,7 +137,9 @@ RosbridgeClient::RosbridgeClient(QObject *parent)
     m_poseTimer.setSingleShot(true);
     connect(&m_retryTimer, &QTimer::timeout, this, &RosbridgeClient::connectNow);
     connect(&m_connectTimer, &QTimer::timeout, this, [this] {
-        fail(QStringLiteral("the robot did not answer within %1 s").arg(m_settings.connectTimeoutMs / 1000.0));
+        fail({LinkFailure::Kind::Timeout,
+              QStringLiteral("no answer from %1 within %2 s").arg(hostPort(m_settings.url)).arg(m_settings.connectTimeoutMs / 1000.0),
+              {}});
     });
     connect(&m_pingTimer, &QTimer::timeout, this, &RosbridgeClient::onPingTimer);
     connect(&m_poseTimer, &QTimer::timeout, this, &RosbridgeClient::emitPose);
@@ -72,6 +148,7 @@ RosbridgeClient::RosbridgeClient(QObject *parent)
 RosbridgeClient::~RosbridgeClient()
 {
     m_wanted = false;
+    dropGoals();
     dropSocket();
 }
 
@@ -100,6 +177,7 @@ void RosbridgeClient::close()
     m_wanted = false;
     m_retryTimer.stop();
     m_retryDelayMs = 0;
+    dropGoals();
     dropSocket();
     setState(State::Disconnected);
 }
@@ -126,28 +204,57 @@ void RosbridgeClient::dropSocket()
     m_unsent = 0;
 }
 
+QWebSocket *RosbridgeClient::newSocket(QString *failure)
+{
+    auto *socket = new QWebSocket(QString(), QWebSocketProtocol::VersionLatest, this);
+    socket->setMaxAllowedIncomingMessageSize(kMaxFrameBytes);
+    socket->setMaxAllowedIncomingFrameSize(kMaxFrameBytes);
+    if (m_settings.url.scheme() == u"wss") {
+        QSslConfiguration tls = QSslConfiguration::defaultConfiguration();
+        if (!m_settings.caFile.isEmpty()) {
+            const QList<QSslCertificate> cas = QSslCertificate::fromPath(m_settings.caFile);
+            if (cas.isEmpty()) {
+                *failure = QStringLiteral("cannot read a CA certificate from %1").arg(m_settings.caFile);
+                delete socket;
+                return nullptr;
+            }
+            tls.setCaCertificates(cas);
+        } else if (!m_settings.pinnedSha256.isEmpty()) {
+            // With a pin, no CA vouches: every certificate goes through onSslErrors and the pin.
+            tls.setCaCertificates({});
+        }
+        socket->setSslConfiguration(tls);
+    }
+    return socket;
+}
+
 void RosbridgeClient::connectNow()
 {
     if (!m_wanted)
         return;
     dropSocket();
     m_retryDelayMs = 0;
-    m_failure.clear();
+    m_failure = {};
     const QUrl &url = m_settings.url;
-    if (!url.isValid() || (url.scheme() != u"ws" && url.scheme() != u"wss")) {
-        m_lastError = QStringLiteral("the robot URL must be ws://HOST:PORT or wss://HOST:PORT");
+    const auto badSettings = [this](const QString &why) {
+        m_lastFailure = {LinkFailure::Kind::BadSettings, why, {}};
         m_wanted = false;
-        say(LogLevel::Error, m_lastError);
+        say(LogLevel::Error, why);
         setState(State::Disconnected);
+    };
+    if (!url.isValid() || (url.scheme() != u"ws" && url.scheme() != u"wss") || url.host().isEmpty()) {
+        badSettings(QStringLiteral("the robot URL must be ws://HOST:PORT or wss://HOST:PORT"));
         return;
     }
-    m_socket = new QWebSocket(QString(), QWebSocketProtocol::VersionLatest, this);
-    m_socket->setMaxAllowedIncomingMessageSize(kMaxFrameBytes);
-    m_socket->setMaxAllowedIncomingFrameSize(kMaxFrameBytes);
+    QString problem;
+    m_socket = newSocket(&problem);
+    if (!m_socket) {
+        badSettings(problem);
+        return;
+    }
     connect(m_socket, &QWebSocket::connected, this, &RosbridgeClient::onConnected);
     connect(m_socket, &QWebSocket::disconnected, this, &RosbridgeClient::onDisconnected);
-    connect(m_socket, qOverload<QAbstractSocket::SocketError>(&QWebSocket::error), this,
-            &RosbridgeClient::onSocketError);
+    connect(m_socket, qOverload<QAbstractSocket::SocketError>(&QWebSocket::error), this, &RosbridgeClient::onSocketError);
     connect(m_socket, &QWebSocket::textMessageReceived, this, &RosbridgeClient::onText);
     connect(m_socket, &QWebSocket::binaryMessageReceived, this, [this](const QByteArray &) {
         ++m_stats.malformedDropped;
@@ -159,49 +266,63 @@ void RosbridgeClient::connectNow()
         if (m_state == State::Ready)
             flush();
     });
-
-    QNetworkRequest request(url);
-    if (!m_settings.token.isEmpty())
-        request.setRawHeader("Authorization", "Bearer " + m_settings.token);
     if (url.scheme() == u"wss") {
-        QSslConfiguration tls = QSslConfiguration::defaultConfiguration();
-        if (!m_settings.caFile.isEmpty()) {
-            const QList<QSslCertificate> cas = QSslCertificate::fromPath(m_settings.caFile);
-            if (cas.isEmpty()) {
-                m_wanted = false;
-                m_lastError = QStringLiteral("cannot read a CA certificate from %1").arg(m_settings.caFile);
-                say(LogLevel::Error, m_lastError);
-                dropSocket();
-                return;
-            }
-            tls.setCaCertificates(cas);
-        } else if (!m_settings.pinnedSha256.isEmpty()) {
-            // With a pin, no CA vouches: every certificate goes through onSslErrors and the pin.
-            tls.setCaCertificates({});
-        }
-        m_socket->setSslConfiguration(tls);
-        connect(m_socket, &QWebSocket::sslErrors, this, &RosbridgeClient::onSslErrors);
+        QWebSocket *socket = m_socket;
+        connect(m_socket, &QWebSocket::sslErrors, this, [this, socket](const QList<QSslError> &errors) {
+            onSslErrors(socket, errors, &m_failure);
+        });
     }
     setState(State::Connecting);
     say(LogLevel::Info, QStringLiteral("connecting to %1").arg(url.toDisplayString()));
     m_connectTimer.start(m_settings.connectTimeoutMs);
-    m_socket->open(request);
+    m_socket->open(upgradeRequest(m_settings));
 }
 
-void RosbridgeClient::onSslErrors(const QList<QSslError> &errors)
+void RosbridgeClient::onSslErrors(QWebSocket *socket, const QList<QSslError> &errors, LinkFailure *into)
 {
-    const QSslCertificate cert = m_socket->sslConfiguration().peerCertificate();
+    const QSslCertificate cert = socket->sslConfiguration().peerCertificate();
     const QByteArray pin = normalisedFingerprint(m_settings.pinnedSha256);
     if (!pin.isEmpty() && !cert.isNull() && cert.digest(QCryptographicHash::Sha256).toHex() == pin) {
-        m_socket->ignoreSslErrors();
+        socket->ignoreSslErrors();
         return;
     }
     QStringList why;
     for (const QSslError &e : errors)
         why << e.errorString();
-    m_failure = QStringLiteral("the robot's certificate is not trusted (%1); its SHA-256 fingerprint is %2")
-                      .arg(why.join(QStringLiteral("; ")), cert.isNull() ? QStringLiteral("unknown")
-                                                                         : fingerprintText(cert));
+    const QString fingerprint = cert.isNull() ? QString() : fingerprintText(cert);
+    *into = {LinkFailure::Kind::Untrusted,
+             QStringLiteral("TLS: the robot's certificate is not trusted (%1); its SHA-256 fingerprint is %2")
+                 .arg(why.join(QStringLiteral("; ")), fingerprint.isEmpty() ? QStringLiteral("unknown") : fingerprint),
+             fingerprint.toLatin1()};
+}
+
+LinkFailure RosbridgeClient::describeSocketError(QWebSocket *socket) const
+{
+    const QString where = hostPort(m_settings.url);
+    const QString qt = socket->errorString();
+    // Qt reports a refused upgrade as "Unhandled http status code: 401 (Unauthorized)", with the
+    // error code of a refused connection: the text is all there is to tell them apart.
+    if (qt.contains(QLatin1String("401")))
+        return {LinkFailure::Kind::Unauthorized, QStringLiteral("the robot refused the token (HTTP 401)"), {}};
+    switch (socket->error()) {
+    case QAbstractSocket::ConnectionRefusedError:
+        return {LinkFailure::Kind::Refused,
+                QStringLiteral("connection refused by %1: nothing listens there (is rosbridge running?)").arg(where), {}};
+    case QAbstractSocket::HostNotFoundError:
+        return {LinkFailure::Kind::HostNotFound, QStringLiteral("host not found: %1").arg(m_settings.url.host()), {}};
+    case QAbstractSocket::SocketTimeoutError:
+        return {LinkFailure::Kind::Timeout, QStringLiteral("no answer from %1").arg(where), {}};
+    case QAbstractSocket::SslHandshakeFailedError:
+    case QAbstractSocket::SslInternalError:
+    case QAbstractSocket::SslInvalidUserDataError:
+        return {LinkFailure::Kind::Tls, QStringLiteral("TLS: %1").arg(qt), {}};
+    case QAbstractSocket::RemoteHostClosedError:
+        return {LinkFailure::Kind::Closed, QStringLiteral("%1 closed the connection").arg(where), {}};
+    case QAbstractSocket::NetworkError:
+        return {LinkFailure::Kind::Network, QStringLiteral("network error reaching %1: %2").arg(where, qt), {}};
+    default:
+        return {LinkFailure::Kind::Network, qt, {}};
+    }
 }
 
 void RosbridgeClient::onConnected()
@@ -217,6 +338,8 @@ void RosbridgeClient::onConnected()
     say(LogLevel::Info, QStringLiteral("connected to %1").arg(m_settings.url.toDisplayString()));
     setState(State::Ready);
     flush();
+    if (!m_pendingGoal.isEmpty() && !m_goalId.isEmpty())
+        openGoal(m_goalId, std::exchange(m_pendingGoal, {}));
     emit ready();
 }
 
@@ -224,12 +347,13 @@ void RosbridgeClient::onSocketError()
 {
     if (!m_socket)
         return;
-    const QString text = m_socket->errorString();
-    // Qt reports a refused upgrade as "Unhandled http status code: 401 (Unauthorized)".
-    if (text.contains(QLatin1String("401")))
-        m_failure = QStringLiteral("the robot refused the token (HTTP 401)");
-    else if (m_failure.isEmpty())
-        m_failure = text;
+    if (m_failure.kind == LinkFailure::Kind::None)
+        m_failure = describeSocketError(m_socket);
+    else if (m_failure.kind != LinkFailure::Kind::Untrusted) {
+        const LinkFailure described = describeSocketError(m_socket);
+        if (described.kind == LinkFailure::Kind::Unauthorized)
+            m_failure = described;
+    }
     // A connection that never came up may not report disconnected(): give up on it now.
     if (m_state == State::Connecting)
         fail(m_failure);
@@ -241,18 +365,27 @@ void RosbridgeClient::onDisconnected()
         return;
     const auto code = m_socket->closeCode();
     if (code == QWebSocketProtocol::CloseCodeTooMuchData)
-        m_failure = QStringLiteral("a frame over 1 MiB: the link was closed with 1009");
-    else if (m_failure.isEmpty())
-        m_failure = QStringLiteral("the robot closed the connection (code %1)").arg(int(code));
+        m_failure = {LinkFailure::Kind::TooBig, QStringLiteral("a frame over 1 MiB: the link was closed with 1009"), {}};
+    else if (m_failure.kind == LinkFailure::Kind::None && m_state == State::Connecting
+             && m_socket->error() != QAbstractSocket::UnknownSocketError)
+        m_failure = describeSocketError(m_socket); // e.g. refused: disconnected() before the error
+    else if (m_failure.kind == LinkFailure::Kind::None)
+        m_failure = {LinkFailure::Kind::Closed,
+                     m_state == State::Connecting
+                         ? QStringLiteral("%1 closed the connection before the WebSocket upgrade").arg(hostPort(m_settings.url))
+                         : QStringLiteral("the robot closed the connection (code %1)").arg(int(code)),
+                     {}};
     fail(m_failure);
 }
 
-void RosbridgeClient::fail(const QString &why)
+void RosbridgeClient::fail(LinkFailure failure)
 {
-    m_lastError = why;
+    m_lastFailure = std::move(failure);
     dropSocket();
+    // The goals' connections go with the link: the follower sends its plan again when it is back.
+    dropGoals();
     say(m_state == State::Ready ? LogLevel::Warning : LogLevel::Error,
-        QStringLiteral("disconnected: %1").arg(why));
+        QStringLiteral("disconnected: %1").arg(m_lastFailure.text));
     scheduleRetry(); // first, so that listeners of stateChanged see the delay
     setState(State::Disconnected);
 }
@@ -272,7 +405,7 @@ void RosbridgeClient::onPingTimer()
     if (!m_socket || m_state != State::Ready)
         return;
     if (m_lastHeard.elapsed() > m_settings.deadAfterMs) {
-        fail(QStringLiteral("the robot did not answer for %1 s").arg(m_lastHeard.elapsed() / 1000));
+        fail({LinkFailure::Kind::Silent, QStringLiteral("the robot did not answer for %1 s").arg(m_lastHeard.elapsed() / 1000), {}});
         return;
     }
     m_socket->ping();
@@ -302,13 +435,24 @@ void RosbridgeClient::handle(const RosbridgeMessage &m)
         emit robotStatus(m.level, m.text);
         break;
     case Op::ActionFeedback:
-        emit feedbackReceived(m.id, m.values);
+    case Op::ActionResult: {
+        // With send_action_goals_in_new_thread a server may answer on any connection.
+        const auto it = std::find_if(m_goals.begin(), m_goals.end(), [&](const auto &c) { return c->goalId == m.id; });
+        if (it != m_goals.end()) {
+            onGoalMessage(it->get(), m);
+        } else if (m.op == Op::ActionFeedback) {
+            emit feedbackReceived(m.id, m.values.toObject());
+        } else {
+            emit resultReceived(m.id, m.goalStatus, m.result, m.values);
+            if (m.id == m_goalId) {
+                m_goalId.clear();
+                emit goalEnded(GoalOutcome::fromResult(m.id, m.goalStatus, m.result, m.values));
+            }
+        }
         break;
-    case Op::ActionResult:
-        if (m.id == m_goalId)
-            m_goalId.clear();
-        emit resultReceived(m.id, m.goalStatus, m.result, m.values);
-        break;
+    }
+    case Op::ServiceResponse:
+        break; // the app calls no services
     default:
         ++m_stats.malformedDropped;
         say(LogLevel::Warning, QStringLiteral("dropped a %1 from the robot: the app does not serve it").arg(opName(m.op)));
@@ -394,15 +538,28 @@ bool RosbridgeClient::dispatch(const PlanMessage &plan, const PathMessage &path,
     // Each frame is serialised once: a replan's time to the robot is mostly this (SPEC: ≤ 50 ms).
     QByteArray planFrame = toFrame(makePublish(QLatin1String(topic::plan), encodePlan(plan)));
     QByteArray pathFrame = toFrame(makePublish(QLatin1String(topic::planPath), encodePath(path)));
-    if (planFrame.size() > kMaxFrameBytes || pathFrame.size() > kMaxFrameBytes) {
+    QByteArray goalFrame;
+    const QString goalId = goalIdFor(plan.planId);
+    if (!goal.isEmpty())
+        goalFrame = toFrame(makeSendActionGoal(goalId, goal));
+    if (planFrame.size() > kMaxFrameBytes || pathFrame.size() > kMaxFrameBytes || goalFrame.size() > kMaxFrameBytes) {
         say(LogLevel::Error, QStringLiteral("plan %1 is over the 1 MiB limit: not sent").arg(plan.planId));
         return false;
     }
+    if (!m_goalId.isEmpty() && m_goalId != goalId)
+        retireGoal(m_goalId); // cancelled on the main connection, before the new plan
     enqueue(std::move(planFrame), QStringLiteral("plan"));
     enqueue(std::move(pathFrame), QStringLiteral("path"));
-    if (!goal.isEmpty()) {
-        m_goalId = goalIdFor(plan.planId);
-        send(makeSendActionGoal(m_goalId, goal), QStringLiteral("goal"));
+    if (!goalFrame.isEmpty()) {
+        // The same goal again (after a reconnect) replaces its old connection.
+        const auto same = std::find_if(m_goals.begin(), m_goals.end(), [&](const auto &c) { return c->goalId == goalId; });
+        if (same != m_goals.end())
+            dropGoal(same->get());
+        m_goalId = goalId;
+        if (m_state == State::Ready)
+            openGoal(goalId, goalFrame);
+        else
+            m_pendingGoal = std::move(goalFrame);
     }
     say(LogLevel::Info, QStringLiteral("dispatched plan %1").arg(plan.planId));
     return true;
@@ -411,10 +568,143 @@ bool RosbridgeClient::dispatch(const PlanMessage &plan, const PathMessage &path,
 void RosbridgeClient::cancel(const QString &planId)
 {
     send(makePublish(QLatin1String(topic::cancel), encodeCancel({planId})));
-    if (m_goalId == goalIdFor(planId)) {
-        send(makeCancelActionGoal(m_goalId));
-        m_goalId.clear();
+    if (m_goalId == goalIdFor(planId))
+        retireGoal(m_goalId);
+}
+
+// ---- goals on connections of their own ----
+
+void RosbridgeClient::openGoal(const QString &goalId, const QByteArray &frame)
+{
+    QString problem;
+    QWebSocket *socket = newSocket(&problem);
+    if (!socket) {
+        endGoal(nullptr, {goalId, GoalOutcome::Kind::Refused, 0, problem});
+        return;
     }
+    auto channel = std::make_unique<GoalChannel>();
+    GoalChannel *c = channel.get();
+    c->goalId = goalId;
+    c->frame = frame;
+    c->socket = socket;
+    c->silence.setSingleShot(true);
+    c->retire.setSingleShot(true);
+    connect(&c->silence, &QTimer::timeout, this, [this, c] {
+        const double s = m_settings.goalSilenceMs / 1000.0;
+        endGoal(c, {c->goalId, GoalOutcome::Kind::Refused, 0,
+                    c->sent ? QStringLiteral("no feedback or result for %1 s: the robot did not take the goal "
+                                             "(rosbridge says nothing when nav2 rejects one)").arg(s)
+                            : QStringLiteral("the goal's connection did not come up within %1 s").arg(s)});
+    });
+    connect(&c->retire, &QTimer::timeout, this, [this, c] { dropGoal(c); });
+    connect(socket, &QWebSocket::connected, this, [this, c] {
+        c->socket->sendTextMessage(QString::fromUtf8(c->frame));
+        c->sent = true;
+        ++m_stats.framesSent;
+        c->silence.start(m_settings.goalSilenceMs);
+    });
+    connect(socket, &QWebSocket::textMessageReceived, this, [this, c](const QString &text) {
+        const ParseResult parsed = parseRosbridgeFrame(text.toUtf8());
+        if (parsed.ok()) {
+            onGoalMessage(c, *parsed.message);
+            return;
+        }
+        ++m_stats.malformedDropped;
+        say(LogLevel::Warning, QStringLiteral("dropped a message from the robot: %1").arg(parsed.error));
+    });
+    const auto lost = [this, c] {
+        if (c->cancelled) {
+            dropGoal(c);
+            return;
+        }
+        LinkFailure f = c->failure.kind != LinkFailure::Kind::None ? c->failure : describeSocketError(c->socket);
+        if (c->socket->closeCode() == QWebSocketProtocol::CloseCodeTooMuchData)
+            f.text = QStringLiteral("a frame over 1 MiB: closed with 1009");
+        // The main link down too: the follower dispatches again once it is back.
+        if (m_state != State::Ready) {
+            dropGoal(c);
+            return;
+        }
+        endGoal(c, {c->goalId, GoalOutcome::Kind::Refused, 0, QStringLiteral("the goal's connection failed: %1").arg(f.text)});
+    };
+    connect(socket, &QWebSocket::disconnected, this, lost);
+    connect(socket, qOverload<QAbstractSocket::SocketError>(&QWebSocket::error), this, [c, lost] {
+        if (c->socket->state() != QAbstractSocket::ConnectedState)
+            lost();
+    });
+    if (m_settings.url.scheme() == u"wss")
+        connect(socket, &QWebSocket::sslErrors, this, [this, c](const QList<QSslError> &errors) {
+            onSslErrors(c->socket, errors, &c->failure);
+        });
+    m_goals.push_back(std::move(channel));
+    c->silence.start(m_settings.goalSilenceMs); // the connection itself, until the goal is sent
+    socket->open(upgradeRequest(m_settings));
+}
+
+void RosbridgeClient::onGoalMessage(GoalChannel *c, const RosbridgeMessage &m)
+{
+    if (m.op == Op::ActionFeedback && m.id == c->goalId) {
+        if (!c->cancelled)
+            c->silence.start(m_settings.goalSilenceMs);
+        emit feedbackReceived(m.id, m.values.toObject());
+    } else if (m.op == Op::ActionResult && m.id == c->goalId) {
+        emit resultReceived(m.id, m.goalStatus, m.result, m.values);
+        endGoal(c, GoalOutcome::fromResult(m.id, m.goalStatus, m.result, m.values));
+    } else if (m.op == Op::Status) {
+        say(LogLevel::Warning, QStringLiteral("robot, about goal %1: %2").arg(c->goalId, m.text));
+    }
+}
+
+void RosbridgeClient::endGoal(GoalChannel *c, const GoalOutcome &outcome)
+{
+    const bool news = !c || !c->cancelled;
+    if (c)
+        dropGoal(c);
+    if (outcome.goalId == m_goalId)
+        m_goalId.clear();
+    if (!news)
+        return; // a goal we cancelled or replaced: its end was asked for
+    say(outcome.failed() ? LogLevel::Warning : LogLevel::Info,
+        QStringLiteral("goal %1: %2").arg(outcome.goalId, outcome.why));
+    emit goalEnded(outcome);
+}
+
+void RosbridgeClient::retireGoal(const QString &goalId)
+{
+    // The cancel goes on the main connection: the goal's own may be held by the running goal.
+    send(makeCancelActionGoal(goalId));
+    if (m_goalId == goalId) {
+        m_goalId.clear();
+        m_pendingGoal.clear();
+    }
+    for (const auto &c : m_goals)
+        if (c->goalId == goalId && !c->cancelled) {
+            c->cancelled = true;
+            c->silence.stop();
+            c->retire.start(std::max(1000, m_settings.goalSilenceMs)); // its action_result, or give up
+        }
+}
+
+void RosbridgeClient::dropGoal(GoalChannel *c)
+{
+    const auto it = std::find_if(m_goals.begin(), m_goals.end(), [c](const auto &p) { return p.get() == c; });
+    if (it == m_goals.end())
+        return;
+    std::unique_ptr<GoalChannel> owned = std::move(*it);
+    m_goals.erase(it);
+    owned->silence.stop();
+    owned->retire.stop();
+    owned->socket->disconnect(this);
+    owned->socket->abort();
+    owned->socket->deleteLater();
+    // Deleted later too: this may run inside one of the channel's own timers or sockets' signals.
+    QTimer::singleShot(0, this, [keep = std::shared_ptr<GoalChannel>(std::move(owned))] {});
+}
+
+void RosbridgeClient::dropGoals()
+{
+    while (!m_goals.empty())
+        dropGoal(m_goals.back().get());
 }
 
 } // namespace musb::robot

@@ -6,6 +6,7 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -173,18 +174,6 @@ QString normaliseName(QString name)
     return name;
 }
 
-// ROS 1 spells "std_msgs/String" what ROS 2 spells "std_msgs/msg/String".
-bool sameType(const QString &given, const QString &expected)
-{
-    if (given == expected)
-        return true;
-    QString ros2 = given;
-    const qsizetype slash = ros2.indexOf(u'/');
-    if (slash > 0 && ros2.count(u'/') == 1)
-        ros2.insert(slash, QStringLiteral("/msg"));
-    return ros2 == expected;
-}
-
 QString knownTopic(const QJsonObject &o)
 {
     const QString name = normaliseName(nonEmptyString(o, "topic"));
@@ -197,7 +186,7 @@ QString checkedType(const QJsonObject &o, const QString &topicName)
 {
     const QString type = optionalString(o, "type");
     const QString expected = topicType(topicName);
-    if (!type.isEmpty() && !sameType(type, expected))
+    if (!type.isEmpty() && !sameInterfaceType(type, expected))
         reject(QStringLiteral("topic %1 has type %2, not %3").arg(topicName, expected, type));
     return expected;
 }
@@ -388,7 +377,7 @@ void readActionOp(const QJsonObject &o, RosbridgeMessage &m)
     switch (m.op) {
     case Op::SendActionGoal: {
         m.actionType = nonEmptyString(o, "action_type");
-        if (m.actionType != QLatin1String(topic::navigateActionType))
+        if (!sameInterfaceType(m.actionType, QLatin1String(topic::navigateActionType)))
             reject(QStringLiteral("action %1 has type %2, not %3")
                        .arg(m.action, QLatin1String(topic::navigateActionType), m.actionType));
         const QJsonValue args = o.value(QLatin1String("args"));
@@ -406,14 +395,30 @@ void readActionOp(const QJsonObject &o, RosbridgeMessage &m)
         m.values = requiredObject(o, "values");
         break;
     case Op::ActionResult:
-        if (o.contains(QLatin1String("values")))
-            m.values = requiredObject(o, "values");
+        // rosbridge: the GetResult's result object on success, the exception's text on failure.
+        m.values = o.value(QLatin1String("values"));
         m.goalStatus = requiredInt(o, "status", {}, 0);
         m.result = requiredBool(o, "result");
         break;
     default:
         break;
     }
+}
+
+void readServiceOp(const QJsonObject &o, RosbridgeMessage &m)
+{
+    m.service = normaliseName(nonEmptyString(o, "service"));
+    if (m.op == Op::CallService) {
+        // rosbridge takes the request as an object, a list of field values, or nothing.
+        const QJsonValue args = o.value(QLatin1String("args"));
+        if (args.isObject())
+            m.args = args.toObject();
+        else if (!args.isUndefined() && !args.isArray() && !args.isNull())
+            wrongType(QStringLiteral("args"), "an object or a list", args);
+        return;
+    }
+    m.values = o.value(QLatin1String("values"));
+    m.result = requiredBool(o, "result");
 }
 
 void readStatusOp(const QJsonObject &o, RosbridgeMessage &m)
@@ -443,6 +448,8 @@ constexpr OpName kOps[] = {
     {Op::CancelActionGoal, "cancel_action_goal"},
     {Op::ActionFeedback, "action_feedback"},
     {Op::ActionResult, "action_result"},
+    {Op::CallService, "call_service"},
+    {Op::ServiceResponse, "service_response"},
 };
 
 Op readOp(const QJsonObject &o)
@@ -478,6 +485,10 @@ RosbridgeMessage readMessage(const QJsonObject &o)
     case Op::ActionResult:
         readActionOp(o, m);
         break;
+    case Op::CallService:
+    case Op::ServiceResponse:
+        readServiceOp(o, m);
+        break;
     }
     return m;
 }
@@ -498,6 +509,16 @@ QString topicType(const QString &topicName)
         if (topicName == QLatin1String(name))
             return QString::fromLatin1(type);
     return {};
+}
+
+bool sameInterfaceType(const QString &given, const QString &expected)
+{
+    if (given == expected)
+        return true;
+    // "pkg/Name" against "pkg/msg/Name", "pkg/action/Name", "pkg/srv/Name".
+    const QStringList g = given.split(u'/');
+    const QStringList e = expected.split(u'/');
+    return g.size() == 2 && e.size() == 3 && g.at(0) == e.at(0) && g.at(1) == e.at(2);
 }
 
 QString opName(Op op)
@@ -601,6 +622,15 @@ QByteArray toFrame(const RosbridgeMessage &m)
         o.insert(QStringLiteral("status"), m.goalStatus);
         o.insert(QStringLiteral("result"), m.result);
         break;
+    case Op::CallService:
+        o.insert(QStringLiteral("service"), m.service);
+        o.insert(QStringLiteral("args"), m.args);
+        break;
+    case Op::ServiceResponse:
+        o.insert(QStringLiteral("service"), m.service);
+        o.insert(QStringLiteral("values"), m.values);
+        o.insert(QStringLiteral("result"), m.result);
+        break;
     }
     return QJsonDocument(o).toJson(QJsonDocument::Compact);
 }
@@ -680,13 +710,35 @@ RosbridgeMessage makeActionFeedback(const QString &goalId, const QJsonObject &va
 }
 
 RosbridgeMessage makeActionResult(const QString &goalId, int goalStatus, bool success,
-                                  const QJsonObject &values)
+                                  const QJsonValue &values)
 {
     RosbridgeMessage m = makeCancelActionGoal(goalId);
     m.op = Op::ActionResult;
     m.goalStatus = goalStatus;
     m.result = success;
     m.values = values;
+    return m;
+}
+
+RosbridgeMessage makeCallService(const QString &service, const QJsonObject &args, const QString &id)
+{
+    RosbridgeMessage m;
+    m.op = Op::CallService;
+    m.service = service;
+    m.args = args;
+    m.id = id;
+    return m;
+}
+
+RosbridgeMessage makeServiceResponse(const QString &service, bool success, const QJsonValue &values,
+                                     const QString &id)
+{
+    RosbridgeMessage m;
+    m.op = Op::ServiceResponse;
+    m.service = service;
+    m.result = success;
+    m.values = values;
+    m.id = id;
     return m;
 }
 
@@ -704,12 +756,14 @@ QString compactJson(const QJsonObject &o)
     return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
 }
 
+// builtin_interfaces/msg/Time: int32 sec, uint32 nanosec — JSON integers, or rosbridge refuses it.
 QJsonObject encodeHeader(const QString &frame, double stamp)
 {
-    const double sec = std::floor(stamp);
-    const double nsec = std::min(999999999.0, std::round((stamp - sec) * 1e9));
+    const double t = std::isfinite(stamp) ? std::clamp(stamp, 0.0, 2147483647.0) : 0.0;
+    const double sec = std::floor(t);
+    const double nsec = std::min(std::round((t - sec) * 1e9), 999999999.0);
     return {{QStringLiteral("stamp"),
-             QJsonObject{{QStringLiteral("sec"), sec}, {QStringLiteral("nanosec"), nsec}}},
+             QJsonObject{{QStringLiteral("sec"), qint64(sec)}, {QStringLiteral("nanosec"), qint64(nsec)}}},
             {QStringLiteral("frame_id"), frame}};
 }
 

@@ -7,6 +7,7 @@
 
 #include <QByteArray>
 #include <QJsonObject>
+#include <QJsonValue>
 #include <QString>
 
 #include <optional>
@@ -29,6 +30,8 @@ enum class Op {
     CancelActionGoal,
     ActionFeedback,
     ActionResult,
+    CallService,
+    ServiceResponse,
 };
 
 /// The topics and the nav2 action of SPEC §11, with their ROS 2 types.
@@ -41,10 +44,23 @@ inline constexpr const char *detections = "/musb/detections";
 inline constexpr const char *status = "/musb/status";
 inline constexpr const char *navigateAction = "/navigate_through_poses";
 inline constexpr const char *navigateActionType = "nav2_msgs/action/NavigateThroughPoses";
+inline constexpr const char *rosapiTopics = "/rosapi/topics"; ///< rosapi_msgs/srv/Topics
 } // namespace topic
+
+/// action_msgs/msg/GoalStatus, as rosbridge's action_result carries it.
+namespace goal_status {
+inline constexpr int unknown = 0;
+inline constexpr int succeeded = 4;
+inline constexpr int canceled = 5;
+inline constexpr int aborted = 6;
+} // namespace goal_status
 
 /// The ROS 2 type of a known topic ("std_msgs/msg/String", …), or an empty string.
 QString topicType(const QString &topicName);
+/// Whether two spellings name the same interface: "std_msgs/String" (ROS 1 style, which rosbridge
+/// still accepts) is "std_msgs/msg/String", "nav2_msgs/NavigateThroughPoses" is
+/// "nav2_msgs/action/NavigateThroughPoses".
+bool sameInterfaceType(const QString &given, const QString &expected);
 
 /// A planar pose in a frame: what /amcl_pose, /musb/plan_path and nav2 goals carry.
 struct PlanarPose final
@@ -118,11 +134,14 @@ struct RosbridgeMessage final
     QString text;          ///< status: its msg
     QString action;        ///< action ops
     QString actionType;    ///< send_action_goal
-    QJsonObject args;      ///< send_action_goal: the goal
+    QString service;       ///< call_service, service_response
+    QJsonObject args;      ///< send_action_goal: the goal; call_service: the request
     bool feedback = false; ///< send_action_goal: whether feedback is wanted
-    QJsonObject values;    ///< action_feedback, action_result
+    /// action_feedback: the feedback object; action_result, service_response: any JSON — the
+    /// result object when `result` is true, rosbridge's error text (a string) when it is false.
+    QJsonValue values;
     int goalStatus = 0;    ///< action_result: action_msgs/msg/GoalStatus (4 succeeded, 5 canceled, 6 aborted)
-    bool result = false;   ///< action_result: success
+    bool result = false;   ///< action_result, service_response: whether rosbridge got an answer
 };
 
 /// What parsing one frame gave: a message, or why not (and the frame's id, to echo in a reply).
@@ -154,7 +173,10 @@ RosbridgeMessage makeSendActionGoal(const QString &goalId, const QJsonObject &go
 RosbridgeMessage makeCancelActionGoal(const QString &goalId);
 RosbridgeMessage makeActionFeedback(const QString &goalId, const QJsonObject &values);
 RosbridgeMessage makeActionResult(const QString &goalId, int goalStatus, bool success,
-                                  const QJsonObject &values = {});
+                                  const QJsonValue &values = QJsonObject());
+RosbridgeMessage makeCallService(const QString &service, const QJsonObject &args = {}, const QString &id = {});
+RosbridgeMessage makeServiceResponse(const QString &service, bool success, const QJsonValue &values,
+                                     const QString &id = {});
 
 // Message encoders, the inverse of what the parser reads.
 QJsonObject encodeString(const QString &data);                       ///< std_msgs/msg/String

@@ -1,12 +1,24 @@
 #include "rosbridgeserver.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QSslServer>
 #include <QSslSocket>
 #include <QTcpServer>
 #include <QTcpSocket>
 #include <QTimer>
 #include <QWebSocket>
+#include <QSocketNotifier>
 #include <QWebSocketServer>
+
+#include <algorithm>
+#include <cerrno>
+#include <limits>
+
+#ifdef Q_OS_UNIX
+#include <sys/socket.h>
+#include <unistd.h>
+#endif
 
 namespace musb::robot {
 
@@ -33,7 +45,22 @@ bool sameSecret(const QByteArray &a, const QByteArray &b)
     return diff == 0;
 }
 
+QString peerKey(const QHostAddress &address, quint16 port)
+{
+    return address.toString() + u'#' + QString::number(port);
+}
+
+constexpr int kDrainTimeoutMs = 10000;
+
 } // namespace
+
+int RosbridgeServer::Subscription::throttle() const
+{
+    int lowest = std::numeric_limits<int>::max();
+    for (int ms : throttleMs)
+        lowest = std::min(lowest, ms);
+    return throttleMs.isEmpty() ? 0 : lowest;
+}
 
 RosbridgeServer::RosbridgeServer(QObject *parent)
     : QObject(parent)
@@ -52,6 +79,9 @@ bool RosbridgeServer::listen(const Options &options, QString *error)
     close();
     delete m_tcp;
     m_token = options.token;
+    m_statusOps = options.statusOps;
+    m_goalsInNewThread = options.goalsInNewThread;
+    m_clock.start();
     if (options.tls) {
         auto *ssl = new QSslServer(this);
         ssl->setSslConfiguration(*options.tls);
@@ -140,6 +170,7 @@ void RosbridgeServer::readUpgrade(QTcpSocket *socket)
         return;
     }
     delete socket->findChild<QTimer *>(QStringLiteral("musbUpgradeTimeout"));
+    m_descriptors.insert(peerKey(socket->peerAddress(), socket->peerPort()), int(socket->socketDescriptor()));
     m_ws->handleConnection(socket);
 }
 
@@ -176,7 +207,16 @@ void RosbridgeServer::onWebSocket()
         socket->setMaxAllowedIncomingMessageSize(kMaxFrameBytes);
         socket->setMaxAllowedIncomingFrameSize(kMaxFrameBytes);
         const ClientId id = m_nextId++;
-        m_clients.insert(id, Client{socket, {}, 0});
+        Client client;
+        client.socket = socket;
+        m_clients.insert(id, client);
+        // Qt sends the close frame and closes the TCP socket at once; data still arriving (the
+        // rest of the oversize frame) then makes the kernel reset the connection, and the sender
+        // reads 1006 instead of our 1009. Keep the socket open and drain it instead.
+        connect(socket, &QWebSocket::aboutToClose, this, [this, socket] {
+            if (socket->closeCode() == QWebSocketProtocol::CloseCodeTooMuchData)
+                drainAfterClose(socket);
+        });
         connect(socket, &QWebSocket::textMessageReceived, this,
                 [this, id](const QString &text) { onText(id, text); });
         connect(socket, &QWebSocket::binaryMessageReceived, this, [this, id](const QByteArray &) {
@@ -188,6 +228,7 @@ void RosbridgeServer::onWebSocket()
                 it->unsent = std::max<qint64>(0, it->unsent - n);
         });
         connect(socket, &QWebSocket::disconnected, this, [this, id, socket] {
+            m_descriptors.remove(peerKey(socket->peerAddress(), socket->peerPort()));
             if (!m_clients.remove(id))
                 return;
             emit log(QStringLiteral("client %1 disconnected (close code %2%3)")
@@ -202,14 +243,122 @@ void RosbridgeServer::onWebSocket()
     }
 }
 
+void RosbridgeServer::drainAfterClose(QWebSocket *socket)
+{
+#ifdef Q_OS_UNIX
+    const int fd = m_descriptors.value(peerKey(socket->peerAddress(), socket->peerPort()), -1);
+    const int kept = fd >= 0 ? ::dup(fd) : -1; // the socket outlives Qt's close of its descriptor
+    if (kept < 0)
+        return;
+    ::shutdown(kept, SHUT_WR); // after the close frame, which Qt has flushed
+    auto *notifier = new QSocketNotifier(qintptr(kept), QSocketNotifier::Read, this);
+    auto *timeout = new QTimer(notifier);
+    timeout->setSingleShot(true);
+    const auto done = [notifier, kept] {
+        notifier->setEnabled(false);
+        ::close(kept);
+        notifier->deleteLater();
+    };
+    connect(timeout, &QTimer::timeout, notifier, done);
+    connect(notifier, &QSocketNotifier::activated, notifier, [kept, done] {
+        char buffer[65536];
+        const ssize_t n = ::read(kept, buffer, sizeof buffer);
+        if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR))
+            done(); // the peer closed its side: everything was read, no reset
+    });
+    timeout->start(kDrainTimeoutMs);
+#else
+    Q_UNUSED(socket);
+#endif
+}
+
 void RosbridgeServer::onText(ClientId client, const QString &text)
+{
+    auto it = m_clients.find(client);
+    if (it == m_clients.end())
+        return;
+    // rosbridge: one frame at a time per connection; while a goal holds it, the rest waits.
+    if (it->holding) {
+        it->waiting.append(text);
+        return;
+    }
+    process(client, text);
+}
+
+void RosbridgeServer::process(ClientId client, const QString &text)
 {
     const ParseResult parsed = parseRosbridgeFrame(text.toUtf8());
     if (!parsed.ok()) {
         replyError(client, parsed.error, parsed.id);
+        // A goal rosbridge cannot send (unknown type, fields that do not convert) still gets its
+        // action_result: result false, values the exception's text.
+        const QJsonObject o = QJsonDocument::fromJson(text.toUtf8()).object();
+        if (o.value(QLatin1String("op")).toString() == QLatin1String("send_action_goal")
+            && o.value(QLatin1String("action")).isString() && o.value(QLatin1String("action_type")).isString()) {
+            RosbridgeMessage result = makeActionResult(parsed.id, goal_status::unknown, false, parsed.error);
+            result.action = o.value(QLatin1String("action")).toString();
+            if (auto it = m_clients.find(client); it != m_clients.end())
+                sendFrame(*it, toFrame(result), false);
+        }
         return;
     }
     handle(client, *parsed.message);
+}
+
+void RosbridgeServer::release(ClientId client)
+{
+    auto it = m_clients.find(client);
+    if (it == m_clients.end())
+        return;
+    it->holding = false;
+    it->heldBy.clear();
+    while (true) {
+        it = m_clients.find(client);
+        if (it == m_clients.end() || it->holding || it->waiting.isEmpty())
+            return;
+        const QString next = it->waiting.takeFirst();
+        process(client, next);
+    }
+}
+
+bool RosbridgeServer::isHeld(ClientId client) const
+{
+    const auto it = m_clients.find(client);
+    return it != m_clients.end() && it->holding;
+}
+
+QList<std::pair<QString, QString>> RosbridgeServer::topics() const
+{
+    QList<std::pair<QString, QString>> list;
+    for (const char *t : {topic::pose, topic::detections, topic::status})
+        list.append({QLatin1String(t), topicType(QLatin1String(t))});
+    QStringList advertised(m_advertised.begin(), m_advertised.end());
+    advertised.sort();
+    for (const QString &t : advertised)
+        list.append({t, topicType(t)});
+    return list;
+}
+
+void RosbridgeServer::callService(ClientId client, const RosbridgeMessage &m)
+{
+    auto it = m_clients.find(client);
+    if (it == m_clients.end())
+        return;
+    RosbridgeMessage reply;
+    if (m.service == QLatin1String(topic::rosapiTopics)) {
+        QJsonArray names, types;
+        for (const auto &[name, type] : topics()) {
+            names.append(name);
+            types.append(type);
+        }
+        reply = makeServiceResponse(m.service, true, QJsonObject{{QStringLiteral("topics"), names}, {QStringLiteral("types"), types}}, m.id);
+    } else {
+        // rosbridge's InvalidServiceException, as its call_service sends it.
+        const QString why = QStringLiteral("Service %1 does not exist").arg(m.service);
+        emit log(QStringLiteral("client %1: call_service InvalidServiceException: %2").arg(client).arg(why));
+        reply = makeServiceResponse(m.service, false, why, m.id);
+    }
+    sendFrame(*it, toFrame(reply), false);
 }
 
 void RosbridgeServer::handle(ClientId client, const RosbridgeMessage &m)
@@ -219,14 +368,26 @@ void RosbridgeServer::handle(ClientId client, const RosbridgeMessage &m)
         return;
     switch (m.op) {
     case Op::Subscribe:
-        it->subscriptions.insert(m.topic);
+        it->subscriptions[m.topic].throttleMs.insert(m.id, m.throttleRate);
         break;
-    case Op::Unsubscribe:
-        it->subscriptions.remove(m.topic);
+    case Op::Unsubscribe: {
+        // rosbridge: an id drops that subscription only; no id drops them all.
+        auto sub = it->subscriptions.find(m.topic);
+        if (sub == it->subscriptions.end())
+            break;
+        if (m.id.isEmpty())
+            sub->throttleMs.clear();
+        else
+            sub->throttleMs.remove(m.id);
+        if (sub->throttleMs.isEmpty())
+            it->subscriptions.erase(sub);
         break;
+    }
     case Op::Advertise:
         if (isRobotTopic(m.topic))
             replyError(client, QStringLiteral("advertise: %1 is published by the robot").arg(m.topic), m.id);
+        else
+            m_advertised.insert(m.topic);
         break;
     case Op::Unadvertise:
         break;
@@ -239,12 +400,22 @@ void RosbridgeServer::handle(ClientId client, const RosbridgeMessage &m)
         emit received(client, m);
         break;
     case Op::SendActionGoal:
+        if (!m_goalsInNewThread) {
+            it->holding = true;
+            it->heldBy = m.id;
+        }
+        emit received(client, m);
+        break;
     case Op::CancelActionGoal:
         emit received(client, m);
         break;
+    case Op::CallService:
+        callService(client, m);
+        break;
     case Op::ActionFeedback:
     case Op::ActionResult:
-        replyError(client, QStringLiteral("%1: the robot's action server sends these").arg(opName(m.op)), m.id);
+    case Op::ServiceResponse:
+        replyError(client, QStringLiteral("%1: the robot's action and service servers send these").arg(opName(m.op)), m.id);
         break;
     case Op::Status:
         emit log(QStringLiteral("client %1 says (%2): %3").arg(client).arg(m.level, m.text));
@@ -255,6 +426,8 @@ void RosbridgeServer::handle(ClientId client, const RosbridgeMessage &m)
 void RosbridgeServer::replyError(ClientId client, const QString &why, const QString &id)
 {
     emit log(QStringLiteral("client %1: dropped a message: %2").arg(client).arg(why));
+    if (!m_statusOps)
+        return; // ROS 2's rosbridge writes this to its own log only
     auto it = m_clients.find(client);
     if (it != m_clients.end())
         sendFrame(*it, toFrame(makeStatus(QStringLiteral("error"), why, id)), true);
@@ -263,16 +436,28 @@ void RosbridgeServer::replyError(ClientId client, const QString &why, const QStr
 void RosbridgeServer::publish(const QString &topicName, const QJsonObject &msg)
 {
     const QByteArray frame = toFrame(makePublish(topicName, msg));
-    for (Client &c : m_clients)
-        if (c.subscriptions.contains(topicName))
-            sendFrame(c, frame, true);
+    const qint64 now = m_clock.elapsed();
+    for (Client &c : m_clients) {
+        auto sub = c.subscriptions.find(topicName);
+        if (sub == c.subscriptions.end())
+            continue;
+        // rosbridge's ThrottleMessageHandler: a message within throttle_rate of the last is dropped.
+        const int throttle = sub->throttle();
+        if (throttle > 0 && sub->lastSentMs >= 0 && now - sub->lastSentMs < throttle)
+            continue;
+        sub->lastSentMs = now;
+        sendFrame(c, frame, true);
+    }
 }
 
 void RosbridgeServer::send(ClientId client, const RosbridgeMessage &message)
 {
     auto it = m_clients.find(client);
-    if (it != m_clients.end())
-        sendFrame(*it, toFrame(message), false);
+    if (it == m_clients.end())
+        return;
+    sendFrame(*it, toFrame(message), false);
+    if (message.op == Op::ActionResult && it->holding && it->heldBy == message.id)
+        QTimer::singleShot(0, this, [this, client] { release(client); }); // not inside the owner's handler
 }
 
 void RosbridgeServer::broadcastRaw(const QByteArray &frame)

@@ -1,11 +1,19 @@
 #pragma once
 // The robot side of the link as a transport: a rosbridge v2 WebSocket server for the topics of
 // SPEC §11 that checks the bearer token on the upgrade (HTTP 401), speaks wss:// when given a
-// certificate, keeps each client's subscriptions, and answers every bad frame with a status error.
+// certificate, and behaves as ROS 2's rosbridge_server does (read from its ros2 branch): each
+// connection's frames are handled one at a time, and a send_action_goal holds its connection
+// until the goal's action_result unless goalsInNewThread (send_action_goals_in_new_thread);
+// subscriptions are kept per id with throttle_rate; call_service gets a service_response (result
+// false for a service that does not exist); bad frames are only logged, as rosbridge logs them,
+// unless statusOps; a frame over 1 MiB gets the 1009 close frame and the rest is drained, so that
+// the sender reads 1009 rather than a reset connection.
 
 #include "rosbridgemessage.h"
 
 #include <QByteArray>
+#include <QElapsedTimer>
+#include <QList>
 #include <QHash>
 #include <QHostAddress>
 #include <QObject>
@@ -35,6 +43,11 @@ public:
         quint16 port = 9090;                             ///< 0: any free port
         QByteArray token;                                ///< required bearer token; empty: none
         std::optional<QSslConfiguration> tls;            ///< wss:// with this local certificate
+        /// Answer bad frames with a status op of level error (ROS 2's rosbridge only logs them).
+        bool statusOps = false;
+        /// rosbridge's send_action_goals_in_new_thread: false (its default) holds a connection's
+        /// later frames while a goal it sent runs.
+        bool goalsInNewThread = false;
     };
 
     explicit RosbridgeServer(QObject *parent = nullptr);
@@ -50,8 +63,13 @@ public:
 
     /// Publishes msg on a topic to every client subscribed to it.
     void publish(const QString &topicName, const QJsonObject &msg);
-    /// Sends one message to one client (action feedback and results go to the goal's sender).
+    /// Sends one message to one client (action feedback and results go to the goal's sender). An
+    /// action_result for the goal that holds the client's connection lets its next frames in.
     void send(ClientId client, const RosbridgeMessage &message);
+    /// Whether a client's connection is held by a running goal (frames wait behind it).
+    bool isHeld(ClientId client) const;
+    /// Topics for /rosapi/topics: the robot's and those the clients advertised, with their types.
+    QList<std::pair<QString, QString>> topics() const;
     /// Sends raw bytes as a text frame to every client (tests send malformed frames this way).
     void broadcastRaw(const QByteArray &frame);
     /// Frames dropped because a slow client had over 4 MiB unsent.
@@ -65,11 +83,22 @@ signals:
     void log(const QString &line);
 
 private:
+    /// One topic's subscriptions on one connection, as rosbridge's Subscription keeps them.
+    struct Subscription final
+    {
+        QHash<QString, int> throttleMs; ///< per subscription id ("" for none): throttle_rate
+        qint64 lastSentMs = -1;         ///< when a message last went out, for the throttle
+        int throttle() const;           ///< the lowest of them, as rosbridge picks
+    };
+
     struct Client final
     {
         QWebSocket *socket = nullptr;
-        QSet<QString> subscriptions;
-        qint64 unsent = 0; ///< bytes handed to the socket and not yet written (approximate)
+        QHash<QString, Subscription> subscriptions;
+        qint64 unsent = 0;      ///< bytes handed to the socket and not yet written (approximate)
+        QString heldBy;         ///< the goal holding this connection, or ""
+        bool holding = false;
+        QList<QString> waiting; ///< frames that arrived while held, in order
     };
 
     void onPendingConnection();
@@ -78,14 +107,23 @@ private:
     void refuse(QTcpSocket *socket, const QByteArray &status);
     void onWebSocket();
     void onText(ClientId client, const QString &text);
+    void process(ClientId client, const QString &text);
+    void release(ClientId client);
     void handle(ClientId client, const RosbridgeMessage &message);
+    void callService(ClientId client, const RosbridgeMessage &message);
+    void drainAfterClose(QWebSocket *socket);
     void replyError(ClientId client, const QString &why, const QString &id);
     void sendFrame(Client &client, const QByteArray &frame, bool droppable);
 
     QTcpServer *m_tcp = nullptr;
     QWebSocketServer *m_ws = nullptr;
     QByteArray m_token;
+    bool m_statusOps = false;
+    bool m_goalsInNewThread = false;
     QHash<ClientId, Client> m_clients;
+    QHash<QString, int> m_descriptors; ///< "address:port" → the TCP socket's descriptor, for draining
+    QSet<QString> m_advertised;        ///< topics the clients advertised
+    QElapsedTimer m_clock;
     ClientId m_nextId = 1;
     quint64 m_dropped = 0;
 };

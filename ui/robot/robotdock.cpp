@@ -3,6 +3,7 @@
 #include "canvas/floorscene.h"
 #include "store/homeloader.h"
 #include "robotpanel.h"
+#include "robotplanitem.h"
 #include "robotposeitem.h"
 
 #include <QDockWidget>
@@ -51,6 +52,9 @@ QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewCon
     scene.addItem(pose);
     QObject::connect(panel, &RobotPanel::robotPoseChanged, pose, &RobotPoseItem::setPose);
     QObject::connect(panel, &RobotPanel::linkLive, pose, &RobotPoseItem::setLive);
+    auto *path = new RobotPlanItem;
+    scene.addItem(path);
+    QObject::connect(panel, &RobotPanel::robotPathChanged, pose, [path](const QPolygonF &p) { path->setPlanPath(p); });
     return dock;
 }
 

@@ -4,7 +4,6 @@
 #include "searchreportview.h"
 
 #include "planner/floor.h"
-#include "robotlink/nav2goal.h"
 
 #ifdef MUSB_HAVE_STORE
 #include "robotlink/databaserecorder.h"
@@ -25,7 +24,6 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QScreen>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -64,13 +62,6 @@ QPixmap lightPixmap(RobotPanel::Light light)
     return pixmap;
 }
 
-/// The colon-separated SHA-256 the client names when it refuses a certificate, or "".
-QByteArray fingerprintIn(const QString &text)
-{
-    static const QRegularExpression hex(QStringLiteral("(?:[0-9A-F]{2}:){31}[0-9A-F]{2}"));
-    return hex.match(text).captured(0).toLatin1();
-}
-
 QFrame *banner(QWidget *parent, const QColor &background)
 {
     auto *frame = new QFrame(parent);
@@ -104,8 +95,6 @@ RobotPanel::RobotPanel(QWidget *parent)
     connect(m_client.get(), &RosbridgeClient::detectionReceived, this, &RobotPanel::onDetectionArrived);
     connect(m_client.get(), &RosbridgeClient::stateChanged, this, &RobotPanel::onState);
     connect(m_client.get(), &RosbridgeClient::poseChanged, this, &RobotPanel::onPose);
-    connect(m_client.get(), &RosbridgeClient::feedbackReceived, this, &RobotPanel::onFeedback);
-    connect(m_client.get(), &RosbridgeClient::planStatusReceived, this, &RobotPanel::onPlanStatus);
     connect(m_client.get(), &RosbridgeClient::log, this, &RobotPanel::say);
     setLight(Light::Off, tr("Disconnected"));
     refreshQuery();
@@ -118,7 +107,7 @@ RobotPanel::~RobotPanel()
     for (QObject *child : findChildren<QObject *>())
         disconnect(child, nullptr, this, nullptr);
     // The follower refers to the client and the recorder: it goes first.
-    m_follower.reset();
+    m_session.reset();
     m_client->close();
 }
 
@@ -148,10 +137,10 @@ void RobotPanel::buildForm()
     connect(m_nav2, &QComboBox::currentIndexChanged, this, &RobotPanel::saveForm);
     connect(m_autoReplan, &QCheckBox::toggled, this, [this](bool on) {
         saveForm();
-        if (m_follower) {
-            robot::PlanFollower::Options o = m_follower->options();
+        if (m_session) {
+            robot::SearchSession::Options o = m_session->options();
             o.autoReplan = on;
-            m_follower->setOptions(o);
+            m_session->setOptions(o);
         }
     });
 }
@@ -277,8 +266,8 @@ QWidget *RobotPanel::buildSearchBox()
     replan->setObjectName(QStringLiteral("robotReplanNow"));
     connect(replan, &QPushButton::clicked, this, [this] {
         m_replanBanner->hide();
-        if (m_follower)
-            m_follower->confirmReplan();
+        if (m_session)
+            m_session->confirmReplan();
     });
     replanLayout->addWidget(m_replanText, 1);
     replanLayout->addWidget(replan);
@@ -405,10 +394,12 @@ void RobotPanel::onState(RosbridgeClient::State state)
         setLight(Light::Off, tr("Disconnected"));
         return;
     }
-    const QString why = m_client->lastError();
+    const robot::LinkFailure &failure = m_client->lastFailure();
+    const QString why = failure.text;
     // Neither a refused token nor an untrusted certificate fixes itself: stop retrying and ask.
-    const QByteArray fingerprint = fingerprintIn(why);
-    if (!fingerprint.isEmpty() && why.contains(QLatin1String("not trusted"))) {
+    using Kind = robot::LinkFailure::Kind;
+    if (failure.kind == Kind::Untrusted && !failure.fingerprint.isEmpty()) {
+        const QByteArray fingerprint = failure.fingerprint;
         m_pendingCertificate = fingerprint;
         m_pendingCertificateUrl = m_client->settings().url;
         m_certText->setText(tr("<b>The robot's certificate is not trusted.</b> Accept it only if this SHA-256 "
@@ -418,8 +409,12 @@ void RobotPanel::onState(RosbridgeClient::State state)
         stopRetrying(tr("Failed: the robot's certificate is not trusted (see below)."));
         return;
     }
-    if (why.contains(QLatin1String("401"))) {
+    if (failure.kind == Kind::Unauthorized) {
         stopRetrying(tr("Failed — HTTP 401: the robot refused the token. Check the token and connect again."));
+        return;
+    }
+    if (!failure.retryable()) {
+        stopRetrying(tr("Failed: %1").arg(why));
         return;
     }
     const int retry = m_client->retryDelayMs();
@@ -485,7 +480,7 @@ void RobotPanel::onPose(const robot::RobotPose &pose)
 void RobotPanel::refreshQuery()
 {
     const SnapshotPtr snap = m_source ? m_source() : nullptr;
-    const bool searching = m_follower && m_follower->isActive();
+    const bool searching = m_session && m_session->isActive();
     if (!searching && snap && snap->pre)
         m_pre = snap->pre;
     if (!snap || !snap->pre) {
@@ -526,9 +521,9 @@ bool RobotPanel::dispatchSearch()
         say(LogLevel::Error, tr("nothing to dispatch: the preview has no plan for the query"));
         return false;
     }
-    if (m_follower && m_follower->isActive())
-        m_follower->stop(tr("replaced by a new search"));
-    m_follower.reset(); // before the recorder it may use
+    if (m_session && m_session->isActive())
+        m_session->stop(tr("replaced by a new search"));
+    m_session.reset(); // before the recorder it may use
     m_replanBanner->hide();
     m_pre = snap->pre;
     openDatabase(m_pre->home());
@@ -536,27 +531,31 @@ bool RobotPanel::dispatchSearch()
 #ifdef MUSB_HAVE_STORE
     store = m_recorder.get();
 #endif
-    m_follower = std::make_unique<robot::PlanFollower>(*m_pre, *m_client, store);
-    m_follower->setOptions({formSettings().nav2, m_autoReplan->isChecked(), m_pre->milliseconds()});
+    m_session = std::make_unique<robot::SearchSession>(*m_pre, *m_client, store);
+    m_session->setOptions({formSettings().nav2, m_autoReplan->isChecked(), m_pre->milliseconds()});
     // After the follower's own handler: a dispatch in between was the replan of this detection.
-    connect(m_client.get(), &RosbridgeClient::detectionReceived, m_follower.get(), [this] { m_detectionClock.invalidate(); });
-    connect(m_follower.get(), &robot::PlanFollower::dispatched, this, &RobotPanel::onDispatched);
-    connect(m_follower.get(), &robot::PlanFollower::redispatched, this, [this](const QString &id) {
+    connect(m_client.get(), &RosbridgeClient::detectionReceived, m_session.get(), [this] { m_detectionClock.invalidate(); });
+    connect(m_session.get(), &robot::SearchSession::dispatched, this, &RobotPanel::onDispatched);
+    connect(m_session.get(), &robot::SearchSession::redispatched, this, [this](const QString &id) {
         say(LogLevel::Info, tr("plan %1 sent again after reconnecting").arg(id));
     });
-    connect(m_follower.get(), &robot::PlanFollower::residentFound, this, &RobotPanel::onFound);
-    connect(m_follower.get(), &robot::PlanFollower::replanWaiting, this, &RobotPanel::onReplanWaiting);
-    connect(m_follower.get(), &robot::PlanFollower::finished, this, &RobotPanel::onFinished);
-    connect(m_follower.get(), &robot::PlanFollower::log, this, &RobotPanel::say);
+    connect(m_session.get(), &robot::SearchSession::residentFound, this, &RobotPanel::onFound);
+    connect(m_session.get(), &robot::SearchSession::replanWaiting, this, &RobotPanel::onReplanWaiting);
+    connect(m_session.get(), &robot::SearchSession::finished, this, &RobotPanel::onFinished);
+    connect(m_session.get(), &robot::SearchSession::log, this, &RobotPanel::say);
+    connect(m_session.get(), &robot::SearchSession::progressChanged, this, &RobotPanel::showProgress);
+    connect(m_session.get(), &robot::SearchSession::goalFailed, this, [this](const robot::SearchSession::GoalFailure &f) {
+        m_outcome->setText(tr("The robot did not carry out plan %1: %2. Planning again from where it is.").arg(f.planId, f.why));
+    });
     m_report->startSearch(m_pre->home(), snap->query.find);
     m_replanMs.clear();
     m_outcome->setText(tr("Searching for %n resident(s)…", nullptr, int(snap->query.find.size())));
     try {
-        m_follower->start(snap->query);
+        m_session->start(snap->query);
     } catch (const std::exception &e) {
         say(LogLevel::Error, tr("cannot plan the search: %1").arg(QString::fromUtf8(e.what())));
         m_outcome->setText(tr("Not dispatched: %1").arg(QString::fromUtf8(e.what())));
-        m_follower.reset();
+        m_session.reset();
         updateButtons();
         return false;
     }
@@ -568,8 +567,8 @@ bool RobotPanel::dispatchSearch()
 
 void RobotPanel::cancelSearch()
 {
-    if (m_follower && m_follower->isActive())
-        m_follower->stop(tr("cancelled by the user"));
+    if (m_session && m_session->isActive())
+        m_session->stop(tr("cancelled by the user"));
 }
 
 void RobotPanel::openDatabase(const Home &home)
@@ -612,56 +611,44 @@ void RobotPanel::onDispatched(const QString &planId, int number)
         m_replanMs.push_back(double(m_detectionClock.nsecsElapsed()) / 1e6);
         m_detectionClock.invalidate();
     }
-    const Plan *plan = m_follower->plan();
-    m_progressFromFeedback = false;
-    if (plan && m_follower->options().nav2 != robot::Nav2Layout::Off) {
-        m_progressTotal = int(robot::Nav2Goal::poses(*plan, m_pre->floor(), m_pre->home().params.sensingRange).size());
-        setProgress(0, m_progressTotal, tr("waypoints"));
-    } else if (plan) {
-        m_progressTotal = int(std::count_if(plan->visits.begin(), plan->visits.end(), [](const Visit &v) { return v.searchStart.has_value(); }));
-        setProgress(0, m_progressTotal, tr("rooms searched"));
-    }
+    emit robotPathChanged(robotPath());
     if (number > 1) // the follower has logged the dispatch itself
         say(LogLevel::Info, tr("replanned for the %n resident(s) left: plan %1", nullptr,
-                               int(m_follower->report().notFound.size())).arg(planId));
+                               int(m_session->report().notFound.size())).arg(planId));
 }
 
-void RobotPanel::onFeedback(const QString &goalId, const QJsonObject &values)
+QPolygonF RobotPanel::robotPath() const
 {
-    if (!m_follower || goalId != QStringLiteral("musb-goal-") + m_follower->planId())
-        return;
-    m_progressFromFeedback = true;
-    const int remaining = values.value(QStringLiteral("number_of_poses_remaining")).toInt(m_progressTotal);
-    setProgress(std::max(0, m_progressTotal - remaining), m_progressTotal, tr("waypoints"));
+    // What the robot drives: nav2's poses when a goal went out, else the plan's track.
+    QPolygonF path;
+    if (!m_session)
+        return path;
+    if (m_session->planHasGoal()) {
+        for (const robot::PlanarPose &p : m_session->goalPoses())
+            path << QPointF(p.x, p.y);
+    } else if (const Plan *plan = m_session->plan()) {
+        for (const Waypoint &w : plan->track.empty() ? plan->waypoints : plan->track)
+            path << QPointF(w.position.x(), w.position.y());
+    }
+    return path;
 }
 
-void RobotPanel::onPlanStatus(const robot::PlanStatus &status)
+void RobotPanel::showProgress(const robot::SearchSession::Progress &p)
 {
-    if (!m_follower || m_progressFromFeedback || status.planId != m_follower->planId() || !m_follower->plan())
-        return;
-    const Plan &plan = *m_follower->plan();
-    const Seconds t = plan.query.start + status.step * plan.dt;
-    // Rooms searched: the plan's searches begun by the robot's step (nav2 off: no goal feedback).
-    const int searched = int(std::count_if(plan.visits.begin(), plan.visits.end(), [t](const Visit &v) {
-        return v.searchStart && *v.searchStart < t;
-    }));
-    setProgress(status.state == robot::PlanStatus::State::Done ? m_progressTotal : searched, m_progressTotal, tr("rooms searched"));
-}
-
-void RobotPanel::setProgress(int done, int total, const QString &unit)
-{
-    m_progress->setRange(0, std::max(1, total));
-    m_progress->setValue(std::clamp(done, 0, std::max(1, total)));
-    QString text = tr("%1 of %2 %3").arg(done).arg(total).arg(unit);
-    if (m_follower)
-        text += tr(" · robot's clock %1").arg(qs(formatTimeOfDay(m_follower->robotTime())));
+    m_progress->setRange(0, std::max(1, p.total));
+    m_progress->setValue(std::clamp(p.done, 0, std::max(1, p.total)));
+    QString text = p.unit == robot::SearchSession::Progress::Unit::Waypoints
+                       ? tr("%1 of %n waypoint(s)", nullptr, p.total).arg(p.done)
+                       : tr("%1 of %n room(s) searched", nullptr, p.total).arg(p.done);
+    if (m_session)
+        text += tr(" · robot's clock %1").arg(qs(formatTimeOfDay(m_session->robotTime())));
     m_progressText->setText(text);
 }
 
 void RobotPanel::onFound(const QString &resident, const QString &region, Seconds time)
 {
     m_report->markFound(resident, region, time);
-    const robot::PlanFollower::Report r = m_follower->report();
+    const robot::SearchSession::Report r = m_session->report();
     m_outcome->setText(tr("Found %1 of %2: %3 in %4 at %5.")
                            .arg(r.found.size()).arg(r.found.size() + r.notFound.size())
                            .arg(residentName(resident.toStdString()), regionName(region.toStdString()), qs(formatTimeOfDay(time))));
@@ -669,20 +656,23 @@ void RobotPanel::onFound(const QString &resident, const QString &region, Seconds
 
 void RobotPanel::onReplanWaiting(const QString &resident)
 {
-    const size_t left = m_follower ? m_follower->report().notFound.size() : 0;
+    const size_t left = m_session ? m_session->report().notFound.size() : 0;
     m_replanText->setText(tr("Found %1. The robot keeps to its plan until you replan for the %n remaining.", nullptr, int(left))
                               .arg(residentName(resident.toStdString())));
     m_replanBanner->show();
 }
 
-void RobotPanel::onFinished(const robot::PlanFollower::Report &report)
+void RobotPanel::onFinished(const robot::SearchSession::Report &report)
 {
     m_replanBanner->hide();
     m_report->showReport(report);
-    m_outcome->setText(tr("<b>Search ended at %1: %2.</b> Found %3, not found %4 (%n plan(s) sent).", nullptr, report.plans)
-                           .arg(qs(formatTimeOfDay(report.end)), report.reason.toHtmlEscaped())
-                           .arg(report.found.size())
-                           .arg(report.notFound.size()));
+    QString text = tr("<b>Search ended at %1: %2.</b> Found %3, not found %4 (%n plan(s) sent).", nullptr, report.plans)
+                       .arg(qs(formatTimeOfDay(report.end)), report.reason.toHtmlEscaped())
+                       .arg(report.found.size())
+                       .arg(report.notFound.size());
+    if (report.failed())
+        text = QStringLiteral("<span style='color:#b01c1c'>%1</span> ").arg(tr("The robot could not carry out the search: the staff take over.")) + text;
+    m_outcome->setText(text);
     updateButtons();
     emit searchFinished(report);
 }
@@ -692,7 +682,7 @@ void RobotPanel::updateButtons()
     m_connect->setText(m_wanted ? tr("Disconnect") : tr("Connect"));
     const SnapshotPtr snap = m_source ? m_source() : nullptr;
     m_dispatch->setEnabled(snap && snap->pre && snap->hasPlan());
-    m_cancel->setEnabled(m_follower && m_follower->isActive());
+    m_cancel->setEnabled(m_session && m_session->isActive());
     const QUrl url(m_url->text().trimmed());
     const QByteArray pin = RobotLinkSettings::pinnedCertificate(url);
     m_pinned->setText(pin.isEmpty() ? tr("none")

@@ -7,10 +7,11 @@
 
 #include "preview/previewsnapshot.h"
 #include "robotlinksettings.h"
-#include "robotlink/planfollower.h"
+#include "robotlink/searchsession.h"
 #include "robotlink/rosbridgeclient.h"
 
 #include <QElapsedTimer>
+#include <QPolygonF>
 #include <QWidget>
 
 #include <functional>
@@ -39,7 +40,7 @@ class SearchReportView;
 
 /// A dock's contents: the robot's connection settings, status light, log, Dispatch and Cancel,
 /// the plan's progress and the search's report. Owns the RosbridgeClient and, per search, a
-/// PlanFollower over the previewed snapshot's Precomputation.
+/// SearchSession over the previewed snapshot's Precomputation.
 class RobotPanel final : public QWidget
 {
     Q_OBJECT
@@ -68,8 +69,9 @@ public:
     void setLinkTimings(const robot::RosbridgeClient::Settings &timings);
 
     robot::RosbridgeClient &client() { return *m_client; }
-    /// The current or last search's follower (null before the first Dispatch).
-    robot::PlanFollower *follower() const { return m_follower.get(); }
+    /// The current or last search (null before the first Dispatch): the same session class
+    /// `musb dispatch` runs.
+    robot::SearchSession *session() const { return m_session.get(); }
     Light light() const { return m_light; }
     QString statusText() const;
     /// The fingerprint of the certificate waiting for the user's decision ("" if none).
@@ -97,7 +99,9 @@ signals:
     /// Every pose the link passes on (already coalesced by the client), map frame.
     void robotPoseChanged(double x, double y, double yaw);
     void linkLive(bool ready);
-    void searchFinished(const musb::robot::PlanFollower::Report &report);
+    /// The path of the plan the robot follows now (map frame): the first plan and every replan.
+    void robotPathChanged(const QPolygonF &path);
+    void searchFinished(const musb::robot::SearchSession::Report &report);
 
 private:
     void buildForm();
@@ -110,14 +114,13 @@ private:
     void onPose(const robot::RobotPose &pose);
     void onDetectionArrived();
     void onDispatched(const QString &planId, int number);
-    void onFeedback(const QString &goalId, const QJsonObject &values);
-    void onPlanStatus(const robot::PlanStatus &status);
+    void showProgress(const robot::SearchSession::Progress &progress);
     void onFound(const QString &resident, const QString &region, Seconds time);
     void onReplanWaiting(const QString &resident);
-    void onFinished(const robot::PlanFollower::Report &report);
+    void onFinished(const robot::SearchSession::Report &report);
     void setLight(Light light, const QString &text);
     void stopRetrying(const QString &text);
-    void setProgress(int done, int total, const QString &unit);
+    QPolygonF robotPath() const;
     void updateButtons();
     void openDatabase(const Home &home);
     QString residentName(const std::string &id) const;
@@ -163,9 +166,7 @@ private:
     std::unique_ptr<store::Store> m_store;
     std::unique_ptr<robot::DatabaseRecorder> m_recorder;
 #endif
-    std::unique_ptr<robot::PlanFollower> m_follower;
-    int m_progressTotal = 0;
-    bool m_progressFromFeedback = false;
+    std::unique_ptr<robot::SearchSession> m_session;
     QString m_region;                                   ///< the region the robot was last in
     QElapsedTimer m_detectionClock;                     ///< since the last detection arrived
     std::vector<double> m_replanMs;

@@ -1,12 +1,16 @@
 #pragma once
 // The robot's pose drawn live on the floor (SPEC §11): a disc of the robot's footprint with a
-// heading wedge, in metres, moved at most once per screen refresh however fast poses arrive.
+// heading wedge, in metres, and over it a marker of fixed screen size — a robot with its heading
+// and the label "Robot" — so that it reads at any zoom; moved at most once per screen refresh
+// however fast poses arrive.
 
 #include <QGraphicsObject>
 #include <QPointF>
 #include <QTimer>
 
 namespace musb::ui {
+
+class RobotMarker;
 
 /// A view of the robot's latest /amcl_pose; setPose() only records, the next frame shows it.
 class RobotPoseItem final : public QGraphicsObject
@@ -26,6 +30,8 @@ public:
     /// A live link draws the robot solid; without one, its last known pose is drawn hollow.
     void setLive(bool live);
     bool isLive() const { return m_live; }
+    /// The marker's label ("Robot", "Robot (last seen)"): what the user reads beside it.
+    QString label() const;
 
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
@@ -40,6 +46,7 @@ private:
     bool m_live = false;
     int m_moves = 0;
     QTimer m_frame;
+    RobotMarker *m_marker = nullptr;
 };
 
 } // namespace musb::ui

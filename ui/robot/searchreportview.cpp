@@ -74,9 +74,9 @@ void SearchReportView::markFound(const QString &resident, const QString &region,
     item->setFont(ResultColumn, bold);
 }
 
-void SearchReportView::showReport(const robot::PlanFollower::Report &report)
+void SearchReportView::showReport(const robot::SearchSession::Report &report)
 {
-    for (const robot::PlanFollower::Found &f : report.found)
+    for (const robot::SearchSession::Found &f : report.found)
         markFound(qs(f.resident), qs(f.region), f.time);
     for (const std::string &id : report.notFound) {
         QTreeWidgetItem *item = rowOf(qs(id));

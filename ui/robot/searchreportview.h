@@ -2,7 +2,7 @@
 // Who was found, where and when, and who was not (SPEC §11): one row per queried resident, in the
 // query's order, updated live during the search and final at its end, for the staff to read.
 
-#include "robotlink/planfollower.h"
+#include "robotlink/searchsession.h"
 
 #include <QTreeWidget>
 
@@ -19,7 +19,7 @@ public:
     void startSearch(const Home &home, const std::vector<std::string> &find);
     void markFound(const QString &resident, const QString &region, Seconds time);
     /// The end: the found with where and when, the rest marked for the staff.
-    void showReport(const robot::PlanFollower::Report &report);
+    void showReport(const robot::SearchSession::Report &report);
 
     /// The row's texts, for tests and the clipboard: "Alice B. | found | Garden | 14:12:30".
     QStringList rows() const;

@@ -105,6 +105,8 @@ private slots:
     void followsToTheEnd();
     void robotKilledAndBack();
     void wrongToken();
+    void rejectedGoalFails();
+    void refusedConnectionSaysSo();
     void wssWithCaFile();
     void usageErrors_data();
     void usageErrors();
@@ -199,8 +201,12 @@ void TestDispatchCli::robotKilledAndBack()
     QCOMPARE(dispatch.process().state(), QProcess::Running);
 
     sim = robotSim(port, {}, 10);
-    QTRY_VERIFY_WITH_TIMEOUT(dispatch.out().contains(QStringLiteral("re-dispatched plan ") + planId), 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("executing plan ") + planId), 40000);
+    // The same plan, or a new one from the robot's clock: the restarted robot must not start
+    // the old plan over from its own start time.
+    QTRY_VERIFY_WITH_TIMEOUT(dispatch.out().contains(QStringLiteral("re-dispatched plan ")), 120000);
+    const QString again = dispatch.out().section(QStringLiteral("re-dispatched plan "), 1).section(u' ', 0, 0);
+    QVERIFY(!again.isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("executing plan ") + again), 40000);
     QCOMPARE(dispatch.out().count(QStringLiteral("robot: connected")), 2);
 
     dispatch.process().terminate(); // as Ctrl-C: the report, exit 0
@@ -229,6 +235,37 @@ void TestDispatchCli::wrongToken()
     QVERIFY(right.finished(30000));
     QVERIFY2(right.process().exitCode() == 0, qPrintable(right.err()));
     QVERIFY(right.out().contains(QStringLiteral("sent; not following")));
+}
+
+void TestDispatchCli::rejectedGoalFails()
+{
+    // nav2 rejects every goal and rosbridge never answers: after one replan, refused again, the
+    // search ends with a message saying so and exit 1.
+    const quint16 port = freePort();
+    auto sim = robotSim(port, {QStringLiteral("--goal-fault"), QStringLiteral("reject")}, 10);
+    QTRY_VERIFY_WITH_TIMEOUT(sim->out().contains(QStringLiteral("listening")), 80000);
+    QVERIFY(sim->out().contains(QStringLiteral("a goal holds its connection")));
+    Child dispatch(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r13"), 30)
+                   << QStringLiteral("--follow") << QStringLiteral("--nav2") << QStringLiteral("humble")
+                   << QStringLiteral("--goal-silence") << QStringLiteral("1"));
+    QVERIFY(dispatch.finished(120000));
+    QCOMPARE(dispatch.process().exitCode(), 1);
+    QVERIFY2(dispatch.err().contains(QStringLiteral("musb dispatch: the robot failed 4 goals in a row")), qPrintable(dispatch.err()));
+    QVERIFY2(dispatch.err().contains(QStringLiteral("did not take the goal")), qPrintable(dispatch.err()));
+    QVERIFY2(dispatch.out().contains(QStringLiteral("The robot's goals that failed (4)")), qPrintable(dispatch.out()));
+    QVERIFY(dispatch.out().contains(QStringLiteral("(replanned)")));
+    QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("rejected (--goal-fault reject)")), 20000);
+}
+
+void TestDispatchCli::refusedConnectionSaysSo()
+{
+    // Nothing listens: "connection refused", not "the robot closed the connection (code 1000)".
+    Child dispatch(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(freePort()), QStringLiteral("r18"), 10)
+                   << QStringLiteral("--connect-timeout") << QStringLiteral("2"));
+    QVERIFY(dispatch.finished(30000));
+    QCOMPARE(dispatch.process().exitCode(), 1);
+    QVERIFY2(dispatch.err().contains(QStringLiteral("connection refused by 127.0.0.1:")), qPrintable(dispatch.err()));
+    QVERIFY2(!dispatch.err().contains(QStringLiteral("code 1000")), qPrintable(dispatch.err()));
 }
 
 void TestDispatchCli::wssWithCaFile()

@@ -5,7 +5,7 @@
 #include "robotlink/databaserecorder.h"
 #include "robotlink/nav2goal.h"
 #include "robotlink/plandispatch.h"
-#include "robotlink/planfollower.h"
+#include "robotlink/searchsession.h"
 #include "robotlink/robotsimserver.h"
 #include "robotlink/roomsweep.h"
 
@@ -233,24 +233,24 @@ void TestRobotSim::findsResidentsAndReplans()
     QVERIFY(sim.start(simOptions(port, 120)));
     RosbridgeClient client;
     client.setSettings(clientSettings(port));
-    PlanFollower follower(*m_pre, client, &recorder);
-    connect(&follower, &PlanFollower::log, this, [](LogLevel level, const QString &line) {
+    SearchSession follower(*m_pre, client, &recorder);
+    connect(&follower, &SearchSession::log, this, [](LogLevel level, const QString &line) {
         if (level == LogLevel::Error)
             qWarning("follower: %s", qPrintable(line));
     });
-    QSignalSpy finished(&follower, &PlanFollower::finished);
-    QSignalSpy found(&follower, &PlanFollower::residentFound);
-    QSignalSpy dispatched(&follower, &PlanFollower::dispatched);
+    QSignalSpy finished(&follower, &SearchSession::finished);
+    QSignalSpy found(&follower, &SearchSession::residentFound);
+    QSignalSpy dispatched(&follower, &SearchSession::dispatched);
     QSignalSpy started(&sim, &RobotSimServer::planStarted);
 
     // r24 and r17 in the garden, r23 in the dining hall, all available at 14:00.
     follower.start(query({"r24", "r23", "r17"}, 14 * kHour, 45));
     client.open();
     QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 240000);
-    const PlanFollower::Report report = finished.at(0).at(0).value<PlanFollower::Report>();
+    const SearchSession::Report report = finished.at(0).at(0).value<SearchSession::Report>();
     qInfo("%s at %s; found %d, plans %d", qPrintable(report.reason), formatTimeOfDay(report.end).c_str(),
           int(report.found.size()), report.plans);
-    for (const PlanFollower::Found &f : report.found)
+    for (const SearchSession::Found &f : report.found)
         qInfo("  found %s in %s at %s", f.resident.c_str(), f.region.c_str(), formatTimeOfDay(f.time).c_str());
     const std::vector<double> &ms = follower.replanMilliseconds();
     const std::vector<double> &planner = follower.replanPlannerMilliseconds();
@@ -265,7 +265,7 @@ void TestRobotSim::findsResidentsAndReplans()
     QCOMPARE(dispatched.count(), 3);
     QCOMPARE(ms.size(), size_t(2));
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 3, 20000); // the robot executed every plan
-    for (const PlanFollower::Found &f : report.found) {
+    for (const SearchSession::Found &f : report.found) {
         QVERIFY(f.time >= 14 * kHour && f.time < 14.75 * kHour);
         QVERIFY(m_pre->floor().indexOf(f.region) >= 0);
     }
@@ -279,7 +279,7 @@ void TestRobotSim::findsResidentsAndReplans()
     // The database holds the detections and the plans.
     const std::vector<Detection> kept = db.detections(homeName, testDate());
     QCOMPARE(kept.size(), follower.detections().size());
-    for (const PlanFollower::Found &f : report.found)
+    for (const SearchSession::Found &f : report.found)
         QVERIFY(std::any_of(kept.begin(), kept.end(), [&](const Detection &d) {
             return d.resident == f.resident && d.region == f.region && std::abs(d.time - f.time) < 1;
         }));
@@ -301,7 +301,7 @@ void TestRobotSim::robotKilledMidPlan()
     QVERIFY(sim->start(simOptions(port, 20)));
     RosbridgeClient client;
     client.setSettings(clientSettings(port));
-    PlanFollower follower(*m_pre, client);
+    SearchSession follower(*m_pre, client);
     QSignalSpy states(&client, &RosbridgeClient::stateChanged);
     // Nobody to be found quickly: r13 has no appointments today (spare time anywhere).
     follower.start(query({"r13", "r25"}, 14 * kHour, 60));
@@ -322,8 +322,11 @@ void TestRobotSim::robotKilledMidPlan()
     QVERIFY(sim->start(simOptions(port, 20)));
     QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 40000);
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 20000);
-    QCOMPARE(started.at(0).at(0).toString(), planId); // the same plan, re-dispatched
-    QCOMPARE(follower.planId(), planId);
+    // The same plan sent again, or — once the robot's clock has passed its first step — a new
+    // plan from the robot's time, so that the restarted robot does not restart the old one.
+    QCOMPARE(started.at(0).at(0).toString(), follower.planId());
+    if (follower.planId() != planId)
+        QVERIFY(follower.plan()->query.start > 14 * kHour);
     QVERIFY(follower.isActive());
     follower.stop();
     client.close();
@@ -331,10 +334,13 @@ void TestRobotSim::robotKilledMidPlan()
 
 void TestRobotSim::badPlanRefused()
 {
-    // A plan naming a region the robot's home does not have: a status error, the link stays up.
+    // A plan naming a region the robot's home does not have: with --status-ops a status error
+    // (by default only the robot's log says it, as ROS 2's rosbridge does); the link stays up.
     const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
-    QVERIFY(sim.start(simOptions(port, 1)));
+    RobotSimServer::Options options = simOptions(port, 1);
+    options.server.statusOps = true;
+    QVERIFY(sim.start(options));
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
     raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(port)));
@@ -387,7 +393,7 @@ void TestRobotSim::nav2GoalDriven()
     QTRY_COMPARE_WITH_TIMEOUT(results.count(), 1, 20000);
     QCOMPARE(results.at(0).at(0).toString(), QStringLiteral("musb-goal-nav"));
     QCOMPARE(results.at(0).at(1).toInt(), 5);
-    QVERIFY(!results.at(0).at(2).toBool());
+    QVERIFY(results.at(0).at(2).toBool()); // rosbridge: result true, status 5
     client.close();
 }
 
@@ -400,9 +406,9 @@ void TestRobotSim::unavailableResidentOnlySeen()
     QVERIFY(sim.start(simOptions(port, 1)));
     RosbridgeClient client;
     client.setSettings(clientSettings(port));
-    PlanFollower follower(*m_pre, client);
-    QSignalSpy found(&follower, &PlanFollower::residentFound);
-    QSignalSpy detected(&follower, &PlanFollower::detected);
+    SearchSession follower(*m_pre, client);
+    QSignalSpy found(&follower, &SearchSession::residentFound);
+    QSignalSpy detected(&follower, &SearchSession::detected);
     follower.start(query({"r03", "r18"}, 14.5 * kHour, 30)); // r03: a visit, not available, 14:25–15:25
     client.open();
     QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
@@ -441,7 +447,7 @@ void TestRobotSim::severalClients()
     QSignalSpy appPoses(&app, &RosbridgeClient::poseChanged);
     QSignalSpy monitorPoses(&monitor, &RosbridgeClient::poseChanged);
     QSignalSpy monitorStatus(&monitor, &RosbridgeClient::planStatusReceived);
-    PlanFollower follower(*m_pre, app);
+    SearchSession follower(*m_pre, app);
     follower.start(query({"r03"}, 14.5 * kHour, 20));
     app.open();
     monitor.open();

@@ -6,6 +6,8 @@
 #include "robotlink/rosbridgeserver.h"
 
 #include <QCryptographicHash>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
@@ -21,6 +23,7 @@
 #include <QThread>
 #include <QWebSocket>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 
@@ -128,6 +131,13 @@ private slots:
     void malformedFromClient_data();
     void malformedFromClient();
     void oversizeFromClient();
+    void oversizeAlwaysReads1009();
+    void statusOpsOff();
+    void callService();
+    void throttleRate();
+    void unsubscribeById();
+    void goalHoldsItsConnection_data();
+    void goalHoldsItsConnection();
     void malformedFromServer();
     void oversizeFromServer();
     void reconnectsWithBackoff();
@@ -354,13 +364,13 @@ void TestRosbridgeLink::malformedFromClient_data()
     QTest::addColumn<QByteArray>("frame");
     QTest::addColumn<QString>("error");
     QTest::newRow("not JSON") << QByteArray("{\"op\":") << "not JSON";
-    QTest::newRow("unknown op") << QByteArray(R"({"op":"call_service","service":"/reset"})") << "unknown op";
+    QTest::newRow("unknown op") << QByteArray(R"({"op":"teleport","to":"/reset"})") << "unknown op";
     QTest::newRow("unknown topic") << QByteArray(R"({"op":"publish","topic":"/cmd_vel","msg":{}})") << "unknown topic /cmd_vel";
     QTest::newRow("wrong type") << QByteArray(R"({"op":"publish","topic":"/musb/plan","msg":{"data":42}})") << "msg.data must be a string";
     QTest::newRow("robot's topic") << QByteArray(R"({"op":"publish","topic":"/amcl_pose","msg":{"pose":{"pose":{"position":{"x":0,"y":0}}}}})")
                                    << "/amcl_pose is published by the robot";
     QTest::newRow("robot's op") << QByteArray(R"({"op":"action_result","id":"g","action":"/navigate_through_poses","status":4,"result":true})")
-                                << "the robot's action server sends these";
+                                << "the robot's action and service servers send these";
 }
 
 void TestRosbridgeLink::malformedFromClient()
@@ -370,6 +380,7 @@ void TestRosbridgeLink::malformedFromClient()
     RosbridgeServer server;
     RosbridgeServer::Options o;
     o.port = 0;
+    o.statusOps = true; // robot-sim --status-ops; ROS 2's rosbridge only logs them (see statusOpsOff)
     QVERIFY(server.listen(o));
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
@@ -626,6 +637,189 @@ void TestRosbridgeLink::poseFlood()
     QVERIFY2(rssPeak - rssBefore < 64 * 1024, qPrintable(QStringLiteral("RSS grew by %1 KiB").arg(rssPeak - rssBefore)));
     client.close();
     robot.stopAndWait();
+}
+
+void TestRosbridgeLink::oversizeAlwaysReads1009()
+{
+    // The close frame first, then the rest of the frame drained: the sender reads 1009 every
+    // time, not a reset connection (1006).
+    RosbridgeServer server;
+    RosbridgeServer::Options o;
+    o.port = 0;
+    QVERIFY(server.listen(o));
+    const QString huge = QStringLiteral(R"({"op":"publish","topic":"/musb/plan","msg":{"data":"%1"}})").arg(QString(int(kMaxFrameBytes) + 4096, u'x'));
+    QList<int> codes;
+    for (int i = 0; i < 10; ++i) {
+        QWebSocket big;
+        big.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+        QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::ConnectedState, 20000);
+        big.sendTextMessage(huge);
+        QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::UnconnectedState, 20000);
+        codes << int(big.closeCode());
+    }
+    QCOMPARE(codes, QList<int>(10, int(QWebSocketProtocol::CloseCodeTooMuchData)));
+}
+
+void TestRosbridgeLink::statusOpsOff()
+{
+    // By default, as ROS 2's rosbridge: a bad frame is logged on the robot, nothing comes back.
+    RosbridgeServer server;
+    RosbridgeServer::Options o;
+    o.port = 0;
+    QVERIFY(server.listen(o));
+    QSignalSpy logged(&server, &RosbridgeServer::log);
+    QWebSocket raw;
+    QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
+    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
+    raw.sendTextMessage(QStringLiteral(R"({"op":"publish","topic":"/musb/plan","msg":{"data":42}})"));
+    QTRY_VERIFY_WITH_TIMEOUT(std::any_of(logged.begin(), logged.end(), [](const QList<QVariant> &l) {
+        return l.at(0).toString().contains(QStringLiteral("msg.data must be a string"));
+    }), 20000);
+    // A frame after it is answered, so the bad one would have been answered before it.
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics"), {}, QStringLiteral("t")))));
+    QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 1, 20000);
+    QCOMPARE(parseRosbridgeFrame(replies.at(0).at(0).toString().toUtf8()).message->op, Op::ServiceResponse);
+}
+
+void TestRosbridgeLink::callService()
+{
+    // roslibjs's getTopics calls /rosapi/topics; any other service does not exist here, and
+    // rosbridge says so in a service_response with result false and the error as a string.
+    RosbridgeServer server;
+    RosbridgeServer::Options o;
+    o.port = 0;
+    QVERIFY(server.listen(o));
+    QWebSocket raw;
+    QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
+    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeAdvertise(QLatin1String(topic::plan)))));
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics"), {}, QStringLiteral("call:1")))));
+    raw.sendTextMessage(QStringLiteral(R"({"op":"call_service","id":"call:2","service":"/reset_world","args":{}})"));
+    QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 2, 20000);
+    const QJsonObject topics = QJsonDocument::fromJson(replies.at(0).at(0).toString().toUtf8()).object();
+    QCOMPARE(topics.value(QLatin1String("op")).toString(), QStringLiteral("service_response"));
+    QCOMPARE(topics.value(QLatin1String("id")).toString(), QStringLiteral("call:1"));
+    QCOMPARE(topics.value(QLatin1String("result")).toBool(), true);
+    const QJsonArray names = topics.value(QLatin1String("values")).toObject().value(QLatin1String("topics")).toArray();
+    const QJsonArray types = topics.value(QLatin1String("values")).toObject().value(QLatin1String("types")).toArray();
+    QCOMPARE(names.size(), types.size());
+    QVERIFY(names.contains(QStringLiteral("/amcl_pose")));
+    QVERIFY(names.contains(QStringLiteral("/musb/plan")));
+    QVERIFY(types.contains(QStringLiteral("geometry_msgs/msg/PoseWithCovarianceStamped")));
+    const QJsonObject missing = QJsonDocument::fromJson(replies.at(1).at(0).toString().toUtf8()).object();
+    QCOMPARE(missing.value(QLatin1String("id")).toString(), QStringLiteral("call:2"));
+    QCOMPARE(missing.value(QLatin1String("result")).toBool(), false);
+    QCOMPARE(missing.value(QLatin1String("values")).toString(), QStringLiteral("Service /reset_world does not exist"));
+}
+
+void TestRosbridgeLink::throttleRate()
+{
+    // throttle_rate: at most one message per that many ms reaches the subscriber; the lowest
+    // rate of a connection's subscriptions to a topic counts, as in rosbridge.
+    RosbridgeServer server;
+    RosbridgeServer::Options o;
+    o.port = 0;
+    QVERIFY(server.listen(o));
+    QWebSocket slow, fast;
+    QSignalSpy slowGot(&slow, &QWebSocket::textMessageReceived);
+    QSignalSpy fastGot(&fast, &QWebSocket::textMessageReceived);
+    for (QWebSocket *ws : {&slow, &fast})
+        ws->open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+    QTRY_VERIFY_WITH_TIMEOUT(slow.state() == QAbstractSocket::ConnectedState && fast.state() == QAbstractSocket::ConnectedState, 20000);
+    slow.sendTextMessage(QStringLiteral(R"({"op":"subscribe","id":"s","topic":"/amcl_pose","throttle_rate":600000})"));
+    fast.sendTextMessage(QStringLiteral(R"({"op":"subscribe","id":"f","topic":"/amcl_pose"})"));
+    const QJsonObject pose = encodePose({{1, 2, 0}, QStringLiteral("map"), 0});
+    QTRY_VERIFY_WITH_TIMEOUT((server.publish(QLatin1String(topic::pose), pose), !slowGot.isEmpty() && !fastGot.isEmpty()), 20000);
+    // A service call's answer comes after every frame sent before it: then nothing is in flight.
+    const auto settle = [&](QWebSocket &ws, QSignalSpy &got) {
+        ws.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics")))));
+        QTRY_VERIFY_WITH_TIMEOUT(!got.isEmpty() && got.last().at(0).toString().contains(QStringLiteral("service_response")), 20000);
+        got.clear();
+    };
+    settle(slow, slowGot);
+    settle(fast, fastGot);
+    for (int i = 0; i < 10; ++i)
+        server.publish(QLatin1String(topic::pose), pose);
+    QTRY_COMPARE_WITH_TIMEOUT(fastGot.count(), 10, 20000);
+    slow.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics")))));
+    QTRY_COMPARE_WITH_TIMEOUT(slowGot.count(), 1, 20000);
+    QVERIFY(slowGot.at(0).at(0).toString().contains(QStringLiteral("service_response"))); // no pose: all within the throttle
+}
+
+void TestRosbridgeLink::unsubscribeById()
+{
+    // Two subscriptions to one topic on one connection: unsubscribing one id keeps the other.
+    RosbridgeServer server;
+    RosbridgeServer::Options o;
+    o.port = 0;
+    QVERIFY(server.listen(o));
+    QWebSocket raw;
+    QSignalSpy got(&raw, &QWebSocket::textMessageReceived);
+    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeSubscribe(QLatin1String(topic::status), QStringLiteral("a")))));
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeSubscribe(QLatin1String(topic::status), QStringLiteral("b")))));
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeUnsubscribe(QLatin1String(topic::status), QStringLiteral("a")))));
+    const QJsonObject status = encodeStatus({QStringLiteral("p"), 1, PlanStatus::State::Running});
+    QTRY_VERIFY_WITH_TIMEOUT((server.publish(QLatin1String(topic::status), status), !got.isEmpty()), 20000);
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeUnsubscribe(QLatin1String(topic::status), QStringLiteral("b")))));
+    // A service call after it: its answer means the unsubscribe was handled.
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics")))));
+    QTRY_VERIFY_WITH_TIMEOUT(got.last().at(0).toString().contains(QStringLiteral("service_response")), 20000);
+    got.clear();
+    for (int i = 0; i < 5; ++i)
+        server.publish(QLatin1String(topic::status), status);
+    raw.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics")))));
+    QTRY_COMPARE_WITH_TIMEOUT(got.count(), 1, 20000);
+    QVERIFY(got.at(0).at(0).toString().contains(QStringLiteral("service_response")));
+}
+
+void TestRosbridgeLink::goalHoldsItsConnection_data()
+{
+    QTest::addColumn<bool>("newThread");
+    QTest::newRow("send_action_goals_in_new_thread false (default)") << false;
+    QTest::newRow("send_action_goals_in_new_thread true") << true;
+}
+
+void TestRosbridgeLink::goalHoldsItsConnection()
+{
+    // rosbridge's default: a send_action_goal holds its connection until the goal's result; the
+    // frames behind it wait. Another connection is not held. With new threads nothing is held.
+    QFETCH(bool, newThread);
+    RosbridgeServer server;
+    RosbridgeServer::Options o;
+    o.port = 0;
+    o.goalsInNewThread = newThread;
+    QVERIFY(server.listen(o));
+    QSignalSpy received(&server, &RosbridgeServer::received);
+    QSignalSpy connected(&server, &RosbridgeServer::clientConnected);
+    QWebSocket goal, other;
+    QSignalSpy goalGot(&goal, &QWebSocket::textMessageReceived);
+    QSignalSpy otherGot(&other, &QWebSocket::textMessageReceived);
+    goal.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+    QTRY_COMPARE_WITH_TIMEOUT(connected.count(), 1, 20000);
+    other.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+    QTRY_COMPARE_WITH_TIMEOUT(connected.count(), 2, 20000);
+    const auto goalClient = connected.at(0).at(0).value<RosbridgeServer::ClientId>();
+    const QJsonObject args{{QStringLiteral("poses"), QJsonArray{encodePoseStamped({1, 1, 0}, QStringLiteral("map"))}}};
+    goal.sendTextMessage(QString::fromUtf8(toFrame(makeSendActionGoal(QStringLiteral("g"), args))));
+    goal.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics"), {}, QStringLiteral("behind")))));
+    QTRY_COMPARE_WITH_TIMEOUT(received.count(), 1, 20000);
+    QCOMPARE(server.isHeld(goalClient), !newThread);
+    other.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics"), {}, QStringLiteral("free")))));
+    QTRY_COMPARE_WITH_TIMEOUT(otherGot.count(), 1, 20000);
+    if (newThread) {
+        QTRY_COMPARE_WITH_TIMEOUT(goalGot.count(), 1, 20000);
+    } else {
+        QTest::qWait(200);
+        QCOMPARE(goalGot.count(), 0); // the call behind the goal waits
+        server.send(goalClient, makeActionResult(QStringLiteral("g"), goal_status::succeeded, true, QJsonObject{{QStringLiteral("result"), QJsonObject()}}));
+        QTRY_COMPARE_WITH_TIMEOUT(goalGot.count(), 2, 20000); // the result, then the call's answer
+        QVERIFY(goalGot.at(1).at(0).toString().contains(QStringLiteral("behind")));
+        QVERIFY(!server.isHeld(goalClient));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestRosbridgeLink)

@@ -82,7 +82,7 @@ void TestRosbridgeMessage::badFrames_data()
     QTest::newRow("array") << QByteArray(R"([{"op":"publish"}])") << "JSON object";
     QTest::newRow("missing op") << QByteArray(R"({"topic":"/musb/plan"})") << "op is missing";
     QTest::newRow("op a number") << QByteArray(R"({"op":3})") << "op must be a string, not a number";
-    QTest::newRow("unknown op") << QByteArray(R"({"op":"call_service","service":"/x"})") << "unknown op \"call_service\"";
+    QTest::newRow("unknown op") << QByteArray(R"({"op":"teleport","service":"/x"})") << "unknown op \"teleport\"";
     QTest::newRow("unknown topic") << QByteArray(R"({"op":"subscribe","topic":"/chatter"})") << "unknown topic /chatter";
     QTest::newRow("empty topic") << QByteArray(R"({"op":"subscribe","topic":""})") << "topic must not be empty";
     QTest::newRow("topic a list") << QByteArray(R"({"op":"subscribe","topic":["/amcl_pose"]})") << "topic must be a string, not an array";
@@ -250,12 +250,32 @@ void TestRosbridgeMessage::actions()
 
     r = parseRosbridgeFrame(toFrame(makeActionFeedback(QStringLiteral("g1"), {{QStringLiteral("number_of_poses_remaining"), 3}})));
     QVERIFY2(r.ok(), qPrintable(r.error));
-    QCOMPARE(r.message->values.value(QStringLiteral("number_of_poses_remaining")).toInt(), 3);
+    QCOMPARE(r.message->values.toObject().value(QStringLiteral("number_of_poses_remaining")).toInt(), 3);
 
-    r = parseRosbridgeFrame(toFrame(makeActionResult(QStringLiteral("g1"), 5, false)));
+    r = parseRosbridgeFrame(toFrame(makeActionResult(QStringLiteral("g1"), 5, true)));
     QVERIFY2(r.ok(), qPrintable(r.error));
     QCOMPARE(r.message->goalStatus, 5);
+    QVERIFY(r.message->result);
+
+    // rosbridge's failure: result false, values the exception's text — any JSON type is read.
+    r = parseRosbridgeFrame(R"({"op":"action_result","id":"g1","action":"/navigate_through_poses","values":"Action goal was rejected","status":0,"result":false})");
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QCOMPARE(r.message->values.toString(), QStringLiteral("Action goal was rejected"));
     QVERIFY(!r.message->result);
+
+    // The ROS 1 style spelling of the action type is the same type, as rosbridge takes it.
+    r = parseRosbridgeFrame(R"({"op":"send_action_goal","id":"g2","action":"/navigate_through_poses","action_type":"nav2_msgs/NavigateThroughPoses","args":{"poses":[]}})");
+    QVERIFY2(r.ok(), qPrintable(r.error));
+
+    // call_service and service_response, as roslibjs and rosbridge send them.
+    r = parseRosbridgeFrame(R"({"op":"call_service","id":"call_service:/rosapi/topics:1","service":"/rosapi/topics","args":{}})");
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QCOMPARE(r.message->op, Op::CallService);
+    QCOMPARE(r.message->service, QStringLiteral("/rosapi/topics"));
+    r = parseRosbridgeFrame(R"({"op":"service_response","service":"/x","values":"Service /x does not exist","result":false})");
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QCOMPARE(r.message->op, Op::ServiceResponse);
+    QVERIFY(r.message->values.isString());
 }
 
 void TestRosbridgeMessage::roundTrip()

@@ -12,6 +12,7 @@
 #include "preview/previewcontroller.h"
 #include "robot/robotdock.h"
 #include "robot/robotpanel.h"
+#include "robot/robotplanitem.h"
 #include "robot/robotposeitem.h"
 #include "robot/searchreportview.h"
 #include "tools/abstracttool.h"
@@ -96,6 +97,8 @@ private slots:
     void robotKilledMidPlan();
     void replanWaitsForUser();
     void progressFromNav2Feedback();
+    void progressFollowsThePlan_data();
+    void progressFollowsThePlan();
     void selfSignedCertificatePinned();
     void poseFloodKeepsGuiResponsive();
     void settingsPersist();
@@ -194,9 +197,9 @@ void TestRobotPanel::findsResidentsEndToEnd()
     QPushButton *dispatch = panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"));
     QVERIFY(dispatch->isEnabled());
     QTest::mouseClick(dispatch, Qt::LeftButton);
-    QVERIFY(panel->follower() && panel->follower()->isActive());
+    QVERIFY(panel->session() && panel->session()->isActive());
     bool shotMid = false;
-    connect(panel->follower(), &robot::PlanFollower::residentFound, this, [&] {
+    connect(panel->session(), &robot::SearchSession::residentFound, this, [&] {
         if (shotMid)
             return;
         shotMid = true;
@@ -209,7 +212,7 @@ void TestRobotPanel::findsResidentsEndToEnd()
     panel->logView()->flush();
     studio.grab().save(shotsDir() + QStringLiteral("/robot-report.png"));
 
-    const auto report = finished.at(0).at(0).value<robot::PlanFollower::Report>();
+    const auto report = finished.at(0).at(0).value<robot::SearchSession::Report>();
     for (double ms : panel->replanLatencies())
         qInfo("studio replan: detection arriving to new plan sent %.2f ms", ms);
     QCOMPARE(report.reason, QStringLiteral("everyone was found"));
@@ -232,8 +235,8 @@ void TestRobotPanel::findsResidentsEndToEnd()
     // The database holds the detections and the three plans.
     store::Store db(dbPath);
     const std::vector<Detection> kept = db.detections(homeName, testDate());
-    QCOMPARE(kept.size(), panel->follower()->detections().size());
-    for (const robot::PlanFollower::Found &f : report.found)
+    QCOMPARE(kept.size(), panel->session()->detections().size());
+    for (const robot::SearchSession::Found &f : report.found)
         QVERIFY(std::any_of(kept.begin(), kept.end(), [&](const Detection &d) {
             return d.resident == f.resident && d.region == f.region && std::abs(d.time - f.time) < 1;
         }));
@@ -297,15 +300,15 @@ void TestRobotPanel::robotKilledMidPlan()
     useSnapshot(*panel, query({"r13", "r25"}, 14 * kHour, 60));
     QVERIFY(panel->dispatchSearch());
     QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
-    QTRY_COMPARE_WITH_TIMEOUT(sim->planId(), panel->follower()->planId(), 20000);
-    const QString planId = panel->follower()->planId();
+    QTRY_COMPARE_WITH_TIMEOUT(sim->planId(), panel->session()->planId(), 20000);
+    const QString planId = panel->session()->planId();
     QTest::qWait(500);
 
     sim.reset(); // the robot goes away mid-plan
     QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Failed, 20000);
     QVERIFY2(panel->statusText().startsWith(QStringLiteral("Disconnected")), qPrintable(panel->statusText()));
     QVERIFY2(panel->statusText().contains(QStringLiteral("retrying")), qPrintable(panel->statusText()));
-    QVERIFY(panel->follower()->isActive());
+    QVERIFY(panel->session()->isActive());
     QTest::qWait(1000); // a few failed attempts
 
     sim = std::make_unique<RobotSimServer>(defaultHome());
@@ -313,12 +316,15 @@ void TestRobotPanel::robotKilledMidPlan()
     QVERIFY(sim->start(simOptions(port, 20)));
     QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 40000);
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 20000);
-    QCOMPARE(started.at(0).at(0).toString(), planId); // the same plan, re-dispatched
-    QVERIFY(panel->follower()->isActive());
+    // The same plan, or a new one from the robot's clock once that passed the plan's first step.
+    QCOMPARE(started.at(0).at(0).toString(), panel->session()->planId());
+    if (panel->session()->planId() != planId)
+        QVERIFY(panel->session()->plan()->query.start > 14 * kHour);
+    QVERIFY(panel->session()->isActive());
     panel->logView()->flush();
     QVERIFY(panel->logView()->toPlainText().contains(QStringLiteral("sent again after reconnecting")));
     panel->cancelSearch();
-    QVERIFY(!panel->follower()->isActive());
+    QVERIFY(!panel->session()->isActive());
     QVERIFY(panel->reportView()->rows().value(0).contains(QStringLiteral("NOT FOUND")));
 }
 
@@ -332,7 +338,7 @@ void TestRobotPanel::replanWaitsForUser()
     panel->findChild<QCheckBox *>(QStringLiteral("robotAutoReplan"))->setChecked(false);
     useSnapshot(*panel, query({"r18", "r13"}, 14.5 * kHour, 30));
     QVERIFY(panel->dispatchSearch());
-    robot::PlanFollower *follower = panel->follower();
+    robot::SearchSession *follower = panel->session();
     QVERIFY(!follower->options().autoReplan);
     QTRY_COMPARE_WITH_TIMEOUT(sim.planId(), follower->planId(), 20000);
     const QString first = follower->planId();
@@ -367,7 +373,7 @@ void TestRobotPanel::progressFromNav2Feedback()
     nav2->setCurrentIndex(nav2->findData(QStringLiteral("humble")));
     useSnapshot(*panel, query({"r13", "r25"}, 14 * kHour, 30));
     QVERIFY(panel->dispatchSearch());
-    static const QRegularExpression counted(QStringLiteral("^(\\d+) of (\\d+) waypoints"));
+    static const QRegularExpression counted(QStringLiteral("^(\\d+) of (\\d+) waypoint"));
     QTRY_VERIFY_WITH_TIMEOUT(counted.match(panel->progressText()).hasMatch()
                                  && counted.match(panel->progressText()).captured(1).toInt() >= 2, 15000);
     const QRegularExpressionMatch m = counted.match(panel->progressText());
@@ -375,6 +381,96 @@ void TestRobotPanel::progressFromNav2Feedback()
     QVERIFY(m.captured(1).toInt() < m.captured(2).toInt());
     QCOMPARE(panel->progressValue(), m.captured(1).toInt());
     panel->grab().save(shotsDir() + QStringLiteral("/robot-nav2-progress.png"));
+    panel->cancelSearch();
+}
+
+void TestRobotPanel::progressFollowsThePlan_data()
+{
+    QTest::addColumn<QString>("nav2");
+    QTest::newRow("nav2 off: rooms searched, from /musb/status") << "off";
+    QTest::newRow("nav2: waypoints, from the goal's feedback") << "humble";
+}
+
+void TestRobotPanel::progressFollowsThePlan()
+{
+    // A bare rosbridge server speaks for the robot, one message at a time: after each status or
+    // feedback the progress has moved on; a detection replans, and the canvas then shows the new
+    // plan's path; the robot is drawn labelled, with its heading.
+    QFETCH(QString, nav2);
+    const quint16 port = freePort();
+    robot::RosbridgeServer server;
+    robot::RosbridgeServer::Options o;
+    o.port = port;
+    QVERIFY(server.listen(o));
+    QSignalSpy received(&server, &robot::RosbridgeServer::received);
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    auto *layout = panel->findChild<QComboBox *>(QStringLiteral("robotNav2"));
+    layout->setCurrentIndex(layout->findData(nav2));
+    QGraphicsScene scene;
+    auto *pathItem = new RobotPlanItem;
+    auto *poseItem = new RobotPoseItem;
+    scene.addItem(pathItem);
+    scene.addItem(poseItem);
+    connect(panel.get(), &RobotPanel::robotPathChanged, this, [pathItem](const QPolygonF &p) { pathItem->setPlanPath(p); });
+    connect(panel.get(), &RobotPanel::robotPoseChanged, poseItem, &RobotPoseItem::setPose);
+    connect(panel.get(), &RobotPanel::linkLive, poseItem, &RobotPoseItem::setLive);
+
+    useSnapshot(*panel, query({"r24", "r23", "r17"}, 14 * kHour, 45));
+    QVERIFY(panel->dispatchSearch());
+    robot::SearchSession *session = panel->session();
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!received.isEmpty(), 20000); // the plan arrived
+    const robot::SearchSession::Progress start = session->progress();
+    QVERIFY(start.total >= 2);
+    QCOMPARE(start.done, 0);
+    static const QRegularExpression counted(QStringLiteral("^(\\d+) of (\\d+) "));
+    QCOMPARE(counted.match(panel->progressText()).captured(1), QStringLiteral("0"));
+    QCOMPARE(pathItem->plansShown(), 1);
+    QVERIFY(pathItem->isVisible());
+    QVERIFY(pathItem->planPath().size() >= 2);
+    const QPolygonF firstPath = pathItem->planPath();
+
+    const Plan &plan = *session->plan();
+    for (int k = 1; k <= std::min(start.total, 4); ++k) {
+        if (nav2 == u"off") {
+            // The robot's step: just after the k-th search of the plan has begun.
+            std::vector<Seconds> searches;
+            for (const Visit &v : plan.visits)
+                if (v.searchStart)
+                    searches.push_back(*v.searchStart);
+            const int step = int(std::ceil((searches[size_t(k - 1)] - plan.query.start) / plan.dt)) + 1;
+            server.publish(QLatin1String(robot::topic::status),
+                           robot::encodeStatus({session->planId(), step, robot::PlanStatus::State::Running}));
+        } else {
+            QTRY_VERIFY_WITH_TIMEOUT(std::any_of(received.begin(), received.end(), [](const QList<QVariant> &r) {
+                return r.at(1).value<robot::RosbridgeMessage>().op == robot::Op::SendActionGoal;
+            }), 20000);
+            const auto goal = std::find_if(received.begin(), received.end(), [](const QList<QVariant> &r) {
+                return r.at(1).value<robot::RosbridgeMessage>().op == robot::Op::SendActionGoal;
+            });
+            const auto client = goal->at(0).value<robot::RosbridgeServer::ClientId>();
+            const QString id = goal->at(1).value<robot::RosbridgeMessage>().id;
+            server.send(client, robot::makeActionFeedback(id, {{QStringLiteral("number_of_poses_remaining"), start.total - k}}));
+        }
+        QTRY_COMPARE_WITH_TIMEOUT(session->progress().done, k, 20000);
+        QCOMPARE(counted.match(panel->progressText()).captured(1).toInt(), k);
+        QCOMPARE(panel->progressValue(), k);
+    }
+    panel->grab().save(shotsDir() + QStringLiteral("/robot-progress-%1.png").arg(nav2));
+
+    // The robot, live: drawn with its label and heading.
+    QTRY_VERIFY_WITH_TIMEOUT((server.publish(QLatin1String(robot::topic::pose),
+                                             robot::encodePose({{30, 10, 1.0}, QStringLiteral("map"), 0})),
+                              poseItem->isVisible()), 20000);
+    QCOMPARE(poseItem->label(), QStringLiteral("Robot"));
+    QVERIFY(std::abs(poseItem->shownYaw() - 1.0) < 1e-9);
+
+    // A find: the replanned path replaces the first on the canvas.
+    server.publish(QLatin1String(robot::topic::detections),
+                   robot::encodeDetection({QStringLiteral("r17"), QStringLiteral("garden"), 14 * kHour + 120}));
+    QTRY_COMPARE_WITH_TIMEOUT(pathItem->plansShown(), 2, 20000);
+    QVERIFY(pathItem->planPath() != firstPath);
+    QCOMPARE(session->progress().done, 0); // the new plan's progress starts again
     panel->cancelSearch();
 }
 

@@ -82,9 +82,9 @@ void TestRobotPanelBench::replanLatency()
         const auto &ms = panel.replanLatencies();
         QCOMPARE(ms.size(), find.size() - 1);
         panelMs.insert(panelMs.end(), ms.begin(), ms.end());
-        const auto &follower = panel.follower()->replanMilliseconds();
+        const auto &follower = panel.session()->replanMilliseconds();
         followerMs.insert(followerMs.end(), follower.begin(), follower.end());
-        const auto &planner = panel.follower()->replanPlannerMilliseconds();
+        const auto &planner = panel.session()->replanPlannerMilliseconds();
         plannerMs.insert(plannerMs.end(), planner.begin(), planner.end());
         panel.cancelSearch();
     }

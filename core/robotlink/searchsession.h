@@ -1,8 +1,11 @@
 #pragma once
-// Following a dispatched plan (SPEC §6 "Replanning", §11): every detection is kept; a detection of
-// a queried, available resident removes them from the query, replans from the robot's current
-// region and time, cancels the old plan and dispatches the new one; at the deadline or when
-// everyone is found, a report of who was found, where and when, and who was not.
+// The robot's search session (SPEC §6 "Replanning", §11), the one workflow behind `musb dispatch`
+// and the studio's robot panel: plan the query and dispatch it; follow the robot — every detection
+// kept, a detection of a queried, available resident removes them from the query, replans from the
+// robot's region and time, cancels the old plan and dispatches the new one; react to how each nav2
+// goal ended (success: the next part of the plan or the end; abort or refusal: replan from the
+// robot's last pose a few times, then hand the rest to the staff); work out the progress; and end
+// with a report of who was found, where and when, who was not, and why the search ended.
 
 #include "plandispatch.h"
 #include "rosbridgeclient.h"
@@ -22,8 +25,8 @@ namespace musb::robot {
 
 class FollowerStore;
 
-/// Drives one search over a RosbridgeClient: dispatch, follow, replan, report.
-class PlanFollower final : public QObject
+/// Drives one search over a RosbridgeClient: dispatch, follow, replan, progress, report.
+class SearchSession final : public QObject
 {
     Q_OBJECT
 
@@ -31,8 +34,11 @@ public:
     struct Options final
     {
         Nav2Layout nav2 = Nav2Layout::Off;
-        bool autoReplan = true;   ///< false: a replan waits for confirmReplan()
+        bool autoReplan = true;   ///< false: a replan after a find waits for confirmReplan()
         double precomputeMs = 0;  ///< reported in the plans' timing_ms
+        /// Goals that fail one after the other (aborted, refused) before the search ends and the
+        /// staff take over; each failure before that replans from the robot's last pose.
+        int maxGoalFailures = 3;
     };
 
     /// One resident found: where and when.
@@ -43,20 +49,53 @@ public:
         Seconds time = 0;
     };
 
+    /// Why the search ended.
+    enum class Outcome {
+        Running,
+        EveryoneFound,
+        DeadlinePassed,
+        RouteCompleted, ///< the robot finished its route with too little time left to plan more
+        Stopped,        ///< by the user (Ctrl-C, Cancel, a new search)
+        RobotFailed,    ///< goals aborted or refused again and again, or the plan refused
+    };
+
+    /// One goal the robot did not carry out, for the log and the report.
+    struct GoalFailure final
+    {
+        QString planId;
+        Seconds time = 0; ///< the robot's clock when it was noticed
+        QString why;      ///< "nav2 aborted the goal (error 9103: …)", "no feedback or result for 10 s …"
+    };
+
     /// The outcome, for the staff to take over.
     struct Report final
     {
         std::vector<Found> found;
         std::vector<std::string> notFound; ///< in the query's order
         Seconds end = 0;                   ///< the robot's time when the search ended
+        Outcome outcome = Outcome::Running;
         QString reason;                    ///< "everyone was found", "the deadline passed", …
         int plans = 0;                     ///< plans dispatched
+        std::vector<GoalFailure> goalFailures;
+        /// Whether the robot let the search down (the command exits non-zero).
+        bool failed() const { return outcome == Outcome::RobotFailed; }
     };
 
-    /// store may be null (nothing kept). pre, client and store must outlive the follower.
-    PlanFollower(const Precomputation &pre, RosbridgeClient &client, FollowerStore *store = nullptr,
-                 QObject *parent = nullptr);
-    ~PlanFollower() override;
+    /// How far the robot is with the current plan: nav2 poses passed (from the goal's feedback)
+    /// or, without nav2, the plan's room searches begun (from /musb/status).
+    struct Progress final
+    {
+        enum class Unit { Waypoints, RoomsSearched };
+        int done = 0;
+        int total = 0;
+        Unit unit = Unit::RoomsSearched;
+        bool operator==(const Progress &) const = default;
+    };
+
+    /// store may be null (nothing kept). pre, client and store must outlive the session.
+    SearchSession(const Precomputation &pre, RosbridgeClient &client, FollowerStore *store = nullptr,
+                  QObject *parent = nullptr);
+    ~SearchSession() override;
 
     void setOptions(const Options &options) { m_options = options; }
     const Options &options() const { return m_options; }
@@ -70,8 +109,13 @@ public:
 
     const Plan *plan() const { return m_plan ? &*m_plan : nullptr; }
     QString planId() const { return m_dispatch.plan.planId; }
+    /// Whether the current plan went out with a nav2 goal (a plan with no poses goes without).
+    bool planHasGoal() const { return !m_dispatch.goal.isEmpty(); }
+    /// The nav2 poses of the current plan (empty with nav2 off).
+    const std::vector<PlanarPose> &goalPoses() const { return m_goalPoses; }
     /// The robot's clock as its messages tell it (detections, status steps, pose stamps).
     Seconds robotTime() const { return m_robotTime; }
+    Progress progress() const { return m_progress; }
     /// Per replan: from the detection arriving to the new plan handed to the socket.
     const std::vector<double> &replanMilliseconds() const { return m_replanMs; }
     /// Of which the planner (Planner::plan) took these.
@@ -90,7 +134,10 @@ signals:
     void detected(const musb::Detection &detection);
     void residentFound(const QString &resident, const QString &region, musb::Seconds time);
     void replanWaiting(const QString &resident);
-    void finished(const musb::robot::PlanFollower::Report &report);
+    /// A goal failed and the session replans (or gives up: finished follows).
+    void goalFailed(const musb::robot::SearchSession::GoalFailure &failure);
+    void progressChanged(const musb::robot::SearchSession::Progress &progress);
+    void finished(const musb::robot::SearchSession::Report &report);
     void log(musb::robot::LogLevel level, const QString &line);
 
 private:
@@ -100,11 +147,15 @@ private:
     void onReady();
     void onState(RosbridgeClient::State state);
     void onRobotStatus(const QString &level, const QString &text);
+    void onFeedback(const QString &goalId, const QJsonObject &values);
+    void onGoalEnded(const GoalOutcome &outcome);
     void advanceClock(Seconds t);
     bool replan(Seconds t, RegionIndex at);
     void dispatchPlan(Plan plan);
     RegionIndex robotRegion(RegionIndex fallback) const;
-    void finish(const QString &reason);
+    RegionIndex lastKnownRegion() const;
+    void setProgress(int done);
+    void finish(Outcome outcome, const QString &reason);
     void keepDetection(const Detection &d);
     void say(LogLevel level, const QString &line) { emit log(level, line); }
 
@@ -113,7 +164,7 @@ private:
     FollowerStore *m_store;
     std::unique_ptr<Planner> m_planner;
     Options m_options;
-    QString m_session;             ///< prefix of this follower's plan ids
+    QString m_session;             ///< prefix of this session's plan ids
     int m_plans = 0;
 
     bool m_active = false;
@@ -124,12 +175,17 @@ private:
     std::vector<Detection> m_seen; ///< the day's detections, the store's and this search's
     std::optional<Plan> m_plan;
     PlanDispatch m_dispatch;
+    std::vector<PlanarPose> m_goalPoses;
     Seconds m_robotTime = 0;
     std::optional<Point> m_pose;
     bool m_replanPending = false;
     RegionIndex m_pendingRegion = -1;
     std::vector<double> m_replanMs;
     std::vector<double> m_replanPlannerMs;
+    int m_goalFailuresInRow = 0;
+    std::vector<GoalFailure> m_goalFailures;
+    Progress m_progress;
+    Outcome m_outcome = Outcome::Running;
     QString m_endReason;
     QTimer m_wallDeadline;         ///< the deadline by the wall clock, for a robot that goes silent
 };

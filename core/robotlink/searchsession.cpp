@@ -1,0 +1,401 @@
+#include "searchsession.h"
+
+#include "followerstore.h"
+
+#include "planner/error.h"
+#include "planner/floor.h"
+
+#include <QDateTime>
+#include <QJsonDocument>
+#include <QRandomGenerator>
+
+#include <algorithm>
+
+namespace musb::robot {
+
+namespace {
+
+QString qs(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+
+QString timeText(Seconds t)
+{
+    return qs(formatTimeOfDay(t));
+}
+
+} // namespace
+
+SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client, FollowerStore *store,
+                           QObject *parent)
+    : QObject(parent)
+    , m_pre(pre)
+    , m_client(client)
+    , m_store(store)
+    , m_planner(std::make_unique<Planner>(pre))
+    , m_session(QString::number(QRandomGenerator::global()->generate(), 16))
+{
+    connect(&client, &RosbridgeClient::detectionReceived, this, &SearchSession::onDetection);
+    connect(&client, &RosbridgeClient::planStatusReceived, this, &SearchSession::onStatus);
+    connect(&client, &RosbridgeClient::poseChanged, this, &SearchSession::onPose);
+    connect(&client, &RosbridgeClient::ready, this, &SearchSession::onReady);
+    connect(&client, &RosbridgeClient::stateChanged, this, &SearchSession::onState);
+    connect(&client, &RosbridgeClient::robotStatus, this, &SearchSession::onRobotStatus);
+    connect(&client, &RosbridgeClient::feedbackReceived, this, &SearchSession::onFeedback);
+    connect(&client, &RosbridgeClient::goalEnded, this, &SearchSession::onGoalEnded);
+    m_wallDeadline.setSingleShot(true);
+    connect(&m_wallDeadline, &QTimer::timeout, this, [this] {
+        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+    });
+}
+
+SearchSession::~SearchSession() = default;
+
+void SearchSession::start(Query query)
+{
+    if (m_store) {
+        try {
+            std::vector<Detection> known = m_store->detections(query.date);
+            query.seen.insert(query.seen.begin(), known.begin(), known.end());
+        } catch (const std::exception &e) {
+            say(LogLevel::Error, QStringLiteral("could not read the day's detections: %1").arg(QString::fromUtf8(e.what())));
+        }
+    }
+    Plan plan = m_planner->plan(query); // throws InputError before anything changes
+    m_query = query;
+    m_seen = query.seen;
+    m_remaining = query.find;
+    m_found.clear();
+    m_replanMs.clear();
+    m_replanPlannerMs.clear();
+    m_robotTime = query.start;
+    m_replanPending = false;
+    m_goalFailuresInRow = 0;
+    m_goalFailures.clear();
+    m_outcome = Outcome::Running;
+    m_endReason.clear();
+    m_active = true;
+    dispatchPlan(std::move(plan));
+
+    // A robot that goes silent must not keep the search open past the deadline on the wall clock.
+    const QDateTime deadline(QDate(query.date.year, query.date.month, query.date.day),
+                             QTime(0, 0).addSecs(int(std::min(query.deadline, kDaySeconds - 1))));
+    const qint64 ms = QDateTime::currentDateTime().msecsTo(deadline);
+    if (ms > 0 && ms < 24 * 3600 * 1000)
+        m_wallDeadline.start(int(ms));
+}
+
+void SearchSession::stop(const QString &reason)
+{
+    if (m_active)
+        finish(Outcome::Stopped, reason);
+}
+
+void SearchSession::dispatchPlan(Plan plan)
+{
+    const QString id = QStringLiteral("%1-%2").arg(m_session).arg(++m_plans);
+    m_dispatch = PlanDispatch::build(plan, m_pre.floor(), id, m_options.nav2,
+                                     m_pre.home().params.sensingRange, m_options.precomputeMs);
+    m_goalPoses = m_dispatch.goalPoses;
+    // Never a goal without poses (a plan that only rests): the running goal is cancelled by the
+    // dispatch and the robot waits where it is.
+    if (m_options.nav2 != Nav2Layout::Off && m_dispatch.goal.isEmpty())
+        say(LogLevel::Info, QStringLiteral("plan %1 has nowhere to drive: no nav2 goal, the robot waits").arg(id));
+    m_client.dispatch(m_dispatch.plan, m_dispatch.path, m_dispatch.goal);
+    m_plan = std::move(plan);
+    m_redispatch = false;
+    if (!m_dispatch.goal.isEmpty())
+        m_progress = {0, int(m_goalPoses.size()), Progress::Unit::Waypoints};
+    else
+        m_progress = {0, int(std::count_if(m_plan->visits.begin(), m_plan->visits.end(),
+                                           [](const Visit &v) { return v.searchStart.has_value(); })),
+                      Progress::Unit::RoomsSearched};
+    emit dispatched(id, m_plans);
+    emit progressChanged(m_progress);
+    if (!m_store)
+        return;
+    // Kept once this event is handled: the database's transaction is not on the way to the robot.
+    QTimer::singleShot(0, this, [this, id, residents = m_remaining, date = m_query.date, json = m_dispatch.plan.plan] {
+        try {
+            m_store->recordPlan(date, residents, QJsonDocument(json).toJson(QJsonDocument::Compact));
+        } catch (const std::exception &e) {
+            say(LogLevel::Error, QStringLiteral("could not keep plan %1: %2").arg(id, QString::fromUtf8(e.what())));
+        }
+    });
+}
+
+void SearchSession::onDetection(const DetectionReport &report)
+{
+    QElapsedTimer clock;
+    clock.start();
+    const Home &home = m_pre.home();
+    const int resident = home.residentIndex(report.resident.toStdString());
+    const RegionIndex region = m_pre.floor().indexOf(report.region.toStdString());
+    if (resident < 0 || region < 0) {
+        say(LogLevel::Warning, QStringLiteral("ignored a detection of %1 in %2: not in this home")
+                                   .arg(report.resident, report.region));
+        return;
+    }
+    const Detection d{report.resident.toStdString(), report.region.toStdString(), report.time};
+    m_seen.push_back(d);
+    emit detected(d);
+    const auto it = std::find(m_remaining.begin(), m_remaining.end(), d.resident);
+    // Found: queried, not found yet, available (a resident met while unavailable is only seen).
+    const bool found = m_active && it != m_remaining.end() && d.time < m_query.deadline
+                       && m_pre.availability(resident, d.time) > 0.5;
+    if (found) {
+        m_remaining.erase(it);
+        m_found.push_back({d.resident, d.region, d.time});
+        say(LogLevel::Info, QStringLiteral("found %1 in %2 at %3").arg(report.resident, report.region, timeText(d.time)));
+        emit residentFound(report.resident, report.region, d.time);
+        if (m_remaining.empty()) {
+            keepDetection(d);
+            advanceClock(d.time);
+            finish(Outcome::EveryoneFound, QStringLiteral("everyone was found"));
+            return;
+        }
+        if (m_options.autoReplan) {
+            if (replan(d.time, robotRegion(region))) {
+                m_replanMs.push_back(double(clock.nsecsElapsed()) / 1e6);
+                m_replanPlannerMs.push_back(m_plan->planMs);
+            }
+        } else {
+            m_replanPending = true;
+            m_pendingRegion = robotRegion(region);
+            emit replanWaiting(report.resident);
+        }
+    }
+    // Kept after the replan: the database's transaction is not on the way to the robot.
+    keepDetection(d);
+    advanceClock(d.time);
+}
+
+void SearchSession::keepDetection(const Detection &d)
+{
+    if (!m_store)
+        return;
+    try {
+        m_store->addDetection(m_query.date, d);
+    } catch (const std::exception &e) {
+        say(LogLevel::Error, QStringLiteral("could not keep a detection: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void SearchSession::confirmReplan()
+{
+    if (!m_active || !m_replanPending)
+        return;
+    m_replanPending = false;
+    replan(m_robotTime, robotRegion(m_pendingRegion));
+}
+
+RegionIndex SearchSession::robotRegion(RegionIndex fallback) const
+{
+    if (m_pose) {
+        const RegionIndex r = m_pre.floor().regionAt(*m_pose);
+        if (r >= 0)
+            return r;
+    }
+    return fallback;
+}
+
+RegionIndex SearchSession::lastKnownRegion() const
+{
+    // The robot's last pose; else where the plan has it now; else where the search began.
+    const Floor &floor = m_pre.floor();
+    RegionIndex planned = m_plan ? floor.regionAt(m_plan->positionAt(m_robotTime)) : -1;
+    if (planned < 0)
+        planned = m_plan ? m_plan->from : floor.indexOf(m_query.from);
+    return robotRegion(planned);
+}
+
+bool SearchSession::replan(Seconds t, RegionIndex at)
+{
+    if (t >= m_query.deadline) {
+        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+        return false;
+    }
+    Query q = m_query;
+    q.find = m_remaining;
+    q.start = t;
+    q.from = m_pre.floor().regionId(at);
+    q.seen = m_seen;
+    try {
+        Plan plan = m_planner->plan(q);
+        m_client.cancel(planId());
+        dispatchPlan(std::move(plan));
+        return true;
+    } catch (const InputError &e) {
+        say(LogLevel::Error, QStringLiteral("cannot replan: %1").arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+}
+
+void SearchSession::onStatus(const PlanStatus &status)
+{
+    if (!m_active || !m_plan || status.planId != planId())
+        return; // an earlier plan's last words
+    // The step is progress, not the clock: a robot may run ahead of or behind its plan.
+    if (m_progress.unit == Progress::Unit::RoomsSearched) {
+        // Rooms searched: the plan's searches begun by the robot's step.
+        const Seconds t = m_plan->query.start + status.step * m_plan->dt;
+        const int searched = int(std::count_if(m_plan->visits.begin(), m_plan->visits.end(), [t](const Visit &v) {
+            return v.searchStart && *v.searchStart < t;
+        }));
+        setProgress(status.state == PlanStatus::State::Done ? m_progress.total : searched);
+    }
+    switch (status.state) {
+    case PlanStatus::State::Running:
+        break;
+    case PlanStatus::State::Done:
+        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+        break;
+    case PlanStatus::State::Cancelled:
+        finish(Outcome::Stopped, QStringLiteral("the robot cancelled the plan"));
+        break;
+    case PlanStatus::State::Aborted:
+        finish(Outcome::RobotFailed, QStringLiteral("the robot aborted the plan"));
+        break;
+    }
+}
+
+void SearchSession::setProgress(int done)
+{
+    const Progress p{std::clamp(done, 0, m_progress.total), m_progress.total, m_progress.unit};
+    if (p == m_progress)
+        return;
+    m_progress = p;
+    emit progressChanged(m_progress);
+}
+
+void SearchSession::onFeedback(const QString &goalId, const QJsonObject &values)
+{
+    if (!m_active || goalId != RosbridgeClient::goalIdFor(planId()) || m_progress.unit != Progress::Unit::Waypoints)
+        return;
+    // NavigateThroughPoses feedback (every nav2 release): number_of_poses_remaining.
+    const QJsonValue remaining = values.value(QStringLiteral("number_of_poses_remaining"));
+    if (remaining.isDouble())
+        setProgress(m_progress.total - remaining.toInt());
+}
+
+void SearchSession::onGoalEnded(const GoalOutcome &outcome)
+{
+    if (!m_active || !m_plan || outcome.goalId != RosbridgeClient::goalIdFor(planId()))
+        return; // an earlier plan's goal
+    if (outcome.kind == GoalOutcome::Kind::Succeeded) {
+        m_goalFailuresInRow = 0;
+        setProgress(m_progress.total);
+        // The route is done before the plan's time is up (nav2 keeps its own pace): the next
+        // part of the search is a new plan from here, unless that would be a moment's worth.
+        const Seconds routeStart = m_plan->query.start;
+        if (m_query.deadline - m_robotTime <= m_plan->dt || m_robotTime <= routeStart) {
+            finish(Outcome::RouteCompleted, QStringLiteral("the robot completed its route"));
+            return;
+        }
+        say(LogLevel::Info, QStringLiteral("the robot completed the route of plan %1 at %2: planning the next part")
+                                .arg(planId(), timeText(m_robotTime)));
+        if (!replan(m_robotTime, lastKnownRegion()) && m_active)
+            finish(Outcome::RouteCompleted, QStringLiteral("the robot completed its route"));
+        return;
+    }
+    // Aborted, refused, or cancelled by someone else: replan from the last pose, a few times.
+    const QString why = outcome.kind == GoalOutcome::Kind::Canceled
+                            ? QStringLiteral("the robot cancelled the goal")
+                            : outcome.why;
+    const GoalFailure failure{planId(), m_robotTime, why};
+    m_goalFailures.push_back(failure);
+    ++m_goalFailuresInRow;
+    emit goalFailed(failure);
+    if (m_goalFailuresInRow > m_options.maxGoalFailures) {
+        finish(Outcome::RobotFailed,
+               QStringLiteral("the robot failed %1 goals in a row (the last: %2); the staff take over the search")
+                   .arg(m_goalFailuresInRow).arg(why));
+        return;
+    }
+    say(LogLevel::Warning, QStringLiteral("plan %1: %2; replanning from the robot's last pose (retry %3 of %4)")
+                               .arg(planId(), why).arg(m_goalFailuresInRow).arg(m_options.maxGoalFailures));
+    if (!replan(m_robotTime, lastKnownRegion()) && m_active)
+        finish(Outcome::RobotFailed, QStringLiteral("%1, and no new plan could be made; the staff take over the search").arg(why));
+}
+
+void SearchSession::onPose(const RobotPose &pose)
+{
+    m_pose = Point(pose.pose.x, pose.pose.y);
+    if (pose.stamp <= 0)
+        return;
+    // The robot's clock: its stamp as local time, when it falls on the query's date.
+    const QDateTime when = QDateTime::fromMSecsSinceEpoch(qint64(pose.stamp * 1000));
+    const Date &d = m_query.date;
+    if (when.date() == QDate(d.year, d.month, d.day))
+        advanceClock(when.time().msecsSinceStartOfDay() / 1000.0);
+}
+
+void SearchSession::onReady()
+{
+    if (!m_active || !m_redispatch)
+        return;
+    m_redispatch = false;
+    // The robot's clock has moved on past the plan's first step: sent again, the plan would
+    // restart a robot that lost it (a restarted robot) from its own start. Plan from now instead.
+    if (m_plan && m_robotTime > m_plan->query.start + m_plan->dt) {
+        if (replan(m_robotTime, lastKnownRegion())) {
+            say(LogLevel::Info, QStringLiteral("planned again from %1 after reconnecting: plan %2").arg(timeText(m_robotTime), planId()));
+            emit redispatched(planId());
+        }
+        return;
+    }
+    m_client.dispatch(m_dispatch.plan, m_dispatch.path, m_dispatch.goal);
+    say(LogLevel::Info, QStringLiteral("re-dispatched plan %1 after reconnecting").arg(planId()));
+    emit redispatched(planId());
+}
+
+void SearchSession::onRobotStatus(const QString &level, const QString &text)
+{
+    // A refused plan (or goal) never runs: the search is over, the staff take over.
+    if (m_active && level == u"error" && text.contains(planId()))
+        finish(Outcome::RobotFailed, QStringLiteral("the robot refused the plan: %1").arg(text));
+}
+
+void SearchSession::onState(RosbridgeClient::State state)
+{
+    if (state == RosbridgeClient::State::Disconnected && m_active)
+        m_redispatch = true;
+}
+
+void SearchSession::advanceClock(Seconds t)
+{
+    m_robotTime = std::max(m_robotTime, t);
+    if (m_active && m_robotTime >= m_query.deadline)
+        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+}
+
+void SearchSession::finish(Outcome outcome, const QString &reason)
+{
+    if (!m_active)
+        return;
+    m_active = false;
+    m_outcome = outcome;
+    m_replanPending = false;
+    m_wallDeadline.stop();
+    m_endReason = reason;
+    if (m_plan)
+        m_client.cancel(planId()); // the robot stops searching; the staff take over
+    say(outcome == Outcome::RobotFailed ? LogLevel::Error : LogLevel::Info, QStringLiteral("search ended: %1").arg(reason));
+    emit finished(report());
+}
+
+SearchSession::Report SearchSession::report() const
+{
+    Report r;
+    r.found = m_found;
+    r.notFound = m_remaining;
+    r.end = std::min(m_robotTime, m_query.deadline);
+    r.outcome = m_outcome;
+    r.reason = m_endReason;
+    r.plans = m_plans;
+    r.goalFailures = m_goalFailures;
+    return r;
+}
+
+} // namespace musb::robot
