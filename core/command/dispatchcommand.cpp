@@ -220,10 +220,16 @@ int dispatchCommand(Context &ctx)
     if (!follow) {
         // Dispatch only: done once the plan has been handed to a ready link; no replanning.
         QObject::disconnect(&client, &RosbridgeClient::detectionReceived, &session, nullptr);
-        QObject::connect(&client, &RosbridgeClient::ready, &session, [&] {
+        // Done once the plan (and its nav2 goal, on the goal's own connection) is written.
+        const auto leave = [&] {
             ctx.out() << "plan " << session.planId() << " sent; not following (use --follow)" << Qt::endl;
             QTimer::singleShot(300, &session, [] { QCoreApplication::quit(); });
+        };
+        QObject::connect(&client, &RosbridgeClient::ready, &session, [&, leave] {
+            if (!session.planHasGoal())
+                leave();
         });
+        QObject::connect(&client, &RosbridgeClient::goalSent, &session, [leave] { leave(); });
         QTimer::singleShot(int(connectTimeout * 1000), &session, [&] {
             if (client.state() == RosbridgeClient::State::Ready)
                 return;

@@ -602,6 +602,7 @@ void RosbridgeClient::openGoal(const QString &goalId, const QByteArray &frame)
         c->sent = true;
         ++m_stats.framesSent;
         c->silence.start(m_settings.goalSilenceMs);
+        emit goalSent(c->goalId);
     });
     connect(socket, &QWebSocket::textMessageReceived, this, [this, c](const QString &text) {
         const ParseResult parsed = parseRosbridgeFrame(text.toUtf8());

@@ -176,6 +176,8 @@ signals:
     void feedbackReceived(const QString &goalId, const QJsonObject &values);
     /// An action_result as rosbridge sent it: status, result and values of any JSON type.
     void resultReceived(const QString &goalId, int goalStatus, bool success, const QJsonValue &values);
+    /// A goal's send_action_goal was written on its own connection.
+    void goalSent(const QString &goalId);
     /// A goal ended: its action_result judged, or its silence taken as a refusal.
     void goalEnded(const musb::robot::GoalOutcome &outcome);
     /// A rosbridge status op from the robot (e.g. its complaint about our message).

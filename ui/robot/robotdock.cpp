@@ -6,6 +6,7 @@
 #include "robotplanitem.h"
 #include "robotposeitem.h"
 
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QMenu>

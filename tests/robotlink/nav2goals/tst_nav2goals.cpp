@@ -15,6 +15,7 @@
 #include "planner/floor.h"
 #include "planner/planner.h"
 
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTcpServer>
 #include <QTcpSocket>
@@ -240,6 +241,8 @@ void TestNav2Goals::detectionCancelsLongGoalAtOnce()
     QVERIFY(ended.isEmpty());
     QCOMPARE(client.goalConnections(), 1);
 
+    QElapsedTimer sinceDetection;
+    sinceDetection.start();
     robot.sim.server().publish(QLatin1String(topic::detections),
                                encodeDetection({QStringLiteral("r17"), QStringLiteral("garden"), robot.sim.simulation().time()}));
     const auto cancelled = [&] {
@@ -253,6 +256,8 @@ void TestNav2Goals::detectionCancelsLongGoalAtOnce()
     QCOMPARE(ended.at(0).at(0).toString(), oldGoal);
     QCOMPARE(ended.at(0).at(1).toInt(), goal_status::canceled);
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 2, 3000);
+    qInfo("detection to old goal cancelled and new goal running on the robot: %lld ms (at most 3,000)",
+          qint64(sinceDetection.elapsed()));
     QCOMPARE(started.at(1).at(0).toString(), RosbridgeClient::goalIdFor(session.planId()));
     QCOMPARE(dispatched.count(), 2);
     QVERIFY(session.isActive());
