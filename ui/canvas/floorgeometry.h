@@ -1,6 +1,7 @@
 #pragma once
 // Small planar helpers the tools share: rings as QPolygonF, projections, shared walls.
 
+#include "document/floorrings.h"
 #include "planner/home.h"
 
 #include <QLineF>
@@ -10,17 +11,14 @@
 
 namespace musb::ui {
 
-/// The region's vertices without the closing repeat.
-QPolygonF openRing(const musb::Region &region);
-/// region with its ring replaced by vertices (closed again; orientation kept as given).
-musb::Region withRing(musb::Region region, const QPolygonF &vertices);
+using doc::distance;
+using doc::openRing;
+using doc::project;
+using doc::withRing;
+
 /// A new region's ring: closed and made counter-clockwise (SPEC §3 normalises on load).
 musb::Polygon normalisedPolygon(const QPolygonF &vertices);
 double polygonArea(const musb::Region &region);
-
-/// The point of segment s nearest to p, and its parameter t ∈ [0, 1].
-QPointF project(QPointF p, const QLineF &s, double *t = nullptr);
-double distance(QPointF a, QPointF b);
 
 /// A piece of wall two regions share (collinear, overlapping edges), where a doorway can go.
 struct SharedWall final

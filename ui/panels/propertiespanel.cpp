@@ -6,6 +6,7 @@
 #include "document/changeregion.h"
 #include "document/changeresident.h"
 #include "document/editordocument.h"
+#include "document/floorverbs.h"
 #include "document/renameregion.h"
 
 #include <QCheckBox>
@@ -13,7 +14,9 @@
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QHBoxLayout>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QStackedWidget>
 #include <QTableWidget>
@@ -51,16 +54,24 @@ void fillTable(QTableWidget *t, const QPolygonF &points)
         }
 }
 
+std::optional<QPointF> readRow(const QTableWidget *t, int row)
+{
+    bool okX = false, okY = false;
+    const double x = t->item(row, 0)->text().toDouble(&okX);
+    const double y = t->item(row, 1)->text().toDouble(&okY);
+    if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y))
+        return std::nullopt;
+    return QPointF(x, y);
+}
+
 std::optional<QPolygonF> readTable(const QTableWidget *t)
 {
     QPolygonF out;
     for (int i = 0; i < t->rowCount(); ++i) {
-        bool okX = false, okY = false;
-        const double x = t->item(i, 0)->text().toDouble(&okX);
-        const double y = t->item(i, 1)->text().toDouble(&okY);
-        if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y))
+        const std::optional<QPointF> p = readRow(t, i);
+        if (!p)
             return std::nullopt;
-        out << QPointF(x, y);
+        out << *p;
     }
     return out;
 }
@@ -101,6 +112,15 @@ QWidget *PropertiesPanel::buildRegionPage()
     m_quiet->setPlaceholderText(tr("e.g. 22:00-24:00, 00:00-07:00"));
     m_quiet->setToolTip(tr("Times the robot must not enter, rest or search here (SPEC §3)"));
     m_vertices = coordinateTable();
+    m_vertices->setToolTip(tr("Type a corner's coordinates: the corners neighbouring rooms share and the doorways on "
+                              "its walls follow, as when dragging it"));
+    m_insertVertex = new QPushButton(tr("Insert vertex"));
+    m_insertVertex->setToolTip(tr("A new corner in the middle of the selected corner's wall (in both rooms of a shared wall)"));
+    m_removeVertex = new QPushButton(tr("Remove vertex"));
+    m_removeVertex->setToolTip(tr("Removes the selected corner (and the neighbouring room's corner on it)"));
+    auto *vertexButtons = new QHBoxLayout;
+    vertexButtons->addWidget(m_insertVertex);
+    vertexButtons->addWidget(m_removeVertex);
     form->addRow(tr("Id"), m_id);
     form->addRow(tr("Name"), m_name);
     form->addRow(tr("Class"), m_class);
@@ -109,6 +129,7 @@ QWidget *PropertiesPanel::buildRegionPage()
     form->addRow(tr("Robot"), m_allowed);
     form->addRow(tr("Robot quiet times"), m_quiet);
     form->addRow(tr("Vertices"), m_vertices);
+    form->addRow(QString(), vertexButtons);
 
     connect(m_id, &QLineEdit::editingFinished, this, &PropertiesPanel::commitId);
     connect(m_name, &QLineEdit::editingFinished, this, [this] {
@@ -146,7 +167,9 @@ QWidget *PropertiesPanel::buildRegionPage()
         commitRegion(r, tr("Change robot quiet times"));
     });
     connect(m_resident, &QComboBox::activated, this, &PropertiesPanel::commitResident);
-    connect(m_vertices, &QTableWidget::cellChanged, this, &PropertiesPanel::commitVertices);
+    connect(m_vertices, &QTableWidget::cellChanged, this, [this](int row, int) { commitVertex(row); });
+    connect(m_insertVertex, &QPushButton::clicked, this, &PropertiesPanel::insertVertexRow);
+    connect(m_removeVertex, &QPushButton::clicked, this, &PropertiesPanel::removeVertexRow);
     return page;
 }
 
@@ -281,17 +304,43 @@ void PropertiesPanel::commitId()
     m_scene->setSelection({id}, {});
 }
 
-void PropertiesPanel::commitVertices()
+void PropertiesPanel::commitVertex(int row)
 {
     if (m_updating || m_region < 0)
         return;
-    const musb::Region &r = m_doc->home().regions[static_cast<size_t>(m_region)];
-    const auto points = readTable(m_vertices);
-    if (!points) {
+    const std::optional<QPointF> p = readRow(m_vertices, row);
+    if (!p) {
         emit message(tr("Coordinates are numbers in metres."));
         return refresh();
     }
-    commitRegion(withRing(r, *points), tr("Edit vertices of %1").arg(QString::fromStdString(r.id)));
+    // The same verb as a drag: shared corners and doorway ends follow, one undo step.
+    if (!doc::FloorVerbs(m_doc).moveVertex({m_region, row}, *p))
+        refresh();
+}
+
+void PropertiesPanel::insertVertexRow()
+{
+    if (m_region < 0)
+        return;
+    const QPolygonF ring = openRing(m_doc->home().regions[static_cast<size_t>(m_region)]);
+    if (ring.isEmpty())
+        return;
+    const int row = m_vertices->currentRow() >= 0 ? m_vertices->currentRow() : static_cast<int>(ring.size()) - 1;
+    const QPointF middle = (ring[row] + ring[(row + 1) % ring.size()]) / 2;
+    const int region = m_region;
+    if (const auto inserted = doc::FloorVerbs(m_doc).insertVertex(region, row, middle); inserted && m_region == region)
+        m_vertices->setCurrentCell(inserted->second, 0);
+}
+
+void PropertiesPanel::removeVertexRow()
+{
+    const int row = m_vertices->currentRow();
+    if (m_region < 0 || row < 0)
+        return;
+    const doc::VertexRemoval removal = doc::FloorVerbs(m_doc).removeVertices({{m_region, row}});
+    if (!removal.removed)
+        emit message(tr("%1 would keep fewer than three corners: delete the room instead.")
+                         .arg(QString::fromStdString(removal.tooFewCorners)));
 }
 
 void PropertiesPanel::commitDoorwayEnds()

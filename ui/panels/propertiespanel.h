@@ -9,6 +9,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QStackedWidget;
 class QTableWidget;
 
@@ -29,6 +30,10 @@ public:
     PropertiesPanel(doc::EditorDocument *document, FloorScene *scene, QWidget *parent = nullptr);
 
     QTableWidget *vertexTable() const { return m_vertices; }
+    /// Inserts a vertex after the current row (the middle of its edge), removes the current row's
+    /// vertex: by the vertex tool's rules (shared walls, at least three corners).
+    QPushButton *insertVertexButton() const { return m_insertVertex; }
+    QPushButton *removeVertexButton() const { return m_removeVertex; }
     QLineEdit *nameEdit() const { return m_name; }
     QComboBox *classCombo() const { return m_class; }
     QCheckBox *robotAllowedBox() const { return m_allowed; }
@@ -49,7 +54,9 @@ private:
     void showDoorway(int index);
     void commitRegion(const musb::Region &after, const QString &text);
     void commitId();
-    void commitVertices();
+    void commitVertex(int row);
+    void insertVertexRow();
+    void removeVertexRow();
     void commitResident();
     void commitDoorwayEnds();
 
@@ -69,6 +76,8 @@ private:
     QCheckBox *m_allowed = nullptr;
     QLineEdit *m_quiet = nullptr;
     QTableWidget *m_vertices = nullptr;
+    QPushButton *m_insertVertex = nullptr;
+    QPushButton *m_removeVertex = nullptr;
 
     QLineEdit *m_doorId = nullptr;
     QLabel *m_between = nullptr;

@@ -3,16 +3,14 @@
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
 #include "canvas/tooloverlay.h"
-#include "document/changeregion.h"
 #include "document/editordocument.h"
-#include "document/movevertices.h"
 
 #include <QKeyEvent>
 
 namespace musb::ui {
 
 namespace {
-constexpr double kSame = 1e-6; ///< metres: vertices this close are one shared vertex
+constexpr double kSame = doc::kSameVertex;
 
 QPointF vertexOf(const musb::Home &home, const VertexTool::VertexRef &v)
 {
@@ -24,6 +22,7 @@ QPointF vertexOf(const musb::Home &home, const VertexTool::VertexRef &v)
 VertexTool::VertexTool(EditorContext context, QObject *parent)
     : AbstractTool(context, tr("Edit vertices"), QIcon(QStringLiteral(":/icons/tool-vertices.svg")),
                    QKeySequence(Qt::Key_E), parent)
+    , m_verbs(context.document)
 {
     connect(m_ctx.document, &doc::EditorDocument::changed, this, &VertexTool::onDocumentChanged);
 }
@@ -72,25 +71,6 @@ std::optional<VertexTool::VertexRef> VertexTool::vertexNear(QPointF p, double to
     return best;
 }
 
-std::set<VertexTool::VertexRef> VertexTool::withShared(const std::set<VertexRef> &vertices, bool detach) const
-{
-    std::set<VertexRef> out = vertices;
-    if (detach)
-        return out;
-    const musb::Home &home = m_ctx.document->home();
-    std::vector<QPointF> points;
-    for (const VertexRef &v : vertices)
-        points.push_back(vertexOf(home, v));
-    for (size_t r = 0; r < home.regions.size(); ++r) {
-        const auto &ring = home.regions[r].polygon.outer();
-        for (size_t v = 0; v + 1 < ring.size(); ++v)
-            for (QPointF p : points)
-                if (std::abs(ring[v].x() - p.x()) < kSame && std::abs(ring[v].y() - p.y()) < kSame)
-                    out.insert({static_cast<int>(r), static_cast<int>(v)});
-    }
-    return out;
-}
-
 void VertexTool::mousePressed(const ToolEvent &event)
 {
     if (event.button != Qt::LeftButton)
@@ -109,73 +89,13 @@ void VertexTool::mousePressed(const ToolEvent &event)
     }
     m_grab = vertexOf(m_ctx.document->home(), *hit);
     m_state = State::Pressed;
-    beginDrag(detaches(event.modifiers));
+    m_move = m_verbs.beginMove(m_selected, detaches(event.modifiers));
     redraw();
-}
-
-void VertexTool::beginDrag(bool detach)
-{
-    const musb::Home &home = m_ctx.document->home();
-    m_moving = withShared(m_selected, detach);
-    m_movingPoints.clear();
-    m_startRegions.clear();
-    m_startDoors.clear();
-    std::set<std::string> ids;
-    for (const VertexRef &v : m_moving) {
-        m_movingPoints.push_back(vertexOf(home, v));
-        m_startRegions.emplace(v.first, home.regions[static_cast<size_t>(v.first)]);
-        ids.insert(home.regions[static_cast<size_t>(v.first)].id);
-    }
-    for (size_t d = 0; d < home.doorways.size(); ++d)
-        if (ids.count(home.doorways[d].between[0]) || ids.count(home.doorways[d].between[1]))
-            m_startDoors.emplace(static_cast<int>(d), home.doorways[d]);
 }
 
 void VertexTool::pushDrag(QPointF delta)
 {
-    const musb::Home &home = m_ctx.document->home();
-    std::map<int, QPolygonF> rings;
-    for (const auto &[r, region] : m_startRegions)
-        rings[r] = openRing(region);
-    for (const VertexRef &v : m_moving)
-        rings[v.first][v.second] += delta;
-    std::vector<doc::FeatureEdit::RegionAfter> regions;
-    for (const auto &[r, ring] : rings)
-        regions.emplace_back(r, withRing(m_startRegions.at(r), ring));
-
-    // Doorway ends follow: on a moved vertex they move with it; on an edge that changed they
-    // keep their place along it, so a doorway stays in its wall.
-    auto follow = [&](const musb::Point &end, const std::string &regionId) -> QPointF {
-        const QPointF p(end.x(), end.y());
-        for (QPointF q : m_movingPoints)
-            if (distance(p, q) < kSame)
-                return p + delta;
-        for (const auto &[r, region] : m_startRegions) {
-            if (region.id != regionId)
-                continue;
-            const QPolygonF before = openRing(region);
-            const QPolygonF &after = rings.at(r);
-            for (int i = 0; i < before.size(); ++i) {
-                const int j = (i + 1) % static_cast<int>(before.size());
-                double t = 0;
-                if (distance(project(p, QLineF(before[i], before[j]), &t), p) < 1e-4)
-                    return after[i] + t * (after[j] - after[i]);
-            }
-        }
-        return p;
-    };
-    std::vector<doc::FeatureEdit::DoorwayAfter> doors;
-    for (const auto &[d, start] : m_startDoors) {
-        musb::Doorway door = start;
-        const std::string &owner = m_startRegions.count(home.regionIndex(door.between[0])) ? door.between[0] : door.between[1];
-        const QPointF a = follow(door.a, owner), b = follow(door.b, owner);
-        door.a = musb::Point(a.x(), a.y());
-        door.b = musb::Point(b.x(), b.y());
-        doors.emplace_back(d, door);
-    }
-    m_ctx.document->undoStack()->push(new doc::MoveVertices(m_ctx.document, tr("Move %n vertex(es)", nullptr,
-                                                                               static_cast<int>(m_moving.size())),
-                                                            std::move(regions), std::move(doors), m_mergeKey));
+    m_verbs.moveBy(m_move, delta, m_mergeKey);
 }
 
 void VertexTool::mouseMoved(const ToolEvent &event)
@@ -190,7 +110,7 @@ void VertexTool::mouseMoved(const ToolEvent &event)
     case State::Dragging: {
         ToolEvent moved = event;
         moved.map = m_grab + (event.map - m_press);
-        pushDrag(snapped(moved, m_movingPoints) - m_grab);
+        pushDrag(snapped(moved, m_move.startPoints()) - m_grab);
         break;
     }
     case State::RubberBand:
@@ -235,46 +155,10 @@ void VertexTool::mouseDoubleClicked(const ToolEvent &event)
 
 void VertexTool::insertVertexAt(QPointF p, double tolerance)
 {
-    const musb::Home &home = m_ctx.document->home();
-    // The nearest edge, then every region with an edge through the same point (a shared wall).
-    int bestRegion = -1;
-    QPointF at;
-    double best = tolerance;
-    for (size_t r = 0; r < home.regions.size(); ++r) {
-        const QPolygonF ring = openRing(home.regions[r]);
-        for (int i = 0; i < ring.size(); ++i) {
-            const QPointF q = project(p, QLineF(ring[i], ring[(i + 1) % ring.size()]));
-            if (distance(q, p) < best) {
-                best = distance(q, p);
-                bestRegion = static_cast<int>(r);
-                at = q;
-            }
-        }
-    }
-    if (bestRegion < 0)
+    const std::optional<VertexRef> inserted = m_verbs.insertVertexNear(p, tolerance);
+    if (!inserted)
         return;
-    std::vector<doc::FeatureEdit::RegionAfter> regions;
-    int newIndex = -1;
-    for (size_t r = 0; r < home.regions.size(); ++r) {
-        QPolygonF ring = openRing(home.regions[r]);
-        for (int i = 0; i < ring.size(); ++i) {
-            const QLineF e(ring[i], ring[(i + 1) % ring.size()]);
-            double t = 0;
-            if (distance(project(at, e, &t), at) < 1e-4 && t > 1e-6 && t < 1 - 1e-6) {
-                ring.insert(i + 1, at);
-                if (static_cast<int>(r) == bestRegion)
-                    newIndex = i + 1;
-                regions.emplace_back(static_cast<int>(r), withRing(home.regions[r], ring));
-                break;
-            }
-        }
-    }
-    if (regions.empty())
-        return;
-    m_ctx.document->undoStack()->push(new doc::ChangeRegion(m_ctx.document, tr("Insert vertex"), std::move(regions), {}));
-    m_selected.clear();
-    if (newIndex >= 0)
-        m_selected.insert({bestRegion, newIndex});
+    m_selected = {*inserted};
     redraw();
 }
 
@@ -282,26 +166,13 @@ void VertexTool::deleteSelected(bool detach)
 {
     if (m_selected.empty())
         return;
-    const musb::Home &home = m_ctx.document->home();
-    std::map<int, std::set<int>> doomed;
-    for (const VertexRef &v : withShared(m_selected, detach))
-        doomed[v.first].insert(v.second);
-    std::vector<doc::FeatureEdit::RegionAfter> regions;
-    for (const auto &[r, vertices] : doomed) {
-        const QPolygonF ring = openRing(home.regions[static_cast<size_t>(r)]);
-        if (ring.size() - static_cast<int>(vertices.size()) < 3) {
-            emit statusMessage(tr("%1 would keep fewer than three corners: delete the room instead.")
-                                   .arg(QString::fromStdString(home.regions[static_cast<size_t>(r)].id)));
-            return;
-        }
-        QPolygonF kept;
-        for (int i = 0; i < ring.size(); ++i)
-            if (!vertices.count(i))
-                kept << ring[i];
-        regions.emplace_back(r, withRing(home.regions[static_cast<size_t>(r)], kept));
+    const doc::VertexRemoval removal = m_verbs.removeVertices(m_selected, detach);
+    if (!removal.removed) {
+        emit statusMessage(tr("%1 would keep fewer than three corners: delete the room instead.")
+                               .arg(QString::fromStdString(removal.tooFewCorners)));
+        return;
     }
     m_selected.clear();
-    m_ctx.document->undoStack()->push(new doc::ChangeRegion(m_ctx.document, tr("Delete vertices"), std::move(regions), {}));
     redraw();
 }
 

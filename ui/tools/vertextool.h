@@ -4,11 +4,10 @@
 #include "abstracttool.h"
 
 #include "document/changeevent.h"
+#include "document/floorverbs.h"
 
-#include <map>
 #include <optional>
 #include <set>
-#include <utility>
 
 namespace musb::ui {
 
@@ -19,7 +18,7 @@ class VertexTool final : public AbstractTool
 {
     Q_OBJECT
 public:
-    using VertexRef = std::pair<int, int>; ///< (region index, vertex index)
+    using VertexRef = doc::VertexRef; ///< (region index, vertex index)
 
     VertexTool(EditorContext context, QObject *parent = nullptr);
 
@@ -37,9 +36,6 @@ public:
 private:
     enum class State { Idle, Pressed, Dragging, RubberBand };
     std::optional<VertexRef> vertexNear(QPointF p, double tolerance) const;
-    /// The vertices that move with the given ones: every coincident vertex, unless detached.
-    std::set<VertexRef> withShared(const std::set<VertexRef> &vertices, bool detach) const;
-    void beginDrag(bool detach);
     void pushDrag(QPointF delta);
     void insertVertexAt(QPointF p, double tolerance);
     void deleteSelected(bool detach);
@@ -54,10 +50,8 @@ private:
     QPointF m_grab;             ///< original position of the vertex under the cursor
     QPointF m_bandEnd;
     int m_mergeKey = -1;
-    std::set<VertexRef> m_moving;
-    std::vector<QPointF> m_movingPoints;
-    std::map<int, musb::Region> m_startRegions;
-    std::map<int, musb::Doorway> m_startDoors;
+    doc::FloorVerbs m_verbs;
+    doc::VertexMove m_move;
 };
 
 } // namespace musb::ui

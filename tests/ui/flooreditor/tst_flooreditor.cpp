@@ -22,10 +22,12 @@
 #include "tools/vertextool.h"
 
 #include <boost/geometry/algorithms/area.hpp>
+#include <boost/geometry/algorithms/intersection.hpp>
 
 #include <QCheckBox>
 #include <QImage>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -319,7 +321,7 @@ private slots:
         QVERIFY(row >= 0);
         table->item(row, 0)->setText(QStringLiteral("3.5"));
         QVERIFY(hasVertex(home().regions[0], QPointF(3.5, 4)));
-        QVERIFY(hasVertex(home().regions[1], QPointF(4, 4))); // typed numbers move one room only
+        QVERIFY(hasVertex(home().regions[1], QPointF(3.5, 4))); // the shared corner follows, as in a drag
         QCOMPARE(undoIndex(), 1);
         panel->robotAllowedBox()->setChecked(false);
         QVERIFY(!home().regions[0].robotAllowed);
@@ -329,6 +331,146 @@ private slots:
         QCOMPARE(home().regions[0].robotQuiet[1].end, 7.5 * 3600);
         QCOMPARE(undoIndex(), 3);
         QCOMPARE(PropertiesPanel::parseWindows(QStringLiteral("07:00-06:00")).has_value(), false);
+    }
+
+    // Issue 17: a typed coordinate goes through the same verb as a drag: the neighbour's shared
+    // corner and the doorway ends follow, one undo step, and no overlap appears.
+    void typedVertexOnSharedWallLeavesNoOverlap()
+    {
+        use<DoorwayTool>();
+        click(QPointF(4.02, 2)); // a doorway in the shared wall x = 4, centred on y = 2
+        QCOMPARE(home().doorways.size(), size_t(1));
+        const Doorway door = home().doorways[0];
+        use<SelectTool>();
+        click(QPointF(2, 2));
+        QTableWidget *table = m_window->propertiesPanel()->vertexTable();
+        int row = -1;
+        for (int i = 0; i < table->rowCount(); ++i)
+            if (table->item(i, 0)->text().toDouble() == 4 && table->item(i, 1)->text().toDouble() == 4)
+                row = i;
+        QVERIFY(row >= 0);
+        const int before = undoIndex();
+        table->item(row, 1)->setText(QStringLiteral("5"));  // (4,4) → (4,5)
+        table->item(row, 0)->setText(QStringLiteral("4.8")); // → (4.8,5): the wall leans into "b"
+        QVERIFY(hasVertex(home().regions[0], QPointF(4.8, 5)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4.8, 5)));
+        QCOMPARE(undoIndex(), before + 2); // one step per typed number
+        auto overlapArea = [this] {
+            std::vector<Polygon> parts;
+            boost::geometry::intersection(home().regions[0].polygon, home().regions[1].polygon, parts);
+            double area = 0;
+            for (const Polygon &p : parts)
+                area += std::abs(boost::geometry::area(p));
+            return area;
+        };
+        QVERIFY(overlapArea() < 1e-9);
+        m_window->problemsPanel()->validateNow();
+        for (const Issue &i : m_window->problemsPanel()->issues())
+            QVERIFY2(!(i.isError() && i.message.find("overlap") != std::string::npos), i.message.c_str());
+        // The doorway stayed in its wall: both ends on the line from (4,0) to (4.8,5).
+        const Doorway &moved = home().doorways[0];
+        for (const Point &end : {moved.a, moved.b})
+            QVERIFY(std::abs(end.x() - 4 - 0.8 * end.y() / 5) < 1e-9);
+        // ... at the same share of its length: the wall grew from 4 m high to 5 m.
+        QVERIFY(std::abs(moved.a.y() - 1.25 * door.a.y()) < 1e-9 && std::abs(moved.b.y() - 1.25 * door.b.y()) < 1e-9);
+        doc()->undoStack()->undo();
+        doc()->undoStack()->undo();
+        QCOMPARE(undoIndex(), before);
+        QVERIFY(hasVertex(home().regions[0], QPointF(4, 4)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4, 4)));
+        QVERIFY(std::abs(home().doorways[0].a.x() - door.a.x()) < 1e-12 && std::abs(home().doorways[0].a.y() - door.a.y()) < 1e-12);
+        QVERIFY(overlapArea() < 1e-9);
+    }
+
+    void vertexRowsAreInsertedAndRemovedByTheToolsRules()
+    {
+        use<SelectTool>();
+        click(QPointF(2, 2));
+        PropertiesPanel *panel = m_window->propertiesPanel();
+        QTableWidget *table = panel->vertexTable();
+        // The row of (4,0): its wall runs to (4,4), the wall "b" shares.
+        int row = -1;
+        for (int i = 0; i < table->rowCount(); ++i)
+            if (table->item(i, 0)->text().toDouble() == 4 && table->item(i, 1)->text().toDouble() == 0)
+                row = i;
+        QVERIFY(row >= 0);
+        table->setCurrentCell(row, 0);
+        panel->insertVertexButton()->click();
+        QCOMPARE(table->rowCount(), 5);
+        QVERIFY(hasVertex(home().regions[0], QPointF(4, 2)));
+        QVERIFY(hasVertex(home().regions[1], QPointF(4, 2))); // into the shared wall: both rooms
+        QCOMPARE(undoIndex(), 1);
+        QCOMPARE(table->item(table->currentRow(), 1)->text().toDouble(), 2.0); // the new row is current
+        panel->removeVertexButton()->click();
+        QCOMPARE(home().regions[0].polygon.outer().size(), size_t(5));
+        QCOMPARE(home().regions[1].polygon.outer().size(), size_t(5)); // its twin went too
+        QCOMPARE(undoIndex(), 2);
+        // Down to three corners, then no further.
+        QSignalSpy message(panel, &PropertiesPanel::message);
+        table->setCurrentCell(0, 0);
+        panel->removeVertexButton()->click();
+        QCOMPARE(table->rowCount(), 3);
+        table->setCurrentCell(0, 0);
+        panel->removeVertexButton()->click();
+        QCOMPARE(table->rowCount(), 3);
+        QCOMPARE(message.count(), 1);
+        QVERIFY(message.front().at(0).toString().contains(u"three"));
+        QCOMPARE(undoIndex(), 3);
+    }
+
+    void polygonCornersCanBeTyped()
+    {
+        use<PolygonTool>();
+        auto type = [this](const char *text) {
+            QTest::keyClicks(viewport(), QString::fromLatin1(text));
+            key(Qt::Key_Return);
+        };
+        type("10,0");   // x, y
+        type("@4,0");   // from the last corner
+        type("3<90");   // a length and an angle
+        QCOMPARE(m_window->tool<PolygonTool>()->points().size(), 3);
+        QTest::keyClicks(viewport(), QStringLiteral("9,9"));
+        key(Qt::Key_Escape); // drops the typing, not the polygon
+        QCOMPARE(m_window->tool<PolygonTool>()->typed(), QString());
+        QCOMPARE(m_window->tool<PolygonTool>()->points().size(), 3);
+        type("10; 3");  // x; y
+        key(Qt::Key_Return); // nothing typed: closes the room
+        QCOMPARE(home().regions.size(), size_t(3));
+        const Region &r = home().regions.back();
+        for (QPointF p : {QPointF(10, 0), QPointF(14, 0), QPointF(14, 3), QPointF(10, 3)})
+            QVERIFY2(hasVertex(r, p, 1e-9), qPrintable(QStringLiteral("%1, %2").arg(p.x()).arg(p.y())));
+        QCOMPARE(undoIndex(), 1);
+    }
+
+    void typedCornerSyntax_data()
+    {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<bool>("ok");
+        QTest::addColumn<QPointF>("expected");
+        QTest::newRow("x, y") << "3.5, -2" << true << QPointF(3.5, -2);
+        QTest::newRow("x;y decimal commas") << "3,5; -2,25" << true << QPointF(3.5, -2.25);
+        QTest::newRow("relative") << "@1, 2" << true << QPointF(2, 3);
+        QTest::newRow("polar") << "2<0" << true << QPointF(3, 1);
+        QTest::newRow("polar 180") << "@2<180" << true << QPointF(-1, 1);
+        QTest::newRow("one number") << "3" << false << QPointF();
+        QTest::newRow("three numbers") << "1, 2, 3" << false << QPointF();
+        QTest::newRow("not a number") << "a, 2" << false << QPointF();
+        QTest::newRow("infinite") << "1e400, 2" << false << QPointF();
+    }
+
+    void typedCornerSyntax()
+    {
+        QFETCH(QString, text);
+        QFETCH(bool, ok);
+        QFETCH(QPointF, expected);
+        const std::optional<QPointF> p = PolygonTool::parseCorner(text, QPointF(1, 1));
+        QCOMPARE(p.has_value(), ok);
+        if (ok) {
+            QVERIFY(std::abs(p->x() - expected.x()) < 1e-12);
+            QVERIFY(std::abs(p->y() - expected.y()) < 1e-12);
+        }
+        QVERIFY(!PolygonTool::parseCorner(QStringLiteral("@1, 2"), std::nullopt)); // nothing to measure from
+        QVERIFY(!PolygonTool::parseCorner(QStringLiteral("2<90"), std::nullopt));
     }
 
     void roomClassInUseIsNotRemoved()

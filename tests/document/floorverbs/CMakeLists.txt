@@ -1,0 +1,1 @@
+musb_add_test(tst_floorverbs SOURCES tst_floorverbs.cpp LIBS musb_document)
