@@ -16,17 +16,17 @@ namespace {
 
 constexpr double kOnWall = 1e-4; ///< metres: a doorway end this close to an edge lies in that wall
 
-QString text(const char *source, int n = -1)
+QString verbText(const char *source, int n = -1)
 {
     return QCoreApplication::translate("musb::doc::FloorVerbs", source, nullptr, n);
 }
 
-bool same(QPointF a, QPointF b)
+bool coincide(QPointF a, QPointF b)
 {
     return std::abs(a.x() - b.x()) < kSameVertex && std::abs(a.y() - b.y()) < kSameVertex;
 }
 
-QPointF pointOf(const musb::Point &p)
+QPointF toQPoint(const musb::Point &p)
 {
     return QPointF(p.x(), p.y());
 }
@@ -71,7 +71,7 @@ FloorVerbs::FloorVerbs(EditorDocument *document)
 
 QPointF FloorVerbs::vertexAt(const VertexRef &v) const
 {
-    return pointOf(m_doc->home().regions.at(static_cast<size_t>(v.first)).polygon.outer().at(static_cast<size_t>(v.second)));
+    return toQPoint(m_doc->home().regions.at(static_cast<size_t>(v.first)).polygon.outer().at(static_cast<size_t>(v.second)));
 }
 
 VertexSet FloorVerbs::withShared(const VertexSet &vertices) const
@@ -85,7 +85,7 @@ VertexSet FloorVerbs::withShared(const VertexSet &vertices) const
         const QPolygonF ring = openRing(home.regions[r]);
         for (int v = 0; v < ring.size(); ++v)
             for (QPointF p : points)
-                if (same(ring[v], p))
+                if (coincide(ring[v], p))
                     out.insert({static_cast<int>(r), v});
     }
     return out;
@@ -125,7 +125,7 @@ void FloorVerbs::moveBy(const VertexMove &move, QPointF delta, int mergeKey) con
     // Doorway ends follow: on a moved vertex they move with it; on an edge that changed they
     // keep their place along it, so that a doorway stays in its wall.
     auto follow = [&](const musb::Point &end, const std::string &regionId) -> QPointF {
-        const QPointF p = pointOf(end);
+        const QPointF p = toQPoint(end);
         for (QPointF q : move.m_points)
             if (distance(p, q) < kSameVertex)
                 return p + delta;
@@ -153,7 +153,7 @@ void FloorVerbs::moveBy(const VertexMove &move, QPointF delta, int mergeKey) con
         doors.emplace_back(d, door);
     }
     const int n = static_cast<int>(move.m_vertices.size());
-    m_doc->undoStack()->push(new MoveVertices(m_doc, text("Move %n vertex(es)", n), std::move(regions),
+    m_doc->undoStack()->push(new MoveVertices(m_doc, verbText("Move %n vertex(es)", n), std::move(regions),
                                               std::move(doors), mergeKey));
 }
 
@@ -202,7 +202,7 @@ std::optional<VertexRef> FloorVerbs::insertVertex(int region, int edge, QPointF 
     if (edge < 0 || edge >= own.size())
         return std::nullopt;
     const QLineF e = edgeOf(own, edge);
-    if (same(e.p1(), at) || same(e.p2(), at))
+    if (coincide(e.p1(), at) || coincide(e.p2(), at))
         return std::nullopt; // a vertex is there already
     own.insert(edge + 1, at);
     std::vector<FeatureEdit::RegionAfter> regions;
@@ -220,7 +220,7 @@ std::optional<VertexRef> FloorVerbs::insertVertex(int region, int edge, QPointF 
             }
         }
     }
-    m_doc->undoStack()->push(new ChangeRegion(m_doc, text("Insert vertex"), std::move(regions), {}));
+    m_doc->undoStack()->push(new ChangeRegion(m_doc, verbText("Insert vertex"), std::move(regions), {}));
     return VertexRef{region, edge + 1};
 }
 
@@ -257,7 +257,7 @@ VertexRemoval FloorVerbs::removeVertices(const VertexSet &vertices, bool detach)
         const QPolygonF &ring = rings.at(home.regionIndex(ownerOf(door, home, rings)));
         musb::Doorway after = door;
         for (musb::Point *end : {&after.a, &after.b}) {
-            const QPointF p = pointOf(*end), q = nearestOnRing(ring, p);
+            const QPointF p = toQPoint(*end), q = nearestOnRing(ring, p);
             if (distance(p, q) >= kOnWall)
                 *end = musb::Point(q.x(), q.y());
         }
@@ -265,7 +265,7 @@ VertexRemoval FloorVerbs::removeVertices(const VertexSet &vertices, bool detach)
             doors.emplace_back(static_cast<int>(d), after);
     }
     const int n = static_cast<int>(vertices.size());
-    m_doc->undoStack()->push(new ChangeRegion(m_doc, text("Delete %n vertex(es)", n), std::move(regions), std::move(doors)));
+    m_doc->undoStack()->push(new ChangeRegion(m_doc, verbText("Delete %n vertex(es)", n), std::move(regions), std::move(doors)));
     outcome.removed = true;
     return outcome;
 }

@@ -2,8 +2,12 @@
 // The properties panel: the selected room's or doorway's fields, editable, each edit one command.
 
 #include "document/changeevent.h"
+#include "planner/home.h"
 
 #include <QWidget>
+
+#include <optional>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;

@@ -1,7 +1,11 @@
 #pragma once
 // The residents panel: add, remove, rename, speed, private room, absences.
 
+#include "planner/home.h"
+
 #include <QWidget>
+
+#include <functional>
 
 class QComboBox;
 class QDoubleSpinBox;

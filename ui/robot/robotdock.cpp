@@ -9,6 +9,7 @@
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QCoreApplication>
 #include <QMenu>
 #include <QMenuBar>
 #include <QScrollArea>

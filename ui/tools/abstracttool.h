@@ -5,6 +5,7 @@
 
 #include <QCursor>
 #include <QIcon>
+#include <QKeySequence>
 #include <QObject>
 #include <QPointF>
 

@@ -3,6 +3,8 @@
 
 #include "abstracttool.h"
 
+#include "planner/home.h"
+
 #include <QRectF>
 
 namespace musb::ui {

@@ -4,6 +4,7 @@
 #include "canvas/floorscene.h"
 #include "canvas/tooloverlay.h"
 #include "document/editordocument.h"
+#include "document/featureedit.h"
 
 #include <QKeyEvent>
 

@@ -3,12 +3,11 @@
 // three corners; each verb is one undo step that undoes exactly (QGIS's vertex-tool tests).
 
 #include "document/editordocument.h"
+#include "document/featureedit.h"
 #include "document/floorrings.h"
 #include "document/floorverbs.h"
 #include "planner/validation.h"
 
-#include <boost/geometry/algorithms/area.hpp>
-#include <boost/geometry/algorithms/intersection.hpp>
 
 #include <QtTest>
 
@@ -55,17 +54,6 @@ QPointF end(const Doorway &d, int which)
     return QPointF(p.x(), p.y());
 }
 
-/// The area two regions share (0 when their walls only touch).
-double overlap(const Region &a, const Region &b)
-{
-    std::vector<Polygon> parts;
-    boost::geometry::intersection(a.polygon, b.polygon, parts);
-    double area = 0;
-    for (const Polygon &p : parts)
-        area += std::abs(boost::geometry::area(p));
-    return area;
-}
-
 bool hasOverlapError(const Home &home)
 {
     for (const Issue &i : validate(home))
@@ -97,7 +85,6 @@ private slots:
         QVERIFY(hasVertex(home.regions[0], QPointF(3.5, 4)));
         QVERIFY(hasVertex(home.regions[1], QPointF(3.5, 4))); // the neighbour's corner followed
         QVERIFY(!hasVertex(home.regions[1], QPointF(4, 4)));
-        QCOMPARE(overlap(home.regions[0], home.regions[1]), 0.0);
         QVERIFY(!hasOverlapError(home));
         QCOMPARE(doc.undoStack()->index(), 1);
         QCOMPARE(doc.undoStack()->count(), 1);

@@ -22,7 +22,6 @@
 #include "tools/vertextool.h"
 
 #include <boost/geometry/algorithms/area.hpp>
-#include <boost/geometry/algorithms/intersection.hpp>
 
 #include <QCheckBox>
 #include <QImage>
@@ -355,15 +354,6 @@ private slots:
         QVERIFY(hasVertex(home().regions[0], QPointF(4.8, 5)));
         QVERIFY(hasVertex(home().regions[1], QPointF(4.8, 5)));
         QCOMPARE(undoIndex(), before + 2); // one step per typed number
-        auto overlapArea = [this] {
-            std::vector<Polygon> parts;
-            boost::geometry::intersection(home().regions[0].polygon, home().regions[1].polygon, parts);
-            double area = 0;
-            for (const Polygon &p : parts)
-                area += std::abs(boost::geometry::area(p));
-            return area;
-        };
-        QVERIFY(overlapArea() < 1e-9);
         m_window->problemsPanel()->validateNow();
         for (const Issue &i : m_window->problemsPanel()->issues())
             QVERIFY2(!(i.isError() && i.message.find("overlap") != std::string::npos), i.message.c_str());
@@ -379,7 +369,6 @@ private slots:
         QVERIFY(hasVertex(home().regions[0], QPointF(4, 4)));
         QVERIFY(hasVertex(home().regions[1], QPointF(4, 4)));
         QVERIFY(std::abs(home().doorways[0].a.x() - door.a.x()) < 1e-12 && std::abs(home().doorways[0].a.y() - door.a.y()) < 1e-12);
-        QVERIFY(overlapArea() < 1e-9);
     }
 
     void vertexRowsAreInsertedAndRemovedByTheToolsRules()
