@@ -23,13 +23,29 @@
 #include <cstdio>
 #include <sstream>
 
-/// In a test function of a backend row: a fresh database, or the row skipped (PostgreSQL absent).
-/// The test class provides QString freshDatabase(QString *skipReason).
+/// In a test function of a backend row: a fresh database, or the row skipped (no PostgreSQL
+/// configured) or failed (MUSB_TEST_PG_URL set, but the server cannot be reached or refuses the
+/// login). The test class provides QString freshDatabase(QString *skipReason).
 #define STORETEST_DATABASE(db)                                                                     \
     QString db##SkipReason;                                                                        \
     const QString db = freshDatabase(&db##SkipReason);                                             \
-    if (db.isEmpty())                                                                              \
-        QSKIP(qPrintable(db##SkipReason))
+    if (db.isEmpty()) {                                                                            \
+        if (storetest::PgServer::configured())                                                     \
+            QFAIL(qPrintable(db##SkipReason));                                                     \
+        QSKIP(qPrintable(QStringLiteral("PostgreSQL test skipped: ") + db##SkipReason));           \
+    }
+
+/// In a test that needs the PostgreSQL server pg: skipped when none is configured, failed with
+/// the reason when MUSB_TEST_PG_URL names one that cannot be reached or refuses the login.
+#define STORETEST_REQUIRE_POSTGRES(pg)                                                             \
+    do {                                                                                           \
+        const QString pgWhy = (pg).unavailable();                                                  \
+        if (!pgWhy.isEmpty()) {                                                                    \
+            if (storetest::PgServer::configured())                                                 \
+                QFAIL(qPrintable(pgWhy));                                                          \
+            QSKIP(qPrintable(QStringLiteral("PostgreSQL test skipped: ") + pgWhy));                \
+        }                                                                                          \
+    } while (false)
 
 /// A test of no backend in particular (files, URLs): it runs in the SQLite half.
 #define STORETEST_SQLITE_HALF()                                                                    \
@@ -41,14 +57,19 @@
     if (!storetest::backends().contains(QStringLiteral("postgresql")))                             \
     QSKIP("runs with the PostgreSQL half of this test")
 
-/// The test object's main, as QTEST_GUILESS_MAIN, but exit code 77 (skipped) for the PostgreSQL
-/// half without a server.
+/// The test object's main, as QTEST_GUILESS_MAIN, but for the PostgreSQL half exit code 77
+/// (skipped) when no server is configured, and 1 (failed, with the reason) when MUSB_TEST_PG_URL
+/// is set but the server cannot be reached or refuses the login.
 #define STORETEST_MAIN(TestObject)                                                                 \
     int main(int argc, char *argv[])                                                               \
     {                                                                                              \
         QCoreApplication app(argc, argv);                                                          \
         if (storetest::backends() == QStringList{QStringLiteral("postgresql")}) {                  \
             const QString why = storetest::PgServer().unavailable();                               \
+            if (!why.isEmpty() && storetest::PgServer::configured()) {                             \
+                std::fprintf(stderr, "FAIL: the PostgreSQL tests: %s\n", qPrintable(why));         \
+                return 1;                                                                          \
+            }                                                                                      \
             if (!why.isEmpty()) {                                                                  \
                 std::fprintf(stderr, "SKIP: the PostgreSQL tests: %s\n", qPrintable(why));         \
                 return 77;                                                                         \
@@ -91,6 +112,10 @@ public:
             admin([&](QSqlQuery &q) { q.exec(QStringLiteral("DROP DATABASE IF EXISTS %1 WITH (FORCE)").arg(name)); });
         QSqlDatabase::removeDatabase(QStringLiteral("storetest-admin"));
     }
+
+    /// Whether a server is configured (MUSB_TEST_PG_URL set): then its tests must run, and one
+    /// that cannot be reached or refuses the login fails them.
+    static bool configured() { return !qEnvironmentVariableIsEmpty("MUSB_TEST_PG_URL"); }
 
     /// Why PostgreSQL tests cannot run here; empty when they can.
     QString unavailable()
@@ -138,8 +163,9 @@ private:
             db.setConnectOptions(QStringLiteral("connect_timeout=3"));
             if (!db.isOpen() && !db.open()) {
                 if (why)
-                    *why = QStringLiteral("PostgreSQL at %1:%2 is unreachable: %3")
-                               .arg(url.host()).arg(url.port()).arg(db.lastError().text());
+                    *why = QStringLiteral("MUSB_TEST_PG_URL names PostgreSQL at %1:%2 (user %3), which cannot be "
+                                          "reached or refuses the login: %4")
+                               .arg(url.host()).arg(url.port(5432)).arg(url.userName(), db.lastError().text().trimmed());
                 return;
             }
             QSqlQuery q(db);
@@ -152,7 +178,8 @@ private:
 };
 
 /// A fresh, empty database of a data row's backend: a new SQLite file in dir, or a new database
-/// on the test server; empty with *skipReason set when the row needs PostgreSQL and there is none.
+/// on the test server; empty with *skipReason set when the row needs PostgreSQL and there is none
+/// (STORETEST_DATABASE then skips, or fails where a server is configured).
 inline QString freshDatabase(const QString &backend, const QTemporaryDir &dir, int &count, PgServer &pg,
                              QString *skipReason)
 {
@@ -160,7 +187,7 @@ inline QString freshDatabase(const QString &backend, const QTemporaryDir &dir, i
         return dir.filePath(QStringLiteral("db%1.sqlite").arg(++count));
     const QString why = pg.unavailable();
     if (!why.isEmpty()) {
-        *skipReason = QStringLiteral("PostgreSQL test skipped: ") + why;
+        *skipReason = why;
         return {};
     }
     return pg.freshDatabase();

@@ -209,9 +209,7 @@ private slots:
         } else if (kind == u"unreachable") {
             db = QStringLiteral("postgresql://musb:topsecret@127.0.0.1:1/musb");
         } else if (kind == u"password") {
-            const QString why = m_pg.unavailable();
-            if (!why.isEmpty())
-                QSKIP(qPrintable(QStringLiteral("PostgreSQL test skipped: ") + why));
+            STORETEST_REQUIRE_POSTGRES(m_pg);
             QUrl url(m_pg.baseUrl());
             url.setPassword(QStringLiteral("topsecret"));
             db = url.toString();

@@ -383,9 +383,7 @@ private slots:
     void aWrongPasswordIsReported()
     {
         STORETEST_POSTGRES_HALF();
-        const QString why = m_pg.unavailable();
-        if (!why.isEmpty())
-            QSKIP(qPrintable(QStringLiteral("PostgreSQL test skipped: ") + why));
+        STORETEST_REQUIRE_POSTGRES(m_pg);
         QUrl url(m_pg.baseUrl());
         url.setPassword(QStringLiteral("certainly-wrong"));
         try {
