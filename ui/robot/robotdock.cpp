@@ -9,7 +9,6 @@
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QMainWindow>
-#include <QCoreApplication>
 #include <QMenu>
 #include <QMenuBar>
 #include <QScrollArea>
