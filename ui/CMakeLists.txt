@@ -17,3 +17,16 @@ if(TARGET musb_store)
 endif()
 # Boost.Geometry and Qt Widgets headers dominate compile time on this 2-core machine.
 musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} <QtWidgets/QtWidgets>)
+
+# The studio's translations (resources/translations/*.ts), kept with lupdate (`ninja
+# update_translations`) and compiled by lrelease into the library's resources (:/i18n/*.qm).
+# core/document's undo texts and messages reach the studio's screen, so lupdate reads them too;
+# `musb` installs no translator and stays English.
+find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+file(GLOB MUSB_TR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/document/*.cpp)
+qt_add_translations(musb_ui
+  TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/musb-studio_de.ts
+  SOURCES ${MUSB_UI_SOURCES} ${MUSB_TR_SOURCES} ${PROJECT_SOURCE_DIR}/app/studio/main.cpp
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}
+  LUPDATE_OPTIONS -no-obsolete -locations none
+  RESOURCE_PREFIX /i18n)

@@ -8,6 +8,7 @@
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
 #include "panels/problemspanel.h"
+#include "preferencesdialog.h"
 #include "panels/propertiespanel.h"
 #include "panels/residentspanel.h"
 #include "panels/roomclassespanel.h"
@@ -50,6 +51,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPrintDialog>
+#include <QPushButton>
 #include <QPrinter>
 #include <QPushButton>
 #include <QSettings>
@@ -187,6 +189,12 @@ void MainWindow::createActions()
         m_scene->setSelection(all, {});
     });
     edit->addAction(tr("&Delete selection"), this, [this] { tool<SelectTool>()->deleteSelection(); });
+    edit->addSeparator();
+    edit->addAction(tr("&Preferences…"), QKeySequence::Preferences, this, [this] {
+        PreferencesDialog dialog(this);
+        if (dialog.exec() == QDialog::Accepted && dialog.apply())
+            statusBar()->showMessage(tr("The new language takes effect when the studio is started again."), 10000);
+    });
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(QIcon(QStringLiteral(":/icons/zoom-fit.svg")), tr("&Fit to floor"), QKeySequence(Qt::Key_F), this, &MainWindow::fitToFloor);

@@ -1,5 +1,6 @@
 // musb-studio: the care staff's editor of the floor, the residents and their schedules.
 
+#include "ui/language.h"
 #include "ui/mainwindow.h"
 
 #include <QApplication>
@@ -10,9 +11,10 @@ int main(int argc, char *argv[])
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("M-USB"));
     QApplication::setApplicationName(QStringLiteral("musb-studio"));
-    QApplication::setApplicationDisplayName(QStringLiteral("M-USB Studio"));
+    QApplication::setApplicationDisplayName(QStringLiteral("M-USB Studio")); // notr: the name
     QApplication::setApplicationVersion(QStringLiteral(PROJECT_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("musb-studio"));
+    musb::ui::Language::install(app); // the system's locale, or the one chosen in Preferences
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "Edit a care home's floor, residents and schedules."));

@@ -1,5 +1,7 @@
 #include "experimentdialog.h"
 
+#include "localeformat.h"
+
 #include "document/experimentchart.h"
 #include "experimentchartwidget.h"
 #include "planner/error.h"
@@ -97,7 +99,7 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     m_runs->setValue(defaults.runs);
     m_seed->setRange(0, 1'000'000'000);
     m_seed->setValue(int(defaults.seed));
-    m_at->setDisplayFormat(QStringLiteral("HH:mm"));
+    m_at->setDisplayFormat(localeformat::timeEditFormat());
     m_at->setTime(QTime(0, 0).addSecs(int(defaults.at)));
     const Home &home = m_pre->home();
     for (const Region &r : home.regions)
@@ -272,7 +274,7 @@ void ExperimentDialog::start()
     const int total = int(o->strategies.size() * o->ns.size() * o->deadlinesMin.size()) * o->runs;
     m_progress->setRange(0, total);
     m_progress->setValue(0);
-    m_status->setText(tr("Running %1 simulations…").arg(total));
+    m_status->setText(tr("Running %n simulation(s)…", nullptr, total));
     setRunning(true);
     thread->start();
 }
@@ -305,9 +307,8 @@ void ExperimentDialog::finished(std::shared_ptr<const ExperimentResult> result, 
     m_csvButton->setEnabled(true);
     m_pngButton->setEnabled(!m_result->cells.empty());
     m_status->setText(m_result->cancelled
-                          ? tr("Cancelled after %1 runs: the chart and table show those.").arg(m_result->runs.size())
-                          : tr("%1 runs in %2 s; %3 plans, %4 ms each on average.")
-                                .arg(m_result->runs.size())
+                          ? tr("Cancelled after %n run(s): the chart and table show those.", nullptr, int(m_result->runs.size()))
+                          : tr("%n run(s) in %1 s; %2 plans, %3 ms each on average.", nullptr, int(m_result->runs.size()))
                                 .arg(m_result->seconds, 0, 'f', 1)
                                 .arg(m_result->plans)
                                 .arg(m_result->meanPlanMs, 0, 'f', 2));

@@ -215,13 +215,12 @@ void SimulationPanel::showRun(std::shared_ptr<const SimulationRun> run)
     m_slider->setPageStep(300);
     m_slider->setValue(m_slider->minimum());
     const double mean = r.meanSearchTimeMinutes();
-    m_summary->setText(tr("%1, seed %2: found %3 of %4 · mean search time %5 · %6 regions entered")
+    m_summary->setText(tr("%1, seed %2: found %3 of %4 · mean search time %5 · %n region(s) entered", nullptr, r.visitedRegions())
                            .arg(QString::fromStdString(m_current->strategy))
                            .arg(m_current->seed)
                            .arg(r.found.size())
                            .arg(r.query.residents.size())
-                           .arg(std::isfinite(mean) ? tr("%1 min").arg(mean, 0, 'f', 1) : tr("–"))
-                           .arg(r.visitedRegions()));
+                           .arg(std::isfinite(mean) ? tr("%1 min").arg(mean, 0, 'f', 1) : tr("–")));
     setTime(r.query.start);
 }
 

@@ -3,6 +3,7 @@
 #include "planner/error.h"
 #include "planner/simulate.h"
 
+#include <QCoreApplication>
 #include <algorithm>
 
 namespace musb::ui {
@@ -21,7 +22,7 @@ std::shared_ptr<const SimulationRun> simulateQuery(const SnapshotPtr &snapshot, 
                                                    std::uint64_t seed)
 {
     if (!snapshot || !snapshot->pre)
-        throw InputError("query", "there is no home to simulate yet");
+        throw InputError("query", QCoreApplication::translate("musb::ui::SimulationRun", "there is no home to simulate yet").toStdString());
     SimulationOptions options = SimulationOptions::forHome(snapshot->pre->home());
     options.traceInterval = kTraceInterval;
     auto run = std::make_shared<SimulationRun>();

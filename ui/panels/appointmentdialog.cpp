@@ -1,5 +1,7 @@
 #include "appointmentdialog.h"
 
+#include "localeformat.h"
+
 #include "document/scheduleconflict.h"
 
 #include <QCheckBox>
@@ -45,8 +47,8 @@ AppointmentDialog::AppointmentDialog(const musb::Home &home, int resident, int i
         m_region->addItem(QStringLiteral("%1 — %2").arg(QString::fromStdString(r.id), QString::fromStdString(r.name)),
                           QString::fromStdString(r.id));
     m_region->setCurrentIndex(m_region->findData(QString::fromStdString(item.region)));
-    m_start->setDisplayFormat(QStringLiteral("HH:mm"));
-    m_end->setDisplayFormat(QStringLiteral("HH:mm"));
+    m_start->setDisplayFormat(localeformat::timeEditFormat());
+    m_end->setDisplayFormat(localeformat::timeEditFormat());
     m_available->setChecked(item.available);
     auto *days = new QHBoxLayout;
     for (int d = 0; d < 7; ++d) {
@@ -56,7 +58,7 @@ AppointmentDialog::AppointmentDialog(const musb::Home &home, int resident, int i
         days->addWidget(m_days[d]);
     }
     m_date->setCalendarPopup(true);
-    m_date->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+    m_date->setDisplayFormat(localeformat::dateEditFormat());
     m_date->setDate(item.date ? QDate(item.date->year, item.date->month, item.date->day) : QDate::currentDate());
     (item.date ? m_once : item.days.empty() ? m_daily : m_weekdays)->setChecked(true);
     m_error->setStyleSheet(QStringLiteral("color: #b00000"));

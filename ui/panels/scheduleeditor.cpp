@@ -1,5 +1,7 @@
 #include "scheduleeditor.h"
 
+#include "localeformat.h"
+
 #include "appointmentdialog.h"
 #include "timelinewidget.h"
 
@@ -43,7 +45,7 @@ ScheduleEditor::ScheduleEditor(doc::EditorDocument *document, QWidget *parent)
     , m_table(new QTableWidget(0, ColumnCount))
 {
     m_date->setCalendarPopup(true);
-    m_date->setDisplayFormat(QStringLiteral("ddd yyyy-MM-dd"));
+    m_date->setDisplayFormat(localeformat::dateEditFormat());
     m_table->setHorizontalHeaderLabels({tr("Start"), tr("End"), tr("Title"), tr("Room"), tr("Available"), tr("Recurs")});
     m_table->horizontalHeader()->setSectionResizeMode(Title, QHeaderView::Stretch);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);

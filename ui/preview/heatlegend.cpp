@@ -1,5 +1,7 @@
 #include "heatlegend.h"
 
+#include "localeformat.h"
+
 #include "document/planrenderer.h"
 
 #include <QLinearGradient>
@@ -11,7 +13,6 @@ namespace musb::ui {
 
 namespace {
 constexpr int kWidth = 290;
-QString hhmmss(Seconds t) { return QString::fromStdString(formatTimeOfDay(t)); }
 } // namespace
 
 HeatLegend::HeatLegend(QWidget *parent)
@@ -81,7 +82,7 @@ void HeatLegend::paintEvent(QPaintEvent *)
     p.setFont(bold);
     p.setPen(QColor(20, 20, 20));
     p.drawText(QRect(x, y, w, line), Qt::AlignLeft | Qt::AlignVCenter,
-               fm.elidedText(tr("%1 at %2").arg(m_heat.title, hhmmss(m_time)), Qt::ElideRight, w));
+               fm.elidedText(tr("%1 at %2").arg(m_heat.title, localeformat::timeOfDay(m_time, localeformat::Precision::Seconds)), Qt::ElideRight, w));
     y += line;
     p.setFont(font());
     p.setPen(QColor(60, 60, 60));

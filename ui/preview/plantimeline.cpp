@@ -1,5 +1,7 @@
 #include "plantimeline.h"
 
+#include "localeformat.h"
+
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -15,7 +17,7 @@ namespace {
 const QColor kDrive(0x6c, 0x9b, 0xdc);
 const QColor kSearch(0xf0, 0xa0, 0x30);
 const QColor kRest(0xd4, 0xd4, 0xd4);
-QString hhmm(Seconds t) { return QString::fromStdString(formatTimeOfDay(t)).left(5); }
+QString hhmm(Seconds t) { return localeformat::timeOfDay(t); }
 
 int tickMinutes(Seconds span, qreal width)
 {

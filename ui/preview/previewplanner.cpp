@@ -74,9 +74,9 @@ SnapshotPtr PreviewPlanner::plan(const PreviewJob &job)
     snapshot->issues = m_cache->validation;
     if (!m_cache->pre) {
         snapshot->issues.insert(snapshot->issues.begin(),
-                                Issue::error({}, "no plan: the home has faults (see Problems)"));
+                                Issue::error({}, tr("no plan: the home has faults (see Problems)").toStdString()));
     } else if (job.query.find.empty()) {
-        snapshot->issues.insert(snapshot->issues.begin(), Issue::warning({}, "choose the residents to find"));
+        snapshot->issues.insert(snapshot->issues.begin(), Issue::warning({}, tr("choose the residents to find").toStdString()));
     } else {
         QElapsedTimer timer;
         timer.start();

@@ -1,5 +1,7 @@
 #include "searchpanel.h"
 
+#include "localeformat.h"
+
 #include "previewcontroller.h"
 
 #include "canvas/floorscene.h"
@@ -71,15 +73,15 @@ void SearchPanel::buildUi()
 
     m_date = new QDateEdit;
     m_date->setCalendarPopup(true);
-    m_date->setDisplayFormat(QStringLiteral("yyyy-MM-dd ddd"));
+    m_date->setDisplayFormat(localeformat::dateEditFormat());
     m_start = new QTimeEdit;
-    m_start->setDisplayFormat(QStringLiteral("HH:mm"));
+    m_start->setDisplayFormat(localeformat::timeEditFormat());
     auto *now = new QPushButton(tr("Now"));
     now->setToolTip(tr("Today, from the current time"));
     m_byTime = new QRadioButton(tr("at"));
     m_byMinutes = new QRadioButton(tr("after"));
     m_deadline = new QTimeEdit;
-    m_deadline->setDisplayFormat(QStringLiteral("HH:mm"));
+    m_deadline->setDisplayFormat(localeformat::timeEditFormat());
     m_minutes = new QSpinBox;
     m_minutes->setRange(1, 24 * 60);
     m_minutes->setSuffix(tr(" min"));
@@ -332,8 +334,9 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
         int searches = 0;
         for (const Visit &v : s->plan->visits)
             searches += v.searchStart ? 1 : 0;
-        lines << tr("Plan: %1 rooms entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).")
-                     .arg(s->plan->visits.size()).arg(searches).arg(s->plan->steps)
+        lines << tr("Plan: %n room(s) entered, %1 searched, %2 steps; planned in %3 ms (%4 ms after the change).", nullptr,
+                        int(s->plan->visits.size()))
+                     .arg(searches).arg(s->plan->steps)
                      .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
     }
     int shown = 0;

@@ -1,5 +1,7 @@
 #include "timebar.h"
 
+#include "localeformat.h"
+
 #include "plantimeline.h"
 #include "previewcontroller.h"
 
@@ -82,8 +84,7 @@ void TimeBar::showTime(Seconds t)
         m_slider->setValue(int(std::lround(t - q.start)));
     }
     m_label->setText(QStringLiteral(" %1 / %2 ")
-                         .arg(QString::fromStdString(formatTimeOfDay(t)),
-                              QString::fromStdString(formatTimeOfDay(q.deadline)).left(5)));
+                         .arg(localeformat::timeOfDay(t, localeformat::Precision::Seconds), localeformat::timeOfDay(q.deadline)));
     m_timeline->setTime(t);
     if (m_playing && t >= q.deadline)
         setPlaying(false);

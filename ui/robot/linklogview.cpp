@@ -1,5 +1,7 @@
 #include "linklogview.h"
 
+#include "localeformat.h"
+
 #include <QScrollBar>
 #include <QTextBlock>
 #include <QTextCharFormat>
@@ -51,7 +53,7 @@ LinkLogView::LinkLogView(int maxLines, QWidget *parent)
 
 void LinkLogView::append(robot::LogLevel level, const QString &line)
 {
-    const QString time = QTime::currentTime().toString(QStringLiteral("HH:mm:ss"));
+    const QString time = localeformat::timeOfDay(QTime::currentTime().msecsSinceStartOfDay() / 1000.0, localeformat::Precision::Seconds);
     m_pending.push_back({level, level == robot::LogLevel::Info ? time + QStringLiteral("  ") + line
                                                                : time + QStringLiteral("  [") + levelWord(level) + QStringLiteral("] ") + line});
     if (int(m_pending.size()) > m_maxLines) {

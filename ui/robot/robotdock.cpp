@@ -23,7 +23,7 @@ QMenu *viewMenu(QMainWindow &window)
         if (a->menu() && a->text().remove(u'&') == QCoreApplication::translate("musb::ui::MainWindow", "View").remove(u'&'))
             return a->menu();
     for (QAction *a : window.menuBar()->actions())
-        if (a->menu() && a->text().remove(u'&') == QLatin1String("View"))
+        if (a->menu() && a->text().remove(u'&') == QLatin1String("View")) // notr: the untranslated studio
             return a->menu();
     return nullptr;
 }

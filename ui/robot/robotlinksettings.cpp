@@ -1,5 +1,6 @@
 #include "robotlinksettings.h"
 
+#include <QCoreApplication>
 #include <QSettings>
 
 namespace musb::ui {
@@ -40,7 +41,7 @@ QString RobotLinkSettings::urlProblem() const
 {
     const QUrl u(url.trimmed());
     if (!u.isValid() || (u.scheme() != u"ws" && u.scheme() != u"wss") || u.host().isEmpty())
-        return QStringLiteral("the robot's URL must be ws://HOST:PORT or wss://HOST:PORT");
+        return QCoreApplication::translate("musb::ui::RobotLinkSettings", "the robot's URL must be ws://HOST:PORT or wss://HOST:PORT");
     return {};
 }
 

@@ -1,5 +1,7 @@
 #include "robotpanel.h"
 
+#include "localeformat.h"
+
 #include "linklogview.h"
 #include "searchreportview.h"
 
@@ -152,7 +154,7 @@ QWidget *RobotPanel::buildConnectionBox()
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     m_url = new QLineEdit(box);
     m_url->setObjectName(QStringLiteral("robotUrl"));
-    m_url->setPlaceholderText(QStringLiteral("ws://HOST:9090 or wss://HOST:9090"));
+    m_url->setPlaceholderText(tr("ws://HOST:9090 or wss://HOST:9090"));
     form->addRow(tr("&URL"), m_url);
     m_nav2 = new QComboBox(box);
     m_nav2->setObjectName(QStringLiteral("robotNav2"));
@@ -492,8 +494,8 @@ void RobotPanel::refreshQuery()
             names << residentName(id);
         const std::string &from = q.from.empty() ? snap->pre->home().robotStartRegion : q.from;
         QString text = tr("Find <b>%1</b> from %2 to %3, starting in %4 (%5).")
-                           .arg(names.join(QStringLiteral(", ")).toHtmlEscaped(), qs(formatTimeOfDay(q.start)),
-                                qs(formatTimeOfDay(q.deadline)), regionName(from).toHtmlEscaped(), qs(q.date.toString()));
+                           .arg(names.join(QStringLiteral(", ")).toHtmlEscaped(), localeformat::timeOfDay(q.start),
+                                localeformat::timeOfDay(q.deadline), regionName(from).toHtmlEscaped(), localeformat::date(q.date));
         if (!snap->hasPlan())
             text += u' ' + tr("<span style='color:#b01c1c'>No plan: %1</span>")
                                .arg(snap->issues.empty() ? tr("the planner failed") : qs(snap->issues.front().message).toHtmlEscaped());
@@ -641,7 +643,7 @@ void RobotPanel::showProgress(const robot::SearchSession::Progress &p)
                        ? tr("%1 of %n waypoint(s)", nullptr, p.total).arg(p.done)
                        : tr("%1 of %n room(s) searched", nullptr, p.total).arg(p.done);
     if (m_session)
-        text += tr(" · robot's clock %1").arg(qs(formatTimeOfDay(m_session->robotTime())));
+        text += tr(" · robot's clock %1").arg(localeformat::timeOfDay(m_session->robotTime(), localeformat::Precision::Seconds));
     m_progressText->setText(text);
 }
 
@@ -651,7 +653,7 @@ void RobotPanel::onFound(const QString &resident, const QString &region, Seconds
     const robot::SearchSession::Report r = m_session->report();
     m_outcome->setText(tr("Found %1 of %2: %3 in %4 at %5.")
                            .arg(r.found.size()).arg(r.found.size() + r.notFound.size())
-                           .arg(residentName(resident.toStdString()), regionName(region.toStdString()), qs(formatTimeOfDay(time))));
+                           .arg(residentName(resident.toStdString()), regionName(region.toStdString()), localeformat::timeOfDay(time)));
 }
 
 void RobotPanel::onReplanWaiting(const QString &resident)
@@ -667,7 +669,7 @@ void RobotPanel::onFinished(const robot::SearchSession::Report &report)
     m_replanBanner->hide();
     m_report->showReport(report);
     QString text = tr("<b>Search ended at %1: %2.</b> Found %3, not found %4 (%n plan(s) sent).", nullptr, report.plans)
-                       .arg(qs(formatTimeOfDay(report.end)), report.reason.toHtmlEscaped())
+                       .arg(localeformat::timeOfDay(report.end), report.reason.toHtmlEscaped())
                        .arg(report.found.size())
                        .arg(report.notFound.size());
     if (report.failed())

@@ -1,5 +1,7 @@
 #include "searchreportview.h"
 
+#include "localeformat.h"
+
 #include "planner/home.h"
 
 #include <QHeaderView>
@@ -68,7 +70,7 @@ void SearchReportView::markFound(const QString &resident, const QString &region,
     item->setText(ResultColumn, tr("found"));
     item->setForeground(ResultColumn, QColor(0x1b, 0x7a, 0x2e));
     item->setText(RoomColumn, regionName(region.toStdString()));
-    item->setText(TimeColumn, qs(formatTimeOfDay(time)));
+    item->setText(TimeColumn, localeformat::timeOfDay(time));
     QFont bold = item->font(ResultColumn);
     bold.setBold(true);
     item->setFont(ResultColumn, bold);

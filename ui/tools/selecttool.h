@@ -2,6 +2,7 @@
 // Select and move rooms and doorways.
 
 #include "abstracttool.h"
+#include "planner/home.h"
 
 #include "planner/home.h"
 

@@ -2,6 +2,7 @@
 // Edit the vertices of rooms, QGIS's vertex tool style.
 
 #include "abstracttool.h"
+#include "planner/home.h"
 
 #include "document/changeevent.h"
 #include "document/floorverbs.h"

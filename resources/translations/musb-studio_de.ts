@@ -1,0 +1,2315 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE" sourcelanguage="en">
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <source>The home has not been prepared for planning yet; try again in a moment.</source>
+        <translation>Die Einrichtung ist noch nicht für die Planung vorbereitet; bitte gleich noch einmal versuchen.</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation>Simulation</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Simulation</source>
+        <translation>&amp;Simulation</translation>
+    </message>
+    <message>
+        <source>&amp;Run the Query in the Simulator</source>
+        <translation>Suchanfrage im Simulator &amp;ausführen</translation>
+    </message>
+    <message>
+        <source>&amp;Experiment…</source>
+        <translation>&amp;Experiment…</translation>
+    </message>
+    <message>
+        <source>x (m)</source>
+        <translation>x (m)</translation>
+    </message>
+    <message>
+        <source>y (m)</source>
+        <translation>y (m)</translation>
+    </message>
+    <message>
+        <source>there is no plan to export yet</source>
+        <translation>es gibt noch keinen Plan zum Exportieren</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Edit a care home&apos;s floor, residents and schedules.</source>
+        <translation>Grundriss, Bewohner:innen und Tagesabläufe einer Pflegeeinrichtung bearbeiten.</translation>
+    </message>
+    <message>
+        <source>A home file to open (default: the database).</source>
+        <translation>Zu öffnende Einrichtungsdatei (Standard: die Datenbank).</translation>
+    </message>
+</context>
+<context>
+    <name>musb::doc</name>
+    <message>
+        <source>Add appointment %1 for %2</source>
+        <translation>Termin %1 für %2 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add doorway %1</source>
+        <translation>Durchgang %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add room %1</source>
+        <translation>Raum %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add resident %1</source>
+        <translation>Bewohner:in %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Change appointment %1</source>
+        <translation>Termin %1 ändern</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read: %2</source>
+        <translation>%1: kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>%1: the yaml is over 1 MiB; a nav2 map.yaml has a few lines</source>
+        <translation>%1: die YAML-Datei ist größer als 1 MiB; eine nav2-map.yaml hat nur wenige Zeilen</translation>
+    </message>
+    <message>
+        <source>%1: no &quot;image&quot;</source>
+        <translation>%1: kein „image“</translation>
+    </message>
+    <message>
+        <source>%1: &quot;resolution&quot; must be a positive number</source>
+        <translation>%1: „resolution“ muss eine positive Zahl sein</translation>
+    </message>
+    <message>
+        <source>%1: &quot;origin&quot; must be [x, y, yaw]</source>
+        <translation>%1: „origin“ muss [x, y, yaw] sein</translation>
+    </message>
+    <message>
+        <source>%1: &quot;free_thresh&quot; and &quot;occupied_thresh&quot; must satisfy 0 ≤ free &lt; occupied ≤ 1</source>
+        <translation>%1: für „free_thresh“ und „occupied_thresh“ muss 0 ≤ free &lt; occupied ≤ 1 gelten</translation>
+    </message>
+    <message>
+        <source>%1: the image %2 has %3 × %4 pixels; maps over 64 megapixels are refused</source>
+        <translation>%1: das Bild %2 hat %3 × %4 Pixel; Karten über 64 Megapixel werden abgelehnt</translation>
+    </message>
+    <message>
+        <source>%1: the image %2 cannot be read: %3</source>
+        <translation>%1: das Bild %2 kann nicht gelesen werden: %3</translation>
+    </message>
+    <message>
+        <source>%1: the image %2 does not fit in memory</source>
+        <translation>%1: das Bild %2 passt nicht in den Speicher</translation>
+    </message>
+    <message>
+        <source>Remove appointment %1</source>
+        <translation>Termin %1 entfernen</translation>
+    </message>
+    <message>
+        <source>Remove resident %1</source>
+        <translation>Bewohner:in %1 entfernen</translation>
+    </message>
+    <message>
+        <source>Rename %1 to %2</source>
+        <translation>%1 in %2 umbenennen</translation>
+    </message>
+    <message>
+        <source>every day</source>
+        <translation>jeden Tag</translation>
+    </message>
+    <message>
+        <source>the appointment must end after it starts</source>
+        <translation>der Termin muss nach seinem Beginn enden</translation>
+    </message>
+    <message>
+        <source>the appointment must lie inside the day</source>
+        <translation>der Termin muss innerhalb des Tages liegen</translation>
+    </message>
+    <message>
+        <source>it overlaps “%1” (%2–%3) of %4 on %5</source>
+        <translation>er überschneidet sich mit „%1“ (%2–%3) von %4 am %5</translation>
+    </message>
+    <message>
+        <source>daily</source>
+        <translation>täglich</translation>
+    </message>
+    <message>
+        <source>Remove map underlay</source>
+        <translation>Hintergrundkarte entfernen</translation>
+    </message>
+    <message>
+        <source>Set map underlay</source>
+        <translation>Hintergrundkarte festlegen</translation>
+    </message>
+</context>
+<context>
+    <name>musb::doc::EditorDocument</name>
+    <message>
+        <source>Untitled home</source>
+        <translation>Unbenannte Einrichtung</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::AbstractTool</name>
+    <message>
+        <source>A room needs at least three corners and some area.</source>
+        <translation>Ein Raum braucht mindestens drei Ecken und eine Fläche.</translation>
+    </message>
+    <message>
+        <source>Room %1</source>
+        <translation>Raum %1</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::AppointmentDialog</name>
+    <message>
+        <source>May be disturbed (available)</source>
+        <translation>Darf gestört werden (verfügbar)</translation>
+    </message>
+    <message>
+        <source>Daily</source>
+        <translation>Täglich</translation>
+    </message>
+    <message>
+        <source>On weekdays:</source>
+        <translation>An Wochentagen:</translation>
+    </message>
+    <message>
+        <source>On one date:</source>
+        <translation>An einem Datum:</translation>
+    </message>
+    <message>
+        <source>New appointment</source>
+        <translation>Neuer Termin</translation>
+    </message>
+    <message>
+        <source>Edit appointment</source>
+        <translation>Termin bearbeiten</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Titel</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Beginn</translation>
+    </message>
+    <message>
+        <source>End</source>
+        <translation>Ende</translation>
+    </message>
+    <message>
+        <source>Recurs</source>
+        <translation>Wiederholung</translation>
+    </message>
+    <message>
+        <source>Choose at least one weekday.</source>
+        <translation>Bitte mindestens einen Wochentag wählen.</translation>
+    </message>
+    <message>
+        <source>Choose the room of the appointment.</source>
+        <translation>Bitte den Raum des Termins wählen.</translation>
+    </message>
+    <message>
+        <source>Refused: %1.</source>
+        <translation>Abgelehnt: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::DoorwayTool</name>
+    <message>
+        <source>Doorway</source>
+        <translation>Durchgang</translation>
+    </message>
+    <message>
+        <source>Doorway placed.</source>
+        <translation>Durchgang gesetzt.</translation>
+    </message>
+    <message>
+        <source>Doorways go on a wall two rooms share: hover one until it lights up.</source>
+        <translation>Durchgänge liegen auf einer Wand zwischen zwei Räumen: mit der Maus darüberfahren, bis sie aufleuchtet.</translation>
+    </message>
+    <message>
+        <source>Drag doorway end</source>
+        <translation>Ende des Durchgangs ziehen</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::ExperimentChartWidget</name>
+    <message>
+        <source>The success rates over the deadline (the paper&apos;s Fig. 5) appear here after a run.</source>
+        <translation>Die Erfolgsquoten über der Frist (Abb. 5 des Artikels) erscheinen hier nach einem Durchlauf.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::ExperimentDialog</name>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Starten</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel run</source>
+        <translation>Durchlauf a&amp;bbrechen</translation>
+    </message>
+    <message>
+        <source>Export C&amp;SV…</source>
+        <translation>C&amp;SV exportieren…</translation>
+    </message>
+    <message>
+        <source>Export &amp;PNG…</source>
+        <translation>&amp;PNG exportieren…</translation>
+    </message>
+    <message>
+        <source>Experiment: M-USB against the simple strategies</source>
+        <translation>Experiment: M-USB im Vergleich mit den einfachen Strategien</translation>
+    </message>
+    <message>
+        <source>How many residents each query asks for, e.g. 5, 10, 15</source>
+        <translation>Wie viele Bewohner:innen jede Suchanfrage sucht, z. B. 5, 10, 15</translation>
+    </message>
+    <message>
+        <source>Minutes after the start, e.g. 10, 20, 30, 45, 60, 90, 120</source>
+        <translation>Minuten nach dem Beginn, z. B. 10, 20, 30, 45, 60, 90, 120</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Raster</translation>
+    </message>
+    <message>
+        <source>Residents &amp;N:</source>
+        <translation>Bewohner:innen &amp;N:</translation>
+    </message>
+    <message>
+        <source>&amp;Deadlines (min):</source>
+        <translation>&amp;Fristen (min):</translation>
+    </message>
+    <message>
+        <source>R&amp;uns per cell:</source>
+        <translation>&amp;Durchläufe je Zelle:</translation>
+    </message>
+    <message>
+        <source>Strategies:</source>
+        <translation>Strategien:</translation>
+    </message>
+    <message>
+        <source>Start &amp;at:</source>
+        <translation>Beginn &amp;um:</translation>
+    </message>
+    <message>
+        <source>Robot &amp;from:</source>
+        <translation>Roboter &amp;ab:</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>Start&amp;wert:</translation>
+    </message>
+    <message>
+        <source>Strategy</source>
+        <translation>Strategie</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Mean search time
+per found (min)</source>
+        <translation>Mittlere Suchzeit
+je gefundene Person (min)</translation>
+    </message>
+    <message>
+        <source>Visited regions
+per run</source>
+        <translation>Besuchte Bereiche
+je Durchlauf</translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation>Erfolgsquote</translation>
+    </message>
+    <message>
+        <source>Paper:
+time (min)</source>
+        <translation>Artikel:
+Zeit (min)</translation>
+    </message>
+    <message>
+        <source>Paper:
+regions</source>
+        <translation>Artikel:
+Bereiche</translation>
+    </message>
+    <message>
+        <source>Table 2: over all deadlines&apos; runs of each strategy and N</source>
+        <translation>Tabelle 2: über die Durchläufe aller Fristen je Strategie und N</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>%v of %m runs</source>
+        <translation>%v von %m Durchläufen</translation>
+    </message>
+    <message>
+        <source>N: give whole numbers separated by commas, e.g. 5, 10, 15.</source>
+        <translation>N: ganze Zahlen durch Kommas getrennt angeben, z. B. 5, 10, 15.</translation>
+    </message>
+    <message>
+        <source>Deadlines: give minutes separated by commas, e.g. 10, 20, 30.</source>
+        <translation>Fristen: Minuten durch Kommas getrennt angeben, z. B. 10, 20, 30.</translation>
+    </message>
+    <message>
+        <source>Choose at least one strategy.</source>
+        <translation>Bitte mindestens eine Strategie wählen.</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Wird abgebrochen…</translation>
+    </message>
+    <message>
+        <source>The experiment failed: %1</source>
+        <translation>Das Experiment ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>no experiment yet</source>
+        <translation>noch kein Experiment</translation>
+    </message>
+    <message>
+        <source>Export the runs as CSV</source>
+        <translation>Durchläufe als CSV exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>%1 konnte nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>Export the chart as PNG</source>
+        <translation>Diagramm als PNG exportieren</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Running %n simulation(s)…</source>
+        <translation>
+            <numerusform>%n Simulation läuft…</numerusform>
+            <numerusform>%n Simulationen laufen…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled after %n run(s): the chart and table show those.</source>
+        <translation>
+            <numerusform>Nach %n Durchlauf abgebrochen: Diagramm und Tabelle zeigen ihn.</numerusform>
+            <numerusform>Nach %n Durchläufen abgebrochen: Diagramm und Tabelle zeigen diese.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) in %1 s; %2 plans, %3 ms each on average.</source>
+        <translation>
+            <numerusform>%n Durchlauf in %1 s; %2 Pläne, im Mittel je %3 ms.</numerusform>
+            <numerusform>%n Durchläufe in %1 s; %2 Pläne, im Mittel je %3 ms.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::FloorView</name>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::HeatLegend</name>
+    <message>
+        <source>%1 at %2</source>
+        <translation>%1 um %2</translation>
+    </message>
+    <message>
+        <source>planned path (passed: grey)</source>
+        <translation>geplanter Weg (zurückgelegt: grau)</translation>
+    </message>
+    <message>
+        <source>searches, in order</source>
+        <translation>Durchsuchungen, der Reihe nach</translation>
+    </message>
+    <message>
+        <source>robot at this time</source>
+        <translation>Roboter zu dieser Zeit</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::Heatmap</name>
+    <message>
+        <source>Search reward</source>
+        <translation>Suchbelohnung</translation>
+    </message>
+    <message>
+        <source>Likelihood L (combined)</source>
+        <translation>Aufenthaltswahrscheinlichkeit L (kombiniert)</translation>
+    </message>
+    <message>
+        <source>Schedule L_s</source>
+        <translation>Tagesablauf L_s</translation>
+    </message>
+    <message>
+        <source>Last known location L_lkr</source>
+        <translation>Zuletzt gesehen L_lkr</translation>
+    </message>
+    <message>
+        <source>Learned behaviour L_l</source>
+        <translation>Gelerntes Verhalten L_l</translation>
+    </message>
+    <message>
+        <source>Environment prior L_env</source>
+        <translation>Vorwissen über Räume L_env</translation>
+    </message>
+    <message>
+        <source>Available residents</source>
+        <translation>Verfügbare Bewohner:innen</translation>
+    </message>
+    <message>
+        <source>r(R,t) / A(R), per m²</source>
+        <translation>r(R,t) / A(R), je m²</translation>
+    </message>
+    <message>
+        <source>Σ β·L over the residents to find</source>
+        <translation>Σ β·L über die gesuchten Bewohner:innen</translation>
+    </message>
+    <message>
+        <source>, probability</source>
+        <translation>, Wahrscheinlichkeit</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::MainWindow</name>
+    <message>
+        <source>x %1 m  y %2 m</source>
+        <translation>x %1 m  y %2 m</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;New home</source>
+        <translation>&amp;Neue Einrichtung</translation>
+    </message>
+    <message>
+        <source>&amp;Open home file…</source>
+        <translation>Einrichtungsdatei ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>Open the care home &amp;database</source>
+        <translation>&amp;Datenbank der Einrichtung öffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;as home file…</source>
+        <translation>Als Einrichtungsdatei speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Open map &amp;underlay (nav2 map.yaml)…</source>
+        <translation>&amp;Hintergrundkarte öffnen (nav2 map.yaml)…</translation>
+    </message>
+    <message>
+        <source>Remove map underlay</source>
+        <translation>Hintergrundkarte entfernen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>Select &amp;all rooms</source>
+        <translation>&amp;Alle Räume auswählen</translation>
+    </message>
+    <message>
+        <source>&amp;Delete selection</source>
+        <translation>Auswahl &amp;löschen</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>The new language takes effect when the studio is started again.</source>
+        <translation>Die neue Sprache gilt ab dem nächsten Start des Studios.</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to floor</source>
+        <translation>An &amp;Grundriss anpassen</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;in</source>
+        <translation>&amp;Vergrößern</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;out</source>
+        <translation>Ver&amp;kleinern</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Tools</source>
+        <translation>Werkzeuge</translation>
+    </message>
+    <message>
+        <source>Snapping</source>
+        <translation>Einrasten</translation>
+    </message>
+    <message>
+        <source>Snapping (hold Ctrl to invert)</source>
+        <translation>Einrasten (Strg gedrückt halten zum Umkehren)</translation>
+    </message>
+    <message>
+        <source>Snap to grid</source>
+        <translation>Am Raster einrasten</translation>
+    </message>
+    <message>
+        <source>Snap to vertices</source>
+        <translation>An Eckpunkten einrasten</translation>
+    </message>
+    <message>
+        <source>Snap to edges</source>
+        <translation>An Kanten einrasten</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Grid size</source>
+        <translation>Rasterweite</translation>
+    </message>
+    <message>
+        <source>New features</source>
+        <translation>Neue Elemente</translation>
+    </message>
+    <message>
+        <source> New room: </source>
+        <translation> Neuer Raum: </translation>
+    </message>
+    <message>
+        <source>The class of the rooms you draw</source>
+        <translation>Die Raumart der Räume, die Sie zeichnen</translation>
+    </message>
+    <message>
+        <source> Doorway: </source>
+        <translation> Durchgang: </translation>
+    </message>
+    <message>
+        <source>Width of a doorway placed with a click</source>
+        <translation>Breite eines per Klick gesetzten Durchgangs</translation>
+    </message>
+    <message>
+        <source>Map underlay</source>
+        <translation>Hintergrundkarte</translation>
+    </message>
+    <message>
+        <source>Open map underlay…</source>
+        <translation>Hintergrundkarte öffnen…</translation>
+    </message>
+    <message>
+        <source> Opacity </source>
+        <translation> Deckkraft </translation>
+    </message>
+    <message>
+        <source>Lock</source>
+        <translation>Sperren</translation>
+    </message>
+    <message>
+        <source>A locked underlay cannot be replaced, removed or faded by accident</source>
+        <translation>Eine gesperrte Hintergrundkarte kann nicht versehentlich ersetzt, entfernt oder ausgeblendet werden</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;geöffnet&gt;</translation>
+    </message>
+    <message>
+        <source>Properties</source>
+        <translation>Eigenschaften</translation>
+    </message>
+    <message>
+        <source>Room classes</source>
+        <translation>Raumarten</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <source>Residents</source>
+        <translation>Bewohner:innen</translation>
+    </message>
+    <message>
+        <source>Schedule</source>
+        <translation>Tagesablauf</translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation>Probleme</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suche</translation>
+    </message>
+    <message>
+        <source>Nothing to export</source>
+        <translation>Nichts zu exportieren</translation>
+    </message>
+    <message>
+        <source>Choose the residents to find in the Search panel first.</source>
+        <translation>Bitte zuerst im Bereich „Suche“ die zu suchenden Bewohner:innen wählen.</translation>
+    </message>
+    <message>
+        <source>Export the preview</source>
+        <translation>Vorschau exportieren</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Cannot export %1</source>
+        <translation>%1 kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <source>Nothing to print</source>
+        <translation>Nichts zu drucken</translation>
+    </message>
+    <message>
+        <source>Cannot print</source>
+        <translation>Drucken nicht möglich</translation>
+    </message>
+    <message>
+        <source>The printer could not be opened.</source>
+        <translation>Der Drucker konnte nicht geöffnet werden.</translation>
+    </message>
+    <message>
+        <source>zoom %1 px/m</source>
+        <translation>Zoom %1 px/m</translation>
+    </message>
+    <message>
+        <source>snap: %1</source>
+        <translation>Einrasten: %1</translation>
+    </message>
+    <message>
+        <source>%1[*] — M-USB Studio</source>
+        <translation>%1[*] — M-USB Studio</translation>
+    </message>
+    <message>
+        <source>Cannot open %1</source>
+        <translation>%1 kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>%1 has faults</source>
+        <translation>%1 enthält Fehler</translation>
+    </message>
+    <message>
+        <source>The home was opened as far as it could be read; fix these and save:
+%1</source>
+        <translation>Die Einrichtung wurde geöffnet, soweit sie lesbar war; bitte Folgendes beheben und speichern:
+%1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Cannot save %1</source>
+        <translation>%1 kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Opened %1 from the database %2</source>
+        <translation>%1 aus der Datenbank %2 geöffnet</translation>
+    </message>
+    <message>
+        <source>New home</source>
+        <translation>Neue Einrichtung</translation>
+    </message>
+    <message>
+        <source>Open home file</source>
+        <translation>Einrichtungsdatei öffnen</translation>
+    </message>
+    <message>
+        <source>Home files (*.json *.geojson);;All files (*)</source>
+        <translation>Einrichtungsdateien (*.json *.geojson);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Saved to the database</source>
+        <translation>In der Datenbank gespeichert</translation>
+    </message>
+    <message>
+        <source>Cannot save to the database</source>
+        <translation>Speichern in der Datenbank nicht möglich</translation>
+    </message>
+    <message>
+        <source>Reload it, or save your edits to a file.</source>
+        <translation>Laden Sie sie neu oder speichern Sie Ihre Änderungen in einer Datei.</translation>
+    </message>
+    <message>
+        <source>The home changed in the database</source>
+        <translation>Die Einrichtung wurde in der Datenbank geändert</translation>
+    </message>
+    <message>
+        <source>Your save was refused so that neither change is lost.</source>
+        <translation>Ihr Speichern wurde abgelehnt, damit keine der beiden Änderungen verloren geht.</translation>
+    </message>
+    <message>
+        <source>Reload and discard my edits</source>
+        <translation>Neu laden und meine Änderungen verwerfen</translation>
+    </message>
+    <message>
+        <source>Save my edits to a file…</source>
+        <translation>Meine Änderungen in einer Datei speichern…</translation>
+    </message>
+    <message>
+        <source>Cannot reload from the database</source>
+        <translation>Neu laden aus der Datenbank nicht möglich</translation>
+    </message>
+    <message>
+        <source>Reloaded %1 from the database</source>
+        <translation>%1 aus der Datenbank neu geladen</translation>
+    </message>
+    <message>
+        <source>Save home file</source>
+        <translation>Einrichtungsdatei speichern</translation>
+    </message>
+    <message>
+        <source>Home files (*.json *.geojson)</source>
+        <translation>Einrichtungsdateien (*.json *.geojson)</translation>
+    </message>
+    <message>
+        <source>Open nav2 map</source>
+        <translation>nav2-Karte öffnen</translation>
+    </message>
+    <message>
+        <source>nav2 maps (*.yaml *.yml)</source>
+        <translation>nav2-Karten (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Cannot open the map</source>
+        <translation>Die Karte kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>an untitled home</source>
+        <translation>einer unbenannten Einrichtung</translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>Ungespeicherte Änderungen wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>M-USB Studio did not close properly. Changes to %1 were saved for recovery at %2. Open them?</source>
+        <translation>M-USB Studio wurde nicht ordnungsgemäß beendet. Änderungen an %1 wurden am %2 zur Wiederherstellung gesichert. Sollen sie geöffnet werden?</translation>
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation>Wiederherstellen nicht möglich</translation>
+    </message>
+    <message>
+        <source>The recovery file %1 cannot be read.</source>
+        <translation>Die Wiederherstellungsdatei %1 kann nicht gelesen werden.</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>%1 has unsaved changes. Save them?</source>
+        <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>%1 saved this home on %2 since you opened it.</source>
+        <translation>%1 hat diese Einrichtung am %2 gespeichert, nachdem Sie sie geöffnet haben.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::MeasureTool</name>
+    <message>
+        <source>Measure distance</source>
+        <translation>Entfernung messen</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>Distance: %1 (Δx %2 m, Δy %3 m)</source>
+        <translation>Entfernung: %1 (Δx %2 m, Δy %3 m)</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PlanTimeline</name>
+    <message>
+        <source>%1–%2</source>
+        <translation>%1–%2</translation>
+    </message>
+    <message>
+        <source>drive %1 → %2, %3</source>
+        <translation>Fahrt %1 → %2, %3</translation>
+    </message>
+    <message>
+        <source>search %1, %2%3</source>
+        <translation>Suche in %1, %2%3</translation>
+    </message>
+    <message>
+        <source> (cut at the deadline)</source>
+        <translation> (an der Frist abgeschnitten)</translation>
+    </message>
+    <message>
+        <source>rest in %1, %2</source>
+        <translation>Warten in %1, %2</translation>
+    </message>
+    <message>
+        <source>No plan to show yet: choose residents to find in the Search panel.</source>
+        <translation>Noch kein Plan: Wählen Sie im Bereich „Suche“ die zu suchenden Bewohner:innen.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PlotsPanel</name>
+    <message>
+        <source>&amp;Weights of:</source>
+        <translation>&amp;Gewichte von:</translation>
+    </message>
+    <message>
+        <source>Whose likelihood weights (Eq. 10–11) the upper plot shows</source>
+        <translation>Wessen Gewichte der Aufenthaltswahrscheinlichkeiten (Gl. 10–11) das obere Diagramm zeigt</translation>
+    </message>
+    <message>
+        <source>Weights of the likelihoods (Eq. 10–11)</source>
+        <translation>Gewichte der Aufenthaltswahrscheinlichkeiten (Gl. 10–11)</translation>
+    </message>
+    <message>
+        <source>weight</source>
+        <translation>Gewicht</translation>
+    </message>
+    <message>
+        <source>Choose residents to find: their weights appear here.</source>
+        <translation>Wählen Sie die zu suchenden Bewohner:innen: Ihre Gewichte erscheinen hier.</translation>
+    </message>
+    <message>
+        <source>Priorities of the residents to find (Eq. 15–16); dotted: not available</source>
+        <translation>Prioritäten der gesuchten Bewohner:innen (Gl. 15–16); gepunktet: nicht verfügbar</translation>
+    </message>
+    <message>
+        <source>priority</source>
+        <translation>Priorität</translation>
+    </message>
+    <message>
+        <source>Plan from %1 to %2</source>
+        <translation>Plan von %1 bis %2</translation>
+    </message>
+    <message>
+        <source>No plan: %1</source>
+        <translation>Kein Plan: %1</translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
+        <translation>Noch kein Plan.</translation>
+    </message>
+    <message>
+        <source>No plan</source>
+        <translation>Kein Plan</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PolygonTool</name>
+    <message>
+        <source>Draw room polygon</source>
+        <translation>Raum als Vieleck zeichnen</translation>
+    </message>
+    <message>
+        <source>A room needs at least three corners.</source>
+        <translation>Ein Raum braucht mindestens drei Ecken.</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>The first corner needs x, y: there is no corner yet to measure from.</source>
+        <translation>Die erste Ecke braucht x, y: es gibt noch keine Ecke, von der aus gemessen werden kann.</translation>
+    </message>
+    <message>
+        <source>Type x, y (metres), @dx, dy from the last corner, or length&lt;angle (degrees).</source>
+        <translation>x, y (Meter) eingeben, @dx, dy ab der letzten Ecke oder Länge&lt;Winkel (Grad).</translation>
+    </message>
+    <message>
+        <source>Next corner: %1</source>
+        <translation>Nächste Ecke: %1</translation>
+    </message>
+    <message>
+        <source>Next corner: %1 — Enter places it (x, y; @dx, dy; or length&lt;angle), Esc clears it.</source>
+        <translation>Nächste Ecke: %1 — Eingabe setzt sie (x, y; @dx, dy; oder Länge&lt;Winkel), Esc löscht die Eingabe.</translation>
+    </message>
+    <message>
+        <source>Click the first corner of the room, or type x, y and press Enter.</source>
+        <translation>Auf die erste Ecke des Raums klicken oder x, y eingeben und Eingabe drücken.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n corner(s). Click the first corner or press Enter to close, Backspace removes the last, Esc cancels; or type the next corner.</source>
+        <translation>
+            <numerusform>%n Ecke. Zum Schließen auf die erste Ecke klicken oder Eingabe drücken; Rücktaste entfernt die letzte, Esc bricht ab; oder die nächste Ecke eingeben.</numerusform>
+            <numerusform>%n Ecken. Zum Schließen auf die erste Ecke klicken oder Eingabe drücken; Rücktaste entfernt die letzte, Esc bricht ab; oder die nächste Ecke eingeben.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>System default (%1)</source>
+        <translation>Systemvorgabe (%1)</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
+    </message>
+    <message>
+        <source>A new language takes effect when the studio is started again. Dates and times follow the language&apos;s usual format.</source>
+        <translation>Eine neue Sprache gilt ab dem nächsten Start des Studios. Datum und Uhrzeit erscheinen im üblichen Format der Sprache.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PreviewActions</name>
+    <message>
+        <source>&amp;Preview</source>
+        <translation>&amp;Vorschau</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Vorschau</translation>
+    </message>
+    <message>
+        <source>&amp;Show the plan on the floor</source>
+        <translation>Plan auf dem Grundriss &amp;zeigen</translation>
+    </message>
+    <message>
+        <source>Show or hide the heatmap, the planned path and the legend</source>
+        <translation>Heatmap, geplanten Weg und Legende ein- oder ausblenden</translation>
+    </message>
+    <message>
+        <source>&amp;Heatmap</source>
+        <translation>&amp;Heatmap</translation>
+    </message>
+    <message>
+        <source>What the rooms are coloured by (red high, white low)</source>
+        <translation>Wonach die Räume eingefärbt sind (rot hoch, weiß niedrig)</translation>
+    </message>
+    <message>
+        <source>Whose likelihood the heatmap shows</source>
+        <translation>Wessen Aufenthaltswahrscheinlichkeit die Heatmap zeigt</translation>
+    </message>
+    <message>
+        <source>&amp;Play / pause</source>
+        <translation>&amp;Abspielen / Pause</translation>
+    </message>
+    <message>
+        <source>&amp;Export image (PNG, SVG, PDF)…</source>
+        <translation>Bild &amp;exportieren (PNG, SVG, PDF)…</translation>
+    </message>
+    <message>
+        <source>P&amp;rint…</source>
+        <translation>&amp;Drucken…</translation>
+    </message>
+    <message>
+        <source> Heatmap: </source>
+        <translation> Heatmap: </translation>
+    </message>
+    <message>
+        <source>first to find</source>
+        <translation>zuerst gesuchte Person</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PreviewOverlay</name>
+    <message>
+        <source>planning…</source>
+        <translation>wird geplant…</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PreviewPlanner</name>
+    <message>
+        <source>no plan: the home has faults (see Problems)</source>
+        <translation>kein Plan: die Einrichtung enthält Fehler (siehe „Probleme“)</translation>
+    </message>
+    <message>
+        <source>choose the residents to find</source>
+        <translation>Wählen Sie die zu suchenden Bewohner:innen</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::ProblemsPanel</name>
+    <message>
+        <source>Severity</source>
+        <translation>Schweregrad</translation>
+    </message>
+    <message>
+        <source>Feature</source>
+        <translation>Element</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>Problem</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>Warnung</translation>
+    </message>
+    <message>
+        <source>No problems (checked in %1 ms).</source>
+        <translation>Keine Probleme (geprüft in %1 ms).</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s), </source>
+        <translation>
+            <numerusform>%n Fehler, </numerusform>
+            <numerusform>%n Fehler, </numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>%n Warnung</numerusform>
+            <numerusform>%n Warnungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> (checked in %1 ms)</source>
+        <translation> (geprüft in %1 ms)</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::PropertiesPanel</name>
+    <message>
+        <source>Select a room or a doorway to see and edit its properties.</source>
+        <translation>Wählen Sie einen Raum oder Durchgang, um seine Eigenschaften zu sehen und zu bearbeiten.</translation>
+    </message>
+    <message>
+        <source>The robot may enter</source>
+        <translation>Der Roboter darf hinein</translation>
+    </message>
+    <message>
+        <source>e.g. 22:00-24:00, 00:00-07:00</source>
+        <translation>z. B. 22:00-24:00, 00:00-07:00</translation>
+    </message>
+    <message>
+        <source>Times the robot must not enter, rest or search here (SPEC §3)</source>
+        <translation>Zeiten, in denen der Roboter hier weder hineinfahren, warten noch suchen darf (SPEC §3)</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Kennung</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Raumart</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Fläche</translation>
+    </message>
+    <message>
+        <source>Private room of</source>
+        <translation>Privatzimmer von</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Robot quiet times</source>
+        <translation>Ruhezeiten für den Roboter</translation>
+    </message>
+    <message>
+        <source>Vertices</source>
+        <translation>Eckpunkte</translation>
+    </message>
+    <message>
+        <source>Rename room</source>
+        <translation>Raum umbenennen</translation>
+    </message>
+    <message>
+        <source>Change room class</source>
+        <translation>Raumart ändern</translation>
+    </message>
+    <message>
+        <source>Allow the robot in</source>
+        <translation>Roboter hineinlassen</translation>
+    </message>
+    <message>
+        <source>Bar the robot from</source>
+        <translation>Roboter aussperren</translation>
+    </message>
+    <message>
+        <source>Quiet times are HH:MM-HH:MM with the start before the end, separated by commas.</source>
+        <translation>Ruhezeiten haben die Form HH:MM-HH:MM, Beginn vor Ende, durch Kommas getrennt.</translation>
+    </message>
+    <message>
+        <source>Change robot quiet times</source>
+        <translation>Ruhezeiten für den Roboter ändern</translation>
+    </message>
+    <message>
+        <source>Closed to the robot</source>
+        <translation>Für den Roboter gesperrt</translation>
+    </message>
+    <message>
+        <source>Between</source>
+        <translation>Zwischen</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <source>Ends</source>
+        <translation>Endpunkte</translation>
+    </message>
+    <message>
+        <source>The id %1 is taken by another feature.</source>
+        <translation>Die Kennung %1 ist bereits an ein anderes Element vergeben.</translation>
+    </message>
+    <message>
+        <source>Rename doorway</source>
+        <translation>Durchgang umbenennen</translation>
+    </message>
+    <message>
+        <source>Close doorway</source>
+        <translation>Durchgang schließen</translation>
+    </message>
+    <message>
+        <source>Open doorway</source>
+        <translation>Durchgang öffnen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n features selected.</source>
+        <translation>
+            <numerusform>%n Element ausgewählt.</numerusform>
+            <numerusform>%n Elemente ausgewählt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 (unknown class)</source>
+        <translation>%1 (unbekannte Raumart)</translation>
+    </message>
+    <message>
+        <source>%1 m²</source>
+        <translation>%1 m²</translation>
+    </message>
+    <message>
+        <source>(nobody)</source>
+        <translation>(niemand)</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 und %2</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>Coordinates are numbers in metres.</source>
+        <translation>Koordinaten sind Zahlen in Metern.</translation>
+    </message>
+    <message>
+        <source>Edit doorway ends</source>
+        <translation>Endpunkte des Durchgangs bearbeiten</translation>
+    </message>
+    <message>
+        <source>Assign private room %1</source>
+        <translation>Privatzimmer %1 zuweisen</translation>
+    </message>
+    <message>
+        <source>Change private room</source>
+        <translation>Privatzimmer ändern</translation>
+    </message>
+    <message>
+        <source>Type a corner&apos;s coordinates: the corners neighbouring rooms share and the doorways on its walls follow, as when dragging it</source>
+        <translation>Koordinaten einer Ecke eingeben: gemeinsame Ecken der Nachbarräume und die Durchgänge auf ihren Wänden folgen wie beim Ziehen</translation>
+    </message>
+    <message>
+        <source>Insert vertex</source>
+        <translation>Eckpunkt einfügen</translation>
+    </message>
+    <message>
+        <source>A new corner in the middle of the selected corner&apos;s wall (in both rooms of a shared wall)</source>
+        <translation>Eine neue Ecke in der Mitte der Wand der ausgewählten Ecke (bei einer gemeinsamen Wand in beiden Räumen)</translation>
+    </message>
+    <message>
+        <source>Remove vertex</source>
+        <translation>Eckpunkt entfernen</translation>
+    </message>
+    <message>
+        <source>Removes the selected corner (and the neighbouring room&apos;s corner on it)</source>
+        <translation>Entfernt die ausgewählte Ecke (und die Ecke des Nachbarraums an derselben Stelle)</translation>
+    </message>
+    <message>
+        <source>%1 would keep fewer than three corners: delete the room instead.</source>
+        <translation>%1 hätte weniger als drei Ecken: löschen Sie stattdessen den Raum.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::RectangleTool</name>
+    <message>
+        <source>Draw rectangular room</source>
+        <translation>Rechteckigen Raum zeichnen</translation>
+    </message>
+    <message>
+        <source>%1 × %2 m</source>
+        <translation>%1 × %2 m</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::ResidentsPanel</name>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Pick on floor</source>
+        <translation>Auf Grundriss wählen</translation>
+    </message>
+    <message>
+        <source>Then click the resident&apos;s room on the floor</source>
+        <translation>Danach auf dem Grundriss das Zimmer der Bewohner:in anklicken</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Grund</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Add absence</source>
+        <translation>Abwesenheit hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove absence</source>
+        <translation>Abwesenheit entfernen</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Kennung</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Gehgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Private room</source>
+        <translation>Privatzimmer</translation>
+    </message>
+    <message>
+        <source>Rename resident</source>
+        <translation>Bewohner:in umbenennen</translation>
+    </message>
+    <message>
+        <source>Resident ids are unique and not empty.</source>
+        <translation>Kennungen von Bewohner:innen sind eindeutig und nicht leer.</translation>
+    </message>
+    <message>
+        <source>Change resident id</source>
+        <translation>Kennung der Bewohner:in ändern</translation>
+    </message>
+    <message>
+        <source>Change walking speed</source>
+        <translation>Gehgeschwindigkeit ändern</translation>
+    </message>
+    <message>
+        <source>Change private room</source>
+        <translation>Privatzimmer ändern</translation>
+    </message>
+    <message>
+        <source>away</source>
+        <translation>abwesend</translation>
+    </message>
+    <message>
+        <source>no room</source>
+        <translation>kein Zimmer</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(keins)</translation>
+    </message>
+    <message>
+        <source>Absences run from a date to a date, YYYY-MM-DD, the end not before the start.</source>
+        <translation>Abwesenheiten reichen von einem Datum bis zu einem Datum (JJJJ-MM-TT), das Ende nicht vor dem Beginn.</translation>
+    </message>
+    <message>
+        <source>Change absences</source>
+        <translation>Abwesenheiten ändern</translation>
+    </message>
+    <message>
+        <source>New resident</source>
+        <translation>Neue:r Bewohner:in</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::RobotDock</name>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::RobotLinkSettings</name>
+    <message>
+        <source>the robot&apos;s URL must be ws://HOST:PORT or wss://HOST:PORT</source>
+        <translation>die URL des Roboters muss ws://HOST:PORT oder wss://HOST:PORT sein</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::RobotPanel</name>
+    <message>
+        <source>Disconnected</source>
+        <translation>Getrennt</translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation>Meldungen</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>&amp;URL</source>
+        <translation>&amp;URL</translation>
+    </message>
+    <message>
+        <source>Off (M-USB plan only)</source>
+        <translation>Aus (nur M-USB-Plan)</translation>
+    </message>
+    <message>
+        <source>Humble / Jazzy goal</source>
+        <translation>Ziel für Humble / Jazzy</translation>
+    </message>
+    <message>
+        <source>Kilted and later goal</source>
+        <translation>Ziel für Kilted und neuer</translation>
+    </message>
+    <message>
+        <source>Also send nav2&apos;s navigate_through_poses goal, in this release&apos;s layout</source>
+        <translation>Zusätzlich das navigate_through_poses-Ziel von nav2 senden, im Format dieser Version</translation>
+    </message>
+    <message>
+        <source>nav&amp;2</source>
+        <translation>nav&amp;2</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>&amp;Token</source>
+        <translation>&amp;Token</translation>
+    </message>
+    <message>
+        <source>the system&apos;s CAs</source>
+        <translation>die Zertifizierungsstellen des Systems</translation>
+    </message>
+    <message>
+        <source>CA certificates</source>
+        <translation>CA-Zertifikate</translation>
+    </message>
+    <message>
+        <source>PEM files (*.pem *.crt);;All files (*)</source>
+        <translation>PEM-Dateien (*.pem *.crt);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>CA file</source>
+        <translation>CA-Datei</translation>
+    </message>
+    <message>
+        <source>Forget</source>
+        <translation>Vergessen</translation>
+    </message>
+    <message>
+        <source>Pinned</source>
+        <translation>Fixiert</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Accept this certificate</source>
+        <translation>Dieses Zertifikat annehmen</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Ablehnen</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suche</translation>
+    </message>
+    <message>
+        <source>Replan &amp;automatically when someone is found</source>
+        <translation>&amp;Automatisch neu planen, wenn jemand gefunden wird</translation>
+    </message>
+    <message>
+        <source>&amp;Dispatch</source>
+        <translation>&amp;Auftrag senden</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel search</source>
+        <translation>Suche a&amp;bbrechen</translation>
+    </message>
+    <message>
+        <source>&amp;Replan now</source>
+        <translation>Jetzt &amp;neu planen</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1.</source>
+        <translation>Verbindung nicht möglich: %1.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Verbinde mit %1…</translation>
+    </message>
+    <message>
+        <source>Ready: connected to %1</source>
+        <translation>Bereit: verbunden mit %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The robot&apos;s certificate is not trusted.&lt;/b&gt; Accept it only if this SHA-256 fingerprint is the one shown on the robot:&lt;br&gt;&lt;tt&gt;%1&lt;/tt&gt;</source>
+        <translation>&lt;b&gt;Dem Zertifikat des Roboters wird nicht vertraut.&lt;/b&gt; Nehmen Sie es nur an, wenn dieser SHA-256-Fingerabdruck mit dem am Roboter angezeigten übereinstimmt:&lt;br&gt;&lt;tt&gt;%1&lt;/tt&gt;</translation>
+    </message>
+    <message>
+        <source>Failed: the robot&apos;s certificate is not trusted (see below).</source>
+        <translation>Fehlgeschlagen: dem Zertifikat des Roboters wird nicht vertraut (siehe unten).</translation>
+    </message>
+    <message>
+        <source>Failed — HTTP 401: the robot refused the token. Check the token and connect again.</source>
+        <translation>Fehlgeschlagen — HTTP 401: der Roboter hat das Token abgelehnt. Token prüfen und erneut verbinden.</translation>
+    </message>
+    <message>
+        <source>Disconnected: %1 — retrying in %2 s</source>
+        <translation>Getrennt: %1 — neuer Versuch in %2 s</translation>
+    </message>
+    <message>
+        <source>Disconnected: %1</source>
+        <translation>Getrennt: %1</translation>
+    </message>
+    <message>
+        <source>accepted the certificate %1 for %2</source>
+        <translation>Zertifikat %1 für %2 angenommen</translation>
+    </message>
+    <message>
+        <source>Not connected: the robot&apos;s certificate was rejected.</source>
+        <translation>Nicht verbunden: das Zertifikat des Roboters wurde abgelehnt.</translation>
+    </message>
+    <message>
+        <source>No query previewed yet: ask for a search in the search panel.</source>
+        <translation>Noch keine Suchanfrage in der Vorschau: Legen Sie im Bereich „Suche“ eine Suche an.</translation>
+    </message>
+    <message>
+        <source>Find &lt;b&gt;%1&lt;/b&gt; from %2 to %3, starting in %4 (%5).</source>
+        <translation>Suche &lt;b&gt;%1&lt;/b&gt; von %2 bis %3, Start in %4 (%5).</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#b01c1c&apos;&gt;No plan: %1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b01c1c&apos;&gt;Kein Plan: %1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>the planner failed</source>
+        <translation>die Planung ist fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>nothing to dispatch: the preview has no plan for the query</source>
+        <translation>nichts zu senden: die Vorschau hat keinen Plan für die Suchanfrage</translation>
+    </message>
+    <message>
+        <source>replaced by a new search</source>
+        <translation>durch eine neue Suche ersetzt</translation>
+    </message>
+    <message>
+        <source>plan %1 sent again after reconnecting</source>
+        <translation>Plan %1 nach erneuter Verbindung noch einmal gesendet</translation>
+    </message>
+    <message numerus="yes">
+        <source>Searching for %n resident(s)…</source>
+        <translation>
+            <numerusform>Suche nach %n Bewohner:in…</numerusform>
+            <numerusform>Suche nach %n Bewohner:innen…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cannot plan the search: %1</source>
+        <translation>die Suche kann nicht geplant werden: %1</translation>
+    </message>
+    <message>
+        <source>Not dispatched: %1</source>
+        <translation>Nicht gesendet: %1</translation>
+    </message>
+    <message>
+        <source>cancelled by the user</source>
+        <translation>vom Benutzer abgebrochen</translation>
+    </message>
+    <message>
+        <source>the database %1 holds no home named &quot;%2&quot;: detections and plans are not kept</source>
+        <translation>die Datenbank %1 enthält keine Einrichtung namens „%2“: Sichtungen und Pläne werden nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>detections and plans are kept in %1</source>
+        <translation>Sichtungen und Pläne werden in %1 gespeichert</translation>
+    </message>
+    <message>
+        <source>cannot open the database, detections are not kept: %1</source>
+        <translation>die Datenbank kann nicht geöffnet werden, Sichtungen werden nicht gespeichert: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>replanned for the %n resident(s) left: plan %1</source>
+        <translation>
+            <numerusform>neu geplant für die verbleibende %n Bewohner:in: Plan %1</numerusform>
+            <numerusform>neu geplant für die verbleibenden %n Bewohner:innen: Plan %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> · robot&apos;s clock %1</source>
+        <translation> · Uhr des Roboters %1</translation>
+    </message>
+    <message>
+        <source>Found %1 of %2: %3 in %4 at %5.</source>
+        <translation>%1 von %2 gefunden: %3 in %4 um %5.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Found %1. The robot keeps to its plan until you replan for the %n remaining.</source>
+        <translation>
+            <numerusform>%1 gefunden. Der Roboter bleibt bei seinem Plan, bis Sie für die verbleibende %n Person neu planen.</numerusform>
+            <numerusform>%1 gefunden. Der Roboter bleibt bei seinem Plan, bis Sie für die verbleibenden %n Personen neu planen.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;Search ended at %1: %2.&lt;/b&gt; Found %3, not found %4 (%n plan(s) sent).</source>
+        <translation>
+            <numerusform>&lt;b&gt;Suche um %1 beendet: %2.&lt;/b&gt; Gefunden: %3, nicht gefunden: %4 (%n Plan gesendet).</numerusform>
+            <numerusform>&lt;b&gt;Suche um %1 beendet: %2.&lt;/b&gt; Gefunden: %3, nicht gefunden: %4 (%n Pläne gesendet).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Trennen</translation>
+    </message>
+    <message>
+        <source>&lt;tt&gt;%1…%2&lt;/tt&gt;</source>
+        <translation>&lt;tt&gt;%1…%2&lt;/tt&gt;</translation>
+    </message>
+    <message>
+        <source>ws://HOST:9090 or wss://HOST:9090</source>
+        <translation>ws://HOST:9090 oder wss://HOST:9090</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>The robot did not carry out plan %1: %2. Planning again from where it is.</source>
+        <translation>Der Roboter hat Plan %1 nicht ausgeführt: %2. Es wird neu geplant, von seinem jetzigen Standort aus.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 of %n waypoint(s)</source>
+        <translation>
+            <numerusform>%1 von %n Wegpunkt</numerusform>
+            <numerusform>%1 von %n Wegpunkten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 of %n room(s) searched</source>
+        <translation>
+            <numerusform>%1 von %n Raum durchsucht</numerusform>
+            <numerusform>%1 von %n Räumen durchsucht</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The robot could not carry out the search: the staff take over.</source>
+        <translation>Der Roboter konnte die Suche nicht ausführen: das Personal übernimmt.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::RobotPoseItem</name>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Robot (last seen)</source>
+        <translation>Roboter (zuletzt gesehen)</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::RoomClassesPanel</name>
+    <message>
+        <source>Id</source>
+        <translation>Kennung</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Farbe</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Gewicht</translation>
+    </message>
+    <message>
+        <source>Private</source>
+        <translation>Privat</translation>
+    </message>
+    <message>
+        <source>Normalised</source>
+        <translation>Normiert</translation>
+    </message>
+    <message>
+        <source>Rooms</source>
+        <translation>Räume</translation>
+    </message>
+    <message>
+        <source>Spare-time weight of a resident&apos;s own room (Eq. 8)</source>
+        <translation>Freizeitgewicht des eigenen Zimmers einer Bewohner:in (Gl. 8)</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Own room weight</source>
+        <translation>Gewicht des eigenen Zimmers</translation>
+    </message>
+    <message>
+        <source>Change own room weight</source>
+        <translation>Gewicht des eigenen Zimmers ändern</translation>
+    </message>
+    <message>
+        <source>Double-click to choose a colour</source>
+        <translation>Doppelklick, um eine Farbe zu wählen</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>p_C normalised over the classes present on the floor (Eq. 8)</source>
+        <translation>p_C, normiert über die auf dem Grundriss vorhandenen Raumarten (Gl. 8)</translation>
+    </message>
+    <message>
+        <source>   (normalised %1)</source>
+        <translation>   (normiert %1)</translation>
+    </message>
+    <message>
+        <source>A spare-time weight is a number of at least 0.</source>
+        <translation>Ein Freizeitgewicht ist eine Zahl ab 0.</translation>
+    </message>
+    <message>
+        <source>Change room class %1</source>
+        <translation>Raumart %1 ändern</translation>
+    </message>
+    <message>
+        <source>Colour of %1</source>
+        <translation>Farbe von %1</translation>
+    </message>
+    <message>
+        <source>Recolour room class</source>
+        <translation>Raumart umfärben</translation>
+    </message>
+    <message>
+        <source>New class</source>
+        <translation>Neue Raumart</translation>
+    </message>
+    <message>
+        <source>Add room class</source>
+        <translation>Raumart hinzufügen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 is still used by %n room(s) (%2): give them another class first.</source>
+        <translation>
+            <numerusform>%1 wird noch von %n Raum verwendet (%2): Geben Sie ihm zuerst eine andere Raumart.</numerusform>
+            <numerusform>%1 wird noch von %n Räumen verwendet (%2): Geben Sie ihnen zuerst eine andere Raumart.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Remove room class %1</source>
+        <translation>Raumart %1 entfernen</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::ScheduleEditor</name>
+    <message>
+        <source>Start</source>
+        <translation>Beginn</translation>
+    </message>
+    <message>
+        <source>End</source>
+        <translation>Ende</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Titel</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Available</source>
+        <translation>Verfügbar</translation>
+    </message>
+    <message>
+        <source>Recurs</source>
+        <translation>Wiederholung</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>Hinzufügen…</translation>
+    </message>
+    <message>
+        <source>Edit…</source>
+        <translation>Bearbeiten…</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Copy to residents…</source>
+        <translation>An Bewohner:innen kopieren…</translation>
+    </message>
+    <message>
+        <source>Copy the selected items to other residents (meals for everyone at once)</source>
+        <translation>Die ausgewählten Termine zu anderen Bewohner:innen kopieren (z. B. Mahlzeiten für alle auf einmal)</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#78c37d&apos;&gt;■&lt;/span&gt; may be disturbed &lt;span style=&apos;color:#eb7d64&apos;&gt;■&lt;/span&gt; not to be disturbed</source>
+        <translation>&lt;span style=&apos;color:#78c37d&apos;&gt;■&lt;/span&gt; darf gestört werden &lt;span style=&apos;color:#eb7d64&apos;&gt;■&lt;/span&gt; nicht stören</translation>
+    </message>
+    <message>
+        <source>Date:</source>
+        <translation>Datum:</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (%2)</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (%2)</translation>
+    </message>
+    <message>
+        <source>No resident chosen</source>
+        <translation>Keine Bewohner:in gewählt</translation>
+    </message>
+    <message>
+        <source>Double-click to change</source>
+        <translation>Doppelklick zum Ändern</translation>
+    </message>
+    <message>
+        <source>Times are HH:MM.</source>
+        <translation>Zeiten haben die Form HH:MM.</translation>
+    </message>
+    <message>
+        <source>There is no room %1.</source>
+        <translation>Es gibt keinen Raum %1.</translation>
+    </message>
+    <message>
+        <source>Refused: %1.</source>
+        <translation>Abgelehnt: %1.</translation>
+    </message>
+    <message>
+        <source>Choose a resident first.</source>
+        <translation>Bitte zuerst eine Bewohner:in wählen.</translation>
+    </message>
+    <message>
+        <source>Appointment</source>
+        <translation>Termin</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n appointment(s)</source>
+        <translation>
+            <numerusform>%n Termin entfernen</numerusform>
+            <numerusform>%n Termine entfernen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 for %2: %3</source>
+        <translation>%1 für %2: %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copy %n appointment(s) to other residents</source>
+        <translation>
+            <numerusform>%n Termin zu anderen Bewohner:innen kopieren</numerusform>
+            <numerusform>%n Termine zu anderen Bewohner:innen kopieren</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not copied: %1</source>
+        <translation>Nicht kopiert: %1</translation>
+    </message>
+    <message>
+        <source>Select the items to copy in the table first.</source>
+        <translation>Bitte zuerst die zu kopierenden Termine in der Tabelle auswählen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copy %n item(s) to</source>
+        <translation>
+            <numerusform>%n Termin kopieren zu</numerusform>
+            <numerusform>%n Termine kopieren zu</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Everyone</source>
+        <translation>Alle</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::SearchPanel</name>
+    <message>
+        <source>Planning…</source>
+        <translation>Wird geplant…</translation>
+    </message>
+    <message>
+        <source>Search residents by name</source>
+        <translation>Bewohner:innen nach Namen suchen</translation>
+    </message>
+    <message>
+        <source>Check whom to find; drag to set the order in which the robot looks for them</source>
+        <translation>Ankreuzen, wen der Roboter finden soll; ziehen, um die Reihenfolge der Suche festzulegen</translation>
+    </message>
+    <message>
+        <source>Suggest order</source>
+        <translation>Reihenfolge vorschlagen</translation>
+    </message>
+    <message>
+        <source>Earliest available first, from their schedules (as the paper orders its queries)</source>
+        <translation>Zuerst, wer laut Tagesablauf am frühesten verfügbar ist (wie der Artikel seine Suchanfragen ordnet)</translation>
+    </message>
+    <message>
+        <source>Now</source>
+        <translation>Jetzt</translation>
+    </message>
+    <message>
+        <source>Today, from the current time</source>
+        <translation>Heute, ab der aktuellen Uhrzeit</translation>
+    </message>
+    <message>
+        <source>at</source>
+        <translation>um</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>nach</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Pick on floor</source>
+        <translation>Auf Grundriss wählen</translation>
+    </message>
+    <message>
+        <source>Click a room on the floor (with the select tool) to start the robot there</source>
+        <translation>Auf dem Grundriss (mit dem Auswahlwerkzeug) einen Raum anklicken, um den Roboter dort starten zu lassen</translation>
+    </message>
+    <message>
+        <source>Use the robot&apos;s position</source>
+        <translation>Position des Roboters verwenden</translation>
+    </message>
+    <message>
+        <source>Start where the robot reports it is (needs a connected robot)</source>
+        <translation>Dort starten, wo sich der Roboter laut eigener Meldung befindet (braucht einen verbundenen Roboter)</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Beginn</translation>
+    </message>
+    <message>
+        <source>Deadline</source>
+        <translation>Frist</translation>
+    </message>
+    <message>
+        <source>Robot starts in</source>
+        <translation>Roboter startet in</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Find&lt;/b&gt; (checked, top to bottom)</source>
+        <translation>&lt;b&gt;Finden&lt;/b&gt; (angekreuzt, von oben nach unten)</translation>
+    </message>
+    <message>
+        <source>%1  (%2, %3)</source>
+        <translation>%1  (%2, %3)</translation>
+    </message>
+    <message>
+        <source>Home&apos;s start: %1</source>
+        <translation>Start der Einrichtung: %1</translation>
+    </message>
+    <message>
+        <source>Home&apos;s start (none set)</source>
+        <translation>Start der Einrichtung (nicht festgelegt)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>The order can be suggested once the home is planned without faults.</source>
+        <translation>Eine Reihenfolge kann vorgeschlagen werden, sobald die Einrichtung fehlerfrei geplant ist.</translation>
+    </message>
+    <message>
+        <source>Ordered earliest available first: %1</source>
+        <translation>Geordnet nach frühester Verfügbarkeit: %1</translation>
+    </message>
+    <message>
+        <source>Use the robot&apos;s position (%1)</source>
+        <translation>Position des Roboters verwenden (%1)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>⛔ %1</source>
+        <translation>⛔ %1</translation>
+    </message>
+    <message>
+        <source>⚠ %1</source>
+        <translation>⚠ %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: %n room(s) entered, %1 searched, %2 steps; planned in %3 ms (%4 ms after the change).</source>
+        <translation>
+            <numerusform>Plan: %n Raum betreten, %1 durchsucht, %2 Schritte; geplant in %3 ms (%4 ms nach der Änderung).</numerusform>
+            <numerusform>Plan: %n Räume betreten, %1 durchsucht, %2 Schritte; geplant in %3 ms (%4 ms nach der Änderung).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::SearchReportView</name>
+    <message>
+        <source>Resident</source>
+        <translation>Bewohner:in</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Where</source>
+        <translation>Wo</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Wann</translation>
+    </message>
+    <message>
+        <source>searching…</source>
+        <translation>wird gesucht…</translation>
+    </message>
+    <message>
+        <source>found</source>
+        <translation>gefunden</translation>
+    </message>
+    <message>
+        <source>NOT FOUND</source>
+        <translation>NICHT GEFUNDEN</translation>
+    </message>
+    <message>
+        <source>staff to look</source>
+        <translation>Personal soll nachsehen</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::SelectTool</name>
+    <message>
+        <source>Select and move</source>
+        <translation>Auswählen und verschieben</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n room(s)</source>
+        <translation>
+            <numerusform>%n Raum verschieben</numerusform>
+            <numerusform>%n Räume verschieben</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::SimulationOverlayItem</name>
+    <message>
+        <source> ✓</source>
+        <translation> ✓</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::SimulationPanel</name>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Starten</translation>
+    </message>
+    <message>
+        <source>musb: the planner as the paper has it; musb-memory: this project&apos;s variant that remembers where it looked; wiw: Weighted Informed Walk; random: Random Walk</source>
+        <translation>musb: die Planung wie im Artikel; musb-memory: die Variante dieses Projekts, die sich merkt, wo sie schon gesucht hat; wiw: gewichteter informierter Rundgang (Weighted Informed Walk); random: zufälliger Rundgang (Random Walk)</translation>
+    </message>
+    <message>
+        <source>The same seed gives the same run (as musb simulate --seed)</source>
+        <translation>Derselbe Startwert ergibt denselben Durchlauf (wie musb simulate --seed)</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per second of playback</source>
+        <translation>Simulierte Sekunden je Sekunde Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Play / pause (Space)</source>
+        <translation>Abspielen / Pause (Leertaste)</translation>
+    </message>
+    <message>
+        <source>&amp;Strategy:</source>
+        <translation>&amp;Strategie:</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>Start&amp;wert:</translation>
+    </message>
+    <message>
+        <source>
+The query has changed since this run: Run again to follow it.</source>
+        <translation>
+Die Suchanfrage hat sich seit diesem Durchlauf geändert: erneut starten, um ihr zu folgen.</translation>
+    </message>
+    <message>
+        <source>Simulating…</source>
+        <translation>Simulation läuft…</translation>
+    </message>
+    <message>
+        <source>Choose residents to find, then run the query in the simulator.</source>
+        <translation>Wählen Sie die zu suchenden Bewohner:innen und führen Sie die Suchanfrage dann im Simulator aus.</translation>
+    </message>
+    <message>
+        <source>Simulating %1 with seed %2…</source>
+        <translation>Simuliere %1 mit Startwert %2…</translation>
+    </message>
+    <message>
+        <source>The simulation could not run: %1</source>
+        <translation>Die Simulation konnte nicht laufen: %1</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>found %1 in %2 (after %3 min)</source>
+        <translation>%1 gefunden in %2 (nach %3 min)</translation>
+    </message>
+    <message>
+        <source>met %1 in %2, not available</source>
+        <translation>%1 in %2 angetroffen, nicht verfügbar</translation>
+    </message>
+    <message>
+        <source>%1 not found by the deadline</source>
+        <translation>%1 bis zur Frist nicht gefunden</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, seed %2: found %3 of %4 · mean search time %5 · %n region(s) entered</source>
+        <translation>
+            <numerusform>%1, Startwert %2: %3 von %4 gefunden · mittlere Suchzeit %5 · %n Bereich betreten</numerusform>
+            <numerusform>%1, Startwert %2: %3 von %4 gefunden · mittlere Suchzeit %5 · %n Bereiche betreten</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::SimulationRun</name>
+    <message>
+        <source>there is no home to simulate yet</source>
+        <translation>es gibt noch keine Einrichtung zum Simulieren</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::Snapper</name>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>grid %1 m</source>
+        <translation>Raster %1 m</translation>
+    </message>
+    <message>
+        <source>vertices</source>
+        <translation>Eckpunkte</translation>
+    </message>
+    <message>
+        <source>edges</source>
+        <translation>Kanten</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::TimeBar</name>
+    <message>
+        <source>Play the plan (Space in the time bar)</source>
+        <translation>Plan abspielen (Leertaste in der Zeitleiste)</translation>
+    </message>
+    <message>
+        <source>The time shown on the floor: heatmap and robot position</source>
+        <translation>Die auf dem Grundriss gezeigte Zeit: Heatmap und Position des Roboters</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>Playback speed: simulated seconds per second</source>
+        <translation>Wiedergabegeschwindigkeit: simulierte Sekunden je Sekunde</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::TimelineWidget</name>
+    <message>
+        <source>Choose a resident to see their day.</source>
+        <translation>Wählen Sie eine Bewohner:in, um ihren Tag zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1 is absent on this date.</source>
+        <translation>%1 ist an diesem Datum abwesend.</translation>
+    </message>
+    <message>
+        <source>Refused: %1.</source>
+        <translation>Abgelehnt: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::VertexTool</name>
+    <message>
+        <source>Edit vertices</source>
+        <translation>Eckpunkte bearbeiten</translation>
+    </message>
+    <message>
+        <source>%1 would keep fewer than three corners: delete the room instead.</source>
+        <translation>%1 hätte weniger als drei Ecken: löschen Sie stattdessen den Raum.</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+</context>
+</TS>

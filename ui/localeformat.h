@@ -1,0 +1,30 @@
+#pragma once
+
+#include "planner/types.h"
+
+#include <QString>
+
+class QDate;
+
+namespace musb {
+struct Date;
+}
+
+namespace musb::ui {
+
+// Times of day and dates as the studio shows them: in QLocale()'s format (de_DE 13:30 and
+// Do., 17.12.2026; en_US 1:30 PM and Thu 12/17/2026). The C locale keeps the 24-hour and ISO
+// forms of the home files and of `musb`. Fields the user types into keep their fixed syntax.
+namespace localeformat {
+
+enum class Precision { Minutes, Seconds };
+
+QString timeOfDay(Seconds t, Precision precision = Precision::Minutes);
+QString date(const QDate &d);
+QString date(const musb::Date &d);
+// Display formats for QTimeEdit and QDateEdit (the date with its weekday).
+QString timeEditFormat();
+QString dateEditFormat();
+
+} // namespace localeformat
+} // namespace musb::ui
