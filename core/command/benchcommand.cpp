@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <functional>
 
@@ -26,6 +27,7 @@ struct Cell final
     int k = 0;
     int horizonMinutes = 0;
     double medianMs = 0;     ///< warm: one Planner reused, as the studio and the robot link do
+    double p95Ms = 0;        ///< warm, the 95th percentile (nearest rank)
     int repeats = 0;
     double coldMedianMs = 0; ///< cold: a fresh Planner each time (its workspace not yet touched)
     double cpuMedianMs = 0;  ///< warm, the thread's CPU time: what a busy machine does not inflate
@@ -59,9 +61,18 @@ double millisecondsOf(const std::function<void()> &run)
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
 }
 
+double percentile95(std::vector<double> v)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[static_cast<size_t>(std::ceil(0.95 * double(v.size()))) - 1];
+}
+
 /// Repeats a measurement (run() returns its milliseconds): `repeat` times, or (0) until
-/// kMinCellSeconds and kMinRepeats are reached; the median and the count.
-std::pair<double, int> timeMedian(int repeat, const std::function<double()> &run)
+/// kMinCellSeconds and kMinRepeats are reached; the median and the count (and, if asked, the
+/// 95th percentile).
+std::pair<double, int> timeMedian(int repeat, const std::function<double()> &run, double *p95 = nullptr)
 {
     std::vector<double> ms;
     double total = 0;
@@ -71,6 +82,8 @@ std::pair<double, int> timeMedian(int repeat, const std::function<double()> &run
         ms.push_back(run());
         total += ms.back();
     }
+    if (p95)
+        *p95 = percentile95(ms);
     return {median(ms), int(ms.size())};
 }
 
@@ -113,6 +126,8 @@ void printTable(QTextStream &out, double precomputeMs, int precomputeRepeats, co
         << "Planning, median ms per plan (paper: " << QString::number(kPaperPlanMs / 1000, 'f', 1)
         << " s for K = 15, 120 min), one Planner reused as the studio and the robot link do:\n";
     printCells(out, cells, ks, horizons, &Cell::medianMs);
+    out << "\nThe same, 95th percentile:\n";
+    printCells(out, cells, ks, horizons, &Cell::p95Ms);
     out << "\nThe same, CPU time of the planning thread (what a busy machine does not inflate):\n";
     printCells(out, cells, ks, horizons, &Cell::cpuMedianMs);
     out << "\nThe first plan of a fresh Planner (its workspace's memory not yet touched):\n";
@@ -129,9 +144,11 @@ int benchCommand(Context &ctx)
     ctx.addValueOption(QStringLiteral("repeat"), QStringLiteral("N"), QStringLiteral("runs per measurement (default: ≥ 0.3 s and ≥ 5)"));
     ctx.addValueOption(QStringLiteral("at"), QStringLiteral("TIME"), QStringLiteral("start of the queries"), QStringLiteral("13:30"));
     ctx.addValueOption(QStringLiteral("from"), QStringLiteral("REGION"), QStringLiteral("the robot's region (default robot.start_region)"));
+    ctx.addPlannerOption();
     ctx.addDateOption();
     ctx.addJsonOption();
     ctx.parse();
+    const PlannerKind kind = ctx.plannerKind();
     const std::vector<int> ks = ctx.intList(QStringLiteral("k"), {1, 5, 10, 15});
     const std::vector<int> horizons = ctx.intList(QStringLiteral("horizon"), {10, 30, 60, 120});
     const int repeat = ctx.integer(QStringLiteral("repeat"), 0, 1);
@@ -163,21 +180,23 @@ int benchCommand(Context &ctx)
             query.deadline = at + h * 60.0;
             // Warm: the Planner keeps only its workspace between plans (no result is reused);
             // one plan first so that its memory is touched. Cold: a fresh Planner each time.
-            Planner warm(pre);
+            Planner warm(pre, kind);
             warm.plan(query);
-            const auto [ms, n] = timeMedian(repeat, [&] { return millisecondsOf([&] { warm.plan(query); }); });
+            double p95 = 0;
+            const auto [ms, n] = timeMedian(repeat, [&] { return millisecondsOf([&] { warm.plan(query); }); }, &p95);
             const auto [coldMs, coldN] = timeMedian(repeat, [&] {
-                Planner planner(pre);
+                Planner planner(pre, kind);
                 return millisecondsOf([&] { planner.plan(query); });
             });
             (void)coldN;
             const auto [cpuMs, cpuN] = timeMedian(repeat, [&] { return cpuMillisecondsOf([&] { warm.plan(query); }); });
             (void)cpuN;
-            cells.push_back(Cell{k, h, ms, n, coldMs, cpuMs});
+            cells.push_back(Cell{k, h, ms, p95, n, coldMs, cpuMs});
         }
     }
 
     if (!ctx.json()) {
+        ctx.out() << "Planner: " << qs(plannerName(kind)) << "\n";
         printTable(ctx.out(), precomputeMs, precomputeRepeats, cells, ks, horizons);
         return ExitOk;
     }
@@ -186,10 +205,12 @@ int benchCommand(Context &ctx)
         plans.append(QJsonObject{{QStringLiteral("k"), c.k},
                                  {QStringLiteral("horizon_min"), c.horizonMinutes},
                                  {QStringLiteral("median_ms"), c.medianMs},
+                                 {QStringLiteral("p95_ms"), c.p95Ms},
                                  {QStringLiteral("cold_median_ms"), c.coldMedianMs},
                                  {QStringLiteral("cpu_median_ms"), c.cpuMedianMs},
                                  {QStringLiteral("repeats"), c.repeats}});
-    ctx.writeJson({{QStringLiteral("precompute_ms"), precomputeMs},
+    ctx.writeJson({{QStringLiteral("strategy"), qs(plannerName(kind))},
+                   {QStringLiteral("precompute_ms"), precomputeMs},
                    {QStringLiteral("precompute_repeats"), precomputeRepeats},
                    {QStringLiteral("plans"), plans},
                    {QStringLiteral("date"), qs(date.toString())},

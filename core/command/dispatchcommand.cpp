@@ -36,6 +36,7 @@ void declareOptions(Context &ctx)
 {
     ctx.addHomeOptions();
     ctx.addQueryOptions();
+    ctx.addPlannerOption();
     ctx.addDateOption();
     ctx.addValueOption(QStringLiteral("robot"), QStringLiteral("URL"), QStringLiteral("the robot's rosbridge, ws://HOST:PORT or wss://HOST:PORT"));
     ctx.addFlag(QStringLiteral("follow"), QStringLiteral("follow the search: replan on detections until everyone is found or the deadline"));
@@ -177,6 +178,7 @@ int dispatchCommand(Context &ctx)
     ctx.parse();
     const Date date = ctx.date();
     ctx.checkQueryUsage();
+    const PlannerKind kind = ctx.plannerKind(); // exit 2 for the oracle or a walk
     const RosbridgeClient::Settings settings = clientSettings(ctx);
     const bool follow = ctx.isSet(QStringLiteral("follow"));
     const double connectTimeout = ctx.number(QStringLiteral("connect-timeout"), 30);
@@ -200,6 +202,7 @@ int dispatchCommand(Context &ctx)
     SearchSession::Options options;
     options.nav2 = settings.nav2;
     options.precomputeMs = pre.milliseconds();
+    options.planner = kind;
     session.setOptions(options);
     // With --json the report alone goes to stdout; the events then go to stderr.
     printEvents(ctx.json() ? ctx.err() : ctx.out(), ctx.err(), client, session);

@@ -31,7 +31,8 @@ void declareOptions(Context &ctx)
     ctx.addValueOption(QStringLiteral("at"), QStringLiteral("TIME"), QStringLiteral("start of every query"), QStringLiteral("13:30"));
     ctx.addValueOption(QStringLiteral("from"), QStringLiteral("REGION"), QStringLiteral("the robot's start (default robot.start_region)"));
     ctx.addValueOption(QStringLiteral("strategies"), QStringLiteral("LIST"),
-                       QStringLiteral("musb, musb-memory (this project's improvement), wiw, random"), QStringLiteral("musb,wiw,random"));
+                       QStringLiteral("of musb, musb-memory, musb-belief (this project's planner), wiw, random, oracle (the limit)"),
+                       QStringLiteral("musb,wiw,random"));
     ctx.addValueOption(QStringLiteral("seed"), QStringLiteral("S"), QStringLiteral("the experiment's seed; every run's derives from it"), QStringLiteral("1"));
     ctx.addValueOption(QStringLiteral("threads"), QStringLiteral("N"), QStringLiteral("worker threads (default: all cores); the results do not depend on it"));
     ctx.addValueOption(QStringLiteral("csv"), QStringLiteral("FILE"), QStringLiteral("one row per run"));
@@ -46,7 +47,7 @@ std::vector<std::string> strategies(const Context &ctx)
     std::vector<std::string> chosen;
     for (const QString &s : ctx.list(QStringLiteral("strategies"))) {
         if (std::find(known.begin(), known.end(), s.toStdString()) == known.end())
-            throw CommandExit::usage(QStringLiteral("--strategies: unknown strategy '%1' (known: musb, musb-memory, wiw, random)").arg(s));
+            throw CommandExit::usage(QStringLiteral("--strategies: unknown strategy '%1' (known: %2)").arg(s, qs(strategyNamesText())));
         chosen.push_back(s.toStdString());
     }
     if (chosen.empty())
@@ -70,14 +71,21 @@ QJsonObject toJson(const ExperimentResult &r)
                                 {QStringLiteral("success_rate"), c.successRate},
                                 {QStringLiteral("success_rate_se"), c.successRateSe},
                                 {QStringLiteral("mean_search_time_min"), number(c.meanSearchTimeMin)},
-                                {QStringLiteral("visited_regions"), c.visitedRegions}});
+                                {QStringLiteral("visited_regions"), c.visitedRegions},
+                                {QStringLiteral("censored_time_min"), number(c.censoredTimeMin)}});
     QJsonArray table2;
     for (const Table2Row &t : r.table2)
         table2.append(QJsonObject{{QStringLiteral("strategy"), qs(t.strategy)},
                                   {QStringLiteral("n"), t.n},
                                   {QStringLiteral("mean_search_time_min"), number(t.meanSearchTimeMin)},
                                   {QStringLiteral("visited_regions"), t.visitedRegions},
-                                  {QStringLiteral("success_rate"), t.successRate}});
+                                  {QStringLiteral("success_rate"), t.successRate},
+                                  {QStringLiteral("censored_time_min"), number(t.censoredTimeMin)}});
+    QJsonObject timing;
+    for (const StrategyTiming &t : r.timing)
+        timing.insert(qs(t.strategy), QJsonObject{{QStringLiteral("plans"), t.plans},
+                                                  {QStringLiteral("plan_ms_mean"), t.meanMs},
+                                                  {QStringLiteral("plan_ms_p95"), t.p95Ms}});
     return {{QStringLiteral("rows"), rows},
             {QStringLiteral("table2"), table2},
             {QStringLiteral("runs"), int(r.runs.size())},
@@ -85,6 +93,7 @@ QJsonObject toJson(const ExperimentResult &r)
             {QStringLiteral("plans"), r.plans},
             {QStringLiteral("precompute_ms"), r.precomputeMs},
             {QStringLiteral("mean_plan_ms"), r.meanPlanMs},
+            {QStringLiteral("timing"), timing},
             {QStringLiteral("seconds"), r.seconds}};
 }
 
@@ -146,6 +155,29 @@ void printTable2(QTextStream &out, const ExperimentResult &r)
         out << "  " << p.strategy << ' ' << p.timeMin[0] << '/' << p.timeMin[1] << '/' << p.timeMin[2] << " min, "
             << p.regions[0] << '/' << p.regions[1] << '/' << p.regions[2] << " regions;";
     out << '\n';
+}
+
+void printCensoredAndTiming(QTextStream &out, const ExperimentResult &r)
+{
+    out << "\nCensored time to find (min; a resident not found counts as the deadline) | one plan (ms)\n  "
+        << QStringLiteral("approach").leftJustified(14);
+    for (int n : r.options.ns)
+        out << QStringLiteral("N=%1").arg(n).rightJustified(7);
+    out << "  |" << QStringLiteral("plans").rightJustified(8) << QStringLiteral("mean").rightJustified(8)
+        << QStringLiteral("p95").rightJustified(8) << '\n';
+    for (const std::string &s : r.options.strategies) {
+        out << "  " << qs(s).leftJustified(14);
+        for (int n : r.options.ns)
+            for (const Table2Row &t : r.table2)
+                if (t.strategy == s && t.n == n)
+                    out << minutes(t.censoredTimeMin).rightJustified(7);
+        out << "  |";
+        for (const StrategyTiming &t : r.timing)
+            if (t.strategy == s)
+                out << QString::number(t.plans).rightJustified(8) << QString::number(t.meanMs, 'f', 2).rightJustified(8)
+                    << QString::number(t.p95Ms, 'f', 2).rightJustified(8);
+        out << '\n';
+    }
 }
 
 void writeOutputs(Context &ctx, const ExperimentResult &result)
@@ -218,6 +250,7 @@ int experimentCommand(Context &ctx)
         << " runs from " << qs(from) << " at " << timeString(options.at) << ", seed " << options.seed << "\n\n";
     printSuccessRates(out, result);
     printTable2(out, result);
+    printCensoredAndTiming(out, result);
     out << "\nPre-computation " << QString::number(result.precomputeMs, 'f', 1) << " ms; " << result.plans
         << " plans, mean " << QString::number(result.meanPlanMs, 'f', 2)
         << " ms (paper: 40.51 s and 4.8 s for K = 15, 120 min); " << QString::number(result.seconds, 'f', 1)

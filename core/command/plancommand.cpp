@@ -18,6 +18,7 @@ void declareOptions(Context &ctx)
 {
     ctx.addHomeOptions();
     ctx.addQueryOptions();
+    ctx.addPlannerOption();
     ctx.addDateOption();
     ctx.addValueOption(QStringLiteral("h-drives"), QStringLiteral("on|off"), QStringLiteral("h of Eq. 20 for drives (SPEC §6); off = the literal paper"));
     ctx.addJsonOption();
@@ -59,12 +60,14 @@ std::vector<Row> rows(const Plan &plan, const Floor &floor)
     return result;
 }
 
-void printHeader(QTextStream &out, const Plan &plan, const Precomputation &pre)
+void printHeader(QTextStream &out, const Plan &plan, const Precomputation &pre, PlannerKind kind)
 {
     QStringList names;
     for (int r : plan.residents)
         names << qs(pre.home().residents[static_cast<size_t>(r)].id);
-    out << "Plan: find " << names.join(QStringLiteral(", ")) << " on " << qs(plan.query.date.toString())
+    // The literal planner's output stays as it was; any other names itself.
+    out << (kind == PlannerKind::Musb ? QStringLiteral("Plan") : QStringLiteral("Plan (%1)").arg(qs(plannerName(kind))))
+        << ": find " << names.join(QStringLiteral(", ")) << " on " << qs(plan.query.date.toString())
         << " from " << timeString(plan.query.start) << " to " << timeString(plan.query.deadline)
         << ", starting in " << qs(pre.floor().regionId(plan.from)) << '\n'
         << "  H = " << plan.steps << " steps of " << plan.dt << " s, value " << QString::number(plan.value, 'g', 8)
@@ -149,6 +152,7 @@ int planCommand(Context &ctx)
     const Date date = ctx.date();
     ctx.checkQueryUsage();
     const bool hDrives = ctx.onOff(QStringLiteral("h-drives"), true);
+    const PlannerKind kind = ctx.plannerKind();
     if (ctx.isSet(QStringLiteral("time")))
         ctx.time(QStringLiteral("time"));
     LoadedHome loaded = ctx.loadHome(date);
@@ -157,15 +161,18 @@ int planCommand(Context &ctx)
     const Query query = ctx.query(loaded, date);
 
     const Precomputation pre(home, date, loaded.learned.get());
-    Planner planner(pre);
+    Planner planner(pre, kind);
     const Plan plan = planner.plan(query);
 
     writeImages(ctx, plan, pre);
     if (ctx.json()) {
-        ctx.writeJson(doc::planToJson(plan, pre.floor(), pre.milliseconds(), loaded.warnings));
+        QJsonObject json = doc::planToJson(plan, pre.floor(), pre.milliseconds(), loaded.warnings);
+        if (kind != PlannerKind::Musb)
+            json.insert(QStringLiteral("strategy"), qs(plannerName(kind)));
+        ctx.writeJson(json);
         return ExitOk;
     }
-    printHeader(ctx.out(), plan, pre);
+    printHeader(ctx.out(), plan, pre, kind);
     printSequences(ctx.out(), plan, pre.floor());
     printVisits(ctx.out(), plan, pre.floor());
     printWarnings(ctx.out(), plan);

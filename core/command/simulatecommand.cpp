@@ -39,7 +39,9 @@ void declareOptions(Context &ctx)
     ctx.addHomeOptions();
     ctx.addQueryOptions();
     ctx.addValueOption(QStringLiteral("strategy"), QStringLiteral("NAME"),
-                       QStringLiteral("musb, musb-memory (this project's improvement), wiw or random"), QStringLiteral("musb"));
+                       QStringLiteral("musb-belief (this project's planner), musb (the paper), musb-memory, wiw, random "
+                                      "or oracle (sees the true positions: the limit)"),
+                       QStringLiteral("musb-belief"));
     ctx.addValueOption(QStringLiteral("seed"), QStringLiteral("S"), QStringLiteral("the run's seed: the same seed, the same run"), QStringLiteral("1"));
     ctx.addValueOption(QStringLiteral("trace-step"), QStringLiteral("SECONDS"),
                        QStringLiteral("seconds between the trace's frames; 0: no trace"), QStringLiteral("10"));
@@ -170,8 +172,8 @@ int simulateCommand(Context &ctx)
     const std::string strategy = ctx.value(QStringLiteral("strategy")).toStdString();
     const std::vector<std::string> known = strategyNames();
     if (std::find(known.begin(), known.end(), strategy) == known.end())
-        throw CommandExit::usage(QStringLiteral("--strategy: unknown strategy '%1' (known: musb, musb-memory, wiw, random)")
-                                     .arg(qs(strategy)));
+        throw CommandExit::usage(QStringLiteral("--strategy: unknown strategy '%1' (known: %2)")
+                                     .arg(qs(strategy), qs(strategyNamesText())));
     const int seed = ctx.integer(QStringLiteral("seed"), 1, 0);
     const double traceStep = ctx.number(QStringLiteral("trace-step"), 10);
     if (traceStep < 0)

@@ -1,5 +1,6 @@
 #include "experiment.h"
 
+#include "beliefplanner.h"
 #include "error.h"
 #include "floor.h"
 #include "planner.h"
@@ -30,6 +31,7 @@ struct Sum final
     double searchTime = 0;
     int persons = 0;
     double visited = 0;
+    double censored = 0;
     double success = 0;
     double successSquares = 0;
     int runs = 0;
@@ -40,6 +42,7 @@ struct Sum final
             searchTime += m;
         persons += static_cast<int>(run.searchTimesMin.size());
         visited += run.visitedRegions;
+        censored += run.censoredTimeMin;
         success += run.successRate;
         successSquares += run.successRate * run.successRate;
         ++runs;
@@ -161,6 +164,7 @@ ExperimentResult Experiment::run()
     std::atomic<bool> stopped{false};
     const int threads = effectiveThreads(m_options.threads, static_cast<int>(jobs.size()));
     std::vector<std::unique_ptr<Planner>> planners(static_cast<size_t>(threads));
+    std::vector<std::unique_ptr<BeliefPlanner>> beliefs(static_cast<size_t>(threads));
     std::mutex progressMutex;
     int done = 0;
 
@@ -173,11 +177,14 @@ ExperimentResult Experiment::run()
         std::unique_ptr<Planner> &planner = planners[static_cast<size_t>(worker)];
         if (!planner)
             planner = std::make_unique<Planner>(m_pre);
+        std::unique_ptr<BeliefPlanner> &belief = beliefs[static_cast<size_t>(worker)];
+        if (!belief && m_options.strategies[job.strategy] == "musb-belief")
+            belief = std::make_unique<BeliefPlanner>(m_pre);
         const std::uint64_t seed = runSeed(job.n, job.deadlineMin, job.run);
         const SimQuery q = query(job.n, job.deadlineMin, job.run);
 
         const SimulationResult sim = simulate(*m_world, *planner, q, m_options.strategies[job.strategy], seed,
-                                              m_options.simulation);
+                                              m_options.simulation, belief.get());
 
         ExperimentRun &out = result.runs[static_cast<size_t>(item)];
         out.strategy = m_options.strategies[job.strategy];
@@ -191,8 +198,10 @@ ExperimentResult Experiment::run()
         out.searchTimesMin = sim.searchTimesMinutes();
         out.meanSearchTimeMin = sim.meanSearchTimeMinutes();
         out.visitedRegions = sim.visitedRegions();
+        out.censoredTimeMin = sim.censoredTimeMinutes();
         out.plans = sim.plans;
         out.planMs = sim.planMs;
+        out.planDurationsMs = sim.planDurationsMs;
         finished[static_cast<size_t>(item)] = 1;
         if (m_options.progress) {
             const std::lock_guard<std::mutex> lock(progressMutex);
@@ -210,6 +219,7 @@ ExperimentResult Experiment::run()
     }
     result.cells = summarise(result.runs);
     result.table2 = table2(result.runs);
+    result.timing = timing(m_options.strategies, result.runs);
     result.precomputeMs = m_pre.milliseconds();
     double planMs = 0;
     for (const ExperimentRun &r : result.runs) {
@@ -244,6 +254,7 @@ std::vector<ExperimentCell> Experiment::summarise(const std::vector<ExperimentRu
         c.successRateSe = std::sqrt(variance / sum.runs);
         c.meanSearchTimeMin = sum.meanSearchTime();
         c.visitedRegions = sum.visited / sum.runs;
+        c.censoredTimeMin = sum.censored / sum.runs;
         cells.push_back(c);
         i = j;
     }
@@ -259,20 +270,45 @@ std::vector<Table2Row> Experiment::table2(const std::vector<ExperimentRun> &runs
         for (; j < runs.size() && runs[j].strategy == runs[i].strategy && runs[j].n == runs[i].n; ++j)
             sum.add(runs[j]);
         rows.push_back({runs[i].strategy, runs[i].n, sum.meanSearchTime(), sum.visited / sum.runs,
-                        sum.success / sum.runs});
+                        sum.success / sum.runs, sum.censored / sum.runs});
         i = j;
     }
     return rows;
 }
 
+std::vector<StrategyTiming> Experiment::timing(const std::vector<std::string> &strategies,
+                                               const std::vector<ExperimentRun> &runs)
+{
+    std::vector<StrategyTiming> timings;
+    for (const std::string &s : strategies) {
+        std::vector<double> ms;
+        for (const ExperimentRun &r : runs)
+            if (r.strategy == s)
+                ms.insert(ms.end(), r.planDurationsMs.begin(), r.planDurationsMs.end());
+        StrategyTiming t;
+        t.strategy = s;
+        t.plans = static_cast<int>(ms.size());
+        if (!ms.empty()) {
+            t.meanMs = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+            const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(ms.size()))) - 1;
+            std::nth_element(ms.begin(), ms.begin() + static_cast<std::ptrdiff_t>(rank), ms.end());
+            t.p95Ms = ms[rank];
+        }
+        timings.push_back(t);
+    }
+    return timings;
+}
+
 std::string ExperimentResult::csv() const
 {
     std::ostringstream out;
-    out << "strategy,n,deadline_min,run,seed,found,success_rate,mean_search_time_min,visited_regions\n";
+    out << "strategy,n,deadline_min,run,seed,found,success_rate,mean_search_time_min,visited_regions,"
+           "censored_time_min\n";
     for (const ExperimentRun &r : runs)
         out << r.strategy << ',' << r.n << ',' << r.deadlineMin << ',' << r.run << ',' << r.seed << ','
             << r.found << ',' << formatNumber(r.successRate, 4) << ','
-            << formatNumber(r.meanSearchTimeMin, 3) << ',' << r.visitedRegions << '\n';
+            << formatNumber(r.meanSearchTimeMin, 3) << ',' << r.visitedRegions << ','
+            << formatNumber(r.censoredTimeMin, 3) << '\n';
     return out.str();
 }
 

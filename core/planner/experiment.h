@@ -48,8 +48,10 @@ struct ExperimentRun final
     double meanSearchTimeMin = 0; ///< NaN if nobody was found
     int visitedRegions = 0;
     std::vector<double> searchTimesMin;
+    double censoredTimeMin = 0;   ///< SimulationResult::censoredTimeMinutes()
     int plans = 0;
     double planMs = 0;
+    std::vector<double> planDurationsMs;
 };
 
 /// The runs of one strategy, N and deadline together (a point of Fig. 5).
@@ -63,6 +65,7 @@ struct ExperimentCell final
     double successRateSe = 0; ///< its standard error
     double meanSearchTimeMin = 0; ///< over the found persons of all runs; NaN if none
     double visitedRegions = 0;    ///< mean per run
+    double censoredTimeMin = 0;   ///< mean per run (SPEC §13)
 };
 
 /// A row of Table 2: one strategy and N over all deadlines' runs.
@@ -73,6 +76,16 @@ struct Table2Row final
     double meanSearchTimeMin = 0;
     double visitedRegions = 0;
     double successRate = 0;
+    double censoredTimeMin = 0;
+};
+
+/// How long one strategy's (re)plans took over the whole experiment (SPEC §13).
+struct StrategyTiming final
+{
+    std::string strategy;
+    int plans = 0;
+    double meanMs = 0;
+    double p95Ms = 0; ///< nearest-rank 95th percentile
 };
 
 /// A row of the paper's Table 2 (SPEC §7), shown beside ours: mean search time per found person
@@ -98,6 +111,7 @@ struct ExperimentResult final
     std::vector<ExperimentRun> runs; ///< strategy-major, then N, deadline, run
     std::vector<ExperimentCell> cells;
     std::vector<Table2Row> table2;
+    std::vector<StrategyTiming> timing; ///< in the order of options.strategies
     double precomputeMs = 0;
     double meanPlanMs = 0;
     int plans = 0;
@@ -106,7 +120,7 @@ struct ExperimentResult final
     bool cancelled = false;
 
     /// One row per run: strategy, n, deadline_min, run, seed, found, success_rate,
-    /// mean_search_time_min, visited_regions.
+    /// mean_search_time_min, visited_regions, censored_time_min.
     std::string csv() const;
 };
 
@@ -128,6 +142,8 @@ public:
 private:
     static std::vector<ExperimentCell> summarise(const std::vector<ExperimentRun> &runs);
     static std::vector<Table2Row> table2(const std::vector<ExperimentRun> &runs);
+    static std::vector<StrategyTiming> timing(const std::vector<std::string> &strategies,
+                                              const std::vector<ExperimentRun> &runs);
 
     const Precomputation &m_pre;
     ExperimentOptions m_options;

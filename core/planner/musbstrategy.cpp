@@ -1,6 +1,7 @@
 #include "musbstrategy.h"
 
 #include "backwardinduction.h"
+#include "cputime.h"
 #include "error.h"
 #include "floor.h"
 #include "home.h"
@@ -117,6 +118,7 @@ bool MusbStrategy::replan(const RobotView &view)
     query.from = pre.floor().regionId(view.region);
     query.date = pre.date();
     query.seen = *view.detections;
+    const double cpu = threadCpuMilliseconds();
     try {
         m_plan = m_planner.plan(query);
     } catch (const InputError &) {
@@ -127,6 +129,7 @@ bool MusbStrategy::replan(const RobotView &view)
         solveWithMemory();
     m_planTimes.push_back(view.time);
     m_planMs += m_plan->planMs;
+    m_planDurations.push_back(threadCpuMilliseconds() - cpu); // CPU: a busy machine does not inflate it
     m_cursor = 0;
     m_expected = view.region;
     return true;

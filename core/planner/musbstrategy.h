@@ -48,6 +48,7 @@ public:
     bool found(const RobotView &view, int resident) override;
     int plans() const override { return static_cast<int>(m_planTimes.size()); }
     double planMilliseconds() const override { return m_planMs; }
+    std::vector<double> planDurationsMs() const override { return m_planDurations; }
 
     /// When each plan was made (its t0).
     const std::vector<Seconds> &planTimes() const { return m_planTimes; }
@@ -72,6 +73,7 @@ private:
     bool m_driving = false;          ///< the last command was a drive
     std::vector<Seconds> m_planTimes;
     double m_planMs = 0;
+    std::vector<double> m_planDurations;
     // Memory mode only.
     std::unique_ptr<TransitionSystem> m_system;
     std::unique_ptr<BackwardInduction> m_induction;

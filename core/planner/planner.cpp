@@ -9,9 +9,11 @@
 #include "motionmodel.h"
 #include "priorityfunction.h"
 #include "scheduleanalyzer.h"
+#include "searchplanner.h"
 #include "transitionsystem.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -176,14 +178,9 @@ struct Planner::Workspace
         , induction(system)
     {}
 
-    void fillAvailability(Plan &plan) const;
     void fillRegionLikelihood(Plan &plan) const;
     void fillAllowed(const Plan &plan);
     void fillActions(Plan &plan) const;
-    void fillVisits(Plan &plan) const;
-    void fillWaypoints(Plan &plan) const;
-    void fillWarnings(Plan &plan) const;
-    const DrivePath &drivePath(int step) const;
 
     const Precomputation &pre;
     TransitionSystem system;
@@ -265,24 +262,140 @@ Plan Planner::plan(const Query &query)
     return result;
 }
 
-void Planner::plan(const Query &query, Plan &plan)
-{
-    const auto start = Clock::now();
-    const CheckedQuery checked = checkQuery(m_pre, query);
-    const Home &home = m_pre.home();
-    const Floor &floor = m_pre.floor();
-    const Parameters &params = home.params;
+namespace {
 
+void fillAvailability(const Precomputation &pre, Plan &plan)
+{
+    const auto residents = static_cast<Eigen::Index>(plan.residents.size());
+    plan.availability.resize(residents, plan.steps);
+    for (Eigen::Index p = 0; p < residents; ++p)
+        for (int i = 0; i < plan.steps; ++i)
+            plan.availability(p, i) = pre.availability(plan.residents[static_cast<size_t>(p)],
+                                                         plan.query.start + i * plan.dt);
+}
+
+// One visit per entry (step 0: the start region); the search window when it searches there.
+void fillVisits(Plan &plan)
+{
+    plan.visits.clear();
+    Visit current{plan.from, plan.query.start, std::nullopt, std::nullopt};
+    for (const PlannedAction &a : plan.actions) {
+        if (a.region != current.region) {
+            plan.visits.push_back(current);
+            current = Visit{a.region, a.time, std::nullopt, std::nullopt};
+        }
+        if (a.kind == ActionKind::Search) {
+            if (!current.searchStart)
+                current.searchStart = a.time;
+            current.searchEnd = a.time + plan.dt;
+        }
+    }
+    plan.visits.push_back(current);
+}
+
+/// The drive path of the drive under way at step: from the region before its first phase.
+const DrivePath &drivePath(const Floor &floor, const Plan &plan, int step)
+{
+    const PlannedAction &a = plan.actions[static_cast<size_t>(step)];
+    const int first = step - a.phase;
+    const RegionIndex from = first > 0 ? plan.actions[static_cast<size_t>(first) - 1].region : plan.from;
+    const DrivePath *d = floor.drive(from, a.to);
+    assert(d);
+    return *d;
+}
+
+// Waypoints at each step's start and at the end: rep(R) resting or searching, along the drive path
+// at robot speed driving. The track adds the drive paths' corners between them, so that
+// positionAt never cuts a doorway corner through a wall (SPEC §3).
+void fillWaypoints(const Precomputation &pre, Plan &plan)
+{
+    const Floor &floor = pre.floor();
+    const Real speed = pre.home().params.robotSpeed;
+    plan.waypoints.clear();
+    plan.track.clear();
+    const auto positionAfter = [&](const PlannedAction &a, Seconds tau) {
+        if (a.kind != ActionKind::Drive)
+            return floor.rep(a.region);
+        const DrivePath &d = drivePath(pre.floor(), plan, a.step);
+        return pointAlong(d.path, std::min(speed * tau, d.length));
+    };
+    for (const PlannedAction &a : plan.actions) {
+        const Waypoint w{a.time, positionAfter(a, a.phase * plan.dt)};
+        plan.waypoints.push_back(w);
+        plan.track.push_back(w);
+        if (a.kind != ActionKind::Drive)
+            continue;
+        const DrivePath &d = drivePath(pre.floor(), plan, a.step);
+        const Seconds began = a.time - a.phase * plan.dt;
+        const Real from = speed * a.phase * plan.dt;
+        const Real to = speed * (a.phase + 1) * plan.dt;
+        Real s = 0;
+        for (size_t i = 0; i < d.path.size(); ++i) {
+            if (i > 0)
+                s += std::hypot(d.path[i].x() - d.path[i - 1].x(), d.path[i].y() - d.path[i - 1].y());
+            if (s > from && s < to)
+                plan.track.push_back({began + s / speed, d.path[i]});
+        }
+    }
+    const PlannedAction &last = plan.actions.back();
+    const Waypoint end{plan.query.start + plan.steps * plan.dt, positionAfter(last, (last.phase + 1) * plan.dt)};
+    plan.waypoints.push_back(end);
+    plan.track.push_back(end);
+}
+
+void fillWarnings(const Precomputation &pre, Plan &plan)
+{
+    const Home &home = pre.home();
+    const Floor &floor = pre.floor();
+    const Seconds end = plan.query.start + plan.steps * plan.dt;
+    for (size_t q = 0; q < plan.residents.size(); ++q) {
+        const Resident &who = home.residents[static_cast<size_t>(plan.residents[q])];
+        const RegionIndex room = floor.indexOf(who.room);
+        if (room >= 0 && !std::isfinite(floor.robotDistance(plan.from, room)))
+            plan.warnings.push_back(Issue::warning(
+                who.id, "the private room " + who.room + " of " + who.id + " cannot be reached by the robot from " +
+                            floor.regionId(plan.from)));
+        else if (room >= 0 && !home.regions[static_cast<size_t>(room)].robotAllowed)
+            plan.warnings.push_back(Issue::warning(
+                who.id, "the robot may never enter the private room " + who.room + " of " + who.id));
+        if (plan.availability.row(static_cast<Eigen::Index>(q)).sum() == 0)
+            plan.warnings.push_back(Issue::warning(
+                who.id, who.id + " is not available at any time between " + window(plan.query.start, end)));
+    }
+}
+
+} // namespace
+
+void preparePlan(const Precomputation &pre, const Query &query, Plan &plan, PriorityFunction &priority)
+{
+    const CheckedQuery checked = checkQuery(pre, query);
+    const Parameters &params = pre.home().params;
     plan.warnings.clear();
     plan.query = query;
-    plan.query.date = m_pre.date(); // the schedules are those of the pre-computation's date
+    plan.query.date = pre.date(); // the schedules are those of the pre-computation's date
     plan.residents = checked.residents;
     plan.from = checked.from;
     plan.dt = params.dt;
     plan.steps = horizonSteps(query.start, query.deadline, params.dt);
 
-    m_ws->fillAvailability(plan);
-    m_ws->priority.compute(plan.availability, plan.priority); // Eq. 15–16
+    fillAvailability(pre, plan);
+    priority.compute(plan.availability, plan.priority); // Eq. 15–16
+}
+
+void describePlan(const Precomputation &pre, Plan &plan)
+{
+    fillVisits(plan);
+    fillWaypoints(pre, plan);
+    fillWarnings(pre, plan);
+}
+
+void Planner::plan(const Query &query, Plan &plan)
+{
+    const auto start = Clock::now();
+    const Floor &floor = m_pre.floor();
+    const Parameters &params = m_pre.home().params;
+
+    preparePlan(m_pre, query, plan, m_ws->priority);
     m_ws->fillRegionLikelihood(plan);
     m_ws->fillAllowed(plan);
 
@@ -298,21 +411,10 @@ void Planner::plan(const Query &query, Plan &plan)
     induction.rewards(m_ws->actions, plan.regionLikelihood, m_ws->rewards);
 
     m_ws->fillActions(plan);
-    m_ws->fillVisits(plan);
-    m_ws->fillWaypoints(plan);
-    m_ws->fillWarnings(plan);
+    describePlan(m_pre, plan);
     plan.planMs = millisecondsSince(start);
 }
 
-void Planner::Workspace::fillAvailability(Plan &plan) const
-{
-    const auto residents = static_cast<Eigen::Index>(plan.residents.size());
-    plan.availability.resize(residents, plan.steps);
-    for (Eigen::Index p = 0; p < residents; ++p)
-        for (int i = 0; i < plan.steps; ++i)
-            plan.availability(p, i) = pre.availability(plan.residents[static_cast<size_t>(p)],
-                                                         plan.query.start + i * plan.dt);
-}
 
 // r(R, t_i) = Σ_p π_p(t_i) β_p(t_i) L(p, R, t_i) (Eq. 17 without δ), with L of Eq. 12 summed
 // component by component so that no distribution is formed.
@@ -389,89 +491,8 @@ void Planner::Workspace::fillActions(Plan &plan) const
     }
 }
 
-// One visit per entry (step 0: the start region); the search window when it searches there.
-void Planner::Workspace::fillVisits(Plan &plan) const
-{
-    plan.visits.clear();
-    Visit current{plan.from, plan.query.start, std::nullopt, std::nullopt};
-    for (const PlannedAction &a : plan.actions) {
-        if (a.region != current.region) {
-            plan.visits.push_back(current);
-            current = Visit{a.region, a.time, std::nullopt, std::nullopt};
-        }
-        if (a.kind == ActionKind::Search) {
-            if (!current.searchStart)
-                current.searchStart = a.time;
-            current.searchEnd = a.time + plan.dt;
-        }
-    }
-    plan.visits.push_back(current);
-}
 
-// Waypoints at each step's start and at the end: rep(R) resting or searching, along the drive path
-// at robot speed driving. The track adds the drive paths' corners between them, so that
-// positionAt never cuts a doorway corner through a wall (SPEC §3).
-void Planner::Workspace::fillWaypoints(Plan &plan) const
-{
-    const Floor &floor = pre.floor();
-    const Real speed = pre.home().params.robotSpeed;
-    plan.waypoints.clear();
-    plan.track.clear();
-    const auto positionAfter = [&](const PlannedAction &a, Seconds tau) {
-        if (a.kind != ActionKind::Drive)
-            return floor.rep(a.region);
-        const DrivePath &d = drivePath(a.step);
-        return pointAlong(d.path, std::min(speed * tau, d.length));
-    };
-    for (const PlannedAction &a : plan.actions) {
-        const Waypoint w{a.time, positionAfter(a, a.phase * plan.dt)};
-        plan.waypoints.push_back(w);
-        plan.track.push_back(w);
-        if (a.kind != ActionKind::Drive)
-            continue;
-        const DrivePath &d = drivePath(a.step);
-        const Seconds began = a.time - a.phase * plan.dt;
-        const Real from = speed * a.phase * plan.dt;
-        const Real to = speed * (a.phase + 1) * plan.dt;
-        Real s = 0;
-        for (size_t i = 0; i < d.path.size(); ++i) {
-            if (i > 0)
-                s += std::hypot(d.path[i].x() - d.path[i - 1].x(), d.path[i].y() - d.path[i - 1].y());
-            if (s > from && s < to)
-                plan.track.push_back({began + s / speed, d.path[i]});
-        }
-    }
-    const PlannedAction &last = plan.actions.back();
-    const Waypoint end{plan.query.start + plan.steps * plan.dt, positionAfter(last, (last.phase + 1) * plan.dt)};
-    plan.waypoints.push_back(end);
-    plan.track.push_back(end);
-}
 
-const DrivePath &Planner::Workspace::drivePath(int step) const
-{
-    const TransitionSystem::Action &a = system.action(actions[static_cast<size_t>(step)]);
-    return pre.floor().drives(a.from)[static_cast<size_t>(a.drive)];
-}
 
-void Planner::Workspace::fillWarnings(Plan &plan) const
-{
-    const Home &home = pre.home();
-    const Floor &floor = pre.floor();
-    const Seconds end = plan.query.start + plan.steps * plan.dt;
-    for (size_t q = 0; q < plan.residents.size(); ++q) {
-        const Resident &who = home.residents[static_cast<size_t>(plan.residents[q])];
-        const RegionIndex room = floor.indexOf(who.room);
-        if (room >= 0 && !std::isfinite(floor.robotDistance(plan.from, room)))
-            plan.warnings.push_back(Issue::warning(
-                who.id, "the private room " + who.room + " of " + who.id + " cannot be reached by the robot from " +
-                            floor.regionId(plan.from)));
-        else if (room >= 0 && !home.regions[static_cast<size_t>(room)].robotAllowed)
-            plan.warnings.push_back(Issue::warning(
-                who.id, "the robot may never enter the private room " + who.room + " of " + who.id));
-        if (plan.availability.row(static_cast<Eigen::Index>(q)).sum() == 0)
-            plan.warnings.push_back(Issue::warning(
-                who.id, who.id + " is not available at any time between " + window(plan.query.start, end)));
-    }
-}
 
 } // namespace musb

@@ -99,6 +99,8 @@ bool SimRobot::start(const RobotCommand &command, Seconds now)
         [[fallthrough]]; // not a neighbour: go there along the shortest route
     case RobotCommand::Kind::GoTo:
         return goTo(command.target, now);
+    case RobotCommand::Kind::Approach:
+        return goToPoint(command.point, now);
     }
     return false;
 }

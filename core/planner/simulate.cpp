@@ -1,5 +1,6 @@
 #include "simulate.h"
 
+#include "beliefplanner.h"
 #include "error.h"
 #include "floor.h"
 #include "planner.h"
@@ -41,11 +42,17 @@ SimQuery simulationQuery(const Precomputation &pre, const Query &query)
 }
 
 SimulationResult simulate(const SimWorld &world, Planner &planner, const SimQuery &q, const std::string &strategy,
-                          std::uint64_t seed, const SimulationOptions &options)
+                          std::uint64_t seed, const SimulationOptions &options, BeliefPlanner *belief)
 {
+    std::unique_ptr<BeliefPlanner> own;
+    if (!belief && strategy == "musb-belief") {
+        own = std::make_unique<BeliefPlanner>(world.precomputation());
+        belief = own.get();
+    }
     StrategyContext context;
     context.world = &world;
     context.planner = &planner;
+    context.belief = belief;
     context.queried = q.residents;
     context.start = q.start;
     context.deadline = q.deadline;

@@ -11,6 +11,7 @@
 
 namespace musb {
 
+class BeliefPlanner;
 class Planner;
 class Precomputation;
 class SimWorld;
@@ -21,10 +22,11 @@ class SimWorld;
 /// every fault.
 SimQuery simulationQuery(const Precomputation &pre, const Query &query);
 
-/// One run of q with the strategy called `strategy`: the same seed, the same run. The planner
-/// serves planning strategies (one per thread). Throws InputError for an unknown strategy.
+/// One run of q with the strategy called `strategy`: the same seed, the same run. The planners
+/// serve planning strategies (one each per thread; without belief, musb-belief makes its own).
+/// Throws InputError for an unknown strategy.
 SimulationResult simulate(const SimWorld &world, Planner &planner, const SimQuery &q, const std::string &strategy,
-                          std::uint64_t seed, const SimulationOptions &options);
+                          std::uint64_t seed, const SimulationOptions &options, BeliefPlanner *belief = nullptr);
 
 /// The same for a query of the day, checked by simulationQuery(), over its own world and planner.
 SimulationResult simulate(const Precomputation &pre, const Query &query, const std::string &strategy,

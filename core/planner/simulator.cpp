@@ -2,6 +2,7 @@
 
 #include "floor.h"
 #include "home.h"
+#include "oraclestrategy.h"
 #include "simworld.h"
 
 #include <algorithm>
@@ -14,6 +15,21 @@ namespace musb {
 namespace {
 
 constexpr Seconds kTimeEpsilon = 1e-9;
+
+/// The residents' true state: the privileged door that only the oracle is handed (SPEC §13).
+class AgentTruth final : public ResidentTruth
+{
+public:
+    explicit AgentTruth(const SimResidents &residents)
+        : m_residents(residents)
+    {}
+    Point position(int r) const override { return m_residents.agent(r).position(); }
+    RegionIndex region(int r) const override { return m_residents.agent(r).region(); }
+    bool available(int r, Seconds t) const override { return m_residents.agent(r).available(t); }
+
+private:
+    const SimResidents &m_residents;
+};
 
 } // namespace
 
@@ -46,6 +62,17 @@ double SimulationResult::meanSearchTimeMinutes() const
     return std::accumulate(minutes.begin(), minutes.end(), 0.0) / minutes.size();
 }
 
+double SimulationResult::censoredTimeMinutes() const
+{
+    if (query.residents.empty())
+        return std::numeric_limits<double>::quiet_NaN();
+    double sum = 0;
+    for (const SimFound &f : found)
+        sum += f.time - query.start;
+    sum += static_cast<double>(query.residents.size() - found.size()) * (query.deadline - query.start);
+    return sum / static_cast<double>(query.residents.size()) / 60;
+}
+
 Simulator::Simulator(const SimWorld &world, SimQuery query, const SimulationOptions &options,
                      std::uint64_t seed)
     : m_world(world)
@@ -63,6 +90,10 @@ Simulator::~Simulator() = default;
 SimulationResult Simulator::run(Strategy &strategy)
 {
     m_strategy = &strategy;
+    const AgentTruth truth(m_residents);
+    auto *oracle = dynamic_cast<OracleStrategy *>(&strategy); // SPEC §13: the oracle alone sees
+    if (oracle)
+        oracle->see(&truth);
     m_result = SimulationResult();
     m_result.query = m_query;
     m_residents.warmUp(m_query.start, m_options.warmup, m_options.tick);
@@ -89,6 +120,9 @@ SimulationResult Simulator::run(Strategy &strategy)
     m_result.robotPath = m_robot->takePath();
     m_result.plans = strategy.plans();
     m_result.planMs = strategy.planMilliseconds();
+    m_result.planDurationsMs = strategy.planDurationsMs();
+    if (oracle)
+        oracle->see(nullptr);
     m_strategy = nullptr;
     return std::move(m_result);
 }

@@ -84,6 +84,7 @@ struct SimulationResult final
     std::vector<Point> robotPath;
     int plans = 0;
     double planMs = 0;
+    std::vector<double> planDurationsMs; ///< each plan's CPU time
 
     /// Share of the queried residents found by the deadline.
     double successRate() const;
@@ -91,6 +92,9 @@ struct SimulationResult final
     std::vector<double> searchTimesMinutes() const;
     /// Their mean; NaN if nobody was found.
     double meanSearchTimeMinutes() const;
+    /// Mean over the queried residents of the minutes from t0 until found, the deadline counting
+    /// for those not found (SPEC §13); NaN for an empty query.
+    double censoredTimeMinutes() const;
     /// Regions entered, counting each entry (the start region is not entered).
     int visitedRegions() const { return static_cast<int>(visits.size()); }
 };

@@ -1,7 +1,10 @@
 #include "strategy.h"
 
+#include "beliefstrategy.h"
 #include "musbstrategy.h"
+#include "oraclestrategy.h"
 #include "randomwalk.h"
+#include "planner.h"
 #include "simrandom.h"
 #include "weightedinformedwalk.h"
 
@@ -9,7 +12,15 @@ namespace musb {
 
 std::vector<std::string> strategyNames()
 {
-    return {"musb", "musb-memory", "wiw", "random"};
+    return {"musb", "musb-memory", "musb-belief", "wiw", "random", "oracle"};
+}
+
+std::string strategyNamesText()
+{
+    std::string text;
+    for (const std::string &name : strategyNames())
+        text += (text.empty() ? "" : ", ") + name;
+    return text;
 }
 
 std::unique_ptr<Strategy> makeStrategy(const std::string &name, const StrategyContext &context)
@@ -28,10 +39,14 @@ std::unique_ptr<Strategy> makeStrategy(const std::string &name, const StrategyCo
         }
         return std::make_unique<MusbStrategy>(*context.world, *context.planner, context, options);
     }
+    if (name == "musb-belief")
+        return context.belief ? std::make_unique<BeliefStrategy>(*context.world, *context.belief, context) : nullptr;
     if (name == "wiw")
         return std::make_unique<WeightedInformedWalk>(*context.world, context.seed);
     if (name == "random")
         return std::make_unique<RandomWalk>(*context.world, context.seed);
+    if (name == "oracle")
+        return std::make_unique<OracleStrategy>(*context.world);
     return nullptr;
 }
 

@@ -12,6 +12,7 @@
 
 namespace musb {
 
+class BeliefPlanner;
 class Planner;
 class SimWorld;
 
@@ -37,15 +38,19 @@ struct RobotCommand final
         Search, ///< a local search (random walk) of the current region, A · 1 s/m² long
         Drive,  ///< one drive to the neighbouring region `target`
         GoTo,   ///< the shortest sequence of drives to `target`
+        Approach, ///< go to `point` (in the current region: straight there)
     };
     Kind kind = Kind::Rest;
     RegionIndex target = -1;
     Seconds duration = 0;
+    Point point{0, 0};
 
     static RobotCommand rest(Seconds duration) { return {Kind::Rest, -1, duration}; }
     static RobotCommand search() { return {Kind::Search, -1, 0}; }
     static RobotCommand drive(RegionIndex to) { return {Kind::Drive, to, 0}; }
     static RobotCommand goTo(RegionIndex to) { return {Kind::GoTo, to, 0}; }
+    /// Only the oracle uses it: nothing else knows a point worth walking to.
+    static RobotCommand approach(const Point &p) { return {Kind::Approach, -1, 0, p}; }
 };
 
 /// A search strategy; one instance per run.
@@ -62,6 +67,8 @@ public:
     /// Plans made and their total wall time, for strategies that plan.
     virtual int plans() const { return 0; }
     virtual double planMilliseconds() const { return 0; }
+    /// The CPU time of each plan, in the order made (for the 95th percentile, SPEC §13).
+    virtual std::vector<double> planDurationsMs() const { return {}; }
 };
 
 /// What a strategy is built from.
@@ -69,15 +76,18 @@ struct StrategyContext final
 {
     const SimWorld *world = nullptr;
     Planner *planner = nullptr;      ///< for planning strategies; one per thread
+    BeliefPlanner *belief = nullptr; ///< for musb-belief; one per thread
     std::vector<int> queried;        ///< in the query's order
     Seconds start = 0;
     Seconds deadline = 0;
     std::uint64_t seed = 0;
 };
 
-/// The strategy called name ("musb", "wiw", "random", "musb-…" variants), or null if unknown.
+/// The strategy called name ("musb", "wiw", "random", "oracle", "musb-…" variants), or null if unknown.
 std::unique_ptr<Strategy> makeStrategy(const std::string &name, const StrategyContext &context);
 /// The names makeStrategy() knows.
 std::vector<std::string> strategyNames();
+/// Those names as "a, b, c" (for messages).
+std::string strategyNamesText();
 
 } // namespace musb

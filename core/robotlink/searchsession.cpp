@@ -33,7 +33,7 @@ SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client,
     , m_pre(pre)
     , m_client(client)
     , m_store(store)
-    , m_planner(std::make_unique<Planner>(pre))
+    , m_planner(std::make_unique<Planner>(pre, Options().planner))
     , m_session(QString::number(QRandomGenerator::global()->generate(), 16))
 {
     connect(&client, &RosbridgeClient::detectionReceived, this, &SearchSession::onDetection);
@@ -62,6 +62,8 @@ void SearchSession::start(Query query)
             say(LogLevel::Error, QStringLiteral("could not read the day's detections: %1").arg(QString::fromUtf8(e.what())));
         }
     }
+    if (m_planner->kind() != m_options.planner)
+        m_planner = std::make_unique<Planner>(m_pre, m_options.planner);
     Plan plan = m_planner->plan(query); // throws InputError before anything changes
     m_query = query;
     m_seen = query.seen;

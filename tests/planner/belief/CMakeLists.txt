@@ -1,0 +1,1 @@
+musb_add_test(tst_belief SOURCES tst_belief.cpp LIBS musb_planner TIMEOUT 300)

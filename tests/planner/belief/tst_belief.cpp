@@ -1,0 +1,352 @@
+// musb-belief (SPEC §13): negative information and its relaxation, the dwell after a sighting,
+// no re-search within the cool-down where the belief is even, no look at a barred region,
+// replanning after every search and detection, the Plan it outputs, and determinism.
+
+#include "../simulator/simtesthomes.h"
+
+#include "planner/beliefplanner.h"
+#include "planner/beliefstrategy.h"
+#include "planner/experiment.h"
+#include "planner/floor.h"
+#include "planner/planner.h"
+#include "planner/searchplanner.h"
+#include "planner/simworld.h"
+#include "planner/validation.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace musb;
+using namespace musb::simtest;
+
+namespace {
+
+constexpr Seconds kAt = 13.5 * 3600;
+
+bool valid(const Home &home)
+{
+    for (const Issue &issue : validate(home))
+        if (issue.isError()) {
+            qWarning("%s: %s", issue.feature.c_str(), issue.message.c_str());
+            return false;
+        }
+    return true;
+}
+
+/// A corridor h (0–24 × 0–2, the robot's start) with six equal private rooms p1…p6 above it
+/// (4 × 4 each, a door each) and, behind x (a corridor the robot may never enter, east of h), b1,
+/// r1's own room. r1 has no schedule, so her prior is the same in every p.
+Home combHome()
+{
+    Home h;
+    h.name = "comb";
+    h.classes = {{"corridor", "Corridor", 0.5, false, ""}, {"private", "Private room", 0.5, true, ""}};
+    h.regions.push_back(region("h", "corridor", rectangle(0, 0, 24, 2)));
+    for (int i = 0; i < 6; ++i) {
+        const std::string id = "p" + std::to_string(i + 1);
+        h.regions.push_back(region(id, "private", rectangle(4 * i, 2, 4 * i + 4, 6)));
+        h.doorways.push_back(doorway("h", id, {4.0 * i + 1.5, 2}, {4.0 * i + 2.5, 2}));
+    }
+    h.regions.push_back(region("x", "corridor", rectangle(24, 0, 30, 2)));
+    h.regions.back().robotAllowed = false;
+    h.regions.push_back(region("b1", "private", rectangle(30, 0, 34, 3)));
+    h.doorways.push_back(doorway("h", "x", {24, 0.5}, {24, 1.5}));
+    h.doorways.push_back(doorway("x", "b1", {30, 0.5}, {30, 1.5}));
+    h.residents = {resident("r1", "b1")};
+    h.robotStartRegion = "h";
+    return h;
+}
+
+/// findHome of the strategies' test: e (start) – p2 – a, and c behind a; r1 keeps an available
+/// appointment in c all afternoon, r2 an unavailable one in p2.
+Home findHome()
+{
+    Home h = wallHome(true);
+    h.regions.push_back(region("p2", "private", rectangle(4, 2, 6, 3)));
+    h.regions.push_back(region("e", "common", rectangle(6, 2, 10, 3)));
+    h.doorways.push_back(doorway("a", "p2", {4, 2.2}, {4, 2.8}));
+    h.doorways.push_back(doorway("p2", "e", {6, 2.2}, {6, 2.8}));
+    h.residents.push_back(resident("r2", "p2", {item(10, 16, "p2", false)}));
+    h.robotStartRegion = "e";
+    return h;
+}
+
+std::vector<RegionIndex> searchesOf(const BeliefPlan &plan)
+{
+    std::vector<RegionIndex> out;
+    for (const BeliefStep &s : plan.steps)
+        if (s.kind == BeliefStep::Kind::Search)
+            out.push_back(s.region);
+    return out;
+}
+
+} // namespace
+
+class TestBelief : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void negativeInformationAndRelaxation();
+    void dwellKeepsTheMass();
+    void scheduleEndsTheDwell();
+    void noResearchWithinTheCooldown();
+    void neverLooksAtABarredRegion();
+    void planIsAPlan();
+    void replansAfterEverySearchAndDetection();
+    void deterministicPerSeed();
+};
+
+void TestBelief::negativeInformationAndRelaxation()
+{
+    const Home home = combHome();
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    BeliefPlanner planner(pre);
+    const int r1 = home.residentIndex("r1");
+    const RegionIndex p3 = pre.floor().indexOf("p3");
+    const Real q = planner.detectProbability();
+    const Seconds tau = BeliefOptions().dwellMinutes * 60;
+    QCOMPARE(q, 0.9);
+
+    LookMemory looks = planner.noLooks();
+    const Vector before = planner.belief(r1, kAt, {}, looks);
+    QCOMPARE(before.sum(), 1.0);
+    looks.look(p3, kAt, q);
+    for (const Seconds later : {0.0, tau, 3 * tau}) {
+        // b(R) = L(R)·(1 − q·e^(−Δ/τ)) / (1 − L(R)·q·e^(−Δ/τ)): lowered, renormalised, relaxing.
+        const Vector prior = planner.belief(r1, kAt + later, {}, planner.noLooks());
+        const Vector after = planner.belief(r1, kAt + later, {}, looks);
+        const Real kept = 1 - q * std::exp(-later / tau);
+        const Real expected = prior[p3] * kept / (1 - prior[p3] * (1 - kept));
+        QVERIFY2(std::abs(after[p3] - expected) < 1e-12, qPrintable(QString::number(later)));
+        QVERIFY(std::abs(after.sum() - 1) < 1e-9);
+        QVERIFY(after[p3] < prior[p3]);
+        const RegionIndex p4 = pre.floor().indexOf("p4");
+        QVERIFY(after[p4] > prior[p4]); // the mass went elsewhere
+    }
+    // A pass sees only part of a room: it lowers it by less than a search.
+    LookMemory passed = planner.noLooks();
+    planner.recordPasses({pre.floor().indexOf("h"), p3}, kAt, passed);
+    const Vector afterPass = planner.belief(r1, kAt, {}, passed);
+    QVERIFY(afterPass[p3] < before[p3]);
+    QVERIFY(afterPass[p3] > planner.belief(r1, kAt, {}, looks)[p3]);
+}
+
+void TestBelief::dwellKeepsTheMass()
+{
+    // Seen in p3 a moment ago: L spreads her over every room she could have walked to, the dwell
+    // keeps most of her where she was seen.
+    const Home home = combHome();
+    const Precomputation pre(home, testDate());
+    BeliefPlanner planner(pre);
+    const int r1 = home.residentIndex("r1");
+    const RegionIndex p3 = pre.floor().indexOf("p3");
+    const std::vector<Detection> seen{{"r1", "p3", kAt - 20}};
+    const Seconds tau = BeliefOptions().dwellMinutes * 60;
+    for (const Seconds later : {60.0, 120.0, 300.0, tau}) {
+        const Vector b = planner.belief(r1, kAt + later, seen, planner.noLooks());
+        QVERIFY2(b[p3] >= std::exp(-(later + 20) / tau) - 1e-12, qPrintable(QString::number(later)));
+        QVERIFY(std::abs(b.sum() - 1) < 1e-9);
+    }
+    QVERIFY(planner.belief(r1, kAt + 120, seen, planner.noLooks())[p3] > 0.75); // e^(−140/600) = 0.79
+    // A search there in vain since the sighting takes the dwell down with it.
+    LookMemory looks = planner.noLooks();
+    looks.look(p3, kAt + 60, planner.detectProbability());
+    QVERIFY(planner.belief(r1, kAt + 60, seen, looks)[p3] < 0.2);
+}
+
+void TestBelief::scheduleEndsTheDwell()
+{
+    Home home = combHome();
+    home.residents[0].schedule = {item(13.6, 16, "p6", true)}; // 13:36
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    BeliefPlanner planner(pre);
+    const int r1 = home.residentIndex("r1");
+    const RegionIndex p3 = pre.floor().indexOf("p3");
+    const std::vector<Detection> seen{{"r1", "p3", kAt}};
+    QVERIFY(planner.belief(r1, kAt + 120, seen, planner.noLooks())[p3] > 0.8);
+    const Seconds after = 13.6 * 3600 + 60;
+    const Vector b = planner.belief(r1, after, seen, planner.noLooks());
+    QVERIFY2(b[p3] < std::exp(-(after - kAt) / 600), qPrintable(QString::number(b[p3])));
+    QVERIFY(b[pre.floor().indexOf("p6")] > b[p3]);
+}
+
+void TestBelief::noResearchWithinTheCooldown()
+{
+    // Where the belief is even (six equal rooms), the plan searches every one of them before it
+    // comes back to any (its own searches are its negative information); after that, a room comes
+    // back within the cool-down only where its belief has relaxed above the others'.
+    const Home home = combHome();
+    const Precomputation pre(home, testDate());
+    BeliefPlanner planner(pre);
+    const BeliefPlan plan = planner.plan({home.residentIndex("r1")}, kAt, kAt + 900, pre.floor().indexOf("h"), {},
+                                         planner.noLooks());
+    const std::vector<RegionIndex> searched = searchesOf(plan);
+    QVERIFY2(searched.size() >= 8, qPrintable(QString::number(searched.size())));
+    const int cooldown = home.params.cooldown;
+    std::vector<bool> once(static_cast<size_t>(pre.floor().regionCount()), false);
+    const auto allRoomsOnce = [&] {
+        for (int i = 1; i <= 6; ++i)
+            if (!once[static_cast<size_t>(pre.floor().indexOf("p" + std::to_string(i)))])
+                return false;
+        return true;
+    };
+    for (size_t j = 0; j < searched.size(); ++j) {
+        for (size_t i = j >= static_cast<size_t>(cooldown) ? j - cooldown : 0; i < j; ++i)
+            QVERIFY2(searched[i] != searched[j] || allRoomsOnce(),
+                     qPrintable(QStringLiteral("%1 searched again after %2 searches, before every room was")
+                                    .arg(QString::fromStdString(pre.floor().regionId(searched[j])))
+                                    .arg(j - i)));
+        once[static_cast<size_t>(searched[j])] = true;
+    }
+    QVERIFY(allRoomsOnce());
+    for (RegionIndex r : searched)
+        QVERIFY(pre.floor().regionId(r) != "x" && pre.floor().regionId(r) != "b1");
+}
+
+void TestBelief::neverLooksAtABarredRegion()
+{
+    Home home = combHome();
+    home.regions[3].robotQuiet = {{13 * 3600, 15 * 3600}}; // p3, all the window
+    home.regions[4].robotQuiet = {{13.6 * 3600, 13.8 * 3600}}; // p4, a while
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    SearchPlanner planner(pre, PlannerKind::Belief);
+    Query query;
+    query.find = {"r1"};
+    query.start = kAt;
+    query.deadline = kAt + 1800;
+    query.from = "h";
+    const Plan plan = planner.plan(query);
+    for (const PlannedAction &a : plan.actions)
+        if (a.kind == ActionKind::Search || a.region == pre.floor().indexOf("p3"))
+            QVERIFY2(pre.floor().robotAllowedAt(a.region, a.time),
+                     qPrintable(QStringLiteral("step %1 in %2").arg(a.step).arg(QString::fromStdString(pre.floor().regionId(a.region)))));
+}
+
+void TestBelief::planIsAPlan()
+{
+    const Home home = findHome();
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    SearchPlanner planner(pre, PlannerKind::Belief);
+    QCOMPARE(planner.kind(), PlannerKind::Belief);
+    Query query;
+    query.find = {"r1", "r2"};
+    query.start = kAt;
+    query.deadline = kAt + 600;
+    query.from = "e";
+    query.seen = {{"r2", "p2", kAt - 30}};
+    const Plan plan = planner.plan(query);
+    QCOMPARE(plan.steps, 60);
+    QCOMPARE(int(plan.actions.size()), plan.steps);
+    QCOMPARE(int(plan.waypoints.size()), plan.steps + 1);
+    Real value = 0;
+    Real discount = 1;
+    bool searchesC = false;
+    for (size_t i = 0; i < plan.actions.size(); ++i) {
+        const PlannedAction &a = plan.actions[i];
+        QCOMPARE(a.step, int(i));
+        QVERIFY(a.phase >= 0 && a.phase < a.length);
+        if (i > 0 && a.phase > 0) { // a sequence goes on with the same kind and length
+            QCOMPARE(int(plan.actions[i - 1].kind), int(a.kind));
+            QCOMPARE(plan.actions[i - 1].length, a.length);
+            QCOMPARE(plan.actions[i - 1].phase, a.phase - 1);
+        }
+        if (a.kind == ActionKind::Drive)
+            QVERIFY(pre.floor().drive(i >= size_t(a.phase) + 1 ? plan.actions[i - a.phase - 1].region : plan.from, a.to));
+        searchesC = searchesC || (a.kind == ActionKind::Search && pre.floor().regionId(a.region) == "c");
+        value += discount * a.reward;
+        discount *= home.params.gamma;
+    }
+    QVERIFY(std::abs(value - plan.value) < 1e-9);
+    QVERIFY2(searchesC, "the plan never looks where r1 has her appointment");
+    QCOMPARE(plan.priority.rows(), 2);
+    QCOMPARE(plan.regionLikelihood.rows(), plan.steps);
+    QVERIFY(!plan.visits.empty());
+}
+
+void TestBelief::replansAfterEverySearchAndDetection()
+{
+    // r2 spends her spare time anywhere; r3 is seen in p2, unavailable, and never found.
+    Home home = combHome();
+    home.residents.push_back(resident("r2", "p4"));
+    home.residents.push_back(resident("r3", "p2", {item(13, 16, "p2", false)}));
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    const SimWorld world(pre);
+    Planner planner(pre);
+    SimQuery q;
+    q.residents = {home.residentIndex("r2"), home.residentIndex("r3")};
+    q.start = kAt;
+    q.deadline = kAt + 1200;
+    q.from = pre.floor().indexOf("h");
+    StrategyContext context;
+    context.world = &world;
+    context.planner = &planner;
+    context.queried = q.residents;
+    context.start = q.start;
+    context.deadline = q.deadline;
+    BeliefPlanner belief(pre);
+    context.belief = &belief;
+    BeliefStrategy strategy(world, belief, context);
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.residents.pMiss = 0;
+    Simulator simulator(world, q, options, 9);
+    const SimulationResult result = simulator.run(strategy);
+
+    const std::vector<Seconds> &plans = strategy.planTimes();
+    QCOMPARE(plans.front(), kAt);
+    QCOMPARE(result.plans, int(plans.size()));
+    QCOMPARE(int(result.planDurationsMs.size()), result.plans);
+    const auto plannedAt = [&](Seconds t) {
+        return std::any_of(plans.begin(), plans.end(), [&](Seconds p) { return std::abs(p - t) < 1e-6; });
+    };
+    int searches = 0;
+    for (const SimAction &a : result.actions)
+        if (a.kind == SimAction::Kind::Search && a.end < result.end - 1e-6) {
+            ++searches;
+            QVERIFY2(plannedAt(a.end), qPrintable(QStringLiteral("no plan after the search ending at %1").arg(a.end - kAt)));
+        }
+    QVERIFY(searches >= 1);
+    for (const SimFound &f : result.found) {
+        // After a find: a plan once the minute's talk is over (and a drive under way is done).
+        const auto next = std::upper_bound(plans.begin(), plans.end(), f.time);
+        QVERIFY(next != plans.end());
+        QVERIFY(*next >= f.time + 60 - 1e-6 && *next <= f.time + 60 + 20);
+    }
+    QVERIFY(std::none_of(result.found.begin(), result.found.end(),
+                         [&](const SimFound &f) { return f.resident == home.residentIndex("r3"); }));
+}
+
+void TestBelief::deterministicPerSeed()
+{
+    // Same seed, same runs — whatever the number of threads.
+    Home home = combHome();
+    home.residents.push_back(resident("r2", "p4", {item(13, 16, "p5", true)}));
+    home.residents.push_back(resident("r3", "p2", {item(13, 14, "p6", false)}));
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    ExperimentOptions options;
+    options.strategies = {"musb-belief", "oracle"};
+    options.ns = {2};
+    options.deadlinesMin = {10, 20};
+    options.runs = 3;
+    options.seed = 4;
+    options.threads = 1;
+    const ExperimentResult one = Experiment(pre, options).run();
+    options.threads = 2;
+    const ExperimentResult two = Experiment(pre, options).run();
+    QCOMPARE(QString::fromStdString(one.csv()), QString::fromStdString(two.csv()));
+    QCOMPARE(one.timing.size(), size_t(2));
+    QVERIFY(one.timing[0].plans > 0);
+    QVERIFY(one.timing[0].p95Ms >= 0);
+    QCOMPARE(one.timing[1].plans, 0); // the oracle does not plan
+}
+
+QTEST_GUILESS_MAIN(TestBelief)
+#include "tst_belief.moc"
