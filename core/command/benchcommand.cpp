@@ -1,6 +1,7 @@
 // `musb bench HOME` (SPEC §10): pre-computation and planning times, the paper's Fig. 6.
 
 #include "context.h"
+#include "planneroption.h"
 
 #include "planner/planner.h"
 
@@ -144,11 +145,11 @@ int benchCommand(Context &ctx)
     ctx.addValueOption(QStringLiteral("repeat"), QStringLiteral("N"), QStringLiteral("runs per measurement (default: ≥ 0.3 s and ≥ 5)"));
     ctx.addValueOption(QStringLiteral("at"), QStringLiteral("TIME"), QStringLiteral("start of the queries"), QStringLiteral("13:30"));
     ctx.addValueOption(QStringLiteral("from"), QStringLiteral("REGION"), QStringLiteral("the robot's region (default robot.start_region)"));
-    ctx.addPlannerOption();
+    addPlannerOption(ctx);
     ctx.addDateOption();
     ctx.addJsonOption();
     ctx.parse();
-    const PlannerKind kind = ctx.plannerKind();
+    const PlannerKind kind = plannerOption(ctx);
     const std::vector<int> ks = ctx.intList(QStringLiteral("k"), {1, 5, 10, 15});
     const std::vector<int> horizons = ctx.intList(QStringLiteral("horizon"), {10, 30, 60, 120});
     const int repeat = ctx.integer(QStringLiteral("repeat"), 0, 1);
@@ -180,12 +181,12 @@ int benchCommand(Context &ctx)
             query.deadline = at + h * 60.0;
             // Warm: the Planner keeps only its workspace between plans (no result is reused);
             // one plan first so that its memory is touched. Cold: a fresh Planner each time.
-            Planner warm(pre, kind);
+            SearchPlanner warm(pre, kind);
             warm.plan(query);
             double p95 = 0;
             const auto [ms, n] = timeMedian(repeat, [&] { return millisecondsOf([&] { warm.plan(query); }); }, &p95);
             const auto [coldMs, coldN] = timeMedian(repeat, [&] {
-                Planner planner(pre, kind);
+                SearchPlanner planner(pre, kind);
                 return millisecondsOf([&] { planner.plan(query); });
             });
             (void)coldN;

@@ -6,6 +6,7 @@
 // when, and who was not. Exit 1 when the robot let the search down.
 
 #include "context.h"
+#include "planneroption.h"
 #include "signalquit.h"
 #include "storeaccess.h"
 
@@ -36,7 +37,7 @@ void declareOptions(Context &ctx)
 {
     ctx.addHomeOptions();
     ctx.addQueryOptions();
-    ctx.addPlannerOption();
+    addPlannerOption(ctx);
     ctx.addDateOption();
     ctx.addValueOption(QStringLiteral("robot"), QStringLiteral("URL"), QStringLiteral("the robot's rosbridge, ws://HOST:PORT or wss://HOST:PORT"));
     ctx.addFlag(QStringLiteral("follow"), QStringLiteral("follow the search: replan on detections until everyone is found or the deadline"));
@@ -178,7 +179,7 @@ int dispatchCommand(Context &ctx)
     ctx.parse();
     const Date date = ctx.date();
     ctx.checkQueryUsage();
-    const PlannerKind kind = ctx.plannerKind(); // exit 2 for the oracle or a walk
+    const PlannerKind kind = plannerOption(ctx); // exit 2 for the oracle or a walk
     const RosbridgeClient::Settings settings = clientSettings(ctx);
     const bool follow = ctx.isSet(QStringLiteral("follow"));
     const double connectTimeout = ctx.number(QStringLiteral("connect-timeout"), 30);

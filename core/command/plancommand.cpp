@@ -2,6 +2,7 @@
 // as JSON, and as images.
 
 #include "context.h"
+#include "planneroption.h"
 
 #include "document/planjson.h"
 #include "document/planrenderer.h"
@@ -18,7 +19,7 @@ void declareOptions(Context &ctx)
 {
     ctx.addHomeOptions();
     ctx.addQueryOptions();
-    ctx.addPlannerOption();
+    addPlannerOption(ctx);
     ctx.addDateOption();
     ctx.addValueOption(QStringLiteral("h-drives"), QStringLiteral("on|off"), QStringLiteral("h of Eq. 20 for drives (SPEC §6); off = the literal paper"));
     ctx.addJsonOption();
@@ -152,7 +153,7 @@ int planCommand(Context &ctx)
     const Date date = ctx.date();
     ctx.checkQueryUsage();
     const bool hDrives = ctx.onOff(QStringLiteral("h-drives"), true);
-    const PlannerKind kind = ctx.plannerKind();
+    const PlannerKind kind = plannerOption(ctx);
     if (ctx.isSet(QStringLiteral("time")))
         ctx.time(QStringLiteral("time"));
     LoadedHome loaded = ctx.loadHome(date);
@@ -161,7 +162,7 @@ int planCommand(Context &ctx)
     const Query query = ctx.query(loaded, date);
 
     const Precomputation pre(home, date, loaded.learned.get());
-    Planner planner(pre, kind);
+    SearchPlanner planner(pre, kind);
     const Plan plan = planner.plan(query);
 
     writeImages(ctx, plan, pre);

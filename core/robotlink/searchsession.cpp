@@ -33,7 +33,7 @@ SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client,
     , m_pre(pre)
     , m_client(client)
     , m_store(store)
-    , m_planner(std::make_unique<Planner>(pre, Options().planner))
+    , m_planner(std::make_unique<SearchPlanner>(pre, Options().planner))
     , m_session(QString::number(QRandomGenerator::global()->generate(), 16))
 {
     connect(&client, &RosbridgeClient::detectionReceived, this, &SearchSession::onDetection);
@@ -63,7 +63,7 @@ void SearchSession::start(Query query)
         }
     }
     if (m_planner->kind() != m_options.planner)
-        m_planner = std::make_unique<Planner>(m_pre, m_options.planner);
+        m_planner = std::make_unique<SearchPlanner>(m_pre, m_options.planner);
     Plan plan = m_planner->plan(query); // throws InputError before anything changes
     m_query = query;
     m_seen = query.seen;

@@ -11,6 +11,7 @@
 #include "rosbridgeclient.h"
 
 #include "planner/planner.h"
+#include "planner/searchplanner.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -163,7 +164,7 @@ private:
     const Precomputation &m_pre;
     RosbridgeClient &m_client;
     FollowerStore *m_store;
-    std::unique_ptr<Planner> m_planner;
+    std::unique_ptr<SearchPlanner> m_planner;
     Options m_options;
     QString m_session;             ///< prefix of this session's plan ids
     int m_plans = 0;
