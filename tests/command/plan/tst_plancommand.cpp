@@ -36,6 +36,7 @@ private slots:
     void seenIsAccepted();
     void humanForm();
     void images();
+    void strategyOption();
 
 private:
     QJsonObject plan(const QStringList &extra, int *exitCode = nullptr);
@@ -264,6 +265,28 @@ void TestPlanCommand::images()
     const Run bad = runMusb(query() + QStringList{"--at", "13:30", "--deadline", "13:40", "--png", "/nonexistent/x.png"});
     QCOMPARE(bad.exitCode, 1);
     QVERIFY(bad.err.contains("/nonexistent/x.png"));
+}
+
+void TestPlanCommand::strategyOption()
+{
+    // SPEC §13: musb-belief by default and named; musb, the paper's, on request (its output as
+    // before: no "strategy" member); the oracle and the walks are no planners (exit 2).
+    int code = -1;
+    const QJsonObject belief = plan({"--at", "13:30", "--deadline", "14:30"}, &code);
+    QCOMPARE(code, 0);
+    QCOMPARE(belief[QStringLiteral("strategy")].toString(), QStringLiteral("musb-belief"));
+    const QJsonObject literal = plan({"--at", "13:30", "--deadline", "14:30", "--strategy", "musb"}, &code);
+    QCOMPARE(code, 0);
+    QVERIFY(!literal.contains(QStringLiteral("strategy")));
+    QCOMPARE(literal[QStringLiteral("steps")].toInt(), belief[QStringLiteral("steps")].toInt());
+    for (const char *refused : {"oracle", "wiw", "nonsense"}) {
+        const Run run = runMusb(query() + QStringList{"--at", "13:30", "--deadline", "14:30", "--strategy", refused});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains(refused), run.err.constData());
+    }
+    const Run human = runMusb(query() + QStringList{"--at", "13:30", "--deadline", "14:30"});
+    QCOMPARE(human.exitCode, 0);
+    QVERIFY(human.out.startsWith("Plan (musb-belief): find"));
 }
 
 QTEST_GUILESS_MAIN(TestPlanCommand)
