@@ -35,7 +35,7 @@ QByteArray readAll(const QString &path)
 /// The JSON without the fields that are allowed to differ between runs (timings).
 QJsonObject withoutTimings(QJsonObject o)
 {
-    for (const char *key : {"precompute_ms", "mean_plan_ms", "seconds"})
+    for (const char *key : {"precompute_ms", "mean_plan_ms", "seconds", "timing"})
         o.remove(QLatin1String(key));
     return o;
 }
@@ -85,13 +85,14 @@ void TestExperimentCommand::initTestCase()
 void TestExperimentCommand::csvColumnsAndRows()
 {
     const QList<QByteArray> lines = m_csvOne.trimmed().split('\n');
-    QCOMPARE(lines.first(), QByteArray("strategy,n,deadline_min,run,seed,found,success_rate,mean_search_time_min,visited_regions"));
+    QCOMPARE(lines.first(), QByteArray("strategy,n,deadline_min,run,seed,found,success_rate,mean_search_time_min,visited_regions,"
+                                       "censored_time_min"));
     QCOMPARE(lines.size(), 1 + 12);
     QSet<QString> keys;
     QHash<QString, QByteArray> seedOf; // the same draws for every strategy: the seed of (n, deadline, run)
     for (int i = 1; i < lines.size(); ++i) {
         const QList<QByteArray> f = lines[i].split(',');
-        QCOMPARE(f.size(), 9);
+        QCOMPARE(f.size(), 10);
         QVERIFY(kStrategies.contains(QString::fromLatin1(f[0])));
         QCOMPARE(f[1], QByteArray("5"));
         QVERIFY(f[2] == "10" || f[2] == "20");
@@ -104,6 +105,11 @@ void TestExperimentCommand::csvColumnsAndRows()
             QVERIFY(f[7].toDouble() >= 0 && f[7].toDouble() <= f[2].toDouble() + 1e-9);
         bool ok = false;
         QVERIFY(f[8].toInt(&ok) >= 0 && ok);
+        // SPEC §13: the censored time lies between the found ones' mean share and the deadline.
+        const double censored = f[9].toDouble(&ok);
+        QVERIFY(ok && censored >= 0 && censored <= f[2].toDouble() + 1e-9);
+        if (found == 5)
+            QVERIFY(std::abs(censored - f[7].toDouble()) < 2e-3);
         keys.insert(QString::fromLatin1(f[0] + '/' + f[2] + '/' + f[3]));
         const QString run = QString::fromLatin1(f[2] + '/' + f[3]);
         if (seedOf.contains(run))
@@ -116,8 +122,16 @@ void TestExperimentCommand::csvColumnsAndRows()
 void TestExperimentCommand::jsonAgreesWithCsv()
 {
     const QJsonObject json = m_one.json();
-    for (const char *key : {"rows", "table2", "precompute_ms", "mean_plan_ms", "seconds"})
+    for (const char *key : {"rows", "table2", "precompute_ms", "mean_plan_ms", "seconds", "timing"})
         QVERIFY2(json.contains(QLatin1String(key)), key);
+    const QJsonObject timing = json.value(QStringLiteral("timing")).toObject(); // SPEC §13
+    for (const QString &strategy : kStrategies) {
+        const QJsonObject t = timing.value(strategy).toObject();
+        for (const char *key : {"plans", "plan_ms_mean", "plan_ms_p95"})
+            QVERIFY2(t.contains(QLatin1String(key)), key);
+        QVERIFY(t.value(QStringLiteral("plan_ms_p95")).toDouble(-1) >= 0);
+        QCOMPARE(t.value(QStringLiteral("plans")).toInt() > 0, strategy == u"musb");
+    }
     // Recompute the cells from the CSV: success rate = mean over runs, visited = mean per run.
     QHash<QString, QList<double>> success, visited;
     const QList<QByteArray> lines = m_csvOne.trimmed().split('\n');
@@ -131,7 +145,8 @@ void TestExperimentCommand::jsonAgreesWithCsv()
     QCOMPARE(rows.size(), 6);
     for (const QJsonValue &v : rows) {
         const QJsonObject row = v.toObject();
-        for (const char *key : {"strategy", "n", "deadline_min", "runs", "success_rate", "mean_search_time_min", "visited_regions"})
+        for (const char *key : {"strategy", "n", "deadline_min", "runs", "success_rate", "mean_search_time_min", "visited_regions",
+                                "censored_time_min"})
             QVERIFY2(row.contains(QLatin1String(key)), key);
         const QString cell = row.value(QStringLiteral("strategy")).toString() + u'/'
                              + QString::number(row.value(QStringLiteral("deadline_min")).toInt());
