@@ -6,6 +6,8 @@
 
 #include "planner/home.h"
 
+#include "planner/home.h"
+
 #include <QRectF>
 
 namespace musb::ui {

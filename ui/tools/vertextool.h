@@ -4,6 +4,8 @@
 #include "abstracttool.h"
 #include "planner/home.h"
 
+#include "planner/home.h"
+
 #include "document/changeevent.h"
 #include "document/floorverbs.h"
 
