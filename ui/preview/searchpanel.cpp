@@ -18,6 +18,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTimeEdit>
 #include <QToolButton>
@@ -86,6 +87,11 @@ void SearchPanel::buildUi()
     m_minutes->setRange(1, 24 * 60);
     m_minutes->setSuffix(tr(" min"));
     m_byMinutes->setChecked(true);
+    m_start->setObjectName(QStringLiteral("SearchStart"));
+    m_byTime->setObjectName(QStringLiteral("DeadlineAt"));
+    m_byMinutes->setObjectName(QStringLiteral("DeadlineAfter"));
+    m_deadline->setObjectName(QStringLiteral("DeadlineTime"));
+    m_minutes->setObjectName(QStringLiteral("DeadlineMinutes"));
     auto *group = new QButtonGroup(this);
     group->addButton(m_byTime);
     group->addButton(m_byMinutes);
@@ -101,6 +107,7 @@ void SearchPanel::buildUi()
     m_useRobot->setToolTip(tr("Start where the robot reports it is (needs a connected robot)"));
     m_status = new QLabel;
     m_status->setWordWrap(true);
+    m_status->setTextFormat(Qt::RichText);
     m_status->setObjectName(QStringLiteral("SearchStatus"));
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
@@ -138,8 +145,10 @@ void SearchPanel::buildUi()
     connect(now, &QPushButton::clicked, this, &SearchPanel::setStartNow);
     connect(m_date, &QDateEdit::dateChanged, this, &SearchPanel::pushQuery);
     connect(m_start, &QTimeEdit::timeChanged, this, &SearchPanel::pushQuery);
-    connect(m_deadline, &QTimeEdit::timeChanged, this, [this] { m_byTime->setChecked(true); pushQuery(); });
-    connect(m_minutes, &QSpinBox::valueChanged, this, [this] { m_byMinutes->setChecked(true); pushQuery(); });
+    // Editing a deadline field chooses its mode; the panel's own updates of the other field
+    // (m_updating) must not, or the mode the user chose flips at the next start change.
+    connect(m_deadline, &QTimeEdit::timeChanged, this, [this] { chooseDeadlineMode(DeadlineMode::AtTime); });
+    connect(m_minutes, &QSpinBox::valueChanged, this, [this] { chooseDeadlineMode(DeadlineMode::AfterMinutes); });
     connect(m_byTime, &QRadioButton::toggled, this, &SearchPanel::pushQuery);
     connect(m_from, &QComboBox::currentIndexChanged, this, &SearchPanel::pushQuery);
     connect(m_useRobot, &QCheckBox::toggled, this, [this](bool on) {
@@ -218,7 +227,7 @@ void SearchPanel::applyFilter()
         m_list->item(i)->setHidden(!text.isEmpty() && !m_list->item(i)->text().contains(text, Qt::CaseInsensitive));
 }
 
-void SearchPanel::setResidents(const QStringList &ids)
+void SearchPanel::checkResidents(const QStringList &ids)
 {
     const bool was = std::exchange(m_updating, true);
     for (int i = 0; i < m_list->count(); ++i)
@@ -229,6 +238,11 @@ void SearchPanel::setResidents(const QStringList &ids)
             item->setCheckState(Qt::Checked);
         }
     m_updating = was;
+}
+
+void SearchPanel::setResidents(const QStringList &ids)
+{
+    checkResidents(ids);
     pushQuery();
 }
 
@@ -237,18 +251,18 @@ void SearchPanel::applyQuery(const Query &q)
     if (m_updating)
         return;
     const bool was = std::exchange(m_updating, true);
+    // The controller has this query already: show it, push nothing back (a push from here would
+    // mix the new residents with the old times).
     QStringList ids;
     for (const std::string &id : q.find)
         ids << qs(id);
-    if (ids != checkedResidents()) {
-        m_updating = false;
-        setResidents(ids);
-        m_updating = true;
-    }
+    if (ids != checkedResidents())
+        checkResidents(ids);
     m_date->setDate(QDate(q.date.year, q.date.month, q.date.day));
     m_start->setTime(timeOf(q.start));
     m_deadline->setTime(timeOf(q.deadline));
-    m_minutes->setValue(int(std::lround((q.deadline - q.start) / 60)));
+    if (q.deadline > q.start)
+        m_minutes->setValue(int(std::lround((q.deadline - q.start) / 60)));
     if (!m_useRobot->isChecked())
         m_from->setCurrentIndex(std::max(0, m_from->findData(qs(q.from))));
     m_updating = was;
@@ -275,6 +289,27 @@ void SearchPanel::pushQuery()
         m_minutes->setValue(int(std::lround((q.deadline - q.start) / 60)));
     m_controller->setQuery(q);
     m_updating = was;
+}
+
+SearchPanel::DeadlineMode SearchPanel::deadlineMode() const
+{
+    return m_byMinutes->isChecked() ? DeadlineMode::AfterMinutes : DeadlineMode::AtTime;
+}
+
+void SearchPanel::setDeadlineMode(DeadlineMode mode)
+{
+    (mode == DeadlineMode::AfterMinutes ? m_byMinutes : m_byTime)->setChecked(true);
+}
+
+void SearchPanel::chooseDeadlineMode(DeadlineMode mode)
+{
+    if (m_updating)
+        return;
+    {
+        const QSignalBlocker block(m_byTime);
+        setDeadlineMode(mode);
+    }
+    pushQuery();
 }
 
 void SearchPanel::suggestOrder()
@@ -339,14 +374,18 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
                      .arg(searches).arg(s->plan->steps)
                      .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
     }
+    // Icons as images, not as emoji: DejaVu, the fonts of a plain X server, has no ⛔.
+    for (QString &line : lines)
+        line = line.toHtmlEscaped();
     int shown = 0;
     for (const Issue &i : s->issues) {
         if (++shown > 6)
             break;
         const QString text = i.feature.empty() ? qs(i.message) : tr("%1: %2").arg(qs(i.feature), qs(i.message));
-        lines << (i.isError() ? tr("⛔ %1") : tr("⚠ %1")).arg(text);
+        lines << QStringLiteral("<img src=\":/icons/%1.svg\" width=\"14\" height=\"14\"> %2")
+                     .arg(i.isError() ? QStringLiteral("error") : QStringLiteral("warning"), text.toHtmlEscaped());
     }
-    m_status->setText(lines.join(QLatin1Char('\n')));
+    m_status->setText(lines.join(QStringLiteral("<br>")));
 }
 
 } // namespace musb::ui

@@ -38,6 +38,11 @@ public:
     /// The ids checked, in list order.
     QStringList checkedResidents() const;
 
+    /// How the user gives the deadline: "after N min" follows the start, "at HH:MM" stays put.
+    enum class DeadlineMode { AfterMinutes, AtTime };
+    DeadlineMode deadlineMode() const;
+    void setDeadlineMode(DeadlineMode mode);
+
 public slots:
     /// The robot's reported region (the robot panel calls it); enables "use the robot's position".
     void setRobotRegion(const QString &regionId);
@@ -54,6 +59,9 @@ private:
     void refillRegions();
     void applyQuery(const Query &query);
     void pushQuery();
+    /// Checks and orders the residents in the list without pushing a query.
+    void checkResidents(const QStringList &ids);
+    void chooseDeadlineMode(DeadlineMode mode);
     void applyFilter();
     void showSnapshot(const SnapshotPtr &snapshot);
     void onSelectionForPick();
