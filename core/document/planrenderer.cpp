@@ -111,6 +111,7 @@ void PlanRenderer::setHome(const Home &home, const Floor &floor)
 void PlanRenderer::setPlan(const Plan *plan) { m_plan = plan; }
 void PlanRenderer::setTime(Seconds t) { m_time = t; }
 void PlanRenderer::setTitle(const QString &title) { m_title = title; }
+void PlanRenderer::setHeatLayer(HeatLayer layer) { m_layer = std::move(layer); }
 
 int PlanRenderer::step() const
 {
@@ -184,7 +185,7 @@ PlanRenderer::Layout PlanRenderer::layout() const
                 polygon << l.world.map(QPointF(pt.x(), pt.y()));
             l.regions.push_back(polygon);
         }
-    l.heat = heat();
+    l.heat = m_layer.values.empty() ? heat() : m_layer.values;
     for (Real v : l.heat)
         l.heatMax = std::max(l.heatMax, v);
     return l;
@@ -214,10 +215,11 @@ QString PlanRenderer::title(bool idsOnly) const
         names << (r && !r->name.empty() && !idsOnly ? qs(r->name) + QStringLiteral(" (") + qs(id) + u')' : qs(id));
     }
     const Seconds t = m_plan->query.start + step() * m_plan->dt;
-    return QStringLiteral("Find %1 · %2 %3–%4 from %5 · reward at %6")
+    const QString shown = m_layer.values.empty() ? QStringLiteral("reward") : m_layer.title;
+    return QStringLiteral("Find %1 · %2 %3–%4 from %5 · %6 at %7")
         .arg(names.join(QStringLiteral(", ")), qs(m_plan->query.date.toString()), hhmm(m_plan->query.start),
              hhmm(m_plan->query.deadline), m_floor && m_plan->from >= 0 ? qs(m_floor->regionId(m_plan->from)) : QString(),
-             qs(formatTimeOfDay(t)));
+             shown, qs(formatTimeOfDay(t)));
 }
 
 void PlanRenderer::paint(QPainter &p, const QRectF &target) const
@@ -450,12 +452,20 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
     qreal y = l.legend.top();
     const qreal x = l.legend.left();
     if (!l.heat.empty()) {
+        const bool reward = m_layer.values.empty();
+        const QString heading = reward ? QStringLiteral("search reward") : m_layer.title;
+        const QString unit = reward ? QStringLiteral("r(R,t) / A(R), per m²") : m_layer.unit;
         p.setFont(bold);
         p.setPen(kText);
-        p.drawText(QPointF(x, y + 16), QStringLiteral("search reward"));
+        const qreal w = l.legend.width();
+        const QRectF titleBox = QFontMetricsF(bold).boundingRect(QRectF(x, y, w, 200), Qt::TextWordWrap, heading);
+        p.drawText(QRectF(x, y, w, titleBox.height()), Qt::TextWordWrap, heading);
+        y += titleBox.height() + 2;
         p.setFont(f);
-        p.drawText(QPointF(x, y + 34), QStringLiteral("r(R,t) / A(R), per m²"));
-        const QRectF bar(x, y + 48, 26, 240);
+        const QRectF unitBox = fm.boundingRect(QRectF(x, y, w, 200), Qt::TextWordWrap, unit);
+        p.drawText(QRectF(x, y, w, unitBox.height()), Qt::TextWordWrap, unit);
+        y += unitBox.height();
+        const QRectF bar(x, y + 10, 26, 240);
         QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
         for (int i = 0; i <= 12; ++i)
             gradient.setColorAt(i / 12.0, heatColour(i, 12));

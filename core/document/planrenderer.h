@@ -36,6 +36,16 @@ public:
     void setTime(Seconds t);
     /// Overrides the title line (default: the query).
     void setTitle(const QString &title);
+    /// What the rooms are coloured by when it is not the search reward (the studio's heatmap
+    /// modes: a likelihood, a component, availability): a value per region index, and the
+    /// legend's title and unit. Empty values: the reward again.
+    struct HeatLayer
+    {
+        std::vector<Real> values;
+        QString title;
+        QString unit;
+    };
+    void setHeatLayer(HeatLayer layer);
 
     QSizeF sceneSize() const;
     /// Paints the whole scene scaled into target (aspect kept, centred).
@@ -66,6 +76,7 @@ private:
     const Plan *m_plan = nullptr;
     std::optional<Seconds> m_time;
     QString m_title;
+    HeatLayer m_layer;
 };
 
 /// Renders to a file: PNG (kSceneWidth pixels wide, antialiased), SVG or PDF. False and *error on failure.

@@ -80,6 +80,12 @@ void FloorView::fitRect(const QRectF &rect)
     emit zoomChanged(ppm);
 }
 
+void FloorView::setScaleBarShown(bool shown)
+{
+    m_scaleBar = shown;
+    viewport()->update();
+}
+
 QPointF FloorView::viewCentre() const
 {
     return mapToScene(viewport()->rect().center());
@@ -195,7 +201,8 @@ void FloorView::drawForeground(QPainter *painter, const QRectF &)
 {
     painter->save();
     painter->resetTransform();
-    drawScaleBar(painter);
+    if (m_scaleBar)
+        drawScaleBar(painter);
     painter->restore();
 }
 

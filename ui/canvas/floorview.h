@@ -27,6 +27,8 @@ public:
     void zoomBy(double factor, QPoint anchor);
     void fitRect(const QRectF &rect);
     QPointF viewCentre() const;
+    /// Off when the window shows the scale beside the canvas instead of over the floor.
+    void setScaleBarShown(bool shown);
 
 signals:
     void cursorMoved(QPointF mapPosition);
@@ -52,6 +54,7 @@ private:
     Snapper *m_snapper = nullptr;
     bool m_panning = false;
     bool m_spaceHeld = false;
+    bool m_scaleBar = true;
     QPoint m_panLast;
 };
 

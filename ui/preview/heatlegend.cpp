@@ -8,25 +8,28 @@
 #include <QPainter>
 
 #include <algorithm>
+#include <cmath>
 
 namespace musb::ui {
 
 namespace {
-constexpr int kWidth = 290;
+constexpr int kBarWidth = 180;
+constexpr int kPathWidth = 190;
+constexpr int kScaleWidth = 120;
+constexpr int kTextMin = 170;
 } // namespace
 
 HeatLegend::HeatLegend(QWidget *parent)
     : QWidget(parent)
 {
-    setAttribute(Qt::WA_TransparentForMouseEvents);
     setObjectName(QStringLiteral("HeatLegend"));
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    setAutoFillBackground(false);
 }
 
 void HeatLegend::setHeat(const HeatValues &heat)
 {
     m_heat = heat;
-    updateGeometry();
-    resize(sizeHint());
     update();
 }
 
@@ -41,7 +44,6 @@ void HeatLegend::setTime(Seconds t)
 void HeatLegend::setPathShown(bool shown)
 {
     m_path = shown;
-    resize(sizeHint());
     update();
 }
 
@@ -50,67 +52,64 @@ void HeatLegend::setNote(const QString &note)
     if (note == m_note)
         return;
     m_note = note;
-    resize(sizeHint());
+    setToolTip(note);
+    update();
+}
+
+void HeatLegend::setHeatShown(bool shown)
+{
+    m_heatShown = shown;
+    update();
+}
+
+void HeatLegend::setPixelsPerMetre(double ppm)
+{
+    if (ppm == m_ppm || ppm <= 0)
+        return;
+    m_ppm = ppm;
     update();
 }
 
 QSize HeatLegend::sizeHint() const
 {
-    const int line = fontMetrics().height() + 4;
-    int h = 10 + 2 * line + 28 + line;               // title, unit, bar, values
-    if (m_path)
-        h += 3 * line + 6;
-    if (!m_note.isEmpty())
-        h += 2 * line;
-    return QSize(kWidth, h + 8);
+    const int line = fontMetrics().height() + 2;
+    return QSize(kTextMin + kBarWidth + kPathWidth + kScaleWidth, 3 * line + 10);
+}
+
+QSize HeatLegend::minimumSizeHint() const
+{
+    return QSize(kScaleWidth, sizeHint().height());
 }
 
 void HeatLegend::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
-    p.setPen(QPen(QColor(120, 120, 120), 1));
-    p.setBrush(QColor(255, 255, 255, 235));
-    p.drawRoundedRect(rect().adjusted(0, 0, -1, -1), 6, 6);
+    p.fillRect(rect(), palette().window());
+    p.setPen(palette().mid().color());
+    p.drawLine(rect().topLeft(), rect().topRight());
 
     const QFontMetrics fm = fontMetrics();
-    const int line = fm.height() + 4;
-    const int x = 10, w = width() - 20;
-    int y = 8;
-    QFont bold = font();
-    bold.setBold(true);
-    p.setFont(bold);
-    p.setPen(QColor(20, 20, 20));
-    p.drawText(QRect(x, y, w, line), Qt::AlignLeft | Qt::AlignVCenter,
-               fm.elidedText(tr("%1 at %2").arg(m_heat.title, localeformat::timeOfDay(m_time, localeformat::Precision::Seconds)), Qt::ElideRight, w));
-    y += line;
-    p.setFont(font());
-    p.setPen(QColor(60, 60, 60));
-    p.drawText(QRect(x, y, w, line), Qt::AlignLeft | Qt::AlignVCenter, fm.elidedText(m_heat.unit, Qt::ElideRight, w));
-    y += line + 2;
+    const int line = fm.height() + 2;
+    const int top = 5;
+    QRect scaleBox(width() - kScaleWidth, top, kScaleWidth - 8, 3 * line);
+    paintScale(p, scaleBox);
+    if (!m_heatShown)
+        return;
 
-    const QRect bar(x + 4, y, w - 8, 18);
-    QLinearGradient gradient(bar.topLeft(), bar.topRight());
-    for (int i = 0; i <= 12; ++i)
-        gradient.setColorAt(i / 12.0, doc::PlanRenderer::heatColour(i, 12));
-    p.setPen(QPen(QColor(80, 80, 80), 1));
-    p.setBrush(gradient);
-    p.drawRect(bar);
-    y = bar.bottom() + 2;
-    for (int i = 0; i <= 4; ++i) {
-        const int tx = bar.left() + bar.width() * i / 4;
-        p.drawLine(tx, y, tx, y + 5);
-        const QString value = m_heat.values.empty() ? QStringLiteral("–") : QString::number(m_heat.max * i / 4, 'g', 2);
-        const int vw = fm.horizontalAdvance(value);
-        p.drawText(std::clamp(tx - vw / 2, x, x + w - vw), y + 6 + fm.ascent(), value);
-    }
-    y += 8 + line;
-
-    if (m_path) {
+    // Right to left: the scale bar, the path's symbols (when there is room), the colour scale,
+    // and what is left for the title, the unit and the note.
+    int right = scaleBox.left() - 8;
+    const bool path = m_path && width() >= kTextMin + kBarWidth + kPathWidth + kScaleWidth;
+    if (path) {
+        const int x = right - kPathWidth;
+        int y = top;
         auto entry = [&](const QString &text, auto &&symbol) {
             symbol(QPointF(x + 14, y + line / 2.0));
-            p.setPen(QColor(20, 20, 20));
-            p.drawText(QRect(x + 34, y, w - 34, line), Qt::AlignLeft | Qt::AlignVCenter, text);
+            p.setPen(palette().windowText().color());
+            p.setFont(font());
+            p.drawText(QRect(x + 32, y, kPathWidth - 32, line), Qt::AlignLeft | Qt::AlignVCenter,
+                       fm.elidedText(text, Qt::ElideRight, kPathWidth - 32));
             y += line;
         };
         entry(tr("planned path (passed: grey)"), [&](QPointF c) {
@@ -118,22 +117,77 @@ void HeatLegend::paintEvent(QPaintEvent *)
             p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
         });
         entry(tr("searches, in order"), [&](QPointF c) {
-            p.setPen(QPen(QColor(0x1f, 0x5f, 0xbf), 2.5));
+            p.setPen(QPen(QColor(0x1f, 0x5f, 0xbf), 2));
             p.setBrush(Qt::white);
-            p.drawRoundedRect(QRectF(c - QPointF(11, 9), QSizeF(22, 18)), 9, 9);
-            p.drawText(QRectF(c - QPointF(11, 9), QSizeF(22, 18)), Qt::AlignCenter, QStringLiteral("1"));
+            const QRectF badge(c - QPointF(10, line / 2.0 - 1), QSizeF(20, line - 2));
+            p.drawRoundedRect(badge, 7, 7);
+            p.drawText(badge, Qt::AlignCenter, QStringLiteral("1"));
         });
         entry(tr("robot at this time"), [&](QPointF c) {
             p.setPen(QPen(Qt::white, 2));
             p.setBrush(QColor(0x10, 0x30, 0x70));
-            p.drawEllipse(c, 7, 7);
+            p.drawEllipse(c, 6, 6);
         });
-        y += 6;
+        right = x - 8;
     }
+
+    const QRect bar(right - kBarWidth + 6, top + 4, kBarWidth - 12, 14);
+    QLinearGradient gradient(bar.topLeft(), bar.topRight());
+    for (int i = 0; i <= 12; ++i)
+        gradient.setColorAt(i / 12.0, doc::PlanRenderer::heatColour(i, 12));
+    p.setPen(QPen(QColor(80, 80, 80), 1));
+    p.setBrush(gradient);
+    p.drawRect(bar);
+    p.setPen(palette().windowText().color());
+    for (int i = 0; i <= 4; ++i) {
+        const int tx = bar.left() + bar.width() * i / 4;
+        p.drawLine(tx, bar.bottom() + 1, tx, bar.bottom() + 5);
+        const QString value = m_heat.values.empty() ? QStringLiteral("–") : QString::number(m_heat.max * i / 4, 'g', 2);
+        const int vw = fm.horizontalAdvance(value);
+        p.drawText(std::clamp(tx - vw / 2, bar.left() - 6, bar.right() + 6 - vw), bar.bottom() + 6 + fm.ascent(), value);
+    }
+    p.drawText(QRect(bar.left(), bar.bottom() + 6 + line, bar.width(), line), Qt::AlignCenter,
+               fm.elidedText(tr("white low · red high"), Qt::ElideRight, bar.width()));
+
+    const int x = 10;
+    const int w = std::max(0, bar.left() - 12 - x);
+    QFont bold = font();
+    bold.setBold(true);
+    p.setFont(bold);
+    p.drawText(QRect(x, top, w, line), Qt::AlignLeft | Qt::AlignVCenter,
+               QFontMetrics(bold).elidedText(tr("%1 at %2").arg(m_heat.title, localeformat::timeOfDay(m_time, localeformat::Precision::Seconds)), Qt::ElideRight, w));
+    p.setFont(font());
+    p.setPen(palette().placeholderText().color());
+    p.drawText(QRect(x, top + line, w, line), Qt::AlignLeft | Qt::AlignVCenter, fm.elidedText(m_heat.unit, Qt::ElideRight, w));
     if (!m_note.isEmpty()) {
         p.setPen(QColor(0x9a, 0x40, 0x00));
-        p.drawText(QRect(x, y, w, 2 * line), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, m_note);
+        p.drawText(QRect(x, top + 2 * line, w, line), Qt::AlignLeft | Qt::AlignVCenter,
+                   fm.elidedText(m_note.simplified(), Qt::ElideRight, w));
     }
+}
+
+void HeatLegend::paintScale(QPainter &p, const QRect &box) const
+{
+    // The longest of 1, 2, 5 × 10^k metres that fits in the box.
+    const int room = box.width() - 16;
+    double metres = std::pow(10.0, std::floor(std::log10(room / m_ppm)));
+    for (double m : {5.0, 2.0, 1.0})
+        if (metres * m * m_ppm <= room) {
+            metres *= m;
+            break;
+        }
+    const int length = int(std::lround(metres * m_ppm));
+    const int line = fontMetrics().height() + 2;
+    const QPoint origin(box.right() - length, box.top() + 2 * line);
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, false);
+    p.setPen(QPen(palette().windowText().color(), 2));
+    p.drawLine(origin, origin + QPoint(length, 0));
+    p.drawLine(origin, origin + QPoint(0, -6));
+    p.drawLine(origin + QPoint(length, 0), origin + QPoint(length, -6));
+    const QString label = metres >= 1 ? tr("%1 m").arg(metres) : tr("%1 cm").arg(metres * 100);
+    p.drawText(QRect(origin.x() - 20, origin.y() - 6 - line, length + 40, line), Qt::AlignCenter, label);
+    p.restore();
 }
 
 } // namespace musb::ui

@@ -1,6 +1,6 @@
 #pragma once
-// The heatmap's legend floating over the canvas: what is shown, its scale with values, the
-// path's symbols and the time.
+// The heatmap's legend as a strip under the floor canvas (never over the floor): what is shown
+// and when, its colour scale with values, the path's symbols, a note, and the scale bar.
 
 #include "heatmap.h"
 
@@ -8,7 +8,7 @@
 
 namespace musb::ui {
 
-/// A small painted key in a corner of the floor view (the on-screen twin of PlanRenderer's legend).
+/// The on-screen twin of PlanRenderer's legend, laid out in one row beside the canvas's edge.
 class HeatLegend final : public QWidget
 {
     Q_OBJECT
@@ -18,17 +18,28 @@ public:
     void setHeat(const HeatValues &heat);
     void setTime(Seconds t);
     void setPathShown(bool shown);
-    /// A line under the scale: "planning…", "no plan: …" (empty: none).
+    /// A line under the title: "planning…", "no plan: …" (empty: none).
     void setNote(const QString &note);
+    /// Whether the heatmap part is shown (the scale bar always is).
+    void setHeatShown(bool shown);
+    /// The canvas's zoom, for the scale bar.
+    void setPixelsPerMetre(double ppm);
+    const QString &title() const { return m_heat.title; }
+    const QString &note() const { return m_note; }
     QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
 
 protected:
     void paintEvent(QPaintEvent *event) override;
 
 private:
+    void paintScale(QPainter &p, const QRect &box) const;
+
     HeatValues m_heat;
     Seconds m_time = 0;
     bool m_path = false;
+    bool m_heatShown = true;
+    double m_ppm = 20;
     QString m_note;
 };
 

@@ -34,12 +34,26 @@ QString Heatmap::modeName(HeatMode mode)
 {
     switch (mode) {
     case HeatMode::Reward: return tr("Search reward");
-    case HeatMode::Combined: return tr("Likelihood L (combined)");
-    case HeatMode::Schedule: return tr("Schedule L_s");
-    case HeatMode::LastKnown: return tr("Last known location L_lkr");
-    case HeatMode::Learned: return tr("Learned behaviour L_l");
-    case HeatMode::Environment: return tr("Environment prior L_env");
-    case HeatMode::Availability: return tr("Available residents");
+    case HeatMode::Combined: return tr("Where the resident is likely to be");
+    case HeatMode::Schedule: return tr("From the schedule alone");
+    case HeatMode::LastKnown: return tr("From where they were last seen");
+    case HeatMode::Learned: return tr("From learned habits");
+    case HeatMode::Environment: return tr("From the kinds of rooms");
+    case HeatMode::Availability: return tr("Where residents can be found now");
+    }
+    return {};
+}
+
+QString Heatmap::modeDetail(HeatMode mode)
+{
+    switch (mode) {
+    case HeatMode::Reward: return tr("What the robot earns by searching each room now, per m² (Eq. 17)");
+    case HeatMode::Combined: return tr("All four sources combined, weighted by how sure each is (L, Eq. 12)");
+    case HeatMode::Schedule: return tr("Appointments and the walks between them (L_s, Eq. 3)");
+    case HeatMode::LastKnown: return tr("Spreading out from the last sighting (L_lkr, Eq. 4)");
+    case HeatMode::Learned: return tr("Where the resident was found on earlier days at this time (L_l, Eq. 5–6)");
+    case HeatMode::Environment: return tr("Spare time by room class, own room first (L_env, Eq. 7–9)");
+    case HeatMode::Availability: return tr("The residents to find who may be disturbed now, added up");
     }
     return {};
 }
@@ -53,6 +67,7 @@ HeatValues Heatmap::evaluate(const PreviewSnapshot &s, HeatMode mode, int reside
 {
     HeatValues heat;
     heat.title = modeName(mode);
+    heat.mode = mode;
     if (!s.pre)
         return heat;
     const Precomputation &pre = *s.pre;
@@ -66,7 +81,7 @@ HeatValues Heatmap::evaluate(const PreviewSnapshot &s, HeatMode mode, int reside
         renderer.setTime(t);
         heat.values = renderer.heat();
     } else if (mode == HeatMode::Availability) {
-        heat.unit = tr("Σ β·L over the residents to find");
+        heat.unit = tr("likelihood, added over the residents who may be disturbed");
         heat.values.assign(size_t(pre.floor().regionCount()), 0.0);
         for (const std::string &id : s.query.find) {
             const int p = pre.home().residentIndex(id);
@@ -80,7 +95,9 @@ HeatValues Heatmap::evaluate(const PreviewSnapshot &s, HeatMode mode, int reside
         const int p = resident >= 0 && resident < int(pre.home().residents.size()) ? resident : firstQueried(s);
         if (pre.home().residents.empty())
             return heat;
-        heat.unit = QString::fromStdString(pre.home().residents[size_t(p)].name) + tr(", probability");
+        const Resident &r = pre.home().residents[size_t(p)];
+        heat.title = tr("%1: %2").arg(QString::fromStdString(r.name.empty() ? r.id : r.name), modeName(mode));
+        heat.unit = tr("probability of being in each room");
         const ResidentLikelihood likelihood = pre.likelihood(p, t, s.query.seen);
         const Vector &l = component(likelihood, mode);
         heat.values.assign(l.data(), l.data() + l.size());

@@ -29,13 +29,17 @@ struct HeatValues final
     Real max = 0;
     QString title;            ///< e.g. "search reward"
     QString unit;             ///< e.g. "r(R,t) / A(R), per m²"
+    HeatMode mode = HeatMode::Reward;
 };
 
 /// Evaluates a HeatMode on a snapshot; pure functions so that tests and exports can use them.
 class Heatmap final
 {
 public:
+    /// The mode in words, for menus and legends.
     static QString modeName(HeatMode mode);
+    /// One sentence on what the mode shows, with the paper's symbol (for tooltips).
+    static QString modeDetail(HeatMode mode);
     /// Whether the mode is about one resident (the likelihoods).
     static bool needsResident(HeatMode mode);
     /// resident: index into the snapshot's home residents (likelihood modes; -1: the first queried).

@@ -46,11 +46,13 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     QMenu *heat = m_menu->addMenu(tr("&Heatmap"));
     for (HeatMode mode : kModes) {
         QAction *a = heat->addAction(Heatmap::modeName(mode));
+        a->setToolTip(Heatmap::modeDetail(mode));
         a->setCheckable(true);
         a->setChecked(mode == overlay->mode());
         a->setData(int(mode));
         m_modes->addAction(a);
         m_modeCombo->addItem(Heatmap::modeName(mode), int(mode));
+        m_modeCombo->setItemData(m_modeCombo->count() - 1, Heatmap::modeDetail(mode), Qt::ToolTipRole);
         connect(a, &QAction::triggered, this, [this, mode] { syncMode(int(mode)); });
     }
     connect(m_modeCombo, &QComboBox::currentIndexChanged, this,

@@ -7,15 +7,18 @@
 
 namespace musb::ui {
 
-void PreviewExport::setUp(doc::PlanRenderer &renderer, const PreviewSnapshot &s, Seconds t)
+void PreviewExport::setUp(doc::PlanRenderer &renderer, const PreviewSnapshot &s, Seconds t, const HeatValues *heat)
 {
     renderer.setHome(s.pre->home(), s.pre->floor());
     renderer.setPlan(s.plan.get());
     renderer.setTime(t);
+    // What is on screen: the reward is the renderer's own; any other mode is handed over.
+    if (heat && heat->mode != HeatMode::Reward && !heat->values.empty())
+        renderer.setHeatLayer({heat->values, heat->title, heat->unit});
 }
 
 bool PreviewExport::write(const PreviewSnapshot &s, Seconds t, const QString &path, doc::ImageFormat format,
-                          QString *error)
+                          QString *error, const HeatValues *heat)
 {
     if (!s.pre || !s.plan) {
         if (error)
@@ -23,7 +26,7 @@ bool PreviewExport::write(const PreviewSnapshot &s, Seconds t, const QString &pa
         return false;
     }
     doc::PlanRenderer renderer;
-    setUp(renderer, s, t);
+    setUp(renderer, s, t, heat);
     return doc::writePlanImage(renderer, path, format, error);
 }
 
@@ -37,12 +40,12 @@ doc::ImageFormat PreviewExport::formatOf(const QString &path)
     return doc::ImageFormat::Png;
 }
 
-bool PreviewExport::print(const PreviewSnapshot &s, Seconds t, QPrinter &printer)
+bool PreviewExport::print(const PreviewSnapshot &s, Seconds t, QPrinter &printer, const HeatValues *heat)
 {
     if (!s.pre || !s.plan)
         return false;
     doc::PlanRenderer renderer;
-    setUp(renderer, s, t);
+    setUp(renderer, s, t, heat);
     QPainter p;
     if (!p.begin(&printer))
         return false;

@@ -19,10 +19,9 @@ PreviewOverlay::PreviewOverlay(PreviewController *controller, FloorScene *scene,
     , m_scene(scene)
     , m_view(view)
     , m_trajectory(new TrajectoryItem)
-    , m_legend(new HeatLegend(view))
+    , m_legend(new HeatLegend)
 {
     m_scene->addItem(m_trajectory);
-    view->installEventFilter(this);
     connect(controller, &PreviewController::snapshotChanged, this, &PreviewOverlay::onSnapshot);
     connect(controller, &PreviewController::timeChanged, this, &PreviewOverlay::onTime);
     connect(controller, &PreviewController::planningStarted, this, [this] { m_legend->setNote(note()); });
@@ -33,6 +32,8 @@ PreviewOverlay::~PreviewOverlay()
 {
     if (m_scene) // else the scene has deleted its items, the trajectory among them
         delete m_trajectory;
+    if (!m_legend->parent()) // not placed in a window: ours
+        delete m_legend;
 }
 
 void PreviewOverlay::setMode(HeatMode mode)
@@ -47,11 +48,19 @@ void PreviewOverlay::setResident(int resident)
     refreshHeat(true);
 }
 
+void PreviewOverlay::setSimulationShown(const QString &what)
+{
+    m_simulation = what;
+    m_trajectory->setVisible(m_shown && m_simulation.isEmpty());
+    m_legend->setPathShown(m_simulation.isEmpty() && m_controller->current() && m_controller->current()->plan);
+    m_legend->setNote(note());
+}
+
 void PreviewOverlay::setShown(bool shown)
 {
     m_shown = shown;
-    m_trajectory->setVisible(shown);
-    m_legend->setVisible(shown);
+    m_trajectory->setVisible(shown && m_simulation.isEmpty());
+    m_legend->setHeatShown(shown);
     refreshHeat(true);
 }
 
@@ -60,10 +69,9 @@ void PreviewOverlay::onSnapshot()
     const SnapshotPtr s = m_controller->current();
     m_trajectory->setSnapshot(s);
     m_trajectory->setTime(m_controller->time());
-    m_legend->setPathShown(s && s->plan);
+    m_legend->setPathShown(s && s->plan && m_simulation.isEmpty());
     m_legend->setNote(note());
     refreshHeat(true);
-    placeLegend();
 }
 
 void PreviewOverlay::onTime()
@@ -93,13 +101,15 @@ void PreviewOverlay::refreshHeat(bool force)
     m_scene->setRegionOverlay(Heatmap::fills(*s, m_heat));
     m_legend->setHeat(m_heat);
     m_legend->setTime(t);
-    placeLegend();
 }
 
 QString PreviewOverlay::note() const
 {
     const SnapshotPtr s = m_controller->current();
     QStringList lines;
+    if (!m_simulation.isEmpty())
+        lines << tr("Simulation shown (%1): the planned path is hidden until you close the Simulation panel.")
+                     .arg(m_simulation);
     if (m_controller->isPlanning())
         lines << tr("planning…");
     if (s && !s->plan)
@@ -109,23 +119,6 @@ QString PreviewOverlay::note() const
                 break;
             }
     return lines.join(QLatin1Char('\n'));
-}
-
-void PreviewOverlay::placeLegend()
-{
-    if (!m_view)
-        return;
-    m_legend->resize(m_legend->sizeHint());
-    const QRect area = m_view->viewport()->geometry();
-    m_legend->move(area.right() - m_legend->width() - 10, area.top() + 10);
-    m_legend->raise();
-}
-
-bool PreviewOverlay::eventFilter(QObject *watched, QEvent *event)
-{
-    if (watched == m_view && (event->type() == QEvent::Resize || event->type() == QEvent::Show))
-        placeLegend();
-    return QObject::eventFilter(watched, event);
 }
 
 } // namespace musb::ui

@@ -1,6 +1,7 @@
 #pragma once
 // The preview drawn on the floor canvas: the heatmap as the region items' overlay fill, the
-// trajectory item above it and the legend in the view's corner, all following the scrubbed time.
+// trajectory item above it and the legend (a strip the window places under the canvas, off the
+// floor), all following the scrubbed time.
 
 #include "heatmap.h"
 
@@ -29,7 +30,9 @@ public:
     /// Index into the home's residents for the likelihood modes (-1: the first one queried).
     int resident() const { return m_resident; }
     bool isShown() const { return m_shown; }
+    bool isSimulationShown() const { return !m_simulation.isEmpty(); }
     TrajectoryItem *trajectory() const { return m_trajectory; }
+    /// Unparented until the window puts it in a layout (then the window owns it).
     HeatLegend *legend() const { return m_legend; }
     /// The values the regions are coloured by now (empty while nothing is shown).
     const HeatValues &heat() const { return m_heat; }
@@ -38,15 +41,14 @@ public slots:
     void setMode(musb::ui::HeatMode mode);
     void setResident(int resident);
     void setShown(bool shown);
-
-protected:
-    bool eventFilter(QObject *watched, QEvent *event) override;
+    /// A simulated run is drawn on the floor (what: which one; empty: none): the plan's path and
+    /// robot step aside so that one robot and one clock are shown, and the legend says so.
+    void setSimulationShown(const QString &what);
 
 private:
     void onSnapshot();
     void onTime();
     void refreshHeat(bool force);
-    void placeLegend();
     QString note() const;
 
     PreviewController *m_controller;
@@ -57,6 +59,7 @@ private:
     HeatMode m_mode = HeatMode::Reward;
     int m_resident = -1;
     bool m_shown = true;
+    QString m_simulation;
     HeatValues m_heat;
     long long m_heatStep = -1; ///< the plan step the heat was evaluated for
 };
