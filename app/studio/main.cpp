@@ -20,17 +20,19 @@ int main(int argc, char *argv[])
     parser.setApplicationDescription(QApplication::translate("main", "Edit a care home's floor, residents and schedules."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("home"), QApplication::translate("main", "A home file to open (default: the database)."));
+    parser.addPositionalArgument(QStringLiteral("home"), QApplication::translate("main", "A home file to open (default: what was open last, else the database)."));
     parser.process(app);
 
     musb::ui::MainWindow window;
-    window.show();
+    // The recovery question comes before the window, so that no empty home with its errors
+    // waits behind it; a start without a file continues the last session.
     const QStringList files = parser.positionalArguments();
     if (!window.offerRecovery()) {
         if (files.isEmpty())
-            window.openDefault();
+            window.restoreSession();
         else if (!window.openFile(files.front()))
             window.openDefault();
     }
+    window.show();
     return app.exec();
 }
