@@ -127,6 +127,19 @@ QString EditorDocument::uniqueResidentId(const QString &prefix) const
     return firstFreeId(prefix, used);
 }
 
+QString EditorDocument::uniqueRegionName(const QString &pattern, int preferred) const
+{
+    std::set<QString> used;
+    for (const auto &r : m_doc.home.regions)
+        used.insert(QString::fromStdString(r.name).trimmed().toCaseFolded());
+    auto free = [&](int n) { return !used.count(pattern.arg(n).trimmed().toCaseFolded()); };
+    if (preferred >= 1 && free(preferred))
+        return pattern.arg(preferred);
+    for (int n = 1;; ++n)
+        if (free(n))
+            return pattern.arg(n);
+}
+
 QString EditorDocument::uniqueClassId(const QString &prefix) const
 {
     std::set<std::string> used;

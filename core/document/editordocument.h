@@ -61,6 +61,9 @@ public:
     QString uniqueFeatureId(const QString &prefix) const;
     QString uniqueResidentId(const QString &prefix) const;
     QString uniqueClassId(const QString &prefix) const;
+    /// pattern (with %1) filled with the smallest number ≥ preferred, or else ≥ 1, that gives a
+    /// name no region has: no second "Room 1" in lists and exports.
+    QString uniqueRegionName(const QString &pattern, int preferred = 1) const;
     /// Every fault and warning of SPEC §3–§4 for the current state (musb::validate), timed.
     musb::Issues validate(double *milliseconds = nullptr) const;
 

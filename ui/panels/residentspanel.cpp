@@ -1,6 +1,7 @@
 #include "residentspanel.h"
 
 #include "canvas/floorscene.h"
+#include "document/addregion.h"
 #include "document/addresident.h"
 #include "document/changeresident.h"
 #include "document/editordocument.h"
@@ -15,11 +16,18 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QStandardItemModel>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace musb::ui {
+
+namespace {
+constexpr char kNewRoom[] = "musb:new-room"; ///< the room list's "new private room" entry
+}
 
 ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene, QWidget *parent)
     : QWidget(parent)
@@ -37,6 +45,7 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
     m_speed->setDecimals(2);
     m_speed->setSingleStep(0.05);
     m_speed->setSuffix(tr(" m/s"));
+    m_room->setObjectName(QStringLiteral("ResidentRoom"));
     m_pick->setText(tr("Pick on floor"));
     m_pick->setCheckable(true);
     m_pick->setToolTip(tr("Then click the resident's room on the floor"));
@@ -44,6 +53,8 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
     m_absences->horizontalHeader()->setSectionResizeMode(Reason, QHeaderView::Stretch);
     m_absences->verticalHeader()->hide();
     auto *add = new QPushButton(tr("Add"));
+    add->setObjectName(QStringLiteral("AddResident"));
+    add->setToolTip(tr("A new resident, in a free private room (or a new one beside the floor)"));
     auto *remove = new QPushButton(tr("Remove"));
     auto *addAbsence = new QPushButton(tr("Add absence"));
     auto *removeAbsence = new QPushButton(tr("Remove absence"));
@@ -96,6 +107,8 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
         commit(tr("Change walking speed"), [&](musb::Resident &r) { r.speed = v; }, speedKey + 1000000 * m_current);
     });
     connect(m_room, &QComboBox::activated, this, [this] {
+        if (m_room->currentData().toString() == QLatin1String(kNewRoom))
+            return giveNewRoom();
         const std::string room = m_room->currentData().toString().toStdString();
         commit(tr("Change private room"), [&](musb::Resident &r) { r.room = room; });
     });
@@ -104,7 +117,14 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
         if (!m_pick->isChecked() || regions.size() != 1)
             return;
         m_pick->setChecked(false);
-        const std::string room = m_doc->home().regions[static_cast<size_t>(regions.front())].id;
+        const musb::Region &picked = m_doc->home().regions[static_cast<size_t>(regions.front())];
+        const musb::RoomClass *c = m_doc->home().findClass(picked.classId);
+        if (!c || !c->isPrivate) {
+            emit message(tr("%1 is not a private room. Pick a private room, or make it one under Properties → Class.")
+                             .arg(QString::fromStdString(picked.name.empty() ? picked.id : picked.name)));
+            return;
+        }
+        const std::string room = picked.id;
         commit(tr("Change private room"), [&](musb::Resident &r) { r.room = room; });
     });
     connect(addAbsence, &QPushButton::clicked, this, [this] {
@@ -170,14 +190,25 @@ void ResidentsPanel::refreshForm()
         m_name->setText(QString::fromStdString(r.name));
         m_speed->setValue(r.speed);
         m_room->addItem(tr("(none)"), QString());
-        // Private rooms first: a resident's room must be of the private class (SPEC §4).
-        for (int pass = 0; pass < 2; ++pass)
-            for (const musb::Region &region : home.regions) {
-                const musb::RoomClass *c = home.findClass(region.classId);
-                if ((c && c->isPrivate) == (pass == 0))
-                    m_room->addItem(QStringLiteral("%1 — %2").arg(QString::fromStdString(region.id), QString::fromStdString(region.name)),
-                                    QString::fromStdString(region.id));
-            }
+        // Only private rooms: a resident's room must be of the private class (SPEC §4); rooms
+        // another resident has are shown but cannot be chosen.
+        for (const musb::Region &region : home.regions) {
+            const musb::RoomClass *c = home.findClass(region.classId);
+            if (!c || !c->isPrivate)
+                continue;
+            const musb::Resident *owner = nullptr;
+            for (const musb::Resident &other : home.residents)
+                if (other.room == region.id && &other != &r)
+                    owner = &other;
+            const QString label = tr("%1 — %2").arg(QString::fromStdString(region.id), QString::fromStdString(region.name));
+            m_room->addItem(owner ? tr("%1 (%2's)").arg(label, QString::fromStdString(owner->name.empty() ? owner->id : owner->name))
+                                  : label,
+                            QString::fromStdString(region.id));
+            if (owner)
+                if (auto *model = qobject_cast<QStandardItemModel *>(m_room->model()))
+                    model->item(m_room->count() - 1)->setEnabled(false);
+        }
+        m_room->addItem(tr("New private room beside the floor"), QLatin1String(kNewRoom));
         m_room->setCurrentIndex(std::max(0, m_room->findData(QString::fromStdString(r.room))));
         m_absences->setRowCount(static_cast<int>(r.absent.size()));
         for (size_t i = 0; i < r.absent.size(); ++i) {
@@ -219,12 +250,85 @@ void ResidentsPanel::commitAbsences()
     commit(tr("Change absences"), [&](musb::Resident &r) { r.absent = absences; });
 }
 
+QString ResidentsPanel::freePrivateRoom() const
+{
+    const musb::Home &home = m_doc->home();
+    for (const musb::Region &region : home.regions) {
+        const musb::RoomClass *c = home.findClass(region.classId);
+        const bool taken = std::any_of(home.residents.begin(), home.residents.end(),
+                                       [&](const musb::Resident &r) { return r.room == region.id; });
+        if (c && c->isPrivate && !taken)
+            return QString::fromStdString(region.id);
+    }
+    return {};
+}
+
+std::optional<musb::Region> ResidentsPanel::newPrivateRoom() const
+{
+    const musb::Home &home = m_doc->home();
+    const auto cls = std::find_if(home.classes.begin(), home.classes.end(), [](const musb::RoomClass &c) { return c.isPrivate; });
+    if (cls == home.classes.end())
+        return std::nullopt;
+    // Beside the floor's right edge, level with its bottom, so that it overlaps nothing; the
+    // user moves it into place and adds its doorway.
+    double right = 0, bottom = 0;
+    bool first = true;
+    for (const musb::Region &region : home.regions)
+        for (const musb::Point &p : region.polygon.outer()) {
+            right = first ? p.x() : std::max(right, p.x());
+            bottom = first ? p.y() : std::min(bottom, p.y());
+            first = false;
+        }
+    const double x0 = first ? 0 : right + 2, y0 = bottom;
+    musb::Region room;
+    room.id = m_doc->uniqueFeatureId(QStringLiteral("room-")).toStdString();
+    room.name = m_doc->uniqueRegionName(tr("Private room %1")).toStdString();
+    room.classId = cls->id;
+    room.polygon.outer() = {{x0, y0}, {x0, y0 + 4}, {x0 + 4, y0 + 4}, {x0 + 4, y0}, {x0, y0}};
+    return room;
+}
+
+void ResidentsPanel::giveNewRoom()
+{
+    std::optional<musb::Region> room = newPrivateRoom();
+    if (m_current < 0 || !room) {
+        emit message(tr("The home has no private room class: mark one class private under Room classes."));
+        return refreshForm();
+    }
+    musb::Resident r = m_doc->home().residents[static_cast<size_t>(m_current)];
+    r.room = room->id;
+    const QString name = QString::fromStdString(room->name);
+    auto *step = new QUndoCommand(tr("Give %1 a new private room").arg(QString::fromStdString(r.name)));
+    new doc::AddRegion(m_doc, std::move(*room), step);
+    new doc::ChangeResident(m_doc, tr("Change private room"), m_current, std::move(r), -1, step);
+    m_doc->undoStack()->push(step);
+    emit message(tr("%1 was added beside the floor: move it into place and give it a doorway.").arg(name));
+}
+
 void ResidentsPanel::addResident()
 {
     musb::Resident r;
     r.id = m_doc->uniqueResidentId(QStringLiteral("r")).toStdString();
     r.name = tr("New resident").toStdString();
-    m_doc->undoStack()->push(new doc::AddResident(m_doc, std::move(r)));
+    // Every plan needs each resident in a private room (SPEC §4): a free one is given at once,
+    // or a new one is made in the same undo step.
+    r.room = freePrivateRoom().toStdString();
+    if (!r.room.empty()) {
+        const QString room = QString::fromStdString(r.room);
+        m_doc->undoStack()->push(new doc::AddResident(m_doc, std::move(r)));
+        emit message(tr("The new resident has the free private room %1; choose another under Private room.").arg(room));
+    } else if (std::optional<musb::Region> room = newPrivateRoom()) {
+        r.room = room->id;
+        const QString name = QString::fromStdString(room->name);
+        auto *step = new QUndoCommand(tr("Add resident with a new private room"));
+        new doc::AddRegion(m_doc, std::move(*room), step);
+        new doc::AddResident(m_doc, std::move(r), step);
+        m_doc->undoStack()->push(step);
+        emit message(tr("No private room was free: %1 was added beside the floor. Move it into place and give it a doorway.")
+                         .arg(name));
+    } else {
+        m_doc->undoStack()->push(new doc::AddResident(m_doc, std::move(r)));
+    }
     setCurrentResident(static_cast<int>(m_doc->home().residents.size()) - 1);
 }
 

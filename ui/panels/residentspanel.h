@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include <functional>
+#include <optional>
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -47,6 +48,13 @@ private:
     void refreshForm();
     void commit(const QString &text, const std::function<void(musb::Resident &)> &change, int mergeKey = -1);
     void commitAbsences();
+    /// The first private room no resident has (empty: none).
+    QString freePrivateRoom() const;
+    /// A new 4 m × 4 m private room beside the floor, with an id and a name no feature has;
+    /// nullopt if the home has no private class.
+    std::optional<musb::Region> newPrivateRoom() const;
+    /// Gives the current resident a new private room: one undo step.
+    void giveNewRoom();
 
     doc::EditorDocument *m_doc;
     FloorScene *m_scene;

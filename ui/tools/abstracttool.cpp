@@ -89,7 +89,7 @@ bool AbstractTool::addRoom(const QPolygonF &vertices)
     }
     doc::EditorDocument *document = m_ctx.document;
     region.id = document->uniqueFeatureId(QStringLiteral("room-")).toStdString();
-    region.name = tr("Room %1").arg(QString::fromStdString(region.id).mid(5)).toStdString();
+    region.name = document->uniqueRegionName(tr("Room %1"), QString::fromStdString(region.id).mid(5).toInt()).toStdString();
     region.classId = m_ctx.settings->newRoomClass.toStdString();
     if (region.classId.empty() && !document->home().classes.empty())
         region.classId = document->home().classes.front().id;

@@ -1,0 +1,1 @@
+musb_add_test(tst_residentspanel SOURCES tst_residentspanel.cpp LIBS musb_ui)
