@@ -2,6 +2,8 @@
 
 #include "editordocument.h"
 
+#include <algorithm>
+
 namespace musb::doc {
 
 ChangeResident::ChangeResident(EditorDocument *doc, const QString &text, int index,
@@ -15,6 +17,14 @@ ChangeResident::ChangeResident(EditorDocument *doc, const QString &text, int ind
 {
     // The schedule is the appointment commands' business: keep whatever it is now.
     m_after.schedule = m_before.schedule;
+    // A field left again without a change (Return, then focus out) records nothing.
+    auto sameAbsences = [](const std::vector<musb::Absence> &a, const std::vector<musb::Absence> &b) {
+        return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const musb::Absence &x, const musb::Absence &y) {
+            return x.from == y.from && x.to == y.to && x.reason == y.reason;
+        });
+    };
+    setObsolete(m_before.id == m_after.id && m_before.name == m_after.name && m_before.room == m_after.room
+                && m_before.speed == m_after.speed && sameAbsences(m_before.absent, m_after.absent));
 }
 
 void ChangeResident::redo()

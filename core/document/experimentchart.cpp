@@ -68,12 +68,18 @@ void ExperimentChart::paint(QPainter &p, const QRectF &target) const
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(QRectF(QPointF(0, 0), scene), Qt::white);
     p.setPen(kText);
-    p.setFont(font(22, true));
     const QString title = m_title.isEmpty()
         ? QStringLiteral("Success rate over the deadline (the paper's Fig. 5), %1 runs per point, ± 1 standard error")
               .arg(m_result.options.runs)
         : m_title;
-    p.drawText(QRectF(kMargin, 0, scene.width() - 2 * kMargin, kTitleHeight), Qt::AlignVCenter | Qt::AlignLeft, title);
+    // A chart of one or two panels is narrower than its title: smaller type on two lines, not cut.
+    const QRectF titleBox(kMargin, 0, scene.width() - 2 * kMargin, kTitleHeight);
+    QFont titleFont = font(22, true);
+    while (titleFont.pixelSize() > 11
+           && QFontMetricsF(titleFont).boundingRect(titleBox, Qt::TextWordWrap, title).height() > titleBox.height())
+        titleFont.setPixelSize(titleFont.pixelSize() - 1);
+    p.setFont(titleFont);
+    p.drawText(titleBox, Qt::AlignVCenter | Qt::AlignLeft | Qt::TextWordWrap, title);
     for (size_t i = 0; i < m_result.options.ns.size(); ++i)
         paintPanel(p, QRectF(kMargin + i * kPanelWidth, kTitleHeight, kPanelWidth, kHeight - kTitleHeight - kLegendHeight),
                    m_result.options.ns[i]);

@@ -17,6 +17,8 @@ FeatureEdit::FeatureEdit(EditorDocument *doc, const QString &text, std::vector<R
         m_regions.push_back({index, home.regions.at(static_cast<size_t>(index)), std::move(after)});
     for (auto &[index, after] : doorways)
         m_doorways.push_back({index, home.doorways.at(static_cast<size_t>(index)), std::move(after)});
+    // A field left again without a change (Return, then focus out) records nothing.
+    setObsolete(changesNothing());
 }
 
 void FeatureEdit::redo()

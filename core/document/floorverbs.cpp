@@ -153,7 +153,7 @@ void FloorVerbs::moveBy(const VertexMove &move, QPointF delta, int mergeKey) con
         doors.emplace_back(d, door);
     }
     const int n = static_cast<int>(move.m_vertices.size());
-    m_doc->undoStack()->push(new MoveVertices(m_doc, verbText("Move %n vertex(es)", n), std::move(regions),
+    m_doc->undoStack()->push(new MoveVertices(m_doc, (n == 1 ? verbText("Move 1 vertex") : verbText("Move %n vertices", n)), std::move(regions),
                                               std::move(doors), mergeKey));
 }
 
@@ -265,7 +265,7 @@ VertexRemoval FloorVerbs::removeVertices(const VertexSet &vertices, bool detach)
             doors.emplace_back(static_cast<int>(d), after);
     }
     const int n = static_cast<int>(vertices.size());
-    m_doc->undoStack()->push(new ChangeRegion(m_doc, verbText("Delete %n vertex(es)", n), std::move(regions), std::move(doors)));
+    m_doc->undoStack()->push(new ChangeRegion(m_doc, (n == 1 ? verbText("Delete 1 vertex") : verbText("Delete %n vertices", n)), std::move(regions), std::move(doors)));
     outcome.removed = true;
     return outcome;
 }

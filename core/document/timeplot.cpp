@@ -131,11 +131,22 @@ int TimePlot::legendRows(qreal width) const
     return rows;
 }
 
+qreal TimePlot::titleHeight(const QRectF &target) const
+{
+    if (m_title.isEmpty())
+        return 0;
+    // A title wider than the plot wraps onto more lines instead of being cut at the edge.
+    const QFontMetricsF fm(font(m_fontPixels + 1, true));
+    const qreal width = std::max<qreal>(10, target.width() - 2 * m_fontPixels);
+    const qreal wrapped = fm.boundingRect(QRectF(0, 0, width, 1e5), Qt::TextWordWrap, m_title).height();
+    return std::max(m_fontPixels * 1.6 * 1.2, wrapped + m_fontPixels * 0.4);
+}
+
 QRectF TimePlot::plotArea(const QRectF &target) const
 {
     const qreal line = m_fontPixels * 1.6;
     // The title, then room for the cursor's time label above the plot.
-    const qreal top = target.top() + (m_title.isEmpty() ? 0 : line * 1.2) + m_fontPixels * 1.7;
+    const qreal top = target.top() + titleHeight(target) + m_fontPixels * 1.7;
     const qreal left = target.left() + m_fontPixels * 5.2;
     const qreal right = target.right() - m_fontPixels * 1.8;
     const qreal legend = legendRows(target.width() - m_fontPixels * 2) * line;
@@ -166,9 +177,8 @@ void TimePlot::paint(QPainter &p, const QRectF &target) const
     if (!m_title.isEmpty()) {
         p.setPen(kText);
         p.setFont(font(m_fontPixels + 1, true));
-        p.drawText(QRectF(target.left() + m_fontPixels, target.top(), target.width() - 2 * m_fontPixels,
-                          m_fontPixels * 1.6 * 1.2),
-                   Qt::AlignLeft | Qt::AlignVCenter, m_title);
+        p.drawText(QRectF(target.left() + m_fontPixels, target.top(), target.width() - 2 * m_fontPixels, titleHeight(target)),
+                   Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, m_title);
     }
     paintGrid(p, target);
     p.save();

@@ -65,6 +65,8 @@ public:
 
     /// Where paint(…, target) puts the axes' inner rectangle (the legend takes the rows below).
     QRectF plotArea(const QRectF &target) const;
+    /// The height of the title in paint(…, target): as many lines as it needs at that width.
+    qreal titleHeight(const QRectF &target) const;
     /// The point of (t, value) in paint(…, target)'s coordinates.
     QPointF map(const QRectF &target, Seconds t, double value) const;
     /// The time under x in paint(…, target), clamped to the time range.

@@ -22,6 +22,13 @@ ProblemsPanel::ProblemsPanel(doc::EditorDocument *document, FloorScene *scene, Q
     m_list->setRootIsDecorated(false);
     m_list->setAlternatingRowColors(true);
     m_list->header()->setSectionResizeMode(2, QHeaderView::Stretch);
+    // Long messages wrap onto more lines (and show whole as tooltips) instead of being cut.
+    m_list->setWordWrap(true);
+    m_list->setUniformRowHeights(false);
+    m_list->setTextElideMode(Qt::ElideNone);
+    m_list->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    m_list->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    connect(m_list->header(), &QHeaderView::sectionResized, m_list, [this] { m_list->doItemsLayout(); });
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(m_summary);
@@ -55,9 +62,10 @@ void ProblemsPanel::validateNow()
         const bool error = issue.isError();
         errors += error ? 1 : 0;
         item->setText(0, error ? tr("error") : tr("warning"));
-        item->setIcon(0, style()->standardIcon(error ? QStyle::SP_MessageBoxCritical : QStyle::SP_MessageBoxWarning));
+        item->setIcon(0, QIcon(error ? QStringLiteral(":/icons/error.svg") : QStringLiteral(":/icons/warning.svg")));
         item->setText(1, QString::fromStdString(issue.feature));
         item->setText(2, QString::fromStdString(issue.message));
+        item->setToolTip(1, item->text(1));
         item->setToolTip(2, item->text(2));
         items << item;
     }

@@ -20,11 +20,14 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
 #include <set>
+#include <utility>
 
 namespace musb::ui {
 
@@ -66,7 +69,13 @@ ScheduleEditor::ScheduleEditor(doc::EditorDocument *document, QWidget *parent)
     top->addWidget(remove);
     top->addWidget(copy);
     auto *split = new QSplitter(Qt::Vertical);
-    split->addWidget(m_timeline);
+    // The whole day, scrollable: night-time items (a 05:30 wash, a 23:00 round) are shown too.
+    m_timelineScroll = new QScrollArea;
+    m_timelineScroll->setWidget(m_timeline);
+    m_timelineScroll->setWidgetResizable(true);
+    m_timelineScroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_timelineScroll->setFrameShape(QFrame::NoFrame);
+    split->addWidget(m_timelineScroll);
     split->addWidget(m_table);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -251,7 +260,8 @@ void ScheduleEditor::removeSelected()
     if (items.empty() || m_resident < 0)
         return;
     std::sort(items.rbegin(), items.rend()); // from the back, so indices stay valid
-    m_doc->undoStack()->beginMacro(tr("Remove %n appointment(s)", nullptr, static_cast<int>(items.size())));
+    m_doc->undoStack()->beginMacro(items.size() == 1 ? tr("Remove 1 appointment")
+                                                     : tr("Remove %n appointments", nullptr, static_cast<int>(items.size())));
     for (int i : items)
         m_doc->undoStack()->push(new doc::RemoveAppointment(m_doc, m_resident, i));
     m_doc->undoStack()->endMacro();
@@ -324,6 +334,19 @@ void ScheduleEditor::copySelected()
         if (list->item(i)->checkState() == Qt::Checked)
             targets.push_back(list->item(i)->data(Qt::UserRole).toInt());
     copyItems(items, targets);
+}
+
+} // namespace musb::ui
+
+namespace musb::ui {
+
+void ScheduleEditor::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    if (std::exchange(m_scrolledToMorning, true))
+        return;
+    // Open on the working day (from 06:00); earlier and later hours are a scroll away.
+    m_timelineScroll->horizontalScrollBar()->setValue(m_timeline->xForTime(6 * 3600.0) - 8);
 }
 
 } // namespace musb::ui

@@ -9,6 +9,7 @@
 
 class QDateEdit;
 class QLabel;
+class QScrollArea;
 class QTableWidget;
 
 namespace musb::doc {
@@ -45,6 +46,9 @@ public slots:
 signals:
     void message(const QString &text);
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
     void refresh();
     void commitCell(int row, int column);
@@ -59,7 +63,9 @@ private:
     QLabel *m_who;
     QDateEdit *m_date;
     TimelineWidget *m_timeline;
+    QScrollArea *m_timelineScroll = nullptr;
     QTableWidget *m_table;
+    bool m_scrolledToMorning = false;
     bool m_updating = false;
 };
 

@@ -98,10 +98,10 @@ void TimelineWidget::paintEvent(QPaintEvent *)
     QPainter p(this);
     p.fillRect(rect(), palette().base());
     p.setPen(palette().color(QPalette::Mid));
-    for (int h = 6; h <= 22; ++h) {
+    for (int h = 0; h <= 24; ++h) {
         const int x = xForTime(h * 3600.0);
         p.drawLine(x, kAxis - 4, x, height());
-        if (h < 22 || x < width() - 20)
+        if (h < 24 || x < width() - 20)
             p.drawText(QRect(x - 20, 0, 40, kAxis - 4), Qt::AlignCenter, QStringLiteral("%1:00").arg(h, 2, 10, QLatin1Char('0')));
     }
     const musb::Resident *r = currentResident();

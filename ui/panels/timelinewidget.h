@@ -1,5 +1,6 @@
 #pragma once
-// A resident's day (06:00–22:00) with the appointments that apply on one date as blocks.
+// A resident's whole day (00:00–24:00, scrolled inside the schedule editor) with the
+// appointments that apply on one date as blocks.
 
 #include "planner/date.h"
 #include "planner/home.h"
@@ -18,8 +19,10 @@ class TimelineWidget final : public QWidget
 {
     Q_OBJECT
 public:
-    static constexpr musb::Seconds kFirst = 6 * 3600;
-    static constexpr musb::Seconds kLast = 22 * 3600;
+    static constexpr musb::Seconds kFirst = 0;
+    static constexpr musb::Seconds kLast = 24 * 3600;
+    /// The narrowest an hour is drawn; the editor scrolls the rest of the day into view.
+    static constexpr int kMinHourWidth = 60;
     static constexpr musb::Seconds kGrid = 300;
 
     explicit TimelineWidget(doc::EditorDocument *document, QWidget *parent = nullptr);
@@ -35,7 +38,8 @@ public:
     /// Index in the schedule of the block under the point, or −1.
     int itemAt(QPoint p) const;
 
-    QSize sizeHint() const override { return {900, 90}; }
+    QSize sizeHint() const override { return {24 * kMinHourWidth + 16, 90}; }
+    QSize minimumSizeHint() const override { return {24 * kMinHourWidth + 16, 70}; }
 
 signals:
     void refused(const QString &reason);

@@ -171,7 +171,7 @@ void SelectTool::pushMove(const Snapshot &from, QPointF delta, int mergeKey)
         doors.emplace_back(index, door);
     }
     const int n = static_cast<int>(regions.size());
-    m_ctx.document->undoStack()->push(new doc::MoveRegions(m_ctx.document, tr("Move %n room(s)", nullptr, n),
+    m_ctx.document->undoStack()->push(new doc::MoveRegions(m_ctx.document, n == 1 ? tr("Move 1 room") : tr("Move %n rooms", nullptr, n),
                                                            std::move(regions), std::move(doors), mergeKey));
 }
 

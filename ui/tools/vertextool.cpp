@@ -1,5 +1,7 @@
 #include "vertextool.h"
 
+#include "canvas/floorview.h"
+
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
 #include "canvas/tooloverlay.h"
@@ -48,6 +50,9 @@ void VertexTool::onDocumentChanged(const doc::ChangeEvent &event)
         for (auto it = m_selected.begin(); it != m_selected.end();)
             it = it->first == event.index && it->second >= n ? m_selected.erase(it) : std::next(it);
     }
+    // The handles follow the geometry (an undo moves the vertex back): no stale handle stays.
+    if (m_ctx.view && m_ctx.view->tool() == this)
+        redraw();
 }
 
 std::optional<VertexTool::VertexRef> VertexTool::vertexNear(QPointF p, double tolerance) const

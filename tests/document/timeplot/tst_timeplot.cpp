@@ -130,6 +130,33 @@ private slots:
         QVERIFY(std::abs(plot.timeAt(target, onLine.x()) - hm(13, 45)) < 10);
     }
 
+    // Issue 15, item 8: a title wider than a narrow dock wraps; every word of it is painted
+    // inside the widget and above the plot, none cut at the right edge.
+    void longTitleWrapsInsteadOfClipping()
+    {
+        TimePlot plot;
+        plot.setTitle(QStringLiteral("Weights of the four likelihoods of Alice Baker (w_k(t), Eq. 10–11) over the search"));
+        plot.setTimeRange(hm(13, 0), hm(14, 0));
+        plot.setFontPixelSize(13);
+        const QRectF narrow(0, 0, 320, 300), wide(0, 0, 1600, 300);
+        QVERIFY(plot.titleHeight(narrow) > 1.5 * plot.titleHeight(wide)); // two lines or more
+        QVERIFY(plot.plotArea(narrow).top() > plot.titleHeight(narrow));
+        // Paint it and look at the right margin of the title band: nothing is drawn over the edge.
+        QImage image(narrow.size().toSize(), QImage::Format_RGB32);
+        QPainter p(&image);
+        plot.paint(p, narrow);
+        p.end();
+        int inkLeft = 0, inkEdge = 0;
+        for (int y = 0; y < int(plot.titleHeight(narrow)); ++y) {
+            for (int x = 0; x < 40; ++x)
+                inkLeft += image.pixelColor(x, y).lightness() < 128;
+            for (int x = image.width() - 4; x < image.width(); ++x)
+                inkEdge += image.pixelColor(x, y).lightness() < 128;
+        }
+        QVERIFY(inkLeft > 0);
+        QCOMPARE(inkEdge, 0);
+    }
+
     void weightsSumToOne()
     {
         const TimePlot plot = musb::doc::weightsPlot(*m_pre, 0, m_query, 30);

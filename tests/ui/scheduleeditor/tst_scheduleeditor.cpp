@@ -9,6 +9,8 @@
 
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QtTest>
 
 using namespace musb;
@@ -86,6 +88,28 @@ private slots:
     {
         m_editor.reset();
         m_doc.reset();
+    }
+
+    // Issue 15, item 8: the whole day, not only 06:00–22:00; an item at night is drawn and can
+    // be dragged, and the timeline opens scrolled to the working day.
+    void timelineShowsTheWholeDay()
+    {
+        QVERIFY(m_editor->addItem(item(22.5 * kHour, 23.5 * kHour, "Night round")));
+        QVERIFY(m_editor->addItem(item(5 * kHour, 5.5 * kHour, "Early wash")));
+        QCOMPARE(timeline()->timeForX(timeline()->xForTime(0)), 0.0);
+        QVERIFY(timeline()->xForTime(0) >= 0);
+        QVERIFY(timeline()->xForTime(24 * kHour) <= timeline()->width());
+        const int night = int(alice().schedule.size()) - 2;
+        QCOMPARE(timeline()->itemAt(at(23 * kHour)), night);
+        QCOMPARE(timeline()->itemAt(at(5.25 * kHour)), night + 1);
+        dragTime(23 * kHour, 23.25 * kHour);
+        QCOMPARE(alice().schedule[size_t(night)].start, 22.75 * kHour);
+        // scrolled so that 06:00 is at the left edge, the hours before a scroll away
+        auto *scroll = m_editor->findChild<QScrollArea *>();
+        QVERIFY(scroll);
+        QVERIFY(scroll->horizontalScrollBar()->maximum() > 0);
+        QVERIFY(scroll->horizontalScrollBar()->value() > 0);
+        QVERIFY(std::abs(scroll->horizontalScrollBar()->value() - timeline()->xForTime(6 * kHour)) < 20);
     }
 
     void dragMovesOnFiveMinuteGrid()
