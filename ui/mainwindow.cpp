@@ -1,18 +1,26 @@
 #include "mainwindow.h"
 
 #include "analysis/analysisdocks.h"
+#include "analysis/simulationoverlayitem.h"
+#include "analysis/simulationpanel.h"
+#include "analysis/simulationrun.h"
 #include "autosaver.h"
+#include "databasedialog.h"
+#include "databasehome.h"
+#include "gettingstarted.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "canvas/regionitem.h"
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
+#include "studiosession.h"
 #include "panels/problemspanel.h"
 #include "preferencesdialog.h"
 #include "panels/propertiespanel.h"
 #include "panels/residentspanel.h"
 #include "panels/roomclassespanel.h"
 #include "panels/scheduleeditor.h"
+#include "preview/heatlegend.h"
 #include "preview/previewactions.h"
 #include "preview/previewcontroller.h"
 #include "preview/previewexport.h"
@@ -47,9 +55,11 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QPrintDialog>
 #include <QPushButton>
 #include <QPrinter>
@@ -59,6 +69,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoView>
+
+#include <utility>
 
 static void initStudioResources()
 {
@@ -165,9 +177,12 @@ void MainWindow::createActions()
     file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open home file…"), QKeySequence::Open, this, &MainWindow::open);
     m_recentMenu = file->addMenu(tr("Open &recent"));
     file->addAction(tr("Open the care home &database"), this, [this] { if (maybeSave()) openDefault(); });
+    file->addAction(QIcon::fromTheme(QStringLiteral("network-server-database")), tr("Open from data&base…"),
+                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, &MainWindow::openFromDatabase)
+        ->setToolTip(tr("A SQLite file, or a PostgreSQL database that several workstations share"));
     file->addSeparator();
     file->addAction(QIcon::fromTheme(QStringLiteral("document-save")), tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
-    file->addAction(QIcon::fromTheme(QStringLiteral("document-save-as")), tr("Save &as home file…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-save-as")), tr("Save &as home file…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this, &MainWindow::saveAs);
     file->addSeparator();
     m_openUnderlayAction = file->addAction(tr("Open map &underlay (nav2 map.yaml)…"), this, &MainWindow::openUnderlay);
     m_removeUnderlayAction = file->addAction(tr("Remove map underlay"), this, &MainWindow::removeUnderlay);
@@ -332,13 +347,20 @@ void MainWindow::createPreview()
     m_previewOverlay = new PreviewOverlay(m_preview, m_scene, m_view, this);
     m_search = new SearchPanel(m_preview, m_scene);
     m_timeBar = new TimeBar(m_preview);
-    // The time bar and the plan's timeline sit under the canvas.
+    // The legend with the scale bar, the time bar and the plan's timeline sit under the canvas,
+    // never over the floor, so that Fit to floor has the whole canvas.
     auto *centre = new QWidget;
     auto *column = new QVBoxLayout(centre);
     column->setContentsMargins(0, 0, 0, 0);
     column->setSpacing(0);
+    m_gettingStarted = new GettingStarted(m_doc);
+    column->addWidget(m_gettingStarted);
     column->addWidget(takeCentralWidget(), 1);
+    column->addWidget(m_previewOverlay->legend());
     column->addWidget(m_timeBar);
+    m_view->setScaleBarShown(false);
+    m_previewOverlay->legend()->setPixelsPerMetre(m_view->pixelsPerMetre());
+    connect(m_view, &FloorView::zoomChanged, m_previewOverlay->legend(), &HeatLegend::setPixelsPerMetre);
     setCentralWidget(centre);
 
     auto *dock = new QDockWidget(tr("Search"), this);
@@ -352,10 +374,19 @@ void MainWindow::createPreview()
 
     auto *actions = new PreviewActions(m_preview, m_previewOverlay, m_timeBar, this);
     menuBar()->addMenu(actions->menu());
-    addToolBar(actions->toolBar());
+    m_previewToolBar = actions->toolBar();
+    addToolBar(m_previewToolBar);
     connect(actions, &PreviewActions::exportRequested, this, &MainWindow::exportPreview);
     connect(actions, &PreviewActions::printRequested, this, &MainWindow::printPreview);
     connect(m_search, &SearchPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+    // The search is part of the session: a restart without a file shows it again.
+    connect(m_preview, &PreviewController::queryChanged, this, [this](const Query &q) {
+        StudioSession::Search search;
+        search.query = q;
+        search.query.seen.clear();
+        search.afterMinutes = m_search->deadlineMode() == SearchPanel::DeadlineMode::AfterMinutes;
+        StudioSession::rememberSearch(search);
+    });
 
     // The Fig. 2 plots, the simulation playback and the experiment; then the robot link, whose
     // reported position can be the search's start region.
@@ -363,6 +394,93 @@ void MainWindow::createPreview()
     QDockWidget *robot = installRobotDock(*this, *m_scene, *m_preview);
     if (auto *panel = robot->findChild<RobotPanel *>())
         connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
+    arrangeFirstScreen();
+    connectSimulation();
+
+    connect(m_gettingStarted, &GettingStarted::drawRoomRequested, this, [this] { setCurrentTool(tool<RectangleTool>()); });
+    connect(m_gettingStarted, &GettingStarted::openFileRequested, this, &MainWindow::open);
+    connect(m_gettingStarted, &GettingStarted::openDatabaseRequested, this, [this] {
+        if (maybeSave())
+            openDefault();
+    });
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Getting started"), m_gettingStarted, &GettingStarted::showTour);
+}
+
+// Every dock a first hour needs is on screen, as a tab where space is short: the robot beside
+// the properties (not squeezed under them), the plots and the simulation beside the schedule.
+void MainWindow::arrangeFirstScreen()
+{
+    auto dock = [this](const char *name) { return findChild<QDockWidget *>(QLatin1String(name)); };
+    QDockWidget *schedule = dock("ScheduleDock");
+    QDockWidget *history = dock("HistoryDock");
+    QDockWidget *props = dock("PropertiesDock");
+    if (QDockWidget *robot = dock("RobotDock"); robot && history)
+        tabifyDockWidget(history, robot);
+    QDockWidget *previous = schedule;
+    for (const char *name : {"plotsDock", "simulationDock"})
+        if (QDockWidget *d = dock(name); d && previous) {
+            d->show();
+            tabifyDockWidget(previous, d);
+            previous = d;
+        }
+    if (schedule)
+        schedule->raise();
+    if (props)
+        props->raise();
+    if (QDockWidget *search = dock("SearchDock"))
+        search->raise();
+    resizeDocks({dock("SearchDock"), props}, {300, 320}, Qt::Horizontal);
+    resizeDocks({schedule}, {230}, Qt::Vertical);
+}
+
+// One robot and one clock on the floor: a simulated run drawn there follows the preview's time
+// (and moves it when played), and the plan's own path steps aside while it is shown.
+void MainWindow::connectSimulation()
+{
+    auto *simulation = findChild<SimulationPanel *>();
+    QDockWidget *dock = findChild<QDockWidget *>(QStringLiteral("simulationDock"));
+    if (!simulation || !simulation->overlay())
+        return;
+    connect(simulation, &SimulationPanel::playbackTimeChanged, m_preview, &PreviewController::setTime);
+    auto follow = [this, simulation] {
+        const auto run = simulation->currentRun();
+        const bool shown = simulation->overlay() && simulation->overlay()->isVisible() && run;
+        m_previewOverlay->setSimulationShown(
+            shown ? tr("%1, seed %2").arg(QString::fromStdString(run->strategy)).arg(run->seed) : QString());
+    };
+    connect(simulation->overlay(), &QGraphicsObject::visibleChanged, this, follow);
+    connect(simulation, &SimulationPanel::simulationFinished, this, follow);
+    if (dock)
+        connect(dock->toggleViewAction(), &QAction::toggled, this, [simulation, follow](bool open) {
+            if (simulation->overlay())
+                simulation->overlay()->setVisible(open && simulation->currentRun());
+            follow();
+        });
+}
+
+// The toolbars take two rows only when one is too narrow for them all, so that the preview's
+// (heatmap, Play, Export) never lands in the ">>" overflow.
+void MainWindow::fitToolBars()
+{
+    if (!m_previewToolBar || toolBarArea(m_previewToolBar) != Qt::TopToolBarArea)
+        return;
+    int needed = 0;
+    for (QToolBar *bar : findChildren<QToolBar *>(QString(), Qt::FindDirectChildrenOnly))
+        if (bar->isVisible() && toolBarArea(bar) == Qt::TopToolBarArea)
+            needed += bar->sizeHint().width() + 12;
+    const bool broken = toolBarBreak(m_previewToolBar);
+    const bool wanted = needed > width();
+    if (wanted && !broken)
+        insertToolBarBreak(m_previewToolBar);
+    else if (!wanted && broken)
+        removeToolBarBreak(m_previewToolBar);
+}
+
+void MainWindow::resizeEvent(QResizeEvent *event)
+{
+    QMainWindow::resizeEvent(event);
+    fitToolBars();
 }
 
 void MainWindow::exportPreview()
@@ -380,7 +498,8 @@ void MainWindow::exportPreview()
         return;
     settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
     QString error;
-    if (!PreviewExport::write(*s, m_preview->time(), path, PreviewExport::formatOf(path), &error))
+    if (!PreviewExport::write(*s, m_preview->time(), path, PreviewExport::formatOf(path), &error,
+                              &m_previewOverlay->heat()))
         report(tr("Cannot export %1").arg(QFileInfo(path).fileName()), error);
     else
         statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
@@ -396,7 +515,7 @@ void MainWindow::printPreview()
     QPrinter printer(QPrinter::HighResolution);
     printer.setPageOrientation(QPageLayout::Landscape);
     QPrintDialog dialog(&printer, this);
-    if (dialog.exec() == QDialog::Accepted && !PreviewExport::print(*s, m_preview->time(), printer))
+    if (dialog.exec() == QDialog::Accepted && !PreviewExport::print(*s, m_preview->time(), printer, &m_previewOverlay->heat()))
         report(tr("Cannot print"), tr("The printer could not be opened."));
 }
 
@@ -462,7 +581,7 @@ void MainWindow::adoptDocument(const QString &path)
     // The preview plans with what the database learned of this home (Eq. 5–6), as musb plan --db
     // and the robot link do; a home file carries no L_l.
     if (m_preview)
-        m_preview->setLearnedBehaviour(m_doc->learnedBehaviour());
+        m_preview->setLearnedBehaviour(m_database ? m_database->learned(m_doc->home()) : m_doc->learnedBehaviour());
 }
 
 bool MainWindow::openFile(const QString &path)
@@ -473,8 +592,10 @@ bool MainWindow::openFile(const QString &path)
         report(tr("Cannot open %1").arg(QFileInfo(path).fileName()), faults.join(QLatin1Char('\n')));
         return false;
     }
+    forgetDatabase();
     m_doc->reset(std::move(*loaded.document), QFileInfo(path).absoluteFilePath());
     adoptDocument(m_doc->filePath());
+    StudioSession::rememberFile(m_doc->filePath());
     if (!faults.isEmpty())
         report(tr("%1 has faults").arg(QFileInfo(path).fileName()),
                tr("The home was opened as far as it could be read; fix these and save:\n%1")
@@ -491,22 +612,26 @@ bool MainWindow::saveToFile(const QString &path)
         report(tr("Cannot save %1").arg(QFileInfo(path).fileName()), error);
         return false;
     }
+    forgetDatabase();
     m_doc->setFilePath(QFileInfo(path).absoluteFilePath());
     m_doc->markSaved();
     m_autosaver->discard();
     m_autosaver->setSourcePath(m_doc->filePath());
     addRecentFile(m_doc->filePath());
+    StudioSession::rememberFile(m_doc->filePath());
     statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
     return true;
 }
 
 bool MainWindow::openDefault()
 {
+    forgetDatabase();
     store::HomeRead fromDb = store::HomeLoader::readDatabase({}, {});
     if (fromDb.home) {
         m_doc->reset(std::move(fromDb.home->document), fromDb.home->location);
         m_doc->setLearnedBehaviour(fromDb.home->learned);
         adoptDocument({});
+        StudioSession::rememberDatabase(store::HomeLoader::defaultDatabase());
         statusBar()->showMessage(tr("Opened %1 from the database %2")
                                      .arg(m_doc->displayName(), store::HomeLoader::defaultDatabase()), 8000);
         return true;
@@ -530,6 +655,7 @@ void MainWindow::newHome()
     musb::Home home;
     home.name = tr("New home").toStdString();
     home.classes = musb::defaultRoomClasses();
+    forgetDatabase();
     m_doc->reset(doc::documentFor(std::move(home)));
     adoptDocument({});
 }
@@ -549,6 +675,21 @@ void MainWindow::open()
 
 bool MainWindow::save()
 {
+    if (m_database) {
+        QString error;
+        switch (m_database->save(m_doc->document(), &error)) {
+        case DatabaseHome::Saved::Yes:
+            m_doc->markSaved();
+            m_autosaver->discard();
+            statusBar()->showMessage(tr("Saved to %1").arg(m_database->display()), 5000);
+            return true;
+        case DatabaseHome::Saved::Conflict:
+            return offerReload(error);
+        case DatabaseHome::Saved::Failed:
+            report(tr("Cannot save to the database"), error);
+            return false;
+        }
+    }
     if (m_doc->location().isDatabase()) {
         QString error;
         bool conflict = false;
@@ -565,9 +706,9 @@ bool MainWindow::save()
         } catch (const store::StoreError &e) {
             error = e.message();
         }
-        if (conflict && m_interactive)
+        if (conflict)
             return offerReload(error);
-        report(tr("Cannot save to the database"), conflict ? error + u' ' + tr("Reload it, or save your edits to a file.") : error);
+        report(tr("Cannot save to the database"), error);
         return false;
     }
     if (m_doc->filePath().isEmpty())
@@ -576,32 +717,124 @@ bool MainWindow::save()
 }
 
 // SPEC §8: a save over another workstation's newer change is refused, never merged; the user
-// chooses between their edits (kept in a file) and the database's version.
+// keeps their edits as a copy (a new home in the database, or a file) or takes the stored version.
 bool MainWindow::offerReload(const QString &why)
 {
-    QMessageBox box(QMessageBox::Warning, tr("The home changed in the database"),
-                    why + u' ' + tr("Your save was refused so that neither change is lost."), QMessageBox::NoButton, this);
-    QPushButton *reload = box.addButton(tr("Reload and discard my edits"), QMessageBox::DestructiveRole);
-    QPushButton *keep = box.addButton(tr("Save my edits to a file…"), QMessageBox::AcceptRole);
-    box.addButton(QMessageBox::Cancel);
-    box.setDefaultButton(keep);
-    box.exec();
-    if (box.clickedButton() == keep)
-        return saveAs();
-    if (box.clickedButton() == reload)
-        reloadFromDatabase();
+    ConflictChoice choice = m_conflictChoice;
+    if (m_interactive) {
+        QMessageBox box(QMessageBox::Warning, tr("The home changed in the database"),
+                        why + u' ' + tr("Your save was refused so that neither change is lost."), QMessageBox::NoButton, this);
+        QAbstractButton *copy = m_database ? box.addButton(tr("Save my edits as a copy in the database"), QMessageBox::AcceptRole)
+                                           : nullptr;
+        QAbstractButton *file = box.addButton(tr("Save my edits to a file…"), QMessageBox::AcceptRole);
+        QAbstractButton *reload = box.addButton(tr("Reload and discard my edits"), QMessageBox::DestructiveRole);
+        box.addButton(QMessageBox::Cancel);
+        box.setDefaultButton(static_cast<QPushButton *>(copy ? copy : file));
+        box.exec();
+        choice = box.clickedButton() == copy     ? ConflictChoice::CopyInDatabase
+                 : box.clickedButton() == file   ? ConflictChoice::CopyToFile
+                 : box.clickedButton() == reload ? ConflictChoice::Reload
+                                                 : ConflictChoice::Cancel;
+    } else {
+        statusBar()->showMessage(why, 15000);
+    }
+    switch (choice) {
+    case ConflictChoice::CopyInDatabase:
+        if (m_database) {
+            QString name, error;
+            if (!m_database->saveCopy(m_doc->document(), &name, &error)) {
+                report(tr("Cannot save a copy"), error);
+                return false;
+            }
+            doc::HomeDocument renamed = m_doc->document();
+            renamed.home.name = name.toStdString();
+            m_doc->reset(std::move(renamed));
+            adoptDocument({});
+            statusBar()->showMessage(tr("Your edits were saved as %1; the other workstation's version is unchanged.").arg(name), 10000);
+            return true;
+        }
+        return m_interactive && saveAs();
+    case ConflictChoice::CopyToFile: return m_interactive && saveAs();
+    case ConflictChoice::Reload: reloadFromDatabase(); return false;
+    case ConflictChoice::Cancel: return false;
+    }
     return false;
+}
+
+void MainWindow::forgetDatabase()
+{
+    m_database.reset();
+}
+
+void MainWindow::openFromDatabase()
+{
+    if (!maybeSave())
+        return;
+    DatabaseDialog dialog(this);
+    const StudioSession::Source last = StudioSession::lastSource();
+    if (last.kind == StudioSession::Source::Kind::Database)
+        dialog.setLocation(last.location);
+    if (dialog.exec() != QDialog::Accepted || dialog.location().isEmpty())
+        return;
+    openDatabase(dialog.location(), dialog.password());
+}
+
+bool MainWindow::openDatabase(const QString &location, const QString &password, const QString &homeName)
+{
+    QString error;
+    std::unique_ptr<DatabaseHome> db = DatabaseHome::connect(location, password, &error);
+    if (!db) {
+        report(tr("Cannot open the database"), error);
+        return false;
+    }
+    const QStringList homes = db->homes();
+    QString name = homeName;
+    if (name.isEmpty() && homes.size() == 1)
+        name = homes.front();
+    if (name.isEmpty() && homes.size() > 1 && m_interactive) {
+        bool ok = false;
+        name = QInputDialog::getItem(this, tr("Open from database"), tr("Home:"), homes, 0, false, &ok);
+        if (!ok)
+            return false;
+    }
+    if (name.isEmpty() || !homes.contains(name)) {
+        report(tr("Cannot open the database"),
+               homes.isEmpty() ? tr("%1 holds no home yet (musb db import puts one there).").arg(db->display())
+                               : tr("%1 holds no home named %2.").arg(db->display(), name));
+        return false;
+    }
+    std::optional<doc::HomeDocument> loaded = db->load(name, &error);
+    if (!loaded) {
+        report(tr("Cannot open the database"), error);
+        return false;
+    }
+    m_database = std::move(db);
+    m_doc->reset(std::move(*loaded));
+    adoptDocument({});
+    StudioSession::rememberDatabase(m_database->display()); // never the password
+    statusBar()->showMessage(tr("Opened %1 from %2").arg(name, m_database->display()), 8000);
+    return true;
 }
 
 bool MainWindow::reloadFromDatabase()
 {
-    store::HomeRead stored = store::HomeLoader::read(m_doc->location());
-    if (!stored.home) {
-        report(tr("Cannot reload from the database"), issuesText(stored.issues));
-        return false;
+    if (m_database) {
+        QString error;
+        std::optional<doc::HomeDocument> stored = m_database->reload(&error);
+        if (!stored) {
+            report(tr("Cannot reload from the database"), error);
+            return false;
+        }
+        m_doc->reset(std::move(*stored));
+    } else {
+        store::HomeRead stored = store::HomeLoader::read(m_doc->location());
+        if (!stored.home) {
+            report(tr("Cannot reload from the database"), issuesText(stored.issues));
+            return false;
+        }
+        m_doc->reset(std::move(stored.home->document), stored.home->location);
+        m_doc->setLearnedBehaviour(stored.home->learned);
     }
-    m_doc->reset(std::move(stored.home->document), stored.home->location);
-    m_doc->setLearnedBehaviour(stored.home->learned);
     adoptDocument({});
     m_autosaver->discard();
     statusBar()->showMessage(tr("Reloaded %1 from the database").arg(m_doc->displayName()), 8000);
@@ -691,6 +924,39 @@ bool MainWindow::offerRecovery()
     Autosaver::remove(r);
     m_autosaver->writeNow();
     return true;
+}
+
+bool MainWindow::restoreSession()
+{
+    // Read the search before opening anything: opening prunes and re-emits the query.
+    const std::optional<StudioSession::Search> search = StudioSession::lastSearch();
+    const StudioSession::Source source = StudioSession::lastSource();
+    bool reopened = false;
+    bool openedDefault = false;
+    if (source.kind == StudioSession::Source::Kind::File && QFileInfo::exists(source.location))
+        reopened = openFile(source.location);
+    else if (source.kind == StudioSession::Source::Kind::Database && source.location == store::HomeLoader::defaultDatabase())
+        reopened = (openedDefault = openDefault()) && m_doc->location().isDatabase();
+    else if (source.kind == StudioSession::Source::Kind::Database) {
+        // A password is never remembered: the URL may work without (PGPASSWORD, trust), else ask.
+        const bool interactive = std::exchange(m_interactive, false);
+        reopened = openDatabase(source.location, QString());
+        m_interactive = interactive;
+        if (!reopened && m_interactive) {
+            DatabaseDialog dialog(this);
+            dialog.setLocation(source.location);
+            if (dialog.exec() == QDialog::Accepted)
+                reopened = openDatabase(dialog.location(), dialog.password());
+        }
+    }
+    if (!reopened && !openedDefault)
+        openDefault();
+    if (search) {
+        m_search->setDeadlineMode(search->afterMinutes ? SearchPanel::DeadlineMode::AfterMinutes
+                                                       : SearchPanel::DeadlineMode::AtTime);
+        m_preview->setQuery(search->query);
+    }
+    return reopened;
 }
 
 void MainWindow::fitToFloor()

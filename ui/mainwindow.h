@@ -17,6 +17,7 @@ class QMenu;
 class QSlider;
 class QCheckBox;
 class QTimer;
+class QToolBar;
 
 namespace musb::doc {
 class EditorDocument;
@@ -40,6 +41,8 @@ class TimeBar;
 class Snapper;
 class ToolOverlay;
 class Autosaver;
+class DatabaseHome;
+class GettingStarted;
 
 /// Tiled's MainWindow in small: owns the document, the scene and view, the tools and the docks.
 class MainWindow final : public QMainWindow
@@ -74,6 +77,8 @@ public:
     SearchPanel *searchPanel() const { return m_search; }
     PreviewOverlay *previewOverlay() const { return m_previewOverlay; }
     TimeBar *timeBar() const { return m_timeBar; }
+    GettingStarted *gettingStarted() const { return m_gettingStarted; }
+    QToolBar *previewToolBar() const { return m_previewToolBar; }
 
     /// false: no dialogs (tests, benchmarks); errors go to the status bar and the log.
     void setInteractive(bool interactive) { m_interactive = interactive; }
@@ -84,9 +89,19 @@ public:
     bool openDefault();
     /// The home opened from the database, as stored now; the unsaved edits are dropped.
     bool reloadFromDatabase();
+    /// Opens a home of a database (a SQLite file or a postgresql:// URL; password may be empty):
+    /// the one named, the only one, or (interactive) the one the user picks.
+    bool openDatabase(const QString &location, const QString &password, const QString &homeName = {});
+    /// What a refused stale save does (SPEC §8): the user's choice, asked when interactive.
+    enum class ConflictChoice { Cancel, Reload, CopyToFile, CopyInDatabase };
+    /// The answer used when not interactive (tests).
+    void setConflictChoice(ConflictChoice choice) { m_conflictChoice = choice; }
     void fitToFloor();
     /// After a crash: offers the autosaved recovery files; true if one was opened.
     bool offerRecovery();
+    /// A start without a file: reopens what was open last (a file, or the database) with the
+    /// last search, else openDefault(). True if the last source could be reopened.
+    bool restoreSession();
     /// Selects the feature (region, doorway or resident) with this id and frames it.
     void showFeature(const QString &id);
 
@@ -95,6 +110,8 @@ public slots:
     bool save();
     bool saveAs();
     void open();
+    /// File → Open from database…: asks for the database (and a password it keeps nowhere).
+    void openFromDatabase();
     void openUnderlay();
     void removeUnderlay();
     /// The preview as PNG, SVG or PDF (by the chosen file's suffix), drawn by PlanRenderer.
@@ -103,6 +120,7 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
     void createTools();
@@ -111,6 +129,9 @@ private:
     void createDocks();
     void createStatusBar();
     void createPreview();
+    void arrangeFirstScreen();
+    void connectSimulation();
+    void fitToolBars();
     void readSettings();
     void writeSettings();
     void updateTitle();
@@ -121,6 +142,7 @@ private:
     void refreshClassCombo();
     bool maybeSave();
     bool offerReload(const QString &why);
+    void forgetDatabase();
     void report(const QString &title, const QString &message);
     void adoptDocument(const QString &path);
 
@@ -135,6 +157,8 @@ private:
     std::unique_ptr<doc::NavMap> m_map;
     Autosaver *m_autosaver = nullptr;
     bool m_interactive = true;
+    std::unique_ptr<DatabaseHome> m_database; ///< a database opened with Open from database…
+    ConflictChoice m_conflictChoice = ConflictChoice::Cancel;
 
     ProblemsPanel *m_problems = nullptr;
     PropertiesPanel *m_properties = nullptr;
@@ -145,6 +169,8 @@ private:
     PreviewOverlay *m_previewOverlay = nullptr;
     SearchPanel *m_search = nullptr;
     TimeBar *m_timeBar = nullptr;
+    GettingStarted *m_gettingStarted = nullptr;
+    QToolBar *m_previewToolBar = nullptr;
 
     QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;

@@ -1,0 +1,164 @@
+// File → Open from database… (issue 15, item 9): a SQLite file or a postgresql:// URL; the
+// password is used to connect and kept nowhere (not in the settings, the session or messages);
+// a refused stale save offers to reload or to save a copy, and each works.
+
+#include "databasedialog.h"
+#include "document/editordocument.h"
+#include "document/homefile.h"
+#include "mainwindow.h"
+#include "store/store.h"
+#include "studiosession.h"
+
+#include <QDirIterator>
+#include <QFile>
+#include <QLineEdit>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace musb;
+using namespace musb::ui;
+
+class TestOpenDatabase : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QString m_db;
+
+    std::unique_ptr<MainWindow> newWindow()
+    {
+        auto w = std::make_unique<MainWindow>();
+        w->setInteractive(false);
+        w->resize(1366, 768);
+        w->show();
+        if (!QTest::qWaitForWindowExposed(w.get()))
+            qWarning("window not exposed");
+        return w;
+    }
+    /// Every value in the settings files, as text.
+    QString allSettings() const
+    {
+        QString text;
+        QDirIterator it(m_dir.filePath(QStringLiteral("settings")), QDir::Files, QDirIterator::Subdirectories);
+        while (it.hasNext()) {
+            QFile f(it.next());
+            if (f.open(QIODevice::ReadOnly))
+                text += QString::fromUtf8(f.readAll());
+        }
+        return text;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(QStringLiteral("settings")));
+        QCoreApplication::setOrganizationName(QStringLiteral("M-USB-test"));
+        QCoreApplication::setApplicationName(QStringLiteral("opendatabase-test"));
+        m_db = m_dir.filePath(QStringLiteral("shared.sqlite"));
+        doc::LoadResult loaded = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
+        QVERIFY(loaded.document);
+        store::OpenOptions create;
+        create.create = true;
+        store::Store db(m_db, create);
+        db.importHome(*loaded.document);
+    }
+
+    void opensASqliteFile()
+    {
+        auto w = newWindow();
+        QVERIFY(w->openDatabase(m_db, QString()));
+        QVERIFY(!w->document()->home().regions.empty());
+        QVERIFY(w->document()->filePath().isEmpty());
+        const StudioSession::Source last = StudioSession::lastSource();
+        QCOMPARE(last.kind, StudioSession::Source::Kind::Database);
+        QCOMPARE(QFileInfo(last.location).absoluteFilePath(), QFileInfo(m_db).absoluteFilePath());
+        // and a restart reopens it
+        QVERIFY(w->close());
+        auto again = newWindow();
+        QVERIFY(again->restoreSession());
+        QCOMPARE(again->document()->home().name, w->document()->home().name);
+    }
+
+    // A PostgreSQL URL with a password: connecting fails here (nothing listens on port 1), and the
+    // password shows up nowhere — not in the remembered location, the settings, or the message.
+    void aPasswordIsKeptNowhere()
+    {
+        QString password;
+        const QString url = QStringLiteral("postgresql://nurse:s3cret-Pw@127.0.0.1:1/care");
+        QCOMPARE(DatabaseDialog::withoutPassword(url, &password), QStringLiteral("postgresql://nurse@127.0.0.1:1/care"));
+        QCOMPARE(password, QStringLiteral("s3cret-Pw"));
+        DatabaseDialog dialog;
+        dialog.setLocation(url);
+        QVERIFY(dialog.asksPassword());
+        QCOMPARE(dialog.location(), QStringLiteral("postgresql://nurse@127.0.0.1:1/care"));
+        QCOMPARE(dialog.password(), QStringLiteral("s3cret-Pw"));
+        auto *field = dialog.findChild<QLineEdit *>(QStringLiteral("DatabasePassword"));
+        QVERIFY(field);
+        QCOMPARE(field->echoMode(), QLineEdit::Password);
+        field->setText(QStringLiteral("typed-Pw"));
+        QCOMPARE(dialog.password(), QStringLiteral("typed-Pw"));
+        dialog.setLocation(m_db);
+        QVERIFY(!dialog.asksPassword());
+
+        auto w = newWindow();
+        QVERIFY(!w->openDatabase(QStringLiteral("postgresql://nurse@127.0.0.1:1/care"), QStringLiteral("typed-Pw")));
+        QVERIFY(w->close());
+        QSettings().sync();
+        const QString settings = allSettings();
+        QVERIFY(!settings.isEmpty());
+        QVERIFY2(!settings.contains(QLatin1String("typed-Pw")) && !settings.contains(QLatin1String("s3cret")), qPrintable(settings));
+    }
+
+    // Two workstations on one home: the second save is refused; "copy" keeps both, "reload" takes
+    // the stored one.
+    void aStaleSaveOffersReloadOrACopy()
+    {
+        auto first = newWindow();
+        auto second = newWindow();
+        QVERIFY(first->openDatabase(m_db, QString()));
+        QVERIFY(second->openDatabase(m_db, QString()));
+        const std::string home = first->document()->home().name;
+
+        auto rename = [](MainWindow &w, const char *name) {
+            doc::HomeDocument d = w.document()->document();
+            d.home.regions[0].name = name;
+            w.document()->reset(std::move(d));
+            w.document()->markUnsaved();
+        };
+        rename(*first, "Saved first");
+        QVERIFY(first->save());
+        rename(*second, "Saved second");
+        second->setConflictChoice(MainWindow::ConflictChoice::Cancel);
+        QVERIFY(!second->save()); // refused
+        QVERIFY(second->document()->isModified()); // nothing lost
+
+        second->setConflictChoice(MainWindow::ConflictChoice::CopyInDatabase);
+        QVERIFY(second->save());
+        QVERIFY(second->document()->home().name != home);
+        {
+            store::Store db(m_db);
+            QCOMPARE(db.loadHome(QString::fromStdString(home)).document.home.regions[0].name, std::string("Saved first"));
+            QCOMPARE(db.loadHome(QString::fromStdString(second->document()->home().name)).document.home.regions[0].name,
+                     std::string("Saved second"));
+        }
+        // and saving again goes to the copy, not over the first workstation's home
+        QVERIFY(second->save());
+
+        // Reload: the stored version replaces the edits.
+        QVERIFY(second->openDatabase(m_db, QString(), QString::fromStdString(home)));
+        rename(*first, "Saved third");
+        QVERIFY(first->save());
+        rename(*second, "Lost on purpose");
+        second->setConflictChoice(MainWindow::ConflictChoice::Reload);
+        QVERIFY(!second->save());
+        QCOMPARE(second->document()->home().regions[0].name, std::string("Saved third"));
+        QVERIFY(!second->document()->isModified());
+    }
+};
+
+QTEST_MAIN(TestOpenDatabase)
+#include "tst_opendatabase.moc"

@@ -1,0 +1,38 @@
+#pragma once
+// File → Open from database…: a SQLite file or a postgresql:// URL, and the password when the
+// server wants one. The password is kept only while connecting: never in the settings, the
+// recent list or the URL shown again.
+
+#include <QDialog>
+
+class QLabel;
+class QLineEdit;
+
+namespace musb::ui {
+
+/// Asks where the database is. location() is what the user typed with any password taken out of
+/// it (remembered in the settings); password() is the one typed or in the URL (not remembered).
+class DatabaseDialog final : public QDialog
+{
+    Q_OBJECT
+public:
+    explicit DatabaseDialog(QWidget *parent = nullptr);
+
+    void setLocation(const QString &location);
+    /// The database without its password: a file path or postgresql://user@host:port/db.
+    QString location() const;
+    QString password() const;
+    /// Whether the password field is offered (PostgreSQL URLs only).
+    bool asksPassword() const;
+    /// A URL with its password removed (the text as typed otherwise), and that password.
+    static QString withoutPassword(const QString &text, QString *password = nullptr);
+
+private:
+    void update();
+
+    QLineEdit *m_location;
+    QLineEdit *m_password;
+    QLabel *m_passwordLabel;
+};
+
+} // namespace musb::ui
