@@ -32,12 +32,11 @@ GettingStarted::GettingStarted(doc::EditorDocument *document, QWidget *parent)
     m_text->setWordWrap(true);
     m_text->setTextFormat(Qt::RichText);
     m_text->setObjectName(QStringLiteral("GettingStartedText"));
-    auto *buttons = new QVBoxLayout;
+    auto *buttons = new QHBoxLayout;
     for (QPushButton *b : {m_draw, m_open, m_database, m_done})
         buttons->addWidget(b);
-    buttons->addStretch();
     auto *layout = new QHBoxLayout(this);
-    layout->setContentsMargins(10, 6, 10, 6);
+    layout->setContentsMargins(8, 3, 8, 3);
     layout->addWidget(m_text, 1);
     layout->addLayout(buttons);
 
@@ -83,14 +82,10 @@ void GettingStarted::refresh()
                            "underlay) — then add doorways (D) and the residents. Or open a home that "
                            "exists: a home file, or the care home's database."));
     else if (m_page == Page::Tour)
-        m_text->setText(tr("<b>Getting started.</b> "
-                           "<b>1</b> In <i>Search</i> (left), tick whom the robot should find, top to bottom "
-                           "in the order wanted. "
-                           "<b>2</b> Set the start and the deadline (after N minutes, or at a time). "
-                           "<b>3</b> The plan appears on the floor: red rooms are where searching pays most, "
-                           "the blue line is the robot's path; drag the time below the floor to follow it. "
-                           "<b>4</b> Try it in <i>Simulation</i>, or send it to the robot in <i>Robot</i> (right). "
-                           "Residents and their days are under <i>Residents</i> and <i>Schedule</i>."));
+        m_text->setText(tr("<b>Getting started:</b> <b>1</b> tick whom to find in <i>Search</i>, in order; "
+                           "<b>2</b> set start and deadline; <b>3</b> the plan appears on the floor (red: worth "
+                           "searching, blue: the robot's path) — drag the time below it; <b>4</b> try it in "
+                           "<i>Simulation</i> or send it in <i>Robot</i>."));
     m_draw->setVisible(m_page == Page::EmptyHome);
     m_open->setVisible(m_page == Page::EmptyHome);
     m_database->setVisible(m_page == Page::EmptyHome);

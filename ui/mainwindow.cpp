@@ -61,9 +61,8 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QPrintDialog>
-#include <QPushButton>
 #include <QPrinter>
-#include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -303,12 +302,22 @@ void MainWindow::createToolBars()
     underlay->addWidget(m_underlayLock);
 }
 
+// A panel taller than a 768-pixel screen leaves scroll bars rather than a window taller than it.
+static QWidget *scrollable(QWidget *panel)
+{
+    auto *scroll = new QScrollArea;
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    return scroll;
+}
+
 void MainWindow::createDocks()
 {
     auto dock = [&](QWidget *w, const QString &title, const QString &name, Qt::DockWidgetArea area) {
         auto *d = new QDockWidget(title, this);
         d->setObjectName(name);
-        d->setWidget(w);
+        d->setWidget(scrollable(w));
         addDockWidget(area, d);
         m_viewMenu->addAction(d->toggleViewAction());
         return d;
@@ -365,7 +374,7 @@ void MainWindow::createPreview()
 
     auto *dock = new QDockWidget(tr("Search"), this);
     dock->setObjectName(QStringLiteral("SearchDock"));
-    dock->setWidget(m_search);
+    dock->setWidget(scrollable(m_search));
     addDockWidget(Qt::LeftDockWidgetArea, dock);
     if (auto *residents = findChild<QDockWidget *>(QStringLiteral("ResidentsDock")))
         tabifyDockWidget(residents, dock);
@@ -417,6 +426,9 @@ void MainWindow::arrangeFirstScreen()
     QDockWidget *props = dock("PropertiesDock");
     if (QDockWidget *robot = dock("RobotDock"); robot && history)
         tabifyDockWidget(history, robot);
+    for (const char *name : {"plotsDock", "simulationDock"})
+        if (QDockWidget *d = dock(name); d && d->widget())
+            d->setWidget(scrollable(d->widget()));
     QDockWidget *previous = schedule;
     for (const char *name : {"plotsDock", "simulationDock"})
         if (QDockWidget *d = dock(name); d && previous) {
@@ -430,8 +442,8 @@ void MainWindow::arrangeFirstScreen()
         props->raise();
     if (QDockWidget *search = dock("SearchDock"))
         search->raise();
-    resizeDocks({dock("SearchDock"), props}, {300, 320}, Qt::Horizontal);
-    resizeDocks({schedule}, {230}, Qt::Vertical);
+    resizeDocks({dock("SearchDock"), props}, {340, 300}, Qt::Horizontal);
+    resizeDocks({schedule}, {170}, Qt::Vertical);
 }
 
 // One robot and one clock on the floor: a simulated run drawn there follows the preview's time
@@ -470,7 +482,8 @@ void MainWindow::fitToolBars()
         if (bar->isVisible() && toolBarArea(bar) == Qt::TopToolBarArea)
             needed += bar->sizeHint().width() + 12;
     const bool broken = toolBarBreak(m_previewToolBar);
-    const bool wanted = needed > width();
+    // The bars' hints undercount their handles and spacing: break well before they touch.
+    const bool wanted = needed + 300 > width();
     if (wanted && !broken)
         insertToolBarBreak(m_previewToolBar);
     else if (!wanted && broken)
@@ -481,6 +494,12 @@ void MainWindow::resizeEvent(QResizeEvent *event)
 {
     QMainWindow::resizeEvent(event);
     fitToolBars();
+}
+
+void MainWindow::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    fitToolBars(); // the bars' sizes are known once shown
 }
 
 void MainWindow::exportPreview()

@@ -76,6 +76,7 @@ ScheduleEditor::ScheduleEditor(doc::EditorDocument *document, QWidget *parent)
     m_timelineScroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_timelineScroll->setFrameShape(QFrame::NoFrame);
     split->addWidget(m_timelineScroll);
+    m_table->setMinimumHeight(40); // a 768-pixel screen: the timeline and a row or two
     split->addWidget(m_table);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);

@@ -29,6 +29,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QSlider>
 #include <QStandardPaths>
 #include <QToolBar>
 #include <QToolButton>
@@ -121,6 +122,10 @@ private slots:
         QFETCH(QSize, size);
         openDefaultWithPlan(size);
 
+        // The window fits the screen it is made for, and the canvas is not squeezed.
+        QVERIFY2(m_window->height() <= size.height(), qPrintable(QString::number(m_window->height())));
+        QVERIFY2(m_window->view()->viewport()->height() >= size.height() / 4,
+                 qPrintable(QString::number(m_window->view()->viewport()->height())));
         // Item 2: the legend is not on the canvas, and Fit to floor shows the whole floor there.
         HeatLegend *legend = m_window->previewOverlay()->legend();
         QWidget *viewport = m_window->view()->viewport();
@@ -177,7 +182,7 @@ private slots:
         QVERIFY2(m_window->previewOverlay()->legend()->note().contains(QLatin1String("Simulation")),
                  qPrintable(m_window->previewOverlay()->legend()->note()));
         // one clock: moving either moves the other
-        const Seconds t = preview()->query().start + 20 * 60;
+        const Seconds t = (simulation->slider()->minimum() + simulation->slider()->maximum()) / 2;
         simulation->setTime(t);
         QCOMPARE(preview()->time(), t);
         preview()->setTime(t + 60);
@@ -243,10 +248,11 @@ private slots:
         m_window->scene()->setSelection({QStringLiteral("a")}, {});
         QLineEdit *name = m_window->propertiesPanel()->nameEdit();
         QVERIFY(name->isEnabled());
-        const int before = undo->count();
+        const int before = undo->index();
         name->setText(QStringLiteral("Kitchen"));
         emit name->editingFinished(); // Return
         emit name->editingFinished(); // and the focus leaving the field
+        QCOMPARE(undo->index(), before + 1);
         QCOMPARE(undo->count(), before + 1);
         QCOMPARE(doc->home().regions[0].name, std::string("Kitchen"));
 
