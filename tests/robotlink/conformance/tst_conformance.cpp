@@ -4,6 +4,7 @@
 // Kilted layout — field names, JSON types, integer sec/nanosec, no goal without poses. And the
 // frames robot-sim sends back (pose, feedback, result) against the same definitions per release.
 
+#include "../linktesthelpers.h"
 #include "../ros2interfaces.h"
 
 #include "robotlink/plandispatch.h"
@@ -25,39 +26,13 @@
 
 using namespace musb;
 using namespace musb::robot;
-using musb::test::Ros2Interfaces;
+using namespace musb::test;
 
 namespace {
-
-constexpr Seconds kHour = 3600;
 
 QString interfaces()
 {
     return QStringLiteral(MUSB_TEST_DATA "/ros2-interfaces");
-}
-
-Home defaultHome()
-{
-    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
-    if (!r.ok())
-        qFatal("the default home does not load");
-    return r.document->home;
-}
-
-Date testDate()
-{
-    return *Date::parse("2024-03-12");
-}
-
-Query query(std::vector<std::string> find, Seconds at, Seconds minutes)
-{
-    Query q;
-    q.find = std::move(find);
-    q.start = at;
-    q.deadline = at + minutes * 60;
-    q.from = "games";
-    q.date = testDate();
-    return q;
 }
 
 /// Loopback WebSocket server that keeps every text frame of every connection, and can talk back.

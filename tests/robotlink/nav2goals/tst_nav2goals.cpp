@@ -6,6 +6,8 @@
 // goal gets the old goal cancelled at once; a rejected goal ends in a clear refusal; a finished
 // route goes on with the next part; no goal without poses; connection errors say what happened.
 
+#include "../linktesthelpers.h"
+
 #include "robotlink/plandispatch.h"
 #include "robotlink/robotsimserver.h"
 #include "robotlink/rosbridgeclient.h"
@@ -26,42 +28,10 @@
 
 using namespace musb;
 using namespace musb::robot;
+using namespace musb::test;
 using Outcome = SearchSession::Outcome;
 
 namespace {
-
-constexpr Seconds kHour = 3600;
-
-Home defaultHome()
-{
-    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
-    if (!r.ok())
-        qFatal("the default home does not load");
-    return r.document->home;
-}
-
-Date testDate()
-{
-    return *Date::parse("2024-03-12");
-}
-
-quint16 freePort()
-{
-    QTcpServer probe;
-    probe.listen(QHostAddress::LocalHost, 0);
-    return probe.serverPort();
-}
-
-Query query(std::vector<std::string> find, Seconds at, Seconds minutes)
-{
-    Query q;
-    q.find = std::move(find);
-    q.start = at;
-    q.deadline = at + minutes * 60;
-    q.from = "games";
-    q.date = testDate();
-    return q;
-}
 
 /// A robot that behaves as rosbridge_server (default parameters) and nav2 do.
 struct Robot
@@ -95,6 +65,14 @@ struct Robot
     RobotSimServer sim;
     quint16 port;
 };
+
+SearchSession::Options sessionOptions(Nav2Layout nav2, int maxGoalFailures = 3)
+{
+    SearchSession::Options o;
+    o.nav2 = nav2;
+    o.maxGoalFailures = maxGoalFailures;
+    return o;
+}
 
 /// Fails the test on any status op or dropped frame: the real server sends neither.
 void watchLink(RosbridgeClient &client, QStringList *warnings)
@@ -182,10 +160,7 @@ void TestNav2Goals::abortedGoalReplannedThenHandedOver()
     QStringList warnings;
     watchLink(client, &warnings);
     SearchSession session(*m_pre, client);
-    SearchSession::Options o;
-    o.nav2 = Nav2Layout::Humble;
-    o.maxGoalFailures = 2;
-    session.setOptions(o);
+    session.setOptions(sessionOptions(Nav2Layout::Humble, 2));
     QSignalSpy failed(&session, &SearchSession::goalFailed);
     QSignalSpy finished(&session, &SearchSession::finished);
     QSignalSpy started(&robot.sim, &RobotSimServer::goalStarted);
@@ -225,9 +200,7 @@ void TestNav2Goals::detectionCancelsLongGoalAtOnce()
     QStringList warnings;
     watchLink(client, &warnings);
     SearchSession session(*m_pre, client);
-    SearchSession::Options o;
-    o.nav2 = Nav2Layout::Humble;
-    session.setOptions(o);
+    session.setOptions(sessionOptions(Nav2Layout::Humble));
     QSignalSpy started(&robot.sim, &RobotSimServer::goalStarted);
     QSignalSpy ended(&robot.sim, &RobotSimServer::goalEnded);
     QSignalSpy dispatched(&session, &SearchSession::dispatched);
@@ -275,10 +248,7 @@ void TestNav2Goals::rejectedGoalEndsInRefusal()
     RosbridgeClient client;
     client.setSettings(robot.link(Nav2Layout::Kilted, 1500));
     SearchSession session(*m_pre, client);
-    SearchSession::Options o;
-    o.nav2 = Nav2Layout::Kilted;
-    o.maxGoalFailures = 1;
-    session.setOptions(o);
+    session.setOptions(sessionOptions(Nav2Layout::Kilted, 1));
     QSignalSpy failed(&session, &SearchSession::goalFailed);
     QSignalSpy finished(&session, &SearchSession::finished);
     session.start(query({"r13"}, 14 * kHour, 30));
@@ -303,10 +273,7 @@ void TestNav2Goals::unconvertibleGoalRefusedWithText()
     QStringList warnings;
     watchLink(client, &warnings);
     SearchSession session(*m_pre, client);
-    SearchSession::Options o;
-    o.nav2 = Nav2Layout::Humble;
-    o.maxGoalFailures = 0;
-    session.setOptions(o);
+    session.setOptions(sessionOptions(Nav2Layout::Humble, 0));
     QSignalSpy finished(&session, &SearchSession::finished);
     QSignalSpy results(&client, &RosbridgeClient::resultReceived);
     session.start(query({"r13"}, 14 * kHour, 30));
@@ -337,9 +304,7 @@ void TestNav2Goals::finishedRouteGoesOn()
     RosbridgeClient client;
     client.setSettings(robot.link(Nav2Layout::Humble));
     SearchSession session(*m_pre, client);
-    SearchSession::Options o;
-    o.nav2 = Nav2Layout::Humble;
-    session.setOptions(o);
+    session.setOptions(sessionOptions(Nav2Layout::Humble));
     QSignalSpy ended(&robot.sim, &RobotSimServer::goalEnded);
     QSignalSpy dispatched(&session, &SearchSession::dispatched);
     QSignalSpy finished(&session, &SearchSession::finished);

@@ -2,6 +2,8 @@
 // queried residents are found with a replan after each detection, the database holds the
 // detections and the plans; the robot killed mid-plan and back; bad plans refused; nav2 goals.
 
+#include "../linktesthelpers.h"
+
 #include "robotlink/databaserecorder.h"
 #include "robotlink/nav2goal.h"
 #include "robotlink/plandispatch.h"
@@ -30,31 +32,10 @@
 
 using namespace musb;
 using namespace musb::robot;
+using namespace musb::test;
 using State = RosbridgeClient::State;
 
 namespace {
-
-constexpr Seconds kHour = 3600;
-
-Home defaultHome()
-{
-    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
-    if (!r.ok())
-        qFatal("the default home does not load");
-    return r.document->home;
-}
-
-Date testDate()
-{
-    return *Date::parse("2024-03-12"); // a Tuesday
-}
-
-quint16 freePort()
-{
-    QTcpServer probe;
-    probe.listen(QHostAddress::LocalHost, 0);
-    return probe.serverPort();
-}
 
 RobotSimServer::Options simOptions(quint16 port, double speedup)
 {
@@ -73,17 +54,6 @@ RosbridgeClient::Settings clientSettings(quint16 port)
     s.firstRetryMs = 100;
     s.maxRetryMs = 500;
     return s;
-}
-
-Query query(std::vector<std::string> find, Seconds at, Seconds minutes)
-{
-    Query q;
-    q.find = std::move(find);
-    q.start = at;
-    q.deadline = at + minutes * 60;
-    q.from = "games";
-    q.date = testDate();
-    return q;
 }
 
 Polygon rectangle(double x0, double y0, double x1, double y1)

@@ -1,10 +1,14 @@
 #pragma once
-// What the robot panel's tests share: the default home, a fixed date, a free port, a snapshot
-// made the way the preview makes one, a simulated robot's options.
+// What the robot panel's tests share: the robot link tests' helpers (the default home, a fixed
+// date, a free port, a query), a snapshot made the way the preview makes one, a simulated robot's
+// options.
 
 #include <QMetaType> // before previewsnapshot.h, whose Q_DECLARE_METATYPE needs it
 
 #include "preview/previewsnapshot.h"
+// linktesthelpers.h reads MUSB_FLOORPLANS: named here so that tests/CMakeLists.txt, which looks one
+// include deep, defines it for the sources that include this header.
+#include "../../robotlink/linktesthelpers.h"
 #include "robotlink/robotsimserver.h"
 #include "robotlink/rosbridgeclient.h"
 
@@ -16,39 +20,6 @@
 #include <memory>
 
 namespace musb::test {
-
-constexpr Seconds kHour = 3600;
-
-inline Home defaultHome()
-{
-    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
-    if (!r.ok())
-        qFatal("the default home does not load");
-    return r.document->home;
-}
-
-inline Date testDate()
-{
-    return *Date::parse("2024-03-12"); // a Tuesday
-}
-
-inline quint16 freePort()
-{
-    QTcpServer probe;
-    probe.listen(QHostAddress::LocalHost, 0);
-    return probe.serverPort();
-}
-
-inline Query query(std::vector<std::string> find, Seconds at, Seconds minutes)
-{
-    Query q;
-    q.find = std::move(find);
-    q.start = at;
-    q.deadline = at + minutes * 60;
-    q.from = "games";
-    q.date = testDate();
-    return q;
-}
 
 /// A snapshot as the preview's background planner gives one: the input and its plan.
 inline ui::SnapshotPtr snapshot(std::shared_ptr<const Precomputation> pre, const Query &q)

@@ -1,0 +1,50 @@
+#pragma once
+// What the robot link's tests share: the default home, a fixed date, a free loopback port, a query.
+
+#include "document/homefile.h"
+#include "planner/date.h"
+#include "planner/home.h"
+#include "planner/planner.h"
+
+#include <QTcpServer>
+
+#include <string>
+#include <vector>
+
+namespace musb::test {
+
+inline constexpr Seconds kHour = 3600;
+
+inline Home defaultHome()
+{
+    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
+    if (!r.ok())
+        qFatal("the default home does not load");
+    return r.document->home;
+}
+
+inline Date testDate()
+{
+    return *Date::parse("2024-03-12"); // a Tuesday
+}
+
+inline quint16 freePort()
+{
+    QTcpServer probe;
+    probe.listen(QHostAddress::LocalHost, 0);
+    return probe.serverPort();
+}
+
+/// Find these residents from `at` for `minutes`, starting in the Games Room, on testDate().
+inline Query query(std::vector<std::string> find, Seconds at, Seconds minutes)
+{
+    Query q;
+    q.find = std::move(find);
+    q.start = at;
+    q.deadline = at + minutes * 60;
+    q.from = "games";
+    q.date = testDate();
+    return q;
+}
+
+} // namespace musb::test
