@@ -24,6 +24,7 @@
 #include "preview/previewactions.h"
 #include "preview/previewcontroller.h"
 #include "preview/previewexport.h"
+#include "schedules/scheduleimportdialog.h"
 #include "preview/previewoverlay.h"
 #include "preview/searchpanel.h"
 #include "preview/timebar.h"
@@ -185,6 +186,15 @@ void MainWindow::createActions()
     file->addSeparator();
     m_openUnderlayAction = file->addAction(tr("Open map &underlay (nav2 map.yaml)…"), this, &MainWindow::openUnderlay);
     m_removeUnderlayAction = file->addAction(tr("Remove map underlay"), this, &MainWindow::removeUnderlay);
+    file->addSeparator();
+    file->addAction(tr("&Import schedules from calendars (.ics, .csv)…"), this, [this] {
+        const QStringList files = QFileDialog::getOpenFileNames(this, tr("Import schedules"), {},
+                                                                tr("Calendars (*.ics *.csv);;All files (*)"));
+        if (!files.isEmpty())
+            ScheduleImportDialog(m_doc, files, this).exec();
+    });
+    file->addAction(tr("E&xport schedules (.ics, .csv)…"), this,
+                    [this] { ScheduleImportDialog::exportSchedules(this, m_doc->document()); });
     file->addSeparator();
     file->addAction(QIcon::fromTheme(QStringLiteral("application-exit")), tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 

@@ -1,0 +1,1 @@
+musb_add_test(tst_scheduleimportdialog SOURCES tst_scheduleimportdialog.cpp LIBS musb_ui)
