@@ -637,7 +637,7 @@ void TestRobotPanel::dockInstalled()
     Query q = query({"r13"}, 14 * kHour, 30);
     preview.setQuery(q);
     QTRY_VERIFY_WITH_TIMEOUT(preview.current() && preview.current()->hasPlan() && preview.current()->query.find == q.find, 80000);
-    QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QLabel *>(QStringLiteral("robotQuery"))->text().contains(QStringLiteral("14:30:00")), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QLabel *>(QStringLiteral("robotQuery"))->text().contains(QStringLiteral("14:30")), 20000); // in the locale's time format
     QVERIFY(panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"))->isEnabled());
 }
 
