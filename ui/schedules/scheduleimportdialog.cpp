@@ -139,22 +139,17 @@ ScheduleImportDialog::ScheduleImportDialog(doc::EditorDocument *document, const 
     connect(m_days, &QSpinBox::valueChanged, this, &ScheduleImportDialog::refresh);
     connect(m_timeZone, &QComboBox::currentTextChanged, this, &ScheduleImportDialog::refresh);
 
-    for (const QString &file : files) {
-        QString error;
-        if (auto source = calendar::readImportSource(file, &error)) {
-            m_files << file;
-            m_sources.push_back(std::move(*source));
-        } else {
-            m_readErrors << error;
-        }
-    }
-    refresh();
+    readFiles(files);
 }
 
 void ScheduleImportDialog::addFiles()
 {
-    const QStringList files = QFileDialog::getOpenFileNames(this, tr("Import schedules"), {},
-                                                            tr("Calendars (*.ics *.csv);;All files (*)"));
+    readFiles(QFileDialog::getOpenFileNames(this, tr("Import schedules"), {},
+                                            tr("Calendars (*.ics *.csv);;All files (*)")));
+}
+
+void ScheduleImportDialog::readFiles(const QStringList &files)
+{
     for (const QString &file : files) {
         QString error;
         if (auto source = calendar::readImportSource(file, &error)) {

@@ -42,6 +42,7 @@ public:
 
 private:
     void addFiles();
+    void readFiles(const QStringList &files);
     void refresh();
     void fillChanges();
     void fillProblems();
