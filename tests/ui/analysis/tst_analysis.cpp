@@ -284,7 +284,7 @@ private slots:
         o.simulation = SimulationOptions::forHome(m_pre->home());
         const ExperimentResult direct = Experiment(*m_pre, o).run();
         QCOMPARE(written, QByteArray::fromStdString(direct.csv()));
-        QVERIFY(written.startsWith("strategy,n,deadline_min,run,seed,found,success_rate,mean_search_time_min,visited_regions\n"));
+        QVERIFY(written.startsWith("strategy,n,deadline_min,run,seed,found,success_rate,mean_search_time_min,visited_regions,censored_time_min\n"));
         QCOMPARE(written.count('\n'), 5);
         QVERIFY(dialog.exportPng(dir.filePath(QStringLiteral("chart.png"))));
         QVERIFY(!QImage(dir.filePath(QStringLiteral("chart.png"))).isNull());
