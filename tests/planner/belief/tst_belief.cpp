@@ -25,16 +25,6 @@ namespace {
 
 constexpr Seconds kAt = 13.5 * 3600;
 
-bool valid(const Home &home)
-{
-    for (const Issue &issue : validate(home))
-        if (issue.isError()) {
-            qWarning("%s: %s", issue.feature.c_str(), issue.message.c_str());
-            return false;
-        }
-    return true;
-}
-
 /// A corridor h (0–24 × 0–2, the robot's start) with six equal private rooms p1…p6 above it
 /// (4 × 4 each, a door each) and, behind x (a corridor the robot may never enter, east of h), b1,
 /// r1's own room. r1 has no schedule, so her prior is the same in every p.

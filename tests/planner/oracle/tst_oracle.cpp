@@ -22,16 +22,6 @@ namespace {
 
 constexpr Seconds kAt = 13.5 * 3600;
 
-bool valid(const Home &home)
-{
-    for (const Issue &issue : validate(home))
-        if (issue.isError()) {
-            qWarning("%s: %s", issue.feature.c_str(), issue.message.c_str());
-            return false;
-        }
-    return true;
-}
-
 /// The robot's part g (common) – h (corridor) and, behind x (a corridor the robot may never
 /// enter), the residents' part: b1, b2 (their rooms) and the lounge b3. Nothing spare time draws
 /// them to lies on the robot's side, so the robot can never see them.

@@ -4,6 +4,9 @@
 #include "planner/home.h"
 #include "planner/simulator.h"
 #include "planner/strategy.h"
+#include "planner/validation.h"
+
+#include <QtGlobal>
 
 #include <string>
 #include <vector>
@@ -107,5 +110,16 @@ public:
 };
 
 inline Date testDate() { return Date{2024, 5, 6}; }
+
+/// Whether the home validates without errors; each error is printed, so a failing test says why.
+inline bool valid(const Home &home)
+{
+    for (const Issue &issue : validate(home))
+        if (issue.isError()) {
+            qWarning("%s: %s", issue.feature.c_str(), issue.message.c_str());
+            return false;
+        }
+    return true;
+}
 
 } // namespace musb::simtest

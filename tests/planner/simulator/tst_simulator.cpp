@@ -62,16 +62,6 @@ struct Fixture
     Planner planner;
 };
 
-bool valid(const Home &home)
-{
-    for (const Issue &issue : validate(home))
-        if (issue.isError()) {
-            qWarning("%s: %s", issue.feature.c_str(), issue.message.c_str());
-            return false;
-        }
-    return true;
-}
-
 bool samePoint(const Point &a, const Point &b)
 {
     return a.x() == b.x() && a.y() == b.y();

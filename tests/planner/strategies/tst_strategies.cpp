@@ -60,16 +60,6 @@ Home findHome()
     return h;
 }
 
-bool valid(const Home &home)
-{
-    for (const Issue &issue : validate(home))
-        if (issue.isError()) {
-            qWarning("%s: %s", issue.feature.c_str(), issue.message.c_str());
-            return false;
-        }
-    return true;
-}
-
 std::vector<int> residentsOf(const Home &home, std::initializer_list<const char *> ids)
 {
     std::vector<int> out;
