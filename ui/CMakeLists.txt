@@ -31,3 +31,17 @@ qt_add_translations(musb_ui
   INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}
   LUPDATE_OPTIONS -no-obsolete -locations none
   RESOURCE_PREFIX /i18n)
+# English needs a catalogue only for its plural forms: tr("%n room(s) entered", nullptr, n) shows
+# "1 room entered" / "3 rooms entered". lupdate -pluralonly keeps musb-studio_en.ts to the %n
+# messages (what Qt 6.7's PLURALS_TS_FILE does; Debian 12 has Qt 6.4). The same update_translations.
+set(MUSB_PLURALS_TS ${PROJECT_SOURCE_DIR}/resources/translations/musb-studio_en.ts)
+set(MUSB_PLURALS_QM ${CMAKE_CURRENT_BINARY_DIR}/musb-studio_en.qm)
+qt_add_lupdate(musb_ui_plurals
+  TS_FILES ${MUSB_PLURALS_TS}
+  SOURCES ${MUSB_UI_SOURCES} ${MUSB_TR_SOURCES} ${PROJECT_SOURCE_DIR}/app/studio/main.cpp
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}
+  OPTIONS -no-obsolete -locations none -pluralonly)
+add_custom_command(OUTPUT ${MUSB_PLURALS_QM}
+  COMMAND Qt6::lrelease ${MUSB_PLURALS_TS} -qm ${MUSB_PLURALS_QM}
+  DEPENDS ${MUSB_PLURALS_TS} Qt6::lrelease VERBATIM)
+qt_add_resources(musb_ui musb_ui_plurals PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR} FILES ${MUSB_PLURALS_QM})

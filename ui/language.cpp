@@ -64,21 +64,32 @@ QString Language::install(QCoreApplication &app)
     }
     const QLocale locale = effectiveLocale();
     QLocale::setDefault(locale);
-    if (locale.language() == QLocale::English || locale.language() == QLocale::C)
-        return QStringLiteral("en"); // the source strings; no fallback through uiLanguages()
 
-    auto load = [&](const QString &file, const QString &dir) {
-        auto *t = new QTranslator(&app);
+    auto keep = [&](QTranslator *t, bool loaded) {
         t->setProperty(languageTranslatorMark, true);
-        if (t->load(locale, file, QStringLiteral("_"), dir) && QCoreApplication::installTranslator(t))
+        if (loaded && QCoreApplication::installTranslator(t))
             return t;
         delete t;
         return static_cast<QTranslator *>(nullptr);
     };
-    // Qt's own strings (standard buttons, file dialogs) come from qt6-translations-l10n, if present.
-    load(QStringLiteral("qtbase"), QLibraryInfo::path(QLibraryInfo::TranslationsPath));
-    const QTranslator *studio = load(QStringLiteral("musb-studio"), QStringLiteral(":/i18n"));
-    return studio ? studio->language().section(u'_', 0, 0) : QStringLiteral("en");
+    auto load = [&](const QString &file, const QString &dir) {
+        auto *t = new QTranslator(&app);
+        return keep(t, t->load(locale, file, QStringLiteral("_"), dir));
+    };
+    const QTranslator *studio = nullptr;
+    // English is the source; other languages go through uiLanguages() to their catalogue.
+    if (locale.language() != QLocale::English && locale.language() != QLocale::C) {
+        // Qt's own strings (standard buttons, file dialogs) come from qt6-translations-l10n, if present.
+        load(QStringLiteral("qtbase"), QLibraryInfo::path(QLibraryInfo::TranslationsPath));
+        studio = load(QStringLiteral("musb-studio"), QStringLiteral(":/i18n"));
+    }
+    if (studio)
+        return studio->language().section(u'_', 0, 0);
+    // In English (or a language the studio does not speak) the source strings, and the
+    // English catalogue for their plural forms: "1 room", "3 rooms" for "%n room(s)".
+    auto *plurals = new QTranslator(&app);
+    keep(plurals, plurals->load(QStringLiteral(":/i18n/musb-studio_en.qm")));
+    return QStringLiteral("en");
 }
 
 } // namespace musb::ui

@@ -27,6 +27,7 @@ public:
 
     // Makes effectiveLocale() the default QLocale (dates, times, numbers) and installs the
     // studio's and Qt's own translations for it, replacing those a previous call installed.
+    // In English, only the English plural forms ("1 room" for "%n room(s)") are installed.
     // Returns the language whose studio translation is in use ("en" if none was needed).
     static QString install(QCoreApplication &app);
 };

@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kOnWall = 1e-4; ///< metres: a doorway end this close to an edge lies in that wall
 
+// The texts come marked QT_TRANSLATE_(N_)NOOP with this context, so that lupdate finds them.
 QString verbText(const char *source, int n = -1)
 {
     return QCoreApplication::translate("musb::doc::FloorVerbs", source, nullptr, n);
@@ -153,8 +154,9 @@ void FloorVerbs::moveBy(const VertexMove &move, QPointF delta, int mergeKey) con
         doors.emplace_back(d, door);
     }
     const int n = static_cast<int>(move.m_vertices.size());
-    m_doc->undoStack()->push(new MoveVertices(m_doc, (n == 1 ? verbText("Move 1 vertex") : verbText("Move %n vertices", n)), std::move(regions),
-                                              std::move(doors), mergeKey));
+    const QString text = n == 1 ? verbText(QT_TRANSLATE_NOOP("musb::doc::FloorVerbs", "Move 1 vertex"))
+                                : verbText(QT_TRANSLATE_N_NOOP("musb::doc::FloorVerbs", "Move %n vertices"), n);
+    m_doc->undoStack()->push(new MoveVertices(m_doc, text, std::move(regions), std::move(doors), mergeKey));
 }
 
 bool FloorVerbs::moveVertex(VertexRef vertex, QPointF p, bool detach) const
@@ -220,7 +222,7 @@ std::optional<VertexRef> FloorVerbs::insertVertex(int region, int edge, QPointF 
             }
         }
     }
-    m_doc->undoStack()->push(new ChangeRegion(m_doc, verbText("Insert vertex"), std::move(regions), {}));
+    m_doc->undoStack()->push(new ChangeRegion(m_doc, verbText(QT_TRANSLATE_NOOP("musb::doc::FloorVerbs", "Insert vertex")), std::move(regions), {}));
     return VertexRef{region, edge + 1};
 }
 
@@ -265,7 +267,9 @@ VertexRemoval FloorVerbs::removeVertices(const VertexSet &vertices, bool detach)
             doors.emplace_back(static_cast<int>(d), after);
     }
     const int n = static_cast<int>(vertices.size());
-    m_doc->undoStack()->push(new ChangeRegion(m_doc, (n == 1 ? verbText("Delete 1 vertex") : verbText("Delete %n vertices", n)), std::move(regions), std::move(doors)));
+    const QString text = n == 1 ? verbText(QT_TRANSLATE_NOOP("musb::doc::FloorVerbs", "Delete 1 vertex"))
+                                : verbText(QT_TRANSLATE_N_NOOP("musb::doc::FloorVerbs", "Delete %n vertices"), n);
+    m_doc->undoStack()->push(new ChangeRegion(m_doc, text, std::move(regions), std::move(doors)));
     outcome.removed = true;
     return outcome;
 }

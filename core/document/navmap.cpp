@@ -17,9 +17,10 @@ namespace {
 constexpr qint64 kMaxMapPixels = 64 * 1024 * 1024; ///< 64 megapixels: 400 m × 400 m at 5 cm
 constexpr qint64 kMaxYamlBytes = 1 << 20;
 
+// lupdate files the tr("…") calls here under the enclosing namespace's context: look them up there.
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("musb::doc::NavMap", text);
+    return QCoreApplication::translate("musb::doc", text);
 }
 
 QString unquote(QString value)

@@ -23,8 +23,9 @@ RemoveFeatures::RemoveFeatures(EditorDocument *doc, std::set<int> regions, std::
             || removedIds.count(door.between[1]))
             m_doorways.emplace_back(static_cast<int>(k), door);
     }
-    setText(QCoreApplication::translate("musb::doc", "Delete %n feature(s)", nullptr,
-                                        static_cast<int>(m_regions.size() + m_doorways.size())));
+    // n apart: lupdate does not read a static_cast<int>(a + b) count as the translate() call's n.
+    const int n = static_cast<int>(m_regions.size() + m_doorways.size());
+    setText(QCoreApplication::translate("musb::doc", "Delete %n feature(s)", nullptr, n));
 }
 
 void RemoveFeatures::redo()

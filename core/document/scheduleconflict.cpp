@@ -9,9 +9,10 @@ namespace musb::doc {
 
 namespace {
 
+// lupdate files the tr("…") calls here under the enclosing namespace's context: look them up there.
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("musb::doc::ScheduleConflict", text);
+    return QCoreApplication::translate("musb::doc", text);
 }
 
 QString hhmm(musb::Seconds t)

@@ -2,6 +2,25 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE" sourcelanguage="en">
 <context>
+    <name>DatabaseHome</name>
+    <message>
+        <source>%1 saved this home on %2 since you opened it.</source>
+        <translation>%1 hat diese Einrichtung am %2 gespeichert, nachdem Sie sie geöffnet haben.</translation>
+    </message>
+    <message>
+        <source>%1 (copy)</source>
+        <translation>%1 (Kopie)</translation>
+    </message>
+    <message>
+        <source>%1 (copy %2)</source>
+        <translation>%1 (Kopie %2)</translation>
+    </message>
+    <message>
+        <source>This build has no database support.</source>
+        <translation>Diese Version wurde ohne Datenbankunterstützung erstellt.</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Experiment</source>
@@ -55,8 +74,8 @@
         <translation>Grundriss, Bewohner:innen und Tagesabläufe einer Pflegeeinrichtung bearbeiten.</translation>
     </message>
     <message>
-        <source>A home file to open (default: the database).</source>
-        <translation>Zu öffnende Einrichtungsdatei (Standard: die Datenbank).</translation>
+        <source>A home file to open (default: what was open last, else the database).</source>
+        <translation>Eine zu öffnende Einrichtungsdatei (Vorgabe: was zuletzt geöffnet war, sonst die Datenbank).</translation>
     </message>
 </context>
 <context>
@@ -157,12 +176,48 @@
         <source>Set map underlay</source>
         <translation>Hintergrundkarte festlegen</translation>
     </message>
+    <message numerus="yes">
+        <source>Delete %n feature(s)</source>
+        <translation>
+            <numerusform>%n Element löschen</numerusform>
+            <numerusform>%n Elemente löschen</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>musb::doc::EditorDocument</name>
     <message>
         <source>Untitled home</source>
         <translation>Unbenannte Einrichtung</translation>
+    </message>
+</context>
+<context>
+    <name>musb::doc::FloorVerbs</name>
+    <message>
+        <source>Move 1 vertex</source>
+        <translation>1 Eckpunkt verschieben</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n vertices</source>
+        <translation>
+            <numerusform>%n Eckpunkt verschieben</numerusform>
+            <numerusform>%n Eckpunkte verschieben</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Insert vertex</source>
+        <translation>Eckpunkt einfügen</translation>
+    </message>
+    <message>
+        <source>Delete 1 vertex</source>
+        <translation>1 Eckpunkt löschen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n vertices</source>
+        <translation>
+            <numerusform>%n Eckpunkt löschen</numerusform>
+            <numerusform>%n Eckpunkte löschen</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -233,6 +288,45 @@
     <message>
         <source>Refused: %1.</source>
         <translation>Abgelehnt: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::DatabaseDialog</name>
+    <message>
+        <source>Password</source>
+        <translation>Passwort</translation>
+    </message>
+    <message>
+        <source>Open from database</source>
+        <translation>Aus Datenbank öffnen</translation>
+    </message>
+    <message>
+        <source>a SQLite file, or postgresql://user@host:5432/database</source>
+        <translation>eine SQLite-Datei oder postgresql://benutzer@host:5432/datenbank</translation>
+    </message>
+    <message>
+        <source>only if the server asks for one; not stored</source>
+        <translation>nur, wenn der Server danach fragt; wird nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>Datenbank</translation>
+    </message>
+    <message>
+        <source>A shared home lives in a PostgreSQL database that several workstations use; a save that would overwrite someone else&apos;s newer change is refused and you choose what to keep.</source>
+        <translation>Eine gemeinsam genutzte Einrichtung liegt in einer PostgreSQL-Datenbank, auf die mehrere Arbeitsplätze zugreifen. Würde ein Speichern die neuere Änderung eines anderen Arbeitsplatzes überschreiben, wird es abgelehnt, und Sie entscheiden, was erhalten bleibt.</translation>
+    </message>
+    <message>
+        <source>SQLite database</source>
+        <translation>SQLite-Datenbank</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db *.sqlite3);;All files (*)</source>
+        <translation>SQLite-Datenbanken (*.sqlite *.db *.sqlite3);;Alle Dateien (*)</translation>
     </message>
 </context>
 <context>
@@ -449,6 +543,33 @@ Bereiche</translation>
     </message>
 </context>
 <context>
+    <name>musb::ui::GettingStarted</name>
+    <message>
+        <source>Draw a room</source>
+        <translation>Raum zeichnen</translation>
+    </message>
+    <message>
+        <source>Open a home file…</source>
+        <translation>Einrichtungsdatei öffnen…</translation>
+    </message>
+    <message>
+        <source>Open the care home database</source>
+        <translation>Datenbank der Einrichtung öffnen</translation>
+    </message>
+    <message>
+        <source>Got it</source>
+        <translation>Verstanden</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This home has no rooms yet.&lt;/b&gt; Draw the floor with the Rectangle (R) or Polygon (P) tool — over the robot&apos;s map if you have one (File → Open map underlay) — then add doorways (D) and the residents. Or open a home that exists: a home file, or the care home&apos;s database.</source>
+        <translation>&lt;b&gt;Diese Einrichtung hat noch keine Räume.&lt;/b&gt; Zeichnen Sie den Grundriss mit dem Rechteck- (R) oder Vieleck-Werkzeug (P) — auf der Karte des Roboters, falls Sie eine haben (Datei → Hintergrundkarte öffnen) — und fügen Sie dann Durchgänge (D) und die Bewohner:innen hinzu. Oder öffnen Sie eine bestehende Einrichtung: eine Einrichtungsdatei oder die Datenbank der Einrichtung.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Getting started:&lt;/b&gt; &lt;b&gt;1&lt;/b&gt; tick whom to find in &lt;i&gt;Search&lt;/i&gt;, in order; &lt;b&gt;2&lt;/b&gt; set start and deadline; &lt;b&gt;3&lt;/b&gt; the plan appears on the floor (red: worth searching, blue: the robot&apos;s path) — drag the time below it; &lt;b&gt;4&lt;/b&gt; try it in &lt;i&gt;Simulation&lt;/i&gt; or send it in &lt;i&gt;Robot&lt;/i&gt;.</source>
+        <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; &lt;b&gt;1&lt;/b&gt; unter &lt;i&gt;Suche&lt;/i&gt; der Reihe nach ankreuzen, wer gefunden werden soll; &lt;b&gt;2&lt;/b&gt; Beginn und Frist festlegen; &lt;b&gt;3&lt;/b&gt; der Plan erscheint auf dem Grundriss (rot: lohnt die Suche, blau: Weg des Roboters) — die Zeit darunter verschieben; &lt;b&gt;4&lt;/b&gt; unter &lt;i&gt;Simulation&lt;/i&gt; ausprobieren oder unter &lt;i&gt;Roboter&lt;/i&gt; senden.</translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::HeatLegend</name>
     <message>
         <source>%1 at %2</source>
@@ -456,7 +577,7 @@ Bereiche</translation>
     </message>
     <message>
         <source>planned path (passed: grey)</source>
-        <translation>geplanter Weg (zurückgelegt: grau)</translation>
+        <translation>geplanter Weg (grau: gefahren)</translation>
     </message>
     <message>
         <source>searches, in order</source>
@@ -466,6 +587,18 @@ Bereiche</translation>
         <source>robot at this time</source>
         <translation>Roboter zu dieser Zeit</translation>
     </message>
+    <message>
+        <source>white low · red high</source>
+        <translation>weiß niedrig · rot hoch</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::Heatmap</name>
@@ -474,40 +607,72 @@ Bereiche</translation>
         <translation>Suchbelohnung</translation>
     </message>
     <message>
-        <source>Likelihood L (combined)</source>
-        <translation>Aufenthaltswahrscheinlichkeit L (kombiniert)</translation>
-    </message>
-    <message>
-        <source>Schedule L_s</source>
-        <translation>Tagesablauf L_s</translation>
-    </message>
-    <message>
-        <source>Last known location L_lkr</source>
-        <translation>Zuletzt gesehen L_lkr</translation>
-    </message>
-    <message>
-        <source>Learned behaviour L_l</source>
-        <translation>Gelerntes Verhalten L_l</translation>
-    </message>
-    <message>
-        <source>Environment prior L_env</source>
-        <translation>Vorwissen über Räume L_env</translation>
-    </message>
-    <message>
-        <source>Available residents</source>
-        <translation>Verfügbare Bewohner:innen</translation>
-    </message>
-    <message>
         <source>r(R,t) / A(R), per m²</source>
         <translation>r(R,t) / A(R), je m²</translation>
     </message>
     <message>
-        <source>Σ β·L over the residents to find</source>
-        <translation>Σ β·L über die gesuchten Bewohner:innen</translation>
+        <source>Where the resident is likely to be</source>
+        <translation>Wo sich die Bewohner:in wahrscheinlich aufhält</translation>
     </message>
     <message>
-        <source>, probability</source>
-        <translation>, Wahrscheinlichkeit</translation>
+        <source>From the schedule alone</source>
+        <translation>Nur nach dem Tagesablauf</translation>
+    </message>
+    <message>
+        <source>From where they were last seen</source>
+        <translation>Nach der letzten Sichtung</translation>
+    </message>
+    <message>
+        <source>From learned habits</source>
+        <translation>Nach erlernten Gewohnheiten</translation>
+    </message>
+    <message>
+        <source>From the kinds of rooms</source>
+        <translation>Nach den Raumarten</translation>
+    </message>
+    <message>
+        <source>Where residents can be found now</source>
+        <translation>Wo Bewohner:innen jetzt verfügbar sind</translation>
+    </message>
+    <message>
+        <source>What the robot earns by searching each room now, per m² (Eq. 17)</source>
+        <translation>Was das Durchsuchen jedes Raums dem Roboter jetzt einbringt, je m² (Gl. 17)</translation>
+    </message>
+    <message>
+        <source>All four sources combined, weighted by how sure each is (L, Eq. 12)</source>
+        <translation>Alle vier Quellen zusammen, gewichtet nach ihrer Verlässlichkeit (L, Gl. 12)</translation>
+    </message>
+    <message>
+        <source>Appointments and the walks between them (L_s, Eq. 3)</source>
+        <translation>Termine und die Wege dazwischen (L_s, Gl. 3)</translation>
+    </message>
+    <message>
+        <source>Spreading out from the last sighting (L_lkr, Eq. 4)</source>
+        <translation>Ausbreitung von der letzten Sichtung aus (L_lkr, Gl. 4)</translation>
+    </message>
+    <message>
+        <source>Where the resident was found on earlier days at this time (L_l, Eq. 5–6)</source>
+        <translation>Wo die Bewohner:in an früheren Tagen um diese Zeit angetroffen wurde (L_l, Gl. 5–6)</translation>
+    </message>
+    <message>
+        <source>Spare time by room class, own room first (L_env, Eq. 7–9)</source>
+        <translation>Freizeit nach Raumart, das eigene Zimmer zuerst (L_env, Gl. 7–9)</translation>
+    </message>
+    <message>
+        <source>The residents to find who may be disturbed now, added up</source>
+        <translation>Die gesuchten Bewohner:innen, die jetzt gestört werden dürfen, zusammengezählt</translation>
+    </message>
+    <message>
+        <source>likelihood, added over the residents who may be disturbed</source>
+        <translation>Aufenthaltswahrscheinlichkeit, summiert über die Bewohner:innen, die gestört werden dürfen</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>probability of being in each room</source>
+        <translation>Wahrscheinlichkeit des Aufenthalts in jedem Raum</translation>
     </message>
 </context>
 <context>
@@ -811,10 +976,6 @@ Bereiche</translation>
         <translation>Speichern in der Datenbank nicht möglich</translation>
     </message>
     <message>
-        <source>Reload it, or save your edits to a file.</source>
-        <translation>Laden Sie sie neu oder speichern Sie Ihre Änderungen in einer Datei.</translation>
-    </message>
-    <message>
         <source>The home changed in the database</source>
         <translation>Die Einrichtung wurde in der Datenbank geändert</translation>
     </message>
@@ -893,6 +1054,82 @@ Bereiche</translation>
     <message>
         <source>%1 saved this home on %2 since you opened it.</source>
         <translation>%1 hat diese Einrichtung am %2 gespeichert, nachdem Sie sie geöffnet haben.</translation>
+    </message>
+    <message>
+        <source>Open from data&amp;base…</source>
+        <translation>Aus Datenban&amp;k öffnen…</translation>
+    </message>
+    <message>
+        <source>A SQLite file, or a PostgreSQL database that several workstations share</source>
+        <translation>Eine SQLite-Datei oder eine PostgreSQL-Datenbank, die sich mehrere Arbeitsplätze teilen</translation>
+    </message>
+    <message>
+        <source>&amp;Import schedules from calendars (.ics, .csv)…</source>
+        <translation>Tagesabläufe aus Kalendern &amp;importieren (.ics, .csv)…</translation>
+    </message>
+    <message>
+        <source>Import schedules</source>
+        <translation>Tagesabläufe importieren</translation>
+    </message>
+    <message>
+        <source>Calendars (*.ics *.csv);;All files (*)</source>
+        <translation>Kalender (*.ics *.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>E&amp;xport schedules (.ics, .csv)…</source>
+        <translation>Tagesabläufe e&amp;xportieren (.ics, .csv)…</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;Getting started</source>
+        <translation>&amp;Erste Schritte</translation>
+    </message>
+    <message>
+        <source>%1, seed %2</source>
+        <translation>%1, Startwert %2</translation>
+    </message>
+    <message>
+        <source>Saved to %1</source>
+        <translation>In %1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Save my edits as a copy in the database</source>
+        <translation>Meine Änderungen als Kopie in der Datenbank speichern</translation>
+    </message>
+    <message>
+        <source>Cannot save a copy</source>
+        <translation>Die Kopie kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Your edits were saved as %1; the other workstation&apos;s version is unchanged.</source>
+        <translation>Ihre Änderungen wurden als %1 gespeichert; die Fassung des anderen Arbeitsplatzes bleibt unverändert.</translation>
+    </message>
+    <message>
+        <source>Cannot open the database</source>
+        <translation>Die Datenbank kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Open from database</source>
+        <translation>Aus Datenbank öffnen</translation>
+    </message>
+    <message>
+        <source>Home:</source>
+        <translation>Einrichtung:</translation>
+    </message>
+    <message>
+        <source>%1 holds no home yet (musb db import puts one there).</source>
+        <translation>%1 enthält noch keine Einrichtung (musb db import legt eine an).</translation>
+    </message>
+    <message>
+        <source>%1 holds no home named %2.</source>
+        <translation>%1 enthält keine Einrichtung namens %2.</translation>
+    </message>
+    <message>
+        <source>Opened %1 from %2</source>
+        <translation>%1 aus %2 geöffnet</translation>
     </message>
 </context>
 <context>
@@ -1101,6 +1338,10 @@ Bereiche</translation>
     <message>
         <source>planning…</source>
         <translation>wird geplant…</translation>
+    </message>
+    <message>
+        <source>Simulation shown (%1): the planned path is hidden until you close the Simulation panel.</source>
+        <translation>Simulation eingeblendet (%1): Der geplante Weg bleibt ausgeblendet, bis Sie den Bereich „Simulation“ schließen.</translation>
     </message>
 </context>
 <context>
@@ -1445,6 +1686,54 @@ Bereiche</translation>
     <message>
         <source>New resident</source>
         <translation>Neue:r Bewohner:in</translation>
+    </message>
+    <message>
+        <source>A new resident, in a free private room (or a new one beside the floor)</source>
+        <translation>Eine neue Bewohner:in, in einem freien Privatzimmer (oder einem neuen neben dem Grundriss)</translation>
+    </message>
+    <message>
+        <source>%1 is not a private room. Pick a private room, or make it one under Properties → Class.</source>
+        <translation>%1 ist kein Privatzimmer. Wählen Sie ein Privatzimmer, oder machen Sie den Raum unter Eigenschaften → Raumart zu einem.</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>%1 (%2&apos;s)</source>
+        <translation>%1 (von %2)</translation>
+    </message>
+    <message>
+        <source>New private room beside the floor</source>
+        <translation>Neues Privatzimmer neben dem Grundriss</translation>
+    </message>
+    <message>
+        <source>Private room %1</source>
+        <translation>Privatzimmer %1</translation>
+    </message>
+    <message>
+        <source>The home has no private room class: mark one class private under Room classes.</source>
+        <translation>Die Einrichtung hat keine Raumart für Privatzimmer: Markieren Sie unter „Raumarten“ eine Raumart als privat.</translation>
+    </message>
+    <message>
+        <source>Give %1 a new private room</source>
+        <translation>%1 ein neues Privatzimmer geben</translation>
+    </message>
+    <message>
+        <source>%1 was added beside the floor: move it into place and give it a doorway.</source>
+        <translation>%1 wurde neben dem Grundriss angelegt: Verschieben Sie den Raum an seinen Platz und geben Sie ihm einen Durchgang.</translation>
+    </message>
+    <message>
+        <source>The new resident has the free private room %1; choose another under Private room.</source>
+        <translation>Die neue Bewohner:in hat das freie Privatzimmer %1 erhalten; ein anderes können Sie unter „Privatzimmer“ wählen.</translation>
+    </message>
+    <message>
+        <source>Add resident with a new private room</source>
+        <translation>Bewohner:in mit neuem Privatzimmer hinzufügen</translation>
+    </message>
+    <message>
+        <source>No private room was free: %1 was added beside the floor. Move it into place and give it a doorway.</source>
+        <translation>Kein Privatzimmer war frei: %1 wurde neben dem Grundriss angelegt. Verschieben Sie den Raum an seinen Platz und geben Sie ihm einen Durchgang.</translation>
     </message>
 </context>
 <context>
@@ -1883,15 +2172,11 @@ Bereiche</translation>
     </message>
     <message>
         <source>Copy to residents…</source>
-        <translation>An Bewohner:innen kopieren…</translation>
+        <translation>An andere kopieren…</translation>
     </message>
     <message>
         <source>Copy the selected items to other residents (meals for everyone at once)</source>
         <translation>Die ausgewählten Termine zu anderen Bewohner:innen kopieren (z. B. Mahlzeiten für alle auf einmal)</translation>
-    </message>
-    <message>
-        <source>&lt;span style=&apos;color:#78c37d&apos;&gt;■&lt;/span&gt; may be disturbed &lt;span style=&apos;color:#eb7d64&apos;&gt;■&lt;/span&gt; not to be disturbed</source>
-        <translation>&lt;span style=&apos;color:#78c37d&apos;&gt;■&lt;/span&gt; darf gestört werden &lt;span style=&apos;color:#eb7d64&apos;&gt;■&lt;/span&gt; nicht stören</translation>
     </message>
     <message>
         <source>Date:</source>
@@ -1929,13 +2214,6 @@ Bereiche</translation>
         <source>Appointment</source>
         <translation>Termin</translation>
     </message>
-    <message numerus="yes">
-        <source>Remove %n appointment(s)</source>
-        <translation>
-            <numerusform>%n Termin entfernen</numerusform>
-            <numerusform>%n Termine entfernen</numerusform>
-        </translation>
-    </message>
     <message>
         <source>%1 for %2: %3</source>
         <translation>%1 für %2: %3</translation>
@@ -1965,6 +2243,270 @@ Bereiche</translation>
     <message>
         <source>Everyone</source>
         <translation>Alle</translation>
+    </message>
+    <message>
+        <source>Remove 1 appointment</source>
+        <translation>1 Termin entfernen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n appointments</source>
+        <translation>
+            <numerusform>%n Termin entfernen</numerusform>
+            <numerusform>%n Termine entfernen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>may be disturbed</source>
+        <translation>darf gestört werden</translation>
+    </message>
+    <message>
+        <source>not to be disturbed</source>
+        <translation>nicht stören</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::ScheduleImportDialog</name>
+    <message>
+        <source>Calendar name</source>
+        <translation>Name im Kalender</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>Einträge</translation>
+    </message>
+    <message>
+        <source>First event</source>
+        <translation>Erster Eintrag</translation>
+    </message>
+    <message>
+        <source>Resident</source>
+        <translation>Bewohner:in</translation>
+    </message>
+    <message>
+        <source>Location</source>
+        <translation>Ort</translation>
+    </message>
+    <message>
+        <source>Region</source>
+        <translation>Bereich</translation>
+    </message>
+    <message>
+        <source>Import schedules from calendars</source>
+        <translation>Tagesabläufe aus Kalendern importieren</translation>
+    </message>
+    <message>
+        <source>&amp;Add files…</source>
+        <translation>Dateien &amp;hinzufügen…</translation>
+    </message>
+    <message>
+        <source> days</source>
+        <translation> Tage</translation>
+    </message>
+    <message>
+        <source>for</source>
+        <translation>für</translation>
+    </message>
+    <message>
+        <source>Files:</source>
+        <translation>Dateien:</translation>
+    </message>
+    <message>
+        <source>Dates covered:</source>
+        <translation>Zeitraum:</translation>
+    </message>
+    <message>
+        <source>Home&apos;s time zone:</source>
+        <translation>Zeitzone der Einrichtung:</translation>
+    </message>
+    <message>
+        <source>Item</source>
+        <translation>Termin</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Wann</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>Details</translation>
+    </message>
+    <message>
+        <source>Calendar UID</source>
+        <translation>Kalender-UID</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation>Eintrag</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>Problem</translation>
+    </message>
+    <message>
+        <source>Changes</source>
+        <translation>Änderungen</translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation>Probleme</translation>
+    </message>
+    <message>
+        <source>People</source>
+        <translation>Personen</translation>
+    </message>
+    <message>
+        <source>Places</source>
+        <translation>Orte</translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation>&amp;Importieren</translation>
+    </message>
+    <message>
+        <source>Import schedules</source>
+        <translation>Tagesabläufe importieren</translation>
+    </message>
+    <message>
+        <source>Calendars (*.ics *.csv);;All files (*)</source>
+        <translation>Kalender (*.ics *.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>No files yet</source>
+        <translation>Noch keine Dateien</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n to add</source>
+        <translation>
+            <numerusform>%n hinzuzufügen</numerusform>
+            <numerusform>%n hinzuzufügen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n to change</source>
+        <translation>
+            <numerusform>%n zu ändern</numerusform>
+            <numerusform>%n zu ändern</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n to remove</source>
+        <translation>
+            <numerusform>%n zu entfernen</numerusform>
+            <numerusform>%n zu entfernen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n unchanged</source>
+        <translation>
+            <numerusform>%n unverändert</numerusform>
+            <numerusform>%n unverändert</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n event(s) outside the dates covered</source>
+        <translation>
+            <numerusform>%n Eintrag außerhalb des Zeitraums</numerusform>
+            <numerusform>%n Einträge außerhalb des Zeitraums</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n problem(s) to fix first (Problems, People, Places); nothing is applied until then.</source>
+        <translation>
+            <numerusform>Bitte zuerst %n Problem beheben (Probleme, Personen, Orte); bis dahin wird nichts übernommen.</numerusform>
+            <numerusform>Bitte zuerst %n Probleme beheben (Probleme, Personen, Orte); bis dahin wird nichts übernommen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing to change.</source>
+        <translation>Nichts zu ändern.</translation>
+    </message>
+    <message>
+        <source>Import applies it as one step that Undo takes back.</source>
+        <translation>„Importieren“ übernimmt alles in einem Schritt, den „Rückgängig“ wieder zurücknimmt.</translation>
+    </message>
+    <message>
+        <source>Problems (%1)</source>
+        <translation>Probleme (%1)</translation>
+    </message>
+    <message>
+        <source>People (%1)</source>
+        <translation>Personen (%1)</translation>
+    </message>
+    <message>
+        <source>Places (%1)</source>
+        <translation>Orte (%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Added (%n)</source>
+        <translation>
+            <numerusform>Hinzugefügt (%n)</numerusform>
+            <numerusform>Hinzugefügt (%n)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Changed (%n)</source>
+        <translation>
+            <numerusform>Geändert (%n)</numerusform>
+            <numerusform>Geändert (%n)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Removed (%n)</source>
+        <translation>
+            <numerusform>Entfernt (%n)</numerusform>
+            <numerusform>Entfernt (%n)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>— leave out —</source>
+        <translation>— auslassen —</translation>
+    </message>
+    <message>
+        <source>Everyone</source>
+        <translation>Alle</translation>
+    </message>
+    <message>
+        <source>— no region —</source>
+        <translation>— kein Bereich —</translation>
+    </message>
+    <message numerus="yes">
+        <source>Import schedules from %n file(s)</source>
+        <translation>
+            <numerusform>Tagesabläufe aus %n Datei importieren</numerusform>
+            <numerusform>Tagesabläufe aus %n Dateien importieren</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>iCalendar (*.ics)</source>
+        <translation>iCalendar (*.ics)</translation>
+    </message>
+    <message>
+        <source>Spreadsheet (*.csv)</source>
+        <translation>Tabelle (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export schedules</source>
+        <translation>Tagesabläufe exportieren</translation>
+    </message>
+    <message>
+        <source>Cannot export the schedules</source>
+        <translation>Die Tagesabläufe können nicht exportiert werden</translation>
+    </message>
+    <message>
+        <source>The home&apos;s time zone “%1” is not known.</source>
+        <translation>Die Zeitzone der Einrichtung („%1“) ist unbekannt.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
@@ -2077,14 +2619,6 @@ Bereiche</translation>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
-    <message>
-        <source>⛔ %1</source>
-        <translation>⛔ %1</translation>
-    </message>
-    <message>
-        <source>⚠ %1</source>
-        <translation>⚠ %1</translation>
-    </message>
     <message numerus="yes">
         <source>Plan: %n room(s) entered, %1 searched, %2 steps; planned in %3 ms (%4 ms after the change).</source>
         <translation>
@@ -2134,8 +2668,12 @@ Bereiche</translation>
         <source>Select and move</source>
         <translation>Auswählen und verschieben</translation>
     </message>
+    <message>
+        <source>Move 1 room</source>
+        <translation>1 Raum verschieben</translation>
+    </message>
     <message numerus="yes">
-        <source>Move %n room(s)</source>
+        <source>Move %n rooms</source>
         <translation>
             <numerusform>%n Raum verschieben</numerusform>
             <numerusform>%n Räume verschieben</numerusform>

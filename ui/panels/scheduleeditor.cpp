@@ -48,7 +48,7 @@ ScheduleEditor::ScheduleEditor(doc::EditorDocument *document, QWidget *parent)
     , m_table(new QTableWidget(0, ColumnCount))
 {
     m_date->setCalendarPopup(true);
-    m_date->setDisplayFormat(localeformat::dateEditFormat());
+    localeformat::setDateEditFormat(m_date);
     m_table->setHorizontalHeaderLabels({tr("Start"), tr("End"), tr("Title"), tr("Room"), tr("Available"), tr("Recurs")});
     m_table->horizontalHeader()->setSectionResizeMode(Title, QHeaderView::Stretch);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -60,8 +60,12 @@ ScheduleEditor::ScheduleEditor(doc::EditorDocument *document, QWidget *parent)
     copy->setToolTip(tr("Copy the selected items to other residents (meals for everyone at once)"));
     auto *top = new QHBoxLayout;
     top->addWidget(m_who);
-    top->addWidget(new QLabel(tr("<span style='color:#78c37d'>■</span> may be disturbed "
-                                 "<span style='color:#eb7d64'>■</span> not to be disturbed")), 1);
+    // Two lines, one per colour, rather than pushing "Copy to residents…" off a 1366 px screen.
+    auto unbroken = [](QString words) { return words.replace(u' ', QChar(0xa0)); };
+    auto *colours = new QLabel(QStringLiteral("<span style='color:#78c37d'>■</span>&nbsp;%1 <span style='color:#eb7d64'>■</span>&nbsp;%2")
+                                   .arg(unbroken(tr("may be disturbed")), unbroken(tr("not to be disturbed"))));
+    colours->setWordWrap(true);
+    top->addWidget(colours, 1);
     top->addWidget(new QLabel(tr("Date:")));
     top->addWidget(m_date);
     top->addWidget(add);

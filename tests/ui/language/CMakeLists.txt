@@ -10,8 +10,3 @@ musb_add_test(tst_translations SOURCES tst_translations.cpp LIBS Qt6::Core)
 target_compile_definitions(tst_translations PRIVATE
   MUSB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MUSB_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" MUSB_LRELEASE="$<TARGET_FILE:Qt6::lrelease>")
-# DISABLED for now, with the reason: strings landed after the German pass of 2026-12-17 (Open from
-# database, the calendar import and export, the heatmap modes in words, Help → Getting started) are
-# not yet in the catalogue (10 unfinished, 118 untranslated), so both tests fail, as they should.
-# Translate them (`ninja update_translations`, then the .ts) and remove this line.
-set_tests_properties(tst_language tst_translations PROPERTIES DISABLED TRUE)

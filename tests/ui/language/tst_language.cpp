@@ -132,6 +132,30 @@ private slots:
         QVERIFY(menuTitles(w).contains(QStringLiteral("&File")));
     }
 
+    // English speaks in plurals, not "(s)": the English catalogue's forms are installed.
+    void englishPluralsInWords()
+    {
+        auto roomsSearched = [](int n) {
+            return QCoreApplication::translate("musb::ui::RobotPanel", "%1 of %n room(s) searched", nullptr, n).arg(0);
+        };
+        Language::setChosen(QStringLiteral("en"));
+        QCOMPARE(Language::install(*qApp), QStringLiteral("en"));
+        QCOMPARE(roomsSearched(1), QStringLiteral("0 of 1 room searched"));
+        QCOMPARE(roomsSearched(4), QStringLiteral("0 of 4 rooms searched"));
+        QCOMPARE(QCoreApplication::translate("musb::doc::FloorVerbs", "Move %n vertices", nullptr, 1), QStringLiteral("Move 1 vertex"));
+        Language::setChosen(QStringLiteral("de"));
+        QCOMPARE(Language::install(*qApp), QStringLiteral("de"));
+        QCOMPARE(roomsSearched(1), QStringLiteral("0 von 1 Raum durchsucht"));
+        QCOMPARE(roomsSearched(4), QStringLiteral("0 von 4 Räumen durchsucht"));
+        // The system's C locale (no LANG) is English too.
+        QLocale::setDefault(QLocale::c());
+        Language::setChosen({});
+        if (QLocale::system().language() == QLocale::C || QLocale::system().language() == QLocale::English) {
+            QCOMPARE(Language::install(*qApp), QStringLiteral("en"));
+            QCOMPARE(roomsSearched(2), QStringLiteral("0 of 2 rooms searched"));
+        }
+    }
+
     // Run by the ctest tst_language_lang_de with LANG=de_DE.UTF-8 and no preference.
     void systemLocaleIsTheDefault()
     {
