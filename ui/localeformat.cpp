@@ -3,6 +3,8 @@
 #include "planner/date.h"
 
 #include <QDate>
+#include <QDateEdit>
+#include <QFontMetrics>
 #include <QLocale>
 #include <QTime>
 
@@ -70,6 +72,20 @@ QString dateEditFormat()
 {
     const QLocale l;
     return isCLocale(l) ? QStringLiteral("yyyy-MM-dd ddd") : QStringLiteral("ddd, ") + localeDateFormat();
+}
+
+void setDateEditFormat(QDateEdit *edit)
+{
+    edit->setDisplayFormat(dateEditFormat());
+    // QDateEdit sizes itself for its minimum and maximum dates ("Thu, 9/14/1752"), which can be
+    // narrower than a two-digit month and day: it then cut "Thu, 12/17/2026".
+    const QFontMetrics fm = edit->fontMetrics();
+    auto width = [&](QDate d) { return fm.horizontalAdvance(edit->locale().toString(d, edit->displayFormat())); };
+    int widest = 0;
+    for (int day = 21; day <= 27; ++day) // a week of two-digit days in a two-digit month
+        widest = std::max(widest, width(QDate(2026, 12, day)));
+    const int sized = std::max(width(edit->minimumDate()), width(edit->maximumDate()));
+    edit->setMinimumWidth(edit->sizeHint().width() + std::max(0, widest - sized));
 }
 
 } // namespace musb::ui::localeformat

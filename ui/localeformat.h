@@ -5,6 +5,7 @@
 #include <QString>
 
 class QDate;
+class QDateEdit;
 
 namespace musb {
 struct Date;
@@ -25,6 +26,8 @@ QString date(const musb::Date &d);
 // Display formats for QTimeEdit and QDateEdit (the date with its weekday).
 QString timeEditFormat();
 QString dateEditFormat();
+// Gives the edit dateEditFormat() and a width that shows every date in it whole.
+void setDateEditFormat(QDateEdit *edit);
 
 } // namespace localeformat
 } // namespace musb::ui

@@ -452,7 +452,7 @@ void MainWindow::arrangeFirstScreen()
         props->raise();
     if (QDockWidget *search = dock("SearchDock"))
         search->raise();
-    resizeDocks({dock("SearchDock"), props}, {340, 300}, Qt::Horizontal);
+    resizeDocks({dock("SearchDock"), props}, {320, 320}, Qt::Horizontal);
     resizeDocks({schedule}, {170}, Qt::Vertical);
 }
 

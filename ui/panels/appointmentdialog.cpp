@@ -58,7 +58,7 @@ AppointmentDialog::AppointmentDialog(const musb::Home &home, int resident, int i
         days->addWidget(m_days[d]);
     }
     m_date->setCalendarPopup(true);
-    m_date->setDisplayFormat(localeformat::dateEditFormat());
+    localeformat::setDateEditFormat(m_date);
     m_date->setDate(item.date ? QDate(item.date->year, item.date->month, item.date->day) : QDate::currentDate());
     (item.date ? m_once : item.days.empty() ? m_daily : m_weekdays)->setChecked(true);
     m_error->setStyleSheet(QStringLiteral("color: #b00000"));

@@ -102,6 +102,7 @@ QWidget *PropertiesPanel::buildRegionPage()
 {
     auto *page = new QWidget;
     auto *form = new QFormLayout(page);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // fits a 320 px dock, German labels too
     m_id = new QLineEdit;
     m_name = new QLineEdit;
     m_class = new QComboBox;
@@ -177,6 +178,7 @@ QWidget *PropertiesPanel::buildDoorwayPage()
 {
     auto *page = new QWidget;
     auto *form = new QFormLayout(page);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     m_doorId = new QLineEdit;
     m_between = new QLabel;
     m_doorLength = new QLabel;

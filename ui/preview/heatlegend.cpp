@@ -98,32 +98,43 @@ void HeatLegend::paintEvent(QPaintEvent *)
         return;
 
     // Right to left: the scale bar, the path's symbols (when there is room), the colour scale,
-    // and what is left for the title, the unit and the note.
+    // and what is left for the title, the unit and the note. The path's column takes what its
+    // words need (German's are longer) as far as the title keeps room for its own.
     int right = scaleBox.left() - 8;
+    QFont bold = font();
+    bold.setBold(true);
+    const QString title = tr("%1 at %2").arg(m_heat.title, localeformat::timeOfDay(m_time, localeformat::Precision::Seconds));
+    const QString pathTexts[] = {tr("planned path (passed: grey)"), tr("searches, in order"), tr("robot at this time")};
     const bool path = m_path && width() >= kTextMin + kBarWidth + kPathWidth + kScaleWidth;
     if (path) {
-        const int x = right - kPathWidth;
+        int need = 0;
+        for (const QString &t : pathTexts)
+            need = std::max(need, 32 + fm.horizontalAdvance(t) + 4);
+        const int titleWidth = QFontMetrics(bold).horizontalAdvance(title);
+        const int titleNeed = 22 + std::max(m_note.isEmpty() ? titleWidth * 3 / 5 : titleWidth, fm.horizontalAdvance(m_heat.unit));
+        const int pathWidth = std::clamp(right - kBarWidth - titleNeed, kPathWidth, std::max(kPathWidth, need));
+        const int x = right - pathWidth;
         int y = top;
         auto entry = [&](const QString &text, auto &&symbol) {
             symbol(QPointF(x + 14, y + line / 2.0));
             p.setPen(palette().windowText().color());
             p.setFont(font());
-            p.drawText(QRect(x + 32, y, kPathWidth - 32, line), Qt::AlignLeft | Qt::AlignVCenter,
-                       fm.elidedText(text, Qt::ElideRight, kPathWidth - 32));
+            p.drawText(QRect(x + 32, y, pathWidth - 32, line), Qt::AlignLeft | Qt::AlignVCenter,
+                       fm.elidedText(text, Qt::ElideRight, pathWidth - 32));
             y += line;
         };
-        entry(tr("planned path (passed: grey)"), [&](QPointF c) {
+        entry(pathTexts[0], [&](QPointF c) {
             p.setPen(QPen(QColor(0x1f, 0x5f, 0xbf), 3.5));
             p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
         });
-        entry(tr("searches, in order"), [&](QPointF c) {
+        entry(pathTexts[1], [&](QPointF c) {
             p.setPen(QPen(QColor(0x1f, 0x5f, 0xbf), 2));
             p.setBrush(Qt::white);
             const QRectF badge(c - QPointF(10, line / 2.0 - 1), QSizeF(20, line - 2));
             p.drawRoundedRect(badge, 7, 7);
             p.drawText(badge, Qt::AlignCenter, QStringLiteral("1"));
         });
-        entry(tr("robot at this time"), [&](QPointF c) {
+        entry(pathTexts[2], [&](QPointF c) {
             p.setPen(QPen(Qt::white, 2));
             p.setBrush(QColor(0x10, 0x30, 0x70));
             p.drawEllipse(c, 6, 6);
@@ -151,14 +162,27 @@ void HeatLegend::paintEvent(QPaintEvent *)
 
     const int x = 10;
     const int w = std::max(0, bar.left() - 12 - x);
-    QFont bold = font();
-    bold.setBold(true);
+    // A title too long for its line takes the second too when no note needs the third, broken
+    // between words ("Suchbelohnung um" / "13:44:00"); the unit goes under it.
+    const QFontMetrics boldMetrics(bold);
+    QString first = title;
+    QString second;
+    if (m_note.isEmpty() && boldMetrics.horizontalAdvance(title) > w) {
+        const QStringList words = title.split(u' ');
+        qsizetype k = 1;
+        while (k < words.size() && boldMetrics.horizontalAdvance(words.mid(0, k + 1).join(u' ')) <= w)
+            ++k;
+        first = words.mid(0, k).join(u' ');
+        second = words.mid(k).join(u' ');
+    }
     p.setFont(bold);
-    p.drawText(QRect(x, top, w, line), Qt::AlignLeft | Qt::AlignVCenter,
-               QFontMetrics(bold).elidedText(tr("%1 at %2").arg(m_heat.title, localeformat::timeOfDay(m_time, localeformat::Precision::Seconds)), Qt::ElideRight, w));
+    p.drawText(QRect(x, top, w, line), Qt::AlignLeft | Qt::AlignVCenter, boldMetrics.elidedText(first, Qt::ElideRight, w));
+    if (!second.isEmpty())
+        p.drawText(QRect(x, top + line, w, line), Qt::AlignLeft | Qt::AlignVCenter, boldMetrics.elidedText(second, Qt::ElideRight, w));
     p.setFont(font());
     p.setPen(palette().placeholderText().color());
-    p.drawText(QRect(x, top + line, w, line), Qt::AlignLeft | Qt::AlignVCenter, fm.elidedText(m_heat.unit, Qt::ElideRight, w));
+    const int unitLine = second.isEmpty() ? 1 : 2;
+    p.drawText(QRect(x, top + unitLine * line, w, line), Qt::AlignLeft | Qt::AlignVCenter, fm.elidedText(m_heat.unit, Qt::ElideRight, w));
     if (!m_note.isEmpty()) {
         p.setPen(QColor(0x9a, 0x40, 0x00));
         p.drawText(QRect(x, top + 2 * line, w, line), Qt::AlignLeft | Qt::AlignVCenter,

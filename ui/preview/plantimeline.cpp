@@ -19,10 +19,11 @@ const QColor kSearch(0xf0, 0xa0, 0x30);
 const QColor kRest(0xd4, 0xd4, 0xd4);
 QString hhmm(Seconds t) { return localeformat::timeOfDay(t); }
 
-int tickMinutes(Seconds span, qreal width)
+// The tick step leaving `spacing` pixels or more per label.
+int tickMinutes(Seconds span, qreal width, qreal spacing)
 {
     for (int m : {1, 2, 5, 10, 15, 20, 30, 60, 120})
-        if (span / (m * 60.0) <= width / 70)
+        if (span / (m * 60.0) <= width / spacing)
             return m;
     return 240;
 }
@@ -125,7 +126,9 @@ void PlanTimeline::paintEvent(QPaintEvent *)
     p.setBrush(Qt::NoBrush);
     p.drawRect(bar);
     const Seconds span = end() - start();
-    const int tick = tickMinutes(span, bar.width()) * 60;
+    // 70 px a label, more for the wider times of some locales ("12:55 PM").
+    const qreal spacing = std::max<qreal>(70, fm.horizontalAdvance(hhmm(12 * 3600 + 55 * 60)) + 30);
+    const int tick = tickMinutes(span, bar.width(), spacing) * 60;
     p.setPen(palette().color(QPalette::Text));
     for (Seconds t = std::ceil(start() / tick) * tick; t <= end() + 1e-6; t += tick) {
         const qreal x = xAt(t);

@@ -13,6 +13,7 @@
 #include <QComboBox>
 #include <QDateEdit>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -69,12 +70,16 @@ void SearchPanel::buildUi()
     m_list->setDragDropMode(QAbstractItemView::InternalMove);
     m_list->setDefaultDropAction(Qt::MoveAction);
     m_list->setToolTip(tr("Check whom to find; drag to set the order in which the robot looks for them"));
+    // The list takes the height the fields below leave (scrolling its residents), so that the
+    // plan's summary under them is on a 768-pixel screen too.
+    m_list->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+    m_list->setMinimumHeight(6 * m_list->fontMetrics().height());
     m_suggest = new QPushButton(tr("Suggest order"));
     m_suggest->setToolTip(tr("Earliest available first, from their schedules (as the paper orders its queries)"));
 
     m_date = new QDateEdit;
     m_date->setCalendarPopup(true);
-    m_date->setDisplayFormat(localeformat::dateEditFormat());
+    localeformat::setDateEditFormat(m_date);
     m_start = new QTimeEdit;
     m_start->setDisplayFormat(localeformat::timeEditFormat());
     auto *now = new QPushButton(tr("Now"));
@@ -114,16 +119,23 @@ void SearchPanel::buildUi()
     auto *startRow = new QHBoxLayout;
     startRow->addWidget(m_start, 1);
     startRow->addWidget(now);
-    auto *deadlineRow = new QHBoxLayout;
-    deadlineRow->addWidget(m_byMinutes);
-    deadlineRow->addWidget(m_minutes, 1);
-    deadlineRow->addWidget(m_byTime);
-    deadlineRow->addWidget(m_deadline, 1);
+    // "after" and "at" one under the other: side by side they need more than a 1366 px
+    // screen's dock (the "at" field was cut off), and German's words are longer.
+    auto *deadlineRow = new QGridLayout;
+    deadlineRow->addWidget(m_byMinutes, 0, 0);
+    deadlineRow->addWidget(m_minutes, 0, 1);
+    deadlineRow->addWidget(m_byTime, 1, 0);
+    deadlineRow->addWidget(m_deadline, 1, 1);
+    deadlineRow->setColumnStretch(1, 1);
+    // The start room's name is elided rather than widening the dock ("Home's start: Games room").
+    m_from->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_from->setMinimumContentsLength(10);
     auto *fromRow = new QHBoxLayout;
     fromRow->addWidget(m_from, 1);
     fromRow->addWidget(m_pick);
 
     auto *form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a field too wide goes under its label
     form->addRow(tr("Date"), m_date);
     form->addRow(tr("Start"), startRow);
     form->addRow(tr("Deadline"), deadlineRow);

@@ -5,6 +5,7 @@
 #include "calendar/icalendarwriter.h"
 #include "document/editordocument.h"
 #include "document/importschedules.h"
+#include "localeformat.h"
 
 #include <QComboBox>
 #include <QDateEdit>
@@ -97,7 +98,7 @@ ScheduleImportDialog::ScheduleImportDialog(doc::EditorDocument *document, const 
     filesRow->addWidget(addButton);
 
     m_from->setCalendarPopup(true);
-    m_from->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+    localeformat::setDateEditFormat(m_from);
     m_days->setRange(1, 3660);
     m_days->setValue(56);
     m_days->setSuffix(tr(" days"));

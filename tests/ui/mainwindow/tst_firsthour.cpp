@@ -14,6 +14,7 @@
 #include "canvas/tooloverlay.h"
 #include "document/editordocument.h"
 #include "gettingstarted.h"
+#include "language.h"
 #include "mainwindow.h"
 #include "panels/propertiespanel.h"
 #include "preview/heatlegend.h"
@@ -29,6 +30,8 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QToolBar>
@@ -106,7 +109,13 @@ class TestFirstHour : public QObject
     }
 
 private slots:
-    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        // As the studio starts (English here): its plural forms, "120 rooms entered".
+        Language::setChosen(QStringLiteral("en"));
+        QCOMPARE(Language::install(*qApp), QStringLiteral("en"));
+    }
     void cleanup() { m_window.reset(); }
 
     void firstScreen_data()
@@ -157,6 +166,19 @@ private slots:
         robot->raise();
         QTest::qWait(20);
         QVERIFY2(robot->height() > size.height() / 3, qPrintable(QString::number(robot->height())));
+
+        // The search panel fits its dock: nothing scrolls sideways, the deadline's "at" field included.
+        dock("SearchDock")->raise();
+        QTest::qWait(20);
+        auto *area = qobject_cast<QScrollArea *>(dock("SearchDock")->widget());
+        QVERIFY(area && area->widget());
+        QVERIFY2(area->horizontalScrollBar()->maximum() == 0, qPrintable(QString::number(area->horizontalScrollBar()->maximum())));
+        for (const char *name : {"SearchStart", "DeadlineMinutes", "DeadlineTime", "SearchFrom", "SearchStatus"}) {
+            auto *field = area->widget()->findChild<QWidget *>(QLatin1String(name));
+            QVERIFY2(field, name);
+            const QRect r(field->mapTo(area->viewport(), QPoint()), field->size());
+            QVERIFY2(r.left() >= 0 && r.right() < area->viewport()->width(), name);
+        }
 
         const QString shot = shotsDir() + QStringLiteral("/studio-%1x%2.png").arg(size.width()).arg(size.height());
         dock("SearchDock")->raise();
