@@ -1,6 +1,7 @@
 #include "scheduleimport.h"
 
 #include "csvschedule.h"
+#include "document/qtstring.h"
 #include "document/scheduleconflict.h"
 #include "icalendarreader.h"
 #include "itemsource.h"
@@ -18,11 +19,6 @@ namespace musb::calendar {
 namespace {
 
 constexpr qint64 kMaxImportBytes = 16 * 1024 * 1024;
-
-QString qs(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
 
 QString clock(Seconds t)
 {

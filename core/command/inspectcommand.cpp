@@ -4,6 +4,7 @@
 #include "context.h"
 
 #include "planner/planner.h"
+#include "planner/planstep.h"
 
 #include <QJsonObject>
 
@@ -134,11 +135,11 @@ int priorityCommand(Context &ctx)
     const Plan plan = planner.plan(query);
 
     // π_p(T) is the value of the step containing T, 0 outside the window (SPEC §6).
-    const int step = t < at ? -1 : int(std::floor((t - at) / plan.dt));
+    const long step = t < at ? -1 : planStepIndex(t, at, plan.dt);
     const bool inside = step >= 0 && step < plan.steps;
     QJsonObject values;
     for (size_t i = 0; i < query.find.size(); ++i)
-        values.insert(qs(query.find[i]), inside ? plan.priority(Eigen::Index(i), step) : 0.0);
+        values.insert(qs(query.find[i]), plan.priorityAt(int(i), t));
     if (ctx.json()) {
         ctx.writeJson({{QStringLiteral("time"), timeString(t)},
                        {QStringLiteral("date"), qs(date.toString())},

@@ -1,5 +1,6 @@
 #include "experimentchart.h"
 
+#include "painting.h"
 #include "pngimage.h"
 #include <QFont>
 #include <QFontMetricsF>
@@ -23,14 +24,6 @@ constexpr qreal kTitleHeight = 48;
 constexpr qreal kLegendHeight = 44;
 const QColor kText(0x22, 0x22, 0x22);
 const QColor kGrid(0xdd, 0xdd, 0xdd);
-
-QFont font(qreal pixels, bool bold = false)
-{
-    QFont f;
-    f.setPixelSize(int(std::lround(pixels)));
-    f.setBold(bold);
-    return f;
-}
 
 } // namespace
 
@@ -74,7 +67,7 @@ void ExperimentChart::paint(QPainter &p, const QRectF &target) const
         : m_title;
     // A chart of one or two panels is narrower than its title: smaller type on two lines, not cut.
     const QRectF titleBox(kMargin, 0, scene.width() - 2 * kMargin, kTitleHeight);
-    QFont titleFont = font(22, true);
+    QFont titleFont = pixelFont(22, true);
     while (titleFont.pixelSize() > 11
            && QFontMetricsF(titleFont).boundingRect(titleBox, Qt::TextWordWrap, title).height() > titleBox.height())
         titleFont.setPixelSize(titleFont.pixelSize() - 1);
@@ -96,12 +89,12 @@ void ExperimentChart::paintPanel(QPainter &p, const QRectF &frame, int n) const
         return QPointF(plot.left() + plot.width() * minutes / maxX, plot.bottom() - plot.height() * rate);
     };
 
-    p.setFont(font(20, true));
+    p.setFont(pixelFont(20, true));
     p.setPen(kText);
     p.drawText(QRectF(plot.left(), frame.top(), plot.width(), 36), Qt::AlignCenter, QStringLiteral("N = %1").arg(n));
 
     // Grid and axes: success rate 0–100 % every 20 %, the deadlines on a linear time axis.
-    p.setFont(font(15));
+    p.setFont(pixelFont(15));
     for (int k = 0; k <= 5; ++k) {
         const qreal y = plot.bottom() - plot.height() * k / 5;
         p.setPen(QPen(kGrid, 1));
@@ -120,7 +113,7 @@ void ExperimentChart::paintPanel(QPainter &p, const QRectF &frame, int n) const
     p.setPen(QPen(kText, 1.5));
     p.drawLine(plot.bottomLeft(), plot.bottomRight());
     p.drawLine(plot.bottomLeft(), plot.topLeft());
-    p.setFont(font(16));
+    p.setFont(pixelFont(16));
     p.drawText(QRectF(plot.left(), plot.bottom() + 26, plot.width(), 24), Qt::AlignCenter, QStringLiteral("deadline (min)"));
     p.save();
     p.translate(frame.left() + 16, plot.center().y());
@@ -159,7 +152,7 @@ void ExperimentChart::paintPanel(QPainter &p, const QRectF &frame, int n) const
 
 void ExperimentChart::paintLegend(QPainter &p, const QRectF &frame) const
 {
-    p.setFont(font(17));
+    p.setFont(pixelFont(17));
     const QFontMetricsF metrics(p.font());
     qreal x = frame.left() + 90;
     for (const std::string &strategy : m_result.options.strategies) {

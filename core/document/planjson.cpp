@@ -1,6 +1,7 @@
 #include "planjson.h"
 
 #include "plansequence.h"
+#include "qtstring.h"
 
 #include <QJsonArray>
 
@@ -10,7 +11,6 @@ namespace musb::doc {
 
 namespace {
 
-QString qs(const std::string &text) { return QString::fromStdString(text); }
 QString timeText(Seconds t) { return qs(formatTimeOfDay(t)); }
 
 QJsonObject queryJson(const Plan &plan, const Floor &floor)

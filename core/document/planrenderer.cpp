@@ -1,7 +1,11 @@
 #include "planrenderer.h"
 
+#include "painting.h"
 #include "pngimage.h"
 #include "plansequence.h"
+#include "qtstring.h"
+
+#include "planner/planstep.h"
 
 #include <QFile>
 #include <QFont>
@@ -43,27 +47,7 @@ const QColor kSearch(0xf0, 0xa0, 0x30);
 const QColor kRest(0xd4, 0xd4, 0xd4);
 const QColor kText(0x20, 0x20, 0x20);
 
-QFont font(qreal pixels, bool bold = false)
-{
-    QFont f;
-    f.setPixelSize(std::max(1, int(std::lround(pixels))));
-    f.setBold(bold);
-    return f;
-}
-
-QString qs(const std::string &text) { return QString::fromStdString(text); }
 QString hhmm(Seconds t) { return qs(formatTimeOfDay(t)).left(5); }
-
-/// Text with a white halo so that it stays legible over the heatmap and the path.
-void haloText(QPainter &p, const QPointF &baseline, const QString &text, const QFont &f,
-              const QColor &colour = kText)
-{
-    QPainterPath path;
-    path.addText(baseline, f, text);
-    p.strokePath(path, QPen(QColor(255, 255, 255, 220), f.pixelSize() * 0.28, Qt::SolidLine,
-                            Qt::RoundCap, Qt::RoundJoin));
-    p.fillPath(path, colour);
-}
 
 void arrowHead(QPainter &p, const QPointF &tip, const QPointF &direction, qreal size)
 {
@@ -115,22 +99,12 @@ void PlanRenderer::setHeatLayer(HeatLayer layer) { m_layer = std::move(layer); }
 
 int PlanRenderer::step() const
 {
-    if (!m_plan || m_plan->steps <= 0)
-        return -1;
-    const Seconds t = m_time.value_or(m_plan->query.start);
-    const int s = int(std::floor((t - m_plan->query.start) / m_plan->dt));
-    return std::clamp(s, 0, m_plan->steps - 1);
+    return m_plan ? planStep(*m_plan, m_time.value_or(m_plan->query.start)) : -1;
 }
 
 std::vector<Real> PlanRenderer::heat() const
 {
-    std::vector<Real> values;
-    const int s = step();
-    if (s < 0 || !m_floor || m_plan->regionLikelihood.rows() <= s)
-        return values;
-    for (RegionIndex r = 0; r < m_floor->regionCount(); ++r)
-        values.push_back(m_plan->regionLikelihood(s, r) / m_floor->area(r)); // r(R,t)/A(R), Eq. 17
-    return values;
+    return m_plan && m_floor ? rewardPerSquareMetre(*m_plan, step(), *m_floor) : std::vector<Real>();
 }
 
 QColor PlanRenderer::heatColour(Real v, Real max)
@@ -234,7 +208,7 @@ void PlanRenderer::paint(QPainter &p, const QRectF &target) const
     p.setRenderHint(QPainter::TextAntialiasing);
     p.fillRect(QRectF(QPointF(0, 0), l.scene), Qt::white);
 
-    const QFont titleFont = font(22, true);
+    const QFont titleFont = pixelFont(22, true);
     p.setFont(titleFont);
     p.setPen(kText);
     QString text = title();
@@ -353,7 +327,7 @@ void PlanRenderer::paintMarkers(QPainter &p, const Layout &l) const
             numbers[size_t(s.region)] << QString::number(++number);
             cut[size_t(s.region)] = cut[size_t(s.region)] || s.isCut();
         }
-    const QFont numberFont = font(14, true);
+    const QFont numberFont = pixelFont(14, true);
     const QFontMetricsF fm(numberFont);
     p.setFont(numberFont);
     for (RegionIndex r = 0; r < m_floor->regionCount(); ++r) {
@@ -415,7 +389,7 @@ void PlanRenderer::paintLabels(QPainter &p, const Layout &l) const
         QFont bestFont;
         for (const auto &[size, text, penalty] : {std::tuple{15.0, name, 0.0}, std::tuple{15.0, qs(region.id), 4.0},
                                                   std::tuple{12.0, name, 6.0}, std::tuple{12.0, qs(region.id), 8.0}}) {
-            const QFont f = font(size);
+            const QFont f = pixelFont(size);
             const QFontMetricsF fm(f);
             const QSizeF box(fm.horizontalAdvance(text) + 4, fm.height());
             for (const QPointF &offset : {QPointF(0, 0), QPointF(0, -24), QPointF(0, 24), QPointF(0, -40),
@@ -440,14 +414,15 @@ void PlanRenderer::paintLabels(QPainter &p, const Layout &l) const
             }
         }
         if (std::isfinite(best))
-            haloText(p, QPointF(bestRect.left() + 2, bestRect.top() + QFontMetricsF(bestFont).ascent()), bestText, bestFont);
+            haloText(p, QPointF(bestRect.left() + 2, bestRect.top() + QFontMetricsF(bestFont).ascent()), bestText, bestFont,
+                     kText, QPen(QColor(255, 255, 255, 220), bestFont.pixelSize() * 0.28, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     }
 }
 
 void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
 {
-    const QFont f = font(14);
-    const QFont bold = font(15, true);
+    const QFont f = pixelFont(14);
+    const QFont bold = pixelFont(15, true);
     const QFontMetricsF fm(f);
     qreal y = l.legend.top();
     const qreal x = l.legend.left();
@@ -499,7 +474,7 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
             p.setPen(QPen(kPath, 3));
             p.setBrush(Qt::white);
             p.drawEllipse(c, 12, 12);
-            p.setFont(font(13, true));
+            p.setFont(pixelFont(13, true));
             p.setPen(kPath);
             p.drawText(QRectF(c - QPointF(12, 12), QSizeF(24, 24)), Qt::AlignCenter, QStringLiteral("1"));
             p.setFont(f);
@@ -531,10 +506,10 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
     const Seconds span = std::max(1.0, m_plan->steps * m_plan->dt);
     const QRectF bar(l.timeline.left(), l.timeline.top() + 26, l.timeline.width(), 40);
     const auto xAt = [&](Seconds t) { return bar.left() + (t - t0) / span * bar.width(); };
-    const QFont f = font(14);
+    const QFont f = pixelFont(14);
     const QFontMetricsF fm(f);
 
-    p.setFont(font(15, true));
+    p.setFont(pixelFont(15, true));
     p.setPen(kText);
     p.drawText(QPointF(bar.left(), l.timeline.top() + 16), QStringLiteral("Plan timeline"));
     p.setFont(f);

@@ -1,5 +1,7 @@
 #include "scheduleconflict.h"
 
+#include "planner/recurrence.h"
+
 #include <QCoreApplication>
 #include <QStringList>
 
@@ -21,11 +23,6 @@ QString hhmm(musb::Seconds t)
     return QStringLiteral("%1:%2").arg(minutes / 60, 2, 10, QLatin1Char('0')).arg(minutes % 60, 2, 10, QLatin1Char('0'));
 }
 
-bool hasDay(const musb::ScheduleItem &item, musb::Weekday day)
-{
-    return item.days.empty() || std::find(item.days.begin(), item.days.end(), day) != item.days.end();
-}
-
 /// When both items apply: a text for the message, or empty if they never share a date.
 QString commonDates(const musb::ScheduleItem &x, const musb::ScheduleItem &y)
 {
@@ -34,15 +31,15 @@ QString commonDates(const musb::ScheduleItem &x, const musb::ScheduleItem &y)
     if (x.date || y.date) {
         const musb::ScheduleItem &dated = x.date ? x : y;
         const musb::ScheduleItem &recurring = x.date ? y : x;
-        return hasDay(recurring, dated.date->weekday()) ? QString::fromStdString(dated.date->toString())
-                                                        : QString();
+        return recursOn(recurring, dated.date->weekday()) ? QString::fromStdString(dated.date->toString())
+                                                          : QString();
     }
     if (x.days.empty() && y.days.empty())
         return tr("every day");
     QStringList shared;
     for (int d = 0; d < 7; ++d) {
         const auto day = static_cast<musb::Weekday>(d);
-        if (hasDay(x, day) && hasDay(y, day))
+        if (recursOn(x, day) && recursOn(y, day))
             shared << QString::fromUtf8(musb::weekdayName(day).data());
     }
     return shared.join(QStringLiteral(", "));

@@ -1,5 +1,6 @@
 #include "timeplot.h"
 
+#include "painting.h"
 #include "pngimage.h"
 #include <QFont>
 #include <QFontMetricsF>
@@ -21,14 +22,6 @@ const QColor kAxis(0x55, 0x55, 0x55);
 const QColor kCursor(0xc0, 0x20, 0x20);
 constexpr qreal kSwatch = 22;
 constexpr qreal kEntryGap = 18;
-
-QFont font(int pixels, bool bold = false)
-{
-    QFont f;
-    f.setPixelSize(pixels);
-    f.setBold(bold);
-    return f;
-}
 
 /// A round step for the value axis giving about five intervals.
 double valueStep(double span)
@@ -117,7 +110,7 @@ int TimePlot::legendRows(qreal width) const
 {
     if (m_series.empty())
         return 0;
-    const QFontMetricsF fm(font(m_fontPixels));
+    const QFontMetricsF fm(pixelFont(m_fontPixels));
     int rows = 1;
     qreal x = 0;
     for (const TimeSeries &s : m_series) {
@@ -136,7 +129,7 @@ qreal TimePlot::titleHeight(const QRectF &target) const
     if (m_title.isEmpty())
         return 0;
     // A title wider than the plot wraps onto more lines instead of being cut at the edge.
-    const QFontMetricsF fm(font(m_fontPixels + 1, true));
+    const QFontMetricsF fm(pixelFont(m_fontPixels + 1, true));
     const qreal width = std::max<qreal>(10, target.width() - 2 * m_fontPixels);
     const qreal wrapped = fm.boundingRect(QRectF(0, 0, width, 1e5), Qt::TextWordWrap, m_title).height();
     return std::max(m_fontPixels * 1.6 * 1.2, wrapped + m_fontPixels * 0.4);
@@ -176,7 +169,7 @@ void TimePlot::paint(QPainter &p, const QRectF &target) const
     p.fillRect(target, Qt::white);
     if (!m_title.isEmpty()) {
         p.setPen(kText);
-        p.setFont(font(m_fontPixels + 1, true));
+        p.setFont(pixelFont(m_fontPixels + 1, true));
         p.drawText(QRectF(target.left() + m_fontPixels, target.top(), target.width() - 2 * m_fontPixels, titleHeight(target)),
                    Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, m_title);
     }
@@ -193,7 +186,7 @@ void TimePlot::paint(QPainter &p, const QRectF &target) const
 void TimePlot::paintGrid(QPainter &p, const QRectF &target) const
 {
     const QRectF a = plotArea(target);
-    p.setFont(font(m_fontPixels));
+    p.setFont(pixelFont(m_fontPixels));
     const QFontMetricsF fm(p.font());
     const double high = valueHigh();
     const double step = valueStep(high - m_low);
@@ -226,7 +219,7 @@ void TimePlot::paintGrid(QPainter &p, const QRectF &target) const
     }
     if (m_series.empty() && !m_message.isEmpty()) {
         p.setPen(kAxis);
-        p.setFont(font(m_fontPixels + 2));
+        p.setFont(pixelFont(m_fontPixels + 2));
         p.drawText(a, Qt::AlignCenter | Qt::TextWordWrap, m_message);
     }
 }
@@ -276,7 +269,7 @@ void TimePlot::paintCursor(QPainter &p, const QRectF &target) const
             p.setBrush(s.colour);
             p.drawEllipse(map(target, *m_cursor, *v), 4, 4);
         }
-    p.setFont(font(m_fontPixels, true));
+    p.setFont(pixelFont(m_fontPixels, true));
     const QFontMetricsF fm(p.font());
     const QString label = clockText(*m_cursor);
     const qreal w = fm.horizontalAdvance(label) + 10;
@@ -292,7 +285,7 @@ void TimePlot::paintLegend(QPainter &p, const QRectF &target) const
 {
     const QRectF a = plotArea(target);
     const qreal line = m_fontPixels * 1.6;
-    p.setFont(font(m_fontPixels));
+    p.setFont(pixelFont(m_fontPixels));
     const QFontMetricsF fm(p.font());
     const qreal left = target.left() + m_fontPixels;
     const qreal width = target.width() - m_fontPixels * 2;

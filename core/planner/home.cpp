@@ -1,16 +1,18 @@
 #include "home.h"
+#include "recurrence.h"
 
 #include <algorithm>
 
 namespace musb {
 
+bool recursOn(const ScheduleItem &item, Weekday w)
+{
+    return !item.date && (item.days.empty() || std::find(item.days.begin(), item.days.end(), w) != item.days.end());
+}
+
 bool ScheduleItem::appliesOn(const Date &d) const
 {
-    if (date)
-        return *date == d;
-    if (days.empty())
-        return true;
-    return std::find(days.begin(), days.end(), d.weekday()) != days.end();
+    return date ? *date == d : recursOn(*this, d.weekday());
 }
 
 bool Resident::isAbsentOn(const Date &d) const

@@ -1,4 +1,5 @@
 #include "planner.h"
+#include "planstep.h"
 
 #include "backwardinduction.h"
 #include "environmentprior.h"
@@ -159,7 +160,7 @@ Real Plan::priorityAt(int queryIndex, Seconds t) const
 {
     if (steps <= 0 || t < query.start)
         return 0;
-    const auto step = static_cast<Eigen::Index>(std::floor((t - query.start) / dt + 1e-9));
+    const auto step = static_cast<Eigen::Index>(planStepIndex(t, query.start, dt));
     if (step >= priority.cols())
         return 0;
     return priority(queryIndex, step);

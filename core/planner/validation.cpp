@@ -1,6 +1,7 @@
 #include "validation.h"
 
 #include "geometry.h"
+#include "recurrence.h"
 
 #include <boost/geometry/algorithms/area.hpp>
 #include <boost/geometry/algorithms/correct.hpp>
@@ -555,9 +556,6 @@ std::vector<std::pair<size_t, size_t>> overlappingPairs(const std::vector<const 
 void Validator::checkItemOverlaps(const Resident &resident)
 {
     const auto &schedule = resident.schedule;
-    const auto recursOn = [](const ScheduleItem &item, Weekday w) {
-        return !item.date && (item.days.empty() || std::find(item.days.begin(), item.days.end(), w) != item.days.end());
-    };
     const auto pairsOn = [&](Weekday w, const std::optional<Date> &date) {
         std::vector<const ScheduleItem *> items;
         std::vector<size_t> ids;

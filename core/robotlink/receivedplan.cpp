@@ -1,5 +1,7 @@
 #include "receivedplan.h"
 
+#include "planner/planstep.h"
+
 #include <QJsonArray>
 
 #include <algorithm>
@@ -166,8 +168,7 @@ std::optional<ReceivedPlan> ReceivedPlan::read(const QString &planId, const QJso
 
 int ReceivedPlan::stepAt(Seconds t) const
 {
-    const int step = int(std::floor((t - start) / dt));
-    return std::clamp(step, 0, std::max(0, steps - 1));
+    return std::max(0, planStep(t, start, dt, steps));
 }
 
 } // namespace musb::robot

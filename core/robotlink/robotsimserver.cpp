@@ -2,6 +2,7 @@
 
 #include "nav2goal.h"
 
+#include "document/qtstring.h"
 #include "planner/floor.h"
 #include "planner/planner.h"
 #include "planner/simworld.h"
@@ -26,11 +27,6 @@ constexpr int kNav2Unknown = 9100; ///< NavigateThroughPoses's UNKNOWN error cod
 /// any other resets the simulated home to the plan's start.
 constexpr Seconds kContinueAhead = 60;
 constexpr Seconds kContinueBehind = 600;
-
-QString qs(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
 
 } // namespace
 

@@ -2,6 +2,7 @@
 
 #include "followerstore.h"
 
+#include "document/qtstring.h"
 #include "planner/error.h"
 #include "planner/floor.h"
 
@@ -14,11 +15,6 @@
 namespace musb::robot {
 
 namespace {
-
-QString qs(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
 
 QString timeText(Seconds t)
 {

@@ -24,7 +24,8 @@ QString nonNull(QString text)
     return text.isNull() ? QStringLiteral("") : text;
 }
 
-QString qs(const std::string &text)
+/// A std::string for a NOT NULL text column.
+QString sqlText(const std::string &text)
 {
     return nonNull(QString::fromStdString(text));
 }
@@ -151,16 +152,16 @@ std::array<QSet<QString>, std::size(kExtraHashes)> ownedKeys(const HomeDocument 
 {
     QSet<QString> features, quiet, classes, residents, items, absences;
     for (const Region &r : d.home.regions) {
-        features << qs(r.id);
+        features << sqlText(r.id);
         for (size_t i = 0; i < r.robotQuiet.size(); ++i)
             quiet << HomeDocument::itemKey(r.id, qsizetype(i));
     }
     for (const Doorway &w : d.home.doorways)
-        features << qs(w.id);
+        features << sqlText(w.id);
     for (const RoomClass &c : d.home.classes)
-        classes << qs(c.id);
+        classes << sqlText(c.id);
     for (const Resident &r : d.home.residents) {
-        residents << qs(r.id);
+        residents << sqlText(r.id);
         for (size_t i = 0; i < r.schedule.size(); ++i)
             items << HomeDocument::itemKey(r.id, qsizetype(i));
         for (size_t i = 0; i < r.absent.size(); ++i)
@@ -225,7 +226,7 @@ QVariantList homeValues(const HomeDocument &d)
 {
     const Home &h = d.home;
     const Parameters &p = h.params;
-    return {qs(h.name), h.ownRoomWeight, qs(h.robotStartRegion), p.robotSpeed, p.sensingRange, p.dt,
+    return {sqlText(h.name), h.ownRoomWeight, sqlText(h.robotStartRegion), p.robotSpeed, p.sensingRange, p.dt,
             p.analyzerDt, p.learnedSlot, p.pA, p.a, p.b, p.gamma, p.alpha, p.cooldown, p.searchSecondsPerM2,
             int(p.hDrives), nonNull(d.mapPath), objectColumn(d.extraTop), objectColumn(d.extraMusb),
             objectColumn(d.extraRobot), objectColumn(d.extraParameters), objectColumn(otherExtras(d))};
@@ -237,7 +238,7 @@ void readHomeRow(const QSqlQuery &q, HomeDocument &d)
     Parameters &p = h.params;
     int c = 0;
     h.name = ss(q.value(c++));
-    const QString name = qs(h.name);
+    const QString name = sqlText(h.name);
     h.ownRoomWeight = q.value(c++).toDouble();
     h.robotStartRegion = ss(q.value(c++));
     for (double *field : {&p.robotSpeed, &p.sensingRange, &p.dt, &p.analyzerDt, &p.learnedSlot, &p.pA, &p.a,
@@ -335,8 +336,8 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
                                              "spare_time_weight, is_private, color, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?)"));
     for (size_t i = 0; i < d.home.classes.size(); ++i, row()) {
         const RoomClass &k = d.home.classes[i];
-        run(c, cls, {id, qs(k.id), int(i), qs(k.name), k.spareTimeWeight, int(k.isPrivate), qs(k.color),
-                     hashColumn(d.extraClass, qs(k.id))});
+        run(c, cls, {id, sqlText(k.id), int(i), sqlText(k.name), k.spareTimeWeight, int(k.isPrivate), sqlText(k.color),
+                     hashColumn(d.extraClass, sqlText(k.id))});
     }
 
     QSqlQuery region = c.prepare(QStringLiteral(
@@ -344,8 +345,8 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
         "extra, extra_properties, extra_geometry, extra_quiet) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
     for (size_t i = 0; i < d.home.regions.size(); ++i, row()) {
         const Region &r = d.home.regions[i];
-        const QString key = qs(r.id);
-        run(c, region, {id, key, int(i), qs(r.name), qs(r.classId), polygonText(r.polygon), int(r.robotAllowed),
+        const QString key = sqlText(r.id);
+        run(c, region, {id, key, int(i), sqlText(r.name), sqlText(r.classId), polygonText(r.polygon), int(r.robotAllowed),
                         windowsText(r.robotQuiet), hashColumn(d.extraFeature, key),
                         hashColumn(d.extraFeatureProperties, key), hashColumn(d.extraGeometry, key),
                         quietExtras(d, r)});
@@ -356,8 +357,8 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
         "extra_properties, extra_geometry) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
     for (size_t i = 0; i < d.home.doorways.size(); ++i, row()) {
         const Doorway &w = d.home.doorways[i];
-        const QString key = qs(w.id);
-        run(c, door, {id, key, int(i), qs(w.between[0]), qs(w.between[1]), w.a.x(), w.a.y(), w.b.x(), w.b.y(),
+        const QString key = sqlText(w.id);
+        run(c, door, {id, key, int(i), sqlText(w.between[0]), sqlText(w.between[1]), w.a.x(), w.a.y(), w.b.x(), w.b.y(),
                       int(w.closed), hashColumn(d.extraFeature, key), hashColumn(d.extraFeatureProperties, key),
                       hashColumn(d.extraGeometry, key)});
     }
@@ -371,17 +372,17 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
                                                  "to_date, reason, extra) VALUES (?, ?, ?, ?, ?, ?, ?)"));
     for (size_t i = 0; i < d.home.residents.size(); ++i, row()) {
         const Resident &r = d.home.residents[i];
-        const QString key = qs(r.id);
-        run(c, resident, {id, key, int(i), qs(r.name), qs(r.room), r.speed, hashColumn(d.extraResident, key)});
+        const QString key = sqlText(r.id);
+        run(c, resident, {id, key, int(i), sqlText(r.name), sqlText(r.room), r.speed, hashColumn(d.extraResident, key)});
         for (size_t j = 0; j < r.schedule.size(); ++j, row()) {
             const ScheduleItem &s = r.schedule[j];
-            run(c, item, {id, key, int(j), s.start, s.end, qs(s.region), int(s.available), qs(s.title),
-                          daysText(s.days), qs(s.date ? s.date->toString() : std::string()),
+            run(c, item, {id, key, int(j), s.start, s.end, sqlText(s.region), int(s.available), sqlText(s.title),
+                          daysText(s.days), sqlText(s.date ? s.date->toString() : std::string()),
                           hashColumn(d.extraScheduleItem, HomeDocument::itemKey(r.id, qsizetype(j)))});
         }
         for (size_t j = 0; j < r.absent.size(); ++j, row()) {
             const Absence &a = r.absent[j];
-            run(c, absence, {id, key, int(j), qs(a.from.toString()), qs(a.to.toString()), qs(a.reason),
+            run(c, absence, {id, key, int(j), sqlText(a.from.toString()), sqlText(a.to.toString()), sqlText(a.reason),
                              hashColumn(d.extraAbsence, HomeDocument::itemKey(r.id, qsizetype(j)))});
         }
     }
@@ -425,11 +426,11 @@ void HomeTables::readClasses(qint64 id, HomeDocument &d) const
 {
     QSqlQuery q = m_connection.exec(QStringLiteral("SELECT class_key, name, spare_time_weight, is_private, color, "
                                                    "extra FROM room_classes WHERE home_id = ? ORDER BY ord"), {id});
-    const QString home = qs(d.home.name);
+    const QString home = sqlText(d.home.name);
     while (q.next()) {
         RoomClass k{ss(q.value(0)), ss(q.value(1)), q.value(2).toDouble(), q.value(3).toInt() != 0, ss(q.value(4))};
         if (!q.value(5).isNull())
-            d.extraClass.insert(qs(k.id), objectFrom(q.value(5), home, QStringLiteral("class ") + qs(k.id)));
+            d.extraClass.insert(sqlText(k.id), objectFrom(q.value(5), home, QStringLiteral("class ") + sqlText(k.id)));
         d.home.classes.push_back(std::move(k));
     }
 }
@@ -440,11 +441,11 @@ void HomeTables::readRegions(qint64 id, HomeDocument &d) const
         QStringLiteral("SELECT region_key, name, class_key, polygon, robot_allowed, robot_quiet, extra, "
                        "extra_properties, extra_geometry, extra_quiet FROM regions WHERE home_id = ? ORDER BY ord"),
         {id});
-    const QString home = qs(d.home.name);
+    const QString home = sqlText(d.home.name);
     while (q.next()) {
         Region r;
         r.id = ss(q.value(0));
-        const QString key = qs(r.id);
+        const QString key = sqlText(r.id);
         const QString what = QStringLiteral("region ") + key;
         r.name = ss(q.value(1));
         r.classId = ss(q.value(2));
@@ -472,11 +473,11 @@ void HomeTables::readDoorways(qint64 id, HomeDocument &d) const
         QStringLiteral("SELECT doorway_key, region_a, region_b, a_x, a_y, b_x, b_y, closed, extra, "
                        "extra_properties, extra_geometry FROM doorways WHERE home_id = ? ORDER BY ord"),
         {id});
-    const QString home = qs(d.home.name);
+    const QString home = sqlText(d.home.name);
     while (q.next()) {
         Doorway w;
         w.id = ss(q.value(0));
-        const QString key = qs(w.id);
+        const QString key = sqlText(w.id);
         w.between[0] = ss(q.value(1));
         w.between[1] = ss(q.value(2));
         w.a = Point(q.value(3).toDouble(), q.value(4).toDouble());
@@ -497,7 +498,7 @@ void HomeTables::readResidents(qint64 id, HomeDocument &d) const
 {
     QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident_key, name, room, speed, extra FROM residents "
                                                    "WHERE home_id = ? ORDER BY ord"), {id});
-    const QString home = qs(d.home.name);
+    const QString home = sqlText(d.home.name);
     while (q.next()) {
         Resident r;
         r.id = ss(q.value(0));
@@ -505,7 +506,7 @@ void HomeTables::readResidents(qint64 id, HomeDocument &d) const
         r.room = ss(q.value(2));
         r.speed = q.value(3).toDouble();
         if (!q.value(4).isNull())
-            d.extraResident.insert(qs(r.id), objectFrom(q.value(4), home, QStringLiteral("resident ") + qs(r.id)));
+            d.extraResident.insert(sqlText(r.id), objectFrom(q.value(4), home, QStringLiteral("resident ") + sqlText(r.id)));
         d.home.residents.push_back(std::move(r));
     }
 }
@@ -517,7 +518,7 @@ QHash<QString, Resident *> residentsByKey(HomeDocument &d)
 {
     QHash<QString, Resident *> byKey;
     for (Resident &r : d.home.residents)
-        byKey.insert(qs(r.id), &r);
+        byKey.insert(sqlText(r.id), &r);
     return byKey;
 }
 
@@ -537,7 +538,7 @@ void HomeTables::readScheduleItems(qint64 id, HomeDocument &d) const
         QStringLiteral("SELECT resident_key, start_time, end_time, region, available, title, days, on_date, extra "
                        "FROM schedule_items WHERE home_id = ? ORDER BY resident_key, ord"),
         {id});
-    const QString home = qs(d.home.name);
+    const QString home = sqlText(d.home.name);
     const QHash<QString, Resident *> residents = residentsByKey(d);
     while (q.next()) {
         Resident *r = residents.value(q.value(0).toString());
@@ -569,7 +570,7 @@ void HomeTables::readAbsences(qint64 id, HomeDocument &d) const
 {
     QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident_key, from_date, to_date, reason, extra FROM absences "
                                                    "WHERE home_id = ? ORDER BY resident_key, ord"), {id});
-    const QString home = qs(d.home.name);
+    const QString home = sqlText(d.home.name);
     const QHash<QString, Resident *> residents = residentsByKey(d);
     while (q.next()) {
         Resident *r = residents.value(q.value(0).toString());

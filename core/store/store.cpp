@@ -8,6 +8,7 @@
 #include "transaction.h"
 
 #include "document/homefile.h"
+#include "document/qtstring.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -28,11 +29,6 @@ namespace {
 constexpr int kDefaultRetentionDays = 30;
 constexpr int kMaxRetentionDays = 36500;
 constexpr qint64 kDayMs = 24LL * 3600 * 1000;
-
-QString qs(const std::string &text)
-{
-    return QString::fromStdString(text);
-}
 
 QString dayText(const Date &date)
 {

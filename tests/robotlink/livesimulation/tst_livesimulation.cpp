@@ -22,19 +22,6 @@ namespace {
 
 constexpr Seconds kAt = 13.5 * 3600;
 
-Home defaultHome()
-{
-    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
-    if (!r.ok())
-        qFatal("the default home does not load");
-    return r.document->home;
-}
-
-Date testDate()
-{
-    return *Date::parse("2024-03-12"); // a Tuesday
-}
-
 /// Gives the simulator's robot a fixed list of commands, then rests.
 class ScriptedStrategy final : public Strategy
 {
@@ -81,7 +68,9 @@ private:
 
 void TestLiveSimulation::initTestCase()
 {
-    m_pre = std::make_unique<Precomputation>(defaultHome(), testDate());
+    doc::LoadResult home = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
+    QVERIFY(home.ok());
+    m_pre = std::make_unique<Precomputation>(home.document->home, *Date::parse("2024-03-12")); // a Tuesday
     m_world = std::make_unique<SimWorld>(*m_pre);
 }
 
@@ -192,7 +181,7 @@ void TestLiveSimulation::keepsToThePlansClock()
     query.start = kAt;
     query.deadline = kAt + 30 * 60;
     query.from = "games";
-    query.date = testDate();
+    query.date = m_pre->date();
     const Plan plan = planner.plan(query);
     QString error;
     const std::optional<ReceivedPlan> received = ReceivedPlan::read(
