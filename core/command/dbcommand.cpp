@@ -2,6 +2,7 @@
 
 #include "context.h"
 #include "storeaccess.h"
+#include "subcommand.h"
 
 #include "document/homefile.h"
 #include "store/store.h"
@@ -186,27 +187,19 @@ int forgetCommand(Context &ctx)
 }
 
 /// The nested subcommands of `musb db`.
-struct DbSubcommand final
-{
-    int (*function)(Context &);
-    const char *name;
-    const char *synopsis;
-    const char *description;
-};
-
-constexpr DbSubcommand kDbSubcommands[] = {
-    {&initCommand, "init", "[--db DB] [--retention-days N]", "Create an empty database (schema only), or upgrade one."},
-    {&importCommand, "import", "[--db DB] FILE [--replace]", "Import a home file; a name that exists needs --replace."},
-    {&exportCommand, "export", "[--db DB] --home NAME --output FILE", "Write a home to a home file (and its map)."},
-    {&listCommand, "list", "[--db DB]", "List the homes in the database."},
-    {&forgetCommand, "forget", "[--db DB] --home NAME RESIDENT",
-     "Remove everything about one resident: schedule, detections, learned behaviour, plans."},
+constexpr Subcommand kDbSubcommands[] = {
+    {"init", "[--db DB] [--retention-days N]", "Create an empty database (schema only), or upgrade one.", &initCommand},
+    {"import", "[--db DB] FILE [--replace]", "Import a home file; a name that exists needs --replace.", &importCommand},
+    {"export", "[--db DB] --home NAME --output FILE", "Write a home to a home file (and its map).", &exportCommand},
+    {"list", "[--db DB]", "List the homes in the database.", &listCommand},
+    {"forget", "[--db DB] --home NAME RESIDENT",
+     "Remove everything about one resident: schedule, detections, learned behaviour, plans.", &forgetCommand},
 };
 
 void printDbUsage(QTextStream &stream)
 {
     stream << "Usage: musb db COMMAND [options]\nThe care home's database: an SQLite file or a postgresql:// URL.\n\n";
-    for (const DbSubcommand &sub : kDbSubcommands)
+    for (const Subcommand &sub : kDbSubcommands)
         stream << "  musb db " << QString::fromLatin1(sub.name).leftJustified(7) << ' ' << sub.synopsis << "\n      "
                << sub.description << '\n';
 }
@@ -215,23 +208,7 @@ void printDbUsage(QTextStream &stream)
 
 int dbCommand(Context &ctx)
 {
-    QStringList arguments = ctx.arguments();
-    const QString name = arguments.isEmpty() ? QString() : arguments.takeFirst();
-    if (name == u"--help" || name == u"-h") {
-        printDbUsage(ctx.out());
-        return ExitOk;
-    }
-    for (const DbSubcommand &sub : kDbSubcommands)
-        if (name == QLatin1String(sub.name)) {
-            Context nested(CommandInfo{QStringLiteral("db ") + name, QString::fromLatin1(sub.synopsis),
-                                       QString::fromUtf8(sub.description)},
-                           arguments, ctx.out(), ctx.err());
-            return sub.function(nested);
-        }
-    if (!name.isEmpty())
-        ctx.err() << "musb db: unknown command '" << name << "'\n\n";
-    printDbUsage(ctx.err());
-    return ExitUsage;
+    return runSubcommand(ctx, QStringLiteral("db"), kDbSubcommands, &printDbUsage);
 }
 
 } // namespace musb::command

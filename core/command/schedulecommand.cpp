@@ -3,6 +3,7 @@
 
 #include "context.h"
 #include "storeaccess.h"
+#include "subcommand.h"
 
 #include "calendar/calendarmapping.h"
 #include "calendar/csvschedule.h"
@@ -233,15 +234,7 @@ int scheduleTemplateCommand(Context &ctx)
     return ExitOk;
 }
 
-struct ScheduleSubcommand
-{
-    const char *name;
-    const char *synopsis;
-    const char *description;
-    int (*function)(Context &);
-};
-
-const ScheduleSubcommand kScheduleSubcommands[] = {
+const Subcommand kScheduleSubcommands[] = {
     {"import", "HOME FILE… [--mapping M] [--output HOME2 | --db DB --home NAME] [--dry-run] [--date D] [--days N]",
      "Import schedules from calendars (.ics, .csv): updates what an earlier import brought, keeps hand-typed items.",
      scheduleImportCommand},
@@ -253,7 +246,7 @@ const ScheduleSubcommand kScheduleSubcommands[] = {
 void printScheduleUsage(QTextStream &stream)
 {
     stream << "Usage: musb schedule COMMAND [options]\n\nCommands:\n";
-    for (const ScheduleSubcommand &s : kScheduleSubcommands)
+    for (const Subcommand &s : kScheduleSubcommands)
         stream << "  " << QString::fromLatin1(s.name).leftJustified(9) << s.synopsis << "\n      " << s.description << '\n';
 }
 
@@ -261,23 +254,7 @@ void printScheduleUsage(QTextStream &stream)
 
 int scheduleCommand(Context &ctx)
 {
-    QStringList arguments = ctx.arguments();
-    const QString name = arguments.isEmpty() ? QString() : arguments.takeFirst();
-    if (name == u"--help" || name == u"-h") {
-        printScheduleUsage(ctx.out());
-        return ExitOk;
-    }
-    for (const ScheduleSubcommand &sub : kScheduleSubcommands)
-        if (name == QLatin1String(sub.name)) {
-            Context nested(CommandInfo{QStringLiteral("schedule ") + name, QString::fromLatin1(sub.synopsis),
-                                       QString::fromUtf8(sub.description)},
-                           arguments, ctx.out(), ctx.err());
-            return sub.function(nested);
-        }
-    if (!name.isEmpty())
-        ctx.err() << "musb schedule: unknown command '" << name << "'\n\n";
-    printScheduleUsage(ctx.err());
-    return ExitUsage;
+    return runSubcommand(ctx, QStringLiteral("schedule"), kScheduleSubcommands, &printScheduleUsage);
 }
 
 } // namespace musb::command

@@ -7,8 +7,40 @@
 #include <QFileInfo>
 
 #include <set>
+#include <vector>
 
 namespace musb::doc {
+
+namespace {
+
+// The document's lists (regions, doorways, residents) change through these three: one reading of
+// "replace, insert, take the item at index" for every kind.
+
+/// Replaces items[index] by item; rename(old id, new id) first when the id changes (its extras move).
+template <class T, class Rename>
+void replaceAt(std::vector<T> &items, int index, T item, Rename rename)
+{
+    T &slot = items.at(static_cast<size_t>(index));
+    if (slot.id != item.id)
+        rename(QString::fromStdString(slot.id), QString::fromStdString(item.id));
+    slot = std::move(item);
+}
+
+template <class T>
+void insertAt(std::vector<T> &items, int index, T item)
+{
+    items.insert(items.begin() + index, std::move(item));
+}
+
+template <class T>
+T takeAt(std::vector<T> &items, int index)
+{
+    T item = std::move(items.at(static_cast<size_t>(index)));
+    items.erase(items.begin() + index);
+    return item;
+}
+
+} // namespace
 
 EditorDocument::EditorDocument(QObject *parent)
     : EditorDocument(HomeDocument{}, parent)
@@ -160,50 +192,40 @@ musb::Issues EditorDocument::validate(double *milliseconds) const
 
 void EditorDocument::setRegion(int index, musb::Region region)
 {
-    auto &slot = m_doc.home.regions.at(static_cast<size_t>(index));
-    if (slot.id != region.id)
-        renameExtraKey(QString::fromStdString(slot.id), QString::fromStdString(region.id));
-    slot = std::move(region);
+    replaceAt(m_doc.home.regions, index, std::move(region),
+              [this](const QString &from, const QString &to) { renameExtraKey(from, to); });
     emitChange(ChangeEvent::Kind::RegionChanged, index);
 }
 
 void EditorDocument::insertRegion(int index, musb::Region region)
 {
-    auto &regions = m_doc.home.regions;
-    regions.insert(regions.begin() + index, std::move(region));
+    insertAt(m_doc.home.regions, index, std::move(region));
     emitChange(ChangeEvent::Kind::RegionInserted, index);
 }
 
 musb::Region EditorDocument::takeRegion(int index)
 {
-    auto &regions = m_doc.home.regions;
-    musb::Region region = std::move(regions.at(static_cast<size_t>(index)));
-    regions.erase(regions.begin() + index);
+    musb::Region region = takeAt(m_doc.home.regions, index);
     emitChange(ChangeEvent::Kind::RegionRemoved, index);
     return region;
 }
 
 void EditorDocument::setDoorway(int index, musb::Doorway doorway)
 {
-    auto &slot = m_doc.home.doorways.at(static_cast<size_t>(index));
-    if (slot.id != doorway.id)
-        renameExtraKey(QString::fromStdString(slot.id), QString::fromStdString(doorway.id));
-    slot = std::move(doorway);
+    replaceAt(m_doc.home.doorways, index, std::move(doorway),
+              [this](const QString &from, const QString &to) { renameExtraKey(from, to); });
     emitChange(ChangeEvent::Kind::DoorwayChanged, index);
 }
 
 void EditorDocument::insertDoorway(int index, musb::Doorway doorway)
 {
-    auto &doors = m_doc.home.doorways;
-    doors.insert(doors.begin() + index, std::move(doorway));
+    insertAt(m_doc.home.doorways, index, std::move(doorway));
     emitChange(ChangeEvent::Kind::DoorwayInserted, index);
 }
 
 musb::Doorway EditorDocument::takeDoorway(int index)
 {
-    auto &doors = m_doc.home.doorways;
-    musb::Doorway doorway = std::move(doors.at(static_cast<size_t>(index)));
-    doors.erase(doors.begin() + index);
+    musb::Doorway doorway = takeAt(m_doc.home.doorways, index);
     emitChange(ChangeEvent::Kind::DoorwayRemoved, index);
     return doorway;
 }
@@ -217,26 +239,20 @@ void EditorDocument::setClasses(std::vector<musb::RoomClass> classes, musb::Real
 
 void EditorDocument::setResident(int index, musb::Resident resident)
 {
-    auto &slot = m_doc.home.residents.at(static_cast<size_t>(index));
-    if (slot.id != resident.id)
-        m_doc.renameResidentExtras(QString::fromStdString(slot.id),
-                                   QString::fromStdString(resident.id));
-    slot = std::move(resident);
+    replaceAt(m_doc.home.residents, index, std::move(resident),
+              [this](const QString &from, const QString &to) { m_doc.renameResidentExtras(from, to); });
     emitChange(ChangeEvent::Kind::ResidentChanged, index);
 }
 
 void EditorDocument::insertResident(int index, musb::Resident resident)
 {
-    auto &residents = m_doc.home.residents;
-    residents.insert(residents.begin() + index, std::move(resident));
+    insertAt(m_doc.home.residents, index, std::move(resident));
     emitChange(ChangeEvent::Kind::ResidentInserted, index);
 }
 
 musb::Resident EditorDocument::takeResident(int index)
 {
-    auto &residents = m_doc.home.residents;
-    musb::Resident resident = std::move(residents.at(static_cast<size_t>(index)));
-    residents.erase(residents.begin() + index);
+    musb::Resident resident = takeAt(m_doc.home.residents, index);
     emitChange(ChangeEvent::Kind::ResidentRemoved, index);
     return resident;
 }

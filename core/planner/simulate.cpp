@@ -41,6 +41,20 @@ SimQuery simulationQuery(const Precomputation &pre, const Query &query)
     return q;
 }
 
+StrategyContext strategyContext(const SimWorld &world, Planner &planner, const SimQuery &q, std::uint64_t seed,
+                                BeliefPlanner *belief)
+{
+    StrategyContext context;
+    context.world = &world;
+    context.planner = &planner;
+    context.belief = belief;
+    context.queried = q.residents;
+    context.start = q.start;
+    context.deadline = q.deadline;
+    context.seed = seed;
+    return context;
+}
+
 SimulationResult simulate(const SimWorld &world, Planner &planner, const SimQuery &q, const std::string &strategy,
                           std::uint64_t seed, const SimulationOptions &options, BeliefPlanner *belief)
 {
@@ -49,14 +63,8 @@ SimulationResult simulate(const SimWorld &world, Planner &planner, const SimQuer
         own = std::make_unique<BeliefPlanner>(world.precomputation());
         belief = own.get();
     }
-    StrategyContext context;
-    context.world = &world;
-    context.planner = &planner;
-    context.belief = belief;
-    context.queried = q.residents;
-    context.start = q.start;
-    context.deadline = q.deadline;
-    context.seed = mixSeed(seed, 2); // the strategy's own stream; the simulator's derive from seed too
+    // The strategy's own stream; the simulator's derive from seed too.
+    const StrategyContext context = strategyContext(world, planner, q, mixSeed(seed, 2), belief);
     const std::unique_ptr<Strategy> s = makeStrategy(strategy, context);
     if (!s)
         throw InputError("strategy", "unknown strategy \"" + strategy + "\"");

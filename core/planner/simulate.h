@@ -5,6 +5,7 @@
 
 #include "home.h"
 #include "simulator.h"
+#include "strategy.h"
 
 #include <cstdint>
 #include <string>
@@ -21,6 +22,11 @@ class SimWorld;
 /// a start region (the query's, else the home's robot.start_region). Throws InputError naming
 /// every fault.
 SimQuery simulationQuery(const Precomputation &pre, const Query &query);
+
+/// The context a strategy is made in for a run of q: the world, the planners, q's residents and
+/// window, and seed (the strategy's own random stream).
+StrategyContext strategyContext(const SimWorld &world, Planner &planner, const SimQuery &q, std::uint64_t seed,
+                                BeliefPlanner *belief = nullptr);
 
 /// One run of q with the strategy called `strategy`: the same seed, the same run. The planners
 /// serve planning strategies (one each per thread; without belief, musb-belief makes its own).

@@ -1,5 +1,7 @@
 #include "receivedplan.h"
 
+#include "jsonfault.h"
+
 #include "planner/planstep.h"
 
 #include <QJsonArray>
@@ -11,16 +13,8 @@ namespace musb::robot {
 
 namespace {
 
-// Thrown inside read() only.
-struct BadPlan
-{
-    QString why;
-};
-
-[[noreturn]] void reject(const QString &why)
-{
-    throw BadPlan{why};
-}
+using detail::JsonFault;
+using detail::reject; // inside read() only
 
 Seconds readTime(const QJsonObject &o, const char *key, const QString &path)
 {
@@ -159,7 +153,7 @@ std::optional<ReceivedPlan> ReceivedPlan::read(const QString &planId, const QJso
         p.dt = dt;
         readActions(plan, floor, p);
         return p;
-    } catch (const BadPlan &bad) {
+    } catch (const JsonFault &bad) {
         if (error)
             *error = QStringLiteral("plan %1: %2").arg(planId, bad.why);
         return std::nullopt;

@@ -1,5 +1,7 @@
 #include "rosbridgemessage.h"
 
+#include "jsonfault.h"
+
 #include "planner/date.h"
 
 #include <QJsonArray>
@@ -16,15 +18,8 @@ namespace {
 
 // Thrown inside the parser only, caught in parseRosbridgeFrame: a frame is rejected at its first
 // fault, named by the member's path.
-struct BadFrame
-{
-    QString why;
-};
-
-[[noreturn]] void reject(const QString &why)
-{
-    throw BadFrame{why};
-}
+using detail::JsonFault;
+using detail::reject;
 
 QString joinPath(const QString &path, const char *key)
 {
@@ -564,7 +559,7 @@ ParseResult parseRosbridgeFrame(const QByteArray &bytes)
         result.id = id.toString();
     try {
         result.message = readMessage(o);
-    } catch (const BadFrame &bad) {
+    } catch (const JsonFault &bad) {
         const QString op = o.value(QLatin1String("op")).toString();
         result.error = op.isEmpty() ? bad.why : op + QStringLiteral(": ") + bad.why;
     }

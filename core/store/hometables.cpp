@@ -422,6 +422,27 @@ HomeDocument HomeTables::read(qint64 id) const
     return d;
 }
 
+namespace {
+
+/// An optional object column (NULL: none) into extras[key].
+void readExtra(QHash<QString, QJsonObject> &extras, const QString &key, const QVariant &column, const QString &home,
+               const QString &what)
+{
+    if (!column.isNull())
+        extras.insert(key, objectFrom(column, home, what));
+}
+
+/// A feature's extras (of the feature, its properties, its geometry): three columns from `first` on.
+void readFeatureExtras(const QSqlQuery &q, int first, const QString &key, HomeDocument &d, const QString &home,
+                       const QString &what)
+{
+    readExtra(d.extraFeature, key, q.value(first), home, what);
+    readExtra(d.extraFeatureProperties, key, q.value(first + 1), home, what);
+    readExtra(d.extraGeometry, key, q.value(first + 2), home, what);
+}
+
+} // namespace
+
 void HomeTables::readClasses(qint64 id, HomeDocument &d) const
 {
     QSqlQuery q = m_connection.exec(QStringLiteral("SELECT class_key, name, spare_time_weight, is_private, color, "
@@ -429,8 +450,7 @@ void HomeTables::readClasses(qint64 id, HomeDocument &d) const
     const QString home = sqlText(d.home.name);
     while (q.next()) {
         RoomClass k{ss(q.value(0)), ss(q.value(1)), q.value(2).toDouble(), q.value(3).toInt() != 0, ss(q.value(4))};
-        if (!q.value(5).isNull())
-            d.extraClass.insert(sqlText(k.id), objectFrom(q.value(5), home, QStringLiteral("class ") + sqlText(k.id)));
+        readExtra(d.extraClass, sqlText(k.id), q.value(5), home, QStringLiteral("class ") + sqlText(k.id));
         d.home.classes.push_back(std::move(k));
     }
 }
@@ -454,12 +474,7 @@ void HomeTables::readRegions(qint64 id, HomeDocument &d) const
         r.robotAllowed = q.value(4).toInt() != 0;
         for (const auto &[start, end] : pairsFrom(q.value(5), home, what + QStringLiteral("'s robot_quiet")))
             r.robotQuiet.push_back({start, end});
-        if (!q.value(6).isNull())
-            d.extraFeature.insert(key, objectFrom(q.value(6), home, what));
-        if (!q.value(7).isNull())
-            d.extraFeatureProperties.insert(key, objectFrom(q.value(7), home, what));
-        if (!q.value(8).isNull())
-            d.extraGeometry.insert(key, objectFrom(q.value(8), home, what));
+        readFeatureExtras(q, 6, key, d, home, what);
         const QJsonObject quiet = objectFrom(q.value(9), home, what);
         for (auto it = quiet.constBegin(); it != quiet.constEnd(); ++it)
             d.extraQuiet.insert(HomeDocument::itemKey(r.id, it.key().toLongLong()), it.value().toObject());
@@ -484,12 +499,7 @@ void HomeTables::readDoorways(qint64 id, HomeDocument &d) const
         w.b = Point(q.value(5).toDouble(), q.value(6).toDouble());
         w.closed = q.value(7).toInt() != 0;
         const QString what = QStringLiteral("doorway ") + key;
-        if (!q.value(8).isNull())
-            d.extraFeature.insert(key, objectFrom(q.value(8), home, what));
-        if (!q.value(9).isNull())
-            d.extraFeatureProperties.insert(key, objectFrom(q.value(9), home, what));
-        if (!q.value(10).isNull())
-            d.extraGeometry.insert(key, objectFrom(q.value(10), home, what));
+        readFeatureExtras(q, 8, key, d, home, what);
         d.home.doorways.push_back(std::move(w));
     }
 }
@@ -505,8 +515,7 @@ void HomeTables::readResidents(qint64 id, HomeDocument &d) const
         r.name = ss(q.value(1));
         r.room = ss(q.value(2));
         r.speed = q.value(3).toDouble();
-        if (!q.value(4).isNull())
-            d.extraResident.insert(sqlText(r.id), objectFrom(q.value(4), home, QStringLiteral("resident ") + sqlText(r.id)));
+        readExtra(d.extraResident, sqlText(r.id), q.value(4), home, QStringLiteral("resident ") + sqlText(r.id));
         d.home.residents.push_back(std::move(r));
     }
 }
@@ -559,9 +568,8 @@ void HomeTables::readScheduleItems(qint64 id, HomeDocument &d) const
         }
         if (!q.value(7).toString().isEmpty())
             s.date = dateFrom(q.value(7), home, what);
-        if (!q.value(8).isNull())
-            d.extraScheduleItem.insert(HomeDocument::itemKey(r->id, qsizetype(r->schedule.size())),
-                                       objectFrom(q.value(8), home, what));
+        readExtra(d.extraScheduleItem, HomeDocument::itemKey(r->id, qsizetype(r->schedule.size())), q.value(8), home,
+                  what);
         r->schedule.push_back(std::move(s));
     }
 }
@@ -578,9 +586,7 @@ void HomeTables::readAbsences(qint64 id, HomeDocument &d) const
         if (!r)
             damaged(home, what + QStringLiteral(": no such resident"));
         Absence a{dateFrom(q.value(1), home, what), dateFrom(q.value(2), home, what), ss(q.value(3))};
-        if (!q.value(4).isNull())
-            d.extraAbsence.insert(HomeDocument::itemKey(r->id, qsizetype(r->absent.size())),
-                                  objectFrom(q.value(4), home, what));
+        readExtra(d.extraAbsence, HomeDocument::itemKey(r->id, qsizetype(r->absent.size())), q.value(4), home, what);
         r->absent.push_back(std::move(a));
     }
 }
