@@ -50,6 +50,21 @@ struct Sum final
     double meanSearchTime() const { return persons ? searchTime / persons : kNaN; }
 };
 
+/// Sums each stretch of consecutive runs that sameGroup(first, run) holds for and calls
+/// done(first, sum) for it, in the runs' order.
+template <class SameGroup, class Done>
+void forEachGroup(const std::vector<ExperimentRun> &runs, SameGroup sameGroup, Done done)
+{
+    for (size_t i = 0; i < runs.size();) {
+        Sum sum;
+        size_t j = i;
+        for (; j < runs.size() && sameGroup(runs[i], runs[j]); ++j)
+            sum.add(runs[j]);
+        done(runs[i], sum);
+        i = j;
+    }
+}
+
 std::string formatNumber(double value, int decimals)
 {
     if (!std::isfinite(value))
@@ -235,17 +250,14 @@ std::vector<ExperimentCell> Experiment::summarise(const std::vector<ExperimentRu
 {
     // runs are grouped by (strategy, n, deadline) already, in the grid's order.
     std::vector<ExperimentCell> cells;
-    for (size_t i = 0; i < runs.size();) {
-        Sum sum;
-        size_t j = i;
-        for (; j < runs.size() && runs[j].strategy == runs[i].strategy && runs[j].n == runs[i].n
-               && runs[j].deadlineMin == runs[i].deadlineMin;
-             ++j)
-            sum.add(runs[j]);
+    const auto sameCell = [](const ExperimentRun &a, const ExperimentRun &b) {
+        return a.strategy == b.strategy && a.n == b.n && a.deadlineMin == b.deadlineMin;
+    };
+    forEachGroup(runs, sameCell, [&cells](const ExperimentRun &first, const Sum &sum) {
         ExperimentCell c;
-        c.strategy = runs[i].strategy;
-        c.n = runs[i].n;
-        c.deadlineMin = runs[i].deadlineMin;
+        c.strategy = first.strategy;
+        c.n = first.n;
+        c.deadlineMin = first.deadlineMin;
         c.runs = sum.runs;
         c.successRate = sum.success / sum.runs;
         const double variance = sum.runs > 1
@@ -256,23 +268,20 @@ std::vector<ExperimentCell> Experiment::summarise(const std::vector<ExperimentRu
         c.visitedRegions = sum.visited / sum.runs;
         c.censoredTimeMin = sum.censored / sum.runs;
         cells.push_back(c);
-        i = j;
-    }
+    });
     return cells;
 }
 
 std::vector<Table2Row> Experiment::table2(const std::vector<ExperimentRun> &runs)
 {
     std::vector<Table2Row> rows;
-    for (size_t i = 0; i < runs.size();) {
-        Sum sum;
-        size_t j = i;
-        for (; j < runs.size() && runs[j].strategy == runs[i].strategy && runs[j].n == runs[i].n; ++j)
-            sum.add(runs[j]);
-        rows.push_back({runs[i].strategy, runs[i].n, sum.meanSearchTime(), sum.visited / sum.runs,
-                        sum.success / sum.runs, sum.censored / sum.runs});
-        i = j;
-    }
+    const auto sameRow = [](const ExperimentRun &a, const ExperimentRun &b) {
+        return a.strategy == b.strategy && a.n == b.n;
+    };
+    forEachGroup(runs, sameRow, [&rows](const ExperimentRun &first, const Sum &sum) {
+        rows.push_back({first.strategy, first.n, sum.meanSearchTime(), sum.visited / sum.runs, sum.success / sum.runs,
+                        sum.censored / sum.runs});
+    });
     return rows;
 }
 
