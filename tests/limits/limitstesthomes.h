@@ -5,6 +5,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include "../issuestext.h"
+
 #include <functional>
 
 namespace musbtest {
@@ -85,6 +87,8 @@ inline void setResidentMember(QJsonObject &home, const QString &key, const QJson
     residents[0] = r;
     home["residents"] = residents;
 }
+
+using musb::test::describe;
 
 inline QByteArray bytes(const QJsonObject &home) { return QJsonDocument(home).toJson(QJsonDocument::Compact); }
 

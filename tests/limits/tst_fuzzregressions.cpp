@@ -5,9 +5,13 @@
 #include "document/navmap.h"
 #include "robotlink/rosbridgemessage.h"
 
+#include "limitstesthomes.h"
+
 #include <QDir>
 #include <QFile>
 #include <QtTest>
+
+using musbtest::describe;
 
 namespace {
 
@@ -15,14 +19,6 @@ QByteArray readInput(const QString &harness, const QString &name)
 {
     QFile file(QStringLiteral(MUSB_FUZZ_CORPORA "/%1/%2").arg(harness, name));
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
-QString describe(const musb::Issues &issues)
-{
-    QStringList lines;
-    for (const musb::Issue &i : issues)
-        lines << QString::fromStdString(i.feature + ": " + i.message);
-    return lines.join(u'\n');
 }
 
 } // namespace

@@ -112,14 +112,6 @@ bool hasFault(const musb::Issues &issues, const std::string &feature, const QStr
     return false;
 }
 
-QString describe(const musb::Issues &issues)
-{
-    QStringList lines;
-    for (const musb::Issue &i : issues)
-        lines << QString::fromStdString(i.feature + ": " + i.message);
-    return lines.join(u'\n');
-}
-
 } // namespace
 
 class TestHomeLimits : public QObject

@@ -5,12 +5,7 @@
 #include <QJsonArray>
 #include <QTest>
 
-using musbtest::defaultHome;
-using musbtest::defaultHomeJson;
-using musbtest::Run;
-using musbtest::runMusb;
-using musbtest::writeFile;
-using musbtest::writeHome;
+using namespace musbtest;
 
 class TestBenchCommand : public QObject
 {

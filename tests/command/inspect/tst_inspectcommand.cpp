@@ -11,12 +11,7 @@
 
 #include <cmath>
 
-using musbtest::defaultHome;
-using musbtest::defaultHomeJson;
-using musbtest::Run;
-using musbtest::runMusb;
-using musbtest::writeFile;
-using musbtest::writeHome;
+using namespace musbtest;
 
 class TestInspectCommand : public QObject
 {

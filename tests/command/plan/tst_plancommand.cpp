@@ -15,12 +15,7 @@
 #include <cmath>
 #include <memory>
 
-using musbtest::defaultHome;
-using musbtest::defaultHomeJson;
-using musbtest::Run;
-using musbtest::runMusb;
-using musbtest::writeFile;
-using musbtest::writeHome;
+using namespace musbtest;
 
 class TestPlanCommand : public QObject
 {

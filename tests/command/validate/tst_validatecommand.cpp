@@ -7,12 +7,7 @@
 
 #include <cmath>
 
-using musbtest::defaultHome;
-using musbtest::defaultHomeJson;
-using musbtest::Run;
-using musbtest::runMusb;
-using musbtest::writeFile;
-using musbtest::writeHome;
+using namespace musbtest;
 
 class TestValidateCommand : public QObject
 {

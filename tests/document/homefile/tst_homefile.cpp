@@ -1,5 +1,7 @@
 // Home files (SPEC §9): round trips, unknown members, parse faults, atomic saves, the default home.
 
+#include "../../issuestext.h"
+
 #include "document/homefile.h"
 #include "planner/floorgenerator.h"
 
@@ -20,6 +22,7 @@
 
 using namespace musb;
 using namespace musb::doc;
+using musb::test::describe;
 
 namespace {
 
@@ -36,14 +39,6 @@ bool writeAll(const QString &path, const QByteArray &bytes)
 {
     QFile f(path);
     return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
-}
-
-QString describe(const Issues &issues)
-{
-    QStringList lines;
-    for (const Issue &i : issues)
-        lines << QString::fromStdString(i.feature + ": " + i.message);
-    return lines.join(QLatin1Char('\n'));
 }
 
 /// True if some error names `feature` and its message contains `text`.
