@@ -267,16 +267,16 @@ void BeliefPlanner::Impl::buildTravel()
                 next(k, d.to) = d.to;
             }
     }
-    for (RegionIndex m = 0; m < regions; ++m) {
-        if (!allowed(m))
+    for (RegionIndex via = 0; via < regions; ++via) {
+        if (!allowed(via))
             continue;
         for (RegionIndex i = 0; i < regions; ++i) {
-            if (!std::isfinite(travel(i, m)) || i == m)
+            if (!std::isfinite(travel(i, via)) || i == via)
                 continue;
             for (RegionIndex j = 0; j < regions; ++j)
-                if (travel(i, m) + travel(m, j) < travel(i, j) - 1e-12) {
-                    travel(i, j) = travel(i, m) + travel(m, j);
-                    next(i, j) = next(i, m);
+                if (travel(i, via) + travel(via, j) < travel(i, j) - 1e-12) {
+                    travel(i, j) = travel(i, via) + travel(via, j);
+                    next(i, j) = next(i, via);
                 }
         }
     }

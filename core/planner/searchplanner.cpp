@@ -19,8 +19,7 @@ std::string plannerName(PlannerKind kind)
 }
 
 SearchPlanner::SearchPlanner(const Precomputation &pre, PlannerKind kind)
-    : m_pre(pre)
-    , m_kind(kind)
+    : m_kind(kind)
 {
     if (kind == PlannerKind::Belief)
         m_belief = std::make_unique<BeliefPlanner>(pre);

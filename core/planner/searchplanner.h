@@ -43,7 +43,6 @@ public:
     std::string name() const { return plannerName(m_kind); }
 
 private:
-    const Precomputation &m_pre;
     PlannerKind m_kind;
     std::unique_ptr<Planner> m_literal;
     std::unique_ptr<BeliefPlanner> m_belief;
