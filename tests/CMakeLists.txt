@@ -34,6 +34,15 @@ function(musb_test_paths)
   endforeach()
 endfunction()
 
+# Qt6::Test defines QT_TESTCASE_BUILDDIR and QT_TESTCASE_SOURCEDIR as each test's own folders, for
+# QFINDTESTDATA, which no test uses (they name their data through MUSB_TEST_DATA). clang refuses a
+# precompiled header built with other macro values, and the paths would differ between checkouts
+# for a compiler cache; so every test gets the same two.
+get_target_property(musb_qttest_defs Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
+list(FILTER musb_qttest_defs EXCLUDE REGEX "^QT_TESTCASE_(BUILD|SOURCE)DIR=")
+list(APPEND musb_qttest_defs QT_TESTCASE_BUILDDIR="." QT_TESTCASE_SOURCEDIR=".")
+set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${musb_qttest_defs}")
+
 # Two precompiled headers serve every test: one with Widgets (tests of ui/), one without. A test
 # reuses one only if it is compiled with the same macros, so each test links the whole core
 # (musb_command) and the ui tests musb_ui as well: static libraries add only what is used.

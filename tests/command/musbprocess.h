@@ -47,9 +47,6 @@ inline Run runMusb(const QStringList &arguments, int timeoutMs = 240000)
     return run;
 }
 
-/// The same as runMusb(); beware that `using namespace musbtest` then makes `musb::` ambiguous.
-inline Run musb(const QStringList &arguments, int timeoutMs = 240000) { return runMusb(arguments, timeoutMs); }
-
 /// The default home's JSON, to read ids from and to break.
 inline QJsonObject defaultHomeJson()
 {

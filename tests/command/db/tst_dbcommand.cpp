@@ -19,7 +19,7 @@ namespace {
 
 musbtest::Run cli(const QStringList &arguments)
 {
-    return musbtest::musb(arguments);
+    return musbtest::runMusb(arguments);
 }
 
 QString today(int offset = 0)

@@ -70,8 +70,8 @@ void TestExperimentCommand::initTestCase()
     QVERIFY(m_dir.isValid());
     const QString csv1 = m_dir.filePath(QStringLiteral("one.csv"));
     const QString csv2 = m_dir.filePath(QStringLiteral("two.csv"));
-    m_one = musb(grid(QStringLiteral("1")) + QStringList{QStringLiteral("--csv"), csv1, QStringLiteral("--json")});
-    m_two = musb(grid(QStringLiteral("2")) + QStringList{QStringLiteral("--csv"), csv2, QStringLiteral("--json"),
+    m_one = runMusb(grid(QStringLiteral("1")) + QStringList{QStringLiteral("--csv"), csv1, QStringLiteral("--json")});
+    m_two = runMusb(grid(QStringLiteral("2")) + QStringList{QStringLiteral("--csv"), csv2, QStringLiteral("--json"),
                                                          QStringLiteral("--png"), m_dir.filePath(QStringLiteral("chart.png"))});
     QCOMPARE(m_one.exitCode, 0);
     QCOMPARE(m_two.exitCode, 0);
@@ -197,7 +197,7 @@ void TestExperimentCommand::badArguments()
 {
     QFETCH(QStringList, extra);
     QFETCH(int, exitCode);
-    const Run run = musb(QStringList{QStringLiteral("experiment"), defaultHome(), QStringLiteral("--runs"), QStringLiteral("1"),
+    const Run run = runMusb(QStringList{QStringLiteral("experiment"), defaultHome(), QStringLiteral("--runs"), QStringLiteral("1"),
                                      QStringLiteral("--n"), QStringLiteral("5"), QStringLiteral("--deadlines"), QStringLiteral("10")}
                          + extra);
     QCOMPARE(run.exitCode, exitCode);

@@ -58,7 +58,7 @@ void TestSimulateCommand::shape_data()
 void TestSimulateCommand::shape()
 {
     QFETCH(QString, strategy);
-    const Run run = musb(simulate(strategy, QStringLiteral("4")));
+    const Run run = runMusb(simulate(strategy, QStringLiteral("4")));
     QCOMPARE(run.exitCode, 0);
     QVERIFY(run.isJson());
     const QJsonObject json = run.json();
@@ -103,9 +103,9 @@ void TestSimulateCommand::shape()
 
 void TestSimulateCommand::sameSeedSameRun()
 {
-    const Run a = musb(simulate(QStringLiteral("wiw"), QStringLiteral("11")));
-    const Run b = musb(simulate(QStringLiteral("wiw"), QStringLiteral("11")));
-    const Run c = musb(simulate(QStringLiteral("wiw"), QStringLiteral("12")));
+    const Run a = runMusb(simulate(QStringLiteral("wiw"), QStringLiteral("11")));
+    const Run b = runMusb(simulate(QStringLiteral("wiw"), QStringLiteral("11")));
+    const Run c = runMusb(simulate(QStringLiteral("wiw"), QStringLiteral("12")));
     QCOMPARE(a.exitCode, 0);
     QCOMPARE(withoutTimings(a.json()), withoutTimings(b.json()));
     QVERIFY(a.json().value(QStringLiteral("trace")) != c.json().value(QStringLiteral("trace")));
@@ -117,7 +117,7 @@ void TestSimulateCommand::png()
     const QString path = dir.filePath(QStringLiteral("run.png"));
     QStringList args = simulate(QStringLiteral("musb"), QStringLiteral("2"));
     args.removeLast(); // no --json: the human form
-    const Run run = musb(args + QStringList{QStringLiteral("--png"), path});
+    const Run run = runMusb(args + QStringList{QStringLiteral("--png"), path});
     QCOMPARE(run.exitCode, 0);
     QVERIFY(run.out.contains("Success rate"));
     const QImage image(path);
@@ -136,10 +136,10 @@ void TestSimulateCommand::png()
 void TestSimulateCommand::badArguments()
 {
     QStringList args = simulate(QStringLiteral("greedy"), QStringLiteral("1"));
-    QCOMPARE(musb(args).exitCode, 2);
+    QCOMPARE(runMusb(args).exitCode, 2);
     args = simulate(QStringLiteral("wiw"), QStringLiteral("1"));
     args[args.indexOf(QStringLiteral("r01,r06,r12"))] = QStringLiteral("r01,nobody");
-    QCOMPARE(musb(args).exitCode, 1);
+    QCOMPARE(runMusb(args).exitCode, 1);
 }
 
 QTEST_GUILESS_MAIN(TestSimulateCommand)
