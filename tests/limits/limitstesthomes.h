@@ -11,13 +11,21 @@
 
 namespace musbtest {
 
+/// GeoJSON's polygon [ring]. Not QJsonArray{ring}: clang makes that a copy of ring (CWG 1467).
+inline QJsonArray polygonOf(const QJsonArray &ring)
+{
+    QJsonArray polygon;
+    polygon.append(ring);
+    return polygon;
+}
+
 inline QJsonArray ring(std::initializer_list<std::pair<double, double>> corners)
 {
     QJsonArray points;
     for (const auto &[x, y] : corners)
         points.append(QJsonArray{x, y});
     points.append(points.first());
-    return QJsonArray{points};
+    return polygonOf(points);
 }
 
 inline QJsonObject regionFeature(const QString &id, const QString &cls, const QJsonArray &coordinates)

@@ -33,7 +33,7 @@ QJsonArray manyCorners(int corners)
     points.append(QJsonArray{4, 4});
     points.append(QJsonArray{0, 4});
     points.append(QJsonArray{0, 0});
-    return QJsonArray{points};
+    return polygonOf(points);
 }
 
 /// count private rooms of 1 m² in a row above the hall, with no residents; fills the region count.
