@@ -150,6 +150,10 @@ MainWindow::~MainWindow()
     // The document is a child destroyed after this body: its undo stack's last cleanChanged
     // must not reach updateTitle() on a MainWindow that is no longer one (UBSan: vptr).
     disconnect(m_doc, nullptr, this, nullptr);
+    // Closing the window hides the docks, and a dock's toggle reaches connectSimulation()'s
+    // lambdas, which use this MainWindow (UBSan: vptr).
+    for (QDockWidget *dock : findChildren<QDockWidget *>())
+        disconnect(dock->toggleViewAction(), nullptr, this, nullptr);
 }
 
 void MainWindow::createTools()
