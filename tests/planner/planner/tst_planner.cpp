@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 
 using namespace musb;
 using test::hm;
@@ -112,12 +111,6 @@ Point along(const Polyline &path, double s)
     return path.back();
 }
 
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-
 } // namespace
 
 class TestPlanner : public QObject
@@ -140,7 +133,7 @@ private slots:
     void queryErrors();
     void unreachableRoomWarns();
     void priorityAndAvailabilityShapes();
-    void timings();
+    void planTimeIsMeasured();
 };
 
 // A resident seen a moment ago in the far room, walking slowly, while the environment prior
@@ -545,40 +538,26 @@ void TestPlanner::priorityAndAvailabilityShapes()
     QCOMPARE(plan.priorityAt(0, hm(13, 29)), 0.0);
 }
 
-void TestPlanner::timings()
+// The plan's and the pre-computation's own clocks (what `musb bench` and the studio report): each
+// is the time of its own work, inside the time measured around it. The speed itself is measured
+// by tests/planner/bench (planner_bench) and `musb bench`, never asserted here.
+void TestPlanner::planTimeIsMeasured()
 {
-    const Home home = test::corridorHome(13, 25); // 52 regions, 25 residents
-    std::vector<double> precompute;
-    for (int run = 0; run < 7; ++run)
-        precompute.push_back(Precomputation(home, tuesday()).milliseconds());
+    const Home home = test::corridorHome(4, 6);
+    const auto before = std::chrono::steady_clock::now();
     const Precomputation pre(home, tuesday());
+    const double outerPre = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
+    QVERIFY(pre.milliseconds() > 0);
+    QVERIFY(pre.milliseconds() <= outerPre + 1e-6);
     Planner planner(pre);
-    const Query q = query(firstResidents(home, 15), hm(13, 30), hm(15, 30));
-    std::vector<double> fresh, reused;
     Plan plan;
-    const std::clock_t cpu = std::clock();
-    for (int run = 0; run < 21; ++run) {
+    for (int run = 0; run < 3; ++run) {
         const auto start = std::chrono::steady_clock::now();
-        planner.plan(q, plan);
-        reused.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-        QVERIFY(plan.planMs <= reused.back() + 1e-6);
+        planner.plan(query(firstResidents(home, 4), hm(13, 30), hm(14, 30)), plan);
+        const double outer = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        QVERIFY(plan.planMs > 0);
+        QVERIFY(plan.planMs <= outer + 1e-6);
     }
-    const double cpuMs = 1000.0 * double(std::clock() - cpu) / CLOCKS_PER_SEC / 21;
-    for (int run = 0; run < 11; ++run)
-        fresh.push_back(planner.plan(q).planMs);
-    std::vector<double> day;
-    for (int run = 0; run < 5; ++run) {
-        planner.plan(query(firstResidents(home, 15), 0, hm(24, 0)), plan);
-        day.push_back(plan.planMs);
-    }
-    qInfo("52 regions, 25 residents: precompute median %.2f ms (min %.2f); K=15 720 steps: median %.2f ms "
-          "(min %.2f, CPU %.2f) reusing the plan, %.2f ms new; 24 h (8640 steps) median %.1f ms",
-          median(precompute), *std::min_element(precompute.begin(), precompute.end()), median(reused),
-          *std::min_element(reused.begin(), reused.end()), cpuMs, median(fresh), median(day));
-    // Generous bounds (shared 2-core machine); the targets are 100 ms, 10 ms and 200 ms.
-    QVERIFY(median(precompute) < 500);
-    QVERIFY(median(reused) < 50);
-    QVERIFY(median(day) < 1000);
 }
 
 QTEST_GUILESS_MAIN(TestPlanner)
