@@ -101,8 +101,11 @@ Point SimWorld::randomPointIn(RegionIndex r, SimRandom &random) const
     const Box &box = m_boxes[static_cast<size_t>(r)];
     const Polygon &polygon = floor().polygon(r);
     for (int attempt = 0; attempt < 10000; ++attempt) {
-        const Point p(random.uniform(box.min_corner().x(), box.max_corner().x()),
-                      random.uniform(box.min_corner().y(), box.max_corner().y()));
+        // Drawn one after the other: the order of a call's arguments is the compiler's (g++
+        // took y first, clang x, so that a seed gave other runs with each). y first keeps g++'s.
+        const Real y = random.uniform(box.min_corner().y(), box.max_corner().y());
+        const Real x = random.uniform(box.min_corner().x(), box.max_corner().x());
+        const Point p(x, y);
         if (bg::within(p, polygon))
             return p;
     }
