@@ -17,7 +17,7 @@ if(TARGET musb_store)
   target_compile_definitions(musb_ui PUBLIC MUSB_HAVE_STORE)
 endif()
 # Boost.Geometry and Qt Widgets headers dominate compile time on this 2-core machine.
-musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} <QtWidgets/QtWidgets>)
+musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} ${MUSB_PCH_WIDGETS})
 
 # The studio's translations (resources/translations/*.ts), kept with lupdate (`ninja
 # update_translations`) and compiled by lrelease into the library's resources (:/i18n/*.qm).

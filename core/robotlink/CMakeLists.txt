@@ -4,4 +4,4 @@ file(GLOB MUSB_ROBOTLINK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(musb_robotlink STATIC ${MUSB_ROBOTLINK_SOURCES})
 target_include_directories(musb_robotlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(musb_robotlink PUBLIC musb_document musb_store Qt6::Core Qt6::Network Qt6::WebSockets)
-musb_build_speed(musb_robotlink PCH ${MUSB_PCH_QT} <QtNetwork/QtNetwork> <QtWebSockets/QtWebSockets>)
+musb_build_speed(musb_robotlink PCH ${MUSB_PCH_QT} <QTcpServer> <QTcpSocket> <QWebSocket> <QWebSocketServer>)
