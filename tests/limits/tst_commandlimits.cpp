@@ -4,7 +4,7 @@
 #include "../command/musbprocess.h"
 #include "limitstesthomes.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace musbtest;
 

@@ -6,7 +6,7 @@
 #include "document/homefile.h"
 #include "planner/validation.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 #include <limits>

@@ -4,7 +4,7 @@
 #include "calendar/icalendarreader.h"
 
 #include <QFile>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::calendar;

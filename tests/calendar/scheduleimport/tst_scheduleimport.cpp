@@ -9,7 +9,7 @@
 #include "document/homefile.h"
 
 #include <QFile>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::calendar;

@@ -11,7 +11,7 @@
 #include <QDate>
 #include <QJsonArray>
 #include <QRandomGenerator>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 

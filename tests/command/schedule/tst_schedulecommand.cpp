@@ -6,7 +6,7 @@
 
 #include <QCryptographicHash>
 #include <QJsonArray>
-#include <QtTest>
+#include <QTest>
 
 using musbtest::Run;
 using musbtest::runMusb;

@@ -13,7 +13,7 @@
 #include "document/scheduleconflict.h"
 
 #include <QSignalSpy>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::doc;

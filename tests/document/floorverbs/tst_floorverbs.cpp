@@ -9,7 +9,7 @@
 #include "planner/validation.h"
 
 
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::doc;

@@ -7,7 +7,7 @@
 #include "planner/floor.h"
 #include "planner/transitionsystem.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 #include <cmath>

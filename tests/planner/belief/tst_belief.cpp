@@ -13,7 +13,7 @@
 #include "planner/simworld.h"
 #include "planner/validation.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include "planner/environmentprior.h"
 #include "planner/floor.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 

@@ -4,7 +4,7 @@
 #include "planner/floor.h"
 
 #include <QElapsedTimer>
-#include <QtTest>
+#include <QTest>
 
 #include <cmath>
 #include <limits>

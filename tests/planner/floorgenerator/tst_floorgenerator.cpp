@@ -4,7 +4,7 @@
 #include "planner/homecompare.h"
 #include "planner/validation.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <boost/geometry.hpp>
 

@@ -8,7 +8,7 @@
 #include "planner/likelihoodcombiner.h"
 #include "planner/motionmodel.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using test::hm;

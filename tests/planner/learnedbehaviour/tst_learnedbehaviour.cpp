@@ -6,7 +6,7 @@
 #include "planner/floor.h"
 #include "planner/learnedbehaviour.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <stdexcept>
 

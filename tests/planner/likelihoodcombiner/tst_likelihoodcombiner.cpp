@@ -7,7 +7,7 @@
 #include "planner/learnedbehaviour.h"
 #include "planner/planner.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using test::hm;

@@ -5,7 +5,7 @@
 #include "planner/floor.h"
 #include "planner/motionmodel.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <random>
 

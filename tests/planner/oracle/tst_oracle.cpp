@@ -10,7 +10,7 @@
 #include "planner/simworld.h"
 #include "planner/validation.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 #include <cmath>

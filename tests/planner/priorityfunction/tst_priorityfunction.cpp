@@ -3,7 +3,7 @@
 
 #include "planner/priorityfunction.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <chrono>
 

@@ -7,7 +7,7 @@
 #include "planner/motionmodel.h"
 #include "planner/scheduleanalyzer.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using test::hm;

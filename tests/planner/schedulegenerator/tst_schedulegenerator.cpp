@@ -4,7 +4,7 @@
 #include "planner/schedulegenerator.h"
 #include "planner/validation.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <set>
 

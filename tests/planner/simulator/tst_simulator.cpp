@@ -12,7 +12,7 @@
 
 #include <boost/geometry/algorithms/within.hpp>
 
-#include <QtTest>
+#include <QTest>
 
 #include <memory>
 

@@ -12,7 +12,7 @@
 #include "planner/validation.h"
 #include "planner/weightedinformedwalk.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include "planner/floor.h"
 #include "planner/transitionsystem.h"
 
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using Kind = TransitionSystem::StateKind;

@@ -8,7 +8,7 @@
 #include "store/storeerror.h"
 
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::store;

@@ -12,11 +12,12 @@
 #include "planner/date.h"
 
 #include <QDockWidget>
+#include <QLibraryInfo>
 #include <QMenuBar>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QToolBar>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb::ui;
 

@@ -37,7 +37,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::ui;

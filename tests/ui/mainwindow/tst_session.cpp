@@ -16,7 +16,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimeEdit>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::ui;

@@ -16,7 +16,7 @@
 #include <QPushButton>
 #include <QStandardItemModel>
 #include <QStandardPaths>
-#include <QtTest>
+#include <QTest>
 
 #include <set>
 

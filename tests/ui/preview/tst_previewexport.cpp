@@ -13,7 +13,7 @@
 #include <QPainter>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
-#include <QtTest>
+#include <QTest>
 
 #include <algorithm>
 

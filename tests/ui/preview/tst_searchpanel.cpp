@@ -10,7 +10,7 @@
 #include <QRadioButton>
 #include <QSpinBox>
 #include <QTimeEdit>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::ui;

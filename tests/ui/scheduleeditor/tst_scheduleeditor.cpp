@@ -11,7 +11,7 @@
 #include <QTableWidget>
 #include <QScrollArea>
 #include <QScrollBar>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 using namespace musb::ui;

@@ -14,7 +14,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTreeWidget>
-#include <QtTest>
+#include <QTest>
 
 using namespace musb;
 
