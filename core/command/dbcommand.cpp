@@ -5,8 +5,10 @@
 #include "subcommand.h"
 
 #include "document/homefile.h"
+#include "document/mapunderlay.h"
 #include "store/store.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
 
@@ -80,11 +82,12 @@ int importCommand(Context &ctx)
 
     store::ImportOptions options;
     options.replace = ctx.isSet(QStringLiteral("replace"));
-    QStringList warnings;
-    if (!home.mapPath.isEmpty())
-        options.map = store::readMapUnderlay(file, home.mapPath, &warnings);
-    for (const QString &warning : warnings)
-        ctx.err() << "warning: " << warning << '\n';
+    if (!home.mapPath.isEmpty()) {
+        QString why;
+        options.map = doc::readMapUnderlay(file, home.mapPath, &why);
+        if (!options.map)
+            ctx.printWarning(file, Issue::warning("musb.map", (why + QStringLiteral("; imported without its map")).toStdString()));
+    }
 
     const std::unique_ptr<Store> db = openStore(ctx, Access::Create);
     const QString name = qs(home.home.name);
@@ -116,16 +119,27 @@ int exportCommand(Context &ctx)
     const QString output = ctx.required(QStringLiteral("output"));
     const std::unique_ptr<Store> db = openStore(ctx, Access::Read);
     const store::StoredHome stored = storeCall([&] { return db->loadHome(name); });
-    const std::optional<store::MapUnderlay> map = storeCall([&] { return db->mapUnderlay(name); });
+    // The map goes beside the output under a name of its own: never outside the chosen folder,
+    // never over the home's original map files, never an older export's copy.
+    doc::HomeDocument home = stored.document;
     QString error;
-    if (!doc::saveHomeFile(stored.document, output, &error))
+    const QString folder = QFileInfo(output).absolutePath();
+    if (!QDir().mkpath(folder))
+        throw CommandExit::input(output + QStringLiteral(": cannot create the folder ") + folder);
+    const bool map = home.map && !home.map->image.isEmpty();
+    if (map) {
+        const std::optional<QString> written = doc::writeMapBeside(output, *home.map, &error);
+        if (!written)
+            throw CommandExit::input(output + QStringLiteral(": ") + error);
+        home.mapPath = *written;
+    } else if (!home.mapPath.isEmpty()) {
+        ctx.printWarning(output, Issue::warning("musb.map", QStringLiteral("the database holds no copy of the map %1: "
+                                                                          "the home file names it as it is")
+                                                                .arg(home.mapPath)
+                                                                .toStdString()));
+    }
+    if (!doc::saveHomeFile(home, output, &error))
         throw CommandExit::input(output + QStringLiteral(": ") + error);
-    QStringList warnings;
-    if (map && !stored.document.mapPath.isEmpty()
-        && !store::writeMapUnderlay(output, stored.document.mapPath, *map, &warnings, &error))
-        throw CommandExit::input(error);
-    for (const QString &warning : warnings)
-        ctx.err() << "warning: " << warning << '\n';
     if (ctx.json()) {
         ctx.writeJson({{QStringLiteral("home"), name}, {QStringLiteral("version"), stored.version},
                        {QStringLiteral("output"), QFileInfo(output).absoluteFilePath()}, {QStringLiteral("map"), bool(map)}});

@@ -2,6 +2,8 @@
 
 #include "context.h"
 
+#include "document/mapunderlay.h"
+
 namespace musb::command {
 
 namespace {
@@ -30,7 +32,13 @@ int validateCommand(Context &ctx)
     ctx.addDateOption();
     ctx.addJsonOption();
     ctx.parse();
-    const HomeSource read = ctx.readHome(ctx.date());
+    HomeSource read = ctx.readHome(ctx.date());
+    // The map underlay: a home file's relative to the file, a database home's its stored copy.
+    if (read.home) {
+        const doc::HomeLocation &where = read.home->location;
+        for (Issue &issue : doc::checkMap(read.home->document, where.isFile() ? where.path : QString()))
+            read.issues.push_back(std::move(issue));
+    }
     qsizetype errors = 0;
     for (const Issue &issue : read.issues) {
         errors += issue.isError() ? 1 : 0;

@@ -1,5 +1,6 @@
 #include "editordocument.h"
 
+#include "mapunderlay.h"
 #include "planner/learnedbehaviour.h"
 #include "planner/validation.h"
 
@@ -64,6 +65,7 @@ void EditorDocument::reset(HomeDocument document, const HomeLocation &location)
     m_undo.clear();
     m_doc = std::move(document);
     m_learned.reset();
+    m_mapIssues.reset();
     setLocation(location);
     m_undo.setClean();
     emitChange(ChangeEvent::Kind::Reset);
@@ -74,8 +76,10 @@ void EditorDocument::setLocation(const HomeLocation &location)
 {
     const QString before = filePath();
     m_location = location;
-    if (filePath() != before)
+    if (filePath() != before) {
+        m_mapIssues.reset(); // a relative musb.map now means another file
         emit filePathChanged(filePath());
+    }
 }
 
 void EditorDocument::setFilePath(const QString &path)
@@ -185,6 +189,9 @@ musb::Issues EditorDocument::validate(double *milliseconds) const
     QElapsedTimer timer;
     timer.start();
     musb::Issues issues = musb::validate(m_doc.home);
+    if (!m_mapIssues)
+        m_mapIssues = checkMap(m_doc, filePath());
+    issues.insert(issues.end(), m_mapIssues->begin(), m_mapIssues->end());
     if (milliseconds)
         *milliseconds = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     return issues;
@@ -269,9 +276,11 @@ void EditorDocument::setContent(HomeDocument document)
     emitChange(ChangeEvent::Kind::Reset);
 }
 
-void EditorDocument::setMapPath(const QString &path)
+void EditorDocument::setMapUnderlay(const QString &path, std::optional<MapUnderlay> map)
 {
     m_doc.mapPath = path;
+    m_doc.map = std::move(map);
+    m_mapIssues.reset();
     emitChange(ChangeEvent::Kind::MapChanged);
 }
 

@@ -64,7 +64,8 @@ public:
     /// pattern (with %1) filled with the smallest number ≥ preferred, or else ≥ 1, that gives a
     /// name no region has: no second "Room 1" in lists and exports.
     QString uniqueRegionName(const QString &pattern, int preferred = 1) const;
-    /// Every fault and warning of SPEC §3–§4 for the current state (musb::validate), timed.
+    /// Every fault and warning of SPEC §3–§4 for the current state (musb::validate), timed, and
+    /// the map underlay's (checkMap; read again only when the map or the file path changed).
     musb::Issues validate(double *milliseconds = nullptr) const;
 
     // --- mutators, for commands ---
@@ -82,7 +83,8 @@ public:
     void setHome(musb::Home home);
     /// Replaces the home with its unknown members (a bulk edit such as a schedule import); emits Reset.
     void setContent(HomeDocument document);
-    void setMapPath(const QString &path);
+    /// musb.map and the map's bytes the home carries (nullopt: it refers to the file alone).
+    void setMapUnderlay(const QString &path, std::optional<MapUnderlay> map);
     /// Moves the unknown members kept under one key to another (an id changed).
     void renameExtraKey(const QString &from, const QString &to);
     /// Schedule items keep their unknown members (keyed "resident-id#index") as indices shift.
@@ -103,6 +105,7 @@ private:
     QUndoStack m_undo;
     HomeLocation m_location;
     std::shared_ptr<const musb::LearnedBehaviour> m_learned;
+    mutable std::optional<musb::Issues> m_mapIssues; ///< checkMap's, until the map or the path changes
 };
 
 } // namespace musb::doc

@@ -2,6 +2,7 @@
 // A home as the document layer holds it: the planner's Home plus everything of the file that the
 // planner does not use (unknown members, the map underlay), so that a round trip loses nothing.
 
+#include "mapunderlay.h"
 #include "planner/home.h"
 
 #include <QHash>
@@ -40,6 +41,10 @@ struct HomeDocument final
     QHash<QString, QJsonObject> extraAbsence;
     /// musb.map: path of a nav2 map.yaml relative to the home file (empty if none).
     QString mapPath;
+    /// The map's own bytes, where the home carries them: read from the database with the home,
+    /// or taken when the map was chosen in the studio; saved with the home to the database. A
+    /// home file refers to its map by mapPath alone (documentDifference compares mapPath only).
+    std::optional<MapUnderlay> map;
 
     /// The key of an indexed sub-object in the extra* hashes: "owner#index".
     static QString itemKey(const std::string &owner, qsizetype index)

@@ -1,5 +1,6 @@
 #include "navmap.h"
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -86,19 +87,18 @@ QRectF NavMap::worldBounds() const
     return pixelToWorld().mapRect(QRectF(0, 0, image.width(), image.height()));
 }
 
-NavMapResult loadNavMap(const QString &yamlPath)
+namespace {
+
+/// Parses the yaml's bytes; the image is read from imageBytes when given, else from its file.
+NavMapResult parseNavMap(const QByteArray &bytes, const QString &yamlPath, const QByteArray *imageBytes)
 {
-    QFile file(yamlPath);
-    if (!file.open(QIODevice::ReadOnly))
-        return {std::nullopt, tr("%1: cannot be read: %2").arg(yamlPath, file.errorString())};
-    if (file.size() > kMaxYamlBytes)
-        return {std::nullopt, tr("%1: the yaml is over 1 MiB; a nav2 map.yaml has a few lines").arg(yamlPath)};
-    const QHash<QString, QString> yaml = readFlatYaml(file.read(kMaxYamlBytes));
+    const QHash<QString, QString> yaml = readFlatYaml(bytes);
     NavMap map;
     const QString image = yaml.value(QStringLiteral("image"));
     if (image.isEmpty())
         return {std::nullopt, tr("%1: no \"image\"").arg(yamlPath)};
-    map.imagePath = QFileInfo(image).isAbsolute()
+    // A stored copy's image is named as its yaml names it: no file of that path is read.
+    map.imagePath = QFileInfo(image).isAbsolute() || imageBytes
                         ? image
                         : QFileInfo(yamlPath).absoluteDir().absoluteFilePath(image);
     const auto res = number(yaml.value(QStringLiteral("resolution")));
@@ -122,7 +122,15 @@ NavMapResult loadNavMap(const QString &yamlPath)
         return {std::nullopt, tr("%1: \"free_thresh\" and \"occupied_thresh\" must satisfy 0 ≤ free < occupied ≤ 1")
                                   .arg(yamlPath)};
 
-    QImageReader reader(map.imagePath);
+    QBuffer buffer;
+    QImageReader reader;
+    if (imageBytes) {
+        buffer.setData(*imageBytes);
+        buffer.open(QIODevice::ReadOnly);
+        reader.setDevice(&buffer);
+    } else {
+        reader.setFileName(map.imagePath);
+    }
     const QSize size = reader.size();
     if (size.isValid() && qint64(size.width()) * size.height() > kMaxMapPixels)
         return {std::nullopt, tr("%1: the image %2 has %3 × %4 pixels; maps over 64 megapixels are refused")
@@ -142,6 +150,25 @@ NavMapResult loadNavMap(const QString &yamlPath)
             out[x] = drawnGrey(in[x], map);
     }
     return {std::move(map), {}};
+}
+
+} // namespace
+
+NavMapResult loadNavMap(const QString &yamlPath)
+{
+    QFile file(yamlPath);
+    if (!file.open(QIODevice::ReadOnly))
+        return {std::nullopt, tr("%1: cannot be read: %2").arg(yamlPath, file.errorString())};
+    if (file.size() > kMaxYamlBytes)
+        return {std::nullopt, tr("%1: the yaml is over 1 MiB; a nav2 map.yaml has a few lines").arg(yamlPath)};
+    return parseNavMap(file.read(kMaxYamlBytes), yamlPath, nullptr);
+}
+
+NavMapResult loadNavMap(const QByteArray &yaml, const QByteArray &image, const QString &yamlName)
+{
+    if (yaml.size() > kMaxYamlBytes)
+        return {std::nullopt, tr("%1: the yaml is over 1 MiB; a nav2 map.yaml has a few lines").arg(yamlName)};
+    return parseNavMap(yaml, yamlName, &image);
 }
 
 } // namespace musb::doc

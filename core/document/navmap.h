@@ -1,6 +1,7 @@
 #pragma once
 // A nav2 occupancy map (map.yaml + PGM/PNG) to trace the floor over, in the robot's map frame (SPEC §12).
 
+#include <QByteArray>
 #include <QImage>
 #include <QPointF>
 #include <QRectF>
@@ -15,7 +16,7 @@ namespace musb::doc {
 struct NavMap final
 {
     QImage image;            ///< Grayscale8, row 0 at the top as in the file
-    QString imagePath;       ///< absolute
+    QString imagePath;       ///< absolute (a stored copy's: as its yaml names it)
     double resolution = 0.05;///< metres per pixel
     QPointF origin;          ///< map-frame position of the lower-left pixel's lower-left corner
     double yaw = 0;          ///< radians
@@ -39,5 +40,8 @@ struct NavMapResult final
 
 /// Reads a map.yaml (the flat subset nav2 writes) and its image, relative to the yaml.
 NavMapResult loadNavMap(const QString &yamlPath);
+/// The same from the bytes of a stored copy (the yaml and the image it names); yamlName names
+/// the map in messages.
+NavMapResult loadNavMap(const QByteArray &yaml, const QByteArray &image, const QString &yamlName);
 
 } // namespace musb::doc

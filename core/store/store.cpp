@@ -107,9 +107,9 @@ std::unique_ptr<Store> Store::openDefault(const QString &seedHomeFile, OpenOptio
     doc::LoadResult seed = doc::loadHomeFile(seedHomeFile);
     if (seed.ok()) {
         ImportOptions import;
-        QStringList warnings; // a seed without its map is still a seed
+        QString why; // a seed without its map is still a seed
         if (!seed.document->mapPath.isEmpty())
-            import.map = readMapUnderlay(seedHomeFile, seed.document->mapPath, &warnings);
+            import.map = readMapUnderlay(seedHomeFile, seed.document->mapPath, &why);
         store->importHome(*seed.document, import);
     }
     return store;
@@ -187,7 +187,7 @@ qint64 Store::importHome(const doc::HomeDocument &document, const ImportOptions 
         tables.updateHome(id, document, m_identity, now, std::nullopt);
     }
     tables.writeContents(id, document, options.progress);
-    tables.writeMap(id, options.map);
+    tables.writeMap(id, options.map ? options.map : document.map);
     const qint64 version = m_connection->scalar(QStringLiteral("SELECT row_version FROM homes WHERE id = ?"), {id}).toLongLong();
     transaction.commit();
     return version;
@@ -199,6 +199,7 @@ StoredHome Store::loadHome(const QString &name) const
     const qint64 id = homeId(name);
     StoredHome stored;
     stored.document = HomeTables(*m_connection).read(id);
+    stored.document.map = HomeTables(*m_connection).readMap(id); // the map lives with the home
     QSqlQuery q = m_connection->exec(QStringLiteral("SELECT row_version, updated_by, updated_at FROM homes WHERE id = ?"), {id});
     if (q.next()) {
         stored.version = q.value(0).toLongLong();
@@ -244,8 +245,10 @@ qint64 Store::saveHome(const QString &storedName, const doc::HomeDocument &docum
                             stored, by, at);
     }
     tables.writeContents(id, document);
-    if (document.mapPath.isEmpty())
-        tables.writeMap(id, std::nullopt);
+    // A new underlay replaces the stored one in the same transaction; a document that carries
+    // no copy (loaded before it was stored) keeps the stored one while it names a map at all.
+    if ((document.map || document.mapPath.isEmpty()) && tables.readMap(id) != document.map)
+        tables.writeMap(id, document.map);
     transaction.commit();
     return baseVersion + 1;
 }

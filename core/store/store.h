@@ -51,7 +51,7 @@ struct HomeSummary final
 struct ImportOptions final
 {
     bool replace = false;            ///< overwrite a home of the same name (else: StoreError Exists)
-    std::optional<MapUnderlay> map;  ///< the map files of HomeDocument::mapPath, if read
+    std::optional<MapUnderlay> map;  ///< the map files of HomeDocument::mapPath (else the document's own copy)
     /// Called after each row written, inside the transaction (a progress bar, or a test's hook).
     std::function<void(qsizetype done, qsizetype total)> progress;
 };
@@ -132,6 +132,7 @@ public:
     bool hasHome(const QString &name) const;
     /// Stores a new home, or replaces one (options.replace); returns its row version.
     qint64 importHome(const doc::HomeDocument &document, const ImportOptions &options = {});
+    /// The home with its map (HomeDocument::map), if one is stored.
     StoredHome loadHome(const QString &name) const;
     std::optional<MapUnderlay> mapUnderlay(const QString &name) const;
     /// Saves the home loaded as version baseVersion under storedName (document may rename it).

@@ -183,6 +183,38 @@
             <numerusform>%n Elemente löschen</numerusform>
         </translation>
     </message>
+    <message>
+        <source>larger than %1 MiB</source>
+        <translation>größer als %1 MiB</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>the map %1 cannot be read: %2</source>
+        <translation>die Karte %1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>the map image %1 cannot be read: %2</source>
+        <translation>das Kartenbild %1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 (the copy stored with the home)</source>
+        <translation>%1 (die mit der Einrichtung gespeicherte Kopie)</translation>
+    </message>
+    <message>
+        <source>the map %1 is not stored with the home, and no home file places it: no underlay is drawn; open the map again</source>
+        <translation>die Karte %1 ist nicht mit der Einrichtung gespeichert, und keine Einrichtungsdatei verortet sie: es wird keine Hintergrundkarte gezeichnet; öffnen Sie die Karte erneut</translation>
+    </message>
+    <message>
+        <source>; no underlay is drawn</source>
+        <translation>; es wird keine Hintergrundkarte gezeichnet</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
 </context>
 <context>
     <name>musb::doc::EditorDocument</name>

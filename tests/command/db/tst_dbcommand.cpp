@@ -5,10 +5,12 @@
 #include "storetestsupport.h"
 
 #include "document/homefile.h"
+#include "document/mapunderlay.h"
 #include "store/schema.h"
 #include "store/store.h"
 
 #include <QDate>
+#include <QDirIterator>
 #include <QJsonArray>
 #include <QRandomGenerator>
 #include <QTest>
@@ -30,6 +32,46 @@ QString today(int offset = 0)
 QString stderrOf(const musbtest::Run &run)
 {
     return QString::fromUtf8(run.err);
+}
+
+/// The issue's nav2 map, 200 × 150 px at 0.05 m from [−2, −1, 0]: dir/maps/floor.yaml + .pgm.
+void writeFloorMap(const QString &dir)
+{
+    QDir().mkpath(QDir(dir).filePath(QStringLiteral("maps")));
+    QByteArray pgm = "P5\n200 150\n255\n";
+    for (int i = 0; i < 200 * 150; ++i)
+        pgm.append(char(i % 200 == 0 ? 0 : 254));
+    QFile image(QDir(dir).filePath(QStringLiteral("maps/floor.pgm")));
+    image.open(QIODevice::WriteOnly);
+    image.write(pgm);
+    QFile yaml(QDir(dir).filePath(QStringLiteral("maps/floor.yaml")));
+    yaml.open(QIODevice::WriteOnly);
+    yaml.write("image: floor.pgm\nresolution: 0.05\norigin: [-2.0, -1.0, 0.0]\nnegate: 0\n"
+               "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+}
+
+/// The default home with musb.map set, written to dir/home.json.
+QString homeWithMap(const QString &dir, const QString &mapPath)
+{
+    QJsonObject home = musbtest::defaultHomeJson();
+    QJsonObject musb = home[QStringLiteral("musb")].toObject();
+    musb[QStringLiteral("map")] = mapPath;
+    home[QStringLiteral("musb")] = musb;
+    const QString path = QDir(dir).filePath(QStringLiteral("home.json"));
+    QFile file(path);
+    file.open(QIODevice::WriteOnly);
+    file.write(QJsonDocument(home).toJson());
+    return path;
+}
+
+QStringList filesUnder(const QString &dir)
+{
+    QStringList out;
+    QDirIterator it(dir, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext())
+        out << QDir(dir).relativeFilePath(it.next());
+    out.sort();
+    return out;
 }
 
 } // namespace
@@ -237,6 +279,181 @@ private slots:
             QVERIFY2(!stderrOf(run).contains(u"topsecret"), qPrintable(stderrOf(run)));
         }
         QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("never.json"))));
+    }
+
+    // Issue 17: the map lives with the home. Export writes it beside the output under a name of
+    // its own (never outside the chosen folder, never an old copy), and import reads it back.
+    void theMapTravelsWithTheHome_data() { storetest::addBackendRows(); }
+    void theMapTravelsWithTheHome()
+    {
+        STORETEST_DATABASE(db);
+        QTemporaryDir source, work;
+        writeFloorMap(source.path());
+        // An absolute musb.map as an older studio stored it, and the relative one of SPEC §9.
+        for (const QString &mapPath : {source.filePath(QStringLiteral("maps/floor.yaml")), QStringLiteral("maps/floor.yaml")}) {
+            const QString file = homeWithMap(source.path(), mapPath);
+            const QStringList sourceFiles = filesUnder(source.path());
+            musbtest::Run run = cli({"db", "import", "--db", db, file, "--replace"});
+            QVERIFY2(run.exitCode == 0, run.err.constData());
+            QVERIFY2(run.out.contains("with its map"), run.out.constData());
+
+            const QString folder = work.filePath(QStringLiteral("fresh%1").arg(++m_count)); // not there yet
+            const QString output = folder + QStringLiteral("/a.json");
+            run = cli({"db", "export", "--db", db, "--home", m_name, "--output", output});
+            QVERIFY2(run.exitCode == 0, run.err.constData());
+            QVERIFY2(run.out.contains("with its map"), run.out.constData());
+            QCOMPARE(filesUnder(folder), QStringList({"a.json", "a.map.pgm", "a.map.yaml"}));
+            for (const QString &written : filesUnder(work.path()))
+                QVERIFY2(written.startsWith(u"fresh"), qPrintable(written)); // only inside the chosen folders
+            QCOMPARE(filesUnder(source.path()), sourceFiles); // nothing written where the map came from
+            QCOMPARE(storetest::fileHash(folder + QStringLiteral("/a.map.pgm")),
+                     storetest::fileHash(source.filePath(QStringLiteral("maps/floor.pgm"))));
+            const doc::LoadResult exported = doc::loadHomeFile(output);
+            QVERIFY(exported.ok());
+            QCOMPARE(exported.document->mapPath, QStringLiteral("a.map.yaml"));
+
+            // Importing that folder gives the same home and map.
+            STORETEST_DATABASE(copy);
+            run = cli({"db", "import", "--db", copy, output});
+            QVERIFY2(run.exitCode == 0 && run.out.contains("with its map"), run.err.constData());
+            const store::StoredHome first = store::Store(db).loadHome(m_name);
+            store::StoredHome second = store::Store(copy).loadHome(m_name);
+            QVERIFY(first.document.map && second.document.map);
+            QCOMPARE(second.document.map->image, first.document.map->image);
+            QCOMPARE(second.document.map->yaml, QByteArray(first.document.map->yaml).replace("floor.pgm", "a.map.pgm"));
+            second.document.mapPath = first.document.mapPath;
+            QCOMPARE(storetest::difference(first.document, second.document), QString());
+            const doc::NavMapResult a = doc::loadUnderlay(first.document, {}), b = doc::loadUnderlay(second.document, {});
+            QVERIFY(a.map && b.map);
+            QCOMPARE(b.map->worldBounds(), a.map->worldBounds());
+            QCOMPARE(a.map->worldBounds(), QRectF(-2, -1, 10, 7.5));
+
+            // Exported again over the first export: the new copy, never the old one.
+            QFile stale(folder + QStringLiteral("/a.map.pgm"));
+            QVERIFY(stale.open(QIODevice::WriteOnly));
+            stale.write("an old copy");
+            stale.close();
+            QCOMPARE(cli({"db", "export", "--db", db, "--home", m_name, "--output", output}).exitCode, 0);
+            QCOMPARE(storetest::fileHash(folder + QStringLiteral("/a.map.pgm")),
+                     storetest::fileHash(source.filePath(QStringLiteral("maps/floor.pgm"))));
+        }
+    }
+
+    // Issue 17: a missing or invalid map is a warning naming the file and why, in `musb validate`
+    // and in `db import` (which then does not claim the map), and for the stored home too.
+    void aBrokenMapIsAWarningEverywhere_data()
+    {
+        QTest::addColumn<QByteArray>("yaml");
+        QTest::addColumn<QByteArray>("image");
+        QTest::addColumn<QString>("names");
+        QTest::addColumn<QString>("why");
+        const QByteArray yaml = "image: floor.pgm\nresolution: 0.05\norigin: [-2.0, -1.0, 0.0]\n";
+        QTest::newRow("missing") << QByteArray() << QByteArray() << "floor.yaml" << "cannot be read";
+        QTest::newRow("invalid") << QByteArray("image: floor.pgm\nresolution: -1\norigin: [0, 0, 0]\n") << QByteArray()
+                                 << "floor.yaml" << "resolution";
+        QTest::newRow("image missing") << yaml << QByteArray() << "floor.pgm" << "cannot be read";
+        QTest::newRow("broken pgm") << yaml << QByteArray("P5\n200 150\n255\n").append(500, char(254)) << "floor.pgm"
+                                    << "cannot be read";
+        QTest::newRow("broken png") << QByteArray(yaml).replace("floor.pgm", "floor.png")
+                                    << QByteArray("\x89PNG\r\n\x1a\n").append(100, 'x') << "floor.png" << "cannot be read";
+    }
+    void aBrokenMapIsAWarningEverywhere()
+    {
+        STORETEST_SQLITE_HALF();
+        QFETCH(QByteArray, yaml);
+        QFETCH(QByteArray, image);
+        QFETCH(QString, names);
+        QFETCH(QString, why);
+        QTemporaryDir dir;
+        QDir().mkpath(dir.filePath(QStringLiteral("maps")));
+        if (!yaml.isEmpty()) {
+            QFile f(dir.filePath(QStringLiteral("maps/floor.yaml")));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(yaml);
+        }
+        if (!image.isEmpty()) {
+            QFile f(dir.filePath(yaml.contains("floor.png") ? QStringLiteral("maps/floor.png") : QStringLiteral("maps/floor.pgm")));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(image);
+        }
+        const QString file = homeWithMap(dir.path(), QStringLiteral("maps/floor.yaml"));
+        const QStringList before = filesUnder(dir.path());
+        musbtest::Run run = cli({"validate", file});
+        QCOMPARE(run.exitCode, 0); // a warning: the home itself is fine
+        QVERIFY2(stderrOf(run).contains(u"warning:") && stderrOf(run).contains(u"musb.map")
+                     && stderrOf(run).contains(names) && stderrOf(run).contains(why),
+                 run.err.constData());
+        run = cli({"validate", file, "--json"});
+        bool listed = false;
+        for (const QJsonValue &w : run.json()[QStringLiteral("warnings")].toArray())
+            listed = listed || w[QStringLiteral("feature")].toString() == u"musb.map";
+        QVERIFY(listed);
+
+        const QString db = dir.filePath(QStringLiteral("broken.sqlite"));
+        run = cli({"db", "import", "--db", db, file});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        QVERIFY2(stderrOf(run).contains(names) && stderrOf(run).contains(why)
+                     && stderrOf(run).contains(u"without its map"),
+                 run.err.constData());
+        QVERIFY2(!run.out.contains("with its map"), run.out.constData());
+        QCOMPARE(cli({"db", "import", "--db", db, file, "--replace", "--json"}).json()[QStringLiteral("map")].toBool(), false);
+        run = cli({"validate", "--db", db, "--home", m_name});
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(stderrOf(run).contains(u"musb.map") && stderrOf(run).contains(u"not stored with the home"), run.err.constData());
+        QStringList after = filesUnder(dir.path());
+        after.removeIf([](const QString &f) { return f.startsWith(u"broken.sqlite"); });
+        QCOMPARE(after, before); // the map's files as they were: nothing lost, nothing written
+
+        // Exported to a fresh folder: the home names its map as it is, with a warning; no map file.
+        QTemporaryDir work;
+        run = cli({"db", "export", "--db", db, "--home", m_name, "--output", work.filePath(QStringLiteral("fresh/x.json"))});
+        QVERIFY2(run.exitCode == 0 && stderrOf(run).contains(u"holds no copy of the map maps/floor.yaml"), run.err.constData());
+        QVERIFY2(!run.out.contains("with its map"), run.out.constData());
+        QCOMPARE(filesUnder(work.path()), QStringList{QStringLiteral("fresh/x.json")});
+    }
+
+    // Issue 17: a yaml whose image lies outside its folder, named from a home outside the map's
+    // folder: stored whole, and exported only inside the chosen folder under names of its own.
+    void aMapPointingOutsideIsExportedInside()
+    {
+        STORETEST_SQLITE_HALF();
+        QTemporaryDir source, work;
+        writeFloorMap(source.path());
+        QDir(source.path()).mkpath(QStringLiteral("images"));
+        QVERIFY(QFile::rename(source.filePath(QStringLiteral("maps/floor.pgm")), source.filePath(QStringLiteral("images/floor.pgm"))));
+        QFile yaml(source.filePath(QStringLiteral("maps/floor.yaml")));
+        QVERIFY(yaml.open(QIODevice::ReadOnly));
+        const QByteArray outside = yaml.readAll().replace("image: floor.pgm", "image: ../images/floor.pgm");
+        yaml.close();
+        QVERIFY(yaml.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        yaml.write(outside);
+        yaml.close();
+        QDir(source.path()).mkpath(QStringLiteral("homes"));
+        const QString file = homeWithMap(source.filePath(QStringLiteral("homes")), QStringLiteral("../maps/floor.yaml"));
+        const QStringList sourceFiles = filesUnder(source.path());
+
+        musbtest::Run run = cli({"validate", file});
+        QVERIFY2(run.exitCode == 0 && !stderrOf(run).contains(u"musb.map"), run.err.constData());
+        const QString db = work.filePath(QStringLiteral("homes.sqlite"));
+        run = cli({"db", "import", "--db", db, file});
+        QVERIFY2(run.exitCode == 0 && run.out.contains("with its map"), run.err.constData());
+        const std::optional<store::MapUnderlay> stored = store::Store(db).mapUnderlay(m_name);
+        QVERIFY(stored);
+        QCOMPARE(stored->yaml, outside); // byte for byte
+        QCOMPARE(stored->imageName, QStringLiteral("../images/floor.pgm"));
+
+        const QString output = work.filePath(QStringLiteral("out/a.json"));
+        run = cli({"db", "export", "--db", db, "--home", m_name, "--output", output});
+        QVERIFY2(run.exitCode == 0 && run.out.contains("with its map"), run.err.constData());
+        QStringList exported = filesUnder(work.path());
+        exported.removeIf([](const QString &f) { return f.startsWith(u"homes.sqlite"); });
+        QCOMPARE(exported, QStringList({"out/a.json", "out/a.map.pgm", "out/a.map.yaml"}));
+        QCOMPARE(filesUnder(source.path()), sourceFiles);
+        QFile written(work.filePath(QStringLiteral("out/a.map.yaml")));
+        QVERIFY(written.open(QIODevice::ReadOnly));
+        QCOMPARE(written.readAll(), QByteArray(outside).replace("../images/floor.pgm", "a.map.pgm"));
+        run = cli({"validate", output});
+        QVERIFY2(run.exitCode == 0 && !stderrOf(run).contains(u"musb.map"), run.err.constData());
     }
 
     void usageErrors()

@@ -183,37 +183,45 @@ private slots:
             f.write(bytes);
         }
         const doc::HomeDocument home = richHome(); // mapPath "maps/floor.yaml"
-        QStringList warnings;
-        const std::optional<MapUnderlay> map = readMapUnderlay(source.filePath(QStringLiteral("home.json")), home.mapPath, &warnings);
-        QVERIFY(map);
-        QCOMPARE(warnings, QStringList());
+        QString why;
+        const std::optional<MapUnderlay> map = readMapUnderlay(source.filePath(QStringLiteral("home.json")), home.mapPath, &why);
+        QVERIFY2(map, qPrintable(why));
         QCOMPARE(map->imageName, QStringLiteral("floor.pgm"));
 
         auto store = open(db);
         ImportOptions options;
         options.map = map;
         store->importHome(home, options);
-        const std::optional<MapUnderlay> stored = store->mapUnderlay(QStringLiteral("Maple Grove, floor 2"));
+        const QString name = QStringLiteral("Maple Grove, floor 2");
+        const std::optional<MapUnderlay> stored = store->mapUnderlay(name);
         QVERIFY(stored);
         QVERIFY(*stored == *map);
+        // The home carries its map: whoever loads it can draw it, wherever the files are.
+        StoredHome loaded = store->loadHome(name);
+        QVERIFY(loaded.document.map);
+        QVERIFY(*loaded.document.map == *map);
 
         QString error;
-        QVERIFY(writeMapUnderlay(target.filePath(QStringLiteral("out.json")), home.mapPath, *stored, &warnings, &error));
-        QCOMPARE(storetest::fileHash(target.filePath(QStringLiteral("maps/floor.pgm"))),
+        const QString output = target.filePath(QStringLiteral("fresh/out.json"));
+        const std::optional<QString> written = doc::writeMapBeside(output, *stored, &error);
+        QVERIFY2(written, qPrintable(error));
+        QCOMPARE(storetest::fileHash(target.filePath(QStringLiteral("fresh/out.map.pgm"))),
                  storetest::fileHash(source.filePath(QStringLiteral("maps/floor.pgm"))));
-        QCOMPARE(storetest::fileHash(target.filePath(QStringLiteral("maps/floor.yaml"))),
-                 storetest::fileHash(source.filePath(QStringLiteral("maps/floor.yaml"))));
+        QVERIFY(!QFileInfo::exists(target.filePath(QStringLiteral("maps")))); // never where mapPath pointed
 
-        // A different file already there is kept, with a warning.
-        QFile edited(target.filePath(QStringLiteral("maps/floor.yaml")));
-        QVERIFY(edited.open(QIODevice::WriteOnly));
-        edited.write("image: other.pgm\n");
-        edited.close();
-        const QByteArray hash = storetest::fileHash(edited.fileName());
-        QVERIFY(writeMapUnderlay(target.filePath(QStringLiteral("out.json")), home.mapPath, *stored, &warnings, &error));
-        QCOMPARE(storetest::fileHash(edited.fileName()), hash);
-        QCOMPARE(warnings.size(), 1);
-        QVERIFY(warnings[0].contains(u"kept"));
+        // A new underlay replaces the stored one in the same save; removing it removes it.
+        MapUnderlay other = *map;
+        other.image[20] = char(255);
+        loaded.document.map = other;
+        loaded.version = store->saveHome(name, loaded.document, loaded.version);
+        QVERIFY(*store->mapUnderlay(name) == other);
+        loaded.document.map.reset(); // a copy of the document that never had the bytes keeps them
+        loaded.version = store->saveHome(name, loaded.document, loaded.version);
+        QVERIFY(*store->mapUnderlay(name) == other);
+        loaded.document.mapPath.clear();
+        store->saveHome(name, loaded.document, loaded.version);
+        QVERIFY(!store->mapUnderlay(name));
+        QVERIFY(!store->loadHome(name).document.map);
     }
 
     void listAndRemove_data() { storetest::addBackendRows(); }
