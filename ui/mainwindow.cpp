@@ -39,6 +39,7 @@
 
 #include "document/editordocument.h"
 #include "document/homefile.h"
+#include "document/mapunderlay.h"
 #include "document/navmap.h"
 #include "document/setmapunderlay.h"
 #include "planner/floorgenerator.h"
@@ -641,12 +642,17 @@ bool MainWindow::openFile(const QString &path)
 bool MainWindow::saveToFile(const QString &path)
 {
     QString error;
-    if (!doc::saveHomeFile(m_doc->document(), path, &error)) {
+    doc::HomeDocument saved = m_doc->document();
+    if (!doc::placeMapFor(saved, m_doc->filePath(), path, &error) || !doc::saveHomeFile(saved, path, &error)) {
         report(tr("Cannot save %1").arg(QFileInfo(path).fileName()), error);
         return false;
     }
     forgetDatabase();
     m_doc->setFilePath(QFileInfo(path).absoluteFilePath());
+    // The map now lies beside the file, or is named from it; a home file refers to its map by
+    // that path alone, so a later save never writes a carried copy over the user's map files.
+    if (saved.mapPath != m_doc->document().mapPath || m_doc->document().map)
+        m_doc->setMapUnderlay(saved.mapPath, std::nullopt);
     m_doc->markSaved();
     m_autosaver->discard();
     m_autosaver->setSourcePath(m_doc->filePath());
@@ -891,17 +897,26 @@ void MainWindow::openUnderlay()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open nav2 map"), QFileInfo(m_doc->filePath()).absolutePath(),
                                                       tr("nav2 maps (*.yaml *.yml)"));
-    if (path.isEmpty())
-        return;
-    const doc::NavMapResult loaded = doc::loadNavMap(path);
-    if (!loaded.map) {
-        report(tr("Cannot open the map"), loaded.error);
-        return;
+    if (!path.isEmpty())
+        setUnderlayFile(path);
+}
+
+bool MainWindow::setUnderlayFile(const QString &yamlPath)
+{
+    const QString path = QFileInfo(yamlPath).absoluteFilePath();
+    QString why;
+    std::optional<doc::MapUnderlay> map = doc::readMapUnderlay(QString(), path, &why);
+    if (!map) {
+        report(tr("Cannot open the map"), why);
+        return false;
     }
-    // musb.map is relative to the home file (SPEC §9) when there is one.
-    const QString stored = m_doc->filePath().isEmpty() ? QFileInfo(path).absoluteFilePath()
-                                                       : QFileInfo(m_doc->filePath()).absoluteDir().relativeFilePath(path);
-    m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, stored));
+    // A home file refers to its map relative to itself (SPEC §9); any other home (from the
+    // database, or not saved yet) carries the map's bytes, and the database stores them.
+    if (!m_doc->filePath().isEmpty())
+        m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, QFileInfo(m_doc->filePath()).absoluteDir().relativeFilePath(path)));
+    else
+        m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, QFileInfo(path).fileName(), std::move(map)));
+    return true;
 }
 
 void MainWindow::removeUnderlay()
@@ -914,18 +929,14 @@ void MainWindow::reloadUnderlay()
 {
     m_scene->setUnderlay(nullptr);
     m_map.reset();
-    const QString rel = m_doc->document().mapPath;
-    if (!rel.isEmpty()) {
-        const QString path = QFileInfo(rel).isAbsolute() || m_doc->filePath().isEmpty()
-                                 ? rel
-                                 : QFileInfo(m_doc->filePath()).absoluteDir().absoluteFilePath(rel);
-        doc::NavMapResult loaded = doc::loadNavMap(path);
-        if (loaded.map) {
-            m_map = std::make_unique<doc::NavMap>(std::move(*loaded.map));
-            m_scene->setUnderlay(m_map.get());
-        } else {
-            statusBar()->showMessage(loaded.error, 10000);
-        }
+    // A home's own copy of the map (from the database) wherever the studio runs; else the yaml
+    // relative to the home file. A fault is also listed in the Problems panel.
+    doc::NavMapResult loaded = doc::loadUnderlay(m_doc->document(), m_doc->filePath());
+    if (loaded.map) {
+        m_map = std::make_unique<doc::NavMap>(std::move(*loaded.map));
+        m_scene->setUnderlay(m_map.get());
+    } else if (!loaded.error.isEmpty()) {
+        statusBar()->showMessage(loaded.error, 10000);
     }
     m_removeUnderlayAction->setEnabled(m_scene->hasUnderlay() && !m_underlayLock->isChecked());
 }

@@ -87,6 +87,8 @@ public:
     bool saveToFile(const QString &path);
     /// Opens the default database's first home (SPEC §8), or the default home file without one.
     bool openDefault();
+    /// The map underlay from a nav2 map.yaml, as Open map underlay does after its dialog.
+    bool setUnderlayFile(const QString &yamlPath);
     /// The home opened from the database, as stored now; the unsaved edits are dropped.
     bool reloadFromDatabase();
     /// Opens a home of a database (a SQLite file or a postgresql:// URL; password may be empty):
