@@ -23,8 +23,6 @@ using namespace musb::simtest;
 
 namespace {
 
-constexpr Seconds kAt = 13.5 * 3600;
-
 /// A corridor h (0–24 × 0–2, the robot's start) with six equal private rooms p1…p6 above it
 /// (4 × 4 each, a door each) and, behind x (a corridor the robot may never enter, east of h), b1,
 /// r1's own room. r1 has no schedule, so her prior is the same in every p.
@@ -46,20 +44,6 @@ Home combHome()
     h.doorways.push_back(doorway("x", "b1", {30, 0.5}, {30, 1.5}));
     h.residents = {resident("r1", "b1")};
     h.robotStartRegion = "h";
-    return h;
-}
-
-/// findHome of the strategies' test: e (start) – p2 – a, and c behind a; r1 keeps an available
-/// appointment in c all afternoon, r2 an unavailable one in p2.
-Home findHome()
-{
-    Home h = wallHome(true);
-    h.regions.push_back(region("p2", "private", rectangle(4, 2, 6, 3)));
-    h.regions.push_back(region("e", "common", rectangle(6, 2, 10, 3)));
-    h.doorways.push_back(doorway("a", "p2", {4, 2.2}, {4, 2.8}));
-    h.doorways.push_back(doorway("p2", "e", {6, 2.2}, {6, 2.8}));
-    h.residents.push_back(resident("r2", "p2", {item(10, 16, "p2", false)}));
-    h.robotStartRegion = "e";
     return h;
 }
 
@@ -270,19 +254,9 @@ void TestBelief::replansAfterEverySearchAndDetection()
     const Precomputation pre(home, testDate());
     const SimWorld world(pre);
     Planner planner(pre);
-    SimQuery q;
-    q.residents = {home.residentIndex("r2"), home.residentIndex("r3")};
-    q.start = kAt;
-    q.deadline = kAt + 1200;
-    q.from = pre.floor().indexOf("h");
-    StrategyContext context;
-    context.world = &world;
-    context.planner = &planner;
-    context.queried = q.residents;
-    context.start = q.start;
-    context.deadline = q.deadline;
+    const SimQuery q = simQuery(pre, {home.residentIndex("r2"), home.residentIndex("r3")}, kAt, 1200, "h");
     BeliefPlanner belief(pre);
-    context.belief = &belief;
+    const StrategyContext context = strategyContext(world, planner, q, 0, &belief);
     BeliefStrategy strategy(world, belief, context);
     SimulationOptions options = SimulationOptions::forHome(home);
     options.residents.pMiss = 0;

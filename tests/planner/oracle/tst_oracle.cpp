@@ -20,8 +20,6 @@ using namespace musb::simtest;
 
 namespace {
 
-constexpr Seconds kAt = 13.5 * 3600;
-
 /// The robot's part g (common) – h (corridor) and, behind x (a corridor the robot may never
 /// enter), the residents' part: b1, b2 (their rooms) and the lounge b3. Nothing spare time draws
 /// them to lies on the robot's side, so the robot can never see them.
@@ -52,19 +50,8 @@ SimulationResult simulate(const Home &home, const std::string &strategy, Real pM
     const SimWorld world(pre);
     Planner planner(pre);
     BeliefPlanner belief(pre);
-    SimQuery q;
-    q.residents = std::move(queried);
-    q.start = kAt;
-    q.deadline = kAt + minutes * 60;
-    q.from = pre.floor().indexOf(home.robotStartRegion);
-    StrategyContext context;
-    context.world = &world;
-    context.planner = &planner;
-    context.belief = &belief;
-    context.queried = q.residents;
-    context.start = q.start;
-    context.deadline = q.deadline;
-    context.seed = 11;
+    const SimQuery q = simQuery(pre, std::move(queried), kAt, minutes * 60, home.robotStartRegion);
+    const StrategyContext context = strategyContext(world, planner, q, 11, &belief);
     const std::unique_ptr<Strategy> s = makeStrategy(strategy, context);
     if (!s)
         return {};

@@ -1,7 +1,12 @@
 #pragma once
 // Small hand-made homes and helpers for the simulator and strategy tests (coordinates in metres).
 
+#include "../floor/floortesthomes.h"
+
+#include "planner/floor.h"
 #include "planner/home.h"
+#include "planner/planner.h"
+#include "planner/simulate.h"
 #include "planner/simulator.h"
 #include "planner/strategy.h"
 #include "planner/validation.h"
@@ -13,32 +18,14 @@
 
 namespace musb::simtest {
 
-inline Polygon rectangle(Real x0, Real y0, Real x1, Real y1)
-{
-    Polygon p;
-    p.outer() = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
-    return p;
-}
+// The floor tests' shapes: a rectangle, a region of a class.
+using test::rectangle;
+using test::region;
 
-inline Region region(std::string id, std::string cls, Polygon shape)
+/// An open doorway between regions k and l, named after them ("door-k-l").
+inline Doorway doorway(const std::string &k, const std::string &l, Point a, Point b)
 {
-    Region r;
-    r.id = std::move(id);
-    r.name = r.id;
-    r.classId = std::move(cls);
-    r.polygon = std::move(shape);
-    return r;
-}
-
-inline Doorway doorway(std::string k, std::string l, Point a, Point b)
-{
-    Doorway d;
-    d.id = "door-" + k + "-" + l;
-    d.between[0] = std::move(k);
-    d.between[1] = std::move(l);
-    d.a = a;
-    d.b = b;
-    return d;
+    return test::doorway("door-" + k + "-" + l, k, l, a, b);
 }
 
 inline ScheduleItem item(double startH, double endH, std::string region, bool available)
@@ -110,6 +97,36 @@ public:
 };
 
 inline Date testDate() { return Date{2024, 5, 6}; }
+/// When the runs start, as the paper's: 13:30.
+inline constexpr Seconds kAt = 13.5 * 3600;
+
+/// A row e (6–10 × 2–3, the start) – p2 (4–6 × 2–3) – a (0–4 × 2–3) with c (1.2–2.8 × 3–3.9) behind
+/// a doorway above a: r1 keeps an available appointment in c all afternoon, r2 an unavailable one
+/// in p2, so she is seen on the way but never found and the run goes on.
+inline Home findHome()
+{
+    Home h = wallHome(true);
+    h.regions.push_back(region("p2", "private", rectangle(4, 2, 6, 3)));
+    h.regions.push_back(region("e", "common", rectangle(6, 2, 10, 3)));
+    h.doorways.push_back(doorway("a", "p2", {4, 2.2}, {4, 2.8}));
+    h.doorways.push_back(doorway("p2", "e", {6, 2.2}, {6, 2.8}));
+    h.residents.push_back(resident("r2", "p2", {item(10, 16, "p2", false)}));
+    h.robotStartRegion = "e";
+    return h;
+}
+
+/// Find these residents (by index) from start for `seconds`, the robot starting in region `from`.
+inline SimQuery simQuery(const Precomputation &pre, std::vector<int> residents, Seconds start, Seconds seconds,
+                         const std::string &from)
+{
+    SimQuery q;
+    q.residents = std::move(residents);
+    q.start = start;
+    q.deadline = start + seconds;
+    q.from = pre.floor().indexOf(from);
+    return q;
+}
+
 
 /// Whether the home validates without errors; each error is printed, so a failing test says why.
 inline bool valid(const Home &home)

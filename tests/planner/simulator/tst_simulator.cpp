@@ -21,8 +21,6 @@ using namespace musb::simtest;
 
 namespace {
 
-constexpr Seconds kAt = 13.5 * 3600;
-
 /// Everything one simulated run needs, built from a home that must be valid.
 struct Fixture
 {
@@ -33,24 +31,15 @@ struct Fixture
     {}
     SimQuery query(std::vector<std::string> find, Seconds minutes) const
     {
-        SimQuery q;
+        std::vector<int> residents;
         for (const std::string &id : find)
-            q.residents.push_back(pre.home().residentIndex(id));
-        q.start = kAt;
-        q.deadline = kAt + minutes * 60;
-        q.from = pre.floor().indexOf(pre.home().robotStartRegion);
-        return q;
+            residents.push_back(pre.home().residentIndex(id));
+        return simQuery(pre, std::move(residents), kAt, minutes * 60, pre.home().robotStartRegion);
     }
     SimulationResult run(const std::string &strategy, const SimQuery &q, std::uint64_t seed,
                          SimulationOptions options)
     {
-        StrategyContext context;
-        context.world = &world;
-        context.planner = &planner;
-        context.queried = q.residents;
-        context.start = q.start;
-        context.deadline = q.deadline;
-        context.seed = mixSeed(seed, 2);
+        const StrategyContext context = strategyContext(world, planner, q, mixSeed(seed, 2));
         std::unique_ptr<Strategy> s = strategy == "rest" ? std::make_unique<RestingStrategy>()
                                                          : makeStrategy(strategy, context);
         Simulator simulator(world, q, options, seed);

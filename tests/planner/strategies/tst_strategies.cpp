@@ -24,8 +24,6 @@ using namespace musb::simtest;
 
 namespace {
 
-constexpr Seconds kAt = 13.5 * 3600;
-
 /// A corridor h (0–16 × 0–2) with eight private rooms p1…p8 above it (2 m wide each) and a common
 /// room g east of it; r1…r8 live in p1…p8.
 Home combHome()
@@ -42,21 +40,6 @@ Home combHome()
         h.residents.push_back(resident("r" + std::to_string(i + 1), room));
     }
     h.robotStartRegion = "g";
-    return h;
-}
-
-/// A row e (6–10 × 2–3, the start) – p2 (4–6 × 2–3) – a (0–4 × 2–3) with c (1.2–2.8 × 3–3.9) behind
-/// a doorway above a: r1 keeps an available appointment in c all afternoon, r2 an unavailable one
-/// in p2, so she is seen on the way but never found and the run goes on.
-Home findHome()
-{
-    Home h = wallHome(true);
-    h.regions.push_back(region("p2", "private", rectangle(4, 2, 6, 3)));
-    h.regions.push_back(region("e", "common", rectangle(6, 2, 10, 3)));
-    h.doorways.push_back(doorway("a", "p2", {4, 2.2}, {4, 2.8}));
-    h.doorways.push_back(doorway("p2", "e", {6, 2.2}, {6, 2.8}));
-    h.residents.push_back(resident("r2", "p2", {item(10, 16, "p2", false)}));
-    h.robotStartRegion = "e";
     return h;
 }
 
@@ -216,18 +199,8 @@ void TestStrategies::musbReplansWhenItFinds()
     const Precomputation pre(home, testDate());
     const SimWorld world(pre);
     Planner planner(pre);
-    SimQuery q;
-    q.residents = residentsOf(home, {"r1", "r2"});
-    q.start = kAt;
-    q.deadline = kAt + 900;
-    q.from = pre.floor().indexOf("e");
-    StrategyContext context;
-    context.world = &world;
-    context.planner = &planner;
-    context.queried = q.residents;
-    context.start = q.start;
-    context.deadline = q.deadline;
-    context.seed = 5;
+    const SimQuery q = simQuery(pre, residentsOf(home, {"r1", "r2"}), kAt, 900, "e");
+    const StrategyContext context = strategyContext(world, planner, q, 5);
     MusbOptions options;
     if (strategy == "musb-memory") {
         options.memory = 600;
