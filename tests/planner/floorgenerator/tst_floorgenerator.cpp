@@ -1,5 +1,7 @@
 // Generated homes: the default home (paper Fig. 1) and synthetic homes of N rooms.
 
+#include "../../issuestext.h"
+
 #include "planner/floorgenerator.h"
 #include "planner/homecompare.h"
 #include "planner/validation.h"
@@ -13,16 +15,9 @@
 #include <set>
 
 using namespace musb;
+using musb::test::describe;
 
 namespace {
-
-std::string issuesText(const Issues &issues)
-{
-    std::string s;
-    for (const Issue &i : issues)
-        s += i.feature + ": " + i.message + "\n";
-    return s;
-}
 
 double length(const Doorway &d)
 {
@@ -71,7 +66,7 @@ private slots:
 void TestFloorGenerator::defaultHomeIsValid()
 {
     const Issues issues = validate(generateDefaultHome(1));
-    QVERIFY2(issues.empty(), issuesText(issues).c_str()); // no errors, no warnings
+    QVERIFY2(issues.empty(), qPrintable(describe(issues))); // no errors, no warnings
 }
 
 void TestFloorGenerator::defaultHomeHasThePapersRooms()
@@ -204,7 +199,7 @@ void TestFloorGenerator::syntheticHome()
     qInfo("%d rooms: %zu regions, %zu doorways, generated in %.1f ms", rooms, home.regions.size(),
           home.doorways.size(), ms);
     const Issues issues = validate(home);
-    QVERIFY2(issues.empty(), issuesText(issues).c_str());
+    QVERIFY2(issues.empty(), qPrintable(describe(issues)));
     int privateRooms = 0;
     std::set<std::string> ids;
     for (const Region &r : home.regions) {

@@ -1,5 +1,7 @@
 // The schedule generator (paper §3, SPEC §7): meals, one activity, 2–4 appointments, no overlaps.
 
+#include "../../issuestext.h"
+
 #include "planner/floorgenerator.h"
 #include "planner/schedulegenerator.h"
 #include "planner/validation.h"
@@ -9,19 +11,12 @@
 #include <set>
 
 using namespace musb;
+using musb::test::describe;
 
 namespace {
 
 constexpr Seconds H = 3600;
 constexpr Seconds M = 60;
-
-std::string issuesText(const Issues &issues)
-{
-    std::string s;
-    for (const Issue &i : issues)
-        s += i.feature + ": " + i.message + "\n";
-    return s;
-}
 
 bool isMeal(const ScheduleItem &i)
 {
@@ -240,7 +235,7 @@ void TestScheduleGenerator::fallbacksOnABareFloor()
     }
     Home withSchedules = home;
     withSchedules.residents = residents;
-    QVERIFY2(!hasErrors(validate(withSchedules)), issuesText(validate(withSchedules)).c_str());
+    QVERIFY2(!hasErrors(validate(withSchedules)), qPrintable(describe(validate(withSchedules))));
 }
 
 void TestScheduleGenerator::existingResidentsAreKept()
@@ -270,7 +265,7 @@ void TestScheduleGenerator::schedulesPassValidation()
     QFETCH(int, rooms);
     const Home home = rooms == 0 ? generateDefaultHome(11) : generateSyntheticHome(rooms, 11);
     const Issues issues = validate(home);
-    QVERIFY2(!hasErrors(issues), issuesText(issues).c_str());
+    QVERIFY2(!hasErrors(issues), qPrintable(describe(issues)));
     std::set<std::string> names;
     for (const Resident &p : home.residents)
         names.insert(p.name);

@@ -74,7 +74,7 @@ SearchSession::Options sessionOptions(Nav2Layout nav2, int maxGoalFailures = 3)
     return o;
 }
 
-/// Fails the test on any status op or dropped frame: the real server sends neither.
+/// Collects any status op or dropped frame in *warnings: the real server sends neither.
 void watchLink(RosbridgeClient &client, QStringList *warnings)
 {
     QObject::connect(&client, &RosbridgeClient::robotStatus, &client, [warnings](const QString &, const QString &text) {
@@ -85,6 +85,23 @@ void watchLink(RosbridgeClient &client, QStringList *warnings)
             *warnings << line;
     });
 }
+
+/// A search on robot as the studio and `musb dispatch` run one: a client linked to it (its status
+/// ops and dropped frames kept in warnings) and a session over that client.
+struct Search final
+{
+    Search(const Robot &robot, const Precomputation &pre, Nav2Layout nav2, int maxGoalFailures = 3,
+           int silenceMs = 10000)
+        : session(pre, client)
+    {
+        client.setSettings(robot.link(nav2, silenceMs));
+        watchLink(client, &warnings);
+        session.setOptions(sessionOptions(nav2, maxGoalFailures));
+    }
+    RosbridgeClient client;
+    QStringList warnings;
+    SearchSession session;
+};
 
 } // namespace
 
@@ -155,19 +172,14 @@ void TestNav2Goals::abortedGoalReplannedThenHandedOver()
     // nav2 aborts every goal 20 simulated seconds in (2 s here): each abort is noticed from the
     // action_result alone and replanned from the robot's last pose, twice; the third ends it.
     Robot robot(10, RobotSimServer::GoalFault::Abort, 20);
-    RosbridgeClient client;
-    client.setSettings(robot.link(Nav2Layout::Humble));
-    QStringList warnings;
-    watchLink(client, &warnings);
-    SearchSession session(*m_pre, client);
-    session.setOptions(sessionOptions(Nav2Layout::Humble, 2));
-    QSignalSpy failed(&session, &SearchSession::goalFailed);
-    QSignalSpy finished(&session, &SearchSession::finished);
+    Search s(robot, *m_pre, Nav2Layout::Humble, 2);
+    QSignalSpy failed(&s.session, &SearchSession::goalFailed);
+    QSignalSpy finished(&s.session, &SearchSession::finished);
     QSignalSpy started(&robot.sim, &RobotSimServer::goalStarted);
-    connect(&session, &SearchSession::log, this, [](LogLevel, const QString &line) { qInfo("session: %s", qPrintable(line)); });
+    connect(&s.session, &SearchSession::log, this, [](LogLevel, const QString &line) { qInfo("session: %s", qPrintable(line)); });
     QSignalSpy ended(&robot.sim, &RobotSimServer::goalEnded);
-    session.start(query({"r13", "r25"}, 14 * kHour, 60));
-    client.open();
+    s.session.start(query({"r13", "r25"}, 14 * kHour, 60));
+    s.client.open();
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 20000);
     QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, 20000);
     QCOMPARE(ended.at(0).at(1).toInt(), goal_status::aborted);
@@ -185,8 +197,8 @@ void TestNav2Goals::abortedGoalReplannedThenHandedOver()
     QCOMPARE(int(report.goalFailures.size()), 3);
     // The first plan, a replan after each of the first two aborts, and one after each find.
     QCOMPARE(report.plans, 3 + int(report.found.size()));
-    QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join(u'\n')));
-    client.close();
+    QVERIFY2(s.warnings.isEmpty(), qPrintable(s.warnings.join(u'\n')));
+    s.client.close();
 }
 
 void TestNav2Goals::detectionCancelsLongGoalAtOnce()
@@ -195,24 +207,19 @@ void TestNav2Goals::detectionCancelsLongGoalAtOnce()
     // robot all the while. A detection then gets the old goal cancelled and the new one started
     // within 3 s: the cancel and the new plan do not queue behind the running goal.
     Robot robot(1);
-    RosbridgeClient client;
-    client.setSettings(robot.link(Nav2Layout::Humble));
-    QStringList warnings;
-    watchLink(client, &warnings);
-    SearchSession session(*m_pre, client);
-    session.setOptions(sessionOptions(Nav2Layout::Humble));
+    Search s(robot, *m_pre, Nav2Layout::Humble);
     QSignalSpy started(&robot.sim, &RobotSimServer::goalStarted);
     QSignalSpy ended(&robot.sim, &RobotSimServer::goalEnded);
-    QSignalSpy dispatched(&session, &SearchSession::dispatched);
+    QSignalSpy dispatched(&s.session, &SearchSession::dispatched);
     QSignalSpy received(&robot.sim.server(), &RosbridgeServer::received);
-    session.start(query({"r24", "r23", "r17"}, 14 * kHour, 45));
-    client.open();
+    s.session.start(query({"r24", "r23", "r17"}, 14 * kHour, 45));
+    s.client.open();
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 20000);
     const QString oldGoal = started.at(0).at(0).toString();
-    QCOMPARE(oldGoal, RosbridgeClient::goalIdFor(session.planId()));
+    QCOMPARE(oldGoal, RosbridgeClient::goalIdFor(s.session.planId()));
     QTest::qWait(1500); // the goal is under way, feedback flowing
     QVERIFY(ended.isEmpty());
-    QCOMPARE(client.goalConnections(), 1);
+    QCOMPARE(s.client.goalConnections(), 1);
 
     QElapsedTimer sinceDetection;
     sinceDetection.start();
@@ -231,13 +238,13 @@ void TestNav2Goals::detectionCancelsLongGoalAtOnce()
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 2, 3000);
     qInfo("detection to old goal cancelled and new goal running on the robot: %lld ms (at most 3,000)",
           qint64(sinceDetection.elapsed()));
-    QCOMPARE(started.at(1).at(0).toString(), RosbridgeClient::goalIdFor(session.planId()));
+    QCOMPARE(started.at(1).at(0).toString(), RosbridgeClient::goalIdFor(s.session.planId()));
     QCOMPARE(dispatched.count(), 2);
-    QVERIFY(session.isActive());
-    QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join(u'\n')));
-    session.stop();
+    QVERIFY(s.session.isActive());
+    QVERIFY2(s.warnings.isEmpty(), qPrintable(s.warnings.join(u'\n')));
+    s.session.stop();
     QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 2, 3000); // the stop cancels the second goal too
-    client.close();
+    s.client.close();
 }
 
 void TestNav2Goals::rejectedGoalEndsInRefusal()
@@ -245,14 +252,11 @@ void TestNav2Goals::rejectedGoalEndsInRefusal()
     // nav2 rejects the goal: rosbridge says nothing, ever. The silence is the refusal; one replan,
     // refused again, then the search ends with a message that says why.
     Robot robot(10, RobotSimServer::GoalFault::Reject);
-    RosbridgeClient client;
-    client.setSettings(robot.link(Nav2Layout::Kilted, 1500));
-    SearchSession session(*m_pre, client);
-    session.setOptions(sessionOptions(Nav2Layout::Kilted, 1));
-    QSignalSpy failed(&session, &SearchSession::goalFailed);
-    QSignalSpy finished(&session, &SearchSession::finished);
-    session.start(query({"r13"}, 14 * kHour, 30));
-    client.open();
+    Search s(robot, *m_pre, Nav2Layout::Kilted, 1, 1500);
+    QSignalSpy failed(&s.session, &SearchSession::goalFailed);
+    QSignalSpy finished(&s.session, &SearchSession::finished);
+    s.session.start(query({"r13"}, 14 * kHour, 30));
+    s.client.open();
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
     QCOMPARE(failed.count(), 2);
     const auto report = finished.at(0).at(0).value<SearchSession::Report>();
@@ -260,7 +264,7 @@ void TestNav2Goals::rejectedGoalEndsInRefusal()
     QVERIFY2(report.reason.contains(QStringLiteral("no feedback or result for 1.5 s")), qPrintable(report.reason));
     QVERIFY2(report.reason.contains(QStringLiteral("did not take the goal")), qPrintable(report.reason));
     QCOMPARE(report.plans, 2);
-    client.close();
+    s.client.close();
 }
 
 void TestNav2Goals::unconvertibleGoalRefusedWithText()
@@ -268,16 +272,11 @@ void TestNav2Goals::unconvertibleGoalRefusedWithText()
     // A Humble-layout goal to a Kilted robot: rosbridge cannot convert it and answers result
     // false with its exception's text as values, a string. The client reads it, no frame dropped.
     Robot robot(10, RobotSimServer::GoalFault::None, 0, RobotSimServer::Nav2Release::Kilted);
-    RosbridgeClient client;
-    client.setSettings(robot.link(Nav2Layout::Humble));
-    QStringList warnings;
-    watchLink(client, &warnings);
-    SearchSession session(*m_pre, client);
-    session.setOptions(sessionOptions(Nav2Layout::Humble, 0));
-    QSignalSpy finished(&session, &SearchSession::finished);
-    QSignalSpy results(&client, &RosbridgeClient::resultReceived);
-    session.start(query({"r13"}, 14 * kHour, 30));
-    client.open();
+    Search s(robot, *m_pre, Nav2Layout::Humble, 0);
+    QSignalSpy finished(&s.session, &SearchSession::finished);
+    QSignalSpy results(&s.client, &RosbridgeClient::resultReceived);
+    s.session.start(query({"r13"}, 14 * kHour, 30));
+    s.client.open();
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
     QCOMPARE(results.count(), 1);
     QVERIFY(!results.at(0).at(2).toBool());
@@ -286,9 +285,9 @@ void TestNav2Goals::unconvertibleGoalRefusedWithText()
     QCOMPARE(report.outcome, Outcome::RobotFailed);
     QVERIFY2(report.reason.contains(QStringLiteral("rosbridge could not send the goal: nav2_msgs/action/NavigateThroughPoses_Goal message requires")),
              qPrintable(report.reason));
-    QCOMPARE(client.stats().malformedDropped, quint64(0));
-    QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join(u'\n')));
-    client.close();
+    QCOMPARE(s.client.stats().malformedDropped, quint64(0));
+    QVERIFY2(s.warnings.isEmpty(), qPrintable(s.warnings.join(u'\n')));
+    s.client.close();
 }
 
 void TestNav2Goals::finishedRouteGoesOn()
@@ -301,17 +300,14 @@ void TestNav2Goals::finishedRouteGoesOn()
         if (r.id == "r13")
             r.absent.push_back({testDate(), testDate(), "away"});
     Robot robot(300, RobotSimServer::GoalFault::None, 0, RobotSimServer::Nav2Release::Any, away);
-    RosbridgeClient client;
-    client.setSettings(robot.link(Nav2Layout::Humble));
-    SearchSession session(*m_pre, client);
-    session.setOptions(sessionOptions(Nav2Layout::Humble));
+    Search s(robot, *m_pre, Nav2Layout::Humble);
     QSignalSpy ended(&robot.sim, &RobotSimServer::goalEnded);
-    QSignalSpy dispatched(&session, &SearchSession::dispatched);
-    QSignalSpy finished(&session, &SearchSession::finished);
+    QSignalSpy dispatched(&s.session, &SearchSession::dispatched);
+    QSignalSpy finished(&s.session, &SearchSession::finished);
     connect(&robot.sim, &RobotSimServer::log, this, [](const QString &line) { qInfo("robot: %s", qPrintable(line)); });
-    connect(&session, &SearchSession::log, this, [](LogLevel, const QString &line) { qInfo("session: %s", qPrintable(line)); });
-    session.start(query({"r13"}, 14 * kHour, 45));
-    client.open();
+    connect(&s.session, &SearchSession::log, this, [](LogLevel, const QString &line) { qInfo("session: %s", qPrintable(line)); });
+    s.session.start(query({"r13"}, 14 * kHour, 45));
+    s.client.open();
     QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 60000);
     QCOMPARE(ended.at(0).at(1).toInt(), goal_status::succeeded);
     QTRY_VERIFY_WITH_TIMEOUT(dispatched.count() >= 2 || !finished.isEmpty(), 5000);
@@ -320,10 +316,10 @@ void TestNav2Goals::finishedRouteGoesOn()
         QVERIFY(report.outcome == Outcome::RouteCompleted || report.outcome == Outcome::DeadlinePassed
                 || report.outcome == Outcome::EveryoneFound);
     } else {
-        QVERIFY(session.plan()->query.start > 14 * kHour); // planned from the robot's clock
+        QVERIFY(s.session.plan()->query.start > 14 * kHour); // planned from the robot's clock
     }
-    session.stop();
-    client.close();
+    s.session.stop();
+    s.client.close();
 }
 
 void TestNav2Goals::noGoalWithoutPoses()

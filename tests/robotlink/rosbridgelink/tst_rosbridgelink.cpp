@@ -5,6 +5,8 @@
 #include "robotlink/rosbridgeclient.h"
 #include "robotlink/rosbridgeserver.h"
 
+#include "../processmemory.h"
+
 #include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -29,6 +31,7 @@
 
 using namespace musb::robot;
 using State = RosbridgeClient::State;
+using musb::test::residentKiB;
 
 namespace {
 
@@ -91,15 +94,11 @@ QString run(const QString &program, const QStringList &args, const QString &dir)
     return p.exitCode() == 0 ? QString() : QString::fromLocal8Bit(p.readAllStandardError());
 }
 
-qint64 residentKiB()
+/// A server's options on a port the system picks (0).
+RosbridgeServer::Options anyPort()
 {
-    QFile f(QStringLiteral("/proc/self/status"));
-    if (!f.open(QIODevice::ReadOnly))
-        return 0;
-    for (const QByteArray &line : f.readAll().split('\n'))
-        if (line.startsWith("VmRSS:"))
-            return line.mid(6).trimmed().split(' ').value(0).toLongLong();
-    return 0;
+    RosbridgeServer::Options o = anyPort();
+    return o;
 }
 
 RosbridgeClient::Settings settingsFor(quint16 port, const QString &scheme = QStringLiteral("ws"))
@@ -110,6 +109,14 @@ RosbridgeClient::Settings settingsFor(quint16 port, const QString &scheme = QStr
     s.maxRetryMs = 400;
     s.connectTimeoutMs = 5000;
     return s;
+}
+
+/// Opens client to server; true once both ends hold the link.
+bool linkUp(RosbridgeClient &client, const RosbridgeServer &server)
+{
+    client.setSettings(settingsFor(server.port()));
+    client.open();
+    return QTest::qWaitFor([&] { return client.state() == State::Ready && server.clientCount() == 1; }, 40000);
 }
 
 } // namespace
@@ -212,9 +219,7 @@ void TestRosbridgeLink::backoff()
 void TestRosbridgeLink::connectsAndSubscribes()
 {
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     QCOMPARE(server.address(), QHostAddress(QHostAddress::LocalHost)); // loopback by default
 
     RosbridgeClient client;
@@ -261,8 +266,7 @@ void TestRosbridgeLink::bearerToken()
     QFETCH(QByteArray, token);
     QFETCH(bool, accepted);
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
+    RosbridgeServer::Options o = anyPort();
     o.token = "s3cret-token";
     QVERIFY(server.listen(o));
     RosbridgeClient client;
@@ -287,8 +291,7 @@ void TestRosbridgeLink::http401OnUpgrade()
 {
     // What the client sees, at the HTTP level: 401 on the upgrade, then the connection closes.
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
+    RosbridgeServer::Options o = anyPort();
     o.token = "t";
     QVERIFY(server.listen(o));
     QTcpSocket raw;
@@ -327,8 +330,7 @@ void TestRosbridgeLink::wss()
     QFETCH(QString, pin);
     QFETCH(bool, accepted);
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
+    RosbridgeServer::Options o = anyPort();
     o.tls = serverTls(certificate);
     QVERIFY(server.listen(o));
 
@@ -378,8 +380,7 @@ void TestRosbridgeLink::malformedFromClient()
     QFETCH(QByteArray, frame);
     QFETCH(QString, error);
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
+    RosbridgeServer::Options o = anyPort();
     o.statusOps = true; // robot-sim --status-ops; ROS 2's rosbridge only logs them (see statusOpsOff)
     QVERIFY(server.listen(o));
     QWebSocket raw;
@@ -406,9 +407,7 @@ void TestRosbridgeLink::oversizeFromClient()
 {
     // Over 1 MiB: that connection is closed with 1009; the other client is served on.
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     QWebSocket big;
     QWebSocket other;
     const QUrl url(QStringLiteral("ws://127.0.0.1:%1").arg(server.port()));
@@ -433,17 +432,12 @@ void TestRosbridgeLink::oversizeFromClient()
 void TestRosbridgeLink::malformedFromServer()
 {
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     RosbridgeClient client;
-    client.setSettings(settingsFor(server.port()));
     QSignalSpy logs(&client, &RosbridgeClient::log);
     QSignalSpy detections(&client, &RosbridgeClient::detectionReceived);
     QSignalSpy states(&client, &RosbridgeClient::stateChanged);
-    client.open();
-    QTRY_COMPARE_WITH_TIMEOUT(client.state(), State::Ready, 20000);
-    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 20000);
+    QVERIFY(linkUp(client, server));
     states.clear();
 
     const QList<QByteArray> bad = {
@@ -472,15 +466,11 @@ void TestRosbridgeLink::oversizeFromServer()
 {
     // The client closes with 1009 and reconnects.
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     RosbridgeClient client;
-    client.setSettings(settingsFor(server.port()));
     QSignalSpy ready(&client, &RosbridgeClient::ready);
-    client.open();
+    QVERIFY(linkUp(client, server));
     QTRY_COMPARE_WITH_TIMEOUT(ready.count(), 1, 20000);
-    QTRY_COMPARE_WITH_TIMEOUT(server.clientCount(), 1, 20000);
     QSignalSpy states(&client, &RosbridgeClient::stateChanged);
     server.broadcastRaw(R"({"op":"status","level":"info","msg":")" + QByteArray(kMaxFrameBytes, 'y') + "\"}");
     QTRY_VERIFY_WITH_TIMEOUT(!states.isEmpty(), 40000);
@@ -644,9 +634,7 @@ void TestRosbridgeLink::oversizeAlwaysReads1009()
     // The close frame first, then the rest of the frame drained: the sender reads 1009 every
     // time, not a reset connection (1006).
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     const QString huge = QStringLiteral(R"({"op":"publish","topic":"/musb/plan","msg":{"data":"%1"}})").arg(QString(int(kMaxFrameBytes) + 4096, u'x'));
     QList<int> codes;
     for (int i = 0; i < 10; ++i) {
@@ -664,9 +652,7 @@ void TestRosbridgeLink::statusOpsOff()
 {
     // By default, as ROS 2's rosbridge: a bad frame is logged on the robot, nothing comes back.
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     QSignalSpy logged(&server, &RosbridgeServer::log);
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
@@ -687,9 +673,7 @@ void TestRosbridgeLink::callService()
     // roslibjs's getTopics calls /rosapi/topics; any other service does not exist here, and
     // rosbridge says so in a service_response with result false and the error as a string.
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
     raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
@@ -719,9 +703,7 @@ void TestRosbridgeLink::throttleRate()
     // throttle_rate: at most one message per that many ms reaches the subscriber; the lowest
     // rate of a connection's subscriptions to a topic counts, as in rosbridge.
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     QWebSocket slow, fast;
     QSignalSpy slowGot(&slow, &QWebSocket::textMessageReceived);
     QSignalSpy fastGot(&fast, &QWebSocket::textMessageReceived);
@@ -752,9 +734,7 @@ void TestRosbridgeLink::unsubscribeById()
 {
     // Two subscriptions to one topic on one connection: unsubscribing one id keeps the other.
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
-    QVERIFY(server.listen(o));
+    QVERIFY(server.listen(anyPort()));
     QWebSocket raw;
     QSignalSpy got(&raw, &QWebSocket::textMessageReceived);
     raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
@@ -789,8 +769,7 @@ void TestRosbridgeLink::goalHoldsItsConnection()
     // frames behind it wait. Another connection is not held. With new threads nothing is held.
     QFETCH(bool, newThread);
     RosbridgeServer server;
-    RosbridgeServer::Options o;
-    o.port = 0;
+    RosbridgeServer::Options o = anyPort();
     o.goalsInNewThread = newThread;
     QVERIFY(server.listen(o));
     QSignalSpy received(&server, &RosbridgeServer::received);
