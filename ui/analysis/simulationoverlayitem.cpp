@@ -1,5 +1,6 @@
 #include "simulationoverlayitem.h"
 
+#include "document/painting.h"
 #include "planner/floor.h"
 
 #include <QFontMetricsF>
@@ -15,21 +16,6 @@ namespace {
 constexpr qreal kResidentRadius = 0.3; // metres
 constexpr qreal kRobotRadius = 0.4;
 const QColor kRobot(0x1f, 0x4f, 0xd0);
-
-QPointF qt(const Point &p) { return {p.x(), p.y()}; }
-
-/// Text with a white halo, readable over any room colour.
-void haloText(QPainter *p, QPointF at, const QString &text, const QFont &font, const QColor &colour)
-{
-    QPainterPath path;
-    path.addText(at, font, text);
-    p->setPen(QPen(QColor(255, 255, 255, 230), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    p->setBrush(Qt::NoBrush);
-    p->drawPath(path);
-    p->setPen(Qt::NoPen);
-    p->setBrush(colour);
-    p->drawPath(path);
-}
 
 } // namespace
 
@@ -48,10 +34,10 @@ void SimulationOverlayItem::setRun(std::shared_ptr<const SimulationRun> run)
     m_bounds = {};
     if (m_run) {
         for (const TraceFrame &f : m_run->result.trace)
-            m_trail << qt(f.robot);
+            m_trail << doc::qtPoint(f.robot);
         for (const Region &r : m_run->home().regions)
             for (const Point &p : r.polygon.outer())
-                m_bounds |= QRectF(qt(p), QSizeF(0.01, 0.01));
+                m_bounds |= QRectF(doc::qtPoint(p), QSizeF(0.01, 0.01));
         m_bounds.adjust(-4, -4, 4, 4); // the sensing disc and the labels reach past the walls
         m_time = m_run->result.query.start;
     }
@@ -72,7 +58,7 @@ const TraceFrame *SimulationOverlayItem::frame() const
 QPointF SimulationOverlayItem::robotPosition() const
 {
     const TraceFrame *f = frame();
-    return f ? qt(f->robot) : QPointF();
+    return f ? doc::qtPoint(f->robot) : QPointF();
 }
 
 SimulationOverlayItem::Status SimulationOverlayItem::status(int resident) const
@@ -142,14 +128,14 @@ void SimulationOverlayItem::paintEvents(QPainter *p) const
         const TraceFrame *at = m_run->frameAt(d.first);
         ring.setColor(statusColour(Status::MetUnavailable));
         p->setPen(ring);
-        p->drawEllipse(qt(at->residents[size_t(d.resident)]), 0.7, 0.7);
+        p->drawEllipse(doc::qtPoint(at->residents[size_t(d.resident)]), 0.7, 0.7);
     }
     for (const SimFound &found : m_run->result.found) {
         if (found.time > m_time)
             continue;
         ring.setColor(statusColour(Status::Found));
         p->setPen(ring);
-        p->drawEllipse(qt(found.position), 0.7, 0.7);
+        p->drawEllipse(doc::qtPoint(found.position), 0.7, 0.7);
     }
 }
 
@@ -164,7 +150,7 @@ void SimulationOverlayItem::paintResidents(QPainter *p, const TraceFrame &f) con
         const Status s = status(int(i));
         p->setBrush(statusColour(s));
         const qreal radius = s == Status::NotQueried ? kResidentRadius * 0.75 : kResidentRadius;
-        p->drawEllipse(qt(f.residents[i]), radius, radius);
+        p->drawEllipse(doc::qtPoint(f.residents[i]), radius, radius);
     }
 }
 
@@ -175,12 +161,12 @@ void SimulationOverlayItem::paintRobot(QPainter *p, const TraceFrame &f) const
     dashed.setCosmetic(true);
     p->setPen(dashed);
     p->setBrush(QColor(0x1f, 0x4f, 0xd0, 28));
-    p->drawEllipse(qt(f.robot), range, range);
+    p->drawEllipse(doc::qtPoint(f.robot), range, range);
     QPen outline(Qt::white, 2);
     outline.setCosmetic(true);
     p->setPen(outline);
     p->setBrush(kRobot);
-    p->drawEllipse(qt(f.robot), kRobotRadius, kRobotRadius);
+    p->drawEllipse(doc::qtPoint(f.robot), kRobotRadius, kRobotRadius);
 }
 
 void SimulationOverlayItem::paintLabels(QPainter *p, const TraceFrame &f) const
@@ -193,6 +179,7 @@ void SimulationOverlayItem::paintLabels(QPainter *p, const TraceFrame &f) const
     QFont other = p->font();
     other.setPointSizeF(other.pointSizeF() * 0.85);
     const QFontMetricsF fm(wanted);
+    const QPen halo(QColor(255, 255, 255, 230), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
     const qreal offset = std::max(6.0, toDevice.m11() * kResidentRadius + 3);
     const Home &home = m_run->home();
     for (size_t i = 0; i < f.residents.size(); ++i) {
@@ -205,13 +192,13 @@ void SimulationOverlayItem::paintLabels(QPainter *p, const TraceFrame &f) const
             label = label.section(QLatin1Char(' '), 0, 0); // first names keep the crowd readable
         else if (s == Status::Found)
             label += tr(" ✓");
-        const QPointF at = toDevice.map(qt(f.residents[i])) + QPointF(offset, fm.ascent() / 2 - 1);
-        haloText(p, at, label, s == Status::NotQueried ? other : wanted,
-                 s == Status::NotQueried ? QColor(0x55, 0x55, 0x55) : statusColour(s).darker(130));
+        const QPointF at = toDevice.map(doc::qtPoint(f.residents[i])) + QPointF(offset, fm.ascent() / 2 - 1);
+        doc::haloText(*p, at, label, s == Status::NotQueried ? other : wanted,
+                      s == Status::NotQueried ? QColor(0x55, 0x55, 0x55) : statusColour(s).darker(130), halo);
     }
-    const QPointF robot = toDevice.map(qt(f.robot));
-    haloText(p, robot + QPointF(-fm.horizontalAdvance(tr("Robot")) / 2, -toDevice.m11() * kRobotRadius - 5), tr("Robot"),
-             wanted, kRobot);
+    const QPointF robot = toDevice.map(doc::qtPoint(f.robot));
+    doc::haloText(*p, robot + QPointF(-fm.horizontalAdvance(tr("Robot")) / 2, -toDevice.m11() * kRobotRadius - 5),
+                  tr("Robot"), wanted, kRobot, halo);
     p->restore();
 }
 

@@ -1,6 +1,7 @@
 #include "heatmap.h"
 
 #include "document/planrenderer.h"
+#include "planner/planstep.h"
 
 #include <QCoreApplication>
 
@@ -75,11 +76,7 @@ HeatValues Heatmap::evaluate(const PreviewSnapshot &s, HeatMode mode, int reside
         heat.unit = tr("r(R,t) / A(R), per m²");
         if (!s.plan)
             return heat;
-        doc::PlanRenderer renderer; // the exports' own reading of the reward
-        renderer.setHome(pre.home(), pre.floor());
-        renderer.setPlan(s.plan.get());
-        renderer.setTime(t);
-        heat.values = renderer.heat();
+        heat.values = rewardPerSquareMetre(*s.plan, planStep(*s.plan, t), pre.floor()); // as the exports
     } else if (mode == HeatMode::Availability) {
         heat.unit = tr("likelihood, added over the residents who may be disturbed");
         heat.values.assign(size_t(pre.floor().regionCount()), 0.0);

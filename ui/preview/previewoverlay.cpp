@@ -5,6 +5,7 @@
 #include "trajectoryitem.h"
 
 #include "canvas/floorscene.h"
+#include "planner/planstep.h"
 
 #include <QEvent>
 #include <QGraphicsView>
@@ -93,7 +94,7 @@ void PreviewOverlay::refreshHeat(bool force)
     // Reward and likelihoods change per planner step (Δt); evaluate once per step.
     const Seconds t = m_controller->time();
     const Seconds dt = s->pre->home().params.dt;
-    const long long step = static_cast<long long>(std::floor((t - s->query.start) / dt));
+    const long long step = planStepIndex(t, s->query.start, dt);
     if (!force && step == m_heatStep)
         return;
     m_heatStep = step;

@@ -6,6 +6,7 @@
 
 #include "canvas/floorscene.h"
 #include "document/editordocument.h"
+#include "document/qtstring.h"
 #include "planner/queryorder.h"
 
 #include <QButtonGroup>
@@ -32,7 +33,6 @@ namespace musb::ui {
 
 namespace {
 constexpr int kIdRole = Qt::UserRole;
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 QTime timeOf(Seconds t) { return QTime(0, 0).addSecs(int(std::lround(std::min(t, kDaySeconds - 1)))); }
 Seconds secondsOf(const QTime &t) { return t.msecsSinceStartOfDay() / 1000.0; }
 Date dateOf(const QDate &d) { return Date{d.year(), d.month(), d.day()}; }

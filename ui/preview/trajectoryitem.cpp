@@ -1,5 +1,7 @@
 #include "trajectoryitem.h"
 
+#include "document/painting.h"
+
 #include <QPainter>
 #include <QFontMetricsF>
 #include <QPainterPath>
@@ -15,8 +17,6 @@ const QColor kPassed(0x6f, 0x7f, 0x99, 150);
 const QColor kStart(0x1a, 0x9e, 0x3a);
 const QColor kRobot(0x10, 0x30, 0x70);
 constexpr qreal kArrowSpacing = 70; // device pixels
-
-QPointF qp(const Point &p) { return QPointF(p.x(), p.y()); }
 
 void arrowHead(QPainter *p, const QPointF &at, const QPointF &direction, qreal size)
 {
@@ -61,7 +61,7 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
     const Plan &plan = *snapshot->plan;
     const Floor &floor = snapshot->pre->floor();
     m_track = plan.track.empty() ? plan.waypoints : plan.track;
-    m_start = plan.from >= 0 ? qp(floor.rep(plan.from)) : QPointF();
+    m_start = plan.from >= 0 ? doc::qtPoint(floor.rep(plan.from)) : QPointF();
     std::vector<int> badgeOf(size_t(floor.regionCount()), -1);
     int number = 0;
     for (const doc::PlanSequence &s : doc::planSequences(plan)) {
@@ -70,7 +70,7 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
         int &b = badgeOf[size_t(s.region)];
         if (b < 0) {
             b = int(m_badges.size());
-            m_badges.push_back({qp(floor.rep(s.region)), {}, s.start, s.end, false});
+            m_badges.push_back({doc::qtPoint(floor.rep(s.region)), {}, s.start, s.end, false});
         }
         Badge &badge = m_badges[size_t(b)];
         badge.numbers << QString::number(++number);
@@ -78,7 +78,7 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
         badge.cut = badge.cut || s.isCut();
     }
     for (const Waypoint &w : m_track)
-        m_bounds = m_bounds.united(QRectF(qp(w.position), QSizeF(1e-3, 1e-3)));
+        m_bounds = m_bounds.united(QRectF(doc::qtPoint(w.position), QSizeF(1e-3, 1e-3)));
     m_bounds = m_bounds.adjusted(-5, -5, 5, 5); // badges and arrows are sized in pixels
     update();
 }
@@ -93,7 +93,7 @@ void TrajectoryItem::setTime(Seconds t)
 
 QPointF TrajectoryItem::robotPosition() const
 {
-    return hasPlan() ? qp(m_snapshot->plan->positionAt(m_time)) : QPointF();
+    return hasPlan() ? doc::qtPoint(m_snapshot->plan->positionAt(m_time)) : QPointF();
 }
 
 QRectF TrajectoryItem::boundingRect() const { return m_bounds; }
@@ -118,7 +118,7 @@ void TrajectoryItem::paintPath(QPainter *p, const QTransform &toDevice) const
     const QPointF now = toDevice.map(robotPosition());
     QPolygonF passed, ahead;
     for (const Waypoint &w : m_track)
-        (w.time <= m_time ? passed : ahead) << toDevice.map(qp(w.position));
+        (w.time <= m_time ? passed : ahead) << toDevice.map(doc::qtPoint(w.position));
     passed << now;
     ahead.prepend(now);
 

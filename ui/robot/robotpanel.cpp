@@ -5,6 +5,7 @@
 #include "linklogview.h"
 #include "searchreportview.h"
 
+#include "document/qtstring.h"
 #include "planner/floor.h"
 
 #ifdef MUSB_HAVE_STORE
@@ -39,11 +40,6 @@ namespace {
 
 using robot::LogLevel;
 using robot::RosbridgeClient;
-
-QString qs(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
 
 QPixmap lightPixmap(RobotPanel::Light light)
 {

@@ -2,6 +2,7 @@
 
 #include "localeformat.h"
 
+#include "document/qtstring.h"
 #include "planner/home.h"
 
 #include <QHeaderView>
@@ -11,11 +12,6 @@ namespace musb::ui {
 namespace {
 
 enum Column { ResidentColumn, ResultColumn, RoomColumn, TimeColumn };
-
-QString qs(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
 
 } // namespace
 

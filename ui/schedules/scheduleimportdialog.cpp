@@ -5,6 +5,7 @@
 #include "calendar/icalendarwriter.h"
 #include "document/editordocument.h"
 #include "document/importschedules.h"
+#include "document/qtstring.h"
 #include "localeformat.h"
 
 #include <QComboBox>
@@ -33,11 +34,6 @@ namespace musb::ui {
 namespace {
 
 const QString kEveryone = QStringLiteral("*");
-
-QString qs(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
 
 Date dateOf(const QDate &d)
 {
