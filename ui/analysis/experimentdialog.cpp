@@ -4,6 +4,7 @@
 
 #include "document/experimentchart.h"
 #include "experimentchartwidget.h"
+#include "workerthread.h"
 #include "planner/error.h"
 #include "planner/floor.h"
 #include "planner/planner.h"
@@ -258,19 +259,16 @@ void ExperimentDialog::start()
     };
     auto outcome = std::make_shared<Outcome>();
     const std::shared_ptr<const Precomputation> pre = m_pre; // kept alive for the worker
-    m_thread = QThread::create([outcome, experiment, pre] {
-        try {
-            outcome->result = std::make_shared<ExperimentResult>(experiment->run());
-        } catch (const std::exception &e) {
-            outcome->error = QString::fromUtf8(e.what());
-        }
-    });
-    QThread *thread = m_thread;
-    connect(thread, &QThread::finished, this, [this, thread, outcome] {
-        m_thread = nullptr;
-        thread->deleteLater();
-        finished(outcome->result, outcome->error);
-    });
+    QThread *thread = workerThread(
+        this, &m_thread,
+        [outcome, experiment, pre] {
+            try {
+                outcome->result = std::make_shared<ExperimentResult>(experiment->run());
+            } catch (const std::exception &e) {
+                outcome->error = QString::fromUtf8(e.what());
+            }
+        },
+        [this, outcome] { finished(outcome->result, outcome->error); });
     const int total = int(o->strategies.size() * o->ns.size() * o->deadlinesMin.size()) * o->runs;
     m_progress->setRange(0, total);
     m_progress->setValue(0);

@@ -4,6 +4,7 @@
 #include "planner/error.h"
 #include "planner/floor.h"
 #include "simulationoverlayitem.h"
+#include "workerthread.h"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -157,24 +158,21 @@ void SimulationPanel::runSimulation()
     const SnapshotPtr snapshot = m_snapshot;
     const std::string strategy = m_strategy->currentData().toString().toStdString();
     const auto seed = static_cast<std::uint64_t>(m_seed->value());
-    m_thread = QThread::create([outcome, snapshot, strategy, seed] {
-        try {
-            outcome->run = simulateQuery(snapshot, strategy, seed);
-        } catch (const InputError &e) {
-            QStringList lines;
-            for (const Issue &issue : e.issues())
-                lines << QString::fromStdString(issue.message);
-            outcome->error = lines.join(QLatin1Char('\n'));
-        } catch (const std::exception &e) {
-            outcome->error = QString::fromUtf8(e.what());
-        }
-    });
-    QThread *thread = m_thread;
-    connect(thread, &QThread::finished, this, [this, thread, outcome] {
-        m_thread = nullptr;
-        thread->deleteLater();
-        finished(outcome->run, outcome->error);
-    });
+    QThread *thread = workerThread(
+        this, &m_thread,
+        [outcome, snapshot, strategy, seed] {
+            try {
+                outcome->run = simulateQuery(snapshot, strategy, seed);
+            } catch (const InputError &e) {
+                QStringList lines;
+                for (const Issue &issue : e.issues())
+                    lines << QString::fromStdString(issue.message);
+                outcome->error = lines.join(QLatin1Char('\n'));
+            } catch (const std::exception &e) {
+                outcome->error = QString::fromUtf8(e.what());
+            }
+        },
+        [this, outcome] { finished(outcome->run, outcome->error); });
     setPlaying(false);
     updateRunButton();
     m_summary->setText(tr("Simulating %1 with seed %2…").arg(QString::fromStdString(strategy)).arg(seed));
