@@ -2,6 +2,8 @@
 // change) to the updated heatmap and trajectory on screen ≤ 100 ms; scrubbing and playback at
 // 60 fps. Medians of repeated runs; prints the figures and asserts nothing about time.
 
+#include "benchtiming.h"
+
 #include "canvas/floorview.h"
 #include "tools/abstracttool.h"
 #include "document/changeregion.h"
@@ -22,14 +24,10 @@
 
 using namespace musb;
 using namespace musb::ui;
+using musb::test::median;
+using musb::test::ms;
 
 namespace {
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-double ms(const QElapsedTimer &t) { return static_cast<double>(t.nsecsElapsed()) / 1e6; }
 
 Query query(int k, Seconds minutes)
 {

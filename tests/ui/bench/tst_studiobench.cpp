@@ -1,6 +1,8 @@
 // The studio on a synthetic 500-room home (issue 5 "Speed"): opening ≤ 1 s, validation after an
 // edit ≤ 50 ms, a vertex drag redrawn without visible lag. Prints the figures.
 
+#include "benchtiming.h"
+
 #include "canvas/floorview.h"
 #include "document/editordocument.h"
 #include "document/homefile.h"
@@ -20,17 +22,8 @@
 using namespace musb;
 using namespace musb::ui;
 
-namespace {
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-double ms(const QElapsedTimer &t)
-{
-    return static_cast<double>(t.nsecsElapsed()) / 1e6;
-}
-} // namespace
+using musb::test::median;
+using musb::test::ms;
 
 class TestStudioBench : public QObject
 {

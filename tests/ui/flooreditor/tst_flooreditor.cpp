@@ -2,6 +2,7 @@
 // real canvas, then the model and the undo stack are checked (QGIS's vertex-tool tests).
 
 #include "../studiotesthomes.h"
+#include "../studiotestsupport.h"
 
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
@@ -78,10 +79,7 @@ private slots:
 
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->setInteractive(false);
-        m_window->resize(1280, 860);
-        m_window->show();
+        m_window = test::shownWindow(QSize(1280, 860));
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         doc()->reset(test::twoRooms());
         m_window->snapper()->setGridSize(0.5);

@@ -6,6 +6,7 @@
 // getting-started band; screenshots at 1366×768 and 1920×1080.
 
 #include "../studiotesthomes.h"
+#include "../studiotestsupport.h"
 
 #include "analysis/simulationoverlayitem.h"
 #include "analysis/simulationpanel.h"
@@ -41,25 +42,10 @@
 
 using namespace musb;
 using namespace musb::ui;
+using musb::test::mondayQuery;
+using musb::test::shotsDir;
 
 namespace {
-
-Query mondayQuery(std::vector<std::string> find, Seconds minutes = 45)
-{
-    Query q;
-    q.find = std::move(find);
-    q.date = Date{2024, 3, 4};
-    q.start = 13.5 * 3600;
-    q.deadline = q.start + minutes * 60;
-    return q;
-}
-
-QString shotsDir()
-{
-    const QString dir = QStringLiteral(MUSB_BINARY_DIR "/shots");
-    QDir().mkpath(dir);
-    return dir;
-}
 
 QRect inWindow(const QWidget *w)
 {
@@ -93,13 +79,10 @@ class TestFirstHour : public QObject
 
     void openDefaultWithPlan(QSize size)
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->setInteractive(false);
-        m_window->resize(size);
-        m_window->show();
+        m_window = test::shownWindow(size);
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         QVERIFY(m_window->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
-        preview()->setQuery(mondayQuery({"r01", "r04", "r09"}));
+        preview()->setQuery(mondayQuery({"r01", "r04", "r09"}, 45));
         QVERIFY(waitShown());
         QVERIFY(preview()->current()->hasPlan());
         preview()->setTime(preview()->query().start + 14 * 60);
@@ -218,10 +201,7 @@ private slots:
     // Item 8, the small ones.
     void smallThings()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->setInteractive(false);
-        m_window->resize(1366, 768);
-        m_window->show();
+        m_window = test::shownWindow(QSize(1366, 768));
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         doc::EditorDocument *doc = m_window->document();
         doc->reset(test::twoRooms());
@@ -289,10 +269,7 @@ private slots:
     // with a home it shows the four steps until "Got it"; it never covers the floor.
     void gettingStarted()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->setInteractive(false);
-        m_window->resize(1366, 768);
-        m_window->show();
+        m_window = test::shownWindow(QSize(1366, 768));
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         GettingStarted *band = m_window->gettingStarted();
         m_window->newHome();

@@ -2,6 +2,7 @@
 // autosave recovery file; a screenshot of the default home as a test artefact.
 
 #include "../studiotesthomes.h"
+#include "../studiotestsupport.h"
 
 #include "autosaver.h"
 #include "canvas/floorscene.h"
@@ -32,16 +33,7 @@ class TestMainWindow : public QObject
 
     QTemporaryDir m_dir;
 
-    std::unique_ptr<MainWindow> newWindow()
-    {
-        auto w = std::make_unique<MainWindow>();
-        w->setInteractive(false);
-        w->resize(1400, 900);
-        w->show();
-        if (!QTest::qWaitForWindowExposed(w.get()))
-            qWarning("window not exposed");
-        return w;
-    }
+    std::unique_ptr<MainWindow> newWindow() { return test::shownWindow(QSize(1400, 900)); }
 
 private slots:
     void initTestCase()

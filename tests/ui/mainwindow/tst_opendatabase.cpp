@@ -6,6 +6,7 @@
 #include "document/editordocument.h"
 #include "document/homefile.h"
 #include "mainwindow.h"
+#include "../studiotestsupport.h"
 #include "store/store.h"
 #include "studiosession.h"
 
@@ -27,16 +28,7 @@ class TestOpenDatabase : public QObject
     QTemporaryDir m_dir;
     QString m_db;
 
-    std::unique_ptr<MainWindow> newWindow()
-    {
-        auto w = std::make_unique<MainWindow>();
-        w->setInteractive(false);
-        w->resize(1366, 768);
-        w->show();
-        if (!QTest::qWaitForWindowExposed(w.get()))
-            qWarning("window not exposed");
-        return w;
-    }
+    std::unique_ptr<MainWindow> newWindow() { return test::shownWindow(QSize(1366, 768)); }
     /// Every value in the settings files, as text.
     QString allSettings() const
     {

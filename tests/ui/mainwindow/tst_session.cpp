@@ -4,6 +4,7 @@
 
 #include "document/editordocument.h"
 #include "mainwindow.h"
+#include "../studiotestsupport.h"
 #include "preview/previewcontroller.h"
 #include "preview/searchpanel.h"
 #include "studiosession.h"
@@ -27,16 +28,7 @@ class TestSession : public QObject
 
     QTemporaryDir m_dir;
 
-    std::unique_ptr<MainWindow> newWindow()
-    {
-        auto w = std::make_unique<MainWindow>();
-        w->setInteractive(false);
-        w->resize(1366, 768);
-        w->show();
-        if (!QTest::qWaitForWindowExposed(w.get()))
-            qWarning("window not exposed");
-        return w;
-    }
+    std::unique_ptr<MainWindow> newWindow() { return test::shownWindow(QSize(1366, 768)); }
     template <class T> static T *child(MainWindow &w, const char *name)
     {
         T *c = w.searchPanel()->findChild<T *>(QLatin1String(name));

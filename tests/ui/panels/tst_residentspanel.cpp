@@ -3,6 +3,7 @@
 // other room has.
 
 #include "../studiotesthomes.h"
+#include "../studiotestsupport.h"
 
 #include "canvas/floorview.h"
 #include "document/addregion.h"
@@ -51,10 +52,7 @@ private slots:
 
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->setInteractive(false);
-        m_window->resize(1280, 860);
-        m_window->show();
+        m_window = test::shownWindow(QSize(1280, 860));
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         doc::HomeDocument d = test::twoRooms();
         d.home.regions[0].name = "Room 1"; // as p01 in the default home

@@ -9,6 +9,7 @@
 #include "document/changeregion.h"
 #include "document/editordocument.h"
 #include "mainwindow.h"
+#include "../studiotestsupport.h"
 #include "preview/heatlegend.h"
 #include "preview/plantimeline.h"
 #include "preview/previewcontroller.h"
@@ -35,28 +36,8 @@
 
 using namespace musb;
 using namespace musb::ui;
-
-namespace {
-
-/// A Monday afternoon, as the paper's experiments (13:30, one hour).
-Query mondayQuery(std::vector<std::string> find, Seconds minutes = 60)
-{
-    Query q;
-    q.find = std::move(find);
-    q.date = Date{2024, 3, 4};
-    q.start = 13.5 * 3600;
-    q.deadline = q.start + minutes * 60;
-    return q;
-}
-
-QString shotsDir()
-{
-    const QString dir = QStringLiteral(MUSB_BINARY_DIR "/shots");
-    QDir().mkpath(dir);
-    return dir;
-}
-
-} // namespace
+using musb::test::mondayQuery;
+using musb::test::shotsDir;
 
 class TestPreview : public QObject
 {
@@ -79,10 +60,7 @@ private slots:
     void initTestCase()
     {
         QStandardPaths::setTestModeEnabled(true);
-        m_window = std::make_unique<MainWindow>();
-        m_window->setInteractive(false);
-        m_window->resize(1500, 950);
-        m_window->show();
+        m_window = test::shownWindow(QSize(1500, 950));
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         QVERIFY(m_window->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
         QVERIFY(waitShown());
@@ -96,7 +74,7 @@ private slots:
         QVERIFY(waitShown());
         QSignalSpy started(preview(), &PreviewController::planningStarted);
         QSignalSpy shown(preview(), &PreviewController::snapshotChanged);
-        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}, 60));
         QVERIFY(QTest::qWaitFor([&] { return shown.count() == 1; }, 10000));
         QTest::qWait(200); // nothing else may follow
         QCOMPARE(started.count(), 1);
@@ -138,7 +116,7 @@ private slots:
     void learnedBehaviourReachesThePlan()
     {
         QVERIFY(waitShown());
-        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}, 60));
         QVERIFY(waitShown());
         const int regions = preview()->current()->pre->floor().regionCount();
         const RegionIndex garden = preview()->current()->pre->floor().indexOf("garden");
@@ -198,7 +176,7 @@ private slots:
         QCOMPARE(started.count(), 1);
         QCOMPARE(preview()->current()->query.deadline, 13.5 * 3600 + 45 * 60);
         QCOMPARE(plan().steps, 45 * 60 / 10);
-        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}, 60));
         QVERIFY(waitShown());
     }
 
@@ -291,7 +269,7 @@ private slots:
         QCOMPARE(preview()->current(), shown);
         QVERIFY(m_window->previewOverlay()->trajectory()->hasPlan());
         // The same for input that is older than the newest although the worker has not answered yet.
-        preview()->setQuery(mondayQuery({"r02", "r01"}));
+        preview()->setQuery(mondayQuery({"r02", "r01"}, 60));
         const SnapshotPtr stale = std::make_shared<PreviewSnapshot>(*shown); // for the old query
         QVERIFY(QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000));
         QVERIFY(!preview()->acceptSnapshot(stale));
@@ -300,7 +278,7 @@ private slots:
         auto newer = std::make_shared<PreviewSnapshot>(*preview()->current());
         newer->generation = preview()->current()->generation + 1;
         QVERIFY(preview()->acceptSnapshot(newer));
-        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}));
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}, 60));
         QVERIFY(waitShown());
     }
 

@@ -4,6 +4,8 @@
 // self-signed certificate; a flood of poses; the settings kept.
 
 #include "robottesthelpers.h"
+#include "../../robotlink/processmemory.h"
+#include "../studiotestsupport.h"
 
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
@@ -53,24 +55,6 @@ using State = robot::RosbridgeClient::State;
 using Light = RobotPanel::Light;
 
 namespace {
-
-QString shotsDir()
-{
-    const QString dir = QStringLiteral(MUSB_BINARY_DIR "/shots");
-    QDir().mkpath(dir);
-    return dir;
-}
-
-qint64 residentKiB()
-{
-    QFile f(QStringLiteral("/proc/self/status"));
-    if (!f.open(QIODevice::ReadOnly))
-        return 0;
-    for (const QByteArray &line : f.readAll().split('\n'))
-        if (line.startsWith("VmRSS:"))
-            return line.mid(6).trimmed().split(' ').value(0).toLongLong();
-    return 0;
-}
 
 QString run(const QString &program, const QStringList &args, const QString &dir)
 {
