@@ -10,6 +10,7 @@
 #include "mainwindow.h"
 #include "panels/problemspanel.h"
 #include "store/store.h"
+#include "../studiotestsupport.h"
 
 #include <QBuffer>
 #include <QDir>
@@ -75,16 +76,7 @@ class TestStudioMap : public QObject
 
     QString m_cwd;
 
-    std::unique_ptr<MainWindow> newWindow()
-    {
-        auto w = std::make_unique<MainWindow>();
-        w->setInteractive(false);
-        w->resize(1280, 860);
-        w->show();
-        if (!QTest::qWaitForWindowExposed(w.get()))
-            qWarning("window not exposed");
-        return w;
-    }
+    std::unique_ptr<MainWindow> newWindow() { return test::shownWindow(QSize(1280, 860)); }
 
     /// The default database's home, given the map at yamlPath as its stored copy.
     QString storeMapWithDefaultHome(const QString &yamlPath)
