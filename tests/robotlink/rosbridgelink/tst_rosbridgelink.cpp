@@ -97,7 +97,8 @@ QString run(const QString &program, const QStringList &args, const QString &dir)
 /// A server's options on a port the system picks (0).
 RosbridgeServer::Options anyPort()
 {
-    RosbridgeServer::Options o = anyPort();
+    RosbridgeServer::Options o;
+    o.port = 0;
     return o;
 }
 
