@@ -47,9 +47,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fuzz::require(!problem.message.isEmpty(), "every problem of an import says what is wrong");
     if (!preview.ok())
         return 0;
-    for (const Issue &issue : doc::checkHome(preview.result))
+    const Issues checked = doc::checkHome(preview.result);
+    for (const Issue &issue : checked)
         if (issue.isError())
             std::fprintf(stderr, "after the import: %s: %s\n", issue.feature.c_str(), issue.message.c_str());
-    fuzz::require(!hasErrors(doc::checkHome(preview.result)), "an import without errors leaves a valid home");
+    fuzz::require(!hasErrors(checked), "an import without errors leaves a valid home");
     return 0;
 }
