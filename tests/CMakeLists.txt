@@ -47,7 +47,8 @@ set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${musb
 # reuses one only if it is compiled with the same macros, so each test links the whole core
 # (musb_command) and the ui tests musb_ui as well: static libraries add only what is used.
 if(MUSB_PCH)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pchcarrier.cpp "// Carries the tests' precompiled header.\n")
+  # CONFIGURE writes only when the text differs, so a re-configure does not rebuild the carriers.
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/pchcarrier.cpp CONTENT "// Carries the tests' precompiled header.\n")
   add_library(musb_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/pchcarrier.cpp)
   target_link_libraries(musb_test_pch PRIVATE musb_command Qt6::Test)
   target_precompile_headers(musb_test_pch PRIVATE <QTest> <QSignalSpy> ${MUSB_PCH_QT})
