@@ -1364,6 +1364,26 @@ Bereiche</translation>
         <source>first to find</source>
         <translation>zuerst gesuchte Person</translation>
     </message>
+    <message>
+        <source>P&amp;lanner</source>
+        <translation>P&amp;laner</translation>
+    </message>
+    <message>
+        <source>This project&apos;s planner: it remembers where the robot looked in vain and where residents were just seen</source>
+        <translation>Der Planer dieses Projekts: er merkt sich, wo der Roboter vergeblich gesucht hat und wo Bewohner:innen gerade gesehen wurden</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s M-USB, literal, for comparison</source>
+        <translation>M-USB wörtlich nach dem Artikel, zum Vergleich</translation>
+    </message>
+    <message>
+        <source>Which planner the preview shows: musb-belief (this project&apos;s) or musb (the paper&apos;s)</source>
+        <translation>Welcher Planer die Vorschau zeigt: musb-belief (der dieses Projekts) oder musb (der des Artikels)</translation>
+    </message>
+    <message>
+        <source> Planner: </source>
+        <translation> Planer: </translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::PreviewOverlay</name>
@@ -2652,10 +2672,10 @@ Bereiche</translation>
         <translation>%1: %2</translation>
     </message>
     <message numerus="yes">
-        <source>Plan: %n room(s) entered, %1 searched, %2 steps; planned in %3 ms (%4 ms after the change).</source>
+        <source>Plan by %1: %n room(s) entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).</source>
         <translation>
-            <numerusform>Plan: %n Raum betreten, %1 durchsucht, %2 Schritte; geplant in %3 ms (%4 ms nach der Änderung).</numerusform>
-            <numerusform>Plan: %n Räume betreten, %1 durchsucht, %2 Schritte; geplant in %3 ms (%4 ms nach der Änderung).</numerusform>
+            <numerusform>Plan von %1: %n Raum betreten, %2 durchsucht, %3 Schritte; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
+            <numerusform>Plan von %1: %n Räume betreten, %2 durchsucht, %3 Schritte; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
         </translation>
     </message>
 </context>
@@ -2730,10 +2750,6 @@ Bereiche</translation>
         <translation>&amp;Starten</translation>
     </message>
     <message>
-        <source>musb: the planner as the paper has it; musb-memory: this project&apos;s variant that remembers where it looked; wiw: Weighted Informed Walk; random: Random Walk</source>
-        <translation>musb: die Planung wie im Artikel; musb-memory: die Variante dieses Projekts, die sich merkt, wo sie schon gesucht hat; wiw: gewichteter informierter Rundgang (Weighted Informed Walk); random: zufälliger Rundgang (Random Walk)</translation>
-    </message>
-    <message>
         <source>The same seed gives the same run (as musb simulate --seed)</source>
         <translation>Derselbe Startwert ergibt denselben Durchlauf (wie musb simulate --seed)</translation>
     </message>
@@ -2805,6 +2821,10 @@ Die Suchanfrage hat sich seit diesem Durchlauf geändert: erneut starten, um ihr
             <numerusform>%1, Startwert %2: %3 von %4 gefunden · mittlere Suchzeit %5 · %n Bereich betreten</numerusform>
             <numerusform>%1, Startwert %2: %3 von %4 gefunden · mittlere Suchzeit %5 · %n Bereiche betreten</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>musb-belief: this project&apos;s planner (a belief over the rooms, corrected by where the robot looked); musb: the planner as the paper has it; musb-memory: the paper&apos;s with a memory of where it looked; wiw: Weighted Informed Walk; random: Random Walk; oracle: sees where everyone truly is — the limit, in simulation only</source>
+        <translation>musb-belief: der Planer dieses Projekts (eine Annahme über die Räume, berichtigt durch die Blicke des Roboters); musb: der Planer wie im Artikel; musb-memory: der des Artikels mit einem Gedächtnis, wo er gesucht hat; wiw: gewichteter informierter Rundgang (Weighted Informed Walk); random: zufälliger Rundgang (Random Walk); oracle: sieht, wo alle wirklich sind — die Grenze, nur in der Simulation</translation>
     </message>
 </context>
 <context>

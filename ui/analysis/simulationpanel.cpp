@@ -66,8 +66,11 @@ SimulationPanel::SimulationPanel(FloorScene *scene, QWidget *parent)
 {
     for (const std::string &name : strategyNames())
         m_strategy->addItem(QString::fromStdString(name), QString::fromStdString(name));
-    m_strategy->setToolTip(tr("musb: the planner as the paper has it; musb-memory: this project's variant that "
-                              "remembers where it looked; wiw: Weighted Informed Walk; random: Random Walk"));
+    m_strategy->setCurrentIndex(m_strategy->findData(QStringLiteral("musb-belief"))); // SPEC §13: the default
+    m_strategy->setToolTip(tr("musb-belief: this project's planner (a belief over the rooms, corrected by where the "
+                              "robot looked); musb: the planner as the paper has it; musb-memory: the paper's with a "
+                              "memory of where it looked; wiw: Weighted Informed Walk; random: Random Walk; oracle: "
+                              "sees where everyone truly is — the limit, in simulation only"));
     m_seed->setRange(0, 1'000'000'000);
     m_seed->setValue(1);
     m_seed->setToolTip(tr("The same seed gives the same run (as musb simulate --seed)"));

@@ -6,6 +6,7 @@
 #include "timebar.h"
 
 #include "document/editordocument.h"
+#include "planner/searchplanner.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -34,6 +35,8 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     , m_modes(new QActionGroup(this))
     , m_modeCombo(new QComboBox)
     , m_residentCombo(new QComboBox)
+    , m_planners(new QActionGroup(this))
+    , m_plannerCombo(new QComboBox)
 {
     m_toolBar->setObjectName(QStringLiteral("PreviewToolBar"));
     m_show->setCheckable(true);
@@ -63,6 +66,32 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     connect(m_residentCombo, &QComboBox::currentIndexChanged, this,
             [this] { m_overlay->setResident(m_residentCombo->currentData().toInt()); });
 
+    // SPEC §13: the preview says which planner it shows, and the user may switch.
+    QMenu *planners = m_menu->addMenu(tr("P&lanner"));
+    m_plannerCombo->setObjectName(QStringLiteral("PlannerCombo"));
+    const struct { PlannerKind kind; QString detail; } kinds[] = {
+        {PlannerKind::Belief, tr("This project's planner: it remembers where the robot looked in vain and where "
+                                 "residents were just seen")},
+        {PlannerKind::Musb, tr("The paper's M-USB, literal, for comparison")},
+    };
+    for (const auto &[kind, detail] : kinds) {
+        const QString name = QString::fromStdString(plannerName(kind));
+        QAction *a = planners->addAction(name);
+        a->setToolTip(detail);
+        a->setCheckable(true);
+        a->setChecked(kind == controller->planner());
+        a->setData(int(kind));
+        m_planners->addAction(a);
+        m_plannerCombo->addItem(name, int(kind));
+        m_plannerCombo->setItemData(m_plannerCombo->count() - 1, detail, Qt::ToolTipRole);
+        connect(a, &QAction::triggered, this, [controller, kind] { controller->setPlanner(kind); });
+    }
+    m_plannerCombo->setCurrentIndex(m_plannerCombo->findData(int(controller->planner())));
+    m_plannerCombo->setToolTip(tr("Which planner the preview shows: musb-belief (this project's) or musb (the paper's)"));
+    connect(m_plannerCombo, &QComboBox::currentIndexChanged, this,
+            [this] { m_controller->setPlanner(PlannerKind(m_plannerCombo->currentData().toInt())); });
+    connect(controller, &PreviewController::plannerChanged, this, &PreviewActions::syncPlanner);
+
     m_menu->addSeparator();
     QAction *play = m_menu->addAction(tr("&Play / pause"), timeBar, &TimeBar::togglePlaying);
     play->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
@@ -73,6 +102,8 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     print->setShortcut(QKeySequence::Print);
 
     m_toolBar->addAction(m_show);
+    m_toolBar->addWidget(new QLabel(tr(" Planner: ")));
+    m_toolBar->addWidget(m_plannerCombo);
     m_toolBar->addWidget(new QLabel(tr(" Heatmap: ")));
     m_toolBar->addWidget(m_modeCombo);
     m_toolBar->addWidget(m_residentCombo);
@@ -94,6 +125,14 @@ void PreviewActions::syncMode(int mode)
     }
     m_residentCombo->setEnabled(Heatmap::needsResident(m));
     m_overlay->setMode(m);
+}
+
+void PreviewActions::syncPlanner(PlannerKind kind)
+{
+    for (QAction *a : m_planners->actions())
+        a->setChecked(a->data().toInt() == int(kind));
+    const QSignalBlocker block(m_plannerCombo);
+    m_plannerCombo->setCurrentIndex(m_plannerCombo->findData(int(kind)));
 }
 
 void PreviewActions::refillResidents()

@@ -1,8 +1,12 @@
 #pragma once
-// The preview's "Preview" menu and toolbar: overlays on/off, the heatmap mode and resident,
-// play/pause, export and print.
+// The preview's "Preview" menu and toolbar: overlays on/off, the planner, the heatmap mode and
+// resident, play/pause, export and print.
 
 #include <QObject>
+
+namespace musb {
+enum class PlannerKind;
+}
 
 class QAction;
 class QActionGroup;
@@ -29,6 +33,8 @@ public:
     QAction *showAction() const { return m_show; }
     QComboBox *modeCombo() const { return m_modeCombo; }
     QComboBox *residentCombo() const { return m_residentCombo; }
+    /// musb-belief (the default) or musb, as the menu's Planner entries.
+    QComboBox *plannerCombo() const { return m_plannerCombo; }
 
 signals:
     void exportRequested();
@@ -37,6 +43,7 @@ signals:
 private:
     void refillResidents();
     void syncMode(int mode);
+    void syncPlanner(PlannerKind kind);
 
     PreviewController *m_controller;
     PreviewOverlay *m_overlay;
@@ -46,6 +53,8 @@ private:
     QActionGroup *m_modes;
     QComboBox *m_modeCombo;
     QComboBox *m_residentCombo;
+    QActionGroup *m_planners;
+    QComboBox *m_plannerCombo;
 };
 
 } // namespace musb::ui

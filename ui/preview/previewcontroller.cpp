@@ -77,6 +77,15 @@ void PreviewController::setQuery(const Query &query)
     setTime(m_time == oldStart ? m_query.start : m_time);
 }
 
+void PreviewController::setPlanner(PlannerKind kind)
+{
+    if (kind == m_plannerKind)
+        return;
+    m_plannerKind = kind;
+    emit plannerChanged(kind);
+    inputChanged(false);
+}
+
 void PreviewController::setTime(Seconds t)
 {
     t = std::clamp(t, m_query.start, std::max(m_query.start, m_query.deadline));
@@ -149,6 +158,7 @@ void PreviewController::dispatch()
     if (m_learned && m_learned->regionCount() == static_cast<int>(job.home.regions.size()))
         job.learned = m_learned;
     job.query = m_query;
+    job.planner = m_plannerKind;
     job.changedNs = m_changedNs;
     {
         std::lock_guard lock(m_slot->mutex);

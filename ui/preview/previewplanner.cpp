@@ -17,7 +17,7 @@ struct PreviewPlanner::Cache final
     std::shared_ptr<const LearnedBehaviour> learned;
     Issues validation;
     std::shared_ptr<const Precomputation> pre;
-    std::unique_ptr<Planner> planner; ///< over *pre; destroyed before pre is replaced
+    std::unique_ptr<SearchPlanner> planner; ///< over *pre; destroyed before pre is replaced
 };
 
 PreviewPlanner::PreviewPlanner(std::shared_ptr<PreviewJobSlot> slot)
@@ -53,7 +53,7 @@ void PreviewPlanner::ensurePrecomputation(const PreviewJob &job)
     if (!hasErrors(cache->validation)) {
         try {
             cache->pre = std::make_shared<const Precomputation>(job.home, job.query.date, job.learned.get());
-            cache->planner = std::make_unique<Planner>(*cache->pre);
+            cache->planner = std::make_unique<SearchPlanner>(*cache->pre, job.planner);
             ++m_builds;
         } catch (const InputError &e) {
             cache->validation.insert(cache->validation.end(), e.issues().begin(), e.issues().end());
@@ -69,7 +69,10 @@ SnapshotPtr PreviewPlanner::plan(const PreviewJob &job)
     auto snapshot = std::make_shared<PreviewSnapshot>();
     snapshot->generation = job.generation;
     snapshot->query = job.query;
+    snapshot->planner = job.planner;
     ensurePrecomputation(job);
+    if (m_cache->pre && (!m_cache->planner || m_cache->planner->kind() != job.planner))
+        m_cache->planner = std::make_unique<SearchPlanner>(*m_cache->pre, job.planner); // the user switched
     snapshot->pre = m_cache->pre;
     snapshot->issues = m_cache->validation;
     if (!m_cache->pre) {

@@ -25,6 +25,7 @@ struct PreviewJob final
     Home home;
     std::shared_ptr<const LearnedBehaviour> learned; ///< null: uniform L_l
     Query query;
+    PlannerKind planner = PlannerKind::Belief;
     qint64 changedNs = 0;
 };
 

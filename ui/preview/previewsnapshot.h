@@ -5,6 +5,7 @@
 #include "planner/home.h"
 #include "planner/issue.h"
 #include "planner/planner.h"
+#include "planner/searchplanner.h"
 
 #include <QMetaType>
 #include <QtGlobal>
@@ -22,6 +23,8 @@ struct PreviewSnapshot final
     std::shared_ptr<const Precomputation> pre;
     /// The query as planned (residents in order, start, deadline, from, date, detections).
     Query query;
+    /// The planner that made it (SPEC §13: musb-belief unless the user chose musb).
+    PlannerKind planner = PlannerKind::Belief;
     /// Null when planning failed; issues then say why.
     std::shared_ptr<const Plan> plan;
     Issues issues;

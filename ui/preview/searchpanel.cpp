@@ -381,8 +381,9 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
         int searches = 0;
         for (const Visit &v : s->plan->visits)
             searches += v.searchStart ? 1 : 0;
-        lines << tr("Plan: %n room(s) entered, %1 searched, %2 steps; planned in %3 ms (%4 ms after the change).", nullptr,
-                        int(s->plan->visits.size()))
+        lines << tr("Plan by %1: %n room(s) entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).",
+                    nullptr, int(s->plan->visits.size()))
+                     .arg(qs(plannerName(s->planner)))
                      .arg(searches).arg(s->plan->steps)
                      .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
     }

@@ -160,6 +160,8 @@ private slots:
         QTest::addColumn<int>("seed");
         QTest::newRow("musb") << "musb" << 3;
         QTest::newRow("musb-memory") << "musb-memory" << 4;
+        QTest::newRow("musb-belief") << "musb-belief" << 7;
+        QTest::newRow("oracle") << "oracle" << 8;
         QTest::newRow("wiw") << "wiw" << 5;
         QTest::newRow("random") << "random" << 6;
     }

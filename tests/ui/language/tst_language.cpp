@@ -116,7 +116,9 @@ private slots:
         QVERIFY(english.contains(QStringLiteral("&File")));
         const QSet<QString> shared = {QStringLiteral("Simulation"), QStringLiteral("&Simulation"), QStringLiteral("Start"),
                                       QStringLiteral("Status"), QStringLiteral("Export"), QStringLiteral("Plan"),
-                                      QStringLiteral("&Heatmap"), QStringLiteral("Experiment"), QStringLiteral("&Experiment…")};
+                                      QStringLiteral("&Heatmap"), QStringLiteral("Experiment"), QStringLiteral("&Experiment…"),
+                                      // the planners' names, as musb --strategy spells them
+                                      QStringLiteral("musb-belief"), QStringLiteral("musb")};
         QStringList same;
         for (qsizetype i = 0; i < english.size(); ++i)
             if (english[i] == german[i] && !english[i].isEmpty() && !shared.contains(english[i]))

@@ -21,6 +21,7 @@
 #include "planner/learnedbehaviour.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QImage>
@@ -322,6 +323,33 @@ private slots:
                      qPrintable(ordered.join(u',')));
         panel->setResidents({"r01", "r02", "r03"});
         QVERIFY(waitShown());
+    }
+
+    void plannerIsBeliefByDefaultAndSwitches()
+    {
+        // SPEC §13: the preview plans with musb-belief, says so, and the user may switch to musb.
+        QVERIFY(waitShown());
+        auto *combo = m_window->findChild<QComboBox *>(QStringLiteral("PlannerCombo"));
+        QVERIFY(combo);
+        QCOMPARE(preview()->planner(), PlannerKind::Belief);
+        QCOMPARE(combo->currentData().toInt(), int(PlannerKind::Belief));
+        preview()->setQuery(mondayQuery({"r03", "r07", "r12"}, 60));
+        QVERIFY(waitShown());
+        QCOMPARE(preview()->current()->planner, PlannerKind::Belief);
+        QVERIFY(preview()->current()->hasPlan());
+        const int beliefVisits = int(plan().visits.size());
+        QSignalSpy started(preview(), &PreviewController::planningStarted);
+        combo->setCurrentIndex(combo->findData(int(PlannerKind::Musb))); // as the user picks it
+        QVERIFY(waitShown());
+        QCOMPARE(started.count(), 1);
+        QCOMPARE(preview()->planner(), PlannerKind::Musb);
+        QCOMPARE(preview()->current()->planner, PlannerKind::Musb);
+        QVERIFY(preview()->current()->hasPlan());
+        qInfo("regions entered in 60 min: musb-belief %d, musb %d", beliefVisits, int(plan().visits.size()));
+        preview()->setPlanner(PlannerKind::Belief); // and back, the combo following
+        QVERIFY(waitShown());
+        QCOMPARE(combo->currentData().toInt(), int(PlannerKind::Belief));
+        QCOMPARE(preview()->current()->planner, PlannerKind::Belief);
     }
 
     void screenshotsAndExports()
