@@ -47,6 +47,10 @@ constexpr Seconds kWait = 60;           ///< when no search is worth anything no
 constexpr Real kOrderShare = 0.5;       ///< w_p = (1 − s)/|P| + s·π_p: the query's order counts this much
 constexpr Real kNegligible = 1e-12;
 constexpr int kCoverageSamples = 300;   ///< sample points per region for pass coverage
+/// The whole-window Plan (the preview's, musb plan's) ends its searches once the residents are
+/// this likely found under the belief: what follows would be guesses that the robot, replanning
+/// after every find, never executes, and a path no one can read.
+constexpr Real kPlanEnough = 0.9;
 
 long slotOf(Seconds t)
 {
@@ -135,6 +139,7 @@ struct BeliefPlanner::Impl
         int resident = -1;
         const Prior *prior = nullptr;
         std::vector<Real> weight; ///< per slot from the plan's first: w_p · β_p
+        std::vector<Real> later;  ///< per slot: the largest weight from that slot to the deadline
         RegionIndex dwellRegion = -1;
         Seconds dwellTime = 0;
         Seconds dwellEnd = 0;
@@ -182,6 +187,7 @@ struct BeliefPlanner::Impl
     void choices(const State &s, std::vector<Choice> &out);
     void apply(State &s, const Choice &c);
     void wait(State &s, Seconds until) const;
+    Real unfound(const State &s) const;
     void rollout(State &s, Seconds until, int steps = kRolloutSteps);
     void expand(const BeliefPlan &macro, Plan &plan) const;
     void fillHeatmap(Plan &plan);
@@ -382,6 +388,9 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
         for (Eigen::Index g = 0; g < slots; ++g)
             t.weight[static_cast<size_t>(g)] = availability(static_cast<Eigen::Index>(i), g)
                 * ((1 - kOrderShare) / static_cast<Real>(count) + kOrderShare * pi(static_cast<Eigen::Index>(i), g));
+        t.later = t.weight;
+        for (size_t g = t.later.size(); g-- > 1;)
+            t.later[g - 1] = std::max(t.later[g - 1], t.later[g]);
         // Dwell (SPEC §13): the newest sighting holds b_p(R_d) ≥ e^(−(t − t_d)/τ) until the
         // schedule calls p elsewhere.
         t.dwellRegion = -1;
@@ -544,7 +553,17 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
     s.value += step.gain * discount((c.arrive + c.end) / 2);
     s.time = c.end;
     s.at = c.region;
+    step.unfound = unfound(s);
     s.steps.push_back(step);
+}
+
+Real BeliefPlanner::Impl::unfound(const State &s) const
+{
+    const long g = std::clamp(slotOf(s.time) - firstSlot, 0L, slotCount - 1);
+    Real left = 0;
+    for (size_t i = 0; i < targets.size(); ++i)
+        left += s.unfound[i] * targets[i].later[static_cast<size_t>(g)];
+    return left;
 }
 
 Real BeliefPlanner::Impl::passCoverage(RegionIndex k, RegionIndex l, bool fromSide) const
@@ -565,6 +584,7 @@ void BeliefPlanner::Impl::wait(State &s, Seconds until) const
     step.start = s.time;
     step.arrive = step.end = until;
     s.time = until;
+    step.unfound = unfound(s);
     s.steps.push_back(step);
 }
 
@@ -713,6 +733,7 @@ BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start,
     root.time = start;
     root.unfound.assign(residents.size(), 1.0);
     root.looks = looks;
+    result.unfound = m->unfound(root);
     std::vector<Impl::Choice> first;
     m->choices(root, first);
     std::stable_sort(first.begin(), first.end(),
@@ -753,8 +774,14 @@ void BeliefPlanner::plan(const Query &query, Plan &result)
 {
     const auto began = Clock::now();
     preparePlan(m->pre, query, result, m->stepPriority);
-    const BeliefPlan macro =
+    BeliefPlan macro =
         plan(result.residents, query.start, query.deadline, result.from, result.query.seen, noLooks(), true);
+    // Searches until the residents are kPlanEnough likely found, then rest (see kPlanEnough).
+    const auto enough = std::find_if(macro.steps.begin(), macro.steps.end(), [&](const BeliefStep &step) {
+        return step.unfound <= (1 - kPlanEnough) * macro.unfound;
+    });
+    if (enough != macro.steps.end())
+        macro.steps.erase(enough + 1, macro.steps.end());
     m->expand(macro, result);
     m->fillHeatmap(result);
     describePlan(m->pre, result);

@@ -60,6 +60,9 @@ struct BeliefStep final
     Seconds arrive = 0;             ///< search start
     Seconds end = 0;                ///< search end (cut at the deadline)
     Real gain = 0;                  ///< Σ_p w_p β_p P(p found on this step, passes included)
+    /// After this step: Σ_p S_p · (p's largest weight from now to the deadline), what is still to
+    /// be found, S_p the chance that p is still unfound.
+    Real unfound = 0;
 };
 
 /// A plan of macro-actions up to the deadline (the first is executed, then the robot replans).
@@ -67,6 +70,7 @@ struct BeliefPlan final
 {
     std::vector<BeliefStep> steps;
     Real value = 0;
+    Real unfound = 0; ///< BeliefStep::unfound before the first step
     double ms = 0;
 };
 
