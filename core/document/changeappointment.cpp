@@ -18,39 +18,31 @@ bool same(const musb::ScheduleItem &a, const musb::ScheduleItem &b)
 
 ChangeAppointment::ChangeAppointment(EditorDocument *doc, int resident, int index,
                                      musb::ScheduleItem after, int mergeKey, QUndoCommand *parent)
-    : QUndoCommand(parent)
-    , m_doc(doc)
+    : SnapshotEdit(doc, {},
+                   doc->home().residents.at(static_cast<size_t>(resident)).schedule.at(static_cast<size_t>(index)),
+                   std::move(after), mergeKey, parent)
     , m_resident(resident)
     , m_index(index)
-    , m_before(doc->home().residents.at(static_cast<size_t>(resident)).schedule.at(
-          static_cast<size_t>(index)))
-    , m_after(std::move(after))
-    , m_mergeKey(mergeKey)
 {
     setText(QCoreApplication::translate("musb::doc", "Change appointment %1")
                 .arg(QString::fromStdString(m_after.title)));
     setObsolete(same(m_before, m_after));
 }
 
-void ChangeAppointment::redo()
+void ChangeAppointment::apply(const musb::ScheduleItem &item)
 {
-    m_doc->setScheduleItem(m_resident, m_index, m_after);
+    m_doc->setScheduleItem(m_resident, m_index, item);
 }
 
-void ChangeAppointment::undo()
+bool ChangeAppointment::sameTarget(const SnapshotEdit &other) const
 {
-    m_doc->setScheduleItem(m_resident, m_index, m_before);
+    const auto &o = static_cast<const ChangeAppointment &>(other);
+    return o.m_resident == m_resident && o.m_index == m_index;
 }
 
-bool ChangeAppointment::mergeWith(const QUndoCommand *other)
+void ChangeAppointment::merged()
 {
-    const auto *o = static_cast<const ChangeAppointment *>(other);
-    if (m_mergeKey < 0 || o->m_mergeKey != m_mergeKey || o->m_resident != m_resident
-        || o->m_index != m_index)
-        return false;
-    m_after = o->m_after;
     setObsolete(same(m_before, m_after));
-    return true;
 }
 
 } // namespace musb::doc

@@ -8,12 +8,9 @@ namespace musb::doc {
 
 ChangeResident::ChangeResident(EditorDocument *doc, const QString &text, int index,
                                musb::Resident after, int mergeKey, QUndoCommand *parent)
-    : QUndoCommand(text, parent)
-    , m_doc(doc)
+    : SnapshotEdit(doc, text, doc->home().residents.at(static_cast<size_t>(index)), std::move(after),
+                   mergeKey, parent)
     , m_index(index)
-    , m_before(doc->home().residents.at(static_cast<size_t>(index)))
-    , m_after(std::move(after))
-    , m_mergeKey(mergeKey)
 {
     // The schedule is the appointment commands' business: keep whatever it is now.
     m_after.schedule = m_before.schedule;
@@ -27,27 +24,16 @@ ChangeResident::ChangeResident(EditorDocument *doc, const QString &text, int ind
                 && m_before.speed == m_after.speed && sameAbsences(m_before.absent, m_after.absent));
 }
 
-void ChangeResident::redo()
+void ChangeResident::apply(const musb::Resident &resident)
 {
-    musb::Resident r = m_after;
+    musb::Resident r = resident;
     r.schedule = m_doc->home().residents.at(static_cast<size_t>(m_index)).schedule;
     m_doc->setResident(m_index, std::move(r));
 }
 
-void ChangeResident::undo()
+bool ChangeResident::sameTarget(const SnapshotEdit &other) const
 {
-    musb::Resident r = m_before;
-    r.schedule = m_doc->home().residents.at(static_cast<size_t>(m_index)).schedule;
-    m_doc->setResident(m_index, std::move(r));
-}
-
-bool ChangeResident::mergeWith(const QUndoCommand *other)
-{
-    const auto *o = static_cast<const ChangeResident *>(other);
-    if (m_mergeKey < 0 || o->m_mergeKey != m_mergeKey || o->m_index != m_index)
-        return false;
-    m_after = o->m_after;
-    return true;
+    return static_cast<const ChangeResident &>(other).m_index == m_index;
 }
 
 } // namespace musb::doc

@@ -1,31 +1,27 @@
 #pragma once
 // The undo command ChangeResident.
 
-#include "planner/home.h"
+#include "snapshotedit.h"
 
-#include <QUndoCommand>
+#include "planner/home.h"
 
 namespace musb::doc {
 
-class EditorDocument;
-
 /// Changes a resident's id, name, speed, private room or absences; the schedule goes through
 /// the appointment commands. Edits with one merge key (typing in one field) merge.
-class ChangeResident final : public QUndoCommand
+class ChangeResident final : public SnapshotEdit<musb::Resident>
 {
 public:
     ChangeResident(EditorDocument *doc, const QString &text, int index, musb::Resident after,
                    int mergeKey = -1, QUndoCommand *parent = nullptr);
-    void redo() override;
-    void undo() override;
     int id() const override { return 20; }
-    bool mergeWith(const QUndoCommand *other) override;
 
 private:
-    EditorDocument *m_doc;
+    /// resident, with the schedule the document has now.
+    void apply(const musb::Resident &resident) override;
+    bool sameTarget(const SnapshotEdit &other) const override;
+
     int m_index;
-    musb::Resident m_before, m_after;
-    int m_mergeKey;
 };
 
 } // namespace musb::doc

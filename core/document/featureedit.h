@@ -1,5 +1,6 @@
 #pragma once
-// The undo command behind every in-place edit of regions and doorways (geometry or properties).
+// The undo commands behind every in-place edit of regions and doorways (geometry or properties):
+// MoveVertices, MoveRegions, ChangeDoorway and ChangeRegion.
 
 #include "planner/home.h"
 
@@ -41,6 +42,24 @@ private:
     std::vector<DoorwayChange> m_doorways;
     int m_mergeKey;
 };
+
+/// A FeatureEdit of one kind: only edits of the same kind (id()) and merge key merge.
+template <int Kind>
+class FeatureEditOf final : public FeatureEdit
+{
+public:
+    using FeatureEdit::FeatureEdit;
+    int id() const override { return Kind; }
+};
+
+/// Moves vertices of regions (shared vertices of neighbours included) and the doorway ends on them.
+using MoveVertices = FeatureEditOf<1>;
+/// Moves whole regions and the doorways between them.
+using MoveRegions = FeatureEditOf<2>;
+/// Changes one doorway.
+using ChangeDoorway = FeatureEditOf<3>;
+/// Changes one region's properties or geometry (name, class, vertices typed in, a vertex inserted or removed).
+using ChangeRegion = FeatureEditOf<4>;
 
 bool operator==(const musb::Region &a, const musb::Region &b);
 bool operator==(const musb::Doorway &a, const musb::Doorway &b);

@@ -1,9 +1,8 @@
 #include "floorverbs.h"
 
-#include "changeregion.h"
 #include "editordocument.h"
+#include "featureedit.h"
 #include "floorrings.h"
-#include "movevertices.h"
 
 #include <QCoreApplication>
 

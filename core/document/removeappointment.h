@@ -1,29 +1,17 @@
 #pragma once
 // The undo command RemoveAppointment.
 
-#include "planner/home.h"
-
-#include <QJsonObject>
-#include <QUndoCommand>
+#include "appointmentstep.h"
 
 namespace musb::doc {
 
-class EditorDocument;
-
 /// Removes one item from a resident's schedule, keeping its unknown members for undo.
-class RemoveAppointment final : public QUndoCommand
+class RemoveAppointment final : public AppointmentStep
 {
 public:
     RemoveAppointment(EditorDocument *doc, int resident, int index, QUndoCommand *parent = nullptr);
-    void redo() override;
-    void undo() override;
-
-private:
-    EditorDocument *m_doc;
-    int m_resident;
-    int m_index;
-    musb::ScheduleItem m_item;
-    QJsonObject m_extra;
+    void redo() override { take(); }
+    void undo() override { insert(); }
 };
 
 } // namespace musb::doc

@@ -2,10 +2,9 @@
 
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
-#include "document/changedoorway.h"
-#include "document/changeregion.h"
 #include "document/changeresident.h"
 #include "document/editordocument.h"
+#include "document/featureedit.h"
 #include "document/floorverbs.h"
 #include "document/renameregion.h"
 

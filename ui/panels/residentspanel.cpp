@@ -1,8 +1,7 @@
 #include "residentspanel.h"
 
 #include "canvas/floorscene.h"
-#include "document/addregion.h"
-#include "document/addresident.h"
+#include "document/additem.h"
 #include "document/changeresident.h"
 #include "document/editordocument.h"
 #include "document/featureedit.h"

@@ -1,10 +1,10 @@
 #include "abstracttool.h"
 
+#include "canvas/floorgeometry.h"
 #include "canvas/floorview.h"
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
-#include "canvas/floorgeometry.h"
-#include "document/addregion.h"
+#include "document/additem.h"
 #include "document/editordocument.h"
 
 #include <QKeyEvent>

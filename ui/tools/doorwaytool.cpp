@@ -1,9 +1,9 @@
 #include "doorwaytool.h"
 
 #include "canvas/tooloverlay.h"
-#include "document/adddoorway.h"
-#include "document/changedoorway.h"
+#include "document/additem.h"
 #include "document/editordocument.h"
+#include "document/featureedit.h"
 
 namespace musb::ui {
 

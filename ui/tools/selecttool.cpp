@@ -7,7 +7,6 @@
 #include "canvas/tooloverlay.h"
 #include "document/editordocument.h"
 #include "document/featureedit.h"
-#include "document/moveregions.h"
 #include "document/removefeatures.h"
 
 #include <QKeyEvent>

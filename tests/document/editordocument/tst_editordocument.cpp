@@ -3,10 +3,10 @@
 // follow their items, and schedule conflicts are found on the dates items share.
 
 #include "document/addappointment.h"
-#include "document/addregion.h"
+#include "document/additem.h"
 #include "document/changeevent.h"
 #include "document/editordocument.h"
-#include "document/movevertices.h"
+#include "document/featureedit.h"
 #include "document/removeappointment.h"
 #include "document/removefeatures.h"
 #include "document/renameregion.h"

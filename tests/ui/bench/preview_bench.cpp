@@ -5,14 +5,14 @@
 #include "benchtiming.h"
 
 #include "canvas/floorview.h"
-#include "tools/abstracttool.h"
-#include "document/changeregion.h"
 #include "document/editordocument.h"
+#include "document/featureedit.h"
 #include "mainwindow.h"
 #include "preview/heatmap.h"
 #include "preview/previewcontroller.h"
 #include "preview/previewoverlay.h"
 #include "preview/timebar.h"
+#include "tools/abstracttool.h"
 
 #include <QElapsedTimer>
 #include <QSignalSpy>

@@ -5,8 +5,8 @@
 
 #include "canvas/floorview.h"
 #include "document/editordocument.h"
+#include "document/featureedit.h"
 #include "document/homefile.h"
-#include "document/movevertices.h"
 #include "mainwindow.h"
 #include "panels/problemspanel.h"
 #include "planner/floorgenerator.h"

@@ -6,7 +6,7 @@
 #include "canvas/floorview.h"
 #include "tools/abstracttool.h"
 #include "canvas/regionitem.h"
-#include "document/changeregion.h"
+#include "document/featureedit.h"
 #include "document/editordocument.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
