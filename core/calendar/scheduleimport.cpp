@@ -1,12 +1,12 @@
 #include "scheduleimport.h"
 
 #include "csvschedule.h"
+#include "document/cappedfile.h"
 #include "document/qtstring.h"
 #include "document/scheduleconflict.h"
 #include "icalendarreader.h"
 #include "itemsource.h"
 
-#include <QFile>
 #include <QFileInfo>
 #include <QHash>
 #include <QRegularExpression>
@@ -396,16 +396,14 @@ void ResidentMerge::absences(const std::vector<NewAbsence> &incoming)
 
 std::optional<ImportSource> readImportSource(const QString &path, QString *error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot read it: %2").arg(path, file.errorString());
+    doc::ReadFailure failure;
+    std::optional<QByteArray> bytes = doc::readCapped(path, kMaxImportBytes, &failure);
+    if (!bytes) {
+        *error = failure.tooLarge ? QStringLiteral("%1: the file is larger than 16 MiB").arg(path)
+                                  : QStringLiteral("%1: cannot read it: %2").arg(path, failure.reason);
         return std::nullopt;
     }
-    if (file.size() > kMaxImportBytes) {
-        *error = QStringLiteral("%1: the file is larger than 16 MiB").arg(path);
-        return std::nullopt;
-    }
-    return ImportSource{path, file.readAll()};
+    return ImportSource{path, std::move(*bytes)};
 }
 
 bool ImportPreview::ok() const

@@ -1,10 +1,10 @@
 #include "mapunderlay.h"
 
+#include "cappedfile.h"
 #include "homedocument.h"
 
 #include <QCoreApplication>
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QSaveFile>
@@ -24,16 +24,11 @@ QString tr(const char *text)
 
 std::optional<QByteArray> readAll(const QString &path, QString *why)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *why = file.errorString();
-        return std::nullopt;
-    }
-    if (file.size() > kMaxMapBytes) {
-        *why = tr("larger than %1 MiB").arg(kMaxMapBytes >> 20);
-        return std::nullopt;
-    }
-    return file.readAll();
+    ReadFailure failure;
+    std::optional<QByteArray> bytes = readCapped(path, kMaxMapBytes, &failure);
+    if (!bytes)
+        *why = failure.tooLarge ? tr("larger than %1 MiB").arg(kMaxMapBytes >> 20) : failure.reason;
+    return bytes;
 }
 
 /// musb.map as a path: relative to the home file's folder (SPEC §9), or to the working folder

@@ -1,9 +1,10 @@
 #include "navmap.h"
 
+#include "cappedfile.h"
+
 #include <QBuffer>
 #include <QCoreApplication>
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QHash>
 #include <QImageReader>
@@ -156,12 +157,12 @@ NavMapResult parseNavMap(const QByteArray &bytes, const QString &yamlPath, const
 
 NavMapResult loadNavMap(const QString &yamlPath)
 {
-    QFile file(yamlPath);
-    if (!file.open(QIODevice::ReadOnly))
-        return {std::nullopt, tr("%1: cannot be read: %2").arg(yamlPath, file.errorString())};
-    if (file.size() > kMaxYamlBytes)
-        return {std::nullopt, tr("%1: the yaml is over 1 MiB; a nav2 map.yaml has a few lines").arg(yamlPath)};
-    return parseNavMap(file.read(kMaxYamlBytes), yamlPath, nullptr);
+    ReadFailure failure;
+    const std::optional<QByteArray> yaml = readCapped(yamlPath, kMaxYamlBytes, &failure);
+    if (!yaml)
+        return {std::nullopt, failure.tooLarge ? tr("%1: the yaml is over 1 MiB; a nav2 map.yaml has a few lines").arg(yamlPath)
+                                               : tr("%1: cannot be read: %2").arg(yamlPath, failure.reason)};
+    return parseNavMap(*yaml, yamlPath, nullptr);
 }
 
 NavMapResult loadNavMap(const QByteArray &yaml, const QByteArray &image, const QString &yamlName)
