@@ -374,19 +374,22 @@ bool ExperimentDialog::exportPng(const QString &path, QString *error) const
 
 void ExperimentDialog::chooseCsv()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export the runs as CSV"), QStringLiteral("experiment.csv"),
-                                                      tr("CSV files (*.csv)"));
-    QString error;
-    if (!path.isEmpty() && !exportCsv(path, &error))
-        m_status->setText(tr("Could not write %1: %2").arg(path, error));
+    chooseAndExport(tr("Export the runs as CSV"), QStringLiteral("experiment.csv"), tr("CSV files (*.csv)"),
+                    &ExperimentDialog::exportCsv);
 }
 
 void ExperimentDialog::choosePng()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export the chart as PNG"), QStringLiteral("experiment.png"),
-                                                      tr("PNG images (*.png)"));
+    chooseAndExport(tr("Export the chart as PNG"), QStringLiteral("experiment.png"), tr("PNG images (*.png)"),
+                    &ExperimentDialog::exportPng);
+}
+
+void ExperimentDialog::chooseAndExport(const QString &title, const QString &name, const QString &filter,
+                                       bool (ExperimentDialog::*write)(const QString &, QString *) const)
+{
+    const QString path = QFileDialog::getSaveFileName(this, title, name, filter);
     QString error;
-    if (!path.isEmpty() && !exportPng(path, &error))
+    if (!path.isEmpty() && !(this->*write)(path, &error))
         m_status->setText(tr("Could not write %1: %2").arg(path, error));
 }
 

@@ -72,6 +72,9 @@ private:
     void setRunning(bool running);
     void chooseCsv();
     void choosePng();
+    /// Asks for a file (title, suggested name, filter) and writes it with write; says so if that fails.
+    void chooseAndExport(const QString &title, const QString &name, const QString &filter,
+                         bool (ExperimentDialog::*write)(const QString &, QString *) const);
 
     std::shared_ptr<const Precomputation> m_pre;
     std::shared_ptr<std::atomic<bool>> m_cancel;

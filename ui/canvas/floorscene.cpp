@@ -168,22 +168,30 @@ QColor FloorScene::classColor(const QString &classId) const
     return palette[qHash(classId) % std::size(palette)];
 }
 
-std::vector<int> FloorScene::selectedRegionIndices() const
+namespace {
+
+/// The indices of the items whose id (item->*id()) is selected.
+template <class Item>
+std::vector<int> selectedIndices(const std::vector<Item *> &items, const QSet<QString> &selected,
+                                 QString (Item::*id)() const)
 {
     std::vector<int> out;
-    for (size_t i = 0; i < m_regions.size(); ++i)
-        if (m_selRegions.contains(m_regions[i]->regionId()))
+    for (size_t i = 0; i < items.size(); ++i)
+        if (selected.contains((items[i]->*id)()))
             out.push_back(static_cast<int>(i));
     return out;
 }
 
+} // namespace
+
+std::vector<int> FloorScene::selectedRegionIndices() const
+{
+    return selectedIndices(m_regions, m_selRegions, &RegionItem::regionId);
+}
+
 std::vector<int> FloorScene::selectedDoorwayIndices() const
 {
-    std::vector<int> out;
-    for (size_t i = 0; i < m_doorways.size(); ++i)
-        if (m_selDoorways.contains(m_doorways[i]->doorwayId()))
-            out.push_back(static_cast<int>(i));
-    return out;
+    return selectedIndices(m_doorways, m_selDoorways, &DoorwayItem::doorwayId);
 }
 
 void FloorScene::setSelection(const QSet<QString> &regions, const QSet<QString> &doorways)

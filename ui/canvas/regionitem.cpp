@@ -1,5 +1,7 @@
 #include "regionitem.h"
 
+#include "assignchanged.h"
+
 #include "planner/home.h"
 
 #include <QFontMetrics>
@@ -32,27 +34,22 @@ void RegionItem::sync(const musb::Region &region, const QColor &fill, const QStr
 
 void RegionItem::setSelectedState(bool selected)
 {
-    if (selected == m_selected)
+    if (!assignChanged(m_selected, selected))
         return;
-    m_selected = selected;
     setZValue(selected ? 1 : 0);
     update();
 }
 
 void RegionItem::setProblem(Problem problem)
 {
-    if (problem == m_problem)
-        return;
-    m_problem = problem;
-    update();
+    if (assignChanged(m_problem, problem))
+        update();
 }
 
 void RegionItem::setOverlayFill(const QColor &fill)
 {
-    if (fill == m_overlay)
-        return;
-    m_overlay = fill;
-    update();
+    if (assignChanged(m_overlay, fill))
+        update();
 }
 
 bool RegionItem::contains(const QPointF &point) const

@@ -133,38 +133,35 @@ QWidget *PropertiesPanel::buildRegionPage()
 
     connect(m_id, &QLineEdit::editingFinished, this, &PropertiesPanel::commitId);
     connect(m_name, &QLineEdit::editingFinished, this, [this] {
-        if (m_updating || m_region < 0)
-            return;
-        musb::Region r = m_doc->home().regions[static_cast<size_t>(m_region)];
-        r.name = m_name->text().trimmed().toStdString();
-        commitRegion(r, tr("Rename room"));
+        if (std::optional<musb::Region> r = editedRegion()) {
+            r->name = m_name->text().trimmed().toStdString();
+            commitRegion(*r, tr("Rename room"));
+        }
     });
     connect(m_class, &QComboBox::activated, this, [this] {
-        if (m_updating || m_region < 0)
-            return;
-        musb::Region r = m_doc->home().regions[static_cast<size_t>(m_region)];
-        r.classId = m_class->currentData().toString().toStdString();
-        commitRegion(r, tr("Change room class"));
+        if (std::optional<musb::Region> r = editedRegion()) {
+            r->classId = m_class->currentData().toString().toStdString();
+            commitRegion(*r, tr("Change room class"));
+        }
     });
     connect(m_allowed, &QCheckBox::toggled, this, [this](bool on) {
-        if (m_updating || m_region < 0)
-            return;
-        musb::Region r = m_doc->home().regions[static_cast<size_t>(m_region)];
-        r.robotAllowed = on;
-        commitRegion(r, on ? tr("Allow the robot in") : tr("Bar the robot from"));
+        if (std::optional<musb::Region> r = editedRegion()) {
+            r->robotAllowed = on;
+            commitRegion(*r, on ? tr("Allow the robot in") : tr("Bar the robot from"));
+        }
     });
     connect(m_quiet, &QLineEdit::editingFinished, this, [this] {
-        if (m_updating || m_region < 0)
+        std::optional<musb::Region> r = editedRegion();
+        if (!r)
             return;
         const auto windows = parseWindows(m_quiet->text());
-        musb::Region r = m_doc->home().regions[static_cast<size_t>(m_region)];
         if (!windows) {
             emit message(tr("Quiet times are HH:MM-HH:MM with the start before the end, separated by commas."));
-            m_quiet->setText(formatWindows(r.robotQuiet));
+            m_quiet->setText(formatWindows(r->robotQuiet));
             return;
         }
-        r.robotQuiet = *windows;
-        commitRegion(r, tr("Change robot quiet times"));
+        r->robotQuiet = *windows;
+        commitRegion(*r, tr("Change robot quiet times"));
     });
     connect(m_resident, &QComboBox::activated, this, &PropertiesPanel::commitResident);
     connect(m_vertices, &QTableWidget::cellChanged, this, [this](int row, int) { commitVertex(row); });
@@ -189,25 +186,24 @@ QWidget *PropertiesPanel::buildDoorwayPage()
     form->addRow(tr("Robot"), m_closed);
     form->addRow(tr("Ends"), m_ends);
     connect(m_doorId, &QLineEdit::editingFinished, this, [this] {
-        if (m_updating || m_doorway < 0)
+        std::optional<musb::Doorway> d = editedDoorway();
+        if (!d)
             return;
-        musb::Doorway d = m_doc->home().doorways[static_cast<size_t>(m_doorway)];
         const QString id = m_doorId->text().trimmed();
-        if (id.isEmpty() || id.toStdString() == d.id)
+        if (id.isEmpty() || id.toStdString() == d->id)
             return refresh();
         if (m_doc->doorwayIndex(id) >= 0 || m_doc->regionIndex(id) >= 0) {
             emit message(tr("The id %1 is taken by another feature.").arg(id));
             return refresh();
         }
-        d.id = id.toStdString();
-        m_doc->undoStack()->push(new doc::ChangeDoorway(m_doc, tr("Rename doorway"), {}, {{m_doorway, d}}));
+        d->id = id.toStdString();
+        commitDoorway(*d, tr("Rename doorway"));
     });
     connect(m_closed, &QCheckBox::toggled, this, [this](bool closed) {
-        if (m_updating || m_doorway < 0)
-            return;
-        musb::Doorway d = m_doc->home().doorways[static_cast<size_t>(m_doorway)];
-        d.closed = closed;
-        m_doc->undoStack()->push(new doc::ChangeDoorway(m_doc, closed ? tr("Close doorway") : tr("Open doorway"), {}, {{m_doorway, d}}));
+        if (std::optional<musb::Doorway> d = editedDoorway()) {
+            d->closed = closed;
+            commitDoorway(*d, closed ? tr("Close doorway") : tr("Open doorway"));
+        }
     });
     connect(m_ends, &QTableWidget::cellChanged, this, &PropertiesPanel::commitDoorwayEnds);
     return page;
@@ -279,9 +275,28 @@ void PropertiesPanel::showDoorway(int index)
     m_updating = false;
 }
 
+std::optional<musb::Region> PropertiesPanel::editedRegion() const
+{
+    if (m_updating || m_region < 0)
+        return std::nullopt;
+    return m_doc->home().regions[static_cast<size_t>(m_region)];
+}
+
+std::optional<musb::Doorway> PropertiesPanel::editedDoorway() const
+{
+    if (m_updating || m_doorway < 0)
+        return std::nullopt;
+    return m_doc->home().doorways[static_cast<size_t>(m_doorway)];
+}
+
 void PropertiesPanel::commitRegion(const musb::Region &after, const QString &text)
 {
     m_doc->undoStack()->push(new doc::ChangeRegion(m_doc, text, {{m_region, after}}, {}));
+}
+
+void PropertiesPanel::commitDoorway(const musb::Doorway &after, const QString &text)
+{
+    m_doc->undoStack()->push(new doc::ChangeDoorway(m_doc, text, {}, {{m_doorway, after}}));
 }
 
 void PropertiesPanel::commitId()
@@ -356,7 +371,7 @@ void PropertiesPanel::commitDoorwayEnds()
     musb::Doorway d = m_doc->home().doorways[static_cast<size_t>(m_doorway)];
     d.a = musb::Point((*points)[0].x(), (*points)[0].y());
     d.b = musb::Point((*points)[1].x(), (*points)[1].y());
-    m_doc->undoStack()->push(new doc::ChangeDoorway(m_doc, tr("Edit doorway ends"), {}, {{m_doorway, d}}));
+    commitDoorway(d, tr("Edit doorway ends"));
 }
 
 void PropertiesPanel::commitResident()

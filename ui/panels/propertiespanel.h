@@ -56,7 +56,12 @@ private:
     void refresh();
     void showRegion(int index);
     void showDoorway(int index);
+    /// The shown region or doorway, to be edited and committed; nullopt while the panel fills its
+    /// fields or shows none of that kind.
+    std::optional<musb::Region> editedRegion() const;
+    std::optional<musb::Doorway> editedDoorway() const;
     void commitRegion(const musb::Region &after, const QString &text);
+    void commitDoorway(const musb::Doorway &after, const QString &text);
     void commitId();
     void commitVertex(int row);
     void insertVertexRow();

@@ -1,5 +1,6 @@
 #include "heatlegend.h"
 
+#include "assignchanged.h"
 #include "localeformat.h"
 
 #include "document/planrenderer.h"
@@ -35,10 +36,8 @@ void HeatLegend::setHeat(const HeatValues &heat)
 
 void HeatLegend::setTime(Seconds t)
 {
-    if (t == m_time)
-        return;
-    m_time = t;
-    update();
+    if (assignChanged(m_time, t))
+        update();
 }
 
 void HeatLegend::setPathShown(bool shown)
@@ -49,9 +48,8 @@ void HeatLegend::setPathShown(bool shown)
 
 void HeatLegend::setNote(const QString &note)
 {
-    if (note == m_note)
+    if (!assignChanged(m_note, note))
         return;
-    m_note = note;
     setToolTip(note);
     update();
 }

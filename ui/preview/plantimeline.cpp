@@ -1,5 +1,6 @@
 #include "plantimeline.h"
 
+#include "assignchanged.h"
 #include "localeformat.h"
 
 #include <QHelpEvent>
@@ -47,10 +48,8 @@ void PlanTimeline::setSnapshot(const SnapshotPtr &snapshot)
 
 void PlanTimeline::setTime(Seconds t)
 {
-    if (t == m_time)
-        return;
-    m_time = t;
-    update();
+    if (assignChanged(m_time, t))
+        update();
 }
 
 QSize PlanTimeline::sizeHint() const { return QSize(600, 2 * fontMetrics().height() + 34); }

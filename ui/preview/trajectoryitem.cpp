@@ -1,5 +1,7 @@
 #include "trajectoryitem.h"
 
+#include "assignchanged.h"
+
 #include "document/painting.h"
 
 #include <QPainter>
@@ -85,10 +87,8 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
 
 void TrajectoryItem::setTime(Seconds t)
 {
-    if (t == m_time)
-        return;
-    m_time = t;
-    update();
+    if (assignChanged(m_time, t))
+        update();
 }
 
 QPointF TrajectoryItem::robotPosition() const
