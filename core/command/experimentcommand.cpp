@@ -127,27 +127,36 @@ void printSuccessRates(QTextStream &out, const ExperimentResult &r)
 
 QString minutes(double m) { return std::isfinite(m) ? QString::number(m, 'f', 1) : QStringLiteral("–"); }
 
+/// The column heads "N=5" … of the options' Ns, 7 wide.
+void printNs(QTextStream &out, const ExperimentResult &r)
+{
+    for (int n : r.options.ns)
+        out << QStringLiteral("N=%1").arg(n).rightJustified(7);
+}
+
+/// Strategy s's Table 2 rows in the order of the options' Ns, each as cell(row) 7 wide.
+template <class Cell>
+void printRowCells(QTextStream &out, const ExperimentResult &r, const std::string &s, Cell cell)
+{
+    for (int n : r.options.ns)
+        for (const Table2Row &t : r.table2)
+            if (t.strategy == s && t.n == n)
+                out << cell(t).rightJustified(7);
+}
+
 void printTable2(QTextStream &out, const ExperimentResult &r)
 {
     out << "\nTable 2: mean search time per found person (min) | visited regions per run (mean)\n  "
         << QStringLiteral("approach").leftJustified(14);
-    for (int n : r.options.ns)
-        out << QStringLiteral("N=%1").arg(n).rightJustified(7);
+    printNs(out, r);
     out << "  |";
-    for (int n : r.options.ns)
-        out << QStringLiteral("N=%1").arg(n).rightJustified(7);
+    printNs(out, r);
     out << '\n';
     for (const std::string &s : r.options.strategies) {
         out << "  " << qs(s).leftJustified(14);
-        for (int n : r.options.ns)
-            for (const Table2Row &t : r.table2)
-                if (t.strategy == s && t.n == n)
-                    out << minutes(t.meanSearchTimeMin).rightJustified(7);
+        printRowCells(out, r, s, [](const Table2Row &t) { return minutes(t.meanSearchTimeMin); });
         out << "  |";
-        for (int n : r.options.ns)
-            for (const Table2Row &t : r.table2)
-                if (t.strategy == s && t.n == n)
-                    out << QString::number(t.visitedRegions, 'f', 1).rightJustified(7);
+        printRowCells(out, r, s, [](const Table2Row &t) { return QString::number(t.visitedRegions, 'f', 1); });
         out << '\n';
     }
     out << "  paper (N = 5, 10, 15):";
@@ -161,16 +170,12 @@ void printCensoredAndTiming(QTextStream &out, const ExperimentResult &r)
 {
     out << "\nCensored time to find (min; a resident not found counts as the deadline) | one plan (ms)\n  "
         << QStringLiteral("approach").leftJustified(14);
-    for (int n : r.options.ns)
-        out << QStringLiteral("N=%1").arg(n).rightJustified(7);
+    printNs(out, r);
     out << "  |" << QStringLiteral("plans").rightJustified(8) << QStringLiteral("mean").rightJustified(8)
         << QStringLiteral("p95").rightJustified(8) << '\n';
     for (const std::string &s : r.options.strategies) {
         out << "  " << qs(s).leftJustified(14);
-        for (int n : r.options.ns)
-            for (const Table2Row &t : r.table2)
-                if (t.strategy == s && t.n == n)
-                    out << minutes(t.censoredTimeMin).rightJustified(7);
+        printRowCells(out, r, s, [](const Table2Row &t) { return minutes(t.censoredTimeMin); });
         out << "  |";
         for (const StrategyTiming &t : r.timing)
             if (t.strategy == s)
