@@ -1,7 +1,9 @@
 #pragma once
-// What the studio's window tests share: a main window shown as a user sees it, the paper's Monday
-// afternoon query, and the folder the screenshots go to.
+// What the studio's window tests share: a main window shown as a user sees it, a document of the
+// default home, the paper's Monday afternoon query, and the folder the screenshots go to.
 
+#include "document/editordocument.h"
+#include "document/homefile.h"
 #include "mainwindow.h"
 #include "planner/date.h"
 #include "planner/home.h"
@@ -26,6 +28,17 @@ inline std::unique_ptr<ui::MainWindow> shownWindow(QSize size)
     if (!QTest::qWaitForWindowExposed(w.get()))
         qWarning("window not exposed");
     return w;
+}
+
+/// An editor document of the shipped default home; null if it cannot be loaded.
+inline std::unique_ptr<doc::EditorDocument> defaultHomeDocument()
+{
+    doc::LoadResult loaded = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
+    if (!loaded.document)
+        return nullptr;
+    auto document = std::make_unique<doc::EditorDocument>();
+    document->reset(std::move(*loaded.document));
+    return document;
 }
 
 /// Find these residents on a Monday afternoon, as the paper's experiments (from 13:30).

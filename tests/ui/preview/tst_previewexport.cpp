@@ -2,8 +2,8 @@
 // title and legend name that mode (and its resident), and its rooms are coloured by the values
 // the canvas shows, not by the search reward.
 
+#include "../studiotestsupport.h"
 #include "document/editordocument.h"
-#include "document/homefile.h"
 #include "preview/heatmap.h"
 #include "preview/previewcontroller.h"
 #include "preview/previewexport.h"
@@ -51,10 +51,8 @@ class TestPreviewExport : public QObject
 private slots:
     void initTestCase()
     {
-        doc::LoadResult loaded = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
-        QVERIFY(loaded.document);
-        m_doc = std::make_unique<doc::EditorDocument>();
-        m_doc->reset(std::move(*loaded.document));
+        m_doc = musb::test::defaultHomeDocument();
+        QVERIFY(m_doc);
         m_preview = std::make_unique<PreviewController>(m_doc.get());
         Query q;
         q.find = {"r04", "r01", "r09"};

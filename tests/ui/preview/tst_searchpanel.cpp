@@ -2,8 +2,8 @@
 // "at HH:MM" — survives every change of the start, and choosing "after" does not flip back.
 
 #include "canvas/floorscene.h"
+#include "../studiotestsupport.h"
 #include "document/editordocument.h"
-#include "document/homefile.h"
 #include "preview/previewcontroller.h"
 #include "preview/searchpanel.h"
 
@@ -42,10 +42,8 @@ class TestSearchPanel : public QObject
 private slots:
     void init()
     {
-        doc::LoadResult loaded = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json"));
-        QVERIFY(loaded.document);
-        m_doc = std::make_unique<doc::EditorDocument>();
-        m_doc->reset(std::move(*loaded.document));
+        m_doc = musb::test::defaultHomeDocument();
+        QVERIFY(m_doc);
         m_scene = std::make_unique<FloorScene>(m_doc.get());
         m_preview = std::make_unique<PreviewController>(m_doc.get());
         m_panel = std::make_unique<SearchPanel>(m_preview.get(), m_scene.get());
