@@ -1,9 +1,9 @@
 #include "lastknownlocation.h"
 
-#include "error.h"
 #include "floor.h"
 #include "likelihoodcombiner.h"
 #include "motionmodel.h"
+#include "residentdetections.h"
 
 #include <algorithm>
 
@@ -22,16 +22,7 @@ std::vector<LastKnownLocation::Sighting> LastKnownLocation::sightingsOf(const st
                                                                         const std::vector<Detection> &seen,
                                                                         const Floor &floor)
 {
-    std::vector<Sighting> sightings;
-    for (const Detection &d : seen) {
-        if (d.resident != residentId)
-            continue;
-        const RegionIndex r = floor.indexOf(d.region);
-        if (r < 0)
-            throw InputError(d.region, "detection of " + residentId + " in an unknown region: " + d.region);
-        sightings.push_back({d.time, r});
-    }
-    return sightings;
+    return residentDetections<Sighting>(residentId, seen, floor);
 }
 
 const LastKnownLocation::Sighting *LastKnownLocation::newest(Seconds t) const

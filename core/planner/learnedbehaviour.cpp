@@ -1,7 +1,7 @@
 #include "learnedbehaviour.h"
 
-#include "error.h"
 #include "floor.h"
+#include "residentdetections.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,16 +56,7 @@ void LearnedBehaviour::update(const std::string &residentId, const std::vector<O
 void LearnedBehaviour::update(const std::string &residentId, const std::vector<Detection> &day, const Floor &floor,
                               Real alpha)
 {
-    std::vector<Observation> observations;
-    for (const Detection &d : day) {
-        if (d.resident != residentId)
-            continue;
-        const RegionIndex r = floor.indexOf(d.region);
-        if (r < 0)
-            throw InputError(d.region, "detection of " + residentId + " in an unknown region: " + d.region);
-        observations.push_back({d.time, r});
-    }
-    update(residentId, observations, alpha);
+    update(residentId, residentDetections<Observation>(residentId, day, floor), alpha);
 }
 
 std::vector<std::string> LearnedBehaviour::residents() const
