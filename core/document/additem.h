@@ -35,6 +35,14 @@ using AddDoorway = AddItem<musb::Doorway>;
 /// Appends a resident.
 using AddResident = AddItem<musb::Resident>;
 
+// Each kind's table, defined in additem.cpp.
+template <>
+const AddRegion::Kind AddRegion::kind;
+template <>
+const AddDoorway::Kind AddDoorway::kind;
+template <>
+const AddResident::Kind AddResident::kind;
+
 extern template class AddItem<musb::Region>;
 extern template class AddItem<musb::Doorway>;
 extern template class AddItem<musb::Resident>;
