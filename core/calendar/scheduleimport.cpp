@@ -230,6 +230,31 @@ void addUnmatched(std::vector<Unmatched> &list, const QString &key, const Calend
     list.push_back({key, entry.summary, entry.uid, entry.when(), 1});
 }
 
+/// A resident's list (schedule items or absences), each with its unknown members, which leave
+/// extras (keyed "resident-id#index").
+template <class T>
+std::vector<std::pair<T, QJsonObject>> takeWithMembers(const std::string &residentId, const std::vector<T> &items,
+                                                       QHash<QString, QJsonObject> &extras)
+{
+    std::vector<std::pair<T, QJsonObject>> out;
+    for (size_t i = 0; i < items.size(); ++i)
+        out.emplace_back(items[i], extras.take(doc::HomeDocument::itemKey(residentId, qsizetype(i))));
+    return out;
+}
+
+/// The list again, in kept's order, the members kept under the items' new indices.
+template <class T>
+void putWithMembers(const std::string &residentId, const std::vector<std::pair<T, QJsonObject>> &kept,
+                    std::vector<T> &items, QHash<QString, QJsonObject> &extras)
+{
+    items.clear();
+    for (size_t k = 0; k < kept.size(); ++k) {
+        items.push_back(kept[k].first);
+        if (!kept[k].second.isEmpty())
+            extras.insert(doc::HomeDocument::itemKey(residentId, qsizetype(k)), kept[k].second);
+    }
+}
+
 /// Merges the new items of one resident into the schedule (see previewImport).
 class ResidentMerge
 {
@@ -271,11 +296,7 @@ void ResidentMerge::items(const std::vector<NewItem> &incoming)
     std::vector<std::pair<ScheduleItem, QJsonObject>> kept;
     std::vector<bool> used(incoming.size(), false);
     std::vector<size_t> fresh; // indices into kept of items added or changed (for conflicts)
-    for (size_t i = 0; i < p.schedule.size(); ++i) {
-        const QString key = doc::HomeDocument::itemKey(p.id, qsizetype(i));
-        QJsonObject extra = d.extraScheduleItem.value(key);
-        d.extraScheduleItem.remove(key);
-        const ScheduleItem &old = p.schedule[i];
+    for (const auto &[old, extra] : takeWithMembers(p.id, p.schedule, d.extraScheduleItem)) {
         const ItemSource source = sourceOf(extra);
         if (!isPrevious(source) || (old.date && *old.date < m_window.from)) {
             kept.emplace_back(old, extra);
@@ -332,12 +353,7 @@ void ResidentMerge::items(const std::vector<NewItem> &incoming)
         }
         check.schedule.push_back(item);
     }
-    p.schedule.clear();
-    for (size_t k = 0; k < kept.size(); ++k) {
-        p.schedule.push_back(kept[k].first);
-        if (!kept[k].second.isEmpty())
-            d.extraScheduleItem.insert(doc::HomeDocument::itemKey(p.id, qsizetype(k)), kept[k].second);
-    }
+    putWithMembers(p.id, kept, p.schedule, d.extraScheduleItem);
 }
 
 void ResidentMerge::absences(const std::vector<NewAbsence> &incoming)
@@ -346,11 +362,7 @@ void ResidentMerge::absences(const std::vector<NewAbsence> &incoming)
     Resident &p = resident();
     std::vector<std::pair<Absence, QJsonObject>> kept;
     std::vector<bool> used(incoming.size(), false);
-    for (size_t i = 0; i < p.absent.size(); ++i) {
-        const QString key = doc::HomeDocument::itemKey(p.id, qsizetype(i));
-        QJsonObject extra = d.extraAbsence.value(key);
-        d.extraAbsence.remove(key);
-        const Absence &old = p.absent[i];
+    for (const auto &[old, extra] : takeWithMembers(p.id, p.absent, d.extraAbsence)) {
         const ItemSource source = sourceOf(extra);
         if (!isPrevious(source) || old.to < m_window.from) {
             kept.emplace_back(old, extra);
@@ -384,12 +396,7 @@ void ResidentMerge::absences(const std::vector<NewAbsence> &incoming)
         change(ItemChange::Kind::Added, qs(now.absence.reason), whenOf(now.absence), QStringLiteral("absent"), now.source);
         kept.emplace_back(now.absence, withSource({}, now.source));
     }
-    p.absent.clear();
-    for (size_t k = 0; k < kept.size(); ++k) {
-        p.absent.push_back(kept[k].first);
-        if (!kept[k].second.isEmpty())
-            d.extraAbsence.insert(doc::HomeDocument::itemKey(p.id, qsizetype(k)), kept[k].second);
-    }
+    putWithMembers(p.id, kept, p.absent, d.extraAbsence);
 }
 
 } // namespace
