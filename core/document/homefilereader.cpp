@@ -243,6 +243,7 @@ void HomeFileReader::readParameters(const QJsonObject &params)
         {"dt", &p.dt}, {"analyzer_dt", &p.analyzerDt}, {"learned_slot", &p.learnedSlot},
         {"p_a", &p.pA}, {"a", &p.a}, {"b", &p.b}, {"gamma", &p.gamma}, {"alpha", &p.alpha},
         {"search_seconds_per_m2", &p.searchSecondsPerM2},
+        {"search_detect_prob", &p.searchDetectProb}, {"dwell_minutes", &p.dwellMinutes},
     };
     const auto member = [](const char *key) {
         return Context{QStringLiteral("musb.parameters.") + QLatin1String(key), QStringLiteral("musb.parameters")};
@@ -259,7 +260,8 @@ void HomeFileReader::readParameters(const QJsonObject &params)
     if (const auto v = boolean(member("h_drives"), params, "h_drives"))
         p.hDrives = *v;
     m_doc.extraParameters = unknownMembers(params, {"dt", "analyzer_dt", "learned_slot", "p_a", "a", "b", "gamma",
-                                                    "alpha", "cooldown", "search_seconds_per_m2", "h_drives"});
+                                                    "alpha", "cooldown", "search_seconds_per_m2", "h_drives",
+                                                    "search_detect_prob", "dwell_minutes"});
 }
 
 void HomeFileReader::readFeatures(const QJsonArray &features)

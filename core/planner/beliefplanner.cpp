@@ -173,7 +173,7 @@ struct BeliefPlanner::Impl
         Real index = 0;
     };
 
-    Impl(const Precomputation &p, const BeliefOptions &options);
+    explicit Impl(const Precomputation &p);
 
     void buildTravel();
     void buildCoverage();
@@ -233,14 +233,14 @@ struct BeliefPlanner::Impl
     long slotCount = 1;
 };
 
-BeliefPlanner::Impl::Impl(const Precomputation &p, const BeliefOptions &options)
+BeliefPlanner::Impl::Impl(const Precomputation &p)
     : pre(p)
     , floor(p.floor())
     , params(p.home().params)
     , navigator(p.floor(), p.home())
     , regions(p.floor().regionCount())
-    , q(options.searchDetectProb)
-    , tau(options.dwellMinutes * 60)
+    , q(p.home().params.searchDetectProb)
+    , tau(p.home().params.dwellMinutes * 60)
     , priors(p.home().residents.size())
 {
     factorNow.assign(static_cast<size_t>(regions), 1.0);
@@ -680,8 +680,8 @@ void BeliefPlanner::Impl::fillHeatmap(Plan &plan)
     }
 }
 
-BeliefPlanner::BeliefPlanner(const Precomputation &pre, BeliefOptions options)
-    : m(std::make_unique<Impl>(pre, options))
+BeliefPlanner::BeliefPlanner(const Precomputation &pre)
+    : m(std::make_unique<Impl>(pre))
 {}
 
 BeliefPlanner::~BeliefPlanner() = default;

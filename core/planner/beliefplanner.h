@@ -17,13 +17,6 @@ class Precomputation;
 struct Plan;
 struct Query;
 
-/// musb-belief's own parameters (SPEC §13); the defaults are the specification's.
-struct BeliefOptions final
-{
-    Real searchDetectProb = 0.9; ///< q: a search's chance to see who is there
-    Real dwellMinutes = 10;      ///< τ: the dwell after a sighting, and the relaxation to the prior
-};
-
 /// What the robot's own looks taught it (negative information): per region, the share of every
 /// wanted resident's probability that its looks there removed, relaxing back to the prior with τ.
 class LookMemory final
@@ -79,7 +72,8 @@ struct BeliefPlan final
 class BeliefPlanner final
 {
 public:
-    explicit BeliefPlanner(const Precomputation &pre, BeliefOptions options = {});
+    /// With the home's search_detect_prob (q) and dwell_minutes (τ), SPEC §13.
+    explicit BeliefPlanner(const Precomputation &pre);
     ~BeliefPlanner();
     BeliefPlanner(const BeliefPlanner &) = delete;
     BeliefPlanner &operator=(const BeliefPlanner &) = delete;

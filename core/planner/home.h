@@ -103,6 +103,8 @@ struct Parameters final
     Real robotSpeed = 0.6;
     Real sensingRange = 1.8;
     bool hDrives = true;        ///< this project's reading of h for drives (SPEC §6)
+    Real searchDetectProb = 0.9; ///< musb-belief's q: a whole search's chance to see who is there (SPEC §13)
+    Real dwellMinutes = 10;      ///< musb-belief's τ: a sighting's dwell, and the relaxation to the prior (SPEC §13)
 };
 
 /// A whole home: what a home file or a database row holds, minus unknown members.

@@ -53,6 +53,8 @@ public:
         same("robot speed", x.robotSpeed, y.robotSpeed);
         same("sensing_range", x.sensingRange, y.sensingRange);
         same("h_drives", x.hDrives, y.hDrives);
+        same("search_detect_prob", x.searchDetectProb, y.searchDetectProb);
+        same("dwell_minutes", x.dwellMinutes, y.dwellMinutes);
     }
 
     void ring(const std::string &w, const Ring &x, const Ring &y)

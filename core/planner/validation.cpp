@@ -195,6 +195,11 @@ void Validator::checkParameters()
     unitInterval("musb.parameters.b", "The drive attractivity factor b", p.b);
     unitInterval("musb.parameters.gamma", "The discount factor gamma", p.gamma);
     unitInterval("musb.parameters.alpha", "The learning rate alpha", p.alpha);
+    // musb-belief's (SPEC §13): a search sees someone there at most always, and a dwell lasts.
+    unitInterval("musb.parameters.search_detect_prob", "musb-belief's search detection probability search_detect_prob",
+                 p.searchDetectProb);
+    positive("musb.parameters.dwell_minutes", "musb-belief's dwell time dwell_minutes", p.dwellMinutes);
+    within("musb.parameters.dwell_minutes", "musb-belief's dwell time dwell_minutes", p.dwellMinutes, 0.1, 1440, "min");
     if (p.cooldown < 0)
         error("musb.parameters.cooldown",
               "The search cool-down is " + std::to_string(p.cooldown) + "; it must be 0 or more.");

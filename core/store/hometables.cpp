@@ -216,7 +216,8 @@ const QStringList kHomeColumns{
     QStringLiteral("analyzer_dt"), QStringLiteral("learned_slot"),    QStringLiteral("p_a"),
     QStringLiteral("a"),           QStringLiteral("b"),               QStringLiteral("gamma"),
     QStringLiteral("alpha"),       QStringLiteral("cooldown"),        QStringLiteral("search_seconds_per_m2"),
-    QStringLiteral("h_drives"),    QStringLiteral("map_path"),        QStringLiteral("extra_top"),
+    QStringLiteral("h_drives"),    QStringLiteral("search_detect_prob"), QStringLiteral("dwell_minutes"),
+    QStringLiteral("map_path"),    QStringLiteral("extra_top"),
     QStringLiteral("extra_musb"),  QStringLiteral("extra_robot"),     QStringLiteral("extra_parameters"),
     QStringLiteral("extra_other"),
 };
@@ -228,7 +229,7 @@ QVariantList homeValues(const HomeDocument &d)
     const Parameters &p = h.params;
     return {sqlText(h.name), h.ownRoomWeight, sqlText(h.robotStartRegion), p.robotSpeed, p.sensingRange, p.dt,
             p.analyzerDt, p.learnedSlot, p.pA, p.a, p.b, p.gamma, p.alpha, p.cooldown, p.searchSecondsPerM2,
-            int(p.hDrives), nonNull(d.mapPath), objectColumn(d.extraTop), objectColumn(d.extraMusb),
+            int(p.hDrives), p.searchDetectProb, p.dwellMinutes, nonNull(d.mapPath), objectColumn(d.extraTop), objectColumn(d.extraMusb),
             objectColumn(d.extraRobot), objectColumn(d.extraParameters), objectColumn(otherExtras(d))};
 }
 
@@ -247,6 +248,8 @@ void readHomeRow(const QSqlQuery &q, HomeDocument &d)
     p.cooldown = q.value(c++).toInt();
     p.searchSecondsPerM2 = q.value(c++).toDouble();
     p.hDrives = q.value(c++).toInt() != 0;
+    p.searchDetectProb = q.value(c++).toDouble();
+    p.dwellMinutes = q.value(c++).toDouble();
     d.mapPath = q.value(c++).toString();
     d.extraTop = objectFrom(q.value(c++), name, QStringLiteral("extra_top"));
     d.extraMusb = objectFrom(q.value(c++), name, QStringLiteral("extra_musb"));

@@ -90,6 +90,8 @@ const std::vector<Case> &cases()
          "musb.parameters.analyzer_dt", "between 1 and 3600 s"},
         {"search time 1e300", [](QJsonObject &h) { setMember(h, {"musb", "parameters", "search_seconds_per_m2"}, 1e300); },
          "musb.parameters.search_seconds_per_m2", "between 0.001 and 3600"},
+        {"dwell 1e300", [](QJsonObject &h) { setMember(h, {"musb", "parameters", "dwell_minutes"}, 1e300); },
+         "musb.parameters.dwell_minutes", "between 0.1 and 1440"},
         {"sensing range 1e300", [](QJsonObject &h) { setMember(h, {"musb", "robot", "sensing_range"}, 1e300); },
          "musb.robot.sensing_range", "between 0.001 and 1000 m"},
         // times

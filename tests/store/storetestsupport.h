@@ -221,6 +221,8 @@ inline doc::HomeDocument corridorHome(const std::string &name, int rooms)
     h.params.alpha = 0.2;
     h.params.cooldown = 3;
     h.params.hDrives = false;
+    h.params.searchDetectProb = 0.85;
+    h.params.dwellMinutes = 15;
     h.params.robotSpeed = 0.55;
     const double width = 4;
     h.regions.push_back(rectangle("corridor", "corridor", 0, 0, width * rooms, 2.5));
@@ -308,7 +310,9 @@ inline QString difference(const doc::HomeDocument &x, const doc::HomeDocument &y
                            {p.learnedSlot, q.learnedSlot, "learned_slot"}, {p.pA, q.pA, "p_a"}, {p.a, q.a, "a"},
                            {p.b, q.b, "b"}, {p.gamma, q.gamma, "gamma"}, {p.alpha, q.alpha, "alpha"},
                            {p.searchSecondsPerM2, q.searchSecondsPerM2, "search_seconds_per_m2"},
-                           {p.robotSpeed, q.robotSpeed, "robot.speed"}, {p.sensingRange, q.sensingRange, "sensing_range"}})
+                           {p.robotSpeed, q.robotSpeed, "robot.speed"}, {p.sensingRange, q.sensingRange, "sensing_range"},
+                           {p.searchDetectProb, q.searchDetectProb, "search_detect_prob"},
+                           {p.dwellMinutes, q.dwellMinutes, "dwell_minutes"}})
         d.same(u, v, std::string("parameters.") + n);
     d.same(p.cooldown, q.cooldown, "cooldown");
     d.same(p.hDrives, q.hDrives, "h_drives");

@@ -186,6 +186,8 @@ void TestHomeFile::unknownMembersSurviveAtEveryLevel()
     QCOMPARE(home.params.dt, 5.0);
     QCOMPARE(home.params.cooldown, 3);
     QCOMPARE(home.params.hDrives, false);
+    QCOMPARE(home.params.searchDetectProb, 0.8);
+    QCOMPARE(home.params.dwellMinutes, 20.0);
     QCOMPARE(home.params.robotSpeed, 0.5);
     QCOMPARE(home.params.sensingRange, 2.25);
     QVERIFY(home.regions[1].robotAllowed == false);

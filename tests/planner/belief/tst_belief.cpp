@@ -65,10 +65,12 @@ class TestBelief : public QObject
 private slots:
     void negativeInformationAndRelaxation();
     void dwellKeepsTheMass();
+    void theHomeSetsDetectionAndDwell();
     void scheduleEndsTheDwell();
     void noResearchWithinTheCooldown();
     void neverLooksAtABarredRegion();
     void planIsAPlan();
+    void wholeWindowPlanRestsOnceFound();
     void replansAfterEverySearchAndDetection();
     void deterministicPerSeed();
 };
@@ -82,7 +84,7 @@ void TestBelief::negativeInformationAndRelaxation()
     const int r1 = home.residentIndex("r1");
     const RegionIndex p3 = pre.floor().indexOf("p3");
     const Real q = planner.detectProbability();
-    const Seconds tau = BeliefOptions().dwellMinutes * 60;
+    const Seconds tau = Parameters().dwellMinutes * 60;
     QCOMPARE(q, 0.9);
 
     LookMemory looks = planner.noLooks();
@@ -119,7 +121,7 @@ void TestBelief::dwellKeepsTheMass()
     const int r1 = home.residentIndex("r1");
     const RegionIndex p3 = pre.floor().indexOf("p3");
     const std::vector<Detection> seen{{"r1", "p3", kAt - 20}};
-    const Seconds tau = BeliefOptions().dwellMinutes * 60;
+    const Seconds tau = Parameters().dwellMinutes * 60;
     for (const Seconds later : {60.0, 120.0, 300.0, tau}) {
         const Vector b = planner.belief(r1, kAt + later, seen, planner.noLooks());
         QVERIFY2(b[p3] >= std::exp(-(later + 20) / tau) - 1e-12, qPrintable(QString::number(later)));
@@ -130,6 +132,27 @@ void TestBelief::dwellKeepsTheMass()
     LookMemory looks = planner.noLooks();
     looks.look(p3, kAt + 60, planner.detectProbability());
     QVERIFY(planner.belief(r1, kAt + 60, seen, looks)[p3] < 0.2);
+}
+
+void TestBelief::theHomeSetsDetectionAndDwell()
+{
+    // search_detect_prob and dwell_minutes of the home's parameters are q and τ (SPEC §13).
+    Home home = combHome();
+    home.params.searchDetectProb = 0.6;
+    home.params.dwellMinutes = 25;
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    BeliefPlanner planner(pre);
+    QCOMPARE(planner.detectProbability(), 0.6);
+    QCOMPARE(planner.noLooks().tau(), 25 * 60.0);
+    const int r1 = home.residentIndex("r1");
+    const RegionIndex p3 = pre.floor().indexOf("p3");
+    // The longer dwell holds a sighting longer than the default's e^(−Δ/600) would.
+    const std::vector<Detection> seen{{"r1", "p3", kAt}};
+    const Seconds later = 900;
+    const Real held = planner.belief(r1, kAt + later, seen, planner.noLooks())[p3];
+    QVERIFY(held >= std::exp(-later / (25 * 60.0)) - 1e-12);
+    QVERIFY(held > std::exp(-later / (Parameters().dwellMinutes * 60)) + 0.1);
 }
 
 void TestBelief::scheduleEndsTheDwell()
@@ -242,6 +265,27 @@ void TestBelief::planIsAPlan()
     QCOMPARE(plan.priority.rows(), 2);
     QCOMPARE(plan.regionLikelihood.rows(), plan.steps);
     QVERIFY(!plan.visits.empty());
+}
+
+void TestBelief::wholeWindowPlanRestsOnceFound()
+{
+    // Two hours for one resident on a small floor: the Plan searches until she is 90 % likely
+    // found under the belief, then rests; without that end it would search the whole window.
+    const Home home = combHome();
+    const Precomputation pre(home, testDate());
+    SearchPlanner planner(pre, PlannerKind::Belief);
+    Query query;
+    query.find = {"r1"};
+    query.start = kAt;
+    query.deadline = kAt + 7200;
+    query.from = "h";
+    const Plan plan = planner.plan(query);
+    const auto lastSearch = std::find_if(plan.actions.rbegin(), plan.actions.rend(),
+                                         [](const PlannedAction &a) { return a.kind == ActionKind::Search; });
+    QVERIFY(lastSearch != plan.actions.rend());
+    const auto tail = static_cast<int>(std::distance(plan.actions.rbegin(), lastSearch));
+    QVERIFY2(tail > plan.steps / 2, qPrintable(QStringLiteral("%1 of %2 steps rest at the end").arg(tail).arg(plan.steps)));
+    QCOMPARE(plan.actions.back().kind, ActionKind::Rest);
 }
 
 void TestBelief::replansAfterEverySearchAndDetection()

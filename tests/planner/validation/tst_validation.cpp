@@ -165,6 +165,10 @@ const std::vector<Fault> &faults()
         {"gamma above 1", [](Home &h) { h.params.gamma = 1.01; }, "musb.parameters.gamma", "between 0 and 1"},
         {"alpha NaN", [](Home &h) { h.params.alpha = kNaN; }, "musb.parameters.alpha", "between 0 and 1"},
         {"cooldown negative", [](Home &h) { h.params.cooldown = -1; }, "musb.parameters.cooldown", "must be 0 or more"},
+        {"search detection above 1", [](Home &h) { h.params.searchDetectProb = 1.2; }, "musb.parameters.search_detect_prob",
+         "is 1.2; it must lie between 0 and 1"},
+        {"dwell 0", [](Home &h) { h.params.dwellMinutes = 0; }, "musb.parameters.dwell_minutes", "positive"},
+        {"dwell NaN", [](Home &h) { h.params.dwellMinutes = kNaN; }, "musb.parameters.dwell_minutes", "positive"},
     };
     return all;
 }

@@ -242,6 +242,9 @@ private slots:
         QCOMPARE(home.updatedAt, QDateTime::fromMSecsSinceEpoch(1700000000000));
         QCOMPARE(home.document.home.regions.size(), size_t(2));
         QCOMPARE(home.document.home.residents[0].schedule[0].days, (std::vector<Weekday>{Weekday::Mon, Weekday::Fri}));
+        // Version 3's musb-belief parameters: the specification's defaults, which the old program planned with.
+        QCOMPARE(home.document.home.params.searchDetectProb, Parameters().searchDetectProb);
+        QCOMPARE(home.document.home.params.dwellMinutes, Parameters().dwellMinutes);
         QCOMPARE(store.detections(QStringLiteral("Old home"), storetest::dateOf(QDate::currentDate())).size(), size_t(1));
         QCOMPARE(store.retentionDays(), 30);
         // What version 2 added works.
