@@ -46,6 +46,8 @@ constexpr Seconds kRolloutHorizon = 2400; ///< a rollout looks this far ahead at
 constexpr Seconds kWait = 60;           ///< when no search is worth anything now
 constexpr Real kOrderShare = 0.5;       ///< w_p = (1 − s)/|P| + s·π_p: the query's order counts this much
 constexpr Real kNegligible = 1e-12;
+constexpr Seconds kLongestWait = 1200;  ///< a wait for an appointment's end starts at most this early
+constexpr Real kAvailable = 0.5;        ///< availability above this counts as available
 constexpr int kCoverageSamples = 300;   ///< sample points per region for pass coverage
 /// The whole-window Plan (the preview's, musb plan's) ends its searches once the residents are
 /// this likely found under the belief: what follows would be guesses that the robot, replanning
@@ -143,6 +145,10 @@ struct BeliefPlanner::Impl
         RegionIndex dwellRegion = -1;
         Seconds dwellTime = 0;
         Seconds dwellEnd = 0;
+        /// The first time in the window when p becomes available (an appointment ends), and the
+        /// region p is most likely in just before; −1: none.
+        Seconds rise = -1;
+        RegionIndex riseRegion = -1;
     };
 
     /// Per target, what one greedy step needs at its time: the normaliser and the dwell.
@@ -171,6 +177,7 @@ struct BeliefPlanner::Impl
         Seconds end = 0;
         Real share = 1; ///< of the search done by the deadline
         Real index = 0;
+        int waitFor = -1; ///< the target whose availability the robot waits for in region, or −1
     };
 
     explicit Impl(const Precomputation &p);
@@ -185,6 +192,7 @@ struct BeliefPlanner::Impl
     void snapshot(const State &s, Seconds t);
     Real belief(size_t target, RegionIndex r, Seconds t, Real factor) const;
     void choices(const State &s, std::vector<Choice> &out);
+    void waitChoices(const State &s, Real discountNow, std::vector<Choice> &out) const;
     void apply(State &s, const Choice &c);
     void wait(State &s, Seconds until) const;
     Real unfound(const State &s) const;
@@ -388,6 +396,16 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
         for (Eigen::Index g = 0; g < slots; ++g)
             t.weight[static_cast<size_t>(g)] = availability(static_cast<Eigen::Index>(i), g)
                 * ((1 - kOrderShare) / static_cast<Real>(count) + kOrderShare * pi(static_cast<Eigen::Index>(i), g));
+        t.rise = -1;
+        t.riseRegion = -1;
+        for (Eigen::Index g = 1; g < slots && t.rise < 0; ++g)
+            if (availability(static_cast<Eigen::Index>(i), g) >= kAvailable
+                && availability(static_cast<Eigen::Index>(i), g - 1) < kAvailable) {
+                t.rise = static_cast<Seconds>(firstSlot + g) * kGrid;
+                const Real *before = t.prior->rows.row(std::clamp(firstSlot + g - 1 - t.prior->first, 0L,
+                                                                   static_cast<long>(t.prior->rows.rows()) - 1)).data();
+                t.riseRegion = static_cast<RegionIndex>(std::max_element(before, before + regions) - before);
+            }
         t.later = t.weight;
         for (size_t g = t.later.size(); g-- > 1;)
             t.later[g - 1] = std::max(t.later[g - 1], t.later[g]);
@@ -507,6 +525,40 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
         if (c.index > kNegligible)
             out.push_back(c);
     }
+    waitChoices(s, discountNow, out);
+}
+
+void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vector<Choice> &out) const
+{
+    // Wait where a wanted resident's appointment ends, and meet her as she becomes available: her
+    // belief taken just before the end (where the appointment holds her), the others' at the search.
+    for (size_t i = 0; i < targets.size(); ++i) {
+        const Target &t = targets[i];
+        const RegionIndex r = t.riseRegion;
+        if (t.rise <= s.time || t.rise >= planDeadline || t.rise - s.time > kLongestWait || s.unfound[i] <= 0)
+            continue;
+        const Seconds drive = travel(s.at, r);
+        if (!std::isfinite(drive) || s.time + drive > t.rise)
+            continue; // too late to wait: an ordinary search there covers it
+        Choice c;
+        c.region = r;
+        c.arrive = t.rise;
+        const Seconds length = searchSeconds[static_cast<size_t>(r)];
+        c.end = std::min(planDeadline, c.arrive + length);
+        c.share = length > 0 ? (c.end - c.arrive) / length : 1;
+        c.waitFor = static_cast<int>(i);
+        if (restricted[static_cast<size_t>(r)]
+            && (!floor.robotAllowedAt(r, s.time + drive) || !floor.robotAllowedAt(r, c.end - 1e-6)))
+            continue;
+        const Real factor = factorNow[static_cast<size_t>(r)];
+        Real gain = 0;
+        for (size_t j = 0; j < targets.size(); ++j)
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, j == i ? t.rise - kGrid : c.arrive, factor);
+        gain *= q * c.share * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
+        c.index = gain / std::max(1e-6, c.end - s.time);
+        if (c.index > kNegligible)
+            out.push_back(c);
+    }
 }
 
 std::vector<RegionIndex> BeliefPlanner::Impl::route(RegionIndex a, RegionIndex b) const
@@ -528,7 +580,8 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
         const Real factor = s.looks.factor(r, t);
         Real gain = 0;
         for (size_t i = 0; i < targets.size(); ++i) {
-            const Real p = strength * belief(i, r, t, factor);
+            const bool waited = static_cast<int>(i) == c.waitFor && r == c.region;
+            const Real p = strength * belief(i, r, waited ? targets[i].rise - kGrid : t, factor);
             gain += weight(targets[i], t) * s.unfound[i] * p;
             if (weight(targets[i], t) > 0)
                 s.unfound[i] *= 1 - p;
@@ -549,6 +602,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
     step.start = s.time;
     step.arrive = c.arrive;
     step.end = c.end;
+    step.waits = c.waitFor >= 0;
     step.gain = find(c.region, c.arrive, q * c.share) + passed;
     s.value += step.gain * discount((c.arrive + c.end) / 2);
     s.time = c.end;
@@ -639,13 +693,22 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
             step.region == at ? std::vector<RegionIndex>{at} : navigator.route(at, step.region, now);
         if (hops.empty())
             break; // not reachable in time any more: rest out the window
+        const auto restUntil = [&](RegionIndex where, Seconds until) {
+            for (Seconds t = plan.query.start + static_cast<Seconds>(plan.actions.size()) * plan.dt;
+                 t + plan.dt / 2 < until && plan.actions.size() < horizon; t += plan.dt)
+                push(ActionKind::Rest, where, -1, 0, 1, 0);
+        };
         for (size_t h = 0; h + 1 < hops.size(); ++h) {
             const DrivePath *d = floor.drive(hops[h], hops[h + 1]);
             assert(d);
+            if (step.waits && h + 2 == hops.size()) // outside her door until her appointment ends
+                restUntil(hops[h], step.arrive - d->steps * plan.dt);
             for (int phase = 0; phase < d->steps; ++phase)
                 push(ActionKind::Drive, phase < d->crossSteps ? hops[h] : hops[h + 1], hops[h + 1], phase, d->steps, 0);
         }
         at = step.region;
+        if (step.waits && hops.size() == 1) // already there
+            restUntil(at, step.arrive);
         const int length = floor.searchSteps(at);
         for (int phase = 0; phase < length; ++phase)
             push(ActionKind::Search, at, -1, phase, length, step.gain / length);
@@ -736,10 +799,14 @@ BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start,
     result.unfound = m->unfound(root);
     std::vector<Impl::Choice> first;
     m->choices(root, first);
-    std::stable_sort(first.begin(), first.end(),
+    // The best few by index, and every wait for an appointment's end (a wait's index is low until
+    // its time comes, and only a rollout sees what it is worth).
+    std::stable_partition(first.begin(), first.end(), [](const Impl::Choice &c) { return c.waitFor < 0; });
+    const auto waits = std::find_if(first.begin(), first.end(), [](const Impl::Choice &c) { return c.waitFor >= 0; });
+    std::stable_sort(first.begin(), waits,
                      [](const Impl::Choice &a, const Impl::Choice &b) { return a.index > b.index; });
-    if (first.size() > static_cast<size_t>(kRootCandidates))
-        first.resize(static_cast<size_t>(kRootCandidates));
+    if (waits - first.begin() > kRootCandidates)
+        first.erase(first.begin() + kRootCandidates, waits);
 
     Impl::State best;
     bool have = false;

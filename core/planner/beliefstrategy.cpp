@@ -44,6 +44,8 @@ void BeliefStrategy::settle(const RobotView &view)
     case Phase::Waiting:
         m_replan = true;
         break;
+    case Phase::Holding: // in place until the appointment ends: the plan stands
+        break;
     }
     m_phase = Phase::Idle;
     m_cut = -1;
@@ -79,6 +81,7 @@ void BeliefStrategy::replan(const RobotView &view)
         return;
     }
     m_target = first.region;
+    m_searchAt = first.waits ? first.arrive : 0;
     m_route = m_target == view.region ? std::vector<RegionIndex>{m_target}
                                       : m_world.navigator().route(view.region, m_target, view.time);
     if (m_route.empty()) { // not reachable now after all: wait a moment
@@ -97,6 +100,15 @@ RobotCommand BeliefStrategy::next(const RobotView &view)
     if (m_target < 0) {
         m_phase = Phase::Waiting;
         return RobotCommand::rest(std::max(m_waitUntil - view.time, m_world.home().params.dt));
+    }
+    if (m_searchAt > view.time) { // a wait for an appointment's end: outside her door, not to disturb
+        const bool there = view.region == m_target;
+        const bool atDoor = m_route.size() >= 2 && view.region == m_route[m_route.size() - 2];
+        const Seconds enter = there ? m_searchAt : m_searchAt - m_planner.travelTime(view.region, m_target);
+        if ((there || atDoor) && view.time < enter - 1e-6) {
+            m_phase = Phase::Holding;
+            return RobotCommand::rest(enter - view.time);
+        }
     }
     if (view.region == m_target) {
         m_phase = Phase::Searching;

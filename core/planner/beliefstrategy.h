@@ -32,7 +32,7 @@ public:
     const LookMemory &looks() const { return m_looks; }
 
 private:
-    enum class Phase { Idle, Driving, Searching, Waiting };
+    enum class Phase { Idle, Driving, Searching, Waiting, Holding };
 
     void settle(const RobotView &view);
     bool newSighting(const RobotView &view);
@@ -46,6 +46,7 @@ private:
     bool m_replan = true;
     RegionIndex m_target = -1;         ///< the region to search next; −1: wait
     Seconds m_waitUntil = 0;
+    Seconds m_searchAt = 0;            ///< a wait for an appointment's end: search m_target from then
     std::vector<RegionIndex> m_route;  ///< to m_target, from where the robot was when planned
     RegionIndex m_hopFrom = -1;
     RegionIndex m_hopTo = -1;

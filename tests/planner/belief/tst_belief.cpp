@@ -71,6 +71,7 @@ private slots:
     void neverLooksAtABarredRegion();
     void planIsAPlan();
     void wholeWindowPlanRestsOnceFound();
+    void waitsOutsideTheDoorForAnAppointmentsEnd();
     void replansAfterEverySearchAndDetection();
     void deterministicPerSeed();
 };
@@ -286,6 +287,54 @@ void TestBelief::wholeWindowPlanRestsOnceFound()
     const auto tail = static_cast<int>(std::distance(plan.actions.rbegin(), lastSearch));
     QVERIFY2(tail > plan.steps / 2, qPrintable(QStringLiteral("%1 of %2 steps rest at the end").arg(tail).arg(plan.steps)));
     QCOMPARE(plan.actions.back().kind, ActionKind::Rest);
+}
+
+void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
+{
+    // r1 is at the hairdresser's in p6 until 13:40, not to be disturbed, and free after: the plan
+    // waits in the corridor, enters p6 as she becomes available and meets her as she leaves.
+    Home home = combHome();
+    const Seconds ends = 13 * 3600 + 40 * 60;
+    home.residents[0].schedule = {item(13, ends / 3600.0, "p6", false)};
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    const RegionIndex h = pre.floor().indexOf("h"), p6 = pre.floor().indexOf("p6");
+    SearchPlanner planner(pre, PlannerKind::Belief);
+    Query query;
+    query.find = {"r1"};
+    query.start = kAt;
+    query.deadline = kAt + 1800;
+    query.from = "h";
+    const Plan plan = planner.plan(query);
+    const auto firstSearch = std::find_if(plan.actions.begin(), plan.actions.end(), [&](const PlannedAction &a) {
+        return a.kind == ActionKind::Search && a.region == p6;
+    });
+    QVERIFY(firstSearch != plan.actions.end());
+    QVERIFY2(std::abs(firstSearch->time - ends) <= 2 * plan.dt, qPrintable(QString::number(firstSearch->time - ends)));
+    QVERIFY(std::any_of(plan.actions.begin(), firstSearch, [&](const PlannedAction &a) {
+        return a.kind == ActionKind::Rest && a.region == h && a.time > ends - 300;
+    }));
+    for (auto a = plan.actions.begin(); a != firstSearch; ++a)
+        QVERIFY2(a->region != p6 || a->time >= ends - 2 * plan.dt, qPrintable(QString::number(a->time - ends)));
+
+    // Executed: never in p6 before her appointment ends, and she is met soon after it, for every
+    // seed where she kept it.
+    const SimWorld world(pre);
+    Planner musb(pre);
+    BeliefPlanner belief(pre);
+    const SimQuery q = simQuery(pre, {home.residentIndex("r1")}, kAt, 1800, "h");
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.residents.pMiss = 0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        BeliefStrategy strategy(world, belief, strategyContext(world, musb, q, seed, &belief));
+        Simulator simulator(world, q, options, seed);
+        const SimulationResult result = simulator.run(strategy);
+        for (const SimAction &a : result.actions)
+            QVERIFY2(a.end <= ends + 1e-6 ? a.region != p6 && a.to != p6 || a.end > ends - 60 : true,
+                     qPrintable(QStringLiteral("seed %1: in p6 at %2 s before the end").arg(seed).arg(ends - a.start)));
+        QCOMPARE(result.found.size(), size_t(1));
+        QVERIFY2(result.found[0].time <= ends + 120, qPrintable(QString::number(result.found[0].time - ends)));
+    }
 }
 
 void TestBelief::replansAfterEverySearchAndDetection()
