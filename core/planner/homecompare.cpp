@@ -66,13 +66,21 @@ public:
         }
     }
 
+    /// Two lists of items with ids: their lengths, then item by item its id and what each(w, x, y)
+    /// compares, w naming the item ("region lounge").
+    template<typename T, typename Each>
+    void items(const std::string &kind, const std::vector<T> &a, const std::vector<T> &b, Each each)
+    {
+        same("number of " + kind + "s", a.size(), b.size());
+        for (size_t i = 0; !differs() && i < a.size(); ++i) {
+            same(kind + " " + std::to_string(i) + " id", a[i].id, b[i].id);
+            each(kind + " " + a[i].id, a[i], b[i]);
+        }
+    }
+
     void regions(const Home &a, const Home &b)
     {
-        same("number of regions", a.regions.size(), b.regions.size());
-        for (size_t i = 0; !differs() && i < a.regions.size(); ++i) {
-            const Region &x = a.regions[i], &y = b.regions[i];
-            same("region " + std::to_string(i) + " id", x.id, y.id);
-            const std::string w = "region " + x.id;
+        items("region", a.regions, b.regions, [this](const std::string &w, const Region &x, const Region &y) {
             same(w + " name", x.name, y.name);
             same(w + " class", x.classId, y.classId);
             same(w + " robot_allowed", x.robotAllowed, y.robotAllowed);
@@ -83,16 +91,12 @@ public:
                 same(w + " robot_quiet start", x.robotQuiet[k].start, y.robotQuiet[k].start);
                 same(w + " robot_quiet end", x.robotQuiet[k].end, y.robotQuiet[k].end);
             }
-        }
+        });
     }
 
     void doorways(const Home &a, const Home &b)
     {
-        same("number of doorways", a.doorways.size(), b.doorways.size());
-        for (size_t i = 0; !differs() && i < a.doorways.size(); ++i) {
-            const Doorway &x = a.doorways[i], &y = b.doorways[i];
-            same("doorway " + std::to_string(i) + " id", x.id, y.id);
-            const std::string w = "doorway " + x.id;
+        items("doorway", a.doorways, b.doorways, [this](const std::string &w, const Doorway &x, const Doorway &y) {
             same(w + " between[0]", x.between[0], y.between[0]);
             same(w + " between[1]", x.between[1], y.between[1]);
             same(w + " closed", x.closed, y.closed);
@@ -100,7 +104,7 @@ public:
             same(w + " a.y", x.a.y(), y.a.y());
             same(w + " b.x", x.b.x(), y.b.x());
             same(w + " b.y", x.b.y(), y.b.y());
-        }
+        });
     }
 
     void item(const std::string &w, const ScheduleItem &x, const ScheduleItem &y)
@@ -120,11 +124,7 @@ public:
 
     void residents(const Home &a, const Home &b)
     {
-        same("number of residents", a.residents.size(), b.residents.size());
-        for (size_t i = 0; !differs() && i < a.residents.size(); ++i) {
-            const Resident &x = a.residents[i], &y = b.residents[i];
-            same("resident " + std::to_string(i) + " id", x.id, y.id);
-            const std::string w = "resident " + x.id;
+        items("resident", a.residents, b.residents, [this](const std::string &w, const Resident &x, const Resident &y) {
             same(w + " name", x.name, y.name);
             same(w + " room", x.room, y.room);
             same(w + " speed", x.speed, y.speed);
@@ -138,7 +138,7 @@ public:
                 same(v + " to", x.absent[k].to.toString(), y.absent[k].to.toString());
                 same(v + " reason", x.absent[k].reason, y.absent[k].reason);
             }
-        }
+        });
     }
 
 private:

@@ -1,6 +1,6 @@
 #pragma once
 // What the store's tests share: a throwaway PostgreSQL database per test run, homes built in code,
-// and a field-by-field comparison of two home models.
+// and a comparison of two home documents.
 
 #include <QTemporaryDir>
 #include "document/homedocument.h"
@@ -19,13 +19,11 @@
 #include <QTest>
 #include <QUrl>
 
-#include <cmath>
 #include <cstdio>
-#include <sstream>
 
 /// In a test function of a backend row: a fresh database, or the row skipped (no PostgreSQL
 /// configured) or failed (MUSB_TEST_PG_URL set, but the server cannot be reached or refuses the
-/// login). The test class provides QString freshDatabase(QString *skipReason).
+/// login). The test class provides QString freshDatabase(QString *skipReason), as StoreTest does.
 #define STORETEST_DATABASE(db)                                                                     \
     QString db##SkipReason;                                                                        \
     const QString db = freshDatabase(&db##SkipReason);                                             \
@@ -193,6 +191,22 @@ inline QString freshDatabase(const QString &backend, const QTemporaryDir &dir, i
     return pg.freshDatabase();
 }
 
+/// The base of a store test object: the folder of its SQLite files, the PostgreSQL server, and
+/// the freshDatabase() that STORETEST_DATABASE calls (the row's "backend" column says which).
+class StoreTest : public QObject
+{
+protected:
+    QString freshDatabase(QString *skipReason)
+    {
+        QFETCH(QString, backend);
+        return storetest::freshDatabase(backend, m_dir, m_count, m_pg, skipReason);
+    }
+
+    QTemporaryDir m_dir;
+    PgServer m_pg;
+    int m_count = 0;
+};
+
 /// A rectangle region, counter-clockwise and closed as the loader normalises them.
 inline Region rectangle(const std::string &id, const std::string &cls, double x0, double y0, double x1, double y1)
 {
@@ -273,128 +287,9 @@ inline void addUnknownMembers(doc::HomeDocument &d)
 // ---- comparing models --------------------------------------------------------------------------
 
 /// The first difference between two documents ("" if none), named so that a failure says where.
-class Diff final
-{
-public:
-    template<typename T>
-    void same(const T &a, const T &b, const std::string &where)
-    {
-        if (m_text.empty() && !(a == b))
-            m_text = where;
-    }
-    void same(double a, double b, const std::string &where)
-    {
-        if (m_text.empty() && !(a == b || (std::isnan(a) && std::isnan(b)))) {
-            std::ostringstream s;
-            s.precision(17);
-            s << where << ": " << a << " != " << b;
-            m_text = s.str();
-        }
-    }
-    QString text() const { return QString::fromStdString(m_text); }
-
-private:
-    std::string m_text;
-};
-
 inline QString difference(const doc::HomeDocument &x, const doc::HomeDocument &y)
 {
-    Diff d;
-    const Home &a = x.home;
-    const Home &b = y.home;
-    d.same(a.name, b.name, "name");
-    d.same(a.ownRoomWeight, b.ownRoomWeight, "own_room_weight");
-    d.same(a.robotStartRegion, b.robotStartRegion, "start_region");
-    const Parameters &p = a.params, &q = b.params;
-    for (auto [u, v, n] : {std::tuple{p.dt, q.dt, "dt"}, {p.analyzerDt, q.analyzerDt, "analyzer_dt"},
-                           {p.learnedSlot, q.learnedSlot, "learned_slot"}, {p.pA, q.pA, "p_a"}, {p.a, q.a, "a"},
-                           {p.b, q.b, "b"}, {p.gamma, q.gamma, "gamma"}, {p.alpha, q.alpha, "alpha"},
-                           {p.searchSecondsPerM2, q.searchSecondsPerM2, "search_seconds_per_m2"},
-                           {p.robotSpeed, q.robotSpeed, "robot.speed"}, {p.sensingRange, q.sensingRange, "sensing_range"},
-                           {p.searchDetectProb, q.searchDetectProb, "search_detect_prob"},
-                           {p.dwellMinutes, q.dwellMinutes, "dwell_minutes"}})
-        d.same(u, v, std::string("parameters.") + n);
-    d.same(p.cooldown, q.cooldown, "cooldown");
-    d.same(p.hDrives, q.hDrives, "h_drives");
-    d.same(a.classes.size(), b.classes.size(), "class count");
-    for (size_t i = 0; i < std::min(a.classes.size(), b.classes.size()); ++i) {
-        const RoomClass &c = a.classes[i], &e = b.classes[i];
-        d.same(c.id, e.id, "class id " + c.id);
-        d.same(c.name, e.name, "class name " + c.id);
-        d.same(c.spareTimeWeight, e.spareTimeWeight, "class weight " + c.id);
-        d.same(c.isPrivate, e.isPrivate, "class private " + c.id);
-        d.same(c.color, e.color, "class color " + c.id);
-    }
-    d.same(a.regions.size(), b.regions.size(), "region count");
-    for (size_t i = 0; i < std::min(a.regions.size(), b.regions.size()); ++i) {
-        const Region &r = a.regions[i], &s = b.regions[i];
-        d.same(r.id, s.id, "region id at " + std::to_string(i));
-        d.same(r.name, s.name, "region name " + r.id);
-        d.same(r.classId, s.classId, "region class " + r.id);
-        d.same(r.robotAllowed, s.robotAllowed, "robot_allowed " + r.id);
-        d.same(r.polygon.outer().size(), s.polygon.outer().size(), "polygon size " + r.id);
-        for (size_t k = 0; k < std::min(r.polygon.outer().size(), s.polygon.outer().size()); ++k) {
-            d.same(r.polygon.outer()[k].x(), s.polygon.outer()[k].x(), "polygon x " + r.id);
-            d.same(r.polygon.outer()[k].y(), s.polygon.outer()[k].y(), "polygon y " + r.id);
-        }
-        d.same(r.robotQuiet.size(), s.robotQuiet.size(), "robot_quiet count " + r.id);
-        for (size_t k = 0; k < std::min(r.robotQuiet.size(), s.robotQuiet.size()); ++k) {
-            d.same(r.robotQuiet[k].start, s.robotQuiet[k].start, "robot_quiet start " + r.id);
-            d.same(r.robotQuiet[k].end, s.robotQuiet[k].end, "robot_quiet end " + r.id);
-        }
-    }
-    d.same(a.doorways.size(), b.doorways.size(), "doorway count");
-    for (size_t i = 0; i < std::min(a.doorways.size(), b.doorways.size()); ++i) {
-        const Doorway &w = a.doorways[i], &v = b.doorways[i];
-        d.same(w.id, v.id, "doorway id at " + std::to_string(i));
-        d.same(w.between[0], v.between[0], "between " + w.id);
-        d.same(w.between[1], v.between[1], "between " + w.id);
-        d.same(w.a.x(), v.a.x(), "doorway a.x " + w.id);
-        d.same(w.a.y(), v.a.y(), "doorway a.y " + w.id);
-        d.same(w.b.x(), v.b.x(), "doorway b.x " + w.id);
-        d.same(w.b.y(), v.b.y(), "doorway b.y " + w.id);
-        d.same(w.closed, v.closed, "closed " + w.id);
-    }
-    d.same(a.residents.size(), b.residents.size(), "resident count");
-    for (size_t i = 0; i < std::min(a.residents.size(), b.residents.size()); ++i) {
-        const Resident &r = a.residents[i], &s = b.residents[i];
-        d.same(r.id, s.id, "resident id at " + std::to_string(i));
-        d.same(r.name, s.name, "resident name " + r.id);
-        d.same(r.room, s.room, "resident room " + r.id);
-        d.same(r.speed, s.speed, "resident speed " + r.id);
-        d.same(r.schedule.size(), s.schedule.size(), "schedule size " + r.id);
-        for (size_t k = 0; k < std::min(r.schedule.size(), s.schedule.size()); ++k) {
-            const ScheduleItem &e = r.schedule[k], &f = s.schedule[k];
-            const std::string where = "schedule " + r.id + "#" + std::to_string(k);
-            d.same(e.start, f.start, where + " start");
-            d.same(e.end, f.end, where + " end");
-            d.same(e.region, f.region, where + " region");
-            d.same(e.available, f.available, where + " available");
-            d.same(e.title, f.title, where + " title");
-            d.same(e.days, f.days, where + " days");
-            d.same(e.date, f.date, where + " date");
-        }
-        d.same(r.absent.size(), s.absent.size(), "absences " + r.id);
-        for (size_t k = 0; k < std::min(r.absent.size(), s.absent.size()); ++k) {
-            d.same(r.absent[k].from, s.absent[k].from, "absence from " + r.id);
-            d.same(r.absent[k].to, s.absent[k].to, "absence to " + r.id);
-            d.same(r.absent[k].reason, s.absent[k].reason, "absence reason " + r.id);
-        }
-    }
-    d.same(x.extraTop, y.extraTop, "extraTop");
-    d.same(x.extraMusb, y.extraMusb, "extraMusb");
-    d.same(x.extraRobot, y.extraRobot, "extraRobot");
-    d.same(x.extraParameters, y.extraParameters, "extraParameters");
-    d.same(x.extraFeature, y.extraFeature, "extraFeature");
-    d.same(x.extraFeatureProperties, y.extraFeatureProperties, "extraFeatureProperties");
-    d.same(x.extraGeometry, y.extraGeometry, "extraGeometry");
-    d.same(x.extraQuiet, y.extraQuiet, "extraQuiet");
-    d.same(x.extraClass, y.extraClass, "extraClass");
-    d.same(x.extraResident, y.extraResident, "extraResident");
-    d.same(x.extraScheduleItem, y.extraScheduleItem, "extraScheduleItem");
-    d.same(x.extraAbsence, y.extraAbsence, "extraAbsence");
-    d.same(x.mapPath, y.mapPath, "mapPath");
-    return d.text();
+    return doc::documentDifference(x, y).value_or(QString());
 }
 
 inline Date dateOf(const QDate &d)

@@ -76,17 +76,11 @@ QStringList filesUnder(const QString &dir)
 
 } // namespace
 
-class TestDbCommand : public QObject
+class TestDbCommand : public storetest::StoreTest
 {
     Q_OBJECT
 
 private:
-    QString freshDatabase(QString *skipReason)
-    {
-        QFETCH(QString, backend);
-        return storetest::freshDatabase(backend, m_dir, m_count, m_pg, skipReason);
-    }
-
     /// A database holding the default home.
     void importDefault(const QString &db)
     {
@@ -95,9 +89,6 @@ private:
     }
 
     QString m_name;
-    QTemporaryDir m_dir;
-    storetest::PgServer m_pg;
-    int m_count = 0;
 
 private slots:
     void initTestCase()

@@ -13,18 +13,11 @@
 using namespace musb;
 using namespace musb::store;
 
-class TestStoreHomes : public QObject
+class TestStoreHomes : public storetest::StoreTest
 {
     Q_OBJECT
 
 private:
-    /// A fresh, empty database of the row's backend (skips the row without PostgreSQL).
-    QString freshDatabase(QString *skipReason)
-    {
-        QFETCH(QString, backend);
-        return storetest::freshDatabase(backend, m_dir, m_count, m_pg, skipReason);
-    }
-
     static std::unique_ptr<Store> open(const QString &db, const QString &identity = {})
     {
         OpenOptions options;
@@ -39,10 +32,6 @@ private:
         storetest::addUnknownMembers(d);
         return d;
     }
-
-    QTemporaryDir m_dir;
-    storetest::PgServer m_pg;
-    int m_count = 0;
 
 private slots:
     void initTestCase() { QVERIFY(m_dir.isValid()); }

@@ -42,17 +42,11 @@ void compareRow(const RowVector &actual, const std::vector<double> &expected)
 
 } // namespace
 
-class TestStorePersonal : public QObject
+class TestStorePersonal : public storetest::StoreTest
 {
     Q_OBJECT
 
 private:
-    QString freshDatabase(QString *skipReason)
-    {
-        QFETCH(QString, backend);
-        return storetest::freshDatabase(backend, m_dir, m_count, m_pg, skipReason);
-    }
-
     std::unique_ptr<Store> openWithHome(const QString &db)
     {
         auto store = std::make_unique<Store>(db, OpenOptions{true, {}, true});
@@ -66,10 +60,6 @@ private:
         const Home home = store.loadHome(kHome).document.home;
         return store.learnedBehaviour(kHome, home).distribution(resident, t);
     }
-
-    QTemporaryDir m_dir;
-    storetest::PgServer m_pg;
-    int m_count = 0;
 
 private slots:
     void initTestCase() { QVERIFY(m_dir.isValid()); }

@@ -29,20 +29,9 @@ QString finish(QProcess &p, int timeoutMs = 300000)
 
 } // namespace
 
-class TestStoreProcesses : public QObject
+class TestStoreProcesses : public storetest::StoreTest
 {
     Q_OBJECT
-
-private:
-    QString freshDatabase(QString *skipReason)
-    {
-        QFETCH(QString, backend);
-        return storetest::freshDatabase(backend, m_dir, m_count, m_pg, skipReason);
-    }
-
-    QTemporaryDir m_dir;
-    storetest::PgServer m_pg;
-    int m_count = 0;
 
 private slots:
     void initTestCase() { QVERIFY(m_dir.isValid()); }

@@ -81,17 +81,11 @@ void writeFile(const QString &path, const QByteArray &bytes)
 
 } // namespace
 
-class TestStoreSchema : public QObject
+class TestStoreSchema : public storetest::StoreTest
 {
     Q_OBJECT
 
 private:
-    QString freshDatabase(QString *skipReason)
-    {
-        QFETCH(QString, backend);
-        return storetest::freshDatabase(backend, m_dir, m_count, m_pg, skipReason);
-    }
-
     /// A valid SQLite store with one home, closed (its WAL folded back into the file).
     QString validSqliteFile(int rooms)
     {
@@ -100,10 +94,6 @@ private:
         store.importHome(storetest::corridorHome("Maple", rooms));
         return path;
     }
-
-    QTemporaryDir m_dir;
-    storetest::PgServer m_pg;
-    int m_count = 0;
 
 private slots:
     void initTestCase() { QVERIFY(m_dir.isValid()); }
