@@ -111,6 +111,18 @@ QStringList errorTexts(const ImportPreview &p)
     return out;
 }
 
+/// home, written as iCalendar and as CSV, reads back into the bare default home from each file
+/// without a mapping (the ids in the files are enough) as the same schedule.
+void readsBack(const doc::HomeDocument &home)
+{
+    for (const ImportSource &file : {ImportSource{QStringLiteral("export.ics"), writeICalendar(home, {{}, kWindow.from})},
+                                     ImportSource{QStringLiteral("export.csv"), writeCsv(home)}}) {
+        const ImportPreview back = import(defaultHome(false), {file}, CalendarMapping{});
+        QVERIFY2(back.ok(), qPrintable(file.name + u'\n' + errorTexts(back).join(u'\n')));
+        QCOMPARE(scheduleLines(back.result), scheduleLines(home));
+    }
+}
+
 const std::vector<ImportSource> &threeCalendars()
 {
     static const std::vector<ImportSource> sources{source(QStringLiteral("google.ics")),
@@ -309,15 +321,8 @@ private slots:
                                                                    source(QStringLiteral("nextcloud.ics")),
                                                                    source(QStringLiteral("schedule.csv"))});
         QVERIFY(imported.ok());
+        readsBack(imported.result);
         const QByteArray ics = writeICalendar(imported.result, {{}, kWindow.from});
-        const QByteArray csv = writeCsv(imported.result);
-        // Into the bare home, without any mapping: the ids in the files are enough.
-        for (const ImportSource &file : {ImportSource{QStringLiteral("export.ics"), ics},
-                                         ImportSource{QStringLiteral("export.csv"), csv}}) {
-            const ImportPreview back = import(defaultHome(false), {file}, CalendarMapping{});
-            QVERIFY2(back.ok(), qPrintable(file.name + u'\n' + errorTexts(back).join(u'\n')));
-            QCOMPARE(scheduleLines(back.result), scheduleLines(imported.result));
-        }
         // Into the home it came from: nothing new.
         const ImportPreview same = import(imported.result, {{QStringLiteral("export.ics"), ics}}, CalendarMapping{});
         QVERIFY(same.ok());
@@ -329,12 +334,7 @@ private slots:
         doc::HomeDocument home = defaultHome(false);
         home.home.residents[0].absent.push_back({Date{2026, 3, 3}, Date{2026, 3, 3}, ""});
         home.home.residents[1].absent.push_back({Date{2026, 3, 4}, Date{2026, 3, 8}, "Family, Munich"});
-        for (const ImportSource &file : {ImportSource{QStringLiteral("export.ics"), writeICalendar(home, {{}, kWindow.from})},
-                                         ImportSource{QStringLiteral("export.csv"), writeCsv(home)}}) {
-            const ImportPreview back = import(defaultHome(false), {file}, CalendarMapping{});
-            QVERIFY2(back.ok(), qPrintable(errorTexts(back).join(u'\n')));
-            QCOMPARE(scheduleLines(back.result), scheduleLines(home));
-        }
+        readsBack(home);
     }
 
     void oneResidentsExport()
@@ -352,12 +352,7 @@ private slots:
     void theDefaultHomesSchedulesReadBack()
     {
         const doc::HomeDocument home = defaultHome(true);
-        for (const ImportSource &file : {ImportSource{QStringLiteral("export.ics"), writeICalendar(home, {{}, kWindow.from})},
-                                         ImportSource{QStringLiteral("export.csv"), writeCsv(home)}}) {
-            const ImportPreview back = import(defaultHome(false), {file}, CalendarMapping{});
-            QVERIFY2(back.ok(), qPrintable(errorTexts(back).join(u'\n')));
-            QCOMPARE(scheduleLines(back.result), scheduleLines(home));
-        }
+        readsBack(home);
     }
 
     void mappingJsonRoundTrip()
