@@ -2672,10 +2672,10 @@ Bereiche</translation>
         <translation>%1: %2</translation>
     </message>
     <message numerus="yes">
-        <source>Plan by %1: %n room(s) entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).</source>
+        <source>Plan by %1: %n room(s) entered, %2 searched until %3; planned in %4 ms (%5 ms after the change).</source>
         <translation>
-            <numerusform>Plan von %1: %n Raum betreten, %2 durchsucht, %3 Schritte; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
-            <numerusform>Plan von %1: %n Räume betreten, %2 durchsucht, %3 Schritte; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
+            <numerusform>Plan von %1: %n Raum betreten, %2 durchsucht bis %3; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
+            <numerusform>Plan von %1: %n Räume betreten, %2 durchsucht bis %3; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
         </translation>
     </message>
 </context>

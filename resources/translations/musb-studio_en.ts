@@ -244,10 +244,10 @@
 <context>
     <name>musb::ui::SearchPanel</name>
     <message numerus="yes">
-        <source>Plan by %1: %n room(s) entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).</source>
+        <source>Plan by %1: %n room(s) entered, %2 searched until %3; planned in %4 ms (%5 ms after the change).</source>
         <translation>
-            <numerusform>Plan by %1: %n room entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).</numerusform>
-            <numerusform>Plan by %1: %n rooms entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).</numerusform>
+            <numerusform>Plan by %1: %n room entered, %2 searched until %3; planned in %4 ms (%5 ms after the change).</numerusform>
+            <numerusform>Plan by %1: %n rooms entered, %2 searched until %3; planned in %4 ms (%5 ms after the change).</numerusform>
         </translation>
     </message>
 </context>

@@ -381,10 +381,16 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
         int searches = 0;
         for (const Visit &v : s->plan->visits)
             searches += v.searchStart ? 1 : 0;
-        lines << tr("Plan by %1: %n room(s) entered, %2 searched, %3 steps; planned in %4 ms (%5 ms after the change).",
+        // musb-belief's Plan ends its searches once it expects to have found them (SPEC §13).
+        const std::vector<PlannedAction> &actions = s->plan->actions;
+        const auto last = std::find_if(actions.rbegin(), actions.rend(),
+                                       [](const PlannedAction &a) { return a.kind != ActionKind::Rest; });
+        const Seconds until = last == actions.rend() ? s->plan->query.start : last->time + s->plan->dt;
+        lines << tr("Plan by %1: %n room(s) entered, %2 searched until %3; planned in %4 ms (%5 ms after the change).",
                     nullptr, int(s->plan->visits.size()))
                      .arg(qs(plannerName(s->planner)))
-                     .arg(searches).arg(s->plan->steps)
+                     .arg(searches)
+                     .arg(localeformat::timeOfDay(until))
                      .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
     }
     // Icons as images, not as emoji: DejaVu, the fonts of a plain X server, has no ⛔.

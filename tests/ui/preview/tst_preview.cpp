@@ -8,6 +8,7 @@
 #include "canvas/regionitem.h"
 #include "document/featureedit.h"
 #include "document/editordocument.h"
+#include "localeformat.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
 #include "preview/heatlegend.h"
@@ -25,6 +26,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QImage>
+#include <QLabel>
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QSlider>
@@ -338,6 +340,16 @@ private slots:
         QCOMPARE(preview()->current()->planner, PlannerKind::Belief);
         QVERIFY(preview()->current()->hasPlan());
         const int beliefVisits = int(plan().visits.size());
+        // Its searches end when it expects to have found them, and the panel says when.
+        auto *status = m_window->findChild<QLabel *>(QStringLiteral("SearchStatus"));
+        QVERIFY(status);
+        QTRY_VERIFY(status->text().contains(QStringLiteral("Plan by musb-belief")));
+        QCOMPARE(plan().actions.back().kind, ActionKind::Rest);
+        const auto lastSearch = std::find_if(plan().actions.rbegin(), plan().actions.rend(),
+                                             [](const PlannedAction &a) { return a.kind != ActionKind::Rest; });
+        const QString until = localeformat::timeOfDay(lastSearch->time + plan().dt);
+        QVERIFY2(until != localeformat::timeOfDay(preview()->current()->query.deadline), qPrintable(until));
+        QVERIFY2(status->text().contains(QStringLiteral("searched until ") + until), qPrintable(status->text()));
         QSignalSpy started(preview(), &PreviewController::planningStarted);
         combo->setCurrentIndex(combo->findData(int(PlannerKind::Musb))); // as the user picks it
         QVERIFY(waitShown());
@@ -345,6 +357,11 @@ private slots:
         QCOMPARE(preview()->planner(), PlannerKind::Musb);
         QCOMPARE(preview()->current()->planner, PlannerKind::Musb);
         QVERIFY(preview()->current()->hasPlan());
+        QTRY_VERIFY(status->text().contains(QStringLiteral("Plan by musb:")));
+        // The paper's planner searches the whole window.
+        QVERIFY2(status->text().contains(QStringLiteral("searched until ")
+                                         + localeformat::timeOfDay(preview()->current()->query.deadline)),
+                 qPrintable(status->text()));
         qInfo("regions entered in 60 min: musb-belief %d, musb %d", beliefVisits, int(plan().visits.size()));
         preview()->setPlanner(PlannerKind::Belief); // and back, the combo following
         QVERIFY(waitShown());
