@@ -56,6 +56,17 @@ std::vector<RegionIndex> searchesOf(const BeliefPlan &plan)
     return out;
 }
 
+/// r1 wanted from kAt for `minutes`, the robot starting in h.
+Query queryForR1(Seconds minutes)
+{
+    Query query;
+    query.find = {"r1"};
+    query.start = kAt;
+    query.deadline = kAt + minutes * 60;
+    query.from = "h";
+    return query;
+}
+
 } // namespace
 
 class TestBelief : public QObject
@@ -214,11 +225,7 @@ void TestBelief::neverLooksAtABarredRegion()
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     SearchPlanner planner(pre, PlannerKind::Belief);
-    Query query;
-    query.find = {"r1"};
-    query.start = kAt;
-    query.deadline = kAt + 1800;
-    query.from = "h";
+    const Query query = queryForR1(30);
     const Plan plan = planner.plan(query);
     for (const PlannedAction &a : plan.actions)
         if (a.kind == ActionKind::Search || a.region == pre.floor().indexOf("p3"))
@@ -275,11 +282,7 @@ void TestBelief::wholeWindowPlanRestsOnceFound()
     const Home home = combHome();
     const Precomputation pre(home, testDate());
     SearchPlanner planner(pre, PlannerKind::Belief);
-    Query query;
-    query.find = {"r1"};
-    query.start = kAt;
-    query.deadline = kAt + 7200;
-    query.from = "h";
+    const Query query = queryForR1(120);
     const Plan plan = planner.plan(query);
     const auto lastSearch = std::find_if(plan.actions.rbegin(), plan.actions.rend(),
                                          [](const PlannedAction &a) { return a.kind == ActionKind::Search; });
@@ -300,11 +303,7 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
     const Precomputation pre(home, testDate());
     const RegionIndex h = pre.floor().indexOf("h"), p6 = pre.floor().indexOf("p6");
     SearchPlanner planner(pre, PlannerKind::Belief);
-    Query query;
-    query.find = {"r1"};
-    query.start = kAt;
-    query.deadline = kAt + 1800;
-    query.from = "h";
+    const Query query = queryForR1(30);
     const Plan plan = planner.plan(query);
     const auto firstSearch = std::find_if(plan.actions.begin(), plan.actions.end(), [&](const PlannedAction &a) {
         return a.kind == ActionKind::Search && a.region == p6;
@@ -330,7 +329,7 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
         Simulator simulator(world, q, options, seed);
         const SimulationResult result = simulator.run(strategy);
         for (const SimAction &a : result.actions)
-            QVERIFY2(a.end <= ends + 1e-6 ? a.region != p6 && a.to != p6 || a.end > ends - 60 : true,
+            QVERIFY2(a.end > ends - 60 || (a.region != p6 && a.to != p6),
                      qPrintable(QStringLiteral("seed %1: in p6 at %2 s before the end").arg(seed).arg(ends - a.start)));
         QCOMPARE(result.found.size(), size_t(1));
         QVERIFY2(result.found[0].time <= ends + 120, qPrintable(QString::number(result.found[0].time - ends)));
