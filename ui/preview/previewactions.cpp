@@ -74,7 +74,9 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
                                  "residents were just seen")},
         {PlannerKind::Musb, tr("The paper's M-USB, literal, for comparison")},
     };
-    for (const auto &[kind, detail] : kinds) {
+    for (const auto &entry : kinds) {
+        const PlannerKind kind = entry.kind; // a lambda may not capture a structured binding in clang 14
+        const QString &detail = entry.detail;
         const QString name = QString::fromStdString(plannerName(kind));
         QAction *a = planners->addAction(name);
         a->setToolTip(detail);
