@@ -149,6 +149,7 @@ struct BeliefPlanner::Impl
         /// region p is most likely in just before; −1: none.
         Seconds rise = -1;
         RegionIndex riseRegion = -1;
+        Seconds held = -1; ///< the belief's time for a wait: the grid slot before the rise
     };
 
     /// Per target, what one greedy step needs at its time: the normaliser and the dwell.
@@ -191,6 +192,8 @@ struct BeliefPlanner::Impl
     Real weight(const Target &t, Seconds time) const;
     void snapshot(const State &s, Seconds t);
     Real belief(size_t target, RegionIndex r, Seconds t, Real factor) const;
+    bool searchWindow(Choice &c, Seconds entered) const;
+    void offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const;
     void choices(const State &s, std::vector<Choice> &out);
     void waitChoices(const State &s, Real discountNow, std::vector<Choice> &out) const;
     void apply(State &s, const Choice &c);
@@ -396,12 +399,13 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
         for (Eigen::Index g = 0; g < slots; ++g)
             t.weight[static_cast<size_t>(g)] = availability(static_cast<Eigen::Index>(i), g)
                 * ((1 - kOrderShare) / static_cast<Real>(count) + kOrderShare * pi(static_cast<Eigen::Index>(i), g));
-        t.rise = -1;
+        t.rise = t.held = -1;
         t.riseRegion = -1;
         for (Eigen::Index g = 1; g < slots && t.rise < 0; ++g)
             if (availability(static_cast<Eigen::Index>(i), g) >= kAvailable
                 && availability(static_cast<Eigen::Index>(i), g - 1) < kAvailable) {
                 t.rise = static_cast<Seconds>(firstSlot + g) * kGrid;
+                t.held = t.rise - kGrid;
                 const Real *before = t.prior->rows.row(std::clamp(firstSlot + g - 1 - t.prior->first, 0L,
                                                                    static_cast<long>(t.prior->rows.rows()) - 1)).data();
                 t.riseRegion = static_cast<RegionIndex>(std::max_element(before, before + regions) - before);
@@ -493,14 +497,8 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
         Choice c;
         c.region = r;
         c.arrive = s.time + drive;
-        if (c.arrive >= planDeadline)
+        if (!searchWindow(c, c.arrive))
             continue;
-        const Seconds length = searchSeconds[static_cast<size_t>(r)];
-        c.end = std::min(planDeadline, c.arrive + length);
-        c.share = length > 0 ? (c.end - c.arrive) / length : 1;
-        if (restricted[static_cast<size_t>(r)]
-            && (!floor.robotAllowedAt(r, c.arrive) || !floor.robotAllowedAt(r, c.end - 1e-6)))
-            continue; // SPEC §13: never a look at a barred region
         const Real factor = factorNow[static_cast<size_t>(r)];
         const long g = slotOf(c.arrive);
         const long wg = std::clamp(g - firstSlot, 0L, slotCount - 1);
@@ -520,12 +518,32 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
             }
             gain += w * s.unfound[i] * b;
         }
-        gain *= q * c.share * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
-        c.index = gain / std::max(1e-6, c.end - s.time);
-        if (c.index > kNegligible)
-            out.push_back(c);
+        offer(c, gain, s, discountNow, out);
     }
     waitChoices(s, discountNow, out);
+}
+
+bool BeliefPlanner::Impl::searchWindow(Choice &c, Seconds entered) const
+{
+    // The search from c.arrive, cut at the deadline; the robot in c.region from `entered` on.
+    if (c.arrive >= planDeadline)
+        return false;
+    const RegionIndex r = c.region;
+    const Seconds length = searchSeconds[static_cast<size_t>(r)];
+    c.end = std::min(planDeadline, c.arrive + length);
+    c.share = length > 0 ? (c.end - c.arrive) / length : 1;
+    // SPEC §13: never a look at a barred region
+    return !restricted[static_cast<size_t>(r)]
+        || (floor.robotAllowedAt(r, entered) && floor.robotAllowedAt(r, c.end - 1e-6));
+}
+
+void BeliefPlanner::Impl::offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const
+{
+    // Σ_p w_p S_p b_p(R) → the search's discounted chance to find, per second from now.
+    gain *= q * c.share * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
+    c.index = gain / std::max(1e-6, c.end - s.time);
+    if (c.index > kNegligible)
+        out.push_back(c);
 }
 
 void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vector<Choice> &out) const
@@ -543,21 +561,14 @@ void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vec
         Choice c;
         c.region = r;
         c.arrive = t.rise;
-        const Seconds length = searchSeconds[static_cast<size_t>(r)];
-        c.end = std::min(planDeadline, c.arrive + length);
-        c.share = length > 0 ? (c.end - c.arrive) / length : 1;
         c.waitFor = static_cast<int>(i);
-        if (restricted[static_cast<size_t>(r)]
-            && (!floor.robotAllowedAt(r, s.time + drive) || !floor.robotAllowedAt(r, c.end - 1e-6)))
+        if (!searchWindow(c, s.time + drive))
             continue;
         const Real factor = factorNow[static_cast<size_t>(r)];
         Real gain = 0;
         for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, j == i ? t.rise - kGrid : c.arrive, factor);
-        gain *= q * c.share * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
-        c.index = gain / std::max(1e-6, c.end - s.time);
-        if (c.index > kNegligible)
-            out.push_back(c);
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, j == i ? t.held : c.arrive, factor);
+        offer(c, gain, s, discountNow, out);
     }
 }
 
@@ -581,7 +592,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
         Real gain = 0;
         for (size_t i = 0; i < targets.size(); ++i) {
             const bool waited = static_cast<int>(i) == c.waitFor && r == c.region;
-            const Real p = strength * belief(i, r, waited ? targets[i].rise - kGrid : t, factor);
+            const Real p = strength * belief(i, r, waited ? targets[i].held : t, factor);
             gain += weight(targets[i], t) * s.unfound[i] * p;
             if (weight(targets[i], t) > 0)
                 s.unfound[i] *= 1 - p;
@@ -801,8 +812,8 @@ BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start,
     m->choices(root, first);
     // The best few by index, and every wait for an appointment's end (a wait's index is low until
     // its time comes, and only a rollout sees what it is worth).
-    std::stable_partition(first.begin(), first.end(), [](const Impl::Choice &c) { return c.waitFor < 0; });
-    const auto waits = std::find_if(first.begin(), first.end(), [](const Impl::Choice &c) { return c.waitFor >= 0; });
+    const auto waits =
+        std::stable_partition(first.begin(), first.end(), [](const Impl::Choice &c) { return c.waitFor < 0; });
     std::stable_sort(first.begin(), waits,
                      [](const Impl::Choice &a, const Impl::Choice &b) { return a.index > b.index; });
     if (waits - first.begin() > kRootCandidates)

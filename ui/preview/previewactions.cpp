@@ -23,6 +23,16 @@ namespace musb::ui {
 namespace {
 constexpr HeatMode kModes[] = {HeatMode::Reward,    HeatMode::Combined, HeatMode::Schedule,     HeatMode::LastKnown,
                                HeatMode::Learned,   HeatMode::Environment, HeatMode::Availability};
+
+/// Shows `value` as chosen in a menu's action group and in the toolbar's combo box that mirrors
+/// it (by their data), without the combo box announcing a change.
+void showChosen(QActionGroup *group, QComboBox *combo, int value)
+{
+    for (QAction *a : group->actions())
+        a->setChecked(a->data().toInt() == value);
+    const QSignalBlocker block(combo);
+    combo->setCurrentIndex(combo->findData(value));
+}
 }
 
 PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *overlay, TimeBar *timeBar, QWidget *window)
@@ -119,22 +129,14 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
 void PreviewActions::syncMode(int mode)
 {
     const HeatMode m = HeatMode(mode);
-    for (QAction *a : m_modes->actions())
-        a->setChecked(a->data().toInt() == mode);
-    {
-        const QSignalBlocker block(m_modeCombo);
-        m_modeCombo->setCurrentIndex(m_modeCombo->findData(mode));
-    }
+    showChosen(m_modes, m_modeCombo, mode);
     m_residentCombo->setEnabled(Heatmap::needsResident(m));
     m_overlay->setMode(m);
 }
 
 void PreviewActions::syncPlanner(PlannerKind kind)
 {
-    for (QAction *a : m_planners->actions())
-        a->setChecked(a->data().toInt() == int(kind));
-    const QSignalBlocker block(m_plannerCombo);
-    m_plannerCombo->setCurrentIndex(m_plannerCombo->findData(int(kind)));
+    showChosen(m_planners, m_plannerCombo, int(kind));
 }
 
 void PreviewActions::refillResidents()
