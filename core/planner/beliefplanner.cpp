@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -44,7 +45,9 @@ constexpr int kRootCandidates = 8;      ///< first searches rolled out
 constexpr int kRolloutSteps = 30;       ///< macro-actions per rollout at most
 constexpr Seconds kRolloutHorizon = 2400; ///< a rollout looks this far ahead at most
 constexpr Seconds kWait = 60;           ///< when no search is worth anything now
-constexpr Real kOrderShare = 0.5;       ///< w_p = (1 − s)/|P| + s·π_p: the query's order counts this much
+/// w_p = (1 − s)/|P| + s·π_p: the query's order counts this much. The experiments' success and
+/// times count every find alike; ½ made the times 2–3 % longer than ¼ on both homes (5 seeds).
+constexpr Real kOrderShare = 0.25;
 constexpr Real kNegligible = 1e-12;
 constexpr Seconds kLongestWait = 1200;  ///< a wait for an appointment's end starts at most this early
 constexpr Real kAvailable = 0.5;        ///< availability above this counts as available
@@ -140,7 +143,15 @@ struct BeliefPlanner::Impl
     {
         int resident = -1;
         const Prior *prior = nullptr;
-        std::vector<Real> weight; ///< per slot from the plan's first: w_p · β_p
+        /// Per slot from the plan's first: w_p · P(p available), P = 1 − p_a in an appointment
+        /// she is not to be disturbed in (she skips it with that chance, SPEC §7).
+        std::vector<Real> weight;
+        /// Per slot: where p is if she is available — L(p, ·, t), or while such an appointment
+        /// lasts, where its skipping leaves her (one of skipRows).
+        std::vector<const Real *> rows;
+        /// L_env without the appointment's region, per region of such an appointment in the
+        /// window: the robot looks for her elsewhere and does not disturb her there.
+        std::deque<std::pair<RegionIndex, RowVector>> skipRows; ///< a deque: rows points into it
         std::vector<Real> later;  ///< per slot: the largest weight from that slot to the deadline
         RegionIndex dwellRegion = -1;
         Seconds dwellTime = 0;
@@ -189,9 +200,16 @@ struct BeliefPlanner::Impl
     void prepare(const std::vector<int> &residents, Seconds start, Seconds deadline,
                  const std::vector<Detection> &seen);
     const Real *priorRow(const Target &t, Seconds time) const;
+    /// Target::rows at time's slot.
+    const Real *availableRow(const Target &t, Seconds time) const
+    {
+        return t.rows[static_cast<size_t>(std::clamp(slotOf(time) - firstSlot, 0L, slotCount - 1))];
+    }
+    const Real *skipRow(Target &t, RegionIndex appointment) const;
     Real weight(const Target &t, Seconds time) const;
     void snapshot(const State &s, Seconds t);
-    Real belief(size_t target, RegionIndex r, Seconds t, Real factor) const;
+    /// b_p(r, t) where p is if available; held: where the schedule holds her (a wait's belief).
+    Real belief(size_t target, RegionIndex r, Seconds t, Real factor, bool held = false) const;
     bool searchWindow(Choice &c, Seconds entered) const;
     void offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const;
     void choices(const State &s, std::vector<Choice> &out);
@@ -396,9 +414,22 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
         t.resident = residents[i];
         t.prior = &prior(t.resident, seen, firstSlot, lastSlot);
         t.weight.resize(static_cast<size_t>(slots));
-        for (Eigen::Index g = 0; g < slots; ++g)
-            t.weight[static_cast<size_t>(g)] = availability(static_cast<Eigen::Index>(i), g)
-                * ((1 - kOrderShare) / static_cast<Real>(count) + kOrderShare * pi(static_cast<Eigen::Index>(i), g));
+        t.rows.resize(static_cast<size_t>(slots));
+        t.skipRows.clear();
+        for (Eigen::Index g = 0; g < slots; ++g) {
+            const Real share =
+                (1 - kOrderShare) / static_cast<Real>(count) + kOrderShare * pi(static_cast<Eigen::Index>(i), g);
+            const Seconds time = std::max(start, static_cast<Seconds>(firstSlot + g) * kGrid);
+            const Real *row = priorRow(t, time);
+            if (availability(static_cast<Eigen::Index>(i), g) >= kAvailable) {
+                t.weight[static_cast<size_t>(g)] = share;
+                t.rows[static_cast<size_t>(g)] = row;
+            } else { // where L has her is the appointment's room (p_a of the mass)
+                t.weight[static_cast<size_t>(g)] = share * (1 - params.pA);
+                t.rows[static_cast<size_t>(g)] =
+                    skipRow(t, static_cast<RegionIndex>(std::max_element(row, row + regions) - row));
+            }
+        }
         t.rise = t.held = -1;
         t.riseRegion = -1;
         for (Eigen::Index g = 1; g < slots && t.rise < 0; ++g)
@@ -433,6 +464,20 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
     }
 }
 
+const Real *BeliefPlanner::Impl::skipRow(Target &t, RegionIndex appointment) const
+{
+    for (const auto &[region, row] : t.skipRows)
+        if (region == appointment)
+            return row.data();
+    RowVector row = pre.environment().distribution(t.resident);
+    row[appointment] = 0;
+    const Real sum = row.sum();
+    if (sum > 0)
+        row /= sum;
+    t.skipRows.emplace_back(appointment, std::move(row));
+    return t.skipRows.back().second.data();
+}
+
 const Real *BeliefPlanner::Impl::priorRow(const Target &t, Seconds time) const
 {
     const long g = std::clamp(slotOf(time), t.prior->first, t.prior->first + static_cast<long>(t.prior->rows.rows()) - 1);
@@ -452,7 +497,7 @@ void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
         factorNow[static_cast<size_t>(r)] = s.looks.factor(r, t);
     for (size_t i = 0; i < targets.size(); ++i) {
         const Target &target = targets[i];
-        const Real *row = priorRow(target, t);
+        const Real *row = availableRow(target, t);
         Real lost = 0;
         for (RegionIndex r : s.looks.looked())
             lost += row[r] * (1 - factorNow[static_cast<size_t>(r)]);
@@ -474,13 +519,13 @@ void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
     }
 }
 
-Real BeliefPlanner::Impl::belief(size_t target, RegionIndex r, Seconds t, Real factor) const
+Real BeliefPlanner::Impl::belief(size_t target, RegionIndex r, Seconds t, Real factor, bool held) const
 {
     const Target &tg = targets[target];
     const Snapshot &s = snap[target];
     if (r == tg.dwellRegion && s.dwellMass > 0)
         return s.dwellMass;
-    return priorRow(tg, t)[r] * factor / s.norm * s.others;
+    return (held ? priorRow(tg, t) : availableRow(tg, t))[r] * factor / s.norm * s.others;
 }
 
 void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
@@ -513,8 +558,7 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
             if (r == t.dwellRegion && sn.dwellMass > 0) {
                 b = sn.dwellMass;
             } else {
-                const long pg = std::clamp(g - t.prior->first, 0L, static_cast<long>(t.prior->rows.rows()) - 1);
-                b = t.prior->rows(pg, r) * factor / sn.norm * sn.others;
+                b = t.rows[static_cast<size_t>(wg)][r] * factor / sn.norm * sn.others;
             }
             gain += w * s.unfound[i] * b;
         }
@@ -567,7 +611,7 @@ void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vec
         const Real factor = factorNow[static_cast<size_t>(r)];
         Real gain = 0;
         for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, j == i ? t.held : c.arrive, factor);
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * (j == i ? belief(j, r, t.held, factor, true) : belief(j, r, c.arrive, factor));
         offer(c, gain, s, discountNow, out);
     }
 }
@@ -592,7 +636,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
         Real gain = 0;
         for (size_t i = 0; i < targets.size(); ++i) {
             const bool waited = static_cast<int>(i) == c.waitFor && r == c.region;
-            const Real p = strength * belief(i, r, waited ? targets[i].held : t, factor);
+            const Real p = strength * (waited ? belief(i, r, targets[i].held, factor, true) : belief(i, r, t, factor));
             gain += weight(targets[i], t) * s.unfound[i] * p;
             if (weight(targets[i], t) > 0)
                 s.unfound[i] *= 1 - p;

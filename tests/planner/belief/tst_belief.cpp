@@ -83,6 +83,7 @@ private slots:
     void planIsAPlan();
     void wholeWindowPlanRestsOnceFound();
     void waitsOutsideTheDoorForAnAppointmentsEnd();
+    void looksElsewhereForAnAppointmentSheMaySkip();
     void replansAfterEverySearchAndDetection();
     void deterministicPerSeed();
 };
@@ -334,6 +335,34 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
         QCOMPARE(result.found.size(), size_t(1));
         QVERIFY2(result.found[0].time <= ends + 120, qPrintable(QString::number(result.found[0].time - ends)));
     }
+}
+
+void TestBelief::looksElsewhereForAnAppointmentSheMaySkip()
+{
+    // r1 has physiotherapy in p6 all through the window, not to be disturbed. She keeps such an
+    // appointment with p_a; with 1 − p_a she skips it and is free wherever her spare time takes
+    // her. So the plan searches for her, never in p6, and only because she may skip it.
+    Home home = combHome();
+    home.residents[0].schedule = {item(13, 15, "p6", false)};
+    QVERIFY(valid(home));
+    const auto searches = [](const Home &h) {
+        const Precomputation pre(h, testDate());
+        SearchPlanner planner(pre, PlannerKind::Belief);
+        const Plan plan = planner.plan(queryForR1(30));
+        std::vector<RegionIndex> out;
+        for (const PlannedAction &a : plan.actions) {
+            if (a.kind == ActionKind::Search && (out.empty() || out.back() != a.region))
+                out.push_back(a.region);
+            if (a.region == pre.floor().indexOf("p6"))
+                out.push_back(-1); // marks a step in p6
+        }
+        return out;
+    };
+    const std::vector<RegionIndex> mayskip = searches(home);
+    QVERIFY(!mayskip.empty());
+    QVERIFY2(std::find(mayskip.begin(), mayskip.end(), -1) == mayskip.end(), "the plan enters p6 during her appointment");
+    home.params.pA = 1; // she never skips: there is no one to look for until 15:00
+    QVERIFY(searches(home).empty());
 }
 
 void TestBelief::replansAfterEverySearchAndDetection()
