@@ -837,6 +837,22 @@ void BeliefPlanner::recordPasses(const std::vector<RegionIndex> &route, Seconds 
     }
 }
 
+void BeliefPlanner::recordPlan(const Plan &plan, Seconds until, LookMemory &looks) const
+{
+    const std::vector<Visit> &visits = plan.visits;
+    for (size_t k = 0; k < visits.size() && visits[k].arrive <= until; ++k) {
+        const Visit &v = visits[k];
+        if (k > 0)
+            recordPasses({visits[k - 1].region, v.region}, v.arrive, looks);
+        if (!v.searchStart || !v.searchEnd || *v.searchStart > until)
+            continue;
+        const Seconds end = std::min(until, *v.searchEnd);
+        const Seconds length = *v.searchEnd - *v.searchStart;
+        const Real share = length > 0 ? std::clamp((end - *v.searchStart) / length, 0.0, 1.0) : 1.0;
+        looks.look(v.region, end, m->q * share);
+    }
+}
+
 BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start, Seconds deadline, RegionIndex from,
                                const std::vector<Detection> &seen, const LookMemory &looks, bool wholeWindow)
 {
@@ -892,12 +908,12 @@ BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start,
     return result;
 }
 
-void BeliefPlanner::plan(const Query &query, Plan &result)
+void BeliefPlanner::plan(const Query &query, Plan &result, const LookMemory *looks)
 {
     const auto began = Clock::now();
     preparePlan(m->pre, query, result, m->stepPriority);
     BeliefPlan macro =
-        plan(result.residents, query.start, query.deadline, result.from, result.query.seen, noLooks(), true);
+        plan(result.residents, query.start, query.deadline, result.from, result.query.seen, looks ? *looks : noLooks(), true);
     // Searches until the residents are kPlanEnough likely found, then rest (see kPlanEnough).
     const auto enough = std::find_if(macro.steps.begin(), macro.steps.end(), [&](const BeliefStep &step) {
         return step.unfound <= (1 - kPlanEnough) * macro.unfound;

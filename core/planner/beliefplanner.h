@@ -88,9 +88,10 @@ public:
     /// wholeWindow, else as far as the rollout looked).
     BeliefPlan plan(const std::vector<int> &residents, Seconds start, Seconds deadline, RegionIndex from,
                     const std::vector<Detection> &seen, const LookMemory &looks, bool wholeWindow = false);
-    /// The whole Plan of SPEC §10 for a query (checked as Planner::plan checks it), with no looks
-    /// yet: per-step actions, visits, waypoints, and as heatmap Σ_p π_p β_p b_p(R, t).
-    void plan(const Query &query, Plan &result);
+    /// The whole Plan of SPEC §10 for a query (checked as Planner::plan checks it), knowing the
+    /// robot's looks so far (none if null): per-step actions, visits, waypoints, and as heatmap
+    /// Σ_p π_p β_p b_p(R, t).
+    void plan(const Query &query, Plan &result, const LookMemory *looks = nullptr);
 
     /// b_p(·, t) of resident (a home index) given the day's detections and the looks (SPEC §13).
     Vector belief(int resident, Seconds t, const std::vector<Detection> &seen, const LookMemory &looks);
@@ -109,6 +110,10 @@ public:
     /// Records on looks what a drive along route (regions, both ends included) saw at time t: the
     /// pass of every region on it, the last one's arrival leg included.
     void recordPasses(const std::vector<RegionIndex> &route, Seconds t, LookMemory &looks) const;
+    /// Records on looks what the robot carried out of plan (any planner's) up to `until` on the
+    /// plan's clock: the pass of every region its route entered, every search begun, one cut
+    /// short counting its share. How the robot link keeps its looks across replans.
+    void recordPlan(const Plan &plan, Seconds until, LookMemory &looks) const;
 
 private:
     struct Impl;

@@ -29,19 +29,30 @@ SearchPlanner::SearchPlanner(const Precomputation &pre, PlannerKind kind)
 
 SearchPlanner::~SearchPlanner() = default;
 
-Plan SearchPlanner::plan(const Query &query)
+Plan SearchPlanner::plan(const Query &query, const LookMemory *looks)
 {
     Plan result;
-    plan(query, result);
+    plan(query, result, looks);
     return result;
 }
 
-void SearchPlanner::plan(const Query &query, Plan &result)
+void SearchPlanner::plan(const Query &query, Plan &result, const LookMemory *looks)
 {
     if (m_belief)
-        m_belief->plan(query, result);
+        m_belief->plan(query, result, looks);
     else
         m_literal->plan(query, result);
+}
+
+LookMemory SearchPlanner::noLooks() const
+{
+    return m_belief ? m_belief->noLooks() : LookMemory();
+}
+
+void SearchPlanner::recordPlan(const Plan &plan, Seconds until, LookMemory &looks) const
+{
+    if (m_belief)
+        m_belief->recordPlan(plan, until, looks);
 }
 
 } // namespace musb

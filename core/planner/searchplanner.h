@@ -3,6 +3,7 @@
 // project's belief planner (BeliefPlanner, the default of the studio, `plan` and `dispatch`),
 // behind one facade that makes the same Plan. Also the parts of planning both share.
 
+#include "beliefplanner.h"
 #include "planner.h"
 
 #include <memory>
@@ -35,9 +36,16 @@ public:
     SearchPlanner(const SearchPlanner &) = delete;
     SearchPlanner &operator=(const SearchPlanner &) = delete;
 
-    /// As Planner::plan: throws InputError for a query that does not hold.
-    Plan plan(const Query &query);
-    void plan(const Query &query, Plan &result);
+    /// As Planner::plan: throws InputError for a query that does not hold. looks: what the robot
+    /// has seen of the floor since the search began (musb-belief's negative information; the
+    /// literal planner has no such thing and ignores it).
+    Plan plan(const Query &query, const LookMemory *looks = nullptr);
+    void plan(const Query &query, Plan &result, const LookMemory *looks = nullptr);
+
+    /// No looks yet, for this floor (empty for the literal planner).
+    LookMemory noLooks() const;
+    /// Adds to looks what the robot carried out of plan up to `until` (BeliefPlanner::recordPlan).
+    void recordPlan(const Plan &plan, Seconds until, LookMemory &looks) const;
 
     PlannerKind kind() const { return m_kind; }
     std::string name() const { return plannerName(m_kind); }

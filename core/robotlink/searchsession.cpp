@@ -11,6 +11,7 @@
 #include <QRandomGenerator>
 
 #include <algorithm>
+#include <limits>
 
 namespace musb::robot {
 
@@ -63,6 +64,7 @@ void SearchSession::start(Query query)
     Plan plan = m_planner->plan(query); // throws InputError before anything changes
     m_query = query;
     m_seen = query.seen;
+    m_looks = m_planner->noLooks();
     m_remaining = query.find;
     m_found.clear();
     m_replanMs.clear();
@@ -208,19 +210,23 @@ RegionIndex SearchSession::lastKnownRegion() const
     return robotRegion(planned);
 }
 
-bool SearchSession::replan(Seconds t, RegionIndex at)
+bool SearchSession::replan(Seconds t, RegionIndex at, std::optional<Seconds> executed)
 {
     if (t >= m_query.deadline) {
         finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
         return false;
     }
+    LookMemory looks = m_looks; // the current plan's looks are added once, with the plan replacing it
+    if (m_plan)
+        m_planner->recordPlan(*m_plan, executed.value_or(t), looks);
     Query q = m_query;
     q.find = m_remaining;
     q.start = t;
     q.from = m_pre.floor().regionId(at);
     q.seen = m_seen;
     try {
-        Plan plan = m_planner->plan(q);
+        Plan plan = m_planner->plan(q, &looks);
+        m_looks = std::move(looks);
         m_client.cancel(planId());
         dispatchPlan(std::move(plan));
         return true;
@@ -293,7 +299,8 @@ void SearchSession::onGoalEnded(const GoalOutcome &outcome)
         }
         say(LogLevel::Info, QStringLiteral("the robot completed the route of plan %1 at %2: planning the next part")
                                 .arg(planId(), timeText(m_robotTime)));
-        if (!replan(m_robotTime, lastKnownRegion()) && m_active)
+        // The whole route is driven, every search of it done, whatever the plan's clock says.
+        if (!replan(m_robotTime, lastKnownRegion(), std::numeric_limits<Seconds>::infinity()) && m_active)
             finish(Outcome::RouteCompleted, QStringLiteral("the robot completed its route"));
         return;
     }

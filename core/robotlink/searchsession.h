@@ -123,6 +123,10 @@ public:
     /// Of which the planner (Planner::plan) took these.
     const std::vector<double> &replanPlannerMilliseconds() const { return m_replanPlannerMs; }
     const std::vector<Detection> &detections() const { return m_seen; }
+    /// What the robot's searches and drives since the start saw (negative information, SPEC
+    /// §13): each replan starts from it, so that it does not send the robot back to a room it has
+    /// just searched in vain. Empty with the literal planner.
+    const LookMemory &looks() const { return m_looks; }
     Report report() const;
 
     /// With autoReplan off: whether a replan waits for the user, and going ahead with it.
@@ -152,7 +156,9 @@ private:
     void onFeedback(const QString &goalId, const QJsonObject &values);
     void onGoalEnded(const GoalOutcome &outcome);
     void advanceClock(Seconds t);
-    bool replan(Seconds t, RegionIndex at);
+    /// Plans anew from the robot's time t in region at, after adding to the looks what the robot
+    /// carried out of the current plan: up to `executed` on the plan's clock (t unless told).
+    bool replan(Seconds t, RegionIndex at, std::optional<Seconds> executed = std::nullopt);
     void dispatchPlan(Plan plan);
     RegionIndex robotRegion(RegionIndex fallback) const;
     RegionIndex lastKnownRegion() const;
@@ -175,6 +181,7 @@ private:
     std::vector<std::string> m_remaining;
     std::vector<Found> m_found;
     std::vector<Detection> m_seen; ///< the day's detections, the store's and this search's
+    LookMemory m_looks;
     std::optional<Plan> m_plan;
     PlanDispatch m_dispatch;
     std::vector<PlanarPose> m_goalPoses;

@@ -84,6 +84,7 @@ private slots:
     void wholeWindowPlanRestsOnceFound();
     void waitsOutsideTheDoorForAnAppointmentsEnd();
     void looksElsewhereForAnAppointmentSheMaySkip();
+    void replanKnowsWhatTheRobotCarriedOut();
     void replansAfterEverySearchAndDetection();
     void deterministicPerSeed();
 };
@@ -363,6 +364,56 @@ void TestBelief::looksElsewhereForAnAppointmentSheMaySkip()
     QVERIFY2(std::find(mayskip.begin(), mayskip.end(), -1) == mayskip.end(), "the plan enters p6 during her appointment");
     home.params.pA = 1; // she never skips: there is no one to look for until 15:00
     QVERIFY(searches(home).empty());
+}
+
+void TestBelief::replanKnowsWhatTheRobotCarriedOut()
+{
+    // The robot link's replans (SPEC §11): what the robot did of the last plan — its passes and
+    // its searches, one cut short counting its share — is negative information for the next, so
+    // a replan does not send it back into the rooms it has just searched in vain.
+    const Home home = combHome();
+    const Precomputation pre(home, testDate());
+    SearchPlanner planner(pre, PlannerKind::Belief);
+    const Plan first = planner.plan(queryForR1(30));
+    std::vector<const Visit *> searches;
+    for (const Visit &v : first.visits)
+        if (v.searchStart)
+            searches.push_back(&v);
+    QVERIFY(searches.size() >= 3);
+    const Seconds until = *searches[1]->searchEnd; // two rooms searched, the robot in the second
+    LookMemory looks = planner.noLooks();
+    planner.recordPlan(first, until, looks);
+    for (const Visit *v : {searches[0], searches[1]})
+        QVERIFY2(looks.factor(v->region, until) < 0.2, pre.floor().regionId(v->region).c_str());
+    QVERIFY(looks.factor(pre.floor().indexOf("h"), until) < 1); // the corridor, passed
+    QCOMPARE(looks.factor(searches[2]->region, until), 1.0);     // not yet searched
+
+    Query again = queryForR1(30);
+    again.start = until;
+    again.from = pre.floor().regionId(searches[1]->region);
+    const auto nextSearches = [&](const LookMemory *known) {
+        std::vector<RegionIndex> out;
+        for (const Visit &v : planner.plan(again, known).visits)
+            if (v.searchStart && out.size() < 4 && (out.empty() || out.back() != v.region))
+                out.push_back(v.region);
+        return out;
+    };
+    const auto revisits = [&](const std::vector<RegionIndex> &next) {
+        return std::count_if(next.begin(), next.end(), [&](RegionIndex r) {
+            return r == searches[0]->region || r == searches[1]->region;
+        });
+    };
+    // The four rooms not searched yet come first; without its looks the plan would go back.
+    const std::vector<RegionIndex> knowing = nextSearches(&looks);
+    QCOMPARE(knowing.size(), size_t(4));
+    QCOMPARE(revisits(knowing), 0L);
+    QVERIFY(revisits(nextSearches(nullptr)) > 0);
+
+    // A search cut short at half its length counts half.
+    LookMemory half = planner.noLooks();
+    planner.recordPlan(first, (*searches[0]->searchStart + *searches[0]->searchEnd) / 2, half);
+    const Real cut = 1 - half.factor(searches[0]->region, *searches[0]->searchEnd);
+    QVERIFY2(std::abs(cut - home.params.searchDetectProb / 2) < 0.05, qPrintable(QString::number(cut)));
 }
 
 void TestBelief::replansAfterEverySearchAndDetection()

@@ -307,6 +307,10 @@ void TestNav2Goals::finishedRouteGoesOn()
     connect(&robot.sim, &RobotSimServer::log, this, [](const QString &line) { qInfo("robot: %s", qPrintable(line)); });
     connect(&s.session, &SearchSession::log, this, [](LogLevel, const QString &line) { qInfo("session: %s", qPrintable(line)); });
     s.session.start(query({"r13"}, 14 * kHour, 45));
+    std::vector<RegionIndex> searchedFirst; // the first route's searches
+    for (const Visit &v : s.session.plan()->visits)
+        if (v.searchStart)
+            searchedFirst.push_back(v.region);
     s.client.open();
     QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 60000);
     QCOMPARE(ended.at(0).at(1).toInt(), goal_status::succeeded);
@@ -317,6 +321,10 @@ void TestNav2Goals::finishedRouteGoesOn()
                 || report.outcome == Outcome::EveryoneFound);
     } else {
         QVERIFY(s.session.plan()->query.start > 14 * kHour); // planned from the robot's clock
+        // The next part knows the route's searches, all of them done (negative information).
+        const LookMemory &looks = s.session.looks();
+        for (RegionIndex r : searchedFirst)
+            QVERIFY2(looks.lastLook(r) > 14 * kHour, m_pre->floor().regionId(r).c_str());
     }
     s.session.stop();
     s.client.close();
