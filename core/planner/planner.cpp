@@ -95,10 +95,14 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
     for (const Resident &r : m_home.residents) {
         m_absent.push_back(r.isAbsentOn(m_date));
         std::vector<TimeWindow> busy;
+        std::vector<RegionIndex> rooms;
         for (const ScheduleItem &item : r.itemsOn(m_date))
-            if (!item.available)
+            if (!item.available) {
                 busy.push_back({item.start, item.end});
+                rooms.push_back(m_floor->indexOf(item.region));
+            }
         m_unavailable.push_back(std::move(busy));
+        m_unavailableRegion.push_back(std::move(rooms));
     }
     m_ms = millisecondsSince(start);
 }
@@ -111,6 +115,17 @@ Real Precomputation::availability(int resident, Seconds t) const
         if (w.contains(t))
             return 0;
     return 1;
+}
+
+bool Precomputation::availableWhenSeen(int resident, Seconds t, RegionIndex where) const
+{
+    const auto i = static_cast<size_t>(resident);
+    for (size_t k = 0; k < m_unavailable[i].size(); ++k) {
+        const TimeWindow &w = m_unavailable[i][k];
+        if (w.contains(t) && (where == m_unavailableRegion[i][k] || t < w.start + kSkipEvidence))
+            return false;
+    }
+    return true;
 }
 
 ResidentLikelihood Precomputation::likelihood(int resident, Seconds t, const std::vector<Detection> &seen) const

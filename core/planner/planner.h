@@ -49,6 +49,12 @@ public:
     bool isAbsent(int resident) const { return m_absent[static_cast<size_t>(resident)]; }
     /// β_p(t): 0 inside an appointment with available: false, 1 otherwise.
     Real availability(int resident, Seconds t) const;
+    /// Whether a sighting of resident in region `where` at t meets her available: her schedule
+    /// has her free, or she is seen away from the room of an appointment she is not to be
+    /// disturbed in, from kSkipEvidence after its start on (when she would be in it had she kept
+    /// it): she skipped it, as she does with 1 − p_a (SPEC §7), and is free.
+    bool availableWhenSeen(int resident, Seconds t, RegionIndex where) const;
+    static constexpr Seconds kSkipEvidence = 300;
     /// Wall-clock time the constructor took.
     double milliseconds() const { return m_ms; }
 
@@ -65,6 +71,7 @@ private:
     std::unique_ptr<LearnedBehaviour> m_learned;
     std::vector<bool> m_absent;
     std::vector<std::vector<TimeWindow>> m_unavailable;
+    std::vector<std::vector<RegionIndex>> m_unavailableRegion; ///< the room of each of those
     double m_ms = 0;
 };
 

@@ -141,9 +141,10 @@ void SearchSession::onDetection(const DetectionReport &report)
     m_seen.push_back(d);
     emit detected(d);
     const auto it = std::find(m_remaining.begin(), m_remaining.end(), d.resident);
-    // Found: queried, not found yet, available (a resident met while unavailable is only seen).
+    // Found: queried, not found yet, available (a resident met while unavailable is only seen;
+    // one met away from such an appointment's room has skipped it and is free).
     const bool found = m_active && it != m_remaining.end() && d.time < m_query.deadline
-                       && m_pre.availability(resident, d.time) > 0.5;
+                       && m_pre.availableWhenSeen(resident, d.time, region);
     if (found) {
         m_remaining.erase(it);
         m_found.push_back({d.resident, d.region, d.time});

@@ -121,6 +121,7 @@ private slots:
     void seenJustNowDrawsThePlanThere_data();
     void seenJustNowDrawsThePlanThere();
     void unavailableResidentEarnsNothing();
+    void seenAwayFromHerAppointmentSheSkippedIt();
     void rewardIsTheWeightedLikelihood();
     void rewardsFollowH();
     void hDrivesStopsTheDoorwayOscillation();
@@ -185,6 +186,22 @@ void TestPlanner::seenJustNowDrawsThePlanThere()
         QCOMPARE(seen.actions[4].kind, ActionKind::Search);
         QCOMPARE(seen.actions[4].region, 4);
     }
+}
+
+// A sighting during an appointment not to be disturbed meets her unavailable in its room (and
+// on her way there, the first minutes), available anywhere else later on: she skipped it.
+void TestPlanner::seenAwayFromHerAppointmentSheSkippedIt()
+{
+    Home home = test::rowHome({"common", "corridor", "private"});
+    home.residents.push_back(test::resident("p", "r2", {test::item(hm(14, 0), hm(14, 30), "r2", false)}));
+    const Precomputation pre(home, tuesday());
+    const RegionIndex room = pre.floor().indexOf("r2"), away = pre.floor().indexOf("r0");
+    QVERIFY(pre.availableWhenSeen(0, hm(13, 50), room)); // before it: free wherever she is
+    QVERIFY(!pre.availableWhenSeen(0, hm(14, 10), room)); // in it
+    QVERIFY(!pre.availableWhenSeen(0, hm(14, 2), away));  // still on her way, perhaps
+    QVERIFY(pre.availableWhenSeen(0, hm(14, 10), away));  // elsewhere: she skipped it
+    QVERIFY(pre.availableWhenSeen(0, hm(14, 30), room));  // over
+    QCOMPARE(pre.availability(0, hm(14, 10)), 0.0);        // β of the schedule is unchanged
 }
 
 // While the only queried resident must not be disturbed, r = 0 everywhere, so every reward is 0.

@@ -369,8 +369,9 @@ void TestRobotSim::nav2GoalDriven()
 
 void TestRobotSim::unavailableResidentOnlySeen()
 {
-    // A detection of a queried resident during an appointment with available: false is kept but
-    // does not count as found (SPEC §7); found only when available.
+    // A detection of a queried resident in the room of her appointment with available: false is
+    // kept but does not count as found (SPEC §7); found when available, or when met elsewhere
+    // while the appointment lasts (she skipped it).
     const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
     QVERIFY(sim.start(simOptions(port, 1)));
@@ -400,6 +401,11 @@ void TestRobotSim::unavailableResidentOnlySeen()
     QTRY_COMPARE_WITH_TIMEOUT(found.count(), 1, 20000);
     QCOMPARE(follower.report().notFound, (std::vector<std::string>{"r03"}));
     QCOMPARE(follower.replanMilliseconds().size(), size_t(1));
+    // Met in her own room during the visit, she has skipped it: found.
+    sim.server().publish(QLatin1String(topic::detections),
+                         encodeDetection({QStringLiteral("r03"), QStringLiteral("p03"), 14.75 * kHour}));
+    QTRY_COMPARE_WITH_TIMEOUT(found.count(), 2, 20000);
+    QCOMPARE(found.at(1).at(0).toString(), QStringLiteral("r03"));
     follower.stop();
     client.close();
 }
