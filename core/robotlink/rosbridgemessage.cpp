@@ -155,8 +155,13 @@ QString readId(const QJsonObject &o, bool isRequired)
             reject(QStringLiteral("id is missing"));
         return {};
     }
-    if (v.isString())
+    if (v.isString()) {
+        // A goal's feedback, result or cancel names the goal by it: an empty one names none (and
+        // a frame built from the message would leave it out).
+        if (isRequired && v.toString().isEmpty())
+            reject(QStringLiteral("id is empty"));
         return v.toString();
+    }
     if (v.isDouble() && isIntegral(v.toDouble()))
         return QString::number(static_cast<int>(v.toDouble()));
     wrongType(QStringLiteral("id"), "a string or an integer", v);

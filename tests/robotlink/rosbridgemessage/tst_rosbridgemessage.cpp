@@ -146,6 +146,13 @@ void TestRosbridgeMessage::badFrames_data()
     QTest::newRow("feedback no id")
         << QByteArray(R"({"op":"action_feedback","action":"/navigate_through_poses","values":{}})")
         << "id is missing";
+    // Found by the fuzzer: accepted, it built a frame without its id that no longer parsed.
+    QTest::newRow("feedback empty id")
+        << QByteArray(R"({"op":"action_feedback","id":"","action":"/navigate_through_poses","values":{"number_of_poses_remaining":3}})")
+        << "id is empty";
+    QTest::newRow("cancel empty id")
+        << QByteArray(R"({"op":"cancel_action_goal","id":"","action":"/navigate_through_poses"})")
+        << "id is empty";
     QTest::newRow("result status a string")
         << QByteArray(R"({"op":"action_result","id":"g","action":"/navigate_through_poses","status":"4","result":true})")
         << "status must be an integer";
