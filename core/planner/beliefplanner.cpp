@@ -208,8 +208,9 @@ struct BeliefPlanner::Impl
     const Real *skipRow(Target &t, RegionIndex appointment) const;
     Real weight(const Target &t, Seconds time) const;
     void snapshot(const State &s, Seconds t);
-    /// b_p(r, t) where p is if available; held: where the schedule holds her (a wait's belief).
-    Real belief(size_t target, RegionIndex r, Seconds t, Real factor, bool held = false) const;
+    /// b_p(r, t) where p is if available; waitedFor: the wait for her appointment's end, so
+    /// where the schedule holds her just before it (Target::held), whatever t.
+    Real belief(size_t target, RegionIndex r, Seconds t, Real factor, bool waitedFor = false) const;
     bool searchWindow(Choice &c, Seconds entered) const;
     void offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const;
     void choices(const State &s, std::vector<Choice> &out);
@@ -420,15 +421,9 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
             const Real share =
                 (1 - kOrderShare) / static_cast<Real>(count) + kOrderShare * pi(static_cast<Eigen::Index>(i), g);
             const Seconds time = std::max(start, static_cast<Seconds>(firstSlot + g) * kGrid);
-            const Real *row = priorRow(t, time);
-            if (availability(static_cast<Eigen::Index>(i), g) >= kAvailable) {
-                t.weight[static_cast<size_t>(g)] = share;
-                t.rows[static_cast<size_t>(g)] = row;
-            } else { // where L has her is the appointment's room (p_a of the mass)
-                t.weight[static_cast<size_t>(g)] = share * (1 - params.pA);
-                t.rows[static_cast<size_t>(g)] =
-                    skipRow(t, static_cast<RegionIndex>(std::max_element(row, row + regions) - row));
-            }
+            const Precomputation::Busy *busy = pre.busyAt(t.resident, time); // as availability's
+            t.weight[static_cast<size_t>(g)] = busy ? share * (1 - params.pA) : share;
+            t.rows[static_cast<size_t>(g)] = busy ? skipRow(t, busy->region) : priorRow(t, time);
         }
         t.rise = t.held = -1;
         t.riseRegion = -1;
@@ -470,7 +465,8 @@ const Real *BeliefPlanner::Impl::skipRow(Target &t, RegionIndex appointment) con
         if (region == appointment)
             return row.data();
     RowVector row = pre.environment().distribution(t.resident);
-    row[appointment] = 0;
+    if (appointment >= 0)
+        row[appointment] = 0;
     const Real sum = row.sum();
     if (sum > 0)
         row /= sum;
@@ -519,13 +515,13 @@ void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
     }
 }
 
-Real BeliefPlanner::Impl::belief(size_t target, RegionIndex r, Seconds t, Real factor, bool held) const
+Real BeliefPlanner::Impl::belief(size_t target, RegionIndex r, Seconds t, Real factor, bool waitedFor) const
 {
     const Target &tg = targets[target];
     const Snapshot &s = snap[target];
     if (r == tg.dwellRegion && s.dwellMass > 0)
         return s.dwellMass;
-    return (held ? priorRow(tg, t) : availableRow(tg, t))[r] * factor / s.norm * s.others;
+    return (waitedFor ? priorRow(tg, tg.held) : availableRow(tg, t))[r] * factor / s.norm * s.others;
 }
 
 void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
@@ -611,7 +607,7 @@ void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vec
         const Real factor = factorNow[static_cast<size_t>(r)];
         Real gain = 0;
         for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * (j == i ? belief(j, r, t.held, factor, true) : belief(j, r, c.arrive, factor));
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, j == i);
         offer(c, gain, s, discountNow, out);
     }
 }
@@ -636,7 +632,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
         Real gain = 0;
         for (size_t i = 0; i < targets.size(); ++i) {
             const bool waited = static_cast<int>(i) == c.waitFor && r == c.region;
-            const Real p = strength * (waited ? belief(i, r, targets[i].held, factor, true) : belief(i, r, t, factor));
+            const Real p = strength * belief(i, r, t, factor, waited);
             gain += weight(targets[i], t) * s.unfound[i] * p;
             if (weight(targets[i], t) > 0)
                 s.unfound[i] *= 1 - p;
@@ -844,13 +840,15 @@ void BeliefPlanner::recordPlan(const Plan &plan, Seconds until, LookMemory &look
         const Visit &v = visits[k];
         if (k > 0)
             recordPasses({visits[k - 1].region, v.region}, v.arrive, looks);
-        if (!v.searchStart || !v.searchEnd || *v.searchStart > until)
-            continue;
-        const Seconds end = std::min(until, *v.searchEnd);
-        const Seconds length = *v.searchEnd - *v.searchStart;
-        const Real share = length > 0 ? std::clamp((end - *v.searchStart) / length, 0.0, 1.0) : 1.0;
-        looks.look(v.region, end, m->q * share);
+        if (v.searchStart && v.searchEnd && *v.searchStart <= until)
+            recordSearch(v.region, *v.searchStart, *v.searchEnd - *v.searchStart, std::min(until, *v.searchEnd), looks);
     }
+}
+
+void BeliefPlanner::recordSearch(RegionIndex r, Seconds start, Seconds length, Seconds end, LookMemory &looks) const
+{
+    const Real share = length > 0 ? std::clamp((end - start) / length, 0.0, 1.0) : 1.0;
+    looks.look(r, end, m->q * share);
 }
 
 BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start, Seconds deadline, RegionIndex from,

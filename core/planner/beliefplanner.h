@@ -110,6 +110,9 @@ public:
     /// Records on looks what a drive along route (regions, both ends included) saw at time t: the
     /// pass of every region on it, the last one's arrival leg included.
     void recordPasses(const std::vector<RegionIndex> &route, Seconds t, LookMemory &looks) const;
+    /// Records on looks a search of r begun at start and `length` long that ended at end (cut
+    /// short before start + length: that share of it, times q) without finding anyone wanted.
+    void recordSearch(RegionIndex r, Seconds start, Seconds length, Seconds end, LookMemory &looks) const;
     /// Records on looks what the robot carried out of plan (any planner's) up to `until` on the
     /// plan's clock: the pass of every region its route entered, every search begun, one cut
     /// short counting its share. How the robot link keeps its looks across replans.

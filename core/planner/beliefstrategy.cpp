@@ -35,9 +35,7 @@ void BeliefStrategy::settle(const RobotView &view)
         break;
     case Phase::Searching: {
         const Seconds end = m_cut >= 0 ? m_cut : view.time;
-        const Seconds length = m_planner.searchTime(m_searchRegion);
-        const Real share = length > 0 ? std::clamp((end - m_searchStart) / length, 0.0, 1.0) : 1.0;
-        m_looks.look(m_searchRegion, end, m_planner.detectProbability() * share);
+        m_planner.recordSearch(m_searchRegion, m_searchStart, m_planner.searchTime(m_searchRegion), end, m_looks);
         m_replan = true; // SPEC §13: after every search
         break;
     }

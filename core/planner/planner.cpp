@@ -94,38 +94,29 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
                         : std::make_unique<LearnedBehaviour>(regions, m_home.params.learnedSlot);
     for (const Resident &r : m_home.residents) {
         m_absent.push_back(r.isAbsentOn(m_date));
-        std::vector<TimeWindow> busy;
-        std::vector<RegionIndex> rooms;
+        std::vector<Busy> busy;
         for (const ScheduleItem &item : r.itemsOn(m_date))
-            if (!item.available) {
-                busy.push_back({item.start, item.end});
-                rooms.push_back(m_floor->indexOf(item.region));
-            }
+            if (!item.available)
+                busy.push_back({{item.start, item.end}, m_floor->indexOf(item.region)});
         m_unavailable.push_back(std::move(busy));
-        m_unavailableRegion.push_back(std::move(rooms));
     }
     m_ms = millisecondsSince(start);
 }
 
 Precomputation::~Precomputation() = default;
 
-Real Precomputation::availability(int resident, Seconds t) const
+const Precomputation::Busy *Precomputation::busyAt(int resident, Seconds t) const
 {
-    for (const TimeWindow &w : m_unavailable[static_cast<size_t>(resident)])
-        if (w.contains(t))
-            return 0;
-    return 1;
+    for (const Busy &b : m_unavailable[static_cast<size_t>(resident)])
+        if (b.window.contains(t))
+            return &b;
+    return nullptr;
 }
 
 bool Precomputation::availableWhenSeen(int resident, Seconds t, RegionIndex where) const
 {
-    const auto i = static_cast<size_t>(resident);
-    for (size_t k = 0; k < m_unavailable[i].size(); ++k) {
-        const TimeWindow &w = m_unavailable[i][k];
-        if (w.contains(t) && (where == m_unavailableRegion[i][k] || t < w.start + kSkipEvidence))
-            return false;
-    }
-    return true;
+    const Busy *b = busyAt(resident, t);
+    return !b || (where != b->region && t >= b->window.start + kSkipEvidence);
 }
 
 ResidentLikelihood Precomputation::likelihood(int resident, Seconds t, const std::vector<Detection> &seen) const

@@ -47,8 +47,16 @@ public:
     const EnvironmentPrior &environment() const { return *m_environment; }
     const LearnedBehaviour &learned() const { return *m_learned; }
     bool isAbsent(int resident) const { return m_absent[static_cast<size_t>(resident)]; }
+    /// An appointment not to be disturbed in: when, and its room.
+    struct Busy final
+    {
+        TimeWindow window;
+        RegionIndex region = -1;
+    };
+    /// The appointment with available: false that resident is in at t, or null.
+    const Busy *busyAt(int resident, Seconds t) const;
     /// β_p(t): 0 inside an appointment with available: false, 1 otherwise.
-    Real availability(int resident, Seconds t) const;
+    Real availability(int resident, Seconds t) const { return busyAt(resident, t) ? 0 : 1; }
     /// Whether a sighting of resident in region `where` at t meets her available: her schedule
     /// has her free, or she is seen away from the room of an appointment she is not to be
     /// disturbed in, from kSkipEvidence after its start on (when she would be in it had she kept
@@ -70,8 +78,7 @@ private:
     std::unique_ptr<EnvironmentPrior> m_environment;
     std::unique_ptr<LearnedBehaviour> m_learned;
     std::vector<bool> m_absent;
-    std::vector<std::vector<TimeWindow>> m_unavailable;
-    std::vector<std::vector<RegionIndex>> m_unavailableRegion; ///< the room of each of those
+    std::vector<std::vector<Busy>> m_unavailable;
     double m_ms = 0;
 };
 
