@@ -11,6 +11,7 @@
 #include "priorityfunction.h"
 #include "searchplanner.h"
 #include "robotnavigator.h"
+#include "roomsweep.h"
 #include "scheduleanalyzer.h"
 
 #include <boost/geometry/algorithms/covered_by.hpp>
@@ -280,8 +281,11 @@ BeliefPlanner::Impl::Impl(const Precomputation &p)
     for (int k = 0; k <= static_cast<int>(kRolloutHorizon); ++k)
         discountTable.push_back(std::exp(logGammaPerSecond * k));
     searchSeconds.resize(static_cast<size_t>(regions));
+    // A search is the sweep of the room from rep(r), where the drive into it ends (RoomSweep):
+    // as a nav2 robot carries it out, and as the simulated robot does for musb-belief.
+    const RoomSweep sweeps(floor, params.sensingRange);
     for (RegionIndex r = 0; r < regions; ++r)
-        searchSeconds[static_cast<size_t>(r)] = floor.area(r) * params.searchSecondsPerM2;
+        searchSeconds[static_cast<size_t>(r)] = RoomSweep::length(sweeps.route(r, floor.rep(r))) / params.robotSpeed;
     buildTravel();
     buildCoverage();
 }

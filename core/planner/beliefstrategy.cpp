@@ -115,7 +115,7 @@ RobotCommand BeliefStrategy::next(const RobotView &view)
         m_searches.emplace_back(m_target, view.time);
         m_target = -1;
         m_replan = true;
-        return RobotCommand::search();
+        return RobotCommand::sweep(); // the room swept as nav2 would (RoomSweep), not a random walk
     }
     const auto here = std::find(m_route.begin(), m_route.end(), view.region);
     if (here == m_route.end() || here + 1 == m_route.end()) { // off the route: plan from here

@@ -3,6 +3,7 @@
 #include "floor.h"
 #include "geometry.h"
 #include "home.h"
+#include "roomsweep.h"
 #include "simworld.h"
 
 #include <boost/geometry/algorithms/covered_by.hpp>
@@ -90,6 +91,8 @@ bool SimRobot::start(const RobotCommand &command, Seconds now)
         return true;
     case RobotCommand::Kind::Search:
         return search(now, floor.area(m_region) * m_world->home().params.searchSecondsPerM2);
+    case RobotCommand::Kind::Sweep:
+        return sweep(now);
     case RobotCommand::Kind::Drive:
         if (floor.drive(m_region, command.target)) {
             m_hops.clear();
@@ -113,7 +116,27 @@ bool SimRobot::search(Seconds now, Seconds duration)
     m_activityEnd = now + duration;
     m_action = m_actions.size();
     m_actions.push_back({SimAction::Kind::Search, now, m_activityEnd, m_region, -1, true});
+    m_sweeping = false;
     newSearchLeg();
+    return true;
+}
+
+bool SimRobot::sweep(Seconds now)
+{
+    if (!m_world->floor().robotAllowedAt(m_region, now))
+        return false;
+    const Parameters &params = m_world->home().params;
+    const std::vector<Point> points = RoomSweep(m_world->floor(), params.sensingRange).route(m_region, m_position);
+    Route route;
+    for (const Point &p : points)
+        route.append(p, m_region);
+    m_follower = PathFollower(std::move(route));
+    m_follower.setTrail(m_recordPath ? &m_path : nullptr);
+    m_activity = Activity::Search;
+    m_activityEnd = now + RoomSweep::length(points) / params.robotSpeed;
+    m_action = m_actions.size();
+    m_actions.push_back({SimAction::Kind::Search, now, m_activityEnd, m_region, -1, true});
+    m_sweeping = true;
     return true;
 }
 
@@ -228,16 +251,17 @@ Seconds SimRobot::stepActivity(Seconds now, Seconds budget)
 
 Seconds SimRobot::stepSearch(Seconds now, Seconds budget)
 {
-    // The local search: a random walk from random point to random point inside the region.
+    // The local search: a random walk from random point to random point inside the region, or
+    // the sweep's route.
     const Seconds dt = std::min(budget, m_activityEnd - now);
     Real metres = m_world->home().params.robotSpeed * dt;
     for (int legs = 0; metres > kTimeEpsilon && legs < 16; ++legs) {
         metres -= m_follower.advance(metres);
-        if (m_follower.done())
+        if (m_follower.done() && !m_sweeping)
             newSearchLeg();
     }
     moveTo(m_follower.position());
-    if (now + dt >= m_activityEnd - kTimeEpsilon)
+    if (now + dt >= m_activityEnd - kTimeEpsilon || (m_sweeping && m_follower.done()))
         finishActivity(m_activityEnd, true);
     return dt;
 }

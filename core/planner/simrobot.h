@@ -60,6 +60,9 @@ public:
     bool start(const RobotCommand &command, Seconds now);
     /// A local search (random walk) of the current region for `duration`.
     bool search(Seconds now, Seconds duration);
+    /// A search of the current region along its sweep (RoomSweep at sensing-range spacing) from
+    /// where the robot stands; it lasts as long as the drive does.
+    bool sweep(Seconds now);
     /// Drives to the region holding `target` (the current one if it holds it), then to the point.
     bool goToPoint(const Point &target, Seconds now);
     /// Ends the activity under way (cut short).
@@ -106,6 +109,7 @@ private:
     Point m_position;
     Point m_heading{1, 0}; ///< the last move's direction
     RegionIndex m_region = -1;
+    bool m_sweeping = false; ///< the search under way follows a sweep, not a random walk
     Activity m_activity = Activity::Idle;
     Seconds m_activityEnd = 0;
     PathFollower m_follower;

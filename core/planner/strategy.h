@@ -36,6 +36,7 @@ struct RobotCommand final
     enum class Kind {
         Rest,   ///< stand still for `duration`
         Search, ///< a local search (random walk) of the current region, A · 1 s/m² long
+        Sweep,  ///< a search of the current region by a sweep of lanes (RoomSweep), as nav2 does it
         Drive,  ///< one drive to the neighbouring region `target`
         GoTo,   ///< the shortest sequence of drives to `target`
         Approach, ///< go to `point` (in the current region: straight there)
@@ -47,6 +48,7 @@ struct RobotCommand final
 
     static RobotCommand rest(Seconds duration) { return {Kind::Rest, -1, duration}; }
     static RobotCommand search() { return {Kind::Search, -1, 0}; }
+    static RobotCommand sweep() { return {Kind::Sweep, -1, 0}; }
     static RobotCommand drive(RegionIndex to) { return {Kind::Drive, to, 0}; }
     static RobotCommand goTo(RegionIndex to) { return {Kind::GoTo, to, 0}; }
     /// Only the oracle uses it: nothing else knows a point worth walking to.

@@ -1,6 +1,6 @@
 #include "nav2goal.h"
 
-#include "roomsweep.h"
+#include "planner/roomsweep.h"
 
 #include "document/plansequence.h"
 
@@ -78,12 +78,10 @@ std::vector<PlanarPose> Nav2Goal::poses(const Plan &plan, const Floor &floor, Re
     RegionIndex region = plan.from; // a drive's origin: region(α) may already be its target
     for (const doc::PlanSequence &s : doc::planSequences(plan)) {
         if (s.kind == ActionKind::Search) {
-            for (const Point &p : sweeper.sweep(s.region, at)) {
-                for (const Point &q : floor.pathInside(s.region, at, p))
-                    appendPoint(points, q);
+            const std::vector<Point> sweep = sweeper.route(s.region, at);
+            for (const Point &p : sweep)
                 appendPoint(points, p);
-                at = p;
-            }
+            at = sweep.back();
         } else if (s.kind == ActionKind::Drive) {
             if (const DrivePath *drive = floor.drive(region, s.to)) {
                 appendDrive(points, floor, *drive, at);

@@ -443,11 +443,24 @@ void TestBelief::replansAfterEverySearchAndDetection()
         return std::any_of(plans.begin(), plans.end(), [&](Seconds p) { return std::abs(p - t) < 1e-6; });
     };
     int searches = 0;
-    for (const SimAction &a : result.actions)
-        if (a.kind == SimAction::Kind::Search && a.end < result.end - 1e-6) {
-            ++searches;
-            QVERIFY2(plannedAt(a.end), qPrintable(QStringLiteral("no plan after the search ending at %1").arg(a.end - kAt)));
+    int timed = 0;
+    for (size_t i = 0; i < result.actions.size(); ++i) {
+        const SimAction &a = result.actions[i];
+        if (a.kind != SimAction::Kind::Search || a.end >= result.end - 1e-6)
+            continue;
+        ++searches;
+        QVERIFY2(plannedAt(a.end), qPrintable(QStringLiteral("no plan after the search ending at %1").arg(a.end - kAt)));
+        // A search right after the drive in (which ends at rep) is the room's sweep from there: as
+        // long as the planner takes it to be, and shorter than the random walk's A · 1 s/m².
+        QVERIFY(belief.searchTime(a.region) < pre.floor().area(a.region) * home.params.searchSecondsPerM2);
+        const SimAction *before = i > 0 ? &result.actions[i - 1] : nullptr;
+        if (a.completed && before && before->kind == SimAction::Kind::Drive && before->to == a.region && before->completed) {
+            ++timed;
+            QVERIFY2(std::abs(a.end - a.start - belief.searchTime(a.region)) < 1e-6,
+                     qPrintable(QStringLiteral("a search of %1 s, planned as %2 s").arg(a.end - a.start).arg(belief.searchTime(a.region))));
         }
+    }
+    QVERIFY(timed >= 1);
     QVERIFY(searches >= 1);
     for (const SimFound &f : result.found) {
         // After a find: a plan once the minute's talk is over (and a drive under way is done).

@@ -3,9 +3,11 @@
 
 #include "simtesthomes.h"
 
+#include "planner/beliefplanner.h"
 #include "planner/floor.h"
 #include "planner/planner.h"
 #include "planner/residentagent.h"
+#include "planner/roomsweep.h"
 #include "planner/simrandom.h"
 #include "planner/simworld.h"
 #include "planner/validation.h"
@@ -28,6 +30,7 @@ struct Fixture
         : pre(home, testDate())
         , world(pre)
         , planner(pre)
+        , belief(pre)
     {}
     SimQuery query(std::vector<std::string> find, Seconds minutes) const
     {
@@ -39,7 +42,7 @@ struct Fixture
     SimulationResult run(const std::string &strategy, const SimQuery &q, std::uint64_t seed,
                          SimulationOptions options)
     {
-        const StrategyContext context = strategyContext(world, planner, q, mixSeed(seed, 2));
+        const StrategyContext context = strategyContext(world, planner, q, mixSeed(seed, 2), &belief);
         std::unique_ptr<Strategy> s = strategy == "rest" ? std::make_unique<RestingStrategy>()
                                                          : makeStrategy(strategy, context);
         Simulator simulator(world, q, options, seed);
@@ -49,6 +52,7 @@ struct Fixture
     Precomputation pre;
     SimWorld world;
     Planner planner;
+    BeliefPlanner belief;
 };
 
 bool samePoint(const Point &a, const Point &b)
@@ -75,6 +79,7 @@ private slots:
     void robotNeverEntersBarredRegion_data();
     void robotNeverEntersBarredRegion();
     void metrics();
+    void sweepFindsWhoeverStandsInTheRoom();
 };
 
 void TestSimulator::residentKeepsAppointments_data()
@@ -176,7 +181,7 @@ void TestSimulator::robotPathCrossesOnlyDoorways_data()
 {
     QTest::addColumn<QString>("strategy");
     QTest::addColumn<int>("seed");
-    for (const char *s : {"musb", "musb-memory", "wiw", "random"})
+    for (const char *s : {"musb", "musb-memory", "musb-belief", "wiw", "random"})
         for (int seed : {1, 2})
             QTest::addRow("%s, seed %d", s, seed) << QString::fromLatin1(s) << seed;
 }
@@ -306,6 +311,91 @@ void TestSimulator::metrics()
     QCOMPARE(r.visitedRegions(), 5);
     r.found.clear();
     QVERIFY(std::isnan(r.meanSearchTimeMinutes()));
+}
+
+namespace {
+
+/// Drives into region `room`, then searches it once: by a sweep, or by the paper's random walk.
+class SearchOnceStrategy final : public Strategy
+{
+public:
+    SearchOnceStrategy(RegionIndex room, bool sweep)
+        : m_room(room)
+        , m_sweep(sweep)
+    {}
+    std::string name() const override { return "search once"; }
+    RobotCommand next(const RobotView &view) override
+    {
+        if (view.region != m_room)
+            return RobotCommand::goTo(m_room);
+        if (m_searched)
+            return RobotCommand::rest(3600);
+        m_searched = true;
+        return m_sweep ? RobotCommand::sweep() : RobotCommand::search();
+    }
+    bool found(const RobotView &, int) override { return false; }
+
+private:
+    RegionIndex m_room;
+    bool m_sweep;
+    bool m_searched = false;
+};
+
+} // namespace
+
+void TestSimulator::sweepFindsWhoeverStandsInTheRoom()
+{
+    // A 10 × 8 m hall behind a small hall a (her own room p beside it); r1 stands somewhere in it all afternoon, and keeps
+    // the appointment (p_miss 0), a new random point every seed. The sweep (RoomSweep, the search
+    // of musb-belief and of a nav2 robot) finds her in every one of 30 seeds, inside the time its
+    // drive takes at the robot's speed, which is shorter than the 80 s random walk of SPEC §7.
+    Home home;
+    home.name = "hall";
+    home.classes = classes();
+    home.regions = {region("a", "common", rectangle(0, 0, 3, 3)), region("h", "common", rectangle(3, 0, 13, 8)),
+                    region("p", "private", rectangle(0, 3, 3, 6))};
+    home.doorways = {doorway("a", "h", {3, 1}, {3, 2}), doorway("a", "p", {1, 3}, {2, 3})};
+    home.residents = {resident("r1", "p", {item(10, 16, "h", true)})};
+    home.robotStartRegion = "a";
+    QVERIFY(valid(home));
+    Fixture f(home);
+    const Floor &floor = f.pre.floor();
+    const RegionIndex hall = floor.indexOf("h");
+    const Seconds sweepSeconds = RoomSweep::length(RoomSweep(floor, home.params.sensingRange).route(hall, floor.rep(hall)))
+        / home.params.robotSpeed;
+    QVERIFY2(sweepSeconds < 80, qPrintable(QString::number(sweepSeconds)));
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.residents.pMiss = 0;
+    options.recordPath = true;
+    int walkMisses = 0;
+    int swept = 0;
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+        for (const bool sweep : {true, false}) {
+            SearchOnceStrategy strategy(hall, sweep);
+            Simulator simulator(f.world, f.query({"r1"}, 10), options, seed);
+            const SimulationResult result = simulator.run(strategy);
+            const auto search = std::find_if(result.actions.begin(), result.actions.end(),
+                                             [](const SimAction &a) { return a.kind == SimAction::Kind::Search; });
+            if (search == result.actions.end()) { // met on the way in: the run ended before any search
+                QVERIFY(!result.found.empty());
+                continue;
+            }
+            QCOMPARE(search->region, hall);
+            const bool found = !result.found.empty() && result.found[0].time <= search->end + 1e-9;
+            if (!sweep) {
+                walkMisses += found ? 0 : 1;
+                continue;
+            }
+            QVERIFY2(found, qPrintable(QStringLiteral("seed %1: the sweep missed r1").arg(seed)));
+            ++swept;
+            if (search->completed)
+                QVERIFY(std::abs(search->end - search->start - sweepSeconds) < 1e-6);
+            for (const Point &p : result.robotPath)
+                QVERIFY(floor.regionAt(p) >= 0);
+        }
+    }
+    QVERIFY2(swept >= 15, qPrintable(QStringLiteral("only %1 runs came to a sweep").arg(swept)));
+    qInfo("%d sweeps found r1; the random walk of 80 s missed her in %d of 30 seeds", swept, walkMisses);
 }
 
 QTEST_GUILESS_MAIN(TestSimulator)

@@ -9,7 +9,7 @@
 #include "robotlink/plandispatch.h"
 #include "robotlink/searchsession.h"
 #include "robotlink/robotsimserver.h"
-#include "robotlink/roomsweep.h"
+#include "planner/roomsweep.h"
 
 #include "document/homefile.h"
 #include "document/planjson.h"
@@ -56,31 +56,6 @@ RosbridgeClient::Settings clientSettings(quint16 port)
     return s;
 }
 
-Polygon rectangle(double x0, double y0, double x1, double y1)
-{
-    Polygon p;
-    for (auto [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}})
-        p.outer().emplace_back(x, y);
-    return p;
-}
-
-/// Two rooms: a 6 × 4 m rectangle and an L-shaped one beside it, with a doorway.
-Home twoRooms()
-{
-    Home h;
-    h.name = "two rooms";
-    h.classes = {{"common", "Common", 0.5, false, ""}, {"private", "Private", 0.5, true, ""}};
-    h.robotStartRegion = "a";
-    Region a{"a", "A", "common", rectangle(0, 0, 6, 4), true, {}};
-    Region l{"l", "L", "common", {}, true, {}};
-    for (auto [x, y] : {std::pair{6.0, 0.0}, {12.0, 0.0}, {12.0, 2.0}, {8.0, 2.0}, {8.0, 8.0}, {6.0, 8.0}, {6.0, 0.0}})
-        l.polygon.outer().emplace_back(x, y);
-    boost::geometry::correct(l.polygon);
-    h.regions = {a, l};
-    h.doorways = {{"door", {"a", "l"}, Point(6, 1), Point(6, 2), false}};
-    return h;
-}
-
 } // namespace
 
 class TestRobotSim : public QObject
@@ -89,8 +64,6 @@ class TestRobotSim : public QObject
 
 private slots:
     void initTestCase();
-    void sweepRectangle();
-    void sweepStaysInside();
     void nav2Layouts();
     void findsResidentsAndReplans();
     void robotKilledMidPlan();
@@ -106,49 +79,6 @@ private:
 void TestRobotSim::initTestCase()
 {
     m_pre = std::make_unique<Precomputation>(defaultHome(), testDate());
-}
-
-void TestRobotSim::sweepRectangle()
-{
-    // 6 × 4 m, lanes 1.8 m apart: ⌊4 / 1.8⌋ = 2 lanes centred in the height, y = 1.1 and 2.9;
-    // each 0.3 m from the walls: x from 0.3 to 5.7. From the origin the nearest corner starts it.
-    const Home home = twoRooms();
-    const Floor floor(home);
-    const RoomSweep sweep(floor, 1.8);
-    const std::vector<Point> points = sweep.sweep(0, Point(0, 0));
-    const std::vector<Point> expected = {{0.3, 1.1}, {5.7, 1.1}, {5.7, 2.9}, {0.3, 2.9}};
-    QCOMPARE(points.size(), expected.size());
-    for (size_t i = 0; i < points.size(); ++i) {
-        QVERIFY2(std::abs(points[i].x() - expected[i].x()) < 1e-9, qPrintable(QString::number(points[i].x())));
-        QVERIFY2(std::abs(points[i].y() - expected[i].y()) < 1e-9, qPrintable(QString::number(points[i].y())));
-    }
-    // From the top right corner it runs the other way round.
-    const std::vector<Point> other = sweep.sweep(0, Point(6, 4));
-    QVERIFY(std::abs(other.front().x() - 5.7) < 1e-9 && std::abs(other.front().y() - 2.9) < 1e-9);
-}
-
-void TestRobotSim::sweepStaysInside()
-{
-    // The L-shaped room: every waypoint and every leg between them lies inside its polygon.
-    const Home home = twoRooms();
-    const Floor floor(home);
-    const RoomSweep sweep(floor, 1.8);
-    const std::vector<Point> points = sweep.sweep(1, floor.rep(1));
-    QVERIFY(points.size() >= 4);
-    for (size_t i = 0; i < points.size(); ++i) {
-        QVERIFY(boost::geometry::covered_by(points[i], floor.polygon(1)));
-        if (i > 0)
-            QVERIFY2(floor.pathInside(1, points[i - 1], points[i]).size() == 2,
-                     "consecutive sweep points must see each other inside the room");
-    }
-    // Lanes cover the whole height of the L: 8 m / 1.8 → 4 lanes.
-    QCOMPARE(sweep.lanes(1).size(), size_t(4));
-    // And over the whole default home, every region's sweep stays inside it.
-    const Floor &f = m_pre->floor();
-    const RoomSweep big(f, 1.8);
-    for (RegionIndex r = 0; r < f.regionCount(); ++r)
-        for (const Point &p : big.sweep(r, f.rep(r)))
-            QVERIFY2(boost::geometry::covered_by(p, f.polygon(r)), f.regionId(r).c_str());
 }
 
 void TestRobotSim::nav2Layouts()
