@@ -212,6 +212,11 @@ struct BeliefPlanner::Impl
     /// b_p(r, t) where p is if available; waitedFor: the wait for her appointment's end, so
     /// where the schedule holds her just before it (Target::held), whatever t.
     Real belief(size_t target, RegionIndex r, Seconds t, Real factor, bool waitedFor = false) const;
+    /// The sweep of r from `from`, in seconds at the robot's speed.
+    Seconds sweepTime(RegionIndex r, const Point &from) const
+    {
+        return RoomSweep::length(RoomSweep(floor, params.sensingRange).route(r, from)) / params.robotSpeed;
+    }
     bool searchWindow(Choice &c, Seconds entered) const;
     void offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const;
     void choices(const State &s, std::vector<Choice> &out);
@@ -241,6 +246,9 @@ struct BeliefPlanner::Impl
     Seconds tau = 600;
     Matrix travel;    ///< seconds, rep to rep
     IntMatrix next;   ///< first hop of the shortest robot route, −1 if none
+    /// The search of r: its sweep from rep(r). The robot sweeps from the door it enters by,
+    /// without the leg door→rep(r), so this errs long by a few seconds; timing the search from
+    /// the door exactly found no more (README, "musb-belief").
     std::vector<Seconds> searchSeconds;
     /// Per region k and drive (Floor::drives(k) order): the share of k seen on its leg in k, and
     /// of the target's area on its leg there.
@@ -281,11 +289,10 @@ BeliefPlanner::Impl::Impl(const Precomputation &p)
     for (int k = 0; k <= static_cast<int>(kRolloutHorizon); ++k)
         discountTable.push_back(std::exp(logGammaPerSecond * k));
     searchSeconds.resize(static_cast<size_t>(regions));
-    // A search is the sweep of the room from rep(r), where the drive into it ends (RoomSweep):
-    // as a nav2 robot carries it out, and as the simulated robot does for musb-belief.
-    const RoomSweep sweeps(floor, params.sensingRange);
+    // A search is the sweep of the room (RoomSweep), as a nav2 robot carries it out and as the
+    // simulated robot does for musb-belief.
     for (RegionIndex r = 0; r < regions; ++r)
-        searchSeconds[static_cast<size_t>(r)] = RoomSweep::length(sweeps.route(r, floor.rep(r))) / params.robotSpeed;
+        searchSeconds[static_cast<size_t>(r)] = sweepTime(r, floor.rep(r));
     buildTravel();
     buildCoverage();
 }
@@ -764,7 +771,8 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
         at = step.region;
         if (step.waits && hops.size() == 1) // already there
             restUntil(at, step.arrive);
-        const int length = floor.searchSteps(at);
+        // The search as the planner timed it (its sweep), in whole steps.
+        const int length = std::max(1, static_cast<int>(std::ceil(searchSeconds[static_cast<size_t>(at)] / plan.dt - 1e-9)));
         for (int phase = 0; phase < length; ++phase)
             push(ActionKind::Search, at, -1, phase, length, step.gain / length);
     }
@@ -829,11 +837,18 @@ Seconds BeliefPlanner::searchTime(RegionIndex r) const
     return m->searchSeconds[static_cast<size_t>(r)];
 }
 
-void BeliefPlanner::recordPasses(const std::vector<RegionIndex> &route, Seconds t, LookMemory &looks) const
+Seconds BeliefPlanner::sweepTime(RegionIndex r, const Point &from) const
+{
+    return m->sweepTime(r, from);
+}
+
+void BeliefPlanner::recordPasses(const std::vector<RegionIndex> &route, Seconds t, LookMemory &looks,
+                                 bool arrivalLeg) const
 {
     for (size_t h = 0; h + 1 < route.size(); ++h) {
         looks.look(route[h], t, m->q * passCoverage(route[h], route[h + 1], true));
-        looks.look(route[h + 1], t, m->q * passCoverage(route[h], route[h + 1], false));
+        if (arrivalLeg || h + 2 < route.size())
+            looks.look(route[h + 1], t, m->q * passCoverage(route[h], route[h + 1], false));
     }
 }
 

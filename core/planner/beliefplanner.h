@@ -105,11 +105,15 @@ public:
     Real passCoverage(RegionIndex k, RegionIndex l, bool fromSide) const;
     /// The drive time in seconds from rep(a) to rep(b) along the shortest robot route.
     Seconds travelTime(RegionIndex a, RegionIndex b) const;
-    /// The search time of region r in seconds (A · search_seconds_per_m2).
+    /// The search time of region r in seconds, as the planner takes it: the sweep of r
+    /// (RoomSweep) from rep(r).
     Seconds searchTime(RegionIndex r) const;
+    /// The sweep of r from the point `from` (inside r), in seconds at the robot's speed.
+    Seconds sweepTime(RegionIndex r, const Point &from) const;
     /// Records on looks what a drive along route (regions, both ends included) saw at time t: the
-    /// pass of every region on it, the last one's arrival leg included.
-    void recordPasses(const std::vector<RegionIndex> &route, Seconds t, LookMemory &looks) const;
+    /// pass of every region on it, the last one's arrival leg unless the drive stopped at its
+    /// door (to sweep the room from there).
+    void recordPasses(const std::vector<RegionIndex> &route, Seconds t, LookMemory &looks, bool arrivalLeg = true) const;
     /// Records on looks a search of r begun at start and `length` long that ended at end (cut
     /// short before start + length: that share of it, times q) without finding anyone wanted.
     void recordSearch(RegionIndex r, Seconds start, Seconds length, Seconds end, LookMemory &looks) const;

@@ -29,13 +29,14 @@ void BeliefStrategy::settle(const RobotView &view)
         break;
     case Phase::Driving:
         if (view.region == m_hopTo)
-            m_planner.recordPasses({m_hopFrom, m_hopTo}, view.time, m_looks);
+            m_planner.recordPasses({m_hopFrom, m_hopTo}, view.time, m_looks, m_hopTo != m_target);
         else
             m_replan = true; // stopped short (a barred region ahead)
         break;
     case Phase::Searching: {
         const Seconds end = m_cut >= 0 ? m_cut : view.time;
-        m_planner.recordSearch(m_searchRegion, m_searchStart, m_planner.searchTime(m_searchRegion), end, m_looks);
+        const Search &search = m_searches.back();
+        m_planner.recordSearch(search.region, search.start, search.seconds, end, m_looks);
         m_replan = true; // SPEC §13: after every search
         break;
     }
@@ -110,9 +111,7 @@ RobotCommand BeliefStrategy::next(const RobotView &view)
     }
     if (view.region == m_target) {
         m_phase = Phase::Searching;
-        m_searchRegion = m_target;
-        m_searchStart = view.time;
-        m_searches.emplace_back(m_target, view.time);
+        m_searches.push_back({m_target, view.time, view.position, m_planner.sweepTime(m_target, view.position)});
         m_target = -1;
         m_replan = true;
         return RobotCommand::sweep(); // the room swept as nav2 would (RoomSweep), not a random walk
@@ -125,15 +124,18 @@ RobotCommand BeliefStrategy::next(const RobotView &view)
         m_route = m_world.navigator().route(view.region, m_target, view.time);
         if (m_route.size() < 2)
             return RobotCommand::rest(m_world.home().params.dt);
-        m_phase = Phase::Driving;
-        m_hopFrom = view.region;
-        m_hopTo = m_route[1];
-        return RobotCommand::drive(m_hopTo);
+        return hop(view.region, m_route[1]);
     }
+    return hop(view.region, *(here + 1));
+}
+
+RobotCommand BeliefStrategy::hop(RegionIndex from, RegionIndex to)
+{
     m_phase = Phase::Driving;
-    m_hopFrom = view.region;
-    m_hopTo = *(here + 1);
-    return RobotCommand::drive(m_hopTo);
+    m_hopFrom = from;
+    m_hopTo = to;
+    // Into the room to search: it is swept from its door, not from rep (as nav2 does it).
+    return to == m_target ? RobotCommand::enter(to) : RobotCommand::drive(to);
 }
 
 bool BeliefStrategy::found(const RobotView &view, int)

@@ -27,8 +27,16 @@ public:
 
     /// When each plan was made.
     const std::vector<Seconds> &planTimes() const { return m_planTimes; }
-    /// The regions searched, in order, with the time each search began.
-    const std::vector<std::pair<RegionIndex, Seconds>> &searches() const { return m_searches; }
+    /// A search begun: of which region, when, from where, and its sweep's length from there.
+    struct Search
+    {
+        RegionIndex region = -1;
+        Seconds start = 0;
+        Point from;
+        Seconds seconds = 0;
+    };
+    /// The searches begun, in order; the last is the one under way while searching.
+    const std::vector<Search> &searches() const { return m_searches; }
     const LookMemory &looks() const { return m_looks; }
 
 private:
@@ -37,6 +45,8 @@ private:
     void settle(const RobotView &view);
     bool newSighting(const RobotView &view);
     void replan(const RobotView &view);
+    /// The drive from → to along the route (ending at the door if to is the room to search).
+    RobotCommand hop(RegionIndex from, RegionIndex to);
 
     const SimWorld &m_world;
     BeliefPlanner &m_planner;
@@ -50,13 +60,11 @@ private:
     std::vector<RegionIndex> m_route;  ///< to m_target, from where the robot was when planned
     RegionIndex m_hopFrom = -1;
     RegionIndex m_hopTo = -1;
-    RegionIndex m_searchRegion = -1;
-    Seconds m_searchStart = 0;
     Seconds m_cut = -1;                ///< when a find cut the search short
     size_t m_seenCount = 0;
     std::vector<Seconds> m_planTimes;
     std::vector<double> m_planDurations;
-    std::vector<std::pair<RegionIndex, Seconds>> m_searches;
+    std::vector<Search> m_searches;
 };
 
 } // namespace musb

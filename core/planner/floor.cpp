@@ -158,6 +158,8 @@ void Floor::buildDrives(const Home &home)
                     std::reverse(oriented.begin(), oriented.end());
                 for (const Point &p : oriented)
                     appendDistinct(drive.path, p);
+                if (leg == first)
+                    drive.doorVertex = drive.path.size() - 1;
             }
             drive.cross = length(*first);
             drive.length = length(drive.path);

@@ -24,6 +24,10 @@ struct DrivePath final
     Real cross = 0;        ///< cross(k,l): length of the first leg, up to the door midpoint
     int steps = 1;         ///< T^d_kl = max(1, ⌈len / v_robot / Δt⌉)
     int crossSteps = 0;    ///< T^{d,cross}_kl = min(T^d − 1, ⌊cross / v_robot / Δt⌋)
+    size_t doorVertex = 0; ///< the index in path of the door midpoint, `cross` along it
+
+    /// The door midpoint, where the drive crosses into `to`.
+    const Point &door() const { return path[doorVertex]; }
 };
 
 class Floor final

@@ -93,10 +93,12 @@ bool SimRobot::start(const RobotCommand &command, Seconds now)
         return search(now, floor.area(m_region) * m_world->home().params.searchSecondsPerM2);
     case RobotCommand::Kind::Sweep:
         return sweep(now);
+    case RobotCommand::Kind::Enter:
     case RobotCommand::Kind::Drive:
         if (floor.drive(m_region, command.target)) {
             m_hops.clear();
             startDrive(command.target, now);
+            m_stopInside = command.kind == RobotCommand::Kind::Enter;
             return true;
         }
         [[fallthrough]]; // not a neighbour: go there along the shortest route
@@ -178,6 +180,7 @@ void SimRobot::halt(Seconds now)
 
 void SimRobot::startDrive(RegionIndex to, Seconds now)
 {
+    m_stopInside = false;
     m_follower = PathFollower(m_world->navigator().drive(m_region, to, m_position));
     m_follower.setTrail(m_recordPath ? &m_path : nullptr);
     m_activity = Activity::Drive;
@@ -280,6 +283,11 @@ Seconds SimRobot::stepDrive(Seconds now, Seconds budget)
         m_follower.cross();
         m_region = ahead;
         m_visits.push_back({ahead, now + dt});
+        if (m_stopInside) {
+            m_stopInside = false;
+            finishActivity(now + dt, true);
+            return dt;
+        }
     }
     if (m_follower.done()) {
         finishActivity(now + dt, true);

@@ -109,6 +109,7 @@ private:
     Point m_position;
     Point m_heading{1, 0}; ///< the last move's direction
     RegionIndex m_region = -1;
+    bool m_stopInside = false; ///< the drive under way ends at its crossing (Enter)
     bool m_sweeping = false; ///< the search under way follows a sweep, not a random walk
     Activity m_activity = Activity::Idle;
     Seconds m_activityEnd = 0;

@@ -38,6 +38,7 @@ struct RobotCommand final
         Search, ///< a local search (random walk) of the current region, A · 1 s/m² long
         Sweep,  ///< a search of the current region by a sweep of lanes (RoomSweep), as nav2 does it
         Drive,  ///< one drive to the neighbouring region `target`
+        Enter,  ///< one drive to the neighbouring region `target`, ending as it crosses its door
         GoTo,   ///< the shortest sequence of drives to `target`
         Approach, ///< go to `point` (in the current region: straight there)
     };
@@ -50,6 +51,7 @@ struct RobotCommand final
     static RobotCommand search() { return {Kind::Search, -1, 0}; }
     static RobotCommand sweep() { return {Kind::Sweep, -1, 0}; }
     static RobotCommand drive(RegionIndex to) { return {Kind::Drive, to, 0}; }
+    static RobotCommand enter(RegionIndex to) { return {Kind::Enter, to, 0}; }
     static RobotCommand goTo(RegionIndex to) { return {Kind::GoTo, to, 0}; }
     /// Only the oracle uses it: nothing else knows a point worth walking to.
     static RobotCommand approach(const Point &p) { return {Kind::Approach, -1, 0, p}; }

@@ -7,7 +7,6 @@
 #include <QJsonArray>
 
 #include <cmath>
-#include <limits>
 
 namespace musb::robot {
 
@@ -39,24 +38,16 @@ std::vector<PlanarPose> withHeadings(const std::vector<Point> &points)
 }
 
 // The drive k→l from `at` (rep(k) or wherever a sweep ended): inside k to the door midpoint, then
-// the drive path's own second leg to rep(l).
-void appendDrive(std::vector<Point> &points, const Floor &floor, const DrivePath &drive, const Point &at)
+// the drive path's own second leg to rep(l), or not if the robot stops at the door (to sweep l
+// from there).
+void appendDrive(std::vector<Point> &points, const Floor &floor, const DrivePath &drive, const Point &at,
+                 bool stopAtDoor)
 {
-    size_t door = 0;
-    Real nearest = std::numeric_limits<Real>::infinity();
-    for (size_t v = 0; v < drive.path.size(); ++v) {
-        // The door midpoint is the vertex at distance cross(k,l) along the path.
-        Real along = 0;
-        for (size_t u = 1; u <= v; ++u)
-            along += distanceBetween(drive.path[u - 1], drive.path[u]);
-        if (std::abs(along - drive.cross) < nearest) {
-            nearest = std::abs(along - drive.cross);
-            door = v;
-        }
-    }
-    for (const Point &p : floor.pathInside(drive.from, at, drive.path[door]))
+    for (const Point &p : floor.pathInside(drive.from, at, drive.door()))
         appendPoint(points, p);
-    for (size_t v = door; v < drive.path.size(); ++v)
+    if (stopAtDoor)
+        return;
+    for (size_t v = drive.doorVertex; v < drive.path.size(); ++v)
         appendPoint(points, drive.path[v]);
 }
 
@@ -76,7 +67,9 @@ std::vector<PlanarPose> Nav2Goal::poses(const Plan &plan, const Floor &floor, Re
     std::vector<Point> points;
     Point at = floor.rep(plan.from);
     RegionIndex region = plan.from; // a drive's origin: region(α) may already be its target
-    for (const doc::PlanSequence &s : doc::planSequences(plan)) {
+    const std::vector<doc::PlanSequence> sequences = doc::planSequences(plan);
+    for (size_t i = 0; i < sequences.size(); ++i) {
+        const doc::PlanSequence &s = sequences[i];
         if (s.kind == ActionKind::Search) {
             const std::vector<Point> sweep = sweeper.route(s.region, at);
             for (const Point &p : sweep)
@@ -84,8 +77,11 @@ std::vector<PlanarPose> Nav2Goal::poses(const Plan &plan, const Floor &floor, Re
             at = sweep.back();
         } else if (s.kind == ActionKind::Drive) {
             if (const DrivePath *drive = floor.drive(region, s.to)) {
-                appendDrive(points, floor, *drive, at);
-                at = floor.rep(s.to);
+                // Into a room to search: its sweep begins at the door, as musb-belief times it.
+                const bool searchNext = i + 1 < sequences.size() && sequences[i + 1].kind == ActionKind::Search
+                                        && sequences[i + 1].region == s.to;
+                appendDrive(points, floor, *drive, at, searchNext);
+                at = searchNext ? drive->door() : floor.rep(s.to);
             }
             region = s.to;
         }

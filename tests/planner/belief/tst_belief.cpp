@@ -8,6 +8,7 @@
 #include "planner/beliefstrategy.h"
 #include "planner/experiment.h"
 #include "planner/floor.h"
+#include "planner/geometry.h"
 #include "planner/planner.h"
 #include "planner/searchplanner.h"
 #include "planner/simworld.h"
@@ -450,14 +451,24 @@ void TestBelief::replansAfterEverySearchAndDetection()
             continue;
         ++searches;
         QVERIFY2(plannedAt(a.end), qPrintable(QStringLiteral("no plan after the search ending at %1").arg(a.end - kAt)));
-        // A search right after the drive in (which ends at rep) is the room's sweep from there: as
-        // long as the planner takes it to be, and shorter than the random walk's A · 1 s/m².
+        // A search right after the drive in (which stops at the door) is the room's sweep from
+        // there: as long as the planner times it, and shorter than the random walk's A · 1 s/m².
         QVERIFY(belief.searchTime(a.region) < pre.floor().area(a.region) * home.params.searchSecondsPerM2);
         const SimAction *before = i > 0 ? &result.actions[i - 1] : nullptr;
         if (a.completed && before && before->kind == SimAction::Kind::Drive && before->to == a.region && before->completed) {
             ++timed;
-            QVERIFY2(std::abs(a.end - a.start - belief.searchTime(a.region)) < 1e-6,
-                     qPrintable(QStringLiteral("a search of %1 s, planned as %2 s").arg(a.end - a.start).arg(belief.searchTime(a.region))));
+            // The strategy's record of it: begun at the door it came in by, timed by its sweep.
+            const auto &begun = strategy.searches();
+            const auto search = std::find_if(begun.begin(), begun.end(),
+                                             [&](const BeliefStrategy::Search &s) { return std::abs(s.start - a.start) < 1e-6; });
+            QVERIFY(search != begun.end());
+            QCOMPARE(search->region, a.region);
+            const DrivePath *drive = pre.floor().drive(before->region, a.region);
+            QVERIFY(drive);
+            QVERIFY(musb::distance(search->from, drive->door()) <= home.params.robotSpeed * home.params.dt + 1e-9);
+            QCOMPARE(search->seconds, belief.sweepTime(a.region, search->from));
+            QVERIFY2(std::abs(a.end - a.start - search->seconds) < 1e-6,
+                     qPrintable(QStringLiteral("a search of %1 s, planned as %2 s").arg(a.end - a.start).arg(search->seconds)));
         }
     }
     QVERIFY(timed >= 1);

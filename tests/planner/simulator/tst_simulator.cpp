@@ -5,6 +5,7 @@
 
 #include "planner/beliefplanner.h"
 #include "planner/floor.h"
+#include "planner/geometry.h"
 #include "planner/planner.h"
 #include "planner/residentagent.h"
 #include "planner/roomsweep.h"
@@ -80,6 +81,7 @@ private slots:
     void robotNeverEntersBarredRegion();
     void metrics();
     void sweepFindsWhoeverStandsInTheRoom();
+    void enterStopsAtTheDoor();
 };
 
 void TestSimulator::residentKeepsAppointments_data()
@@ -341,7 +343,74 @@ private:
     bool m_searched = false;
 };
 
+/// Enters `room` from the start (a neighbour), then sweeps it from where the drive stopped.
+class EnterAndSweepStrategy final : public Strategy
+{
+public:
+    explicit EnterAndSweepStrategy(RegionIndex room)
+        : m_room(room)
+    {}
+    std::string name() const override { return "enter and sweep"; }
+    RobotCommand next(const RobotView &view) override
+    {
+        if (view.region != m_room)
+            return RobotCommand::enter(m_room);
+        if (arrived)
+            return RobotCommand::rest(3600);
+        arrived = view;
+        return RobotCommand::sweep();
+    }
+    bool found(const RobotView &, int) override { return false; }
+
+    std::optional<RobotView> arrived;
+
+private:
+    RegionIndex m_room;
+};
+
 } // namespace
+
+void TestSimulator::enterStopsAtTheDoor()
+{
+    // The hall of the test below: from a, the robot drives through the door at (3, 1.5) and stops
+    // just past it, not at rep(h); the sweep from there is as long as its route from that point.
+    Home home;
+    home.name = "hall";
+    home.classes = classes();
+    home.regions = {region("a", "common", rectangle(0, 0, 3, 3)), region("h", "common", rectangle(3, 0, 13, 8)),
+                    region("p", "private", rectangle(0, 3, 3, 6))};
+    home.doorways = {doorway("a", "h", {3, 1}, {3, 2}), doorway("a", "p", {1, 3}, {2, 3})};
+    home.residents = {resident("r1", "p", {item(10, 16, "p", false)})}; // in p all afternoon
+    home.robotStartRegion = "a";
+    QVERIFY(valid(home));
+    Fixture f(home);
+    const Floor &floor = f.pre.floor();
+    const RegionIndex hall = floor.indexOf("h");
+    const DrivePath *drive = floor.drive(floor.indexOf("a"), hall);
+    QVERIFY(drive);
+    QVERIFY(musb::distance(drive->door(), Point(3, 1.5)) < 1e-9);
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.residents.pMiss = 0;
+    EnterAndSweepStrategy strategy(hall);
+    Simulator simulator(f.world, f.query({"r1"}, 10), options, 1);
+    const SimulationResult result = simulator.run(strategy);
+    QVERIFY(strategy.arrived);
+    const RobotView &at = *strategy.arrived;
+    const Real step = home.params.robotSpeed * home.params.dt;
+    QCOMPARE(at.region, hall);
+    QVERIFY2(musb::distance(at.position, drive->door()) <= step + 1e-9, qPrintable(QString::number(musb::distance(at.position, drive->door()))));
+    QVERIFY(musb::distance(at.position, floor.rep(hall)) > 3);
+    QVERIFY(at.time - kAt <= drive->cross / home.params.robotSpeed + home.params.dt + 1e-9);
+    const auto search = std::find_if(result.actions.begin(), result.actions.end(),
+                                     [](const SimAction &a) { return a.kind == SimAction::Kind::Search; });
+    QVERIFY(search != result.actions.end());
+    QCOMPARE(search->region, hall);
+    QVERIFY(search->completed);
+    const Seconds sweepSeconds = RoomSweep::length(RoomSweep(floor, home.params.sensingRange).route(hall, at.position))
+        / home.params.robotSpeed;
+    QVERIFY2(std::abs(search->end - search->start - sweepSeconds) < 1e-6,
+             qPrintable(QStringLiteral("%1 s, the sweep %2 s").arg(search->end - search->start).arg(sweepSeconds)));
+}
 
 void TestSimulator::sweepFindsWhoeverStandsInTheRoom()
 {

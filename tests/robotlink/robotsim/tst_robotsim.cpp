@@ -13,6 +13,7 @@
 
 #include "document/homefile.h"
 #include "document/planjson.h"
+#include "document/plansequence.h"
 #include "planner/floor.h"
 #include "planner/planner.h"
 #include "store/store.h"
@@ -24,8 +25,6 @@
 #include <QTest>
 #include <QWebSocket>
 
-#include <boost/geometry/algorithms/correct.hpp>
-#include <boost/geometry/algorithms/covered_by.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -103,17 +102,33 @@ void TestRobotSim::nav2Layouts()
         QCOMPARE(back->size(), poses.size());
         QVERIFY(std::abs(back->back().x - poses.back().x) < 1e-9);
     }
-    // Each searched region is swept: the lanes of its sweep are among the poses.
-    const RoomSweep sweep(m_pre->floor(), 1.8);
-    for (const PlannedAction &a : plan.actions) {
-        if (a.kind != ActionKind::Search || a.phase != 0)
+    // Each searched region is swept from the door the robot enters it by: the door, then the
+    // sweep's lane ends from there, in order among the poses.
+    const Floor &floor = m_pre->floor();
+    const RoomSweep sweep(floor, 1.8);
+    const auto near = [](const PlanarPose &p, const Point &q) { return std::hypot(p.x - q.x(), p.y - q.y()) < 0.06; };
+    const std::vector<doc::PlanSequence> sequences = doc::planSequences(plan);
+    RegionIndex region = plan.from;
+    size_t cursor = 0;
+    int entered = 0;
+    for (size_t i = 0; i + 1 < sequences.size(); ++i) {
+        if (sequences[i].kind != ActionKind::Drive)
             continue;
-        int inside = 0;
-        for (const PlanarPose &p : poses)
-            inside += boost::geometry::covered_by(Point(p.x, p.y), m_pre->floor().polygon(a.region)) ? 1 : 0;
-        QVERIFY2(inside >= int(sweep.sweep(a.region, m_pre->floor().rep(a.region)).size()),
-                 m_pre->floor().regionId(a.region).c_str());
+        const DrivePath *drive = floor.drive(region, sequences[i].to);
+        region = sequences[i].to;
+        if (!drive || sequences[i + 1].kind != ActionKind::Search || sequences[i + 1].region != region)
+            continue;
+        ++entered;
+        while (cursor < poses.size() && !near(poses[cursor], drive->door()))
+            ++cursor;
+        QVERIFY2(cursor < poses.size(), floor.regionId(region).c_str());
+        for (const Point &p : sweep.sweep(region, drive->door())) {
+            while (cursor < poses.size() && !near(poses[cursor], p))
+                ++cursor;
+            QVERIFY2(cursor < poses.size(), floor.regionId(region).c_str());
+        }
     }
+    QVERIFY(entered >= 2); // one room for each resident at least
 }
 
 void TestRobotSim::findsResidentsAndReplans()
