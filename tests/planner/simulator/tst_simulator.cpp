@@ -343,6 +343,21 @@ private:
     bool m_searched = false;
 };
 
+/// A 10 × 8 m hall h behind a small hall a, where the robot starts; r1's own room p beside a, and
+/// her afternoon the one item given.
+Home hallHome(const ScheduleItem &afternoon)
+{
+    Home home;
+    home.name = "hall";
+    home.classes = classes();
+    home.regions = {region("a", "common", rectangle(0, 0, 3, 3)), region("h", "common", rectangle(3, 0, 13, 8)),
+                    region("p", "private", rectangle(0, 3, 3, 6))};
+    home.doorways = {doorway("a", "h", {3, 1}, {3, 2}), doorway("a", "p", {1, 3}, {2, 3})};
+    home.residents = {resident("r1", "p", {afternoon})};
+    home.robotStartRegion = "a";
+    return home;
+}
+
 /// Enters `room` from the start (a neighbour), then sweeps it from where the drive stopped.
 class EnterAndSweepStrategy final : public Strategy
 {
@@ -372,16 +387,9 @@ private:
 
 void TestSimulator::enterStopsAtTheDoor()
 {
-    // The hall of the test below: from a, the robot drives through the door at (3, 1.5) and stops
-    // just past it, not at rep(h); the sweep from there is as long as its route from that point.
-    Home home;
-    home.name = "hall";
-    home.classes = classes();
-    home.regions = {region("a", "common", rectangle(0, 0, 3, 3)), region("h", "common", rectangle(3, 0, 13, 8)),
-                    region("p", "private", rectangle(0, 3, 3, 6))};
-    home.doorways = {doorway("a", "h", {3, 1}, {3, 2}), doorway("a", "p", {1, 3}, {2, 3})};
-    home.residents = {resident("r1", "p", {item(10, 16, "p", false)})}; // in p all afternoon
-    home.robotStartRegion = "a";
+    // From a, the robot drives through the door at (3, 1.5) into the hall and stops there, not at
+    // rep(h); the sweep from there is as long as its route from that point.
+    const Home home = hallHome(item(10, 16, "p", false)); // r1 in p all afternoon
     QVERIFY(valid(home));
     Fixture f(home);
     const Floor &floor = f.pre.floor();
@@ -414,18 +422,11 @@ void TestSimulator::enterStopsAtTheDoor()
 
 void TestSimulator::sweepFindsWhoeverStandsInTheRoom()
 {
-    // A 10 × 8 m hall behind a small hall a (her own room p beside it); r1 stands somewhere in it all afternoon, and keeps
-    // the appointment (p_miss 0), a new random point every seed. The sweep (RoomSweep, the search
+    // r1 stands somewhere in the hall all afternoon and keeps the appointment (p_miss 0), a new
+    // random point every seed. The sweep (RoomSweep, the search
     // of musb-belief and of a nav2 robot) finds her in every one of 30 seeds, inside the time its
     // drive takes at the robot's speed, which is shorter than the 80 s random walk of SPEC §7.
-    Home home;
-    home.name = "hall";
-    home.classes = classes();
-    home.regions = {region("a", "common", rectangle(0, 0, 3, 3)), region("h", "common", rectangle(3, 0, 13, 8)),
-                    region("p", "private", rectangle(0, 3, 3, 6))};
-    home.doorways = {doorway("a", "h", {3, 1}, {3, 2}), doorway("a", "p", {1, 3}, {2, 3})};
-    home.residents = {resident("r1", "p", {item(10, 16, "h", true)})};
-    home.robotStartRegion = "a";
+    const Home home = hallHome(item(10, 16, "h", true));
     QVERIFY(valid(home));
     Fixture f(home);
     const Floor &floor = f.pre.floor();
