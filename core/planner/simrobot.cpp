@@ -123,7 +123,7 @@ bool SimRobot::search(Seconds now, Seconds duration)
     return true;
 }
 
-bool SimRobot::sweep(Seconds now)
+bool SimRobot::sweep(Seconds now, Seconds atMost)
 {
     if (!m_world->floor().robotAllowedAt(m_region, now))
         return false;
@@ -135,7 +135,7 @@ bool SimRobot::sweep(Seconds now)
     m_follower = PathFollower(std::move(route));
     m_follower.setTrail(m_recordPath ? &m_path : nullptr);
     m_activity = Activity::Search;
-    m_activityEnd = now + RoomSweep::length(points) / params.robotSpeed;
+    m_activityEnd = now + std::min(RoomSweep::length(points) / params.robotSpeed, atMost);
     m_action = m_actions.size();
     m_actions.push_back({SimAction::Kind::Search, now, m_activityEnd, m_region, -1, true});
     m_sweeping = true;

@@ -10,6 +10,7 @@
 #include "types.h"
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -61,8 +62,8 @@ public:
     /// A local search (random walk) of the current region for `duration`.
     bool search(Seconds now, Seconds duration);
     /// A search of the current region along its sweep (RoomSweep at sensing-range spacing) from
-    /// where the robot stands; it lasts as long as the drive does.
-    bool sweep(Seconds now);
+    /// where the robot stands; it lasts as long as the drive does, or atMost if that is shorter.
+    bool sweep(Seconds now, Seconds atMost = std::numeric_limits<Seconds>::infinity());
     /// Drives to the region holding `target` (the current one if it holds it), then to the point.
     bool goToPoint(const Point &target, Seconds now);
     /// Ends the activity under way (cut short).

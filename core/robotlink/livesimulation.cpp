@@ -89,7 +89,8 @@ void LiveSimulation::follow(const ReceivedPlan &plan)
     stop();
     m_residents->setQueried(plan.queried);
     m_dt = plan.dt;
-    for (const ReceivedPlan::Sequence &s : plan.sequences) {
+    for (size_t i = 0; i < plan.sequences.size(); ++i) {
+        const ReceivedPlan::Sequence &s = plan.sequences[i];
         Order o;
         o.region = s.region;
         o.planned = true;
@@ -100,14 +101,18 @@ void LiveSimulation::follow(const ReceivedPlan &plan)
             o.command = RobotCommand::rest(s.steps * plan.dt);
             break;
         case ActionKind::Search:
-            // A random walk for the plan's T^s steps (A · 1 s/m² rounded up to Δt), or fewer where
-            // the plan cuts it at the deadline.
-            o.command = RobotCommand::search();
+            // The room's sweep, as nav2 drives it (RoomSweep), within the plan's steps for it: the
+            // robot then waits until they are over, or is cut short at their end.
+            o.command = RobotCommand::sweep();
             o.searchFor = s.steps * plan.dt;
             break;
-        case ActionKind::Drive:
-            o.command = RobotCommand::drive(s.to);
+        case ActionKind::Drive: {
+            // Into a room to search: the drive ends at its door, and the sweep starts there.
+            const bool searchNext = i + 1 < plan.sequences.size() && plan.sequences[i + 1].kind == ActionKind::Search
+                                    && plan.sequences[i + 1].region == s.to;
+            o.command = searchNext ? RobotCommand::enter(s.to) : RobotCommand::drive(s.to);
             break;
+        }
         }
         m_orders.push_back(o);
     }
@@ -207,7 +212,8 @@ void LiveSimulation::startOrder(SimRobot &robot, Seconds now)
         m_waited = !robot.goToPoint(o.point, now);
         return;
     }
-    if (o.command.kind != RobotCommand::Kind::Drive && o.region >= 0 && robot.region() != o.region && !m_detour) {
+    const bool drive = o.command.kind == RobotCommand::Kind::Drive || o.command.kind == RobotCommand::Kind::Enter;
+    if (!drive && o.region >= 0 && robot.region() != o.region && !m_detour) {
         // Rest or search where the plan says (the robot may come from an earlier plan): go there first.
         m_detour = robot.start(RobotCommand::goTo(o.region), now);
         if (m_detour)
@@ -216,10 +222,10 @@ void LiveSimulation::startOrder(SimRobot &robot, Seconds now)
     m_detour = false;
     m_orders.pop_front();
     bool started = false;
-    if (o.command.kind == RobotCommand::Kind::Drive && robot.region() == o.command.target)
+    if (drive && robot.region() == o.command.target)
         started = false; // already there
-    else if (o.command.kind == RobotCommand::Kind::Search && o.searchFor > 0)
-        started = robot.search(now, o.searchFor);
+    else if (o.command.kind == RobotCommand::Kind::Sweep && o.searchFor > 0)
+        started = robot.sweep(now, o.searchFor);
     else
         started = robot.start(o.command, now);
     m_waited = !started; // an order that cannot be done is skipped, not waited for

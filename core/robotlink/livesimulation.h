@@ -52,7 +52,9 @@ public:
     /// Advances the clock by dt in ticks; what the robot saw is kept for takeSightings().
     void advance(Seconds dt);
 
-    /// Replaces the robot's orders with the plan's sequences; its queried residents are looked for.
+    /// Replaces the robot's orders with the plan's sequences, each in its steps: a drive into a
+    /// room to be searched next ends at its door, and a search is the room's sweep from there (as
+    /// a nav2 robot carries out the plan's goal); its queried residents are looked for.
     void follow(const ReceivedPlan &plan);
     /// Replaces the robot's orders with driving through these points (a nav2 goal's poses).
     void followPoses(const std::vector<Point> &poses);
@@ -82,7 +84,7 @@ private:
     struct Order final
     {
         RobotCommand command;
-        Seconds searchFor = 0;   ///< a plan's search: its T^s steps; 0: A · search_seconds_per_m2
+        Seconds searchFor = 0;   ///< a plan's search: its T^s steps at most; 0: as long as it takes
         RegionIndex region = -1; ///< where a plan's rest or search is done (the robot goes there first)
         Point point;
         bool isPoint = false;

@@ -8,6 +8,7 @@
 #include "document/homefile.h"
 #include "document/planjson.h"
 #include "planner/floor.h"
+#include "planner/geometry.h"
 #include "planner/planner.h"
 #include "planner/simworld.h"
 
@@ -51,6 +52,7 @@ private slots:
     void sameOrdersSameTrace_data();
     void sameOrdersSameTrace();
     void keepsToThePlansClock();
+    void searchesFromTheDoor();
 
 private:
     RegionIndex region(const char *id) const { return m_pre->floor().indexOf(id); }
@@ -202,6 +204,64 @@ void TestLiveSimulation::keepsToThePlansClock()
         QVERIFY2(step <= received->stepAt(live.time()), qPrintable(QString::number(live.time())));
     }
     QVERIFY(step > 0);
+}
+
+void TestLiveSimulation::searchesFromTheDoor()
+{
+    // A plan's drive into a room it searches next ends at the door, where the robot waits out
+    // the drive's steps; its search is the sweep from there.
+    const Floor &floor = m_pre->floor();
+    Planner planner(*m_pre);
+    Query query;
+    query.find = {"r03", "r07", "r12"};
+    query.start = kAt;
+    query.deadline = kAt + 30 * 60;
+    query.from = "games";
+    query.date = m_pre->date();
+    QString error;
+    const std::optional<ReceivedPlan> received = ReceivedPlan::read(
+        QStringLiteral("p1"), doc::planToJson(planner.plan(query), floor, 0), m_pre->home(), floor, &error);
+    QVERIFY2(received, qPrintable(error));
+    // The searches entered by a drive: first step, region and the door.
+    struct Entered { int step; RegionIndex region; Point door; };
+    std::vector<Entered> entered;
+    RegionIndex at = received->from;
+    for (size_t i = 0; i + 1 < received->sequences.size(); ++i) {
+        const ReceivedPlan::Sequence &s = received->sequences[i];
+        const ReceivedPlan::Sequence &next = received->sequences[i + 1];
+        if (s.kind != ActionKind::Drive)
+            continue;
+        const DrivePath *drive = floor.drive(at, s.to);
+        at = s.to;
+        if (drive && next.kind == ActionKind::Search && next.region == s.to)
+            entered.push_back({next.firstStep, s.to, drive->door()});
+    }
+    QVERIFY(entered.size() >= 2);
+
+    SimulationOptions options = SimulationOptions::forHome(m_pre->home());
+    options.residents.pMiss = 0;
+    LiveSimulation live(*m_world, options, 5);
+    live.reset(received->start, received->from);
+    live.follow(*received);
+    size_t checked = 0;
+    bool found = false;
+    while (live.time() < received->deadline - 1e-9 && checked < entered.size()) {
+        const Entered &e = entered[checked];
+        const Seconds searchStart = received->start + e.step * received->dt;
+        if (std::abs(live.time() - searchStart) < options.tick / 2) {
+            QCOMPARE(floor.regionId(live.region()), floor.regionId(e.region));
+            QVERIFY2(distance(live.position(), e.door) <= m_pre->home().params.robotSpeed * options.tick + 1e-6,
+                     qPrintable(QStringLiteral("at %1: %2 m from the door of %3").arg(live.time() - kAt)
+                                    .arg(distance(live.position(), e.door)).arg(floor.regionId(e.region).c_str())));
+            ++checked;
+        }
+        live.advance(options.tick);
+        for (const LiveSimulation::Sighting &s : live.takeSightings())
+            found = found || s.found;
+        if (found)
+            break; // the robot stops to talk: the plan's clock is the app's to replan
+    }
+    QVERIFY2(checked >= 1, qPrintable(QStringLiteral("%1 of %2 searches checked").arg(checked).arg(entered.size())));
 }
 
 QTEST_GUILESS_MAIN(TestLiveSimulation)
