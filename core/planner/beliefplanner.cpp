@@ -857,8 +857,8 @@ void BeliefPlanner::recordPlan(const Plan &plan, Seconds until, LookMemory &look
     const std::vector<Visit> &visits = plan.visits;
     for (size_t k = 0; k < visits.size() && visits[k].arrive <= until; ++k) {
         const Visit &v = visits[k];
-        if (k > 0)
-            recordPasses({visits[k - 1].region, v.region}, v.arrive, looks);
+        if (k > 0) // into a room to search, the robot stops at its door: the sweep is its look
+            recordPasses({visits[k - 1].region, v.region}, v.arrive, looks, !v.searchStart.has_value());
         if (v.searchStart && v.searchEnd && *v.searchStart <= until)
             recordSearch(v.region, *v.searchStart, *v.searchEnd - *v.searchStart, std::min(until, *v.searchEnd), looks);
     }

@@ -118,8 +118,9 @@ public:
     /// short before start + length: that share of it, times q) without finding anyone wanted.
     void recordSearch(RegionIndex r, Seconds start, Seconds length, Seconds end, LookMemory &looks) const;
     /// Records on looks what the robot carried out of plan (any planner's) up to `until` on the
-    /// plan's clock: the pass of every region its route entered, every search begun, one cut
-    /// short counting its share. How the robot link keeps its looks across replans.
+    /// plan's clock: the pass of every region its route entered (without the arrival leg in a
+    /// room it searched: the robot stops at the door), every search begun, one cut short counting
+    /// its share. How the robot link keeps its looks across replans.
     void recordPlan(const Plan &plan, Seconds until, LookMemory &looks) const;
 
 private:

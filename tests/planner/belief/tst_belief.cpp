@@ -410,11 +410,16 @@ void TestBelief::replanKnowsWhatTheRobotCarriedOut()
     QCOMPARE(revisits(knowing), 0L);
     QVERIFY(revisits(nextSearches(nullptr)) > 0);
 
-    // A search cut short at half its length counts half.
+    // A search cut short at half its length counts half, and only the search: the drive into
+    // the room (the second search's; the first is of the start region) stopped at its door, so
+    // its arrival leg is no look of its own.
+    const Visit &entered = *searches[1];
+    QVERIFY(&entered != &first.visits.front());
+    const Seconds cutAt = (*entered.searchStart + *entered.searchEnd) / 2;
     LookMemory half = planner.noLooks();
-    planner.recordPlan(first, (*searches[0]->searchStart + *searches[0]->searchEnd) / 2, half);
-    const Real cut = 1 - half.factor(searches[0]->region, *searches[0]->searchEnd);
-    QVERIFY2(std::abs(cut - home.params.searchDetectProb / 2) < 0.05, qPrintable(QString::number(cut)));
+    planner.recordPlan(first, cutAt, half);
+    const Real cut = 1 - half.factor(entered.region, cutAt);
+    QVERIFY2(std::abs(cut - home.params.searchDetectProb / 2) < 1e-9, qPrintable(QString::number(cut)));
 }
 
 void TestBelief::replansAfterEverySearchAndDetection()
