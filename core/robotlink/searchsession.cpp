@@ -11,6 +11,7 @@
 #include <QRandomGenerator>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace musb::robot {
@@ -371,7 +372,11 @@ void SearchSession::onState(RosbridgeClient::State state)
 
 void SearchSession::advanceClock(Seconds t)
 {
+    // The progress shows the robot's clock to the second: a new second is news.
+    const bool newSecond = std::floor(t) > std::floor(m_robotTime);
     m_robotTime = std::max(m_robotTime, t);
+    if (newSecond)
+        emit progressChanged(m_progress);
     if (m_active && m_robotTime >= m_query.deadline)
         finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
 }

@@ -142,6 +142,7 @@ signals:
     void replanWaiting(const QString &resident);
     /// A goal failed and the session replans (or gives up: finished follows).
     void goalFailed(const musb::robot::SearchSession::GoalFailure &failure);
+    /// The progress moved on, or the robot's clock (shown with it) reached a new second.
     void progressChanged(const musb::robot::SearchSession::Progress &progress);
     void finished(const musb::robot::SearchSession::Report &report);
     void log(musb::robot::LogLevel level, const QString &line);

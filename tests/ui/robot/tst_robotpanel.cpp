@@ -183,7 +183,15 @@ void TestRobotPanel::findsResidentsEndToEnd()
     QTest::mouseClick(dispatch, Qt::LeftButton);
     QVERIFY(panel->session() && panel->session()->isActive());
     bool shotMid = false;
-    connect(panel->session(), &robot::SearchSession::residentFound, this, [&] {
+    QStringList staleClocks; // the progress's robot clock behind a find, once the find is handled
+    connect(panel->session(), &robot::SearchSession::residentFound, this,
+            [&](const QString &, const QString &, Seconds time) {
+        QTimer::singleShot(0, &studio, [&, time] {
+            const QString clock = panel->progressText().section(QStringLiteral("robot's clock "), 1);
+            const std::optional<Seconds> shown = parseTimeOfDay(clock.toStdString());
+            if (!shown || *shown < std::floor(time))
+                staleClocks << QStringLiteral("%1 after a find at %2").arg(clock, QString::fromStdString(formatTimeOfDay(time)));
+        });
         if (shotMid)
             return;
         shotMid = true;
@@ -199,6 +207,7 @@ void TestRobotPanel::findsResidentsEndToEnd()
     const auto report = finished.at(0).at(0).value<robot::SearchSession::Report>();
     for (double ms : panel->replanLatencies())
         qInfo("studio replan: detection arriving to new plan sent %.2f ms", ms);
+    QVERIFY2(staleClocks.isEmpty(), qPrintable(staleClocks.join(QStringLiteral("; "))));
     QCOMPARE(report.reason, QStringLiteral("everyone was found"));
     QCOMPARE(report.found.size(), size_t(3));
     QCOMPARE(report.plans, 3); // one at the start, one after each find but the last
