@@ -27,6 +27,15 @@ struct PlanSequence final
 /// The plan's sequences in order; rests in one region are merged into one sequence.
 std::vector<PlanSequence> planSequences(const Plan &plan);
 
+/// Whether sequences[i] is a drive into the room sequences[i + 1] searches: the robot stops at its
+/// door and sweeps the room from there (SPEC §11, §13). For any sequence with kind, region, to.
+template <class Sequence>
+bool drivesInToSearch(const std::vector<Sequence> &sequences, size_t i)
+{
+    return sequences[i].kind == ActionKind::Drive && i + 1 < sequences.size()
+           && sequences[i + 1].kind == ActionKind::Search && sequences[i + 1].region == sequences[i].to;
+}
+
 /// "rest", "search" or "drive".
 const char *actionName(ActionKind kind);
 

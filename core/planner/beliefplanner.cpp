@@ -772,7 +772,7 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
         if (step.waits && hops.size() == 1) // already there
             restUntil(at, step.arrive);
         // The search as the planner timed it (its sweep), in whole steps.
-        const int length = std::max(1, static_cast<int>(std::ceil(searchSeconds[static_cast<size_t>(at)] / plan.dt - 1e-9)));
+        const int length = std::max(1, ceilSteps(searchSeconds[static_cast<size_t>(at)] / plan.dt));
         for (int phase = 0; phase < length; ++phase)
             push(ActionKind::Search, at, -1, phase, length, step.gain / length);
     }

@@ -48,10 +48,6 @@ Point representativePoint(const Polygon &polygon)
     return p;
 }
 
-/// ⌈x − ε⌉ and ⌊x + ε⌋: an exact multiple of v·Δt must not gain or lose a step to rounding.
-int ceilSteps(Real x) { return static_cast<int>(std::ceil(x - kGeometryEpsilon)); }
-int floorSteps(Real x) { return static_cast<int>(std::floor(x + kGeometryEpsilon)); }
-
 using Adjacency = std::vector<std::vector<std::pair<int, Real>>>;
 
 /// Dijkstra from every source (Floyd–Warshall's n³ is too slow for 500 regions); one heap

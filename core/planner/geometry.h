@@ -11,6 +11,11 @@ namespace musb {
 /// Tolerance, in metres, below which two geometric quantities count as equal.
 constexpr Real kGeometryEpsilon = 1e-9;
 
+/// ⌈x − ε⌉ and ⌊x + ε⌋ for counting steps: an exact multiple of Δt (or of v·Δt) must not gain or
+/// lose a step to rounding.
+inline int ceilSteps(Real x) { return static_cast<int>(std::ceil(x - kGeometryEpsilon)); }
+inline int floorSteps(Real x) { return static_cast<int>(std::floor(x + kGeometryEpsilon)); }
+
 inline Real cross(const Point &o, const Point &a, const Point &b)
 {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());

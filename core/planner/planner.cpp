@@ -4,6 +4,7 @@
 #include "backwardinduction.h"
 #include "environmentprior.h"
 #include "error.h"
+#include "geometry.h"
 #include "lastknownlocation.h"
 #include "learnedbehaviour.h"
 #include "likelihoodcombiner.h"
@@ -34,7 +35,7 @@ double millisecondsSince(Clock::time_point start)
 /// H = ⌈(t_max − t0)/Δt⌉, with a tolerance so that an exact multiple is not rounded up.
 int horizonSteps(Seconds start, Seconds deadline, Seconds dt)
 {
-    return std::max(1, static_cast<int>(std::ceil((deadline - start) / dt - 1e-9)));
+    return std::max(1, ceilSteps((deadline - start) / dt));
 }
 
 /// The point at arc length s along a polyline (clamped to its ends).

@@ -97,8 +97,7 @@ bool SimRobot::start(const RobotCommand &command, Seconds now)
     case RobotCommand::Kind::Drive:
         if (floor.drive(m_region, command.target)) {
             m_hops.clear();
-            startDrive(command.target, now);
-            m_stopInside = command.kind == RobotCommand::Kind::Enter;
+            startDrive(command.target, now, command.kind == RobotCommand::Kind::Enter);
             return true;
         }
         [[fallthrough]]; // not a neighbour: go there along the shortest route
@@ -178,9 +177,9 @@ void SimRobot::halt(Seconds now)
         finishActivity(now, false);
 }
 
-void SimRobot::startDrive(RegionIndex to, Seconds now)
+void SimRobot::startDrive(RegionIndex to, Seconds now, bool stopInside)
 {
-    m_stopInside = false;
+    m_stopInside = stopInside;
     m_follower = PathFollower(m_world->navigator().drive(m_region, to, m_position));
     m_follower.setTrail(m_recordPath ? &m_path : nullptr);
     m_activity = Activity::Drive;

@@ -94,7 +94,8 @@ private:
     enum class Activity { Idle, Rest, Search, Drive };
 
     bool goTo(RegionIndex target, Seconds now);
-    void startDrive(RegionIndex to, Seconds now);
+    /// One drive to the neighbour `to`; stopInside: it ends as the robot crosses into `to` (Enter).
+    void startDrive(RegionIndex to, Seconds now, bool stopInside = false);
     void startApproach(Seconds now);
     void finishActivity(Seconds now, bool completed);
     void newSearchLeg();

@@ -1,5 +1,7 @@
 #include "livesimulation.h"
 
+#include "document/plansequence.h"
+
 #include "planner/floor.h"
 #include "planner/geometry.h"
 #include "planner/home.h"
@@ -106,13 +108,10 @@ void LiveSimulation::follow(const ReceivedPlan &plan)
             o.command = RobotCommand::sweep();
             o.searchFor = s.steps * plan.dt;
             break;
-        case ActionKind::Drive: {
+        case ActionKind::Drive:
             // Into a room to search: the drive ends at its door, and the sweep starts there.
-            const bool searchNext = i + 1 < plan.sequences.size() && plan.sequences[i + 1].kind == ActionKind::Search
-                                    && plan.sequences[i + 1].region == s.to;
-            o.command = searchNext ? RobotCommand::enter(s.to) : RobotCommand::drive(s.to);
+            o.command = doc::drivesInToSearch(plan.sequences, i) ? RobotCommand::enter(s.to) : RobotCommand::drive(s.to);
             break;
-        }
         }
         m_orders.push_back(o);
     }

@@ -78,8 +78,7 @@ std::vector<PlanarPose> Nav2Goal::poses(const Plan &plan, const Floor &floor, Re
         } else if (s.kind == ActionKind::Drive) {
             if (const DrivePath *drive = floor.drive(region, s.to)) {
                 // Into a room to search: its sweep begins at the door, as musb-belief times it.
-                const bool searchNext = i + 1 < sequences.size() && sequences[i + 1].kind == ActionKind::Search
-                                        && sequences[i + 1].region == s.to;
+                const bool searchNext = doc::drivesInToSearch(sequences, i);
                 appendDrive(points, floor, *drive, at, searchNext);
                 at = searchNext ? drive->door() : floor.rep(s.to);
             }
