@@ -25,8 +25,9 @@
 #include <numeric>
 
 // The method. A search of R finds p with probability q · b_p(R) where b_p is p's belief given that
-// every look so far failed (negative information); a look multiplies b_p(R) by (1 − q·c) and
-// renormalises. The plan is a sequence of macro-actions "drive to R, search it". Choosing one is
+// every look so far failed (negative information); a pass multiplies b_p(R) by (1 − q·c) and
+// renormalises, and a search does the same for what came back to R since R's last search (a
+// sweep's misses are the same corners each time). The plan is a sequence of macro-actions "drive to R, search it". Choosing one is
 // search theory's index rule: the box with the most detection probability per unit of time (here:
 // Σ_p w_p β_p S_p q b_p(R), S_p the chance that p is still unfound, per second of driving and
 // searching). Greedy index policies are myopic about travel, so the root decision is a rollout
@@ -106,15 +107,27 @@ LookMemory::LookMemory(int regions, Seconds tau)
     , m_time(static_cast<size_t>(regions), -std::numeric_limits<Seconds>::infinity())
 {}
 
-void LookMemory::look(RegionIndex r, Seconds t, Real strength)
+void LookMemory::look(RegionIndex r, Seconds t, Real strength, Look kind)
 {
-    // Independent looks multiply: what is left of the old deficit at t, times the new (1 − s).
+    // What is left of the old deficit at t, plus what this look finds of the rest.
     const size_t i = static_cast<size_t>(r);
     const Real left = 1 - factor(r, t);
     if (m_deficit[i] == 0 && !std::isfinite(m_time[i]))
         m_looked.push_back(r);
-    m_deficit[i] = 1 - (1 - left) * (1 - std::clamp(strength, 0.0, 1.0));
+    m_deficit[i] = left + (1 - left) * fresh(r, t, strength, kind);
     m_time[i] = std::max(m_time[i], t);
+}
+
+Real LookMemory::fresh(RegionIndex r, Seconds t, Real strength, Look kind) const
+{
+    const Real s = std::clamp(strength, 0.0, 1.0);
+    if (kind == Look::Pass)
+        return s;
+    // A sweep covers the ground of every earlier look at the room: what they missed, it misses
+    // (the same corners out of sight), so it finds only the share of what is left that came
+    // back since — the deficit's part above its own strength.
+    const Real left = 1 - factor(r, t);
+    return left >= 1 ? 0 : std::max(0.0, s - left) / (1 - left);
 }
 
 Real LookMemory::factor(RegionIndex r, Seconds t) const
@@ -591,7 +604,7 @@ bool BeliefPlanner::Impl::searchWindow(Choice &c, Seconds entered) const
 void BeliefPlanner::Impl::offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const
 {
     // Σ_p w_p S_p b_p(R) → the search's discounted chance to find, per second from now.
-    gain *= q * c.share * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
+    gain *= s.looks.fresh(c.region, c.arrive, q * c.share, LookMemory::Look::Sweep) * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
     c.index = gain / std::max(1e-6, c.end - s.time);
     if (c.index > kNegligible)
         out.push_back(c);
@@ -638,17 +651,18 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
     // Passes on the way (their chance to meet p, their negative information), then the search.
     snapshot(s, s.time);
     const std::vector<RegionIndex> path = route(s.at, c.region);
-    const auto find = [&](RegionIndex r, Seconds t, Real strength) {
+    const auto find = [&](RegionIndex r, Seconds t, Real strength, LookMemory::Look kind) {
         const Real factor = s.looks.factor(r, t);
+        const Real fresh = s.looks.fresh(r, t, strength, kind);
         Real gain = 0;
         for (size_t i = 0; i < targets.size(); ++i) {
             const bool waited = static_cast<int>(i) == c.waitFor && r == c.region;
-            const Real p = strength * belief(i, r, t, factor, waited);
+            const Real p = fresh * belief(i, r, t, factor, waited);
             gain += weight(targets[i], t) * s.unfound[i] * p;
             if (weight(targets[i], t) > 0)
                 s.unfound[i] *= 1 - p;
         }
-        s.looks.look(r, t, strength);
+        s.looks.look(r, t, strength, kind);
         return gain;
     };
     Real passed = 0;
@@ -656,7 +670,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
         const RegionIndex r = path[h];
         const Seconds t = s.time + travel(s.at, r);
         const Real seen = std::min(1.0, passCoverage(path[h - 1], r, false) + passCoverage(r, path[h + 1], true));
-        passed += find(r, t, q * seen) * discount(t);
+        passed += find(r, t, q * seen, LookMemory::Look::Pass) * discount(t);
     }
     BeliefStep step;
     step.kind = BeliefStep::Kind::Search;
@@ -665,7 +679,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
     step.arrive = c.arrive;
     step.end = c.end;
     step.waits = c.waitFor >= 0;
-    step.gain = find(c.region, c.arrive, q * c.share) + passed;
+    step.gain = find(c.region, c.arrive, q * c.share, LookMemory::Look::Sweep) + passed;
     s.value += step.gain * discount((c.arrive + c.end) / 2);
     s.time = c.end;
     s.at = c.region;
@@ -867,7 +881,7 @@ void BeliefPlanner::recordPlan(const Plan &plan, Seconds until, LookMemory &look
 void BeliefPlanner::recordSearch(RegionIndex r, Seconds start, Seconds length, Seconds end, LookMemory &looks) const
 {
     const Real share = length > 0 ? std::clamp((end - start) / length, 0.0, 1.0) : 1.0;
-    looks.look(r, end, m->q * share);
+    looks.look(r, end, m->q * share, LookMemory::Look::Sweep);
 }
 
 BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start, Seconds deadline, RegionIndex from,

@@ -25,8 +25,16 @@ public:
     LookMemory() = default;
     LookMemory(int regions, Seconds tau);
 
+    /// A pass on the way is independent of the looks before it; a sweep (a search) covers the
+    /// ground of every earlier look at the room again and misses what they missed.
+    enum class Look { Pass, Sweep };
+
     /// A look at r ending at t that found nobody still wanted; strength = q · coverage.
-    void look(RegionIndex r, Seconds t, Real strength);
+    void look(RegionIndex r, Seconds t, Real strength, Look kind = Look::Pass);
+    /// The share of what is left in r at t that a look of this kind and strength would find:
+    /// strength for a pass, for a sweep only what came back since (max(0, s − d)/(1 − d), d the
+    /// deficit left at t).
+    Real fresh(RegionIndex r, Seconds t, Real strength, Look kind) const;
     /// The prior's multiplier in r at t: 1 − d_r·e^(−(t − t_r)/τ), 1 for a region never looked at.
     Real factor(RegionIndex r, Seconds t) const;
     /// When r was last looked at (−∞ if never).

@@ -105,7 +105,7 @@ void TestBelief::negativeInformationAndRelaxation()
     LookMemory looks = planner.noLooks();
     const Vector before = planner.belief(r1, kAt, {}, looks);
     QCOMPARE(before.sum(), 1.0);
-    looks.look(p3, kAt, q);
+    looks.look(p3, kAt, q, LookMemory::Look::Sweep);
     for (const Seconds later : {0.0, tau, 3 * tau}) {
         // b(R) = L(R)·(1 − q·e^(−Δ/τ)) / (1 − L(R)·q·e^(−Δ/τ)): lowered, renormalised, relaxing.
         const Vector prior = planner.belief(r1, kAt + later, {}, planner.noLooks());
@@ -124,6 +124,26 @@ void TestBelief::negativeInformationAndRelaxation()
     const Vector afterPass = planner.belief(r1, kAt, {}, passed);
     QVERIFY(afterPass[p3] < before[p3]);
     QVERIFY(afterPass[p3] > planner.belief(r1, kAt, {}, looks)[p3]);
+    // Passes are independent: a second one lowers the room again, by (1 − s) of what is left.
+    const Real s = 1 - passed.factor(p3, kAt);
+    QVERIFY(s > 0 && s < q);
+    QCOMPARE(passed.fresh(p3, kAt, s, LookMemory::Look::Pass), s);
+    planner.recordPasses({pre.floor().indexOf("h"), p3}, kAt, passed);
+    QVERIFY(std::abs(passed.factor(p3, kAt) - (1 - s) * (1 - s)) < 1e-12);
+    // A sweep misses what the sweeps before it missed: right after one it finds nothing, and the
+    // belief stays; later it finds what came back since, which leaves the room at 1 − q again.
+    QCOMPARE(looks.fresh(p3, kAt, q, LookMemory::Look::Sweep), 0.0);
+    looks.look(p3, kAt, q, LookMemory::Look::Sweep);
+    QVERIFY(std::abs(looks.factor(p3, kAt) - (1 - q)) < 1e-12);
+    const Real back = q * (1 - std::exp(-tau / tau)) / (1 - q * std::exp(-tau / tau));
+    QVERIFY(std::abs(looks.fresh(p3, kAt + tau, q, LookMemory::Look::Sweep) - back) < 1e-12);
+    looks.look(p3, kAt + tau, q, LookMemory::Look::Sweep);
+    QVERIFY(std::abs(looks.factor(p3, kAt + tau) - (1 - q)) < 1e-12);
+    // A sweep after a pass covers the pass's ground too: the room is at 1 − q, not lower.
+    LookMemory passThenSearch = planner.noLooks();
+    planner.recordPasses({pre.floor().indexOf("h"), p3}, kAt - 10, passThenSearch);
+    planner.recordSearch(p3, kAt - 10, 10, kAt, passThenSearch);
+    QVERIFY(std::abs(passThenSearch.factor(p3, kAt) - (1 - q)) < 1e-12);
 }
 
 void TestBelief::dwellKeepsTheMass()
@@ -145,7 +165,7 @@ void TestBelief::dwellKeepsTheMass()
     QVERIFY(planner.belief(r1, kAt + 120, seen, planner.noLooks())[p3] > 0.75); // e^(−140/600) = 0.79
     // A search there in vain since the sighting takes the dwell down with it.
     LookMemory looks = planner.noLooks();
-    looks.look(p3, kAt + 60, planner.detectProbability());
+    looks.look(p3, kAt + 60, planner.detectProbability(), LookMemory::Look::Sweep);
     QVERIFY(planner.belief(r1, kAt + 60, seen, looks)[p3] < 0.2);
 }
 
