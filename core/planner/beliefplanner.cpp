@@ -259,10 +259,24 @@ struct BeliefPlanner::Impl
     Seconds tau = 600;
     Matrix travel;    ///< seconds, rep to rep
     IntMatrix next;   ///< first hop of the shortest robot route, −1 if none
+    /// The same routes as the Plan of SPEC §10 drives them: every hop in whole steps of Δt.
+    Matrix travelSteps;
     /// The search of r: its sweep from rep(r). The robot sweeps from the door it enters by,
     /// without the leg door→rep(r), so this errs long by a few seconds; timing the search from
     /// the door exactly found no more (README, "musb-belief").
     std::vector<Seconds> searchSeconds;
+    std::vector<Seconds> searchStepSeconds; ///< the same in whole steps of Δt, as the Plan has it
+    /// The whole-window Plan is timed as its steps run (a hop and a search take whole steps, and
+    /// the robot link holds the Plan's clock), so that each search falls in the Plan when the
+    /// planner meant it: the timing of free seconds ran minutes ahead of the Plan over an hour,
+    /// and put searches into appointments that had begun in the meantime. A strategy, executing
+    /// one step at a time on the simulated robot, is timed in seconds.
+    bool stepTimed = false;
+    Seconds driveTime(RegionIndex a, RegionIndex b) const { return stepTimed ? travelSteps(a, b) : travel(a, b); }
+    Seconds searchLength(RegionIndex r) const
+    {
+        return (stepTimed ? searchStepSeconds : searchSeconds)[static_cast<size_t>(r)];
+    }
     /// Per region k and drive (Floor::drives(k) order): the share of k seen on its leg in k, and
     /// of the target's area on its leg there.
     std::vector<std::vector<std::pair<Real, Real>>> coverage;
@@ -304,8 +318,12 @@ BeliefPlanner::Impl::Impl(const Precomputation &p)
     searchSeconds.resize(static_cast<size_t>(regions));
     // A search is the sweep of the room (RoomSweep), as a nav2 robot carries it out and as the
     // simulated robot does for musb-belief.
-    for (RegionIndex r = 0; r < regions; ++r)
+    searchStepSeconds.resize(static_cast<size_t>(regions));
+    for (RegionIndex r = 0; r < regions; ++r) {
         searchSeconds[static_cast<size_t>(r)] = sweepTime(r, floor.rep(r));
+        searchStepSeconds[static_cast<size_t>(r)] =
+            std::max(1, ceilSteps(searchSeconds[static_cast<size_t>(r)] / params.dt)) * params.dt;
+    }
     buildTravel();
     buildCoverage();
 }
@@ -340,6 +358,16 @@ void BeliefPlanner::Impl::buildTravel()
                 }
         }
     }
+    travelSteps = Matrix::Constant(regions, regions, inf);
+    for (RegionIndex i = 0; i < regions; ++i)
+        for (RegionIndex j = 0; j < regions; ++j) {
+            if (next(i, j) < 0)
+                continue;
+            int steps = 0;
+            for (RegionIndex a = i; a != j; a = next(a, j))
+                steps += floor.drive(a, next(a, j))->steps;
+            travelSteps(i, j) = steps * params.dt;
+        }
 }
 
 void BeliefPlanner::Impl::buildCoverage()
@@ -556,7 +584,7 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
     snapshot(s, s.time); // fills factorNow
     const Real discountNow = discount(s.time);
     for (RegionIndex r = 0; r < regions; ++r) {
-        const Seconds drive = travel(s.at, r);
+        const Seconds drive = driveTime(s.at, r);
         if (!std::isfinite(drive))
             continue;
         Choice c;
@@ -593,7 +621,7 @@ bool BeliefPlanner::Impl::searchWindow(Choice &c, Seconds entered) const
     if (c.arrive >= planDeadline)
         return false;
     const RegionIndex r = c.region;
-    const Seconds length = searchSeconds[static_cast<size_t>(r)];
+    const Seconds length = searchLength(r);
     c.end = std::min(planDeadline, c.arrive + length);
     c.share = length > 0 ? (c.end - c.arrive) / length : 1;
     // SPEC §13: never a look at a barred region
@@ -619,7 +647,7 @@ void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vec
         const RegionIndex r = t.riseRegion;
         if (t.rise <= s.time || t.rise >= planDeadline || t.rise - s.time > kLongestWait || s.unfound[i] <= 0)
             continue;
-        const Seconds drive = travel(s.at, r);
+        const Seconds drive = driveTime(s.at, r);
         if (!std::isfinite(drive) || s.time + drive > t.rise)
             continue; // too late to wait: an ordinary search there covers it
         Choice c;
@@ -668,7 +696,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
     Real passed = 0;
     for (size_t h = 1; h + 1 < path.size(); ++h) {
         const RegionIndex r = path[h];
-        const Seconds t = s.time + travel(s.at, r);
+        const Seconds t = s.time + driveTime(s.at, r);
         const Real seen = std::min(1.0, passCoverage(path[h - 1], r, false) + passCoverage(r, path[h + 1], true));
         passed += find(r, t, q * seen, LookMemory::Look::Pass) * discount(t);
     }
@@ -891,6 +919,7 @@ BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start,
     BeliefPlan result;
     if (residents.empty() || deadline <= start)
         return result;
+    m->stepTimed = wholeWindow;
     m->prepare(residents, start, deadline, seen);
 
     Impl::State root;

@@ -83,6 +83,7 @@ private slots:
     void neverLooksAtABarredRegion();
     void planIsAPlan();
     void wholeWindowPlanRestsOnceFound();
+    void planSearchesWhenThePlannerMeantIt();
     void waitsOutsideTheDoorForAnAppointmentsEnd();
     void looksElsewhereForAnAppointmentSheMaySkip();
     void replanKnowsWhatTheRobotCarriedOut();
@@ -313,6 +314,46 @@ void TestBelief::wholeWindowPlanRestsOnceFound()
     const auto tail = static_cast<int>(std::distance(plan.actions.rbegin(), lastSearch));
     QVERIFY2(tail > plan.steps / 2, qPrintable(QStringLiteral("%1 of %2 steps rest at the end").arg(tail).arg(plan.steps)));
     QCOMPARE(plan.actions.back().kind, ActionKind::Rest);
+}
+
+void TestBelief::planSearchesWhenThePlannerMeantIt()
+{
+    // The whole-window Plan runs in whole steps of Δt (a hop, a search: a whole number of them
+    // each), and the robot link holds its clock. The planner times it the same way, so that each
+    // of the Plan's searches begins when the planner meant it to — timed in free seconds, the Plan
+    // fell behind by a step every hop or two, and searched rooms after the appointment that made
+    // them worthless (or not to be entered) had begun. r1 naps in p6 from 13:40.
+    Home home = combHome();
+    home.residents[0].schedule = {item(kAt / 3600 + 10.0 / 60, kAt / 3600 + 1, "p6", false)};
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    BeliefPlanner belief(pre);
+    const Query query = queryForR1(30);
+    Plan plan;
+    belief.plan(query, plan);
+    const BeliefPlan macro = belief.plan({home.residentIndex("r1")}, query.start, query.deadline,
+                                         pre.floor().indexOf("h"), {}, belief.noLooks(), true);
+    std::vector<const PlannedAction *> runs; // the Plan's searches, each at its first step
+    for (const PlannedAction &a : plan.actions)
+        if (a.kind == ActionKind::Search && a.phase == 0)
+            runs.push_back(&a);
+    QVERIFY2(runs.size() >= 4, qPrintable(QString::number(runs.size())));
+    size_t k = 0;
+    for (const BeliefStep &step : macro.steps) {
+        if (step.kind != BeliefStep::Kind::Search || k == runs.size())
+            continue;
+        QCOMPARE(runs[k]->region, step.region);
+        QVERIFY2(std::abs(runs[k]->time - step.arrive) < 1e-6,
+                 qPrintable(QStringLiteral("search %1 of %2: the Plan's at %3 s, the planner's at %4 s")
+                                .arg(k + 1).arg(pre.floor().regionId(step.region).c_str())
+                                .arg(runs[k]->time - kAt).arg(step.arrive - kAt)));
+        ++k;
+    }
+    QCOMPARE(k, runs.size());
+    const RegionIndex p6 = pre.floor().indexOf("p6");
+    for (const PlannedAction *a : runs)
+        QVERIFY2(a->region != p6 || a->time + a->length * plan.dt <= kAt + 600,
+                 qPrintable(QString::number(a->time - kAt)));
 }
 
 void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
