@@ -101,23 +101,25 @@ void Context::addQueryOptions()
     addSeenOption();
 }
 
-void Context::checkQueryUsage() const
+void Context::checkQueryUsage(bool findRequired) const
 {
     deadline(QStringLiteral("deadline"), time(QStringLiteral("at")));
-    required(QStringLiteral("find"));
+    if (findRequired)
+        required(QStringLiteral("find"));
     for (const QString &text : m_parser.values(QStringLiteral("seen")))
         if (text.split(u'@').size() != 3 || !parseTimeOfDay(text.section(u'@', 2).toStdString()))
             throw CommandExit::usage(QStringLiteral("--seen ") + quoted(text)
                                      + QStringLiteral(" is not RESIDENT@REGION@HH:MM[:SS]"));
 }
 
-Query Context::query(const LoadedHome &loaded, const Date &date) const
+Query Context::query(const LoadedHome &loaded, const Date &date, bool withFind) const
 {
     const Home &home = loaded.home();
     Query q;
     q.start = time(QStringLiteral("at"));
     q.deadline = deadline(QStringLiteral("deadline"), q.start);
-    q.find = residents(home, date);
+    if (withFind)
+        q.find = residents(home, date);
     q.from = region(home, QStringLiteral("from"), home.robotStartRegion);
     q.date = date;
     q.seen = loaded.detections;
@@ -305,6 +307,26 @@ int Context::integer(const QString &name, int fallback, int minimum) const
     if (!ok || n < minimum)
         throw CommandExit::usage(QStringLiteral("--") + name + u' ' + quoted(value(name))
                                  + QStringLiteral(" is not a whole number ≥ ") + QString::number(minimum));
+    return n;
+}
+
+QJsonValue seedJson(std::uint64_t seed)
+{
+    if (seed <= (std::uint64_t(1) << 53))
+        return QJsonValue(static_cast<qint64>(seed));
+    return QJsonValue(QString::number(static_cast<qulonglong>(seed)));
+}
+
+std::uint64_t Context::seed(const QString &name, std::uint64_t fallback) const
+{
+    if (!isSet(name))
+        return fallback;
+    bool ok = false;
+    const QString text = value(name).trimmed();
+    const qulonglong n = text.startsWith(u'-') || text.startsWith(u'+') ? 0 : text.toULongLong(&ok, 10);
+    if (!ok)
+        throw CommandExit::usage(QStringLiteral("--") + name + u' ' + quoted(value(name))
+                                 + QStringLiteral(" is not a whole number from 0 to 18446744073709551615"));
     return n;
 }
 

@@ -17,6 +17,7 @@
 #include <QStringList>
 #include <QTextStream>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -26,6 +27,10 @@ class LearnedBehaviour;
 }
 
 namespace musb::command {
+
+/// A seed in JSON: a number while a double holds it exactly (up to 2^53), else its digits as a
+/// string, so that no reader rounds it.
+QJsonValue seedJson(std::uint64_t seed);
 
 /// The exit codes of SPEC §10.
 enum ExitCode : int {
@@ -110,6 +115,8 @@ public:
     std::vector<int> intList(const QString &name, const std::vector<int> &fallback) const;
     double number(const QString &name, double fallback) const;
     int integer(const QString &name, int fallback, int minimum) const;
+    /// A random seed, 0 … 2^64 − 1 (the experiment's run seeds use the whole range).
+    std::uint64_t seed(const QString &name, std::uint64_t fallback) const;
     bool onOff(const QString &name, bool fallback) const; ///< on|off
     /// --seen RESIDENT@REGION@TIME…, checked against home.
     std::vector<Detection> seen(const Home &home) const;
@@ -117,9 +124,9 @@ public:
     std::vector<std::string> residents(const Home &home, const Date &date,
                                        const QString &name = QStringLiteral("find")) const;
     /// The query of addQueryOptions() for date over loaded (its detections, then --seen).
-    Query query(const LoadedHome &loaded, const Date &date) const;
+    Query query(const LoadedHome &loaded, const Date &date, bool withFind = true) const;
     /// Usage checks of the query options (exit 2) that need no home: call before loadHome().
-    void checkQueryUsage() const;
+    void checkQueryUsage(bool findRequired = true) const;
     /// A region id argument (e.g. --from); fallback when not given.
     std::string region(const Home &home, const QString &name, const std::string &fallback) const;
 

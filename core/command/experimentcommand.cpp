@@ -89,7 +89,7 @@ QJsonObject toJson(const ExperimentResult &r)
     return {{QStringLiteral("rows"), rows},
             {QStringLiteral("table2"), table2},
             {QStringLiteral("runs"), int(r.runs.size())},
-            {QStringLiteral("seed"), static_cast<qint64>(r.options.seed)},
+            {QStringLiteral("seed"), seedJson(r.options.seed)},
             {QStringLiteral("plans"), r.plans},
             {QStringLiteral("precompute_ms"), r.precomputeMs},
             {QStringLiteral("mean_plan_ms"), r.meanPlanMs},
@@ -214,7 +214,7 @@ int experimentCommand(Context &ctx)
     if (ctx.isSet(QStringLiteral("at")))
         options.at = ctx.time(QStringLiteral("at")); // else the paper's 13:30
     options.strategies = strategies(ctx);
-    options.seed = static_cast<std::uint64_t>(ctx.integer(QStringLiteral("seed"), 1, 0));
+    options.seed = ctx.seed(QStringLiteral("seed"), 1);
     options.threads = ctx.integer(QStringLiteral("threads"), 0, 1);
     const Date date = ctx.date();
     const LoadedHome loaded = ctx.loadHome(date);

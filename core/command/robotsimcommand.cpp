@@ -114,7 +114,7 @@ int robotSimCommand(Context &ctx)
     options.speedup = ctx.number(QStringLiteral("speedup"), 1);
     if (!(options.speedup > 0 && options.speedup <= 10000))
         throw CommandExit::usage(QStringLiteral("--speedup must be a number in (0, 10000]"));
-    options.seed = std::uint64_t(ctx.integer(QStringLiteral("seed"), 1, 0));
+    options.seed = ctx.seed(QStringLiteral("seed"), 1);
     options.server.token = ctx.value(QStringLiteral("token")).toUtf8();
     options.server.statusOps = ctx.isSet(QStringLiteral("status-ops"));
     options.server.goalsInNewThread = ctx.isSet(QStringLiteral("goals-in-new-thread"));

@@ -6,6 +6,7 @@
 
 #include "document/simulationimage.h"
 #include "planner/error.h"
+#include "planner/experiment.h"
 #include "planner/floor.h"
 #include "planner/planner.h"
 #include "planner/simulate.h"
@@ -43,6 +44,9 @@ void declareOptions(Context &ctx)
                                       "or oracle (sees the true positions: the limit)"),
                        QStringLiteral("musb-belief"));
     ctx.addValueOption(QStringLiteral("seed"), QStringLiteral("S"), QStringLiteral("the run's seed: the same seed, the same run"), QStringLiteral("1"));
+    ctx.addValueOption(QStringLiteral("draw"), QStringLiteral("N"),
+                       QStringLiteral("instead of --find: the N residents that musb experiment's run with this --seed (its CSV's "
+                                      "seed) looks for, in its order; with its --at, --from and deadline, the same run"));
     ctx.addValueOption(QStringLiteral("trace-step"), QStringLiteral("SECONDS"),
                        QStringLiteral("seconds between the trace's frames; 0: no trace"), QStringLiteral("10"));
     ctx.addValueOption(QStringLiteral("png"), QStringLiteral("FILE"), QStringLiteral("draw the floor with the robot's path"));
@@ -91,7 +95,7 @@ QJsonArray traceJson(const SimulationResult &r, const Home &home, const Floor &f
     return trace;
 }
 
-QJsonObject toJson(const SimulationResult &r, const Query &query, const std::string &strategy, int seed,
+QJsonObject toJson(const SimulationResult &r, const Query &query, const std::string &strategy, std::uint64_t seed,
                    const Home &home, const Floor &floor)
 {
     QJsonArray find, found, detections, visits;
@@ -119,7 +123,7 @@ QJsonObject toJson(const SimulationResult &r, const Query &query, const std::str
                                                   {QStringLiteral("from"), qs(query.from)},
                                                   {QStringLiteral("date"), qs(query.date.toString())}}},
             {QStringLiteral("strategy"), qs(strategy)},
-            {QStringLiteral("seed"), seed},
+            {QStringLiteral("seed"), seedJson(seed)},
             {QStringLiteral("end"), timeString(r.end)},
             {QStringLiteral("found"), found},
             {QStringLiteral("success_rate"), r.successRate()},
@@ -168,19 +172,23 @@ int simulateCommand(Context &ctx)
     declareOptions(ctx);
     ctx.parse();
     const Date date = ctx.date();
-    ctx.checkQueryUsage();
+    const bool draw = ctx.isSet(QStringLiteral("draw"));
+    if (draw && ctx.isSet(QStringLiteral("find")))
+        throw CommandExit::usage(QStringLiteral("--draw and --find: give one of them"));
+    ctx.checkQueryUsage(!draw);
+    const int drawn = draw ? ctx.integer(QStringLiteral("draw"), 1, 1) : 0;
     const std::string strategy = ctx.value(QStringLiteral("strategy")).toStdString();
     const std::vector<std::string> known = strategyNames();
     if (std::find(known.begin(), known.end(), strategy) == known.end())
         throw CommandExit::usage(QStringLiteral("--strategy: unknown strategy '%1' (known: %2)")
                                      .arg(qs(strategy), qs(strategyNamesText())));
-    const int seed = ctx.integer(QStringLiteral("seed"), 1, 0);
+    const std::uint64_t seed = ctx.seed(QStringLiteral("seed"), 1);
     const double traceStep = ctx.number(QStringLiteral("trace-step"), 10);
     if (traceStep < 0)
         throw CommandExit::usage(QStringLiteral("--trace-step must not be negative"));
     const LoadedHome loaded = ctx.loadHome(date);
     const Home &home = loaded.home();
-    const Query query = ctx.query(loaded, date);
+    Query query = ctx.query(loaded, date, !draw);
 
     const Precomputation pre(home, date, loaded.learned.get());
     const Floor &floor = pre.floor();
@@ -189,7 +197,10 @@ int simulateCommand(Context &ctx)
     options.recordPath = ctx.isSet(QStringLiteral("png"));
     SimulationResult result;
     try {
-        result = simulate(pre, query, strategy, static_cast<std::uint64_t>(seed), options);
+        if (draw)
+            for (int r : drawResidents(pre, drawn, seed, query.start, query.deadline))
+                query.find.push_back(home.residents[static_cast<size_t>(r)].id);
+        result = simulate(pre, query, strategy, seed, options);
     } catch (const InputError &error) {
         QStringList lines;
         for (const Issue &issue : error.issues())
@@ -205,7 +216,7 @@ int simulateCommand(Context &ctx)
                            .arg(result.found.size())
                            .arg(q.residents.size())
                            .arg(timeString(q.start).left(5), timeString(q.deadline).left(5))
-                           .arg(seed));
+                           .arg(static_cast<qulonglong>(seed)));
         QString error;
         if (!image.writePng(ctx.value(QStringLiteral("png")), &error))
             throw CommandExit::input(ctx.value(QStringLiteral("png")) + QStringLiteral(": ") + error);

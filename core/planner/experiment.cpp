@@ -133,23 +133,31 @@ std::uint64_t Experiment::runSeed(int n, int deadlineMin, int run) const
     return mixSeed(s, static_cast<std::uint64_t>(run));
 }
 
-SimQuery Experiment::query(int n, int deadlineMin, int run) const
+std::vector<int> drawResidents(const Precomputation &pre, int n, std::uint64_t runSeed, Seconds start,
+                               Seconds deadline)
 {
-    SimRandom random(mixSeed(runSeed(n, deadlineMin, run), 7));
+    SimRandom random(mixSeed(runSeed, 7));
     std::vector<int> pool;
-    for (int r = 0; r < m_world->residentCount(); ++r)
-        if (!m_world->resident(r).absent)
+    for (int r = 0; r < static_cast<int>(pre.home().residents.size()); ++r)
+        if (!pre.isAbsent(r))
             pool.push_back(r);
+    if (n < 0 || n > static_cast<int>(pool.size()))
+        throw InputError("n", "cannot draw " + std::to_string(n) + " residents: " + std::to_string(pool.size())
+                                  + " are present on this date");
     for (int i = 0; i < n; ++i) // a partial Fisher–Yates shuffle: the first n are the draw
         std::swap(pool[static_cast<size_t>(i)],
                   pool[static_cast<size_t>(i + random.below(static_cast<int>(pool.size()) - i))]);
     pool.resize(static_cast<size_t>(n));
+    return earliestAvailableFirst(pre, pool, start, deadline);
+}
 
+SimQuery Experiment::query(int n, int deadlineMin, int run) const
+{
     SimQuery q;
     q.start = m_options.at;
     q.deadline = m_options.at + deadlineMin * 60.0;
     q.from = m_options.from;
-    q.residents = earliestAvailableFirst(m_pre, pool, q.start, q.deadline);
+    q.residents = drawResidents(m_pre, n, runSeed(n, deadlineMin, run), q.start, q.deadline);
     return q;
 }
 

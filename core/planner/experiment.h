@@ -124,6 +124,13 @@ struct ExperimentResult final
     std::string csv() const;
 };
 
+/// The residents one run looks for, in the order it looks for them (SPEC §7): n of those present,
+/// drawn with the run's seed (ExperimentRun::seed, the CSV's `seed`), ordered earliest available
+/// first over [start, deadline). So `musb simulate --draw N --seed S` repeats a run of the CSV.
+/// Throws InputError if fewer than n are present.
+std::vector<int> drawResidents(const Precomputation &pre, int n, std::uint64_t runSeed, Seconds start,
+                               Seconds deadline);
+
 /// Runs the comparison over one shared Precomputation (each worker has its own Planner).
 class Experiment final
 {

@@ -1,9 +1,12 @@
 // `musb simulate` over the default home (SPEC §7, §10): the run's JSON with its trace, actions,
-// detections and metrics; the same seed gives the same run; the PNG of the robot's path.
+// detections and metrics; the same seed gives the same run; --draw with a CSV row's seed repeats
+// that run of `musb experiment`; the PNG of the robot's path.
 
 #include "../musbprocess.h"
 
+#include <QFile>
 #include <QImage>
+#include <QTemporaryDir>
 #include <QJsonArray>
 #include <QSet>
 #include <QTest>
@@ -44,6 +47,7 @@ private slots:
     void shape_data();
     void shape();
     void sameSeedSameRun();
+    void repeatsAnExperimentsRun();
     void png();
     void badArguments();
 };
@@ -109,6 +113,62 @@ void TestSimulateCommand::sameSeedSameRun()
     QCOMPARE(a.exitCode, 0);
     QCOMPARE(withoutTimings(a.json()), withoutTimings(b.json()));
     QVERIFY(a.json().value(QStringLiteral("trace")) != c.json().value(QStringLiteral("trace")));
+}
+
+void TestSimulateCommand::repeatsAnExperimentsRun()
+{
+    // SPEC §7: every run is reproducible from its seed. The CSV's seeds use all 64 bits, and
+    // --draw N draws the residents that run looked for: each row comes back, found for found.
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("runs.csv"));
+    const Run experiment = runMusb({QStringLiteral("experiment"), defaultHome(), QStringLiteral("--strategies"),
+                                    QStringLiteral("musb-belief,wiw"), QStringLiteral("--n"), QStringLiteral("3"),
+                                    QStringLiteral("--deadlines"), QStringLiteral("10"), QStringLiteral("--runs"),
+                                    QStringLiteral("3"), QStringLiteral("--seed"), QStringLiteral("5"), QStringLiteral("--date"),
+                                    QStringLiteral("2024-05-06"), QStringLiteral("--threads"), QStringLiteral("2"),
+                                    QStringLiteral("--csv"), csv});
+    QCOMPARE(experiment.exitCode, 0);
+    QFile file(csv);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(file.readAll()).split(u'\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 7);
+    bool beyond53 = false;
+    for (const QString &line : lines.mid(1)) {
+        const QStringList f = line.split(u',');
+        const QString seed = f[4];
+        beyond53 = beyond53 || seed.toULongLong() > (quint64(1) << 53);
+        const Run run = runMusb({QStringLiteral("simulate"), defaultHome(), QStringLiteral("--strategy"), f[0],
+                                 QStringLiteral("--draw"), f[1], QStringLiteral("--seed"), seed, QStringLiteral("--at"),
+                                 QStringLiteral("13:30"), QStringLiteral("--deadline"), QStringLiteral("+") + f[2],
+                                 QStringLiteral("--date"), QStringLiteral("2024-05-06"), QStringLiteral("--trace-step"),
+                                 QStringLiteral("0"), QStringLiteral("--json")});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        const QJsonObject j = run.json();
+        QCOMPARE(j.value(QStringLiteral("query")).toObject().value(QStringLiteral("find")).toArray().size(), f[1].toInt());
+        QCOMPARE(j.value(QStringLiteral("found")).toArray().size(), f[5].toInt());
+        QCOMPARE(j.value(QStringLiteral("visited_regions")).toInt(), f[8].toInt());
+        if (f[5].toInt() > 0)
+            QCOMPARE(QString::number(j.value(QStringLiteral("mean_search_time_min")).toDouble(), 'f', 3), f[7]);
+        // A seed a double cannot hold is written as its digits.
+        const QJsonValue written = j.value(QStringLiteral("seed"));
+        QCOMPARE(written.isString() ? written.toString() : QString::number(written.toInteger()), seed);
+    }
+    QVERIFY(beyond53); // the run seeds cover the whole range, which an int would refuse
+
+    const auto simulateDraw = [](const QStringList &more) {
+        return runMusb(QStringList{QStringLiteral("simulate"), defaultHome(), QStringLiteral("--at"), QStringLiteral("13:30"),
+                                   QStringLiteral("--deadline"), QStringLiteral("+10"), QStringLiteral("--date"),
+                                   QStringLiteral("2024-05-06")} + more);
+    };
+    QCOMPARE(simulateDraw({QStringLiteral("--draw"), QStringLiteral("2"), QStringLiteral("--find"), QStringLiteral("r01")}).exitCode, 2);
+    const Run tooMany = simulateDraw({QStringLiteral("--draw"), QStringLiteral("99")});
+    QCOMPARE(tooMany.exitCode, 1);
+    QVERIFY2(tooMany.err.contains("cannot draw 99 residents"), tooMany.err.constData());
+    const Run tooBig = simulateDraw({QStringLiteral("--draw"), QStringLiteral("2"), QStringLiteral("--seed"),
+                                     QStringLiteral("18446744073709551616")});
+    QCOMPARE(tooBig.exitCode, 2);
+    QVERIFY2(tooBig.err.contains("18446744073709551615"), tooBig.err.constData());
+    QCOMPARE(simulateDraw({QStringLiteral("--draw"), QStringLiteral("2"), QStringLiteral("--seed"), QStringLiteral("-1")}).exitCode, 2);
 }
 
 void TestSimulateCommand::png()
