@@ -141,28 +141,50 @@ void TrajectoryItem::paintPath(QPainter *p, const QTransform &toDevice) const
     p->drawEllipse(toDevice.map(m_start), 13, 13);
 }
 
+QString TrajectoryItem::badgeText(const Badge &b)
+{
+    QStringList shown = b.numbers;
+    if (shown.size() > 4)
+        shown = shown.mid(0, 3) << QStringLiteral("…");
+    return shown.join(QLatin1Char(','));
+}
+
+std::vector<QRectF> TrajectoryItem::badgeRects(const QTransform &toDevice, const QFont &font) const
+{
+    const QFontMetricsF fm(font);
+    // A badge under the robot would be hidden by it (the robot rests in the room it searched
+    // last): such a badge moves up to sit just above the robot's ring.
+    const QPointF robot = toDevice.map(robotPosition());
+    std::vector<QRectF> rects;
+    for (const Badge &b : m_badges) {
+        const QString text = badgeText(b);
+        const qreal w = std::max<qreal>(24, fm.horizontalAdvance(text) + 12);
+        const qreal h = std::max<qreal>(22, fm.height() + 6);
+        QRectF r(toDevice.map(b.at) - QPointF(w / 2, h / 2), QSizeF(w, h));
+        if (r.adjusted(-kRobotRing, -kRobotRing, kRobotRing, kRobotRing).contains(robot))
+            r.moveBottom(robot.y() - kRobotRing);
+        rects.push_back(r);
+    }
+    return rects;
+}
+
 void TrajectoryItem::paintBadges(QPainter *p, const QTransform &toDevice) const
 {
     QFont f = p->font();
     f.setBold(true);
     p->setFont(f);
-    const QFontMetricsF fm(f);
-    for (const Badge &b : m_badges) {
-        QStringList shown = b.numbers;
-        if (shown.size() > 4)
-            shown = shown.mid(0, 3) << QStringLiteral("…");
-        const QString text = shown.join(QLatin1Char(','));
-        const qreal w = std::max<qreal>(24, fm.horizontalAdvance(text) + 12);
-        const qreal h = std::max<qreal>(22, fm.height() + 6);
-        const QRectF r(toDevice.map(b.at) - QPointF(w / 2, h / 2), QSizeF(w, h));
+    const std::vector<QRectF> rects = badgeRects(toDevice, f);
+    for (size_t i = 0; i < m_badges.size(); ++i) {
+        const Badge &b = m_badges[i];
+        const QRectF &r = rects[i];
         const bool done = b.lastEnd <= m_time;
         const bool active = b.firstStart <= m_time && m_time < b.lastEnd;
         const QColor ink = done ? kPassed : kPath;
         p->setPen(QPen(ink, active ? 4 : 2.5, b.cut ? Qt::DotLine : Qt::SolidLine));
         p->setBrush(active ? QColor(0xff, 0xf0, 0xc0) : QColor(Qt::white));
-        p->drawRoundedRect(r, h / 2, h / 2);
+        p->drawRoundedRect(r, r.height() / 2, r.height() / 2);
         p->setPen(ink);
-        p->drawText(r, Qt::AlignCenter, text);
+        p->drawText(r, Qt::AlignCenter, badgeText(b));
     }
 }
 
@@ -174,7 +196,7 @@ void TrajectoryItem::paintRobot(QPainter *p, const QTransform &toDevice) const
     p->drawEllipse(at, 9, 9);
     p->setPen(QPen(kRobot, 2));
     p->setBrush(Qt::NoBrush);
-    p->drawEllipse(at, 14, 14);
+    p->drawEllipse(at, kRobotRing - 2, kRobotRing - 2);
 }
 
 } // namespace musb::ui

@@ -6,6 +6,7 @@
 
 #include "document/plansequence.h"
 
+#include <QFont>
 #include <QGraphicsItem>
 #include <QPolygonF>
 #include <QStringList>
@@ -31,6 +32,12 @@ public:
     /// Where the robot marker is drawn (Plan::positionAt of the time, metres).
     QPointF robotPosition() const;
 
+    /// The search badges' rectangles in device pixels under a painter's transform and font, as
+    /// they are painted: one the robot marker would cover sits just above the marker instead.
+    std::vector<QRectF> badgeRects(const QTransform &toDevice, const QFont &font) const;
+    /// The robot marker's outer radius in device pixels (its ring and the white around it).
+    static constexpr qreal kRobotRing = 16;
+
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
 
@@ -44,6 +51,7 @@ private:
         bool cut = false;
     };
     void paintPath(QPainter *p, const QTransform &toDevice) const;
+    static QString badgeText(const Badge &b);
     void paintBadges(QPainter *p, const QTransform &toDevice) const;
     void paintRobot(QPainter *p, const QTransform &toDevice) const;
 

@@ -375,6 +375,27 @@ private slots:
         preview()->setQuery(mondayQuery({"r01", "r04", "r09"}, 45));
         QVERIFY(waitShown());
         preview()->setTime(plan().query.start + 14 * 60);
+        {
+            // At 13:44 the robot rests in p09, which it searched twice: that room's badge sits
+            // above the robot marker, and no badge is under it (at any zoom).
+            const TrajectoryItem *path = m_window->previewOverlay()->trajectory();
+            QFont bold;
+            bold.setBold(true);
+            for (const qreal zoom : {6.0, 12.6, 30.0}) {
+                const QTransform toDevice = QTransform::fromScale(zoom, -zoom);
+                const QPointF robot = toDevice.map(path->robotPosition());
+                const std::vector<QRectF> rects = path->badgeRects(toDevice, bold);
+                QVERIFY(!rects.empty());
+                int above = 0;
+                for (const QRectF &r : rects) {
+                    const QPointF nearest(std::clamp(robot.x(), r.left(), r.right()), std::clamp(robot.y(), r.top(), r.bottom()));
+                    QVERIFY2(QLineF(robot, nearest).length() >= TrajectoryItem::kRobotRing - 1e-9,
+                             qPrintable(QStringLiteral("zoom %1: a badge under the robot").arg(zoom)));
+                    above += std::abs(r.bottom() - (robot.y() - TrajectoryItem::kRobotRing)) < 1e-9 ? 1 : 0;
+                }
+                QCOMPARE(above, 1);
+            }
+        }
         // The preview as a nurse sees it: the editing docks closed, the floor filling the canvas.
         for (const char *name : {"ScheduleDock", "ProblemsDock", "PropertiesDock", "ClassesDock", "HistoryDock"})
             if (auto *dock = m_window->findChild<QDockWidget *>(QLatin1String(name)))
