@@ -27,14 +27,15 @@
 // The method. A search of R finds p with probability q · b_p(R) where b_p is p's belief given that
 // every look so far failed (negative information); a pass multiplies b_p(R) by (1 − q·c) and
 // renormalises, and a search does the same for what came back to R since R's last search (a
-// sweep's misses are the same corners each time). The plan is a sequence of macro-actions "drive to R, search it". Choosing one is
-// search theory's index rule: the box with the most detection probability per unit of time (here:
-// Σ_p w_p β_p S_p q b_p(R), S_p the chance that p is still unfound, per second of driving and
-// searching). Greedy index policies are myopic about travel, so the root decision is a rollout
-// (Bertsekas): each of the best few first searches is followed by the index policy up to the
-// deadline, passes and the plan's own searches updating the belief, and the first search of the
-// best rollout wins. It is fast (a few thousand index evaluations per replan) and replanning after
-// every search and detection corrects what the rollouts got wrong.
+// sweep's misses are the same corners each time). The plan is a sequence of macro-actions
+// "drive to R, search it". Choosing one is search theory's index rule: the box with the most
+// detection probability per unit of time (here: Σ_p w_p β_p S_p q b_p(R), S_p the chance that p
+// is still unfound, per second of driving and searching). Greedy index policies are myopic
+// about travel, so the root decision is a rollout (Bertsekas): each of the best few first
+// searches is followed by the index policy up to the deadline, passes and the plan's own
+// searches updating the belief, and the first search of the best rollout wins. It is fast (a few
+// thousand index evaluations per replan) and replanning after every search and detection
+// corrects what the rollouts got wrong.
 
 namespace musb {
 
@@ -265,17 +266,18 @@ struct BeliefPlanner::Impl
     /// without the leg door→rep(r), so this errs long by a few seconds; timing the search from
     /// the door exactly found no more (README, "musb-belief").
     std::vector<Seconds> searchSeconds;
-    std::vector<Seconds> searchStepSeconds; ///< the same in whole steps of Δt, as the Plan has it
+    std::vector<int> searchStepCount; ///< the same in whole steps of Δt, as the Plan runs it
     /// The whole-window Plan is timed as its steps run (a hop and a search take whole steps, and
     /// the robot link holds the Plan's clock), so that each search falls in the Plan when the
-    /// planner meant it: the timing of free seconds ran minutes ahead of the Plan over an hour,
-    /// and put searches into appointments that had begun in the meantime. A strategy, executing
-    /// one step at a time on the simulated robot, is timed in seconds.
+    /// planner meant it: timed in free seconds, the planner ran minutes ahead of its own Plan and
+    /// put searches into appointments that had begun in the meantime. A strategy, executing one
+    /// step at a time on the simulated robot, is timed in seconds. Set by every plan().
     bool stepTimed = false;
     Seconds driveTime(RegionIndex a, RegionIndex b) const { return stepTimed ? travelSteps(a, b) : travel(a, b); }
     Seconds searchLength(RegionIndex r) const
     {
-        return (stepTimed ? searchStepSeconds : searchSeconds)[static_cast<size_t>(r)];
+        const size_t i = static_cast<size_t>(r);
+        return stepTimed ? searchStepCount[i] * params.dt : searchSeconds[i];
     }
     /// Per region k and drive (Floor::drives(k) order): the share of k seen on its leg in k, and
     /// of the target's area on its leg there.
@@ -318,11 +320,11 @@ BeliefPlanner::Impl::Impl(const Precomputation &p)
     searchSeconds.resize(static_cast<size_t>(regions));
     // A search is the sweep of the room (RoomSweep), as a nav2 robot carries it out and as the
     // simulated robot does for musb-belief.
-    searchStepSeconds.resize(static_cast<size_t>(regions));
+    searchStepCount.resize(static_cast<size_t>(regions));
     for (RegionIndex r = 0; r < regions; ++r) {
-        searchSeconds[static_cast<size_t>(r)] = sweepTime(r, floor.rep(r));
-        searchStepSeconds[static_cast<size_t>(r)] =
-            std::max(1, ceilSteps(searchSeconds[static_cast<size_t>(r)] / params.dt)) * params.dt;
+        const size_t i = static_cast<size_t>(r);
+        searchSeconds[i] = sweepTime(r, floor.rep(r));
+        searchStepCount[i] = std::max(1, ceilSteps(searchSeconds[i] / params.dt));
     }
     buildTravel();
     buildCoverage();
@@ -632,7 +634,8 @@ bool BeliefPlanner::Impl::searchWindow(Choice &c, Seconds entered) const
 void BeliefPlanner::Impl::offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const
 {
     // Σ_p w_p S_p b_p(R) → the search's discounted chance to find, per second from now.
-    gain *= s.looks.fresh(c.region, c.arrive, q * c.share, LookMemory::Look::Sweep) * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
+    const Real finds = s.looks.fresh(c.region, c.arrive, q * c.share, LookMemory::Look::Sweep);
+    gain *= finds * discountNow * discountAfter((c.arrive + c.end) / 2 - s.time);
     c.index = gain / std::max(1e-6, c.end - s.time);
     if (c.index > kNegligible)
         out.push_back(c);
@@ -814,7 +817,7 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
         if (step.waits && hops.size() == 1) // already there
             restUntil(at, step.arrive);
         // The search as the planner timed it (its sweep), in whole steps.
-        const int length = std::max(1, ceilSteps(searchSeconds[static_cast<size_t>(at)] / plan.dt));
+        const int length = searchStepCount[static_cast<size_t>(at)];
         for (int phase = 0; phase < length; ++phase)
             push(ActionKind::Search, at, -1, phase, length, step.gain / length);
     }
