@@ -26,16 +26,18 @@
 
 // The method. A search of R finds p with probability q · b_p(R) where b_p is p's belief given that
 // every look so far failed (negative information); a pass multiplies b_p(R) by (1 − q·c) and
-// renormalises, and a search does the same for what came back to R since R's last search (a
-// sweep's misses are the same corners each time). The plan is a sequence of macro-actions
-// "drive to R, search it". Choosing one is search theory's index rule: the box with the most
-// detection probability per unit of time (here: Σ_p w_p β_p S_p q b_p(R), S_p the chance that p
-// is still unfound, per second of driving and searching). Greedy index policies are myopic
-// about travel, so the root decision is a rollout (Bertsekas): each of the best few first
-// searches is followed by the index policy up to the deadline, passes and the plan's own
-// searches updating the belief, and the first search of the best rollout wins. It is fast (a few
-// thousand index evaluations per replan) and replanning after every search and detection
-// corrects what the rollouts got wrong.
+// renormalises, and a search does the same for what came back to R since R's last search (a sweep's
+// misses are the same corners each time). A look lowers only the mass p had in R when it was made:
+// where the schedule brings more of her to R since, that is new. The plan is a sequence of macro-
+// actions "drive to R, search it". Choosing one is search theory's index rule: the box with the
+// most detection probability per unit of time (here: Σ_p w_p β_p S_p q b_p(R), S_p the chance that
+// p is still unfound, per second of driving and searching). Greedy index policies are myopic about
+// travel, so the root decision is a rollout (Bertsekas): each of the best few first searches is
+// followed by the index policy up to the deadline, passes and the plan's own searches updating the
+// belief, and the first search of the best rollout wins. It is fast (a few thousand index
+// evaluations per replan). Waits are macro-actions too: outside a resident's door for an
+// appointment not to be disturbed to end, or to search its room just before it begins, as she
+// arrives for it. Replanning after every search and detection corrects what the rollouts got wrong.
 
 namespace musb {
 
@@ -176,6 +178,13 @@ struct BeliefPlanner::Impl
         Seconds rise = -1;
         RegionIndex riseRegion = -1;
         Seconds held = -1; ///< the belief's time for a wait: the grid slot before the rise
+        /// Per region looked at before the plan: where p was then if available (as rows), at
+        /// that look's time.
+        std::vector<Real> before;
+        /// The first time in the window when p becomes unavailable (an appointment not to be
+        /// disturbed begins), and its region, where she arrives a little early; −1: none.
+        Seconds fall = -1;
+        RegionIndex fallRegion = -1;
     };
 
     /// Per target, what one greedy step needs at its time: the normaliser and the dwell.
@@ -204,7 +213,8 @@ struct BeliefPlanner::Impl
         Seconds end = 0;
         Real share = 1; ///< of the search done by the deadline
         Real index = 0;
-        int waitFor = -1; ///< the target whose availability the robot waits for in region, or −1
+        int waitFor = -1; ///< the target the robot waits for in region, or −1
+        bool held = false; ///< waits for waitFor's appointment to end (her belief: Target::held)
     };
 
     explicit Impl(const Precomputation &p);
@@ -212,8 +222,10 @@ struct BeliefPlanner::Impl
     void buildTravel();
     void buildCoverage();
     const Prior &prior(int resident, const std::vector<Detection> &seen, long first, long last);
+    /// The plan's targets from start to deadline; their priors reach back to the oldest of looks
+    /// that still counts (lookFactor compares with the prior at a look's time).
     void prepare(const std::vector<int> &residents, Seconds start, Seconds deadline,
-                 const std::vector<Detection> &seen);
+                 const std::vector<Detection> &seen, const LookMemory &looks);
     const Real *priorRow(const Target &t, Seconds time) const;
     /// Target::rows at time's slot.
     const Real *availableRow(const Target &t, Seconds time) const
@@ -225,7 +237,17 @@ struct BeliefPlanner::Impl
     void snapshot(const State &s, Seconds t);
     /// b_p(r, t) where p is if available; waitedFor: the wait for her appointment's end, so
     /// where the schedule holds her just before it (Target::held), whatever t.
-    Real belief(size_t target, RegionIndex r, Seconds t, Real factor, bool waitedFor = false) const;
+    Real belief(size_t target, RegionIndex r, Seconds t, Real factor, Seconds lookTime, bool waitedFor = false) const;
+    /// The looks' factor for one resident: a look at r at lookTime removed the mass she had there
+    /// then, so where the schedule brings more of her to r since (she goes to an appointment), the
+    /// new mass is not lowered by it.
+    Real lookFactor(const Target &t, RegionIndex r, Real factor, Seconds lookTime, const Real *row) const
+    {
+        if (factor >= 1)
+            return factor;
+        const Real then = lookTime < planStart ? t.before[static_cast<size_t>(r)] : availableRow(t, lookTime)[r];
+        return row[r] > then ? 1 - (1 - factor) * then / row[r] : factor;
+    }
     /// The sweep of r from `from`, in seconds at the robot's speed.
     Seconds sweepTime(RegionIndex r, const Point &from) const
     {
@@ -295,6 +317,7 @@ struct BeliefPlanner::Impl
     std::vector<Snapshot> snap;
     std::vector<Choice> scratch;
     std::vector<Real> factorNow;   ///< per region, at the step under evaluation
+    std::vector<Seconds> lookNow;  ///< per region, its last look, for the step under evaluation
     std::vector<bool> restricted;  ///< per region: robot_allowed false or quiet windows
     Real logGammaPerSecond = 0;
     std::vector<Real> discountTable; ///< γ^(k/Δt), k = 0…kRolloutHorizon seconds
@@ -312,6 +335,7 @@ BeliefPlanner::Impl::Impl(const Precomputation &p)
     , priors(p.home().residents.size())
 {
     factorNow.assign(static_cast<size_t>(regions), 1.0);
+    lookNow.assign(static_cast<size_t>(regions), 0.0);
     for (const Region &r : p.home().regions)
         restricted.push_back(!r.robotAllowed || !r.robotQuiet.empty());
     logGammaPerSecond = params.gamma > 0 ? std::log(params.gamma) / params.dt : -1e9;
@@ -442,8 +466,12 @@ const BeliefPlanner::Impl::Prior &BeliefPlanner::Impl::prior(int resident, const
 }
 
 void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds start, Seconds deadline,
-                                  const std::vector<Detection> &seen)
+                                  const std::vector<Detection> &seen, const LookMemory &looks)
 {
+    Seconds oldest = start;
+    for (RegionIndex r : looks.looked())
+        if (looks.factor(r, start) < 1 - 1e-3)
+            oldest = std::min(oldest, std::max(0.0, looks.lastLook(r)));
     planStart = start;
     planDeadline = deadline;
     firstSlot = slotOf(start);
@@ -467,7 +495,7 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
     for (size_t i = 0; i < residents.size(); ++i) {
         Target &t = targets[i];
         t.resident = residents[i];
-        t.prior = &prior(t.resident, seen, firstSlot, lastSlot);
+        t.prior = &prior(t.resident, seen, std::min(firstSlot, slotOf(oldest)), lastSlot);
         t.weight.resize(static_cast<size_t>(slots));
         t.rows.resize(static_cast<size_t>(slots));
         t.skipRows.clear();
@@ -489,6 +517,23 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
                 const Real *before = t.prior->rows.row(std::clamp(firstSlot + g - 1 - t.prior->first, 0L,
                                                                    static_cast<long>(t.prior->rows.rows()) - 1)).data();
                 t.riseRegion = static_cast<RegionIndex>(std::max_element(before, before + regions) - before);
+            }
+        t.fall = -1;
+        t.fallRegion = -1;
+        for (Eigen::Index g = 1; g < slots && t.fall < 0; ++g)
+            if (availability(static_cast<Eigen::Index>(i), g) < kAvailable
+                && availability(static_cast<Eigen::Index>(i), g - 1) >= kAvailable) {
+                t.fall = static_cast<Seconds>(firstSlot + g) * kGrid;
+                if (const Precomputation::Busy *busy = pre.busyAt(t.resident, t.fall)) {
+                    t.fall = busy->window.start;
+                    t.fallRegion = busy->region;
+                }
+            }
+        t.before.assign(static_cast<size_t>(regions), 0.0);
+        for (RegionIndex r : looks.looked())
+            if (const Seconds then = looks.lastLook(r); then < start) {
+                const Precomputation::Busy *busy = pre.busyAt(t.resident, then);
+                t.before[static_cast<size_t>(r)] = (busy ? skipRow(t, busy->region) : priorRow(t, then))[r];
             }
         t.later = t.weight;
         for (size_t g = t.later.size(); g-- > 1;)
@@ -543,14 +588,16 @@ Real BeliefPlanner::Impl::weight(const Target &t, Seconds time) const
 void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
 {
     std::fill(factorNow.begin(), factorNow.end(), 1.0);
-    for (RegionIndex r : s.looks.looked())
+    for (RegionIndex r : s.looks.looked()) {
         factorNow[static_cast<size_t>(r)] = s.looks.factor(r, t);
+        lookNow[static_cast<size_t>(r)] = s.looks.lastLook(r);
+    }
     for (size_t i = 0; i < targets.size(); ++i) {
         const Target &target = targets[i];
         const Real *row = availableRow(target, t);
         Real lost = 0;
         for (RegionIndex r : s.looks.looked())
-            lost += row[r] * (1 - factorNow[static_cast<size_t>(r)]);
+            lost += row[r] * (1 - lookFactor(target, r, factorNow[static_cast<size_t>(r)], lookNow[static_cast<size_t>(r)], row));
         Snapshot &out = snap[i];
         out.norm = std::max(1e-12, 1 - lost);
         out.dwellMass = 0;
@@ -561,7 +608,7 @@ void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
         Real mass = std::exp(-(t - target.dwellTime) / tau);
         if (s.looks.lastLook(d) > target.dwellTime)
             mass *= factorNow[static_cast<size_t>(d)]; // looked there since the sighting, in vain
-        const Real corrected = row[d] * factorNow[static_cast<size_t>(d)] / out.norm;
+        const Real corrected = row[d] * lookFactor(target, d, factorNow[static_cast<size_t>(d)], lookNow[static_cast<size_t>(d)], row) / out.norm;
         if (mass > corrected && corrected < 1) {
             out.dwellMass = mass;
             out.others = (1 - mass) / (1 - corrected);
@@ -569,13 +616,15 @@ void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
     }
 }
 
-Real BeliefPlanner::Impl::belief(size_t target, RegionIndex r, Seconds t, Real factor, bool waitedFor) const
+Real BeliefPlanner::Impl::belief(size_t target, RegionIndex r, Seconds t, Real factor, Seconds lookTime,
+                                 bool waitedFor) const
 {
     const Target &tg = targets[target];
     const Snapshot &s = snap[target];
     if (r == tg.dwellRegion && s.dwellMass > 0)
         return s.dwellMass;
-    return (waitedFor ? priorRow(tg, tg.held) : availableRow(tg, t))[r] * factor / s.norm * s.others;
+    const Real *row = waitedFor ? priorRow(tg, tg.held) : availableRow(tg, t);
+    return row[r] * lookFactor(tg, r, factor, lookTime, row) / s.norm * s.others;
 }
 
 void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
@@ -608,7 +657,8 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
             if (r == t.dwellRegion && sn.dwellMass > 0) {
                 b = sn.dwellMass;
             } else {
-                b = t.rows[static_cast<size_t>(wg)][r] * factor / sn.norm * sn.others;
+                const Real *row = t.rows[static_cast<size_t>(wg)];
+                b = row[r] * lookFactor(t, r, factor, lookNow[static_cast<size_t>(r)], row) / sn.norm * sn.others;
             }
             gain += w * s.unfound[i] * b;
         }
@@ -657,12 +707,33 @@ void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vec
         c.region = r;
         c.arrive = t.rise;
         c.waitFor = static_cast<int>(i);
+        c.held = true;
         if (!searchWindow(c, s.time + drive))
             continue;
         const Real factor = factorNow[static_cast<size_t>(r)];
         Real gain = 0;
         for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, j == i);
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, lookNow[static_cast<size_t>(r)], j == i);
+        offer(c, gain, s, discountNow, out);
+    }
+    // Meet her as she arrives for an appointment she is not to be disturbed in: the residents come
+    // a little early, and the search there is done by the time it begins.
+    for (size_t i = 0; i < targets.size(); ++i) {
+        const Target &t = targets[i];
+        const RegionIndex r = t.fallRegion;
+        if (r < 0 || t.fall <= s.time || t.fall >= planDeadline || t.fall - s.time > kLongestWait || s.unfound[i] <= 0)
+            continue;
+        const Seconds drive = driveTime(s.at, r);
+        Choice c;
+        c.region = r;
+        c.arrive = t.fall - searchLength(r);
+        c.waitFor = static_cast<int>(i);
+        if (!std::isfinite(drive) || s.time + drive > c.arrive || !searchWindow(c, s.time + drive))
+            continue;
+        const Real factor = factorNow[static_cast<size_t>(r)];
+        Real gain = 0;
+        for (size_t j = 0; j < targets.size(); ++j)
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, lookNow[static_cast<size_t>(r)]);
         offer(c, gain, s, discountNow, out);
     }
 }
@@ -687,8 +758,8 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
         const Real fresh = s.looks.fresh(r, t, strength, kind);
         Real gain = 0;
         for (size_t i = 0; i < targets.size(); ++i) {
-            const bool waited = static_cast<int>(i) == c.waitFor && r == c.region;
-            const Real p = fresh * belief(i, r, t, factor, waited);
+            const bool waited = c.held && static_cast<int>(i) == c.waitFor && r == c.region;
+            const Real p = fresh * belief(i, r, t, factor, s.looks.lastLook(r), waited);
             gain += weight(targets[i], t) * s.unfound[i] * p;
             if (weight(targets[i], t) > 0)
                 s.unfound[i] *= 1 - p;
@@ -808,7 +879,7 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
         for (size_t h = 0; h + 1 < hops.size(); ++h) {
             const DrivePath *d = floor.drive(hops[h], hops[h + 1]);
             assert(d);
-            if (step.waits && h + 2 == hops.size()) // outside her door until her appointment ends
+            if (step.waits && h + 2 == hops.size()) // outside her door until the time to enter
                 restUntil(hops[h], step.arrive - d->steps * plan.dt);
             for (int phase = 0; phase < d->steps; ++phase)
                 push(ActionKind::Drive, phase < d->crossSteps ? hops[h] : hops[h + 1], hops[h + 1], phase, d->steps, 0);
@@ -846,7 +917,7 @@ void BeliefPlanner::Impl::fillHeatmap(Plan &plan)
             const Real share = plan.priority(static_cast<Eigen::Index>(p), i) * plan.availability(static_cast<Eigen::Index>(p), i);
             if (share > 0)
                 for (RegionIndex r = 0; r < regions; ++r)
-                    row[r] += share * belief(p, r, t, 1.0);
+                    row[r] += share * belief(p, r, t, 1.0, t);
         }
     }
 }
@@ -923,7 +994,7 @@ BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start,
     if (residents.empty() || deadline <= start)
         return result;
     m->stepTimed = wholeWindow;
-    m->prepare(residents, start, deadline, seen);
+    m->prepare(residents, start, deadline, seen, looks);
 
     Impl::State root;
     root.at = from;
@@ -933,8 +1004,8 @@ BeliefPlan BeliefPlanner::plan(const std::vector<int> &residents, Seconds start,
     result.unfound = m->unfound(root);
     std::vector<Impl::Choice> first;
     m->choices(root, first);
-    // The best few by index, and every wait for an appointment's end (a wait's index is low until
-    // its time comes, and only a rollout sees what it is worth).
+    // The best few by index, and every wait for an appointment's end or beginning (a wait's index
+    // is low until its time comes, and only a rollout sees what it is worth).
     const auto waits =
         std::stable_partition(first.begin(), first.end(), [](const Impl::Choice &c) { return c.waitFor < 0; });
     std::stable_sort(first.begin(), waits,
@@ -991,13 +1062,13 @@ void BeliefPlanner::plan(const Query &query, Plan &result, const LookMemory *loo
 
 Vector BeliefPlanner::belief(int resident, Seconds t, const std::vector<Detection> &seen, const LookMemory &looks)
 {
-    m->prepare({resident}, t, std::min(kDaySeconds, t + kGrid), seen);
+    m->prepare({resident}, t, std::min(kDaySeconds, t + kGrid), seen, looks);
     Impl::State s;
     s.looks = looks;
     m->snapshot(s, t);
     Vector b(m->regions);
     for (RegionIndex r = 0; r < m->regions; ++r)
-        b[r] = m->belief(0, r, t, looks.factor(r, t));
+        b[r] = m->belief(0, r, t, looks.factor(r, t), looks.lastLook(r));
     return b;
 }
 

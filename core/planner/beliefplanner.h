@@ -61,9 +61,9 @@ struct BeliefStep final
     Seconds arrive = 0;             ///< search start
     Seconds end = 0;                ///< search end (cut at the deadline)
     Real gain = 0;                  ///< Σ_p w_p β_p P(p found on this step, passes included)
-    /// A wait for an appointment's end: the robot waits in the region before the last (outside
-    /// her door, not to disturb) so as to enter region at arrive, when the resident there becomes
-    /// available, and meets her as she leaves.
+    /// A wait: the robot waits in the region before the last (outside her door, not to disturb)
+    /// so as to enter region at arrive — when an appointment not to be disturbed ends, to meet the
+    /// resident there as she leaves, or just before one begins, to meet her as she arrives for it.
     bool waits = false;
     /// After this step: Σ_p S_p · (p's largest weight from now to the deadline), what is still to
     /// be found, S_p the chance that p is still unfound.

@@ -86,6 +86,8 @@ private slots:
     void planSearchesWhenThePlannerMeantIt();
     void waitsOutsideTheDoorForAnAppointmentsEnd();
     void looksElsewhereForAnAppointmentSheMaySkip();
+    void aLookBeforeHerAppointmentDoesNotHideHerArrival();
+    void meetsHerAsSheArrivesForAnAppointment();
     void replanKnowsWhatTheRobotCarriedOut();
     void replansAfterEverySearchAndDetection();
     void deterministicPerSeed();
@@ -426,6 +428,73 @@ void TestBelief::looksElsewhereForAnAppointmentSheMaySkip()
     QVERIFY2(std::find(mayskip.begin(), mayskip.end(), -1) == mayskip.end(), "the plan enters p6 during her appointment");
     home.params.pA = 1; // she never skips: there is no one to look for until 15:00
     QVERIFY(searches(home).empty());
+}
+
+void TestBelief::aLookBeforeHerAppointmentDoesNotHideHerArrival()
+{
+    // r1's nap in p6 begins at 13:40. A search of p6 at 13:30 finds her not there; by 13:39:30 the
+    // schedule has brought her there (L concentrates on p6), and that look says nothing of it: it
+    // lowers only the mass she had in p6 when it was made.
+    Home home = combHome();
+    const Seconds begins = 13 * 3600 + 40 * 60;
+    home.residents[0].schedule = {item(begins / 3600.0, 15, "p6", false)};
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    BeliefPlanner planner(pre);
+    const int r1 = home.residentIndex("r1");
+    const RegionIndex p6 = pre.floor().indexOf("p6");
+    const Real q = planner.detectProbability();
+    LookMemory looks = planner.noLooks();
+    looks.look(p6, kAt, q, LookMemory::Look::Sweep);
+
+    const Vector thenPrior = planner.belief(r1, kAt, {}, planner.noLooks());
+    const Vector thenAfter = planner.belief(r1, kAt, {}, looks);
+    QVERIFY(std::abs(thenAfter[p6] - thenPrior[p6] * (1 - q) / (1 - thenPrior[p6] * q)) < 1e-12);
+
+    const Seconds arriving = begins - 30;
+    const Vector prior = planner.belief(r1, arriving, {}, planner.noLooks());
+    const Vector after = planner.belief(r1, arriving, {}, looks);
+    QVERIFY2(prior[p6] > 2 * thenPrior[p6], qPrintable(QString::number(prior[p6])));
+    // L(p6) − what the look removed of the mass there at 13:30, renormalised.
+    const Real removed = thenPrior[p6] * q * std::exp(-(arriving - kAt) / (home.params.dwellMinutes * 60));
+    const Real expected = (prior[p6] - removed) / (1 - removed);
+    QVERIFY2(std::abs(after[p6] - expected) < 1e-9,
+             qPrintable(QStringLiteral("%1 against %2").arg(after[p6]).arg(expected)));
+    QVERIFY(after[p6] > 0.8 * prior[p6]);
+}
+
+void TestBelief::meetsHerAsSheArrivesForAnAppointment()
+{
+    // r1's physiotherapy in p6 begins at 13:36, not to be disturbed, until 14:30. Residents come a
+    // minute early: the plan is in p6 just before it begins and meets her there, for every seed.
+    Home home = combHome();
+    const Seconds begins = 13 * 3600 + 36 * 60;
+    home.residents[0].schedule = {item(begins / 3600.0, 14.5, "p6", false)};
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    const RegionIndex p6 = pre.floor().indexOf("p6");
+    SearchPlanner planner(pre, PlannerKind::Belief);
+    const Plan plan = planner.plan(queryForR1(30));
+    QVERIFY(std::any_of(plan.actions.begin(), plan.actions.end(), [&](const PlannedAction &a) {
+        return a.kind == ActionKind::Search && a.region == p6 && a.time >= begins - 90 && a.time < begins;
+    }));
+    for (const PlannedAction &a : plan.actions)
+        QVERIFY2(a.kind != ActionKind::Search || a.region != p6 || a.time < begins,
+                 qPrintable(QStringLiteral("a search of p6 %1 s into her appointment").arg(a.time - begins)));
+
+    const SimWorld world(pre);
+    Planner musb(pre);
+    BeliefPlanner belief(pre);
+    const SimQuery q = simQuery(pre, {home.residentIndex("r1")}, kAt, 1800, "h");
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.residents.pMiss = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        BeliefStrategy strategy(world, belief, strategyContext(world, musb, q, seed, &belief));
+        Simulator simulator(world, q, options, seed);
+        const SimulationResult result = simulator.run(strategy);
+        QVERIFY2(result.found.size() == 1 && result.found[0].time < begins,
+                 qPrintable(QStringLiteral("seed %1: not found before her appointment").arg(seed)));
+    }
 }
 
 void TestBelief::replanKnowsWhatTheRobotCarriedOut()
