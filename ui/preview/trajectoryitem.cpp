@@ -153,16 +153,21 @@ std::vector<QRectF> TrajectoryItem::badgeRects(const QTransform &toDevice, const
 {
     const QFontMetricsF fm(font);
     // A badge under the robot would be hidden by it (the robot rests in the room it searched
-    // last): such a badge moves up to sit just above the robot's ring.
+    // last, or in a corridor between small rooms): such badges move up to sit just above the
+    // robot's ring, stacked one above the other so that none hides another.
     const QPointF robot = toDevice.map(robotPosition());
     std::vector<QRectF> rects;
+    qreal stack = robot.y() - kRobotRing; // the next moved badge's bottom
     for (const Badge &b : m_badges) {
         const QString text = badgeText(b);
         const qreal w = std::max<qreal>(24, fm.horizontalAdvance(text) + 12);
         const qreal h = std::max<qreal>(22, fm.height() + 6);
         QRectF r(toDevice.map(b.at) - QPointF(w / 2, h / 2), QSizeF(w, h));
-        if (r.adjusted(-kRobotRing, -kRobotRing, kRobotRing, kRobotRing).contains(robot))
-            r.moveBottom(robot.y() - kRobotRing);
+        if (r.adjusted(-kRobotRing, -kRobotRing, kRobotRing, kRobotRing).contains(robot)) {
+            r.moveCenter(QPointF(robot.x(), r.center().y()));
+            r.moveBottom(stack);
+            stack = r.top() - kBadgeGap;
+        }
         rects.push_back(r);
     }
     return rects;

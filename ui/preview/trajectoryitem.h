@@ -33,10 +33,12 @@ public:
     QPointF robotPosition() const;
 
     /// The search badges' rectangles in device pixels under a painter's transform and font, as
-    /// they are painted: one the robot marker would cover sits just above the marker instead.
+    /// they are painted: those the robot marker would cover sit just above the marker instead,
+    /// stacked kBadgeGap apart.
     std::vector<QRectF> badgeRects(const QTransform &toDevice, const QFont &font) const;
     /// The robot marker's outer radius in device pixels (its ring and the white around it).
     static constexpr qreal kRobotRing = 16;
+    static constexpr qreal kBadgeGap = 2;
 
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;

@@ -376,8 +376,10 @@ private slots:
         QVERIFY(waitShown());
         preview()->setTime(plan().query.start + 14 * 60);
         {
-            // At 13:44 the robot rests in p09, which it searched twice: that room's badge sits
-            // above the robot marker, and no badge is under it (at any zoom).
+            // At 13:44 the robot waits in c02, between the small rooms it searched (p09 twice,
+            // the nurse's room), for r01's nap to end. No badge is under the robot marker and none
+            // hides another, at any zoom; zoomed out, two badges would be under it: they sit above
+            // it, one above the other.
             const TrajectoryItem *path = m_window->previewOverlay()->trajectory();
             QFont bold;
             bold.setBold(true);
@@ -386,14 +388,25 @@ private slots:
                 const QPointF robot = toDevice.map(path->robotPosition());
                 const std::vector<QRectF> rects = path->badgeRects(toDevice, bold);
                 QVERIFY(!rects.empty());
-                int above = 0;
-                for (const QRectF &r : rects) {
+                int atRing = 0, moved = 0;
+                std::vector<bool> wasMoved;
+                for (size_t i = 0; i < rects.size(); ++i) {
+                    const QRectF &r = rects[i];
                     const QPointF nearest(std::clamp(robot.x(), r.left(), r.right()), std::clamp(robot.y(), r.top(), r.bottom()));
                     QVERIFY2(QLineF(robot, nearest).length() >= TrajectoryItem::kRobotRing - 1e-9,
                              qPrintable(QStringLiteral("zoom %1: a badge under the robot").arg(zoom)));
-                    above += std::abs(r.bottom() - (robot.y() - TrajectoryItem::kRobotRing)) < 1e-9 ? 1 : 0;
+                    atRing += std::abs(r.bottom() - (robot.y() - TrajectoryItem::kRobotRing)) < 1e-9 ? 1 : 0;
+                    const bool isMoved = std::abs(r.center().x() - robot.x()) < 1e-9 && r.bottom() < robot.y();
+                    moved += isMoved ? 1 : 0;
+                    wasMoved.push_back(isMoved);
+                    for (size_t j = 0; j < i; ++j) // zoomed out, the rooms' own badges may touch
+                        QVERIFY2((zoom < 12 && !isMoved && !wasMoved[j]) || !r.intersects(rects[j]),
+                                 qPrintable(QStringLiteral("zoom %1: badges %2 and %3 overlap").arg(zoom).arg(j).arg(i)));
                 }
-                QCOMPARE(above, 1);
+                if (zoom < 12) {
+                    QCOMPARE(moved, 2);
+                    QCOMPARE(atRing, 1);
+                }
             }
         }
         // The preview as a nurse sees it: the editing docks closed, the floor filling the canvas.
