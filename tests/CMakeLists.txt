@@ -80,7 +80,11 @@ function(musb_add_test name)
   musb_test_speed(${name} ${T_LIBS})
   musb_test_paths(${T_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # A home folder of its own: QStandardPaths' test mode puts every test's data under ~/.qttest, so
+  # tests run in parallel would share the studio's default database and refuse each other's saves.
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name}.home)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+                       "QT_QPA_PLATFORM=offscreen;HOME=${CMAKE_CURRENT_BINARY_DIR}/${name}.home")
   if(T_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
