@@ -68,6 +68,29 @@ Query queryForR1(Seconds minutes)
     return query;
 }
 
+/// combHome where r1's day has one appointment, in p6 from `from` to `to`, not to be disturbed.
+Home combHomeWithAppointment(Seconds from, Seconds to)
+{
+    Home home = combHome();
+    home.residents[0].schedule = {item(from / 3600.0, to / 3600.0, "p6", false)};
+    return home;
+}
+
+/// musb-belief looking for r1 from kAt for 30 minutes on the simulated robot, r1 keeping every
+/// appointment, run with seed.
+SimulationResult findR1(const Precomputation &pre, std::uint64_t seed)
+{
+    const SimWorld world(pre);
+    Planner musb(pre);
+    BeliefPlanner belief(pre);
+    const SimQuery q = simQuery(pre, {pre.home().residentIndex("r1")}, kAt, 1800, "h");
+    SimulationOptions options = SimulationOptions::forHome(pre.home());
+    options.residents.pMiss = 0;
+    BeliefStrategy strategy(world, belief, strategyContext(world, musb, q, seed, &belief));
+    Simulator simulator(world, q, options, seed);
+    return simulator.run(strategy);
+}
+
 } // namespace
 
 class TestBelief : public QObject
@@ -325,8 +348,7 @@ void TestBelief::planSearchesWhenThePlannerMeantIt()
     // of the Plan's searches begins when the planner meant it to — timed in free seconds, the Plan
     // fell behind by a step every hop or two, and searched rooms after the appointment that made
     // them worthless (or not to be entered) had begun. r1 naps in p6 from 13:40.
-    Home home = combHome();
-    home.residents[0].schedule = {item(kAt / 3600 + 10.0 / 60, kAt / 3600 + 1, "p6", false)};
+    const Home home = combHomeWithAppointment(kAt + 600, kAt + 3600);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     BeliefPlanner belief(pre);
@@ -362,9 +384,8 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
 {
     // r1 is at the hairdresser's in p6 until 13:40, not to be disturbed, and free after: the plan
     // waits in the corridor, enters p6 as she becomes available and meets her as she leaves.
-    Home home = combHome();
     const Seconds ends = 13 * 3600 + 40 * 60;
-    home.residents[0].schedule = {item(13, ends / 3600.0, "p6", false)};
+    const Home home = combHomeWithAppointment(13 * 3600, ends);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const RegionIndex h = pre.floor().indexOf("h"), p6 = pre.floor().indexOf("p6");
@@ -384,16 +405,8 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
 
     // Executed: never in p6 before her appointment ends, and she is met soon after it, for every
     // seed where she kept it.
-    const SimWorld world(pre);
-    Planner musb(pre);
-    BeliefPlanner belief(pre);
-    const SimQuery q = simQuery(pre, {home.residentIndex("r1")}, kAt, 1800, "h");
-    SimulationOptions options = SimulationOptions::forHome(home);
-    options.residents.pMiss = 0;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-        BeliefStrategy strategy(world, belief, strategyContext(world, musb, q, seed, &belief));
-        Simulator simulator(world, q, options, seed);
-        const SimulationResult result = simulator.run(strategy);
+        const SimulationResult result = findR1(pre, seed);
         for (const SimAction &a : result.actions)
             QVERIFY2(a.end > ends - 60 || (a.region != p6 && a.to != p6),
                      qPrintable(QStringLiteral("seed %1: in p6 at %2 s before the end").arg(seed).arg(ends - a.start)));
@@ -407,8 +420,7 @@ void TestBelief::looksElsewhereForAnAppointmentSheMaySkip()
     // r1 has physiotherapy in p6 all through the window, not to be disturbed. She keeps such an
     // appointment with p_a; with 1 − p_a she skips it and is free wherever her spare time takes
     // her. So the plan searches for her, never in p6, and only because she may skip it.
-    Home home = combHome();
-    home.residents[0].schedule = {item(13, 15, "p6", false)};
+    Home home = combHomeWithAppointment(13 * 3600, 15 * 3600);
     QVERIFY(valid(home));
     const auto searches = [](const Home &h) {
         const Precomputation pre(h, testDate());
@@ -435,9 +447,8 @@ void TestBelief::aLookBeforeHerAppointmentDoesNotHideHerArrival()
     // r1's nap in p6 begins at 13:40. A search of p6 at 13:30 finds her not there; by 13:39:30 the
     // schedule has brought her there (L concentrates on p6), and that look says nothing of it: it
     // lowers only the mass she had in p6 when it was made.
-    Home home = combHome();
     const Seconds begins = 13 * 3600 + 40 * 60;
-    home.residents[0].schedule = {item(begins / 3600.0, 15, "p6", false)};
+    const Home home = combHomeWithAppointment(begins, 15 * 3600);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     BeliefPlanner planner(pre);
@@ -467,9 +478,8 @@ void TestBelief::meetsHerAsSheArrivesForAnAppointment()
 {
     // r1's physiotherapy in p6 begins at 13:36, not to be disturbed, until 14:30. Residents come a
     // minute early: the plan is in p6 just before it begins and meets her there, for every seed.
-    Home home = combHome();
     const Seconds begins = 13 * 3600 + 36 * 60;
-    home.residents[0].schedule = {item(begins / 3600.0, 14.5, "p6", false)};
+    const Home home = combHomeWithAppointment(begins, 14.5 * 3600);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const RegionIndex p6 = pre.floor().indexOf("p6");
@@ -482,16 +492,8 @@ void TestBelief::meetsHerAsSheArrivesForAnAppointment()
         QVERIFY2(a.kind != ActionKind::Search || a.region != p6 || a.time < begins,
                  qPrintable(QStringLiteral("a search of p6 %1 s into her appointment").arg(a.time - begins)));
 
-    const SimWorld world(pre);
-    Planner musb(pre);
-    BeliefPlanner belief(pre);
-    const SimQuery q = simQuery(pre, {home.residentIndex("r1")}, kAt, 1800, "h");
-    SimulationOptions options = SimulationOptions::forHome(home);
-    options.residents.pMiss = 0;
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-        BeliefStrategy strategy(world, belief, strategyContext(world, musb, q, seed, &belief));
-        Simulator simulator(world, q, options, seed);
-        const SimulationResult result = simulator.run(strategy);
+        const SimulationResult result = findR1(pre, seed);
         QVERIFY2(result.found.size() == 1 && result.found[0].time < begins,
                  qPrintable(QStringLiteral("seed %1: not found before her appointment").arg(seed)));
     }
