@@ -50,6 +50,10 @@ constexpr int kRootCandidates = 8;      ///< first searches rolled out
 constexpr int kRolloutSteps = 30;       ///< macro-actions per rollout at most
 constexpr Seconds kRolloutHorizon = 2400; ///< a rollout looks this far ahead at most
 constexpr Seconds kWait = 60;           ///< when no search is worth anything now
+/// The robot's stop with a resident it found (SPEC §7's minute of interaction). Counting it in
+/// the rollouts found +0.04 to +0.27 points more (twenty seeds, paired); an earlier stop, before
+/// the waits for an appointment's beginning, had found no gain.
+constexpr Seconds kTalk = 60;
 /// w_p = (1 − s)/|P| + s·π_p: the query's order counts this much. The experiments' success and
 /// times count every find alike; ½ made the times 2–3 % longer than ¼ on both homes (5 seeds).
 constexpr Real kOrderShare = 0.25;
@@ -753,6 +757,7 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
     // Passes on the way (their chance to meet p, their negative information), then the search.
     snapshot(s, s.time);
     const std::vector<RegionIndex> path = route(s.at, c.region);
+    Real finds = 0; // the step's expected finds
     const auto find = [&](RegionIndex r, Seconds t, Real strength, LookMemory::Look kind) {
         const Real factor = s.looks.factor(r, t);
         const Real fresh = s.looks.fresh(r, t, strength, kind);
@@ -761,8 +766,10 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
             const bool waited = c.held && static_cast<int>(i) == c.waitFor && r == c.region;
             const Real p = fresh * belief(i, r, t, factor, s.looks.lastLook(r), waited);
             gain += weight(targets[i], t) * s.unfound[i] * p;
-            if (weight(targets[i], t) > 0)
+            if (weight(targets[i], t) > 0) {
+                finds += s.unfound[i] * p;
                 s.unfound[i] *= 1 - p;
+            }
         }
         s.looks.look(r, t, strength, kind);
         return gain;
@@ -783,7 +790,10 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
     step.waits = c.waitFor >= 0;
     step.gain = find(c.region, c.arrive, q * c.share, LookMemory::Look::Sweep) + passed;
     s.value += step.gain * discount((c.arrive + c.end) / 2);
-    s.time = c.end;
+    // Every find costs the robot the minute of talk with her (SPEC §7) before it goes on, in
+    // expectation. Not in the whole-window Plan: its steps run back to back, and a find there
+    // ends it (the robot replans).
+    s.time = c.end + (stepTimed ? 0 : kTalk * finds);
     s.at = c.region;
     step.unfound = unfound(s);
     s.steps.push_back(step);

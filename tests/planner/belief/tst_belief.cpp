@@ -111,6 +111,7 @@ private slots:
     void looksElsewhereForAnAppointmentSheMaySkip();
     void aLookBeforeHerAppointmentDoesNotHideHerArrival();
     void meetsHerAsSheArrivesForAnAppointment();
+    void rolloutsCountTheTalkWithAFoundResident();
     void replanKnowsWhatTheRobotCarriedOut();
     void replansAfterEverySearchAndDetection();
     void deterministicPerSeed();
@@ -496,6 +497,31 @@ void TestBelief::meetsHerAsSheArrivesForAnAppointment()
         const SimulationResult result = findR1(pre, seed);
         QVERIFY2(result.found.size() == 1 && result.found[0].time < begins,
                  qPrintable(QStringLiteral("seed %1: not found before her appointment").arg(seed)));
+    }
+}
+
+void TestBelief::rolloutsCountTheTalkWithAFoundResident()
+{
+    // SPEC §7: the robot stops a minute with a resident it finds. The rollouts count it in
+    // expectation: a step begins after the one before ended by up to a minute, by that step's
+    // chance of a find. The whole-window Plan runs its steps back to back (a find ends it).
+    const Home home = combHome();
+    const Precomputation pre(home, testDate());
+    BeliefPlanner planner(pre);
+    for (const bool wholeWindow : {false, true}) {
+        const BeliefPlan plan = planner.plan({home.residentIndex("r1")}, kAt, kAt + 900, pre.floor().indexOf("h"),
+                                             {}, planner.noLooks(), wholeWindow);
+        QVERIFY(plan.steps.size() >= 3);
+        Seconds talked = 0;
+        for (size_t k = 1; k < plan.steps.size(); ++k) {
+            const Seconds gap = plan.steps[k].start - plan.steps[k - 1].end;
+            QVERIFY2(gap > -1e-9 && gap < 60 + 1e-9, qPrintable(QString::number(gap)));
+            talked += gap;
+        }
+        if (wholeWindow)
+            QCOMPARE(talked, 0.0);
+        else // r1 is found with some chance on every search: several seconds of talk in all
+            QVERIFY2(talked > 5, qPrintable(QString::number(talked)));
     }
 }
 
