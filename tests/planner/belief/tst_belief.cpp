@@ -492,6 +492,14 @@ void TestBelief::meetsHerAsSheArrivesForAnAppointment()
     for (const PlannedAction &a : plan.actions)
         QVERIFY2(a.kind != ActionKind::Search || a.region != p6 || a.time < begins,
                  qPrintable(QStringLiteral("a search of p6 %1 s into her appointment").arg(a.time - begins)));
+    // The plan means it: a wait (outside her door) that enters p6 to be done as it begins.
+    BeliefPlanner belief(pre);
+    const BeliefPlan macro = belief.plan({home.residentIndex("r1")}, kAt, kAt + 1800, pre.floor().indexOf("h"), {},
+                                         belief.noLooks(), true);
+    QVERIFY(std::any_of(macro.steps.begin(), macro.steps.end(), [&](const BeliefStep &s) {
+        return s.kind == BeliefStep::Kind::Search && s.region == p6 && s.waits && s.end <= begins + 1e-9
+            && s.end > begins - 60;
+    }));
 
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
         const SimulationResult result = findR1(pre, seed);
