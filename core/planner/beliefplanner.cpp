@@ -51,8 +51,8 @@ constexpr int kRolloutSteps = 30;       ///< macro-actions per rollout at most
 constexpr Seconds kRolloutHorizon = 2400; ///< a rollout looks this far ahead at most
 constexpr Seconds kWait = 60;           ///< when no search is worth anything now
 /// The robot's stop with a resident it found (SPEC §7's minute of interaction). Counting it in
-/// the rollouts found +0.04 to +0.27 points more (twenty seeds, paired); an earlier stop, before
-/// the waits for an appointment's beginning, had found no gain.
+/// the rollouts found −0.02 to +0.24 points more per N and home (forty seeds, paired); an earlier
+/// stop, before the waits for an appointment's beginning, had found no gain.
 constexpr Seconds kTalk = 60;
 /// w_p = (1 − s)/|P| + s·π_p: the query's order counts this much. The experiments' success and
 /// times count every find alike; ½ made the times 2–3 % longer than ¼ on both homes (5 seeds).
@@ -251,6 +251,12 @@ struct BeliefPlanner::Impl
             return factor;
         const Real then = lookTime < planStart ? t.before[static_cast<size_t>(r)] : availableRow(t, lookTime)[r];
         return row[r] > then ? 1 - (1 - factor) * then / row[r] : factor;
+    }
+    /// lookFactor at the step under evaluation (factorNow, lookNow).
+    Real lookFactorNow(const Target &t, RegionIndex r, const Real *row) const
+    {
+        const auto i = static_cast<size_t>(r);
+        return lookFactor(t, r, factorNow[i], lookNow[i], row);
     }
     /// The sweep of r from `from`, in seconds at the robot's speed.
     Seconds sweepTime(RegionIndex r, const Point &from) const
@@ -601,7 +607,7 @@ void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
         const Real *row = availableRow(target, t);
         Real lost = 0;
         for (RegionIndex r : s.looks.looked())
-            lost += row[r] * (1 - lookFactor(target, r, factorNow[static_cast<size_t>(r)], lookNow[static_cast<size_t>(r)], row));
+            lost += row[r] * (1 - lookFactorNow(target, r, row));
         Snapshot &out = snap[i];
         out.norm = std::max(1e-12, 1 - lost);
         out.dwellMass = 0;
@@ -612,7 +618,7 @@ void BeliefPlanner::Impl::snapshot(const State &s, Seconds t)
         Real mass = std::exp(-(t - target.dwellTime) / tau);
         if (s.looks.lastLook(d) > target.dwellTime)
             mass *= factorNow[static_cast<size_t>(d)]; // looked there since the sighting, in vain
-        const Real corrected = row[d] * lookFactor(target, d, factorNow[static_cast<size_t>(d)], lookNow[static_cast<size_t>(d)], row) / out.norm;
+        const Real corrected = row[d] * lookFactorNow(target, d, row) / out.norm;
         if (mass > corrected && corrected < 1) {
             out.dwellMass = mass;
             out.others = (1 - mass) / (1 - corrected);
@@ -647,7 +653,6 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
         c.arrive = s.time + drive;
         if (!searchWindow(c, c.arrive))
             continue;
-        const Real factor = factorNow[static_cast<size_t>(r)];
         const long g = slotOf(c.arrive);
         const long wg = std::clamp(g - firstSlot, 0L, slotCount - 1);
         Real gain = 0;
@@ -662,7 +667,7 @@ void BeliefPlanner::Impl::choices(const State &s, std::vector<Choice> &out)
                 b = sn.dwellMass;
             } else {
                 const Real *row = t.rows[static_cast<size_t>(wg)];
-                b = row[r] * lookFactor(t, r, factor, lookNow[static_cast<size_t>(r)], row) / sn.norm * sn.others;
+                b = row[r] * lookFactorNow(t, r, row) / sn.norm * sn.others;
             }
             gain += w * s.unfound[i] * b;
         }
@@ -715,9 +720,10 @@ void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vec
         if (!searchWindow(c, s.time + drive))
             continue;
         const Real factor = factorNow[static_cast<size_t>(r)];
+        const Seconds looked = lookNow[static_cast<size_t>(r)];
         Real gain = 0;
         for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, lookNow[static_cast<size_t>(r)], j == i);
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, looked, j == i);
         offer(c, gain, s, discountNow, out);
     }
     // Meet her as she arrives for an appointment she is not to be disturbed in: the residents come
@@ -735,9 +741,10 @@ void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vec
         if (!std::isfinite(drive) || s.time + drive > c.arrive || !searchWindow(c, s.time + drive))
             continue;
         const Real factor = factorNow[static_cast<size_t>(r)];
+        const Seconds looked = lookNow[static_cast<size_t>(r)];
         Real gain = 0;
         for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, lookNow[static_cast<size_t>(r)]);
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, looked);
         offer(c, gain, s, discountNow, out);
     }
 }

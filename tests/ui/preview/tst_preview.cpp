@@ -401,7 +401,10 @@ private slots:
                     wasMoved.push_back(isMoved);
                     for (size_t j = 0; j < i; ++j) // zoomed out, the rooms' own badges may touch
                         QVERIFY2((zoom < 12 && !isMoved && !wasMoved[j]) || !r.intersects(rects[j]),
-                                 qPrintable(QStringLiteral("zoom %1: badges %2 and %3 overlap").arg(zoom).arg(j).arg(i)));
+                                 qPrintable(QStringLiteral("zoom %1: badges %2 and %3 overlap")
+                                                .arg(zoom)
+                                                .arg(j)
+                                                .arg(i)));
                 }
                 if (zoom < 12) {
                     QCOMPARE(moved, 2);
