@@ -517,28 +517,27 @@ void BeliefPlanner::Impl::prepare(const std::vector<int> &residents, Seconds sta
             t.weight[static_cast<size_t>(g)] = busy ? share * (1 - params.pA) : share;
             t.rows[static_cast<size_t>(g)] = busy ? skipRow(t, busy->region) : priorRow(t, time);
         }
-        t.rise = t.held = -1;
-        t.riseRegion = -1;
-        for (Eigen::Index g = 1; g < slots && t.rise < 0; ++g)
-            if (availability(static_cast<Eigen::Index>(i), g) >= kAvailable
-                && availability(static_cast<Eigen::Index>(i), g - 1) < kAvailable) {
-                t.rise = static_cast<Seconds>(firstSlot + g) * kGrid;
-                t.held = t.rise - kGrid;
-                const Real *before = t.prior->rows.row(std::clamp(firstSlot + g - 1 - t.prior->first, 0L,
-                                                                   static_cast<long>(t.prior->rows.rows()) - 1)).data();
+        // The first rise of p's availability in the window (an appointment not to be disturbed
+        // ends: where she is most likely just before) and its first fall (one begins: its region).
+        t.rise = t.held = t.fall = -1;
+        t.riseRegion = t.fallRegion = -1;
+        for (Eigen::Index g = 1; g < slots && (t.rise < 0 || t.fall < 0); ++g) {
+            const bool was = availability(static_cast<Eigen::Index>(i), g - 1) >= kAvailable;
+            const bool is = availability(static_cast<Eigen::Index>(i), g) >= kAvailable;
+            const Seconds at = static_cast<Seconds>(firstSlot + g) * kGrid;
+            if (is && !was && t.rise < 0) {
+                t.rise = at;
+                t.held = at - kGrid;
+                const Real *before = priorRow(t, t.held);
                 t.riseRegion = static_cast<RegionIndex>(std::max_element(before, before + regions) - before);
-            }
-        t.fall = -1;
-        t.fallRegion = -1;
-        for (Eigen::Index g = 1; g < slots && t.fall < 0; ++g)
-            if (availability(static_cast<Eigen::Index>(i), g) < kAvailable
-                && availability(static_cast<Eigen::Index>(i), g - 1) >= kAvailable) {
-                t.fall = static_cast<Seconds>(firstSlot + g) * kGrid;
-                if (const Precomputation::Busy *busy = pre.busyAt(t.resident, t.fall)) {
+            } else if (was && !is && t.fall < 0) {
+                t.fall = at;
+                if (const Precomputation::Busy *busy = pre.busyAt(t.resident, at)) {
                     t.fall = busy->window.start;
                     t.fallRegion = busy->region;
                 }
             }
+        }
         t.before.assign(static_cast<size_t>(regions), 0.0);
         for (RegionIndex r : looks.looked())
             if (const Seconds then = looks.lastLook(r); then < start) {
@@ -702,51 +701,36 @@ void BeliefPlanner::Impl::offer(Choice &c, Real gain, const State &s, Real disco
 
 void BeliefPlanner::Impl::waitChoices(const State &s, Real discountNow, std::vector<Choice> &out) const
 {
-    // Wait where a wanted resident's appointment ends, and meet her as she becomes available: her
-    // belief taken just before the end (where the appointment holds her), the others' at the search.
-    for (size_t i = 0; i < targets.size(); ++i) {
-        const Target &t = targets[i];
-        const RegionIndex r = t.riseRegion;
-        if (t.rise <= s.time || t.rise >= planDeadline || t.rise - s.time > kLongestWait || s.unfound[i] <= 0)
-            continue;
+    // A wait for resident i outside r, entering it at `arrive`, for her appointment (not to be
+    // disturbed) that ends or begins at `event`; held: her belief is taken just before the end,
+    // where the appointment holds her. The others' beliefs are taken at the search.
+    const auto offerWait = [&](size_t i, RegionIndex r, Seconds event, Seconds arrive, bool held) {
+        if (event <= s.time || event >= planDeadline || event - s.time > kLongestWait || s.unfound[i] <= 0)
+            return;
         const Seconds drive = driveTime(s.at, r);
-        if (!std::isfinite(drive) || s.time + drive > t.rise)
-            continue; // too late to wait: an ordinary search there covers it
+        if (!std::isfinite(drive) || s.time + drive > arrive)
+            return; // too late to wait: an ordinary search there covers it
         Choice c;
         c.region = r;
-        c.arrive = t.rise;
+        c.arrive = arrive;
         c.waitFor = static_cast<int>(i);
-        c.held = true;
+        c.held = held;
         if (!searchWindow(c, s.time + drive))
-            continue;
+            return;
         const Real factor = factorNow[static_cast<size_t>(r)];
         const Seconds looked = lookNow[static_cast<size_t>(r)];
         Real gain = 0;
         for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, looked, j == i);
+            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, looked, held && j == i);
         offer(c, gain, s, discountNow, out);
-    }
-    // Meet her as she arrives for an appointment she is not to be disturbed in: the residents come
-    // a little early, and the search there is done by the time it begins.
-    for (size_t i = 0; i < targets.size(); ++i) {
-        const Target &t = targets[i];
-        const RegionIndex r = t.fallRegion;
-        if (r < 0 || t.fall <= s.time || t.fall >= planDeadline || t.fall - s.time > kLongestWait || s.unfound[i] <= 0)
-            continue;
-        const Seconds drive = driveTime(s.at, r);
-        Choice c;
-        c.region = r;
-        c.arrive = t.fall - searchLength(r);
-        c.waitFor = static_cast<int>(i);
-        if (!std::isfinite(drive) || s.time + drive > c.arrive || !searchWindow(c, s.time + drive))
-            continue;
-        const Real factor = factorNow[static_cast<size_t>(r)];
-        const Seconds looked = lookNow[static_cast<size_t>(r)];
-        Real gain = 0;
-        for (size_t j = 0; j < targets.size(); ++j)
-            gain += weight(targets[j], c.arrive) * s.unfound[j] * belief(j, r, c.arrive, factor, looked);
-        offer(c, gain, s, discountNow, out);
-    }
+    };
+    // Where a wanted resident's appointment ends: meet her as she becomes available.
+    for (size_t i = 0; i < targets.size(); ++i)
+        offerWait(i, targets[i].riseRegion, targets[i].rise, targets[i].rise, true);
+    // Where one begins: the residents come a little early, and the search there is done by then.
+    for (size_t i = 0; i < targets.size(); ++i)
+        if (const Target &t = targets[i]; t.fallRegion >= 0)
+            offerWait(i, t.fallRegion, t.fall, t.fall - searchLength(t.fallRegion), false);
 }
 
 std::vector<RegionIndex> BeliefPlanner::Impl::route(RegionIndex a, RegionIndex b) const

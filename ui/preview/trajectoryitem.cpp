@@ -72,12 +72,16 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
         int &b = badgeOf[size_t(s.region)];
         if (b < 0) {
             b = int(m_badges.size());
-            m_badges.push_back({doc::qtPoint(floor.rep(s.region)), {}, s.start, s.end, false});
+            m_badges.push_back({doc::qtPoint(floor.rep(s.region)), {}, s.start, s.end, false, {}});
         }
         Badge &badge = m_badges[size_t(b)];
         badge.numbers << QString::number(++number);
         badge.lastEnd = s.end;
         badge.cut = badge.cut || s.isCut();
+    }
+    for (Badge &b : m_badges) { // "1,4,7", or "1,4,7,…" after three
+        const QStringList shown = b.numbers.size() > 4 ? b.numbers.mid(0, 3) << QStringLiteral("…") : b.numbers;
+        b.text = shown.join(QLatin1Char(','));
     }
     for (const Waypoint &w : m_track)
         m_bounds = m_bounds.united(QRectF(doc::qtPoint(w.position), QSizeF(1e-3, 1e-3)));
@@ -141,14 +145,6 @@ void TrajectoryItem::paintPath(QPainter *p, const QTransform &toDevice) const
     p->drawEllipse(toDevice.map(m_start), 13, 13);
 }
 
-QString TrajectoryItem::badgeText(const Badge &b)
-{
-    QStringList shown = b.numbers;
-    if (shown.size() > 4)
-        shown = shown.mid(0, 3) << QStringLiteral("…");
-    return shown.join(QLatin1Char(','));
-}
-
 std::vector<QRectF> TrajectoryItem::badgeRects(const QTransform &toDevice, const QFont &font) const
 {
     const QFontMetricsF fm(font);
@@ -159,8 +155,7 @@ std::vector<QRectF> TrajectoryItem::badgeRects(const QTransform &toDevice, const
     std::vector<QRectF> rects;
     qreal stack = robot.y() - kRobotRing; // the next moved badge's bottom
     for (const Badge &b : m_badges) {
-        const QString text = badgeText(b);
-        const qreal w = std::max<qreal>(24, fm.horizontalAdvance(text) + 12);
+        const qreal w = std::max<qreal>(24, fm.horizontalAdvance(b.text) + 12);
         const qreal h = std::max<qreal>(22, fm.height() + 6);
         QRectF r(toDevice.map(b.at) - QPointF(w / 2, h / 2), QSizeF(w, h));
         if (r.adjusted(-kRobotRing, -kRobotRing, kRobotRing, kRobotRing).contains(robot)) {
@@ -189,7 +184,7 @@ void TrajectoryItem::paintBadges(QPainter *p, const QTransform &toDevice) const
         p->setBrush(active ? QColor(0xff, 0xf0, 0xc0) : QColor(Qt::white));
         p->drawRoundedRect(r, r.height() / 2, r.height() / 2);
         p->setPen(ink);
-        p->drawText(r, Qt::AlignCenter, badgeText(b));
+        p->drawText(r, Qt::AlignCenter, b.text);
     }
 }
 

@@ -47,13 +47,13 @@ private:
     struct Badge
     {
         QPointF at;
-        QStringList numbers;
+        QStringList numbers; ///< the searches' numbers, in order
         Seconds firstStart = 0;
         Seconds lastEnd = 0;
         bool cut = false;
+        QString text; ///< what the badge shows, made from numbers once
     };
     void paintPath(QPainter *p, const QTransform &toDevice) const;
-    static QString badgeText(const Badge &b);
     void paintBadges(QPainter *p, const QTransform &toDevice) const;
     void paintRobot(QPainter *p, const QTransform &toDevice) const;
 
