@@ -79,6 +79,32 @@ QSize HeatLegend::minimumSizeHint() const
     return QSize(kScaleWidth, sizeHint().height());
 }
 
+std::vector<HeatLegend::TickLabel> HeatLegend::tickLabels(double max, const QRect &bar, const QFontMetrics &fm)
+{
+    // Five ticks; their values where they fit side by side, else every other one, else the ends.
+    std::vector<TickLabel> all;
+    for (int i = 0; i <= 4; ++i) {
+        const int tx = bar.left() + bar.width() * i / 4;
+        TickLabel label;
+        label.text = max < 0 ? QStringLiteral("–") : QString::number(max * i / 4, 'g', 2);
+        label.width = fm.horizontalAdvance(label.text);
+        label.left = std::clamp(tx - label.width / 2, bar.left() - 6, bar.right() + 6 - label.width);
+        all.push_back(label);
+    }
+    const int space = fm.horizontalAdvance(QLatin1Char(' '));
+    const auto fits = [&](size_t step) {
+        for (size_t i = step; i < all.size(); i += step)
+            if (all[i - step].left + all[i - step].width + space > all[i].left)
+                return false;
+        return true;
+    };
+    const size_t step = fits(1) ? 1 : fits(2) ? 2 : 4;
+    std::vector<TickLabel> shown;
+    for (size_t i = 0; i < all.size(); i += step)
+        shown.push_back(all[i]);
+    return shown;
+}
+
 void HeatLegend::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
@@ -151,10 +177,9 @@ void HeatLegend::paintEvent(QPaintEvent *)
     for (int i = 0; i <= 4; ++i) {
         const int tx = bar.left() + bar.width() * i / 4;
         p.drawLine(tx, bar.bottom() + 1, tx, bar.bottom() + 5);
-        const QString value = m_heat.values.empty() ? QStringLiteral("–") : QString::number(m_heat.max * i / 4, 'g', 2);
-        const int vw = fm.horizontalAdvance(value);
-        p.drawText(std::clamp(tx - vw / 2, bar.left() - 6, bar.right() + 6 - vw), bar.bottom() + 6 + fm.ascent(), value);
     }
+    for (const TickLabel &label : tickLabels(m_heat.values.empty() ? -1 : m_heat.max, bar, fm))
+        p.drawText(label.left, bar.bottom() + 6 + fm.ascent(), label.text);
     p.drawText(QRect(bar.left(), bar.bottom() + 6 + line, bar.width(), line), Qt::AlignCenter,
                fm.elidedText(tr("white low · red high"), Qt::ElideRight, bar.width()));
 

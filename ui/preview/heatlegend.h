@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+#include <vector>
+
 namespace musb::ui {
 
 /// The on-screen twin of PlanRenderer's legend, laid out in one row beside the canvas's edge.
@@ -26,6 +28,16 @@ public:
     void setPixelsPerMetre(double ppm);
     const QString &title() const { return m_heat.title; }
     const QString &note() const { return m_note; }
+    /// A value under the colour scale's bar: its text and where it is drawn (pixels).
+    struct TickLabel
+    {
+        QString text;
+        int left = 0;
+        int width = 0;
+    };
+    /// The values under a bar of five ticks from 0 to max (max < 0: no values, dashes): all five
+    /// where they fit side by side with a space between, else every other one, else the ends.
+    static std::vector<TickLabel> tickLabels(double max, const QRect &bar, const QFontMetrics &fm);
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 

@@ -369,6 +369,29 @@ private slots:
         QCOMPARE(preview()->current()->planner, PlannerKind::Belief);
     }
 
+    void legendValuesNeverOverlap()
+    {
+        // The colour scale's values side by side as far as they fit, the ends always: "0.0170.022"
+        // on a narrow bar is what a nurse could not read.
+        const QFontMetrics fm(m_window->font());
+        const int space = fm.horizontalAdvance(QLatin1Char(' '));
+        for (const double max : {0.022, 0.0056, 1.0, 12345.0, -1.0})
+            for (const int width : {60, 120, 168, 600}) {
+                const QRect bar(10, 0, width, 14);
+                const std::vector<HeatLegend::TickLabel> labels = HeatLegend::tickLabels(max, bar, fm);
+                const QString what = QStringLiteral("max %1, bar %2 px").arg(max).arg(width);
+                QVERIFY2(labels.size() >= 2, qPrintable(what));
+                QCOMPARE(labels.front().text, max < 0 ? QStringLiteral("–") : QStringLiteral("0"));
+                QCOMPARE(labels.back().text, max < 0 ? QStringLiteral("–") : QString::number(max, 'g', 2));
+                for (size_t i = 1; i < labels.size(); ++i)
+                    QVERIFY2(labels[i - 1].left + labels[i - 1].width + space <= labels[i].left,
+                             qPrintable(what + QStringLiteral(": ") + labels[i - 1].text + QStringLiteral(" touches ")
+                                        + labels[i].text));
+                if (width == 600)
+                    QCOMPARE(labels.size(), size_t(5));
+            }
+    }
+
     void screenshotsAndExports()
     {
         QVERIFY(waitShown());
