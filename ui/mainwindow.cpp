@@ -26,6 +26,7 @@
 #include "preview/previewexport.h"
 #include "schedules/scheduleimportdialog.h"
 #include "preview/previewoverlay.h"
+#include "preview/trajectoryitem.h"
 #include "preview/searchpanel.h"
 #include "preview/timebar.h"
 #include "robot/robotdock.h"
@@ -385,6 +386,9 @@ void MainWindow::createPreview()
     m_view->setScaleBarShown(false);
     m_previewOverlay->legend()->setPixelsPerMetre(m_view->pixelsPerMetre());
     connect(m_view, &FloorView::zoomChanged, m_previewOverlay->legend(), &HeatLegend::setPixelsPerMetre);
+    m_previewOverlay->trajectory()->setPixelsPerMetre(m_view->pixelsPerMetre());
+    connect(m_view, &FloorView::zoomChanged, m_previewOverlay,
+            [overlay = m_previewOverlay](double ppm) { overlay->trajectory()->setPixelsPerMetre(ppm); });
     setCentralWidget(centre);
 
     auto *dock = new QDockWidget(tr("Search"), this);

@@ -87,8 +87,13 @@ void FloorScene::rebuild()
 
 QString FloorScene::subtitleFor(const std::string &regionId) const
 {
+    return roomSubtitle(m_doc->home(), regionId);
+}
+
+QString FloorScene::roomSubtitle(const musb::Home &home, const std::string &regionId)
+{
     QStringList who;
-    for (const musb::Resident &r : m_doc->home().residents)
+    for (const musb::Resident &r : home.residents)
         if (r.room == regionId)
             who << QString::fromStdString(r.name);
     return who.join(QStringLiteral(", "));

@@ -10,6 +10,10 @@
 
 #include <vector>
 
+namespace musb {
+struct Home;
+}
+
 namespace musb::doc {
 class EditorDocument;
 struct NavMap;
@@ -29,6 +33,8 @@ public:
     explicit FloorScene(doc::EditorDocument *document, QObject *parent = nullptr);
 
     doc::EditorDocument *document() const { return m_doc; }
+    /// What a room's label shows under its name: the residents whose room it is.
+    static QString roomSubtitle(const musb::Home &home, const std::string &regionId);
     RegionItem *regionItem(int index) const { return m_regions.at(static_cast<size_t>(index)); }
     DoorwayItem *doorwayItem(int index) const { return m_doorways.at(static_cast<size_t>(index)); }
 

@@ -5,6 +5,8 @@
 #include "planner/home.h"
 
 #include <QFontMetrics>
+
+#include <algorithm>
 #include <QPainter>
 
 namespace musb::ui {
@@ -30,6 +32,21 @@ void RegionItem::sync(const musb::Region &region, const QColor &fill, const QStr
     m_barred = !region.robotAllowed;
     m_quiet = !region.robotQuiet.empty();
     update();
+}
+
+QRectF RegionItem::labelRect(const QRectF &device, const QFontMetricsF &fm, const QString &label,
+                             const QString &subtitle, bool *twoLines)
+{
+    const qreal labelWidth = fm.horizontalAdvance(label);
+    if (device.width() < labelWidth + 4 || device.height() < fm.height() + 2)
+        return {};
+    const qreal subtitleWidth = subtitle.isEmpty() ? 0 : fm.horizontalAdvance(subtitle);
+    const bool two = !subtitle.isEmpty() && device.height() > 2 * fm.height() + 4 && device.width() > subtitleWidth + 4;
+    if (twoLines)
+        *twoLines = two;
+    const qreal width = two ? std::max(labelWidth, subtitleWidth) : labelWidth;
+    const qreal height = two ? 2 * fm.height() : fm.height();
+    return {device.center() - QPointF(width / 2, height / 2), QSizeF(width, height)};
 }
 
 void RegionItem::setSelectedState(bool selected)
@@ -101,16 +118,15 @@ void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
     // Labels in screen pixels, only where they fit inside the room.
     const QTransform toDevice = painter->worldTransform();
     const QRectF device = toDevice.mapRect(m_bounds);
-    const QFontMetrics fm(painter->font());
-    if (device.width() < fm.horizontalAdvance(m_label) + 4 || device.height() < fm.height() + 2)
+    const QFontMetricsF fm(painter->font());
+    bool two = false;
+    const QRectF block = labelRect(device, fm, m_label, m_subtitle, &two);
+    if (block.isNull())
         return;
     painter->save();
     painter->resetTransform();
     painter->setPen(QColor(20, 20, 20));
-    const bool two = !m_subtitle.isEmpty() && device.height() > 2 * fm.height() + 4
-                     && device.width() > fm.horizontalAdvance(m_subtitle) + 4;
-    QRectF text = QRectF(device.center() - QPointF(device.width() / 2, fm.height() * (two ? 1.0 : 0.5)),
-                         QSizeF(device.width(), fm.height()));
+    const QRectF text(device.left(), block.top(), device.width(), fm.height());
     painter->drawText(text, Qt::AlignCenter, m_label);
     if (two) {
         QFont small = painter->font();

@@ -2,6 +2,7 @@
 // A region of the floor as the canvas draws it.
 
 #include <QColor>
+#include <QFontMetricsF>
 #include <QGraphicsItem>
 #include <QPolygonF>
 #include <QString>
@@ -25,6 +26,10 @@ public:
 
     /// Copies what it draws from the model (call again after the region changed).
     void sync(const musb::Region &region, const QColor &fill, const QString &subtitle);
+    /// Where the name (and the subtitle under it, if that fits too) is drawn in a room whose
+    /// bounding rectangle is `device` pixels: centred; null where the name does not fit.
+    static QRectF labelRect(const QRectF &device, const QFontMetricsF &fm, const QString &label,
+                            const QString &subtitle, bool *twoLines = nullptr);
     void setSelectedState(bool selected);
     void setProblem(Problem problem);
     /// A preview overlay (the heatmap) fills the room instead of its class colour; an invalid

@@ -2,10 +2,11 @@
 
 #include "assignchanged.h"
 
+#include "canvas/floorscene.h"
+#include "canvas/regionitem.h"
 #include "document/painting.h"
 
 #include <QPainter>
-#include <QFontMetricsF>
 #include <QPainterPath>
 
 #include <cmath>
@@ -57,7 +58,7 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
     m_snapshot = snapshot;
     m_track.clear();
     m_badges.clear();
-    m_bounds = QRectF();
+    m_content = m_bounds = QRectF();
     if (!hasPlan())
         return;
     const Plan &plan = *snapshot->plan;
@@ -72,7 +73,17 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
         int &b = badgeOf[size_t(s.region)];
         if (b < 0) {
             b = int(m_badges.size());
-            m_badges.push_back({doc::qtPoint(floor.rep(s.region)), {}, s.start, s.end, false, {}});
+            const Region &region = snapshot->pre->home().regions[size_t(s.region)]; // the floor's order
+            QPolygonF ring;
+            for (const Point &p : floor.polygon(s.region).outer())
+                ring << doc::qtPoint(p);
+            Badge badge;
+            badge.at = doc::qtPoint(floor.rep(s.region));
+            badge.room = ring.boundingRect();
+            badge.label = QString::fromStdString(region.name.empty() ? region.id : region.name);
+            badge.subtitle = FloorScene::roomSubtitle(snapshot->pre->home(), region.id);
+            badge.firstStart = s.start;
+            m_badges.push_back(badge);
         }
         Badge &badge = m_badges[size_t(b)];
         badge.numbers << QString::number(++number);
@@ -83,10 +94,47 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
         const QStringList shown = b.numbers.size() > 4 ? b.numbers.mid(0, 3) << QStringLiteral("…") : b.numbers;
         b.text = shown.join(QLatin1Char(','));
     }
+    const auto include = [this](const QPointF &p) { m_content = m_content.united(QRectF(p, QSizeF(1e-3, 1e-3))); };
     for (const Waypoint &w : m_track)
-        m_bounds = m_bounds.united(QRectF(doc::qtPoint(w.position), QSizeF(1e-3, 1e-3)));
-    m_bounds = m_bounds.adjusted(-5, -5, 5, 5); // badges and arrows are sized in pixels
+        include(doc::qtPoint(w.position));
+    if (plan.from >= 0)
+        include(m_start);
+    for (const Badge &b : m_badges)
+        m_content = m_content.united(b.room); // a badge sits in its room (badgeRects)
+    updateBounds();
     update();
+}
+
+void TrajectoryItem::setPixelsPerMetre(qreal pixelsPerMetre)
+{
+    if (pixelsPerMetre > 0 && assignChanged(m_pixelsPerMetre, pixelsPerMetre)) {
+        prepareGeometryChange();
+        updateBounds();
+    }
+}
+
+QSizeF TrajectoryItem::badgeSize(const QFontMetricsF &fm, const QString &text)
+{
+    return {std::max<qreal>(24, fm.horizontalAdvance(text) + 12), std::max<qreal>(22, fm.height() + 6)};
+}
+
+void TrajectoryItem::updateBounds()
+{
+    // The farthest any pixel-sized mark reaches from its point: a badge half its width to the
+    // side, and every badge stacked above the robot's ring (badgeRects); the path's arrows, pens
+    // and the start's ring stay within kRobotRing.
+    QFont bold;
+    bold.setBold(true);
+    const QFontMetricsF fm(bold);
+    qreal widest = 0, stacked = kRobotRing;
+    for (const Badge &b : m_badges) {
+        const QSizeF size = badgeSize(fm, b.text);
+        widest = std::max(widest, size.width());
+        stacked += size.height() + kBadgeGap;
+    }
+    const qreal pixels = std::max(stacked, widest / 2 + kRobotRing) + 8; // and the pens, the font's spread
+    const qreal margin = m_pixelsPerMetre > 0 ? std::max<qreal>(1, pixels / m_pixelsPerMetre) : 5;
+    m_bounds = m_content.isNull() ? QRectF() : m_content.adjusted(-margin, -margin, margin, margin);
 }
 
 void TrajectoryItem::setTime(Seconds t)
@@ -148,6 +196,9 @@ void TrajectoryItem::paintPath(QPainter *p, const QTransform &toDevice) const
 std::vector<QRectF> TrajectoryItem::badgeRects(const QTransform &toDevice, const QFont &font) const
 {
     const QFontMetricsF fm(font);
+    QFont plain = font;
+    plain.setBold(false);
+    const QFontMetricsF nameMetrics(plain);
     // A badge under the robot would be hidden by it (the robot rests in the room it searched
     // last, or in a corridor between small rooms): such badges move up to sit just above the
     // robot's ring, stacked one above the other so that none hides another.
@@ -155,9 +206,17 @@ std::vector<QRectF> TrajectoryItem::badgeRects(const QTransform &toDevice, const
     std::vector<QRectF> rects;
     qreal stack = robot.y() - kRobotRing; // the next moved badge's bottom
     for (const Badge &b : m_badges) {
-        const qreal w = std::max<qreal>(24, fm.horizontalAdvance(b.text) + 12);
-        const qreal h = std::max<qreal>(22, fm.height() + 6);
-        QRectF r(toDevice.map(b.at) - QPointF(w / 2, h / 2), QSizeF(w, h));
+        const QSizeF size = badgeSize(fm, b.text);
+        QRectF r(toDevice.map(b.at) - QPointF(size.width() / 2, size.height() / 2), size);
+        // The room's name (RegionItem: centred, one or two lines, where it fits): not hidden.
+        const QRectF room = toDevice.mapRect(b.room);
+        if (const QRectF name = RegionItem::labelRect(room, nameMetrics, b.label, b.subtitle);
+            !name.isNull() && r.intersects(name)) {
+            if (name.bottom() + 1 + r.height() <= room.bottom() - 1)
+                r.moveTop(name.bottom() + 1);
+            else if (name.top() - 1 - r.height() >= room.top() + 1)
+                r.moveBottom(name.top() - 1);
+        }
         if (r.adjusted(-kRobotRing, -kRobotRing, kRobotRing, kRobotRing).contains(robot)) {
             r.moveCenter(QPointF(robot.x(), r.center().y()));
             r.moveBottom(stack);

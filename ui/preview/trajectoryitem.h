@@ -7,6 +7,7 @@
 #include "document/plansequence.h"
 
 #include <QFont>
+#include <QFontMetricsF>
 #include <QGraphicsItem>
 #include <QPolygonF>
 #include <QStringList>
@@ -27,14 +28,18 @@ public:
     /// The plan to draw (none: the item draws nothing).
     void setSnapshot(const SnapshotPtr &snapshot);
     void setTime(Seconds t);
+    /// The view's zoom: the path, badges and robot are sized in pixels, so the bounding
+    /// rectangle's margin in metres grows as the view zooms out (0: not known, a 5 m margin).
+    void setPixelsPerMetre(qreal pixelsPerMetre);
     Seconds time() const { return m_time; }
     bool hasPlan() const { return m_snapshot && m_snapshot->plan; }
     /// Where the robot marker is drawn (Plan::positionAt of the time, metres).
     QPointF robotPosition() const;
 
     /// The search badges' rectangles in device pixels under a painter's transform and font, as
-    /// they are painted: those the robot marker would cover sit just above the marker instead,
-    /// stacked kBadgeGap apart.
+    /// they are painted: each at its room's rep, moved below (else above) the room's name where
+    /// it would hide it and the room has space; those the robot marker would cover sit just above
+    /// the marker instead, stacked kBadgeGap apart.
     std::vector<QRectF> badgeRects(const QTransform &toDevice, const QFont &font) const;
     /// The robot marker's outer radius in device pixels (its ring and the white around it).
     static constexpr qreal kRobotRing = 16;
@@ -47,12 +52,18 @@ private:
     struct Badge
     {
         QPointF at;
+        QRectF room;   ///< the room's bounding rectangle (metres), where its name is centred
+        QString label;    ///< the room's name as the canvas shows it
+        QString subtitle; ///< and the line under it (FloorScene::roomSubtitle)
         QStringList numbers; ///< the searches' numbers, in order
         Seconds firstStart = 0;
         Seconds lastEnd = 0;
         bool cut = false;
         QString text; ///< what the badge shows, made from numbers once
     };
+    /// A badge's size in device pixels for its text.
+    static QSizeF badgeSize(const QFontMetricsF &fm, const QString &text);
+    void updateBounds();
     void paintPath(QPainter *p, const QTransform &toDevice) const;
     void paintBadges(QPainter *p, const QTransform &toDevice) const;
     void paintRobot(QPainter *p, const QTransform &toDevice) const;
@@ -62,7 +73,9 @@ private:
     std::vector<Waypoint> m_track;
     std::vector<Badge> m_badges;
     QPointF m_start;
-    QRectF m_bounds;
+    QRectF m_content; ///< the track, the start and the badges' rooms, in metres
+    QRectF m_bounds;  ///< m_content with the pixels' margin at m_pixelsPerMetre
+    qreal m_pixelsPerMetre = 0;
 };
 
 } // namespace musb::ui

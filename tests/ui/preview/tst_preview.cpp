@@ -403,10 +403,14 @@ private slots:
             // the nurse's room), for r01's nap to end. No badge is under the robot marker and none
             // hides another, at any zoom; zoomed out, two badges would be under it: they sit above
             // it, one above the other.
-            const TrajectoryItem *path = m_window->previewOverlay()->trajectory();
+            // Every badge lies inside the item's bounding rectangle at the view's zoom (else the
+            // view would leave pieces of it behind as it repaints).
+            TrajectoryItem *path = m_window->previewOverlay()->trajectory();
+            const qreal shown = m_window->findChild<FloorView *>()->pixelsPerMetre();
             QFont bold;
             bold.setBold(true);
-            for (const qreal zoom : {6.0, 12.6, 30.0}) {
+            for (const qreal zoom : {3.0, 6.0, 12.6, 30.0}) {
+                path->setPixelsPerMetre(zoom);
                 const QTransform toDevice = QTransform::fromScale(zoom, -zoom);
                 const QPointF robot = toDevice.map(path->robotPosition());
                 const std::vector<QRectF> rects = path->badgeRects(toDevice, bold);
@@ -415,6 +419,9 @@ private slots:
                 std::vector<bool> wasMoved;
                 for (size_t i = 0; i < rects.size(); ++i) {
                     const QRectF &r = rects[i];
+                    const QRectF inScene = toDevice.inverted().mapRect(r);
+                    QVERIFY2(path->boundingRect().contains(inScene),
+                             qPrintable(QStringLiteral("zoom %1: badge %2 reaches past the bounding rectangle").arg(zoom).arg(i)));
                     const QPointF nearest(std::clamp(robot.x(), r.left(), r.right()), std::clamp(robot.y(), r.top(), r.bottom()));
                     QVERIFY2(QLineF(robot, nearest).length() >= TrajectoryItem::kRobotRing - 1e-9,
                              qPrintable(QStringLiteral("zoom %1: a badge under the robot").arg(zoom)));
@@ -429,11 +436,32 @@ private slots:
                                                 .arg(j)
                                                 .arg(i)));
                 }
-                if (zoom < 12) {
+                // Nor does a badge hide its room's name where the room has space for both.
+                const musb::Home &home = preview()->current()->pre->home();
+                const QFontMetricsF nameMetrics(QFont{});
+                int named = 0;
+                for (const musb::Region &region : home.regions) {
+                    QPolygonF ring;
+                    for (const musb::Point &p : region.polygon.outer())
+                        ring << QPointF(p.x(), p.y());
+                    const QRectF room = toDevice.mapRect(ring.boundingRect());
+                    const QRectF name = RegionItem::labelRect(room, nameMetrics, QString::fromStdString(region.name),
+                                                              FloorScene::roomSubtitle(home, region.id));
+                    for (size_t i = 0; i < rects.size(); ++i)
+                        if (!name.isNull() && room.contains(rects[i]) && room.height() >= name.height() + rects[i].height() + 4) {
+                            ++named;
+                            QVERIFY2(!rects[i].intersects(name),
+                                     qPrintable(QStringLiteral("zoom %1: a badge hides %2").arg(zoom).arg(QString::fromStdString(region.name))));
+                        }
+                }
+                if (zoom > 12)
+                    QVERIFY2(named >= 2, qPrintable(QString::number(named))); // the TV room and the nurse's, at least
+                if (zoom == 6.0) {
                     QCOMPARE(moved, 2);
                     QCOMPARE(atRing, 1);
                 }
             }
+            path->setPixelsPerMetre(shown);
         }
         // The preview as a nurse sees it: the editing docks closed, the floor filling the canvas.
         for (const char *name : {"ScheduleDock", "ProblemsDock", "PropertiesDock", "ClassesDock", "HistoryDock"})
