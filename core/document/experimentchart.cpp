@@ -41,6 +41,10 @@ QColor ExperimentChart::strategyColour(const std::string &strategy)
         return QColor(0xe6, 0x7e, 0x22);
     if (strategy == "random")
         return QColor(0x5d, 0x8a, 0x3a);
+    if (strategy == "musb-belief") // apart from the walks' orange and green and musb-memory's purple
+        return QColor(0xc0, 0x1f, 0x4f);
+    if (strategy == "oracle") // the limit, not a strategy to pick: near black
+        return QColor(0x33, 0x33, 0x33);
     return QColor::fromHsv(int(std::hash<std::string>{}(strategy) % 360), 160, 170);
 }
 

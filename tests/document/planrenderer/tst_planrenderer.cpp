@@ -2,8 +2,10 @@
 // most rewarding region is painted redder than the least), the floor alone, and the file formats.
 
 #include "document/homefile.h"
+#include "document/experimentchart.h"
 #include "document/planrenderer.h"
 #include "planner/planner.h"
+#include "planner/strategy.h"
 
 #include <QFile>
 #include <QHash>
@@ -15,6 +17,7 @@
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 using musb::doc::PlanRenderer;
@@ -31,6 +34,7 @@ private slots:
     void heatmapOrder();
     void floorOnly();
     void files();
+    void strategyColoursApart();
 
 private:
     QImage render(const PlanRenderer &renderer) const;
@@ -191,5 +195,22 @@ void TestPlanRenderer::files()
 }
 
 // Painting text needs a QGuiApplication (fonts); QT_QPA_PLATFORM=offscreen is set by musb_add_test.
+void TestPlanRenderer::strategyColoursApart()
+{
+    // Every strategy a chart may draw has its own colour, far enough from every other one's to
+    // tell the lines apart (musb-belief once drew in a green next to random's).
+    const std::vector<std::string> names = musb::strategyNames();
+    QVERIFY(names.size() >= 6);
+    for (size_t i = 0; i < names.size(); ++i)
+        for (size_t j = 0; j < i; ++j) {
+            const QColor a = musb::doc::ExperimentChart::strategyColour(names[i]);
+            const QColor b = musb::doc::ExperimentChart::strategyColour(names[j]);
+            const double distance = std::hypot(a.red() - b.red(), a.green() - b.green(), a.blue() - b.blue());
+            QVERIFY2(distance >= 80, qPrintable(QStringLiteral("%1 and %2: %3 apart")
+                                                     .arg(QString::fromStdString(names[i]), QString::fromStdString(names[j]))
+                                                     .arg(distance)));
+        }
+}
+
 QTEST_MAIN(TestPlanRenderer)
 #include "tst_planrenderer.moc"
