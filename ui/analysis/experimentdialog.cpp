@@ -111,7 +111,9 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     for (const std::string &name : strategyNames()) {
         auto *box = new QCheckBox(QString::fromStdString(name), this);
         box->setObjectName(QString::fromStdString(name));
-        box->setChecked(std::find(defaults.strategies.begin(), defaults.strategies.end(), name) != defaults.strategies.end());
+        // The paper's comparison (`musb experiment`'s default) and the planner the studio plans with.
+        box->setChecked(name == "musb-belief"
+                        || std::find(defaults.strategies.begin(), defaults.strategies.end(), name) != defaults.strategies.end());
         strategies->addWidget(box);
         m_strategies.push_back(box);
     }

@@ -255,7 +255,12 @@ private slots:
         dialog.deadlinesEdit()->setText(QStringLiteral("10"));
         dialog.runsBox()->setValue(2);
         dialog.seedBox()->setValue(7);
+        // The paper's three and the studio's planner are checked; run two of them.
+        QVERIFY(dialog.strategyBox(QStringLiteral("musb-belief"))->isChecked());
+        QVERIFY(dialog.strategyBox(QStringLiteral("random"))->isChecked());
+        QVERIFY(!dialog.strategyBox(QStringLiteral("oracle"))->isChecked());
         dialog.strategyBox(QStringLiteral("random"))->setChecked(false);
+        dialog.strategyBox(QStringLiteral("musb-belief"))->setChecked(false);
         QVERIFY(dialog.strategyBox(QStringLiteral("musb"))->isChecked());
         QVERIFY(dialog.strategyBox(QStringLiteral("wiw"))->isChecked());
         QSignalSpy done(&dialog, &ExperimentDialog::experimentFinished);
@@ -374,7 +379,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
         dialog.start();
         QVERIFY(done.wait(120000));
-        QCOMPARE(dialog.table()->rowCount(), 6);
+        QCOMPARE(dialog.table()->rowCount(), 8); // musb, musb-belief, wiw, random × N = 2, 4
         QVERIFY(dialog.grab().save(shot(QStringLiteral("experiment-dialog.png"))));
     }
 };
