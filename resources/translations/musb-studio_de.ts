@@ -2886,6 +2886,18 @@ Die Suchanfrage hat sich seit diesem Durchlauf geändert: erneut starten, um ihr
         <source>Refused: %1.</source>
         <translation>Abgelehnt: %1.</translation>
     </message>
+    <message>
+        <source>%1–%2 in %3</source>
+        <translation>%1–%2, Raum: %3</translation>
+    </message>
+    <message>
+        <source>may be disturbed</source>
+        <translation>darf gestört werden</translation>
+    </message>
+    <message>
+        <source>not to be disturbed</source>
+        <translation>darf nicht gestört werden</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::VertexTool</name>

@@ -5,9 +5,11 @@
 #include "document/featureedit.h"
 #include "document/scheduleconflict.h"
 
+#include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 
 #include <cmath>
 
@@ -93,6 +95,37 @@ int TimelineWidget::itemAt(QPoint p) const
     return -1;
 }
 
+QString TimelineWidget::toolTipAt(QPoint p) const
+{
+    const int i = itemAt(p);
+    if (i < 0)
+        return {};
+    const musb::ScheduleItem &item = currentResident()->schedule[static_cast<size_t>(i)];
+    QString where = QString::fromStdString(item.region);
+    for (const musb::Region &r : m_doc->home().regions)
+        if (r.id == item.region && !r.name.empty())
+            where = QString::fromStdString(r.name);
+    QStringList lines;
+    if (!item.title.empty())
+        lines << QString::fromStdString(item.title);
+    lines << tr("%1–%2 in %3").arg(hhmm(item.start), hhmm(item.end), where)
+          << (item.available ? tr("may be disturbed") : tr("not to be disturbed"));
+    return lines.join(QLatin1Char('\n'));
+}
+
+bool TimelineWidget::event(QEvent *event)
+{
+    if (event->type() == QEvent::ToolTip) {
+        const auto *help = static_cast<QHelpEvent *>(event);
+        if (const QString text = toolTipAt(help->pos()); !text.isEmpty())
+            QToolTip::showText(help->globalPos(), text, this);
+        else
+            QToolTip::hideText();
+        return true;
+    }
+    return QWidget::event(event);
+}
+
 void TimelineWidget::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
@@ -122,7 +155,8 @@ void TimelineWidget::paintEvent(QPaintEvent *)
         p.setPen(QPen(static_cast<int>(i) == m_item && m_drag != Drag::None ? Qt::black : fill.darker(150), 1));
         p.setBrush(fill);
         p.drawRoundedRect(box, 4, 4);
-        // Elided lines: a 20-minute block still shows the start of its title.
+        // Elided lines: a 20-minute block still shows the start of its title; a line with room
+        // for no letter is left out (a lone "…" says nothing: the tooltip says it all).
         p.setPen(Qt::black);
         const QFontMetrics fm = p.fontMetrics();
         const int w = box.width() - 6;
@@ -130,9 +164,10 @@ void TimelineWidget::paintEvent(QPaintEvent *)
                                    QString::fromStdString(item.region)};
         int y = box.top() + 3;
         for (const QString &line : lines) {
-            if (y + fm.height() > box.bottom())
+            const QString shown = fm.elidedText(line, Qt::ElideRight, w);
+            if (y + fm.height() > box.bottom() || shown.isEmpty() || shown == QStringLiteral("…"))
                 break;
-            p.drawText(QRect(box.left() + 3, y, w, fm.height()), Qt::AlignLeft, fm.elidedText(line, Qt::ElideRight, w));
+            p.drawText(QRect(box.left() + 3, y, w, fm.height()), Qt::AlignLeft, shown);
             y += fm.height();
         }
     }

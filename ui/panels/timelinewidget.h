@@ -37,6 +37,9 @@ public:
     int blockY() const;
     /// Index in the schedule of the block under the point, or −1.
     int itemAt(QPoint p) const;
+    /// What the tooltip says of the block under the point (a short block shows little of it):
+    /// title, times, room, may or may not be disturbed; empty where there is no block.
+    QString toolTipAt(QPoint p) const;
 
     QSize sizeHint() const override { return {24 * kMinHourWidth + 16, 90}; }
     QSize minimumSizeHint() const override { return {24 * kMinHourWidth + 16, 70}; }
@@ -47,6 +50,7 @@ signals:
     void addRequested(musb::Seconds start);
 
 protected:
+    bool event(QEvent *event) override;
     void paintEvent(QPaintEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;

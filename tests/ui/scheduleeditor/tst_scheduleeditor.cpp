@@ -35,6 +35,7 @@ ScheduleItem item(double start, double end, const char *title, bool available = 
 doc::HomeDocument scheduledHome()
 {
     doc::HomeDocument d = test::twoRooms();
+    d.home.regions[1].name = "Lounge"; // "b"
     auto &alice = d.home.residents[0];
     alice.schedule = {item(8 * kHour, 9 * kHour, "Breakfast"), item(16 * kHour, 17 * kHour, "Bingo")};
     ScheduleItem physio = item(11 * kHour, 12 * kHour, "Physio", false);
@@ -110,6 +111,22 @@ private slots:
         QVERIFY(scroll->horizontalScrollBar()->maximum() > 0);
         QVERIFY(scroll->horizontalScrollBar()->value() > 0);
         QVERIFY(std::abs(scroll->horizontalScrollBar()->value() - timeline()->xForTime(6 * kHour)) < 20);
+    }
+
+    // A 30-minute block is too narrow for its words: the tooltip names the item, its times, its
+    // room and whether she may be disturbed.
+    void blockTooltipSaysWhatTheBlockCannot()
+    {
+        const QString physio = timeline()->toolTipAt(at(11.5 * kHour));
+        QVERIFY2(physio.contains(QStringLiteral("Physio")), qPrintable(physio));
+        QVERIFY2(physio.contains(QStringLiteral("11:00–12:00 in Lounge")), qPrintable(physio)); // the room's name, not "b"
+        QVERIFY2(physio.contains(QStringLiteral("not to be disturbed")), qPrintable(physio));
+        const QString breakfast = timeline()->toolTipAt(at(8.5 * kHour));
+        QVERIFY2(breakfast.startsWith(QStringLiteral("Breakfast\n08:00–09:00")), qPrintable(breakfast));
+        QVERIFY2(breakfast.endsWith(QStringLiteral("may be disturbed")), qPrintable(breakfast));
+        QVERIFY(timeline()->toolTipAt(at(10 * kHour)).isEmpty()); // between items
+        m_editor->setDate(kTuesday); // Physio is on Mondays only
+        QVERIFY(timeline()->toolTipAt(at(11.5 * kHour)).isEmpty());
     }
 
     void dragMovesOnFiveMinuteGrid()
