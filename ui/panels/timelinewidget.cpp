@@ -156,7 +156,7 @@ void TimelineWidget::paintEvent(QPaintEvent *)
         p.setBrush(fill);
         p.drawRoundedRect(box, 4, 4);
         // Elided lines: a 20-minute block still shows the start of its title; a line with room
-        // for no letter is left out (a lone "…" says nothing: the tooltip says it all).
+        // for less than two letters is left out (a lone "…" says nothing: the tooltip says it all).
         p.setPen(Qt::black);
         const QFontMetrics fm = p.fontMetrics();
         const int w = box.width() - 6;
@@ -165,7 +165,7 @@ void TimelineWidget::paintEvent(QPaintEvent *)
         int y = box.top() + 3;
         for (const QString &line : lines) {
             const QString shown = fm.elidedText(line, Qt::ElideRight, w);
-            if (y + fm.height() > box.bottom() || shown.isEmpty() || shown == QStringLiteral("…"))
+            if (y + fm.height() > box.bottom() || (shown != line && shown.size() < 3)) // "P…" says nothing either
                 break;
             p.drawText(QRect(box.left() + 3, y, w, fm.height()), Qt::AlignLeft, shown);
             y += fm.height();
