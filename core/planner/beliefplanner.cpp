@@ -261,7 +261,7 @@ struct BeliefPlanner::Impl
     /// The sweep of r from `from`, in seconds at the robot's speed.
     Seconds sweepTime(RegionIndex r, const Point &from) const
     {
-        return RoomSweep::length(RoomSweep(floor, params.sensingRange).route(r, from)) / params.robotSpeed;
+        return RoomSweep::length(sweeper.route(r, from)) / params.robotSpeed;
     }
     bool searchWindow(Choice &c, Seconds entered) const;
     void offer(Choice &c, Real gain, const State &s, Real discountNow, std::vector<Choice> &out) const;
@@ -287,6 +287,7 @@ struct BeliefPlanner::Impl
     const Floor &floor;
     const Parameters &params;
     RobotNavigator navigator;
+    RoomSweep sweeper; ///< the sweeps' lanes, computed once per room
     int regions = 0;
     Real q = 0.9;
     Seconds tau = 600;
@@ -339,6 +340,7 @@ BeliefPlanner::Impl::Impl(const Precomputation &p)
     , floor(p.floor())
     , params(p.home().params)
     , navigator(p.floor(), p.home())
+    , sweeper(p.floor(), p.home().params.sensingRange)
     , regions(p.floor().regionCount())
     , q(p.home().params.searchDetectProb)
     , tau(p.home().params.dwellMinutes * 60)

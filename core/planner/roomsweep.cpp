@@ -158,37 +158,55 @@ std::vector<Point> RoomSweep::joined(RegionIndex r, const std::vector<Point> &or
     return points;
 }
 
-std::vector<Point> RoomSweep::sweep(RegionIndex r, const Point &from) const
+const RoomSweep::Runs &RoomSweep::runs(RegionIndex r) const
 {
-    // Eight ways to run the boustrophedon (lanes along x or y, first lane at either side, run
-    // from either end): the one with the shortest drive from `from`, the approach included.
-    std::vector<Point> best;
-    Real bestLength = std::numeric_limits<Real>::infinity();
-    for (const bool vertical : {false, true}) {
-        const std::vector<std::vector<Point>> laneList = lanes(r, vertical);
-        for (int variant = 0; variant < 4 && !laneList.empty(); ++variant) {
-            const bool down = variant & 1;
-            const bool firstLeft = variant & 2;
-            std::vector<Point> order;
-            for (size_t i = 0; i < laneList.size(); ++i) {
-                const std::vector<Point> &lane = laneList[down ? laneList.size() - 1 - i : i];
-                const bool leftToRight = (i % 2 == 0) == firstLeft;
-                if (leftToRight)
-                    order.insert(order.end(), lane.begin(), lane.end());
-                else
-                    order.insert(order.end(), lane.rbegin(), lane.rend());
-            }
-            std::vector<Point> points = joined(r, order);
-            const Real metres = musb::length(m_floor.pathInside(r, from, points.front())) + length(points);
-            if (metres < bestLength - 1e-9) {
-                bestLength = metres;
-                best = std::move(points);
+    const std::lock_guard lock(m_mutex);
+    if (m_runs.empty())
+        m_runs.resize(static_cast<size_t>(m_floor.regionCount()));
+    std::unique_ptr<const Runs> &slot = m_runs[static_cast<size_t>(r)];
+    if (!slot) {
+        // Eight ways to run the boustrophedon: lanes along x or y, first lane at either side,
+        // run from either end.
+        auto runs = std::make_unique<Runs>();
+        for (const bool vertical : {false, true}) {
+            const std::vector<std::vector<Point>> laneList = lanes(r, vertical);
+            for (int variant = 0; variant < 4 && !laneList.empty(); ++variant) {
+                const bool down = variant & 1;
+                const bool firstLeft = variant & 2;
+                std::vector<Point> order;
+                for (size_t i = 0; i < laneList.size(); ++i) {
+                    const std::vector<Point> &lane = laneList[down ? laneList.size() - 1 - i : i];
+                    const bool leftToRight = (i % 2 == 0) == firstLeft;
+                    if (leftToRight)
+                        order.insert(order.end(), lane.begin(), lane.end());
+                    else
+                        order.insert(order.end(), lane.rbegin(), lane.rend());
+                }
+                runs->points.push_back(joined(r, order));
+                runs->lengths.push_back(length(runs->points.back()));
             }
         }
+        slot = std::move(runs);
     }
-    if (best.empty())
+    return *slot;
+}
+
+std::vector<Point> RoomSweep::sweep(RegionIndex r, const Point &from) const
+{
+    // Of the room's eight runs, the one with the shortest drive from `from`, the approach included.
+    const Runs &all = runs(r);
+    size_t best = all.points.size();
+    Real bestLength = std::numeric_limits<Real>::infinity();
+    for (size_t i = 0; i < all.points.size(); ++i) {
+        const Real metres = musb::length(m_floor.pathInside(r, from, all.points[i].front())) + all.lengths[i];
+        if (metres < bestLength - 1e-9) {
+            bestLength = metres;
+            best = i;
+        }
+    }
+    if (best == all.points.size())
         return {m_floor.rep(r)};
-    return best;
+    return all.points[best];
 }
 
 std::vector<Point> RoomSweep::route(RegionIndex r, const Point &from) const

@@ -7,11 +7,16 @@
 #include "floor.h"
 #include "types.h"
 
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace musb {
 
-/// Covers one region the way a lawnmower covers a lawn, never leaving the polygon.
+/// Covers one region the way a lawnmower covers a lawn, never leaving the polygon. The lanes and
+/// the eight ways to run them depend on the room only, so one instance computes them once per
+/// room (on first use, thread-safe): keep it for as long as the floor (SimWorld and the belief
+/// planner do) and only the approach from `from` is computed per sweep.
 class RoomSweep final
 {
 public:
@@ -41,12 +46,24 @@ public:
     /// to it to come within kCoverage · range of it.
     std::vector<std::vector<Point>> lanes(RegionIndex r, bool vertical = false) const;
 
+    RoomSweep(const RoomSweep &) = delete;
+    RoomSweep &operator=(const RoomSweep &) = delete;
+
 private:
+    /// A room's boustrophedons, joined inside it, in the order sweep() tries them, and their lengths.
+    struct Runs final
+    {
+        std::vector<std::vector<Point>> points;
+        std::vector<Real> lengths;
+    };
+    const Runs &runs(RegionIndex r) const;
     std::vector<Point> joined(RegionIndex r, const std::vector<Point> &order) const;
 
     const Floor &m_floor;
     Real m_range;
     Real m_margin;
+    mutable std::mutex m_mutex;                        ///< guards m_runs' filling
+    mutable std::vector<std::unique_ptr<const Runs>> m_runs; ///< per region, once computed
 };
 
 } // namespace musb

@@ -127,7 +127,7 @@ bool SimRobot::sweep(Seconds now, Seconds atMost)
     if (!m_world->floor().robotAllowedAt(m_region, now))
         return false;
     const Parameters &params = m_world->home().params;
-    const std::vector<Point> points = RoomSweep(m_world->floor(), params.sensingRange).route(m_region, m_position);
+    const std::vector<Point> points = m_world->sweeps().route(m_region, m_position);
     Route route;
     for (const Point &p : points)
         route.append(p, m_region);

@@ -19,6 +19,7 @@ namespace musb {
 SimWorld::SimWorld(const Precomputation &pre)
     : m_pre(pre)
     , m_navigator(pre.floor(), pre.home())
+    , m_sweeps(pre.floor(), pre.home().params.sensingRange)
 {
     const Floor &f = floor();
     const Home &h = home();

@@ -4,6 +4,7 @@
 
 #include "pathfollower.h"
 #include "robotnavigator.h"
+#include "roomsweep.h"
 #include "types.h"
 
 #include <vector>
@@ -46,6 +47,8 @@ public:
     const Home &home() const;
     const Floor &floor() const;
     const RobotNavigator &navigator() const { return m_navigator; }
+    /// The rooms' sweeps at the robot's sensing range (each room's lanes computed once, for every run).
+    const RoomSweep &sweeps() const { return m_sweeps; }
     const SimResidentProfile &resident(int r) const { return m_residents[static_cast<size_t>(r)]; }
     int residentCount() const { return static_cast<int>(m_residents.size()); }
 
@@ -70,6 +73,7 @@ private:
 
     const Precomputation &m_pre;
     RobotNavigator m_navigator;
+    RoomSweep m_sweeps;
     std::vector<SimResidentProfile> m_residents;
     std::vector<std::vector<Door>> m_doors; ///< per region
     std::vector<Box> m_boxes;

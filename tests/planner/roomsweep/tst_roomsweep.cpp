@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 using namespace musb;
 using namespace musb::test;
@@ -90,6 +91,7 @@ private slots:
     void staysInside();
     void coversEveryRoomOfBothHomes();
     void shorterThanTheRandomWalk();
+    void oneInstanceSweepsAsFreshOnes();
 };
 
 void TestRoomSweep::rectangleLanes()
@@ -217,6 +219,55 @@ void TestRoomSweep::shorterThanTheRandomWalk()
         sweeps += drive;
     }
     QVERIFY2(sweeps < 0.8 * walks, qPrintable(QStringLiteral("%1 s against %2 s").arg(sweeps).arg(walks)));
+}
+
+
+void TestRoomSweep::oneInstanceSweepsAsFreshOnes()
+{
+    // An instance computes each room's lanes once and keeps them (SimWorld's and the planner's
+    // serve every run): its sweeps are those a fresh instance computes, for every room and start,
+    // and two threads sharing it (the experiment's workers) get the same.
+    const Home home = shippedHome("synthetic-32");
+    const Floor floor(home);
+    const Real range = home.params.sensingRange;
+    const RoomSweep shared(floor, range);
+    std::mt19937_64 random(7);
+    std::vector<std::pair<RegionIndex, Point>> starts;
+    for (RegionIndex r = 0; r < floor.regionCount(); ++r) {
+        starts.emplace_back(r, floor.rep(r));
+        for (const Point &p : residentsIn(floor, r, 2, random))
+            starts.emplace_back(r, p);
+    }
+    std::vector<std::vector<Point>> expected;
+    for (const auto &[r, from] : starts)
+        expected.push_back(RoomSweep(floor, range).route(r, from));
+    const auto sweepAll = [&](const RoomSweep &sweep, bool backwards, std::vector<std::vector<Point>> &out) {
+        out.assign(starts.size(), {});
+        for (size_t k = 0; k < starts.size(); ++k) {
+            const size_t i = backwards ? starts.size() - 1 - k : k;
+            out[i] = sweep.route(starts[i].first, starts[i].second);
+        }
+    };
+    const auto same = [](const std::vector<Point> &a, const std::vector<Point> &b) {
+        return a.size() == b.size()
+            && std::equal(a.begin(), a.end(), b.begin(), [](const Point &p, const Point &q) { return p.x() == q.x() && p.y() == q.y(); });
+    };
+    for (int pass = 0; pass < 2; ++pass) { // the first fills the cache, the second reads it
+        std::vector<std::vector<Point>> got;
+        sweepAll(shared, pass == 1, got);
+        for (size_t i = 0; i < starts.size(); ++i)
+            QVERIFY2(same(got[i], expected[i]), qPrintable(QStringLiteral("pass %1, %2").arg(pass).arg(QString::fromStdString(floor.regionId(starts[i].first)))));
+    }
+    const RoomSweep concurrent(floor, range);
+    std::vector<std::vector<Point>> forwards, backwards;
+    std::thread a([&] { sweepAll(concurrent, false, forwards); });
+    std::thread b([&] { sweepAll(concurrent, true, backwards); });
+    a.join();
+    b.join();
+    for (size_t i = 0; i < starts.size(); ++i) {
+        QVERIFY(same(forwards[i], expected[i]));
+        QVERIFY(same(backwards[i], expected[i]));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestRoomSweep)
