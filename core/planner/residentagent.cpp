@@ -33,7 +33,7 @@ std::optional<size_t> ResidentAgent::agenda(Seconds t) const
     // The appointment under way, else the next one it is time to leave for.
     const SimResidentProfile &profile = m_world.resident(m_resident);
     const Floor &floor = m_world.floor();
-    for (size_t i = 0; i < profile.appointments.size(); ++i) {
+    for (size_t i = t >= m_endedBy ? m_ended : 0; i < profile.appointments.size(); ++i) {
         const SimAppointment &a = profile.appointments[i];
         if (m_skip[i] || t >= a.end)
             continue;
@@ -106,6 +106,11 @@ void ResidentAgent::goTo(RegionIndex target)
 void ResidentAgent::update(Seconds t, Seconds dt)
 {
     const SimResidentProfile &profile = m_world.resident(m_resident);
+    if (t >= m_endedBy) { // ended appointments are skipped by agenda() anyway
+        while (m_ended < profile.appointments.size() && t >= profile.appointments[m_ended].end)
+            ++m_ended;
+        m_endedBy = t;
+    }
     const std::optional<size_t> due = agenda(t);
     if (due) {
         if (m_heading != due) {

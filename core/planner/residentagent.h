@@ -62,6 +62,10 @@ private:
     bool m_walking = false;
     PathFollower m_walk;
     std::optional<size_t> m_heading;  ///< the appointment being kept, if any
+    /// The appointments before this one had ended by m_endedBy (update()'s time, which only
+    /// grows): agenda() for a later time need not look at them again.
+    size_t m_ended = 0;
+    Seconds m_endedBy = 0;
     Seconds m_nextSpareChoice = 0;
 };
 
