@@ -2070,6 +2070,10 @@ Bereiche</translation>
         <source>The robot could not carry out the search: the staff take over.</source>
         <translation>Der Roboter konnte die Suche nicht ausführen: das Personal übernimmt.</translation>
     </message>
+    <message>
+        <source>Search over; its last plan: %1</source>
+        <translation>Suche beendet; ihr letzter Plan: %1</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::RobotPoseItem</name>

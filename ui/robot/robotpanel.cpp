@@ -640,6 +640,8 @@ void RobotPanel::showProgress(const robot::SearchSession::Progress &p)
                        : tr("%1 of %n room(s) searched", nullptr, p.total).arg(p.done);
     if (m_session)
         text += tr(" · robot's clock %1").arg(localeformat::timeOfDay(m_session->robotTime(), localeformat::Precision::Seconds));
+    if (m_session && !m_session->isActive()) // the count is the last plan's, not the search's
+        text = tr("Search over; its last plan: %1").arg(text);
     m_progressText->setText(text);
 }
 
@@ -664,6 +666,8 @@ void RobotPanel::onFinished(const robot::SearchSession::Report &report)
 {
     m_replanBanner->hide();
     m_report->showReport(report);
+    if (m_session)
+        showProgress(m_session->progress());
     QString text = tr("<b>Search ended at %1: %2.</b> Found %3, not found %4 (%n plan(s) sent).", nullptr, report.plans)
                        .arg(localeformat::timeOfDay(report.end), report.reason.toHtmlEscaped())
                        .arg(report.found.size())

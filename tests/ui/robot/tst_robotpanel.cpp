@@ -224,6 +224,8 @@ void TestRobotPanel::findsResidentsEndToEnd()
         QVERIFY2(t && *t >= 14 * kHour && *t <= 14.75 * kHour, qPrintable(r));
     }
     QVERIFY(!panel->findChild<QPushButton *>(QStringLiteral("robotCancel"))->isEnabled());
+    // The progress line no longer reads as if the search were under way: its count is the last plan's.
+    QVERIFY2(panel->progressText().startsWith(QStringLiteral("Search over; its last plan: ")), qPrintable(panel->progressText()));
 
     // The database holds the detections and the three plans.
     store::Store db(dbPath);
