@@ -26,7 +26,6 @@
 #include "preview/previewexport.h"
 #include "schedules/scheduleimportdialog.h"
 #include "preview/previewoverlay.h"
-#include "preview/trajectoryitem.h"
 #include "preview/searchpanel.h"
 #include "preview/timebar.h"
 #include "robot/robotdock.h"
@@ -384,11 +383,8 @@ void MainWindow::createPreview()
     column->addWidget(m_previewOverlay->legend());
     column->addWidget(m_timeBar);
     m_view->setScaleBarShown(false);
-    m_previewOverlay->legend()->setPixelsPerMetre(m_view->pixelsPerMetre());
-    connect(m_view, &FloorView::zoomChanged, m_previewOverlay->legend(), &HeatLegend::setPixelsPerMetre);
-    m_previewOverlay->trajectory()->setPixelsPerMetre(m_view->pixelsPerMetre());
-    connect(m_view, &FloorView::zoomChanged, m_previewOverlay,
-            [overlay = m_previewOverlay](double ppm) { overlay->trajectory()->setPixelsPerMetre(ppm); });
+    m_previewOverlay->setPixelsPerMetre(m_view->pixelsPerMetre());
+    connect(m_view, &FloorView::zoomChanged, m_previewOverlay, &PreviewOverlay::setPixelsPerMetre);
     setCentralWidget(centre);
 
     auto *dock = new QDockWidget(tr("Search"), this);

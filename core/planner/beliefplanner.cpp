@@ -758,8 +758,9 @@ void BeliefPlanner::Impl::apply(State &s, const Choice &c)
         for (size_t i = 0; i < targets.size(); ++i) {
             const bool waited = c.held && static_cast<int>(i) == c.waitFor && r == c.region;
             const Real p = fresh * belief(i, r, t, factor, s.looks.lastLook(r), waited);
-            gain += weight(targets[i], t) * s.unfound[i] * p;
-            if (weight(targets[i], t) > 0) {
+            const Real w = weight(targets[i], t);
+            gain += w * s.unfound[i] * p;
+            if (w > 0) {
                 finds += s.unfound[i] * p;
                 s.unfound[i] *= 1 - p;
             }

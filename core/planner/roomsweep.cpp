@@ -48,6 +48,7 @@ RoomSweep::RoomSweep(const Floor &floor, Real range, Real margin)
     : m_floor(floor)
     , m_range(range > 0.1 ? range : 0.1)
     , m_margin(margin)
+    , m_runs(static_cast<size_t>(floor.regionCount()))
 {
 }
 
@@ -161,8 +162,6 @@ std::vector<Point> RoomSweep::joined(RegionIndex r, const std::vector<Point> &or
 const RoomSweep::Runs &RoomSweep::runs(RegionIndex r) const
 {
     const std::lock_guard lock(m_mutex);
-    if (m_runs.empty())
-        m_runs.resize(static_cast<size_t>(m_floor.regionCount()));
     std::unique_ptr<const Runs> &slot = m_runs[static_cast<size_t>(r)];
     if (!slot) {
         // Eight ways to run the boustrophedon: lanes along x or y, first lane at either side,

@@ -63,7 +63,7 @@ private:
     Real m_range;
     Real m_margin;
     mutable std::mutex m_mutex;                        ///< guards m_runs' filling
-    mutable std::vector<std::unique_ptr<const Runs>> m_runs; ///< per region, once computed
+    mutable std::vector<std::unique_ptr<const Runs>> m_runs; ///< per region, filled once on first use
 };
 
 } // namespace musb

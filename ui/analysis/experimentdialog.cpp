@@ -8,6 +8,7 @@
 #include "planner/error.h"
 #include "planner/floor.h"
 #include "planner/planner.h"
+#include "planner/searchplanner.h"
 #include "planner/strategy.h"
 
 #include <QCheckBox>
@@ -112,7 +113,7 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
         auto *box = new QCheckBox(QString::fromStdString(name), this);
         box->setObjectName(QString::fromStdString(name));
         // The paper's comparison (`musb experiment`'s default) and the planner the studio plans with.
-        box->setChecked(name == "musb-belief"
+        box->setChecked(name == plannerName(PlannerKind::Belief)
                         || std::find(defaults.strategies.begin(), defaults.strategies.end(), name) != defaults.strategies.end());
         strategies->addWidget(box);
         m_strategies.push_back(box);

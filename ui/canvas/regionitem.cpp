@@ -16,18 +16,28 @@ RegionItem::RegionItem()
     setAcceptedMouseButtons(Qt::NoButton);
 }
 
-void RegionItem::sync(const musb::Region &region, const QColor &fill, const QString &subtitle)
+QPolygonF RegionItem::outline(const musb::Region &region)
 {
     QPolygonF polygon;
     const auto &ring = region.polygon.outer();
     for (size_t i = 0; i + 1 < ring.size(); ++i)
         polygon << QPointF(ring[i].x(), ring[i].y());
+    return polygon;
+}
+
+QString RegionItem::labelOf(const musb::Region &region)
+{
+    return QString::fromStdString(region.name.empty() ? region.id : region.name);
+}
+
+void RegionItem::sync(const musb::Region &region, const QColor &fill, const QString &subtitle)
+{
     prepareGeometryChange();
-    m_polygon = polygon;
-    m_bounds = polygon.boundingRect();
+    m_polygon = outline(region);
+    m_bounds = m_polygon.boundingRect();
     m_fill = fill;
     m_id = QString::fromStdString(region.id);
-    m_label = region.name.empty() ? m_id : QString::fromStdString(region.name);
+    m_label = labelOf(region);
     m_subtitle = subtitle;
     m_barred = !region.robotAllowed;
     m_quiet = !region.robotQuiet.empty();

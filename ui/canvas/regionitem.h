@@ -26,6 +26,10 @@ public:
 
     /// Copies what it draws from the model (call again after the region changed).
     void sync(const musb::Region &region, const QColor &fill, const QString &subtitle);
+    /// The region's polygon as the canvas draws it (metres, the closing vertex dropped).
+    static QPolygonF outline(const musb::Region &region);
+    /// The room's name as the canvas shows it: its name, else its id.
+    static QString labelOf(const musb::Region &region);
     /// Where the name (and the subtitle under it, if that fits too) is drawn in a room whose
     /// bounding rectangle is `device` pixels: centred; null where the name does not fit.
     static QRectF labelRect(const QRectF &device, const QFontMetricsF &fm, const QString &label,

@@ -1,5 +1,6 @@
 #include "timelinewidget.h"
 
+#include "canvas/regionitem.h"
 #include "document/changeappointment.h"
 #include "document/editordocument.h"
 #include "document/featureedit.h"
@@ -101,10 +102,9 @@ QString TimelineWidget::toolTipAt(QPoint p) const
     if (i < 0)
         return {};
     const musb::ScheduleItem &item = currentResident()->schedule[static_cast<size_t>(i)];
-    QString where = QString::fromStdString(item.region);
-    for (const musb::Region &r : m_doc->home().regions)
-        if (r.id == item.region && !r.name.empty())
-            where = QString::fromStdString(r.name);
+    const int region = m_doc->regionIndex(QString::fromStdString(item.region));
+    const QString where = region >= 0 ? RegionItem::labelOf(m_doc->home().regions[static_cast<size_t>(region)])
+                                      : QString::fromStdString(item.region);
     QStringList lines;
     if (!item.title.empty())
         lines << QString::fromStdString(item.title);

@@ -37,6 +37,12 @@ PreviewOverlay::~PreviewOverlay()
         delete m_legend;
 }
 
+void PreviewOverlay::setPixelsPerMetre(double pixelsPerMetre)
+{
+    m_legend->setPixelsPerMetre(pixelsPerMetre);
+    m_trajectory->setPixelsPerMetre(pixelsPerMetre);
+}
+
 void PreviewOverlay::setMode(HeatMode mode)
 {
     m_mode = mode;

@@ -38,6 +38,8 @@ public:
     const HeatValues &heat() const { return m_heat; }
 
 public slots:
+    /// The canvas's zoom: the legend's scale bar and the path's pixel-sized marks follow it.
+    void setPixelsPerMetre(double pixelsPerMetre);
     void setMode(musb::ui::HeatMode mode);
     void setResident(int resident);
     void setShown(bool shown);

@@ -74,13 +74,10 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
         if (b < 0) {
             b = int(m_badges.size());
             const Region &region = snapshot->pre->home().regions[size_t(s.region)]; // the floor's order
-            QPolygonF ring;
-            for (const Point &p : floor.polygon(s.region).outer())
-                ring << doc::qtPoint(p);
             Badge badge;
             badge.at = doc::qtPoint(floor.rep(s.region));
-            badge.room = ring.boundingRect();
-            badge.label = QString::fromStdString(region.name.empty() ? region.id : region.name);
+            badge.room = RegionItem::outline(region).boundingRect();
+            badge.label = RegionItem::labelOf(region);
             badge.subtitle = FloorScene::roomSubtitle(snapshot->pre->home(), region.id);
             badge.firstStart = s.start;
             m_badges.push_back(badge);
