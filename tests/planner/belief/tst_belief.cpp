@@ -77,8 +77,9 @@ Home combHomeWithAppointment(Seconds from, Seconds to)
 }
 
 /// musb-belief looking for r1 from kAt for 30 minutes on the simulated robot, r1 keeping every
-/// appointment, run with seed.
-SimulationResult findR1(const Precomputation &pre, std::uint64_t seed)
+/// appointment: the runs with seeds 1 … seeds (the world and the planners made once, as the
+/// experiment makes them).
+std::vector<SimulationResult> findR1(const Precomputation &pre, std::uint64_t seeds)
 {
     const SimWorld world(pre);
     Planner musb(pre);
@@ -86,9 +87,13 @@ SimulationResult findR1(const Precomputation &pre, std::uint64_t seed)
     const SimQuery q = simQuery(pre, {pre.home().residentIndex("r1")}, kAt, 1800, "h");
     SimulationOptions options = SimulationOptions::forHome(pre.home());
     options.residents.pMiss = 0;
-    BeliefStrategy strategy(world, belief, strategyContext(world, musb, q, seed, &belief));
-    Simulator simulator(world, q, options, seed);
-    return simulator.run(strategy);
+    std::vector<SimulationResult> results;
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+        BeliefStrategy strategy(world, belief, strategyContext(world, musb, q, seed, &belief));
+        Simulator simulator(world, q, options, seed);
+        results.push_back(simulator.run(strategy));
+    }
+    return results;
 }
 
 } // namespace
@@ -406,8 +411,9 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
 
     // Executed: never in p6 before her appointment ends, and she is met soon after it, for every
     // seed where she kept it.
+    const std::vector<SimulationResult> runs = findR1(pre, 5);
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-        const SimulationResult result = findR1(pre, seed);
+        const SimulationResult &result = runs[seed - 1];
         for (const SimAction &a : result.actions)
             QVERIFY2(a.end > ends - 60 || (a.region != p6 && a.to != p6),
                      qPrintable(QStringLiteral("seed %1: in p6 at %2 s before the end").arg(seed).arg(ends - a.start)));
@@ -501,8 +507,9 @@ void TestBelief::meetsHerAsSheArrivesForAnAppointment()
             && s.end > begins - 60;
     }));
 
+    const std::vector<SimulationResult> runs = findR1(pre, 8);
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-        const SimulationResult result = findR1(pre, seed);
+        const SimulationResult &result = runs[seed - 1];
         QVERIFY2(result.found.size() == 1 && result.found[0].time < begins,
                  qPrintable(QStringLiteral("seed %1: not found before her appointment").arg(seed)));
     }
