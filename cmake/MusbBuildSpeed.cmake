@@ -11,7 +11,7 @@ option(MUSB_PCH "Precompile each layer's heavy headers" OFF)
 
 # The planner's vocabulary (Eigen, Boost.Geometry's models) and the standard library.
 set(MUSB_PCH_PLANNER <algorithm> <cmath> <functional> <limits> <memory> <optional> <string>
-    <vector> <planner/types.h>)
+    <vector> <model/types.h>)
 # The document layer and everything above it: the Qt classes most sources use, named one by one.
 # Not the umbrellas (<QtCore/QtCore>, <QtGui/QtGui>): their precompiled header was 420 MB, and
 # loading it cost more than it saved (planrenderer.cpp 4.9 s with it, 3.6 s with this list; an

@@ -1,7 +1,7 @@
 #pragma once
 // What a failing test prints about a home's issues: every issue as "feature: message", a line each.
 
-#include "planner/issue.h"
+#include "model/issue.h"
 
 #include <QString>
 #include <QStringList>

@@ -7,24 +7,18 @@ file(GLOB MUSB_UI_SOURCES CONFIGURE_DEPENDS
 add_library(musb_ui STATIC ${MUSB_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/musb-studio.qrc)
 set_target_properties(musb_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(musb_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(musb_ui PUBLIC musb_document Qt6::Widgets Qt6::PrintSupport)
-target_link_libraries(musb_ui PUBLIC musb_calendar)
-if(TARGET musb_robotlink)
-  target_link_libraries(musb_ui PUBLIC musb_robotlink)
-endif()
-if(TARGET musb_store)
-  target_link_libraries(musb_ui PUBLIC musb_store)
-  target_compile_definitions(musb_ui PUBLIC MUSB_HAVE_STORE)
-endif()
+target_link_libraries(musb_ui PUBLIC musb_editing musb_rendering musb_calendar musb_store musb_robotlink
+                      Qt6::Widgets Qt6::PrintSupport)
 # Boost.Geometry and Qt Widgets headers dominate compile time on this 2-core machine.
 musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} ${MUSB_PCH_WIDGETS})
 
 # The studio's translations (resources/translations/*.ts), kept with lupdate (`ninja
 # update_translations`) and compiled by lrelease into the library's resources (:/i18n/*.qm).
-# core/document's undo texts and messages reach the studio's screen, so lupdate reads them too;
+# core/editing's undo texts and core/document's messages reach the studio's screen, so lupdate reads them too;
 # `musb` installs no translator and stays English.
 find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
-file(GLOB MUSB_TR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/document/*.cpp)
+file(GLOB MUSB_TR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/document/*.cpp
+     ${PROJECT_SOURCE_DIR}/core/editing/*.cpp ${PROJECT_SOURCE_DIR}/core/rendering/*.cpp)
 qt_add_translations(musb_ui
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/musb-studio_de.ts
   SOURCES ${MUSB_UI_SOURCES} ${MUSB_TR_SOURCES} ${PROJECT_SOURCE_DIR}/app/studio/main.cpp

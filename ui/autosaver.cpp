@@ -1,6 +1,6 @@
 #include "autosaver.h"
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homefile.h"
 
 #include <QCoreApplication>

@@ -1,20 +1,17 @@
 #include "databasehome.h"
 
-#include "planner/learnedbehaviour.h"
+#include "planning/learnedbehaviour.h"
 
 #include <QCoreApplication>
 #include <QLocale>
 
-#ifdef MUSB_HAVE_STORE
 #include "store/store.h"
 #include "store/storeerror.h"
-#endif
 
 namespace musb::ui {
 
 DatabaseHome::~DatabaseHome() = default;
 
-#ifdef MUSB_HAVE_STORE
 std::unique_ptr<DatabaseHome> DatabaseHome::connect(const QString &location, const QString &password, QString *error)
 {
     try {
@@ -111,20 +108,5 @@ std::shared_ptr<const LearnedBehaviour> DatabaseHome::learned(const Home &home) 
 {
     return m_learned && m_learned->regionCount() == static_cast<int>(home.regions.size()) ? m_learned : nullptr;
 }
-#else
-std::unique_ptr<DatabaseHome> DatabaseHome::connect(const QString &, const QString &, QString *error)
-{
-    if (error)
-        *error = tr("This build has no database support.");
-    return nullptr;
-}
-QString DatabaseHome::display() const { return {}; }
-QStringList DatabaseHome::homes() const { return {}; }
-std::optional<doc::HomeDocument> DatabaseHome::load(const QString &, QString *) { return std::nullopt; }
-std::optional<doc::HomeDocument> DatabaseHome::reload(QString *) { return std::nullopt; }
-DatabaseHome::Saved DatabaseHome::save(const doc::HomeDocument &, QString *) { return Saved::Failed; }
-bool DatabaseHome::saveCopy(doc::HomeDocument, QString *, QString *) { return false; }
-std::shared_ptr<const LearnedBehaviour> DatabaseHome::learned(const Home &) const { return nullptr; }
-#endif
 
 } // namespace musb::ui

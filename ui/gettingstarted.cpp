@@ -1,6 +1,6 @@
 #include "gettingstarted.h"
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 
 #include <QHBoxLayout>
 #include <QLabel>

@@ -1,6 +1,6 @@
 #include "localeformat.h"
 
-#include "planner/date.h"
+#include "model/date.h"
 
 #include <QDate>
 #include <QDateEdit>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planner/types.h"
+#include "model/types.h"
 
 #include <QString>
 

@@ -37,12 +37,12 @@
 #include "tools/selecttool.h"
 #include "tools/vertextool.h"
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homefile.h"
 #include "document/mapunderlay.h"
 #include "document/navmap.h"
-#include "document/setmapunderlay.h"
-#include "planner/floorgenerator.h"
+#include "editing/setmapunderlay.h"
+#include "simulation/floorgenerator.h"
 #include "store/homeloader.h"
 #include "store/storeerror.h"
 

@@ -2,7 +2,7 @@
 // What the studio had open when it last closed: the home's source (a file or a database) and
 // the last search, so that a restart without a file continues where the user left off.
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QString>
 

@@ -6,8 +6,8 @@
 //   musb-generate schedules HOME [--seed 1] --output F
 
 #include "document/homefile.h"
-#include "planner/floorgenerator.h"
-#include "planner/schedulegenerator.h"
+#include "simulation/floorgenerator.h"
+#include "simulation/schedulegenerator.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>

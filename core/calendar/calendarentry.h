@@ -2,8 +2,8 @@
 // What a calendar file says before it is matched to the home: one entry per appointment or
 // absence (a rule kept as weekdays, or one occurrence), and the problems found while reading.
 
-#include "planner/date.h"
-#include "planner/types.h"
+#include "model/date.h"
+#include "model/types.h"
 
 #include <QString>
 #include <QStringList>

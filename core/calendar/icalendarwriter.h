@@ -3,7 +3,7 @@
 // robot's view of the day in their own calendar and the file reads back without a mapping.
 
 #include "document/homedocument.h"
-#include "planner/date.h"
+#include "model/date.h"
 
 #include <QByteArray>
 #include <QString>

@@ -2,7 +2,7 @@
 // Where an imported schedule item or absence came from (file and UID), kept in its unknown
 // members as "source": {"file", "uid"} so that it survives the home file and the database.
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QJsonObject>
 #include <QString>

@@ -1,6 +1,6 @@
 #include "homedocument.h"
 
-#include "planner/homecompare.h"
+#include "model/homecompare.h"
 
 #include <QJsonDocument>
 

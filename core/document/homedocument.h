@@ -3,7 +3,7 @@
 // planner does not use (unknown members, the map underlay), so that a round trip loses nothing.
 
 #include "mapunderlay.h"
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QHash>
 #include <QJsonObject>

@@ -3,7 +3,7 @@
 #include "homefilereader.h"
 #include "jsonwriter.h"
 
-#include "planner/validation.h"
+#include "model/validation.h"
 
 #include <QFile>
 #include <QFileInfo>

@@ -3,7 +3,7 @@
 // HomeDocument with one Issue per parse fault, and written back deterministically and atomically.
 
 #include "document/homedocument.h"
-#include "planner/issue.h"
+#include "model/issue.h"
 
 #include <QByteArray>
 #include <QString>

@@ -3,7 +3,7 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 
-#include "planner/validation.h"
+#include "model/validation.h"
 
 #include <boost/geometry/algorithms/correct.hpp>
 

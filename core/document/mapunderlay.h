@@ -4,7 +4,7 @@
 
 #include "navmap.h"
 
-#include "planner/issue.h"
+#include "model/issue.h"
 
 #include <QByteArray>
 #include <QString>

@@ -1,7 +1,7 @@
 #pragma once
 // The plan as JSON (SPEC §10 `plan`): what `musb plan --json` prints and the robot link sends.
 
-#include "planner/planner.h"
+#include "planning/planner.h"
 
 #include <QJsonObject>
 

@@ -2,7 +2,7 @@
 // A plan's steps grouped into the sequences a person reads (rest, search, drive), for tables,
 // timelines and drawings of the trajectory.
 
-#include "planner/planner.h"
+#include "planning/planner.h"
 
 #include <vector>
 

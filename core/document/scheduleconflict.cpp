@@ -1,6 +1,6 @@
 #include "scheduleconflict.h"
 
-#include "planner/recurrence.h"
+#include "model/recurrence.h"
 
 #include <QCoreApplication>
 #include <QStringList>

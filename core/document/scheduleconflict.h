@@ -1,7 +1,7 @@
 #pragma once
 // Whether a schedule item would overlap another item of the same resident on some date (SPEC §4).
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QString>
 

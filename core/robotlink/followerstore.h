@@ -2,8 +2,8 @@
 // Where a followed search is kept (SPEC §8, §11): the day's detections and the history of the plans
 // sent. The database implements it (DatabaseRecorder); without one nothing is kept.
 
-#include "planner/date.h"
-#include "planner/home.h"
+#include "model/date.h"
+#include "model/home.h"
 
 #include <QByteArray>
 

@@ -2,10 +2,10 @@
 
 #include "document/plansequence.h"
 
-#include "planner/floor.h"
-#include "planner/geometry.h"
-#include "planner/home.h"
-#include "planner/simworld.h"
+#include "model/floor.h"
+#include "model/geometry.h"
+#include "model/home.h"
+#include "simulation/simworld.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,10 +10,10 @@
 
 #include "receivedplan.h"
 
-#include "planner/simresidents.h"
-#include "planner/simrobot.h"
-#include "planner/simulator.h"
-#include "planner/types.h"
+#include "simulation/simresidents.h"
+#include "simulation/simrobot.h"
+#include "simulation/simulator.h"
+#include "model/types.h"
 
 #include <cstdint>
 #include <deque>

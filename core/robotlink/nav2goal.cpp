@@ -1,6 +1,6 @@
 #include "nav2goal.h"
 
-#include "planner/roomsweep.h"
+#include "planning/roomsweep.h"
 
 #include "document/plansequence.h"
 

@@ -5,7 +5,7 @@
 #include "rosbridgeclient.h"
 #include "rosbridgemessage.h"
 
-#include "planner/planner.h"
+#include "planning/planner.h"
 
 #include <QJsonObject>
 

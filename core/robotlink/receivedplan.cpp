@@ -2,7 +2,7 @@
 
 #include "jsonfault.h"
 
-#include "planner/planstep.h"
+#include "planning/planstep.h"
 
 #include <QJsonArray>
 

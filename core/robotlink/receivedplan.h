@@ -2,8 +2,8 @@
 // A /musb/plan as the robot reads it (SPEC §10 `plan` JSON + plan_id): the query and the plan's
 // action sequences, checked once against the robot's own home.
 
-#include "planner/date.h"
-#include "planner/planner.h"
+#include "model/date.h"
+#include "planning/planner.h"
 
 #include <QJsonObject>
 #include <QString>

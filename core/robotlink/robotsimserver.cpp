@@ -3,9 +3,9 @@
 #include "nav2goal.h"
 
 #include "document/qtstring.h"
-#include "planner/floor.h"
-#include "planner/planner.h"
-#include "planner/simworld.h"
+#include "model/floor.h"
+#include "planning/planner.h"
+#include "simulation/simworld.h"
 
 #include <QDateTime>
 #include <QJsonArray>

@@ -11,8 +11,8 @@
 #include "receivedplan.h"
 #include "rosbridgeserver.h"
 
-#include "planner/home.h"
-#include "planner/simulator.h"
+#include "model/home.h"
+#include "simulation/simulator.h"
 
 #include <QElapsedTimer>
 #include <QObject>

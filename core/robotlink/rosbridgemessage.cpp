@@ -2,7 +2,7 @@
 
 #include "jsonfault.h"
 
-#include "planner/date.h"
+#include "model/date.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

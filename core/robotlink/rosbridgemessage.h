@@ -3,7 +3,7 @@
 // bytes by a pure function that turns every malformed input into a clear error (it is fuzzed), and
 // built back into compact JSON frames.
 
-#include "planner/types.h"
+#include "model/types.h"
 
 #include <QByteArray>
 #include <QJsonObject>

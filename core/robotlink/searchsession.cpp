@@ -3,8 +3,8 @@
 #include "followerstore.h"
 
 #include "document/qtstring.h"
-#include "planner/error.h"
-#include "planner/floor.h"
+#include "model/error.h"
+#include "model/floor.h"
 
 #include <QDateTime>
 #include <QJsonDocument>

@@ -10,8 +10,8 @@
 #include "plandispatch.h"
 #include "rosbridgeclient.h"
 
-#include "planner/planner.h"
-#include "planner/searchplanner.h"
+#include "planning/planner.h"
+#include "planning/searchplanner.h"
 
 #include <QElapsedTimer>
 #include <QObject>

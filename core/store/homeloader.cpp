@@ -4,7 +4,7 @@
 #include "storeerror.h"
 
 #include "document/homefile.h"
-#include "planner/learnedbehaviour.h"
+#include "planning/learnedbehaviour.h"
 
 namespace musb::store {
 

@@ -7,8 +7,8 @@
 
 #include "document/homedocument.h"
 #include "document/homelocation.h"
-#include "planner/date.h"
-#include "planner/issue.h"
+#include "model/date.h"
+#include "model/issue.h"
 
 #include <memory>
 #include <optional>

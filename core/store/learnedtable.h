@@ -2,8 +2,8 @@
 // L_l (Eq. 5–6) in the learned table: per resident the slots learned so far, each slot's
 // distribution keyed by region id, so that the tables survive edits of the floor.
 
-#include "planner/home.h"
-#include "planner/learnedbehaviour.h"
+#include "model/home.h"
+#include "planning/learnedbehaviour.h"
 
 #include <QtGlobal>
 

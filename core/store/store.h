@@ -6,8 +6,8 @@
 #include "mapunderlay.h"
 
 #include "document/homedocument.h"
-#include "planner/date.h"
-#include "planner/home.h"
+#include "model/date.h"
+#include "model/home.h"
 
 #include <QByteArray>
 #include <QDateTime>

@@ -15,10 +15,6 @@
         <source>%1 (copy %2)</source>
         <translation>%1 (Kopie %2)</translation>
     </message>
-    <message>
-        <source>This build has no database support.</source>
-        <translation>Diese Version wurde ohne Datenbankunterstützung erstellt.</translation>
-    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -2,9 +2,9 @@
 # (regression inputs included). With MUSB_FUZZ (clang; the preset asan) the harness links libFuzzer
 # and replays the corpus itself (-runs=0); in every other build a small main() replays it.
 set(MUSB_FUZZ_HARNESSES homefile cliparse navmap rosbridgeserver rosbridgeclient calendar)
-set(MUSB_FUZZ_LIBS_homefile musb_document)
+set(MUSB_FUZZ_LIBS_homefile musb_editing musb_rendering)
 set(MUSB_FUZZ_LIBS_cliparse musb_command)
-set(MUSB_FUZZ_LIBS_navmap musb_document)
+set(MUSB_FUZZ_LIBS_navmap musb_editing musb_rendering)
 set(MUSB_FUZZ_LIBS_rosbridgeserver musb_robotlink)
 set(MUSB_FUZZ_LIBS_rosbridgeclient musb_robotlink)
 set(MUSB_FUZZ_LIBS_calendar musb_calendar)

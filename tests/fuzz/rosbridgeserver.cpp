@@ -4,7 +4,7 @@
 
 #include "fuzzsupport.h"
 
-#include "planner/floor.h"
+#include "model/floor.h"
 #include "robotlink/receivedplan.h"
 #include "robotlink/rosbridgemessage.h"
 

@@ -3,7 +3,7 @@
 // first plan of a fresh Planner (its buffers allocated). The target: under 200 ms.
 
 #include "document/homefile.h"
-#include "planner/planner.h"
+#include "planning/planner.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

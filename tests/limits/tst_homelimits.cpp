@@ -4,7 +4,7 @@
 #include "limitstesthomes.h"
 
 #include "document/homefile.h"
-#include "planner/validation.h"
+#include "model/validation.h"
 
 #include <QTest>
 

@@ -2,7 +2,7 @@
 // Homes built in code for the likelihood and planner tests: tiny ones whose numbers can be worked
 // out by hand, and a corridor home of realistic size (no loader is needed).
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <string>
 #include <vector>

@@ -2,9 +2,9 @@
 // What the robot link's tests share: the default home, a fixed date, a free loopback port, a query.
 
 #include "document/homefile.h"
-#include "planner/date.h"
-#include "planner/home.h"
-#include "planner/planner.h"
+#include "model/date.h"
+#include "model/home.h"
+#include "planning/planner.h"
 
 #include <QTcpServer>
 

@@ -4,7 +4,7 @@
 
 #include <QTemporaryDir>
 #include "document/homedocument.h"
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QCryptographicHash>
 #include <QDate>

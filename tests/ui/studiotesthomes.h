@@ -2,7 +2,7 @@
 // Small hand-made homes for the studio's tests: every expected value follows from these numbers.
 
 #include "document/homedocument.h"
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <boost/geometry/algorithms/correct.hpp>
 

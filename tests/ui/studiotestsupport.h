@@ -2,11 +2,11 @@
 // What the studio's window tests share: a main window shown as a user sees it, a document of the
 // default home, the paper's Monday afternoon query, and the folder the screenshots go to.
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homefile.h"
 #include "mainwindow.h"
-#include "planner/date.h"
-#include "planner/home.h"
+#include "model/date.h"
+#include "model/home.h"
 
 #include <QDir>
 #include <QSize>

@@ -1,6 +1,6 @@
 #include "experimentchartwidget.h"
 
-#include "document/experimentchart.h"
+#include "rendering/experimentchart.h"
 
 #include <QPainter>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's Fig. 5 in a widget: doc::ExperimentChart scaled into the widget's rectangle.
 
-#include "planner/experiment.h"
+#include "simulation/experiment.h"
 
 #include <QWidget>
 

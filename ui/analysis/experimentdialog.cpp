@@ -2,14 +2,14 @@
 
 #include "localeformat.h"
 
-#include "document/experimentchart.h"
+#include "rendering/experimentchart.h"
 #include "experimentchartwidget.h"
 #include "workerthread.h"
-#include "planner/error.h"
-#include "planner/floor.h"
-#include "planner/planner.h"
-#include "planner/searchplanner.h"
-#include "planner/strategy.h"
+#include "model/error.h"
+#include "model/floor.h"
+#include "planning/planner.h"
+#include "planning/searchplanner.h"
+#include "simulation/strategy.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -3,7 +3,7 @@
 // strategies, run in the background with progress and Cancel, then Fig. 5 and Table 2, exportable
 // as the CSV of `musb experiment --csv` and as a PNG.
 
-#include "planner/experiment.h"
+#include "simulation/experiment.h"
 
 #include <QDialog>
 

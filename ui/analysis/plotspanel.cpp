@@ -1,6 +1,6 @@
 #include "plotspanel.h"
 
-#include "document/analysisplots.h"
+#include "rendering/analysisplots.h"
 #include "timeplotwidget.h"
 
 #include <QComboBox>

@@ -1,7 +1,7 @@
 #include "simulationoverlayitem.h"
 
-#include "document/painting.h"
-#include "planner/floor.h"
+#include "rendering/painting.h"
+#include "model/floor.h"
 
 #include <QFontMetricsF>
 #include <QPainter>

@@ -1,8 +1,8 @@
 #include "simulationpanel.h"
 
 #include "canvas/floorscene.h"
-#include "planner/error.h"
-#include "planner/floor.h"
+#include "model/error.h"
+#include "model/floor.h"
 #include "simulationoverlayitem.h"
 #include "workerthread.h"
 

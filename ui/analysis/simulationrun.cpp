@@ -1,7 +1,7 @@
 #include "simulationrun.h"
 
-#include "planner/error.h"
-#include "planner/simulate.h"
+#include "model/error.h"
+#include "simulation/simulate.h"
 
 #include <QCoreApplication>
 #include <algorithm>

@@ -2,7 +2,7 @@
 // One simulated run of the previewed query (SPEC §7, as `musb simulate` runs it), kept with the
 // snapshot it was made from so that the home and floor outlive the playback.
 
-#include "planner/simulator.h"
+#include "simulation/simulator.h"
 #include "preview/previewsnapshot.h"
 
 #include <memory>

@@ -2,7 +2,7 @@
 // A thin widget around doc::TimePlot: paints it at the widget's size, and a click or drag in the
 // plot asks for that time (the caller scrubs the preview to it).
 
-#include "document/timeplot.h"
+#include "rendering/timeplot.h"
 
 #include <QWidget>
 

@@ -1,6 +1,6 @@
 #include "doorwayitem.h"
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QPainter>
 

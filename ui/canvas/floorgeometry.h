@@ -1,8 +1,8 @@
 #pragma once
 // Small planar helpers the tools share: rings as QPolygonF, projections, shared walls.
 
-#include "document/floorrings.h"
-#include "planner/home.h"
+#include "editing/floorrings.h"
+#include "model/home.h"
 
 #include <QLineF>
 #include <QPolygonF>

@@ -3,7 +3,7 @@
 #include "doorwayitem.h"
 #include "regionitem.h"
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/navmap.h"
 
 #include <QGraphicsPixmapItem>

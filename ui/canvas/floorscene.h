@@ -1,8 +1,8 @@
 #pragma once
 // The floor's graphics scene: one item per region and doorway, the map underlay, the selection.
 
-#include "document/changeevent.h"
-#include "planner/issue.h"
+#include "editing/changeevent.h"
+#include "model/issue.h"
 
 #include <QGraphicsScene>
 #include <QHash>

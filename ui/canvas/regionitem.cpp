@@ -2,7 +2,7 @@
 
 #include "assignchanged.h"
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QFontMetrics>
 

@@ -1,6 +1,6 @@
 #include "snapper.h"
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QStringList>
 

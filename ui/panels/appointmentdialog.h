@@ -1,7 +1,7 @@
 #pragma once
 // The dialog that edits one schedule item: title, room, times, availability, recurrence.
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QDialog>
 

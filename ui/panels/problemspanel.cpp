@@ -1,7 +1,7 @@
 #include "problemspanel.h"
 
 #include "canvas/floorscene.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 
 #include <QHeaderView>
 #include <QLabel>

@@ -1,8 +1,8 @@
 #pragma once
 // The problems panel: every fault and warning of the home, live as you edit.
 
-#include "document/changeevent.h"
-#include "planner/issue.h"
+#include "editing/changeevent.h"
+#include "model/issue.h"
 
 #include <QTimer>
 #include <QWidget>

@@ -2,11 +2,11 @@
 
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
-#include "document/changeresident.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
-#include "document/floorverbs.h"
-#include "document/renameregion.h"
+#include "editing/changeresident.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
+#include "editing/floorverbs.h"
+#include "editing/renameregion.h"
 
 #include <QCheckBox>
 #include <QComboBox>

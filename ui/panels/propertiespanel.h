@@ -1,8 +1,8 @@
 #pragma once
 // The properties panel: the selected room's or doorway's fields, editable, each edit one command.
 
-#include "document/changeevent.h"
-#include "planner/home.h"
+#include "editing/changeevent.h"
+#include "model/home.h"
 
 #include <QWidget>
 

@@ -1,11 +1,11 @@
 #include "residentspanel.h"
 
 #include "canvas/floorscene.h"
-#include "document/additem.h"
-#include "document/changeresident.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
-#include "document/removeresident.h"
+#include "editing/additem.h"
+#include "editing/changeresident.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
+#include "editing/removeresident.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

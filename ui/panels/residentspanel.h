@@ -1,7 +1,7 @@
 #pragma once
 // The residents panel: add, remove, rename, speed, private room, absences.
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QWidget>
 

@@ -1,7 +1,7 @@
 #include "roomclassespanel.h"
 
-#include "document/editordocument.h"
-#include "document/setroomclasses.h"
+#include "editing/editordocument.h"
+#include "editing/setroomclasses.h"
 
 #include <QColorDialog>
 #include <QDoubleSpinBox>

@@ -5,10 +5,10 @@
 #include "appointmentdialog.h"
 #include "timelinewidget.h"
 
-#include "document/addappointment.h"
-#include "document/changeappointment.h"
-#include "document/editordocument.h"
-#include "document/removeappointment.h"
+#include "editing/addappointment.h"
+#include "editing/changeappointment.h"
+#include "editing/editordocument.h"
+#include "editing/removeappointment.h"
 #include "document/scheduleconflict.h"
 
 #include <QCheckBox>

@@ -1,8 +1,8 @@
 #pragma once
 // The schedule editor: one resident's day as a timeline and all their items as a table.
 
-#include "planner/date.h"
-#include "planner/home.h"
+#include "model/date.h"
+#include "model/home.h"
 
 #include <QStringList>
 #include <QWidget>

@@ -1,9 +1,9 @@
 #include "timelinewidget.h"
 
 #include "canvas/regionitem.h"
-#include "document/changeappointment.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
+#include "editing/changeappointment.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
 #include "document/scheduleconflict.h"
 
 #include <QHelpEvent>

@@ -2,8 +2,8 @@
 // A resident's whole day (00:00–24:00, scrolled inside the schedule editor) with the
 // appointments that apply on one date as blocks.
 
-#include "planner/date.h"
-#include "planner/home.h"
+#include "model/date.h"
+#include "model/home.h"
 
 #include <QWidget>
 

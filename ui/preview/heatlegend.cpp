@@ -3,7 +3,7 @@
 #include "assignchanged.h"
 #include "localeformat.h"
 
-#include "document/planrenderer.h"
+#include "rendering/planrenderer.h"
 
 #include <QLinearGradient>
 #include <QPainter>

@@ -1,7 +1,7 @@
 #include "heatmap.h"
 
-#include "document/planrenderer.h"
-#include "planner/planstep.h"
+#include "rendering/planrenderer.h"
+#include "planning/planstep.h"
 
 #include <QCoreApplication>
 

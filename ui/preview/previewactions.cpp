@@ -5,8 +5,8 @@
 #include "previewoverlay.h"
 #include "timebar.h"
 
-#include "document/editordocument.h"
-#include "planner/searchplanner.h"
+#include "editing/editordocument.h"
+#include "planning/searchplanner.h"
 
 #include <QAction>
 #include <QActionGroup>

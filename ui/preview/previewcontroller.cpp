@@ -2,8 +2,8 @@
 
 #include "previewplanner.h"
 
-#include "document/changeevent.h"
-#include "document/editordocument.h"
+#include "editing/changeevent.h"
+#include "editing/editordocument.h"
 
 #include <QDateTime>
 #include <QThread>

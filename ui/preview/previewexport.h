@@ -5,7 +5,7 @@
 #include "heatmap.h"
 #include "previewsnapshot.h"
 
-#include "document/planrenderer.h"
+#include "rendering/planrenderer.h"
 
 #include <QString>
 

@@ -5,7 +5,7 @@
 #include "trajectoryitem.h"
 
 #include "canvas/floorscene.h"
-#include "planner/planstep.h"
+#include "planning/planstep.h"
 
 #include <QEvent>
 #include <QGraphicsView>

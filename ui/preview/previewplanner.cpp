@@ -1,7 +1,7 @@
 #include "previewplanner.h"
 
-#include "planner/error.h"
-#include "planner/validation.h"
+#include "model/error.h"
+#include "model/validation.h"
 
 #include <QElapsedTimer>
 

@@ -4,7 +4,7 @@
 
 #include "previewsnapshot.h"
 
-#include "planner/learnedbehaviour.h"
+#include "planning/learnedbehaviour.h"
 
 #include <QObject>
 

@@ -2,10 +2,10 @@
 // What the preview shows: one planned query over one state of the home, immutable and shared
 // between the planning thread, the canvas, the plots, the simulation and the robot panel.
 
-#include "planner/home.h"
-#include "planner/issue.h"
-#include "planner/planner.h"
-#include "planner/searchplanner.h"
+#include "model/home.h"
+#include "model/issue.h"
+#include "planning/planner.h"
+#include "planning/searchplanner.h"
 
 #include <QMetaType>
 #include <QtGlobal>

@@ -5,9 +5,9 @@
 #include "previewcontroller.h"
 
 #include "canvas/floorscene.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/qtstring.h"
-#include "planner/queryorder.h"
+#include "planning/queryorder.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>

@@ -46,7 +46,7 @@ public:
 public slots:
     /// The robot's reported region (the robot panel calls it); enables "use the robot's position".
     void setRobotRegion(const QString &regionId);
-    /// Orders the checked residents earliest available first (core/planner/queryorder.h).
+    /// Orders the checked residents earliest available first (core/planning/queryorder.h).
     void suggestOrder();
     void setStartNow();
 

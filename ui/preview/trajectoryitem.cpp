@@ -4,7 +4,7 @@
 
 #include "canvas/floorscene.h"
 #include "canvas/regionitem.h"
-#include "document/painting.h"
+#include "rendering/painting.h"
 
 #include <QPainter>
 #include <QPainterPath>

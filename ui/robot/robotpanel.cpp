@@ -6,12 +6,10 @@
 #include "searchreportview.h"
 
 #include "document/qtstring.h"
-#include "planner/floor.h"
+#include "model/floor.h"
 
-#ifdef MUSB_HAVE_STORE
 #include "robotlink/databaserecorder.h"
 #include "store/store.h"
-#endif
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -526,9 +524,7 @@ bool RobotPanel::dispatchSearch()
     m_pre = snap->pre;
     openDatabase(m_pre->home());
     robot::FollowerStore *store = nullptr;
-#ifdef MUSB_HAVE_STORE
     store = m_recorder.get();
-#endif
     m_session = std::make_unique<robot::SearchSession>(*m_pre, *m_client, store);
     m_session->setOptions({formSettings().nav2, m_autoReplan->isChecked(), m_pre->milliseconds()});
     // After the follower's own handler: a dispatch in between was the replan of this detection.
@@ -571,7 +567,6 @@ void RobotPanel::cancelSearch()
 
 void RobotPanel::openDatabase(const Home &home)
 {
-#ifdef MUSB_HAVE_STORE
     m_recorder.reset();
     m_store.reset();
     if (m_dbLocation.isEmpty())
@@ -593,9 +588,6 @@ void RobotPanel::openDatabase(const Home &home)
     } catch (const std::exception &e) {
         say(LogLevel::Error, tr("cannot open the database, detections are not kept: %1").arg(QString::fromUtf8(e.what())));
     }
-#else
-    Q_UNUSED(home);
-#endif
 }
 
 void RobotPanel::onDetectionArrived()

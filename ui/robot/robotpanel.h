@@ -162,10 +162,8 @@ private:
     std::shared_ptr<const Precomputation> m_pre;       ///< of the search (or the last snapshot)
     QString m_dbLocation;
     QString m_dbHome;
-#ifdef MUSB_HAVE_STORE
     std::unique_ptr<store::Store> m_store;
     std::unique_ptr<robot::DatabaseRecorder> m_recorder;
-#endif
     std::unique_ptr<robot::SearchSession> m_session;
     QString m_region;                                   ///< the region the robot was last in
     QElapsedTimer m_detectionClock;                     ///< since the last detection arrived

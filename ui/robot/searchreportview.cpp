@@ -3,7 +3,7 @@
 #include "localeformat.h"
 
 #include "document/qtstring.h"
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QHeaderView>
 

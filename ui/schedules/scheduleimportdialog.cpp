@@ -3,8 +3,8 @@
 #include "calendar/csvschedule.h"
 #include "calendar/icalendarreader.h"
 #include "calendar/icalendarwriter.h"
-#include "document/editordocument.h"
-#include "document/importschedules.h"
+#include "editing/editordocument.h"
+#include "editing/importschedules.h"
 #include "document/qtstring.h"
 #include "localeformat.h"
 

@@ -4,8 +4,8 @@
 #include "canvas/floorview.h"
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
-#include "document/additem.h"
-#include "document/editordocument.h"
+#include "editing/additem.h"
+#include "editing/editordocument.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

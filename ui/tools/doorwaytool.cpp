@@ -1,9 +1,9 @@
 #include "doorwaytool.h"
 
 #include "canvas/tooloverlay.h"
-#include "document/additem.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
+#include "editing/additem.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
 
 namespace musb::ui {
 

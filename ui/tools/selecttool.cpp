@@ -5,9 +5,9 @@
 #include "canvas/regionitem.h"
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
-#include "document/removefeatures.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
+#include "editing/removefeatures.h"
 
 #include <QKeyEvent>
 

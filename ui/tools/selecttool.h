@@ -2,11 +2,11 @@
 // Select and move rooms and doorways.
 
 #include "abstracttool.h"
-#include "planner/home.h"
+#include "model/home.h"
 
-#include "planner/home.h"
+#include "model/home.h"
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <QRectF>
 

@@ -5,8 +5,8 @@
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
 #include "canvas/tooloverlay.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
 
 #include <QKeyEvent>
 

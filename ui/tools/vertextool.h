@@ -2,12 +2,12 @@
 // Edit the vertices of rooms, QGIS's vertex tool style.
 
 #include "abstracttool.h"
-#include "planner/home.h"
+#include "model/home.h"
 
-#include "planner/home.h"
+#include "model/home.h"
 
-#include "document/changeevent.h"
-#include "document/floorverbs.h"
+#include "editing/changeevent.h"
+#include "editing/floorverbs.h"
 
 #include <optional>
 #include <set>

@@ -1,2 +1,2 @@
-musb_add_test(tst_experimentcommand SOURCES tst_experimentcommand.cpp LIBS musb_document TIMEOUT 300)
+musb_add_test(tst_experimentcommand SOURCES tst_experimentcommand.cpp LIBS musb_editing musb_rendering TIMEOUT 300)
 add_dependencies(tst_experimentcommand musb)

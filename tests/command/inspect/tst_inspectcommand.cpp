@@ -4,7 +4,7 @@
 #include "../musbprocess.h"
 
 #include "document/homefile.h"
-#include "planner/date.h"
+#include "model/date.h"
 
 #include <QJsonArray>
 #include <QTest>

@@ -4,8 +4,8 @@
 #include "../musbprocess.h"
 
 #include "document/homefile.h"
-#include "planner/date.h"
-#include "planner/floor.h"
+#include "model/date.h"
+#include "model/floor.h"
 
 #include <QImage>
 #include <QJsonArray>

@@ -1,2 +1,2 @@
-musb_add_test(tst_validatecommand SOURCES tst_validatecommand.cpp LIBS musb_document TIMEOUT 300)
+musb_add_test(tst_validatecommand SOURCES tst_validatecommand.cpp LIBS musb_editing musb_rendering TIMEOUT 300)
 add_dependencies(tst_validatecommand musb)

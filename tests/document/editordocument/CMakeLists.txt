@@ -1,1 +1,1 @@
-musb_add_test(tst_editordocument SOURCES tst_editordocument.cpp LIBS musb_document)
+musb_add_test(tst_editordocument SOURCES tst_editordocument.cpp LIBS musb_editing musb_rendering)

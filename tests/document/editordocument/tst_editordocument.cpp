@@ -2,14 +2,14 @@
 // step, a step that changes nothing disappears, renames follow every reference, unknown members
 // follow their items, and schedule conflicts are found on the dates items share.
 
-#include "document/addappointment.h"
-#include "document/additem.h"
-#include "document/changeevent.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
-#include "document/removeappointment.h"
-#include "document/removefeatures.h"
-#include "document/renameregion.h"
+#include "editing/addappointment.h"
+#include "editing/additem.h"
+#include "editing/changeevent.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
+#include "editing/removeappointment.h"
+#include "editing/removefeatures.h"
+#include "editing/renameregion.h"
 #include "document/scheduleconflict.h"
 
 #include <QSignalSpy>

@@ -1,1 +1,1 @@
-musb_add_test(tst_floorverbs SOURCES tst_floorverbs.cpp LIBS musb_document)
+musb_add_test(tst_floorverbs SOURCES tst_floorverbs.cpp LIBS musb_editing musb_rendering)

@@ -2,11 +2,11 @@
 // their wall, a vertex inserted into a shared wall goes into both rooms, no room keeps fewer than
 // three corners; each verb is one undo step that undoes exactly (QGIS's vertex-tool tests).
 
-#include "document/editordocument.h"
-#include "document/featureedit.h"
-#include "document/floorrings.h"
-#include "document/floorverbs.h"
-#include "planner/validation.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
+#include "editing/floorrings.h"
+#include "editing/floorverbs.h"
+#include "model/validation.h"
 
 
 #include <QTest>

@@ -1,1 +1,1 @@
-musb_add_test(tst_homefile SOURCES tst_homefile.cpp LIBS musb_document)
+musb_add_test(tst_homefile SOURCES tst_homefile.cpp LIBS musb_editing musb_rendering)

@@ -3,7 +3,7 @@
 #include "../../issuestext.h"
 
 #include "document/homefile.h"
-#include "planner/floorgenerator.h"
+#include "simulation/floorgenerator.h"
 
 #include <QDir>
 #include <QFile>

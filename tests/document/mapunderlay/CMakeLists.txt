@@ -1,1 +1,1 @@
-musb_add_test(tst_mapunderlay SOURCES tst_mapunderlay.cpp LIBS musb_document)
+musb_add_test(tst_mapunderlay SOURCES tst_mapunderlay.cpp LIBS musb_editing musb_rendering)

@@ -2,10 +2,10 @@
 // drawn from a stored copy wherever the program runs, written beside a home file under names of
 // its own, and every missing, unreadable or invalid map a warning naming the file and why.
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homedocument.h"
 #include "document/mapunderlay.h"
-#include "document/setmapunderlay.h"
+#include "editing/setmapunderlay.h"
 
 #include <QBuffer>
 #include <QDir>

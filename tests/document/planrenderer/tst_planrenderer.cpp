@@ -2,10 +2,10 @@
 // most rewarding region is painted redder than the least), the floor alone, and the file formats.
 
 #include "document/homefile.h"
-#include "document/experimentchart.h"
-#include "document/planrenderer.h"
-#include "planner/planner.h"
-#include "planner/strategy.h"
+#include "rendering/experimentchart.h"
+#include "rendering/planrenderer.h"
+#include "planning/planner.h"
+#include "simulation/strategy.h"
 
 #include <QFile>
 #include <QHash>

@@ -2,10 +2,10 @@
 // series and the cursor must be; the weights of Eq. 11 summing to 1 at every sample; the priority
 // plot carrying Plan::priority step by step.
 
-#include "document/analysisplots.h"
+#include "rendering/analysisplots.h"
 #include "document/homefile.h"
-#include "document/timeplot.h"
-#include "planner/planner.h"
+#include "rendering/timeplot.h"
+#include "planning/planner.h"
 
 #include <QDir>
 #include <QImage>

@@ -3,9 +3,9 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/backwardinduction.h"
-#include "planner/floor.h"
-#include "planner/transitionsystem.h"
+#include "planning/backwardinduction.h"
+#include "model/floor.h"
+#include "planning/transitionsystem.h"
 
 #include <QTest>
 

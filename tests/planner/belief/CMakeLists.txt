@@ -1,1 +1,1 @@
-musb_add_test(tst_belief SOURCES tst_belief.cpp LIBS musb_planner TIMEOUT 300)
+musb_add_test(tst_belief SOURCES tst_belief.cpp LIBS musb_simulation TIMEOUT 300)

@@ -4,15 +4,15 @@
 
 #include "../simulator/simtesthomes.h"
 
-#include "planner/beliefplanner.h"
-#include "planner/beliefstrategy.h"
-#include "planner/experiment.h"
-#include "planner/floor.h"
-#include "planner/geometry.h"
-#include "planner/planner.h"
-#include "planner/searchplanner.h"
-#include "planner/simworld.h"
-#include "planner/validation.h"
+#include "planning/beliefplanner.h"
+#include "simulation/beliefstrategy.h"
+#include "simulation/experiment.h"
+#include "model/floor.h"
+#include "model/geometry.h"
+#include "planning/planner.h"
+#include "planning/searchplanner.h"
+#include "simulation/simworld.h"
+#include "model/validation.h"
 
 #include <QTest>
 

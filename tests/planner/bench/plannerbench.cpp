@@ -5,7 +5,7 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/planner.h"
+#include "planning/planner.h"
 
 #include <algorithm>
 #include <chrono>

@@ -2,8 +2,8 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/environmentprior.h"
-#include "planner/floor.h"
+#include "planning/environmentprior.h"
+#include "model/floor.h"
 
 #include <QTest>
 

@@ -1,1 +1,1 @@
-musb_add_test(tst_floor SOURCES tst_floor.cpp LIBS musb_planner)
+musb_add_test(tst_floor SOURCES tst_floor.cpp LIBS musb_simulation)

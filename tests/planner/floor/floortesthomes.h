@@ -1,7 +1,7 @@
 #pragma once
 // Small hand-made homes for the floor and validation tests (coordinates in metres).
 
-#include "planner/home.h"
+#include "model/home.h"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 // Floor (SPEC §3): areas, rep points, doorway graph, drive paths and steps, distances, line of sight.
 
 #include "floortesthomes.h"
-#include "planner/floor.h"
+#include "model/floor.h"
 
 #include <QElapsedTimer>
 #include <QTest>

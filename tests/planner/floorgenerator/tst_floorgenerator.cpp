@@ -2,9 +2,9 @@
 
 #include "../../issuestext.h"
 
-#include "planner/floorgenerator.h"
-#include "planner/homecompare.h"
-#include "planner/validation.h"
+#include "simulation/floorgenerator.h"
+#include "model/homecompare.h"
+#include "model/validation.h"
 
 #include <QTest>
 

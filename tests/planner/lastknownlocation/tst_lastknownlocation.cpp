@@ -2,11 +2,11 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/error.h"
-#include "planner/floor.h"
-#include "planner/lastknownlocation.h"
-#include "planner/likelihoodcombiner.h"
-#include "planner/motionmodel.h"
+#include "model/error.h"
+#include "model/floor.h"
+#include "planning/lastknownlocation.h"
+#include "planning/likelihoodcombiner.h"
+#include "planning/motionmodel.h"
 
 #include <QTest>
 

@@ -2,9 +2,9 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/error.h"
-#include "planner/floor.h"
-#include "planner/learnedbehaviour.h"
+#include "model/error.h"
+#include "model/floor.h"
+#include "planning/learnedbehaviour.h"
 
 #include <QTest>
 

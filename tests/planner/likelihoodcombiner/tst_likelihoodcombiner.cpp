@@ -3,9 +3,9 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/likelihoodcombiner.h"
-#include "planner/learnedbehaviour.h"
-#include "planner/planner.h"
+#include "planning/likelihoodcombiner.h"
+#include "planning/learnedbehaviour.h"
+#include "planning/planner.h"
 
 #include <QTest>
 

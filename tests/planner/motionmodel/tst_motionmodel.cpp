@@ -2,8 +2,8 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/floor.h"
-#include "planner/motionmodel.h"
+#include "model/floor.h"
+#include "planning/motionmodel.h"
 
 #include <QTest>
 

@@ -4,11 +4,11 @@
 
 #include "../simulator/simtesthomes.h"
 
-#include "planner/beliefplanner.h"
-#include "planner/oraclestrategy.h"
-#include "planner/planner.h"
-#include "planner/simworld.h"
-#include "planner/validation.h"
+#include "planning/beliefplanner.h"
+#include "simulation/oraclestrategy.h"
+#include "planning/planner.h"
+#include "simulation/simworld.h"
+#include "model/validation.h"
 
 #include <QTest>
 

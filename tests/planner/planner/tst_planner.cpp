@@ -3,9 +3,9 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/error.h"
-#include "planner/learnedbehaviour.h"
-#include "planner/planner.h"
+#include "model/error.h"
+#include "planning/learnedbehaviour.h"
+#include "planning/planner.h"
 
 #include <QTest>
 

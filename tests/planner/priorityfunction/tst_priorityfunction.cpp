@@ -1,7 +1,7 @@
 // Eq. 15–16 and SPEC §6: columns share exactly 1, rows get H/P where feasible and the least-squares
 // totals otherwise, π = 0 where nobody is available, mean times follow the query order.
 
-#include "planner/priorityfunction.h"
+#include "planning/priorityfunction.h"
 
 #include <QTest>
 

@@ -1,1 +1,1 @@
-musb_add_test(tst_roomsweep SOURCES tst_roomsweep.cpp LIBS musb_document TIMEOUT 300)
+musb_add_test(tst_roomsweep SOURCES tst_roomsweep.cpp LIBS musb_editing musb_rendering TIMEOUT 300)

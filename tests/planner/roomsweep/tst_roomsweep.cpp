@@ -6,9 +6,9 @@
 #include "../plannertesthomes.h"
 
 #include "document/homefile.h"
-#include "planner/floor.h"
-#include "planner/geometry.h"
-#include "planner/roomsweep.h"
+#include "model/floor.h"
+#include "model/geometry.h"
+#include "planning/roomsweep.h"
 
 #include <QTest>
 

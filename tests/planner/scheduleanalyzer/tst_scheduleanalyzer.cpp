@@ -2,10 +2,10 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/floor.h"
-#include "planner/likelihoodcombiner.h"
-#include "planner/motionmodel.h"
-#include "planner/scheduleanalyzer.h"
+#include "model/floor.h"
+#include "planning/likelihoodcombiner.h"
+#include "planning/motionmodel.h"
+#include "planning/scheduleanalyzer.h"
 
 #include <QTest>
 

@@ -2,9 +2,9 @@
 
 #include "../../issuestext.h"
 
-#include "planner/floorgenerator.h"
-#include "planner/schedulegenerator.h"
-#include "planner/validation.h"
+#include "simulation/floorgenerator.h"
+#include "simulation/schedulegenerator.h"
+#include "model/validation.h"
 
 #include <QTest>
 

@@ -3,13 +3,13 @@
 
 #include "../floor/floortesthomes.h"
 
-#include "planner/floor.h"
-#include "planner/home.h"
-#include "planner/planner.h"
-#include "planner/simulate.h"
-#include "planner/simulator.h"
-#include "planner/strategy.h"
-#include "planner/validation.h"
+#include "model/floor.h"
+#include "model/home.h"
+#include "planning/planner.h"
+#include "simulation/simulate.h"
+#include "simulation/simulator.h"
+#include "simulation/strategy.h"
+#include "model/validation.h"
 
 #include <QtGlobal>
 

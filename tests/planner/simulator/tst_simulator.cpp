@@ -3,15 +3,15 @@
 
 #include "simtesthomes.h"
 
-#include "planner/beliefplanner.h"
-#include "planner/floor.h"
-#include "planner/geometry.h"
-#include "planner/planner.h"
-#include "planner/residentagent.h"
-#include "planner/roomsweep.h"
-#include "planner/simrandom.h"
-#include "planner/simworld.h"
-#include "planner/validation.h"
+#include "planning/beliefplanner.h"
+#include "model/floor.h"
+#include "model/geometry.h"
+#include "planning/planner.h"
+#include "simulation/residentagent.h"
+#include "planning/roomsweep.h"
+#include "simulation/simrandom.h"
+#include "simulation/simworld.h"
+#include "model/validation.h"
 
 #include <boost/geometry/algorithms/within.hpp>
 

@@ -3,14 +3,14 @@
 
 #include "../simulator/simtesthomes.h"
 
-#include "planner/floor.h"
-#include "planner/musbstrategy.h"
-#include "planner/planner.h"
-#include "planner/simrandom.h"
-#include "planner/simworld.h"
-#include "planner/universalsampler.h"
-#include "planner/validation.h"
-#include "planner/weightedinformedwalk.h"
+#include "model/floor.h"
+#include "simulation/musbstrategy.h"
+#include "planning/planner.h"
+#include "simulation/simrandom.h"
+#include "simulation/simworld.h"
+#include "simulation/universalsampler.h"
+#include "model/validation.h"
+#include "simulation/weightedinformedwalk.h"
 
 #include <QTest>
 

@@ -1,1 +1,1 @@
-musb_add_test(tst_transitionsystem SOURCES tst_transitionsystem.cpp LIBS musb_planner TIMEOUT 120)
+musb_add_test(tst_transitionsystem SOURCES tst_transitionsystem.cpp LIBS musb_simulation TIMEOUT 120)

@@ -2,8 +2,8 @@
 
 #include "../plannertesthomes.h"
 
-#include "planner/floor.h"
-#include "planner/transitionsystem.h"
+#include "model/floor.h"
+#include "planning/transitionsystem.h"
 
 #include <QTest>
 

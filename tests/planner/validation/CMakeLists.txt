@@ -1,1 +1,1 @@
-musb_add_test(tst_validation SOURCES tst_validation.cpp LIBS musb_planner)
+musb_add_test(tst_validation SOURCES tst_validation.cpp LIBS musb_simulation)

@@ -1,8 +1,8 @@
 // validate() (SPEC §3, §4, §9): every fault of a home reported at once, each naming its feature.
 
 #include "../floor/floortesthomes.h"
-#include "planner/floor.h"
-#include "planner/validation.h"
+#include "model/floor.h"
+#include "model/validation.h"
 
 #include <QElapsedTimer>
 #include <QRandomGenerator>

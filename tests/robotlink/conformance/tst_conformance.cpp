@@ -13,7 +13,7 @@
 #include "robotlink/searchsession.h"
 
 #include "document/homefile.h"
-#include "planner/planner.h"
+#include "planning/planner.h"
 
 #include <QJsonDocument>
 #include <QSignalSpy>

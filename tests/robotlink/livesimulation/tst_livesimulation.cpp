@@ -7,10 +7,10 @@
 
 #include "document/homefile.h"
 #include "document/planjson.h"
-#include "planner/floor.h"
-#include "planner/geometry.h"
-#include "planner/planner.h"
-#include "planner/simworld.h"
+#include "model/floor.h"
+#include "model/geometry.h"
+#include "planning/planner.h"
+#include "simulation/simworld.h"
 
 #include <QTest>
 

@@ -14,8 +14,8 @@
 #include "robotlink/searchsession.h"
 
 #include "document/homefile.h"
-#include "planner/floor.h"
-#include "planner/planner.h"
+#include "model/floor.h"
+#include "planning/planner.h"
 
 #include <QElapsedTimer>
 #include <QSignalSpy>

@@ -9,13 +9,13 @@
 #include "robotlink/plandispatch.h"
 #include "robotlink/searchsession.h"
 #include "robotlink/robotsimserver.h"
-#include "planner/roomsweep.h"
+#include "planning/roomsweep.h"
 
 #include "document/homefile.h"
 #include "document/planjson.h"
 #include "document/plansequence.h"
-#include "planner/floor.h"
-#include "planner/planner.h"
+#include "model/floor.h"
+#include "planning/planner.h"
 #include "store/store.h"
 
 #include <QJsonArray>

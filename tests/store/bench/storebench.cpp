@@ -8,7 +8,7 @@
 #include "storetestsupport.h"
 
 #include "document/homefile.h"
-#include "planner/learnedbehaviour.h"
+#include "planning/learnedbehaviour.h"
 #include "store/store.h"
 
 #include <QCoreApplication>

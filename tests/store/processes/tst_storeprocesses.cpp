@@ -3,7 +3,7 @@
 
 #include "storetestsupport.h"
 
-#include "planner/learnedbehaviour.h"
+#include "planning/learnedbehaviour.h"
 #include "store/store.h"
 #include "store/storeerror.h"
 

@@ -10,12 +10,12 @@
 #include "analysis/timeplotwidget.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homefile.h"
-#include "planner/experiment.h"
+#include "simulation/experiment.h"
 #include "preview/previewcontroller.h"
 #include "tools/abstracttool.h"
-#include "planner/planner.h"
+#include "planning/planner.h"
 
 #include <QCheckBox>
 #include <QComboBox>

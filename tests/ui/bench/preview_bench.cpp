@@ -5,8 +5,8 @@
 #include "benchtiming.h"
 
 #include "canvas/floorview.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
 #include "mainwindow.h"
 #include "preview/heatmap.h"
 #include "preview/previewcontroller.h"

@@ -4,12 +4,12 @@
 #include "benchtiming.h"
 
 #include "canvas/floorview.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
 #include "document/homefile.h"
 #include "mainwindow.h"
 #include "panels/problemspanel.h"
-#include "planner/floorgenerator.h"
+#include "simulation/floorgenerator.h"
 #include "tools/vertextool.h"
 
 #include <QElapsedTimer>

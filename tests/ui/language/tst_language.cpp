@@ -9,7 +9,7 @@
 #include "preview/previewcontroller.h"
 #include "preview/searchpanel.h"
 
-#include "planner/date.h"
+#include "model/date.h"
 
 #include <QDockWidget>
 #include <QLibraryInfo>

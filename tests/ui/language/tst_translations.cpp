@@ -21,7 +21,8 @@ const QString catalogue = sourceDir + QStringLiteral("/resources/translations/mu
 // English: only the messages with plural forms (lupdate -pluralonly, as the build's update_translations).
 const QString pluralCatalogue = sourceDir + QStringLiteral("/resources/translations/musb-studio_en.ts");
 // What lupdate reads: the same as the build's update_translations target.
-const QStringList translatedDirs = {QStringLiteral("ui"), QStringLiteral("core/document"), QStringLiteral("app/studio")};
+const QStringList translatedDirs = {QStringLiteral("ui"), QStringLiteral("core/document"), QStringLiteral("core/editing"),
+                                    QStringLiteral("core/rendering"), QStringLiteral("app/studio")};
 
 struct CatalogueReport
 {
@@ -98,7 +99,11 @@ CatalogueReport checkCatalogue(const QString &ts, const QStringList &sources, bo
         return r;
     }
     bool ok = false;
-    QStringList options{QStringLiteral("-no-obsolete"), QStringLiteral("-locations"), QStringLiteral("none")};
+    // The include paths of the build's update_translations, so that lupdate finds each class's header.
+    QStringList options{QStringLiteral("-no-obsolete"), QStringLiteral("-locations"), QStringLiteral("none"),
+                        QStringLiteral("-I"), sourceDir + QStringLiteral("/ui"),
+                        QStringLiteral("-I"), sourceDir + QStringLiteral("/core"),
+                        QStringLiteral("-I"), sourceDir};
     if (pluralOnly)
         options << QStringLiteral("-pluralonly");
     r.log = run(QStringLiteral(MUSB_LUPDATE), options + sources + QStringList{QStringLiteral("-ts"), copy}, &ok);
@@ -304,7 +309,7 @@ QStringList unseenByLupdate(const QString &source, const QList<Message> &catalog
 QStringList translatedSources()
 {
     QStringList files{sourceDir + QStringLiteral("/app/studio/main.cpp")};
-    for (const QString &d : {QStringLiteral("ui"), QStringLiteral("core/document")}) {
+    for (const QString &d : {QStringLiteral("ui"), QStringLiteral("core/document"), QStringLiteral("core/editing"), QStringLiteral("core/rendering")}) {
         QDirIterator it(sourceDir + u'/' + d, {QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files, QDirIterator::Subdirectories);
         while (it.hasNext())
             files << it.next();

@@ -13,7 +13,7 @@
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "canvas/tooloverlay.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "gettingstarted.h"
 #include "language.h"
 #include "mainwindow.h"

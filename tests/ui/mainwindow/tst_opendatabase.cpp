@@ -3,7 +3,7 @@
 // a refused stale save offers to reload or to save a copy, and each works.
 
 #include "databasedialog.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homefile.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"

@@ -2,7 +2,7 @@
 // last (or the database's home) together with the last search — whom, when, from where, and
 // whether the deadline was "after N min" or "at HH:MM".
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
 #include "preview/previewcontroller.h"

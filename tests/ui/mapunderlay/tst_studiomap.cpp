@@ -3,7 +3,7 @@
 // database home saved as a file takes its map along, and a missing map is listed as a problem.
 
 #include "canvas/floorscene.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homefile.h"
 #include "document/homelocation.h"
 #include "document/mapunderlay.h"

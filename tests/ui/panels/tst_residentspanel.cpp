@@ -6,9 +6,9 @@
 #include "../studiotestsupport.h"
 
 #include "canvas/floorview.h"
-#include "document/additem.h"
-#include "document/editordocument.h"
-#include "document/featureedit.h"
+#include "editing/additem.h"
+#include "editing/editordocument.h"
+#include "editing/featureedit.h"
 #include "mainwindow.h"
 #include "panels/residentspanel.h"
 #include "tools/rectangletool.h"

@@ -6,8 +6,8 @@
 #include "canvas/floorview.h"
 #include "tools/abstracttool.h"
 #include "canvas/regionitem.h"
-#include "document/featureedit.h"
-#include "document/editordocument.h"
+#include "editing/featureedit.h"
+#include "editing/editordocument.h"
 #include "localeformat.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
@@ -19,7 +19,7 @@
 #include "preview/searchpanel.h"
 #include "preview/timebar.h"
 #include "preview/trajectoryitem.h"
-#include "planner/learnedbehaviour.h"
+#include "planning/learnedbehaviour.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -3,7 +3,7 @@
 // the canvas shows, not by the search reward.
 
 #include "../studiotestsupport.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "preview/heatmap.h"
 #include "preview/previewcontroller.h"
 #include "preview/previewexport.h"

@@ -3,7 +3,7 @@
 
 #include "canvas/floorscene.h"
 #include "../studiotestsupport.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "preview/previewcontroller.h"
 #include "preview/searchpanel.h"
 

@@ -9,7 +9,7 @@
 
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "robot/linklogview.h"
 #include "preview/previewcontroller.h"
 #include "robot/robotdock.h"
@@ -19,7 +19,7 @@
 #include "robot/searchreportview.h"
 #include "tools/abstracttool.h"
 
-#include "planner/floor.h"
+#include "model/floor.h"
 #include "robotlink/rosbridgeserver.h"
 #include "store/store.h"
 

@@ -3,7 +3,7 @@
 
 #include "../studiotesthomes.h"
 
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "panels/scheduleeditor.h"
 #include "panels/timelinewidget.h"
 

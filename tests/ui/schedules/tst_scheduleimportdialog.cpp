@@ -2,7 +2,7 @@
 // place through the dialog's own combo boxes, one undo step, nothing applied before OK.
 
 #include "calendar/calendarmapping.h"
-#include "document/editordocument.h"
+#include "editing/editordocument.h"
 #include "document/homefile.h"
 #include "schedules/scheduleimportdialog.h"
 

@@ -1,0 +1,148 @@
+#pragma once
+// The home as plain data: floor, room classes, residents with schedules, parameters (SPEC §2–§4).
+// The document layer fills it from a home file or the database; validate() checks it once, after
+// which the planners and the simulator trust it.
+
+#include "model/date.h"
+#include "model/types.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace musb {
+
+/// A half-open time window [start, end) in seconds since midnight.
+struct TimeWindow final
+{
+    Seconds start = 0;
+    Seconds end = 0;
+    bool contains(Seconds t) const { return t >= start && t < end; }
+};
+
+/// A room class with its spare-time weight p_C (Eq. 8–9, Table 1).
+struct RoomClass final
+{
+    std::string id;
+    std::string name;
+    Real spareTimeWeight = 0;
+    bool isPrivate = false;
+    std::string color; ///< "#rrggbb" or empty (the editor picks one)
+};
+
+/// A simple polygon of the floor with one room class (SPEC §3).
+struct Region final
+{
+    std::string id;
+    std::string name;
+    std::string classId;
+    Polygon polygon; ///< normalised: counter-clockwise, closed
+    bool robotAllowed = true;
+    std::vector<TimeWindow> robotQuiet; ///< times the robot may not enter, rest or search here
+};
+
+/// A crossable segment on the shared boundary of two regions (SPEC §3).
+struct Doorway final
+{
+    std::string id;
+    std::string between[2];
+    Point a;
+    Point b;
+    bool closed = false; ///< the robot may not pass; residents may
+};
+
+/// One schedule item: an appointment with start < end inside the day (SPEC §4).
+struct ScheduleItem final
+{
+    Seconds start = 0;
+    Seconds end = 0;
+    std::string region;
+    bool available = true;
+    std::string title;
+    std::vector<Weekday> days;  ///< recurs on these weekdays; empty = daily (unless date is set)
+    std::optional<Date> date;   ///< that day only
+
+    bool appliesOn(const Date &d) const;
+};
+
+/// An absence, dates inclusive.
+struct Absence final
+{
+    Date from;
+    Date to;
+    std::string reason;
+};
+
+struct Resident final
+{
+    std::string id;
+    std::string name;
+    std::string room; ///< id of a region of the private class
+    Real speed = 0.15;
+    std::vector<ScheduleItem> schedule;
+    std::vector<Absence> absent;
+
+    bool isAbsentOn(const Date &d) const;
+    /// The items that apply on d, sorted by start.
+    std::vector<ScheduleItem> itemsOn(const Date &d) const;
+};
+
+/// The defaults of SPEC §2, each overridable by musb.parameters / musb.robot.
+struct Parameters final
+{
+    Seconds dt = 10;            ///< planner step Δt
+    Seconds analyzerDt = 30;    ///< schedule analyzer grid
+    Seconds learnedSlot = 300;  ///< learned-behaviour slot
+    Real pA = 0.9;              ///< p_a = 1 − p_miss
+    Real a = 0.7;               ///< rest attractivity factor
+    Real b = 0.9;               ///< drive attractivity factor
+    Real gamma = 0.99;
+    Real alpha = 0.1;           ///< learning rate of Eq. 6
+    int cooldown = 4;           ///< h of Eq. 20: search this many others before repeating
+    Real searchSecondsPerM2 = 1;
+    Real robotSpeed = 0.6;
+    Real sensingRange = 1.8;
+    bool hDrives = true;        ///< this project's reading of h for drives (SPEC §6)
+    Real searchDetectProb = 0.9; ///< musb-belief's q: a whole search's chance to see who is there (SPEC §13)
+    Real dwellMinutes = 10;      ///< musb-belief's τ: a sighting's dwell, and the relaxation to the prior (SPEC §13)
+};
+
+/// A whole home: what a home file or a database row holds, minus unknown members.
+struct Home final
+{
+    std::string name;
+    std::vector<RoomClass> classes;
+    Real ownRoomWeight = 0.4;
+    std::string robotStartRegion;
+    Parameters params;
+    std::vector<Region> regions;
+    std::vector<Doorway> doorways;
+    std::vector<Resident> residents;
+
+    const Region *findRegion(const std::string &id) const;
+    const RoomClass *findClass(const std::string &id) const;
+    const Resident *findResident(const std::string &id) const;
+    int regionIndex(const std::string &id) const;   ///< -1 if unknown
+    int residentIndex(const std::string &id) const; ///< -1 if unknown
+};
+
+/// A detection of a resident in a region at a time of the query's date (SPEC §4).
+struct Detection final
+{
+    std::string resident;
+    std::string region;
+    Seconds time = 0;
+};
+
+/// Whom to find, in this order, between start and deadline, from a region (SPEC §4).
+struct Query final
+{
+    std::vector<std::string> find;
+    Seconds start = 0;
+    Seconds deadline = 0;
+    std::string from; ///< empty: the home's robot.start_region
+    Date date;
+    std::vector<Detection> seen;
+};
+
+} // namespace musb

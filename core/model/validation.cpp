@@ -1,0 +1,708 @@
+#include "model/validation.h"
+
+#include "model/geometry.h"
+#include "model/recurrence.h"
+
+#include <boost/geometry/algorithms/area.hpp>
+#include <boost/geometry/algorithms/correct.hpp>
+#include <boost/geometry/algorithms/intersection.hpp>
+#include <boost/geometry/algorithms/is_valid.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace musb {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+
+namespace {
+
+std::string inQuotes(const std::string &id) { return "\"" + id + "\""; }
+
+std::string number(Real x, int decimals = 2)
+{
+    if (!std::isfinite(x))
+        return std::isnan(x) ? "NaN" : (x > 0 ? "infinity" : "-infinity");
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    return buf;
+}
+
+/// A number in its shortest natural form (0.9, 10, 1e-05), for parameter values.
+std::string plain(Real x)
+{
+    if (!std::isfinite(x))
+        return number(x);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+}
+
+std::string timeText(Seconds t)
+{
+    return std::isfinite(t) && t >= 0 ? formatTimeOfDay(t) : number(t, 0) + " s";
+}
+
+/// "a", "a and b", "a, b and c".
+std::string listing(const std::vector<std::string> &items)
+{
+    std::string text;
+    for (size_t i = 0; i < items.size(); ++i) {
+        if (i > 0)
+            text += i + 1 == items.size() ? " and " : ", ";
+        text += items[i];
+    }
+    return text;
+}
+
+bool finitePoint(const Point &p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+Real distanceToRing(const Point &p, const std::vector<Point> &ring)
+{
+    Real best = std::numeric_limits<Real>::infinity();
+    for (size_t i = 0; i < ring.size(); ++i)
+        best = std::min(best, distanceToSegment(p, ring[i], ring[(i + 1) % ring.size()]));
+    return best;
+}
+
+using Tree = bgi::rtree<std::pair<Box, int>, bgi::rstar<16>>;
+using MultiPolygon = bg::model::multi_polygon<Polygon>;
+
+/// The checks of SPEC §3, §4 and §9, collecting every issue.
+class Validator final
+{
+public:
+    explicit Validator(const Home &home) : m_home(home) {}
+    Issues run();
+
+private:
+    void error(const std::string &feature, std::string message) { m_issues.push_back(Issue::error(feature, std::move(message))); }
+    void warning(const std::string &feature, std::string message) { m_issues.push_back(Issue::warning(feature, std::move(message))); }
+
+    bool checkSizes();
+    void checkParameters();
+    void positive(const std::string &feature, const std::string &what, Real value);
+    void within(const std::string &feature, const std::string &what, Real value, Real low, Real high,
+                const char *unit);
+    void unitInterval(const std::string &feature, const std::string &what, Real value);
+    void checkClasses();
+    void checkIds();
+    void checkRegions();
+    void checkRegionGeometry(size_t r);
+    void checkQuietWindows(const Region &region);
+    void checkOverlaps();
+    void checkDoorways();
+    void checkDoorwayGeometry(const Doorway &door, const std::vector<int> &named);
+    void checkStartRegion();
+    void checkResidents();
+    void checkSchedule(const Resident &resident);
+    void checkItemOverlaps(const Resident &resident);
+    void checkConnectivity();
+    void checkReachability();
+    std::vector<int> doorwayRegions(const Doorway &door) const;
+
+    const Home &m_home;
+    Issues m_issues;
+    std::vector<std::vector<Point>> m_rings;  ///< open vertices of each region; empty if unusable
+    std::vector<bool> m_validGeometry;        ///< passes every geometry check
+    std::vector<Polygon> m_clean;             ///< deduplicated, corrected copies
+    Tree m_tree;                              ///< boxes of the regions with usable rings
+    std::unordered_map<std::string, int> m_regionIndex;
+};
+
+Issues Validator::run()
+{
+    for (size_t r = 0; r < m_home.regions.size(); ++r)
+        m_regionIndex.emplace(m_home.regions[r].id, static_cast<int>(r)); // first wins
+    checkParameters();
+    if (!checkSizes())
+        return std::move(m_issues);
+    checkClasses();
+    checkIds();
+    checkRegions();
+    checkOverlaps();
+    checkDoorways();
+    checkStartRegion();
+    checkResidents();
+    checkConnectivity();
+    checkReachability();
+    return std::move(m_issues);
+}
+
+// --- parameters ------------------------------------------------------------------------------
+
+void Validator::positive(const std::string &feature, const std::string &what, Real value)
+{
+    if (!(value > 0) || !std::isfinite(value))
+        error(feature, what + " is " + plain(value) + "; it must be a positive number.");
+}
+
+/// A number that must lie in [low, high]: beyond, steps or sequences would not fit in memory or int.
+void Validator::within(const std::string &feature, const std::string &what, Real value, Real low, Real high,
+                       const char *unit)
+{
+    if (value > 0 && std::isfinite(value) && !(value >= low && value <= high))
+        error(feature, what + " is " + plain(value) + " " + unit + "; it must lie between " + plain(low) + " and "
+                           + plain(high) + " " + unit + ".");
+}
+
+bool Validator::checkSizes()
+{
+    const auto tooMany = [&](const std::string &feature, size_t count, size_t limit, const char *what) {
+        if (count <= limit)
+            return false;
+        error(feature, "The home has " + std::to_string(count) + " " + what + "; at most " + std::to_string(limit)
+                           + " are supported.");
+        return true;
+    };
+    const bool regions = tooMany("features", m_home.regions.size(), kMaxRegions, "regions");
+    const bool residents = tooMany("residents", m_home.residents.size(), kMaxResidents, "residents");
+    return !regions && !residents;
+}
+
+void Validator::unitInterval(const std::string &feature, const std::string &what, Real value)
+{
+    if (!(value >= 0 && value <= 1))
+        error(feature, what + " is " + plain(value) + "; it must lie between 0 and 1.");
+}
+
+void Validator::checkParameters()
+{
+    const Parameters &p = m_home.params;
+    positive("musb.parameters.dt", "The planner step dt", p.dt);
+    positive("musb.parameters.analyzer_dt", "The schedule analyzer step analyzer_dt", p.analyzerDt);
+    positive("musb.parameters.learned_slot", "The learned-behaviour slot learned_slot", p.learnedSlot);
+    positive("musb.parameters.search_seconds_per_m2", "The search time search_seconds_per_m2", p.searchSecondsPerM2);
+    positive("musb.robot.speed", "The robot speed", p.robotSpeed);
+    positive("musb.robot.sensing_range", "The robot's sensing range", p.sensingRange);
+    within("musb.parameters.dt", "The planner step dt", p.dt, 1, 3600, "s");
+    within("musb.parameters.analyzer_dt", "The schedule analyzer step analyzer_dt", p.analyzerDt, 1, 3600, "s");
+    within("musb.parameters.learned_slot", "The learned-behaviour slot learned_slot", p.learnedSlot, 1, kDaySeconds, "s");
+    within("musb.parameters.search_seconds_per_m2", "The search time search_seconds_per_m2", p.searchSecondsPerM2,
+           1e-3, 3600, "s/m²");
+    within("musb.robot.speed", "The robot speed", p.robotSpeed, 0.01, 10, "m/s");
+    within("musb.robot.sensing_range", "The robot's sensing range", p.sensingRange, 1e-3, 1000, "m");
+    unitInterval("musb.parameters.p_a", "The probability p_a of keeping an appointment", p.pA);
+    unitInterval("musb.parameters.a", "The rest attractivity factor a", p.a);
+    unitInterval("musb.parameters.b", "The drive attractivity factor b", p.b);
+    unitInterval("musb.parameters.gamma", "The discount factor gamma", p.gamma);
+    unitInterval("musb.parameters.alpha", "The learning rate alpha", p.alpha);
+    // musb-belief's (SPEC §13): a search sees someone there at most always, and a dwell lasts.
+    unitInterval("musb.parameters.search_detect_prob", "musb-belief's search detection probability search_detect_prob",
+                 p.searchDetectProb);
+    positive("musb.parameters.dwell_minutes", "musb-belief's dwell time dwell_minutes", p.dwellMinutes);
+    within("musb.parameters.dwell_minutes", "musb-belief's dwell time dwell_minutes", p.dwellMinutes, 0.1, 1440, "min");
+    if (p.cooldown < 0)
+        error("musb.parameters.cooldown",
+              "The search cool-down is " + std::to_string(p.cooldown) + "; it must be 0 or more.");
+}
+
+// --- classes and ids -------------------------------------------------------------------------
+
+void Validator::checkClasses()
+{
+    std::vector<std::string> privates;
+    std::set<std::string> seen;
+    Real sum = m_home.ownRoomWeight;
+    bool weightsFinite = std::isfinite(m_home.ownRoomWeight);
+    if (!(m_home.ownRoomWeight >= 0))
+        error("musb.own_room_weight", "The own-room weight is " + plain(m_home.ownRoomWeight)
+                                          + "; a spare-time weight must not be negative.");
+    for (const RoomClass &c : m_home.classes) {
+        if (c.id.empty())
+            error("musb.room_classes", "A room class has no id.");
+        else if (!seen.insert(c.id).second)
+            error(c.id, "The room class id " + inQuotes(c.id) + " is used more than once.");
+        if (c.isPrivate)
+            privates.push_back(inQuotes(c.id));
+        if (!(c.spareTimeWeight >= 0))
+            error(c.id, "Room class " + inQuotes(c.id) + " has the spare-time weight " + plain(c.spareTimeWeight)
+                            + "; a spare-time weight must not be negative.");
+        weightsFinite = weightsFinite && std::isfinite(c.spareTimeWeight);
+        sum += c.spareTimeWeight;
+    }
+    if (privates.empty())
+        error("musb.room_classes", "No room class is marked private; exactly one class must be the residents' private rooms.");
+    else if (privates.size() > 1)
+        error("musb.room_classes", "The room classes " + listing(privates)
+                                       + " are all marked private; exactly one class may be.");
+    if (weightsFinite && !(sum > 0))
+        error("musb.room_classes", "The spare-time weights (own-room weight included) sum to " + plain(sum)
+                                       + "; they must sum to more than 0.");
+}
+
+void Validator::checkIds()
+{
+    std::set<std::string> features;
+    const auto check = [&](const std::string &id, const char *what) {
+        if (id.empty())
+            error("musb.features", std::string("A ") + what + " has no id; every region and doorway needs one.");
+        else if (!features.insert(id).second)
+            error(id, "The id " + inQuotes(id) + " is used by more than one region or doorway; ids must be unique.");
+    };
+    for (const Region &r : m_home.regions)
+        check(r.id, "region");
+    for (const Doorway &d : m_home.doorways)
+        check(d.id, "doorway");
+    std::set<std::string> residents;
+    for (const Resident &r : m_home.residents) {
+        if (r.id.empty())
+            error("residents", "A resident" + (r.name.empty() ? std::string() : " (" + r.name + ")") + " has no id.");
+        else if (!residents.insert(r.id).second)
+            error(r.id, "The resident id " + inQuotes(r.id) + " is used more than once.");
+    }
+}
+
+// --- regions ---------------------------------------------------------------------------------
+
+void Validator::checkRegions()
+{
+    const size_t n = m_home.regions.size();
+    m_rings.assign(n, {});
+    m_validGeometry.assign(n, false);
+    m_clean.assign(n, {});
+    std::vector<std::pair<Box, int>> boxes;
+    for (size_t r = 0; r < n; ++r) {
+        const Region &region = m_home.regions[r];
+        if (!m_home.findClass(region.classId))
+            error(region.id, region.classId.empty()
+                                 ? "Region " + inQuotes(region.id) + " has no room class."
+                                 : "Region " + inQuotes(region.id) + " has the unknown room class " + inQuotes(region.classId) + ".");
+        checkQuietWindows(region);
+        checkRegionGeometry(r);
+        if (m_rings[r].size() >= 3)
+            boxes.emplace_back(boundingBox(m_rings[r]), static_cast<int>(r));
+    }
+    m_tree = Tree(boxes);
+}
+
+void Validator::checkRegionGeometry(size_t r)
+{
+    const Region &region = m_home.regions[r];
+    const std::string name = "Region " + inQuotes(region.id);
+    if (!isFinite(region.polygon.outer())) {
+        error(region.id, name + " has a coordinate that is not a finite number.");
+        return;
+    }
+    if (region.polygon.outer().size() > kMaxPolygonVertices + 1) { // the ring repeats its first corner
+        error(region.id, name + " has " + std::to_string(region.polygon.outer().size()) + " corner points; at most "
+                             + std::to_string(kMaxPolygonVertices) + " are supported.");
+        return;
+    }
+    for (const Point &p : region.polygon.outer())
+        if (std::abs(p.x()) > kMaxCoordinate || std::abs(p.y()) > kMaxCoordinate) {
+            error(region.id, name + " has the corner (" + plain(p.x()) + ", " + plain(p.y())
+                                 + "), farther than " + plain(kMaxCoordinate / 1000)
+                                 + " km from the origin; coordinates are metres on one floor.");
+            return;
+        }
+    if (!region.polygon.inners().empty())
+        error(region.id, name + " has a hole; regions with holes are not supported, split it into simple polygons.");
+    const std::vector<Point> ring = openVertices(region.polygon.outer());
+    if (ring.size() < 3) {
+        error(region.id, name + " has " + std::to_string(ring.size())
+                             + " distinct corner points; a region needs at least 3 (it is degenerate).");
+        return;
+    }
+    m_rings[r] = ring;
+    Polygon &clean = m_clean[r];
+    clean.outer().assign(ring.begin(), ring.end());
+    clean.outer().push_back(ring.front());
+    bg::correct(clean);
+    // Zero width first (all corners on one line), then a crossing outline: a symmetric bow-tie
+    // has a signed area of 0 too, but its fan of triangles does not.
+    Real fan = 0;
+    for (size_t i = 1; i + 1 < ring.size(); ++i)
+        fan += std::abs(cross(ring[0], ring[i], ring[i + 1])) / 2;
+    if (fan < kOverlapTolerance) {
+        error(region.id, name + " has an area of " + number(fan, 4) + " m²; it is degenerate (at least "
+                             + number(kOverlapTolerance) + " m² are needed).");
+        return;
+    }
+    bg::validity_failure_type failure = bg::no_failure;
+    const bool valid = bg::is_valid(clean, failure);
+    if (selfIntersects(ring) || failure == bg::failure_self_intersections) {
+        error(region.id, name + " is self-intersecting: its outline crosses or touches itself; it must be a simple polygon.");
+        return;
+    }
+    const Real area = std::abs(bg::area(clean));
+    if (area < kOverlapTolerance) {
+        error(region.id, name + " has an area of " + number(area, 4) + " m²; it is degenerate (at least "
+                             + number(kOverlapTolerance) + " m² are needed).");
+        return;
+    }
+    if (!valid && failure != bg::failure_duplicate_points) {
+        error(region.id, failure == bg::failure_spikes
+                             ? name + " has a spike (an edge that turns back on itself); its outline must be a simple polygon."
+                             : name + " is not a simple polygon (its outline touches itself).");
+        return;
+    }
+    m_validGeometry[r] = true;
+}
+
+void Validator::checkQuietWindows(const Region &region)
+{
+    for (const TimeWindow &w : region.robotQuiet) {
+        const std::string window = timeText(w.start) + "–" + timeText(w.end);
+        if (!(w.start < w.end))
+            error(region.id, "The robot_quiet window " + window + " of region " + inQuotes(region.id)
+                                 + " does not end after it starts.");
+        else if (!(w.start >= 0 && w.end <= kDaySeconds))
+            error(region.id, "The robot_quiet window " + window + " of region " + inQuotes(region.id)
+                                 + " lies outside the day (00:00–24:00).");
+    }
+}
+
+void Validator::checkOverlaps()
+{
+    for (size_t r = 0; r < m_clean.size(); ++r) {
+        if (!m_validGeometry[r])
+            continue;
+        const Box box = boundingBox(m_rings[r]);
+        for (auto it = m_tree.qbegin(bgi::intersects(box)); it != m_tree.qend(); ++it) {
+            const size_t s = static_cast<size_t>(it->second);
+            if (s <= r || !m_validGeometry[s])
+                continue;
+            // Boxes that only touch cannot hide more than the tolerance of shared area.
+            Box common;
+            if (!bg::intersection(box, it->first, common) || bg::area(common) <= kOverlapTolerance)
+                continue;
+            MultiPolygon shared;
+            try {
+                bg::intersection(m_clean[r], m_clean[s], shared);
+            } catch (const std::exception &) {
+                continue; // Boost.Geometry refuses input it considers invalid; already reported
+            }
+            const Real area = std::abs(bg::area(shared));
+            if (area > kOverlapTolerance)
+                error(m_home.regions[r].id, "Regions " + inQuotes(m_home.regions[r].id) + " and "
+                                                + inQuotes(m_home.regions[s].id) + " overlap by " + number(area)
+                                                + " m²; regions must not overlap (at most "
+                                                + number(kOverlapTolerance) + " m² shared).");
+        }
+    }
+}
+
+// --- doorways --------------------------------------------------------------------------------
+
+/// The regions whose boundary the doorway lies on: both ends and the middle within 0.05 m.
+std::vector<int> Validator::doorwayRegions(const Doorway &door) const
+{
+    const Point mid((door.a.x() + door.b.x()) / 2, (door.a.y() + door.b.y()) / 2);
+    const Real t = kDoorTolerance + 1e-9;
+    const Box box(Point(std::min(door.a.x(), door.b.x()) - t, std::min(door.a.y(), door.b.y()) - t),
+                  Point(std::max(door.a.x(), door.b.x()) + t, std::max(door.a.y(), door.b.y()) + t));
+    std::vector<int> on;
+    for (auto it = m_tree.qbegin(bgi::intersects(box)); it != m_tree.qend(); ++it) {
+        const std::vector<Point> &ring = m_rings[static_cast<size_t>(it->second)];
+        if (distanceToRing(door.a, ring) <= t && distanceToRing(door.b, ring) <= t && distanceToRing(mid, ring) <= t)
+            on.push_back(it->second);
+    }
+    std::sort(on.begin(), on.end());
+    return on;
+}
+
+void Validator::checkDoorways()
+{
+    for (const Doorway &door : m_home.doorways) {
+        const std::string name = "Doorway " + inQuotes(door.id);
+        if (!finitePoint(door.a) || !finitePoint(door.b)) {
+            error(door.id, name + " has a coordinate that is not a finite number.");
+            continue;
+        }
+        const Real len = distance(door.a, door.b);
+        if (len < kMinDoorLength)
+            error(door.id, name + " is " + number(len) + " m long; a doorway must be at least "
+                               + number(kMinDoorLength) + " m.");
+        std::vector<int> named;
+        for (const std::string &id : door.between) {
+            const auto it = m_regionIndex.find(id);
+            if (id.empty())
+                error(door.id, name + " does not name the two regions it joins (\"between\" is incomplete).");
+            else if (it == m_regionIndex.end())
+                error(door.id, name + " names the unknown region " + inQuotes(id) + ".");
+            else
+                named.push_back(it->second);
+        }
+        if (named.size() == 2 && named[0] == named[1]) {
+            error(door.id, name + " names region " + inQuotes(door.between[0])
+                               + " twice; a doorway joins two different regions.");
+            named.pop_back();
+        }
+        checkDoorwayGeometry(door, named);
+    }
+}
+
+void Validator::checkDoorwayGeometry(const Doorway &door, const std::vector<int> &named)
+{
+    const std::string name = "Doorway " + inQuotes(door.id);
+    for (int r : named) {
+        const std::vector<Point> &ring = m_rings[static_cast<size_t>(r)];
+        if (ring.empty())
+            continue; // the region's own error says why
+        const Real da = distanceToRing(door.a, ring);
+        const Real db = distanceToRing(door.b, ring);
+        if (da > kDoorTolerance + 1e-9 || db > kDoorTolerance + 1e-9)
+            error(door.id, name + " is not on the boundary of region " + inQuotes(m_home.regions[static_cast<size_t>(r)].id)
+                               + ": its ends are " + number(da) + " m and " + number(db)
+                               + " m away from it; both must be within " + number(kDoorTolerance) + " m.");
+    }
+    const std::vector<int> on = doorwayRegions(door);
+    std::vector<std::string> onIds;
+    for (int r : on)
+        onIds.push_back(inQuotes(m_home.regions[static_cast<size_t>(r)].id));
+    std::vector<int> sortedNamed = named;
+    std::sort(sortedNamed.begin(), sortedNamed.end());
+    if (on.size() > 2)
+        error(door.id, name + " lies on the boundaries of " + std::to_string(on.size()) + " regions (" + listing(onIds)
+                           + "); it is not on the shared boundary of exactly two regions.");
+    else if (on != sortedNamed && named.size() == 2)
+        error(door.id, name + " is said to join " + inQuotes(door.between[0]) + " and " + inQuotes(door.between[1])
+                           + (on.empty() ? ", but it lies on no region's boundary."
+                                         : ", but it lies on the boundary of " + listing(onIds) + "."));
+}
+
+void Validator::checkStartRegion()
+{
+    const std::string &start = m_home.robotStartRegion;
+    if (start.empty()) {
+        if (!m_home.regions.empty())
+            error("musb.robot.start_region", "robot.start_region is missing; name the region where the robot waits.");
+    } else if (!m_regionIndex.count(start)) {
+        error("musb.robot.start_region", "robot.start_region names the unknown region " + inQuotes(start) + ".");
+    }
+}
+
+// --- residents -------------------------------------------------------------------------------
+
+void Validator::checkResidents()
+{
+    std::map<std::string, std::string> owner; // private room → first resident living there
+    for (const Resident &resident : m_home.residents) {
+        const std::string name = "Resident " + inQuotes(resident.id);
+        if (!(resident.speed > 0) || !std::isfinite(resident.speed))
+            error(resident.id, name + " has the speed " + plain(resident.speed) + " m/s; it must be positive.");
+        else
+            within(resident.id, name + "'s speed", resident.speed, 0.01, 10, "m/s");
+        const Region *room = m_home.findRegion(resident.room);
+        const RoomClass *cls = room ? m_home.findClass(room->classId) : nullptr;
+        if (resident.room.empty())
+            error(resident.id, name + " has no private room.");
+        else if (!room)
+            error(resident.id, name + "'s room " + inQuotes(resident.room) + " is not a region of the floor.");
+        else if (cls && !cls->isPrivate)
+            error(resident.id, name + "'s room " + inQuotes(resident.room) + " is of class " + inQuotes(cls->id)
+                                   + ", not the private class.");
+        else if (const auto [it, fresh] = owner.emplace(resident.room, resident.id); !fresh)
+            error(resident.id, "Residents " + inQuotes(it->second) + " and " + inQuotes(resident.id)
+                                   + " share the private room " + inQuotes(resident.room) + "; each resident has a room of their own.");
+        for (const Absence &a : resident.absent)
+            if (a.to < a.from)
+                error(resident.id, name + "'s absence from " + a.from.toString() + " to " + a.to.toString()
+                                       + " ends before it starts.");
+        checkSchedule(resident);
+    }
+    for (const Region &region : m_home.regions) {
+        const RoomClass *cls = m_home.findClass(region.classId);
+        if (cls && cls->isPrivate && !owner.count(region.id))
+            warning(region.id, "Private room " + inQuotes(region.id) + " has no resident.");
+    }
+}
+
+bool usableItem(const ScheduleItem &item)
+{
+    return std::isfinite(item.start) && std::isfinite(item.end) && item.start < item.end;
+}
+
+std::string itemText(const ScheduleItem &item)
+{
+    const std::string title = item.title.empty() ? std::string("an appointment") : inQuotes(item.title);
+    return title + " (" + timeText(item.start) + "–" + timeText(item.end) + ")";
+}
+
+void Validator::checkSchedule(const Resident &resident)
+{
+    const std::string name = "Resident " + inQuotes(resident.id);
+    for (const ScheduleItem &item : resident.schedule) {
+        const std::string what = name + "'s " + itemText(item);
+        if (!m_regionIndex.count(item.region))
+            error(resident.id, what + (item.region.empty() ? " has no region." : " is in the unknown region " + inQuotes(item.region) + "."));
+        if (!(item.start < item.end))
+            error(resident.id, what + " does not end after it starts.");
+        else if (!(item.start >= 0 && item.end <= kDaySeconds))
+            error(resident.id, what + " lies outside the day (00:00–24:00).");
+    }
+    checkItemOverlaps(resident);
+}
+
+/// Pairs (i, j), i < j, of items whose [start, end) intervals intersect.
+std::vector<std::pair<size_t, size_t>> overlappingPairs(const std::vector<const ScheduleItem *> &items,
+                                                         const std::vector<size_t> &ids)
+{
+    std::vector<size_t> order(items.size());
+    for (size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) { return items[x]->start < items[y]->start; });
+    std::vector<std::pair<size_t, size_t>> pairs;
+    for (size_t i = 0; i < order.size(); ++i)
+        for (size_t j = i + 1; j < order.size() && items[order[j]]->start < items[order[i]]->end; ++j)
+            pairs.emplace_back(std::min(ids[order[i]], ids[order[j]]), std::max(ids[order[i]], ids[order[j]]));
+    return pairs;
+}
+
+void Validator::checkItemOverlaps(const Resident &resident)
+{
+    const auto &schedule = resident.schedule;
+    const auto pairsOn = [&](Weekday w, const std::optional<Date> &date) {
+        std::vector<const ScheduleItem *> items;
+        std::vector<size_t> ids;
+        for (size_t i = 0; i < schedule.size(); ++i)
+            if (usableItem(schedule[i]) && (recursOn(schedule[i], w) || (date && schedule[i].date == date))) {
+                items.push_back(&schedule[i]);
+                ids.push_back(i);
+            }
+        return overlappingPairs(items, ids);
+    };
+    const auto report = [&](const std::pair<size_t, size_t> &p, const std::string &when) {
+        error(resident.id, "Resident " + inQuotes(resident.id) + "'s " + itemText(schedule[p.first]) + " and "
+                               + itemText(schedule[p.second]) + " overlap " + when + ".");
+    };
+    // Recurring items, weekday by weekday; one message per pair naming the weekdays.
+    std::map<std::pair<size_t, size_t>, std::vector<std::string>> weekly;
+    for (int d = 0; d < 7; ++d)
+        for (const auto &p : pairsOn(static_cast<Weekday>(d), std::nullopt))
+            weekly[p].push_back(std::string(weekdayName(static_cast<Weekday>(d))));
+    for (const auto &[p, days] : weekly)
+        report(p, days.size() == 7 ? "every day" : "on " + listing(days));
+    // Dated items, with the recurring items of their weekday.
+    std::set<Date> dates;
+    for (const ScheduleItem &item : schedule)
+        if (item.date)
+            dates.insert(*item.date);
+    for (const Date &date : dates)
+        for (const auto &p : pairsOn(date.weekday(), date))
+            if (schedule[p.first].date || schedule[p.second].date)
+                report(p, "on " + date.toString());
+}
+
+// --- graph -----------------------------------------------------------------------------------
+
+/// Adjacency of the regions over doorways naming two known, different regions.
+std::vector<std::vector<int>> doorwayGraph(const Home &home, const std::unordered_map<std::string, int> &index,
+                                           bool robot)
+{
+    std::vector<std::vector<int>> adjacency(home.regions.size());
+    for (const Doorway &door : home.doorways) {
+        const auto a = index.find(door.between[0]);
+        const auto b = index.find(door.between[1]);
+        if (a == index.end() || b == index.end() || a->second == b->second || (robot && door.closed))
+            continue;
+        adjacency[static_cast<size_t>(a->second)].push_back(b->second);
+        adjacency[static_cast<size_t>(b->second)].push_back(a->second);
+    }
+    return adjacency;
+}
+
+/// Component label per region; passable(r) false keeps r out of every walk but its own.
+template<typename Passable>
+std::vector<int> componentsOf(const std::vector<std::vector<int>> &adjacency, Passable passable)
+{
+    std::vector<int> label(adjacency.size(), -1);
+    int next = 0;
+    for (size_t s = 0; s < adjacency.size(); ++s) {
+        if (label[s] >= 0)
+            continue;
+        label[s] = next;
+        std::vector<int> stack{static_cast<int>(s)};
+        while (!stack.empty()) {
+            const int u = stack.back();
+            stack.pop_back();
+            if (!passable(u))
+                continue;
+            for (int v : adjacency[static_cast<size_t>(u)])
+                if (label[static_cast<size_t>(v)] < 0 && passable(v)) {
+                    label[static_cast<size_t>(v)] = next;
+                    stack.push_back(v);
+                }
+        }
+        ++next;
+    }
+    return label;
+}
+
+void Validator::checkConnectivity()
+{
+    const auto adjacency = doorwayGraph(m_home, m_regionIndex, false);
+    const auto label = componentsOf(adjacency, [](int) { return true; });
+    std::vector<std::vector<int>> parts;
+    for (size_t r = 0; r < label.size(); ++r) {
+        if (static_cast<size_t>(label[r]) >= parts.size())
+            parts.resize(static_cast<size_t>(label[r]) + 1);
+        parts[static_cast<size_t>(label[r])].push_back(static_cast<int>(r));
+    }
+    if (parts.size() <= 1)
+        return;
+    // The main part is the robot's (or else the largest); every other part is cut off from it.
+    const auto start = m_regionIndex.find(m_home.robotStartRegion);
+    size_t main = 0;
+    for (size_t i = 1; i < parts.size(); ++i)
+        if (parts[i].size() > parts[main].size())
+            main = i;
+    if (start != m_regionIndex.end())
+        main = static_cast<size_t>(label[static_cast<size_t>(start->second)]);
+    std::vector<std::string> sizes;
+    for (const auto &part : parts)
+        sizes.push_back(std::to_string(part.size()));
+    for (size_t i = 0; i < parts.size(); ++i) {
+        if (i == main)
+            continue;
+        const std::string &first = m_home.regions[static_cast<size_t>(parts[i].front())].id;
+        if (parts[i].size() == 1 && adjacency[static_cast<size_t>(parts[i].front())].empty()) {
+            warning(first, "Region " + inQuotes(first) + " has no doorway; nobody can reach it.");
+            continue;
+        }
+        std::vector<std::string> ids;
+        for (int r : parts[i])
+            ids.push_back(inQuotes(m_home.regions[static_cast<size_t>(r)].id));
+        warning(first, "The doorway graph is not connected (parts of " + listing(sizes) + " regions): "
+                           + listing(ids) + (ids.size() == 1 ? " is" : " are") + " cut off from the rest of the floor.");
+    }
+}
+
+void Validator::checkReachability()
+{
+    const auto start = m_regionIndex.find(m_home.robotStartRegion);
+    if (start == m_regionIndex.end())
+        return;
+    const auto adjacency = doorwayGraph(m_home, m_regionIndex, true);
+    const auto allowed = [&](int r) { return m_home.regions[static_cast<size_t>(r)].robotAllowed; };
+    const auto label = componentsOf(adjacency, allowed);
+    const int home = label[static_cast<size_t>(start->second)];
+    for (const Resident &resident : m_home.residents) {
+        const auto room = m_regionIndex.find(resident.room);
+        if (room == m_regionIndex.end())
+            continue;
+        const size_t r = static_cast<size_t>(room->second);
+        if (label[r] != home || (!allowed(room->second) && room->second != start->second))
+            warning(resident.id, "Resident " + inQuotes(resident.id) + "'s room " + inQuotes(resident.room)
+                                     + " cannot be reached by the robot from " + inQuotes(m_home.robotStartRegion)
+                                     + " (closed doorways, regions the robot may not enter, or no doorway in between).");
+    }
+}
+
+} // namespace
+
+Issues validate(const Home &home)
+{
+    return Validator(home).run();
+}
+
+} // namespace musb

@@ -1,0 +1,87 @@
+#include "planning/learnedbehaviour.h"
+
+#include "model/floor.h"
+#include "model/residentdetections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace musb {
+
+namespace {
+constexpr Real kSlotTolerance = 1e-9; ///< t0 + i·Δt may fall a rounding error short of a slot start
+} // namespace
+
+LearnedBehaviour::LearnedBehaviour(int regionCount, Seconds slot)
+    : m_slot(slot)
+    , m_slotCount(std::max(1, static_cast<int>(std::ceil(kDaySeconds / slot - kSlotTolerance))))
+    , m_uniform(RowVector::Constant(regionCount, 1.0 / regionCount))
+{}
+
+int LearnedBehaviour::slotOf(Seconds t) const
+{
+    return std::clamp(static_cast<int>(std::floor(t / m_slot + kSlotTolerance)), 0, m_slotCount - 1);
+}
+
+Eigen::Map<const RowVector> LearnedBehaviour::distribution(const std::string &residentId, Seconds t) const
+{
+    const auto it = m_tables.find(residentId);
+    if (it == m_tables.end())
+        return {m_uniform.data(), m_uniform.size()};
+    return {it->second.row(slotOf(t)).data(), it->second.cols()};
+}
+
+void LearnedBehaviour::update(const std::string &residentId, const std::vector<Observation> &day, Real alpha)
+{
+    const int regions = regionCount();
+    // g(p, R, t_k) as a slots × E 0/1 table.
+    Matrix g = Matrix::Zero(m_slotCount, regions);
+    for (const Observation &o : day)
+        if (o.region >= 0 && o.region < regions)
+            g(slotOf(o.time), o.region) = 1;
+    if (g.sum() == 0)
+        return; // f = 0 everywhere: Eq. 6 leaves L_l as it is (and no table is created)
+    auto [it, inserted] = m_tables.try_emplace(residentId);
+    if (inserted)
+        it->second = m_uniform.replicate(m_slotCount, 1);
+    Matrix &table = it->second;
+    for (int k = 0; k < m_slotCount; ++k) {
+        const Real f = g.row(k).sum(); // Eq. 5
+        if (f >= 1)
+            table.row(k) = alpha * g.row(k) / f + (1 - alpha) * table.row(k); // Eq. 6
+    }
+}
+
+void LearnedBehaviour::update(const std::string &residentId, const std::vector<Detection> &day, const Floor &floor,
+                              Real alpha)
+{
+    update(residentId, residentDetections<Observation>(residentId, day, floor), alpha);
+}
+
+std::vector<std::string> LearnedBehaviour::residents() const
+{
+    std::vector<std::string> ids;
+    for (const auto &entry : m_tables)
+        ids.push_back(entry.first);
+    return ids;
+}
+
+Matrix LearnedBehaviour::table(const std::string &residentId) const
+{
+    const auto it = m_tables.find(residentId);
+    if (it == m_tables.end())
+        return m_uniform.replicate(m_slotCount, 1);
+    return it->second;
+}
+
+void LearnedBehaviour::setTable(const std::string &residentId, Matrix table)
+{
+    if (table.rows() != m_slotCount || table.cols() != regionCount())
+        throw std::invalid_argument("learned behaviour of " + residentId + ": expected a " +
+                                    std::to_string(m_slotCount) + " × " + std::to_string(regionCount()) +
+                                    " table");
+    m_tables[residentId] = std::move(table);
+}
+
+} // namespace musb

@@ -1,0 +1,61 @@
+#pragma once
+// L_l (Eq. 5–6): what the robot has learned about where each resident spends each 5-minute slot.
+
+#include "model/home.h"
+#include "model/types.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace musb {
+
+class Floor;
+
+/// Per resident a (slots × E) table of L_l, uniform until learned, updated once a day by Eq. 6.
+class LearnedBehaviour final
+{
+public:
+    /// A day's detection with its region resolved.
+    struct Observation final
+    {
+        Seconds time = 0;
+        RegionIndex region = -1;
+    };
+
+    /// Tables are keyed by region index of one floor with regionCount regions; slot in seconds.
+    LearnedBehaviour(int regionCount, Seconds slot = 300);
+
+    int regionCount() const { return static_cast<int>(m_uniform.size()); }
+    Seconds slot() const { return m_slot; }
+    int slotCount() const { return m_slotCount; }
+    /// The slot t_k containing t, clamped to the day.
+    int slotOf(Seconds t) const;
+
+    /// L_l(p, ·, t_k) for the slot containing t; uniform for a resident not learned yet.
+    Eigen::Map<const RowVector> distribution(const std::string &residentId, Seconds t) const;
+
+    /// Eq. 5–6: g(p, R, t_k) = 1 if p was seen in R in slot k, f = Σ_R g; where f ≥ 1 the slot
+    /// becomes α·g/f + (1 − α)·L_l, other slots stay as they are.
+    void update(const std::string &residentId, const std::vector<Observation> &day, Real alpha);
+    /// The same from a day's detections (only residentId's count); throws InputError naming an
+    /// unknown region.
+    void update(const std::string &residentId, const std::vector<Detection> &day, const Floor &floor, Real alpha);
+
+    /// For persistence: the residents with a table, and each table (slots × E).
+    std::vector<std::string> residents() const;
+    bool hasTable(const std::string &residentId) const { return m_tables.count(residentId) > 0; }
+    /// The resident's table, or a uniform one if not learned yet.
+    Matrix table(const std::string &residentId) const;
+    /// Installs a stored table; it must be slotCount() × regionCount() (std::invalid_argument if not).
+    void setTable(const std::string &residentId, Matrix table);
+    void clear(const std::string &residentId) { m_tables.erase(residentId); }
+
+private:
+    Seconds m_slot = 300;
+    int m_slotCount = 288;
+    RowVector m_uniform;
+    std::map<std::string, Matrix> m_tables;
+};
+
+} // namespace musb

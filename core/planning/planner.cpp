@@ -1,0 +1,506 @@
+#include "planning/planner.h"
+#include "planning/planstep.h"
+
+#include "planning/backwardinduction.h"
+#include "planning/environmentprior.h"
+#include "model/error.h"
+#include "model/geometry.h"
+#include "planning/lastknownlocation.h"
+#include "planning/learnedbehaviour.h"
+#include "planning/likelihoodcombiner.h"
+#include "planning/motionmodel.h"
+#include "planning/priorityfunction.h"
+#include "planning/scheduleanalyzer.h"
+#include "planning/searchplanner.h"
+#include "planning/transitionsystem.h"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace musb {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// H = ⌈(t_max − t0)/Δt⌉, with a tolerance so that an exact multiple is not rounded up.
+int horizonSteps(Seconds start, Seconds deadline, Seconds dt)
+{
+    return std::max(1, ceilSteps((deadline - start) / dt));
+}
+
+/// The point at arc length s along a polyline (clamped to its ends).
+Point pointAlong(const Polyline &path, Real s)
+{
+    if (path.empty())
+        return {};
+    for (size_t i = 1; i < path.size(); ++i) {
+        const Real dx = path[i].x() - path[i - 1].x();
+        const Real dy = path[i].y() - path[i - 1].y();
+        const Real leg = std::sqrt(dx * dx + dy * dy);
+        if (s <= leg && leg > 0) {
+            const Real f = s / leg;
+            return {path[i - 1].x() + f * dx, path[i - 1].y() + f * dy};
+        }
+        s -= leg;
+    }
+    return path.back();
+}
+
+Point lerp(const Waypoint &a, const Waypoint &b, Seconds t)
+{
+    if (b.time <= a.time)
+        return b.position;
+    const Real f = (t - a.time) / (b.time - a.time);
+    return {a.position.x() + f * (b.position.x() - a.position.x()),
+            a.position.y() + f * (b.position.y() - a.position.y())};
+}
+
+std::string window(Seconds start, Seconds end)
+{
+    return formatTimeOfDay(start) + " and " + formatTimeOfDay(end);
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Precomputation
+
+Precomputation::Precomputation(const Home &home, const Date &date, const LearnedBehaviour *learned)
+    : m_home(home)
+    , m_date(date)
+{
+    const auto start = Clock::now();
+    m_floor = std::make_unique<Floor>(m_home);
+    m_motion = std::make_unique<MotionModel>(*m_floor);
+    const int regions = m_floor->regionCount();
+    m_schedules.reserve(m_home.residents.size());
+    for (const Resident &r : m_home.residents)
+        m_schedules.push_back(std::make_unique<ScheduleAnalyzer>(*m_motion, *m_floor, r, m_date, m_home.params));
+    m_environment = std::make_unique<EnvironmentPrior>(m_home, *m_floor);
+    if (learned && learned->regionCount() != regions)
+        throw InputError("learned", "the learned behaviour was made for a floor of " +
+                                        std::to_string(learned->regionCount()) + " regions, this one has " +
+                                        std::to_string(regions));
+    m_learned = learned ? std::make_unique<LearnedBehaviour>(*learned)
+                        : std::make_unique<LearnedBehaviour>(regions, m_home.params.learnedSlot);
+    for (const Resident &r : m_home.residents) {
+        m_absent.push_back(r.isAbsentOn(m_date));
+        std::vector<Busy> busy;
+        for (const ScheduleItem &item : r.itemsOn(m_date))
+            if (!item.available)
+                busy.push_back({{item.start, item.end}, m_floor->indexOf(item.region)});
+        m_unavailable.push_back(std::move(busy));
+    }
+    m_ms = millisecondsSince(start);
+}
+
+Precomputation::~Precomputation() = default;
+
+const Precomputation::Busy *Precomputation::busyAt(int resident, Seconds t) const
+{
+    for (const Busy &b : m_unavailable[static_cast<size_t>(resident)])
+        if (b.window.contains(t))
+            return &b;
+    return nullptr;
+}
+
+bool Precomputation::availableWhenSeen(int resident, Seconds t, RegionIndex where) const
+{
+    const Busy *b = busyAt(resident, t);
+    return !b || (where != b->region && t >= b->window.start + kSkipEvidence);
+}
+
+ResidentLikelihood Precomputation::likelihood(int resident, Seconds t, const std::vector<Detection> &seen) const
+{
+    const Resident &who = m_home.residents[static_cast<size_t>(resident)];
+    const int regions = m_floor->regionCount();
+    const ScheduleAnalyzer &schedule = *m_schedules[static_cast<size_t>(resident)];
+    const LastKnownLocation lastKnown(*m_motion, who.speed, LastKnownLocation::sightingsOf(who.id, seen, *m_floor));
+
+    ResidentLikelihood result;
+    result.schedule = schedule.at(t).transpose();
+    RowVector spread(regions);
+    lastKnown.distribution(t, spread);
+    result.lastKnown = spread.transpose();
+    result.learned = m_learned->distribution(who.id, t).transpose();
+    result.environment = m_environment->distribution(resident).transpose();
+
+    const LikelihoodCombiner::Weights w = LikelihoodCombiner::weights(
+        {schedule.variance(t), lastKnown.variance(t), LikelihoodCombiner::variance(result.learned.transpose()),
+         m_environment->variance(resident)});
+    std::copy(w.begin(), w.end(), result.weights);
+    result.combined.resize(regions);
+    LikelihoodCombiner::combine(w, result.schedule.transpose(), result.lastKnown.transpose(),
+                                result.learned.transpose(), result.environment.transpose(),
+                                result.combined.transpose());
+    return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plan
+
+Point Plan::positionAt(Seconds t) const
+{
+    const std::vector<Waypoint> &points = track.empty() ? waypoints : track;
+    if (points.empty())
+        return {};
+    if (t <= points.front().time)
+        return points.front().position;
+    if (t >= points.back().time)
+        return points.back().position;
+    const auto after = std::upper_bound(points.begin(), points.end(), t,
+                                        [](Seconds time, const Waypoint &w) { return time < w.time; });
+    return lerp(*(after - 1), *after, t);
+}
+
+Real Plan::priorityAt(int queryIndex, Seconds t) const
+{
+    if (steps <= 0 || t < query.start)
+        return 0;
+    const auto step = static_cast<Eigen::Index>(planStepIndex(t, query.start, dt));
+    if (step >= priority.cols())
+        return 0;
+    return priority(queryIndex, step);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Planner
+
+/// Everything a plan needs besides the Precomputation, kept between plans so that repeated
+/// queries do not allocate the MDP's tables again.
+struct Planner::Workspace
+{
+    explicit Workspace(const Precomputation &precomputation)
+        : pre(precomputation)
+        , system(pre.floor(), pre.home().params)
+        , induction(system)
+    {}
+
+    void fillRegionLikelihood(Plan &plan) const;
+    void fillAllowed(const Plan &plan);
+    void fillActions(Plan &plan) const;
+
+    const Precomputation &pre;
+    TransitionSystem system;
+    BackwardInduction induction;
+    PriorityFunction priority;
+    BackwardInduction::Mask allowed;
+    std::vector<int> actions;
+    std::vector<Real> rewards;
+};
+
+Planner::Planner(const Precomputation &pre)
+    : m_pre(pre)
+    , m_ws(std::make_unique<Workspace>(pre))
+{}
+
+Planner::~Planner() = default;
+
+namespace {
+
+/// Checks a query against the home; one Issue per fault (SPEC §10: exit 1).
+struct CheckedQuery
+{
+    std::vector<int> residents;
+    RegionIndex from = -1;
+};
+
+CheckedQuery checkQuery(const Precomputation &pre, const Query &query)
+{
+    const Home &home = pre.home();
+    Issues issues;
+    CheckedQuery checked;
+    if (query.find.empty())
+        issues.push_back(Issue::error("query", "no residents to find"));
+    std::set<std::string> listed;
+    for (const std::string &id : query.find) {
+        const int r = home.residentIndex(id);
+        if (r < 0) {
+            issues.push_back(Issue::error(id, "unknown resident: " + id));
+            continue;
+        }
+        if (!listed.insert(id).second) {
+            issues.push_back(Issue::error(id, "resident " + id + " is listed twice"));
+            continue;
+        }
+        if (pre.isAbsent(r)) {
+            issues.push_back(Issue::error(id, "resident " + id + " is absent on " + pre.date().toString() +
+                                                  " and cannot be searched for"));
+            continue;
+        }
+        checked.residents.push_back(r);
+    }
+    const std::string &fromId = query.from.empty() ? home.robotStartRegion : query.from;
+    checked.from = pre.floor().indexOf(fromId);
+    if (checked.from < 0)
+        issues.push_back(Issue::error(fromId.empty() ? "query" : fromId, "unknown start region: " + fromId));
+    if (query.start < 0 || query.start >= kDaySeconds)
+        issues.push_back(Issue::error("query", "the start must lie within the day"));
+    if (!(query.deadline > query.start))
+        issues.push_back(Issue::error("query", "the deadline must be after the start"));
+    else if (query.deadline > kDaySeconds)
+        issues.push_back(Issue::error("query", "the deadline is after 24:00"));
+    for (const Detection &d : query.seen) {
+        if (home.residentIndex(d.resident) < 0)
+            issues.push_back(Issue::error(d.resident, "detection of an unknown resident: " + d.resident));
+        if (pre.floor().indexOf(d.region) < 0)
+            issues.push_back(Issue::error(d.region, "detection in an unknown region: " + d.region));
+    }
+    if (!issues.empty())
+        throw InputError(std::move(issues));
+    return checked;
+}
+
+} // namespace
+
+Plan Planner::plan(const Query &query)
+{
+    Plan result;
+    plan(query, result);
+    return result;
+}
+
+namespace {
+
+void fillAvailability(const Precomputation &pre, Plan &plan)
+{
+    const auto residents = static_cast<Eigen::Index>(plan.residents.size());
+    plan.availability.resize(residents, plan.steps);
+    for (Eigen::Index p = 0; p < residents; ++p)
+        for (int i = 0; i < plan.steps; ++i)
+            plan.availability(p, i) = pre.availability(plan.residents[static_cast<size_t>(p)],
+                                                         plan.query.start + i * plan.dt);
+}
+
+// One visit per entry (step 0: the start region); the search window when it searches there.
+void fillVisits(Plan &plan)
+{
+    plan.visits.clear();
+    Visit current{plan.from, plan.query.start, std::nullopt, std::nullopt};
+    for (const PlannedAction &a : plan.actions) {
+        if (a.region != current.region) {
+            plan.visits.push_back(current);
+            current = Visit{a.region, a.time, std::nullopt, std::nullopt};
+        }
+        if (a.kind == ActionKind::Search) {
+            if (!current.searchStart)
+                current.searchStart = a.time;
+            current.searchEnd = a.time + plan.dt;
+        }
+    }
+    plan.visits.push_back(current);
+}
+
+/// The drive path of the drive under way at step: from the region before its first phase.
+const DrivePath &drivePath(const Floor &floor, const Plan &plan, int step)
+{
+    const PlannedAction &a = plan.actions[static_cast<size_t>(step)];
+    const int first = step - a.phase;
+    const RegionIndex from = first > 0 ? plan.actions[static_cast<size_t>(first) - 1].region : plan.from;
+    const DrivePath *d = floor.drive(from, a.to);
+    assert(d);
+    return *d;
+}
+
+// Waypoints at each step's start and at the end: rep(R) resting or searching, along the drive path
+// at robot speed driving. The track adds the drive paths' corners between them, so that
+// positionAt never cuts a doorway corner through a wall (SPEC §3).
+void fillWaypoints(const Precomputation &pre, Plan &plan)
+{
+    const Floor &floor = pre.floor();
+    const Real speed = pre.home().params.robotSpeed;
+    plan.waypoints.clear();
+    plan.track.clear();
+    const auto positionAfter = [&](const PlannedAction &a, Seconds tau) {
+        if (a.kind != ActionKind::Drive)
+            return floor.rep(a.region);
+        const DrivePath &d = drivePath(pre.floor(), plan, a.step);
+        return pointAlong(d.path, std::min(speed * tau, d.length));
+    };
+    for (const PlannedAction &a : plan.actions) {
+        const Waypoint w{a.time, positionAfter(a, a.phase * plan.dt)};
+        plan.waypoints.push_back(w);
+        plan.track.push_back(w);
+        if (a.kind != ActionKind::Drive)
+            continue;
+        const DrivePath &d = drivePath(pre.floor(), plan, a.step);
+        const Seconds began = a.time - a.phase * plan.dt;
+        const Real from = speed * a.phase * plan.dt;
+        const Real to = speed * (a.phase + 1) * plan.dt;
+        Real s = 0;
+        for (size_t i = 0; i < d.path.size(); ++i) {
+            if (i > 0)
+                s += std::hypot(d.path[i].x() - d.path[i - 1].x(), d.path[i].y() - d.path[i - 1].y());
+            if (s > from && s < to)
+                plan.track.push_back({began + s / speed, d.path[i]});
+        }
+    }
+    const PlannedAction &last = plan.actions.back();
+    const Waypoint end{plan.query.start + plan.steps * plan.dt, positionAfter(last, (last.phase + 1) * plan.dt)};
+    plan.waypoints.push_back(end);
+    plan.track.push_back(end);
+}
+
+void fillWarnings(const Precomputation &pre, Plan &plan)
+{
+    const Home &home = pre.home();
+    const Floor &floor = pre.floor();
+    const Seconds end = plan.query.start + plan.steps * plan.dt;
+    for (size_t q = 0; q < plan.residents.size(); ++q) {
+        const Resident &who = home.residents[static_cast<size_t>(plan.residents[q])];
+        const RegionIndex room = floor.indexOf(who.room);
+        if (room >= 0 && !std::isfinite(floor.robotDistance(plan.from, room)))
+            plan.warnings.push_back(Issue::warning(
+                who.id, "the private room " + who.room + " of " + who.id + " cannot be reached by the robot from " +
+                            floor.regionId(plan.from)));
+        else if (room >= 0 && !home.regions[static_cast<size_t>(room)].robotAllowed)
+            plan.warnings.push_back(Issue::warning(
+                who.id, "the robot may never enter the private room " + who.room + " of " + who.id));
+        if (plan.availability.row(static_cast<Eigen::Index>(q)).sum() == 0)
+            plan.warnings.push_back(Issue::warning(
+                who.id, who.id + " is not available at any time between " + window(plan.query.start, end)));
+    }
+}
+
+} // namespace
+
+void preparePlan(const Precomputation &pre, const Query &query, Plan &plan, PriorityFunction &priority)
+{
+    const CheckedQuery checked = checkQuery(pre, query);
+    const Parameters &params = pre.home().params;
+    plan.warnings.clear();
+    plan.query = query;
+    plan.query.date = pre.date(); // the schedules are those of the pre-computation's date
+    plan.residents = checked.residents;
+    plan.from = checked.from;
+    plan.dt = params.dt;
+    plan.steps = horizonSteps(query.start, query.deadline, params.dt);
+
+    fillAvailability(pre, plan);
+    priority.compute(plan.availability, plan.priority); // Eq. 15–16
+}
+
+void describePlan(const Precomputation &pre, Plan &plan)
+{
+    fillVisits(plan);
+    fillWaypoints(pre, plan);
+    fillWarnings(pre, plan);
+}
+
+void Planner::plan(const Query &query, Plan &plan)
+{
+    const auto start = Clock::now();
+    const Floor &floor = m_pre.floor();
+    const Parameters &params = m_pre.home().params;
+
+    preparePlan(m_pre, query, plan, m_ws->priority);
+    m_ws->fillRegionLikelihood(plan);
+    m_ws->fillAllowed(plan);
+
+    BackwardInduction &induction = m_ws->induction;
+    induction.solve(plan.regionLikelihood, m_ws->allowed, {params.gamma, params.cooldown, params.hDrives});
+    const int s0 = m_ws->system.idleState(plan.from);
+    plan.value = induction.value(s0);
+    if (!std::isfinite(plan.value))
+        throw InputError(floor.regionId(plan.from),
+                         "no plan: from " + floor.regionId(plan.from) + " at " + formatTimeOfDay(query.start) +
+                             " the robot cannot act until the deadline without entering a barred region");
+    induction.extract(s0, m_ws->actions);
+    induction.rewards(m_ws->actions, plan.regionLikelihood, m_ws->rewards);
+
+    m_ws->fillActions(plan);
+    describePlan(m_pre, plan);
+    plan.planMs = millisecondsSince(start);
+}
+
+
+// r(R, t_i) = Σ_p π_p(t_i) β_p(t_i) L(p, R, t_i) (Eq. 17 without δ), with L of Eq. 12 summed
+// component by component so that no distribution is formed.
+void Planner::Workspace::fillRegionLikelihood(Plan &plan) const
+{
+    const Floor &floor = pre.floor();
+    const Home &home = pre.home();
+    plan.regionLikelihood.resize(plan.steps, floor.regionCount()); // no reallocation if the size repeats
+    plan.regionLikelihood.setZero();
+    for (size_t q = 0; q < plan.residents.size(); ++q) {
+        const int p = plan.residents[q];
+        const Resident &who = home.residents[static_cast<size_t>(p)];
+        const ScheduleAnalyzer &schedule = pre.schedule(p);
+        const LastKnownLocation lastKnown(pre.motionModel(), who.speed,
+                                          LastKnownLocation::sightingsOf(who.id, plan.query.seen, floor));
+        const auto environment = pre.environment().distribution(p);
+        const Real environmentVariance = pre.environment().variance(p);
+        int learnedSlot = -1;
+        Real learnedVariance = 0;
+        for (int i = 0; i < plan.steps; ++i) {
+            const Real share = plan.priority(static_cast<Eigen::Index>(q), i) *
+                               plan.availability(static_cast<Eigen::Index>(q), i);
+            if (share == 0)
+                continue;
+            const Seconds t = plan.query.start + i * plan.dt;
+            const auto learned = pre.learned().distribution(who.id, t);
+            if (pre.learned().slotOf(t) != learnedSlot) {
+                learnedSlot = pre.learned().slotOf(t);
+                learnedVariance = LikelihoodCombiner::variance(learned);
+            }
+            const LikelihoodCombiner::Weights w = LikelihoodCombiner::weights(
+                {schedule.variance(t), lastKnown.variance(t), learnedVariance, environmentVariance});
+            auto row = plan.regionLikelihood.row(i);
+            row.noalias() += (share * w[0]) * schedule.at(t) + (share * w[2]) * learned + (share * w[3]) * environment;
+            lastKnown.accumulate(t, share * w[1], row);
+        }
+    }
+}
+
+void Planner::Workspace::fillAllowed(const Plan &plan)
+{
+    const Home &home = pre.home();
+    const bool restricted = std::any_of(home.regions.begin(), home.regions.end(), [](const Region &r) {
+        return !r.robotAllowed || !r.robotQuiet.empty();
+    });
+    if (!restricted) {
+        allowed.resize(0, 0);
+        return;
+    }
+    const int regions = pre.floor().regionCount();
+    if (allowed.rows() != plan.steps || allowed.cols() != regions)
+        allowed.resize(plan.steps, regions);
+    for (int i = 0; i < plan.steps; ++i)
+        for (RegionIndex r = 0; r < regions; ++r)
+            allowed(i, r) = pre.floor().robotAllowedAt(r, plan.query.start + i * plan.dt) ? 1 : 0;
+}
+
+void Planner::Workspace::fillActions(Plan &plan) const
+{
+    plan.actions.clear();
+    plan.actions.reserve(actions.size());
+    for (size_t i = 0; i < actions.size(); ++i) {
+        const TransitionSystem::Action &a = system.action(actions[i]);
+        PlannedAction step;
+        step.step = static_cast<int>(i);
+        step.time = plan.query.start + static_cast<Real>(i) * plan.dt;
+        step.kind = a.kind;
+        step.region = a.region;
+        step.to = a.kind == ActionKind::Drive ? a.to : -1;
+        step.phase = a.phase;
+        step.length = a.length;
+        step.reward = rewards[i];
+        plan.actions.push_back(step);
+    }
+}
+
+
+
+
+
+} // namespace musb

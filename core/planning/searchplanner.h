@@ -1,0 +1,59 @@
+#pragma once
+// The planner a user plans with (SPEC §13): the paper's M-USB, literal (Planner, SPEC §6), or this
+// project's belief planner (BeliefPlanner, the default of the studio, `plan` and `dispatch`),
+// behind one facade that makes the same Plan. Also the parts of planning both share.
+
+#include "planning/beliefplanner.h"
+#include "planning/planner.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace musb {
+
+class BeliefPlanner;
+class PriorityFunction;
+
+enum class PlannerKind { Musb, Belief };
+
+/// "musb" → Musb, "musb-belief" → Belief; nothing for any other name (the walks, the oracle).
+std::optional<PlannerKind> plannerKind(const std::string &name);
+std::string plannerName(PlannerKind kind);
+
+/// Shared by both planners: checks the query (the faults Planner::plan names) and fills query,
+/// residents, from, dt, steps, availability β and priority π (Eq. 15–16).
+void preparePlan(const Precomputation &pre, const Query &query, Plan &plan, PriorityFunction &priority);
+/// Shared by both planners: visits, waypoints and track from plan.actions, and the warnings.
+void describePlan(const Precomputation &pre, Plan &plan);
+
+/// Plans queries with the chosen planner; reusable, not thread-safe per instance.
+class SearchPlanner final
+{
+public:
+    explicit SearchPlanner(const Precomputation &pre, PlannerKind kind = PlannerKind::Belief);
+    ~SearchPlanner();
+    SearchPlanner(const SearchPlanner &) = delete;
+    SearchPlanner &operator=(const SearchPlanner &) = delete;
+
+    /// As Planner::plan: throws InputError for a query that does not hold. looks: what the robot
+    /// has seen of the floor since the search began (musb-belief's negative information; the
+    /// literal planner has no such thing and ignores it).
+    Plan plan(const Query &query, const LookMemory *looks = nullptr);
+    void plan(const Query &query, Plan &result, const LookMemory *looks = nullptr);
+
+    /// No looks yet, for this floor (empty for the literal planner).
+    LookMemory noLooks() const;
+    /// Adds to looks what the robot carried out of plan up to `until` (BeliefPlanner::recordPlan).
+    void recordPlan(const Plan &plan, Seconds until, LookMemory &looks) const;
+
+    PlannerKind kind() const { return m_kind; }
+    std::string name() const { return plannerName(m_kind); }
+
+private:
+    PlannerKind m_kind;
+    std::unique_ptr<Planner> m_literal;
+    std::unique_ptr<BeliefPlanner> m_belief;
+};
+
+} // namespace musb

@@ -1,0 +1,86 @@
+#pragma once
+// One renderer for plans (the paper's Fig. 1): the floor, the reward heatmap at one time, the
+// trajectory and a timeline of the plan's sequences. Used by `musb plan --png/--svg/--pdf` and the
+// studio's exports; QtGui/QtSvg only.
+
+#include "model/floor.h"
+#include "model/home.h"
+#include "planning/planner.h"
+
+#include <QColor>
+#include <QRectF>
+#include <QSizeF>
+#include <QString>
+#include <QTransform>
+
+#include <vector>
+
+class QPainter;
+
+namespace musb::doc {
+
+enum class ImageFormat { Png, Svg, Pdf };
+
+/// Paints a home's floor with a plan in a scene whose width is fixed and height follows the floor.
+class PlanRenderer final
+{
+public:
+    /// The scene's width in its own units; sceneSize() scales with it, text included.
+    static constexpr qreal kSceneWidth = 1600;
+
+    /// home and floor must outlive the renderer (or the next setHome()).
+    void setHome(const Home &home, const Floor &floor);
+    /// plan may be null (floor only); it must outlive the renderer or the next setPlan().
+    void setPlan(const Plan *plan);
+    /// The time of the heatmap (clamped to the plan's window); default the plan's start.
+    void setTime(Seconds t);
+    /// Overrides the title line (default: the query).
+    void setTitle(const QString &title);
+    /// What the rooms are coloured by when it is not the search reward (the studio's heatmap
+    /// modes: a likelihood, a component, availability): a value per region index, and the
+    /// legend's title and unit. Empty values: the reward again.
+    struct HeatLayer
+    {
+        std::vector<Real> values;
+        QString title;
+        QString unit;
+    };
+    void setHeatLayer(HeatLayer layer);
+
+    QSizeF sceneSize() const;
+    /// Paints the whole scene scaled into target (aspect kept, centred).
+    void paint(QPainter &painter, const QRectF &target) const;
+
+    /// Maps a world point (metres, y up) to where paint(…, target) draws it.
+    QTransform worldTransform(const QRectF &target) const;
+    /// The heatmap's value per region at the current time: r(R,t)/A(R) (empty without a plan).
+    std::vector<Real> heat() const;
+    /// The heatmap colour of a value v in [0, max] (white → red, Fig. 1).
+    static QColor heatColour(Real v, Real max);
+
+private:
+    struct Layout;
+    Layout layout() const;
+    int step() const;
+    QString title(bool idsOnly = false) const;
+    void paintFloor(QPainter &p, const Layout &l) const;
+    void paintLabels(QPainter &p, const Layout &l) const;
+    void paintMarkers(QPainter &p, const Layout &l) const;
+    void paintTrajectory(QPainter &p, const Layout &l) const;
+    void paintLegend(QPainter &p, const Layout &l) const;
+    void paintTimeline(QPainter &p, const Layout &l) const;
+    std::vector<QPointF> trajectory(const Layout &l) const;
+
+    const Home *m_home = nullptr;
+    const Floor *m_floor = nullptr;
+    const Plan *m_plan = nullptr;
+    std::optional<Seconds> m_time;
+    QString m_title;
+    HeatLayer m_layer;
+};
+
+/// Renders to a file: PNG (kSceneWidth pixels wide, antialiased), SVG or PDF. False and *error on failure.
+bool writePlanImage(const PlanRenderer &renderer, const QString &path, ImageFormat format,
+                    QString *error = nullptr);
+
+} // namespace musb::doc
