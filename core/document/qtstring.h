@@ -4,6 +4,7 @@
 #include <QString>
 
 #include <string>
+#include <string_view>
 
 namespace musb {
 
@@ -11,6 +12,12 @@ namespace musb {
 inline QString qs(const std::string &text)
 {
     return QString::fromStdString(text);
+}
+
+/// std::string_view → QString, UTF-8.
+inline QString qs(std::string_view text)
+{
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
 }
 
 } // namespace musb

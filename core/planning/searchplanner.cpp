@@ -2,29 +2,20 @@
 
 #include "planning/beliefplanner.h"
 
+#include <stdexcept>
+
 namespace musb {
 
-std::optional<PlannerKind> plannerKind(const std::string &name)
-{
-    if (name == "musb")
-        return PlannerKind::Musb;
-    if (name == "musb-belief")
-        return PlannerKind::Belief;
-    return std::nullopt;
-}
-
-std::string plannerName(PlannerKind kind)
-{
-    return kind == PlannerKind::Belief ? "musb-belief" : "musb";
-}
-
-SearchPlanner::SearchPlanner(const Precomputation &pre, PlannerKind kind)
+SearchPlanner::SearchPlanner(const Precomputation &pre, PlannerId kind)
     : m_kind(kind)
 {
-    if (kind == PlannerKind::Belief)
+    if (kind == PlannerId::MusbBelief)
         m_belief = std::make_unique<BeliefPlanner>(pre);
-    else
+    else if (kind == PlannerId::Musb)
         m_literal = std::make_unique<Planner>(pre);
+    else
+        throw std::invalid_argument(std::string(planners::info(kind).name) + " plans for no robot: "
+                                    + std::string(planners::info(kind).simulationOnly));
 }
 
 SearchPlanner::~SearchPlanner() = default;

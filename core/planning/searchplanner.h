@@ -5,21 +5,15 @@
 
 #include "planning/beliefplanner.h"
 #include "planning/planner.h"
+#include "planning/plannerregistry.h"
 
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace musb {
 
 class BeliefPlanner;
 class PriorityFunction;
-
-enum class PlannerKind { Musb, Belief };
-
-/// "musb" → Musb, "musb-belief" → Belief; nothing for any other name (the walks, the oracle).
-std::optional<PlannerKind> plannerKind(const std::string &name);
-std::string plannerName(PlannerKind kind);
 
 /// Shared by both planners: checks the query (the faults Planner::plan names) and fills query,
 /// residents, from, dt, steps, availability β and priority π (Eq. 15–16).
@@ -31,7 +25,9 @@ void describePlan(const Precomputation &pre, Plan &plan);
 class SearchPlanner final
 {
 public:
-    explicit SearchPlanner(const Precomputation &pre, PlannerKind kind = PlannerKind::Belief);
+    /// kind: one that plans for a robot (planners::info(kind).plansForRobot; std::invalid_argument
+    /// for any other).
+    explicit SearchPlanner(const Precomputation &pre, PlannerId kind = PlannerId::MusbBelief);
     ~SearchPlanner();
     SearchPlanner(const SearchPlanner &) = delete;
     SearchPlanner &operator=(const SearchPlanner &) = delete;
@@ -47,11 +43,11 @@ public:
     /// Adds to looks what the robot carried out of plan up to `until` (BeliefPlanner::recordPlan).
     void recordPlan(const Plan &plan, Seconds until, LookMemory &looks) const;
 
-    PlannerKind kind() const { return m_kind; }
-    std::string name() const { return plannerName(m_kind); }
+    PlannerId kind() const { return m_kind; }
+    std::string name() const { return std::string(planners::info(m_kind).name); }
 
 private:
-    PlannerKind m_kind;
+    PlannerId m_kind;
     std::unique_ptr<Planner> m_literal;
     std::unique_ptr<BeliefPlanner> m_belief;
 };

@@ -1,5 +1,6 @@
 #include "rendering/experimentchart.h"
 
+#include "planning/plannerregistry.h"
 #include "rendering/painting.h"
 #include "rendering/pngimage.h"
 #include <QFont>
@@ -33,18 +34,22 @@ ExperimentChart::ExperimentChart(const ExperimentResult &result)
 
 QColor ExperimentChart::strategyColour(const std::string &strategy)
 {
-    if (strategy == "musb")
-        return QColor(0x1f, 0x5f, 0xbf);
-    if (strategy == "musb-memory")
-        return QColor(0x7b, 0x3f, 0xb5);
-    if (strategy == "wiw")
-        return QColor(0xe6, 0x7e, 0x22);
-    if (strategy == "random")
-        return QColor(0x5d, 0x8a, 0x3a);
-    if (strategy == "musb-belief") // apart from the walks' orange and green and musb-memory's purple
-        return QColor(0xc0, 0x1f, 0x4f);
-    if (strategy == "oracle") // the limit, not a strategy to pick: near black
-        return QColor(0x33, 0x33, 0x33);
+    if (const PlannerInfo *p = planners::find(strategy)) {
+        switch (p->id) {
+        case PlannerId::Musb:
+            return QColor(0x1f, 0x5f, 0xbf);
+        case PlannerId::MusbMemory:
+            return QColor(0x7b, 0x3f, 0xb5);
+        case PlannerId::WeightedWalk:
+            return QColor(0xe6, 0x7e, 0x22);
+        case PlannerId::RandomWalk:
+            return QColor(0x5d, 0x8a, 0x3a);
+        case PlannerId::MusbBelief: // apart from the walks' orange and green and musb-memory's purple
+            return QColor(0xc0, 0x1f, 0x4f);
+        case PlannerId::Oracle: // the limit, not a strategy to pick: near black
+            return QColor(0x33, 0x33, 0x33);
+        }
+    }
     return QColor::fromHsv(int(std::hash<std::string>{}(strategy) % 360), 160, 170);
 }
 

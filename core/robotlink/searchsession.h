@@ -40,7 +40,7 @@ public:
         /// Goals that fail one after the other (aborted, refused) before the search ends and the
         /// staff take over; each failure before that replans from the robot's last pose.
         int maxGoalFailures = 3;
-        PlannerKind planner = PlannerKind::Belief; ///< SPEC §13: musb-belief unless told otherwise
+        PlannerId planner = PlannerId::MusbBelief; ///< SPEC §13: musb-belief unless told otherwise
     };
 
     /// One resident found: where and when.

@@ -18,7 +18,7 @@ class BeliefStrategy final : public Strategy
 public:
     BeliefStrategy(const SimWorld &world, BeliefPlanner &planner, const StrategyContext &context);
 
-    std::string name() const override { return "musb-belief"; }
+    std::string name() const override { return std::string(planners::info(PlannerId::MusbBelief).name); }
     RobotCommand next(const RobotView &view) override;
     bool found(const RobotView &view, int resident) override;
     int plans() const override { return static_cast<int>(m_planDurations.size()); }

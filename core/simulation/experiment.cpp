@@ -99,9 +99,8 @@ Experiment::Experiment(const Precomputation &pre, ExperimentOptions options)
     , m_world(std::make_unique<SimWorld>(pre))
 {
     Issues issues;
-    const std::vector<std::string> known = strategyNames();
     for (const std::string &s : m_options.strategies)
-        if (std::find(known.begin(), known.end(), s) == known.end())
+        if (!planners::find(s))
             issues.push_back(Issue::error(s, "unknown strategy \"" + s + "\""));
     int present = 0;
     for (int r = 0; r < m_world->residentCount(); ++r)
@@ -201,7 +200,7 @@ ExperimentResult Experiment::run()
         if (!planner)
             planner = std::make_unique<Planner>(m_pre);
         std::unique_ptr<BeliefPlanner> &belief = beliefs[static_cast<size_t>(worker)];
-        if (!belief && m_options.strategies[job.strategy] == "musb-belief")
+        if (!belief && planners::find(m_options.strategies[job.strategy])->usesBeliefPlanner)
             belief = std::make_unique<BeliefPlanner>(m_pre);
         const std::uint64_t seed = runSeed(job.n, job.deadlineMin, job.run);
         const SimQuery q = query(job.n, job.deadlineMin, job.run);

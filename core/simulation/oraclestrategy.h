@@ -28,7 +28,7 @@ class OracleStrategy final : public Strategy
 public:
     explicit OracleStrategy(const SimWorld &world);
 
-    std::string name() const override { return "oracle"; }
+    std::string name() const override { return std::string(planners::info(PlannerId::Oracle).name); }
     RobotCommand next(const RobotView &view) override;
     bool found(const RobotView &, int) override { return false; } // decide afresh after the meeting
 

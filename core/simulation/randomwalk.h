@@ -15,7 +15,7 @@ class RandomWalk final : public Strategy
 public:
     RandomWalk(const SimWorld &world, std::uint64_t seed);
 
-    std::string name() const override { return "random"; }
+    std::string name() const override { return std::string(planners::info(PlannerId::RandomWalk).name); }
     RobotCommand next(const RobotView &view) override;
 
 private:

@@ -58,16 +58,17 @@ StrategyContext strategyContext(const SimWorld &world, Planner &planner, const S
 SimulationResult simulate(const SimWorld &world, Planner &planner, const SimQuery &q, const std::string &strategy,
                           std::uint64_t seed, const SimulationOptions &options, BeliefPlanner *belief)
 {
+    const PlannerInfo *info = planners::find(strategy);
+    if (!info)
+        throw InputError("strategy", "unknown strategy \"" + strategy + "\"");
     std::unique_ptr<BeliefPlanner> own;
-    if (!belief && strategy == "musb-belief") {
+    if (!belief && info->usesBeliefPlanner) {
         own = std::make_unique<BeliefPlanner>(world.precomputation());
         belief = own.get();
     }
     // The strategy's own stream; the simulator's derive from seed too.
     const StrategyContext context = strategyContext(world, planner, q, mixSeed(seed, 2), belief);
-    const std::unique_ptr<Strategy> s = makeStrategy(strategy, context);
-    if (!s)
-        throw InputError("strategy", "unknown strategy \"" + strategy + "\"");
+    const std::unique_ptr<Strategy> s = makeStrategy(info->id, context);
     Simulator simulator(world, q, options, seed);
     return simulator.run(*s);
 }

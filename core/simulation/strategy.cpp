@@ -10,27 +10,16 @@
 
 namespace musb {
 
-std::vector<std::string> strategyNames()
+std::unique_ptr<Strategy> makeStrategy(PlannerId id, const StrategyContext &context)
 {
-    return {"musb", "musb-memory", "musb-belief", "wiw", "random", "oracle"};
-}
-
-std::string strategyNamesText()
-{
-    std::string text;
-    for (const std::string &name : strategyNames())
-        text += (text.empty() ? "" : ", ") + name;
-    return text;
-}
-
-std::unique_ptr<Strategy> makeStrategy(const std::string &name, const StrategyContext &context)
-{
-    if (name == "musb" || name == "musb-memory") {
+    switch (id) {
+    case PlannerId::Musb:
+    case PlannerId::MusbMemory: {
         if (!context.planner)
             return nullptr;
         MusbOptions options;
-        options.name = name;
-        if (name == "musb-memory") {
+        options.name = planners::info(id).name;
+        if (id == PlannerId::MusbMemory) {
             // This project's improvement (see MusbOptions): negative information, replanning
             // after every search, and so no step timing to keep.
             options.memory = 600;
@@ -39,15 +28,22 @@ std::unique_ptr<Strategy> makeStrategy(const std::string &name, const StrategyCo
         }
         return std::make_unique<MusbStrategy>(*context.world, *context.planner, context, options);
     }
-    if (name == "musb-belief")
+    case PlannerId::MusbBelief:
         return context.belief ? std::make_unique<BeliefStrategy>(*context.world, *context.belief, context) : nullptr;
-    if (name == "wiw")
+    case PlannerId::WeightedWalk:
         return std::make_unique<WeightedInformedWalk>(*context.world, context.seed);
-    if (name == "random")
+    case PlannerId::RandomWalk:
         return std::make_unique<RandomWalk>(*context.world, context.seed);
-    if (name == "oracle")
+    case PlannerId::Oracle:
         return std::make_unique<OracleStrategy>(*context.world);
+    }
     return nullptr;
+}
+
+std::unique_ptr<Strategy> makeStrategy(std::string_view name, const StrategyContext &context)
+{
+    const PlannerInfo *p = planners::find(name);
+    return p ? makeStrategy(p->id, context) : nullptr;
 }
 
 } // namespace musb

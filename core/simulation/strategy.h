@@ -4,10 +4,14 @@
 
 #include "model/home.h"
 #include "model/types.h"
+#include "planning/plannerregistry.h"
+#include "planning/plannerregistry.h"
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <string_view>
 #include <vector>
 
 namespace musb {
@@ -87,11 +91,10 @@ struct StrategyContext final
     std::uint64_t seed = 0;
 };
 
-/// The strategy called name ("musb", "wiw", "random", "oracle", "musb-…" variants), or null if unknown.
-std::unique_ptr<Strategy> makeStrategy(const std::string &name, const StrategyContext &context);
-/// The names makeStrategy() knows.
-std::vector<std::string> strategyNames();
-/// Those names as "a, b, c" (for messages).
-std::string strategyNamesText();
+/// The simulated robot's strategy for the planner registry's entry `id` (core/planning/plannerregistry.h);
+/// null where the context lacks the planner it needs.
+std::unique_ptr<Strategy> makeStrategy(PlannerId id, const StrategyContext &context);
+/// The same by name; null for a name the registry does not know.
+std::unique_ptr<Strategy> makeStrategy(std::string_view name, const StrategyContext &context);
 
 } // namespace musb

@@ -20,7 +20,7 @@ public:
     /// noRepeat: how many other regions must be searched before one is searched again (4).
     WeightedInformedWalk(const SimWorld &world, std::uint64_t seed, int noRepeat = 4);
 
-    std::string name() const override { return "wiw"; }
+    std::string name() const override { return std::string(planners::info(PlannerId::WeightedWalk).name); }
     RobotCommand next(const RobotView &view) override;
 
     /// The room weights for these residents still to find: each class's weight split equally over

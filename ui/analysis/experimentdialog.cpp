@@ -1,5 +1,6 @@
 #include "experimentdialog.h"
 
+#include "planning/plannerregistry.h"
 #include "localeformat.h"
 
 #include "rendering/experimentchart.h"
@@ -109,11 +110,11 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     m_from->setCurrentIndex(qMax(0, m_from->findData(QString::fromStdString(home.robotStartRegion))));
 
     auto *strategies = new QVBoxLayout;
-    for (const std::string &name : strategyNames()) {
+    for (const std::string &name : planners::names()) {
         auto *box = new QCheckBox(QString::fromStdString(name), this);
         box->setObjectName(QString::fromStdString(name));
         // The paper's comparison (`musb experiment`'s default) and the planner the studio plans with.
-        box->setChecked(name == plannerName(PlannerKind::Belief)
+        box->setChecked(name == planners::defaultPlanner().name
                         || std::find(defaults.strategies.begin(), defaults.strategies.end(), name) != defaults.strategies.end());
         strategies->addWidget(box);
         m_strategies.push_back(box);

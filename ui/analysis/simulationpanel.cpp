@@ -1,8 +1,10 @@
 #include "simulationpanel.h"
 
 #include "canvas/floorscene.h"
+#include "document/qtstring.h"
 #include "model/error.h"
 #include "model/floor.h"
+#include "planning/plannerregistry.h"
 #include "simulationoverlayitem.h"
 #include "workerthread.h"
 
@@ -64,9 +66,9 @@ SimulationPanel::SimulationPanel(FloorScene *scene, QWidget *parent)
     , m_events(new QListWidget(this))
     , m_timer(new QTimer(this))
 {
-    for (const std::string &name : strategyNames())
-        m_strategy->addItem(QString::fromStdString(name), QString::fromStdString(name));
-    m_strategy->setCurrentIndex(m_strategy->findData(QStringLiteral("musb-belief"))); // SPEC §13: the default
+    for (const PlannerInfo &p : planners::all())
+        m_strategy->addItem(qs(p.name), qs(p.name));
+    m_strategy->setCurrentIndex(m_strategy->findData(qs(planners::defaultPlanner().name))); // SPEC §13
     m_strategy->setToolTip(tr("musb-belief: this project's planner (a belief over the rooms, corrected by where the "
                               "robot looked); musb: the planner as the paper has it; musb-memory: the paper's with a "
                               "memory of where it looked; wiw: Weighted Informed Walk; random: Random Walk; oracle: "

@@ -6,6 +6,8 @@
 #include "timebar.h"
 
 #include "editing/editordocument.h"
+#include "document/qtstring.h"
+#include "planning/plannerregistry.h"
 #include "planning/searchplanner.h"
 
 #include <QAction>
@@ -77,18 +79,19 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
             [this] { m_overlay->setResident(m_residentCombo->currentData().toInt()); });
 
     // SPEC §13: the preview says which planner it shows, and the user may switch.
-    QMenu *planners = m_menu->addMenu(tr("P&lanner"));
+    QMenu *plannerMenu = m_menu->addMenu(tr("P&lanner"));
     m_plannerCombo->setObjectName(QStringLiteral("PlannerCombo"));
-    const struct { PlannerKind kind; QString detail; } kinds[] = {
-        {PlannerKind::Belief, tr("This project's planner: it remembers where the robot looked in vain and where "
-                                 "residents were just seen")},
-        {PlannerKind::Musb, tr("The paper's M-USB, literal, for comparison")},
-    };
-    for (const auto &entry : kinds) {
-        const PlannerKind kind = entry.kind; // a lambda may not capture a structured binding in clang 14
-        const QString &detail = entry.detail;
-        const QString name = QString::fromStdString(plannerName(kind));
-        QAction *a = planners->addAction(name);
+    for (const PlannerInfo &p : planners::all()) {
+        if (!p.plansForRobot)
+            continue; // the walks and the oracle exist only in simulation
+        const PlannerId kind = p.id;
+        const QString detail = kind == PlannerId::MusbBelief
+                                   ? tr("This project's planner: it remembers where the robot looked in vain and where "
+                                        "residents were just seen")
+                               : kind == PlannerId::Musb ? tr("The paper's M-USB, literal, for comparison")
+                                                         : qs(p.summary);
+        const QString name = qs(p.name);
+        QAction *a = plannerMenu->addAction(name);
         a->setToolTip(detail);
         a->setCheckable(true);
         a->setChecked(kind == controller->planner());
@@ -101,7 +104,7 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     m_plannerCombo->setCurrentIndex(m_plannerCombo->findData(int(controller->planner())));
     m_plannerCombo->setToolTip(tr("Which planner the preview shows: musb-belief (this project's) or musb (the paper's)"));
     connect(m_plannerCombo, &QComboBox::currentIndexChanged, this,
-            [this] { m_controller->setPlanner(PlannerKind(m_plannerCombo->currentData().toInt())); });
+            [this] { m_controller->setPlanner(PlannerId(m_plannerCombo->currentData().toInt())); });
     connect(controller, &PreviewController::plannerChanged, this, &PreviewActions::syncPlanner);
 
     m_menu->addSeparator();
@@ -134,7 +137,7 @@ void PreviewActions::syncMode(int mode)
     m_overlay->setMode(m);
 }
 
-void PreviewActions::syncPlanner(PlannerKind kind)
+void PreviewActions::syncPlanner(PlannerId kind)
 {
     showChosen(m_planners, m_plannerCombo, int(kind));
 }

@@ -5,7 +5,7 @@
 #include <QObject>
 
 namespace musb {
-enum class PlannerKind;
+enum class PlannerId;
 }
 
 class QAction;
@@ -43,7 +43,7 @@ signals:
 private:
     void refillResidents();
     void syncMode(int mode);
-    void syncPlanner(PlannerKind kind);
+    void syncPlanner(PlannerId kind);
 
     PreviewController *m_controller;
     PreviewOverlay *m_overlay;

@@ -77,7 +77,7 @@ void PreviewController::setQuery(const Query &query)
     setTime(m_time == oldStart ? m_query.start : m_time);
 }
 
-void PreviewController::setPlanner(PlannerKind kind)
+void PreviewController::setPlanner(PlannerId kind)
 {
     if (kind == m_plannerKind)
         return;

@@ -37,8 +37,8 @@ public:
     /// The newest snapshot shown (null before the first plan).
     SnapshotPtr current() const;
     /// The planner the preview plans with (SPEC §13: musb-belief by default).
-    PlannerKind planner() const { return m_plannerKind; }
-    void setPlanner(PlannerKind kind);
+    PlannerId planner() const { return m_plannerKind; }
+    void setPlanner(PlannerId kind);
 
     /// The scrubbed time, within [query.start, query.deadline].
     Seconds time() const;
@@ -75,7 +75,7 @@ signals:
     void planningStarted(quint64 generation);
     /// The query changed (by setQuery, or residents pruned after they left the home).
     void queryChanged(const musb::Query &query);
-    void plannerChanged(musb::PlannerKind kind);
+    void plannerChanged(musb::PlannerId kind);
 
 private:
     void onDocumentChanged(const doc::ChangeEvent &event);
@@ -86,7 +86,7 @@ private:
     doc::EditorDocument *m_doc;
     std::shared_ptr<const LearnedBehaviour> m_learned;
     Query m_query;
-    PlannerKind m_plannerKind = PlannerKind::Belief;
+    PlannerId m_plannerKind = PlannerId::MusbBelief;
     Seconds m_time = 0;
     SnapshotPtr m_current;
     quint64 m_generation = 0;

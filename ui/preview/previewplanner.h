@@ -25,7 +25,7 @@ struct PreviewJob final
     Home home;
     std::shared_ptr<const LearnedBehaviour> learned; ///< null: uniform L_l
     Query query;
-    PlannerKind planner = PlannerKind::Belief;
+    PlannerId planner = PlannerId::MusbBelief;
     qint64 changedNs = 0;
 };
 

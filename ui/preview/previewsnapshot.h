@@ -24,7 +24,7 @@ struct PreviewSnapshot final
     /// The query as planned (residents in order, start, deadline, from, date, detections).
     Query query;
     /// The planner that made it (SPEC §13: musb-belief unless the user chose musb).
-    PlannerKind planner = PlannerKind::Belief;
+    PlannerId planner = PlannerId::MusbBelief;
     /// Null when planning failed; issues then say why.
     std::shared_ptr<const Plan> plan;
     Issues issues;

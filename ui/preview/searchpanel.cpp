@@ -388,7 +388,7 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
         const Seconds until = last == actions.rend() ? s->plan->query.start : last->time + s->plan->dt;
         lines << tr("Plan by %1: %n room(s) entered, %2 searched until %3; planned in %4 ms (%5 ms after the change).",
                     nullptr, int(s->plan->visits.size()))
-                     .arg(qs(plannerName(s->planner)))
+                     .arg(qs(planners::info(s->planner).name))
                      .arg(searches)
                      .arg(localeformat::timeOfDay(until))
                      .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);

@@ -2,6 +2,7 @@
 
 #include "command/context.h"
 #include "command/planneroption.h"
+#include "planning/searchplanner.h"
 
 #include "planning/planner.h"
 
@@ -149,7 +150,7 @@ int benchCommand(Context &ctx)
     ctx.addDateOption();
     ctx.addJsonOption();
     ctx.parse();
-    const PlannerKind kind = plannerOption(ctx);
+    const PlannerId kind = plannerOption(ctx);
     const std::vector<int> ks = ctx.intList(QStringLiteral("k"), {1, 5, 10, 15});
     const std::vector<int> horizons = ctx.intList(QStringLiteral("horizon"), {10, 30, 60, 120});
     const int repeat = ctx.integer(QStringLiteral("repeat"), 0, 1);
@@ -197,7 +198,7 @@ int benchCommand(Context &ctx)
     }
 
     if (!ctx.json()) {
-        ctx.out() << "Planner: " << qs(plannerName(kind)) << "\n";
+        ctx.out() << "Planner: " << qs(planners::info(kind).name) << "\n";
         printTable(ctx.out(), precomputeMs, precomputeRepeats, cells, ks, horizons);
         return ExitOk;
     }
@@ -210,7 +211,7 @@ int benchCommand(Context &ctx)
                                  {QStringLiteral("cold_median_ms"), c.coldMedianMs},
                                  {QStringLiteral("cpu_median_ms"), c.cpuMedianMs},
                                  {QStringLiteral("repeats"), c.repeats}});
-    ctx.writeJson({{QStringLiteral("strategy"), qs(plannerName(kind))},
+    ctx.writeJson({{QStringLiteral("strategy"), qs(planners::info(kind).name)},
                    {QStringLiteral("precompute_ms"), precomputeMs},
                    {QStringLiteral("precompute_repeats"), precomputeRepeats},
                    {QStringLiteral("plans"), plans},

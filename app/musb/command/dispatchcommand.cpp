@@ -179,7 +179,7 @@ int dispatchCommand(Context &ctx)
     ctx.parse();
     const Date date = ctx.date();
     ctx.checkQueryUsage();
-    const PlannerKind kind = plannerOption(ctx); // exit 2 for the oracle or a walk
+    const PlannerId kind = plannerOption(ctx); // exit 2 for the oracle or a walk
     const RosbridgeClient::Settings settings = clientSettings(ctx);
     const bool follow = ctx.isSet(QStringLiteral("follow"));
     const double connectTimeout = ctx.number(QStringLiteral("connect-timeout"), 30);

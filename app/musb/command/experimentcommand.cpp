@@ -31,7 +31,7 @@ void declareOptions(Context &ctx)
     ctx.addValueOption(QStringLiteral("at"), QStringLiteral("TIME"), QStringLiteral("start of every query"), QStringLiteral("13:30"));
     ctx.addValueOption(QStringLiteral("from"), QStringLiteral("REGION"), QStringLiteral("the robot's start (default robot.start_region)"));
     ctx.addValueOption(QStringLiteral("strategies"), QStringLiteral("LIST"),
-                       QStringLiteral("of musb, musb-memory, musb-belief (this project's planner), wiw, random, oracle (the limit)"),
+                       QStringLiteral("of %1").arg(qs(planners::describe())),
                        QStringLiteral("musb,wiw,random"));
     ctx.addValueOption(QStringLiteral("seed"), QStringLiteral("S"), QStringLiteral("the experiment's seed; every run's derives from it"), QStringLiteral("1"));
     ctx.addValueOption(QStringLiteral("threads"), QStringLiteral("N"), QStringLiteral("worker threads (default: all cores); the results do not depend on it"));
@@ -43,11 +43,10 @@ void declareOptions(Context &ctx)
 
 std::vector<std::string> strategies(const Context &ctx)
 {
-    const std::vector<std::string> known = strategyNames();
     std::vector<std::string> chosen;
     for (const QString &s : ctx.list(QStringLiteral("strategies"))) {
-        if (std::find(known.begin(), known.end(), s.toStdString()) == known.end())
-            throw CommandExit::usage(QStringLiteral("--strategies: unknown strategy '%1' (known: %2)").arg(s, qs(strategyNamesText())));
+        if (!planners::find(s.toStdString()))
+            throw CommandExit::usage(QStringLiteral("--strategies: unknown strategy '%1' (known: %2)").arg(s, qs(planners::namesText())));
         chosen.push_back(s.toStdString());
     }
     if (chosen.empty())

@@ -3,6 +3,7 @@
 
 #include "command/context.h"
 #include "command/planneroption.h"
+#include "planning/searchplanner.h"
 
 #include "document/planjson.h"
 #include "rendering/planrenderer.h"
@@ -61,13 +62,13 @@ std::vector<Row> rows(const Plan &plan, const Floor &floor)
     return result;
 }
 
-void printHeader(QTextStream &out, const Plan &plan, const Precomputation &pre, PlannerKind kind)
+void printHeader(QTextStream &out, const Plan &plan, const Precomputation &pre, PlannerId kind)
 {
     QStringList names;
     for (int r : plan.residents)
         names << qs(pre.home().residents[static_cast<size_t>(r)].id);
     // The literal planner's output stays as it was; any other names itself.
-    out << (kind == PlannerKind::Musb ? QStringLiteral("Plan") : QStringLiteral("Plan (%1)").arg(qs(plannerName(kind))))
+    out << (kind == PlannerId::Musb ? QStringLiteral("Plan") : QStringLiteral("Plan (%1)").arg(qs(planners::info(kind).name)))
         << ": find " << names.join(QStringLiteral(", ")) << " on " << qs(plan.query.date.toString())
         << " from " << timeString(plan.query.start) << " to " << timeString(plan.query.deadline)
         << ", starting in " << qs(pre.floor().regionId(plan.from)) << '\n'
@@ -153,7 +154,7 @@ int planCommand(Context &ctx)
     const Date date = ctx.date();
     ctx.checkQueryUsage();
     const bool hDrives = ctx.onOff(QStringLiteral("h-drives"), true);
-    const PlannerKind kind = plannerOption(ctx);
+    const PlannerId kind = plannerOption(ctx);
     if (ctx.isSet(QStringLiteral("time")))
         ctx.time(QStringLiteral("time"));
     LoadedHome loaded = ctx.loadHome(date);
@@ -168,8 +169,8 @@ int planCommand(Context &ctx)
     writeImages(ctx, plan, pre);
     if (ctx.json()) {
         QJsonObject json = doc::planToJson(plan, pre.floor(), pre.milliseconds(), loaded.warnings);
-        if (kind != PlannerKind::Musb)
-            json.insert(QStringLiteral("strategy"), qs(plannerName(kind)));
+        if (kind != PlannerId::Musb)
+            json.insert(QStringLiteral("strategy"), qs(planners::info(kind).name));
         ctx.writeJson(json);
         return ExitOk;
     }

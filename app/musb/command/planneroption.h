@@ -1,15 +1,16 @@
 #pragma once
-// `--strategy NAME` of plan, dispatch and bench (SPEC §13): which planner makes the plan.
+// `--strategy NAME` of plan, dispatch and bench (SPEC §13): which planner makes the plan, from the
+// planner registry (core/planning/plannerregistry.h).
 
-#include "planning/searchplanner.h"
+#include "planning/plannerregistry.h"
 
 namespace musb::command {
 
 class Context;
 
-/// Declares --strategy NAME (default musb-belief).
+/// Declares --strategy NAME (default: the registry's default planner).
 void addPlannerOption(Context &ctx);
-/// Its value: musb-belief or musb; the walks and the oracle are no planners (exit 2).
-PlannerKind plannerOption(const Context &ctx);
+/// Its value: a planner that plans for a robot; any other name exits 2 saying why.
+PlannerId plannerOption(const Context &ctx);
 
 } // namespace musb::command

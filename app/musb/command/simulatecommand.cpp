@@ -40,9 +40,7 @@ void declareOptions(Context &ctx)
     ctx.addHomeOptions();
     ctx.addQueryOptions();
     ctx.addValueOption(QStringLiteral("strategy"), QStringLiteral("NAME"),
-                       QStringLiteral("musb-belief (this project's planner), musb (the paper), musb-memory, wiw, random "
-                                      "or oracle (sees the true positions: the limit)"),
-                       QStringLiteral("musb-belief"));
+                       QStringLiteral("one of %1").arg(qs(planners::describe())), qs(planners::defaultPlanner().name));
     ctx.addValueOption(QStringLiteral("seed"), QStringLiteral("S"), QStringLiteral("the run's seed: the same seed, the same run"), QStringLiteral("1"));
     ctx.addValueOption(QStringLiteral("draw"), QStringLiteral("N"),
                        QStringLiteral("instead of --find: the N residents that musb experiment's run with this --seed (its CSV's "
@@ -178,10 +176,9 @@ int simulateCommand(Context &ctx)
     ctx.checkQueryUsage(!draw);
     const int drawn = draw ? ctx.integer(QStringLiteral("draw"), 1, 1) : 0;
     const std::string strategy = ctx.value(QStringLiteral("strategy")).toStdString();
-    const std::vector<std::string> known = strategyNames();
-    if (std::find(known.begin(), known.end(), strategy) == known.end())
+    if (!planners::find(strategy))
         throw CommandExit::usage(QStringLiteral("--strategy: unknown strategy '%1' (known: %2)")
-                                     .arg(qs(strategy), qs(strategyNamesText())));
+                                     .arg(qs(strategy), qs(planners::namesText())));
     const std::uint64_t seed = ctx.seed(QStringLiteral("seed"), 1);
     const double traceStep = ctx.number(QStringLiteral("trace-step"), 10);
     if (traceStep < 0)

@@ -199,7 +199,7 @@ void TestPlanRenderer::strategyColoursApart()
 {
     // Every strategy a chart may draw has its own colour, far enough from every other one's to
     // tell the lines apart (musb-belief once drew in a green next to random's).
-    const std::vector<std::string> names = musb::strategyNames();
+    const std::vector<std::string> names = musb::planners::names();
     QVERIFY(names.size() >= 6);
     for (size_t i = 0; i < names.size(); ++i)
         for (size_t j = 0; j < i; ++j) {

@@ -279,7 +279,7 @@ void TestBelief::neverLooksAtABarredRegion()
     home.regions[4].robotQuiet = {{13.6 * 3600, 13.8 * 3600}}; // p4, a while
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
-    SearchPlanner planner(pre, PlannerKind::Belief);
+    SearchPlanner planner(pre, PlannerId::MusbBelief);
     const Query query = queryForR1(30);
     const Plan plan = planner.plan(query);
     for (const PlannedAction &a : plan.actions)
@@ -293,8 +293,8 @@ void TestBelief::planIsAPlan()
     const Home home = findHome();
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
-    SearchPlanner planner(pre, PlannerKind::Belief);
-    QCOMPARE(planner.kind(), PlannerKind::Belief);
+    SearchPlanner planner(pre, PlannerId::MusbBelief);
+    QCOMPARE(planner.kind(), PlannerId::MusbBelief);
     Query query;
     query.find = {"r1", "r2"};
     query.start = kAt;
@@ -336,7 +336,7 @@ void TestBelief::wholeWindowPlanRestsOnceFound()
     // found under the belief, then rests; without that end it would search the whole window.
     const Home home = combHome();
     const Precomputation pre(home, testDate());
-    SearchPlanner planner(pre, PlannerKind::Belief);
+    SearchPlanner planner(pre, PlannerId::MusbBelief);
     const Query query = queryForR1(120);
     const Plan plan = planner.plan(query);
     const auto lastSearch = std::find_if(plan.actions.rbegin(), plan.actions.rend(),
@@ -395,7 +395,7 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const RegionIndex h = pre.floor().indexOf("h"), p6 = pre.floor().indexOf("p6");
-    SearchPlanner planner(pre, PlannerKind::Belief);
+    SearchPlanner planner(pre, PlannerId::MusbBelief);
     const Query query = queryForR1(30);
     const Plan plan = planner.plan(query);
     const auto firstSearch = std::find_if(plan.actions.begin(), plan.actions.end(), [&](const PlannedAction &a) {
@@ -431,7 +431,7 @@ void TestBelief::looksElsewhereForAnAppointmentSheMaySkip()
     QVERIFY(valid(home));
     const auto searches = [](const Home &h) {
         const Precomputation pre(h, testDate());
-        SearchPlanner planner(pre, PlannerKind::Belief);
+        SearchPlanner planner(pre, PlannerId::MusbBelief);
         const Plan plan = planner.plan(queryForR1(30));
         std::vector<RegionIndex> out;
         for (const PlannedAction &a : plan.actions) {
@@ -490,7 +490,7 @@ void TestBelief::meetsHerAsSheArrivesForAnAppointment()
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const RegionIndex p6 = pre.floor().indexOf("p6");
-    SearchPlanner planner(pre, PlannerKind::Belief);
+    SearchPlanner planner(pre, PlannerId::MusbBelief);
     const Plan plan = planner.plan(queryForR1(30));
     QVERIFY(std::any_of(plan.actions.begin(), plan.actions.end(), [&](const PlannedAction &a) {
         return a.kind == ActionKind::Search && a.region == p6 && a.time >= begins - 90 && a.time < begins;
@@ -547,7 +547,7 @@ void TestBelief::replanKnowsWhatTheRobotCarriedOut()
     // a replan does not send it back into the rooms it has just searched in vain.
     const Home home = combHome();
     const Precomputation pre(home, testDate());
-    SearchPlanner planner(pre, PlannerKind::Belief);
+    SearchPlanner planner(pre, PlannerId::MusbBelief);
     const Plan first = planner.plan(queryForR1(30));
     std::vector<const Visit *> searches;
     for (const Visit &v : first.visits)

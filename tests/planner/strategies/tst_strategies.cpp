@@ -5,7 +5,11 @@
 
 #include "model/floor.h"
 #include "simulation/musbstrategy.h"
+#include "simulation/simulate.h"
+#include "planning/beliefplanner.h"
 #include "planning/planner.h"
+#include "planning/plannerregistry.h"
+#include "planning/searchplanner.h"
 #include "simulation/simrandom.h"
 #include "simulation/simworld.h"
 #include "simulation/universalsampler.h"
@@ -243,11 +247,50 @@ void TestStrategies::musbReplansWhenItFinds()
 
 void TestStrategies::strategyNames()
 {
-    const std::vector<std::string> names = musb::strategyNames();
-    for (const char *n : {"musb", "wiw", "random"})
-        QVERIFY(std::find(names.begin(), names.end(), n) != names.end());
-    StrategyContext context; // no world needed to be refused
-    QVERIFY(!makeStrategy("nonsense", context));
+    // The registry: every planner once, in a fixed order, the default a robot planner; only musb
+    // and musb-belief plan for a robot, and each of the others says why not.
+    const std::vector<std::string> names = planners::names();
+    QCOMPARE(names, (std::vector<std::string>{"musb", "musb-memory", "musb-belief", "wiw", "random", "oracle"}));
+    QCOMPARE(planners::names(true), (std::vector<std::string>{"musb", "musb-belief"}));
+    QCOMPARE(planners::defaultPlanner().id, PlannerId::MusbBelief);
+    QVERIFY(planners::defaultPlanner().plansForRobot);
+    QCOMPARE(planners::namesText(true), std::string("musb, musb-belief"));
+    for (const PlannerInfo &p : planners::all()) {
+        QCOMPARE(planners::find(p.name), &p);
+        QCOMPARE(&planners::info(p.id), &p);
+        QCOMPARE(p.simulationOnly.empty(), p.plansForRobot);
+    }
+    QVERIFY(!planners::find("nonsense"));
+    QVERIFY(!planners::find("Oracle")); // names are exact
+    StrategyContext none; // no world needed to be refused
+    QVERIFY(!makeStrategy("nonsense", none));
+
+    // Every entry makes the simulated robot's strategy, which reports the registry's name.
+    const Home home = findHome();
+    QVERIFY(valid(home));
+    const Precomputation pre(home, testDate());
+    const SimWorld world(pre);
+    Planner planner(pre);
+    BeliefPlanner belief(pre);
+    const SimQuery q = simQuery(pre, residentsOf(home, {"r1", "r2"}), kAt, 900, "e");
+    const StrategyContext context = strategyContext(world, planner, q, 5, &belief);
+    for (const PlannerInfo &p : planners::all()) {
+        const std::unique_ptr<Strategy> s = makeStrategy(p.id, context);
+        QVERIFY2(s, p.name.data());
+        QCOMPARE(s->name(), std::string(p.name));
+    }
+    // A planning strategy without its planner is refused, not made half.
+    StrategyContext noBelief = context;
+    noBelief.belief = nullptr;
+    QVERIFY(!makeStrategy(PlannerId::MusbBelief, noBelief));
+
+    // SearchPlanner plans with the robot planners only.
+    for (const PlannerInfo &p : planners::all()) {
+        if (p.plansForRobot)
+            QCOMPARE(SearchPlanner(pre, p.id).name(), std::string(p.name));
+        else
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SearchPlanner(pre, p.id));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestStrategies)

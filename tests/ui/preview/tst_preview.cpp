@@ -333,11 +333,11 @@ private slots:
         QVERIFY(waitShown());
         auto *combo = m_window->findChild<QComboBox *>(QStringLiteral("PlannerCombo"));
         QVERIFY(combo);
-        QCOMPARE(preview()->planner(), PlannerKind::Belief);
-        QCOMPARE(combo->currentData().toInt(), int(PlannerKind::Belief));
+        QCOMPARE(preview()->planner(), PlannerId::MusbBelief);
+        QCOMPARE(combo->currentData().toInt(), int(PlannerId::MusbBelief));
         preview()->setQuery(mondayQuery({"r03", "r07", "r12"}, 60));
         QVERIFY(waitShown());
-        QCOMPARE(preview()->current()->planner, PlannerKind::Belief);
+        QCOMPARE(preview()->current()->planner, PlannerId::MusbBelief);
         QVERIFY(preview()->current()->hasPlan());
         const int beliefVisits = int(plan().visits.size());
         // Its searches end when it expects to have found them, and the panel says when.
@@ -351,11 +351,11 @@ private slots:
         QVERIFY2(until != localeformat::timeOfDay(preview()->current()->query.deadline), qPrintable(until));
         QVERIFY2(status->text().contains(QStringLiteral("searched until ") + until), qPrintable(status->text()));
         QSignalSpy started(preview(), &PreviewController::planningStarted);
-        combo->setCurrentIndex(combo->findData(int(PlannerKind::Musb))); // as the user picks it
+        combo->setCurrentIndex(combo->findData(int(PlannerId::Musb))); // as the user picks it
         QVERIFY(waitShown());
         QCOMPARE(started.count(), 1);
-        QCOMPARE(preview()->planner(), PlannerKind::Musb);
-        QCOMPARE(preview()->current()->planner, PlannerKind::Musb);
+        QCOMPARE(preview()->planner(), PlannerId::Musb);
+        QCOMPARE(preview()->current()->planner, PlannerId::Musb);
         QVERIFY(preview()->current()->hasPlan());
         QTRY_VERIFY(status->text().contains(QStringLiteral("Plan by musb:")));
         // The paper's planner searches the whole window.
@@ -363,10 +363,10 @@ private slots:
                                          + localeformat::timeOfDay(preview()->current()->query.deadline)),
                  qPrintable(status->text()));
         qInfo("regions entered in 60 min: musb-belief %d, musb %d", beliefVisits, int(plan().visits.size()));
-        preview()->setPlanner(PlannerKind::Belief); // and back, the combo following
+        preview()->setPlanner(PlannerId::MusbBelief); // and back, the combo following
         QVERIFY(waitShown());
-        QCOMPARE(combo->currentData().toInt(), int(PlannerKind::Belief));
-        QCOMPARE(preview()->current()->planner, PlannerKind::Belief);
+        QCOMPARE(combo->currentData().toInt(), int(PlannerId::MusbBelief));
+        QCOMPARE(preview()->current()->planner, PlannerId::MusbBelief);
     }
 
     void legendValuesNeverOverlap()
