@@ -106,7 +106,7 @@ bool DatabaseHome::saveCopy(doc::HomeDocument document, QString *copyName, QStri
 
 std::shared_ptr<const LearnedBehaviour> DatabaseHome::learned(const Home &home) const
 {
-    return m_learned && m_learned->regionCount() == static_cast<int>(home.regions.size()) ? m_learned : nullptr;
+    return m_learned && m_learned->covers(home) ? m_learned : nullptr;
 }
 
 } // namespace musb::ui

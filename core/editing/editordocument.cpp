@@ -89,7 +89,7 @@ void EditorDocument::setFilePath(const QString &path)
 
 std::shared_ptr<const musb::LearnedBehaviour> EditorDocument::learnedBehaviour() const
 {
-    return m_learned && m_learned->regionCount() == static_cast<int>(m_doc.home.regions.size()) ? m_learned : nullptr;
+    return m_learned && m_learned->covers(m_doc.home) ? m_learned : nullptr;
 }
 
 QString EditorDocument::displayName() const

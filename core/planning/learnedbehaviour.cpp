@@ -19,6 +19,36 @@ LearnedBehaviour::LearnedBehaviour(int regionCount, Seconds slot)
     , m_uniform(RowVector::Constant(regionCount, 1.0 / regionCount))
 {}
 
+LearnedBehaviour::LearnedBehaviour(std::vector<std::string> regionIds, Seconds slot)
+    : LearnedBehaviour(static_cast<int>(regionIds.size()), slot)
+{
+    m_regionIds = std::move(regionIds);
+}
+
+LearnedBehaviour::LearnedBehaviour(const Home &home)
+    : LearnedBehaviour(
+          [&home] {
+              std::vector<std::string> ids;
+              ids.reserve(home.regions.size());
+              for (const Region &r : home.regions)
+                  ids.push_back(r.id);
+              return ids;
+          }(),
+          home.params.learnedSlot)
+{}
+
+bool LearnedBehaviour::covers(const Home &home) const
+{
+    if (home.regions.size() != static_cast<size_t>(regionCount()))
+        return false;
+    if (m_regionIds.empty())
+        return true;
+    for (size_t r = 0; r < home.regions.size(); ++r)
+        if (home.regions[r].id != m_regionIds[r])
+            return false;
+    return true;
+}
+
 int LearnedBehaviour::slotOf(Seconds t) const
 {
     return std::clamp(static_cast<int>(std::floor(t / m_slot + kSlotTolerance)), 0, m_slotCount - 1);

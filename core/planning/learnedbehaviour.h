@@ -24,9 +24,19 @@ public:
     };
 
     /// Tables are keyed by region index of one floor with regionCount regions; slot in seconds.
+    /// Regions known by index alone: covers() any floor of regionCount regions (tests, tools).
     LearnedBehaviour(int regionCount, Seconds slot = 300);
+    /// Over these regions (a home's, by id, in its order): covers() only a floor of the same ids.
+    LearnedBehaviour(std::vector<std::string> regionIds, Seconds slot);
+    /// Over home's regions, with its slot length (params.learnedSlot).
+    explicit LearnedBehaviour(const Home &home);
 
     int regionCount() const { return static_cast<int>(m_uniform.size()); }
+    /// The regions the tables are keyed by, by id (empty: by index alone).
+    const std::vector<std::string> &regionIds() const { return m_regionIds; }
+    /// Whether the tables still describe home's floor: the same regions by id in the same order
+    /// (a room added, removed or renamed since: no), or, known by index alone, as many regions.
+    bool covers(const Home &home) const;
     Seconds slot() const { return m_slot; }
     int slotCount() const { return m_slotCount; }
     /// The slot t_k containing t, clamped to the day.
@@ -54,6 +64,7 @@ public:
 private:
     Seconds m_slot = 300;
     int m_slotCount = 288;
+    std::vector<std::string> m_regionIds;
     RowVector m_uniform;
     std::map<std::string, Matrix> m_tables;
 };

@@ -87,10 +87,10 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
     for (const Resident &r : m_home.residents)
         m_schedules.push_back(std::make_unique<ScheduleAnalyzer>(*m_motion, *m_floor, r, m_date, m_home.params));
     m_environment = std::make_unique<EnvironmentPrior>(m_home, *m_floor);
-    if (learned && learned->regionCount() != regions)
-        throw InputError("learned", "the learned behaviour was made for a floor of " +
+    if (learned && !learned->covers(m_home))
+        throw InputError("learned", "the learned behaviour was made for other regions than this floor's (" +
                                         std::to_string(learned->regionCount()) + " regions, this one has " +
-                                        std::to_string(regions));
+                                        std::to_string(regions) + "): plan without it");
     m_learned = learned ? std::make_unique<LearnedBehaviour>(*learned)
                         : std::make_unique<LearnedBehaviour>(regions, m_home.params.learnedSlot);
     for (const Resident &r : m_home.residents) {

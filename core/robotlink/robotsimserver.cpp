@@ -42,7 +42,7 @@ std::optional<RobotSimServer::Nav2Release> parseNav2Release(const QString &name)
 
 RobotSimServer::RobotSimServer(Home home, QObject *parent)
     : QObject(parent)
-    , m_home(std::move(home))
+    , m_planning(std::move(home))
 {
     connect(&m_server, &RosbridgeServer::received, this, &RobotSimServer::onReceived);
     connect(&m_server, &RosbridgeServer::log, this, &RobotSimServer::log);
@@ -81,9 +81,9 @@ void RobotSimServer::build(const Date &date)
 {
     m_sim.reset();
     m_world.reset();
-    m_pre = std::make_unique<Precomputation>(m_home, date);
+    m_pre = m_planning.precomputation(date);
     m_world = std::make_unique<SimWorld>(*m_pre);
-    m_sim = std::make_unique<LiveSimulation>(*m_world, SimulationOptions::forHome(m_home), m_options.seed);
+    m_sim = std::make_unique<LiveSimulation>(*m_world, SimulationOptions::forHome(m_planning.home()), m_options.seed);
     m_date = date;
     m_running = false;
 }
@@ -108,7 +108,7 @@ void RobotSimServer::onPlan(RosbridgeServer::ClientId client, const PlanMessage 
         return; // an app re-dispatching after a reconnect
     }
     QString error;
-    std::optional<ReceivedPlan> plan = ReceivedPlan::read(message.planId, message.plan, m_home, m_pre->floor(), &error);
+    std::optional<ReceivedPlan> plan = ReceivedPlan::read(message.planId, message.plan, m_planning.home(), m_pre->floor(), &error);
     if (!plan) {
         emit log(QStringLiteral("refused: %1").arg(error));
         if (m_options.server.statusOps)
@@ -233,7 +233,7 @@ void RobotSimServer::onTick()
 void RobotSimServer::publishSightings()
 {
     for (const LiveSimulation::Sighting &s : m_sim->takeSightings()) {
-        const DetectionReport d{qs(m_home.residents[size_t(s.resident)].id), qs(m_pre->floor().regionId(s.region)), s.time};
+        const DetectionReport d{qs(m_planning.home().residents[size_t(s.resident)].id), qs(m_pre->floor().regionId(s.region)), s.time};
         m_server.publish(QLatin1String(topic::detections), encodeDetection(d));
         emit detectionPublished(d.resident, d.region, d.time);
         emit log(QStringLiteral("saw %1 in %2 at %3%4")
@@ -255,7 +255,7 @@ void RobotSimServer::onReport()
             const qint64 sec = qint64(std::max(0.0, s));
             return QJsonObject{{QStringLiteral("sec"), sec}, {QStringLiteral("nanosec"), qint64((std::max(0.0, s) - double(sec)) * 1e9)}};
         };
-        const double speed = std::max(0.01, m_home.params.robotSpeed);
+        const double speed = std::max(0.01, m_planning.home().params.robotSpeed);
         QJsonObject values{
             {QStringLiteral("current_pose"), encodePoseStamped(pose.pose, QStringLiteral("map"), pose.stamp)},
             {QStringLiteral("navigation_time"), duration(elapsed)},

@@ -12,6 +12,7 @@
 #include "rosbridgeserver.h"
 
 #include "model/home.h"
+#include "planning/planningcontext.h"
 #include "simulation/simulator.h"
 
 #include <QElapsedTimer>
@@ -96,10 +97,10 @@ private:
     bool kiltedShape() const;
     double stamp() const;
 
-    Home m_home;
+    PlanningContext m_planning; ///< the simulated home's; one pre-computation per simulated day
     Options m_options;
     RosbridgeServer m_server;
-    std::unique_ptr<Precomputation> m_pre;
+    std::shared_ptr<const Precomputation> m_pre;
     std::unique_ptr<SimWorld> m_world;
     std::unique_ptr<LiveSimulation> m_sim;
     Date m_date;

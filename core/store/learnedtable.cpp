@@ -53,7 +53,7 @@ QString regionsJson(const Home &home)
 LearnedState LearnedTable::read(qint64 homeId, const Home &home) const
 {
     const int regions = int(home.regions.size());
-    LearnedState state{LearnedBehaviour(regions, home.params.learnedSlot), {}};
+    LearnedState state{LearnedBehaviour(home), {}};
     if (regions == 0)
         return state;
     std::unordered_map<std::string, int> regionIndex;

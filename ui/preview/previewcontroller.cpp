@@ -154,9 +154,7 @@ void PreviewController::dispatch()
     job.generation = m_generation;
     job.homeRevision = m_homeRevision;
     job.home = m_doc->home();
-    // Learned for other regions (the floor was edited since): plan with uniform L_l instead.
-    if (m_learned && m_learned->regionCount() == static_cast<int>(job.home.regions.size()))
-        job.learned = m_learned;
+    job.learned = m_learned; // the planning context sets it aside if it no longer covers the floor
     job.query = m_query;
     job.planner = m_plannerKind;
     job.changedNs = m_changedNs;

@@ -1,20 +1,21 @@
 #include "previewplanner.h"
 
 #include "model/error.h"
-#include "model/validation.h"
+#include "planning/planningcontext.h"
 
 #include <QElapsedTimer>
 
 #include <exception>
+#include <optional>
 
 namespace musb::ui {
 
-/// The Precomputation of one home revision and date, with its validation and its Planner.
+/// The planning context of one home revision and learned behaviour, the day's Precomputation
+/// from it with the faults found making it, and the planner over it.
 struct PreviewPlanner::Cache final
 {
-    quint64 revision = 0;
-    Date date;
-    std::shared_ptr<const LearnedBehaviour> learned;
+    std::unique_ptr<PlanningContext> context;
+    std::optional<Date> date;
     Issues validation;
     std::shared_ptr<const Precomputation> pre;
     std::unique_ptr<SearchPlanner> planner; ///< over *pre; destroyed before pre is replaced
@@ -40,28 +41,29 @@ void PreviewPlanner::runPending()
 
 void PreviewPlanner::ensurePrecomputation(const PreviewJob &job)
 {
-    if (m_cache && m_cache->revision == job.homeRevision && m_cache->date == job.query.date
-        && m_cache->learned == job.learned)
+    if (!m_cache)
+        m_cache = std::make_unique<Cache>();
+    Cache &c = *m_cache;
+    const bool newContext = !c.context || !c.context->isFor(job.homeRevision, job.learned);
+    if (!newContext && c.date == job.query.date)
         return;
-    auto cache = std::make_unique<Cache>();
-    cache->revision = job.homeRevision;
-    cache->date = job.query.date;
-    cache->learned = job.learned;
-    // Reuse the validation when only the date changed: it does not depend on it.
-    cache->validation = m_cache && m_cache->revision == job.homeRevision ? m_cache->validation : validate(job.home);
-    m_cache.reset(); // the old Planner refers to the old Precomputation
-    if (!hasErrors(cache->validation)) {
-        try {
-            cache->pre = std::make_shared<const Precomputation>(job.home, job.query.date, job.learned.get());
-            cache->planner = std::make_unique<SearchPlanner>(*cache->pre, job.planner);
-            ++m_builds;
-        } catch (const InputError &e) {
-            cache->validation.insert(cache->validation.end(), e.issues().begin(), e.issues().end());
-        } catch (const std::exception &e) {
-            cache->validation.push_back(Issue::error({}, e.what()));
-        }
+    c.planner.reset(); // the old planner refers to the old Precomputation
+    c.pre.reset();
+    if (newContext)
+        c.context = std::make_unique<PlanningContext>(job.home, job.learned, job.homeRevision);
+    c.date = job.query.date;
+    // The validation does not depend on the date: the context keeps it per revision.
+    c.validation = c.context->validation();
+    if (hasErrors(c.validation))
+        return;
+    try {
+        c.pre = c.context->precomputation(job.query.date);
+        c.planner = std::make_unique<SearchPlanner>(*c.pre, job.planner);
+    } catch (const InputError &e) {
+        c.validation.insert(c.validation.end(), e.issues().begin(), e.issues().end());
+    } catch (const std::exception &e) {
+        c.validation.push_back(Issue::error({}, e.what()));
     }
-    m_cache = std::move(cache);
 }
 
 SnapshotPtr PreviewPlanner::plan(const PreviewJob &job)

@@ -1,6 +1,6 @@
 #pragma once
-// The preview's worker: validates the home, keeps the Precomputation per home revision and date,
-// and plans the newest job it is given, on its own thread.
+// The preview's worker: plans the newest job it is given, on its own thread, in a planning context
+// (core/planning/planningcontext.h) kept per home revision and learned behaviour.
 
 #include "previewsnapshot.h"
 
@@ -51,8 +51,6 @@ public:
     Q_INVOKABLE void runPending();
     /// The snapshot for one job (validation, the cached Precomputation, the plan).
     SnapshotPtr plan(const PreviewJob &job);
-    /// How many times the Precomputation was built (for tests and the benchmark).
-    int precomputations() const { return m_builds; }
 
 signals:
     void finished(const musb::ui::SnapshotPtr &snapshot);
@@ -63,7 +61,6 @@ private:
 
     std::shared_ptr<PreviewJobSlot> m_slot;
     std::unique_ptr<Cache> m_cache;
-    int m_builds = 0;
 };
 
 } // namespace musb::ui

@@ -5,6 +5,7 @@
 #include "planning/searchplanner.h"
 
 #include "planning/planner.h"
+#include "planning/planningcontext.h"
 
 #include <QJsonArray>
 
@@ -164,9 +165,10 @@ int benchCommand(Context &ctx)
             throw CommandExit::input(QStringLiteral("--horizon %1: the deadline is after 24:00").arg(h));
 
     const auto [precomputeMs, precomputeRepeats] = timeMedian(repeat, [&] {
-        return millisecondsOf([&] { const Precomputation pre(home, date, loaded.learned.get()); });
+        return millisecondsOf([&] { PlanningContext(home, loaded.learned).precomputation(date); });
     });
-    const Precomputation pre(home, date, loaded.learned.get());
+    PlanningContext planning(home, loaded.learned);
+    const Precomputation &pre = *planning.precomputation(date);
     std::vector<Cell> cells;
     for (int k : ks) {
         Query query;

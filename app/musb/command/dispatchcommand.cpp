@@ -15,6 +15,7 @@
 #include "robotlink/rosbridgeclient.h"
 #include "robotlink/searchsession.h"
 #include "store/store.h"
+#include "planning/planningcontext.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -196,7 +197,8 @@ int dispatchCommand(Context &ctx)
                                                             settings.url.toDisplayString());
         query.seen = ctx.seen(loaded.home());
     }
-    const Precomputation pre(loaded.home(), date, loaded.learned.get());
+    PlanningContext planning(loaded.home(), loaded.learned);
+    const Precomputation &pre = *planning.precomputation(date);
     RosbridgeClient client;
     client.setSettings(settings);
     SearchSession session(pre, client, recorder.get());

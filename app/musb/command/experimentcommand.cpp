@@ -8,6 +8,7 @@
 #include "model/floor.h"
 #include "planning/planner.h"
 #include "simulation/strategy.h"
+#include "planning/planningcontext.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -220,7 +221,8 @@ int experimentCommand(Context &ctx)
     const Home &home = loaded.home();
     const std::string from = ctx.region(home, QStringLiteral("from"), home.robotStartRegion);
 
-    const Precomputation pre(home, date, loaded.learned.get());
+    PlanningContext planning(home, loaded.learned);
+    const Precomputation &pre = *planning.precomputation(date);
     options.from = pre.floor().indexOf(from);
     options.simulation = SimulationOptions::forHome(home);
     QTextStream &err = ctx.err();

@@ -5,6 +5,7 @@
 
 #include "planning/planner.h"
 #include "planning/planstep.h"
+#include "planning/planningcontext.h"
 
 #include <QJsonObject>
 
@@ -83,7 +84,8 @@ int likelihoodCommand(Context &ctx, const QString &component)
     for (Detection &d : ctx.seen(home))
         seen.push_back(std::move(d));
 
-    const Precomputation pre(home, date, loaded.learned.get());
+    PlanningContext planning(home, loaded.learned);
+    const Precomputation &pre = *planning.precomputation(date);
     if (pre.isAbsent(resident))
         ctx.printWarning({}, Issue::warning(residentId.toStdString(), "absent on " + date.toString()));
     const ResidentLikelihood l = pre.likelihood(resident, at, seen);
@@ -130,7 +132,8 @@ int priorityCommand(Context &ctx)
     const Query query = ctx.query(loaded, date);
     const Seconds at = query.start;
     const Seconds deadline = query.deadline;
-    const Precomputation pre(home, date, loaded.learned.get());
+    PlanningContext planning(home, loaded.learned);
+    const Precomputation &pre = *planning.precomputation(date);
     Planner planner(pre);
     const Plan plan = planner.plan(query);
 

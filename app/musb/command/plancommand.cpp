@@ -9,6 +9,7 @@
 #include "rendering/planrenderer.h"
 #include "document/plansequence.h"
 #include "planning/planner.h"
+#include "planning/planningcontext.h"
 
 #include <QStringList>
 
@@ -162,7 +163,8 @@ int planCommand(Context &ctx)
     home.params.hDrives = hDrives;
     const Query query = ctx.query(loaded, date);
 
-    const Precomputation pre(home, date, loaded.learned.get());
+    PlanningContext planning(home, loaded.learned);
+    const Precomputation &pre = *planning.precomputation(date);
     SearchPlanner planner(pre, kind);
     const Plan plan = planner.plan(query);
 

@@ -11,6 +11,7 @@
 #include "planning/planner.h"
 #include "simulation/simulate.h"
 #include "simulation/strategy.h"
+#include "planning/planningcontext.h"
 
 #include <QJsonArray>
 
@@ -187,7 +188,8 @@ int simulateCommand(Context &ctx)
     const Home &home = loaded.home();
     Query query = ctx.query(loaded, date, !draw);
 
-    const Precomputation pre(home, date, loaded.learned.get());
+    PlanningContext planning(home, loaded.learned);
+    const Precomputation &pre = *planning.precomputation(date);
     const Floor &floor = pre.floor();
     SimulationOptions options = SimulationOptions::forHome(home);
     options.traceInterval = traceStep;

@@ -1,0 +1,1 @@
+musb_add_test(tst_planningcontext SOURCES tst_planningcontext.cpp LIBS musb_simulation TIMEOUT 120)
