@@ -1,12 +1,12 @@
 #include "databasehome.h"
 
+#include "document/homelocation.h"
 #include "planning/learnedbehaviour.h"
+#include "store/store.h"
+#include "store/storeerror.h"
 
 #include <QCoreApplication>
 #include <QLocale>
-
-#include "store/store.h"
-#include "store/storeerror.h"
 
 namespace musb::ui {
 
@@ -19,7 +19,20 @@ std::unique_ptr<DatabaseHome> DatabaseHome::connect(const QString &location, con
         if (!password.isEmpty())
             where.password = password;
         std::unique_ptr<DatabaseHome> home(new DatabaseHome);
-        home->m_store = std::make_unique<store::Store>(where);
+        home->m_store = std::make_shared<store::Store>(where);
+        return home;
+    } catch (const store::StoreError &e) {
+        if (error)
+            *error = e.message();
+        return nullptr;
+    }
+}
+
+std::unique_ptr<DatabaseHome> DatabaseHome::connectDefault(QString *error)
+{
+    try {
+        std::unique_ptr<DatabaseHome> home(new DatabaseHome);
+        home->m_store = store::Store::openDefault(doc::defaultHomeFile());
         return home;
     } catch (const store::StoreError &e) {
         if (error)

@@ -30,6 +30,9 @@ public:
     /// location: a file path or a postgresql:// URL; password (may be empty) overrides the URL's
     /// and PGPASSWORD. Null and *error when it cannot be opened.
     static std::unique_ptr<DatabaseHome> connect(const QString &location, const QString &password, QString *error);
+    /// The studio's own database (HomeLoader::defaultDatabase()), created and seeded with the
+    /// default home on first use.
+    static std::unique_ptr<DatabaseHome> connectDefault(QString *error);
 
     /// The URL or path, without any password (for the title, the settings, messages).
     QString display() const;
@@ -46,11 +49,15 @@ public:
     /// L_l read with the home (null: none, or no longer matching its regions).
     std::shared_ptr<const LearnedBehaviour> learned(const Home &home) const;
     const QString &homeName() const { return m_name; }
+    /// The loaded home's row version (SPEC §8).
+    qint64 version() const { return m_version; }
+    /// The open database, shared with whoever keeps data for the home (the robot's search).
+    const std::shared_ptr<store::Store> &store() const { return m_store; }
 
 private:
     DatabaseHome() = default;
 
-    std::unique_ptr<store::Store> m_store;
+    std::shared_ptr<store::Store> m_store;
     QString m_name;
     qint64 m_version = 0;
     std::shared_ptr<const LearnedBehaviour> m_learned;

@@ -4,10 +4,8 @@
 #include "analysis/simulationoverlayitem.h"
 #include "analysis/simulationpanel.h"
 #include "analysis/simulationrun.h"
-#include "autosaver.h"
-#include "databasedialog.h"
-#include "databasehome.h"
 #include "gettingstarted.h"
+#include "homesession.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "canvas/regionitem.h"
@@ -38,13 +36,7 @@
 #include "tools/vertextool.h"
 
 #include "editing/editordocument.h"
-#include "document/homefile.h"
-#include "document/mapunderlay.h"
 #include "document/navmap.h"
-#include "editing/setmapunderlay.h"
-#include "simulation/floorgenerator.h"
-#include "store/homeloader.h"
-#include "store/storeerror.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -57,11 +49,9 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QPushButton>
 #include <QPrintDialog>
 #include <QPrinter>
 #include <QScrollArea>
@@ -80,25 +70,6 @@ static void initStudioResources()
 
 namespace musb::ui {
 
-namespace {
-
-/// "feature: message" per fault.
-QStringList issueLines(const musb::Issues &issues)
-{
-    QStringList lines;
-    for (const musb::Issue &i : issues)
-        lines << (i.feature.empty() ? QString::fromStdString(i.message)
-                                    : QStringLiteral("%1: %2").arg(QString::fromStdString(i.feature), QString::fromStdString(i.message)));
-    return lines;
-}
-
-QString issuesText(const musb::Issues &issues)
-{
-    return issueLines(issues).join(QLatin1Char('\n'));
-}
-
-} // namespace
-
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent)
     , m_doc(new doc::EditorDocument(this))
@@ -114,7 +85,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_view->setScene(m_scene);
     m_view->setSnapper(m_snapper);
     setCentralWidget(m_view);
-    m_autosaver = new Autosaver(m_doc, this);
+    m_session = new HomeSession(m_doc, this);
 
     createTools();
     createActions();
@@ -127,7 +98,7 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_doc, &doc::EditorDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &doc::EditorDocument::changed, this, [this](const doc::ChangeEvent &e) {
         if (e.kind == doc::ChangeEvent::Kind::MapChanged || e.kind == doc::ChangeEvent::Kind::Reset)
-            reloadUnderlay();
+            m_session->reloadUnderlay();
         if (e.kind == doc::ChangeEvent::Kind::ClassesChanged || e.kind == doc::ChangeEvent::Kind::Reset)
             refreshClassCombo();
     });
@@ -139,6 +110,15 @@ MainWindow::MainWindow(QWidget *parent)
         m_cursorLabel->setText(tr("x %1 m  y %2 m").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2));
     });
     connect(m_snapper, &Snapper::changed, this, &MainWindow::updateStatus);
+    connect(m_session, &HomeSession::opened, this, &MainWindow::adoptDocument);
+    connect(m_session, &HomeSession::message, statusBar(), &QStatusBar::showMessage);
+    connect(m_session, &HomeSession::underlayChanged, this, [this](const doc::NavMap *map) {
+        m_scene->setUnderlay(map);
+        m_removeUnderlayAction->setEnabled(map && !m_underlayLock->isChecked());
+    });
+    // The preview plans with the open home's learned behaviour; the robot keeps what it sees and
+    // plans in the open home's database, whichever that is.
+    connect(m_session, &HomeSession::storeChanged, this, [this] { m_preview->setLearnedBehaviour(m_session->learned()); });
 
     readSettings();
     updateTitle();
@@ -178,19 +158,22 @@ void MainWindow::setCurrentTool(AbstractTool *tool)
 void MainWindow::createActions()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(QIcon::fromTheme(QStringLiteral("document-new")), tr("&New home"), QKeySequence::New, this, &MainWindow::newHome);
-    file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open home file…"), QKeySequence::Open, this, &MainWindow::open);
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-new")), tr("&New home"), QKeySequence::New, m_session, &HomeSession::newHome);
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open home file…"), QKeySequence::Open, m_session, &HomeSession::open);
     m_recentMenu = file->addMenu(tr("Open &recent"));
-    file->addAction(tr("Open the care home &database"), this, [this] { if (maybeSave()) openDefault(); });
+    file->addAction(tr("Open the care home &database"), this, [this] {
+        if (m_session->maybeSave())
+            m_session->openDefault();
+    });
     file->addAction(QIcon::fromTheme(QStringLiteral("network-server-database")), tr("Open from data&base…"),
-                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, &MainWindow::openFromDatabase)
+                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), m_session, &HomeSession::openFromDatabase)
         ->setToolTip(tr("A SQLite file, or a PostgreSQL database that several workstations share"));
     file->addSeparator();
-    file->addAction(QIcon::fromTheme(QStringLiteral("document-save")), tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
-    file->addAction(QIcon::fromTheme(QStringLiteral("document-save-as")), tr("Save &as home file…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this, &MainWindow::saveAs);
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-save")), tr("&Save"), QKeySequence::Save, m_session, &HomeSession::save);
+    file->addAction(QIcon::fromTheme(QStringLiteral("document-save-as")), tr("Save &as home file…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), m_session, &HomeSession::saveAs);
     file->addSeparator();
-    m_openUnderlayAction = file->addAction(tr("Open map &underlay (nav2 map.yaml)…"), this, &MainWindow::openUnderlay);
-    m_removeUnderlayAction = file->addAction(tr("Remove map underlay"), this, &MainWindow::removeUnderlay);
+    m_openUnderlayAction = file->addAction(tr("Open map &underlay (nav2 map.yaml)…"), m_session, &HomeSession::openUnderlay);
+    m_removeUnderlayAction = file->addAction(tr("Remove map underlay"), m_session, &HomeSession::removeUnderlay);
     file->addSeparator();
     file->addAction(tr("&Import schedules from calendars (.ics, .csv)…"), this, [this] {
         const QStringList files = QFileDialog::getOpenFileNames(this, tr("Import schedules"), {},
@@ -299,7 +282,7 @@ void MainWindow::createToolBars()
 
     QToolBar *underlay = addToolBar(tr("Map underlay"));
     underlay->setObjectName(QStringLiteral("UnderlayToolBar"));
-    underlay->addAction(QIcon(QStringLiteral(":/icons/underlay.svg")), tr("Open map underlay…"), this, &MainWindow::openUnderlay);
+    underlay->addAction(QIcon(QStringLiteral(":/icons/underlay.svg")), tr("Open map underlay…"), m_session, &HomeSession::openUnderlay);
     underlay->addWidget(new QLabel(tr(" Opacity ")));
     m_underlayOpacity = new QSlider(Qt::Horizontal);
     m_underlayOpacity->setRange(0, 100);
@@ -415,17 +398,17 @@ void MainWindow::createPreview()
     // The Fig. 2 plots, the simulation playback and the experiment; then the robot link, whose
     // reported position can be the search's start region.
     installAnalysisDocks(*this, *m_scene, *m_preview);
-    QDockWidget *robot = installRobotDock(*this, *m_scene, *m_preview);
+    QDockWidget *robot = installRobotDock(*this, *m_scene, *m_preview, *m_session);
     if (auto *panel = robot->findChild<RobotPanel *>())
         connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
     arrangeFirstScreen();
     connectSimulation();
 
     connect(m_gettingStarted, &GettingStarted::drawRoomRequested, this, [this] { setCurrentTool(tool<RectangleTool>()); });
-    connect(m_gettingStarted, &GettingStarted::openFileRequested, this, &MainWindow::open);
+    connect(m_gettingStarted, &GettingStarted::openFileRequested, m_session, &HomeSession::open);
     connect(m_gettingStarted, &GettingStarted::openDatabaseRequested, this, [this] {
-        if (maybeSave())
-            openDefault();
+        if (m_session->maybeSave())
+            m_session->openDefault();
     });
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Getting started"), m_gettingStarted, &GettingStarted::showTour);
@@ -592,15 +575,21 @@ void MainWindow::refreshClassCombo()
     m_settings.newRoomClass = m_classCombo->currentData().toString();
 }
 
+void MainWindow::setInteractive(bool interactive)
+{
+    m_session->setInteractive(interactive);
+}
+
 void MainWindow::report(const QString &title, const QString &message)
 {
-    if (m_interactive)
+    if (m_session->isInteractive())
         QMessageBox::warning(this, title, message);
     else
         qWarning("%s: %s", qPrintable(title), qPrintable(message));
     statusBar()->showMessage(message, 15000);
 }
 
+// A home was opened, recovered or replaced: the view it had last time, or the whole floor.
 void MainWindow::adoptDocument(const QString &path)
 {
     if (!path.isEmpty())
@@ -611,390 +600,13 @@ void MainWindow::adoptDocument(const QString &path)
         m_view->setPixelsPerMetre(last[2].toDouble());
         m_view->centerOn(last[0].toDouble(), last[1].toDouble());
     }
-    m_autosaver->setSourcePath(path);
-    // The preview plans with what the database learned of this home (Eq. 5–6), as musb plan --db
-    // and the robot link do; a home file carries no L_l.
-    if (m_preview)
-        m_preview->setLearnedBehaviour(m_database ? m_database->learned(m_doc->home()) : m_doc->learnedBehaviour());
-}
-
-bool MainWindow::openFile(const QString &path)
-{
-    doc::LoadResult loaded = doc::loadHomeFile(path);
-    const QStringList faults = issueLines(loaded.issues);
-    if (!loaded.document) {
-        report(tr("Cannot open %1").arg(QFileInfo(path).fileName()), faults.join(QLatin1Char('\n')));
-        return false;
-    }
-    forgetDatabase();
-    m_doc->reset(std::move(*loaded.document), QFileInfo(path).absoluteFilePath());
-    adoptDocument(m_doc->filePath());
-    StudioSession::rememberFile(m_doc->filePath());
-    if (!faults.isEmpty())
-        report(tr("%1 has faults").arg(QFileInfo(path).fileName()),
-               tr("The home was opened as far as it could be read; fix these and save:\n%1")
-                   .arg(faults.mid(0, 30).join(QLatin1Char('\n'))));
-    else
-        statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
-    return true;
-}
-
-bool MainWindow::saveToFile(const QString &path)
-{
-    QString error;
-    doc::HomeDocument saved = m_doc->document();
-    if (!doc::placeMapFor(saved, m_doc->filePath(), path, &error) || !doc::saveHomeFile(saved, path, &error)) {
-        report(tr("Cannot save %1").arg(QFileInfo(path).fileName()), error);
-        return false;
-    }
-    forgetDatabase();
-    m_doc->setFilePath(QFileInfo(path).absoluteFilePath());
-    // The map now lies beside the file, or is named from it; a home file refers to its map by
-    // that path alone, so a later save never writes a carried copy over the user's map files.
-    if (saved.mapPath != m_doc->document().mapPath || m_doc->document().map)
-        m_doc->setMapUnderlay(saved.mapPath, std::nullopt);
-    m_doc->markSaved();
-    m_autosaver->discard();
-    m_autosaver->setSourcePath(m_doc->filePath());
-    addRecentFile(m_doc->filePath());
-    StudioSession::rememberFile(m_doc->filePath());
-    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
-    return true;
-}
-
-bool MainWindow::openDefault()
-{
-    forgetDatabase();
-    store::HomeRead fromDb = store::HomeLoader::readDatabase({}, {});
-    if (fromDb.home) {
-        m_doc->reset(std::move(fromDb.home->document), fromDb.home->location);
-        m_doc->setLearnedBehaviour(fromDb.home->learned);
-        adoptDocument({});
-        StudioSession::rememberDatabase(store::HomeLoader::defaultDatabase());
-        statusBar()->showMessage(tr("Opened %1 from the database %2")
-                                     .arg(m_doc->displayName(), store::HomeLoader::defaultDatabase()), 8000);
-        return true;
-    }
-    const QString error = issuesText(fromDb.issues);
-    const QString file = doc::defaultHomeFile();
-    if (!file.isEmpty() && openFile(file))
-        return true;
-    // Nothing on disk: the generated default home (the paper's Fig. 1) still lets the user work.
-    m_doc->reset(doc::documentFor(musb::generateDefaultHome()));
-    adoptDocument({});
-    if (!error.isEmpty())
-        statusBar()->showMessage(error, 10000);
-    return true;
-}
-
-void MainWindow::newHome()
-{
-    if (!maybeSave())
-        return;
-    musb::Home home;
-    home.name = tr("New home").toStdString();
-    home.classes = musb::defaultRoomClasses();
-    forgetDatabase();
-    m_doc->reset(doc::documentFor(std::move(home)));
-    adoptDocument({});
-}
-
-void MainWindow::open()
-{
-    if (!maybeSave())
-        return;
-    QSettings settings;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open home file"), settings.value(QStringLiteral("lastDir")).toString(),
-                                                      tr("Home files (*.json *.geojson);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
-    openFile(path);
-}
-
-bool MainWindow::save()
-{
-    if (m_database) {
-        QString error;
-        switch (m_database->save(m_doc->document(), &error)) {
-        case DatabaseHome::Saved::Yes:
-            m_doc->markSaved();
-            m_autosaver->discard();
-            statusBar()->showMessage(tr("Saved to %1").arg(m_database->display()), 5000);
-            return true;
-        case DatabaseHome::Saved::Conflict:
-            return offerReload(error);
-        case DatabaseHome::Saved::Failed:
-            report(tr("Cannot save to the database"), error);
-            return false;
-        }
-    }
-    if (m_doc->location().isDatabase()) {
-        QString error;
-        bool conflict = false;
-        try {
-            m_doc->setLocation(store::HomeLoader::saveToDatabase(m_doc->document(), m_doc->location()));
-            m_doc->markSaved();
-            m_autosaver->discard();
-            statusBar()->showMessage(tr("Saved to the database"), 5000);
-            return true;
-        } catch (const store::ConflictError &e) {
-            conflict = true;
-            error = tr("%1 saved this home on %2 since you opened it.")
-                        .arg(e.changedBy(), QLocale().toString(e.changedAt(), QLocale::ShortFormat));
-        } catch (const store::StoreError &e) {
-            error = e.message();
-        }
-        if (conflict)
-            return offerReload(error);
-        report(tr("Cannot save to the database"), error);
-        return false;
-    }
-    if (m_doc->filePath().isEmpty())
-        return saveAs();
-    return saveToFile(m_doc->filePath());
-}
-
-// SPEC §8: a save over another workstation's newer change is refused, never merged; the user
-// keeps their edits as a copy (a new home in the database, or a file) or takes the stored version.
-bool MainWindow::offerReload(const QString &why)
-{
-    ConflictChoice choice = m_conflictChoice;
-    if (m_interactive) {
-        QMessageBox box(QMessageBox::Warning, tr("The home changed in the database"),
-                        why + u' ' + tr("Your save was refused so that neither change is lost."), QMessageBox::NoButton, this);
-        QAbstractButton *copy = m_database ? box.addButton(tr("Save my edits as a copy in the database"), QMessageBox::AcceptRole)
-                                           : nullptr;
-        QAbstractButton *file = box.addButton(tr("Save my edits to a file…"), QMessageBox::AcceptRole);
-        QAbstractButton *reload = box.addButton(tr("Reload and discard my edits"), QMessageBox::DestructiveRole);
-        box.addButton(QMessageBox::Cancel);
-        box.setDefaultButton(static_cast<QPushButton *>(copy ? copy : file));
-        box.exec();
-        choice = box.clickedButton() == copy     ? ConflictChoice::CopyInDatabase
-                 : box.clickedButton() == file   ? ConflictChoice::CopyToFile
-                 : box.clickedButton() == reload ? ConflictChoice::Reload
-                                                 : ConflictChoice::Cancel;
-    } else {
-        statusBar()->showMessage(why, 15000);
-    }
-    switch (choice) {
-    case ConflictChoice::CopyInDatabase:
-        if (m_database) {
-            QString name, error;
-            if (!m_database->saveCopy(m_doc->document(), &name, &error)) {
-                report(tr("Cannot save a copy"), error);
-                return false;
-            }
-            doc::HomeDocument renamed = m_doc->document();
-            renamed.home.name = name.toStdString();
-            m_doc->reset(std::move(renamed));
-            adoptDocument({});
-            statusBar()->showMessage(tr("Your edits were saved as %1; the other workstation's version is unchanged.").arg(name), 10000);
-            return true;
-        }
-        return m_interactive && saveAs();
-    case ConflictChoice::CopyToFile: return m_interactive && saveAs();
-    case ConflictChoice::Reload: reloadFromDatabase(); return false;
-    case ConflictChoice::Cancel: return false;
-    }
-    return false;
-}
-
-void MainWindow::forgetDatabase()
-{
-    m_database.reset();
-}
-
-void MainWindow::openFromDatabase()
-{
-    if (!maybeSave())
-        return;
-    DatabaseDialog dialog(this);
-    const StudioSession::Source last = StudioSession::lastSource();
-    if (last.kind == StudioSession::Source::Kind::Database)
-        dialog.setLocation(last.location);
-    if (dialog.exec() != QDialog::Accepted || dialog.location().isEmpty())
-        return;
-    openDatabase(dialog.location(), dialog.password());
-}
-
-bool MainWindow::openDatabase(const QString &location, const QString &password, const QString &homeName)
-{
-    QString error;
-    std::unique_ptr<DatabaseHome> db = DatabaseHome::connect(location, password, &error);
-    if (!db) {
-        report(tr("Cannot open the database"), error);
-        return false;
-    }
-    const QStringList homes = db->homes();
-    QString name = homeName;
-    if (name.isEmpty() && homes.size() == 1)
-        name = homes.front();
-    if (name.isEmpty() && homes.size() > 1 && m_interactive) {
-        bool ok = false;
-        name = QInputDialog::getItem(this, tr("Open from database"), tr("Home:"), homes, 0, false, &ok);
-        if (!ok)
-            return false;
-    }
-    if (name.isEmpty() || !homes.contains(name)) {
-        report(tr("Cannot open the database"),
-               homes.isEmpty() ? tr("%1 holds no home yet (musb db import puts one there).").arg(db->display())
-                               : tr("%1 holds no home named %2.").arg(db->display(), name));
-        return false;
-    }
-    std::optional<doc::HomeDocument> loaded = db->load(name, &error);
-    if (!loaded) {
-        report(tr("Cannot open the database"), error);
-        return false;
-    }
-    m_database = std::move(db);
-    m_doc->reset(std::move(*loaded));
-    adoptDocument({});
-    StudioSession::rememberDatabase(m_database->display()); // never the password
-    statusBar()->showMessage(tr("Opened %1 from %2").arg(name, m_database->display()), 8000);
-    return true;
-}
-
-bool MainWindow::reloadFromDatabase()
-{
-    if (m_database) {
-        QString error;
-        std::optional<doc::HomeDocument> stored = m_database->reload(&error);
-        if (!stored) {
-            report(tr("Cannot reload from the database"), error);
-            return false;
-        }
-        m_doc->reset(std::move(*stored));
-    } else {
-        store::HomeRead stored = store::HomeLoader::read(m_doc->location());
-        if (!stored.home) {
-            report(tr("Cannot reload from the database"), issuesText(stored.issues));
-            return false;
-        }
-        m_doc->reset(std::move(stored.home->document), stored.home->location);
-        m_doc->setLearnedBehaviour(stored.home->learned);
-    }
-    adoptDocument({});
-    m_autosaver->discard();
-    statusBar()->showMessage(tr("Reloaded %1 from the database").arg(m_doc->displayName()), 8000);
-    return true;
-}
-
-bool MainWindow::saveAs()
-{
-    QSettings settings;
-    const QString suggested = m_doc->filePath().isEmpty()
-                                  ? QDir(settings.value(QStringLiteral("lastDir")).toString()).filePath(m_doc->displayName() + QStringLiteral(".json"))
-                                  : m_doc->filePath();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save home file"), suggested, tr("Home files (*.json *.geojson)"));
-    if (path.isEmpty())
-        return false;
-    settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
-    return saveToFile(path);
-}
-
-void MainWindow::openUnderlay()
-{
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open nav2 map"), QFileInfo(m_doc->filePath()).absolutePath(),
-                                                      tr("nav2 maps (*.yaml *.yml)"));
-    if (!path.isEmpty())
-        setUnderlayFile(path);
-}
-
-bool MainWindow::setUnderlayFile(const QString &yamlPath)
-{
-    const QString path = QFileInfo(yamlPath).absoluteFilePath();
-    QString why;
-    std::optional<doc::MapUnderlay> map = doc::readMapUnderlay(QString(), path, &why);
-    if (!map) {
-        report(tr("Cannot open the map"), why);
-        return false;
-    }
-    // A home file refers to its map relative to itself (SPEC §9); any other home (from the
-    // database, or not saved yet) carries the map's bytes, and the database stores them.
-    if (!m_doc->filePath().isEmpty())
-        m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, QFileInfo(m_doc->filePath()).absoluteDir().relativeFilePath(path)));
-    else
-        m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, QFileInfo(path).fileName(), std::move(map)));
-    return true;
-}
-
-void MainWindow::removeUnderlay()
-{
-    if (!m_doc->document().mapPath.isEmpty())
-        m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, QString()));
-}
-
-void MainWindow::reloadUnderlay()
-{
-    m_scene->setUnderlay(nullptr);
-    m_map.reset();
-    // A home's own copy of the map (from the database) wherever the studio runs; else the yaml
-    // relative to the home file. A fault is also listed in the Problems panel.
-    doc::NavMapResult loaded = doc::loadUnderlay(m_doc->document(), m_doc->filePath());
-    if (loaded.map) {
-        m_map = std::make_unique<doc::NavMap>(std::move(*loaded.map));
-        m_scene->setUnderlay(m_map.get());
-    } else if (!loaded.error.isEmpty()) {
-        statusBar()->showMessage(loaded.error, 10000);
-    }
-    m_removeUnderlayAction->setEnabled(m_scene->hasUnderlay() && !m_underlayLock->isChecked());
-}
-
-bool MainWindow::offerRecovery()
-{
-    const std::vector<Autosaver::Recovery> left = Autosaver::leftOver();
-    if (left.empty() || !m_interactive)
-        return false;
-    const Autosaver::Recovery &r = left.front();
-    const QString what = r.sourcePath.isEmpty() ? tr("an untitled home") : QDir::toNativeSeparators(r.sourcePath);
-    const auto answer = QMessageBox::question(this, tr("Recover unsaved changes?"),
-                                              tr("M-USB Studio did not close properly. Changes to %1 were saved for "
-                                                 "recovery at %2. Open them?")
-                                                  .arg(what, QLocale().toString(r.written, QLocale::ShortFormat)),
-                                              QMessageBox::Open | QMessageBox::Discard | QMessageBox::Ignore);
-    if (answer == QMessageBox::Discard)
-        Autosaver::remove(r);
-    if (answer != QMessageBox::Open)
-        return false;
-    doc::LoadResult loaded = doc::loadHomeFile(r.recoveryFile);
-    if (!loaded.document) {
-        report(tr("Cannot recover"), tr("The recovery file %1 cannot be read.").arg(r.recoveryFile));
-        return false;
-    }
-    m_doc->reset(std::move(*loaded.document), r.sourcePath);
-    m_doc->markUnsaved();
-    adoptDocument(r.sourcePath);
-    Autosaver::remove(r);
-    m_autosaver->writeNow();
-    return true;
 }
 
 bool MainWindow::restoreSession()
 {
     // Read the search before opening anything: opening prunes and re-emits the query.
     const std::optional<StudioSession::Search> search = StudioSession::lastSearch();
-    const StudioSession::Source source = StudioSession::lastSource();
-    bool reopened = false;
-    bool openedDefault = false;
-    if (source.kind == StudioSession::Source::Kind::File && QFileInfo::exists(source.location))
-        reopened = openFile(source.location);
-    else if (source.kind == StudioSession::Source::Kind::Database && source.location == store::HomeLoader::defaultDatabase())
-        reopened = (openedDefault = openDefault()) && m_doc->location().isDatabase();
-    else if (source.kind == StudioSession::Source::Kind::Database) {
-        // A password is never remembered: the URL may work without (PGPASSWORD, trust), else ask.
-        const bool interactive = std::exchange(m_interactive, false);
-        reopened = openDatabase(source.location, QString());
-        m_interactive = interactive;
-        if (!reopened && m_interactive) {
-            DatabaseDialog dialog(this);
-            dialog.setLocation(source.location);
-            if (dialog.exec() == QDialog::Accepted)
-                reopened = openDatabase(dialog.location(), dialog.password());
-        }
-    }
-    if (!reopened && !openedDefault)
-        openDefault();
+    const bool reopened = m_session->reopenLast();
     if (search) {
         m_search->setDeadlineMode(search->afterMinutes ? SearchPanel::DeadlineMode::AfterMinutes
                                                        : SearchPanel::DeadlineMode::AtTime);
@@ -1024,26 +636,14 @@ void MainWindow::showFeature(const QString &id)
     }
 }
 
-bool MainWindow::maybeSave()
-{
-    if (!m_doc->isModified() || !m_interactive)
-        return true;
-    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
-                                             tr("%1 has unsaved changes. Save them?").arg(m_doc->displayName()),
-                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Save)
-        return save();
-    return answer == QMessageBox::Discard;
-}
-
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    if (!maybeSave()) {
+    if (!m_session->maybeSave()) {
         event->ignore();
         return;
     }
     writeSettings();
-    m_autosaver->discard();
+    m_session->closed();
     event->accept();
 }
 
@@ -1063,8 +663,8 @@ void MainWindow::updateRecentMenu()
     const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
     for (const QString &path : recent)
         m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
-            if (maybeSave())
-                openFile(path);
+            if (m_session->maybeSave())
+                m_session->openFile(path);
         })->setToolTip(path);
     m_recentMenu->setEnabled(!recent.isEmpty());
 }

@@ -21,7 +21,6 @@ class QToolBar;
 
 namespace musb::doc {
 class EditorDocument;
-struct NavMap;
 }
 
 namespace musb::ui {
@@ -40,9 +39,8 @@ class SearchPanel;
 class TimeBar;
 class Snapper;
 class ToolOverlay;
-class Autosaver;
-class DatabaseHome;
 class GettingStarted;
+class HomeSession;
 
 /// Tiled's MainWindow in small: owns the document, the scene and view, the tools and the docks.
 class MainWindow final : public QMainWindow
@@ -72,7 +70,7 @@ public:
     ResidentsPanel *residentsPanel() const { return m_residents; }
     ScheduleEditor *scheduleEditor() const { return m_schedule; }
     RoomClassesPanel *roomClassesPanel() const { return m_classes; }
-    /// The search preview (issue 6): the query, the background plan and the scrubbed time.
+    /// The search preview: the query, the background plan and the scrubbed time.
     PreviewController *preview() const { return m_preview; }
     SearchPanel *searchPanel() const { return m_search; }
     PreviewOverlay *previewOverlay() const { return m_previewOverlay; }
@@ -80,42 +78,19 @@ public:
     GettingStarted *gettingStarted() const { return m_gettingStarted; }
     QToolBar *previewToolBar() const { return m_previewToolBar; }
 
+    /// The open home and where it came from: opening, saving, recovery, its database.
+    HomeSession *session() const { return m_session; }
     /// false: no dialogs (tests, benchmarks); errors go to the status bar and the log.
-    void setInteractive(bool interactive) { m_interactive = interactive; }
+    void setInteractive(bool interactive);
 
-    bool openFile(const QString &path);
-    bool saveToFile(const QString &path);
-    /// Opens the default database's first home (SPEC §8), or the default home file without one.
-    bool openDefault();
-    /// The map underlay from a nav2 map.yaml, as Open map underlay does after its dialog.
-    bool setUnderlayFile(const QString &yamlPath);
-    /// The home opened from the database, as stored now; the unsaved edits are dropped.
-    bool reloadFromDatabase();
-    /// Opens a home of a database (a SQLite file or a postgresql:// URL; password may be empty):
-    /// the one named, the only one, or (interactive) the one the user picks.
-    bool openDatabase(const QString &location, const QString &password, const QString &homeName = {});
-    /// What a refused stale save does (SPEC §8): the user's choice, asked when interactive.
-    enum class ConflictChoice { Cancel, Reload, CopyToFile, CopyInDatabase };
-    /// The answer used when not interactive (tests).
-    void setConflictChoice(ConflictChoice choice) { m_conflictChoice = choice; }
     void fitToFloor();
-    /// After a crash: offers the autosaved recovery files; true if one was opened.
-    bool offerRecovery();
-    /// A start without a file: reopens what was open last (a file, or the database) with the
-    /// last search, else openDefault(). True if the last source could be reopened.
+    /// A start without a file: reopens what was open last (a file, or a database) with the
+    /// last search, else the default home. True if the last source could be reopened.
     bool restoreSession();
     /// Selects the feature (region, doorway or resident) with this id and frames it.
     void showFeature(const QString &id);
 
 public slots:
-    void newHome();
-    bool save();
-    bool saveAs();
-    void open();
-    /// File → Open from database…: asks for the database (and a password it keeps nowhere).
-    void openFromDatabase();
-    void openUnderlay();
-    void removeUnderlay();
     /// The preview as PNG, SVG or PDF (by the chosen file's suffix), drawn by PlanRenderer.
     void exportPreview();
     void printPreview();
@@ -139,13 +114,9 @@ private:
     void writeSettings();
     void updateTitle();
     void updateStatus();
-    void reloadUnderlay();
     void addRecentFile(const QString &path);
     void updateRecentMenu();
     void refreshClassCombo();
-    bool maybeSave();
-    bool offerReload(const QString &why);
-    void forgetDatabase();
     void report(const QString &title, const QString &message);
     void adoptDocument(const QString &path);
 
@@ -157,11 +128,7 @@ private:
     ToolSettings m_settings;
     QList<AbstractTool *> m_tools;
     QActionGroup *m_toolGroup = nullptr;
-    std::unique_ptr<doc::NavMap> m_map;
-    Autosaver *m_autosaver = nullptr;
-    bool m_interactive = true;
-    std::unique_ptr<DatabaseHome> m_database; ///< a database opened with Open from database…
-    ConflictChoice m_conflictChoice = ConflictChoice::Cancel;
+    HomeSession *m_session = nullptr;
 
     ProblemsPanel *m_problems = nullptr;
     PropertiesPanel *m_properties = nullptr;

@@ -1,5 +1,6 @@
 // musb-studio: the care staff's editor of the floor, the residents and their schedules.
 
+#include "ui/homesession.h"
 #include "ui/language.h"
 #include "ui/mainwindow.h"
 
@@ -27,11 +28,11 @@ int main(int argc, char *argv[])
     // The recovery question comes before the window, so that no empty home with its errors
     // waits behind it; a start without a file continues the last session.
     const QStringList files = parser.positionalArguments();
-    if (!window.offerRecovery()) {
+    if (!window.session()->offerRecovery()) {
         if (files.isEmpty())
             window.restoreSession();
-        else if (!window.openFile(files.front()))
-            window.openDefault();
+        else if (!window.session()->openFile(files.front()))
+            window.session()->openDefault();
     }
     window.show();
     return app.exec();

@@ -704,6 +704,171 @@ Bereiche</translation>
     </message>
 </context>
 <context>
+    <name>musb::ui::HomeSession</name>
+    <message>
+        <source>Cannot open %1</source>
+        <translation>%1 kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>%1 has faults</source>
+        <translation>%1 enthält Fehler</translation>
+    </message>
+    <message>
+        <source>The home was opened as far as it could be read; fix these and save:
+%1</source>
+        <translation>Die Einrichtung wurde geöffnet, soweit sie lesbar war; bitte Folgendes beheben und speichern:
+%1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Cannot save %1</source>
+        <translation>%1 kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Open from database</source>
+        <translation>Aus Datenbank öffnen</translation>
+    </message>
+    <message>
+        <source>Home:</source>
+        <translation>Einrichtung:</translation>
+    </message>
+    <message>
+        <source>Cannot open the database</source>
+        <translation>Die Datenbank kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>%1 holds no home yet (musb db import puts one there).</source>
+        <translation>%1 enthält noch keine Einrichtung (musb db import legt eine an).</translation>
+    </message>
+    <message>
+        <source>%1 holds no home named %2.</source>
+        <translation>%1 enthält keine Einrichtung namens %2.</translation>
+    </message>
+    <message>
+        <source>Opened %1 from %2</source>
+        <translation>%1 aus %2 geöffnet</translation>
+    </message>
+    <message>
+        <source>the database %1 holds no home yet</source>
+        <translation>die Datenbank %1 enthält noch keine Einrichtung</translation>
+    </message>
+    <message>
+        <source>New home</source>
+        <translation>Neue Einrichtung</translation>
+    </message>
+    <message>
+        <source>Open home file</source>
+        <translation>Einrichtungsdatei öffnen</translation>
+    </message>
+    <message>
+        <source>Home files (*.json *.geojson);;All files (*)</source>
+        <translation>Einrichtungsdateien (*.json *.geojson);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Saved to %1</source>
+        <translation>In %1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Cannot save to the database</source>
+        <translation>Speichern in der Datenbank nicht möglich</translation>
+    </message>
+    <message>
+        <source>The home changed in the database</source>
+        <translation>Die Einrichtung wurde in der Datenbank geändert</translation>
+    </message>
+    <message>
+        <source>Your save was refused so that neither change is lost.</source>
+        <translation>Ihr Speichern wurde abgelehnt, damit keine der beiden Änderungen verloren geht.</translation>
+    </message>
+    <message>
+        <source>Save my edits as a copy in the database</source>
+        <translation>Meine Änderungen als Kopie in der Datenbank speichern</translation>
+    </message>
+    <message>
+        <source>Save my edits to a file…</source>
+        <translation>Meine Änderungen in einer Datei speichern…</translation>
+    </message>
+    <message>
+        <source>Reload and discard my edits</source>
+        <translation>Neu laden und meine Änderungen verwerfen</translation>
+    </message>
+    <message>
+        <source>Cannot save a copy</source>
+        <translation>Die Kopie kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Your edits were saved as %1; the other workstation&apos;s version is unchanged.</source>
+        <translation>Ihre Änderungen wurden als %1 gespeichert; die Fassung des anderen Arbeitsplatzes bleibt unverändert.</translation>
+    </message>
+    <message>
+        <source>Cannot reload from the database</source>
+        <translation>Neu laden aus der Datenbank nicht möglich</translation>
+    </message>
+    <message>
+        <source>The home was not opened from a database.</source>
+        <translation>Die Einrichtung wurde nicht aus einer Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>Reloaded %1 from the database</source>
+        <translation>%1 aus der Datenbank neu geladen</translation>
+    </message>
+    <message>
+        <source>Save home file</source>
+        <translation>Einrichtungsdatei speichern</translation>
+    </message>
+    <message>
+        <source>Home files (*.json *.geojson)</source>
+        <translation>Einrichtungsdateien (*.json *.geojson)</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>%1 has unsaved changes. Save them?</source>
+        <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
+    </message>
+    <message>
+        <source>an untitled home</source>
+        <translation>einer unbenannten Einrichtung</translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>Ungespeicherte Änderungen wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>M-USB Studio did not close properly. Changes to %1 were saved for recovery at %2. Open them?</source>
+        <translation>M-USB Studio wurde nicht ordnungsgemäß beendet. Änderungen an %1 wurden am %2 zur Wiederherstellung gesichert. Sollen sie geöffnet werden?</translation>
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation>Wiederherstellen nicht möglich</translation>
+    </message>
+    <message>
+        <source>The recovery file %1 cannot be read.</source>
+        <translation>Die Wiederherstellungsdatei %1 kann nicht gelesen werden.</translation>
+    </message>
+    <message>
+        <source>Open nav2 map</source>
+        <translation>nav2-Karte öffnen</translation>
+    </message>
+    <message>
+        <source>nav2 maps (*.yaml *.yml)</source>
+        <translation>nav2-Karten (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Cannot open the map</source>
+        <translation>Die Karte kann nicht geöffnet werden</translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::MainWindow</name>
     <message>
         <source>x %1 m  y %2 m</source>
@@ -954,134 +1119,8 @@ Bereiche</translation>
         <translation>%1[*] — M-USB Studio</translation>
     </message>
     <message>
-        <source>Cannot open %1</source>
-        <translation>%1 kann nicht geöffnet werden</translation>
-    </message>
-    <message>
-        <source>%1 has faults</source>
-        <translation>%1 enthält Fehler</translation>
-    </message>
-    <message>
-        <source>The home was opened as far as it could be read; fix these and save:
-%1</source>
-        <translation>Die Einrichtung wurde geöffnet, soweit sie lesbar war; bitte Folgendes beheben und speichern:
-%1</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>%1 geöffnet</translation>
-    </message>
-    <message>
-        <source>Cannot save %1</source>
-        <translation>%1 kann nicht gespeichert werden</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>%1 gespeichert</translation>
-    </message>
-    <message>
-        <source>Opened %1 from the database %2</source>
-        <translation>%1 aus der Datenbank %2 geöffnet</translation>
-    </message>
-    <message>
-        <source>New home</source>
-        <translation>Neue Einrichtung</translation>
-    </message>
-    <message>
-        <source>Open home file</source>
-        <translation>Einrichtungsdatei öffnen</translation>
-    </message>
-    <message>
-        <source>Home files (*.json *.geojson);;All files (*)</source>
-        <translation>Einrichtungsdateien (*.json *.geojson);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <source>Saved to the database</source>
-        <translation>In der Datenbank gespeichert</translation>
-    </message>
-    <message>
-        <source>Cannot save to the database</source>
-        <translation>Speichern in der Datenbank nicht möglich</translation>
-    </message>
-    <message>
-        <source>The home changed in the database</source>
-        <translation>Die Einrichtung wurde in der Datenbank geändert</translation>
-    </message>
-    <message>
-        <source>Your save was refused so that neither change is lost.</source>
-        <translation>Ihr Speichern wurde abgelehnt, damit keine der beiden Änderungen verloren geht.</translation>
-    </message>
-    <message>
-        <source>Reload and discard my edits</source>
-        <translation>Neu laden und meine Änderungen verwerfen</translation>
-    </message>
-    <message>
-        <source>Save my edits to a file…</source>
-        <translation>Meine Änderungen in einer Datei speichern…</translation>
-    </message>
-    <message>
-        <source>Cannot reload from the database</source>
-        <translation>Neu laden aus der Datenbank nicht möglich</translation>
-    </message>
-    <message>
-        <source>Reloaded %1 from the database</source>
-        <translation>%1 aus der Datenbank neu geladen</translation>
-    </message>
-    <message>
-        <source>Save home file</source>
-        <translation>Einrichtungsdatei speichern</translation>
-    </message>
-    <message>
-        <source>Home files (*.json *.geojson)</source>
-        <translation>Einrichtungsdateien (*.json *.geojson)</translation>
-    </message>
-    <message>
-        <source>Open nav2 map</source>
-        <translation>nav2-Karte öffnen</translation>
-    </message>
-    <message>
-        <source>nav2 maps (*.yaml *.yml)</source>
-        <translation>nav2-Karten (*.yaml *.yml)</translation>
-    </message>
-    <message>
-        <source>Cannot open the map</source>
-        <translation>Die Karte kann nicht geöffnet werden</translation>
-    </message>
-    <message>
-        <source>an untitled home</source>
-        <translation>einer unbenannten Einrichtung</translation>
-    </message>
-    <message>
-        <source>Recover unsaved changes?</source>
-        <translation>Ungespeicherte Änderungen wiederherstellen?</translation>
-    </message>
-    <message>
-        <source>M-USB Studio did not close properly. Changes to %1 were saved for recovery at %2. Open them?</source>
-        <translation>M-USB Studio wurde nicht ordnungsgemäß beendet. Änderungen an %1 wurden am %2 zur Wiederherstellung gesichert. Sollen sie geöffnet werden?</translation>
-    </message>
-    <message>
-        <source>Cannot recover</source>
-        <translation>Wiederherstellen nicht möglich</translation>
-    </message>
-    <message>
-        <source>The recovery file %1 cannot be read.</source>
-        <translation>Die Wiederherstellungsdatei %1 kann nicht gelesen werden.</translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation>Ungespeicherte Änderungen</translation>
-    </message>
-    <message>
-        <source>%1 has unsaved changes. Save them?</source>
-        <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
-    </message>
-    <message>
         <source>View</source>
         <translation>Ansicht</translation>
-    </message>
-    <message>
-        <source>%1 saved this home on %2 since you opened it.</source>
-        <translation>%1 hat diese Einrichtung am %2 gespeichert, nachdem Sie sie geöffnet haben.</translation>
     </message>
     <message>
         <source>Open from data&amp;base…</source>
@@ -1118,46 +1157,6 @@ Bereiche</translation>
     <message>
         <source>%1, seed %2</source>
         <translation>%1, Startwert %2</translation>
-    </message>
-    <message>
-        <source>Saved to %1</source>
-        <translation>In %1 gespeichert</translation>
-    </message>
-    <message>
-        <source>Save my edits as a copy in the database</source>
-        <translation>Meine Änderungen als Kopie in der Datenbank speichern</translation>
-    </message>
-    <message>
-        <source>Cannot save a copy</source>
-        <translation>Die Kopie kann nicht gespeichert werden</translation>
-    </message>
-    <message>
-        <source>Your edits were saved as %1; the other workstation&apos;s version is unchanged.</source>
-        <translation>Ihre Änderungen wurden als %1 gespeichert; die Fassung des anderen Arbeitsplatzes bleibt unverändert.</translation>
-    </message>
-    <message>
-        <source>Cannot open the database</source>
-        <translation>Die Datenbank kann nicht geöffnet werden</translation>
-    </message>
-    <message>
-        <source>Open from database</source>
-        <translation>Aus Datenbank öffnen</translation>
-    </message>
-    <message>
-        <source>Home:</source>
-        <translation>Einrichtung:</translation>
-    </message>
-    <message>
-        <source>%1 holds no home yet (musb db import puts one there).</source>
-        <translation>%1 enthält noch keine Einrichtung (musb db import legt eine an).</translation>
-    </message>
-    <message>
-        <source>%1 holds no home named %2.</source>
-        <translation>%1 enthält keine Einrichtung namens %2.</translation>
-    </message>
-    <message>
-        <source>Opened %1 from %2</source>
-        <translation>%1 aus %2 geöffnet</translation>
     </message>
 </context>
 <context>
@@ -2069,6 +2068,10 @@ Bereiche</translation>
     <message>
         <source>Search over; its last plan: %1</source>
         <translation>Suche beendet; ihr letzter Plan: %1</translation>
+    </message>
+    <message>
+        <source>the home is not in a database: detections and plans are not kept</source>
+        <translation>die Einrichtung liegt in keiner Datenbank: Sichtungen und Pläne werden nicht gespeichert</translation>
     </message>
 </context>
 <context>

@@ -1,7 +1,7 @@
 #include "robotdock.h"
 
 #include "canvas/floorscene.h"
-#include "store/homeloader.h"
+#include "homesession.h"
 #include "robotpanel.h"
 #include "robotplanitem.h"
 #include "robotposeitem.h"
@@ -30,12 +30,14 @@ QMenu *viewMenu(QMainWindow &window)
 
 } // namespace
 
-QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewController &preview)
+QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewController &preview, HomeSession &session)
 {
     auto *panel = new RobotPanel;
     panel->setPreview(&preview);
-    // The studio's database, when it holds the previewed home (by name): detections and plans go there.
-    panel->setDatabase(store::HomeLoader::defaultDatabase());
+    // Detections and plans go to the open home's own database (none for a home file).
+    auto follow = [panel, &session] { panel->setDatabase(session.store(), session.storeHome()); };
+    follow();
+    QObject::connect(&session, &HomeSession::storeChanged, panel, follow);
 
     auto *scroll = new QScrollArea;
     scroll->setWidget(panel);

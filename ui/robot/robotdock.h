@@ -8,10 +8,11 @@ class QMainWindow;
 namespace musb::ui {
 
 class FloorScene;
+class HomeSession;
 class PreviewController;
 
 /// Creates the "Robot" dock (a RobotPanel) and the RobotPoseItem on scene; the panel dispatches
-/// preview's current query and keeps detections in the default database when it holds the home.
-QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewController &preview);
+/// preview's current query and keeps detections and plans in the open home's own database.
+QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewController &preview, HomeSession &session);
 
 } // namespace musb::ui

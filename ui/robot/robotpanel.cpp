@@ -326,9 +326,10 @@ void RobotPanel::setSnapshotSource(SnapshotSource source)
     refreshQuery();
 }
 
-void RobotPanel::setDatabase(const QString &db, const QString &home)
+void RobotPanel::setDatabase(std::shared_ptr<store::Store> store, const QString &home)
 {
-    m_dbLocation = db;
+    // A search under way keeps recording where it began: m_recording keeps that store open.
+    m_store = std::move(store);
     m_dbHome = home;
 }
 
@@ -568,22 +569,20 @@ void RobotPanel::cancelSearch()
 void RobotPanel::openDatabase(const Home &home)
 {
     m_recorder.reset();
-    m_store.reset();
-    if (m_dbLocation.isEmpty())
+    m_recording.reset();
+    if (!m_store) {
+        say(LogLevel::Info, tr("the home is not in a database: detections and plans are not kept"));
         return;
-    const bool url = m_dbLocation.startsWith(QLatin1String("postgresql://"));
-    if (!url && !QFileInfo::exists(m_dbLocation))
-        return;
+    }
     try {
-        auto db = std::make_unique<store::Store>(m_dbLocation);
         const QString name = m_dbHome.isEmpty() ? qs(home.name) : m_dbHome;
-        if (!db->hasHome(name)) {
+        if (!m_store->hasHome(name)) {
             say(LogLevel::Warning, tr("the database %1 holds no home named \"%2\": detections and plans are not kept")
-                                       .arg(db->display(), name));
+                                       .arg(m_store->display(), name));
             return;
         }
-        m_recorder = std::make_unique<robot::DatabaseRecorder>(*db, name, m_url->text().trimmed());
-        m_store = std::move(db);
+        m_recording = m_store;
+        m_recorder = std::make_unique<robot::DatabaseRecorder>(*m_recording, name, m_url->text().trimmed());
         say(LogLevel::Info, tr("detections and plans are kept in %1").arg(m_store->display()));
     } catch (const std::exception &e) {
         say(LogLevel::Error, tr("cannot open the database, detections are not kept: %1").arg(QString::fromUtf8(e.what())));

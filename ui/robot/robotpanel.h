@@ -61,10 +61,10 @@ public:
     /// Re-reads the snapshot (the preview calls it on every new one): the query's summary.
     void refreshQuery();
 
-    /// Keep detections and plans in this database (a file or postgresql:// URL) under home; an
-    /// empty home means the previewed home's name, used only if the database holds it. db "":
-    /// nothing is kept.
-    void setDatabase(const QString &db, const QString &home = {});
+    /// Keep detections and plans in this database, the open home's own (HomeSession::store()),
+    /// under home; an empty home means the previewed home's name, used only if the database
+    /// holds it. A null store: nothing is kept (a home file), and the log says so.
+    void setDatabase(std::shared_ptr<store::Store> store, const QString &home = {});
     /// The link's timings (back-off, pings); URL, token, TLS and nav2 come from the form.
     void setLinkTimings(const robot::RosbridgeClient::Settings &timings);
 
@@ -160,9 +160,9 @@ private:
     QUrl m_pendingCertificateUrl;
     SnapshotSource m_source;
     std::shared_ptr<const Precomputation> m_pre;       ///< of the search (or the last snapshot)
-    QString m_dbLocation;
+    std::shared_ptr<store::Store> m_store; ///< the open home's, shared with its session
     QString m_dbHome;
-    std::unique_ptr<store::Store> m_store;
+    std::shared_ptr<store::Store> m_recording; ///< where the search under way records (before m_recorder)
     std::unique_ptr<robot::DatabaseRecorder> m_recorder;
     std::unique_ptr<robot::SearchSession> m_session;
     QString m_region;                                   ///< the region the robot was last in

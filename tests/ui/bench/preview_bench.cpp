@@ -7,6 +7,7 @@
 #include "canvas/floorview.h"
 #include "editing/editordocument.h"
 #include "editing/featureedit.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "preview/heatmap.h"
 #include "preview/previewcontroller.h"
@@ -95,7 +96,7 @@ private slots:
         m_w->resize(1600, 1000);
         m_w->show();
         QVERIFY(QTest::qWaitForWindowExposed(m_w.get()));
-        QVERIFY(m_w->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
+        QVERIFY(m_w->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
         QVERIFY(QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000));
         qInfo("default home: %zu regions, %zu residents", m_w->document()->home().regions.size(),
               m_w->document()->home().residents.size());

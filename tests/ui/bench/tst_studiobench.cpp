@@ -7,6 +7,7 @@
 #include "editing/editordocument.h"
 #include "editing/featureedit.h"
 #include "document/homefile.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "panels/problemspanel.h"
 #include "simulation/floorgenerator.h"
@@ -57,7 +58,7 @@ private slots:
             QVERIFY(QTest::qWaitForWindowExposed(&w));
             QElapsedTimer t;
             t.start();
-            QVERIFY(w.openFile(m_file)); // parse, build the scene, validate for the problems panel
+            QVERIFY(w.session()->openFile(m_file)); // parse, build the scene, validate for the problems panel
             w.view()->viewport()->repaint();  // and draw it once
             times.push_back(ms(t));
             QCOMPARE(static_cast<int>(w.document()->home().regions.size()), m_rooms);
@@ -92,7 +93,7 @@ private slots:
         w.resize(1400, 900);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile(m_file));
+        QVERIFY(w.session()->openFile(m_file));
         w.fitToFloor();
         w.setCurrentTool(w.tool<VertexTool>());
         const Region &r = w.document()->home().regions[static_cast<size_t>(m_rooms / 2)];

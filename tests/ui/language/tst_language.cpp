@@ -4,6 +4,7 @@
 
 #include "language.h"
 #include "localeformat.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "preferencesdialog.h"
 #include "preview/previewcontroller.h"
@@ -222,7 +223,7 @@ private slots:
         w.resize(1366, 768);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
+        QVERIFY(w.session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
         musb::Query q;
         q.find = {"r01", "r04", "r09"};
         q.date = musb::Date{2024, 3, 4};

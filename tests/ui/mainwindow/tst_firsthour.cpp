@@ -16,6 +16,7 @@
 #include "editing/editordocument.h"
 #include "gettingstarted.h"
 #include "language.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "panels/propertiespanel.h"
 #include "preview/heatlegend.h"
@@ -81,7 +82,7 @@ class TestFirstHour : public QObject
     {
         m_window = test::shownWindow(size);
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QVERIFY(m_window->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
+        QVERIFY(m_window->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
         preview()->setQuery(mondayQuery({"r01", "r04", "r09"}, 45));
         QVERIFY(waitShown());
         QVERIFY(preview()->current()->hasPlan());
@@ -272,7 +273,7 @@ private slots:
         m_window = test::shownWindow(QSize(1366, 768));
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         GettingStarted *band = m_window->gettingStarted();
-        m_window->newHome();
+        m_window->session()->newHome();
         QCOMPARE(band->page(), GettingStarted::Page::EmptyHome);
         QVERIFY(band->isVisible());
         QVERIFY(!inWindow(band).intersects(inWindow(m_window->view()->viewport())));

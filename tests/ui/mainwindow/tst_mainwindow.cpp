@@ -10,6 +10,7 @@
 #include "editing/editordocument.h"
 #include "document/homefile.h"
 #include "document/homelocation.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "simulation/floorgenerator.h"
 #include "store/store.h"
@@ -61,13 +62,13 @@ private slots:
         QVERIFY(w->isWindowModified());
         QVERIFY(w->windowTitle().contains(QStringLiteral("[*]")));
 
-        QVERIFY(w->saveToFile(path));
+        QVERIFY(w->session()->saveToFile(path));
         QVERIFY(!w->isWindowModified());
         QVERIFY(!w->document()->isModified());
         const QByteArray saved = doc::serializeHome(w->document()->document());
 
         auto reopened = newWindow();
-        QVERIFY(reopened->openFile(path));
+        QVERIFY(reopened->session()->openFile(path));
         const Home &a = w->document()->home();
         const Home &b = reopened->document()->home();
         QCOMPARE(b.regions.size(), size_t(3));
@@ -111,7 +112,7 @@ private slots:
     void aRefusedSharedSaveCanBeReloaded()
     {
         auto w = newWindow();
-        QVERIFY(w->openDefault());
+        QVERIFY(w->session()->openDefault());
         const QString storedName = QString::fromStdString(w->document()->home().name);
         const std::string original = w->document()->home().regions.front().name;
 
@@ -128,7 +129,7 @@ private slots:
         mine.name = "My name";
         w->document()->setRegion(0, mine);
         w->document()->markUnsaved();
-        QVERIFY(!w->save());
+        QVERIFY(!w->session()->save());
         QCOMPARE(w->document()->home().regions.front().name, std::string("My name"));
         QVERIFY(w->document()->isModified());
         {
@@ -137,20 +138,20 @@ private slots:
         }
 
         // Reloading shows their version, and a save after it succeeds (no conflict any more).
-        QVERIFY(w->reloadFromDatabase());
+        QVERIFY(w->session()->reloadFromDatabase());
         QCOMPARE(w->document()->home().regions.front().name, std::string("Their name"));
         QVERIFY(!w->document()->isModified());
         mine = w->document()->home().regions.front();
         mine.name = original;
         w->document()->setRegion(0, mine);
         w->document()->markUnsaved();
-        QVERIFY(w->save());
+        QVERIFY(w->session()->save());
     }
 
     void screenshotOfDefaultHome()
     {
         auto w = newWindow();
-        QVERIFY(w->openDefault());
+        QVERIFY(w->session()->openDefault());
         QVERIFY(w->document()->home().regions.size() >= 10);
         QTest::qWait(50);
         const QImage shot = w->grab().toImage();

@@ -5,6 +5,7 @@
 #include "databasedialog.h"
 #include "editing/editordocument.h"
 #include "document/homefile.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
 #include "store/store.h"
@@ -62,7 +63,7 @@ private slots:
     void opensASqliteFile()
     {
         auto w = newWindow();
-        QVERIFY(w->openDatabase(m_db, QString()));
+        QVERIFY(w->session()->openDatabase(m_db, QString()));
         QVERIFY(!w->document()->home().regions.empty());
         QVERIFY(w->document()->filePath().isEmpty());
         const StudioSession::Source last = StudioSession::lastSource();
@@ -97,7 +98,7 @@ private slots:
         QVERIFY(!dialog.asksPassword());
 
         auto w = newWindow();
-        QVERIFY(!w->openDatabase(QStringLiteral("postgresql://nurse@127.0.0.1:1/care"), QStringLiteral("typed-Pw")));
+        QVERIFY(!w->session()->openDatabase(QStringLiteral("postgresql://nurse@127.0.0.1:1/care"), QStringLiteral("typed-Pw")));
         QVERIFY(w->close());
         QSettings().sync();
         const QString settings = allSettings();
@@ -111,8 +112,8 @@ private slots:
     {
         auto first = newWindow();
         auto second = newWindow();
-        QVERIFY(first->openDatabase(m_db, QString()));
-        QVERIFY(second->openDatabase(m_db, QString()));
+        QVERIFY(first->session()->openDatabase(m_db, QString()));
+        QVERIFY(second->session()->openDatabase(m_db, QString()));
         const std::string home = first->document()->home().name;
 
         auto rename = [](MainWindow &w, const char *name) {
@@ -122,14 +123,14 @@ private slots:
             w.document()->markUnsaved();
         };
         rename(*first, "Saved first");
-        QVERIFY(first->save());
+        QVERIFY(first->session()->save());
         rename(*second, "Saved second");
-        second->setConflictChoice(MainWindow::ConflictChoice::Cancel);
-        QVERIFY(!second->save()); // refused
+        second->session()->setConflictChoice(HomeSession::ConflictChoice::Cancel);
+        QVERIFY(!second->session()->save()); // refused
         QVERIFY(second->document()->isModified()); // nothing lost
 
-        second->setConflictChoice(MainWindow::ConflictChoice::CopyInDatabase);
-        QVERIFY(second->save());
+        second->session()->setConflictChoice(HomeSession::ConflictChoice::CopyInDatabase);
+        QVERIFY(second->session()->save());
         QVERIFY(second->document()->home().name != home);
         {
             store::Store db(m_db);
@@ -138,15 +139,15 @@ private slots:
                      std::string("Saved second"));
         }
         // and saving again goes to the copy, not over the first workstation's home
-        QVERIFY(second->save());
+        QVERIFY(second->session()->save());
 
         // Reload: the stored version replaces the edits.
-        QVERIFY(second->openDatabase(m_db, QString(), QString::fromStdString(home)));
+        QVERIFY(second->session()->openDatabase(m_db, QString(), QString::fromStdString(home)));
         rename(*first, "Saved third");
-        QVERIFY(first->save());
+        QVERIFY(first->session()->save());
         rename(*second, "Lost on purpose");
-        second->setConflictChoice(MainWindow::ConflictChoice::Reload);
-        QVERIFY(!second->save());
+        second->session()->setConflictChoice(HomeSession::ConflictChoice::Reload);
+        QVERIFY(!second->session()->save());
         QCOMPARE(second->document()->home().regions[0].name, std::string("Saved third"));
         QVERIFY(!second->document()->isModified());
     }

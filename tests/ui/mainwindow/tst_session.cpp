@@ -3,6 +3,7 @@
 // whether the deadline was "after N min" or "at HH:MM".
 
 #include "editing/editordocument.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
 #include "preview/previewcontroller.h"
@@ -71,7 +72,7 @@ private slots:
         Query saved;
         {
             auto w = newWindow();
-            QVERIFY(w->openFile(path));
+            QVERIFY(w->session()->openFile(path));
             w->searchPanel()->setResidents({QStringLiteral("r07"), QStringLiteral("r03")});
             child<QTimeEdit>(*w, "SearchStart")->setTime(QTime(14, 10));
             if (afterMinutes) {
@@ -112,8 +113,8 @@ private slots:
         const QString saved = m_dir.filePath(QStringLiteral("saved-as.json"));
         {
             auto w = newWindow();
-            QVERIFY(w->openFile(opened));
-            QVERIFY(w->saveToFile(saved));
+            QVERIFY(w->session()->openFile(opened));
+            QVERIFY(w->session()->saveToFile(saved));
             QVERIFY(w->close());
         }
         auto w = newWindow();

@@ -7,6 +7,7 @@
 #include "document/homefile.h"
 #include "document/homelocation.h"
 #include "document/mapunderlay.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "panels/problemspanel.h"
 #include "store/store.h"
@@ -112,7 +113,7 @@ private slots:
         QTemporaryDir elsewhere;
         QVERIFY(QDir::setCurrent(elsewhere.path()));
         auto w = newWindow();
-        QVERIFY(w->openDefault());
+        QVERIFY(w->session()->openDefault());
         QVERIFY(w->document()->filePath().isEmpty());
         QVERIFY(w->scene()->hasUnderlay());
         // 200 × 150 px at 0.05 m from (−2, −1): the floor's bounds reach the map's corners.
@@ -125,10 +126,10 @@ private slots:
 
         // A new underlay: carried by the home (a name, no absolute path) and stored by the save.
         QTemporaryDir other;
-        QVERIFY(w->setUnderlayFile(writeMap(other.path(), QStringLiteral("wing"), 40, 20, 0.25, -30, -1)));
+        QVERIFY(w->session()->setUnderlayFile(writeMap(other.path(), QStringLiteral("wing"), 40, 20, 0.25, -30, -1)));
         QCOMPARE(w->document()->document().mapPath, QStringLiteral("wing.yaml"));
         QVERIFY(w->scene()->floorBounds().contains(QRectF(-30, -1, 10, 5)));
-        QVERIFY(w->save());
+        QVERIFY(w->session()->save());
         {
             const auto db = store::Store::openDefault(doc::defaultHomeFile());
             const store::StoredHome stored = db->loadHome(name);
@@ -140,14 +141,14 @@ private slots:
         // Saved as a home file: the map goes beside it, and the file reopens with it.
         QTemporaryDir files;
         const QString copy = files.filePath(QStringLiteral("copy.json"));
-        QVERIFY(w->saveToFile(copy));
+        QVERIFY(w->session()->saveToFile(copy));
         QCOMPARE(w->document()->document().mapPath, QStringLiteral("copy.map.yaml"));
         QVERIFY(QFileInfo::exists(files.filePath(QStringLiteral("copy.map.pgm"))));
         QVERIFY(!w->document()->document().map); // a home file refers to its map by path alone
         QVERIFY(w->scene()->hasUnderlay());
         QVERIFY(!w->document()->isModified());
         auto reopened = newWindow();
-        QVERIFY(reopened->openFile(copy));
+        QVERIFY(reopened->session()->openFile(copy));
         QVERIFY(reopened->scene()->hasUnderlay());
         QVERIFY(!listsMap(reopened->problemsPanel(), QString()));
 
@@ -183,7 +184,7 @@ private slots:
         QVERIFY(QDir(dir.filePath(QStringLiteral("maps"))).removeRecursively());
         QVERIFY(QDir::setCurrent(elsewhere.path()));
         auto w = newWindow();
-        QVERIFY(w->openDatabase(dbFile, QString()));
+        QVERIFY(w->session()->openDatabase(dbFile, QString()));
         QVERIFY(w->document()->filePath().isEmpty());
         QVERIFY(w->scene()->hasUnderlay());
         QVERIFY(w->scene()->floorBounds().contains(QRectF(-2, -1, 10, 7.5)));
@@ -192,7 +193,7 @@ private slots:
         QVERIFY(write(dir.filePath(QStringLiteral("broken/broken.png")), "no picture at all"));
         QVERIFY(write(dir.filePath(QStringLiteral("broken/broken.yaml")), "image: broken.png\nresolution: 0.05\norigin: [0, 0, 0]\n"));
         const int steps = w->document()->undoStack()->count();
-        QVERIFY(!w->setUnderlayFile(dir.filePath(QStringLiteral("broken/broken.yaml"))));
+        QVERIFY(!w->session()->setUnderlayFile(dir.filePath(QStringLiteral("broken/broken.yaml"))));
         const QString message = w->statusBar()->currentMessage();
         QVERIFY2(message.contains(u"broken.png"), qPrintable(message));
         QCOMPARE(w->document()->undoStack()->count(), steps);
@@ -211,12 +212,12 @@ private slots:
         QString error;
         QVERIFY(doc::saveHomeFile(*home.document, path, &error));
         auto w = newWindow();
-        QVERIFY(w->openFile(path));
+        QVERIFY(w->session()->openFile(path));
         QVERIFY(!w->scene()->hasUnderlay());
         QVERIFY(listsMap(w->problemsPanel(), QStringLiteral("nowhere.yaml")));
         // Once the map is there (and the home reopened), the problem is gone.
         writeMap(dir.filePath(QStringLiteral("maps")), QStringLiteral("nowhere"), 40, 20, 0.25, -1, -1);
-        QVERIFY(w->openFile(path));
+        QVERIFY(w->session()->openFile(path));
         QVERIFY(w->scene()->hasUnderlay());
         QVERIFY(!listsMap(w->problemsPanel(), QString()));
     }

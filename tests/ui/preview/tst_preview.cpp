@@ -9,6 +9,7 @@
 #include "editing/featureedit.h"
 #include "editing/editordocument.h"
 #include "localeformat.h"
+#include "homesession.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
 #include "preview/heatlegend.h"
@@ -65,7 +66,7 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
         m_window = test::shownWindow(QSize(1500, 950));
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QVERIFY(m_window->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
+        QVERIFY(m_window->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
         QVERIFY(waitShown());
         QVERIFY(preview()->current());
         QVERIFY(preview()->current()->pre); // the default home is valid

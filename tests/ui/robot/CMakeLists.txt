@@ -6,3 +6,10 @@ if(TARGET musb_ui)
     target_compile_definitions(tst_robotpanel PRIVATE MUSB_SANITIZED=1)
   endif()
 endif()
+# The studio with a home from PostgreSQL, searched for by `musb robot-sim`: skipped (77) without a
+# server (MUSB_TEST_PG_URL, .ci/postgres), never passed.
+if(TARGET musb_ui)
+  musb_add_test(tst_studiorobot_postgresql SOURCES tst_studiorobot.cpp LIBS musb_ui TIMEOUT 500)
+  set_tests_properties(tst_studiorobot_postgresql PROPERTIES SKIP_RETURN_CODE 77)
+  add_dependencies(tst_studiorobot_postgresql musb)
+endif()

@@ -10,6 +10,7 @@
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "editing/editordocument.h"
+#include "homesession.h"
 #include "robot/linklogview.h"
 #include "preview/previewcontroller.h"
 #include "robot/robotdock.h"
@@ -165,7 +166,7 @@ void TestRobotPanel::findsResidentsEndToEnd()
     view->setScene(&scene);
     row->addWidget(view, 1);
     std::unique_ptr<RobotPanel> panel = newPanel(port);
-    panel->setDatabase(dbPath); // the home by the snapshot's name
+    panel->setDatabase(std::make_shared<store::Store>(dbPath)); // the home by the snapshot's name
     row->addWidget(panel.get());
     studio.resize(1300, 980);
     studio.show();
@@ -620,8 +621,9 @@ void TestRobotPanel::dockInstalled()
     FloorScene scene(&document);
     PreviewController preview(&document);
     QMainWindow window;
+    HomeSession session(&document, &window);
     QMenu *view = window.menuBar()->addMenu(QStringLiteral("&View"));
-    QDockWidget *dock = installRobotDock(window, scene, preview);
+    QDockWidget *dock = installRobotDock(window, scene, preview, session);
     QVERIFY(dock);
     QCOMPARE(dock->objectName(), QStringLiteral("RobotDock"));
     QVERIFY(view->actions().contains(dock->toggleViewAction()));
