@@ -21,7 +21,6 @@
 #include "preview/heatlegend.h"
 #include "preview/previewactions.h"
 #include "preview/previewcontroller.h"
-#include "preview/previewexport.h"
 #include "schedules/scheduleimportdialog.h"
 #include "preview/previewoverlay.h"
 #include "preview/searchpanel.h"
@@ -29,6 +28,7 @@
 #include "robot/robotdock.h"
 #include "robot/robotpanel.h"
 #include "tools/doorwaytool.h"
+#include "tools/floortoolbars.h"
 #include "tools/measuretool.h"
 #include "tools/polygontool.h"
 #include "tools/rectangletool.h"
@@ -52,8 +52,6 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QPrintDialog>
-#include <QPrinter>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
@@ -100,7 +98,7 @@ MainWindow::MainWindow(QWidget *parent)
         if (e.kind == doc::ChangeEvent::Kind::MapChanged || e.kind == doc::ChangeEvent::Kind::Reset)
             m_session->reloadUnderlay();
         if (e.kind == doc::ChangeEvent::Kind::ClassesChanged || e.kind == doc::ChangeEvent::Kind::Reset)
-            refreshClassCombo();
+            m_floorBars->refreshClassCombo();
     });
     connect(m_view, &FloorView::zoomChanged, this, [this](double ppm) {
         m_overlay->setPixelSize(1 / ppm);
@@ -114,7 +112,7 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_session, &HomeSession::message, statusBar(), &QStatusBar::showMessage);
     connect(m_session, &HomeSession::underlayChanged, this, [this](const doc::NavMap *map) {
         m_scene->setUnderlay(map);
-        m_removeUnderlayAction->setEnabled(map && !m_underlayLock->isChecked());
+        m_floorBars->setUnderlay(map);
     });
     // The preview plans with the open home's learned behaviour; the robot keeps what it sees and
     // plans in the open home's database, whichever that is.
@@ -237,67 +235,9 @@ void MainWindow::createToolBars()
     tools->addSeparator();
     tools->addAction(m_viewMenu->actions().front());
 
-    QToolBar *snap = addToolBar(tr("Snapping"));
-    snap->setObjectName(QStringLiteral("SnappingToolBar"));
-    auto toggle = [&](const QString &icon, const QString &text, bool on, auto setter) {
-        QAction *a = snap->addAction(QIcon(icon), text);
-        a->setCheckable(true);
-        a->setChecked(on);
-        connect(a, &QAction::toggled, m_snapper, setter);
-        return a;
-    };
-    m_snapAction = toggle(QStringLiteral(":/icons/snap.svg"), tr("Snapping (hold Ctrl to invert)"), m_snapper->isEnabled(), &Snapper::setEnabled);
-    m_snapAction->setShortcut(QKeySequence(Qt::Key_N));
-    toggle(QStringLiteral(":/icons/snap-grid.svg"), tr("Snap to grid"), m_snapper->gridEnabled(), &Snapper::setGridEnabled);
-    toggle(QStringLiteral(":/icons/snap-vertex.svg"), tr("Snap to vertices"), m_snapper->vertexEnabled(), &Snapper::setVertexEnabled);
-    toggle(QStringLiteral(":/icons/snap-edge.svg"), tr("Snap to edges"), m_snapper->edgeEnabled(), &Snapper::setEdgeEnabled);
-    m_gridSize = new QDoubleSpinBox;
-    m_gridSize->setRange(0.01, 10);
-    m_gridSize->setDecimals(2);
-    m_gridSize->setSingleStep(0.05);
-    m_gridSize->setSuffix(tr(" m"));
-    m_gridSize->setValue(m_snapper->gridSize());
-    m_gridSize->setToolTip(tr("Grid size"));
-    connect(m_gridSize, &QDoubleSpinBox::valueChanged, m_snapper, &Snapper::setGridSize);
-    snap->addWidget(m_gridSize);
-
-    QToolBar *room = addToolBar(tr("New features"));
-    room->setObjectName(QStringLiteral("FeatureToolBar"));
-    room->addWidget(new QLabel(tr(" New room: ")));
-    m_classCombo = new QComboBox;
-    m_classCombo->setToolTip(tr("The class of the rooms you draw"));
-    connect(m_classCombo, &QComboBox::currentIndexChanged, this,
-            [this] { m_settings.newRoomClass = m_classCombo->currentData().toString(); });
-    room->addWidget(m_classCombo);
-    room->addWidget(new QLabel(tr(" Doorway: ")));
-    m_doorWidth = new QDoubleSpinBox;
-    m_doorWidth->setRange(0.3, 5);
-    m_doorWidth->setDecimals(2);
-    m_doorWidth->setSingleStep(0.1);
-    m_doorWidth->setSuffix(tr(" m"));
-    m_doorWidth->setValue(m_settings.doorWidth);
-    m_doorWidth->setToolTip(tr("Width of a doorway placed with a click"));
-    connect(m_doorWidth, &QDoubleSpinBox::valueChanged, this, [this](double w) { m_settings.doorWidth = w; });
-    room->addWidget(m_doorWidth);
-
-    QToolBar *underlay = addToolBar(tr("Map underlay"));
-    underlay->setObjectName(QStringLiteral("UnderlayToolBar"));
-    underlay->addAction(QIcon(QStringLiteral(":/icons/underlay.svg")), tr("Open map underlay…"), m_session, &HomeSession::openUnderlay);
-    underlay->addWidget(new QLabel(tr(" Opacity ")));
-    m_underlayOpacity = new QSlider(Qt::Horizontal);
-    m_underlayOpacity->setRange(0, 100);
-    m_underlayOpacity->setValue(60);
-    m_underlayOpacity->setMaximumWidth(110);
-    connect(m_underlayOpacity, &QSlider::valueChanged, this, [this](int v) { m_scene->setUnderlayOpacity(v / 100.0); });
-    underlay->addWidget(m_underlayOpacity);
-    m_underlayLock = new QCheckBox(tr("Lock"));
-    m_underlayLock->setToolTip(tr("A locked underlay cannot be replaced, removed or faded by accident"));
-    connect(m_underlayLock, &QCheckBox::toggled, this, [this](bool locked) {
-        m_underlayOpacity->setEnabled(!locked);
-        m_openUnderlayAction->setEnabled(!locked);
-        m_removeUnderlayAction->setEnabled(!locked && m_scene->hasUnderlay());
-    });
-    underlay->addWidget(m_underlayLock);
+    m_floorBars = new FloorToolBars(this, m_doc, m_scene, m_snapper, &m_settings, m_openUnderlayAction,
+                                    m_removeUnderlayAction);
+    connect(m_floorBars, &FloorToolBars::underlayOpenRequested, m_session, &HomeSession::openUnderlay);
 }
 
 // A panel taller than a 768-pixel screen leaves scroll bars rather than a window taller than it.
@@ -383,8 +323,8 @@ void MainWindow::createPreview()
     menuBar()->addMenu(actions->menu());
     m_previewToolBar = actions->toolBar();
     addToolBar(m_previewToolBar);
-    connect(actions, &PreviewActions::exportRequested, this, &MainWindow::exportPreview);
-    connect(actions, &PreviewActions::printRequested, this, &MainWindow::printPreview);
+    connect(actions, &PreviewActions::failed, this, &MainWindow::report);
+    connect(actions, &PreviewActions::message, statusBar(), &QStatusBar::showMessage);
     connect(m_search, &SearchPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
     // The search is part of the session: a restart without a file shows it again.
     connect(m_preview, &PreviewController::queryChanged, this, [this](const Query &q) {
@@ -500,42 +440,6 @@ void MainWindow::showEvent(QShowEvent *event)
     fitToolBars(); // the bars' sizes are known once shown
 }
 
-void MainWindow::exportPreview()
-{
-    const SnapshotPtr s = m_preview->current();
-    if (!s || !s->plan) {
-        report(tr("Nothing to export"), tr("Choose the residents to find in the Search panel first."));
-        return;
-    }
-    QSettings settings;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export the preview"),
-                                                      QDir(settings.value(QStringLiteral("lastDir")).toString()).filePath(QStringLiteral("plan.png")),
-                                                      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
-    if (path.isEmpty())
-        return;
-    settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
-    QString error;
-    if (!PreviewExport::write(*s, m_preview->time(), path, PreviewExport::formatOf(path), &error,
-                              &m_previewOverlay->heat()))
-        report(tr("Cannot export %1").arg(QFileInfo(path).fileName()), error);
-    else
-        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
-}
-
-void MainWindow::printPreview()
-{
-    const SnapshotPtr s = m_preview->current();
-    if (!s || !s->plan) {
-        report(tr("Nothing to print"), tr("Choose the residents to find in the Search panel first."));
-        return;
-    }
-    QPrinter printer(QPrinter::HighResolution);
-    printer.setPageOrientation(QPageLayout::Landscape);
-    QPrintDialog dialog(&printer, this);
-    if (dialog.exec() == QDialog::Accepted && !PreviewExport::print(*s, m_preview->time(), printer, &m_previewOverlay->heat()))
-        report(tr("Cannot print"), tr("The printer could not be opened."));
-}
-
 void MainWindow::createStatusBar()
 {
     m_cursorLabel = new QLabel;
@@ -551,28 +455,14 @@ void MainWindow::updateStatus()
 {
     m_zoomLabel->setText(tr("zoom %1 px/m").arg(m_view->pixelsPerMetre(), 0, 'f', 1));
     m_snapLabel->setText(tr("snap: %1").arg(m_snapper->describe()));
-    if (m_gridSize && m_gridSize->value() != m_snapper->gridSize())
-        m_gridSize->setValue(m_snapper->gridSize());
+    if (m_floorBars)
+        m_floorBars->syncGridSize();
 }
 
 void MainWindow::updateTitle()
 {
     setWindowTitle(tr("%1[*] — M-USB Studio").arg(m_doc->displayName()));
     setWindowModified(m_doc->isModified());
-}
-
-void MainWindow::refreshClassCombo()
-{
-    const QString keep = m_settings.newRoomClass;
-    QSignalBlocker block(m_classCombo);
-    m_classCombo->clear();
-    for (const musb::RoomClass &c : m_doc->home().classes)
-        m_classCombo->addItem(QString::fromStdString(c.name.empty() ? c.id : c.name), QString::fromStdString(c.id));
-    int index = m_classCombo->findData(keep);
-    if (index < 0)
-        index = std::max(0, m_classCombo->findData(QStringLiteral("common")));
-    m_classCombo->setCurrentIndex(index);
-    m_settings.newRoomClass = m_classCombo->currentData().toString();
 }
 
 void MainWindow::setInteractive(bool interactive)
@@ -676,7 +566,7 @@ void MainWindow::readSettings()
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     m_snapper->setGridSize(settings.value(QStringLiteral("snap/grid"), 0.5).toDouble());
     m_settings.doorWidth = settings.value(QStringLiteral("doorWidth"), 0.9).toDouble();
-    m_doorWidth->setValue(m_settings.doorWidth);
+    m_floorBars->syncDoorWidth();
     updateRecentMenu();
 }
 

@@ -39,6 +39,7 @@ class SearchPanel;
 class TimeBar;
 class Snapper;
 class ToolOverlay;
+class FloorToolBars;
 class GettingStarted;
 class HomeSession;
 
@@ -90,11 +91,6 @@ public:
     /// Selects the feature (region, doorway or resident) with this id and frames it.
     void showFeature(const QString &id);
 
-public slots:
-    /// The preview as PNG, SVG or PDF (by the chosen file's suffix), drawn by PlanRenderer.
-    void exportPreview();
-    void printPreview();
-
 protected:
     void closeEvent(QCloseEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
@@ -116,7 +112,6 @@ private:
     void updateStatus();
     void addRecentFile(const QString &path);
     void updateRecentMenu();
-    void refreshClassCombo();
     void report(const QString &title, const QString &message);
     void adoptDocument(const QString &path);
 
@@ -129,6 +124,7 @@ private:
     QList<AbstractTool *> m_tools;
     QActionGroup *m_toolGroup = nullptr;
     HomeSession *m_session = nullptr;
+    FloorToolBars *m_floorBars = nullptr;
 
     ProblemsPanel *m_problems = nullptr;
     PropertiesPanel *m_properties = nullptr;
@@ -144,15 +140,9 @@ private:
 
     QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
-    QComboBox *m_classCombo = nullptr;
-    QDoubleSpinBox *m_doorWidth = nullptr;
-    QDoubleSpinBox *m_gridSize = nullptr;
-    QSlider *m_underlayOpacity = nullptr;
-    QCheckBox *m_underlayLock = nullptr;
     QLabel *m_cursorLabel = nullptr;
     QLabel *m_zoomLabel = nullptr;
     QLabel *m_snapLabel = nullptr;
-    QAction *m_snapAction = nullptr;
     QAction *m_openUnderlayAction = nullptr;
     QAction *m_removeUnderlayAction = nullptr;
 };

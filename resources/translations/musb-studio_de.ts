@@ -560,6 +560,77 @@ Bereiche</translation>
     </message>
 </context>
 <context>
+    <name>musb::ui::FloorToolBars</name>
+    <message>
+        <source>Snapping</source>
+        <translation>Einrasten</translation>
+    </message>
+    <message>
+        <source>Snapping (hold Ctrl to invert)</source>
+        <translation>Einrasten (Strg gedrückt halten zum Umkehren)</translation>
+    </message>
+    <message>
+        <source>Snap to grid</source>
+        <translation>Am Raster einrasten</translation>
+    </message>
+    <message>
+        <source>Snap to vertices</source>
+        <translation>An Eckpunkten einrasten</translation>
+    </message>
+    <message>
+        <source>Snap to edges</source>
+        <translation>An Kanten einrasten</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Grid size</source>
+        <translation>Rasterweite</translation>
+    </message>
+    <message>
+        <source>New features</source>
+        <translation>Neue Elemente</translation>
+    </message>
+    <message>
+        <source> New room: </source>
+        <translation> Neuer Raum: </translation>
+    </message>
+    <message>
+        <source>The class of the rooms you draw</source>
+        <translation>Die Raumart der Räume, die Sie zeichnen</translation>
+    </message>
+    <message>
+        <source> Doorway: </source>
+        <translation> Durchgang: </translation>
+    </message>
+    <message>
+        <source>Width of a doorway placed with a click</source>
+        <translation>Breite eines per Klick gesetzten Durchgangs</translation>
+    </message>
+    <message>
+        <source>Map underlay</source>
+        <translation>Hintergrundkarte</translation>
+    </message>
+    <message>
+        <source>Open map underlay…</source>
+        <translation>Hintergrundkarte öffnen…</translation>
+    </message>
+    <message>
+        <source> Opacity </source>
+        <translation> Deckkraft </translation>
+    </message>
+    <message>
+        <source>Lock</source>
+        <translation>Sperren</translation>
+    </message>
+    <message>
+        <source>A locked underlay cannot be replaced, removed or faded by accident</source>
+        <translation>Eine gesperrte Hintergrundkarte kann nicht versehentlich ersetzt, entfernt oder ausgeblendet werden</translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::FloorView</name>
     <message>
         <source>%1 m</source>
@@ -971,74 +1042,6 @@ Bereiche</translation>
         <translation>Werkzeuge</translation>
     </message>
     <message>
-        <source>Snapping</source>
-        <translation>Einrasten</translation>
-    </message>
-    <message>
-        <source>Snapping (hold Ctrl to invert)</source>
-        <translation>Einrasten (Strg gedrückt halten zum Umkehren)</translation>
-    </message>
-    <message>
-        <source>Snap to grid</source>
-        <translation>Am Raster einrasten</translation>
-    </message>
-    <message>
-        <source>Snap to vertices</source>
-        <translation>An Eckpunkten einrasten</translation>
-    </message>
-    <message>
-        <source>Snap to edges</source>
-        <translation>An Kanten einrasten</translation>
-    </message>
-    <message>
-        <source> m</source>
-        <translation> m</translation>
-    </message>
-    <message>
-        <source>Grid size</source>
-        <translation>Rasterweite</translation>
-    </message>
-    <message>
-        <source>New features</source>
-        <translation>Neue Elemente</translation>
-    </message>
-    <message>
-        <source> New room: </source>
-        <translation> Neuer Raum: </translation>
-    </message>
-    <message>
-        <source>The class of the rooms you draw</source>
-        <translation>Die Raumart der Räume, die Sie zeichnen</translation>
-    </message>
-    <message>
-        <source> Doorway: </source>
-        <translation> Durchgang: </translation>
-    </message>
-    <message>
-        <source>Width of a doorway placed with a click</source>
-        <translation>Breite eines per Klick gesetzten Durchgangs</translation>
-    </message>
-    <message>
-        <source>Map underlay</source>
-        <translation>Hintergrundkarte</translation>
-    </message>
-    <message>
-        <source>Open map underlay…</source>
-        <translation>Hintergrundkarte öffnen…</translation>
-    </message>
-    <message>
-        <source> Opacity </source>
-        <translation> Deckkraft </translation>
-    </message>
-    <message>
-        <source>Lock</source>
-        <translation>Sperren</translation>
-    </message>
-    <message>
-        <source>A locked underlay cannot be replaced, removed or faded by accident</source>
-        <translation>Eine gesperrte Hintergrundkarte kann nicht versehentlich ersetzt, entfernt oder ausgeblendet werden</translation>
-    </message>
-    <message>
         <source>&lt;opened&gt;</source>
         <translation>&lt;geöffnet&gt;</translation>
     </message>
@@ -1069,42 +1072,6 @@ Bereiche</translation>
     <message>
         <source>Search</source>
         <translation>Suche</translation>
-    </message>
-    <message>
-        <source>Nothing to export</source>
-        <translation>Nichts zu exportieren</translation>
-    </message>
-    <message>
-        <source>Choose the residents to find in the Search panel first.</source>
-        <translation>Bitte zuerst im Bereich „Suche“ die zu suchenden Bewohner:innen wählen.</translation>
-    </message>
-    <message>
-        <source>Export the preview</source>
-        <translation>Vorschau exportieren</translation>
-    </message>
-    <message>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
-        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
-    </message>
-    <message>
-        <source>Cannot export %1</source>
-        <translation>%1 kann nicht exportiert werden</translation>
-    </message>
-    <message>
-        <source>Exported %1</source>
-        <translation>%1 exportiert</translation>
-    </message>
-    <message>
-        <source>Nothing to print</source>
-        <translation>Nichts zu drucken</translation>
-    </message>
-    <message>
-        <source>Cannot print</source>
-        <translation>Drucken nicht möglich</translation>
-    </message>
-    <message>
-        <source>The printer could not be opened.</source>
-        <translation>Der Drucker konnte nicht geöffnet werden.</translation>
     </message>
     <message>
         <source>zoom %1 px/m</source>
@@ -1378,6 +1345,42 @@ Bereiche</translation>
     <message>
         <source> Planner: </source>
         <translation> Planer: </translation>
+    </message>
+    <message>
+        <source>Nothing to export</source>
+        <translation>Nichts zu exportieren</translation>
+    </message>
+    <message>
+        <source>Choose the residents to find in the Search panel first.</source>
+        <translation>Bitte zuerst im Bereich „Suche“ die zu suchenden Bewohner:innen wählen.</translation>
+    </message>
+    <message>
+        <source>Export the preview</source>
+        <translation>Vorschau exportieren</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Cannot export %1</source>
+        <translation>%1 kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <source>Nothing to print</source>
+        <translation>Nichts zu drucken</translation>
+    </message>
+    <message>
+        <source>Cannot print</source>
+        <translation>Drucken nicht möglich</translation>
+    </message>
+    <message>
+        <source>The printer could not be opened.</source>
+        <translation>Der Drucker konnte nicht geöffnet werden.</translation>
     </message>
 </context>
 <context>

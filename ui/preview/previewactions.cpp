@@ -3,6 +3,7 @@
 #include "heatmap.h"
 #include "previewcontroller.h"
 #include "previewoverlay.h"
+#include "previewexport.h"
 #include "timebar.h"
 
 #include "editing/editordocument.h"
@@ -13,8 +14,14 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
+#include <QPrintDialog>
+#include <QPrinter>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QToolBar>
 
@@ -41,6 +48,7 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     : QObject(window)
     , m_controller(controller)
     , m_overlay(overlay)
+    , m_window(window)
     , m_menu(new QMenu(tr("&Preview"), window))
     , m_toolBar(new QToolBar(tr("Preview"), window))
     , m_show(new QAction(tr("&Show the plan on the floor"), this))
@@ -111,9 +119,9 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     QAction *play = m_menu->addAction(tr("&Play / pause"), timeBar, &TimeBar::togglePlaying);
     play->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
     m_menu->addSeparator();
-    QAction *exportImage = m_menu->addAction(tr("&Export image (PNG, SVG, PDF)…"), this, &PreviewActions::exportRequested);
+    QAction *exportImage = m_menu->addAction(tr("&Export image (PNG, SVG, PDF)…"), this, &PreviewActions::exportPreview);
     exportImage->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-    QAction *print = m_menu->addAction(tr("P&rint…"), this, &PreviewActions::printRequested);
+    QAction *print = m_menu->addAction(tr("P&rint…"), this, &PreviewActions::printPreview);
     print->setShortcut(QKeySequence::Print);
 
     m_toolBar->addAction(m_show);
@@ -154,6 +162,42 @@ void PreviewActions::refillResidents()
                                                                                         : home.residents[i].name),
                                  int(i));
     m_residentCombo->setCurrentIndex(std::max(0, m_residentCombo->findData(keep)));
+}
+
+void PreviewActions::exportPreview()
+{
+    const SnapshotPtr s = m_controller->current();
+    if (!s || !s->plan) {
+        emit failed(tr("Nothing to export"), tr("Choose the residents to find in the Search panel first."));
+        return;
+    }
+    QSettings settings;
+    const QString path = QFileDialog::getSaveFileName(m_window, tr("Export the preview"),
+                                                      QDir(settings.value(QStringLiteral("lastDir")).toString()).filePath(QStringLiteral("plan.png")),
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("lastDir"), QFileInfo(path).absolutePath());
+    QString error;
+    if (!PreviewExport::write(*s, m_controller->time(), path, PreviewExport::formatOf(path), &error,
+                              &m_overlay->heat()))
+        emit failed(tr("Cannot export %1").arg(QFileInfo(path).fileName()), error);
+    else
+        emit message(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+}
+
+void PreviewActions::printPreview()
+{
+    const SnapshotPtr s = m_controller->current();
+    if (!s || !s->plan) {
+        emit failed(tr("Nothing to print"), tr("Choose the residents to find in the Search panel first."));
+        return;
+    }
+    QPrinter printer(QPrinter::HighResolution);
+    printer.setPageOrientation(QPageLayout::Landscape);
+    QPrintDialog dialog(&printer, m_window);
+    if (dialog.exec() == QDialog::Accepted && !PreviewExport::print(*s, m_controller->time(), printer, &m_overlay->heat()))
+        emit failed(tr("Cannot print"), tr("The printer could not be opened."));
 }
 
 } // namespace musb::ui

@@ -21,7 +21,7 @@ class PreviewController;
 class PreviewOverlay;
 class TimeBar;
 
-/// Builds the actions once; MainWindow adds the menu and the toolbar and handles the file dialogs.
+/// Builds the actions once; MainWindow adds the menu and the toolbar.
 class PreviewActions final : public QObject
 {
     Q_OBJECT
@@ -36,9 +36,16 @@ public:
     /// musb-belief (the default) or musb, as the menu's Planner entries.
     QComboBox *plannerCombo() const { return m_plannerCombo; }
 
+public slots:
+    /// The preview as PNG, SVG or PDF (by the chosen file's suffix), drawn by PlanRenderer.
+    void exportPreview();
+    void printPreview();
+
 signals:
-    void exportRequested();
-    void printRequested();
+    /// What could not be done, and why (the window shows it).
+    void failed(const QString &title, const QString &message);
+    /// A line for the status bar.
+    void message(const QString &text, int milliseconds);
 
 private:
     void refillResidents();
@@ -47,6 +54,7 @@ private:
 
     PreviewController *m_controller;
     PreviewOverlay *m_overlay;
+    QWidget *m_window;
     QMenu *m_menu;
     QToolBar *m_toolBar;
     QAction *m_show;
