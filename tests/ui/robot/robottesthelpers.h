@@ -11,12 +11,15 @@
 #include "../../robotlink/linktesthelpers.h"
 #include "robotlink/robotsimserver.h"
 #include "robotlink/rosbridgeclient.h"
+#include "robotlink/searchsession.h"
 
 #include "document/homefile.h"
 #include "planning/planner.h"
 
 #include <QTcpServer>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 namespace musb::test {
@@ -51,6 +54,19 @@ inline robot::RosbridgeClient::Settings fastLink()
     s.maxRetryMs = 500;
     s.poseIntervalMs = 16;
     return s;
+}
+
+/// Whether kept (a database's detections) holds the session's detections and each find of report.
+inline bool keepsEveryFind(const std::vector<Detection> &kept, const std::vector<Detection> &seen,
+                           const robot::SearchSession::Report &report)
+{
+    if (kept.size() != seen.size())
+        return false;
+    return std::all_of(report.found.begin(), report.found.end(), [&](const robot::SearchSession::Found &f) {
+        return std::any_of(kept.begin(), kept.end(), [&](const Detection &d) {
+            return d.resident == f.resident && d.region == f.region && std::abs(d.time - f.time) < 1;
+        });
+    });
 }
 
 } // namespace musb::test

@@ -230,12 +230,7 @@ void TestRobotPanel::findsResidentsEndToEnd()
 
     // The database holds the detections and the three plans.
     store::Store db(dbPath);
-    const std::vector<Detection> kept = db.detections(homeName, testDate());
-    QCOMPARE(kept.size(), panel->session()->detections().size());
-    for (const robot::SearchSession::Found &f : report.found)
-        QVERIFY(std::any_of(kept.begin(), kept.end(), [&](const Detection &d) {
-            return d.resident == f.resident && d.region == f.region && std::abs(d.time - f.time) < 1;
-        }));
+    QVERIFY(keepsEveryFind(db.detections(homeName, testDate()), panel->session()->detections(), report));
     QTRY_COMPARE_WITH_TIMEOUT(int(db.plans(homeName).size()), 3, 8000);
 
     // The robot moved through rooms, each a region of the floor; the last one is where it stands.

@@ -126,12 +126,7 @@ private slots:
         // PostgreSQL has the detections and every plan sent.
         {
             store::Store db(url);
-            const std::vector<Detection> kept = db.detections(homeName, testDate());
-            QCOMPARE(kept.size(), panel->session()->detections().size());
-            for (const robot::SearchSession::Found &f : report.found)
-                QVERIFY(std::any_of(kept.begin(), kept.end(), [&](const Detection &d) {
-                    return d.resident == f.resident && d.region == f.region && std::abs(d.time - f.time) < 1;
-                }));
+            QVERIFY(keepsEveryFind(db.detections(homeName, testDate()), panel->session()->detections(), report));
             QTRY_COMPARE_WITH_TIMEOUT(int(db.plans(homeName).size()), report.plans, 8000);
         }
         // The local file has none of them.
