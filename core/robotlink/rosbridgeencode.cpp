@@ -1,0 +1,277 @@
+// The frames M-USB sends: the frame of a message, the builders of each op, the topics' encoders.
+
+#include "rosbridgemessage.h"
+
+#include "model/date.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <algorithm>
+#include <cmath>
+
+namespace musb::robot {
+
+// ---- building frames ----
+
+QByteArray toFrame(const RosbridgeMessage &m)
+{
+    QJsonObject o{{QStringLiteral("op"), opName(m.op)}};
+    if (!m.id.isEmpty())
+        o.insert(QStringLiteral("id"), m.id);
+    switch (m.op) {
+    case Op::Advertise:
+        o.insert(QStringLiteral("topic"), m.topic);
+        o.insert(QStringLiteral("type"), m.type.isEmpty() ? topicType(m.topic) : m.type);
+        break;
+    case Op::Subscribe:
+        o.insert(QStringLiteral("topic"), m.topic);
+        o.insert(QStringLiteral("type"), m.type.isEmpty() ? topicType(m.topic) : m.type);
+        if (m.throttleRate > 0)
+            o.insert(QStringLiteral("throttle_rate"), m.throttleRate);
+        if (m.queueLength > 0)
+            o.insert(QStringLiteral("queue_length"), m.queueLength);
+        break;
+    case Op::Unadvertise:
+    case Op::Unsubscribe:
+        o.insert(QStringLiteral("topic"), m.topic);
+        break;
+    case Op::Publish:
+        o.insert(QStringLiteral("topic"), m.topic);
+        o.insert(QStringLiteral("msg"), m.msg);
+        break;
+    case Op::Status:
+        o.insert(QStringLiteral("level"), m.level);
+        o.insert(QStringLiteral("msg"), m.text);
+        break;
+    case Op::SendActionGoal:
+        o.insert(QStringLiteral("action"), m.action);
+        o.insert(QStringLiteral("action_type"), m.actionType);
+        o.insert(QStringLiteral("args"), m.args);
+        o.insert(QStringLiteral("feedback"), m.feedback);
+        break;
+    case Op::CancelActionGoal:
+        o.insert(QStringLiteral("action"), m.action);
+        break;
+    case Op::ActionFeedback:
+        o.insert(QStringLiteral("action"), m.action);
+        o.insert(QStringLiteral("values"), m.values);
+        break;
+    case Op::ActionResult:
+        o.insert(QStringLiteral("action"), m.action);
+        o.insert(QStringLiteral("values"), m.values);
+        o.insert(QStringLiteral("status"), m.goalStatus);
+        o.insert(QStringLiteral("result"), m.result);
+        break;
+    case Op::CallService:
+        o.insert(QStringLiteral("service"), m.service);
+        o.insert(QStringLiteral("args"), m.args);
+        break;
+    case Op::ServiceResponse:
+        o.insert(QStringLiteral("service"), m.service);
+        o.insert(QStringLiteral("values"), m.values);
+        o.insert(QStringLiteral("result"), m.result);
+        break;
+    }
+    return QJsonDocument(o).toJson(QJsonDocument::Compact);
+}
+
+RosbridgeMessage makeAdvertise(const QString &topicName)
+{
+    RosbridgeMessage m;
+    m.op = Op::Advertise;
+    m.topic = topicName;
+    m.type = topicType(topicName);
+    return m;
+}
+
+RosbridgeMessage makeSubscribe(const QString &topicName, const QString &id)
+{
+    RosbridgeMessage m = makeAdvertise(topicName);
+    m.op = Op::Subscribe;
+    m.id = id;
+    return m;
+}
+
+RosbridgeMessage makeUnsubscribe(const QString &topicName, const QString &id)
+{
+    RosbridgeMessage m;
+    m.op = Op::Unsubscribe;
+    m.topic = topicName;
+    m.id = id;
+    return m;
+}
+
+RosbridgeMessage makePublish(const QString &topicName, const QJsonObject &msg)
+{
+    RosbridgeMessage m;
+    m.op = Op::Publish;
+    m.topic = topicName;
+    m.msg = msg;
+    return m;
+}
+
+RosbridgeMessage makeStatus(const QString &level, const QString &text, const QString &id)
+{
+    RosbridgeMessage m;
+    m.op = Op::Status;
+    m.level = level;
+    m.text = text;
+    m.id = id;
+    return m;
+}
+
+RosbridgeMessage makeSendActionGoal(const QString &goalId, const QJsonObject &goal)
+{
+    RosbridgeMessage m;
+    m.op = Op::SendActionGoal;
+    m.id = goalId;
+    m.action = QLatin1String(topic::navigateAction);
+    m.actionType = QLatin1String(topic::navigateActionType);
+    m.args = goal;
+    m.feedback = true;
+    return m;
+}
+
+RosbridgeMessage makeCancelActionGoal(const QString &goalId)
+{
+    RosbridgeMessage m;
+    m.op = Op::CancelActionGoal;
+    m.id = goalId;
+    m.action = QLatin1String(topic::navigateAction);
+    return m;
+}
+
+RosbridgeMessage makeActionFeedback(const QString &goalId, const QJsonObject &values)
+{
+    RosbridgeMessage m = makeCancelActionGoal(goalId);
+    m.op = Op::ActionFeedback;
+    m.values = values;
+    return m;
+}
+
+RosbridgeMessage makeActionResult(const QString &goalId, int goalStatus, bool success,
+                                  const QJsonValue &values)
+{
+    RosbridgeMessage m = makeCancelActionGoal(goalId);
+    m.op = Op::ActionResult;
+    m.goalStatus = goalStatus;
+    m.result = success;
+    m.values = values;
+    return m;
+}
+
+RosbridgeMessage makeCallService(const QString &service, const QJsonObject &args, const QString &id)
+{
+    RosbridgeMessage m;
+    m.op = Op::CallService;
+    m.service = service;
+    m.args = args;
+    m.id = id;
+    return m;
+}
+
+RosbridgeMessage makeServiceResponse(const QString &service, bool success, const QJsonValue &values,
+                                     const QString &id)
+{
+    RosbridgeMessage m;
+    m.op = Op::ServiceResponse;
+    m.service = service;
+    m.result = success;
+    m.values = values;
+    m.id = id;
+    return m;
+}
+
+// ---- encoders ----
+
+QJsonObject encodeString(const QString &data)
+{
+    return {{QStringLiteral("data"), data}};
+}
+
+namespace {
+
+QString compactJson(const QJsonObject &o)
+{
+    return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
+}
+
+// builtin_interfaces/msg/Time: int32 sec, uint32 nanosec — JSON integers, or rosbridge refuses it.
+QJsonObject encodeHeader(const QString &frame, double stamp)
+{
+    const double t = std::isfinite(stamp) ? std::clamp(stamp, 0.0, 2147483647.0) : 0.0;
+    const double sec = std::floor(t);
+    const double nsec = std::min(std::round((t - sec) * 1e9), 999999999.0);
+    return {{QStringLiteral("stamp"),
+             QJsonObject{{QStringLiteral("sec"), qint64(sec)}, {QStringLiteral("nanosec"), qint64(nsec)}}},
+            {QStringLiteral("frame_id"), frame}};
+}
+
+QJsonObject encodePlanarPose(const PlanarPose &p)
+{
+    return {{QStringLiteral("position"),
+             QJsonObject{{QStringLiteral("x"), p.x}, {QStringLiteral("y"), p.y}, {QStringLiteral("z"), 0.0}}},
+            {QStringLiteral("orientation"),
+             QJsonObject{{QStringLiteral("x"), 0.0},
+                         {QStringLiteral("y"), 0.0},
+                         {QStringLiteral("z"), std::sin(p.yaw / 2)},
+                         {QStringLiteral("w"), std::cos(p.yaw / 2)}}}};
+}
+
+} // namespace
+
+QJsonObject encodePlan(const PlanMessage &plan)
+{
+    if (plan.plan.value(QLatin1String("plan_id")).toString() == plan.planId)
+        return encodeString(compactJson(plan.plan)); // no copy of a large plan
+    QJsonObject data = plan.plan;
+    data.insert(QStringLiteral("plan_id"), plan.planId);
+    return encodeString(compactJson(data));
+}
+
+QJsonObject encodeCancel(const CancelMessage &cancel)
+{
+    return encodeString(cancel.planId);
+}
+
+QJsonObject encodePose(const RobotPose &pose)
+{
+    QJsonArray covariance;
+    for (int i = 0; i < 36; ++i)
+        covariance.append(0.0);
+    return {{QStringLiteral("header"), encodeHeader(pose.frame, pose.stamp)},
+            {QStringLiteral("pose"),
+             QJsonObject{{QStringLiteral("pose"), encodePlanarPose(pose.pose)},
+                         {QStringLiteral("covariance"), covariance}}}};
+}
+
+QJsonObject encodePoseStamped(const PlanarPose &pose, const QString &frame, double stamp)
+{
+    return {{QStringLiteral("header"), encodeHeader(frame, stamp)},
+            {QStringLiteral("pose"), encodePlanarPose(pose)}};
+}
+
+QJsonObject encodePath(const PathMessage &path)
+{
+    QJsonArray poses;
+    for (const PlanarPose &p : path.poses)
+        poses.append(encodePoseStamped(p, path.frame));
+    return {{QStringLiteral("header"), encodeHeader(path.frame, 0)}, {QStringLiteral("poses"), poses}};
+}
+
+QJsonObject encodeDetection(const DetectionReport &d)
+{
+    return encodeString(compactJson({{QStringLiteral("resident"), d.resident},
+                                     {QStringLiteral("region"), d.region},
+                                     {QStringLiteral("time"), QString::fromStdString(formatTimeOfDay(d.time))}}));
+}
+
+QJsonObject encodeStatus(const PlanStatus &s)
+{
+    return encodeString(compactJson({{QStringLiteral("plan_id"), s.planId},
+                                     {QStringLiteral("step"), s.step},
+                                     {QStringLiteral("state"), planStateName(s.state)}}));
+}
+
+} // namespace musb::robot
