@@ -1,6 +1,7 @@
 # The robot link's tests: loopback, real sockets, no mocks of the link.
 add_subdirectory(rosbridgemessage)
 add_subdirectory(rosbridgelink)
+add_subdirectory(rosbridgeprotocol)
 add_subdirectory(robotsim)
 add_subdirectory(dispatch)
 add_subdirectory(livesimulation)

@@ -1,0 +1,1 @@
+musb_add_test(tst_rosbridgeprotocol SOURCES tst_rosbridgeprotocol.cpp LIBS musb_robotlink TIMEOUT 300)
