@@ -235,7 +235,6 @@ void RobotSimServer::publishSightings()
     for (const LiveSimulation::Sighting &s : m_sim->takeSightings()) {
         const DetectionReport d{qs(m_planning.home().residents[size_t(s.resident)].id), qs(m_pre->floor().regionId(s.region)), s.time};
         m_server.publish(QLatin1String(topic::detections), encodeDetection(d));
-        emit detectionPublished(d.resident, d.region, d.time);
         emit log(QStringLiteral("saw %1 in %2 at %3%4")
                      .arg(d.resident, d.region, qs(formatTimeOfDay(d.time)),
                           s.found ? QStringLiteral(" (found)") : s.available ? QString() : QStringLiteral(" (unavailable)")));

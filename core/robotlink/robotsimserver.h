@@ -75,7 +75,6 @@ public:
 signals:
     void log(const QString &line);
     void planStarted(const QString &planId);
-    void detectionPublished(const QString &resident, const QString &region, musb::Seconds time);
     /// A nav2 goal accepted and under way; ended with its action_msgs/GoalStatus (4, 5, 6).
     void goalStarted(const QString &goalId);
     void goalEnded(const QString &goalId, int goalStatus);

@@ -236,7 +236,6 @@ void RosbridgeServer::onWebSocket()
                          .arg(int(socket->closeCode()))
                          .arg(socket->closeReason().isEmpty() ? QString() : u' ' + socket->closeReason()));
             socket->deleteLater();
-            emit clientDisconnected(id);
         });
         emit log(QStringLiteral("client %1 connected from %2").arg(id).arg(socket->peerAddress().toString()));
         emit clientConnected(id);

@@ -79,7 +79,6 @@ signals:
     /// A client's publish, send_action_goal or cancel_action_goal that the robot handles.
     void received(musb::robot::RosbridgeServer::ClientId client, const musb::robot::RosbridgeMessage &message);
     void clientConnected(musb::robot::RosbridgeServer::ClientId client);
-    void clientDisconnected(musb::robot::RosbridgeServer::ClientId client);
     void log(const QString &line);
 
 private:

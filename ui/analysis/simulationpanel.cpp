@@ -189,7 +189,6 @@ void SimulationPanel::finished(std::shared_ptr<const SimulationRun> run, const Q
     updateRunButton();
     if (!run) {
         m_summary->setText(tr("The simulation could not run: %1").arg(error));
-        emit simulationFailed(error);
         return;
     }
     showRun(std::move(run));

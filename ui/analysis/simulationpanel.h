@@ -57,7 +57,6 @@ public slots:
 
 signals:
     void simulationFinished();
-    void simulationFailed(const QString &message);
     void playbackTimeChanged(musb::Seconds t);
 
 private:

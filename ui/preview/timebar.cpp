@@ -105,7 +105,6 @@ void TimeBar::setPlaying(bool playing)
         m_timer.stop();
     }
     m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-    emit playingChanged(playing);
 }
 
 void TimeBar::tick()

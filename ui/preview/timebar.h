@@ -35,9 +35,6 @@ public slots:
     void setPlaying(bool playing);
     void togglePlaying() { setPlaying(!m_playing); }
 
-signals:
-    void playingChanged(bool playing);
-
 private:
     void syncRange();
     void showTime(Seconds t);
