@@ -25,7 +25,6 @@ struct ChangeEvent final
     int index = -1;
 
     bool isRegion() const { return kind >= Kind::RegionChanged && kind <= Kind::RegionRemoved; }
-    bool isDoorway() const { return kind >= Kind::DoorwayChanged && kind <= Kind::DoorwayRemoved; }
     bool isResident() const { return kind >= Kind::ResidentChanged && kind <= Kind::ResidentRemoved; }
 };
 

@@ -59,12 +59,6 @@ const std::string &ownerOf(const musb::Doorway &door, const musb::Home &home, co
 
 } // namespace
 
-QPointF VertexMove::startOf(const VertexRef &vertex) const
-{
-    const QPolygonF ring = openRing(m_regions.at(vertex.first));
-    return ring.at(vertex.second);
-}
-
 FloorVerbs::FloorVerbs(EditorDocument *document)
     : m_doc(document)
 {}

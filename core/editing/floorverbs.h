@@ -34,7 +34,6 @@ public:
     const VertexSet &vertices() const { return m_vertices; }
     /// Where they were at the start.
     const std::vector<QPointF> &startPoints() const { return m_points; }
-    QPointF startOf(const VertexRef &vertex) const;
     bool isEmpty() const { return m_vertices.empty(); }
 
 private:

@@ -23,7 +23,6 @@ public:
     /// The shortest path from a to b inside the polygon; a point outside first steps onto the
     /// nearest boundary point (doorway midpoints may lie up to 0.05 m off the boundary).
     Polyline shortestPath(const Point &a, const Point &b) const;
-    bool isConvex() const { return m_reflex.empty(); }
 
 private:
     Polyline shortestCoveredPath(const Point &a, const Point &b) const;

@@ -31,7 +31,6 @@ public:
                      const Date &date, const Parameters &params);
 
     int gridSize() const { return static_cast<int>(m_rowOf.size()); }
-    Seconds gridStep() const { return m_step; }
     /// The latest grid point ≤ t, clamped to the day.
     int gridIndex(Seconds t) const;
     /// L_s(p, ·, t): the row of the latest grid point ≤ t.

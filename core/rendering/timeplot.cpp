@@ -55,12 +55,6 @@ void TimePlot::setTimeRange(Seconds from, Seconds to)
     m_to = std::max(to, from + 1);
 }
 
-void TimePlot::setValueRange(double low, double high)
-{
-    m_low = low;
-    m_high = std::max(high, low + 1e-9);
-}
-
 double TimePlot::valueHigh() const
 {
     double high = m_high;

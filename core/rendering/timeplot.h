@@ -49,15 +49,12 @@ public:
     void setTimeRange(Seconds from, Seconds to);
     Seconds timeFrom() const { return m_from; }
     Seconds timeTo() const { return m_to; }
-    /// The value axis; the default [0, 1] grows to the largest value drawn.
-    void setValueRange(double low, double high);
     void setCursor(std::optional<Seconds> t) { m_cursor = t; }
     std::optional<Seconds> cursor() const { return m_cursor; }
     void setFontPixelSize(int pixels) { m_fontPixels = pixels; }
 
     void addSeries(TimeSeries series) { m_series.push_back(std::move(series)); }
     const std::vector<TimeSeries> &series() const { return m_series; }
-    void clearSeries() { m_series.clear(); }
 
     void paint(QPainter &painter, const QRectF &target) const;
     /// PNG of size pixels; false and *error on failure.
@@ -94,7 +91,7 @@ private:
     QString m_message;
     Seconds m_from = 0;
     Seconds m_to = 3600;
-    double m_low = 0;
+    double m_low = 0; ///< the value axis, [0, 1] grown to the largest value drawn
     double m_high = 1;
     std::optional<Seconds> m_cursor;
     int m_fontPixels = 13;

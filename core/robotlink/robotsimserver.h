@@ -70,7 +70,6 @@ public:
     const LiveSimulation &simulation() const { return *m_sim; }
     /// The plan being executed ("" if none).
     QString planId() const { return m_plan ? m_plan->planId : QString(); }
-    bool clockRunning() const { return m_running; }
 
 signals:
     void log(const QString &line);
