@@ -26,7 +26,6 @@ public:
     void setProblem(Problem problem);
     QLineF line() const { return m_line; }
     QString doorwayId() const { return m_id; }
-    bool isSelectedState() const { return m_selected; }
     Problem problem() const { return m_problem; }
 
     QRectF boundingRect() const override;

@@ -36,7 +36,6 @@ public:
     /// What a room's label shows under its name: the residents whose room it is.
     static QString roomSubtitle(const musb::Home &home, const std::string &regionId);
     RegionItem *regionItem(int index) const { return m_regions.at(static_cast<size_t>(index)); }
-    DoorwayItem *doorwayItem(int index) const { return m_doorways.at(static_cast<size_t>(index)); }
 
     /// The region containing p (topmost, i.e. the last in file order), or −1.
     int regionAt(QPointF p) const;
@@ -64,7 +63,6 @@ public:
     void setUnderlay(const doc::NavMap *map);
     bool hasUnderlay() const { return m_underlay != nullptr; }
     void setUnderlayOpacity(double opacity);
-    double underlayOpacity() const { return m_underlayOpacity; }
 
 signals:
     void featureSelectionChanged();

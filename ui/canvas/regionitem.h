@@ -39,13 +39,11 @@ public:
     /// A preview overlay (the heatmap) fills the room instead of its class colour; an invalid
     /// colour restores the class colour. sync() keeps it.
     void setOverlayFill(const QColor &fill);
-    QColor overlayFill() const { return m_overlay; }
     /// The colour the room is filled with now.
     QColor fill() const { return m_overlay.isValid() ? m_overlay : m_fill; }
 
     const QPolygonF &polygon() const { return m_polygon; }
     QString regionId() const { return m_id; }
-    bool isSelectedState() const { return m_selected; }
     Problem problem() const { return m_problem; }
     bool contains(const QPointF &point) const override;
 

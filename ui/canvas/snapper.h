@@ -32,7 +32,6 @@ public:
     bool vertexEnabled() const { return m_vertex; }
     bool edgeEnabled() const { return m_edge; }
     double gridSize() const { return m_gridSize; }
-    double tolerancePixels() const { return m_tolerance; }
 
     void setEnabled(bool on);
     void setGridEnabled(bool on);

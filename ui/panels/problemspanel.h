@@ -29,7 +29,6 @@ public:
     /// Validates at once (the timer does it 120 ms after the last change otherwise).
     void validateNow();
     const musb::Issues &issues() const { return m_issues; }
-    double lastMilliseconds() const { return m_ms; }
     QTreeWidget *list() const { return m_list; }
 
 signals:

@@ -39,7 +39,6 @@ public:
     QPushButton *insertVertexButton() const { return m_insertVertex; }
     QPushButton *removeVertexButton() const { return m_removeVertex; }
     QLineEdit *nameEdit() const { return m_name; }
-    QComboBox *classCombo() const { return m_class; }
     QCheckBox *robotAllowedBox() const { return m_allowed; }
     QLineEdit *quietEdit() const { return m_quiet; }
 

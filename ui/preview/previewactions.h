@@ -30,11 +30,6 @@ public:
 
     QMenu *menu() const { return m_menu; }
     QToolBar *toolBar() const { return m_toolBar; }
-    QAction *showAction() const { return m_show; }
-    QComboBox *modeCombo() const { return m_modeCombo; }
-    QComboBox *residentCombo() const { return m_residentCombo; }
-    /// musb-belief (the default) or musb, as the menu's Planner entries.
-    QComboBox *plannerCombo() const { return m_plannerCombo; }
 
 signals:
     void exportRequested();
@@ -54,7 +49,7 @@ private:
     QComboBox *m_modeCombo;
     QComboBox *m_residentCombo;
     QActionGroup *m_planners;
-    QComboBox *m_plannerCombo;
+    QComboBox *m_plannerCombo; ///< musb-belief (the default) or musb, as the menu's Planner entries
 };
 
 } // namespace musb::ui

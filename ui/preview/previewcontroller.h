@@ -49,10 +49,8 @@ public:
     quint64 generation() const { return m_generation; }
     /// True from an input change until the snapshot for it is shown.
     bool isPlanning() const;
-    /// How long input must rest before planning starts (ms, default 30), and the longest a
-    /// continuous burst of changes (a drag) may postpone it (ms, default 250).
+    /// How long input must rest before planning starts (ms, default 30).
     void setCoalesceInterval(int ms) { m_coalesce.setInterval(ms); }
-    void setMaxDelay(int ms) { m_maxDelay = ms; }
     /// A query for "now": today, the current minute, one hour (or until midnight), nobody yet.
     static Query defaultQuery();
     /// L_l (Eq. 5–6) learned for this home, e.g. from the database it was opened from; null for
@@ -92,7 +90,7 @@ private:
     quint64 m_generation = 0;
     quint64 m_homeRevision = 0;
     QTimer m_coalesce;
-    int m_maxDelay = 250;
+    int m_maxDelay = 250; ///< ms: the longest a burst of changes (a drag) may postpone planning
     QElapsedTimer m_clock;      ///< one clock for change and result times
     qint64 m_changedNs = 0;     ///< when the newest input change happened
     qint64 m_burstStartNs = -1; ///< when the pending (not yet dispatched) burst began
