@@ -1,5 +1,7 @@
 #include "rendering/painting.h"
 
+#include "planning/planner.h"
+
 #include <QPainter>
 #include <QPainterPath>
 #include <QPen>
@@ -9,6 +11,11 @@
 #include <cmath>
 
 namespace musb::doc {
+
+QColor palette::action(ActionKind kind)
+{
+    return kind == ActionKind::Drive ? drive : kind == ActionKind::Search ? search : rest;
+}
 
 QFont pixelFont(qreal pixels, bool bold)
 {

@@ -40,11 +40,6 @@ constexpr qreal kArrowSpacing = 80;
 const QColor kOutline(0x33, 0x33, 0x33);
 const QColor kDoorway(0xff, 0xff, 0xff);
 const QColor kClosedDoor(0xb0, 0x1c, 0x1c);
-const QColor kPath(0x1f, 0x5f, 0xbf);
-const QColor kStart(0x1a, 0x9e, 0x3a);
-const QColor kDrive(0x6c, 0x9b, 0xdc);
-const QColor kSearch(0xf0, 0xa0, 0x30);
-const QColor kRest(0xd4, 0xd4, 0xd4);
 const QColor kText(0x20, 0x20, 0x20);
 
 QString hhmm(Seconds t) { return qs(formatTimeOfDay(t)).left(5); }
@@ -293,12 +288,12 @@ void PlanRenderer::paintTrajectory(QPainter &p, const Layout &l) const
     p.setBrush(Qt::NoBrush);
     p.setPen(QPen(QColor(255, 255, 255, 200), 7.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     p.drawPolyline(line);
-    p.setPen(QPen(kPath, 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setPen(QPen(palette::path, 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     p.drawPolyline(line);
 
     // Direction arrows every kArrowSpacing along the path.
     p.setPen(QPen(Qt::white, 1.2));
-    p.setBrush(kPath);
+    p.setBrush(palette::path);
     qreal next = kArrowSpacing / 2;
     qreal walked = 0;
     for (size_t i = 1; i < points.size(); ++i) {
@@ -341,18 +336,18 @@ void PlanRenderer::paintMarkers(QPainter &p, const Layout &l) const
         const QPointF c = l.world.map(QPointF(rep.x(), rep.y()));
         const qreal w = std::max<qreal>(26, fm.horizontalAdvance(text) + 14);
         const QRectF badge(c - QPointF(w / 2, 13), QSizeF(w, 26));
-        p.setPen(QPen(kPath, 3, cut[size_t(r)] ? Qt::DotLine : Qt::SolidLine));
+        p.setPen(QPen(palette::path, 3, cut[size_t(r)] ? Qt::DotLine : Qt::SolidLine));
         p.setBrush(Qt::white);
         p.drawRoundedRect(badge, 13, 13);
-        p.setPen(kPath);
+        p.setPen(palette::path);
         p.drawText(badge, Qt::AlignCenter, text);
     }
     // The start: a green ring around rep(from), on top of everything at that point.
-    p.setPen(QPen(kStart, 4.5));
+    p.setPen(QPen(palette::start, 4.5));
     p.setBrush(Qt::NoBrush);
     p.drawEllipse(start, 21, 21);
     p.setPen(QPen(Qt::white, 1.5));
-    p.setBrush(QColor(0x10, 0x30, 0x70));
+    p.setBrush(palette::robot);
     p.drawRect(QRectF(points.back() - QPointF(7, 7), QSizeF(14, 14)));
 }
 
@@ -464,29 +459,29 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
     };
     if (m_plan) {
         entry(QStringLiteral("planned path"), [&](QPointF c) {
-            p.setPen(QPen(kPath, 3.5));
+            p.setPen(QPen(palette::path, 3.5));
             p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
             p.setPen(QPen(Qt::white, 1.2));
-            p.setBrush(kPath);
+            p.setBrush(palette::path);
             arrowHead(p, c + QPointF(3, 0), QPointF(1, 0), 15);
         });
         entry(QStringLiteral("searches, in order"), [&](QPointF c) {
-            p.setPen(QPen(kPath, 3));
+            p.setPen(QPen(palette::path, 3));
             p.setBrush(Qt::white);
             p.drawEllipse(c, 12, 12);
             p.setFont(pixelFont(13, true));
-            p.setPen(kPath);
+            p.setPen(palette::path);
             p.drawText(QRectF(c - QPointF(12, 12), QSizeF(24, 24)), Qt::AlignCenter, QStringLiteral("1"));
             p.setFont(f);
         });
         entry(QStringLiteral("start"), [&](QPointF c) {
-            p.setPen(QPen(kStart, 4));
+            p.setPen(QPen(palette::start, 4));
             p.setBrush(Qt::NoBrush);
             p.drawEllipse(c, 11, 11);
         });
         entry(QStringLiteral("end"), [&](QPointF c) {
             p.setPen(QPen(Qt::white, 1.5));
-            p.setBrush(QColor(0x10, 0x30, 0x70));
+            p.setBrush(palette::robot);
             p.drawRect(QRectF(c - QPointF(7, 7), QSizeF(14, 14)));
         });
     }
@@ -514,7 +509,8 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
     p.drawText(QPointF(bar.left(), l.timeline.top() + 16), QStringLiteral("Plan timeline"));
     p.setFont(f);
     qreal kx = bar.left() + 150;
-    const std::pair<QColor, const char *> keys[] = {{kDrive, "drive"}, {kSearch, "search"}, {kRest, "rest"}};
+    const std::pair<QColor, const char *> keys[] = {
+        {palette::drive, "drive"}, {palette::search, "search"}, {palette::rest, "rest"}};
     for (const auto &[colour, name] : keys) {
         p.setPen(Qt::NoPen);
         p.setBrush(colour);
@@ -526,9 +522,8 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
 
     for (const PlanSequence &s : planSequences(*m_plan)) {
         const QRectF r(QPointF(xAt(s.start), bar.top()), QPointF(xAt(s.end), bar.bottom()));
-        const QColor colour = s.kind == ActionKind::Drive ? kDrive : s.kind == ActionKind::Search ? kSearch : kRest;
         p.setPen(QPen(Qt::white, 1));
-        p.setBrush(colour);
+        p.setBrush(palette::action(s.kind));
         p.drawRect(r);
         const QString label = s.kind == ActionKind::Drive ? QStringLiteral("→") + qs(m_floor->regionId(s.to))
                                                           : qs(m_floor->regionId(s.region));
@@ -552,7 +547,7 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
     }
     // The heatmap's time.
     const qreal x = xAt(t0 + step() * m_plan->dt);
-    p.setPen(QPen(QColor(0xcb, 0x18, 0x1d), 2.5));
+    p.setPen(QPen(palette::now, 2.5));
     p.drawLine(QPointF(x, bar.top() - 6), QPointF(x, bar.bottom() + 6));
 }
 

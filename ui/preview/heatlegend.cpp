@@ -3,6 +3,7 @@
 #include "assignchanged.h"
 #include "localeformat.h"
 
+#include "rendering/painting.h"
 #include "rendering/planrenderer.h"
 
 #include <QLinearGradient>
@@ -148,11 +149,11 @@ void HeatLegend::paintEvent(QPaintEvent *)
             y += line;
         };
         entry(pathTexts[0], [&](QPointF c) {
-            p.setPen(QPen(QColor(0x1f, 0x5f, 0xbf), 3.5));
+            p.setPen(QPen(doc::palette::path, 3.5));
             p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
         });
         entry(pathTexts[1], [&](QPointF c) {
-            p.setPen(QPen(QColor(0x1f, 0x5f, 0xbf), 2));
+            p.setPen(QPen(doc::palette::path, 2));
             p.setBrush(Qt::white);
             const QRectF badge(c - QPointF(10, line / 2.0 - 1), QSizeF(20, line - 2));
             p.drawRoundedRect(badge, 7, 7);
@@ -160,7 +161,7 @@ void HeatLegend::paintEvent(QPaintEvent *)
         });
         entry(pathTexts[2], [&](QPointF c) {
             p.setPen(QPen(Qt::white, 2));
-            p.setBrush(QColor(0x10, 0x30, 0x70));
+            p.setBrush(doc::palette::robot);
             p.drawEllipse(c, 6, 6);
         });
         right = x - 8;

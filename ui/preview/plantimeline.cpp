@@ -3,6 +3,8 @@
 #include "assignchanged.h"
 #include "localeformat.h"
 
+#include "rendering/painting.h"
+
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -14,10 +16,6 @@
 namespace musb::ui {
 
 namespace {
-// PlanRenderer's timeline colours, so that screen and exports read alike.
-const QColor kDrive(0x6c, 0x9b, 0xdc);
-const QColor kSearch(0xf0, 0xa0, 0x30);
-const QColor kRest(0xd4, 0xd4, 0xd4);
 QString hhmm(Seconds t) { return localeformat::timeOfDay(t); }
 
 // The tick step leaving `spacing` pixels or more per label.
@@ -113,7 +111,7 @@ void PlanTimeline::paintEvent(QPaintEvent *)
     for (const doc::PlanSequence &s : m_sequences) {
         const QRectF r(QPointF(xAt(s.start), bar.top()), QPointF(xAt(s.end), bar.bottom()));
         p.setPen(QPen(Qt::white, 1));
-        p.setBrush(s.kind == ActionKind::Drive ? kDrive : s.kind == ActionKind::Search ? kSearch : kRest);
+        p.setBrush(doc::palette::action(s.kind));
         p.drawRect(r);
         const QString text = label(s, false);
         if (fm.horizontalAdvance(text) + 6 < r.width()) {
@@ -137,7 +135,7 @@ void PlanTimeline::paintEvent(QPaintEvent *)
         p.drawText(QPointF(std::clamp(x - w / 2, bar.left(), bar.right() - w), bar.bottom() + 6 + fm.ascent()), text);
     }
     const qreal x = xAt(m_time);
-    p.setPen(QPen(QColor(0xcb, 0x18, 0x1d), 2.5));
+    p.setPen(QPen(doc::palette::now, 2.5));
     p.drawLine(QPointF(x, bar.top() - 3), QPointF(x, bar.bottom() + 3));
 }
 

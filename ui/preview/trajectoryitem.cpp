@@ -15,10 +15,7 @@ namespace musb::ui {
 
 namespace {
 
-const QColor kPath(0x1f, 0x5f, 0xbf);     // as PlanRenderer's path
 const QColor kPassed(0x6f, 0x7f, 0x99, 150);
-const QColor kStart(0x1a, 0x9e, 0x3a);
-const QColor kRobot(0x10, 0x30, 0x70);
 constexpr qreal kArrowSpacing = 70; // device pixels
 
 void arrowHead(QPainter *p, const QPointF &at, const QPointF &direction, qreal size)
@@ -176,16 +173,16 @@ void TrajectoryItem::paintPath(QPainter *p, const QTransform &toDevice) const
     p->drawPolyline(passed);
     p->setPen(QPen(QColor(255, 255, 255, 210), 7.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     p->drawPolyline(ahead);
-    p->setPen(QPen(kPath, 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p->setPen(QPen(doc::palette::path, 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     p->drawPolyline(ahead);
 
     p->setPen(QPen(Qt::white, 1));
     p->setBrush(kPassed);
     arrows(p, passed, 11);
-    p->setBrush(kPath);
+    p->setBrush(doc::palette::path);
     arrows(p, ahead, 14);
 
-    p->setPen(QPen(kStart, 3.5));
+    p->setPen(QPen(doc::palette::start, 3.5));
     p->setBrush(Qt::NoBrush);
     p->drawEllipse(toDevice.map(m_start), 13, 13);
 }
@@ -235,7 +232,7 @@ void TrajectoryItem::paintBadges(QPainter *p, const QTransform &toDevice) const
         const QRectF &r = rects[i];
         const bool done = b.lastEnd <= m_time;
         const bool active = b.firstStart <= m_time && m_time < b.lastEnd;
-        const QColor ink = done ? kPassed : kPath;
+        const QColor ink = done ? kPassed : doc::palette::path;
         p->setPen(QPen(ink, active ? 4 : 2.5, b.cut ? Qt::DotLine : Qt::SolidLine));
         p->setBrush(active ? QColor(0xff, 0xf0, 0xc0) : QColor(Qt::white));
         p->drawRoundedRect(r, r.height() / 2, r.height() / 2);
@@ -248,9 +245,9 @@ void TrajectoryItem::paintRobot(QPainter *p, const QTransform &toDevice) const
 {
     const QPointF at = toDevice.map(robotPosition());
     p->setPen(QPen(QColor(255, 255, 255, 230), 3));
-    p->setBrush(kRobot);
+    p->setBrush(doc::palette::robot);
     p->drawEllipse(at, 9, 9);
-    p->setPen(QPen(kRobot, 2));
+    p->setPen(QPen(doc::palette::robot, 2));
     p->setBrush(Qt::NoBrush);
     p->drawEllipse(at, kRobotRing - 2, kRobotRing - 2);
 }
