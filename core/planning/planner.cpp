@@ -120,6 +120,18 @@ bool Precomputation::availableWhenSeen(int resident, Seconds t, RegionIndex wher
     return !b || (where != b->region && t >= b->window.start + kSkipEvidence);
 }
 
+const Vector &ResidentLikelihood::component(LikelihoodComponent which) const
+{
+    switch (which) {
+    case LikelihoodComponent::Schedule: return schedule;
+    case LikelihoodComponent::LastKnown: return lastKnown;
+    case LikelihoodComponent::Learned: return learned;
+    case LikelihoodComponent::Environment: return environment;
+    case LikelihoodComponent::Combined: break;
+    }
+    return combined;
+}
+
 ResidentLikelihood Precomputation::likelihood(int resident, Seconds t, const std::vector<Detection> &seen) const
 {
     const Resident &who = m_home.residents[static_cast<size_t>(resident)];

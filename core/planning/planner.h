@@ -18,6 +18,10 @@ class ScheduleAnalyzer;
 class EnvironmentPrior;
 class MotionModel;
 
+/// One of a ResidentLikelihood's distributions, as `musb inspect --component` and the studio's
+/// heatmap choose it.
+enum class LikelihoodComponent { Schedule, LastKnown, Learned, Environment, Combined };
+
 /// The likelihoods of one resident at one time, with the weights of Eq. 11.
 struct ResidentLikelihood final
 {
@@ -27,6 +31,9 @@ struct ResidentLikelihood final
     Vector environment;  ///< L_env (Eq. 7–9)
     Vector combined;     ///< L (Eq. 12)
     Real weights[4] = {0.25, 0.25, 0.25, 0.25}; ///< w_s, w_lkr, w_l, w_env (Eq. 10–11)
+
+    /// The distribution of that component.
+    const Vector &component(LikelihoodComponent which) const;
 };
 
 /// Everything that does not depend on a query: L_s, L_l, L_env, availability, for one date.

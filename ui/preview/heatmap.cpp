@@ -13,14 +13,15 @@ namespace {
 
 QString tr(const char *text) { return QCoreApplication::translate("musb::ui::Heatmap", text); }
 
-const Vector &component(const ResidentLikelihood &l, HeatMode mode)
+/// The likelihood a mode shows (Combined for the modes that show none alone).
+LikelihoodComponent componentOf(HeatMode mode)
 {
     switch (mode) {
-    case HeatMode::Schedule: return l.schedule;
-    case HeatMode::LastKnown: return l.lastKnown;
-    case HeatMode::Learned: return l.learned;
-    case HeatMode::Environment: return l.environment;
-    default: return l.combined;
+    case HeatMode::Schedule: return LikelihoodComponent::Schedule;
+    case HeatMode::LastKnown: return LikelihoodComponent::LastKnown;
+    case HeatMode::Learned: return LikelihoodComponent::Learned;
+    case HeatMode::Environment: return LikelihoodComponent::Environment;
+    default: return LikelihoodComponent::Combined;
     }
 }
 
@@ -96,7 +97,7 @@ HeatValues Heatmap::evaluate(const PreviewSnapshot &s, HeatMode mode, int reside
         heat.title = tr("%1: %2").arg(QString::fromStdString(r.name.empty() ? r.id : r.name), modeName(mode));
         heat.unit = tr("probability of being in each room");
         const ResidentLikelihood likelihood = pre.likelihood(p, t, s.query.seen);
-        const Vector &l = component(likelihood, mode);
+        const Vector &l = likelihood.component(componentOf(mode));
         heat.values.assign(l.data(), l.data() + l.size());
     }
     for (Real v : heat.values)

@@ -38,17 +38,18 @@ void declareOptions(Context &ctx)
     ctx.addJsonOption();
 }
 
-const Vector &componentOf(const ResidentLikelihood &l, const QString &component)
+/// --component's likelihood by its name ("combined" for any other).
+LikelihoodComponent componentNamed(const QString &component)
 {
     if (component == u"schedule")
-        return l.schedule;
+        return LikelihoodComponent::Schedule;
     if (component == u"last-known")
-        return l.lastKnown;
+        return LikelihoodComponent::LastKnown;
     if (component == u"learned")
-        return l.learned;
+        return LikelihoodComponent::Learned;
     if (component == u"environment")
-        return l.environment;
-    return l.combined;
+        return LikelihoodComponent::Environment;
+    return LikelihoodComponent::Combined;
 }
 
 void printRegionTable(QTextStream &out, const Floor &floor, const Vector &values)
@@ -97,7 +98,7 @@ int likelihoodCommand(Context &ctx, const QString &component)
         for (int k = 0; k < 4; ++k)
             values.insert(QString::fromLatin1(names[k]), l.weights[k]);
     } else {
-        const Vector &v = componentOf(l, component);
+        const Vector &v = l.component(componentNamed(component));
         for (int r = 0; r < floor.regionCount(); ++r)
             values.insert(qs(floor.regionId(r)), v(r));
     }
@@ -117,7 +118,7 @@ int likelihoodCommand(Context &ctx, const QString &component)
             ctx.out() << "  " << QString::fromLatin1(names[k]).leftJustified(24)
                       << QString::number(l.weights[k], 'f', 6).rightJustified(10) << '\n';
     } else {
-        printRegionTable(ctx.out(), floor, componentOf(l, component));
+        printRegionTable(ctx.out(), floor, l.component(componentNamed(component)));
     }
     return ExitOk;
 }
