@@ -65,12 +65,14 @@ inline Resident resident(std::string id, std::string room, std::vector<ScheduleI
 
 inline constexpr Seconds hm(int h, int m, int s = 0) { return h * 3600 + m * 60 + s; }
 
-/// common 0.35, corridor 0.05, private 0.05 (the private class), dining 0.15; own room 0.4.
-inline std::vector<RoomClass> standardClasses()
+/// common 0.35, corridor 0.05, private privateWeight (the private class), dining 0.15; own room
+/// 0.4. A test whose results depend on how often residents spend spare time in each other's rooms
+/// names its private weight.
+inline std::vector<RoomClass> standardClasses(Real privateWeight = 0.05)
 {
     return {{"common", "Common room", 0.35, false, {}},
             {"corridor", "Corridor", 0.05, false, {}},
-            {"private", "Private room", 0.05, true, {}},
+            {"private", "Private room", privateWeight, true, {}},
             {"dining", "Dining hall", 0.15, false, {}}};
 }
 

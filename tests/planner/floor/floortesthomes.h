@@ -1,12 +1,18 @@
 #pragma once
 // Small hand-made homes for the floor and validation tests (coordinates in metres).
 
+#include "../plannertesthomes.h"
+
 #include "model/home.h"
 
 #include <string>
 #include <vector>
 
-namespace musb::test {
+namespace musb::floortest {
+
+// The planner tests' rectangle and room classes.
+using test::rectangle;
+using test::standardClasses;
 
 inline Polygon polygon(std::vector<Point> points)
 {
@@ -14,11 +20,6 @@ inline Polygon polygon(std::vector<Point> points)
     points.push_back(points.front());
     p.outer().assign(points.begin(), points.end());
     return p;
-}
-
-inline Polygon rectangle(Real x0, Real y0, Real x1, Real y1)
-{
-    return polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
 }
 
 inline Region region(std::string id, std::string cls, Polygon shape)
@@ -43,18 +44,11 @@ inline Doorway doorway(std::string id, std::string k, std::string l, Point a, Po
     return d;
 }
 
-inline std::vector<RoomClass> classes()
-{
-    return {{"common", "Common room", 0.35, false, ""},
-            {"corridor", "Corridor", 0.05, false, ""},
-            {"private", "Private room", 0.05, true, ""}};
-}
-
 /// Three 4 × 3 rooms in a row (x 0–4, 4–8, 8–12); 1 m doors at x = 4 (y 1–2) and x = 8 (y 0–1).
 inline Home threeRooms()
 {
     Home h;
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("a", "common", rectangle(0, 0, 4, 3)), region("b", "corridor", rectangle(4, 0, 8, 3)),
                  region("c", "common", rectangle(8, 0, 12, 3))};
     h.doorways = {doorway("d-ab", "a", "b", {4, 1}, {4, 2}), doorway("d-bc", "b", "c", {8, 0}, {8, 1})};
@@ -78,7 +72,7 @@ inline Home careHome()
 {
     Home h;
     h.name = "test home";
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("games", "common", rectangle(0, 0, 4, 3)), region("hall", "corridor", rectangle(4, 0, 8, 3)),
                  region("p1", "private", rectangle(8, 0, 12, 3)), region("p2", "private", rectangle(4, 3, 8, 6))};
     h.doorways = {doorway("d1", "games", "hall", {4, 1}, {4, 2}), doorway("d2", "hall", "p1", {8, 1}, {8, 2}),
@@ -101,7 +95,7 @@ inline Home careHome()
 inline Home gridHome(int rows, int columns)
 {
     Home h;
-    h.classes = classes();
+    h.classes = standardClasses();
     const auto id = [](int i, int j) { return "g" + std::to_string(i) + "_" + std::to_string(j); };
     for (int i = 0; i < rows; ++i)
         for (int j = 0; j < columns; ++j) {
@@ -116,4 +110,4 @@ inline Home gridHome(int rows, int columns)
     return h;
 }
 
-} // namespace musb::test
+} // namespace musb::floortest

@@ -10,7 +10,7 @@
 #include <limits>
 
 using namespace musb;
-using namespace musb::test;
+using namespace musb::floortest;
 
 namespace {
 
@@ -26,7 +26,7 @@ Polygon thinL() { return polygon({{0, 0}, {10, 0}, {10, 2}, {2, 2}, {2, 10}, {0,
 Home bentHome()
 {
     Home h;
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("big", "common", polygon({{0, 0}, {10, 0}, {10, 4}, {1, 4}, {1, 12}, {0, 12}})),
                  region("top", "private", rectangle(0, 12, 1, 13))};
     h.doorways = {doorway("d", "big", "top", {0.2, 12}, {0.8, 12})};
@@ -37,7 +37,7 @@ Home bentHome()
 Home lHome()
 {
     Home h;
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("l", "common", thinL())};
     h.robotStartRegion = "l";
     return h;
@@ -128,7 +128,7 @@ void TestFloor::neighboursSortedById()
 {
     // Index order z, m, a; id order a, m, z.
     Home h;
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("z", "common", rectangle(0, 0, 4, 3)), region("m", "common", rectangle(4, 0, 8, 3)),
                  region("a", "common", rectangle(8, 0, 12, 3))};
     h.doorways = {doorway("d1", "z", "m", {4, 1}, {4, 2}), doorway("d2", "m", "a", {8, 1}, {8, 2}),

@@ -18,14 +18,15 @@
 
 namespace musb::simtest {
 
-// The floor tests' shapes: a rectangle, a region of a class.
-using test::rectangle;
-using test::region;
+// The floor tests' shapes: a rectangle, a region of a class; the planner tests' room classes.
+using floortest::rectangle;
+using floortest::region;
+using test::standardClasses;
 
 /// An open doorway between regions k and l, named after them ("door-k-l").
 inline Doorway doorway(const std::string &k, const std::string &l, Point a, Point b)
 {
-    return test::doorway("door-" + k + "-" + l, k, l, a, b);
+    return floortest::doorway("door-" + k + "-" + l, k, l, a, b);
 }
 
 inline ScheduleItem item(double startH, double endH, std::string region, bool available)
@@ -49,13 +50,6 @@ inline Resident resident(std::string id, std::string room, std::vector<ScheduleI
     return r;
 }
 
-inline std::vector<RoomClass> classes()
-{
-    return {{"common", "Common room", 0.35, false, ""},
-            {"corridor", "Corridor", 0.05, false, ""},
-            {"private", "Private room", 0.2, true, ""}};
-}
-
 /// Four 4 × 3 rooms around a ring: a (0–4 × 0–3, common) – b (4–8 × 0–3, corridor) – d (4–8 × 3–6,
 /// private) – c (0–4 × 3–6, private); a and c share the wall y = 3 without a door.
 /// Residents r1 in c, r2 in d; the robot starts in a.
@@ -63,7 +57,9 @@ inline Home ringHome()
 {
     Home h;
     h.name = "ring";
-    h.classes = classes();
+    // r1 and r2 spend spare time in each other's rooms: the runs on this home were written with
+    // the private rooms at 0.2.
+    h.classes = standardClasses(0.2);
     h.regions = {region("a", "common", rectangle(0, 0, 4, 3)), region("b", "corridor", rectangle(4, 0, 8, 3)),
                  region("c", "private", rectangle(0, 3, 4, 6)), region("d", "private", rectangle(4, 3, 8, 6))};
     h.doorways = {doorway("a", "b", {4, 1}, {4, 2}), doorway("b", "d", {5, 3}, {6, 3}),
@@ -79,7 +75,7 @@ inline Home wallHome(bool door)
 {
     Home h;
     h.name = door ? "open" : "wall";
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("a", "common", rectangle(0, 2, 4, 3)), region("c", "private", rectangle(1.2, 3, 2.8, 3.9))};
     if (door)
         h.doorways = {doorway("a", "c", {1.2, 3}, {2.8, 3})};
@@ -106,6 +102,7 @@ inline constexpr Seconds kAt = 13.5 * 3600;
 inline Home findHome()
 {
     Home h = wallHome(true);
+    h.classes = standardClasses(0.2); // r1 and r2 may visit each other's rooms, c and p2, as in ringHome
     h.regions.push_back(region("p2", "private", rectangle(4, 2, 6, 3)));
     h.regions.push_back(region("e", "common", rectangle(6, 2, 10, 3)));
     h.doorways.push_back(doorway("a", "p2", {4, 2.2}, {4, 2.8}));

@@ -349,7 +349,7 @@ Home hallHome(const ScheduleItem &afternoon)
 {
     Home home;
     home.name = "hall";
-    home.classes = classes();
+    home.classes = standardClasses();
     home.regions = {region("a", "common", rectangle(0, 0, 3, 3)), region("h", "common", rectangle(3, 0, 13, 8)),
                     region("p", "private", rectangle(0, 3, 3, 6))};
     home.doorways = {doorway("a", "h", {3, 1}, {3, 2}), doorway("a", "p", {1, 3}, {2, 3})};

@@ -34,7 +34,7 @@ Home combHome()
 {
     Home h;
     h.name = "comb";
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("h", "corridor", rectangle(0, 0, 16, 2)), region("g", "common", rectangle(16, 0, 20, 4))};
     h.doorways = {doorway("h", "g", {16, 0.5}, {16, 1.5})};
     for (int i = 0; i < 8; ++i) {

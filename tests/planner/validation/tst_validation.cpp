@@ -12,7 +12,7 @@
 #include <limits>
 
 using namespace musb;
-using namespace musb::test;
+using namespace musb::floortest;
 
 namespace {
 
