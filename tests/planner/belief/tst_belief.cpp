@@ -27,7 +27,7 @@ namespace {
 /// A corridor h (0–24 × 0–2, the robot's start) with six equal private rooms p1…p6 above it
 /// (4 × 4 each, a door each) and, behind x (a corridor the robot may never enter, east of h), b1,
 /// r1's own room. r1 has no schedule, so her prior is the same in every p.
-Home combHome()
+Home combOfSixEqualRooms()
 {
     Home h;
     h.name = "comb";
@@ -68,10 +68,11 @@ Query queryForR1(Seconds minutes)
     return query;
 }
 
-/// combHome where r1's day has one appointment, in p6 from `from` to `to`, not to be disturbed.
-Home combHomeWithAppointment(Seconds from, Seconds to)
+/// combOfSixEqualRooms where r1's day has one appointment, in p6 from `from` to `to`, not to be
+/// disturbed.
+Home combOfSixEqualRoomsWithAppointment(Seconds from, Seconds to)
 {
-    Home home = combHome();
+    Home home = combOfSixEqualRooms();
     home.residents[0].schedule = {item(from / 3600.0, to / 3600.0, "p6", false)};
     return home;
 }
@@ -124,7 +125,7 @@ private slots:
 
 void TestBelief::negativeInformationAndRelaxation()
 {
-    const Home home = combHome();
+    const Home home = combOfSixEqualRooms();
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     BeliefPlanner planner(pre);
@@ -182,7 +183,7 @@ void TestBelief::dwellKeepsTheMass()
 {
     // Seen in p3 a moment ago: L spreads her over every room she could have walked to, the dwell
     // keeps most of her where she was seen.
-    const Home home = combHome();
+    const Home home = combOfSixEqualRooms();
     const Precomputation pre(home, testDate());
     BeliefPlanner planner(pre);
     const int r1 = home.residentIndex("r1");
@@ -204,7 +205,7 @@ void TestBelief::dwellKeepsTheMass()
 void TestBelief::theHomeSetsDetectionAndDwell()
 {
     // search_detect_prob and dwell_minutes of the home's parameters are q and τ (SPEC §13).
-    Home home = combHome();
+    Home home = combOfSixEqualRooms();
     home.params.searchDetectProb = 0.6;
     home.params.dwellMinutes = 25;
     QVERIFY(valid(home));
@@ -224,7 +225,7 @@ void TestBelief::theHomeSetsDetectionAndDwell()
 
 void TestBelief::scheduleEndsTheDwell()
 {
-    Home home = combHome();
+    Home home = combOfSixEqualRooms();
     home.residents[0].schedule = {item(13.6, 16, "p6", true)}; // 13:36
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
@@ -244,7 +245,7 @@ void TestBelief::noResearchWithinTheCooldown()
     // Where the belief is even (six equal rooms), the plan searches every one of them before it
     // comes back to any (its own searches are its negative information); after that, a room comes
     // back within the cool-down only where its belief has relaxed above the others'.
-    const Home home = combHome();
+    const Home home = combOfSixEqualRooms();
     const Precomputation pre(home, testDate());
     BeliefPlanner planner(pre);
     const BeliefPlan plan = planner.plan({home.residentIndex("r1")}, kAt, kAt + 900, pre.floor().indexOf("h"), {},
@@ -274,7 +275,7 @@ void TestBelief::noResearchWithinTheCooldown()
 
 void TestBelief::neverLooksAtABarredRegion()
 {
-    Home home = combHome();
+    Home home = combOfSixEqualRooms();
     home.regions[3].robotQuiet = {{13 * 3600, 15 * 3600}}; // p3, all the window
     home.regions[4].robotQuiet = {{13.6 * 3600, 13.8 * 3600}}; // p4, a while
     QVERIFY(valid(home));
@@ -334,7 +335,7 @@ void TestBelief::wholeWindowPlanRestsOnceFound()
 {
     // Two hours for one resident on a small floor: the Plan searches until she is 90 % likely
     // found under the belief, then rests; without that end it would search the whole window.
-    const Home home = combHome();
+    const Home home = combOfSixEqualRooms();
     const Precomputation pre(home, testDate());
     SearchPlanner planner(pre, PlannerId::MusbBelief);
     const Query query = queryForR1(120);
@@ -354,7 +355,7 @@ void TestBelief::planSearchesWhenThePlannerMeantIt()
     // of the Plan's searches begins when the planner meant it to — timed in free seconds, the Plan
     // fell behind by a step every hop or two, and searched rooms after the appointment that made
     // them worthless (or not to be entered) had begun. r1 naps in p6 from 13:40.
-    const Home home = combHomeWithAppointment(kAt + 600, kAt + 3600);
+    const Home home = combOfSixEqualRoomsWithAppointment(kAt + 600, kAt + 3600);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     BeliefPlanner belief(pre);
@@ -391,7 +392,7 @@ void TestBelief::waitsOutsideTheDoorForAnAppointmentsEnd()
     // r1 is at the hairdresser's in p6 until 13:40, not to be disturbed, and free after: the plan
     // waits in the corridor, enters p6 as she becomes available and meets her as she leaves.
     const Seconds ends = 13 * 3600 + 40 * 60;
-    const Home home = combHomeWithAppointment(13 * 3600, ends);
+    const Home home = combOfSixEqualRoomsWithAppointment(13 * 3600, ends);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const RegionIndex h = pre.floor().indexOf("h"), p6 = pre.floor().indexOf("p6");
@@ -427,7 +428,7 @@ void TestBelief::looksElsewhereForAnAppointmentSheMaySkip()
     // r1 has physiotherapy in p6 all through the window, not to be disturbed. She keeps such an
     // appointment with p_a; with 1 − p_a she skips it and is free wherever her spare time takes
     // her. So the plan searches for her, never in p6, and only because she may skip it.
-    Home home = combHomeWithAppointment(13 * 3600, 15 * 3600);
+    Home home = combOfSixEqualRoomsWithAppointment(13 * 3600, 15 * 3600);
     QVERIFY(valid(home));
     const auto searches = [](const Home &h) {
         const Precomputation pre(h, testDate());
@@ -455,7 +456,7 @@ void TestBelief::aLookBeforeHerAppointmentDoesNotHideHerArrival()
     // schedule has brought her there (L concentrates on p6), and that look says nothing of it: it
     // lowers only the mass she had in p6 when it was made.
     const Seconds begins = 13 * 3600 + 40 * 60;
-    const Home home = combHomeWithAppointment(begins, 15 * 3600);
+    const Home home = combOfSixEqualRoomsWithAppointment(begins, 15 * 3600);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     BeliefPlanner planner(pre);
@@ -486,7 +487,7 @@ void TestBelief::meetsHerAsSheArrivesForAnAppointment()
     // r1's physiotherapy in p6 begins at 13:36, not to be disturbed, until 14:30. Residents come a
     // minute early: the plan is in p6 just before it begins and meets her there, for every seed.
     const Seconds begins = 13 * 3600 + 36 * 60;
-    const Home home = combHomeWithAppointment(begins, 14.5 * 3600);
+    const Home home = combOfSixEqualRoomsWithAppointment(begins, 14.5 * 3600);
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const RegionIndex p6 = pre.floor().indexOf("p6");
@@ -520,7 +521,7 @@ void TestBelief::rolloutsCountTheTalkWithAFoundResident()
     // SPEC §7: the robot stops a minute with a resident it finds. The rollouts count it in
     // expectation: a step begins after the one before ended by up to a minute, by that step's
     // chance of a find. The whole-window Plan runs its steps back to back (a find ends it).
-    const Home home = combHome();
+    const Home home = combOfSixEqualRooms();
     const Precomputation pre(home, testDate());
     BeliefPlanner planner(pre);
     for (const bool wholeWindow : {false, true}) {
@@ -545,7 +546,7 @@ void TestBelief::replanKnowsWhatTheRobotCarriedOut()
     // The robot link's replans (SPEC §11): what the robot did of the last plan — its passes and
     // its searches, one cut short counting its share — is negative information for the next, so
     // a replan does not send it back into the rooms it has just searched in vain.
-    const Home home = combHome();
+    const Home home = combOfSixEqualRooms();
     const Precomputation pre(home, testDate());
     SearchPlanner planner(pre, PlannerId::MusbBelief);
     const Plan first = planner.plan(queryForR1(30));
@@ -598,7 +599,7 @@ void TestBelief::replanKnowsWhatTheRobotCarriedOut()
 void TestBelief::replansAfterEverySearchAndDetection()
 {
     // r2 spends her spare time anywhere; r3 is seen in p2, unavailable, and never found.
-    Home home = combHome();
+    Home home = combOfSixEqualRooms();
     home.residents.push_back(resident("r2", "p4"));
     home.residents.push_back(resident("r3", "p2", {item(13, 16, "p2", false)}));
     QVERIFY(valid(home));
@@ -664,7 +665,7 @@ void TestBelief::replansAfterEverySearchAndDetection()
 void TestBelief::deterministicPerSeed()
 {
     // Same seed, same runs — whatever the number of threads.
-    Home home = combHome();
+    Home home = combOfSixEqualRooms();
     home.residents.push_back(resident("r2", "p4", {item(13, 16, "p5", true)}));
     home.residents.push_back(resident("r3", "p2", {item(13, 14, "p6", false)}));
     QVERIFY(valid(home));

@@ -30,7 +30,7 @@ namespace {
 
 /// A corridor h (0–16 × 0–2) with eight private rooms p1…p8 above it (2 m wide each) and a common
 /// room g east of it; r1…r8 live in p1…p8.
-Home combHome()
+Home combOfEightResidents()
 {
     Home h;
     h.name = "comb";
@@ -106,7 +106,7 @@ void TestStrategies::wiwWeights()
 
 void TestStrategies::wiwSamplerMatchesWeights()
 {
-    const Home home = combHome();
+    const Home home = combOfEightResidents();
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const SimWorld world(pre);
@@ -134,7 +134,7 @@ void TestStrategies::wiwSamplerMatchesWeights()
 
 void TestStrategies::wiwNeverRepeatsTheLastFour()
 {
-    const Home home = combHome();
+    const Home home = combOfEightResidents();
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const SimWorld world(pre);
