@@ -70,12 +70,10 @@ public:
     const LiveSimulation &simulation() const { return *m_sim; }
     /// The plan being executed ("" if none).
     QString planId() const { return m_plan ? m_plan->planId : QString(); }
-    bool clockRunning() const { return m_running; }
 
 signals:
     void log(const QString &line);
     void planStarted(const QString &planId);
-    void detectionPublished(const QString &resident, const QString &region, musb::Seconds time);
     /// A nav2 goal accepted and under way; ended with its action_msgs/GoalStatus (4, 5, 6).
     void goalStarted(const QString &goalId);
     void goalEnded(const QString &goalId, int goalStatus);

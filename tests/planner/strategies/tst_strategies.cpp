@@ -30,11 +30,11 @@ namespace {
 
 /// A corridor h (0–16 × 0–2) with eight private rooms p1…p8 above it (2 m wide each) and a common
 /// room g east of it; r1…r8 live in p1…p8.
-Home combHome()
+Home combOfEightResidents()
 {
     Home h;
     h.name = "comb";
-    h.classes = classes();
+    h.classes = standardClasses();
     h.regions = {region("h", "corridor", rectangle(0, 0, 16, 2)), region("g", "common", rectangle(16, 0, 20, 4))};
     h.doorways = {doorway("h", "g", {16, 0.5}, {16, 1.5})};
     for (int i = 0; i < 8; ++i) {
@@ -106,7 +106,7 @@ void TestStrategies::wiwWeights()
 
 void TestStrategies::wiwSamplerMatchesWeights()
 {
-    const Home home = combHome();
+    const Home home = combOfEightResidents();
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const SimWorld world(pre);
@@ -134,7 +134,7 @@ void TestStrategies::wiwSamplerMatchesWeights()
 
 void TestStrategies::wiwNeverRepeatsTheLastFour()
 {
-    const Home home = combHome();
+    const Home home = combOfEightResidents();
     QVERIFY(valid(home));
     const Precomputation pre(home, testDate());
     const SimWorld world(pre);
