@@ -71,7 +71,7 @@ struct ImportPreview final
     bool changesAnything() const { return !changes.empty(); }
 };
 
-/// The import of sources into home (SPEC §4 items with their source; see README "Calendars").
+/// The import of sources into home (SPEC §4 items with their source; see docs/calendars.md).
 ///
 /// Items that came from the same file or UID before are replaced where they changed and removed
 /// where they are gone or cancelled; items typed by hand (no source) are left alone, as is an

@@ -10,7 +10,6 @@
 #include "planning/likelihoodcombiner.h"
 #include "planning/planner.h"
 #include "planning/priorityfunction.h"
-#include "planning/searchplanner.h"
 #include "planning/robotnavigator.h"
 #include "planning/roomsweep.h"
 #include "planning/scheduleanalyzer.h"

@@ -182,7 +182,7 @@ struct BeliefPlanner::Impl
     Matrix travelSteps;
     /// The search of r: its sweep from rep(r). The robot sweeps from the door it enters by,
     /// without the leg door→rep(r), so this errs long by a few seconds; timing the search from
-    /// the door exactly found no more (README, "musb-belief").
+    /// the door exactly found no more (docs/planner.md, "musb-belief").
     std::vector<Seconds> searchSeconds;
     std::vector<int> searchStepCount; ///< the same in whole steps of Δt, as the Plan runs it
     /// The whole-window Plan is timed as its steps run (a hop and a search take whole steps, and

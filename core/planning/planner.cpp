@@ -11,7 +11,6 @@
 #include "planning/motionmodel.h"
 #include "planning/priorityfunction.h"
 #include "planning/scheduleanalyzer.h"
-#include "planning/searchplanner.h"
 #include "planning/transitionsystem.h"
 
 #include <algorithm>

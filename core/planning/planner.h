@@ -17,6 +17,7 @@ class LearnedBehaviour;
 class ScheduleAnalyzer;
 class EnvironmentPrior;
 class MotionModel;
+class PriorityFunction;
 
 /// One of a ResidentLikelihood's distributions, as `musb inspect --component` and the studio's
 /// heatmap choose it.
@@ -180,5 +181,12 @@ private:
     const Precomputation &m_pre;
     std::unique_ptr<Workspace> m_ws;
 };
+
+/// Shared by both planners (planner.cpp, beliefplanner.cpp): checks the query (the faults
+/// Planner::plan names) and fills query, residents, from, dt, steps, availability β and
+/// priority π (Eq. 15–16).
+void preparePlan(const Precomputation &pre, const Query &query, Plan &plan, PriorityFunction &priority);
+/// Shared by both planners: visits, waypoints and track from plan.actions, and the warnings.
+void describePlan(const Precomputation &pre, Plan &plan);
 
 } // namespace musb

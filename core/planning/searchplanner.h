@@ -1,7 +1,7 @@
 #pragma once
 // The planner a user plans with (SPEC §13): the paper's M-USB, literal (Planner, SPEC §6), or this
 // project's belief planner (BeliefPlanner, the default of the studio, `plan` and `dispatch`),
-// behind one facade that makes the same Plan. Also the parts of planning both share.
+// behind one facade that makes the same Plan.
 
 #include "planning/beliefplanner.h"
 #include "planning/planner.h"
@@ -13,13 +13,6 @@
 namespace musb {
 
 class BeliefPlanner;
-class PriorityFunction;
-
-/// Shared by both planners: checks the query (the faults Planner::plan names) and fills query,
-/// residents, from, dt, steps, availability β and priority π (Eq. 15–16).
-void preparePlan(const Precomputation &pre, const Query &query, Plan &plan, PriorityFunction &priority);
-/// Shared by both planners: visits, waypoints and track from plan.actions, and the warnings.
-void describePlan(const Precomputation &pre, Plan &plan);
 
 /// Plans queries with the chosen planner; reusable, not thread-safe per instance.
 class SearchPlanner final

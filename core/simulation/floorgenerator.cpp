@@ -203,7 +203,7 @@ void setCommonParameters(Home &home)
     // musb-belief's τ: how long a resident stays in a room she chose for her spare time. Twenty
     // minutes is what the simulated residents do (SPEC §7 leaves it open; ResidentBehaviour), and
     // what people in a lounge or their own room do; SPEC §13's default of 10 stays for a home that
-    // says nothing. Over twenty seeds on both homes, 20 found 0.04–0.32 points more (README).
+    // says nothing. Over twenty seeds on both homes, 20 found 0.04–0.32 points more (docs/experiments.md).
     home.params.dwellMinutes = 20;
 }
 

@@ -105,7 +105,7 @@ int scheduleImportCommand(Context &ctx)
     ctx.addHomeOptions();
     ctx.addPositional(QStringLiteral("FILE…"), QStringLiteral("calendars to import: .ics (iCalendar) or .csv"), true);
     ctx.addValueOption(kScheduleMapping, QStringLiteral("M"),
-                       QStringLiteral("a mapping file (JSON, see README); default: the home's own musb.calendar"));
+                       QStringLiteral("a mapping file (JSON, see docs/calendars.md); default: the home's own musb.calendar"));
     ctx.addValueOption(kScheduleOutput, QStringLiteral("HOME2"), QStringLiteral("write the imported home here (default: HOME in place)"));
     ctx.addFlag(QStringLiteral("dry-run"), QStringLiteral("show what would change, write nothing"));
     ctx.addValueOption(QStringLiteral("date"), QStringLiteral("YYYY-MM-DD"),

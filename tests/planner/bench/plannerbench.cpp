@@ -1,5 +1,5 @@
 // Not a test: `planner_bench` times the literal planner on the corridor home of tests/planner (52
-// regions, 25 residents) and prints medians of repeated runs. Targets (README "Speed"): a day's
+// regions, 25 residents) and prints medians of repeated runs. Targets (docs/speed.md): a day's
 // pre-computation under 100 ms, a plan for K = 15 over 120 minutes under 10 ms, over 24 h under
 // 200 ms. The same figures for a home file come from `musb bench`.
 
