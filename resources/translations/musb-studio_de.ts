@@ -1395,7 +1395,7 @@ Bereiche</translation>
     </message>
 </context>
 <context>
-    <name>musb::ui::PreviewPlanner</name>
+    <name>musb::ui::PreviewWorker</name>
     <message>
         <source>no plan: the home has faults (see Problems)</source>
         <translation>kein Plan: die Einrichtung enthält Fehler (siehe „Probleme“)</translation>

@@ -1,6 +1,6 @@
 #include "previewcontroller.h"
 
-#include "previewplanner.h"
+#include "previewworker.h"
 
 #include "editing/changeevent.h"
 #include "editing/editordocument.h"
@@ -26,11 +26,11 @@ PreviewController::PreviewController(doc::EditorDocument *document, QObject *par
     m_time = m_query.start;
 
     m_thread = new QThread(this);
-    m_thread->setObjectName(QStringLiteral("PreviewPlanner"));
-    m_planner = new PreviewPlanner(m_slot);
-    m_planner->moveToThread(m_thread);
-    connect(m_thread, &QThread::finished, m_planner, &QObject::deleteLater);
-    connect(m_planner, &PreviewPlanner::finished, this, &PreviewController::acceptSnapshot, Qt::QueuedConnection);
+    m_thread->setObjectName(QStringLiteral("PreviewWorker"));
+    m_worker = new PreviewWorker(m_slot);
+    m_worker->moveToThread(m_thread);
+    connect(m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    connect(m_worker, &PreviewWorker::finished, this, &PreviewController::acceptSnapshot, Qt::QueuedConnection);
     m_thread->start();
 
     m_coalesce.setSingleShot(true);
@@ -163,7 +163,7 @@ void PreviewController::dispatch()
         m_slot->pending = std::move(job);
     }
     emit planningStarted(m_generation);
-    QMetaObject::invokeMethod(m_planner, &PreviewPlanner::runPending, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(m_worker, &PreviewWorker::runPending, Qt::QueuedConnection);
 }
 
 bool PreviewController::acceptSnapshot(const SnapshotPtr &snapshot)

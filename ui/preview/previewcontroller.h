@@ -19,7 +19,7 @@ struct ChangeEvent;
 
 namespace musb::ui {
 
-class PreviewPlanner;
+class PreviewWorker;
 struct PreviewJobSlot;
 
 /// Owns the query and the time; plans on a worker thread; emits only results newer than the
@@ -95,7 +95,7 @@ private:
     qint64 m_changedNs = 0;     ///< when the newest input change happened
     qint64 m_burstStartNs = -1; ///< when the pending (not yet dispatched) burst began
     QThread *m_thread = nullptr;
-    PreviewPlanner *m_planner = nullptr;
+    PreviewWorker *m_worker = nullptr;
     std::shared_ptr<PreviewJobSlot> m_slot;
 };
 

@@ -40,12 +40,12 @@ struct PreviewJobSlot final
 };
 
 /// Lives on the worker thread; Planner is not thread-safe per instance, so it has its own.
-class PreviewPlanner final : public QObject
+class PreviewWorker final : public QObject
 {
     Q_OBJECT
 public:
-    explicit PreviewPlanner(std::shared_ptr<PreviewJobSlot> slot);
-    ~PreviewPlanner() override;
+    explicit PreviewWorker(std::shared_ptr<PreviewJobSlot> slot);
+    ~PreviewWorker() override;
 
     /// Plans the pending job, if any (one synchronous step; the controller queues calls to it).
     Q_INVOKABLE void runPending();

@@ -1,4 +1,4 @@
-#include "previewplanner.h"
+#include "previewworker.h"
 
 #include "model/error.h"
 #include "planning/planningcontext.h"
@@ -12,7 +12,7 @@ namespace musb::ui {
 
 /// The planning context of one home revision and learned behaviour, the day's Precomputation
 /// from it with the faults found making it, and the planner over it.
-struct PreviewPlanner::Cache final
+struct PreviewWorker::Cache final
 {
     std::unique_ptr<PlanningContext> context;
     std::optional<Date> date;
@@ -21,14 +21,14 @@ struct PreviewPlanner::Cache final
     std::unique_ptr<SearchPlanner> planner; ///< over *pre; destroyed before pre is replaced
 };
 
-PreviewPlanner::PreviewPlanner(std::shared_ptr<PreviewJobSlot> slot)
+PreviewWorker::PreviewWorker(std::shared_ptr<PreviewJobSlot> slot)
     : m_slot(std::move(slot))
 {
 }
 
-PreviewPlanner::~PreviewPlanner() = default;
+PreviewWorker::~PreviewWorker() = default;
 
-void PreviewPlanner::runPending()
+void PreviewWorker::runPending()
 {
     std::optional<PreviewJob> job;
     {
@@ -39,7 +39,7 @@ void PreviewPlanner::runPending()
         emit finished(plan(*job));
 }
 
-void PreviewPlanner::ensurePrecomputation(const PreviewJob &job)
+void PreviewWorker::ensurePrecomputation(const PreviewJob &job)
 {
     if (!m_cache)
         m_cache = std::make_unique<Cache>();
@@ -66,7 +66,7 @@ void PreviewPlanner::ensurePrecomputation(const PreviewJob &job)
     }
 }
 
-SnapshotPtr PreviewPlanner::plan(const PreviewJob &job)
+SnapshotPtr PreviewWorker::plan(const PreviewJob &job)
 {
     auto snapshot = std::make_shared<PreviewSnapshot>();
     snapshot->generation = job.generation;
