@@ -7,6 +7,23 @@
 
 using namespace musbtest;
 
+namespace {
+
+/// Runs the row's arguments: musb must exit with exitCode and name the row's `mentioned` in its
+/// message; with quiet, it must also print nothing on stdout.
+void checkRefused(int exitCode, bool quiet)
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, mentioned);
+    const Run run = runMusb(arguments);
+    QCOMPARE(run.exitCode, exitCode);
+    QVERIFY2(run.err.contains(mentioned.toUtf8()), run.err.constData());
+    if (quiet)
+        QVERIFY(run.out.isEmpty());
+}
+
+} // namespace
+
 class TestCliCommand : public QObject
 {
     Q_OBJECT
@@ -106,12 +123,7 @@ void TestCliCommand::usageErrors_data()
 
 void TestCliCommand::usageErrors()
 {
-    QFETCH(QStringList, arguments);
-    QFETCH(QString, mentioned);
-    const Run run = runMusb(arguments);
-    QCOMPARE(run.exitCode, 2);
-    QVERIFY2(run.err.contains(mentioned.toUtf8()), run.err.constData());
-    QVERIFY(run.out.isEmpty());
+    checkRefused(2, true);
 }
 
 // Arguments that parse but do not hold (exit 1), each named in the message.
@@ -134,11 +146,7 @@ void TestCliCommand::inputErrors_data()
 
 void TestCliCommand::inputErrors()
 {
-    QFETCH(QStringList, arguments);
-    QFETCH(QString, mentioned);
-    const Run run = runMusb(arguments);
-    QCOMPARE(run.exitCode, 1);
-    QVERIFY2(run.err.contains(mentioned.toUtf8()), run.err.constData());
+    checkRefused(1, false);
 }
 
 void TestCliCommand::absentResident()
