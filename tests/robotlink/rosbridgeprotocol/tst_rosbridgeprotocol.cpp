@@ -28,6 +28,13 @@ bool linkUp(RosbridgeClient &client, const RosbridgeServer &server)
     return QTest::qWaitFor([&] { return client.state() == State::Ready && server.clientCount() == 1; }, 40000);
 }
 
+/// Opens a bare socket to server, as a client that is not ours would; true once it is connected.
+bool rawUp(QWebSocket &raw, const RosbridgeServer &server)
+{
+    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
+    return QTest::qWaitFor([&] { return raw.state() == QAbstractSocket::ConnectedState; }, 20000);
+}
+
 } // namespace
 
 /// Malformed and oversized frames both ways, status ops, services, throttle_rate, unsubscribe by
@@ -75,8 +82,7 @@ void TestRosbridgeProtocol::malformedFromClient()
     QVERIFY(server.listen(o));
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
-    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
-    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
+    QVERIFY(rawUp(raw, server));
     raw.sendTextMessage(QString::fromUtf8(frame));
     QTRY_COMPARE_WITH_TIMEOUT(replies.count(), 1, 20000);
     const ParseResult status = parseRosbridgeFrame(replies.at(0).at(0).toString().toUtf8());
@@ -180,8 +186,7 @@ void TestRosbridgeProtocol::oversizeAlwaysReads1009()
     QList<int> codes;
     for (int i = 0; i < 10; ++i) {
         QWebSocket big;
-        big.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
-        QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::ConnectedState, 20000);
+        QVERIFY(rawUp(big, server));
         big.sendTextMessage(huge);
         QTRY_COMPARE_WITH_TIMEOUT(big.state(), QAbstractSocket::UnconnectedState, 20000);
         codes << int(big.closeCode());
@@ -197,8 +202,7 @@ void TestRosbridgeProtocol::statusOpsOff()
     QSignalSpy logged(&server, &RosbridgeServer::log);
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
-    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
-    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
+    QVERIFY(rawUp(raw, server));
     raw.sendTextMessage(QStringLiteral(R"({"op":"publish","topic":"/musb/plan","msg":{"data":42}})"));
     QTRY_VERIFY_WITH_TIMEOUT(std::any_of(logged.begin(), logged.end(), [](const QList<QVariant> &l) {
         return l.at(0).toString().contains(QStringLiteral("msg.data must be a string"));
@@ -217,8 +221,7 @@ void TestRosbridgeProtocol::callService()
     QVERIFY(server.listen(anyPort()));
     QWebSocket raw;
     QSignalSpy replies(&raw, &QWebSocket::textMessageReceived);
-    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
-    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
+    QVERIFY(rawUp(raw, server));
     raw.sendTextMessage(QString::fromUtf8(toFrame(makeAdvertise(QLatin1String(topic::plan)))));
     raw.sendTextMessage(QString::fromUtf8(toFrame(makeCallService(QStringLiteral("/rosapi/topics"), {}, QStringLiteral("call:1")))));
     raw.sendTextMessage(QStringLiteral(R"({"op":"call_service","id":"call:2","service":"/reset_world","args":{}})"));
@@ -248,9 +251,7 @@ void TestRosbridgeProtocol::throttleRate()
     QWebSocket slow, fast;
     QSignalSpy slowGot(&slow, &QWebSocket::textMessageReceived);
     QSignalSpy fastGot(&fast, &QWebSocket::textMessageReceived);
-    for (QWebSocket *ws : {&slow, &fast})
-        ws->open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
-    QTRY_VERIFY_WITH_TIMEOUT(slow.state() == QAbstractSocket::ConnectedState && fast.state() == QAbstractSocket::ConnectedState, 20000);
+    QVERIFY(rawUp(slow, server) && rawUp(fast, server));
     slow.sendTextMessage(QStringLiteral(R"({"op":"subscribe","id":"s","topic":"/amcl_pose","throttle_rate":600000})"));
     fast.sendTextMessage(QStringLiteral(R"({"op":"subscribe","id":"f","topic":"/amcl_pose"})"));
     const QJsonObject pose = encodePose({{1, 2, 0}, QStringLiteral("map"), 0});
@@ -278,8 +279,7 @@ void TestRosbridgeProtocol::unsubscribeById()
     QVERIFY(server.listen(anyPort()));
     QWebSocket raw;
     QSignalSpy got(&raw, &QWebSocket::textMessageReceived);
-    raw.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(server.port())));
-    QTRY_COMPARE_WITH_TIMEOUT(raw.state(), QAbstractSocket::ConnectedState, 20000);
+    QVERIFY(rawUp(raw, server));
     raw.sendTextMessage(QString::fromUtf8(toFrame(makeSubscribe(QLatin1String(topic::status), QStringLiteral("a")))));
     raw.sendTextMessage(QString::fromUtf8(toFrame(makeSubscribe(QLatin1String(topic::status), QStringLiteral("b")))));
     raw.sendTextMessage(QString::fromUtf8(toFrame(makeUnsubscribe(QLatin1String(topic::status), QStringLiteral("a")))));
