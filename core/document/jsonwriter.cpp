@@ -11,26 +11,32 @@ namespace musb::doc {
 
 namespace {
 
-/// Arrays with no object anywhere inside (positions, rings, id lists) stay on one line.
-bool isFlat(const QJsonValue &v)
+/// A scalar, or an array whose every element passes `element`: no object at this level.
+bool scalarOrArrayOf(const QJsonValue &v, bool (*element)(const QJsonValue &))
 {
     if (v.isObject())
         return false;
     if (!v.isArray())
         return true;
     const QJsonArray a = v.toArray();
-    return std::all_of(a.begin(), a.end(), [](const QJsonValue &e) { return isFlat(e); });
+    return std::all_of(a.begin(), a.end(), element);
+}
+
+bool isScalar(const QJsonValue &v)
+{
+    return !v.isArray() && !v.isObject();
+}
+
+/// Arrays with no object anywhere inside (positions, rings, id lists) stay on one line.
+bool isFlat(const QJsonValue &v)
+{
+    return scalarOrArrayOf(v, isFlat);
 }
 
 /// A scalar or an array of scalars: what a one-line object may hold (not a ring).
 bool isShallow(const QJsonValue &v)
 {
-    if (v.isObject())
-        return false;
-    if (!v.isArray())
-        return true;
-    const QJsonArray a = v.toArray();
-    return std::all_of(a.begin(), a.end(), [](const QJsonValue &e) { return !e.isArray() && !e.isObject(); });
+    return scalarOrArrayOf(v, isScalar);
 }
 
 void newline(QByteArray &out, int indent)
