@@ -263,12 +263,8 @@ void ScheduleImportDialog::fillProblems()
 
 void ScheduleImportDialog::fillPeople()
 {
-    m_people->setRowCount(0);
-    m_people->setRowCount(int(m_peopleKeys.size()));
     const musb::Home &home = m_document->home();
-    for (int row = 0; row < m_peopleKeys.size(); ++row) {
-        const QString key = m_peopleKeys[row];
-        setRow(m_people, row, key, findUnmatched(m_preview.unmatchedPeople, key));
+    fillMapping(m_people, m_peopleKeys, m_preview.unmatchedPeople, &ScheduleImportDialog::mapPerson, [&](const QString &key) {
         auto *combo = new QComboBox;
         combo->addItem(tr("— leave out —"), QString());
         combo->addItem(tr("Everyone"), kEveryone);
@@ -283,33 +279,39 @@ void ScheduleImportDialog::fillPeople()
             combo->addItem(ids.join(QStringLiteral(", ")), ids.join(u','));
             combo->setCurrentIndex(combo->count() - 1);
         }
-        // Rebuilding the table deletes this combo: map after its signal has returned.
-        connect(combo, &QComboBox::activated, this, [this, key, combo](int) {
-            const QString id = combo->currentData().toString();
-            QTimer::singleShot(0, this, [this, key, id] { mapPerson(key, id); });
-        });
-        m_people->setCellWidget(row, 3, combo);
-    }
+        return combo;
+    });
 }
 
 void ScheduleImportDialog::fillPlaces()
 {
-    m_places->setRowCount(0);
-    m_places->setRowCount(int(m_placeKeys.size()));
     const musb::Home &home = m_document->home();
-    for (int row = 0; row < m_placeKeys.size(); ++row) {
-        const QString key = m_placeKeys[row];
-        setRow(m_places, row, key, findUnmatched(m_preview.unmatchedPlaces, key));
+    fillMapping(m_places, m_placeKeys, m_preview.unmatchedPlaces, &ScheduleImportDialog::mapPlace, [&](const QString &key) {
         auto *combo = new QComboBox;
         combo->addItem(tr("— no region —"), QString());
         for (const Region &r : home.regions)
             combo->addItem(r.name.empty() ? qs(r.id) : QStringLiteral("%1 (%2)").arg(qs(r.name), qs(r.id)), qs(r.id));
         combo->setCurrentIndex(std::max(0, combo->findData(m_mapping.regions.value(key))));
-        connect(combo, &QComboBox::activated, this, [this, key, combo](int) {
+        return combo;
+    });
+}
+
+void ScheduleImportDialog::fillMapping(QTableWidget *table, const QStringList &keys,
+                                       const std::vector<calendar::Unmatched> &unmatched, MapKey map,
+                                       const std::function<QComboBox *(const QString &key)> &choice)
+{
+    table->setRowCount(0);
+    table->setRowCount(int(keys.size()));
+    for (int row = 0; row < keys.size(); ++row) {
+        const QString key = keys[row];
+        setRow(table, row, key, findUnmatched(unmatched, key));
+        QComboBox *combo = choice(key);
+        // Rebuilding the table deletes this combo: map after its signal has returned.
+        connect(combo, &QComboBox::activated, this, [this, map, key, combo](int) {
             const QString id = combo->currentData().toString();
-            QTimer::singleShot(0, this, [this, key, id] { mapPlace(key, id); });
+            QTimer::singleShot(0, this, [this, map, key, id] { (this->*map)(key, id); });
         });
-        m_places->setCellWidget(row, 3, combo);
+        table->setCellWidget(row, 3, combo);
     }
 }
 

@@ -7,6 +7,8 @@
 
 #include <QDialog>
 
+#include <functional>
+
 class QComboBox;
 class QDateEdit;
 class QDialogButtonBox;
@@ -48,6 +50,11 @@ private:
     void fillProblems();
     void fillPeople();
     void fillPlaces();
+    using MapKey = void (ScheduleImportDialog::*)(const QString &key, const QString &id);
+    /// Fills a mapping table: a row per key with what the files hold of it, and in its last column
+    /// the combo `choice` builds for the key; choosing in it maps the key with `map`.
+    void fillMapping(QTableWidget *table, const QStringList &keys, const std::vector<calendar::Unmatched> &unmatched,
+                     MapKey map, const std::function<QComboBox *(const QString &key)> &choice);
 
     doc::EditorDocument *m_document;
     QStringList m_files;
