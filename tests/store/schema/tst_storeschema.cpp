@@ -13,10 +13,23 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <optional>
+
 using namespace musb;
 using namespace musb::store;
 
 namespace {
+
+/// What opening db with options throws; nothing when the store opens.
+std::optional<StoreError> refusal(const QString &db, const OpenOptions &options = {})
+{
+    try {
+        Store store(db, options);
+    } catch (const StoreError &e) {
+        return e;
+    }
+    return std::nullopt;
+}
 
 /// A plain Qt SQL connection beside the store, to build or inspect a database by hand.
 class RawDatabase final
@@ -264,14 +277,11 @@ private slots:
         const Location location = Location::parse(db);
         const QByteArray before = location.backend == Backend::Sqlite ? storetest::fileHash(location.path) : QByteArray();
         for (bool create : {false, true}) {
-            try {
-                Store store(db, OpenOptions{create, {}, true});
-                QFAIL("a newer database was opened");
-            } catch (const StoreError &e) {
-                QCOMPARE(e.kind(), StoreError::Kind::Newer);
-                QVERIFY2(e.message().contains(u"99") && e.message().contains(u"newer") && e.message().contains(u"untouched"),
-                         qPrintable(e.message()));
-            }
+            const std::optional<StoreError> e = refusal(db, OpenOptions{create, {}, true});
+            QVERIFY2(e, "a newer database was opened");
+            QCOMPARE(e->kind(), StoreError::Kind::Newer);
+            QVERIFY2(e->message().contains(u"99") && e->message().contains(u"newer") && e->message().contains(u"untouched"),
+                     qPrintable(e->message()));
         }
         if (location.backend == Backend::Sqlite)
             QCOMPARE(storetest::fileHash(location.path), before);
@@ -314,13 +324,10 @@ private slots:
         writeFile(path, bytes);
         const QByteArray before = storetest::fileHash(path);
         for (bool create : {false, true}) {
-            try {
-                Store store(path, OpenOptions{create, {}, true});
-                QFAIL("a damaged file was opened");
-            } catch (const StoreError &e) {
-                QCOMPARE(e.kind(), StoreError::Kind::Damaged);
-                QVERIFY2(e.message().startsWith(path), qPrintable(e.message()));
-            }
+            const std::optional<StoreError> e = refusal(path, OpenOptions{create, {}, true});
+            QVERIFY2(e, "a damaged file was opened");
+            QCOMPARE(e->kind(), StoreError::Kind::Damaged);
+            QVERIFY2(e->message().startsWith(path), qPrintable(e->message()));
             QCOMPARE(storetest::fileHash(path), before);
             QVERIFY(!QFile::exists(path + QStringLiteral("-wal")) || QFileInfo(path + QStringLiteral("-wal")).size() == 0);
         }
@@ -346,23 +353,17 @@ private slots:
             QVERIFY(raw.exec(QStringLiteral("CREATE TABLE invoices (id INTEGER PRIMARY KEY, total REAL)")));
         }
         const QByteArray hash = storetest::fileHash(foreign);
-        try {
-            Store store(foreign, OpenOptions{true, {}, true});
-            QFAIL("a foreign database was opened");
-        } catch (const StoreError &e) {
-            QCOMPARE(e.kind(), StoreError::Kind::Damaged);
-            QVERIFY2(e.message().contains(u"not an M-USB Studio database"), qPrintable(e.message()));
-        }
+        const std::optional<StoreError> alien = refusal(foreign, OpenOptions{true, {}, true});
+        QVERIFY2(alien, "a foreign database was opened");
+        QCOMPARE(alien->kind(), StoreError::Kind::Damaged);
+        QVERIFY2(alien->message().contains(u"not an M-USB Studio database"), qPrintable(alien->message()));
         QCOMPARE(storetest::fileHash(foreign), hash);
 
         const QString missing = m_dir.filePath(QStringLiteral("missing.sqlite"));
-        try {
-            Store store(missing);
-            QFAIL("a missing file was opened");
-        } catch (const StoreError &e) {
-            QCOMPARE(e.kind(), StoreError::Kind::Unavailable);
-            QVERIFY2(e.message().contains(u"there is no database at"), qPrintable(e.message()));
-        }
+        const std::optional<StoreError> absent = refusal(missing);
+        QVERIFY2(absent, "a missing file was opened");
+        QCOMPARE(absent->kind(), StoreError::Kind::Unavailable);
+        QVERIFY2(absent->message().contains(u"there is no database at"), qPrintable(absent->message()));
         QVERIFY(!QFile::exists(missing));
 
         const QString empty = m_dir.filePath(QStringLiteral("empty.sqlite"));
@@ -379,14 +380,11 @@ private slots:
         STORETEST_REQUIRE_POSTGRES(m_pg);
         QUrl url(m_pg.baseUrl());
         url.setPassword(QStringLiteral("certainly-wrong"));
-        try {
-            Store store(url.toString());
-            QFAIL("connected with a wrong password");
-        } catch (const StoreError &e) {
-            QCOMPARE(e.kind(), StoreError::Kind::Unavailable);
-            QVERIFY2(e.message().contains(u"password authentication failed"), qPrintable(e.message()));
-            QVERIFY(!e.message().contains(u"certainly-wrong"));
-        }
+        const std::optional<StoreError> e = refusal(url.toString());
+        QVERIFY2(e, "connected with a wrong password");
+        QCOMPARE(e->kind(), StoreError::Kind::Unavailable);
+        QVERIFY2(e->message().contains(u"password authentication failed"), qPrintable(e->message()));
+        QVERIFY(!e->message().contains(u"certainly-wrong"));
     }
 
     void anUnreachableServerIsReported()
@@ -395,14 +393,11 @@ private slots:
         // Port 1 on loopback: nothing listens there, the connection is refused at once.
         QElapsedTimer timer;
         timer.start();
-        try {
-            Store store(QStringLiteral("postgresql://musb:pw@127.0.0.1:1/musb"));
-            QFAIL("connected to nothing");
-        } catch (const StoreError &e) {
-            QCOMPARE(e.kind(), StoreError::Kind::Unavailable);
-            QVERIFY2(e.message().startsWith(u"cannot connect to postgresql://musb@127.0.0.1:1/musb"), qPrintable(e.message()));
-            QVERIFY2(e.message().contains(u"refused"), qPrintable(e.message()));
-        }
+        const std::optional<StoreError> e = refusal(QStringLiteral("postgresql://musb:pw@127.0.0.1:1/musb"));
+        QVERIFY2(e, "connected to nothing");
+        QCOMPARE(e->kind(), StoreError::Kind::Unavailable);
+        QVERIFY2(e->message().startsWith(u"cannot connect to postgresql://musb@127.0.0.1:1/musb"), qPrintable(e->message()));
+        QVERIFY2(e->message().contains(u"refused"), qPrintable(e->message()));
         QVERIFY(timer.elapsed() < 6000);
     }
 };
