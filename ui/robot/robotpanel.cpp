@@ -70,6 +70,25 @@ QFrame *banner(QWidget *parent, const QColor &background)
     return frame;
 }
 
+/// A label for what the user may want to copy (the link's state, a fingerprint): it wraps and
+/// its text can be selected.
+QLabel *copyableLabel(QWidget *parent)
+{
+    auto *label = new QLabel(parent);
+    label->setWordWrap(true);
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return label;
+}
+
+/// A form row of a field that takes the room and a button beside it.
+void addFieldWithButton(QFormLayout *form, const QString &label, QWidget *field, QWidget *button)
+{
+    auto *row = new QHBoxLayout;
+    row->addWidget(field, 1);
+    row->addWidget(button);
+    form->addRow(label, row);
+}
+
 /// The poses per second worth drawing: one per frame of the primary screen.
 int frameMs()
 {
@@ -163,7 +182,6 @@ QWidget *RobotPanel::buildConnectionBox()
     m_token->setPlaceholderText(tr("none"));
     form->addRow(tr("&Token"), m_token);
 
-    auto *ca = new QHBoxLayout;
     m_caFile = new QLineEdit(box);
     m_caFile->setObjectName(QStringLiteral("robotCaFile"));
     m_caFile->setPlaceholderText(tr("the system's CAs"));
@@ -176,31 +194,22 @@ QWidget *RobotPanel::buildConnectionBox()
             saveForm();
         }
     });
-    ca->addWidget(m_caFile, 1);
-    ca->addWidget(browse);
-    form->addRow(tr("CA file"), ca);
+    addFieldWithButton(form, tr("CA file"), m_caFile, browse);
 
-    auto *pin = new QHBoxLayout;
-    m_pinned = new QLabel(box);
+    m_pinned = copyableLabel(box);
     m_pinned->setObjectName(QStringLiteral("robotPinned"));
-    m_pinned->setWordWrap(true);
-    m_pinned->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_forgetPin = new QPushButton(tr("Forget"), box);
     connect(m_forgetPin, &QPushButton::clicked, this, [this] {
         RobotLinkSettings::setPinnedCertificate(QUrl(m_url->text().trimmed()), {});
         updateButtons();
     });
-    pin->addWidget(m_pinned, 1);
-    pin->addWidget(m_forgetPin);
-    form->addRow(tr("Pinned"), pin);
+    addFieldWithButton(form, tr("Pinned"), m_pinned, m_forgetPin);
 
     auto *status = new QHBoxLayout;
     m_lightIcon = new QLabel(box);
     m_lightIcon->setObjectName(QStringLiteral("robotLight"));
-    m_status = new QLabel(box);
+    m_status = copyableLabel(box);
     m_status->setObjectName(QStringLiteral("robotStatus"));
-    m_status->setWordWrap(true);
-    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_connect = new QPushButton(tr("Connect"), box);
     m_connect->setObjectName(QStringLiteral("robotConnect"));
     connect(m_connect, &QPushButton::clicked, this, [this] { m_wanted ? disconnectFromRobot() : connectToRobot(); });
@@ -211,9 +220,7 @@ QWidget *RobotPanel::buildConnectionBox()
 
     m_certBanner = banner(box, QColor(0xff, 0xf1, 0xd6));
     auto *certLayout = new QVBoxLayout(m_certBanner);
-    m_certText = new QLabel(m_certBanner);
-    m_certText->setWordWrap(true);
-    m_certText->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_certText = copyableLabel(m_certBanner);
     auto *certButtons = new QHBoxLayout;
     auto *accept = new QPushButton(tr("Accept this certificate"), m_certBanner);
     accept->setObjectName(QStringLiteral("robotAcceptCertificate"));
