@@ -98,6 +98,12 @@ struct Search final
         watchLink(client, &warnings);
         session.setOptions(sessionOptions(nav2, maxGoalFailures));
     }
+    /// Plans q and links the client: the first goal goes out once the link is up.
+    void begin(const Query &q)
+    {
+        session.start(q);
+        client.open();
+    }
     RosbridgeClient client;
     QStringList warnings;
     SearchSession session;
@@ -178,8 +184,7 @@ void TestNav2Goals::abortedGoalReplannedThenHandedOver()
     QSignalSpy started(&robot.sim, &RobotSimServer::goalStarted);
     connect(&s.session, &SearchSession::log, this, [](LogLevel, const QString &line) { qInfo("session: %s", qPrintable(line)); });
     QSignalSpy ended(&robot.sim, &RobotSimServer::goalEnded);
-    s.session.start(query({"r13", "r25"}, 14 * kHour, 60));
-    s.client.open();
+    s.begin(query({"r13", "r25"}, 14 * kHour, 60));
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 20000);
     QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, 20000);
     QCOMPARE(ended.at(0).at(1).toInt(), goal_status::aborted);
@@ -212,8 +217,7 @@ void TestNav2Goals::detectionCancelsLongGoalAtOnce()
     QSignalSpy ended(&robot.sim, &RobotSimServer::goalEnded);
     QSignalSpy dispatched(&s.session, &SearchSession::dispatched);
     QSignalSpy received(&robot.sim.server(), &RosbridgeServer::received);
-    s.session.start(query({"r24", "r23", "r17"}, 14 * kHour, 45));
-    s.client.open();
+    s.begin(query({"r24", "r23", "r17"}, 14 * kHour, 45));
     QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 20000);
     const QString oldGoal = started.at(0).at(0).toString();
     QCOMPARE(oldGoal, RosbridgeClient::goalIdFor(s.session.planId()));
@@ -255,8 +259,7 @@ void TestNav2Goals::rejectedGoalEndsInRefusal()
     Search s(robot, *m_pre, Nav2Layout::Kilted, 1, 1500);
     QSignalSpy failed(&s.session, &SearchSession::goalFailed);
     QSignalSpy finished(&s.session, &SearchSession::finished);
-    s.session.start(query({"r13"}, 14 * kHour, 30));
-    s.client.open();
+    s.begin(query({"r13"}, 14 * kHour, 30));
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
     QCOMPARE(failed.count(), 2);
     const auto report = finished.at(0).at(0).value<SearchSession::Report>();
@@ -275,8 +278,7 @@ void TestNav2Goals::unconvertibleGoalRefusedWithText()
     Search s(robot, *m_pre, Nav2Layout::Humble, 0);
     QSignalSpy finished(&s.session, &SearchSession::finished);
     QSignalSpy results(&s.client, &RosbridgeClient::resultReceived);
-    s.session.start(query({"r13"}, 14 * kHour, 30));
-    s.client.open();
+    s.begin(query({"r13"}, 14 * kHour, 30));
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
     QCOMPARE(results.count(), 1);
     QVERIFY(!results.at(0).at(2).toBool());
