@@ -17,26 +17,37 @@ inline Polygon rectangle(Real x0, Real y0, Real x1, Real y1)
     return p;
 }
 
-inline Region room(std::string id, std::string cls, Real x0, Real y0, Real x1, Real y1)
+inline Region region(std::string id, std::string cls, Polygon shape)
 {
     Region r;
-    r.id = id;
-    r.name = id;
+    r.id = std::move(id);
+    r.name = r.id;
     r.classId = std::move(cls);
-    r.polygon = rectangle(x0, y0, x1, y1);
+    r.polygon = std::move(shape);
     return r;
 }
 
-inline Doorway door(const std::string &a, const std::string &b, Point p, Point q, bool closed = false)
+inline Region room(std::string id, std::string cls, Real x0, Real y0, Real x1, Real y1)
+{
+    return region(std::move(id), std::move(cls), rectangle(x0, y0, x1, y1));
+}
+
+inline Doorway doorway(std::string id, std::string k, std::string l, Point a, Point b, bool closed = false)
 {
     Doorway d;
-    d.id = "door-" + a + "-" + b;
-    d.between[0] = a;
-    d.between[1] = b;
-    d.a = p;
-    d.b = q;
+    d.id = std::move(id);
+    d.between[0] = std::move(k);
+    d.between[1] = std::move(l);
+    d.a = a;
+    d.b = b;
     d.closed = closed;
     return d;
+}
+
+/// A doorway between regions a and b, named after them ("door-a-b").
+inline Doorway door(const std::string &a, const std::string &b, Point p, Point q, bool closed = false)
+{
+    return doorway("door-" + a + "-" + b, a, b, p, q, closed);
 }
 
 inline ScheduleItem item(Seconds start, Seconds end, std::string region, bool available = true,

@@ -10,8 +10,10 @@
 
 namespace musb::floortest {
 
-// The planner tests' rectangle and room classes.
+// The planner tests' shapes, regions, doorways and room classes.
+using test::doorway;
 using test::rectangle;
+using test::region;
 using test::standardClasses;
 
 inline Polygon polygon(std::vector<Point> points)
@@ -20,28 +22,6 @@ inline Polygon polygon(std::vector<Point> points)
     points.push_back(points.front());
     p.outer().assign(points.begin(), points.end());
     return p;
-}
-
-inline Region region(std::string id, std::string cls, Polygon shape)
-{
-    Region r;
-    r.id = std::move(id);
-    r.name = r.id;
-    r.classId = std::move(cls);
-    r.polygon = std::move(shape);
-    return r;
-}
-
-inline Doorway doorway(std::string id, std::string k, std::string l, Point a, Point b, bool closed = false)
-{
-    Doorway d;
-    d.id = std::move(id);
-    d.between[0] = std::move(k);
-    d.between[1] = std::move(l);
-    d.a = a;
-    d.b = b;
-    d.closed = closed;
-    return d;
 }
 
 /// Three 4 × 3 rooms in a row (x 0–4, 4–8, 8–12); 1 m doors at x = 4 (y 1–2) and x = 8 (y 0–1).
@@ -58,12 +38,7 @@ inline Home threeRooms()
 
 inline ScheduleItem item(Seconds start, Seconds end, std::string region, std::string title)
 {
-    ScheduleItem i;
-    i.start = start;
-    i.end = end;
-    i.region = std::move(region);
-    i.title = std::move(title);
-    return i;
+    return test::item(start, end, std::move(region), true, std::move(title));
 }
 
 /// A valid home: games, hall (corridor), private rooms p1 (east) and p2 (north of hall),

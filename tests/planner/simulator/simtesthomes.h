@@ -26,27 +26,19 @@ using test::standardClasses;
 /// An open doorway between regions k and l, named after them ("door-k-l").
 inline Doorway doorway(const std::string &k, const std::string &l, Point a, Point b)
 {
-    return floortest::doorway("door-" + k + "-" + l, k, l, a, b);
+    return test::door(k, l, a, b);
 }
 
 inline ScheduleItem item(double startH, double endH, std::string region, bool available)
 {
-    ScheduleItem i;
-    i.start = startH * 3600;
-    i.end = endH * 3600;
-    i.region = std::move(region);
-    i.available = available;
-    i.title = "test";
-    return i;
+    return test::item(startH * 3600, endH * 3600, std::move(region), available, "test");
 }
 
+/// The planner tests' resident, named by the id alone.
 inline Resident resident(std::string id, std::string room, std::vector<ScheduleItem> schedule = {})
 {
-    Resident r;
-    r.id = std::move(id);
+    Resident r = test::resident(std::move(id), std::move(room), std::move(schedule));
     r.name = r.id;
-    r.room = std::move(room);
-    r.schedule = std::move(schedule);
     return r;
 }
 
