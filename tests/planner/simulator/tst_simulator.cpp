@@ -317,30 +317,34 @@ void TestSimulator::metrics()
 
 namespace {
 
-/// Drives into region `room`, then searches it once: by a sweep, or by the paper's random walk.
+/// Drives into region `room` (to its representative point, or with enter only through its door),
+/// then searches it once from where it arrived: by a sweep, or by the paper's random walk.
 class SearchOnceStrategy final : public Strategy
 {
 public:
-    SearchOnceStrategy(RegionIndex room, bool sweep)
+    SearchOnceStrategy(RegionIndex room, bool sweep, bool enter = false)
         : m_room(room)
         , m_sweep(sweep)
+        , m_enter(enter)
     {}
     std::string name() const override { return "search once"; }
     RobotCommand next(const RobotView &view) override
     {
         if (view.region != m_room)
-            return RobotCommand::goTo(m_room);
-        if (m_searched)
+            return m_enter ? RobotCommand::enter(m_room) : RobotCommand::goTo(m_room);
+        if (arrived)
             return RobotCommand::rest(3600);
-        m_searched = true;
+        arrived = view;
         return m_sweep ? RobotCommand::sweep() : RobotCommand::search();
     }
     bool found(const RobotView &, int) override { return false; }
 
+    std::optional<RobotView> arrived; ///< where and when the search began
+
 private:
     RegionIndex m_room;
     bool m_sweep;
-    bool m_searched = false;
+    bool m_enter;
 };
 
 /// A 10 × 8 m hall h behind a small hall a, where the robot starts; r1's own room p beside a, and
@@ -358,31 +362,6 @@ Home hallHome(const ScheduleItem &afternoon)
     return home;
 }
 
-/// Enters `room` from the start (a neighbour), then sweeps it from where the drive stopped.
-class EnterAndSweepStrategy final : public Strategy
-{
-public:
-    explicit EnterAndSweepStrategy(RegionIndex room)
-        : m_room(room)
-    {}
-    std::string name() const override { return "enter and sweep"; }
-    RobotCommand next(const RobotView &view) override
-    {
-        if (view.region != m_room)
-            return RobotCommand::enter(m_room);
-        if (arrived)
-            return RobotCommand::rest(3600);
-        arrived = view;
-        return RobotCommand::sweep();
-    }
-    bool found(const RobotView &, int) override { return false; }
-
-    std::optional<RobotView> arrived;
-
-private:
-    RegionIndex m_room;
-};
-
 } // namespace
 
 void TestSimulator::enterStopsAtTheDoor()
@@ -399,7 +378,7 @@ void TestSimulator::enterStopsAtTheDoor()
     QVERIFY(musb::distance(drive->door(), Point(3, 1.5)) < 1e-9);
     SimulationOptions options = SimulationOptions::forHome(home);
     options.residents.pMiss = 0;
-    EnterAndSweepStrategy strategy(hall);
+    SearchOnceStrategy strategy(hall, true, true);
     Simulator simulator(f.world, f.query({"r1"}, 10), options, 1);
     const SimulationResult result = simulator.run(strategy);
     QVERIFY(strategy.arrived);
