@@ -55,6 +55,17 @@ RosbridgeClient::Settings clientSettings(quint16 port)
     return s;
 }
 
+/// Starts sim on a free port at speedup and points each client at it; false if it did not start.
+bool serve(RobotSimServer &sim, double speedup, std::initializer_list<RosbridgeClient *> clients)
+{
+    const quint16 port = freePort();
+    if (!sim.start(simOptions(port, speedup)))
+        return false;
+    for (RosbridgeClient *client : clients)
+        client->setSettings(clientSettings(port));
+    return true;
+}
+
 } // namespace
 
 class TestRobotSim : public QObject
@@ -143,11 +154,9 @@ void TestRobotSim::findsResidentsAndReplans()
     const QString homeName = QString::fromStdString(document.home.name);
     DatabaseRecorder recorder(db, homeName, QStringLiteral("ws://test"));
 
-    const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
-    QVERIFY(sim.start(simOptions(port, 120)));
     RosbridgeClient client;
-    client.setSettings(clientSettings(port));
+    QVERIFY(serve(sim, 120, {&client}));
     SearchSession follower(*m_pre, client, &recorder);
     connect(&follower, &SearchSession::log, this, [](LogLevel level, const QString &line) {
         if (level == LogLevel::Error)
@@ -280,11 +289,9 @@ void TestRobotSim::nav2GoalDriven()
 {
     // With nav2 on, the robot drives the goal's poses (sweeps included): feedback with fewer poses
     // left as it goes; cancelling the plan cancels the goal (status 5).
-    const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
-    QVERIFY(sim.start(simOptions(port, 60)));
     RosbridgeClient client;
-    client.setSettings(clientSettings(port));
+    QVERIFY(serve(sim, 60, {&client}));
     QSignalSpy feedback(&client, &RosbridgeClient::feedbackReceived);
     QSignalSpy results(&client, &RosbridgeClient::resultReceived);
     QSignalSpy poses(&client, &RosbridgeClient::poseChanged);
@@ -317,11 +324,9 @@ void TestRobotSim::unavailableResidentOnlySeen()
     // A detection of a queried resident in the room of her appointment with available: false is
     // kept but does not count as found (SPEC §7); found when available, or when met elsewhere
     // while the appointment lasts (she skipped it).
-    const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
-    QVERIFY(sim.start(simOptions(port, 1)));
     RosbridgeClient client;
-    client.setSettings(clientSettings(port));
+    QVERIFY(serve(sim, 1, {&client}));
     SearchSession follower(*m_pre, client);
     QSignalSpy found(&follower, &SearchSession::residentFound);
     QSignalSpy detected(&follower, &SearchSession::detected);
@@ -358,13 +363,10 @@ void TestRobotSim::unavailableResidentOnlySeen()
 void TestRobotSim::severalClients()
 {
     // A monitor and the app at once: both hear the pose at 2 Hz and the plan's progress.
-    const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
-    QVERIFY(sim.start(simOptions(port, 30)));
     RosbridgeClient app;
     RosbridgeClient monitor;
-    app.setSettings(clientSettings(port));
-    monitor.setSettings(clientSettings(port));
+    QVERIFY(serve(sim, 30, {&app, &monitor}));
     QSignalSpy appPoses(&app, &RosbridgeClient::poseChanged);
     QSignalSpy monitorPoses(&monitor, &RosbridgeClient::poseChanged);
     QSignalSpy monitorStatus(&monitor, &RosbridgeClient::planStatusReceived);
