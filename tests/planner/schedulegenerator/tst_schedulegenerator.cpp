@@ -1,6 +1,7 @@
 // The schedule generator (paper §3, SPEC §7): meals, one activity, 2–4 appointments, no overlaps.
 
 #include "../../issuestext.h"
+#include "../plannertesthomes.h"
 
 #include "simulation/floorgenerator.h"
 #include "simulation/schedulegenerator.h"
@@ -12,6 +13,8 @@
 
 using namespace musb;
 using musb::test::describe;
+using musb::test::doorway;
+using musb::test::rectangle;
 
 namespace {
 
@@ -31,31 +34,14 @@ Home bareHome()
     home.classes = {{"lounge", "Lounge", 0.5, false, ""}, {"corridor", "Corridor", 0.1, false, ""},
                     {"bedroom", "Bedroom", 0.0, true, ""}};
     home.robotStartRegion = "lounge";
-    const auto rect = [](double x0, double y0, double x1, double y1) {
-        Polygon p;
-        p.outer() = {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1), Point(x0, y0)};
-        return p;
-    };
-    home.regions.push_back({"lounge", "Lounge", "lounge", rect(0, 0, 6, 5), true, {}});
-    home.regions.push_back({"hall", "Hall", "corridor", rect(6, 0, 16, 2), true, {}});
+    home.regions.push_back({"lounge", "Lounge", "lounge", rectangle(0, 0, 6, 5), true, {}});
+    home.regions.push_back({"hall", "Hall", "corridor", rectangle(6, 0, 16, 2), true, {}});
     for (int i = 0; i < 3; ++i) {
         const std::string id = "b" + std::to_string(i + 1);
-        home.regions.push_back({id, "Bedroom", "bedroom", rect(6 + 3 * i, 2, 9 + 3 * i, 6), true, {}});
-        Doorway d;
-        d.id = "d-" + id;
-        d.between[0] = id;
-        d.between[1] = "hall";
-        d.a = Point(7 + 3 * i, 2);
-        d.b = Point(8 + 3 * i, 2);
-        home.doorways.push_back(d);
+        home.regions.push_back({id, "Bedroom", "bedroom", rectangle(6 + 3 * i, 2, 9 + 3 * i, 6), true, {}});
+        home.doorways.push_back(doorway("d-" + id, id, "hall", Point(7 + 3 * i, 2), Point(8 + 3 * i, 2)));
     }
-    Doorway d;
-    d.id = "d-lounge";
-    d.between[0] = "lounge";
-    d.between[1] = "hall";
-    d.a = Point(6, 0.5);
-    d.b = Point(6, 1.5);
-    home.doorways.push_back(d);
+    home.doorways.push_back(doorway("d-lounge", "lounge", "hall", Point(6, 0.5), Point(6, 1.5)));
     return home;
 }
 
