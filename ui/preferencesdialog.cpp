@@ -1,5 +1,6 @@
 #include "preferencesdialog.h"
 
+#include "buttonrows.h"
 #include "language.h"
 
 #include <QComboBox>
@@ -26,9 +27,7 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     auto *note = new QLabel(tr("A new language takes effect when the studio is started again. "
                                "Dates and times follow the language's usual format."));
     note->setWordWrap(true);
-    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    QDialogButtonBox *buttons = okCancelButtons(this);
 
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);

@@ -1,5 +1,6 @@
 #include "appointmentdialog.h"
 
+#include "buttonrows.h"
 #include "localeformat.h"
 
 #include "document/scheduleconflict.h"
@@ -73,9 +74,7 @@ AppointmentDialog::AppointmentDialog(const musb::Home &home, int resident, int i
     form->addRow(tr("Recurs"), m_daily);
     form->addRow(m_weekdays, days);
     form->addRow(m_once, m_date);
-    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    connect(buttons, &QDialogButtonBox::accepted, this, &AppointmentDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &AppointmentDialog::reject);
+    QDialogButtonBox *buttons = okCancelButtons(this);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(m_error);

@@ -1,5 +1,6 @@
 #include "scheduleeditor.h"
 
+#include "buttonrows.h"
 #include "localeformat.h"
 
 #include "appointmentdialog.h"
@@ -325,9 +326,7 @@ void ScheduleEditor::copySelected()
         for (int i = 0; i < list->count(); ++i)
             list->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
     });
-    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    QDialogButtonBox *buttons = okCancelButtons(&dialog);
     auto *layout = new QVBoxLayout(&dialog);
     layout->addWidget(all);
     layout->addWidget(list);

@@ -6,6 +6,7 @@
 #include "editing/editordocument.h"
 #include "editing/importschedules.h"
 #include "document/qtstring.h"
+#include "buttonrows.h"
 #include "localeformat.h"
 
 #include <QComboBox>
@@ -83,7 +84,7 @@ ScheduleImportDialog::ScheduleImportDialog(doc::EditorDocument *document, const 
     , m_problems(new QTreeWidget)
     , m_people(mappingTable({tr("Calendar name"), tr("Events"), tr("First event"), tr("Resident")}))
     , m_places(mappingTable({tr("Location"), tr("Events"), tr("First event"), tr("Region")}))
-    , m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel))
+    , m_buttons(okCancelButtons(this))
 {
     setWindowTitle(tr("Import schedules from calendars"));
     m_filesLabel->setWordWrap(true);
@@ -122,8 +123,6 @@ ScheduleImportDialog::ScheduleImportDialog(doc::EditorDocument *document, const 
     m_summary->setWordWrap(true);
 
     m_buttons->button(QDialogButtonBox::Ok)->setText(tr("&Import"));
-    connect(m_buttons, &QDialogButtonBox::accepted, this, &ScheduleImportDialog::accept);
-    connect(m_buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
 
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
