@@ -3,6 +3,9 @@
 
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QHBoxLayout>
+
+#include <initializer_list>
 
 namespace musb::ui {
 
@@ -14,6 +17,16 @@ inline QDialogButtonBox *okCancelButtons(QDialog *dialog)
     QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
     QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
     return buttons;
+}
+
+/// The buttons side by side from the left, the rest of the row left empty.
+inline QHBoxLayout *buttonRow(std::initializer_list<QWidget *> buttons)
+{
+    auto *row = new QHBoxLayout;
+    for (QWidget *button : buttons)
+        row->addWidget(button);
+    row->addStretch();
+    return row;
 }
 
 } // namespace musb::ui

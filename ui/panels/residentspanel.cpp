@@ -1,5 +1,6 @@
 #include "residentspanel.h"
 
+#include "buttonrows.h"
 #include "canvas/floorscene.h"
 #include "editing/additem.h"
 #include "editing/changeresident.h"
@@ -57,10 +58,7 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
     auto *remove = new QPushButton(tr("Remove"));
     auto *addAbsence = new QPushButton(tr("Add absence"));
     auto *removeAbsence = new QPushButton(tr("Remove absence"));
-    auto *buttons = new QHBoxLayout;
-    buttons->addWidget(add);
-    buttons->addWidget(remove);
-    buttons->addStretch();
+    QHBoxLayout *buttons = buttonRow({add, remove});
     auto *roomRow = new QHBoxLayout;
     roomRow->addWidget(m_room, 1);
     roomRow->addWidget(m_pick);
@@ -69,10 +67,7 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
     form->addRow(tr("Name"), m_name);
     form->addRow(tr("Speed"), m_speed);
     form->addRow(tr("Private room"), roomRow);
-    auto *absenceButtons = new QHBoxLayout;
-    absenceButtons->addWidget(addAbsence);
-    absenceButtons->addWidget(removeAbsence);
-    absenceButtons->addStretch();
+    QHBoxLayout *absenceButtons = buttonRow({addAbsence, removeAbsence});
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_list, 2);

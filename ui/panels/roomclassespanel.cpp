@@ -1,5 +1,6 @@
 #include "roomclassespanel.h"
 
+#include "buttonrows.h"
 #include "editing/editordocument.h"
 #include "editing/setroomclasses.h"
 
@@ -32,10 +33,7 @@ RoomClassesPanel::RoomClassesPanel(doc::EditorDocument *document, QWidget *paren
     m_ownRoom->setToolTip(tr("Spare-time weight of a resident's own room (Eq. 8)"));
     auto *add = new QPushButton(tr("Add"));
     auto *remove = new QPushButton(tr("Remove"));
-    auto *buttons = new QHBoxLayout;
-    buttons->addWidget(add);
-    buttons->addWidget(remove);
-    buttons->addStretch();
+    QHBoxLayout *buttons = buttonRow({add, remove});
     auto *own = new QFormLayout;
     own->addRow(tr("Own room weight"), m_ownRoom);
     auto *layout = new QVBoxLayout(this);

@@ -1,5 +1,6 @@
 #include "robotpanel.h"
 
+#include "buttonrows.h"
 #include "localeformat.h"
 
 #include "linklogview.h"
@@ -249,17 +250,13 @@ QWidget *RobotPanel::buildSearchBox()
     m_autoReplan->setObjectName(QStringLiteral("robotAutoReplan"));
     layout->addWidget(m_autoReplan);
 
-    auto *buttons = new QHBoxLayout;
     m_dispatch = new QPushButton(tr("&Dispatch"), box);
     m_dispatch->setObjectName(QStringLiteral("robotDispatch"));
     m_cancel = new QPushButton(tr("&Cancel search"), box);
     m_cancel->setObjectName(QStringLiteral("robotCancel"));
     connect(m_dispatch, &QPushButton::clicked, this, &RobotPanel::dispatchSearch);
     connect(m_cancel, &QPushButton::clicked, this, &RobotPanel::cancelSearch);
-    buttons->addWidget(m_dispatch);
-    buttons->addWidget(m_cancel);
-    buttons->addStretch();
-    layout->addLayout(buttons);
+    layout->addLayout(buttonRow({m_dispatch, m_cancel}));
 
     m_replanBanner = banner(box, QColor(0xe4, 0xf0, 0xff));
     auto *replanLayout = new QHBoxLayout(m_replanBanner);
