@@ -2,6 +2,7 @@
 #include "model/recurrence.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace musb {
 
@@ -66,6 +67,55 @@ int Home::residentIndex(const std::string &id) const
         if (residents[i].id == id)
             return static_cast<int>(i);
     return -1;
+}
+
+bool Connector::outOfServiceAt(Seconds t) const
+{
+    return std::any_of(outOfService.begin(), outOfService.end(), [t](const TimeWindow &w) { return w.contains(t); });
+}
+
+Real Connector::fixedSeconds(int fromLevel, int toLevel) const
+{
+    const int flights = std::abs(toLevel - fromLevel);
+    return isLift() ? 2 * doorSeconds + rideSecondsPerLevel * flights : seconds * flights;
+}
+
+Real Connector::expectedSeconds(int fromLevel, int toLevel) const
+{
+    return fixedSeconds(fromLevel, toLevel) + (isLift() ? meanWaitSeconds : 0);
+}
+
+std::string Home::firstLevelId() const
+{
+    return levels.empty() ? std::string("L0") : levels.front().id;
+}
+
+int Home::levelIndex(const std::string &id) const
+{
+    if (id.empty())
+        return 0;
+    if (levels.empty())
+        return id == "L0" ? 0 : -1;
+    for (size_t i = 0; i < levels.size(); ++i)
+        if (levels[i].id == id)
+            return static_cast<int>(i);
+    return -1;
+}
+
+std::string Home::levelName(int index) const
+{
+    if (index < 0 || index >= static_cast<int>(levels.size()))
+        return index == 0 ? firstLevelId() : std::string();
+    const Level &l = levels[static_cast<size_t>(index)];
+    return l.name.empty() ? l.id : l.name;
+}
+
+const Connector *Home::findConnector(const std::string &id) const
+{
+    for (const Connector &c : connectors)
+        if (c.id == id)
+            return &c;
+    return nullptr;
 }
 
 } // namespace musb

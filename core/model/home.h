@@ -1,5 +1,6 @@
 #pragma once
-// The home as plain data: floor, room classes, residents with schedules, parameters (SPEC §2–§4).
+// The home as plain data: levels, floor, connectors, room classes, residents with schedules,
+// parameters (SPEC §2–§4, §14).
 // The document layer fills it from a home file or the database; validate() checks it once, after
 // which the planners and the simulator trust it.
 
@@ -30,12 +31,54 @@ struct RoomClass final
     std::string color; ///< "#rrggbb" or empty (the editor picks one)
 };
 
+/// A storey of the building (SPEC §14): its own planar map frame, ordered bottom to top.
+struct Level final
+{
+    std::string id;
+    std::string name;
+    Real elevation = 0;
+    std::string map; ///< that level's nav2 map.yaml, relative to the home file (may be empty)
+};
+
+/// One stop of a lift or a staircase: the region it opens into and its door, in that level's frame.
+struct ConnectorStop final
+{
+    std::string level;
+    std::string region;
+    Point door{0, 0};
+};
+
+/// A lift or a staircase joining regions of different levels (SPEC §14).
+struct Connector final
+{
+    enum class Kind { Lift, Stairs };
+    std::string id;
+    std::string name;
+    Kind kind = Kind::Lift;
+    std::vector<ConnectorStop> stops;
+    Real rideSecondsPerLevel = 5; ///< lifts: travel per level passed
+    Real doorSeconds = 8;         ///< lifts: opening or closing, counted at both ends
+    Real meanWaitSeconds = 40;    ///< lifts: mean wait for the cabin (exponential in simulation)
+    bool robotAllowed = true;     ///< lifts: the robot may ride it (stairs: never)
+    std::vector<TimeWindow> outOfService; ///< lifts: times nobody rides it
+    Real seconds = 45;            ///< stairs: per flight
+
+    bool isLift() const { return kind == Kind::Lift; }
+    bool outOfServiceAt(Seconds t) const;
+    /// The expected time from stop level `fromLevel` to `toLevel` (level indices, bottom = 0):
+    /// a lift's mean_wait + door + ride·|i − j| + door, a staircase's seconds per flight.
+    Real expectedSeconds(int fromLevel, int toLevel) const;
+    /// That time without the wait: what is certain once the cabin is there.
+    Real fixedSeconds(int fromLevel, int toLevel) const;
+};
+
 /// A simple polygon of the floor with one room class (SPEC §3).
 struct Region final
 {
     std::string id;
     std::string name;
     std::string classId;
+    std::string level; ///< the level's id; empty: the first level
     Polygon polygon; ///< normalised: counter-clockwise, closed
     bool robotAllowed = true;
     std::vector<TimeWindow> robotQuiet; ///< times the robot may not enter, rest or search here
@@ -46,6 +89,7 @@ struct Doorway final
 {
     std::string id;
     std::string between[2];
+    std::string level; ///< the level's id; empty: the first level
     Point a;
     Point b;
     bool closed = false; ///< the robot may not pass; residents may
@@ -79,6 +123,7 @@ struct Resident final
     std::string name;
     std::string room; ///< id of a region of the private class
     Real speed = 0.15;
+    bool stairs = true; ///< takes the stairs (false: lifts only)
     std::vector<ScheduleItem> schedule;
     std::vector<Absence> absent;
 
@@ -115,9 +160,22 @@ struct Home final
     Real ownRoomWeight = 0.4;
     std::string robotStartRegion;
     Parameters params;
+    /// Empty: one level, L0, as a file without musb.levels has (SPEC §14).
+    std::vector<Level> levels;
     std::vector<Region> regions;
     std::vector<Doorway> doorways;
+    std::vector<Connector> connectors;
     std::vector<Resident> residents;
+
+    /// The id of the first level ("L0" when the home names none).
+    std::string firstLevelId() const;
+    int levelCount() const { return levels.empty() ? 1 : static_cast<int>(levels.size()); }
+    bool isMultiLevel() const { return levels.size() > 1 || !connectors.empty(); }
+    /// The index of a level id (an empty id is the first level), -1 if unknown.
+    int levelIndex(const std::string &id) const;
+    /// The level's display name: its name, else its id.
+    std::string levelName(int index) const;
+    const Connector *findConnector(const std::string &id) const;
 
     const Region *findRegion(const std::string &id) const;
     const RoomClass *findClass(const std::string &id) const;
