@@ -24,7 +24,7 @@ namespace bgi = boost::geometry::index;
 struct Floor::Index final
 {
     std::vector<RegionPaths> paths;
-    WallIndex walls;
+    std::vector<WallIndex> walls; ///< per level
     bgi::rtree<std::pair<Box, int>, bgi::rstar<16>> regions;
 };
 
@@ -87,9 +87,11 @@ Floor::Floor(const Home &home)
 {
     auto index = std::make_shared<Index>();
     const size_t n = home.regions.size();
+    m_levelCount = home.levelCount();
     std::vector<std::pair<Box, int>> boxes;
     for (size_t r = 0; r < n; ++r) {
         const Region &region = home.regions[r];
+        m_level.push_back(std::max(0, home.levelIndex(region.level)));
         Polygon polygon = region.polygon;
         bg::correct(polygon);
         m_lookup.emplace(region.id, static_cast<RegionIndex>(r));
@@ -111,14 +113,29 @@ Floor::Floor(const Home &home)
         m_polygons.push_back(std::move(polygon));
     }
     index->regions = decltype(index->regions)(boxes);
-    std::vector<Segment> openings;
-    for (const Doorway &door : home.doorways)
-        if (!door.closed) // a closed door blocks the view as much as a wall
-            openings.emplace_back(door.a, door.b);
-    index->walls = WallIndex(m_polygons, openings);
+    if (m_levelCount == 1) {
+        std::vector<Segment> openings;
+        for (const Doorway &door : home.doorways)
+            if (!door.closed) // a closed door blocks the view as much as a wall
+                openings.emplace_back(door.a, door.b);
+        index->walls.emplace_back(m_polygons, openings);
+    } else {
+        for (int l = 0; l < m_levelCount; ++l) {
+            std::vector<Polygon> polygons;
+            for (size_t r = 0; r < n; ++r)
+                if (m_level[r] == l)
+                    polygons.push_back(m_polygons[r]);
+            std::vector<Segment> openings;
+            for (const Doorway &door : home.doorways)
+                if (!door.closed && std::max(0, home.levelIndex(door.level)) == l)
+                    openings.emplace_back(door.a, door.b);
+            index->walls.emplace_back(polygons, openings);
+        }
+    }
     m_index = std::move(index);
 
     buildDrives(home);
+    buildConnectors(home);
     buildDistances();
     buildComponents();
 }
@@ -187,6 +204,94 @@ void Floor::buildDrives(const Home &home)
     }
 }
 
+void Floor::buildConnectors(const Home &home)
+{
+    if (home.connectors.empty())
+        return;
+    const size_t n = m_ids.size();
+    m_connectorEdges.assign(n, {});
+    const Real speed = home.params.robotSpeed;
+    const Real metresPerStep = speed * home.params.dt;
+    for (size_t c = 0; c < home.connectors.size(); ++c) {
+        const Connector &connector = home.connectors[c];
+        m_outOfService.push_back(connector.isLift() ? connector.outOfService : std::vector<TimeWindow>{});
+        for (size_t i = 0; i < connector.stops.size(); ++i) {
+            for (size_t j = 0; j < connector.stops.size(); ++j) {
+                const ConnectorStop &a = connector.stops[i];
+                const ConnectorStop &b = connector.stops[j];
+                const RegionIndex k = indexOf(a.region);
+                const RegionIndex l = indexOf(b.region);
+                const int levelA = home.levelIndex(a.level);
+                const int levelB = home.levelIndex(b.level);
+                if (i == j || k < 0 || l < 0 || k == l || levelA < 0 || levelB < 0 || levelA == levelB)
+                    continue; // validate() reports it; a Floor only skips it
+                // The door may lie just outside its region (SPEC §14: within 0.5 m): walk to the
+                // nearest point of the region, then step to the door.
+                const Point doorA = m_index->paths[static_cast<size_t>(k)].nearestCovered(a.door);
+                const Point doorB = m_index->paths[static_cast<size_t>(l)].nearestCovered(b.door);
+                Polyline legK = pathInside(k, m_rep[static_cast<size_t>(k)], doorA);
+                appendDistinct(legK, a.door);
+                Polyline legL{b.door};
+                for (const Point &p : pathInside(l, doorB, m_rep[static_cast<size_t>(l)]))
+                    appendDistinct(legL, p);
+                ConnectorEdge edge;
+                edge.from = k;
+                edge.to = l;
+                edge.connector = static_cast<int>(c);
+                edge.fromDoor = a.door;
+                edge.toDoor = b.door;
+                edge.walk = length(legK) + length(legL);
+                edge.seconds = connector.expectedSeconds(levelA, levelB);
+                edge.waitSeconds = connector.isLift() ? connector.meanWaitSeconds : 0;
+                edge.stairs = !connector.isLift();
+                m_connectorEdges[static_cast<size_t>(k)].push_back(edge);
+                if (!connector.isLift() || !connector.robotAllowed)
+                    continue; // the robot never takes the stairs
+                DrivePath drive;
+                drive.from = k;
+                drive.to = l;
+                drive.connector = static_cast<int>(c);
+                drive.path = legK;
+                drive.rideVertex = drive.path.size() - 1;
+                // Both doors are kept even where they coincide in plan: they lie on two levels.
+                drive.path.insert(drive.path.end(), legL.begin(), legL.end());
+                drive.doorVertex = drive.rideVertex + 1;
+                drive.rideSeconds = edge.seconds;
+                drive.waitSeconds = edge.waitSeconds;
+                drive.rideLength = speed * edge.seconds;
+                drive.cross = length(legK) + drive.rideLength;
+                drive.length = edge.walk + drive.rideLength;
+                if (metresPerStep > 0) {
+                    drive.steps = std::max(1, ceilSteps(drive.length / metresPerStep));
+                    drive.crossSteps = std::max(0, std::min(drive.steps - 1, floorSteps(drive.cross / metresPerStep)));
+                }
+                m_drives[static_cast<size_t>(k)].push_back(std::move(drive));
+            }
+        }
+    }
+    // Drives by target id, then the shortest first (lifts may join the same two regions).
+    for (auto &drives : m_drives)
+        std::stable_sort(drives.begin(), drives.end(), [this](const DrivePath &x, const DrivePath &y) {
+            const std::string &a = m_ids[static_cast<size_t>(x.to)];
+            const std::string &b = m_ids[static_cast<size_t>(y.to)];
+            return a < b || (a == b && x.length < y.length);
+        });
+}
+
+Matrix Floor::walkingDistances(Real speed, bool stairs) const
+{
+    const size_t n = m_ids.size();
+    Adjacency all(n);
+    for (size_t r = 0; r < n; ++r) {
+        for (RegionIndex to : m_neighbours[r])
+            all[r].emplace_back(to, m_allLength[r].at(to));
+        for (const ConnectorEdge &edge : connectorEdges(static_cast<RegionIndex>(r)))
+            if (stairs || !edge.stairs)
+                all[r].emplace_back(edge.to, edge.metresAt(speed));
+    }
+    return allPairs(all);
+}
+
 void Floor::buildDistances()
 {
     const size_t n = m_ids.size();
@@ -197,7 +302,12 @@ void Floor::buildDistances()
         for (const DrivePath &drive : m_drives[r])
             robot[r].emplace_back(drive.to, drive.length);
     }
-    m_distance = allPairs(all);
+    if (m_connectorEdges.empty()) {
+        m_distance = allPairs(all);
+    } else {
+        m_distance = walkingDistances(Resident{}.speed, true);
+        all.clear(); // never equal to the robot's graph: it has the lifts
+    }
     // Without closed doors both graphs are the same: spare the second all-pairs run.
     m_robotDistance = all == robot ? m_distance : allPairs(robot);
 }
@@ -215,11 +325,16 @@ void Floor::buildComponents()
         while (!stack.empty()) {
             const RegionIndex u = stack.back();
             stack.pop_back();
-            for (RegionIndex v : m_neighbours[static_cast<size_t>(u)])
+            const auto visit = [&](RegionIndex v) {
                 if (m_component[static_cast<size_t>(v)] < 0) {
                     m_component[static_cast<size_t>(v)] = label;
                     stack.push_back(v);
                 }
+            };
+            for (RegionIndex v : m_neighbours[static_cast<size_t>(u)])
+                visit(v);
+            for (const ConnectorEdge &edge : connectorEdges(u))
+                visit(edge.to);
         }
         ++label;
     }
@@ -231,12 +346,32 @@ RegionIndex Floor::indexOf(const std::string &id) const
     return it == m_lookup.end() ? -1 : it->second;
 }
 
-const DrivePath *Floor::drive(RegionIndex k, RegionIndex l) const
+const DrivePath *Floor::drive(RegionIndex k, RegionIndex l, int connector) const
 {
     for (const DrivePath &d : m_drives[static_cast<size_t>(k)])
-        if (d.to == l)
+        if (d.to == l && (connector == -2 || d.connector == connector))
             return &d;
     return nullptr;
+}
+
+bool Floor::connectorOutOfService(int connector, Seconds start, Seconds end) const
+{
+    if (connector < 0 || static_cast<size_t>(connector) >= m_outOfService.size())
+        return false;
+    for (const TimeWindow &w : m_outOfService[static_cast<size_t>(connector)])
+        if (w.start < std::max(end, start + 1e-9) && start < w.end)
+            return true;
+    return false;
+}
+
+bool Floor::driveOpenAt(const DrivePath &drive, Seconds t) const
+{
+    if (!drive.isRide())
+        return true;
+    // The ride starts where the robot reaches the lift's door and lasts rideSeconds.
+    const Real speed = drive.rideSeconds > 0 ? drive.rideLength / drive.rideSeconds : 0;
+    const Seconds board = t + (speed > 0 ? (drive.cross - drive.rideLength) / speed : 0);
+    return !connectorOutOfService(drive.connector, board, board + drive.rideSeconds);
 }
 
 bool Floor::robotAllowedAt(RegionIndex r, Seconds t) const
@@ -247,31 +382,35 @@ bool Floor::robotAllowedAt(RegionIndex r, Seconds t) const
     return std::none_of(quiet.begin(), quiet.end(), [t](const TimeWindow &w) { return w.contains(t); });
 }
 
-RegionIndex Floor::regionAt(const Point &p) const
+RegionIndex Floor::regionAt(const Point &p, int level) const
 {
     // Lowest index among the regions covering p, so that a point on a shared edge is deterministic.
     RegionIndex found = -1;
     for (auto it = m_index->regions.qbegin(bgi::intersects(p)); it != m_index->regions.qend(); ++it)
-        if ((found < 0 || it->second < found) && bg::covered_by(p, m_polygons[static_cast<size_t>(it->second)]))
+        if ((found < 0 || it->second < found) && m_level[static_cast<size_t>(it->second)] == level &&
+            bg::covered_by(p, m_polygons[static_cast<size_t>(it->second)]))
             found = it->second;
     return found;
 }
 
-bool Floor::insideSomeRegion(const Point &p, Real tolerance) const
+bool Floor::insideSomeRegion(const Point &p, Real tolerance, int level) const
 {
     const Box box(Point(p.x() - tolerance, p.y() - tolerance), Point(p.x() + tolerance, p.y() + tolerance));
     for (auto it = m_index->regions.qbegin(bgi::intersects(box)); it != m_index->regions.qend(); ++it)
-        if (m_index->paths[static_cast<size_t>(it->second)].covers(p, tolerance))
+        if (m_level[static_cast<size_t>(it->second)] == level &&
+            m_index->paths[static_cast<size_t>(it->second)].covers(p, tolerance))
             return true;
     return false;
 }
 
-bool Floor::insideFloor(const Point &a, const Point &b) const
+bool Floor::insideFloor(const Point &a, const Point &b, int level) const
 {
-    if (!insideSomeRegion(a, kInsideTolerance) || !insideSomeRegion(b, kInsideTolerance))
+    if (level < 0 || level >= m_levelCount)
+        return false;
+    if (!insideSomeRegion(a, kInsideTolerance, level) || !insideSomeRegion(b, kInsideTolerance, level))
         return false;
     std::vector<Real> cuts;
-    if (!m_index->walls.clear(a, b, cuts))
+    if (!m_index->walls[static_cast<size_t>(level)].clear(a, b, cuts))
         return false;
     if (cuts.empty())
         return true; // no wall crossed or touched: a–b cannot leave the union of the regions
@@ -280,9 +419,15 @@ bool Floor::insideFloor(const Point &a, const Point &b) const
     cuts.push_back(1);
     std::sort(cuts.begin(), cuts.end());
     for (size_t i = 1; i < cuts.size(); ++i)
-        if (cuts[i] - cuts[i - 1] > 1e-12 && !insideSomeRegion(lerp(a, b, 0.5 * (cuts[i - 1] + cuts[i])), kInsideTolerance))
+        if (cuts[i] - cuts[i - 1] > 1e-12 &&
+            !insideSomeRegion(lerp(a, b, 0.5 * (cuts[i - 1] + cuts[i])), kInsideTolerance, level))
             return false;
     return true;
+}
+
+Point Floor::nearestInside(RegionIndex r, const Point &p) const
+{
+    return m_index->paths[static_cast<size_t>(r)].nearestCovered(p);
 }
 
 Polyline Floor::pathInside(RegionIndex r, const Point &a, const Point &b) const
@@ -290,9 +435,9 @@ Polyline Floor::pathInside(RegionIndex r, const Point &a, const Point &b) const
     return m_index->paths[static_cast<size_t>(r)].shortestPath(a, b);
 }
 
-const std::vector<Segment> &Floor::walls() const
+const std::vector<Segment> &Floor::walls(int level) const
 {
-    return m_index->walls.walls();
+    return m_index->walls[static_cast<size_t>(std::clamp(level, 0, m_levelCount - 1))].walls();
 }
 
 } // namespace musb

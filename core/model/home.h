@@ -78,10 +78,10 @@ struct Region final
     std::string id;
     std::string name;
     std::string classId;
-    std::string level; ///< the level's id; empty: the first level
     Polygon polygon; ///< normalised: counter-clockwise, closed
     bool robotAllowed = true;
     std::vector<TimeWindow> robotQuiet; ///< times the robot may not enter, rest or search here
+    std::string level; ///< the level's id; empty: the first level
 };
 
 /// A crossable segment on the shared boundary of two regions (SPEC §3).
@@ -89,10 +89,10 @@ struct Doorway final
 {
     std::string id;
     std::string between[2];
-    std::string level; ///< the level's id; empty: the first level
     Point a;
     Point b;
     bool closed = false; ///< the robot may not pass; residents may
+    std::string level; ///< the level's id; empty: the first level
 };
 
 /// One schedule item: an appointment with start < end inside the day (SPEC §4).
@@ -123,9 +123,9 @@ struct Resident final
     std::string name;
     std::string room; ///< id of a region of the private class
     Real speed = 0.15;
-    bool stairs = true; ///< takes the stairs (false: lifts only)
     std::vector<ScheduleItem> schedule;
     std::vector<Absence> absent;
+    bool stairs = true; ///< takes the stairs (false: lifts only)
 
     bool isAbsentOn(const Date &d) const;
     /// The items that apply on d, sorted by start.

@@ -65,7 +65,8 @@ inline void push(int front, const int *next, int nextCount, int cooldown, int *o
 
 } // namespace
 
-void BackwardInduction::solve(const Matrix &regionReward, const Mask &allowed, const Options &options)
+void BackwardInduction::solve(const Matrix &regionReward, const Mask &allowed, const Options &options,
+                              const Mask &closedRides)
 {
     m_options = options;
     m_options.cooldown = std::max(0, options.cooldown);
@@ -89,14 +90,19 @@ void BackwardInduction::solve(const Matrix &regionReward, const Mask &allowed, c
 
     const bool masked = allowed.size() != 0;
     if (m_options.cooldown == 0)
-        masked ? run<true, false>(regionReward, allowed) : run<false, false>(regionReward, allowed);
+        masked ? run<true, false>(regionReward, allowed, closedRides)
+               : run<false, false>(regionReward, allowed, closedRides);
     else
-        masked ? run<true, true>(regionReward, allowed) : run<false, true>(regionReward, allowed);
+        masked ? run<true, true>(regionReward, allowed, closedRides)
+               : run<false, true>(regionReward, allowed, closedRides);
 }
 
 template<bool Masked, bool WithH>
-void BackwardInduction::run(const Matrix &regionReward, const Mask &allowed)
+void BackwardInduction::run(const Matrix &regionReward, const Mask &allowed, const Mask &closedRides)
 {
+    assert(closedRides.size() == 0 ||
+           (closedRides.rows() == m_steps && closedRides.cols() == static_cast<Eigen::Index>(m_system.rides().size())));
+    const bool rides = closedRides.size() != 0;
     const int states = m_system.stateCount();
     const int cooldown = m_options.cooldown;
     const int stride = m_listStride;
@@ -120,6 +126,7 @@ void BackwardInduction::run(const Matrix &regionReward, const Mask &allowed)
     for (int t = m_steps - 1; t >= 0; --t) {
         const Real *r = regionReward.row(t).data();
         const unsigned char *ok = Masked ? allowed.row(t).data() : nullptr;
+        const unsigned char *closed = rides ? closedRides.row(t).data() : nullptr;
         int *policy = m_policy.row(t).data();
         for (int s = 0; s < states; ++s) {
             int best = -1;
@@ -128,6 +135,8 @@ void BackwardInduction::run(const Matrix &regionReward, const Mask &allowed)
                 const TransitionSystem::Action &act = actions[a];
                 if (Masked && act.barrable && !ok[act.region])
                     continue; // SPEC §3: not offered while its region is barred
+                if (closed && act.ride >= 0 && closed[act.ride])
+                    continue; // SPEC §14: no ride on a lift out of service
                 const Real future = next[act.successor];
                 if (future == kDeadEnd)
                     continue;

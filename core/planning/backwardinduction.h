@@ -30,7 +30,10 @@ public:
     /// regionReward: r(R, t_i) = Σ_p π_p β_p L(p, R, t_i) per step (rows, H of them) and region;
     /// R(α, t) = δ(α)·r(region(α), t) (Eq. 17). allowed: H × E, or empty if nothing is ever barred;
     /// a rest, search or drive phase ≥ T^{d,cross} in a barred region is not offered.
-    void solve(const Matrix &regionReward, const Mask &allowed, const Options &options);
+    /// closedRides: H × TransitionSystem::rides(), 1 where that lift ride may not start then (its
+    /// lift out of service during it), or empty.
+    void solve(const Matrix &regionReward, const Mask &allowed, const Options &options,
+               const Mask &closedRides = Mask());
 
     int steps() const { return m_steps; }
     /// U_0(s); −∞ where no sequence of offered actions reaches the horizon.
@@ -45,7 +48,7 @@ public:
 
 private:
     template<bool Masked, bool WithH>
-    void run(const Matrix &regionReward, const Mask &allowed);
+    void run(const Matrix &regionReward, const Mask &allowed, const Mask &closedRides);
 
     const TransitionSystem &m_system;
     Options m_options;

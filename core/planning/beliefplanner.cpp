@@ -238,6 +238,12 @@ void BeliefPlanner::Impl::buildCoverage()
     coverage.resize(static_cast<size_t>(regions));
     for (RegionIndex k = 0; k < regions; ++k)
         for (const DrivePath &d : floor.drives(k)) {
+            if (d.isRide()) { // the leg to the lift on k's level, the leg from it on l's
+                const auto cut = d.path.begin() + static_cast<std::ptrdiff_t>(d.doorVertex);
+                coverage[static_cast<size_t>(k)].emplace_back(share(k, std::vector<Point>(d.path.begin(), cut)),
+                                                              share(d.to, std::vector<Point>(cut, d.path.end())));
+                continue;
+            }
             const auto [inK, inL] = splitAt(d.path, d.cross);
             coverage[static_cast<size_t>(k)].emplace_back(share(k, inK), share(d.to, inL));
         }
@@ -259,7 +265,7 @@ const BeliefPlanner::Impl::Prior &BeliefPlanner::Impl::prior(int resident, const
         first = std::min(first, p.first);
     }
     // L(p, R, t) of Eq. 12, component by component (as Planner's region likelihood does).
-    const LastKnownLocation lastKnown(pre.motionModel(), who.speed, sightings);
+    const LastKnownLocation lastKnown(pre.motionModel(resident), who.speed, sightings);
     const ScheduleAnalyzer &schedule = pre.schedule(resident);
     const auto environment = pre.environment().distribution(resident);
     const Real environmentVariance = pre.environment().variance(resident);
@@ -406,7 +412,8 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
     plan.actions.clear();
     const auto horizon = static_cast<size_t>(plan.steps);
     RegionIndex at = plan.from;
-    const auto push = [&](ActionKind kind, RegionIndex region, RegionIndex to, int phase, int length, Real reward) {
+    const auto push = [&](ActionKind kind, RegionIndex region, RegionIndex to, int phase, int length, Real reward,
+                          int connector = -1) {
         if (plan.actions.size() >= horizon)
             return;
         PlannedAction a;
@@ -418,6 +425,7 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
         a.phase = phase;
         a.length = length;
         a.reward = reward;
+        a.connector = connector;
         plan.actions.push_back(a);
     };
     for (const BeliefStep &step : macro.steps) {
@@ -440,12 +448,16 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
                 push(ActionKind::Rest, where, -1, 0, 1, 0);
         };
         for (size_t h = 0; h + 1 < hops.size(); ++h) {
-            const DrivePath *d = floor.drive(hops[h], hops[h + 1]);
+            const Seconds at = plan.query.start + static_cast<Seconds>(plan.actions.size()) * plan.dt;
+            const DrivePath *d = navigator.hop(hops[h], hops[h + 1], at); // a lift only while it runs
+            if (!d)
+                d = floor.drive(hops[h], hops[h + 1]);
             assert(d);
             if (step.waits && h + 2 == hops.size()) // outside her door until the time to enter
                 restUntil(hops[h], step.arrive - d->steps * plan.dt);
             for (int phase = 0; phase < d->steps; ++phase)
-                push(ActionKind::Drive, phase < d->crossSteps ? hops[h] : hops[h + 1], hops[h + 1], phase, d->steps, 0);
+                push(ActionKind::Drive, phase < d->crossSteps ? hops[h] : hops[h + 1], hops[h + 1], phase, d->steps, 0,
+                     d->connector);
         }
         at = step.region;
         if (step.waits && hops.size() == 1) // already there

@@ -10,8 +10,12 @@
 namespace musb {
 
 MotionModel::MotionModel(const Floor &floor)
-    : m_regionCount(floor.regionCount())
-    , m_distance(floor.distances())
+    : MotionModel(floor.distances())
+{}
+
+MotionModel::MotionModel(Matrix distance)
+    : m_regionCount(static_cast<int>(distance.rows()))
+    , m_distance(std::move(distance))
 {
     const int n = m_regionCount;
     m_orderBegin.reserve(static_cast<size_t>(n) + 1);

@@ -18,6 +18,8 @@ class MotionModel final
 {
 public:
     explicit MotionModel(const Floor &floor);
+    /// Over given distances d(R1, R2), such as a resident's own across levels (SPEC §14).
+    explicit MotionModel(Matrix distance);
     ~MotionModel();
     MotionModel(const MotionModel &) = delete;
     MotionModel &operator=(const MotionModel &) = delete;

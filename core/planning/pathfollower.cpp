@@ -14,10 +14,27 @@ void Route::append(const Point &p, RegionIndex r)
         startRegion = r;
         return;
     }
-    if (distance(points.back(), p) <= kGeometryEpsilon)
+    const Real metres = distance(points.back(), p);
+    if (metres <= kGeometryEpsilon)
         return;
     points.push_back(p);
     segmentRegion.push_back(r);
+    segmentLength.push_back(metres);
+    segmentTransit.push_back(0);
+}
+
+void Route::appendTimed(const Point &p, RegionIndex r, Real metres, bool transit)
+{
+    if (points.empty()) {
+        points.push_back(p);
+        startRegion = r;
+    }
+    if (metres <= 0)
+        return;
+    points.push_back(p);
+    segmentRegion.push_back(r);
+    segmentLength.push_back(metres);
+    segmentTransit.push_back(transit ? 1 : 0);
 }
 
 void Route::append(const Polyline &leg, RegionIndex r)
@@ -29,8 +46,8 @@ void Route::append(const Polyline &leg, RegionIndex r)
 Real Route::length() const
 {
     Real sum = 0;
-    for (size_t i = 1; i < points.size(); ++i)
-        sum += distance(points[i - 1], points[i]);
+    for (Real metres : segmentLength)
+        sum += metres;
     return sum;
 }
 
@@ -46,6 +63,11 @@ PathFollower::PathFollower(Route route)
 bool PathFollower::done() const
 {
     return m_segment >= m_route.segmentRegion.size();
+}
+
+bool PathFollower::inTransit() const
+{
+    return !done() && m_route.segmentTransit[m_segment] && m_offset > 0;
 }
 
 bool PathFollower::atCrossing() const
@@ -71,7 +93,7 @@ Real PathFollower::advance(Real metres)
     while (!done() && !atCrossing() && moved < metres) {
         const Point &a = m_route.points[m_segment];
         const Point &b = m_route.points[m_segment + 1];
-        const Real length = distance(a, b);
+        const Real length = m_route.segmentLength[m_segment];
         const Real step = std::min(metres - moved, length - m_offset);
         m_offset += step;
         moved += step;
@@ -81,6 +103,8 @@ Real PathFollower::advance(Real metres)
             ++m_segment;
             if (m_trail)
                 m_trail->push_back(b);
+        } else if (m_route.segmentTransit[m_segment] || distance(a, b) <= kGeometryEpsilon) {
+            m_position = a; // timed: at the door it waits at or boarded by, until it arrives
         } else {
             m_position = lerp(a, b, m_offset / length);
         }

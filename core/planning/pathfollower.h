@@ -8,16 +8,23 @@
 
 namespace musb {
 
-/// A path through the floor: points, and the region each segment lies in.
+/// A path through the floor: points, and the region each segment lies in. Across levels a route
+/// also has timed segments (SPEC §14): a wait at a lift's door, then the ride or the stairs, each
+/// as long as the metres the mover covers in that time, so that every mover keeps its own pace.
 struct Route final
 {
     std::vector<Point> points;
     std::vector<RegionIndex> segmentRegion; ///< size points.size() − 1
+    std::vector<Real> segmentLength;        ///< metres; a timed segment's are pace × its time
+    std::vector<unsigned char> segmentTransit; ///< 1: in a lift cabin or on the stairs, seen by nobody
     RegionIndex startRegion = -1;           ///< the region of the first point
 
     /// Appends a polyline lying inside region r (its first point may repeat the last one).
     void append(const Polyline &leg, RegionIndex r);
     void append(const Point &p, RegionIndex r);
+    /// Appends a timed segment to p (which may be where the route stands, or a door on another
+    /// level) of `metres`, in region r; transit: in a cabin or on the stairs.
+    void appendTimed(const Point &p, RegionIndex r, Real metres, bool transit);
     Real length() const;
 };
 
@@ -35,6 +42,8 @@ public:
     RegionIndex region() const { return m_region; }
     /// Whether the mover stands at a vertex where the next segment lies in another region.
     bool atCrossing() const;
+    /// Whether the mover is in a lift cabin or on the stairs (SPEC §14: seen by nobody).
+    bool inTransit() const;
     /// The region beyond the crossing (valid when atCrossing()).
     RegionIndex regionAhead() const;
     /// Steps over the crossing: region() becomes regionAhead().

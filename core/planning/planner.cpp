@@ -59,6 +59,8 @@ Point lerp(const Waypoint &a, const Waypoint &b, Seconds t)
 {
     if (b.time <= a.time)
         return b.position;
+    if (a.level != b.level)
+        return a.position; // riding: at the door it boarded by, until it arrives
     const Real f = (t - a.time) / (b.time - a.time);
     return {a.position.x() + f * (b.position.x() - a.position.x()),
             a.position.y() + f * (b.position.y() - a.position.y())};
@@ -82,9 +84,24 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
     m_floor = std::make_unique<Floor>(m_home);
     m_motion = std::make_unique<MotionModel>(*m_floor);
     const int regions = m_floor->regionCount();
+    if (m_floor->isMultiLevel()) {
+        std::vector<std::pair<Real, bool>> kinds;
+        for (const Resident &r : m_home.residents) {
+            const std::pair<Real, bool> kind{r.speed, r.stairs};
+            auto it = std::find(kinds.begin(), kinds.end(), kind);
+            if (it == kinds.end()) {
+                kinds.push_back(kind);
+                m_residentDistances.push_back(m_floor->walkingDistances(r.speed, r.stairs));
+                m_residentMotions.push_back(std::make_unique<MotionModel>(m_residentDistances.back()));
+                it = kinds.end() - 1;
+            }
+            m_motionOf.push_back(static_cast<int>(it - kinds.begin()));
+        }
+    }
     m_schedules.reserve(m_home.residents.size());
-    for (const Resident &r : m_home.residents)
-        m_schedules.push_back(std::make_unique<ScheduleAnalyzer>(*m_motion, *m_floor, r, m_date, m_home.params));
+    for (size_t i = 0; i < m_home.residents.size(); ++i)
+        m_schedules.push_back(std::make_unique<ScheduleAnalyzer>(motionModel(static_cast<int>(i)), *m_floor,
+                                                                 m_home.residents[i], m_date, m_home.params));
     m_environment = std::make_unique<EnvironmentPrior>(m_home, *m_floor);
     if (learned && !learned->covers(m_home))
         throw InputError("learned", "the learned behaviour was made for other regions than this floor's (" +
@@ -104,6 +121,20 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
 }
 
 Precomputation::~Precomputation() = default;
+
+const MotionModel &Precomputation::motionModel(int resident) const
+{
+    if (m_motionOf.empty())
+        return *m_motion;
+    return *m_residentMotions[static_cast<size_t>(m_motionOf[static_cast<size_t>(resident)])];
+}
+
+const Matrix &Precomputation::walkingDistances(int resident) const
+{
+    if (m_motionOf.empty())
+        return m_floor->distances();
+    return m_residentDistances[static_cast<size_t>(m_motionOf[static_cast<size_t>(resident)])];
+}
 
 const Precomputation::Busy *Precomputation::busyAt(int resident, Seconds t) const
 {
@@ -136,7 +167,8 @@ ResidentLikelihood Precomputation::likelihood(int resident, Seconds t, const std
     const Resident &who = m_home.residents[static_cast<size_t>(resident)];
     const int regions = m_floor->regionCount();
     const ScheduleAnalyzer &schedule = *m_schedules[static_cast<size_t>(resident)];
-    const LastKnownLocation lastKnown(*m_motion, who.speed, LastKnownLocation::sightingsOf(who.id, seen, *m_floor));
+    const LastKnownLocation lastKnown(motionModel(resident), who.speed,
+                                      LastKnownLocation::sightingsOf(who.id, seen, *m_floor));
 
     ResidentLikelihood result;
     result.schedule = schedule.at(t).transpose();
@@ -172,6 +204,20 @@ Point Plan::positionAt(Seconds t) const
     const auto after = std::upper_bound(points.begin(), points.end(), t,
                                         [](Seconds time, const Waypoint &w) { return time < w.time; });
     return lerp(*(after - 1), *after, t);
+}
+
+int Plan::levelAt(Seconds t) const
+{
+    const std::vector<Waypoint> &points = track.empty() ? waypoints : track;
+    if (points.empty())
+        return 0;
+    if (t <= points.front().time)
+        return points.front().level;
+    if (t >= points.back().time)
+        return points.back().level;
+    const auto after = std::upper_bound(points.begin(), points.end(), t,
+                                        [](Seconds time, const Waypoint &w) { return time < w.time; });
+    return (after - 1)->level;
 }
 
 Real Plan::priorityAt(int queryIndex, Seconds t) const
@@ -318,9 +364,21 @@ const DrivePath &drivePath(const Floor &floor, const Plan &plan, int step)
     const PlannedAction &a = plan.actions[static_cast<size_t>(step)];
     const int first = step - a.phase;
     const RegionIndex from = first > 0 ? plan.actions[static_cast<size_t>(first) - 1].region : plan.from;
-    const DrivePath *d = floor.drive(from, a.to);
+    const DrivePath *d = floor.drive(from, a.to, a.connector >= 0 ? a.connector : -2);
     assert(d);
     return *d;
+}
+
+/// The point s metres (as DrivePath::length counts them) along a ride, and its level.
+std::pair<Point, int> alongRide(const Floor &floor, const DrivePath &d, Real s)
+{
+    const Real board = d.cross - d.rideLength;
+    if (s < d.cross - 1e-9) {
+        const Polyline before(d.path.begin(), d.path.begin() + static_cast<std::ptrdiff_t>(d.rideVertex) + 1);
+        return {pointAlong(before, std::min(s, board)), floor.level(d.from)};
+    }
+    const Polyline after(d.path.begin() + static_cast<std::ptrdiff_t>(d.doorVertex), d.path.end());
+    return {pointAlong(after, s - d.cross), floor.level(d.to)};
 }
 
 // Waypoints at each step's start and at the end: rep(R) resting or searching, along the drive path
@@ -332,14 +390,17 @@ void fillWaypoints(const Precomputation &pre, Plan &plan)
     const Real speed = pre.home().params.robotSpeed;
     plan.waypoints.clear();
     plan.track.clear();
-    const auto positionAfter = [&](const PlannedAction &a, Seconds tau) {
+    const auto positionAfter = [&](const PlannedAction &a, Seconds tau) -> std::pair<Point, int> {
         if (a.kind != ActionKind::Drive)
-            return floor.rep(a.region);
+            return {floor.rep(a.region), floor.level(a.region)};
         const DrivePath &d = drivePath(pre.floor(), plan, a.step);
-        return pointAlong(d.path, std::min(speed * tau, d.length));
+        if (d.isRide())
+            return alongRide(floor, d, std::min(speed * tau, d.length));
+        return {pointAlong(d.path, std::min(speed * tau, d.length)), floor.level(d.from)};
     };
     for (const PlannedAction &a : plan.actions) {
-        const Waypoint w{a.time, positionAfter(a, a.phase * plan.dt)};
+        const auto [position, level] = positionAfter(a, a.phase * plan.dt);
+        const Waypoint w{a.time, position, level};
         plan.waypoints.push_back(w);
         plan.track.push_back(w);
         if (a.kind != ActionKind::Drive)
@@ -351,13 +412,17 @@ void fillWaypoints(const Precomputation &pre, Plan &plan)
         Real s = 0;
         for (size_t i = 0; i < d.path.size(); ++i) {
             if (i > 0)
-                s += std::hypot(d.path[i].x() - d.path[i - 1].x(), d.path[i].y() - d.path[i - 1].y());
+                s += d.isRide() && i == d.doorVertex
+                         ? d.rideLength
+                         : std::hypot(d.path[i].x() - d.path[i - 1].x(), d.path[i].y() - d.path[i - 1].y());
+            const int level = d.isRide() && i >= d.doorVertex ? floor.level(d.to) : floor.level(d.from);
             if (s > from && s < to)
-                plan.track.push_back({began + s / speed, d.path[i]});
+                plan.track.push_back({began + s / speed, d.path[i], level});
         }
     }
     const PlannedAction &last = plan.actions.back();
-    const Waypoint end{plan.query.start + plan.steps * plan.dt, positionAfter(last, (last.phase + 1) * plan.dt)};
+    const auto [position, level] = positionAfter(last, (last.phase + 1) * plan.dt);
+    const Waypoint end{plan.query.start + plan.steps * plan.dt, position, level};
     plan.waypoints.push_back(end);
     plan.track.push_back(end);
 }
@@ -419,7 +484,8 @@ void Planner::plan(const Query &query, Plan &plan)
     m_ws->fillAllowed(plan);
 
     BackwardInduction &induction = m_ws->induction;
-    induction.solve(plan.regionLikelihood, m_ws->allowed, {params.gamma, params.cooldown, params.hDrives});
+    induction.solve(plan.regionLikelihood, m_ws->allowed, {params.gamma, params.cooldown, params.hDrives},
+                    closedRides(m_ws->system, floor, plan.query.start, plan.dt, plan.steps));
     const int s0 = m_ws->system.idleState(plan.from);
     plan.value = induction.value(s0);
     if (!std::isfinite(plan.value))
@@ -447,7 +513,7 @@ void Planner::Workspace::fillRegionLikelihood(Plan &plan) const
         const int p = plan.residents[q];
         const Resident &who = home.residents[static_cast<size_t>(p)];
         const ScheduleAnalyzer &schedule = pre.schedule(p);
-        const LastKnownLocation lastKnown(pre.motionModel(), who.speed,
+        const LastKnownLocation lastKnown(pre.motionModel(p), who.speed,
                                           LastKnownLocation::sightingsOf(who.id, plan.query.seen, floor));
         const auto environment = pre.environment().distribution(p);
         const Real environmentVariance = pre.environment().variance(p);
@@ -503,6 +569,8 @@ void Planner::Workspace::fillActions(Plan &plan) const
         step.kind = a.kind;
         step.region = a.region;
         step.to = a.kind == ActionKind::Drive ? a.to : -1;
+        if (a.kind == ActionKind::Drive)
+            step.connector = pre.floor().drives(a.from)[static_cast<size_t>(a.drive)].connector;
         step.phase = a.phase;
         step.length = a.length;
         step.reward = rewards[i];

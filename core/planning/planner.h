@@ -51,6 +51,11 @@ public:
     const Floor &floor() const { return *m_floor; }
     const Date &date() const { return m_date; }
     const MotionModel &motionModel() const { return *m_motion; }
+    /// The motion model of that resident: on several levels lifts and stairs count at her own
+    /// speed, and stairs not at all for one who does not take them (SPEC §14); else motionModel().
+    const MotionModel &motionModel(int resident) const;
+    /// d(R1, R2) as that resident walks (Floor::walkingDistances); Floor::distances() on one level.
+    const Matrix &walkingDistances(int resident) const;
     const ScheduleAnalyzer &schedule(int resident) const { return *m_schedules[static_cast<size_t>(resident)]; }
     const EnvironmentPrior &environment() const { return *m_environment; }
     const LearnedBehaviour &learned() const { return *m_learned; }
@@ -82,6 +87,10 @@ private:
     Date m_date;
     std::unique_ptr<Floor> m_floor;
     std::unique_ptr<MotionModel> m_motion;
+    /// Several levels: one model per distinct (speed, stairs) of the residents, and which is whose.
+    std::vector<std::unique_ptr<MotionModel>> m_residentMotions;
+    std::vector<Matrix> m_residentDistances;
+    std::vector<int> m_motionOf;
     std::vector<std::unique_ptr<ScheduleAnalyzer>> m_schedules;
     std::unique_ptr<EnvironmentPrior> m_environment;
     std::unique_ptr<LearnedBehaviour> m_learned;
@@ -103,6 +112,7 @@ struct PlannedAction final
     int phase = 0;           ///< 0-based index within its search or drive sequence
     int length = 1;          ///< T^s or T^d of that sequence (rest: 1)
     Real reward = 0;         ///< R′(α_t, t) of Eq. 20
+    int connector = -1;      ///< a lift ride: its index in Home::connectors (SPEC §14)
 };
 
 /// Each entry of the robot into a region (SPEC §10 "visits").
@@ -119,6 +129,7 @@ struct Waypoint final
 {
     Seconds time = 0;
     Point position;
+    int level = 0; ///< index into Home::levels: the frame of position
 };
 
 /// A plan for one query.
@@ -150,6 +161,8 @@ struct Plan final
     /// The planned position at time t (clamped to the plan's window): linear along the track,
     /// which equals the waypoints at every step boundary.
     Point positionAt(Seconds t) const;
+    /// The level the robot is on at t (during a ride: the one it left, until it arrives).
+    int levelAt(Seconds t) const;
     /// π_p(t) of the query's resident at queryIndex: the value of the step containing t, 0
     /// outside the window (SPEC §6).
     Real priorityAt(int queryIndex, Seconds t) const;

@@ -41,7 +41,7 @@ RobotNavigator::RobotNavigator(const Floor &floor, const Home &home)
 {
     for (RegionIndex k = 0; k < floor.regionCount(); ++k)
         for (const DrivePath &d : floor.drives(k))
-            m_doorVertex[static_cast<size_t>(k)].push_back(doorVertex(d, home));
+            m_doorVertex[static_cast<size_t>(k)].push_back(d.isRide() ? d.rideVertex : doorVertex(d, home));
 }
 
 void RobotNavigator::search(RegionIndex from, Seconds t, std::vector<Real> &dist,
@@ -62,6 +62,8 @@ void RobotNavigator::search(RegionIndex from, Seconds t, std::vector<Real> &dist
         for (const DrivePath &drive : m_floor.drives(k)) {
             const Real entered = d + drive.cross;
             if (!m_floor.robotAllowedAt(drive.to, t + entered / m_speed))
+                continue;
+            if (drive.isRide() && !m_floor.driveOpenAt(drive, t + d / m_speed))
                 continue;
             const Real total = d + drive.length;
             if (total < dist[static_cast<size_t>(drive.to)]) {
@@ -97,14 +99,29 @@ std::vector<bool> RobotNavigator::reachable(RegionIndex from, Seconds t) const
     return result;
 }
 
+const DrivePath *RobotNavigator::hop(RegionIndex k, RegionIndex l, Seconds t) const
+{
+    const DrivePath *best = nullptr;
+    for (const DrivePath &d : m_floor.drives(k))
+        if (d.to == l && (!best || d.length < best->length) && m_floor.driveOpenAt(d, t))
+            best = &d;
+    return best;
+}
+
 Route RobotNavigator::drive(RegionIndex k, RegionIndex l, const Point &p) const
 {
+    const DrivePath *d = m_floor.drive(k, l);
+    assert(d);
+    return drive(*d, p);
+}
+
+Route RobotNavigator::drive(const DrivePath &d, const Point &p, Seconds wait) const
+{
+    const RegionIndex k = d.from;
+    const RegionIndex l = d.to;
     const std::vector<DrivePath> &drives = m_floor.drives(k);
-    size_t i = 0;
-    while (i < drives.size() && drives[i].to != l)
-        ++i;
+    const auto i = static_cast<size_t>(&d - drives.data());
     assert(i < drives.size());
-    const DrivePath &d = drives[i];
     const size_t door = m_doorVertex[static_cast<size_t>(k)][i];
 
     Route route;
@@ -115,7 +132,14 @@ Route RobotNavigator::drive(RegionIndex k, RegionIndex l, const Point &p) const
         route.append(m_floor.pathInside(k, p, d.path[door]), k);
         route.append(d.path[door], k); // pathInside may step onto the boundary near the door
     }
-    for (size_t v = door + 1; v < d.path.size(); ++v)
+    size_t after = door + 1;
+    if (d.isRide()) {
+        // At the lift's door: the wait, then the cabin to the door on l's level (SPEC §14).
+        route.appendTimed(d.path[door], k, m_speed * (wait < 0 ? d.waitSeconds : wait), false);
+        route.appendTimed(d.path[d.doorVertex], k, m_speed * (d.rideSeconds - d.waitSeconds), true);
+        after = d.doorVertex + 1;
+    }
+    for (size_t v = after; v < d.path.size(); ++v)
         route.append(d.path[v], l);
     return route;
 }

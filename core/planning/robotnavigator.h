@@ -10,6 +10,7 @@
 namespace musb {
 
 class Floor;
+struct DrivePath;
 struct Home;
 
 /// Plans the robot's drives over the doorway graph (closed doorways excluded).
@@ -24,8 +25,15 @@ public:
     /// Per region, whether route(from, r, t) exists.
     std::vector<bool> reachable(RegionIndex from, Seconds t) const;
 
-    /// The drive k→l from position p in k: to the door midpoint inside k (the DrivePath's own first
-    /// leg when p is rep(k)), then the DrivePath's second leg to rep(l). l must be a robot neighbour.
+    /// The shortest drive k→l the robot may start at t (a ride only on a lift in service then),
+    /// or nullptr.
+    const DrivePath *hop(RegionIndex k, RegionIndex l, Seconds t) const;
+
+    /// The drive from position p in k: to the door midpoint inside k (the DrivePath's own first
+    /// leg when p is rep(k)), then the DrivePath's second leg to rep(l). A ride waits `wait`
+    /// seconds at the lift's door (negative: its mean), then rides (SPEC §14).
+    Route drive(const DrivePath &drive, const Point &p, Seconds wait = -1) const;
+    /// The same for the shortest drive k→l; l must be a robot neighbour.
     Route drive(RegionIndex k, RegionIndex l, const Point &p) const;
 
 private:

@@ -2,6 +2,8 @@
 
 #include "model/floor.h"
 
+#include <algorithm>
+
 namespace musb {
 
 TransitionSystem::TransitionSystem(const Floor &floor, const Parameters &params)
@@ -16,10 +18,12 @@ TransitionSystem::TransitionSystem(const Floor &floor, const Parameters &params)
         searchBase[static_cast<size_t>(k)] = stateCount();
         for (int j = 0; j < floor.searchSteps(k) - 1; ++j)
             m_states.push_back({StateKind::Searching, k, -1, j});
-        for (const DrivePath &d : floor.drives(k)) {
+        const auto &drives = floor.drives(k);
+        for (size_t i = 0; i < drives.size(); ++i) {
+            const DrivePath &d = drives[i];
             driveBase[static_cast<size_t>(k)].push_back(stateCount());
             for (int j = 0; j < d.steps - 1; ++j)
-                m_states.push_back({StateKind::Driving, k, d.to, j});
+                m_states.push_back({StateKind::Driving, k, d.to, j, static_cast<int>(i)});
         }
     }
 
@@ -48,6 +52,18 @@ TransitionSystem::TransitionSystem(const Floor &floor, const Parameters &params)
         a.successor = j + 1 < d.steps ? driveBase[static_cast<size_t>(k)][static_cast<size_t>(index)] + j : d.to;
         a.drive = index;
         a.attractivity = params.b / floor.area(a.region);
+        if (d.isRide()) {
+            // In the cabin nobody is seen: no reward between the doors (SPEC §14).
+            const Real metresPerStep = params.robotSpeed * params.dt;
+            const Real boardAt = d.cross - d.rideLength;
+            const Real at = (j + 0.5) * metresPerStep;
+            if (metresPerStep > 0 && at > boardAt && at < d.cross)
+                a.attractivity = 0;
+            if (j == 0) {
+                a.ride = static_cast<int>(m_rides.size());
+                m_rides.push_back({k, index});
+            }
+        }
         a.entersRegion = j == d.crossSteps;
         a.barrable = j >= d.crossSteps;
         return a;
@@ -73,13 +89,9 @@ TransitionSystem::TransitionSystem(const Floor &floor, const Parameters &params)
         case StateKind::Searching:
             m_actions.push_back(search(st.region, st.phase + 1));
             break;
-        case StateKind::Driving: {
-            int index = 0;
-            while (floor.drives(st.region)[static_cast<size_t>(index)].to != st.to)
-                ++index;
-            m_actions.push_back(drive(st.region, index, st.phase + 1));
+        case StateKind::Driving:
+            m_actions.push_back(drive(st.region, st.drive, st.phase + 1));
             break;
-        }
         }
     }
     m_actionBegin.push_back(actionCount());
@@ -90,6 +102,26 @@ std::span<const TransitionSystem::Action> TransitionSystem::actionsOf(int s) con
     const auto begin = static_cast<size_t>(actionBegin(s));
     const auto end = static_cast<size_t>(actionBegin(s + 1));
     return {m_actions.data() + begin, end - begin};
+}
+
+Eigen::Matrix<unsigned char, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
+closedRides(const TransitionSystem &system, const Floor &floor, Seconds start, Seconds dt, int steps)
+{
+    const auto &rides = system.rides();
+    const auto pathOf = [&](const TransitionSystem::Ride &r) -> const DrivePath & {
+        return floor.drives(r.from)[static_cast<size_t>(r.drive)];
+    };
+    const bool any = std::any_of(rides.begin(), rides.end(), [&](const TransitionSystem::Ride &r) {
+        return floor.connectorOutOfService(pathOf(r).connector, 0, 2 * kDaySeconds);
+    });
+    Eigen::Matrix<unsigned char, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> closed;
+    if (!any)
+        return closed;
+    closed.resize(steps, static_cast<Eigen::Index>(rides.size()));
+    for (int i = 0; i < steps; ++i)
+        for (size_t r = 0; r < rides.size(); ++r)
+            closed(i, static_cast<Eigen::Index>(r)) = floor.driveOpenAt(pathOf(rides[r]), start + i * dt) ? 0 : 1;
+    return closed;
 }
 
 } // namespace musb

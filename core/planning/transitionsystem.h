@@ -25,6 +25,7 @@ public:
         RegionIndex region = -1; ///< k
         RegionIndex to = -1;     ///< l for drives
         int phase = 0;           ///< j
+        int drive = -1;          ///< drives: index into Floor::drives(k)
     };
 
     /// rest_k, search_k^j or drive_kl^j with what the planner needs of it.
@@ -42,6 +43,14 @@ public:
         bool startsSearch = false; ///< search_k^0: starts a search sequence (h of Eq. 20)
         bool entersRegion = false; ///< drive phase == T^{d,cross}: enters l
         bool barrable = true;    ///< false for drive phases before the crossing (leaving k is allowed)
+        int ride = -1;           ///< the first phase of a lift ride: its index among rides(), else -1
+    };
+
+    /// A lift ride the robot may start: the drive k→l on a lift (SPEC §14).
+    struct Ride final
+    {
+        RegionIndex from = -1;
+        int drive = -1; ///< index into Floor::drives(from)
     };
 
     /// params gives a and b (the attractivity factors); the floor gives T^s, T^d, T^{d,cross}.
@@ -60,12 +69,21 @@ public:
     /// actionBegin for every state and one past the last: the CSR offsets.
     const int *actionBegins() const { return m_actionBegin.data(); }
     std::span<const Action> actionsOf(int s) const;
+    /// The lift rides, in the order of Action::ride; empty on a home without lifts.
+    const std::vector<Ride> &rides() const { return m_rides; }
 
 private:
     int m_regionCount = 0;
+    std::vector<Ride> m_rides;
     std::vector<State> m_states;
     std::vector<Action> m_actions;
     std::vector<int> m_actionBegin;
 };
+
+/// 1 per step (rows, `steps` from start by dt) and ride (columns, TransitionSystem::rides()) where
+/// that ride may not start then, its lift out of service during it; empty (0 × 0) when no lift of
+/// the system is ever out of service, as on every one-level home.
+Eigen::Matrix<unsigned char, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
+closedRides(const TransitionSystem &system, const Floor &floor, Seconds start, Seconds dt, int steps);
 
 } // namespace musb

@@ -72,7 +72,7 @@ void LiveSimulation::tick()
 
 void LiveSimulation::detect()
 {
-    for (const SimSighting &s : m_residents->sense(m_robot->position(), m_time)) {
+    for (const SimSighting &s : m_residents->sense(m_robot->position(), m_time, m_robot->sensingLevel())) {
         const bool found = m_residents->find(s);
         if (found) // the robot stops for them and then goes on with its orders: the app replans
             m_robot->interact(m_time, m_options.interaction, true);

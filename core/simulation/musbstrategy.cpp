@@ -70,7 +70,8 @@ void MusbStrategy::solveWithMemory()
             allowed(i, r) = floor.robotAllowedAt(r, t) ? 1 : 0;
         }
     }
-    m_induction->solve(reward, allowed, {params.gamma, params.cooldown, params.hDrives});
+    m_induction->solve(reward, allowed, {params.gamma, params.cooldown, params.hDrives},
+                       closedRides(*m_system, floor, plan.query.start, plan.dt, plan.steps));
     const int s0 = m_system->idleState(plan.from);
     if (!std::isfinite(m_induction->value(s0)))
         return; // keep the plain plan
@@ -81,8 +82,9 @@ void MusbStrategy::solveWithMemory()
     plan.actions.clear();
     for (size_t i = 0; i < actions.size(); ++i) {
         const TransitionSystem::Action &a = m_system->action(actions[i]);
+        const int connector = a.kind == ActionKind::Drive ? floor.drives(a.from)[static_cast<size_t>(a.drive)].connector : -1;
         plan.actions.push_back({static_cast<int>(i), plan.query.start + static_cast<Seconds>(i) * plan.dt, a.kind,
-                                a.region, a.to, a.phase, a.length, rewards[i]});
+                                a.region, a.to, a.phase, a.length, rewards[i], connector});
     }
     plan.value = m_induction->value(s0);
     plan.visits.clear(); // they described the plan before the memory; only the actions are used

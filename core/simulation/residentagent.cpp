@@ -32,7 +32,6 @@ std::optional<size_t> ResidentAgent::agenda(Seconds t) const
 {
     // The appointment under way, else the next one it is time to leave for.
     const SimResidentProfile &profile = m_world.resident(m_resident);
-    const Floor &floor = m_world.floor();
     for (size_t i = t >= m_endedBy ? m_ended : 0; i < profile.appointments.size(); ++i) {
         const SimAppointment &a = profile.appointments[i];
         if (m_skip[i] || t >= a.end)
@@ -40,7 +39,7 @@ std::optional<size_t> ResidentAgent::agenda(Seconds t) const
         if (t >= a.start)
             return i;
         // rep-to-rep distance plus how far from rep the walk may start and end: early enough.
-        const Real walk = (floor.distance(m_region, a.region) + m_world.radius(m_region)
+        const Real walk = (m_world.distances(m_resident)(m_region, a.region) + m_world.radius(m_region)
                            + m_world.radius(a.region)) / profile.speed;
         if (std::isfinite(walk) && t >= a.start - walk - m_behaviour.appointmentLead)
             return i;
@@ -67,7 +66,7 @@ RegionIndex ResidentAgent::drawSpareRegion()
             if (r < 0)
                 r = static_cast<RegionIndex>(weights.size()) - 1;
         }
-        if (m_region < 0 || std::isfinite(floor.distance(m_region, r)))
+        if (m_region < 0 || std::isfinite(m_world.distances(m_resident)(m_region, r)))
             return r;
     }
     return m_region;
@@ -94,12 +93,12 @@ void ResidentAgent::start(Seconds t)
     m_nextSpareChoice = t + m_random.exponential(m_behaviour.spareDwellMean);
 }
 
-void ResidentAgent::goTo(RegionIndex target)
+void ResidentAgent::goTo(RegionIndex target, Seconds t)
 {
     const Point q = m_world.randomPointIn(target, m_random);
     if (target == m_region && !m_walking)
         return; // already there: stay where one stands
-    m_walk = PathFollower(m_world.walk(m_region, m_position, target, q));
+    m_walk = PathFollower(m_world.walk(m_resident, m_region, m_position, target, q, t, m_random));
     m_walking = true;
 }
 
@@ -115,14 +114,14 @@ void ResidentAgent::update(Seconds t, Seconds dt)
     if (due) {
         if (m_heading != due) {
             m_heading = due;
-            goTo(profile.appointments[*due].region);
+            goTo(profile.appointments[*due].region, t);
         }
     } else if (m_heading) {
         m_heading.reset(); // the appointment is over: spare time from now on
         m_nextSpareChoice = t;
     }
     if (!m_heading && !m_walking && t >= m_nextSpareChoice) {
-        goTo(drawSpareRegion());
+        goTo(drawSpareRegion(), t);
         if (!m_walking) // stays where it is: the next choice after another dwell
             m_nextSpareChoice = t + m_random.exponential(m_behaviour.spareDwellMean);
     }

@@ -39,6 +39,8 @@ public:
     const Point &position() const { return m_position; }
     RegionIndex region() const { return m_region; }
     bool walking() const { return m_walking; }
+    /// In a lift cabin or on the stairs: seen by nobody (SPEC §14).
+    bool inTransit() const { return m_walking && m_walk.inTransit(); }
     /// False while the resident keeps an appointment with available: false (β_p = 0 and attended).
     bool available(Seconds t) const;
     /// Whether the resident skips the i-th appointment of the day.
@@ -48,7 +50,7 @@ public:
 
 private:
     RegionIndex drawSpareRegion();
-    void goTo(RegionIndex target);
+    void goTo(RegionIndex target, Seconds t);
     void settle(RegionIndex r);
 
     const SimWorld &m_world;

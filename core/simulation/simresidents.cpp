@@ -52,7 +52,7 @@ void SimResidents::update(Seconds t, Seconds dt)
             r.update(t, dt);
 }
 
-const std::vector<SimSighting> &SimResidents::sense(const Point &p, Seconds t)
+const std::vector<SimSighting> &SimResidents::sense(const Point &p, Seconds t, int level)
 {
     const Floor &floor = m_world->floor();
     const Real range = m_world->home().params.sensingRange;
@@ -61,7 +61,8 @@ const std::vector<SimSighting> &SimResidents::sense(const Point &p, Seconds t)
         const size_t i = static_cast<size_t>(agent.index());
         if (!m_present[i])
             continue;
-        if (distance(p, agent.position()) > range || !floor.insideFloor(p, agent.position())) {
+        const bool sameLevel = level >= 0 && !agent.inTransit() && floor.level(agent.region()) == level;
+        if (!sameLevel || distance(p, agent.position()) > range || !floor.insideFloor(p, agent.position(), level)) {
             m_sighting[i] = -1;
             continue;
         }

@@ -34,10 +34,11 @@ public:
     /// Advances the present residents from t to t + dt.
     void update(Seconds t, Seconds dt);
 
-    /// The residents a robot at p sees at t, by index: within the sensing range, in line of sight
-    /// inside the floor. A sighting lasts while its resident stays in view in one region; out of
-    /// view, it ends. The list is valid until the next call.
-    const std::vector<SimSighting> &sense(const Point &p, Seconds t);
+    /// The residents a robot at p on `level` sees at t, by index: within the sensing range, in
+    /// line of sight inside that level's floor, never in a lift or on the stairs (level −1: the
+    /// robot rides and sees nobody). A sighting lasts while its resident stays in view in one
+    /// region; out of view, it ends. The list is valid until the next call.
+    const std::vector<SimSighting> &sense(const Point &p, Seconds t, int level = 0);
 
     /// Whom the robot looks for; residents found before stay found.
     void setQueried(const std::vector<int> &residents);

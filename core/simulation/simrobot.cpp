@@ -95,10 +95,9 @@ bool SimRobot::start(const RobotCommand &command, Seconds now)
         return sweep(now);
     case RobotCommand::Kind::Enter:
     case RobotCommand::Kind::Drive:
-        if (floor.drive(m_region, command.target)) {
+        if (m_world->navigator().hop(m_region, command.target, now)) {
             m_hops.clear();
-            startDrive(command.target, now, command.kind == RobotCommand::Kind::Enter);
-            return true;
+            return startDrive(command.target, now, command.kind == RobotCommand::Kind::Enter);
         }
         [[fallthrough]]; // not a neighbour: go there along the shortest route
     case RobotCommand::Kind::GoTo:
@@ -149,15 +148,15 @@ bool SimRobot::goTo(RegionIndex target, Seconds now)
     if (route.size() < 2)
         return false;
     m_hops.assign(route.begin() + 2, route.end());
-    startDrive(route[1], now);
-    return true;
+    return startDrive(route[1], now);
 }
 
 bool SimRobot::goToPoint(const Point &target, Seconds now)
 {
     const Floor &floor = m_world->floor();
-    const RegionIndex region = boost::geometry::covered_by(target, floor.polygon(m_region)) ? m_region
-                                                                                           : floor.regionAt(target);
+    const RegionIndex region = boost::geometry::covered_by(target, floor.polygon(m_region))
+                                   ? m_region
+                                   : floor.regionAt(target, floor.level(m_region));
     if (region < 0)
         return false; // off the floor
     m_point = target;
@@ -177,14 +176,30 @@ void SimRobot::halt(Seconds now)
         finishActivity(now, false);
 }
 
-void SimRobot::startDrive(RegionIndex to, Seconds now, bool stopInside)
+int SimRobot::sensingLevel() const
 {
+    if (m_activity == Activity::Drive && m_follower.inTransit())
+        return -1;
+    return m_world->floor().level(m_region);
+}
+
+bool SimRobot::startDrive(RegionIndex to, Seconds now, bool stopInside)
+{
+    const DrivePath *drive = m_world->navigator().hop(m_region, to, now);
+    if (!drive) { // a lift gone out of service since the route was made
+        m_hops.clear();
+        m_point.reset();
+        return false;
+    }
     m_stopInside = stopInside;
-    m_follower = PathFollower(m_world->navigator().drive(m_region, to, m_position));
+    // Each ride waits for the cabin as long as an exponential draw with the lift's mean (SPEC §14).
+    const Seconds wait = drive->isRide() ? m_random.exponential(drive->waitSeconds) : 0;
+    m_follower = PathFollower(m_world->navigator().drive(*drive, m_position, wait));
     m_follower.setTrail(m_recordPath ? &m_path : nullptr);
     m_activity = Activity::Drive;
     m_action = m_actions.size();
     m_actions.push_back({SimAction::Kind::Drive, now, now, m_region, to, true});
+    return true;
 }
 
 void SimRobot::startApproach(Seconds now)
@@ -293,7 +308,8 @@ Seconds SimRobot::stepDrive(Seconds now, Seconds budget)
         if (!m_hops.empty()) { // the next drive of a GoTo
             const RegionIndex next = m_hops.front();
             m_hops.erase(m_hops.begin());
-            startDrive(next, now + dt);
+            if (!startDrive(next, now + dt))
+                m_actions.back().completed = false;
         } else if (m_point) {
             startApproach(now + dt);
         }

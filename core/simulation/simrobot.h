@@ -81,6 +81,8 @@ public:
     bool idle() const { return m_activity == Activity::Idle; }
     const Point &position() const { return m_position; }
     RegionIndex region() const { return m_region; }
+    /// The level it is on, or −1 while it rides a lift (it sees nobody then, SPEC §14).
+    int sensingLevel() const;
     /// The heading of its last move (radians, 0 along +x).
     Real yaw() const;
 
@@ -95,7 +97,7 @@ private:
 
     bool goTo(RegionIndex target, Seconds now);
     /// One drive to the neighbour `to`; stopInside: it ends as the robot crosses into `to` (Enter).
-    void startDrive(RegionIndex to, Seconds now, bool stopInside = false);
+    bool startDrive(RegionIndex to, Seconds now, bool stopInside = false);
     void startApproach(Seconds now);
     void finishActivity(Seconds now, bool completed);
     void newSearchLeg();

@@ -150,7 +150,7 @@ RobotView Simulator::view(Seconds t) const
 void Simulator::detect(Seconds t)
 {
     // One detection per sighting: while in view in the same region, only its time moves on.
-    for (const SimSighting &s : m_residents.sense(m_robot->position(), t)) {
+    for (const SimSighting &s : m_residents.sense(m_robot->position(), t, m_robot->sensingLevel())) {
         const size_t i = static_cast<size_t>(s.resident);
         if (s.fresh) {
             m_sighting[i] = static_cast<int>(m_result.detections.size());

@@ -113,16 +113,33 @@ Point SimWorld::randomPointIn(RegionIndex r, SimRandom &random) const
     return floor().rep(r); // a sliver of a region: its representative point will do
 }
 
-RegionIndex SimWorld::nextHop(RegionIndex from, RegionIndex to) const
+const Matrix &SimWorld::distances(int resident) const
+{
+    return m_pre.walkingDistances(resident);
+}
+
+SimWorld::Hop SimWorld::nextHop(int resident, RegionIndex from, RegionIndex to, Seconds t) const
 {
     const Floor &f = floor();
-    RegionIndex best = -1;
+    const Matrix &d = distances(resident);
+    Hop best;
     Real bestDistance = std::numeric_limits<Real>::infinity();
     for (RegionIndex n : f.neighbours(from)) {
-        const Real d = f.distance(from, n) + f.distance(n, to);
-        if (d < bestDistance) {
-            bestDistance = d;
-            best = n;
+        const Real via = d(from, n) + d(n, to);
+        if (via < bestDistance) {
+            bestDistance = via;
+            best.next = n;
+        }
+    }
+    // SPEC §14: the fastest lift or stairs she may take, a lift only while it runs.
+    const Resident &who = home().residents[static_cast<size_t>(resident)];
+    for (const ConnectorEdge &edge : f.connectorEdges(from)) {
+        if ((edge.stairs && !who.stairs) || f.connectorOutOfService(edge.connector, t, t + edge.seconds))
+            continue;
+        const Real via = edge.metresAt(who.speed) + d(edge.to, to);
+        if (via < bestDistance - 1e-9) {
+            bestDistance = via;
+            best = {edge.to, &edge};
         }
     }
     return best;
@@ -145,20 +162,40 @@ const Point &SimWorld::doorTowards(RegionIndex from, RegionIndex next, const Poi
     return best->mid;
 }
 
-Route SimWorld::walk(RegionIndex from, const Point &p, RegionIndex to, const Point &q) const
+Route SimWorld::walk(int resident, RegionIndex from, const Point &p, RegionIndex to, const Point &q, Seconds t,
+                     SimRandom &random) const
 {
     const Floor &f = floor();
+    const Real speed = m_residents[static_cast<size_t>(resident)].speed;
     Route route;
     route.append(p, from);
     RegionIndex region = from;
     Point at = p;
+    Seconds clock = t;
     for (int hops = 0; region != to && hops < f.regionCount(); ++hops) {
-        const RegionIndex next = nextHop(region, to);
-        if (next < 0)
+        const Hop hop = nextHop(resident, region, to, clock);
+        if (hop.next < 0)
             break; // unreachable: the caller only asks for reachable regions
+        if (const ConnectorEdge *edge = hop.connector) {
+            // To the door, the wait (lifts), the cabin or the stairs, out at the door above or below.
+            const Point door = f.nearestInside(region, edge->fromDoor);
+            route.append(f.pathInside(region, at, door), region);
+            route.append(edge->fromDoor, region);
+            const Seconds wait = edge->waitSeconds > 0 ? random.exponential(edge->waitSeconds) : 0;
+            route.appendTimed(edge->fromDoor, region, speed * wait, false);
+            route.appendTimed(edge->toDoor, region, speed * (edge->seconds - edge->waitSeconds), true);
+            clock += wait + edge->seconds - edge->waitSeconds;
+            region = hop.next;
+            at = f.nearestInside(region, edge->toDoor);
+            route.append(at, region);
+            continue;
+        }
+        const RegionIndex next = hop.next;
         const Point &door = doorTowards(region, next, at);
         route.append(f.pathInside(region, at, door), region);
         route.append(door, region);
+        if (speed > 0)
+            clock += distance(at, door) / speed;
         region = next;
         at = door;
     }

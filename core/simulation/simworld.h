@@ -12,6 +12,7 @@
 namespace musb {
 
 class Floor;
+struct ConnectorEdge;
 class Precomputation;
 class SimRandom;
 struct Home;
@@ -56,9 +57,14 @@ public:
     Real radius(RegionIndex r) const { return m_radius[static_cast<size_t>(r)]; }
     /// A uniform random point strictly inside region r (rejection sampling in its bounding box).
     Point randomPointIn(RegionIndex r, SimRandom &random) const;
-    /// A resident's walk from p in region `from` to q in region `to`: through doorway midpoints
-    /// (closed doorways included) along the shortest region sequence, each leg inside its region.
-    Route walk(RegionIndex from, const Point &p, RegionIndex to, const Point &q) const;
+    /// d(R1, R2) as that resident walks, lifts and stairs included (SPEC §14).
+    const Matrix &distances(int resident) const;
+    /// A resident's walk from p in region `from` to q in region `to`, starting at t: through
+    /// doorway midpoints (closed doorways included) and the fastest lifts or stairs she may take
+    /// along the shortest region sequence, each leg inside its region. A lift's wait is drawn
+    /// from random (an exponential with the lift's mean).
+    Route walk(int resident, RegionIndex from, const Point &p, RegionIndex to, const Point &q, Seconds t,
+               SimRandom &random) const;
 
 private:
     /// A doorway as the residents use it.
@@ -67,7 +73,13 @@ private:
         RegionIndex other = -1;
         Point mid;
     };
-    RegionIndex nextHop(RegionIndex from, RegionIndex to) const;
+    /// The next region towards `to`, and the lift or stairs to it if that is the way.
+    struct Hop final
+    {
+        RegionIndex next = -1;
+        const ConnectorEdge *connector = nullptr;
+    };
+    Hop nextHop(int resident, RegionIndex from, RegionIndex to, Seconds t) const;
     const Point &doorTowards(RegionIndex from, RegionIndex next, const Point &p) const;
     std::vector<Real> spareWeights(int resident) const;
 
