@@ -156,4 +156,46 @@ inline Home corridorHome(int segments, int residents)
     return home;
 }
 
+/// Two storeys of the same plan: a 2 × 2 m hall (g0 below, u0 above) beside a 6 × 2 m room (g1
+/// common below, u1 private above), each pair joined by a 1 m door. Lift A joins the halls, lift
+/// B (if asked for) the rooms; stairs (20 s) join the rooms. Lifts: 5 s a level, 8 s a door, a
+/// mean wait of 40 s. rep(g0) = rep(u0) = (1, 1): who stands there stands straight above.
+inline Home twoLevelHome(bool liftB = true)
+{
+    Home home;
+    home.name = "two levels";
+    home.classes = standardClasses();
+    home.levels = {{"L0", "Ground floor", 0, {}}, {"L1", "First floor", 3.2, {}}};
+    for (const char *level : {"L0", "L1"}) {
+        const bool up = level[1] == '1';
+        Region hall = room(up ? "u0" : "g0", "corridor", 0, 0, 2, 2);
+        Region side = room(up ? "u1" : "g1", up ? "private" : "common", 2, 0, 8, 2);
+        hall.level = side.level = level;
+        Doorway d = door(hall.id, side.id, Point(2, 0.5), Point(2, 1.5));
+        d.level = level;
+        home.regions.push_back(hall);
+        home.regions.push_back(side);
+        home.doorways.push_back(d);
+    }
+    const auto lift = [](std::string id, const std::string &below, const std::string &above, Point door) {
+        Connector c;
+        c.id = id;
+        c.name = "Lift " + id.substr(id.size() - 1);
+        c.stops = {{"L0", below, door}, {"L1", above, door}};
+        return c;
+    };
+    home.connectors.push_back(lift("lift-a", "g0", "u0", Point(0.5, 1)));
+    if (liftB)
+        home.connectors.push_back(lift("lift-b", "g1", "u1", Point(7.5, 1)));
+    Connector stairs;
+    stairs.id = "stairs";
+    stairs.name = "Stairs";
+    stairs.kind = Connector::Kind::Stairs;
+    stairs.seconds = 20;
+    stairs.stops = {{"L0", "g1", Point(6, 1)}, {"L1", "u1", Point(6, 1)}};
+    home.connectors.push_back(stairs);
+    home.robotStartRegion = "g1";
+    return home;
+}
+
 } // namespace musb::test
