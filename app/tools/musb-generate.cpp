@@ -44,9 +44,10 @@ int main(int argc, char *argv[])
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Writes generated home files."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("what"), QStringLiteral("default | synthetic | schedules HOME"));
+    parser.addPositionalArgument(QStringLiteral("what"), QStringLiteral("default | synthetic | building | schedules HOME"));
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Seed of the schedules (default 1)."), QStringLiteral("S"), QStringLiteral("1")});
     parser.addOption({QStringLiteral("rooms"), QStringLiteral("Private rooms of a synthetic home."), QStringLiteral("N")});
+    parser.addOption({QStringLiteral("floors"), QStringLiteral("Storeys of a building (default 3)."), QStringLiteral("N"), QStringLiteral("3")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("The home file to write."), QStringLiteral("FILE")});
     if (!parser.parse(app.arguments()))
         return usage(parser, parser.errorText());
@@ -72,6 +73,11 @@ int main(int argc, char *argv[])
         if (!ok || rooms < 1)
             return usage(parser, QStringLiteral("synthetic needs --rooms N with N ≥ 1"));
         doc = musb::doc::documentFor(musb::generateSyntheticHome(rooms, seed));
+    } else if (what == QLatin1String("building") && args.size() == 1) {
+        const int floors = parser.value(QStringLiteral("floors")).toInt(&ok);
+        if (!ok || floors < 2 || floors > 5)
+            return usage(parser, QStringLiteral("building needs --floors N with 2 ≤ N ≤ 5"));
+        doc = musb::doc::documentFor(musb::generateBuildingHome(floors, seed));
     } else if (what == QLatin1String("schedules") && args.size() == 2) {
         musb::doc::LoadResult loaded = musb::doc::loadHomeFile(args[1]);
         if (report(args[1], loaded.issues) || !loaded.document)

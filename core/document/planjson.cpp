@@ -28,16 +28,29 @@ QJsonObject queryJson(const Plan &plan, const Floor &floor)
 QJsonArray actionsJson(const Plan &plan, const Floor &floor)
 {
     QJsonArray actions;
+    const bool levels = floor.isMultiLevel(); // one-level plans stay as they were
+    RegionIndex from = plan.from; // where the drive under way began
+    RegionIndex at = plan.from;
     for (const PlannedAction &a : plan.actions) {
+        if (a.kind == ActionKind::Drive && a.phase == 0)
+            from = at;
         QJsonObject o{{QStringLiteral("step"), a.step},
                       {QStringLiteral("time"), timeText(a.time)},
-                      {QStringLiteral("action"), QString::fromLatin1(actionName(a.kind))},
+                      {QStringLiteral("action"), QString::fromLatin1(actionName(a.kind, a.connector))},
                       {QStringLiteral("region"), qs(floor.regionId(a.region))},
                       {QStringLiteral("phase"), a.phase},
                       {QStringLiteral("length"), a.length},
                       {QStringLiteral("reward"), a.reward}};
         if (a.kind == ActionKind::Drive)
             o.insert(QStringLiteral("to"), qs(floor.regionId(a.to)));
+        if (levels)
+            o.insert(QStringLiteral("level"), qs(floor.levelId(floor.level(a.region))));
+        if (a.kind == ActionKind::Drive && a.connector >= 0) {
+            o.insert(QStringLiteral("connector"), qs(floor.connectorId(a.connector)));
+            o.insert(QStringLiteral("from_level"), qs(floor.levelId(floor.level(from))));
+            o.insert(QStringLiteral("to_level"), qs(floor.levelId(floor.level(a.to))));
+        }
+        at = a.kind == ActionKind::Drive ? (a.phase + 1 == a.length ? a.to : at) : a.region;
         actions.append(o);
     }
     return actions;
@@ -49,6 +62,8 @@ QJsonArray visitsJson(const Plan &plan, const Floor &floor)
     for (const Visit &v : plan.visits) {
         QJsonObject o{{QStringLiteral("region"), qs(floor.regionId(v.region))},
                       {QStringLiteral("arrive"), timeText(v.arrive)}};
+        if (floor.isMultiLevel())
+            o.insert(QStringLiteral("level"), qs(floor.levelId(floor.level(v.region))));
         if (v.searchStart)
             o.insert(QStringLiteral("search_start"), timeText(*v.searchStart));
         if (v.searchEnd)
@@ -58,13 +73,17 @@ QJsonArray visitsJson(const Plan &plan, const Floor &floor)
     return visits;
 }
 
-QJsonArray waypointsJson(const Plan &plan)
+QJsonArray waypointsJson(const Plan &plan, const Floor &floor)
 {
     QJsonArray waypoints;
-    for (const Waypoint &w : plan.waypoints)
-        waypoints.append(QJsonObject{{QStringLiteral("time"), timeText(w.time)},
-                                     {QStringLiteral("x"), w.position.x()},
-                                     {QStringLiteral("y"), w.position.y()}});
+    for (const Waypoint &w : plan.waypoints) {
+        QJsonObject o{{QStringLiteral("time"), timeText(w.time)},
+                      {QStringLiteral("x"), w.position.x()},
+                      {QStringLiteral("y"), w.position.y()}};
+        if (floor.isMultiLevel())
+            o.insert(QStringLiteral("level"), qs(floor.levelId(w.level)));
+        waypoints.append(o);
+    }
     return waypoints;
 }
 
@@ -93,7 +112,7 @@ QJsonObject planToJson(const Plan &plan, const Floor &floor, double precomputeMs
             {QStringLiteral("value"), plan.value},
             {QStringLiteral("actions"), actionsJson(plan, floor)},
             {QStringLiteral("visits"), visitsJson(plan, floor)},
-            {QStringLiteral("waypoints"), waypointsJson(plan)},
+            {QStringLiteral("waypoints"), waypointsJson(plan, floor)},
             {QStringLiteral("warnings"), warningsJson(plan, extraWarnings)},
             {QStringLiteral("timing_ms"), QJsonObject{{QStringLiteral("precompute"), precomputeMs},
                                                       {QStringLiteral("plan"), plan.planMs}}}};

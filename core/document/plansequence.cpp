@@ -12,6 +12,11 @@ const char *actionName(ActionKind kind)
     return "rest";
 }
 
+const char *actionName(ActionKind kind, int connector)
+{
+    return kind == ActionKind::Drive && connector >= 0 ? "ride" : actionName(kind);
+}
+
 namespace {
 
 bool continues(const PlanSequence &s, const PlannedAction &a)
@@ -20,7 +25,8 @@ bool continues(const PlanSequence &s, const PlannedAction &a)
         return false;
     if (a.kind == ActionKind::Rest)
         return a.region == s.region;
-    return a.phase > 0 && a.phase == s.steps && (a.kind != ActionKind::Drive || a.to == s.to);
+    return a.phase > 0 && a.phase == s.steps &&
+           (a.kind != ActionKind::Drive || (a.to == s.to && a.connector == s.connector));
 }
 
 } // namespace
@@ -38,6 +44,7 @@ std::vector<PlanSequence> planSequences(const Plan &plan)
             s.firstStep = a.step;
             s.length = a.kind == ActionKind::Rest ? 0 : a.length;
             s.start = a.time;
+            s.connector = a.kind == ActionKind::Drive ? a.connector : -1;
             sequences.push_back(s);
             if (a.kind == ActionKind::Drive)
                 current = a.to;

@@ -20,6 +20,7 @@ struct PlanSequence final
     Seconds start = 0;
     Seconds end = 0;
     Real reward = 0;         ///< Σ R′ over its steps (undiscounted)
+    int connector = -1;      ///< a lift ride: its index in Home::connectors
 
     bool isCut() const { return kind != ActionKind::Rest && steps < length; }
 };
@@ -38,5 +39,7 @@ bool drivesInToSearch(const std::vector<Sequence> &sequences, size_t i)
 
 /// "rest", "search" or "drive".
 const char *actionName(ActionKind kind);
+/// The same, and "ride" for a drive on a lift (SPEC §14).
+const char *actionName(ActionKind kind, int connector);
 
 } // namespace musb::doc

@@ -88,6 +88,14 @@ Floor::Floor(const Home &home)
     auto index = std::make_shared<Index>();
     const size_t n = home.regions.size();
     m_levelCount = home.levelCount();
+    for (int l = 0; l < m_levelCount; ++l) {
+        m_levelIds.push_back(home.levels.empty() ? home.firstLevelId() : home.levels[static_cast<size_t>(l)].id);
+        m_levelNames.push_back(home.levelName(l));
+    }
+    for (const Connector &c : home.connectors) {
+        m_connectorIds.push_back(c.id);
+        m_connectorNames.push_back(c.name.empty() ? c.id : c.name);
+    }
     std::vector<std::pair<Box, int>> boxes;
     for (size_t r = 0; r < n; ++r) {
         const Region &region = home.regions[r];

@@ -79,6 +79,12 @@ public:
     /// Index of the region's level in Home::levels (0 on a one-level home).
     int level(RegionIndex r) const { return m_level[static_cast<size_t>(r)]; }
     int levelCount() const { return m_levelCount; }
+    const std::string &levelId(int level) const { return m_levelIds[static_cast<size_t>(level)]; }
+    /// The level's name, else its id.
+    const std::string &levelName(int level) const { return m_levelNames[static_cast<size_t>(level)]; }
+    const std::string &connectorId(int c) const { return m_connectorIds[static_cast<size_t>(c)]; }
+    /// The connector's name, else its id.
+    const std::string &connectorName(int c) const { return m_connectorNames[static_cast<size_t>(c)]; }
     bool isMultiLevel() const { return m_levelCount > 1 || !m_connectorEdges.empty(); }
 
     /// Regions sharing a doorway with r (closed doorways included: residents pass them),
@@ -155,6 +161,7 @@ private:
     std::vector<int> m_class;
     std::vector<int> m_level;
     int m_levelCount = 1;
+    std::vector<std::string> m_levelIds, m_levelNames, m_connectorIds, m_connectorNames;
     std::vector<std::vector<ConnectorEdge>> m_connectorEdges; ///< per region; empty without connectors
     std::vector<ConnectorEdge> m_noEdges;
     std::vector<std::vector<TimeWindow>> m_outOfService;      ///< per connector

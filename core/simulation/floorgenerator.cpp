@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 namespace musb {
 
@@ -70,12 +71,16 @@ class FloorBuilder final
 public:
     explicit FloorBuilder(Home &home) : m_home(home) {}
 
+    /// The level the next rooms and doors are on (SPEC §14); empty: the only one.
+    void onLevel(std::string level) { m_level = std::move(level); }
+
     void room(const std::string &id, const std::string &name, const std::string &classId, Rect r)
     {
         Region region;
         region.id = id;
         region.name = name;
         region.classId = classId;
+        region.level = m_level;
         m_home.regions.push_back(std::move(region));
         m_rects.push_back(r);
     }
@@ -96,6 +101,7 @@ public:
         d.between[1] = b;
         d.a = Point(snap(cx - ux * w / 2), snap(cy - uy * w / 2));
         d.b = Point(snap(cx + ux * w / 2), snap(cy + uy * w / 2));
+        d.level = m_level;
         m_home.doorways.push_back(std::move(d));
     }
 
@@ -154,8 +160,8 @@ private:
         const Real line = horizontal ? p.y() : p.x();
         std::vector<Real> at;
         for (size_t j = 0; j < m_rects.size(); ++j) {
-            if (j == self)
-                continue;
+            if (j == self || m_home.regions[j].level != m_home.regions[self].level)
+                continue; // only this level's rooms share walls with it
             const Rect &o = m_rects[j];
             const Real xs[2] = {o.x0, o.x1}, ys[2] = {o.y0, o.y1};
             for (Real x : xs)
@@ -180,6 +186,7 @@ private:
 
     Home &m_home;
     std::vector<Rect> m_rects;
+    std::string m_level;
 };
 
 /// Splits n rooms along a corridor into runs of at most 3, as evenly as possible (10 → 3,3,2,2),

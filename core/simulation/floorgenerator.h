@@ -18,6 +18,12 @@ Home generateDefaultHome(std::uint64_t seed = 1);
 /// room; one resident per private room with generated schedules.
 Home generateSyntheticHome(int rooms, std::uint64_t seed = 1);
 
+/// A care home on `floors` storeys (at least 2; SPEC §14): common rooms on the ground floor, 20
+/// private rooms and a lounge on each floor above, two lifts (lift B out of service 10:00–11:00)
+/// and a flight of stairs between each two floors; one resident per private room, every third
+/// without stairs.
+Home generateBuildingHome(int floors = 3, std::uint64_t seed = 1);
+
 /// The room classes of the default home (SPEC §5: Table 1, with the 0.2 split over six classes).
 std::vector<RoomClass> defaultRoomClasses();
 

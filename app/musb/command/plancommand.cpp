@@ -46,8 +46,17 @@ std::vector<Row> rows(const Plan &plan, const Floor &floor)
 {
     std::vector<Row> result;
     for (const doc::PlanSequence &s : doc::planSequences(plan)) {
-        const bool extend = !result.empty() && s.kind == ActionKind::Drive
-                            && result.back().first.kind == ActionKind::Drive && !result.back().first.isCut();
+        // Drives join into one route; each lift ride is a row of its own (SPEC §14).
+        const bool extend = !result.empty() && s.kind == ActionKind::Drive && s.connector < 0
+                            && result.back().first.kind == ActionKind::Drive && result.back().first.connector < 0
+                            && !result.back().first.isCut();
+        if (s.connector >= 0) {
+            const QString ride = qs(floor.connectorName(s.connector)) + QStringLiteral(", ")
+                                 + qs(floor.levelName(floor.level(s.region))) + QStringLiteral(" → ")
+                                 + qs(floor.levelName(floor.level(s.to)));
+            result.push_back(Row{s, s.end, s.steps, s.length, s.reward, {ride}});
+            continue;
+        }
         if (!extend)
             result.push_back(Row{s, s.end, 0, 0, 0, {qs(floor.regionId(s.region))}});
         Row &row = result.back();
@@ -89,11 +98,12 @@ void printSequences(QTextStream &out, const Plan &plan, const Floor &floor)
         if (cut)
             steps += u'/' + QString::number(row.length);
         QString where = row.route.join(QStringLiteral(" → "));
-        if (where.size() > 40)
+        if (where.size() > 40 && row.route.size() > 2)
             where = row.route.constFirst() + QStringLiteral(" → … → ") + row.route.constLast()
                     + QStringLiteral(" (%1 drives)").arg(row.route.size() - 1);
         out << "  " << (timeString(row.first.start) + QStringLiteral("–") + timeString(row.end)).leftJustified(19)
-            << QString::fromLatin1(doc::actionName(row.first.kind)).leftJustified(8) << where.leftJustified(40)
+            << QString::fromLatin1(doc::actionName(row.first.kind, row.first.connector)).leftJustified(8)
+            << where.leftJustified(40)
             << steps.rightJustified(7) << QString::number(row.reward, 'g', 4).rightJustified(12)
             << (cut ? "  (cut at the deadline)" : "") << '\n';
     }
