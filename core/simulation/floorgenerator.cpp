@@ -458,6 +458,103 @@ private:
     std::vector<std::string> m_spine;
 };
 
+// ---- A care home on several floors (SPEC §14) -----------------------------------------------
+//
+// Every floor is a corridor along x (y 5–7.4) of seven segments, rooms 3.5 m wide on both sides,
+// and a lift lobby at each end of the south side (lift A west, lift B east), stacked so that the
+// lifts' doors are one above the other; the stairs land in the middle corridor segment. Ground
+// floor: dining hall, chapel, games and TV rooms north; nurse station, family visit room, a
+// shower room, the entrance hall with the garden beyond, and the therapy room south. Above: 20
+// private rooms a floor, a lounge, a tea kitchen and a shower room.
+
+constexpr Real kBuildingLength = 45.5;
+constexpr int kBuildingSegments = 7;
+constexpr Real kBuildingCorrY0 = 5;
+constexpr Real kBuildingCorrY1 = kBuildingCorrY0 + kCorridorWidth;
+constexpr Real kBuildingDepth = 5;
+
+/// "c1-04": a per-floor id (n = 0: "lobby-a1").
+std::string floorId(const std::string &prefix, int level, int n)
+{
+    return n == 0 ? prefix + std::to_string(level) : prefix + std::to_string(level) + "-" + numbered("", n, 2);
+}
+
+void buildingCorridor(FloorBuilder &b, int level, std::vector<std::string> &segments)
+{
+    const Real len = kBuildingLength / kBuildingSegments;
+    for (int s = 0; s < kBuildingSegments; ++s) {
+        segments.push_back(floorId("c", level, s + 1));
+        b.room(segments.back(), "Corridor " + std::to_string(level) + "." + std::to_string(s + 1), "corridor",
+               {s * len, kBuildingCorrY0, (s + 1) * len, kBuildingCorrY1});
+        if (s > 0)
+            b.door(segments[segments.size() - 2], segments.back(), 0);
+    }
+}
+
+void buildingLobbies(FloorBuilder &b, int level, const std::vector<std::string> &corridor)
+{
+    b.room(floorId("lobby-a", level, 0), "Lift lobby A", "corridor", {0, 0, kRoomWidth, kBuildingCorrY0});
+    b.room(floorId("lobby-b", level, 0), "Lift lobby B", "corridor",
+           {kBuildingLength - kRoomWidth, 0, kBuildingLength, kBuildingCorrY0});
+    b.doorToNearest(floorId("lobby-a", level, 0), corridor, kDoubleDoor);
+    b.doorToNearest(floorId("lobby-b", level, 0), corridor, kDoubleDoor);
+}
+
+void buildingGroundFloor(FloorBuilder &b)
+{
+    std::vector<std::string> corridor;
+    buildingCorridor(b, 0, corridor);
+    buildingLobbies(b, 0, corridor);
+    const Real n = kBuildingCorrY1;
+    b.room("dining", "Dining hall", "dining", {0, n, 14, n + 10});
+    b.room("chapel", "Chapel", "common", {14, n, 24.5, n + 7});
+    b.room("games", "Games room", "common", {24.5, n, 35, n + 7});
+    b.room("tv", "TV room", "common", {35, n, kBuildingLength, n + 7});
+    b.room("nurse", "Nurse station", "nurse", {3.5, 0, 9, kBuildingCorrY0});
+    b.room("visit", "Family visit room", "visit", {9, 0, 14.5, kBuildingCorrY0});
+    b.room("shower-0", "Shower room", "shower", {14.5, 0, 18, kBuildingCorrY0});
+    b.room("hall", "Entrance hall", "common", {18, 0, 28, kBuildingCorrY0});
+    b.room("therapy", "Therapy room", "common", {28, 0, 42, kBuildingCorrY0});
+    b.room("garden", "Garden", "garden", {18, -12, 38, 0});
+    b.doorToNearest("dining", corridor, kDoubleDoor);
+    for (const char *id : {"chapel", "games", "tv", "hall", "therapy"})
+        b.doorToNearest(id, corridor, kDoubleDoor);
+    for (const char *id : {"nurse", "visit", "shower-0"})
+        b.doorToNearest(id, corridor, kWideDoor);
+    b.door("hall", "garden", kGardenDoor);
+}
+
+void buildingUpperFloor(FloorBuilder &b, int level, int &room)
+{
+    std::vector<std::string> corridor;
+    buildingCorridor(b, level, corridor);
+    buildingLobbies(b, level, corridor);
+    const auto privateRoom = [&](Rect r) {
+        const std::string id = numbered("p", ++room, 2);
+        b.room(id, "Room " + std::to_string(level) + numbered("", room, 2), "private", r);
+        b.doorToNearest(id, corridor, kPrivateDoor);
+    };
+    const Real n = kBuildingCorrY1;
+    for (int slot = 0; slot < 13; ++slot) { // north: a lounge over slots 5–6, private rooms else
+        if (slot == 5) {
+            const std::string lounge = floorId("lounge", level, 0);
+            b.room(lounge, "Lounge", "common", {5 * kRoomWidth, n, 7 * kRoomWidth, n + kBuildingDepth});
+            b.doorToNearest(lounge, corridor, kDoubleDoor);
+        }
+        if (slot == 5 || slot == 6)
+            continue;
+        privateRoom({slot * kRoomWidth, n, (slot + 1) * kRoomWidth, n + kBuildingDepth});
+    }
+    const std::string shower = floorId("shower-", level, 0);
+    b.room(shower, "Shower room", "shower", {kRoomWidth, 0, 2 * kRoomWidth, kBuildingCorrY0});
+    b.doorToNearest(shower, corridor, kWideDoor);
+    for (int slot = 2; slot < 11; ++slot) // south: nine private rooms, then the tea kitchen
+        privateRoom({slot * kRoomWidth, 0, (slot + 1) * kRoomWidth, kBuildingCorrY0});
+    const std::string kitchen = floorId("kitchen", level, 0);
+    b.room(kitchen, "Tea kitchen", "common", {11 * kRoomWidth, 0, 12 * kRoomWidth, kBuildingCorrY0});
+    b.doorToNearest(kitchen, corridor, kWideDoor);
+}
+
 } // namespace
 
 std::vector<RoomClass> defaultRoomClasses()
@@ -502,6 +599,58 @@ Home generateSyntheticHome(int rooms, std::uint64_t seed)
     SyntheticLayout(b, rooms).build();
     b.finish();
     addResidents(home, seed);
+    return home;
+}
+
+Home generateBuildingHome(int floors, std::uint64_t seed)
+{
+    floors = std::clamp(floors, 2, 5);
+    Home home;
+    home.name = "Care home on " + std::to_string(floors) + " floors";
+    setCommonParameters(home);
+    home.robotStartRegion = "hall";
+    const char *names[] = {"Ground floor", "First floor", "Second floor", "Third floor", "Fourth floor"};
+    FloorBuilder b(home);
+    int room = 0;
+    for (int level = 0; level < floors; ++level) {
+        const std::string id = "L" + std::to_string(level);
+        home.levels.push_back({id, names[level], snap(3.2 * level), {}});
+        b.onLevel(id);
+        if (level == 0)
+            buildingGroundFloor(b);
+        else
+            buildingUpperFloor(b, level, room);
+    }
+    b.finish();
+    // The lifts' doors on the lobbies' south walls, one above the other; the stairs' ends in the
+    // middle corridor segment, a flight between each two floors.
+    const std::tuple<const char *, const char *, Real, const char *> lifts[] = {
+        {"lift-a", "Lift A", kRoomWidth / 2, "lobby-a"}, {"lift-b", "Lift B", kBuildingLength - kRoomWidth / 2, "lobby-b"}};
+    for (const auto &[id, name, x, lobby] : lifts) {
+        Connector lift;
+        lift.id = id;
+        lift.name = name;
+        for (int level = 0; level < floors; ++level)
+            lift.stops.push_back({home.levels[static_cast<size_t>(level)].id, floorId(lobby, level, 0), Point(snap(x), 0)});
+        home.connectors.push_back(std::move(lift));
+    }
+    home.connectors[1].outOfService = {{10 * 3600, 11 * 3600}}; // lift B's daily service hour
+    const Real stairsX = snap(3.5 * kBuildingLength / kBuildingSegments);
+    for (int level = 0; level + 1 < floors; ++level) {
+        Connector stairs;
+        stairs.id = "stairs-" + std::to_string(level + 1);
+        stairs.name = "Stairs, flight " + std::to_string(level + 1);
+        stairs.kind = Connector::Kind::Stairs;
+        const auto &below = home.levels[static_cast<size_t>(level)];
+        const auto &above = home.levels[static_cast<size_t>(level) + 1];
+        stairs.stops = {{below.id, floorId("c", level, 4), Point(stairsX, kBuildingCorrY0)},
+                        {above.id, floorId("c", level + 1, 4), Point(stairsX, kBuildingCorrY0)}};
+        home.connectors.push_back(std::move(stairs));
+    }
+    addResidents(home, seed);
+    // Every third resident uses a wheelchair or a walker: lifts only.
+    for (size_t i = 2; i < home.residents.size(); i += 3)
+        home.residents[i].stairs = false;
     return home;
 }
 
