@@ -106,19 +106,24 @@ void FloorScene::syncRegion(int index)
     const QString oldId = item->regionId();
     item->sync(region, classColor(QString::fromStdString(region.classId)), subtitleFor(region.id));
     item->setOverlayFill(m_overlay.value(item->regionId()));
+    // The studio shows a building's first level (SPEC §14); the other levels are kept, not drawn.
+    item->setVisible(m_doc->home().levelIndex(region.level) <= 0);
     if (oldId != item->regionId())
         applySelectionAndIssues();
 }
 
 void FloorScene::syncDoorway(int index)
 {
-    m_doorways.at(static_cast<size_t>(index))->sync(m_doc->home().doorways.at(static_cast<size_t>(index)));
+    const musb::Doorway &door = m_doc->home().doorways.at(static_cast<size_t>(index));
+    DoorwayItem *item = m_doorways.at(static_cast<size_t>(index));
+    item->sync(door);
+    item->setVisible(m_doc->home().levelIndex(door.level) <= 0);
 }
 
 int FloorScene::regionAt(QPointF p) const
 {
     for (int i = static_cast<int>(m_regions.size()) - 1; i >= 0; --i)
-        if (m_regions[static_cast<size_t>(i)]->contains(p))
+        if (m_regions[static_cast<size_t>(i)]->isVisible() && m_regions[static_cast<size_t>(i)]->contains(p))
             return i;
     return -1;
 }
@@ -128,6 +133,8 @@ int FloorScene::doorwayNear(QPointF p, double tolerance) const
     int best = -1;
     double bestDistance = tolerance;
     for (size_t i = 0; i < m_doorways.size(); ++i) {
+        if (!m_doorways[i]->isVisible())
+            continue;
         const QLineF l = m_doorways[i]->line();
         const QPointF d = l.p2() - l.p1();
         const double len2 = QPointF::dotProduct(d, d);
