@@ -1,6 +1,8 @@
 #include "model/validation.h"
 
 #include "model/geometry.h"
+#include "model/levelchecks.h"
+#include "model/validationtext.h"
 #include "model/recurrence.h"
 
 #include <boost/geometry/algorithms/area.hpp>
@@ -25,53 +27,7 @@ namespace bgi = boost::geometry::index;
 
 namespace {
 
-std::string inQuotes(const std::string &id) { return "\"" + id + "\""; }
-
-std::string number(Real x, int decimals = 2)
-{
-    if (!std::isfinite(x))
-        return std::isnan(x) ? "NaN" : (x > 0 ? "infinity" : "-infinity");
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-    return buf;
-}
-
-/// A number in its shortest natural form (0.9, 10, 1e-05), for parameter values.
-std::string plain(Real x)
-{
-    if (!std::isfinite(x))
-        return number(x);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-}
-
-std::string timeText(Seconds t)
-{
-    return std::isfinite(t) && t >= 0 ? formatTimeOfDay(t) : number(t, 0) + " s";
-}
-
-/// "a", "a and b", "a, b and c".
-std::string listing(const std::vector<std::string> &items)
-{
-    std::string text;
-    for (size_t i = 0; i < items.size(); ++i) {
-        if (i > 0)
-            text += i + 1 == items.size() ? " and " : ", ";
-        text += items[i];
-    }
-    return text;
-}
-
-bool finitePoint(const Point &p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
-
-Real distanceToRing(const Point &p, const std::vector<Point> &ring)
-{
-    Real best = std::numeric_limits<Real>::infinity();
-    for (size_t i = 0; i < ring.size(); ++i)
-        best = std::min(best, distanceToSegment(p, ring[i], ring[(i + 1) % ring.size()]));
-    return best;
-}
+using namespace validationtext;
 
 using Tree = bgi::rtree<std::pair<Box, int>, bgi::rstar<16>>;
 using MultiPolygon = bg::model::multi_polygon<Polygon>;
@@ -116,20 +72,24 @@ private:
     std::vector<Polygon> m_clean;             ///< deduplicated, corrected copies
     Tree m_tree;                              ///< boxes of the regions with usable rings
     std::unordered_map<std::string, int> m_regionIndex;
+    std::vector<int> m_levelOf;               ///< level index of each region, -1 if unknown
 };
 
 Issues Validator::run()
 {
     for (size_t r = 0; r < m_home.regions.size(); ++r)
         m_regionIndex.emplace(m_home.regions[r].id, static_cast<int>(r)); // first wins
+    m_levelOf = levelchecks::regionLevels(m_home);
     checkParameters();
     if (!checkSizes())
         return std::move(m_issues);
     checkClasses();
     checkIds();
+    levelchecks::checkLevels(m_home, m_issues);
     checkRegions();
     checkOverlaps();
     checkDoorways();
+    levelchecks::checkConnectors(m_home, m_regionIndex, m_rings, m_issues);
     checkStartRegion();
     checkResidents();
     checkConnectivity();
@@ -242,16 +202,20 @@ void Validator::checkClasses()
 void Validator::checkIds()
 {
     std::set<std::string> features;
+    const std::string kinds = m_home.connectors.empty() ? "region and doorway" : "region, doorway, lift and staircase";
+    const std::string some = m_home.connectors.empty() ? "region or doorway" : "feature";
     const auto check = [&](const std::string &id, const char *what) {
         if (id.empty())
-            error("musb.features", std::string("A ") + what + " has no id; every region and doorway needs one.");
+            error("musb.features", std::string("A ") + what + " has no id; every " + kinds + " needs one.");
         else if (!features.insert(id).second)
-            error(id, "The id " + inQuotes(id) + " is used by more than one region or doorway; ids must be unique.");
+            error(id, "The id " + inQuotes(id) + " is used by more than one " + some + "; ids must be unique.");
     };
     for (const Region &r : m_home.regions)
         check(r.id, "region");
     for (const Doorway &d : m_home.doorways)
         check(d.id, "doorway");
+    for (const Connector &c : m_home.connectors)
+        check(c.id, c.isLift() ? "lift" : "staircase");
     std::set<std::string> residents;
     for (const Resident &r : m_home.residents) {
         if (r.id.empty())
@@ -369,7 +333,7 @@ void Validator::checkOverlaps()
         const Box box = boundingBox(m_rings[r]);
         for (auto it = m_tree.qbegin(bgi::intersects(box)); it != m_tree.qend(); ++it) {
             const size_t s = static_cast<size_t>(it->second);
-            if (s <= r || !m_validGeometry[s])
+            if (s <= r || !m_validGeometry[s] || m_levelOf[s] != m_levelOf[r]) // levels overlap in plan
                 continue;
             // Boxes that only touch cannot hide more than the tolerance of shared area.
             Box common;
@@ -400,8 +364,11 @@ std::vector<int> Validator::doorwayRegions(const Doorway &door) const
     const Real t = kDoorTolerance + 1e-9;
     const Box box(Point(std::min(door.a.x(), door.b.x()) - t, std::min(door.a.y(), door.b.y()) - t),
                   Point(std::max(door.a.x(), door.b.x()) + t, std::max(door.a.y(), door.b.y()) + t));
+    const int level = m_home.levelIndex(door.level);
     std::vector<int> on;
     for (auto it = m_tree.qbegin(bgi::intersects(box)); it != m_tree.qend(); ++it) {
+        if (m_levelOf[static_cast<size_t>(it->second)] != level)
+            continue;
         const std::vector<Point> &ring = m_rings[static_cast<size_t>(it->second)];
         if (distanceToRing(door.a, ring) <= t && distanceToRing(door.b, ring) <= t && distanceToRing(mid, ring) <= t)
             on.push_back(it->second);
@@ -437,6 +404,8 @@ void Validator::checkDoorways()
                                + " twice; a doorway joins two different regions.");
             named.pop_back();
         }
+        if (!levelchecks::checkDoorwayLevels(m_home, m_levelOf, door, named, m_issues))
+            continue;
         checkDoorwayGeometry(door, named);
     }
 }
@@ -595,7 +564,8 @@ void Validator::checkItemOverlaps(const Resident &resident)
 
 // --- graph -----------------------------------------------------------------------------------
 
-/// Adjacency of the regions over doorways naming two known, different regions.
+/// Adjacency of the regions over doorways naming two known, different regions, and over the lifts
+/// and stairs (for the robot: the lifts it may ride).
 std::vector<std::vector<int>> doorwayGraph(const Home &home, const std::unordered_map<std::string, int> &index,
                                            bool robot)
 {
@@ -608,6 +578,7 @@ std::vector<std::vector<int>> doorwayGraph(const Home &home, const std::unordere
         adjacency[static_cast<size_t>(a->second)].push_back(b->second);
         adjacency[static_cast<size_t>(b->second)].push_back(a->second);
     }
+    levelchecks::addConnectorEdges(home, index, adjacency, robot);
     return adjacency;
 }
 
@@ -696,6 +667,10 @@ void Validator::checkReachability()
                                      + " cannot be reached by the robot from " + inQuotes(m_home.robotStartRegion)
                                      + " (closed doorways, regions the robot may not enter, or no doorway in between).");
     }
+    std::vector<bool> reached(m_home.regions.size());
+    for (size_t r = 0; r < reached.size(); ++r)
+        reached[r] = label[r] == home && (allowed(static_cast<int>(r)) || static_cast<int>(r) == start->second);
+    levelchecks::warnUnreachableLevels(m_home, m_levelOf, reached, m_issues);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 # One folder per planner unit; append one add_subdirectory line per unit.
 add_subdirectory(floor)
 add_subdirectory(validation)
+add_subdirectory(levelvalidation)
 add_subdirectory(motionmodel)
 add_subdirectory(scheduleanalyzer)
 add_subdirectory(lastknownlocation)

@@ -1,0 +1,1 @@
+musb_add_test(tst_levelvalidation SOURCES tst_levelvalidation.cpp LIBS musb_simulation)
