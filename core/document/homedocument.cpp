@@ -40,6 +40,8 @@ void HomeDocument::renameFeatureExtras(const QString &from, const QString &to)
     moveKey(extraFeatureProperties, from, to);
     moveKey(extraGeometry, from, to);
     moveIndexed(extraQuiet, from, to);
+    moveIndexed(extraStop, from, to);
+    moveIndexed(extraOutOfService, from, to);
 }
 
 void HomeDocument::renameResidentExtras(const QString &from, const QString &to)
@@ -83,7 +85,10 @@ std::optional<QString> documentDifference(const HomeDocument &a, const HomeDocum
                           hash("room class members", a.extraClass, b.extraClass),
                           hash("resident members", a.extraResident, b.extraResident),
                           hash("schedule item members", a.extraScheduleItem, b.extraScheduleItem),
-                          hash("absence members", a.extraAbsence, b.extraAbsence)})
+                          hash("absence members", a.extraAbsence, b.extraAbsence),
+                          hash("level members", a.extraLevel, b.extraLevel),
+                          hash("stop members", a.extraStop, b.extraStop),
+                          hash("out_of_service members", a.extraOutOfService, b.extraOutOfService)})
         if (d)
             return d;
     if (a.mapPath != b.mapPath)

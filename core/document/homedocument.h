@@ -22,7 +22,11 @@ namespace musb::doc {
 /// - extraClass: the room class id;
 /// - extraResident: the resident id;
 /// - extraScheduleItem: "resident-id#index" (index into Resident::schedule);
-/// - extraAbsence: "resident-id#index" (index into Resident::absent).
+/// - extraAbsence: "resident-id#index" (index into Resident::absent);
+/// - extraLevel: the level id (an entry of musb.levels);
+/// - extraStop: "connector-id#index" (index into Connector::stops);
+/// - extraOutOfService: "connector-id#index" (index into Connector::outOfService).
+/// A lift or staircase is a feature: its own members go into extraFeature and its siblings.
 /// Empty objects are never stored, so two documents compare equal member by member.
 struct HomeDocument final
 {
@@ -39,6 +43,9 @@ struct HomeDocument final
     QHash<QString, QJsonObject> extraResident;
     QHash<QString, QJsonObject> extraScheduleItem;
     QHash<QString, QJsonObject> extraAbsence;
+    QHash<QString, QJsonObject> extraLevel;
+    QHash<QString, QJsonObject> extraStop;
+    QHash<QString, QJsonObject> extraOutOfService;
     /// musb.map: path of a nav2 map.yaml relative to the home file (empty if none).
     QString mapPath;
     /// The map's own bytes, where the home carries them: read from the database with the home,
@@ -53,7 +60,8 @@ struct HomeDocument final
     }
 
     /// Moves every unknown member kept for feature `from` (feature, properties, geometry,
-    /// robot_quiet windows) to the id `to`, as a rename in the editor needs.
+    /// robot_quiet windows; a connector's stops and out_of_service windows) to the id `to`, as a
+    /// rename in the editor needs.
     void renameFeatureExtras(const QString &from, const QString &to);
     /// Moves every unknown member kept for resident `from` (resident, schedule items, absences).
     void renameResidentExtras(const QString &from, const QString &to);

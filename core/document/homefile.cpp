@@ -22,11 +22,12 @@ QString q(const std::string &s) { return QString::fromStdString(s); }
 const QStringList &memberOrder()
 {
     static const QStringList order{
-        "type", "id", "format", "version", "kind", "name", "class", "between", "closed",
-        "robot_allowed", "robot_quiet", "room", "speed", "sensing_range", "start_region",
+        "type", "id", "format", "version", "kind", "name", "class", "level", "elevation", "between", "closed",
+        "stops", "ride_seconds_per_level", "door_seconds", "mean_wait_seconds", "seconds",
+        "robot_allowed", "out_of_service", "robot_quiet", "room", "speed", "stairs", "sensing_range", "start_region",
         "schedule", "absent", "start", "end", "region", "available", "title", "days", "date",
         "from", "to", "reason", "spare_time_weight", "private", "color", "room_classes",
-        "own_room_weight", "robot", "parameters", "map", "properties", "geometry", "coordinates",
+        "own_room_weight", "robot", "parameters", "levels", "map", "properties", "geometry", "coordinates",
         "musb", "features", "residents",
         "dt", "analyzer_dt", "learned_slot", "p_a", "a", "b", "gamma", "alpha", "cooldown",
         "search_seconds_per_m2", "h_drives", "search_detect_prob", "dwell_minutes"};
@@ -56,6 +57,31 @@ QJsonObject extraOf(const QHash<QString, QJsonObject> &hash, const QString &key)
     return hash.value(key);
 }
 
+/// A list of [start, end) windows, each with its unknown members (keys "owner#index" in extra).
+QJsonArray windowsArray(const std::vector<TimeWindow> &windows, const QHash<QString, QJsonObject> &extra,
+                        const std::string &owner)
+{
+    QJsonArray array;
+    for (size_t i = 0; i < windows.size(); ++i)
+        array.append(withExtra({{"start", timeText(windows[i].start)}, {"end", timeText(windows[i].end)}},
+                               extraOf(extra, HomeDocument::itemKey(owner, qsizetype(i)))));
+    return array;
+}
+
+QJsonArray levelsArray(const HomeDocument &doc)
+{
+    QJsonArray levels;
+    for (const Level &l : doc.home.levels) {
+        QJsonObject o{{"id", q(l.id)}, {"elevation", l.elevation}};
+        if (!l.name.empty())
+            o.insert("name", q(l.name));
+        if (!l.map.empty())
+            o.insert("map", q(l.map));
+        levels.append(withExtra(o, extraOf(doc.extraLevel, q(l.id))));
+    }
+    return levels;
+}
+
 QJsonObject musbObject(const HomeDocument &doc)
 {
     const Home &home = doc.home;
@@ -82,6 +108,8 @@ QJsonObject musbObject(const HomeDocument &doc)
                      {"parameters", withExtra(params, doc.extraParameters)}};
     if (!doc.mapPath.isEmpty())
         musb.insert("map", doc.mapPath);
+    if (!home.levels.empty()) // a home of one implicit level writes none (SPEC §14)
+        musb.insert("levels", levelsArray(doc));
     return withExtra(musb, doc.extraMusb);
 }
 
@@ -102,13 +130,10 @@ QJsonObject regionFeature(const HomeDocument &doc, const Region &r)
         props.insert("name", q(r.name));
     if (!r.robotAllowed)
         props.insert("robot_allowed", false);
-    if (!r.robotQuiet.empty()) {
-        QJsonArray quiet;
-        for (size_t i = 0; i < r.robotQuiet.size(); ++i)
-            quiet.append(withExtra({{"start", timeText(r.robotQuiet[i].start)}, {"end", timeText(r.robotQuiet[i].end)}},
-                                   extraOf(doc.extraQuiet, HomeDocument::itemKey(r.id, qsizetype(i)))));
-        props.insert("robot_quiet", quiet);
-    }
+    if (!r.level.empty())
+        props.insert("level", q(r.level));
+    if (!r.robotQuiet.empty())
+        props.insert("robot_quiet", windowsArray(r.robotQuiet, doc.extraQuiet, r.id));
     QJsonArray ring;
     for (const Point &p : r.polygon.outer())
         ring.append(position(p));
@@ -123,7 +148,38 @@ QJsonObject doorwayFeature(const HomeDocument &doc, const Doorway &d)
     QJsonObject props{{"kind", "doorway"}, {"between", QJsonArray{q(d.between[0]), q(d.between[1])}}};
     if (d.closed)
         props.insert("closed", true);
+    if (!d.level.empty())
+        props.insert("level", q(d.level));
     return feature(doc, q(d.id), props, {{"type", "LineString"}, {"coordinates", QJsonArray{position(d.a), position(d.b)}}});
+}
+
+/// A lift (MultiPoint of its doors, in stop order) or a staircase (LineString of its two ends).
+QJsonObject connectorFeature(const HomeDocument &doc, const Connector &c)
+{
+    QJsonArray stops, doors;
+    for (size_t i = 0; i < c.stops.size(); ++i) {
+        const ConnectorStop &stop = c.stops[i];
+        QJsonObject o{{"region", q(stop.region)}};
+        if (!stop.level.empty())
+            o.insert("level", q(stop.level));
+        stops.append(withExtra(o, extraOf(doc.extraStop, HomeDocument::itemKey(c.id, qsizetype(i)))));
+        doors.append(position(stop.door));
+    }
+    QJsonObject props{{"kind", c.isLift() ? "lift" : "stairs"}, {"stops", stops}};
+    if (!c.name.empty())
+        props.insert("name", q(c.name));
+    if (c.isLift()) {
+        props.insert("ride_seconds_per_level", c.rideSecondsPerLevel);
+        props.insert("door_seconds", c.doorSeconds);
+        props.insert("mean_wait_seconds", c.meanWaitSeconds);
+        props.insert("robot_allowed", c.robotAllowed);
+        if (!c.outOfService.empty())
+            props.insert("out_of_service", windowsArray(c.outOfService, doc.extraOutOfService, c.id));
+    } else {
+        props.insert("seconds", c.seconds);
+    }
+    const bool line = !c.isLift() && c.stops.size() == 2;
+    return feature(doc, q(c.id), props, {{"type", line ? "LineString" : "MultiPoint"}, {"coordinates", doors}});
 }
 
 QJsonObject scheduleItem(const HomeDocument &doc, const Resident &p, size_t index)
@@ -151,6 +207,8 @@ QJsonObject resident(const HomeDocument &doc, const Resident &p)
         schedule.append(scheduleItem(doc, p, i));
     QJsonObject o{{"id", q(p.id)}, {"name", q(p.name)}, {"room", q(p.room)}, {"speed", p.speed},
                   {"schedule", schedule}};
+    if (!p.stairs)
+        o.insert("stairs", false);
     if (!p.absent.empty()) {
         QJsonArray absent;
         for (size_t i = 0; i < p.absent.size(); ++i) {
@@ -200,6 +258,8 @@ QByteArray serializeHome(const HomeDocument &doc)
         features.append(regionFeature(doc, r));
     for (const Doorway &d : doc.home.doorways)
         features.append(doorwayFeature(doc, d));
+    for (const Connector &c : doc.home.connectors)
+        features.append(connectorFeature(doc, c));
     QJsonArray residents;
     for (const Resident &p : doc.home.residents)
         residents.append(resident(doc, p));

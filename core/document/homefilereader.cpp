@@ -1,5 +1,7 @@
 #include "homefilereader.h"
 
+#include "jsonmembers.h"
+
 #include <QJsonDocument>
 #include <QJsonParseError>
 
@@ -15,22 +17,6 @@ namespace musb::doc {
 namespace {
 
 QString q(const std::string &s) { return QString::fromStdString(s); }
-QString quote(const QString &s) { return QLatin1Char('"') + s + QLatin1Char('"'); }
-
-/// The members of o that the reader did not understand, to be written back verbatim.
-QJsonObject unknownMembers(const QJsonObject &o, std::initializer_list<const char *> known)
-{
-    QJsonObject extra = o;
-    for (const char *k : known)
-        extra.remove(QLatin1String(k));
-    return extra;
-}
-
-void keep(QHash<QString, QJsonObject> &hash, const QString &key, const QJsonObject &extra)
-{
-    if (!extra.isEmpty())
-        hash.insert(key, extra);
-}
 
 /// Line and column (both 1-based) of a byte offset, for JSON syntax errors.
 std::pair<int, int> lineAndColumn(const QByteArray &text, qsizetype offset)
@@ -45,19 +31,6 @@ std::pair<int, int> lineAndColumn(const QByteArray &text, qsizetype offset)
         }
     }
     return {line, column};
-}
-
-QString shortValue(const QJsonValue &v)
-{
-    if (v.isString()) {
-        const QString s = v.toString();
-        return quote(s.size() > 40 ? s.left(40) + QStringLiteral("…") : s);
-    }
-    if (v.isDouble())
-        return QString::number(v.toDouble());
-    if (v.isBool())
-        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
-    return describeJsonType(v);
 }
 
 } // namespace
@@ -172,8 +145,9 @@ bool HomeFileReader::readMusb(const QJsonObject &musb)
         readParameters(*params);
     if (const auto map = string({QStringLiteral("musb.map"), QStringLiteral("musb")}, musb, "map"))
         m_doc.mapPath = *map;
+    readLevels(musb.value(QLatin1String("levels")));
     m_doc.extraMusb = unknownMembers(musb, {"format", "version", "name", "room_classes", "own_room_weight",
-                                            "robot", "parameters", "map"});
+                                            "robot", "parameters", "map", "levels"});
     return true;
 }
 
@@ -307,10 +281,16 @@ void HomeFileReader::readFeature(const QJsonObject &feature, qsizetype index)
         readRegion(id, feature, props);
     else if (kind.toString() == QLatin1String("doorway"))
         readDoorway(id, feature, props);
+    else if (kind.toString() == QLatin1String("lift"))
+        readConnector(id, feature, props, Connector::Kind::Lift);
+    else if (kind.toString() == QLatin1String("stairs"))
+        readConnector(id, feature, props, Connector::Kind::Stairs);
     else if (kind.isUndefined())
-        fault(id, QStringLiteral("feature %1 has no \"kind\"; it must be \"region\" or \"doorway\"").arg(quote(id)));
+        fault(id, QStringLiteral("feature %1 has no \"kind\"; it must be \"region\", \"doorway\", \"lift\" or \"stairs\"")
+                      .arg(quote(id)));
     else
-        fault(id, QStringLiteral("feature %1 has the unknown kind %2; it must be \"region\" or \"doorway\"")
+        fault(id, QStringLiteral("feature %1 has the unknown kind %2; it must be \"region\", \"doorway\", \"lift\" or "
+                                 "\"stairs\"")
                       .arg(quote(id), shortValue(kind)));
 }
 
@@ -323,6 +303,8 @@ void HomeFileReader::readRegion(const QString &id, const QJsonObject &feature, c
         r.name = name->toStdString();
     if (const auto cls = string(c, props, "class")) // a missing class is validate()'s to report
         r.classId = cls->toStdString();
+    if (const auto level = string(c, props, "level"))
+        r.level = level->toStdString();
     if (const auto allowed = boolean(c, props, "robot_allowed"))
         r.robotAllowed = *allowed;
     readQuiet(r, props.value(QLatin1String("robot_quiet")));
@@ -335,7 +317,7 @@ void HomeFileReader::readRegion(const QString &id, const QJsonObject &feature, c
     }
     keep(m_doc.extraFeature, id, unknownMembers(feature, {"type", "id", "properties", "geometry"}));
     keep(m_doc.extraFeatureProperties, id,
-         unknownMembers(props, {"kind", "name", "class", "robot_allowed", "robot_quiet"}));
+         unknownMembers(props, {"kind", "name", "class", "level", "robot_allowed", "robot_quiet"}));
     m_doc.home.regions.push_back(std::move(r));
 }
 
@@ -358,6 +340,8 @@ void HomeFileReader::readDoorway(const QString &id, const QJsonObject &feature, 
     } // a missing "between" is validate()'s to report
     if (const auto closed = boolean(c, props, "closed"))
         d.closed = *closed;
+    if (const auto level = string(c, props, "level"))
+        d.level = level->toStdString();
     if (const auto geometry = object(c, feature, "geometry")) {
         if (const auto segment = readSegment(c, *geometry)) {
             d.a = segment->first;
@@ -368,7 +352,7 @@ void HomeFileReader::readDoorway(const QString &id, const QJsonObject &feature, 
         missing(c, "geometry");
     }
     keep(m_doc.extraFeature, id, unknownMembers(feature, {"type", "id", "properties", "geometry"}));
-    keep(m_doc.extraFeatureProperties, id, unknownMembers(props, {"kind", "between", "closed"}));
+    keep(m_doc.extraFeatureProperties, id, unknownMembers(props, {"kind", "between", "closed", "level"}));
     m_doc.home.doorways.push_back(std::move(d));
 }
 
@@ -518,6 +502,8 @@ void HomeFileReader::readResident(const QJsonObject &o, qsizetype index)
         p.room = room->toStdString();
     if (const auto speed = number(c, o, "speed"))
         p.speed = *speed;
+    if (const auto stairs = boolean(c, o, "stairs"))
+        p.stairs = *stairs;
     if (const auto schedule = array(c, o, "schedule")) {
         for (qsizetype i = 0; i < schedule->size(); ++i) {
             if (schedule->at(i).isObject())
@@ -536,7 +522,7 @@ void HomeFileReader::readResident(const QJsonObject &o, qsizetype index)
                              .arg(i + 1).arg(describeJsonType(absent->at(i))));
         }
     }
-    keep(m_doc.extraResident, *id, unknownMembers(o, {"id", "name", "room", "speed", "schedule", "absent"}));
+    keep(m_doc.extraResident, *id, unknownMembers(o, {"id", "name", "room", "speed", "stairs", "schedule", "absent"}));
     m_doc.home.residents.push_back(std::move(p));
 }
 

@@ -36,6 +36,12 @@ private:
     void readFeature(const QJsonObject &feature, qsizetype index);
     void readRegion(const QString &id, const QJsonObject &feature, const QJsonObject &props);
     void readDoorway(const QString &id, const QJsonObject &feature, const QJsonObject &props);
+    // Levels, lifts and stairs (SPEC §14), in homefilelevels.cpp.
+    void readLevels(const QJsonValue &value);
+    void readConnector(const QString &id, const QJsonObject &feature, const QJsonObject &props, Connector::Kind kind);
+    void readStops(Connector &connector, const Context &c, const QJsonArray &stops);
+    void readOutOfService(Connector &connector, const QJsonValue &value);
+    std::optional<std::vector<Point>> readDoors(const Context &c, const QJsonObject &geometry, Connector::Kind kind);
     std::optional<Polygon> readPolygon(const Context &c, const QJsonObject &geometry);
     std::optional<std::pair<Point, Point>> readSegment(const Context &c, const QJsonObject &geometry);
     std::optional<Point> readPosition(const Context &c, const QJsonValue &v, const QString &what);

@@ -83,6 +83,7 @@ public:
         items("region", a.regions, b.regions, [this](const std::string &w, const Region &x, const Region &y) {
             same(w + " name", x.name, y.name);
             same(w + " class", x.classId, y.classId);
+            same(w + " level", x.level, y.level);
             same(w + " robot_allowed", x.robotAllowed, y.robotAllowed);
             ring(w + " outer ring", x.polygon.outer(), y.polygon.outer());
             same(w + " number of holes", x.polygon.inners().size(), y.polygon.inners().size());
@@ -99,11 +100,52 @@ public:
         items("doorway", a.doorways, b.doorways, [this](const std::string &w, const Doorway &x, const Doorway &y) {
             same(w + " between[0]", x.between[0], y.between[0]);
             same(w + " between[1]", x.between[1], y.between[1]);
+            same(w + " level", x.level, y.level);
             same(w + " closed", x.closed, y.closed);
             same(w + " a.x", x.a.x(), y.a.x());
             same(w + " a.y", x.a.y(), y.a.y());
             same(w + " b.x", x.b.x(), y.b.x());
             same(w + " b.y", x.b.y(), y.b.y());
+        });
+    }
+
+    void levels(const Home &a, const Home &b)
+    {
+        items("level", a.levels, b.levels, [this](const std::string &w, const Level &x, const Level &y) {
+            same(w + " name", x.name, y.name);
+            same(w + " elevation", x.elevation, y.elevation);
+            same(w + " map", x.map, y.map);
+        });
+    }
+
+    void windows(const std::string &w, const std::vector<TimeWindow> &x, const std::vector<TimeWindow> &y)
+    {
+        same("number of " + w + " windows", x.size(), y.size());
+        for (size_t k = 0; !differs() && k < x.size(); ++k) {
+            same(w + " " + std::to_string(k) + " start", x[k].start, y[k].start);
+            same(w + " " + std::to_string(k) + " end", x[k].end, y[k].end);
+        }
+    }
+
+    void connectors(const Home &a, const Home &b)
+    {
+        items("connector", a.connectors, b.connectors, [this](const std::string &w, const Connector &x, const Connector &y) {
+            same(w + " name", x.name, y.name);
+            same(w + " kind", static_cast<int>(x.kind), static_cast<int>(y.kind));
+            same(w + " number of stops", x.stops.size(), y.stops.size());
+            for (size_t k = 0; !differs() && k < x.stops.size(); ++k) {
+                const std::string v = w + " stop " + std::to_string(k);
+                same(v + " level", x.stops[k].level, y.stops[k].level);
+                same(v + " region", x.stops[k].region, y.stops[k].region);
+                same(v + " door x", x.stops[k].door.x(), y.stops[k].door.x());
+                same(v + " door y", x.stops[k].door.y(), y.stops[k].door.y());
+            }
+            same(w + " ride_seconds_per_level", x.rideSecondsPerLevel, y.rideSecondsPerLevel);
+            same(w + " door_seconds", x.doorSeconds, y.doorSeconds);
+            same(w + " mean_wait_seconds", x.meanWaitSeconds, y.meanWaitSeconds);
+            same(w + " robot_allowed", x.robotAllowed, y.robotAllowed);
+            windows(w + " out_of_service", x.outOfService, y.outOfService);
+            same(w + " seconds", x.seconds, y.seconds);
         });
     }
 
@@ -128,6 +170,7 @@ public:
             same(w + " name", x.name, y.name);
             same(w + " room", x.room, y.room);
             same(w + " speed", x.speed, y.speed);
+            same(w + " stairs", x.stairs, y.stairs);
             same(w + " number of schedule items", x.schedule.size(), y.schedule.size());
             for (size_t k = 0; !differs() && k < x.schedule.size(); ++k)
                 item(w + " schedule item " + std::to_string(k), x.schedule[k], y.schedule[k]);
@@ -159,8 +202,10 @@ std::optional<std::string> homeDifference(const Home &a, const Home &b)
     c.same("robot start_region", a.robotStartRegion, b.robotStartRegion);
     c.parameters(a.params, b.params);
     c.classes(a, b);
+    c.levels(a, b);
     c.regions(a, b);
     c.doorways(a, b);
+    c.connectors(a, b);
     c.residents(a, b);
     return c.result();
 }

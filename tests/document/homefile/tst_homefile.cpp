@@ -81,6 +81,27 @@ const char *kBase = R"({
 
 QByteArray base() { return QByteArray(kBase); }
 
+const char *kDoor = R"("geometry": {"type": "LineString", "coordinates": [[6, 2], [6, 3]]}})";
+
+/// The base file with one more feature after the doorway (a lift or stairs).
+QByteArray withFeature(const char *feature)
+{
+    QByteArray json = base();
+    return json.replace(kDoor, QByteArray(kDoor) + ",\n    " + feature);
+}
+
+const char *kLift = R"({"type": "Feature", "id": "lift-a", "properties": {"kind": "lift", "stops": [)"
+                    R"({"level": "L0", "region": "hall"}, {"level": "L0", "region": "room"}]},)"
+                    R"( "geometry": {"type": "MultiPoint", "coordinates": [[1, 1], [7, 1]]}})";
+
+QByteArray withLift(const char *from, const char *to)
+{
+    QByteArray lift(kLift);
+    if (!lift.contains(from))
+        qFatal("test bug: \"%s\" is not in the lift", from);
+    return withFeature(lift.replace(from, to).constData());
+}
+
 QByteArray replaced(const char *from, const char *to)
 {
     QByteArray json = base();
@@ -114,6 +135,10 @@ private slots:
     void failedSaveLeavesOldFile();
     void failedWriteLeavesOldFile();
     void defaultHomeLoadsClean();
+    void floorplansSaveBackByteForByte();
+    void multiLevelFileSavesBackByteForByte();
+    void levelFault_data();
+    void levelFault();
     void defaultHomeMirrorsTable1();
     void defaultHomeIsTheGeneratorsOutput();
 };
@@ -130,6 +155,120 @@ void TestHomeFile::roundTrip_data()
     QTest::addColumn<QString>("path");
     QTest::newRow("every member") << kData + QStringLiteral("/full.json");
     QTest::newRow("default home") << kDefaultHome;
+    QTest::newRow("three levels") << kData + QStringLiteral("/levels.json");
+}
+
+void TestHomeFile::floorplansSaveBackByteForByte()
+{
+    const QDir dir(QStringLiteral(MUSB_FLOORPLANS));
+    const QStringList files = dir.entryList({QStringLiteral("*.json")}, QDir::Files);
+    QVERIFY(!files.isEmpty());
+    for (const QString &name : files) {
+        const QByteArray bytes = readAll(dir.filePath(name));
+        const LoadResult r = parseHome(bytes);
+        QVERIFY2(r.ok(), qPrintable(name + u'\n' + describe(r.issues)));
+        QVERIFY2(serializeHome(*r.document) == bytes, qPrintable(name + QStringLiteral(" does not save back byte for byte")));
+    }
+}
+
+void TestHomeFile::multiLevelFileSavesBackByteForByte()
+{
+    const QByteArray bytes = readAll(kData + QStringLiteral("/levels.json"));
+    const LoadResult r = parseHome(bytes);
+    QVERIFY2(r.ok(), qPrintable(describe(r.issues)));
+    QCOMPARE(serializeHome(*r.document), bytes);
+    const Issues issues = checkHome(*r.document);
+    QVERIFY2(issues.empty(), qPrintable(describe(issues)));
+
+    const HomeDocument &d = *r.document;
+    const Home &h = d.home;
+    QCOMPARE(h.levels.size(), size_t(3));
+    QCOMPARE(h.levels[1].elevation, 3.2);
+    QCOMPARE(h.levels[1].map, std::string("first.yaml"));
+    QVERIFY(h.levels[2].map.empty());
+    QCOMPARE(h.regions[2].level, std::string("L1"));
+    QCOMPARE(h.doorways[2].level, std::string("L2"));
+    QCOMPARE(h.connectors.size(), size_t(2));
+    const Connector &lift = h.connectors[0];
+    QVERIFY(lift.isLift());
+    QCOMPARE(lift.name, std::string("Lift A"));
+    QCOMPARE(lift.stops.size(), size_t(3));
+    QCOMPARE(lift.stops[2].level, std::string("L2"));
+    QCOMPARE(lift.stops[2].region, std::string("hall2"));
+    QCOMPARE(lift.stops[1].door.y(), 0.2);
+    QCOMPARE(lift.outOfService.size(), size_t(1));
+    QCOMPARE(lift.outOfService[0].end, 3.5 * 3600);
+    const Connector &stairs = h.connectors[1];
+    QVERIFY(!stairs.isLift());
+    QCOMPARE(stairs.seconds, 45.0);
+    QCOMPARE(stairs.stops[1].door.x(), 5.0);
+    QVERIFY(h.residents[0].stairs);
+    QVERIFY(!h.residents[1].stairs);
+    // Unknown members of levels, connectors, stops and windows are kept where they were.
+    QCOMPARE(d.extraLevel.value(QStringLiteral("L0"))[u"x_note"].toString(), QStringLiteral("entrance"));
+    QCOMPARE(d.extraFeatureProperties.value(QStringLiteral("lift-a"))[u"x_vendor"].toString(), QStringLiteral("Kone"));
+    QCOMPARE(d.extraGeometry.value(QStringLiteral("lift-a"))[u"x_note"].toString(), QStringLiteral("cabin doors"));
+    QCOMPARE(d.extraStop.value(QStringLiteral("lift-a#0"))[u"x_button"].toString(), QStringLiteral("G"));
+    QCOMPARE(d.extraOutOfService.value(QStringLiteral("lift-a#0"))[u"why"].toString(), QStringLiteral("maintenance"));
+    QVERIFY(d.extraMusb.isEmpty());
+
+    // A home without levels writes none of the new members.
+    const QByteArray single = serializeHome(*parseHome(base()).document);
+    for (const char *member : {"\"levels\"", "\"level\"", "\"stairs\"", "\"stops\""})
+        QVERIFY2(!single.contains(member), member);
+}
+
+void TestHomeFile::levelFault_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<QString>("feature");
+    QTest::addColumn<QString>("message");
+
+    QTest::newRow("a lift as a polygon")
+        << withLift(R"("type": "MultiPoint", "coordinates": [[1, 1], [7, 1]])",
+                    R"("type": "Polygon", "coordinates": [[[1, 1], [2, 1], [2, 2], [1, 1]]])")
+        << "lift-a" << "the geometry must be a MultiPoint of the stops' doors, not \"Polygon\"";
+    QTest::newRow("fewer doors than stops") << withLift("[[1, 1], [7, 1]]", "[[1, 1]]") << "lift-a"
+                                            << "the geometry has 1 positions for 2 stops";
+    QTest::newRow("a door that is not a position") << withLift("[7, 1]", "[7]") << "lift-a"
+                                                   << "position 2 of the MultiPoint must be [x, y]";
+    QTest::newRow("a stop that is not an object") << withLift(R"({"level": "L0", "region": "room"})", "\"room\"")
+                                                  << "lift-a" << "stop 2: must be an object";
+    QTest::newRow("no stops") << withLift(R"("stops": [)", R"("halts": [)") << "lift-a" << "\"stops\" is missing";
+    QTest::newRow("a level that is not text") << withLift(R"("level": "L0", "region": "hall")", R"("level": 0, "region": "hall")")
+                                              << "lift-a" << "stop 1: \"level\" must be a string";
+    QTest::newRow("a wait that is not a number")
+        << withLift(R"("kind": "lift",)", R"("kind": "lift", "mean_wait_seconds": "long",)") << "lift-a"
+        << "\"mean_wait_seconds\" must be a number";
+    QTest::newRow("an out_of_service time")
+        << withLift(R"("kind": "lift",)", R"("kind": "lift", "out_of_service": [{"start": "25:00", "end": "26:00"}],)")
+        << "lift-a" << "out_of_service window 1: \"start\" is \"25:00\"";
+    QTest::newRow("stairs as a polygon")
+        << withFeature(R"({"type": "Feature", "id": "st", "properties": {"kind": "stairs", "stops": [], "seconds": 40},)"
+                       R"( "geometry": {"type": "Point", "coordinates": [1, 1]}})")
+        << "st" << "a LineString or MultiPoint of the two ends";
+    QTest::newRow("levels not a list")
+        << replaced(R"("parameters": {"dt": 10, "cooldown": 4})", R"("parameters": {"dt": 10, "cooldown": 4}, "levels": {})")
+        << "musb.levels" << "musb.levels must be an array of levels, not an object";
+    QTest::newRow("a level without id")
+        << replaced(R"("parameters": {"dt": 10, "cooldown": 4})",
+                    R"("parameters": {"dt": 10, "cooldown": 4}, "levels": [{"name": "Ground"}])")
+        << "musb.levels[0]" << "musb.levels[0] has no \"id\"";
+    QTest::newRow("an elevation that is not a number")
+        << replaced(R"("parameters": {"dt": 10, "cooldown": 4})",
+                    R"("parameters": {"dt": 10, "cooldown": 4}, "levels": [{"id": "L0", "elevation": "low"}])")
+        << "L0" << "level \"L0\": \"elevation\" must be a number";
+    QTest::newRow("a region's level that is not text")
+        << replaced(R"("kind": "region", "name": "Hall")", R"("kind": "region", "level": 1, "name": "Hall")") << "hall"
+        << "region \"hall\": \"level\" must be a string";
+    QTest::newRow("stairs that are not true or false")
+        << replaced(R"("speed": 0.15,)", R"("speed": 0.15, "stairs": "no",)") << "r01"
+        << "resident \"r01\": \"stairs\" must be true or false";
+}
+
+void TestHomeFile::levelFault()
+{
+    parseFault();
 }
 
 void TestHomeFile::roundTrip()

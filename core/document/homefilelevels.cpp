@@ -1,0 +1,188 @@
+// The parts of a home file that SPEC §14 adds: musb.levels, and lifts and stairs as features.
+
+#include "homefilereader.h"
+
+#include "jsonmembers.h"
+
+#include <limits>
+
+namespace musb::doc {
+
+namespace {
+
+QString q(const std::string &s) { return QString::fromStdString(s); }
+
+} // namespace
+
+void HomeFileReader::readLevels(const QJsonValue &value)
+{
+    if (value.isUndefined())
+        return;
+    const QString member = QStringLiteral("musb.levels");
+    if (!value.isArray()) {
+        fault(member, QStringLiteral("musb.levels must be an array of levels, not %1").arg(describeJsonType(value)));
+        return;
+    }
+    const QJsonArray levels = value.toArray();
+    for (qsizetype i = 0; i < levels.size(); ++i) {
+        const QString path = QStringLiteral("musb.levels[%1]").arg(i);
+        if (!levels[i].isObject()) {
+            fault(path, QStringLiteral("%1 must be an object, not %2").arg(path, describeJsonType(levels[i])));
+            continue;
+        }
+        const QJsonObject o = levels[i].toObject();
+        const auto id = string({path, path}, o, "id");
+        if (!id || id->isEmpty()) {
+            if (!o.contains(QLatin1String("id")))
+                fault(path, QStringLiteral("%1 has no \"id\"").arg(path));
+            else if (id)
+                fault(path, QStringLiteral("%1 has an empty \"id\"").arg(path));
+            continue;
+        }
+        const Context c{*id, QStringLiteral("level %1").arg(quote(*id))};
+        Level level;
+        level.id = id->toStdString();
+        if (const auto name = string(c, o, "name"))
+            level.name = name->toStdString();
+        if (const auto elevation = number(c, o, "elevation"))
+            level.elevation = *elevation;
+        if (const auto map = string(c, o, "map"))
+            level.map = map->toStdString();
+        keep(m_doc.extraLevel, *id, unknownMembers(o, {"id", "name", "elevation", "map"}));
+        m_doc.home.levels.push_back(std::move(level));
+    }
+}
+
+void HomeFileReader::readConnector(const QString &id, const QJsonObject &feature, const QJsonObject &props,
+                                   Connector::Kind kind)
+{
+    const bool lift = kind == Connector::Kind::Lift;
+    const Context c{id, QStringLiteral("%1 %2").arg(QLatin1String(lift ? "lift" : "stairs"), quote(id))};
+    Connector connector;
+    connector.id = id.toStdString();
+    connector.kind = kind;
+    if (const auto name = string(c, props, "name"))
+        connector.name = name->toStdString();
+    if (const auto stops = array(c, props, "stops"))
+        readStops(connector, c, *stops);
+    else if (!props.contains(QLatin1String("stops")))
+        missing(c, "stops");
+    if (lift) {
+        const std::pair<const char *, Real *> numbers[] = {{"ride_seconds_per_level", &connector.rideSecondsPerLevel},
+                                                           {"door_seconds", &connector.doorSeconds},
+                                                           {"mean_wait_seconds", &connector.meanWaitSeconds}};
+        for (const auto &[key, target] : numbers)
+            if (const auto v = number(c, props, key))
+                *target = *v;
+        if (const auto allowed = boolean(c, props, "robot_allowed"))
+            connector.robotAllowed = *allowed;
+        readOutOfService(connector, props.value(QLatin1String("out_of_service")));
+    } else if (const auto seconds = number(c, props, "seconds")) {
+        connector.seconds = *seconds;
+    }
+    if (const auto geometry = object(c, feature, "geometry")) {
+        if (const auto doors = readDoors(c, *geometry, kind)) {
+            if (doors->size() == connector.stops.size()) {
+                for (size_t i = 0; i < doors->size(); ++i)
+                    connector.stops[i].door = (*doors)[i];
+            } else {
+                fault(c, QStringLiteral("the geometry has %1 positions for %2 stops; it needs one door per stop, in "
+                                        "the order of \"stops\"")
+                             .arg(doors->size())
+                             .arg(connector.stops.size()));
+            }
+        }
+        keep(m_doc.extraGeometry, id, unknownMembers(*geometry, {"type", "coordinates"}));
+    } else if (!feature.contains(QLatin1String("geometry"))) {
+        missing(c, "geometry");
+    }
+    keep(m_doc.extraFeature, id, unknownMembers(feature, {"type", "id", "properties", "geometry"}));
+    keep(m_doc.extraFeatureProperties, id,
+         lift ? unknownMembers(props, {"kind", "name", "stops", "ride_seconds_per_level", "door_seconds",
+                                       "mean_wait_seconds", "robot_allowed", "out_of_service"})
+              : unknownMembers(props, {"kind", "name", "stops", "seconds"}));
+    m_doc.home.connectors.push_back(std::move(connector));
+}
+
+void HomeFileReader::readStops(Connector &connector, const Context &c, const QJsonArray &stops)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (qsizetype i = 0; i < stops.size(); ++i) {
+        // Every entry takes its place, faulty or not, so that the doors of the geometry stay in step.
+        ConnectorStop stop{{}, {}, Point(nan, nan)};
+        const Context s{c.feature, c.object + QStringLiteral(", stop %1").arg(i + 1)};
+        if (!stops[i].isObject()) {
+            fault(s, QStringLiteral("must be an object {\"level\", \"region\"}, not %1").arg(describeJsonType(stops[i])));
+        } else {
+            const QJsonObject o = stops[i].toObject();
+            if (const auto level = string(s, o, "level"))
+                stop.level = level->toStdString();
+            if (const auto region = string(s, o, "region")) // a missing region is validate()'s to report
+                stop.region = region->toStdString();
+            keep(m_doc.extraStop, HomeDocument::itemKey(connector.id, i), unknownMembers(o, {"level", "region"}));
+        }
+        connector.stops.push_back(std::move(stop));
+    }
+}
+
+void HomeFileReader::readOutOfService(Connector &connector, const QJsonValue &value)
+{
+    const QString id = q(connector.id);
+    if (value.isUndefined())
+        return;
+    if (!value.isArray()) {
+        fault(id, QStringLiteral("lift %1: \"out_of_service\" must be an array of {\"start\", \"end\"}, not %2")
+                      .arg(quote(id), describeJsonType(value)));
+        return;
+    }
+    const QJsonArray windows = value.toArray();
+    for (qsizetype i = 0; i < windows.size(); ++i) {
+        const Context c{id, QStringLiteral("lift %1, out_of_service window %2").arg(quote(id)).arg(i + 1)};
+        if (!windows[i].isObject()) {
+            fault(c, QStringLiteral("must be an object {\"start\", \"end\"}, not %1").arg(describeJsonType(windows[i])));
+            continue;
+        }
+        const QJsonObject o = windows[i].toObject();
+        const auto start = time(c, o, "start", true);
+        const auto end = time(c, o, "end", true);
+        if (!start || !end)
+            continue;
+        keep(m_doc.extraOutOfService, HomeDocument::itemKey(connector.id, qsizetype(connector.outOfService.size())),
+             unknownMembers(o, {"start", "end"}));
+        connector.outOfService.push_back(TimeWindow{*start, *end});
+    }
+}
+
+std::optional<std::vector<Point>> HomeFileReader::readDoors(const Context &c, const QJsonObject &geometry,
+                                                            Connector::Kind kind)
+{
+    const bool lift = kind == Connector::Kind::Lift;
+    const QString type = geometry.value(QLatin1String("type")).toString();
+    if (type != QLatin1String("MultiPoint") && (lift || type != QLatin1String("LineString"))) {
+        fault(c, QStringLiteral("the geometry must be %1, not %2")
+                     .arg(lift ? QStringLiteral("a MultiPoint of the stops' doors")
+                               : QStringLiteral("a LineString or MultiPoint of the two ends"),
+                          type.isEmpty() ? describeJsonType(geometry.value(QLatin1String("type"))) : quote(type)));
+        return std::nullopt;
+    }
+    const QJsonValue coordinates = geometry.value(QLatin1String("coordinates"));
+    if (!coordinates.isArray()) {
+        fault(c, QStringLiteral("the %1's \"coordinates\" must be an array of [x, y], not %2")
+                     .arg(type, describeJsonType(coordinates)));
+        return std::nullopt;
+    }
+    std::vector<Point> doors;
+    bool complete = true;
+    const QJsonArray positions = coordinates.toArray();
+    for (qsizetype i = 0; i < positions.size(); ++i) {
+        if (const auto p = readPosition(c, positions[i], QStringLiteral("position %1 of the %2").arg(i + 1).arg(type)))
+            doors.push_back(*p);
+        else
+            complete = false;
+    }
+    if (!complete)
+        return std::nullopt;
+    return doors;
+}
+
+} // namespace musb::doc
