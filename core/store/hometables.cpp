@@ -1,5 +1,7 @@
 #include "hometables.h"
 
+#include "hometablesupport.h"
+
 #include "connection.h"
 #include "storeerror.h"
 
@@ -14,114 +16,9 @@
 
 namespace musb::store {
 
+using namespace tables;
+
 namespace {
-
-using doc::HomeDocument;
-
-/// Never a null QString: Qt SQL binds a null string as NULL, and these columns are NOT NULL.
-QString nonNull(QString text)
-{
-    return text.isNull() ? QStringLiteral("") : text;
-}
-
-/// A std::string for a NOT NULL text column.
-QString sqlText(const std::string &text)
-{
-    return nonNull(QString::fromStdString(text));
-}
-
-std::string ss(const QVariant &value)
-{
-    return value.toString().toStdString();
-}
-
-QVariant nullText()
-{
-    return QVariant(QMetaType::fromType<QString>());
-}
-
-QString compact(const QJsonObject &object)
-{
-    return QString::fromUtf8(QJsonDocument(object).toJson(QJsonDocument::Compact));
-}
-
-QString compact(const QJsonArray &array)
-{
-    return QString::fromUtf8(QJsonDocument(array).toJson(QJsonDocument::Compact));
-}
-
-/// NULL for no unknown members, so that "none" and "an empty object" never blur.
-QVariant objectColumn(const QJsonObject &object)
-{
-    return object.isEmpty() ? nullText() : QVariant(compact(object));
-}
-
-QVariant hashColumn(const QHash<QString, QJsonObject> &hash, const QString &key)
-{
-    const auto it = hash.constFind(key);
-    return it == hash.constEnd() ? nullText() : QVariant(compact(*it));
-}
-
-[[noreturn]] void damaged(const QString &home, const QString &what)
-{
-    throw StoreError(StoreError::Kind::Damaged, QStringLiteral("home \"%1\" in the database: %2").arg(home, what));
-}
-
-QJsonDocument parseJson(const QVariant &column, const QString &home, const QString &what)
-{
-    QJsonParseError error;
-    QJsonDocument document = QJsonDocument::fromJson(column.toString().toUtf8(), &error);
-    if (error.error != QJsonParseError::NoError)
-        damaged(home, what + QStringLiteral(" is not valid JSON (") + error.errorString() + u')');
-    return document;
-}
-
-QJsonObject objectFrom(const QVariant &column, const QString &home, const QString &what)
-{
-    if (column.isNull())
-        return {};
-    const QJsonDocument document = parseJson(column, home, what);
-    if (!document.isObject())
-        damaged(home, what + QStringLiteral(" is not a JSON object"));
-    return document.object();
-}
-
-QJsonArray arrayFrom(const QVariant &column, const QString &home, const QString &what)
-{
-    const QJsonDocument document = parseJson(column, home, what);
-    if (!document.isArray())
-        damaged(home, what + QStringLiteral(" is not a JSON array"));
-    return document.array();
-}
-
-/// Reads [[a, b], …] of numbers.
-std::vector<std::pair<double, double>> pairsFrom(const QVariant &column, const QString &home, const QString &what)
-{
-    std::vector<std::pair<double, double>> pairs;
-    for (const QJsonValue &item : arrayFrom(column, home, what)) {
-        const QJsonArray pair = item.toArray();
-        if (pair.size() != 2 || !pair[0].isDouble() || !pair[1].isDouble())
-            damaged(home, what + QStringLiteral(" holds something else than pairs of numbers"));
-        pairs.emplace_back(pair[0].toDouble(), pair[1].toDouble());
-    }
-    return pairs;
-}
-
-QString polygonText(const Polygon &polygon)
-{
-    QJsonArray ring;
-    for (const Point &p : polygon.outer())
-        ring.append(QJsonArray{p.x(), p.y()});
-    return compact(ring);
-}
-
-QString windowsText(const std::vector<TimeWindow> &windows)
-{
-    QJsonArray array;
-    for (const TimeWindow &w : windows)
-        array.append(QJsonArray{w.start, w.end});
-    return compact(array);
-}
 
 QString daysText(const std::vector<Weekday> &days)
 {
@@ -145,12 +42,14 @@ constexpr ExtraHash kExtraHashes[] = {
     {"geometry", &HomeDocument::extraGeometry}, {"quiet", &HomeDocument::extraQuiet},
     {"class", &HomeDocument::extraClass},       {"resident", &HomeDocument::extraResident},
     {"schedule_item", &HomeDocument::extraScheduleItem}, {"absence", &HomeDocument::extraAbsence},
+    {"level", &HomeDocument::extraLevel},       {"stop", &HomeDocument::extraStop},
+    {"out_of_service", &HomeDocument::extraOutOfService},
 };
 
 /// The keys that have a row to live in, per extra hash (in kExtraHashes order).
 std::array<QSet<QString>, std::size(kExtraHashes)> ownedKeys(const HomeDocument &d)
 {
-    QSet<QString> features, quiet, classes, residents, items, absences;
+    QSet<QString> features, quiet, classes, residents, items, absences, levels, stops, outOfService;
     for (const Region &r : d.home.regions) {
         features << sqlText(r.id);
         for (size_t i = 0; i < r.robotQuiet.size(); ++i)
@@ -158,6 +57,15 @@ std::array<QSet<QString>, std::size(kExtraHashes)> ownedKeys(const HomeDocument 
     }
     for (const Doorway &w : d.home.doorways)
         features << sqlText(w.id);
+    for (const Connector &c : d.home.connectors) {
+        features << sqlText(c.id);
+        for (size_t i = 0; i < c.stops.size(); ++i)
+            stops << HomeDocument::itemKey(c.id, qsizetype(i));
+        for (size_t i = 0; i < c.outOfService.size(); ++i)
+            outOfService << HomeDocument::itemKey(c.id, qsizetype(i));
+    }
+    for (const Level &l : d.home.levels)
+        levels << sqlText(l.id);
     for (const RoomClass &c : d.home.classes)
         classes << sqlText(c.id);
     for (const Resident &r : d.home.residents) {
@@ -167,7 +75,7 @@ std::array<QSet<QString>, std::size(kExtraHashes)> ownedKeys(const HomeDocument 
         for (size_t i = 0; i < r.absent.size(); ++i)
             absences << HomeDocument::itemKey(r.id, qsizetype(i));
     }
-    return {features, features, features, quiet, classes, residents, items, absences};
+    return {features, features, features, quiet, classes, residents, items, absences, levels, stops, outOfService};
 }
 
 /// Unknown members whose owner is not in the home: kept all the same (lossless, whatever the keys).
@@ -194,18 +102,6 @@ void mergeOtherExtras(const QJsonObject &other, HomeDocument &d)
         for (auto it = orphans.constBegin(); it != orphans.constEnd(); ++it)
             (d.*extra.member).insert(it.key(), it.value().toObject());
     }
-}
-
-/// The extraQuiet entries of one region as {index: {…}} (NULL: none).
-QVariant quietExtras(const HomeDocument &d, const Region &r)
-{
-    QJsonObject byIndex;
-    for (size_t i = 0; i < r.robotQuiet.size(); ++i) {
-        const auto it = d.extraQuiet.constFind(HomeDocument::itemKey(r.id, qsizetype(i)));
-        if (it != d.extraQuiet.constEnd())
-            byIndex.insert(QString::number(i), *it);
-    }
-    return objectColumn(byIndex);
 }
 
 // ---- the homes row ---------------------------------------------------------------------------
@@ -266,7 +162,8 @@ public:
         : m_progress(progress)
     {
         const Home &h = d.home;
-        m_total = qsizetype(h.classes.size() + h.regions.size() + h.doorways.size() + h.residents.size());
+        m_total = qsizetype(h.classes.size() + h.regions.size() + h.doorways.size() + h.residents.size()
+                            + h.levels.size() + h.connectors.size());
         for (const Resident &r : h.residents)
             m_total += qsizetype(r.schedule.size() + r.absent.size());
     }
@@ -282,14 +179,6 @@ private:
     qsizetype m_done = 0;
     qsizetype m_total = 0;
 };
-
-/// Runs a prepared statement with values bound in order.
-void run(const Connection &c, QSqlQuery &query, const QVariantList &values)
-{
-    for (int i = 0; i < values.size(); ++i)
-        query.bindValue(i, values[i]);
-    c.exec(query);
-}
 
 } // namespace
 
@@ -331,7 +220,8 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
 {
     const Connection &c = m_connection;
     // Residents first: their schedule items and absences go with them (ON DELETE CASCADE).
-    for (const char *table : {"residents", "doorways", "regions", "room_classes"})
+    // Connectors likewise, with their stops.
+    for (const char *table : {"residents", "connectors", "doorways", "regions", "room_classes", "levels"})
         c.exec(QStringLiteral("DELETE FROM %1 WHERE home_id = ?").arg(QLatin1String(table)), {id});
     RowCounter row(d, progress);
 
@@ -345,29 +235,30 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
 
     QSqlQuery region = c.prepare(QStringLiteral(
         "INSERT INTO regions (home_id, region_key, ord, name, class_key, polygon, robot_allowed, robot_quiet, "
-        "extra, extra_properties, extra_geometry, extra_quiet) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+        "extra, extra_properties, extra_geometry, extra_quiet, level_key) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
     for (size_t i = 0; i < d.home.regions.size(); ++i, row()) {
         const Region &r = d.home.regions[i];
         const QString key = sqlText(r.id);
         run(c, region, {id, key, int(i), sqlText(r.name), sqlText(r.classId), polygonText(r.polygon), int(r.robotAllowed),
                         windowsText(r.robotQuiet), hashColumn(d.extraFeature, key),
                         hashColumn(d.extraFeatureProperties, key), hashColumn(d.extraGeometry, key),
-                        quietExtras(d, r)});
+                        indexedExtras(d.extraQuiet, r.id, r.robotQuiet.size()), sqlText(r.level)});
     }
 
     QSqlQuery door = c.prepare(QStringLiteral(
         "INSERT INTO doorways (home_id, doorway_key, ord, region_a, region_b, a_x, a_y, b_x, b_y, closed, extra, "
-        "extra_properties, extra_geometry) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+        "extra_properties, extra_geometry, level_key) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
     for (size_t i = 0; i < d.home.doorways.size(); ++i, row()) {
         const Doorway &w = d.home.doorways[i];
         const QString key = sqlText(w.id);
         run(c, door, {id, key, int(i), sqlText(w.between[0]), sqlText(w.between[1]), w.a.x(), w.a.y(), w.b.x(), w.b.y(),
                       int(w.closed), hashColumn(d.extraFeature, key), hashColumn(d.extraFeatureProperties, key),
-                      hashColumn(d.extraGeometry, key)});
+                      hashColumn(d.extraGeometry, key), sqlText(w.level)});
     }
+    writeLevels(id, d, [&row] { row(); });
 
     QSqlQuery resident = c.prepare(QStringLiteral("INSERT INTO residents (home_id, resident_key, ord, name, room, "
-                                                  "speed, extra) VALUES (?, ?, ?, ?, ?, ?, ?)"));
+                                                  "speed, extra, stairs) VALUES (?, ?, ?, ?, ?, ?, ?, ?)"));
     QSqlQuery item = c.prepare(QStringLiteral(
         "INSERT INTO schedule_items (home_id, resident_key, ord, start_time, end_time, region, available, title, "
         "days, on_date, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
@@ -376,7 +267,8 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
     for (size_t i = 0; i < d.home.residents.size(); ++i, row()) {
         const Resident &r = d.home.residents[i];
         const QString key = sqlText(r.id);
-        run(c, resident, {id, key, int(i), sqlText(r.name), sqlText(r.room), r.speed, hashColumn(d.extraResident, key)});
+        run(c, resident, {id, key, int(i), sqlText(r.name), sqlText(r.room), r.speed, hashColumn(d.extraResident, key),
+                          int(r.stairs)});
         for (size_t j = 0; j < r.schedule.size(); ++j, row()) {
             const ScheduleItem &s = r.schedule[j];
             run(c, item, {id, key, int(j), s.start, s.end, sqlText(s.region), int(s.available), sqlText(s.title),
@@ -416,35 +308,16 @@ HomeDocument HomeTables::read(qint64 id) const
             throw StoreError(StoreError::Kind::NotFound, QStringLiteral("home %1 is gone").arg(id));
         readHomeRow(q, d);
     }
+    readLevels(id, d);
     readClasses(id, d);
     readRegions(id, d);
     readDoorways(id, d);
+    readConnectors(id, d);
     readResidents(id, d);
     readScheduleItems(id, d);
     readAbsences(id, d);
     return d;
 }
-
-namespace {
-
-/// An optional object column (NULL: none) into extras[key].
-void readExtra(QHash<QString, QJsonObject> &extras, const QString &key, const QVariant &column, const QString &home,
-               const QString &what)
-{
-    if (!column.isNull())
-        extras.insert(key, objectFrom(column, home, what));
-}
-
-/// A feature's extras (of the feature, its properties, its geometry): three columns from `first` on.
-void readFeatureExtras(const QSqlQuery &q, int first, const QString &key, HomeDocument &d, const QString &home,
-                       const QString &what)
-{
-    readExtra(d.extraFeature, key, q.value(first), home, what);
-    readExtra(d.extraFeatureProperties, key, q.value(first + 1), home, what);
-    readExtra(d.extraGeometry, key, q.value(first + 2), home, what);
-}
-
-} // namespace
 
 void HomeTables::readClasses(qint64 id, HomeDocument &d) const
 {
@@ -462,7 +335,7 @@ void HomeTables::readRegions(qint64 id, HomeDocument &d) const
 {
     QSqlQuery q = m_connection.exec(
         QStringLiteral("SELECT region_key, name, class_key, polygon, robot_allowed, robot_quiet, extra, "
-                       "extra_properties, extra_geometry, extra_quiet FROM regions WHERE home_id = ? ORDER BY ord"),
+                       "extra_properties, extra_geometry, extra_quiet, level_key FROM regions WHERE home_id = ? ORDER BY ord"),
         {id});
     const QString home = sqlText(d.home.name);
     while (q.next()) {
@@ -478,9 +351,8 @@ void HomeTables::readRegions(qint64 id, HomeDocument &d) const
         for (const auto &[start, end] : pairsFrom(q.value(5), home, what + QStringLiteral("'s robot_quiet")))
             r.robotQuiet.push_back({start, end});
         readFeatureExtras(q, 6, key, d, home, what);
-        const QJsonObject quiet = objectFrom(q.value(9), home, what);
-        for (auto it = quiet.constBegin(); it != quiet.constEnd(); ++it)
-            d.extraQuiet.insert(HomeDocument::itemKey(r.id, it.key().toLongLong()), it.value().toObject());
+        readIndexedExtras(d.extraQuiet, r.id, objectFrom(q.value(9), home, what));
+        r.level = ss(q.value(10));
         d.home.regions.push_back(std::move(r));
     }
 }
@@ -489,7 +361,7 @@ void HomeTables::readDoorways(qint64 id, HomeDocument &d) const
 {
     QSqlQuery q = m_connection.exec(
         QStringLiteral("SELECT doorway_key, region_a, region_b, a_x, a_y, b_x, b_y, closed, extra, "
-                       "extra_properties, extra_geometry FROM doorways WHERE home_id = ? ORDER BY ord"),
+                       "extra_properties, extra_geometry, level_key FROM doorways WHERE home_id = ? ORDER BY ord"),
         {id});
     const QString home = sqlText(d.home.name);
     while (q.next()) {
@@ -503,13 +375,14 @@ void HomeTables::readDoorways(qint64 id, HomeDocument &d) const
         w.closed = q.value(7).toInt() != 0;
         const QString what = QStringLiteral("doorway ") + key;
         readFeatureExtras(q, 8, key, d, home, what);
+        w.level = ss(q.value(11));
         d.home.doorways.push_back(std::move(w));
     }
 }
 
 void HomeTables::readResidents(qint64 id, HomeDocument &d) const
 {
-    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident_key, name, room, speed, extra FROM residents "
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident_key, name, room, speed, extra, stairs FROM residents "
                                                    "WHERE home_id = ? ORDER BY ord"), {id});
     const QString home = sqlText(d.home.name);
     while (q.next()) {
@@ -519,6 +392,7 @@ void HomeTables::readResidents(qint64 id, HomeDocument &d) const
         r.room = ss(q.value(2));
         r.speed = q.value(3).toDouble();
         readExtra(d.extraResident, sqlText(r.id), q.value(4), home, QStringLiteral("resident ") + sqlText(r.id));
+        r.stairs = q.value(5).toInt() != 0;
         d.home.residents.push_back(std::move(r));
     }
 }

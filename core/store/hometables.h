@@ -1,6 +1,7 @@
 #pragma once
-// The home model in normalised tables (homes, room_classes, regions, doorways, residents,
-// schedule_items, absences, map_underlays), written and read back losslessly.
+// The home model in normalised tables (homes, levels, room_classes, regions, doorways, connectors
+// with connector_stops, residents, schedule_items, absences, map_underlays), written and read back
+// losslessly.
 
 #include "mapunderlay.h"
 
@@ -30,7 +31,8 @@ public:
     /// False when it had another version (nothing written).
     bool updateHome(qint64 id, const doc::HomeDocument &document, const QString &identity, qint64 nowMs,
                     std::optional<qint64> expectedVersion) const;
-    /// Replaces the home's classes, regions, doorways, residents, schedules and absences.
+    /// Replaces the home's levels, classes, regions, doorways, connectors, residents, schedules and
+    /// absences.
     void writeContents(qint64 id, const doc::HomeDocument &document, const Progress &progress = {}) const;
     /// Replaces (or, with nullopt, removes) the home's map underlay.
     void writeMap(qint64 id, const std::optional<MapUnderlay> &map) const;
@@ -40,6 +42,10 @@ public:
     std::optional<MapUnderlay> readMap(qint64 id) const;
 
 private:
+    // Levels, lifts and stairs (SPEC §14), in hometableslevels.cpp.
+    void writeLevels(qint64 id, const doc::HomeDocument &document, const std::function<void()> &row) const;
+    void readLevels(qint64 id, doc::HomeDocument &document) const;
+    void readConnectors(qint64 id, doc::HomeDocument &document) const;
     void readClasses(qint64 id, doc::HomeDocument &document) const;
     void readRegions(qint64 id, doc::HomeDocument &document) const;
     void readDoorways(qint64 id, doc::HomeDocument &document) const;

@@ -7,6 +7,8 @@
 #include "store/store.h"
 #include "store/storeerror.h"
 
+#include <QDir>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -69,6 +71,29 @@ private slots:
         const doc::LoadResult again = doc::loadHomeFile(exported);
         QVERIFY(again.ok());
         QCOMPARE(storetest::difference(*file.document, *again.document), QString());
+    }
+
+    void filesSurviveTheDatabaseByteForByte_data() { storetest::addBackendRows(); }
+    void filesSurviveTheDatabaseByteForByte()
+    {
+        // File → database → file: every shipped home and a home of three levels, unchanged.
+        STORETEST_DATABASE(db);
+        QStringList files{QStringLiteral(MUSB_TEST_DATA "/homefile/levels.json")};
+        const QDir floorplans(QStringLiteral(MUSB_FLOORPLANS));
+        for (const QString &name : floorplans.entryList({QStringLiteral("*.json")}, QDir::Files))
+            files << floorplans.filePath(name);
+        auto store = open(db);
+        for (const QString &path : files) {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            const QByteArray bytes = file.readAll();
+            const doc::LoadResult loaded = doc::parseHome(bytes);
+            QVERIFY2(loaded.ok(), qPrintable(path));
+            store->importHome(*loaded.document);
+            const StoredHome stored = store->loadHome(QString::fromStdString(loaded.document->home.name));
+            QCOMPARE(storetest::difference(*loaded.document, stored.document), QString());
+            QVERIFY2(doc::serializeHome(stored.document) == bytes, qPrintable(path));
+        }
     }
 
     void unknownMembersSurviveAFileRoundTrip_data() { storetest::addBackendRows(); }

@@ -3,6 +3,7 @@
 
 #include "storetestsupport.h"
 
+#include "document/homefile.h"
 #include "store/location.h"
 #include "store/schema.h"
 #include "store/store.h"
@@ -256,6 +257,79 @@ private slots:
         StoredHome edited = home;
         edited.document.home.regions[0].name = "Entrance hall";
         QCOMPARE(store.saveHome(QStringLiteral("Old home"), edited.document, home.version), qint64(2));
+    }
+
+    void aVersion3DatabaseBecomesOneLevel_data() { storetest::addBackendRows(); }
+    void aVersion3DatabaseBecomesOneLevel()
+    {
+        STORETEST_DATABASE(db);
+        const Backend backend = Location::parse(db).backend;
+        {
+            // Version 3 as it shipped: its scripts, and two homes in its layout.
+            RawDatabase raw(db);
+            for (int v = 1; v <= 3; ++v)
+                for (const QString &statement : Schema::statements(v, backend))
+                    QVERIFY(raw.exec(statement));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('schema_version', '3')")));
+            for (const char *name : {"Old home", "Other home"}) {
+                QVERIFY(raw.exec(QStringLiteral(
+                    "INSERT INTO homes (name, own_room_weight, robot_start_region, robot_speed, sensing_range, dt, "
+                    "analyzer_dt, learned_slot, p_a, a, b, gamma, alpha, cooldown, search_seconds_per_m2, h_drives, "
+                    "map_path, extra_musb, created_at, search_detect_prob, dwell_minutes) VALUES (?, 0.4, 'hall', 0.6, "
+                    "1.8, 10, 30, 300, 0.9, 0.7, 0.9, 0.99, 0.1, 4, 1, 1, 'floor.yaml', '{\"site\":\"Maple\"}', "
+                    "1700000000000, 0.8, 20)"),
+                    {QString::fromLatin1(name)}));
+                const QVariant id = raw.scalar(QStringLiteral("SELECT max(id) FROM homes"));
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'private', 0, 'Private', 0.6, 1, '', NULL)"), {id}));
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'common', 1, 'Common', 0.4, 0, '', NULL)"), {id}));
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions VALUES (?, 'hall', 0, 'Hall', 'common', "
+                                                "'[[0,0],[5,0],[5,4],[0,4],[0,0]]', 1, '[[0,3600]]', NULL, "
+                                                "'{\"floor\":\"oak\"}', NULL, NULL)"), {id}));
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions VALUES (?, 'p1', 1, 'Room 1', 'private', "
+                                                "'[[5,0],[9,0],[9,4],[5,4],[5,0]]', 1, '[]', NULL, NULL, NULL, NULL)"), {id}));
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO doorways VALUES (?, 'd1', 0, 'hall', 'p1', 5, 1, 5, 2, 1, NULL, NULL, NULL)"), {id}));
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO residents VALUES (?, 'r1', 0, 'Alice', 'p1', 0.2, NULL)"), {id}));
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO schedule_items VALUES (?, 'r1', 0, 28800, 32400, 'hall', 1, "
+                                                "'Breakfast', 'mon,fri', '', NULL)"), {id}));
+            }
+        }
+        Store store(db);
+        QCOMPARE(store.schemaVersion(), Schema::latest());
+        for (const char *name : {"Old home", "Other home"}) {
+            const doc::HomeDocument d = store.loadHome(QString::fromLatin1(name)).document;
+            const Home &h = d.home;
+            // Everything version 3 held is kept …
+            QCOMPARE(h.name, std::string(name));
+            QCOMPARE(h.params.searchDetectProb, 0.8);
+            QCOMPARE(h.params.dwellMinutes, 20.0);
+            QCOMPARE(d.mapPath, QStringLiteral("floor.yaml"));
+            QCOMPARE(d.extraMusb.value(u"site").toString(), QStringLiteral("Maple"));
+            QCOMPARE(h.classes.size(), size_t(2));
+            QCOMPARE(h.regions.size(), size_t(2));
+            QCOMPARE(h.regions[0].robotQuiet.size(), size_t(1));
+            QCOMPARE(d.extraFeatureProperties.value(QStringLiteral("hall")).value(u"floor").toString(), QStringLiteral("oak"));
+            QVERIFY(h.doorways[0].closed);
+            QCOMPARE(h.residents[0].speed, 0.2);
+            QCOMPARE(h.residents[0].schedule.size(), size_t(1));
+            // … and the home is one level, L0, as a file without levels is.
+            QVERIFY(h.levels.empty());
+            QVERIFY(h.connectors.empty());
+            QCOMPARE(h.levelCount(), 1);
+            QCOMPARE(h.firstLevelId(), std::string("L0"));
+            for (const Region &r : h.regions)
+                QVERIFY(r.level.empty());
+            QVERIFY(h.doorways[0].level.empty());
+            QVERIFY(h.residents[0].stairs);
+            const QByteArray file = doc::serializeHome(d);
+            for (const char *member : {"\"levels\"", "\"level\"", "\"stairs\"", "\"stops\""})
+                QVERIFY2(!file.contains(member), member);
+        }
+        // The migrated database takes levels and connectors.
+        const doc::LoadResult three = doc::loadHomeFile(QStringLiteral(MUSB_TEST_DATA "/homefile/levels.json"));
+        QVERIFY(three.ok());
+        store.importHome(*three.document);
+        QCOMPARE(doc::serializeHome(store.loadHome(QStringLiteral("Three floors")).document),
+                 doc::serializeHome(*three.document));
     }
 
     void aNewerDatabaseIsRefusedAndLeftUntouched_data() { storetest::addBackendRows(); }
