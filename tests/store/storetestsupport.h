@@ -242,11 +242,11 @@ inline doc::HomeDocument corridorHome(const std::string &name, int rooms)
     h.regions.push_back(rectangle("corridor", "corridor", 0, 0, width * rooms, 2.5));
     h.regions.push_back(rectangle("lounge", "common", width * rooms, 0, width * rooms + 8, 7.5));
     h.regions.back().robotQuiet = {{0, 6 * 3600.0}, {22 * 3600.0, 24 * 3600.0}};
-    h.doorways.push_back({"door-lounge", {"corridor", "lounge"}, "", Point(width * rooms, 0.5), Point(width * rooms, 2), false});
+    h.doorways.push_back({"door-lounge", {"corridor", "lounge"}, Point(width * rooms, 0.5), Point(width * rooms, 2), false});
     for (int i = 0; i < rooms; ++i) {
         const std::string room = "p" + std::to_string(i + 1);
         h.regions.push_back(rectangle(room, "private", width * i, 2.5, width * (i + 1), 7.5));
-        h.doorways.push_back({"door-" + room, {"corridor", room}, "", Point(width * i + 1, 2.5), Point(width * i + 1.9, 2.5), i % 7 == 3});
+        h.doorways.push_back({"door-" + room, {"corridor", room}, Point(width * i + 1, 2.5), Point(width * i + 1.9, 2.5), i % 7 == 3});
         Resident r;
         r.id = "r" + std::to_string(i + 1);
         r.name = "Resident " + std::to_string(i + 1) + " (née Ünal)";

@@ -35,7 +35,7 @@ HomeDocument twoRooms()
     d.home.name = "Two rooms";
     d.home.classes = {{"private", "Private", 0.05, true, ""}, {"common", "Common", 0.35, false, ""}};
     d.home.regions = {square("a", "private", 0, 0, 4), square("b", "common", 4, 0, 4)};
-    d.home.doorways = {{"door-ab", {"a", "b"}, "", Point(4, 1), Point(4, 2), false}};
+    d.home.doorways = {{"door-ab", {"a", "b"}, Point(4, 1), Point(4, 2), false}};
     d.home.robotStartRegion = "b";
     return d;
 }

@@ -34,11 +34,11 @@ Home bareHome()
     home.classes = {{"lounge", "Lounge", 0.5, false, ""}, {"corridor", "Corridor", 0.1, false, ""},
                     {"bedroom", "Bedroom", 0.0, true, ""}};
     home.robotStartRegion = "lounge";
-    home.regions.push_back({"lounge", "Lounge", "lounge", "", rectangle(0, 0, 6, 5), true, {}});
-    home.regions.push_back({"hall", "Hall", "corridor", "", rectangle(6, 0, 16, 2), true, {}});
+    home.regions.push_back({"lounge", "Lounge", "lounge", rectangle(0, 0, 6, 5), true, {}});
+    home.regions.push_back({"hall", "Hall", "corridor", rectangle(6, 0, 16, 2), true, {}});
     for (int i = 0; i < 3; ++i) {
         const std::string id = "b" + std::to_string(i + 1);
-        home.regions.push_back({id, "Bedroom", "bedroom", "", rectangle(6 + 3 * i, 2, 9 + 3 * i, 6), true, {}});
+        home.regions.push_back({id, "Bedroom", "bedroom", rectangle(6 + 3 * i, 2, 9 + 3 * i, 6), true, {}});
         home.doorways.push_back(doorway("d-" + id, id, "hall", Point(7 + 3 * i, 2), Point(8 + 3 * i, 2)));
     }
     home.doorways.push_back(doorway("d-lounge", "lounge", "hall", Point(6, 0.5), Point(6, 1.5)));
