@@ -202,7 +202,8 @@ void TestLevels::residentWithoutStairsTakesTheLift()
 {
     Home home = twoLevelHome(false);
     home.residents.push_back(resident("walker", "u1"));
-    home.residents.push_back(resident("lift-only", "u1"));
+    home.regions[static_cast<size_t>(home.regionIndex("u0"))].classId = "private"; // a room of her own
+    home.residents.push_back(resident("lift-only", "u0"));
     home.residents.back().stairs = false;
     QVERIFY(valid(home));
     const Precomputation pre(home, kDate);
