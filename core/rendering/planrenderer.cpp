@@ -35,6 +35,8 @@ constexpr qreal kLegendWidth = 190;
 constexpr qreal kTimelineGap = 28;
 constexpr qreal kTimelineHeight = 118;
 constexpr qreal kMaxFloorHeight = 1500;
+constexpr qreal kLevelLabelHeight = 28; ///< a building's level names over their drawings
+constexpr qreal kLevelGap = 48;         ///< between two levels drawn side by side
 constexpr qreal kArrowSpacing = 80;
 
 const QColor kOutline(0x33, 0x33, 0x33);
@@ -75,8 +77,15 @@ struct PlanRenderer::Layout final
     QRectF floor;    ///< the box the floor is fitted into
     QRectF legend;
     QRectF timeline;
-    QTransform world; ///< world (y up) → scene (y down)
-    std::vector<QPolygonF> regions;
+    QTransform world; ///< world (y up) → scene (y down); of the first level drawn
+    std::vector<QTransform> levelWorld; ///< the same per level (a building's levels side by side)
+    std::vector<QRectF> levelBox;       ///< where each level drawn lies (empty if not drawn)
+    std::vector<QPolygonF> regions;     ///< empty for a region not drawn
+
+    QPointF map(const Point &p, int level) const
+    {
+        return levelWorld[static_cast<size_t>(level)].map(QPointF(p.x(), p.y()));
+    }
     std::vector<Real> heat;
     Real heatMax = 0;
 };
@@ -91,6 +100,12 @@ void PlanRenderer::setPlan(const Plan *plan) { m_plan = plan; }
 void PlanRenderer::setTime(Seconds t) { m_time = t; }
 void PlanRenderer::setTitle(const QString &title) { m_title = title; }
 void PlanRenderer::setHeatLayer(HeatLayer layer) { m_layer = std::move(layer); }
+void PlanRenderer::setLevel(int level) { m_level = level; }
+
+bool PlanRenderer::shows(RegionIndex r) const
+{
+    return m_level < 0 || m_floor->level(r) == m_level;
+}
 
 int PlanRenderer::step() const
 {
@@ -122,27 +137,55 @@ PlanRenderer::Layout PlanRenderer::layout() const
     Layout l;
     const qreal w = kSceneWidth;
     l.title = QRectF(kMargin, kMargin, w - 2 * kMargin, kTitleHeight);
-    QRectF box(kMargin, l.title.bottom(), w - 2 * kMargin - kLegendWidth, 0);
-    qreal minX = std::numeric_limits<qreal>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
+    // Several levels drawn: each in a panel of its own, side by side, its name above it.
+    const int levels = m_floor ? m_floor->levelCount() : 1;
+    const bool panels = levels > 1 && m_level < 0;
+    const qreal labelHeight = levels > 1 ? kLevelLabelHeight : 0;
+    QRectF box(kMargin, l.title.bottom() + labelHeight, w - 2 * kMargin - kLegendWidth, 0);
+    const qreal inf = std::numeric_limits<qreal>::infinity();
+    std::vector<QRectF> bounds(static_cast<size_t>(levels));
+    std::vector<qreal> minX(static_cast<size_t>(levels), inf), maxX(static_cast<size_t>(levels), -inf);
+    std::vector<qreal> minY(static_cast<size_t>(levels), inf), maxY(static_cast<size_t>(levels), -inf);
     if (m_floor)
-        for (RegionIndex r = 0; r < m_floor->regionCount(); ++r)
+        for (RegionIndex r = 0; r < m_floor->regionCount(); ++r) {
+            if (!shows(r))
+                continue;
+            const auto i = static_cast<size_t>(panels ? m_floor->level(r) : 0);
             for (const Point &pt : m_floor->polygon(r).outer()) {
-                minX = std::min(minX, pt.x());
-                maxX = std::max(maxX, pt.x());
-                minY = std::min(minY, pt.y());
-                maxY = std::max(maxY, pt.y());
+                minX[i] = std::min(minX[i], pt.x());
+                maxX[i] = std::max(maxX[i], pt.x());
+                minY[i] = std::min(minY[i], pt.y());
+                maxY[i] = std::max(maxY[i], pt.y());
             }
-    if (!std::isfinite(minX))
-        minX = minY = 0, maxX = maxY = 1;
-    const qreal bw = std::max(1e-6, maxX - minX);
-    const qreal bh = std::max(1e-6, maxY - minY);
-    qreal scale = box.width() / bw;
-    if (bh * scale > kMaxFloorHeight)
-        scale = kMaxFloorHeight / bh;
-    box.setHeight(bh * scale);
+        }
+    const int columns = panels ? levels : 1;
+    qreal totalWidth = 0, tallest = 0;
+    for (size_t i = 0; i < static_cast<size_t>(columns); ++i) {
+        if (!std::isfinite(minX[i]))
+            minX[i] = minY[i] = 0, maxX[i] = maxY[i] = 1;
+        totalWidth += std::max(1e-6, maxX[i] - minX[i]);
+        tallest = std::max(tallest, std::max(1e-6, maxY[i] - minY[i]));
+    }
+    const qreal gaps = kLevelGap * (columns - 1);
+    qreal scale = (box.width() - gaps) / totalWidth;
+    if (tallest * scale > kMaxFloorHeight)
+        scale = kMaxFloorHeight / tallest;
+    box.setHeight(tallest * scale);
     l.floor = box;
-    const qreal offsetX = box.left() + (box.width() - bw * scale) / 2;
-    l.world = QTransform(scale, 0, 0, -scale, offsetX - minX * scale, box.top() + maxY * scale);
+    qreal left = box.left() + (box.width() - totalWidth * scale - gaps) / 2;
+    l.levelWorld.resize(static_cast<size_t>(levels));
+    l.levelBox.resize(static_cast<size_t>(levels));
+    for (int level = 0; level < levels; ++level) {
+        const auto i = static_cast<size_t>(panels ? level : 0);
+        const QTransform world(scale, 0, 0, -scale, left - minX[i] * scale, box.top() + maxY[i] * scale);
+        l.levelWorld[static_cast<size_t>(level)] = world;
+        if (panels || m_level < 0 || level == m_level)
+            l.levelBox[static_cast<size_t>(level)] =
+                QRectF(left, box.top(), (maxX[i] - minX[i]) * scale, (maxY[i] - minY[i]) * scale);
+        if (panels)
+            left += (maxX[i] - minX[i]) * scale + kLevelGap;
+    }
+    l.world = l.levelWorld[static_cast<size_t>(std::max(0, m_level))];
     l.legend = QRectF(box.right() + 16, box.top(), kLegendWidth - 16, std::max(box.height(), 420.0));
     const qreal timelineTop = std::max(box.bottom(), l.legend.bottom()) + kTimelineGap;
     l.timeline = QRectF(kMargin, timelineTop, w - 2 * kMargin, m_plan ? kTimelineHeight : 0);
@@ -150,8 +193,9 @@ PlanRenderer::Layout PlanRenderer::layout() const
     if (m_floor)
         for (RegionIndex r = 0; r < m_floor->regionCount(); ++r) {
             QPolygonF polygon;
-            for (const Point &pt : m_floor->polygon(r).outer())
-                polygon << l.world.map(QPointF(pt.x(), pt.y()));
+            if (shows(r))
+                for (const Point &pt : m_floor->polygon(r).outer())
+                    polygon << l.map(pt, m_floor->level(r));
             l.regions.push_back(polygon);
         }
     l.heat = m_layer.values.empty() ? heat() : m_layer.values;
@@ -227,6 +271,8 @@ void PlanRenderer::paintFloor(QPainter &p, const Layout &l) const
 {
     const Seconds t = m_plan ? m_plan->query.start + std::max(0, step()) * m_plan->dt : 0;
     for (RegionIndex r = 0; r < m_floor->regionCount(); ++r) {
+        if (!shows(r))
+            continue;
         const QColor fill = l.heat.empty() ? QColor(0xf2, 0xf2, 0xf2) : heatColour(l.heat[size_t(r)], l.heatMax);
         p.setPen(QPen(kOutline, 1.6, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin));
         p.setBrush(fill);
@@ -238,8 +284,11 @@ void PlanRenderer::paintFloor(QPainter &p, const Layout &l) const
         }
     }
     for (const Doorway &d : m_home->doorways) {
-        const QPointF a = l.world.map(QPointF(d.a.x(), d.a.y()));
-        const QPointF b = l.world.map(QPointF(d.b.x(), d.b.y()));
+        const int level = std::max(0, m_home->levelIndex(d.level));
+        if (m_level >= 0 && level != m_level)
+            continue;
+        const QPointF a = l.map(d.a, level);
+        const QPointF b = l.map(d.b, level);
         p.setPen(QPen(kDoorway, 4.5, Qt::SolidLine, Qt::FlatCap));
         p.drawLine(a, b);
         if (d.closed) {
@@ -247,21 +296,44 @@ void PlanRenderer::paintFloor(QPainter &p, const Layout &l) const
             p.drawLine(a, b);
         }
     }
+    if (m_floor->levelCount() > 1) { // each level's name over its drawing
+        const QFont f = pixelFont(16, true);
+        p.setFont(f);
+        p.setPen(kText);
+        for (int level = 0; level < m_floor->levelCount(); ++level) {
+            const QRectF box = l.levelBox[static_cast<size_t>(level)];
+            if (box.isNull())
+                continue;
+            const QRectF label(box.left(), box.top() - kLevelLabelHeight, std::max(box.width(), 200.0), kLevelLabelHeight);
+            p.drawText(label, Qt::AlignLeft | Qt::AlignVCenter, qs(m_floor->levelName(level)));
+        }
+    }
 }
 
-std::vector<QPointF> PlanRenderer::trajectory(const Layout &l) const
+std::vector<std::vector<QPointF>> PlanRenderer::trajectory(const Layout &l) const
 {
-    std::vector<QPointF> points;
+    std::vector<std::vector<QPointF>> pieces;
     if (!m_plan || m_plan->from < 0)
-        return points;
-    auto add = [&](const Point &pt) {
-        const QPointF q = l.world.map(QPointF(pt.x(), pt.y()));
+        return pieces;
+    int pieceLevel = -2;
+    auto add = [&](const Point &pt, int level) {
+        if (m_level >= 0 && level != m_level) {
+            pieceLevel = -2; // off the level drawn: the next point on it starts a new piece
+            return;
+        }
+        if (level != pieceLevel || pieces.empty())
+            pieces.emplace_back();
+        pieceLevel = level;
+        std::vector<QPointF> &points = pieces.back();
+        const QPointF q = l.map(pt, level);
         if (points.empty() || QLineF(points.back(), q).length() > 1e-6)
             points.push_back(q);
     };
-    add(m_floor->rep(m_plan->from));
+    add(m_floor->rep(m_plan->from), m_floor->level(m_plan->from));
     for (const PlanSequence &s : planSequences(*m_plan)) {
-        const DrivePath *drive = s.kind == ActionKind::Drive ? m_floor->drive(s.region, s.to) : nullptr;
+        const DrivePath *drive = s.kind == ActionKind::Drive
+                                     ? m_floor->drive(s.region, s.to, s.connector >= 0 ? s.connector : -2)
+                                     : nullptr;
         if (!drive)
             continue;
         // A drive cut at the horizon ends where the robot is then, along the in-region path.
@@ -270,18 +342,32 @@ std::vector<QPointF> PlanRenderer::trajectory(const Layout &l) const
         for (size_t i = 1; i < drive->path.size() && left > 0; ++i) {
             const Point &a = drive->path[i - 1];
             const Point &b = drive->path[i];
+            if (drive->isRide() && i == drive->doorVertex) { // the ride: on to the other level
+                left -= drive->rideLength;
+                if (left > 0)
+                    add(b, m_floor->level(drive->to));
+                continue;
+            }
+            const int level = drive->isRide() && i > drive->doorVertex ? m_floor->level(drive->to)
+                                                                       : m_floor->level(drive->from);
             const Real len = std::hypot(b.x() - a.x(), b.y() - a.y());
             const Real f = len > left ? left / len : 1;
-            add(Point(a.x() + (b.x() - a.x()) * f, a.y() + (b.y() - a.y()) * f));
+            add(Point(a.x() + (b.x() - a.x()) * f, a.y() + (b.y() - a.y()) * f), level);
             left -= len;
         }
     }
-    return points;
+    std::erase_if(pieces, [](const std::vector<QPointF> &piece) { return piece.empty(); });
+    return pieces;
 }
 
 void PlanRenderer::paintTrajectory(QPainter &p, const Layout &l) const
 {
-    const std::vector<QPointF> points = trajectory(l);
+    for (const std::vector<QPointF> &piece : trajectory(l))
+        paintPath(p, piece);
+}
+
+void PlanRenderer::paintPath(QPainter &p, const std::vector<QPointF> &points)
+{
     if (points.empty())
         return;
     const QPolygonF line(QList<QPointF>(points.begin(), points.end()));
@@ -309,10 +395,11 @@ void PlanRenderer::paintTrajectory(QPainter &p, const Layout &l) const
 
 void PlanRenderer::paintMarkers(QPainter &p, const Layout &l) const
 {
-    const std::vector<QPointF> points = trajectory(l);
-    if (points.empty())
+    const std::vector<std::vector<QPointF>> pieces = trajectory(l);
+    if (pieces.empty())
         return;
-    const QPointF start = points.front();
+    const bool startShown = shows(m_plan->from);
+    const QPointF start = pieces.front().front();
     // Search sequences: one badge per searched room with the searches' order numbers.
     std::vector<QStringList> numbers(size_t(m_floor->regionCount()));
     std::vector<bool> cut(size_t(m_floor->regionCount()), false);
@@ -326,14 +413,13 @@ void PlanRenderer::paintMarkers(QPainter &p, const Layout &l) const
     const QFontMetricsF fm(numberFont);
     p.setFont(numberFont);
     for (RegionIndex r = 0; r < m_floor->regionCount(); ++r) {
-        if (numbers[size_t(r)].isEmpty())
+        if (numbers[size_t(r)].isEmpty() || !shows(r))
             continue;
         QStringList shown = numbers[size_t(r)];
         if (shown.size() > 4)
             shown = shown.mid(0, 3) << QStringLiteral("…");
         const QString text = shown.join(QStringLiteral(","));
-        const Point &rep = m_floor->rep(r);
-        const QPointF c = l.world.map(QPointF(rep.x(), rep.y()));
+        const QPointF c = l.map(m_floor->rep(r), m_floor->level(r));
         const qreal w = std::max<qreal>(26, fm.horizontalAdvance(text) + 14);
         const QRectF badge(c - QPointF(w / 2, 13), QSizeF(w, 26));
         p.setPen(QPen(palette::path, 3, cut[size_t(r)] ? Qt::DotLine : Qt::SolidLine));
@@ -343,39 +429,44 @@ void PlanRenderer::paintMarkers(QPainter &p, const Layout &l) const
         p.drawText(badge, Qt::AlignCenter, text);
     }
     // The start: a green ring around rep(from), on top of everything at that point.
-    p.setPen(QPen(palette::start, 4.5));
-    p.setBrush(Qt::NoBrush);
-    p.drawEllipse(start, 21, 21);
+    if (startShown) {
+        p.setPen(QPen(palette::start, 4.5));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(start, 21, 21);
+    }
+    // The end, where the plan ends: on the level drawn, or off it (no marker).
+    if (m_level >= 0 && m_plan->levelAt(m_plan->query.start + m_plan->steps * m_plan->dt) != m_level)
+        return;
     p.setPen(QPen(Qt::white, 1.5));
     p.setBrush(palette::robot);
-    p.drawRect(QRectF(points.back() - QPointF(7, 7), QSizeF(14, 14)));
+    p.drawRect(QRectF(pieces.back().back() - QPointF(7, 7), QSizeF(14, 14)));
 }
 
 void PlanRenderer::paintLabels(QPainter &p, const Layout &l) const
 {
     // Obstacles to keep labels off: the path's points (densified) and the markers.
     std::vector<QPointF> obstacles;
-    const std::vector<QPointF> path = trajectory(l);
-    for (size_t i = 1; i < path.size(); ++i) {
-        const QLineF seg(path[i - 1], path[i]);
-        const int n = std::max(1, int(seg.length() / 6));
-        for (int k = 0; k <= n; ++k)
-            obstacles.push_back(seg.pointAt(qreal(k) / n));
-    }
+    for (const std::vector<QPointF> &path : trajectory(l))
+        for (size_t i = 1; i < path.size(); ++i) {
+            const QLineF seg(path[i - 1], path[i]);
+            const int n = std::max(1, int(seg.length() / 6));
+            for (int k = 0; k <= n; ++k)
+                obstacles.push_back(seg.pointAt(qreal(k) / n));
+        }
     if (m_plan)
         for (const PlanSequence &s : planSequences(*m_plan))
-            if (s.kind == ActionKind::Search) {
-                const Point &rep = m_floor->rep(s.region);
-                const QPointF c = l.world.map(QPointF(rep.x(), rep.y()));
+            if (s.kind == ActionKind::Search && shows(s.region)) {
+                const QPointF c = l.map(m_floor->rep(s.region), m_floor->level(s.region));
                 for (qreal dx = -24; dx <= 24; dx += 6)
                     for (qreal dy = -12; dy <= 12; dy += 6)
                         obstacles.push_back(c + QPointF(dx, dy));
             }
     for (RegionIndex r = 0; r < m_floor->regionCount(); ++r) {
+        if (!shows(r))
+            continue;
         const QPolygonF &polygon = l.regions[size_t(r)];
         const Region &region = m_home->regions[size_t(r)];
-        const Point &rep = m_floor->rep(r);
-        const QPointF centre = l.world.map(QPointF(rep.x(), rep.y()));
+        const QPointF centre = l.map(m_floor->rep(r), m_floor->level(r));
         // The name where it fits and stays clear of the path, else the (short) id, else smaller.
         const QString name = region.name.empty() ? qs(region.id) : qs(region.name);
         qreal best = std::numeric_limits<qreal>::infinity();
@@ -578,14 +669,29 @@ bool writePlanImage(const PlanRenderer &renderer, const QString &path, ImageForm
         renderer.paint(p, QRectF(QPointF(0, 0), scene));
         p.end();
     } else {
+        // A building drawn whole: a page per level (SPEC §14), each page its own size.
+        std::vector<PlanRenderer> pages{renderer};
+        if (renderer.level() < 0 && renderer.levelCount() > 1) {
+            pages.clear();
+            for (int level = 0; level < renderer.levelCount(); ++level) {
+                pages.push_back(renderer);
+                pages.back().setLevel(level);
+            }
+        }
         QPdfWriter pdf(&file);
-        pdf.setPageSize(QPageSize(scene * 0.5, QPageSize::Point)); // 1600 units → 800 pt wide
+        pdf.setPageSize(QPageSize(pages.front().sceneSize() * 0.5, QPageSize::Point)); // 1600 units → 800 pt wide
         pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
         pdf.setTitle(QStringLiteral("M-USB plan"));
         QPainter p;
         if (!p.begin(&pdf))
             return fail(QStringLiteral("cannot write the PDF"));
-        renderer.paint(p, QRectF(0, 0, pdf.width(), pdf.height()));
+        for (size_t i = 0; i < pages.size(); ++i) {
+            if (i > 0) {
+                pdf.setPageSize(QPageSize(pages[i].sceneSize() * 0.5, QPageSize::Point));
+                pdf.newPage();
+            }
+            pages[i].paint(p, QRectF(0, 0, pdf.width(), pdf.height()));
+        }
         p.end();
     }
     return file.error() == QFileDevice::NoError || fail(file.errorString());

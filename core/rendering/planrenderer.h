@@ -46,6 +46,11 @@ public:
         QString unit;
     };
     void setHeatLayer(HeatLayer layer);
+    /// Which level of a building to draw (index into Home::levels); −1, the default: every level,
+    /// side by side, bottom floor first (SPEC §14). A one-level home has only level 0.
+    void setLevel(int level);
+    int level() const { return m_level; }
+    int levelCount() const { return m_floor ? m_floor->levelCount() : 1; }
 
     QSizeF sceneSize() const;
     /// Paints the whole scene scaled into target (aspect kept, centred).
@@ -69,7 +74,10 @@ private:
     void paintTrajectory(QPainter &p, const Layout &l) const;
     void paintLegend(QPainter &p, const Layout &l) const;
     void paintTimeline(QPainter &p, const Layout &l) const;
-    std::vector<QPointF> trajectory(const Layout &l) const;
+    /// The planned path in scene points: one piece per level it passes (a ride starts a new one).
+    std::vector<std::vector<QPointF>> trajectory(const Layout &l) const;
+    bool shows(RegionIndex r) const;
+    static void paintPath(QPainter &p, const std::vector<QPointF> &points);
 
     const Home *m_home = nullptr;
     const Floor *m_floor = nullptr;
@@ -77,9 +85,11 @@ private:
     std::optional<Seconds> m_time;
     QString m_title;
     HeatLayer m_layer;
+    int m_level = -1;
 };
 
-/// Renders to a file: PNG (kSceneWidth pixels wide, antialiased), SVG or PDF. False and *error on failure.
+/// Renders to a file: PNG (kSceneWidth pixels wide, antialiased), SVG or PDF. False and *error on
+/// failure. A PDF of a building drawn whole has a page per level.
 bool writePlanImage(const PlanRenderer &renderer, const QString &path, ImageFormat format,
                     QString *error = nullptr);
 

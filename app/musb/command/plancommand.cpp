@@ -29,6 +29,8 @@ void declareOptions(Context &ctx)
     ctx.addValueOption(QStringLiteral("svg"), QStringLiteral("FILE"), QStringLiteral("draw the plan into an SVG image"));
     ctx.addValueOption(QStringLiteral("pdf"), QStringLiteral("FILE"), QStringLiteral("draw the plan into a PDF"));
     ctx.addValueOption(QStringLiteral("time"), QStringLiteral("TIME"), QStringLiteral("time of the images' heatmap (default --at)"));
+    ctx.addValueOption(QStringLiteral("level"), QStringLiteral("ID"),
+                       QStringLiteral("draw this level of a building only (default: every level side by side)"));
 }
 
 /// One row of the human table: a search, a run of rests, or a route of consecutive drives.
@@ -144,6 +146,18 @@ void writeImages(Context &ctx, const Plan &plan, const Precomputation &pre)
     renderer.setPlan(&plan);
     if (ctx.isSet(QStringLiteral("time")))
         renderer.setTime(ctx.time(QStringLiteral("time")));
+    if (ctx.isSet(QStringLiteral("level"))) {
+        const QString id = ctx.value(QStringLiteral("level"));
+        const int level = pre.home().levelIndex(id.toStdString());
+        if (id.isEmpty() || level < 0) {
+            QStringList known;
+            for (int l = 0; l < pre.floor().levelCount(); ++l)
+                known << qs(pre.floor().levelId(l));
+            throw CommandExit::input({QStringLiteral("--level: the home has no level '%1' (its levels: %2)")
+                                          .arg(id, known.join(QStringLiteral(", ")))});
+        }
+        renderer.setLevel(level);
+    }
     QStringList faults;
     for (const auto &[option, format] : kinds) {
         const QString name = QString::fromLatin1(option);

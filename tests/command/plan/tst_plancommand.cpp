@@ -9,6 +9,7 @@
 
 #include <QImage>
 #include <QJsonArray>
+#include <QRegularExpression>
 #include <QSet>
 #include <QTest>
 
@@ -32,6 +33,7 @@ private slots:
     void humanForm();
     void images();
     void strategyOption();
+    void acrossLevels();
 
 private:
     QJsonObject plan(const QStringList &extra, int *exitCode = nullptr);
@@ -282,6 +284,60 @@ void TestPlanCommand::strategyOption()
     const Run human = runMusb(query() + QStringList{"--at", "13:30", "--deadline", "14:30"});
     QCOMPARE(human.exitCode, 0);
     QVERIFY(human.out.startsWith("Plan (musb-belief): find"));
+}
+
+void TestPlanCommand::acrossLevels()
+{
+    // SPEC §14 on the shipped three-floor home: r05 sleeps on the first floor, r25 on the second;
+    // the robot starts in the ground floor's hall.
+    const QString home = QStringLiteral(MUSB_FLOORPLANS "/three-floors.json");
+    const QStringList q{"plan", home, "--find", "r05,r25", "--at", "13:30", "--deadline", "14:30", "--date", "2024-03-04"};
+    const Run json = runMusb(q + QStringList{"--json"});
+    QCOMPARE(json.exitCode, 0);
+    const QJsonObject plan = json.json();
+    int rides = 0;
+    QSet<QString> levels;
+    for (const QJsonValue &v : plan[QStringLiteral("actions")].toArray()) {
+        const QJsonObject a = v.toObject();
+        QVERIFY2(a.contains(QStringLiteral("level")), "every action of a building names its level");
+        levels.insert(a[QStringLiteral("level")].toString());
+        if (a[QStringLiteral("action")].toString() != QLatin1String("ride"))
+            continue;
+        QVERIFY(a[QStringLiteral("connector")].toString().startsWith(QLatin1String("lift-")));
+        QVERIFY(a[QStringLiteral("from_level")].toString() != a[QStringLiteral("to_level")].toString());
+        rides += a[QStringLiteral("phase")].toInt() == 0;
+    }
+    QVERIFY(rides >= 1);
+    QVERIFY(levels.contains(QStringLiteral("L0")) && levels.size() >= 2);
+    for (const char *member : {"visits", "waypoints"})
+        for (const QJsonValue &v : plan[QLatin1String(member)].toArray())
+            QVERIFY(v.toObject().contains(QStringLiteral("level")));
+    // One-level plans carry no levels (their JSON is as it was).
+    const QJsonObject flat = this->plan({"--at", "13:30", "--deadline", "14:00"});
+    QVERIFY(!flat[QStringLiteral("actions")].toArray().first().toObject().contains(QStringLiteral("level")));
+
+    const Run text = runMusb(q);
+    QCOMPARE(text.exitCode, 0);
+    QVERIFY2(text.out.contains("ride    Lift A, Ground floor → ") || text.out.contains("ride    Lift B, Ground floor → "),
+             text.out.constData());
+
+    // Images: every level side by side, a PDF page each; --level draws one, an unknown one is refused.
+    const QString png = m_dir.filePath(QStringLiteral("building.png"));
+    const QString pdf = m_dir.filePath(QStringLiteral("building.pdf"));
+    QCOMPARE(runMusb(q + QStringList{"--png", png, "--pdf", pdf}).exitCode, 0);
+    QFile file(pdf);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QString bytes = QString::fromLatin1(file.readAll());
+    int pages = 0;
+    for (auto it = QRegularExpression(QStringLiteral("/Type\\s*/Page[^s]")).globalMatch(bytes); it.hasNext(); it.next())
+        ++pages;
+    QCOMPARE(pages, 3);
+    const QString one = m_dir.filePath(QStringLiteral("level.png"));
+    QCOMPARE(runMusb(q + QStringList{"--png", one, "--level", "L2"}).exitCode, 0);
+    QVERIFY(!QImage(one).isNull() && QImage(png) != QImage(one));
+    const Run unknown = runMusb(q + QStringList{"--png", one, "--level", "L9"});
+    QCOMPARE(unknown.exitCode, 1);
+    QVERIFY2(unknown.err.contains("L9") && unknown.err.contains("L0, L1, L2"), unknown.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestPlanCommand)
