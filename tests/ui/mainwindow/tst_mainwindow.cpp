@@ -25,6 +25,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "canvas/regionitem.h"
+
 using namespace musb;
 using namespace musb::ui;
 
@@ -171,6 +173,32 @@ private slots:
             for (int x = 0; x < canvas.width(); x += 4, ++total)
                 other += canvas.pixel(x, y) != background;
         QVERIFY2(other > total / 5, qPrintable(QStringLiteral("%1 of %2").arg(other).arg(total)));
+    }
+
+    void buildingShowsItsFirstLevel()
+    {
+        // SPEC §14 until the studio learns levels: a building opens as a one-level home does,
+        // showing its ground floor; the upper floors are kept, not drawn, and cannot be picked.
+        auto w = newWindow();
+        QVERIFY(w->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json")));
+        const musb::Home &home = w->document()->home();
+        QVERIFY(home.levels.size() == 3);
+        int shown = 0, hidden = 0;
+        for (size_t i = 0; i < home.regions.size(); ++i) {
+            const bool ground = home.levelIndex(home.regions[i].level) == 0;
+            QCOMPARE(w->scene()->regionItem(static_cast<int>(i))->isVisible(), ground);
+            (ground ? shown : hidden) += 1;
+        }
+        QVERIFY(shown >= 15 && hidden >= 60);
+        const int p01 = home.regionIndex("p01"); // first floor, above the dining hall
+        QVERIFY(p01 >= 0);
+        const musb::Point inside = w->document()->home().regions[static_cast<size_t>(p01)].polygon.outer().front();
+        const int picked = w->scene()->regionAt(QPointF(inside.x() + 0.5, inside.y() - 0.5));
+        QVERIFY(picked < 0 || home.levelIndex(home.regions[static_cast<size_t>(picked)].level) == 0);
+        QTest::qWait(50);
+        const QString dir = QStringLiteral(MUSB_BINARY_DIR) + QStringLiteral("/test-artefacts");
+        QDir().mkpath(dir);
+        QVERIFY(w->grab().toImage().save(dir + QStringLiteral("/studio-building.png")));
     }
 };
 
