@@ -164,10 +164,11 @@ int benchCommand(Context &ctx)
         if (at + h * 60.0 > kDaySeconds)
             throw CommandExit::input(QStringLiteral("--horizon %1: the deadline is after 24:00").arg(h));
 
-    const auto [precomputeMs, precomputeRepeats] = timeMedian(repeat, [&] {
-        return millisecondsOf([&] { PlanningContext(home, loaded.learned).precomputation(date); });
-    });
     PlanningContext planning(home, loaded.learned);
+    // The pre-computation alone (as the paper's 40 s), not the copy of the home a context keeps.
+    const auto [precomputeMs, precomputeRepeats] = timeMedian(repeat, [&] {
+        return millisecondsOf([&] { const Precomputation pre(planning.home(), date, planning.learned().get()); });
+    });
     const Precomputation &pre = *planning.precomputation(date);
     std::vector<Cell> cells;
     for (int k : ks) {
