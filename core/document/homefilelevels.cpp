@@ -18,39 +18,19 @@ void HomeFileReader::readLevels(const QJsonValue &value)
 {
     if (value.isUndefined())
         return;
-    const QString member = QStringLiteral("musb.levels");
-    if (!value.isArray()) {
-        fault(member, QStringLiteral("musb.levels must be an array of levels, not %1").arg(describeJsonType(value)));
-        return;
-    }
-    const QJsonArray levels = value.toArray();
-    for (qsizetype i = 0; i < levels.size(); ++i) {
-        const QString path = QStringLiteral("musb.levels[%1]").arg(i);
-        if (!levels[i].isObject()) {
-            fault(path, QStringLiteral("%1 must be an object, not %2").arg(path, describeJsonType(levels[i])));
-            continue;
-        }
-        const QJsonObject o = levels[i].toObject();
-        const auto id = string({path, path}, o, "id");
-        if (!id || id->isEmpty()) {
-            if (!o.contains(QLatin1String("id")))
-                fault(path, QStringLiteral("%1 has no \"id\"").arg(path));
-            else if (id)
-                fault(path, QStringLiteral("%1 has an empty \"id\"").arg(path));
-            continue;
-        }
-        const Context c{*id, QStringLiteral("level %1").arg(quote(*id))};
+    readIdentified(value, QStringLiteral("musb.levels"), "an array of levels", "level",
+                   [this](const QString &id, const QJsonObject &o, const Context &c) {
         Level level;
-        level.id = id->toStdString();
+        level.id = id.toStdString();
         if (const auto name = string(c, o, "name"))
             level.name = name->toStdString();
         if (const auto elevation = number(c, o, "elevation"))
             level.elevation = *elevation;
         if (const auto map = string(c, o, "map"))
             level.map = map->toStdString();
-        keep(m_doc.extraLevel, *id, unknownMembers(o, {"id", "name", "elevation", "map"}));
+        keep(m_doc.extraLevel, id, unknownMembers(o, {"id", "name", "elevation", "map"}));
         m_doc.home.levels.push_back(std::move(level));
-    }
+    });
 }
 
 void HomeFileReader::readConnector(const QString &id, const QJsonObject &feature, const QJsonObject &props,

@@ -151,25 +151,21 @@ bool HomeFileReader::readMusb(const QJsonObject &musb)
     return true;
 }
 
-void HomeFileReader::readClasses(const QJsonValue &value)
+void HomeFileReader::readIdentified(const QJsonValue &value, const QString &member, const char *what, const char *noun,
+                                    const IdentifiedReader &read)
 {
-    if (value.isUndefined()) {
-        fault(QStringLiteral("musb.room_classes"), QStringLiteral("musb.room_classes is missing"));
-        return;
-    }
     if (!value.isArray()) {
-        fault(QStringLiteral("musb.room_classes"),
-              QStringLiteral("musb.room_classes must be an array, not %1").arg(describeJsonType(value)));
+        fault(member, QStringLiteral("%1 must be %2, not %3").arg(member, QLatin1String(what), describeJsonType(value)));
         return;
     }
-    const QJsonArray classes = value.toArray();
-    for (qsizetype i = 0; i < classes.size(); ++i) {
-        const QString path = QStringLiteral("musb.room_classes[%1]").arg(i);
-        if (!classes[i].isObject()) {
-            fault(path, QStringLiteral("%1 must be an object, not %2").arg(path, describeJsonType(classes[i])));
+    const QJsonArray items = value.toArray();
+    for (qsizetype i = 0; i < items.size(); ++i) {
+        const QString path = QStringLiteral("%1[%2]").arg(member).arg(i);
+        if (!items[i].isObject()) {
+            fault(path, QStringLiteral("%1 must be an object, not %2").arg(path, describeJsonType(items[i])));
             continue;
         }
-        const QJsonObject o = classes[i].toObject();
+        const QJsonObject o = items[i].toObject();
         const auto id = string({path, path}, o, "id");
         if (!id || id->isEmpty()) {
             if (!o.contains(QLatin1String("id")))
@@ -178,9 +174,20 @@ void HomeFileReader::readClasses(const QJsonValue &value)
                 fault(path, QStringLiteral("%1 has an empty \"id\"").arg(path));
             continue;
         }
-        const Context c{*id, QStringLiteral("room class %1").arg(quote(*id))};
+        read(*id, o, Context{*id, QStringLiteral("%1 %2").arg(QLatin1String(noun), quote(*id))});
+    }
+}
+
+void HomeFileReader::readClasses(const QJsonValue &value)
+{
+    if (value.isUndefined()) {
+        fault(QStringLiteral("musb.room_classes"), QStringLiteral("musb.room_classes is missing"));
+        return;
+    }
+    readIdentified(value, QStringLiteral("musb.room_classes"), "an array", "room class",
+                   [this](const QString &id, const QJsonObject &o, const Context &c) {
         RoomClass rc;
-        rc.id = id->toStdString();
+        rc.id = id.toStdString();
         if (const auto name = string(c, o, "name"))
             rc.name = name->toStdString();
         if (const auto w = number(c, o, "spare_time_weight"))
@@ -191,9 +198,9 @@ void HomeFileReader::readClasses(const QJsonValue &value)
             rc.isPrivate = *p;
         if (const auto color = string(c, o, "color"))
             rc.color = color->toStdString();
-        keep(m_doc.extraClass, *id, unknownMembers(o, {"id", "name", "spare_time_weight", "private", "color"}));
+        keep(m_doc.extraClass, id, unknownMembers(o, {"id", "name", "spare_time_weight", "private", "color"}));
         m_doc.home.classes.push_back(std::move(rc));
-    }
+    });
 }
 
 void HomeFileReader::readRobot(const QJsonObject &robot)

@@ -7,6 +7,7 @@
 #include <QJsonObject>
 #include <QJsonValue>
 
+#include <functional>
 #include <optional>
 
 namespace musb::doc {
@@ -30,6 +31,12 @@ private:
     bool readTop(const QJsonObject &top);
     bool readMusb(const QJsonObject &musb);
     void readClasses(const QJsonValue &value);
+    /// Each object of `member` (an array) with a non-empty "id": read(id, object, context); a
+    /// member that is no array, an item that is no object or has no id is a fault and skipped.
+    /// noun names an item in messages ("room class", "level").
+    using IdentifiedReader = std::function<void(const QString &id, const QJsonObject &o, const Context &c)>;
+    void readIdentified(const QJsonValue &value, const QString &member, const char *what, const char *noun,
+                        const IdentifiedReader &read);
     void readRobot(const QJsonObject &robot);
     void readParameters(const QJsonObject &params);
     void readFeatures(const QJsonArray &features);
