@@ -40,6 +40,17 @@ Home withUpstairsResident(Home home)
     return home;
 }
 
+/// Find r1 from the ground floor's common room, 10:00–10:20.
+Query upstairsQuery()
+{
+    Query query;
+    query.find = {"r1"};
+    query.start = hm(10, 0);
+    query.deadline = hm(10, 20);
+    query.from = "g1";
+    return query;
+}
+
 std::vector<const PlannedAction *> rides(const Plan &plan)
 {
     std::vector<const PlannedAction *> out;
@@ -106,11 +117,7 @@ void TestLevels::planRidesUpToAResident()
     QVERIFY(valid(home));
     const Precomputation pre(home, kDate);
     Planner planner(pre);
-    Query query;
-    query.find = {"r1"};
-    query.start = hm(10, 0);
-    query.deadline = hm(10, 20);
-    query.from = "g1";
+    const Query query = upstairsQuery();
     const Plan plan = planner.plan(query);
     const auto legs = rides(plan);
     QVERIFY2(!legs.empty(), "the plan never rides to the floor the resident is on");
@@ -138,11 +145,7 @@ void TestLevels::planAvoidsALiftOutOfService()
     QVERIFY(valid(home));
     const Precomputation pre(home, kDate);
     Planner planner(pre);
-    Query query;
-    query.find = {"r1"};
-    query.start = hm(10, 0);
-    query.deadline = hm(10, 20);
-    query.from = "g1";
+    const Query query = upstairsQuery();
     const Plan plan = planner.plan(query);
     const auto legs = rides(plan);
     QVERIFY(!legs.empty());
