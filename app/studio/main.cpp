@@ -1,5 +1,6 @@
 // musb-studio: the care staff's editor of the floor, the residents and their schedules.
 
+#include "planning/allocator.h"
 #include "ui/homesession.h"
 #include "ui/language.h"
 #include "ui/mainwindow.h"
@@ -9,6 +10,7 @@
 
 int main(int argc, char *argv[])
 {
+    musb::keepFreedMemory();
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("M-USB"));
     QApplication::setApplicationName(QStringLiteral("musb-studio"));
