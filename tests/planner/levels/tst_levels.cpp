@@ -3,7 +3,11 @@
 
 #include "model/floor.h"
 #include "model/validation.h"
+#include "planning/beliefplanner.h"
 #include "planning/planner.h"
+#include "planning/plannerregistry.h"
+#include "simulation/simulator.h"
+#include "simulation/strategy.h"
 #include "simulation/simrandom.h"
 #include "simulation/simresidents.h"
 #include "simulation/simrobot.h"
@@ -73,6 +77,7 @@ private slots:
     void robotAvoidsALiftOutOfService();
     void residentWithoutStairsTakesTheLift();
     void residentStraightAboveIsNotSeen();
+    void everyStrategyRunsAcrossLevels();
     void oneLevelFloorHasNoConnectors();
 };
 
@@ -249,6 +254,49 @@ void TestLevels::residentStraightAboveIsNotSeen()
         QVERIFY(residents.sense(below, hm(10, 0), 0).empty()); // on the ground floor, right below
         QCOMPARE(residents.sense(below, hm(10, 0), 1).size(), size_t(1)); // in the hall with her
         QVERIFY(residents.sense(below, hm(10, 0), -1).empty()); // riding: nobody
+    }
+}
+
+void TestLevels::everyStrategyRunsAcrossLevels()
+{
+    // Every strategy on a building: the same seed gives the same run; the planners and the
+    // oracle find the resident upstairs, riding a lift to her.
+    const Home home = withUpstairsResident(twoLevelHome());
+    QVERIFY(valid(home));
+    const Precomputation pre(home, kDate);
+    const SimWorld world(pre);
+    Planner planner(pre);
+    BeliefPlanner belief(pre);
+    SimQuery q;
+    q.residents = {0};
+    q.start = hm(10, 30);
+    q.deadline = hm(11, 0);
+    q.from = pre.floor().indexOf("g1");
+    StrategyContext context{&world, &planner, &belief, q.residents, q.start, q.deadline, 0};
+    SimulationOptions options = SimulationOptions::forHome(home);
+    options.residents.pMiss = 0;
+    for (const PlannerInfo &info : planners::all()) {
+        for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+            context.seed = seed;
+            SimulationResult runs[2];
+            for (SimulationResult &run : runs) {
+                const std::unique_ptr<Strategy> strategy = makeStrategy(info.id, context);
+                QVERIFY(strategy);
+                run = Simulator(world, q, options, seed).run(*strategy);
+            }
+            QCOMPARE(runs[0].found.size(), runs[1].found.size());
+            QCOMPARE(runs[0].actions.size(), runs[1].actions.size());
+            for (size_t i = 0; i < runs[0].found.size(); ++i)
+                QCOMPARE(runs[0].found[i].time, runs[1].found[i].time);
+            const bool rode = std::any_of(runs[0].actions.begin(), runs[0].actions.end(), [&](const SimAction &a) {
+                return a.kind == SimAction::Kind::Drive && a.to >= 0 && pre.floor().level(a.region) == 0 &&
+                       pre.floor().level(a.to) == 1;
+            });
+            if (info.id == PlannerId::Musb || info.id == PlannerId::MusbBelief || info.id == PlannerId::Oracle) {
+                QVERIFY2(runs[0].found.size() == 1, info.name.data());
+                QVERIFY2(rode, info.name.data());
+            }
+        }
     }
 }
 
