@@ -137,7 +137,8 @@ int dispatch(QStringList arguments, QTextStream &out, QTextStream &err)
             << "'\n\n" << commandList();
         return ExitUsage;
     }
-    return runSubcommand(*sub, first == u"help" ? QStringList{QStringLiteral("--help")} : arguments,
+    // "musb help db import" is the help of "db import": what follows the command, then --help.
+    return runSubcommand(*sub, first == u"help" ? arguments.mid(1) << QStringLiteral("--help") : arguments,
                          out, err);
 }
 

@@ -15,7 +15,7 @@ int runSubcommand(Context &ctx, const QString &group, std::span<const Subcommand
     }
     for (const Subcommand &sub : commands)
         if (name == QLatin1String(sub.name)) {
-            Context nested(CommandInfo{group + u' ' + name, QString::fromLatin1(sub.synopsis),
+            Context nested(CommandInfo{group + u' ' + name, QString::fromUtf8(sub.synopsis),
                                        QString::fromUtf8(sub.description)},
                            arguments, ctx.out(), ctx.err());
             return sub.function(nested);

@@ -8,9 +8,11 @@ namespace musb::command {
 
 namespace {
 
-QString line(const Issue &issue)
+/// "FILE: error: feature: message", as compilers say it, so that a log of many homes says which.
+QString line(const QString &source, const Issue &issue)
 {
-    return (issue.isError() ? QStringLiteral("error: ") : QStringLiteral("warning: ")) + issueText(issue);
+    return source + QStringLiteral(": ") + (issue.isError() ? QStringLiteral("error: ") : QStringLiteral("warning: ")) +
+           issueText(issue);
 }
 
 QString summary(const QString &source, const HomeSource &read, qsizetype errors, qsizetype warnings)
@@ -43,7 +45,7 @@ int validateCommand(Context &ctx)
     for (const Issue &issue : read.issues) {
         errors += issue.isError() ? 1 : 0;
         // Faults go to stderr (SPEC §10: one message per fault); so do warnings, beside them.
-        ctx.err() << line(issue) << '\n';
+        ctx.err() << line(ctx.homeName(), issue) << '\n';
     }
     const bool failed = errors > 0 || !read.home;
     if (ctx.json()) {
