@@ -129,6 +129,12 @@ int robotSimCommand(Context &ctx)
     if (ctx.isSet(QStringLiteral("cert")))
         options.server.tls = tlsConfiguration(ctx.value(QStringLiteral("cert")), ctx.value(QStringLiteral("key")));
     LoadedHome loaded = ctx.loadHome(date);
+    // Reachable from other machines and open to anyone on them: say so, as a robot's own
+    // rosbridge behind no token would be a door left open.
+    if (!options.server.address.isLoopback() && options.server.token.isEmpty())
+        ctx.err() << "musb robot-sim: warning: --listen " << options.server.address.toString()
+                  << " accepts connections from other machines without a token; anyone who reaches the port may"
+                     " drive the simulated robot (add --token T, or listen on 127.0.0.1)\n";
 
     robot::RobotSimServer sim(loaded.document.home);
     QTextStream &err = ctx.err();
