@@ -74,6 +74,7 @@ struct ReadResult final
     std::vector<Problem> problems;
     QStringList cancelled;  ///< UIDs of cancelled events: their items are removed
     int outsideWindow = 0;  ///< occurrences left out because they fall outside the window
+    QStringList zones;      ///< the time zones the file's times are given in (TZID), each once
 };
 
 } // namespace musb::calendar

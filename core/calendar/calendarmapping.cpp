@@ -135,6 +135,11 @@ QString timeZoneOf(const doc::HomeDocument &home)
     return name.isEmpty() ? QString::fromUtf8(QTimeZone::systemTimeZoneId()) : name;
 }
 
+bool hasTimeZone(const doc::HomeDocument &home)
+{
+    return !home.extraParameters.value(kTimeZoneMember).toString().isEmpty();
+}
+
 void setTimeZone(doc::HomeDocument &home, const QString &ianaName)
 {
     if (ianaName.isEmpty())

@@ -38,6 +38,8 @@ CalendarMapping readMappingFile(const QString &path, QStringList *errors);
 
 /// The home's IANA time zone (musb.parameters.time_zone), or the system's when it names none.
 QString timeZoneOf(const doc::HomeDocument &home);
+/// Whether the home names its time zone.
+bool hasTimeZone(const doc::HomeDocument &home);
 void setTimeZone(doc::HomeDocument &home, const QString &ianaName);
 
 } // namespace musb::calendar

@@ -280,6 +280,9 @@ bool ICalendarReader::times(icalcomponent *e, CalendarEntry &entry, icaltimetype
         if (!tzid)
             continue;
         const icaltimetype t = kind == ICAL_DTSTART_PROPERTY ? start : icalcomponent_get_dtend(e);
+        const QString zone = text(icalparameter_get_tzid(tzid));
+        if (t.zone && !m_result.zones.contains(zone))
+            m_result.zones << zone;
         if (!t.zone) {
             problem(entry, rawDate, QStringLiteral("names the unknown time zone “%1” (no VTIMEZONE in the file, "
                                                    "and not an IANA name)").arg(text(icalparameter_get_tzid(tzid))));

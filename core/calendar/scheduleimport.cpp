@@ -313,7 +313,9 @@ void ResidentMerge::items(const std::vector<NewItem> &incoming)
         }
         used[match] = true;
         const NewItem &now = incoming[match];
-        if (sameItem(now.item, old) && now.source == source) {
+        // The same item from another file (an export read back): the schedule did not change,
+        // only where the item now comes from, which is kept for the next import.
+        if (sameItem(now.item, old)) {
             ++m_preview.unchanged;
         } else {
             change(ItemChange::Kind::Changed, qs(now.item.title), whenOf(now.item), detailOf(home, now.item), now.source);
@@ -344,15 +346,29 @@ void ResidentMerge::items(const std::vector<NewItem> &incoming)
     for (size_t k = 0; k < kept.size(); ++k)
         if (!isFresh[k])
             check.schedule.push_back(kept[k].first);
+    // A few overlaps are listed one by one; many (a calendar read in the wrong zone shifts every
+    // item onto its neighbour) are the first few and one line for the rest of this resident's.
+    constexpr size_t kListed = 3;
+    size_t overlaps = 0;
+    QString lastFile;
     for (const size_t f : fresh) {
         const ScheduleItem &item = kept[f].first;
         if (const auto why = doc::scheduleConflict(check, item)) {
             const ItemSource source = sourceOf(kept[f].second);
-            m_preview.problems.push_back({Problem::Severity::Error, source.file, source.uid, qs(item.title),
-                                          whenOf(item), *why});
+            if (++overlaps <= kListed)
+                m_preview.problems.push_back({Problem::Severity::Error, source.file, source.uid, qs(item.title),
+                                              whenOf(item), *why});
+            lastFile = source.file;
         }
         check.schedule.push_back(item);
     }
+    if (overlaps > kListed)
+        m_preview.problems.push_back(
+            {Problem::Severity::Error, lastFile, {}, {}, {},
+             QStringLiteral("%1 more items of %2 overlap others; if their times look shifted by whole hours, the "
+                            "calendar and the home are in different time zones (set the home's: --time-zone)")
+                 .arg(overlaps - kListed)
+                 .arg(qs(p.id))});
     putWithMembers(p.id, kept, p.schedule, d.extraScheduleItem);
 }
 
@@ -378,7 +394,7 @@ void ResidentMerge::absences(const std::vector<NewAbsence> &incoming)
         }
         used[match] = true;
         const NewAbsence &now = incoming[match];
-        if (sameAbsence(now.absence, old) && now.source == source)
+        if (sameAbsence(now.absence, old)) // from another file or not: unchanged
             ++m_preview.unchanged;
         else
             change(ItemChange::Kind::Changed, qs(now.absence.reason), whenOf(now.absence), QStringLiteral("absent"),
@@ -457,6 +473,18 @@ ImportPreview previewImport(const doc::HomeDocument &home, const std::vector<Imp
                               ? readCsv(source.bytes, file, options.window)
                               : readICalendar(source.bytes, file, zone, options.window);
         preview.outsideWindow += read.outsideWindow;
+        // Times in a zone, into a home that names none: this machine's zone would be taken for
+        // the home's, silently (a Berlin 23:30 became 22:30 on a UTC machine). Refuse, naming them.
+        QStringList foreign;
+        for (const QString &z : read.zones)
+            if (z != zone)
+                foreign << z;
+        if (!hasTimeZone(home) && !foreign.isEmpty())
+            preview.problems.push_back(
+                {Problem::Severity::Error, file, {}, {}, {},
+                 QStringLiteral("its times are in %1, and the home names no time zone (this machine's is %2): set the "
+                                "home's time zone first (musb schedule import --time-zone %3)")
+                     .arg(foreign.join(QStringLiteral(", ")), zone, foreign.first())});
         for (Problem &p : read.problems)
             preview.problems.push_back(std::move(p));
         for (const QString &uid : read.cancelled)
