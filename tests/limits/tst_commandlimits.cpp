@@ -102,7 +102,8 @@ void TestCommandLimits::times_data()
     QTest::newRow("+inf minutes") << "13:30" << "+inf" << 2 << "is not +MINUTES";
     QTest::newRow("+nan minutes") << "13:30" << "+nan" << 2 << "is not +MINUTES";
     QTest::newRow("25:00") << "25:00" << "26:00" << 2 << "is not a time";
-    QTest::newRow("24:01") << "13:00" << "24:01" << 2 << "is not a time";
+    // A deadline written as a time past midnight is the same fault as +MINUTES past it.
+    QTest::newRow("24:01") << "13:00" << "24:01" << 1 << "after 24:00";
     QTest::newRow("empty start") << "" << "14:00" << 2 << "--at";
 }
 

@@ -10,6 +10,7 @@
 #include <QDate>
 #include <QFileInfo>
 #include <QJsonDocument>
+#include <QRegularExpression>
 
 #include <cmath>
 #include <set>
@@ -242,10 +243,17 @@ Seconds Context::deadline(const QString &name, Seconds start) const
         deadline = start + minutes * 60;
     } else {
         const auto parsed = parseTimeOfDay(text.toStdString());
-        if (!parsed)
+        // A well-formed time past midnight (24:30) is the same mistake as +MINUTES past it:
+        // a deadline after 24:00 (exit 1 below), not a time that does not parse.
+        static const QRegularExpression pastMidnight(QStringLiteral("^(2[4-9]|[3-9][0-9]):([0-5][0-9])(?::([0-5][0-9]))?$"));
+        const QRegularExpressionMatch late = pastMidnight.match(text);
+        if (parsed)
+            deadline = *parsed;
+        else if (late.hasMatch())
+            deadline = late.captured(1).toInt() * 3600.0 + late.captured(2).toInt() * 60.0 + late.captured(3).toInt();
+        else
             throw CommandExit::usage(QStringLiteral("--") + name + u' ' + quoted(text)
                                      + QStringLiteral(" is not a time HH:MM[:SS] or +MINUTES"));
-        deadline = *parsed;
     }
     if (deadline <= start)
         throw CommandExit::input(QStringLiteral("--") + name + QStringLiteral(": the deadline ")
@@ -452,6 +460,27 @@ LoadedHome Context::loadHome(const Date &date)
             source.home->warnings.push_back(issue);
         }
     return std::move(*source.home);
+}
+
+void Context::checkOutputs(std::initializer_list<const char *> options) const
+{
+    QStringList faults;
+    for (const char *option : options) {
+        const QString name = QString::fromLatin1(option);
+        if (!isSet(name) || value(name) == u"-")
+            continue;
+        const QString path = value(name);
+        const QFileInfo file(path);
+        const QFileInfo folder(file.absolutePath());
+        if (file.isDir())
+            faults << QStringLiteral("--%1 %2: it is a folder, not a file").arg(name, path);
+        else if (!folder.isDir())
+            faults << QStringLiteral("--%1 %2: the folder %3 does not exist").arg(name, path, folder.filePath());
+        else if (!folder.isWritable() || (file.exists() && !file.isWritable()))
+            faults << QStringLiteral("--%1 %2: cannot write there").arg(name, path);
+    }
+    if (!faults.isEmpty())
+        throw CommandExit::input(faults);
 }
 
 void Context::writeJson(const QJsonObject &object)

@@ -139,6 +139,10 @@ public:
     LoadedHome loadHome(const Date &date);
 
     // Output.
+    /// Before any work: each of these options that is set names a file that can be written (its
+    /// folder exists and takes files; it is no folder itself; "-" is stdout). Exit 1 naming
+    /// every one that cannot, so that a long run never ends in nothing written.
+    void checkOutputs(std::initializer_list<const char *> options) const;
     void writeJson(const QJsonObject &object);
     void printWarning(const QString &source, const Issue &issue);
 

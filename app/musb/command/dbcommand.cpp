@@ -92,6 +92,9 @@ int importCommand(Context &ctx)
     const std::unique_ptr<Store> db = openStore(ctx, Access::Create);
     const QString name = qs(home.home.name);
     const bool existed = storeCall([&] { return db->hasHome(name); });
+    if (existed && !options.replace)
+        throw CommandExit::input(QStringLiteral("%1 already holds a home named \"%2\": add --replace to overwrite it")
+                                     .arg(db->display(), name));
     QElapsedTimer timer;
     timer.start();
     const qint64 version = storeCall([&] { return db->importHome(home, options); });
@@ -117,15 +120,13 @@ int exportCommand(Context &ctx)
     ctx.parse();
     const QString name = requireHome(ctx);
     const QString output = ctx.required(QStringLiteral("output"));
+    ctx.checkOutputs({"output"}); // as every output: a missing folder is a fault, not made
     const std::unique_ptr<Store> db = openStore(ctx, Access::Read);
     const store::StoredHome stored = storeCall([&] { return db->loadHome(name); });
     // The map goes beside the output under a name of its own: never outside the chosen folder,
     // never over the home's original map files, never an older export's copy.
     doc::HomeDocument home = stored.document;
     QString error;
-    const QString folder = QFileInfo(output).absolutePath();
-    if (!QDir().mkpath(folder))
-        throw CommandExit::input(output + QStringLiteral(": cannot create the folder ") + folder);
     const bool map = home.map && !home.map->image.isEmpty();
     if (map) {
         const std::optional<QString> written = doc::writeMapBeside(output, *home.map, &error);

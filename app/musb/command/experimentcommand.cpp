@@ -217,6 +217,7 @@ int experimentCommand(Context &ctx)
     options.seed = ctx.seed(QStringLiteral("seed"), 1);
     options.threads = ctx.integer(QStringLiteral("threads"), 0, 1);
     const Date date = ctx.date();
+    ctx.checkOutputs({"csv", "png"}); // before the grid, which may take minutes
     const LoadedHome loaded = ctx.loadHome(date);
     const Home &home = loaded.home();
     const std::string from = ctx.region(home, QStringLiteral("from"), home.robotStartRegion);

@@ -182,6 +182,7 @@ int planCommand(Context &ctx)
     const PlannerId kind = plannerOption(ctx);
     if (ctx.isSet(QStringLiteral("time")))
         ctx.time(QStringLiteral("time"));
+    ctx.checkOutputs({"png", "svg", "pdf"});
     LoadedHome loaded = ctx.loadHome(date);
     Home &home = loaded.document.home;
     home.params.hDrives = hDrives;

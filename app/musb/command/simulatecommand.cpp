@@ -184,6 +184,7 @@ int simulateCommand(Context &ctx)
     const double traceStep = ctx.number(QStringLiteral("trace-step"), 10);
     if (traceStep < 0)
         throw CommandExit::usage(QStringLiteral("--trace-step must not be negative"));
+    ctx.checkOutputs({"png"});
     const LoadedHome loaded = ctx.loadHome(date);
     const Home &home = loaded.home();
     Query query = ctx.query(loaded, date, !draw);
