@@ -2,6 +2,7 @@
 
 #include "../musbprocess.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QTest>
 
@@ -40,6 +41,7 @@ private slots:
     void inputErrors_data();
     void inputErrors();
     void absentResident();
+    void newcomerFaults();
     void databaseNotYet();
 };
 
@@ -138,6 +140,8 @@ void TestCliCommand::inputErrors_data()
     QTest::newRow("deadline before start") << base + QStringList{"--find", r, "--at", "14:00", "--deadline", "13:00"} << "deadline";
     QTest::newRow("deadline at start") << base + QStringList{"--find", r, "--at", "14:00", "--deadline", "+0"} << "deadline";
     QTest::newRow("deadline after midnight") << base + QStringList{"--find", r, "--at", "23:30", "--deadline", "+60"} << "24:00";
+    // The same mistake written as a time: the same fault, the same exit code.
+    QTest::newRow("deadline 24:30") << base + QStringList{"--find", r, "--at", "23:30", "--deadline", "24:30"} << "24:00";
     QTest::newRow("seen unknown resident") << base + QStringList{"--find", r, "--at", "13:30", "--deadline", "14:30", "--seen", "r999@x@13:00"} << "r999";
     QTest::newRow("named twice") << base + QStringList{"--find", r + "," + r, "--at", "13:30", "--deadline", "14:30"} << r;
     QTest::newRow("missing file") << QStringList{"plan", "/nonexistent/home.json", "--find", r, "--at", "13:30", "--deadline", "14:30"} << "/nonexistent/home.json";
@@ -147,6 +151,49 @@ void TestCliCommand::inputErrors_data()
 void TestCliCommand::inputErrors()
 {
     checkRefused(1, false);
+}
+
+void TestCliCommand::newcomerFaults()
+{
+    // Help of a subcommand in UTF-8, not read as Latin-1 ("FILE…", not "FILEâ¦").
+    const Run importHelp = runMusb({"schedule", "import", "--help"});
+    QCOMPARE(importHelp.exitCode, 0);
+    QVERIFY2(importHelp.out.contains("FILE\xe2\x80\xa6") && !importHelp.out.contains("\xc3\xa2"),
+             importHelp.out.left(200).constData());
+    // "musb help db import" is db import's help, not db's.
+    const Run help = runMusb({"help", "db", "import"});
+    QCOMPARE(help.exitCode, 0);
+    QVERIFY2(help.out.contains("--replace"), help.out.constData());
+    QCOMPARE(help.out, runMusb({"db", "import", "--help"}).out);
+
+    QTemporaryDir dir;
+    // validate names the file on every fault line.
+    const QString broken = writeFile(dir, QStringLiteral("broken.json"), "{\"type\": \"FeatureCollection\"}");
+    const Run validate = runMusb({"validate", broken});
+    QCOMPARE(validate.exitCode, 1);
+    QVERIFY2(validate.err.startsWith((broken + QStringLiteral(": error: ")).toUtf8()), validate.err.constData());
+
+    // A name that exists needs --replace, and the message says so.
+    const QString db = dir.filePath(QStringLiteral("homes.sqlite"));
+    QCOMPARE(runMusb({"db", "import", "--db", db, defaultHome()}).exitCode, 0);
+    const Run again = runMusb({"db", "import", "--db", db, defaultHome()});
+    QCOMPARE(again.exitCode, 1);
+    QVERIFY2(again.err.contains("--replace"), again.err.constData());
+
+    // Outputs are checked before the work: nothing is run, no folder is made.
+    const Run experiment = runMusb({"experiment", defaultHome(), "--runs", "1", "--csv", "/nonexistent/x.csv"});
+    QCOMPARE(experiment.exitCode, 1);
+    QVERIFY2(experiment.err.contains("/nonexistent/x.csv") && experiment.out.isEmpty(), experiment.err.constData());
+    const QString deeper = dir.filePath(QStringLiteral("missing/deeper/x.json"));
+    const Run exported = runMusb({"db", "export", "--db", db, "--home", defaultHomeJson()[QStringLiteral("musb")]
+                                  [QStringLiteral("name")].toString(), "--output", deeper});
+    QCOMPARE(exported.exitCode, 1);
+    QVERIFY2(exported.err.contains("does not exist"), exported.err.constData());
+    QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("missing"))));
+    const Run image = runMusb({"plan", defaultHome(), "--find", "r01", "--at", "13:30", "--deadline", "+30",
+                               "--png", dir.path()});
+    QCOMPARE(image.exitCode, 1);
+    QVERIFY2(image.err.contains("folder"), image.err.constData());
 }
 
 void TestCliCommand::absentResident()

@@ -288,7 +288,8 @@ private slots:
             QVERIFY2(run.exitCode == 0, run.err.constData());
             QVERIFY2(run.out.contains("with its map"), run.out.constData());
 
-            const QString folder = work.filePath(QStringLiteral("fresh%1").arg(++m_count)); // not there yet
+            const QString folder = work.filePath(QStringLiteral("fresh%1").arg(++m_count)); // empty
+            QVERIFY(QDir().mkpath(folder)); // an output's folder must exist, as for every command
             const QString output = folder + QStringLiteral("/a.json");
             run = cli({"db", "export", "--db", db, "--home", m_name, "--output", output});
             QVERIFY2(run.exitCode == 0, run.err.constData());
@@ -397,6 +398,7 @@ private slots:
 
         // Exported to a fresh folder: the home names its map as it is, with a warning; no map file.
         QTemporaryDir work;
+        QVERIFY(QDir(work.path()).mkpath(QStringLiteral("fresh")));
         run = cli({"db", "export", "--db", db, "--home", m_name, "--output", work.filePath(QStringLiteral("fresh/x.json"))});
         QVERIFY2(run.exitCode == 0 && stderrOf(run).contains(u"holds no copy of the map maps/floor.yaml"), run.err.constData());
         QVERIFY2(!run.out.contains("with its map"), run.out.constData());
@@ -434,6 +436,7 @@ private slots:
         QCOMPARE(stored->imageName, QStringLiteral("../images/floor.pgm"));
 
         const QString output = work.filePath(QStringLiteral("out/a.json"));
+        QVERIFY(QDir(work.path()).mkpath(QStringLiteral("out")));
         run = cli({"db", "export", "--db", db, "--home", m_name, "--output", output});
         QVERIFY2(run.exitCode == 0 && run.out.contains("with its map"), run.err.constData());
         QStringList exported = filesUnder(work.path());

@@ -114,6 +114,71 @@ private slots:
         QCOMPARE(fileBytes(bare), after);
     }
 
+    void aZonedCalendarNeedsTheHomesZone()
+    {
+        // A Berlin calendar into a home that names no zone, on a UTC machine: refused, naming the
+        // zone and --time-zone, the home unchanged; with --time-zone it is imported and kept.
+        QTemporaryDir dir;
+        QJsonObject json = homeJson(false);
+        QJsonObject musb = json.value(QStringLiteral("musb")).toObject();
+        QJsonObject parameters = musb.value(QStringLiteral("parameters")).toObject();
+        parameters.remove(QStringLiteral("time_zone"));
+        musb.insert(QStringLiteral("parameters"), parameters);
+        json.insert(QStringLiteral("musb"), musb);
+        const QString bare = musbtest::writeHome(dir, QStringLiteral("zoneless.json"), json);
+        const QByteArray before = fileBytes(bare);
+        const QByteArray tz = qgetenv("TZ");
+        qputenv("TZ", "UTC");
+        const QStringList args{QStringLiteral("schedule"), QStringLiteral("import"), bare, kData + QStringLiteral("google.ics"),
+                               QStringLiteral("--mapping"), kData + QStringLiteral("mapping.json"), QStringLiteral("--date"), kDate};
+        const Run refused = runMusb(args);
+        const QByteArray afterRefusal = fileBytes(bare);
+        const Run zoned = runMusb(args + QStringList{QStringLiteral("--time-zone"), QStringLiteral("Europe/Berlin")});
+        tz.isNull() ? qunsetenv("TZ") : qputenv("TZ", tz);
+        QCOMPARE(refused.exitCode, 1);
+        QVERIFY2(refused.err.contains("Europe/Berlin") && refused.err.contains("--time-zone"), refused.err.constData());
+        QCOMPARE(afterRefusal, before);
+        QVERIFY2(zoned.exitCode == 0, zoned.err.constData());
+        QVERIFY(fileBytes(bare).contains("\"time_zone\": \"Europe/Berlin\""));
+    }
+
+    void manyOverlapsAreOneLine()
+    {
+        // Eight items of one resident on top of each other: three listed, one line for the rest.
+        QTemporaryDir dir;
+        const QString bare = musbtest::writeHome(dir, QStringLiteral("bare.json"), homeJson(false));
+        QByteArray csv = "resident,title,room,start,end,weekdays,date,until,available,uid\n";
+        for (int i = 0; i < 8; ++i)
+            csv += "r01,Visit " + QByteArray::number(i) + ",visit,10:00,11:00,mon,,,yes,\n";
+        const QString file = musbtest::writeFile(dir, QStringLiteral("stacked.csv"), csv);
+        const Run run = runMusb({QStringLiteral("schedule"), QStringLiteral("import"), bare, file, QStringLiteral("--date"), kDate});
+        QCOMPARE(run.exitCode, 1);
+        QCOMPARE(run.err.count("overlaps"), 3);
+        QVERIFY2(run.err.contains("4 more items of r01 overlap others"), run.err.constData());
+    }
+
+    void anExportReadBackChangesNothing()
+    {
+        // Only the items' source file differs: nothing in the schedule changed, and the
+        // report says so (it said "85 changed").
+        QTemporaryDir dir;
+        const QString bare = musbtest::writeHome(dir, QStringLiteral("bare.json"), homeJson(false));
+        const Run first = runMusb({QStringLiteral("schedule"), QStringLiteral("import"), bare, kData + QStringLiteral("google.ics"),
+                                   QStringLiteral("--mapping"), kData + QStringLiteral("mapping.json"),
+                                   QStringLiteral("--date"), kDate, QStringLiteral("--json")});
+        QVERIFY2(first.exitCode == 0, first.err.constData());
+        const int imported = int(first.json().value(QStringLiteral("added")).toArray().size());
+        QVERIFY(imported > 10);
+        const QString csv = dir.filePath(QStringLiteral("exported.csv"));
+        QCOMPARE(runMusb({QStringLiteral("schedule"), QStringLiteral("export"), bare, QStringLiteral("--csv"), csv}).exitCode, 0);
+        const Run back = runMusb({QStringLiteral("schedule"), QStringLiteral("import"), bare, csv, QStringLiteral("--date"),
+                                  kDate, QStringLiteral("--json")});
+        QVERIFY2(back.exitCode == 0, back.err.constData());
+        for (const char *kind : {"added", "changed", "removed"})
+            QVERIFY2(back.json().value(QLatin1String(kind)).toArray().isEmpty(), kind);
+        QCOMPARE(back.json().value(QStringLiteral("unchanged")).toInt(), imported);
+    }
+
     void aFailingImportChangesNothing_data()
     {
         QTest::addColumn<QString>("file");
