@@ -134,7 +134,8 @@ int robotSimCommand(Context &ctx)
     if (!options.server.address.isLoopback() && options.server.token.isEmpty())
         ctx.err() << "musb robot-sim: warning: --listen " << options.server.address.toString()
                   << " accepts connections from other machines without a token; anyone who reaches the port may"
-                     " drive the simulated robot (add --token T, or listen on 127.0.0.1)\n";
+                     " drive the simulated robot (add --token T, or listen on 127.0.0.1)"
+                  << Qt::endl;
 
     robot::RobotSimServer sim(loaded.document.home);
     QTextStream &err = ctx.err();

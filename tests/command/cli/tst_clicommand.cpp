@@ -4,6 +4,7 @@
 
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QProcess>
 #include <QTest>
 
 using namespace musbtest;
@@ -42,6 +43,7 @@ private slots:
     void inputErrors();
     void absentResident();
     void newcomerFaults();
+    void robotSimOpenToOthersWarns();
     void databaseNotYet();
 };
 
@@ -194,6 +196,26 @@ void TestCliCommand::newcomerFaults()
                                "--png", dir.path()});
     QCOMPARE(image.exitCode, 1);
     QVERIFY2(image.err.contains("folder"), image.err.constData());
+}
+
+void TestCliCommand::robotSimOpenToOthersWarns()
+{
+    // Listening where other machines reach it and no token asked for: said at once; on the
+    // loopback, nothing to say.
+    for (const char *listen : {"0.0.0.0:0", "127.0.0.1:0"}) {
+        QProcess sim;
+        sim.start(musbBinary(), {QStringLiteral("robot-sim"), defaultHome(), QStringLiteral("--listen"), QLatin1String(listen)});
+        QVERIFY(sim.waitForStarted(10000));
+        QByteArray out;
+        for (int i = 0; i < 100 && !out.contains("listening"); ++i)
+            if (sim.waitForReadyRead(200))
+                out += sim.readAllStandardOutput();
+        QVERIFY2(out.contains("listening"), out.constData());
+        sim.kill();
+        sim.waitForFinished(5000);
+        const QByteArray err = sim.readAllStandardError();
+        QCOMPARE(err.contains("without a token"), QByteArray(listen).startsWith("0.0.0.0"));
+    }
 }
 
 void TestCliCommand::absentResident()
