@@ -56,7 +56,8 @@ void HomeFileReader::readConnector(const QString &id, const QJsonObject &feature
                 *target = *v;
         if (const auto allowed = boolean(c, props, "robot_allowed"))
             connector.robotAllowed = *allowed;
-        readOutOfService(connector, props.value(QLatin1String("out_of_service")));
+        readWindows(QStringLiteral("lift"), "out_of_service", connector.id, props.value(QLatin1String("out_of_service")),
+                    m_doc.extraOutOfService, connector.outOfService);
     } else if (const auto seconds = number(c, props, "seconds")) {
         connector.seconds = *seconds;
     }
@@ -102,34 +103,6 @@ void HomeFileReader::readStops(Connector &connector, const Context &c, const QJs
             keep(m_doc.extraStop, HomeDocument::itemKey(connector.id, i), unknownMembers(o, {"level", "region"}));
         }
         connector.stops.push_back(std::move(stop));
-    }
-}
-
-void HomeFileReader::readOutOfService(Connector &connector, const QJsonValue &value)
-{
-    const QString id = q(connector.id);
-    if (value.isUndefined())
-        return;
-    if (!value.isArray()) {
-        fault(id, QStringLiteral("lift %1: \"out_of_service\" must be an array of {\"start\", \"end\"}, not %2")
-                      .arg(quote(id), describeJsonType(value)));
-        return;
-    }
-    const QJsonArray windows = value.toArray();
-    for (qsizetype i = 0; i < windows.size(); ++i) {
-        const Context c{id, QStringLiteral("lift %1, out_of_service window %2").arg(quote(id)).arg(i + 1)};
-        if (!windows[i].isObject()) {
-            fault(c, QStringLiteral("must be an object {\"start\", \"end\"}, not %1").arg(describeJsonType(windows[i])));
-            continue;
-        }
-        const QJsonObject o = windows[i].toObject();
-        const auto start = time(c, o, "start", true);
-        const auto end = time(c, o, "end", true);
-        if (!start || !end)
-            continue;
-        keep(m_doc.extraOutOfService, HomeDocument::itemKey(connector.id, qsizetype(connector.outOfService.size())),
-             unknownMembers(o, {"start", "end"}));
-        connector.outOfService.push_back(TimeWindow{*start, *end});
     }
 }
 

@@ -314,7 +314,8 @@ void HomeFileReader::readRegion(const QString &id, const QJsonObject &feature, c
         r.level = level->toStdString();
     if (const auto allowed = boolean(c, props, "robot_allowed"))
         r.robotAllowed = *allowed;
-    readQuiet(r, props.value(QLatin1String("robot_quiet")));
+    readWindows(QStringLiteral("region"), "robot_quiet", r.id, props.value(QLatin1String("robot_quiet")), m_doc.extraQuiet,
+                r.robotQuiet);
     if (const auto geometry = object(c, feature, "geometry")) {
         if (auto polygon = readPolygon(c, *geometry))
             r.polygon = std::move(*polygon);
@@ -442,31 +443,32 @@ std::optional<Point> HomeFileReader::readPosition(const Context &c, const QJsonV
     return Point(fileCoordinate(a[0].toDouble()), fileCoordinate(a[1].toDouble()));
 }
 
-void HomeFileReader::readQuiet(Region &region, const QJsonValue &value)
+void HomeFileReader::readWindows(const QString &owner, const char *member, const std::string &ownerId,
+                                 const QJsonValue &value, QHash<QString, QJsonObject> &extras,
+                                 std::vector<TimeWindow> &windows)
 {
-    const QString id = q(region.id);
+    const QString id = q(ownerId);
     if (value.isUndefined())
         return;
     if (!value.isArray()) {
-        fault(id, QStringLiteral("region %1: \"robot_quiet\" must be an array of {\"start\", \"end\"}, not %2")
-                      .arg(quote(id), describeJsonType(value)));
+        fault(id, QStringLiteral("%1 %2: \"%3\" must be an array of {\"start\", \"end\"}, not %4")
+                      .arg(owner, quote(id), QLatin1String(member), describeJsonType(value)));
         return;
     }
-    const QJsonArray windows = value.toArray();
-    for (qsizetype i = 0; i < windows.size(); ++i) {
-        const Context c{id, QStringLiteral("region %1, robot_quiet window %2").arg(quote(id)).arg(i + 1)};
-        if (!windows[i].isObject()) {
-            fault(c, QStringLiteral("must be an object {\"start\", \"end\"}, not %1").arg(describeJsonType(windows[i])));
+    const QJsonArray items = value.toArray();
+    for (qsizetype i = 0; i < items.size(); ++i) {
+        const Context c{id, QStringLiteral("%1 %2, %3 window %4").arg(owner, quote(id), QLatin1String(member)).arg(i + 1)};
+        if (!items[i].isObject()) {
+            fault(c, QStringLiteral("must be an object {\"start\", \"end\"}, not %1").arg(describeJsonType(items[i])));
             continue;
         }
-        const QJsonObject o = windows[i].toObject();
+        const QJsonObject o = items[i].toObject();
         const auto start = time(c, o, "start", true);
         const auto end = time(c, o, "end", true);
         if (!start || !end)
             continue;
-        keep(m_doc.extraQuiet, HomeDocument::itemKey(region.id, qsizetype(region.robotQuiet.size())),
-             unknownMembers(o, {"start", "end"}));
-        region.robotQuiet.push_back(TimeWindow{*start, *end});
+        keep(extras, HomeDocument::itemKey(ownerId, qsizetype(windows.size())), unknownMembers(o, {"start", "end"}));
+        windows.push_back(TimeWindow{*start, *end});
     }
 }
 

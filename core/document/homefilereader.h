@@ -47,12 +47,14 @@ private:
     void readLevels(const QJsonValue &value);
     void readConnector(const QString &id, const QJsonObject &feature, const QJsonObject &props, Connector::Kind kind);
     void readStops(Connector &connector, const Context &c, const QJsonArray &stops);
-    void readOutOfService(Connector &connector, const QJsonValue &value);
     std::optional<std::vector<Point>> readDoors(const Context &c, const QJsonObject &geometry, Connector::Kind kind);
     std::optional<Polygon> readPolygon(const Context &c, const QJsonObject &geometry);
     std::optional<std::pair<Point, Point>> readSegment(const Context &c, const QJsonObject &geometry);
     std::optional<Point> readPosition(const Context &c, const QJsonValue &v, const QString &what);
-    void readQuiet(Region &region, const QJsonValue &value);
+    /// A list of {start, end} windows of a region ("robot_quiet") or a lift ("out_of_service"),
+    /// with their unknown members kept under "owner-id#index".
+    void readWindows(const QString &owner, const char *member, const std::string &ownerId, const QJsonValue &value,
+                     QHash<QString, QJsonObject> &extras, std::vector<TimeWindow> &windows);
     void readResidents(const QJsonValue &value);
     void readResident(const QJsonObject &o, qsizetype index);
     void readScheduleItem(Resident &p, const QJsonObject &o, qsizetype index);
