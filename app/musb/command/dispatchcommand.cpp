@@ -3,7 +3,10 @@
 // send the plan to the robot and, with --follow, follow it through a robot::SearchSession — the
 // same class the studio's robot panel drives — printing its events, until everyone is found, the
 // deadline passes, the robot keeps failing its goals, or Ctrl-C; then who was found, where and
-// when, and who was not. Exit 1 when the robot let the search down.
+// when, and who was not. Exit codes (docs/robotlink.md): 0 the search ran with the robot in
+// contact; 1 input faults, or the robot let the search down; 3 the robot was never reached
+// (within --connect-timeout); 4 contact was lost and not back when the search ended; 5 the robot
+// refused the link (HTTP 401: final, not retried); 6 stopped (Ctrl-C, SIGTERM).
 
 #include "command/context.h"
 #include "command/planneroption.h"
@@ -30,6 +33,14 @@ namespace musb::command {
 
 namespace {
 
+/// dispatch's own exit codes beside 0, 1 and 2 (docs/robotlink.md).
+enum DispatchExit : int {
+    ExitNeverReached = 3, ///< no link to the robot came up within --connect-timeout
+    ExitLost = 4,         ///< the link was up and was down when the search ended
+    ExitRefused = 5,      ///< the robot refused the link (HTTP 401): final
+    ExitStopped = 6,      ///< Ctrl-C or SIGTERM
+};
+
 using robot::LogLevel;
 using robot::SearchSession;
 using robot::RosbridgeClient;
@@ -50,7 +61,7 @@ void declareOptions(Context &ctx)
     ctx.addValueOption(QStringLiteral("goal-silence"), QStringLiteral("SECONDS"),
                        QStringLiteral("a nav2 goal with neither feedback nor result for this long counts as refused"), QStringLiteral("10"));
     ctx.addValueOption(QStringLiteral("connect-timeout"), QStringLiteral("SECONDS"),
-                       QStringLiteral("without --follow: give up if the robot cannot be reached in this time"), QStringLiteral("30"));
+                       QStringLiteral("give up (exit 3) if the robot cannot be reached in this time"), QStringLiteral("30"));
     ctx.addJsonOption();
 }
 
@@ -211,12 +222,35 @@ int dispatchCommand(Context &ctx)
     printEvents(ctx.json() ? ctx.err() : ctx.out(), ctx.err(), client, session);
 
     int exitCode = ExitOk;
+    // What the link did, for the exit code: ever up, refused for good, stopped by the user.
+    bool contact = false;
+    int endCode = ExitOk; // set by what ends the search early
+    QObject::connect(&client, &RosbridgeClient::ready, &session, [&] { contact = true; });
+    QObject::connect(&client, &RosbridgeClient::stateChanged, &session, [&](RosbridgeClient::State state) {
+        if (state != RosbridgeClient::State::Disconnected ||
+            client.lastFailure().kind != robot::LinkFailure::Kind::Unauthorized || endCode != ExitOk)
+            return;
+        endCode = ExitRefused; // a wrong token stays wrong: no retrying for ever
+        client.close();
+        if (session.isActive())
+            session.stop(client.lastError());
+        else
+            QCoreApplication::quit();
+    });
     QObject::connect(&session, &SearchSession::finished, &session, [&](const SearchSession::Report &report) {
         if (ctx.json())
             ctx.writeJson(reportJson(loaded.home(), session, report));
         else
             printReport(ctx.out(), loaded.home(), report);
-        if (report.failed()) {
+        if (endCode != ExitOk) {
+            exitCode = endCode;
+        } else if (!contact) {
+            ctx.err() << "musb dispatch: the robot was never reached: " << client.lastError() << Qt::endl;
+            exitCode = ExitNeverReached;
+        } else if (client.state() != RosbridgeClient::State::Ready) {
+            ctx.err() << "musb dispatch: contact with the robot was lost: " << client.lastError() << Qt::endl;
+            exitCode = ExitLost;
+        } else if (report.failed()) {
             ctx.err() << "musb dispatch: " << report.reason << Qt::endl;
             exitCode = ExitInput;
         }
@@ -236,23 +270,38 @@ int dispatchCommand(Context &ctx)
                 leave();
         });
         QObject::connect(&client, &RosbridgeClient::goalSent, &session, [leave] { leave(); });
-        QTimer::singleShot(int(connectTimeout * 1000), &session, [&] {
-            if (client.state() == RosbridgeClient::State::Ready)
-                return;
-            ctx.err() << "musb dispatch: could not reach the robot: " << client.lastError() << Qt::endl;
-            exitCode = ExitInput;
-            QCoreApplication::quit();
-        });
     }
+    // Never reached within the timeout: said, and the search (if followed) ends now.
+    QTimer::singleShot(int(connectTimeout * 1000), &session, [&] {
+        if (contact || endCode != ExitOk)
+            return;
+        ctx.err() << "musb dispatch: could not reach the robot in " << connectTimeout << " s: " << client.lastError()
+                  << Qt::endl;
+        endCode = ExitNeverReached;
+        exitCode = ExitNeverReached;
+        if (follow && session.isActive())
+            session.stop(QStringLiteral("the robot was never reached"));
+        else
+            QCoreApplication::quit();
+    });
     QObject::connect(&session, &SearchSession::goalFailed, &session, [&](const SearchSession::GoalFailure &f) {
         (ctx.json() ? ctx.err() : ctx.out()) << timeString(f.time) << "  plan " << f.planId << ": " << f.why << Qt::endl;
     });
-    onTerminationSignal(&session, [&] { session.stop(QStringLiteral("stopped by the user")); });
+    onTerminationSignal(&session, [&] {
+        if (endCode == ExitOk)
+            endCode = ExitStopped;
+        if (session.isActive())
+            session.stop(QStringLiteral("stopped by the user"));
+        else
+            QCoreApplication::quit();
+    });
 
     session.start(query); // InputError → exit 1
     client.open();
     QCoreApplication::exec();
     client.close();
+    if (!follow && exitCode == ExitOk && endCode != ExitOk)
+        exitCode = endCode;
     if (follow && !session.replanMilliseconds().empty()) {
         const auto &ms = session.replanMilliseconds();
         const auto &planner = session.replanPlannerMilliseconds();

@@ -12,6 +12,7 @@
 #include <QStandardPaths>
 #include <QTcpServer>
 #include <QTemporaryDir>
+#include <QElapsedTimer>
 #include <QTest>
 
 #include <memory>
@@ -209,9 +210,9 @@ void TestDispatchCli::robotKilledAndBack()
     QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("executing plan ") + again), 40000);
     QCOMPARE(dispatch.out().count(QStringLiteral("robot: connected")), 2);
 
-    dispatch.process().terminate(); // as Ctrl-C: the report, exit 0
+    dispatch.process().terminate(); // as Ctrl-C: the report, and exit 6 (stopped), not 0
     QVERIFY(dispatch.finished(10000));
-    QCOMPARE(dispatch.process().exitCode(), 0);
+    QCOMPARE(dispatch.process().exitCode(), 6);
     QVERIFY2(dispatch.out().contains(QStringLiteral("stopped by the user")), qPrintable(dispatch.out()));
     QVERIFY(dispatch.out().contains(QStringLiteral("Not found")));
     QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("cancelled")), 40000);
@@ -226,9 +227,17 @@ void TestDispatchCli::wrongToken()
                    << QStringLiteral("--token") << QStringLiteral("wrong-one") << QStringLiteral("--connect-timeout")
                    << QStringLiteral("3"));
     QVERIFY(dispatch.finished(30000));
-    QCOMPARE(dispatch.process().exitCode(), 1);
+    QCOMPARE(dispatch.process().exitCode(), 5); // refused: final
     QVERIFY2(dispatch.err().contains(QStringLiteral("the robot refused the token (HTTP 401)")), qPrintable(dispatch.err()));
     QTRY_VERIFY_WITH_TIMEOUT(sim->err().contains(QStringLiteral("wrong or missing bearer token")), 20000);
+    // Following, a 401 ends the search at once (it was retried every 30 s for ever).
+    QElapsedTimer clock;
+    clock.start();
+    Child following(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r18"), 30)
+                    << QStringLiteral("--token") << QStringLiteral("wrong-one") << QStringLiteral("--follow"));
+    QVERIFY(following.finished(30000));
+    QCOMPARE(following.process().exitCode(), 5);
+    QVERIFY2(clock.elapsed() < 20000, qPrintable(QString::number(clock.elapsed())));
 
     Child right(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(port), QStringLiteral("r18"), 10)
                 << QStringLiteral("--token") << QStringLiteral("right-one"));
@@ -263,9 +272,16 @@ void TestDispatchCli::refusedConnectionSaysSo()
     Child dispatch(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(freePort()), QStringLiteral("r18"), 10)
                    << QStringLiteral("--connect-timeout") << QStringLiteral("2"));
     QVERIFY(dispatch.finished(30000));
-    QCOMPARE(dispatch.process().exitCode(), 1);
+    QCOMPARE(dispatch.process().exitCode(), 3); // never reached
     QVERIFY2(dispatch.err().contains(QStringLiteral("connection refused by 127.0.0.1:")), qPrintable(dispatch.err()));
     QVERIFY2(!dispatch.err().contains(QStringLiteral("code 1000")), qPrintable(dispatch.err()));
+    // Following a robot it never reaches: the same, after --connect-timeout, not at the deadline
+    // with exit 0.
+    Child following(dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(freePort()), QStringLiteral("r18"), 30)
+                    << QStringLiteral("--connect-timeout") << QStringLiteral("2") << QStringLiteral("--follow"));
+    QVERIFY(following.finished(30000));
+    QCOMPARE(following.process().exitCode(), 3);
+    QVERIFY2(following.err().contains(QStringLiteral("could not reach the robot in 2 s")), qPrintable(following.err()));
 }
 
 void TestDispatchCli::wssWithCaFile()
