@@ -82,9 +82,13 @@ void SearchSession::start(Query query)
     // A robot that goes silent must not keep the search open past the deadline on the wall clock.
     const QDateTime deadline(QDate(query.date.year, query.date.month, query.date.day),
                              QTime(0, 0).addSecs(int(std::min(query.deadline, kDaySeconds - 1))));
-    const qint64 ms = QDateTime::currentDateTime().msecsTo(deadline);
-    if (ms > 0 && ms < 24 * 3600 * 1000)
-        m_wallDeadline.start(int(ms));
+    qint64 ms = QDateTime::currentDateTime().msecsTo(deadline);
+    // A search on another day (a simulated robot's clock, --at in the past): its window's
+    // length from now, so that a silent robot never keeps it open for ever.
+    if (ms <= 0 || ms >= 24 * 3600 * 1000)
+        ms = qint64((query.deadline - query.start) * 1000);
+    if (ms > 0)
+        m_wallDeadline.start(int(std::min<qint64>(ms, 24 * 3600 * 1000)));
 }
 
 void SearchSession::stop(const QString &reason)

@@ -5,7 +5,8 @@
 // deadline passes, the robot keeps failing its goals, or Ctrl-C; then who was found, where and
 // when, and who was not. Exit codes (docs/robotlink.md): 0 the search ran with the robot in
 // contact; 1 input faults, or the robot let the search down; 3 the robot was never reached
-// (within --connect-timeout); 4 contact was lost and not back when the search ended; 5 the robot
+// (within --connect-timeout); 4 contact was lost and not back when the search ended, or the robot
+// took the link and never said anything (no pose, no status); 5 the robot
 // refused the link (HTTP 401: final, not retried); 6 stopped (Ctrl-C, SIGTERM).
 
 #include "command/context.h"
@@ -21,6 +22,7 @@
 #include "planning/planningcontext.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QSslCertificate>
 #include <QTimer>
@@ -62,6 +64,8 @@ void declareOptions(Context &ctx)
                        QStringLiteral("a nav2 goal with neither feedback nor result for this long counts as refused"), QStringLiteral("10"));
     ctx.addValueOption(QStringLiteral("connect-timeout"), QStringLiteral("SECONDS"),
                        QStringLiteral("give up (exit 3) if the robot cannot be reached in this time"), QStringLiteral("30"));
+    ctx.addValueOption(QStringLiteral("silence"), QStringLiteral("SECONDS"),
+                       QStringLiteral("with --follow: warn when the robot sends nothing for this long"), QStringLiteral("30"));
     ctx.addJsonOption();
 }
 
@@ -195,6 +199,9 @@ int dispatchCommand(Context &ctx)
     const RosbridgeClient::Settings settings = clientSettings(ctx);
     const bool follow = ctx.isSet(QStringLiteral("follow"));
     const double connectTimeout = ctx.number(QStringLiteral("connect-timeout"), 30);
+    const double silence = ctx.number(QStringLiteral("silence"), 30);
+    if (!(silence > 0))
+        throw CommandExit::usage(QStringLiteral("--silence must be a positive number of seconds"));
     LoadedHome loaded = ctx.loadHome(date);
     Query query = ctx.query(loaded, date);
 
@@ -226,6 +233,38 @@ int dispatchCommand(Context &ctx)
     bool contact = false;
     int endCode = ExitOk; // set by what ends the search early
     QObject::connect(&client, &RosbridgeClient::ready, &session, [&] { contact = true; });
+    // Heard: the robot said something of its own (a pose, a status, a detection, a goal's
+    // feedback). A link that comes up and stays silent is no contact (it ended with exit 0).
+    bool heard = false;
+    QElapsedTimer sinceHeard;
+    const auto hear = [&] {
+        heard = true;
+        sinceHeard.restart();
+    };
+    QObject::connect(&client, &RosbridgeClient::poseChanged, &session, hear);
+    QObject::connect(&client, &RosbridgeClient::planStatusReceived, &session, hear);
+    QObject::connect(&client, &RosbridgeClient::detectionReceived, &session, hear);
+    QObject::connect(&client, &RosbridgeClient::feedbackReceived, &session, hear);
+    QObject::connect(&client, &RosbridgeClient::robotStatus, &session, hear);
+    QObject::connect(&client, &RosbridgeClient::ready, &session, [&] {
+        if (!heard)
+            sinceHeard.start(); // silence counts from the link
+    });
+    QTimer silenceCheck;
+    double warnedAt = 0;
+    if (follow) {
+        QObject::connect(&silenceCheck, &QTimer::timeout, &session, [&] {
+            if (client.state() != RosbridgeClient::State::Ready || !sinceHeard.isValid())
+                return;
+            const double quiet = double(sinceHeard.elapsed()) / 1000;
+            if (quiet < silence || quiet < warnedAt + silence)
+                return;
+            warnedAt = quiet;
+            ctx.err() << timeString(session.robotTime()) << "  warning: the robot has sent nothing for "
+                      << int(quiet) << " s (no pose, no status)" << Qt::endl;
+        });
+        silenceCheck.start(1000);
+    }
     QObject::connect(&client, &RosbridgeClient::stateChanged, &session, [&](RosbridgeClient::State state) {
         if (state != RosbridgeClient::State::Disconnected ||
             client.lastFailure().kind != robot::LinkFailure::Kind::Unauthorized || endCode != ExitOk)
@@ -249,6 +288,10 @@ int dispatchCommand(Context &ctx)
             exitCode = ExitNeverReached;
         } else if (client.state() != RosbridgeClient::State::Ready) {
             ctx.err() << "musb dispatch: contact with the robot was lost: " << client.lastError() << Qt::endl;
+            exitCode = ExitLost;
+        } else if (follow && !heard) {
+            ctx.err() << "musb dispatch: the robot took the link but never sent a pose or a status "
+                         "(is its side of the search running?)" << Qt::endl;
             exitCode = ExitLost;
         } else if (report.failed()) {
             ctx.err() << "musb dispatch: " << report.reason << Qt::endl;

@@ -12,6 +12,8 @@
 #include <QStandardPaths>
 #include <QTcpServer>
 #include <QTemporaryDir>
+#include <QWebSocket>
+#include <QWebSocketServer>
 #include <QElapsedTimer>
 #include <QTest>
 
@@ -108,6 +110,7 @@ private slots:
     void wrongToken();
     void rejectedGoalFails();
     void refusedConnectionSaysSo();
+    void silentRobotIsNoContact();
     void wssWithCaFile();
     void usageErrors_data();
     void usageErrors();
@@ -282,6 +285,29 @@ void TestDispatchCli::refusedConnectionSaysSo()
     QVERIFY(following.finished(30000));
     QCOMPARE(following.process().exitCode(), 3);
     QVERIFY2(following.err().contains(QStringLiteral("could not reach the robot in 2 s")), qPrintable(following.err()));
+}
+
+void TestDispatchCli::silentRobotIsNoContact()
+{
+    // A server that takes the WebSocket and says nothing (no pose, no status): warned about
+    // while following, and the search's end is no success (it was exit 0 without a word).
+    QWebSocketServer server(QStringLiteral("silent"), QWebSocketServer::NonSecureMode);
+    QVERIFY(server.listen(QHostAddress::LocalHost, 0));
+    std::vector<std::unique_ptr<QWebSocket>> sockets;
+    connect(&server, &QWebSocketServer::newConnection, this, [&] {
+        while (server.hasPendingConnections())
+            sockets.emplace_back(server.nextPendingConnection());
+    });
+    QStringList args = dispatchArgs(QStringLiteral("ws://127.0.0.1:%1").arg(server.serverPort()), QStringLiteral("r18"), 1)
+                       << QStringLiteral("--follow") << QStringLiteral("--silence") << QStringLiteral("2");
+    args[args.indexOf(QStringLiteral("+1"))] = QStringLiteral("+0.15"); // nine seconds of search
+    Child dispatch(args);
+    QTRY_VERIFY_WITH_TIMEOUT(dispatch.process().state() == QProcess::NotRunning, 60000); // the server answers meanwhile
+    dispatch.finished(1000);
+    QVERIFY(!sockets.empty());
+    QCOMPARE(dispatch.process().exitCode(), 4);
+    QVERIFY2(dispatch.err().contains(QStringLiteral("the robot has sent nothing for")), qPrintable(dispatch.err()));
+    QVERIFY2(dispatch.err().contains(QStringLiteral("never sent a pose or a status")), qPrintable(dispatch.err()));
 }
 
 void TestDispatchCli::wssWithCaFile()
