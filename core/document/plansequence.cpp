@@ -59,4 +59,17 @@ std::vector<PlanSequence> planSequences(const Plan &plan)
     return sequences;
 }
 
+std::optional<Seconds> trailingRest(const Plan &plan)
+{
+    const std::vector<PlanSequence> sequences = planSequences(plan);
+    if (sequences.empty() || sequences.back().kind != ActionKind::Rest)
+        return std::nullopt;
+    const PlanSequence &rest = sequences.back();
+    const Seconds length = rest.end - rest.start;
+    const Seconds window = plan.query.deadline - plan.query.start;
+    if (length < 600 || length * 6 < window)
+        return std::nullopt;
+    return rest.start;
+}
+
 } // namespace musb::doc

@@ -4,6 +4,7 @@
 
 #include "planning/planner.h"
 
+#include <optional>
 #include <vector>
 
 namespace musb::doc {
@@ -36,6 +37,11 @@ bool drivesInToSearch(const std::vector<Sequence> &sequences, size_t i)
     return sequences[i].kind == ActionKind::Drive && i + 1 < sequences.size()
            && sequences[i + 1].kind == ActionKind::Search && sequences[i + 1].region == sequences[i].to;
 }
+
+/// Where the plan ends in a long rest (at least 10 minutes, and a sixth of its window): when
+/// that rest begins. The planner expects to have found whom it can by then; a robot following
+/// the search replans after every look and sighting, so the rest is no giving up.
+std::optional<Seconds> trailingRest(const Plan &plan);
 
 /// "rest", "search" or "drive".
 const char *actionName(ActionKind kind);

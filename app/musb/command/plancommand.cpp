@@ -196,13 +196,22 @@ int planCommand(Context &ctx)
     writeImages(ctx, plan, pre);
     if (ctx.json()) {
         QJsonObject json = doc::planToJson(plan, pre.floor(), pre.milliseconds(), loaded.warnings);
-        if (kind != PlannerId::Musb)
+        if (kind != PlannerId::Musb) {
             json.insert(QStringLiteral("strategy"), qs(planners::info(kind).name));
+            if (const auto rest = doc::trailingRest(plan))
+                json.insert(QStringLiteral("rests_from"), timeString(*rest));
+        }
         ctx.writeJson(json);
         return ExitOk;
     }
     printHeader(ctx.out(), plan, pre, kind);
     printSequences(ctx.out(), plan, pre.floor());
+    // The literal planner's output stays as it was; the others say what a long last rest means.
+    if (const auto rest = doc::trailingRest(plan); rest && kind != PlannerId::Musb)
+        ctx.out() << "\n  From " << timeString(*rest).left(5)
+                  << " the plan rests: by then it expects to have found whom it can.\n"
+                     "  Following the search, the robot replans after every look and every sighting, so whoever\n"
+                     "  is still missing then is looked for again.\n";
     printVisits(ctx.out(), plan, pre.floor());
     printWarnings(ctx.out(), plan);
     return ExitOk;

@@ -34,6 +34,7 @@ private slots:
     void images();
     void strategyOption();
     void acrossLevels();
+    void aLongLastRestIsExplained();
 
 private:
     QJsonObject plan(const QStringList &extra, int *exitCode = nullptr);
@@ -338,6 +339,25 @@ void TestPlanCommand::acrossLevels()
     const Run unknown = runMusb(q + QStringList{"--png", one, "--level", "L9"});
     QCOMPARE(unknown.exitCode, 1);
     QVERIFY2(unknown.err.contains("L9") && unknown.err.contains("L0, L1, L2"), unknown.err.constData());
+}
+
+void TestPlanCommand::aLongLastRestIsExplained()
+{
+    // The README's first query ends in forty minutes of rest: the plan says what that means,
+    // in the text and the JSON; the literal planner's output stays as it was.
+    const QStringList q{"plan", defaultHome(), "--find", "r01,r05,r09", "--at", "13:30", "--deadline", "14:30",
+                        "--date", "2024-03-04"};
+    const Run text = runMusb(q);
+    QCOMPARE(text.exitCode, 0);
+    QVERIFY2(text.out.contains("the plan rests: by then it expects to have found whom it can"), text.out.constData());
+    QVERIFY(text.out.contains("replans after every look"));
+    const Run json = runMusb(q + QStringList{"--json"});
+    QCOMPARE(json.exitCode, 0);
+    const QString from = json.json()[QStringLiteral("rests_from")].toString();
+    QVERIFY2(from > QStringLiteral("13:30") && from < QStringLiteral("14:20"), qPrintable(from));
+    const Run literal = runMusb(q + QStringList{"--strategy", "musb"});
+    QCOMPARE(literal.exitCode, 0);
+    QVERIFY(!literal.out.contains("the plan rests"));
 }
 
 QTEST_GUILESS_MAIN(TestPlanCommand)
