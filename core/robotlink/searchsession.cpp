@@ -44,6 +44,9 @@ SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client,
     connect(&client, &RosbridgeClient::goalEnded, this, &SearchSession::onGoalEnded);
     m_wallDeadline.setSingleShot(true);
     connect(&m_wallDeadline, &QTimer::timeout, this, [this] {
+        // The deadline is here by the wall clock: the search ends at it, and says so at its time
+        // (a silent robot's clock stood still at the start).
+        advanceClock(m_query.deadline);
         finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
     });
 }
@@ -151,6 +154,7 @@ void SearchSession::onDetection(const DetectionReport &report)
     const bool found = m_active && it != m_remaining.end() && d.time < m_query.deadline
                        && m_pre.availableWhenSeen(resident, d.time, region);
     if (found) {
+        advanceClock(d.time); // the replan it causes comes after it, and is stamped so
         m_remaining.erase(it);
         m_found.push_back({d.resident, d.region, d.time});
         say(LogLevel::Info, QStringLiteral("found %1 in %2 at %3").arg(report.resident, report.region, timeText(d.time)));

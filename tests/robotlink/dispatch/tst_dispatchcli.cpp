@@ -166,6 +166,14 @@ void TestDispatchCli::followsToTheEnd()
     }
     QVERIFY(report.value(QStringLiteral("not_found")).toArray().isEmpty());
     QCOMPARE(report.value(QStringLiteral("plans")).toInt(), 3);
+    // A replan is stamped after the find that caused it (it was stamped with the clock before).
+    QString lastFind;
+    for (const QString &line : dispatch.err().split(u'\n')) {
+        if (line.contains(QStringLiteral("  found ")))
+            lastFind = line.left(8);
+        if (line.contains(QStringLiteral("(replanned)")))
+            QVERIFY2(!lastFind.isEmpty() && line.left(8) >= lastFind, qPrintable(line + QStringLiteral(" after ") + lastFind));
+    }
     const QJsonArray replanMs = report.value(QStringLiteral("replan_ms")).toArray();
     const QJsonArray plannerMs = report.value(QStringLiteral("replan_planner_ms")).toArray();
     QCOMPARE(replanMs.size(), 2);
@@ -308,6 +316,8 @@ void TestDispatchCli::silentRobotIsNoContact()
     QCOMPARE(dispatch.process().exitCode(), 4);
     QVERIFY2(dispatch.err().contains(QStringLiteral("the robot has sent nothing for")), qPrintable(dispatch.err()));
     QVERIFY2(dispatch.err().contains(QStringLiteral("never sent a pose or a status")), qPrintable(dispatch.err()));
+    // The deadline passed at the deadline, not at the start where the silent robot's clock stood.
+    QVERIFY2(dispatch.out().contains(QStringLiteral("Search ended at 14:00:09: the deadline passed")), qPrintable(dispatch.out()));
 }
 
 void TestDispatchCli::wssWithCaFile()
