@@ -192,32 +192,37 @@ ResidentLikelihood Precomputation::likelihood(int resident, Seconds t, const std
 // ---------------------------------------------------------------------------------------------
 // Plan
 
-Point Plan::positionAt(Seconds t) const
+namespace {
+
+/// The waypoints around t: the one at or before it and the one after (both the first or the
+/// last outside the track's times); null for an empty track.
+std::pair<const Waypoint *, const Waypoint *> around(const std::vector<Waypoint> &points, Seconds t)
 {
-    const std::vector<Waypoint> &points = track.empty() ? waypoints : track;
     if (points.empty())
-        return {};
+        return {nullptr, nullptr};
     if (t <= points.front().time)
-        return points.front().position;
+        return {&points.front(), &points.front()};
     if (t >= points.back().time)
-        return points.back().position;
+        return {&points.back(), &points.back()};
     const auto after = std::upper_bound(points.begin(), points.end(), t,
                                         [](Seconds time, const Waypoint &w) { return time < w.time; });
-    return lerp(*(after - 1), *after, t);
+    return {&*(after - 1), &*after};
+}
+
+} // namespace
+
+Point Plan::positionAt(Seconds t) const
+{
+    const auto [before, after] = around(track.empty() ? waypoints : track, t);
+    if (!before)
+        return {};
+    return before == after ? before->position : lerp(*before, *after, t);
 }
 
 int Plan::levelAt(Seconds t) const
 {
-    const std::vector<Waypoint> &points = track.empty() ? waypoints : track;
-    if (points.empty())
-        return 0;
-    if (t <= points.front().time)
-        return points.front().level;
-    if (t >= points.back().time)
-        return points.back().level;
-    const auto after = std::upper_bound(points.begin(), points.end(), t,
-                                        [](Seconds time, const Waypoint &w) { return time < w.time; });
-    return (after - 1)->level;
+    const auto [before, after] = around(track.empty() ? waypoints : track, t);
+    return before ? before->level : 0;
 }
 
 Real Plan::priorityAt(int queryIndex, Seconds t) const
