@@ -81,7 +81,7 @@ std::optional<SharedWall> sharedWallNear(const musb::Home &home, QPointF p, doub
     for (const musb::Region &r : home.regions)
         boxes.push_back(boxOf(r));
     for (size_t a = 0; a < home.regions.size(); ++a) {
-        if (!near(boxes[a], p, tolerance))
+        if (!near(boxes[a], p, tolerance) || !shownLevel(home, home.regions[a].level))
             continue;
         const musb::Region &ra = home.regions[a];
         for (size_t i = 0; i + 1 < ra.polygon.outer().size(); ++i) {
@@ -89,8 +89,8 @@ std::optional<SharedWall> sharedWallNear(const musb::Home &home, QPointF p, doub
             if (distance(project(p, e), p) > bestDistance)
                 continue;
             for (size_t b = a + 1; b < home.regions.size(); ++b) {
-                if (!near(boxes[b], p, tolerance))
-                    continue;
+                if (!near(boxes[b], p, tolerance) || home.levelIndex(home.regions[b].level) != home.levelIndex(ra.level))
+                    continue; // a doorway joins two rooms of one level
                 double d = bestDistance;
                 if (const auto o = sharedWith(e, home.regions[b], p, tolerance, &d)) {
                     bestDistance = d;

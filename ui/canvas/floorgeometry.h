@@ -1,6 +1,7 @@
 #pragma once
 // Small planar helpers the tools share: rings as QPolygonF, projections, shared walls.
 
+#include "canvas/shownlevel.h"
 #include "editing/floorrings.h"
 #include "model/home.h"
 
@@ -28,7 +29,7 @@ struct SharedWall final
     QLineF segment;
 };
 
-/// The shared wall nearest to p within tolerance metres.
+/// The shared wall nearest to p within tolerance metres, between two rooms of the level shown.
 std::optional<SharedWall> sharedWallNear(const musb::Home &home, QPointF p, double tolerance);
 /// The shared wall of regions a and b that passes within tolerance of p (for doorway ends).
 std::optional<SharedWall> sharedWallOf(const musb::Home &home, int a, int b, QPointF p, double tolerance);

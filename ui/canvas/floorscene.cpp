@@ -1,6 +1,7 @@
 #include "floorscene.h"
 
 #include "doorwayitem.h"
+#include "shownlevel.h"
 #include "regionitem.h"
 
 #include "editing/editordocument.h"
@@ -107,7 +108,7 @@ void FloorScene::syncRegion(int index)
     item->sync(region, classColor(QString::fromStdString(region.classId)), subtitleFor(region.id));
     item->setOverlayFill(m_overlay.value(item->regionId()));
     // The studio shows a building's first level (SPEC §14); the other levels are kept, not drawn.
-    item->setVisible(m_doc->home().levelIndex(region.level) <= 0);
+    item->setVisible(shownLevel(m_doc->home(), region.level));
     if (oldId != item->regionId())
         applySelectionAndIssues();
 }
@@ -117,7 +118,7 @@ void FloorScene::syncDoorway(int index)
     const musb::Doorway &door = m_doc->home().doorways.at(static_cast<size_t>(index));
     DoorwayItem *item = m_doorways.at(static_cast<size_t>(index));
     item->sync(door);
-    item->setVisible(m_doc->home().levelIndex(door.level) <= 0);
+    item->setVisible(shownLevel(m_doc->home(), door.level));
 }
 
 int FloorScene::regionAt(QPointF p) const

@@ -5,6 +5,7 @@
 #include "../studiotestsupport.h"
 
 #include "autosaver.h"
+#include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "editing/editordocument.h"
@@ -195,6 +196,13 @@ private slots:
         const musb::Point inside = w->document()->home().regions[static_cast<size_t>(p01)].polygon.outer().front();
         const int picked = w->scene()->regionAt(QPointF(inside.x() + 0.5, inside.y() - 0.5));
         QVERIFY(picked < 0 || home.levelIndex(home.regions[static_cast<size_t>(picked)].level) == 0);
+        // The wall between rooms 101 and 102 upstairs lies inside the dining hall below: no door
+        // can go there on the ground floor's drawing; the corridor's walls below can take one.
+        QVERIFY(!musb::ui::sharedWallNear(home, QPointF(3.5, 9.5), 0.3));
+        const auto corridor = musb::ui::sharedWallNear(home, QPointF(3.25, 5.0), 0.3);
+        QVERIFY(corridor);
+        QCOMPARE(home.levelIndex(home.regions[static_cast<size_t>(corridor->a)].level), 0);
+        QCOMPARE(home.levelIndex(home.regions[static_cast<size_t>(corridor->b)].level), 0);
         QTest::qWait(50);
         const QString dir = QStringLiteral(MUSB_BINARY_DIR) + QStringLiteral("/test-artefacts");
         QDir().mkpath(dir);
