@@ -55,8 +55,11 @@ void declareOptions(Context &ctx)
 
 QJsonObject point(const Point &p, const Floor &floor, RegionIndex region)
 {
-    return {{QStringLiteral("x"), p.x()}, {QStringLiteral("y"), p.y()},
-            {QStringLiteral("region"), region >= 0 ? qs(floor.regionId(region)) : QJsonValue(QJsonValue::Null)}};
+    QJsonObject o{{QStringLiteral("x"), p.x()}, {QStringLiteral("y"), p.y()},
+                  {QStringLiteral("region"), region >= 0 ? qs(floor.regionId(region)) : QJsonValue(QJsonValue::Null)}};
+    if (floor.isMultiLevel() && region >= 0) // a building: the frame x and y are in (SPEC §14)
+        o.insert(QStringLiteral("level"), qs(floor.levelId(floor.level(region))));
+    return o;
 }
 
 QJsonArray actionsJson(const SimulationResult &r, const Floor &floor)

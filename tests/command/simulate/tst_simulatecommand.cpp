@@ -50,6 +50,7 @@ private slots:
     void repeatsAnExperimentsRun();
     void png();
     void badArguments();
+    void aBuildingsTraceNamesLevels();
 };
 
 void TestSimulateCommand::shape_data()
@@ -89,6 +90,7 @@ void TestSimulateCommand::shape()
         QVERIFY(t > last);
         last = t;
         QVERIFY(frame.value(QStringLiteral("robot")).toObject().contains(QStringLiteral("x")));
+        QVERIFY(!frame.value(QStringLiteral("robot")).toObject().contains(QStringLiteral("level"))); // one floor
         QCOMPARE(frame.value(QStringLiteral("residents")).toArray().size(), 25);
     }
     // Actions in order of their start and inside the window.
@@ -200,6 +202,25 @@ void TestSimulateCommand::badArguments()
     args = simulate(QStringLiteral("wiw"), QStringLiteral("1"));
     args[args.indexOf(QStringLiteral("r01,r06,r12"))] = QStringLiteral("r01,nobody");
     QCOMPARE(runMusb(args).exitCode, 1);
+}
+
+void TestSimulateCommand::aBuildingsTraceNamesLevels()
+{
+    // SPEC §14: on a building every point of the trace says which level's frame it is in; the
+    // robot leaves the ground floor to find a resident upstairs.
+    const Run run = runMusb({"simulate", QStringLiteral(MUSB_FLOORPLANS "/three-floors.json"), "--find", "r25", "--at",
+                             "13:30", "--deadline", "+30", "--date", "2024-03-04", "--strategy", "musb-belief", "--seed",
+                             "1", "--json"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QSet<QString> levels;
+    for (const QJsonValue &v : run.json().value(QStringLiteral("trace")).toArray()) {
+        const QJsonObject robot = v.toObject().value(QStringLiteral("robot")).toObject();
+        QVERIFY(robot.contains(QStringLiteral("level")));
+        levels.insert(robot.value(QStringLiteral("level")).toString());
+        for (const QJsonValue &r : v.toObject().value(QStringLiteral("residents")).toArray())
+            QVERIFY(r.toObject().contains(QStringLiteral("level")));
+    }
+    QVERIFY2(levels.contains(QStringLiteral("L0")) && levels.size() >= 2, qPrintable(QStringList(levels.values()).join(u',')));
 }
 
 QTEST_GUILESS_MAIN(TestSimulateCommand)
