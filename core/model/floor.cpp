@@ -264,6 +264,7 @@ void Floor::buildConnectors(const Home &home)
                 // Both doors are kept even where they coincide in plan: they lie on two levels.
                 drive.path.insert(drive.path.end(), legL.begin(), legL.end());
                 drive.doorVertex = drive.rideVertex + 1;
+                drive.boardSeconds = speed > 0 ? length(legK) / speed : 0;
                 drive.rideSeconds = edge.seconds;
                 drive.waitSeconds = edge.waitSeconds;
                 drive.rideLength = speed * edge.seconds;
@@ -376,10 +377,14 @@ bool Floor::driveOpenAt(const DrivePath &drive, Seconds t) const
 {
     if (!drive.isRide())
         return true;
-    // The ride starts where the robot reaches the lift's door and lasts rideSeconds.
-    const Real speed = drive.rideSeconds > 0 ? drive.rideLength / drive.rideSeconds : 0;
-    const Seconds board = t + (speed > 0 ? (drive.cross - drive.rideLength) / speed : 0);
+    const Seconds board = t + drive.boardSeconds;
     return !connectorOutOfService(drive.connector, board, board + drive.rideSeconds);
+}
+
+bool Floor::hasOutOfService() const
+{
+    return std::any_of(m_outOfService.begin(), m_outOfService.end(),
+                       [](const std::vector<TimeWindow> &w) { return !w.empty(); });
 }
 
 bool Floor::robotAllowedAt(RegionIndex r, Seconds t) const

@@ -33,6 +33,7 @@ struct DrivePath final
     /// Rides: path[rideVertex] is the lift's door on k's level, path[rideVertex + 1] (= door())
     /// the one on l's; the segment between them is the ride, not a line on any floor.
     size_t rideVertex = 0;
+    Real boardSeconds = 0; ///< rides: from rep(k) to the lift's door, when the ride begins
     Real rideSeconds = 0;  ///< rides: the expected wait, doors and travel (SPEC §14)
     Real waitSeconds = 0;  ///< rides: the expected wait, the part the simulator draws
     Real rideLength = 0;   ///< rides: the part of length that is the ride (robot speed × rideSeconds)
@@ -101,6 +102,8 @@ public:
     const DrivePath *drive(RegionIndex k, RegionIndex l, int connector = -2) const;
     /// Whether the robot may take the drive starting at t: a ride's lift is in service throughout.
     bool driveOpenAt(const DrivePath &drive, Seconds t) const;
+    /// Whether some lift of the home has times out of service (none on a one-level home).
+    bool hasOutOfService() const;
     /// Whether the lift is out of service at some time in [start, end).
     bool connectorOutOfService(int connector, Seconds start, Seconds end) const;
     /// The lifts and stairs leaving r, as residents use them.

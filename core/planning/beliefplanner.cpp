@@ -449,8 +449,7 @@ void BeliefPlanner::Impl::expand(const BeliefPlan &macro, Plan &plan) const
         };
         for (size_t h = 0; h + 1 < hops.size(); ++h) {
             const Seconds at = plan.query.start + static_cast<Seconds>(plan.actions.size()) * plan.dt;
-            // A lift only while it runs; on one floor every hop has a single drive.
-            const DrivePath *d = floor.isMultiLevel() ? navigator.hop(hops[h], hops[h + 1], at) : nullptr;
+            const DrivePath *d = navigator.hop(hops[h], hops[h + 1], at); // a lift only while it runs
             if (!d)
                 d = floor.drive(hops[h], hops[h + 1]);
             assert(d);

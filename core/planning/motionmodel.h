@@ -25,6 +25,8 @@ public:
     MotionModel &operator=(const MotionModel &) = delete;
 
     int regionCount() const { return m_regionCount; }
+    /// d(R1, R2) the model was built over.
+    const Matrix &distances() const { return m_distance; }
 
     /// The regions reachable from `from`, nearest first (ties by index); `from` itself comes first.
     std::span<const RegionIndex> byDistance(RegionIndex from) const;

@@ -91,8 +91,7 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
             auto it = std::find(kinds.begin(), kinds.end(), kind);
             if (it == kinds.end()) {
                 kinds.push_back(kind);
-                m_residentDistances.push_back(m_floor->walkingDistances(r.speed, r.stairs));
-                m_residentMotions.push_back(std::make_unique<MotionModel>(m_residentDistances.back()));
+                m_residentMotions.push_back(std::make_unique<MotionModel>(m_floor->walkingDistances(r.speed, r.stairs)));
                 it = kinds.end() - 1;
             }
             m_motionOf.push_back(static_cast<int>(it - kinds.begin()));
@@ -131,9 +130,7 @@ const MotionModel &Precomputation::motionModel(int resident) const
 
 const Matrix &Precomputation::walkingDistances(int resident) const
 {
-    if (m_motionOf.empty())
-        return m_floor->distances();
-    return m_residentDistances[static_cast<size_t>(m_motionOf[static_cast<size_t>(resident)])];
+    return motionModel(resident).distances();
 }
 
 const Precomputation::Busy *Precomputation::busyAt(int resident, Seconds t) const

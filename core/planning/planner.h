@@ -89,7 +89,6 @@ private:
     std::unique_ptr<MotionModel> m_motion;
     /// Several levels: one model per distinct (speed, stairs) of the residents, and which is whose.
     std::vector<std::unique_ptr<MotionModel>> m_residentMotions;
-    std::vector<Matrix> m_residentDistances;
     std::vector<int> m_motionOf;
     std::vector<std::unique_ptr<ScheduleAnalyzer>> m_schedules;
     std::unique_ptr<EnvironmentPrior> m_environment;

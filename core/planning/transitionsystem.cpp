@@ -111,9 +111,7 @@ closedRides(const TransitionSystem &system, const Floor &floor, Seconds start, S
     const auto pathOf = [&](const TransitionSystem::Ride &r) -> const DrivePath & {
         return floor.drives(r.from)[static_cast<size_t>(r.drive)];
     };
-    const bool any = std::any_of(rides.begin(), rides.end(), [&](const TransitionSystem::Ride &r) {
-        return floor.connectorOutOfService(pathOf(r).connector, 0, 2 * kDaySeconds);
-    });
+    const bool any = !rides.empty() && floor.hasOutOfService();
     Eigen::Matrix<unsigned char, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> closed;
     if (!any)
         return closed;

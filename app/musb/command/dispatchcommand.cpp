@@ -232,7 +232,6 @@ int dispatchCommand(Context &ctx)
     // What the link did, for the exit code: ever up, refused for good, stopped by the user.
     bool contact = false;
     int endCode = ExitOk; // set by what ends the search early
-    QObject::connect(&client, &RosbridgeClient::ready, &session, [&] { contact = true; });
     // Heard: the robot said something of its own (a pose, a status, a detection, a goal's
     // feedback). A link that comes up and stays silent is no contact (it ended with exit 0).
     bool heard = false;
@@ -247,6 +246,7 @@ int dispatchCommand(Context &ctx)
     QObject::connect(&client, &RosbridgeClient::feedbackReceived, &session, hear);
     QObject::connect(&client, &RosbridgeClient::robotStatus, &session, hear);
     QObject::connect(&client, &RosbridgeClient::ready, &session, [&] {
+        contact = true;
         if (!heard)
             sinceHeard.start(); // silence counts from the link
     });
