@@ -109,10 +109,20 @@ void LiveSimulation::follow(const ReceivedPlan &plan)
             o.searchFor = s.steps * plan.dt;
             break;
         case ActionKind::Drive:
+            if (s.connector >= 0) {
+                if (const DrivePath *ride = m_world.floor().drive(s.region, s.to, s.connector)) {
+                    o.point = ride->path[ride->rideVertex];
+                    o.isPoint = true;
+                    o.planned = false;
+                }
+                break;
+            }
             // Into a room to search: the drive ends at its door, and the sweep starts there.
             o.command = doc::drivesInToSearch(plan.sequences, i) ? RobotCommand::enter(s.to) : RobotCommand::drive(s.to);
             break;
         }
+        if (s.connector >= 0 && !o.isPoint)
+            continue; // a ride the home does not have (checked on reading): nothing to do
         m_orders.push_back(o);
     }
     m_step = 0;
@@ -148,6 +158,17 @@ void LiveSimulation::stop()
     m_current.reset();
     m_robot->halt(m_time);
     m_detour = false;
+}
+
+void LiveSimulation::board()
+{
+    stop();
+    m_robot->board(m_time);
+}
+
+void LiveSimulation::alight(RegionIndex region, const Point &door)
+{
+    m_robot->alight(region, door, m_time);
 }
 
 int LiveSimulation::planStep() const

@@ -54,7 +54,8 @@ public:
 
     /// Replaces the robot's orders with the plan's sequences, each in its steps: a drive into a
     /// room to be searched next ends at its door, and a search is the room's sweep from there (as
-    /// a nav2 robot carries out the plan's goal); its queried residents are looked for.
+    /// a nav2 robot carries out the plan's goal); its queried residents are looked for. A lift
+    /// ride is going to the lift's door on the robot's level: the lift itself is robot-sim's.
     void follow(const ReceivedPlan &plan);
     /// Replaces the robot's orders with driving through these points (a nav2 goal's poses).
     void followPoses(const std::vector<Point> &poses);
@@ -63,6 +64,11 @@ public:
     void followCommands(const std::vector<RobotCommand> &commands, const std::vector<int> &queried);
     /// Drops the orders; the robot stands still.
     void stop();
+    /// A lift's cabin takes the robot aboard (its orders dropped; it sees nobody), and sets it
+    /// down at the lift's door in region on another level (SPEC §14).
+    void board();
+    void alight(RegionIndex region, const Point &door);
+    bool aboard() const { return m_robot->aboard(); }
     /// Whether orders remain (or one is under way).
     bool busy() const { return !m_robot->idle() || !m_orders.empty(); }
 

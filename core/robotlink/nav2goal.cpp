@@ -75,6 +75,13 @@ std::vector<PlanarPose> Nav2Goal::poses(const Plan &plan, const Floor &floor, Re
             for (const Point &p : sweep)
                 appendPoint(points, p);
             at = sweep.back();
+        } else if (s.kind == ActionKind::Drive && s.connector >= 0) {
+            // A lift ride ends the leg: the robot waits at the lift's door on its level, and the
+            // app rides the lift (SPEC §14); nav2 drives nothing across levels.
+            if (const DrivePath *drive = floor.drive(region, s.to, s.connector))
+                for (const Point &p : floor.pathInside(drive->from, at, drive->path[drive->rideVertex]))
+                    appendPoint(points, p);
+            break;
         } else if (s.kind == ActionKind::Drive) {
             if (const DrivePath *drive = floor.drive(region, s.to)) {
                 // Into a room to search: its sweep begins at the door, as musb-belief times it.

@@ -20,7 +20,8 @@ class Nav2Goal final
 public:
     /// The poses a plain nav2 robot drives to carry out plan: along each drive path (up to the
     /// door where the room is searched next), and through a sweep of lanes `sweepSpacing` apart in
-    /// each searched region, begun where the robot is; yaw towards the next pose.
+    /// each searched region, begun where the robot is; yaw towards the next pose. A lift ride
+    /// ends them at the lift's door (a building's plan goes to the robot a leg at a time).
     static std::vector<PlanarPose> poses(const Plan &plan, const Floor &floor, Real sweepSpacing);
     /// The goal message: Humble/Jazzy {"poses": [PoseStamped…]}, Kilted+ {"poses": {"header",
     /// "goals": [PoseStamped…]}}; both with "behavior_tree": "". Empty for Nav2Layout::Off.

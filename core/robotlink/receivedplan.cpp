@@ -2,6 +2,9 @@
 
 #include "jsonfault.h"
 
+#include "model/floor.h"
+#include "model/home.h"
+
 #include "planning/planstep.h"
 
 #include <QJsonArray>
@@ -45,16 +48,26 @@ int readInt(const QJsonObject &o, const char *key, const QString &path, int mini
     return int(d);
 }
 
-ActionKind readKind(const QJsonObject &o, const QString &path)
+ActionKind readKind(const QJsonObject &o, const QString &path, bool *ride)
 {
     const QString name = o.value(QLatin1String("action")).toString();
+    *ride = name == u"ride";
     if (name == u"rest")
         return ActionKind::Rest;
     if (name == u"search")
         return ActionKind::Search;
-    if (name == u"drive")
+    if (name == u"drive" || *ride)
         return ActionKind::Drive;
-    reject(QStringLiteral("%1.action must be rest, search or drive").arg(path));
+    reject(QStringLiteral("%1.action must be rest, search, drive or ride").arg(path));
+}
+
+int readConnector(const QJsonObject &o, const Home &home, const QString &path)
+{
+    const QJsonValue v = o.value(QLatin1String("connector"));
+    const Connector *c = v.isString() ? home.findConnector(v.toString().toStdString()) : nullptr;
+    if (!c || !c->isLift())
+        reject(QStringLiteral("%1.connector must name a lift of this home").arg(path));
+    return static_cast<int>(c - home.connectors.data());
 }
 
 void readQuery(const QJsonObject &plan, const Home &home, const Floor &floor, ReceivedPlan &p)
@@ -88,12 +101,12 @@ void readQuery(const QJsonObject &plan, const Home &home, const Floor &floor, Re
 // Consecutive actions of one kind and place form a sequence; phase 0 starts a new search or drive.
 // A drive's `region` is region(α): its origin k before the crossing step and l from it on (SPEC
 // §10), so the origin is where the robot is, the region the previous sequence ended in.
-void addAction(ReceivedPlan &p, ActionKind kind, RegionIndex region, RegionIndex to, int phase, int step,
-               RegionIndex &at)
+void addAction(ReceivedPlan &p, ActionKind kind, RegionIndex region, RegionIndex to, int connector, int phase,
+               int step, RegionIndex &at)
 {
     if (!p.sequences.empty()) {
         ReceivedPlan::Sequence &last = p.sequences.back();
-        const bool continues = last.kind == kind && last.to == to
+        const bool continues = last.kind == kind && last.to == to && last.connector == connector
                                && (kind == ActionKind::Drive ? phase > 0
                                                              : last.region == region && (kind == ActionKind::Rest || phase > 0));
         if (continues) {
@@ -101,11 +114,11 @@ void addAction(ReceivedPlan &p, ActionKind kind, RegionIndex region, RegionIndex
             return;
         }
     }
-    p.sequences.push_back({kind, kind == ActionKind::Drive ? at : region, to, step, 1});
+    p.sequences.push_back({kind, kind == ActionKind::Drive ? at : region, to, connector, step, 1});
     at = kind == ActionKind::Drive ? to : region;
 }
 
-void readActions(const QJsonObject &plan, const Floor &floor, ReceivedPlan &p)
+void readActions(const QJsonObject &plan, const Home &home, const Floor &floor, ReceivedPlan &p)
 {
     const QJsonValue actions = plan.value(QLatin1String("actions"));
     if (!actions.isArray() || actions.toArray().isEmpty())
@@ -119,13 +132,15 @@ void readActions(const QJsonObject &plan, const Floor &floor, ReceivedPlan &p)
         const QJsonObject a = array.at(i).toObject();
         if (readInt(a, "step", path, 0) != int(i))
             reject(path + QStringLiteral(".step must be %1").arg(i));
-        const ActionKind kind = readKind(a, path);
+        bool ride = false;
+        const ActionKind kind = readKind(a, path, &ride);
         const RegionIndex region = readRegion(a, "region", floor, path);
         const int phase = a.contains(QLatin1String("phase")) ? readInt(a, "phase", path, 0) : 0;
         RegionIndex to = -1;
+        const int connector = ride ? readConnector(a, home, path) : -1;
         if (kind == ActionKind::Drive) {
             to = readRegion(a, "to", floor, path);
-            if (phase == 0 && !floor.drive(at, to))
+            if (phase == 0 && !floor.drive(at, to, ride ? connector : -2))
                 reject(QStringLiteral("%1: the robot cannot drive from %2 to %3")
                            .arg(path, QString::fromStdString(floor.regionId(at)),
                                 QString::fromStdString(floor.regionId(to))));
@@ -133,7 +148,7 @@ void readActions(const QJsonObject &plan, const Floor &floor, ReceivedPlan &p)
             reject(QStringLiteral("%1: the robot is in %2, not %3").arg(path, QString::fromStdString(floor.regionId(at)),
                                                                    QString::fromStdString(floor.regionId(region))));
         }
-        addAction(p, kind, region, to, phase, int(i), at);
+        addAction(p, kind, region, to, connector, phase, int(i), at);
     }
     p.steps = int(array.size());
 }
@@ -151,7 +166,7 @@ std::optional<ReceivedPlan> ReceivedPlan::read(const QString &planId, const QJso
         if (!(dt > 0 && dt <= 3600))
             reject(QStringLiteral("dt must be a number of seconds > 0"));
         p.dt = dt;
-        readActions(plan, floor, p);
+        readActions(plan, home, floor, p);
         return p;
     } catch (const JsonFault &bad) {
         if (error)

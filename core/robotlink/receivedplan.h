@@ -22,6 +22,7 @@ struct ReceivedPlan final
         ActionKind kind = ActionKind::Rest;
         RegionIndex region = -1;
         RegionIndex to = -1; ///< drives only
+        int connector = -1;  ///< a lift ride (a drive): its index in Home::connectors
         int firstStep = 0;
         int steps = 1;
     };
@@ -43,6 +44,9 @@ struct ReceivedPlan final
 
     /// The plan's step at time t (clamped to [0, steps − 1]).
     int stepAt(Seconds t) const;
+    /// Whether it is a building's leg (SPEC §14): it ends with a lift ride, which the robot
+    /// does not drive; it goes to the lift's door and is done there.
+    bool endsInRide() const { return !sequences.empty() && sequences.back().connector >= 0; }
 };
 
 } // namespace musb::robot

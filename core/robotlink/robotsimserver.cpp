@@ -48,6 +48,7 @@ RobotSimServer::RobotSimServer(Home home, QObject *parent)
     connect(&m_server, &RosbridgeServer::log, this, &RobotSimServer::log);
     connect(&m_tick, &QTimer::timeout, this, &RobotSimServer::onTick);
     connect(&m_report, &QTimer::timeout, this, &RobotSimServer::onReport);
+    m_server.serve(QLatin1String(topic::loadMap));
 }
 
 RobotSimServer::~RobotSimServer()
@@ -84,6 +85,11 @@ void RobotSimServer::build(const Date &date)
     m_pre = m_planning.precomputation(date);
     m_world = std::make_unique<SimWorld>(*m_pre);
     m_sim = std::make_unique<LiveSimulation>(*m_world, SimulationOptions::forHome(m_planning.home()), m_options.seed);
+    const Home &home = m_planning.home();
+    m_lifts.reset();
+    if (std::any_of(home.connectors.begin(), home.connectors.end(), [](const Connector &c) { return c.isLift(); }))
+        m_lifts = std::make_unique<SimulatedLifts>(home, m_pre->floor(), m_options.seed, m_options.liftFault);
+    m_mapLevel = std::max(0, m_pre->floor().level(m_sim->region()));
     m_date = date;
     m_running = false;
 }
@@ -98,6 +104,12 @@ void RobotSimServer::onReceived(RosbridgeServer::ClientId client, const Rosbridg
         onGoal(client, m);
     else if (m.op == Op::CancelActionGoal)
         onCancelGoal(client, m.id);
+    else if (std::holds_alternative<LiftRequest>(m.payload))
+        onLiftRequest(client, m);
+    else if (const auto *pose = std::get_if<InitialPose>(&m.payload))
+        onInitialPose(*pose);
+    else if (m.op == Op::CallService && m.service == QLatin1String(topic::loadMap))
+        onLoadMap(client, m);
     // /musb/plan_path is for RViz; the robot has nothing to do with it.
 }
 
@@ -125,6 +137,9 @@ void RobotSimServer::onPlan(RosbridgeServer::ClientId client, const PlanMessage 
         // A new day for the simulated home: residents as at the plan's start, the robot at `from`.
         m_sim->reset(plan->start, plan->from);
         m_goalId.clear();
+        m_mapLevel = std::max(0, m_pre->floor().level(plan->from));
+        if (m_lifts)
+            m_lifts = std::make_unique<SimulatedLifts>(m_planning.home(), m_pre->floor(), m_options.seed, m_options.liftFault);
     }
     m_sim->follow(*plan);
     m_plan = std::move(plan);
@@ -228,6 +243,81 @@ void RobotSimServer::onTick()
     }
     if (!m_goalId.isEmpty() && !m_sim->busy())
         endGoal(kGoalSucceeded);
+    // A building's leg is done at the lift's door: the app rides the lift (SPEC §14).
+    if (m_plan && m_plan->endsInRide() && m_goalId.isEmpty() && !m_sim->busy())
+        endPlan(PlanStatus::State::Done);
+    if (m_lifts) {
+        m_lifts->advance(m_sim->time(), *m_sim);
+        if (m_lifts->takeChanged())
+            publishLiftStates();
+    }
+}
+
+int RobotSimServer::robotLevel() const
+{
+    return m_sim->aboard() ? -1 : m_pre->floor().level(m_sim->region());
+}
+
+void RobotSimServer::publishLiftStates()
+{
+    for (const LiftState &s : m_lifts->states(stamp()))
+        m_server.publish(m_options.liftStatesTopic, encodeLiftState(s));
+}
+
+void RobotSimServer::onLiftRequest(RosbridgeServer::ClientId client, const RosbridgeMessage &m)
+{
+    const LiftRequest &r = std::get<LiftRequest>(m.payload);
+    QString error;
+    if (m.topic != m_options.liftRequestsTopic)
+        error = QStringLiteral("lift requests are read on %1, not %2").arg(m_options.liftRequestsTopic, m.topic);
+    else if (!m_lifts)
+        error = QStringLiteral("this home has no lifts");
+    else if (m_lifts->request(r, m_sim->time(), &error)) {
+        emit log(QStringLiteral("lift %1: %2 from session %3%4")
+                     .arg(r.liftName,
+                          r.requestType == lift::requestEndSession ? QStringLiteral("end of session")
+                                                                   : QStringLiteral("request for %1").arg(r.destinationFloor),
+                          r.sessionId,
+                          m_lifts->fault() == SimulatedLifts::Fault::None ? QString() : QStringLiteral(" (--lift-fault)")));
+        if (m_lifts->takeChanged())
+            publishLiftStates();
+        return;
+    }
+    emit log(QStringLiteral("refused a lift request: %1").arg(error));
+    if (m_options.server.statusOps)
+        m_server.send(client, makeStatus(QStringLiteral("error"), error, m.id));
+}
+
+void RobotSimServer::onLoadMap(RosbridgeServer::ClientId client, const RosbridgeMessage &m)
+{
+    // nav2_msgs/srv/LoadMap: the map of the level whose `map` (or, without one, whose id) it names.
+    const QString url = m.args.value(QStringLiteral("map_url")).toString();
+    const Home &home = m_planning.home();
+    int level = -1;
+    for (size_t i = 0; i < home.levels.size(); ++i)
+        if (url == QString::fromStdString(home.levels[i].map) || url == QString::fromStdString(home.levels[i].id))
+            level = static_cast<int>(i);
+    const bool faulted = m_lifts && m_lifts->fault() == SimulatedLifts::Fault::Map;
+    const int result = faulted || level < 0 || url.isEmpty() ? lift::loadMapDoesNotExist : lift::loadMapSuccess;
+    if (result == lift::loadMapSuccess)
+        m_mapLevel = level;
+    // The response's map is an empty grid: the simulated robot's floor is the home's, not pixels.
+    const QJsonObject grid{{QStringLiteral("header"), encodePoseStamped({}, QStringLiteral("map"), stamp()).value(QStringLiteral("header"))},
+                           {QStringLiteral("info"), QJsonObject{{QStringLiteral("resolution"), 0.05},
+                                                                {QStringLiteral("width"), 0},
+                                                                {QStringLiteral("height"), 0}}},
+                           {QStringLiteral("data"), QJsonArray()}};
+    m_server.send(client, makeServiceResponse(m.service, true, QJsonObject{{QStringLiteral("map"), grid}, {QStringLiteral("result"), result}}, m.id));
+    emit log(result == lift::loadMapSuccess ? QStringLiteral("loaded the map %1").arg(url)
+                                            : QStringLiteral("could not load the map %1%2").arg(url, faulted ? QStringLiteral(" (--lift-fault map)") : QString()));
+}
+
+void RobotSimServer::onInitialPose(const InitialPose &pose)
+{
+    const Real off = std::hypot(pose.pose.pose.x - m_sim->position().x(), pose.pose.pose.y - m_sim->position().y());
+    emit log(off <= 1.0 ? QStringLiteral("initial pose set at (%1, %2)").arg(pose.pose.pose.x).arg(pose.pose.pose.y)
+                        : QStringLiteral("initial pose (%1, %2) is %3 m from where the robot stands")
+                              .arg(pose.pose.pose.x).arg(pose.pose.pose.y).arg(off, 0, 'f', 1));
 }
 
 void RobotSimServer::publishSightings()
@@ -245,6 +335,8 @@ void RobotSimServer::onReport()
 {
     const RobotPose pose{{m_sim->position().x(), m_sim->position().y(), m_sim->yaw()}, QStringLiteral("map"), stamp()};
     m_server.publish(QLatin1String(topic::pose), encodePose(pose));
+    if (m_lifts)
+        publishLiftStates();
     if (m_plan)
         publishStatus(PlanStatus::State::Running);
     if (!m_goalId.isEmpty()) {

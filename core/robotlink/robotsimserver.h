@@ -10,6 +10,7 @@
 #include "livesimulation.h"
 #include "receivedplan.h"
 #include "rosbridgeserver.h"
+#include "simulatedlifts.h"
 
 #include "model/home.h"
 #include "planning/planningcontext.h"
@@ -56,6 +57,9 @@ public:
         int poseIntervalMs = 500;    ///< /amcl_pose, /musb/status and goal feedback: 2 Hz
         int tickIntervalMs = 50;     ///< how often the simulation catches up with real time
         Date date;                   ///< the day simulated until a plan names another
+        SimulatedLifts::Fault liftFault = SimulatedLifts::Fault::None;
+        QString liftRequestsTopic = QString::fromLatin1(topic::liftRequests);
+        QString liftStatesTopic = QString::fromLatin1(topic::liftStates);
     };
 
     /// home must be valid.
@@ -70,6 +74,9 @@ public:
     const LiveSimulation &simulation() const { return *m_sim; }
     /// The plan being executed ("" if none).
     QString planId() const { return m_plan ? m_plan->planId : QString(); }
+    /// The level whose map nav2 has (index into Home::levels), and the robot's.
+    int mapLevel() const { return m_mapLevel; }
+    int robotLevel() const;
 
 signals:
     void log(const QString &line);
@@ -86,6 +93,10 @@ private:
     void onGoal(RosbridgeServer::ClientId client, const RosbridgeMessage &message);
     void onCancelGoal(RosbridgeServer::ClientId client, const QString &goalId);
     void onTick();
+    void onLiftRequest(RosbridgeServer::ClientId client, const RosbridgeMessage &message);
+    void onLoadMap(RosbridgeServer::ClientId client, const RosbridgeMessage &message);
+    void onInitialPose(const InitialPose &pose);
+    void publishLiftStates();
     void onReport();
     void publishSightings();
     void publishStatus(PlanStatus::State state);
@@ -101,6 +112,8 @@ private:
     std::shared_ptr<const Precomputation> m_pre;
     std::unique_ptr<SimWorld> m_world;
     std::unique_ptr<LiveSimulation> m_sim;
+    std::unique_ptr<SimulatedLifts> m_lifts; ///< a building's lifts; null without any
+    int m_mapLevel = 0;
     Date m_date;
     bool m_running = false;        ///< the clock runs once a plan or goal has arrived
     QTimer m_tick;

@@ -335,6 +335,11 @@ void RosbridgeClient::onConnected()
         sendNow(toFrame(makeAdvertise(QLatin1String(t))));
     for (const char *t : {topic::pose, topic::detections, topic::status})
         sendNow(toFrame(makeSubscribe(QLatin1String(t), QStringLiteral("musb:") + QLatin1String(t))));
+    if (m_settings.lifts) {
+        for (const QString &t : {m_settings.liftRequestsTopic, QString::fromLatin1(topic::initialPose)})
+            sendNow(toFrame(makeAdvertise(t)));
+        sendNow(toFrame(makeSubscribe(m_settings.liftStatesTopic, QStringLiteral("musb:") + m_settings.liftStatesTopic)));
+    }
     say(LogLevel::Info, QStringLiteral("connected to %1").arg(m_settings.url.toDisplayString()));
     setState(State::Ready);
     flush();
@@ -452,7 +457,8 @@ void RosbridgeClient::handle(const RosbridgeMessage &m)
         break;
     }
     case Op::ServiceResponse:
-        break; // the app calls no services
+        emit serviceResponded(m.id, m.service, m.result, m.values);
+        break;
     default:
         ++m_stats.malformedDropped;
         say(LogLevel::Warning, QStringLiteral("dropped a %1 from the robot: the app does not serve it").arg(opName(m.op)));
@@ -468,6 +474,8 @@ void RosbridgeClient::handlePayload(const RosbridgeMessage &m)
         emit detectionReceived(*d);
     else if (const auto *s = std::get_if<PlanStatus>(&m.payload))
         emit planStatusReceived(*s);
+    else if (const auto *l = std::get_if<LiftState>(&m.payload); l && m.topic == m_settings.liftStatesTopic)
+        emit liftStateReceived(*l);
     // The app's own topics come back only to other subscribers; nothing to do with them here.
 }
 

@@ -113,6 +113,11 @@ public:
         /// A goal with neither feedback nor result for this long counts as refused: rosbridge
         /// never answers a goal that nav2 rejects, and nav2 sends feedback many times a second.
         int goalSilenceMs = 10000;
+        /// SPEC §14: the app rides lifts over this link: it advertises the lift requests' topic
+        /// and /initialpose and subscribes to the lift states' (a building's robot only).
+        bool lifts = false;
+        QString liftRequestsTopic = QString::fromLatin1(topic::liftRequests);
+        QString liftStatesTopic = QString::fromLatin1(topic::liftStates);
     };
 
     /// Counters for the user and the tests.
@@ -180,6 +185,9 @@ signals:
     void goalSent(const QString &goalId);
     /// A goal ended: its action_result judged, or its silence taken as a refusal.
     void goalEnded(const musb::robot::GoalOutcome &outcome);
+    void liftStateReceived(const musb::robot::LiftState &state);
+    /// A service_response: its id (as the call gave it), whether rosbridge got an answer, values.
+    void serviceResponded(const QString &id, const QString &service, bool result, const QJsonValue &values);
     /// A rosbridge status op from the robot (e.g. its complaint about our message).
     void robotStatus(const QString &level, const QString &text);
     void log(musb::robot::LogLevel level, const QString &line);

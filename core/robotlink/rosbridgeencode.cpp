@@ -65,6 +65,8 @@ QByteArray toFrame(const RosbridgeMessage &m)
         break;
     case Op::CallService:
         o.insert(QStringLiteral("service"), m.service);
+        if (!m.serviceType.isEmpty())
+            o.insert(QStringLiteral("type"), m.serviceType);
         o.insert(QStringLiteral("args"), m.args);
         break;
     case Op::ServiceResponse:
@@ -161,11 +163,13 @@ RosbridgeMessage makeActionResult(const QString &goalId, int goalStatus, bool su
     return m;
 }
 
-RosbridgeMessage makeCallService(const QString &service, const QJsonObject &args, const QString &id)
+RosbridgeMessage makeCallService(const QString &service, const QJsonObject &args, const QString &id,
+                                 const QString &type)
 {
     RosbridgeMessage m;
     m.op = Op::CallService;
     m.service = service;
+    m.serviceType = type;
     m.args = args;
     m.id = id;
     return m;
@@ -198,14 +202,17 @@ QString compactJson(const QJsonObject &o)
 }
 
 // builtin_interfaces/msg/Time: int32 sec, uint32 nanosec — JSON integers, or rosbridge refuses it.
+QJsonObject encodeTime(double t)
+{
+    const double s = std::isfinite(t) ? std::clamp(t, 0.0, 2147483647.0) : 0.0;
+    const double sec = std::floor(s);
+    return {{QStringLiteral("sec"), qint64(sec)},
+            {QStringLiteral("nanosec"), qint64(std::min(std::round((s - sec) * 1e9), 999999999.0))}};
+}
+
 QJsonObject encodeHeader(const QString &frame, double stamp)
 {
-    const double t = std::isfinite(stamp) ? std::clamp(stamp, 0.0, 2147483647.0) : 0.0;
-    const double sec = std::floor(t);
-    const double nsec = std::min(std::round((t - sec) * 1e9), 999999999.0);
-    return {{QStringLiteral("stamp"),
-             QJsonObject{{QStringLiteral("sec"), qint64(sec)}, {QStringLiteral("nanosec"), qint64(nsec)}}},
-            {QStringLiteral("frame_id"), frame}};
+    return {{QStringLiteral("stamp"), encodeTime(stamp)}, {QStringLiteral("frame_id"), frame}};
 }
 
 QJsonObject encodePlanarPose(const PlanarPose &p)
@@ -272,6 +279,46 @@ QJsonObject encodeStatus(const PlanStatus &s)
     return encodeString(compactJson({{QStringLiteral("plan_id"), s.planId},
                                      {QStringLiteral("step"), s.step},
                                      {QStringLiteral("state"), planStateName(s.state)}}));
+}
+
+QJsonObject encodeLiftRequest(const LiftRequest &r)
+{
+    return {{QStringLiteral("lift_name"), r.liftName},
+            {QStringLiteral("request_time"), encodeTime(r.requestTime)},
+            {QStringLiteral("session_id"), r.sessionId},
+            {QStringLiteral("request_type"), r.requestType},
+            {QStringLiteral("destination_floor"), r.destinationFloor},
+            {QStringLiteral("door_state"), r.doorState}};
+}
+
+QJsonObject encodeLiftState(const LiftState &s)
+{
+    QJsonArray modes;
+    for (int m : s.availableModes)
+        modes.append(m);
+    return {{QStringLiteral("lift_time"), encodeTime(s.liftTime)},
+            {QStringLiteral("lift_name"), s.liftName},
+            {QStringLiteral("available_floors"), QJsonArray::fromStringList(s.availableFloors)},
+            {QStringLiteral("current_floor"), s.currentFloor},
+            {QStringLiteral("destination_floor"), s.destinationFloor},
+            {QStringLiteral("door_state"), s.doorState},
+            {QStringLiteral("motion_state"), s.motionState},
+            {QStringLiteral("available_modes"), modes},
+            {QStringLiteral("current_mode"), s.currentMode},
+            {QStringLiteral("session_id"), s.sessionId}};
+}
+
+QJsonObject encodeInitialPose(const RobotPose &pose)
+{
+    QJsonObject o = encodePose(pose);
+    // RViz's 2D Pose Estimate: 0.5 m standard deviation in x and y, π/12 in yaw.
+    QJsonArray covariance;
+    for (int i = 0; i < 36; ++i)
+        covariance.append(i == 0 || i == 7 ? 0.25 : i == 35 ? 0.06853891945200942 : 0.0);
+    QJsonObject withCovariance = o.value(QStringLiteral("pose")).toObject();
+    withCovariance.insert(QStringLiteral("covariance"), covariance);
+    o.insert(QStringLiteral("pose"), withCovariance);
+    return o;
 }
 
 } // namespace musb::robot

@@ -326,8 +326,74 @@ PlanMessage readPlan(const QJsonObject &msg)
     return p;
 }
 
+// rmf_lift_msgs' uint8 fields.
+int readByte(const QJsonObject &o, const char *key, const QString &path)
+{
+    const int v = requiredInt(o, key, path, 0);
+    if (v > 255)
+        reject(QStringLiteral("%1 must be at most 255 (a uint8)").arg(joinPath(path, key)));
+    return v;
+}
+
+double readTime(const QJsonObject &o, const char *key, const QString &path)
+{
+    if (!o.contains(QLatin1String(key)))
+        return 0;
+    const QJsonObject t = requiredObject(o, key, path);
+    const QString tp = joinPath(path, key);
+    return optionalNumber(t, "sec", tp, 0) + optionalNumber(t, "nanosec", tp, 0) * 1e-9;
+}
+
+LiftRequest readLiftRequest(const QJsonObject &msg)
+{
+    const QString path = QStringLiteral("msg");
+    LiftRequest r;
+    r.liftName = nonEmptyString(msg, "lift_name", path);
+    r.requestTime = readTime(msg, "request_time", path);
+    r.sessionId = nonEmptyString(msg, "session_id", path);
+    r.requestType = readByte(msg, "request_type", path);
+    r.destinationFloor = optionalString(msg, "destination_floor", path);
+    r.doorState = msg.contains(QLatin1String("door_state")) ? readByte(msg, "door_state", path) : lift::doorOpen;
+    if (r.requestType != lift::requestEndSession && r.destinationFloor.isEmpty())
+        reject(QStringLiteral("msg.destination_floor must name a floor unless the request ends the session"));
+    return r;
+}
+
+LiftState readLiftState(const QJsonObject &msg)
+{
+    const QString path = QStringLiteral("msg");
+    LiftState s;
+    s.liftTime = readTime(msg, "lift_time", path);
+    s.liftName = nonEmptyString(msg, "lift_name", path);
+    const QJsonValue floors = msg.value(QLatin1String("available_floors"));
+    if (!floors.isUndefined() && !floors.isArray())
+        wrongType(QStringLiteral("msg.available_floors"), "an array of strings", floors);
+    for (const QJsonValue &f : floors.toArray()) {
+        if (!f.isString())
+            wrongType(QStringLiteral("msg.available_floors[]"), "a string", f);
+        s.availableFloors.push_back(f.toString());
+    }
+    s.currentFloor = requiredString(msg, "current_floor", path);
+    s.destinationFloor = optionalString(msg, "destination_floor", path);
+    s.doorState = readByte(msg, "door_state", path);
+    s.motionState = msg.contains(QLatin1String("motion_state")) ? readByte(msg, "motion_state", path) : lift::motionUnknown;
+    const QJsonValue modes = msg.value(QLatin1String("available_modes"));
+    for (const QJsonValue &m : modes.toArray())
+        if (m.isDouble())
+            s.availableModes.push_back(m.toInt());
+    s.currentMode = msg.contains(QLatin1String("current_mode")) ? readByte(msg, "current_mode", path) : lift::modeAgv;
+    s.sessionId = optionalString(msg, "session_id", path);
+    return s;
+}
+
 TopicPayload readPayload(const QString &topicName, const QJsonObject &msg)
 {
+    if (isLiftRequestTopic(topicName))
+        return readLiftRequest(msg);
+    if (isLiftStateTopic(topicName))
+        return readLiftState(msg);
+    if (topicName == QLatin1String(topic::initialPose))
+        return InitialPose{readRobotPose(msg)};
     if (topicName == QLatin1String(topic::plan))
         return readPlan(msg);
     if (topicName == QLatin1String(topic::planPath))
@@ -408,6 +474,7 @@ void readServiceOp(const QJsonObject &o, RosbridgeMessage &m)
 {
     m.service = normaliseName(nonEmptyString(o, "service"));
     if (m.op == Op::CallService) {
+        m.serviceType = optionalString(o, "type");
         // rosbridge takes the request as an object, a list of field values, or nothing.
         const QJsonValue args = o.value(QLatin1String("args"));
         if (args.isObject())
@@ -503,11 +570,27 @@ QString topicType(const QString &topicName)
         {topic::pose, "geometry_msgs/msg/PoseWithCovarianceStamped"},
         {topic::detections, "std_msgs/msg/String"},
         {topic::status, "std_msgs/msg/String"},
+        {topic::initialPose, "geometry_msgs/msg/PoseWithCovarianceStamped"},
     };
     for (const auto &[name, type] : kTopics)
         if (topicName == QLatin1String(name))
             return QString::fromLatin1(type);
+    if (isLiftRequestTopic(topicName))
+        return QStringLiteral("rmf_lift_msgs/msg/LiftRequest");
+    if (isLiftStateTopic(topicName))
+        return QStringLiteral("rmf_lift_msgs/msg/LiftState");
     return {};
+}
+
+bool isLiftRequestTopic(const QString &topicName)
+{
+    const QStringView last = QStringView(topicName).mid(topicName.lastIndexOf(u'/') + 1);
+    return topicName.startsWith(u'/') && (last == u"lift_requests" || last == u"adapter_lift_requests");
+}
+
+bool isLiftStateTopic(const QString &topicName)
+{
+    return topicName.startsWith(u'/') && QStringView(topicName).mid(topicName.lastIndexOf(u'/') + 1) == u"lift_states";
 }
 
 bool sameInterfaceType(const QString &given, const QString &expected)

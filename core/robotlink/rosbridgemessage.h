@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <QJsonValue>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <variant>
@@ -45,7 +46,36 @@ inline constexpr const char *status = "/musb/status";
 inline constexpr const char *navigateAction = "/navigate_through_poses";
 inline constexpr const char *navigateActionType = "nav2_msgs/action/NavigateThroughPoses";
 inline constexpr const char *rosapiTopics = "/rosapi/topics"; ///< rosapi_msgs/srv/Topics
+/// SPEC §14: a lift adapter's topics (rmf_lift_msgs). Any topic whose last name is lift_requests
+/// or adapter_lift_requests carries LiftRequest, and lift_states LiftState, so that a deployment
+/// may put them under a namespace or use Open-RMF's /adapter_lift_requests.
+inline constexpr const char *liftRequests = "/lift_requests";
+inline constexpr const char *adapterLiftRequests = "/adapter_lift_requests";
+inline constexpr const char *liftStates = "/lift_states";
+inline constexpr const char *initialPose = "/initialpose";     ///< geometry_msgs/msg/PoseWithCovarianceStamped
+inline constexpr const char *loadMap = "/map_server/load_map"; ///< nav2_msgs/srv/LoadMap
+inline constexpr const char *loadMapType = "nav2_msgs/srv/LoadMap";
 } // namespace topic
+
+/// The constants of rmf_lift_msgs/msg/LiftRequest and LiftState, and nav2_msgs/srv/LoadMap.
+namespace lift {
+inline constexpr int requestEndSession = 0;
+inline constexpr int requestAgvMode = 1;
+inline constexpr int requestHumanMode = 2;
+inline constexpr int doorClosed = 0;
+inline constexpr int doorMoving = 1;
+inline constexpr int doorOpen = 2;
+inline constexpr int motionStopped = 0;
+inline constexpr int motionUp = 1;
+inline constexpr int motionDown = 2;
+inline constexpr int motionUnknown = 3;
+inline constexpr int modeHuman = 1;
+inline constexpr int modeAgv = 2;
+inline constexpr int modeOffline = 4;
+inline constexpr int loadMapSuccess = 0;          ///< LoadMap.Response.RESULT_SUCCESS
+inline constexpr int loadMapDoesNotExist = 1;     ///< RESULT_MAP_DOES_NOT_EXIST
+inline constexpr int loadMapUndefinedFailure = 255;
+} // namespace lift
 
 /// action_msgs/msg/GoalStatus, as rosbridge's action_result carries it.
 namespace goal_status {
@@ -57,6 +87,10 @@ inline constexpr int aborted = 6;
 
 /// The ROS 2 type of a known topic ("std_msgs/msg/String", …), or an empty string.
 QString topicType(const QString &topicName);
+/// Whether a topic carries LiftRequest (its last name lift_requests or adapter_lift_requests) or
+/// LiftState (lift_states).
+bool isLiftRequestTopic(const QString &topicName);
+bool isLiftStateTopic(const QString &topicName);
 /// Whether two spellings name the same interface: "std_msgs/String" (ROS 1 style, which rosbridge
 /// still accepts) is "std_msgs/msg/String", "nav2_msgs/NavigateThroughPoses" is
 /// "nav2_msgs/action/NavigateThroughPoses".
@@ -115,9 +149,42 @@ struct CancelMessage final
     QString planId;
 };
 
+/// rmf_lift_msgs/msg/LiftRequest: a requester asking a lift for a session, a floor, or the end.
+struct LiftRequest final
+{
+    QString liftName;
+    double requestTime = 0; ///< builtin_interfaces/Time, seconds
+    QString sessionId;
+    int requestType = lift::requestAgvMode;
+    QString destinationFloor;
+    int doorState = lift::doorOpen;
+};
+
+/// rmf_lift_msgs/msg/LiftState: where a lift's cabin is, its door, and whose session it serves.
+struct LiftState final
+{
+    double liftTime = 0; ///< when the state was generated (the lift's clock), seconds
+    QString liftName;
+    QStringList availableFloors;
+    QString currentFloor;
+    QString destinationFloor;
+    int doorState = lift::doorClosed;
+    int motionState = lift::motionStopped;
+    std::vector<int> availableModes;
+    int currentMode = lift::modeAgv;
+    QString sessionId;
+};
+
+/// /initialpose: where the robot is told it stands after a ride (a PoseWithCovarianceStamped).
+struct InitialPose final
+{
+    RobotPose pose;
+};
+
 /// A publish's message, typed by its topic.
 using TopicPayload = std::variant<std::monostate, PlanMessage, PathMessage, CancelMessage,
-                                  RobotPose, DetectionReport, PlanStatus>;
+                                  RobotPose, DetectionReport, PlanStatus, LiftRequest, LiftState,
+                                  InitialPose>;
 
 /// One rosbridge operation; which members are meaningful depends on op.
 struct RosbridgeMessage final
@@ -135,6 +202,7 @@ struct RosbridgeMessage final
     QString action;        ///< action ops
     QString actionType;    ///< send_action_goal
     QString service;       ///< call_service, service_response
+    QString serviceType;   ///< call_service: the service's type, if given
     QJsonObject args;      ///< send_action_goal: the goal; call_service: the request
     bool feedback = false; ///< send_action_goal: whether feedback is wanted
     /// action_feedback: the feedback object; action_result, service_response: any JSON — the
@@ -174,7 +242,8 @@ RosbridgeMessage makeCancelActionGoal(const QString &goalId);
 RosbridgeMessage makeActionFeedback(const QString &goalId, const QJsonObject &values);
 RosbridgeMessage makeActionResult(const QString &goalId, int goalStatus, bool success,
                                   const QJsonValue &values = QJsonObject());
-RosbridgeMessage makeCallService(const QString &service, const QJsonObject &args = {}, const QString &id = {});
+RosbridgeMessage makeCallService(const QString &service, const QJsonObject &args = {}, const QString &id = {},
+                                 const QString &type = {});
 RosbridgeMessage makeServiceResponse(const QString &service, bool success, const QJsonValue &values,
                                      const QString &id = {});
 
@@ -187,6 +256,10 @@ QJsonObject encodePoseStamped(const PlanarPose &pose, const QString &frame, doub
 QJsonObject encodePath(const PathMessage &path);                     ///< nav_msgs/msg/Path
 QJsonObject encodeDetection(const DetectionReport &detection);
 QJsonObject encodeStatus(const PlanStatus &status);
+QJsonObject encodeLiftRequest(const LiftRequest &request);           ///< rmf_lift_msgs/msg/LiftRequest
+QJsonObject encodeLiftState(const LiftState &state);                 ///< rmf_lift_msgs/msg/LiftState
+/// The robot told where it stands: the pose with RViz's "2D Pose Estimate" covariance.
+QJsonObject encodeInitialPose(const RobotPose &pose);
 QString planStateName(PlanStatus::State state);
 
 } // namespace musb::robot

@@ -343,6 +343,10 @@ void RosbridgeServer::callService(ClientId client, const RosbridgeMessage &m)
     auto it = m_clients.find(client);
     if (it == m_clients.end())
         return;
+    if (m_served.contains(m.service)) {
+        emit received(client, m);
+        return;
+    }
     RosbridgeMessage reply;
     if (m.service == QLatin1String(topic::rosapiTopics)) {
         QJsonArray names, types;

@@ -61,6 +61,9 @@ public:
     QHostAddress address() const;
     int clientCount() const { return static_cast<int>(m_clients.size()); }
 
+    /// Services the owner answers itself: a call_service to one is received() and answered with
+    /// send(client, makeServiceResponse(…)); any other but rosapi's is rosbridge's "does not exist".
+    void serve(const QString &service) { m_served.insert(service); }
     /// Publishes msg on a topic to every client subscribed to it.
     void publish(const QString &topicName, const QJsonObject &msg);
     /// Sends one message to one client (action feedback and results go to the goal's sender). An
@@ -122,6 +125,7 @@ private:
     QHash<ClientId, Client> m_clients;
     QHash<QString, int> m_descriptors; ///< "address:port" → the TCP socket's descriptor, for draining
     QSet<QString> m_advertised;        ///< topics the clients advertised
+    QSet<QString> m_served;            ///< services the owner answers
     QElapsedTimer m_clock;
     ClientId m_nextId = 1;
     quint64 m_dropped = 0;

@@ -23,12 +23,19 @@ QString timeText(Seconds t)
     return qs(formatTimeOfDay(t));
 }
 
+QString liftName(const Home &home, int connector)
+{
+    const Connector &c = home.connectors[size_t(connector)];
+    return qs(c.name.empty() ? c.id : c.name);
+}
+
 } // namespace
 
 SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client, FollowerStore *store,
                            QObject *parent)
     : QObject(parent)
-    , m_pre(pre)
+    , m_base(&pre)
+    , m_pre(&pre)
     , m_client(client)
     , m_store(store)
     , m_planner(std::make_unique<SearchPlanner>(pre, Options().planner))
@@ -63,8 +70,13 @@ void SearchSession::start(Query query)
             say(LogLevel::Error, QStringLiteral("could not read the day's detections: %1").arg(QString::fromUtf8(e.what())));
         }
     }
-    if (m_planner->kind() != m_options.planner)
-        m_planner = std::make_unique<SearchPlanner>(m_pre, m_options.planner);
+    if (m_ride)
+        m_ride->abort(QStringLiteral("a new search began"));
+    if (m_pre != m_base || m_planner->kind() != m_options.planner) {
+        m_planner = std::make_unique<SearchPlanner>(*m_base, m_options.planner);
+        m_pre = m_base;
+        m_amended.reset();
+    }
     Plan plan = m_planner->plan(query); // throws InputError before anything changes
     m_query = query;
     m_seen = query.seen;
@@ -79,6 +91,10 @@ void SearchSession::start(Query query)
     m_goalFailures.clear();
     m_outcome = Outcome::Running;
     m_endReason.clear();
+    m_rides.clear();
+    m_leg.reset();
+    m_level = std::max(0, m_pre->floor().level(plan.from));
+    m_pose.reset();
     m_active = true;
     dispatchPlan(std::move(plan));
 
@@ -103,22 +119,41 @@ void SearchSession::stop(const QString &reason)
 void SearchSession::dispatchPlan(Plan plan)
 {
     const QString id = QStringLiteral("%1-%2").arg(m_session).arg(++m_plans);
-    m_dispatch = PlanDispatch::build(plan, m_pre.floor(), id, m_options.nav2,
-                                     m_pre.home().params.sensingRange, m_options.precomputeMs);
+    const Floor &floor = m_pre->floor();
+    // A building's plan goes a leg at a time: up to the first lift ride, which the app rides.
+    m_leg.reset();
+    if (ridesLifts()) {
+        const PlanLeg first = planLegs(plan, floor).front();
+        if (first.endsInRide())
+            m_leg = first;
+    }
+    const Plan leg = m_leg ? firstLeg(plan, floor) : Plan();
+    const Plan &sent = m_leg ? leg : plan;
+    m_dispatch = PlanDispatch::build(sent, floor, id, m_options.nav2, m_pre->home().params.sensingRange,
+                                     m_options.precomputeMs);
+    if (m_leg) {
+        const Home &home = m_pre->home();
+        m_dispatch.plan.plan.insert(QStringLiteral("leg"),
+                                    QJsonObject{{QStringLiteral("level"), qs(m_pre->floor().levelId(m_leg->level))},
+                                                {QStringLiteral("lift"), qs(home.connectors[size_t(m_leg->connector)].id)},
+                                                {QStringLiteral("to_level"), qs(m_pre->floor().levelId(m_leg->toLevel))}});
+        say(LogLevel::Info, QStringLiteral("plan %1 goes a leg at a time: this one ends at %2 to %3")
+                                .arg(id, liftName(home, m_leg->connector), qs(home.levelName(m_leg->toLevel))));
+    }
     m_goalPoses = m_dispatch.goalPoses;
     // Never a goal without poses (a plan that only rests): the running goal is cancelled by the
     // dispatch and the robot waits where it is.
     if (m_options.nav2 != Nav2Layout::Off && m_dispatch.goal.isEmpty())
         say(LogLevel::Info, QStringLiteral("plan %1 has nowhere to drive: no nav2 goal, the robot waits").arg(id));
     m_client.dispatch(m_dispatch.plan, m_dispatch.path, m_dispatch.goal);
-    m_plan = std::move(plan);
-    m_redispatch = false;
     if (!m_dispatch.goal.isEmpty())
         m_progress = {0, int(m_goalPoses.size()), Progress::Unit::Waypoints};
     else
-        m_progress = {0, int(std::count_if(m_plan->visits.begin(), m_plan->visits.end(),
+        m_progress = {0, int(std::count_if(sent.visits.begin(), sent.visits.end(),
                                            [](const Visit &v) { return v.searchStart.has_value(); })),
                       Progress::Unit::RoomsSearched};
+    m_plan = std::move(plan); // `sent` may be it: last
+    m_redispatch = false;
     emit dispatched(id, m_plans);
     emit progressChanged(m_progress);
     if (!m_store)
@@ -137,9 +172,9 @@ void SearchSession::onDetection(const DetectionReport &report)
 {
     QElapsedTimer clock;
     clock.start();
-    const Home &home = m_pre.home();
+    const Home &home = m_pre->home();
     const int resident = home.residentIndex(report.resident.toStdString());
-    const RegionIndex region = m_pre.floor().indexOf(report.region.toStdString());
+    const RegionIndex region = m_pre->floor().indexOf(report.region.toStdString());
     if (resident < 0 || region < 0) {
         say(LogLevel::Warning, QStringLiteral("ignored a detection of %1 in %2: not in this home")
                                    .arg(report.resident, report.region));
@@ -152,7 +187,7 @@ void SearchSession::onDetection(const DetectionReport &report)
     // Found: queried, not found yet, available (a resident met while unavailable is only seen;
     // one met away from such an appointment's room has skipped it and is free).
     const bool found = m_active && it != m_remaining.end() && d.time < m_query.deadline
-                       && m_pre.availableWhenSeen(resident, d.time, region);
+                       && m_pre->availableWhenSeen(resident, d.time, region);
     if (found) {
         advanceClock(d.time); // the replan it causes comes after it, and is stamped so
         m_remaining.erase(it);
@@ -203,7 +238,7 @@ void SearchSession::confirmReplan()
 RegionIndex SearchSession::robotRegion(RegionIndex fallback) const
 {
     if (m_pose) {
-        const RegionIndex r = m_pre.floor().regionAt(*m_pose);
+        const RegionIndex r = m_pre->floor().regionAt(*m_pose, m_level);
         if (r >= 0)
             return r;
     }
@@ -213,7 +248,7 @@ RegionIndex SearchSession::robotRegion(RegionIndex fallback) const
 RegionIndex SearchSession::lastKnownRegion() const
 {
     // The robot's last pose; else where the plan has it now; else where the search began.
-    const Floor &floor = m_pre.floor();
+    const Floor &floor = m_pre->floor();
     RegionIndex planned = m_plan ? floor.regionAt(m_plan->positionAt(m_robotTime)) : -1;
     if (planned < 0)
         planned = m_plan ? m_plan->from : floor.indexOf(m_query.from);
@@ -232,7 +267,7 @@ bool SearchSession::replan(Seconds t, RegionIndex at, std::optional<Seconds> exe
     Query q = m_query;
     q.find = m_remaining;
     q.start = t;
-    q.from = m_pre.floor().regionId(at);
+    q.from = m_pre->floor().regionId(at);
     q.seen = m_seen;
     try {
         Plan plan = m_planner->plan(q, &looks);
@@ -248,8 +283,8 @@ bool SearchSession::replan(Seconds t, RegionIndex at, std::optional<Seconds> exe
 
 void SearchSession::onStatus(const PlanStatus &status)
 {
-    if (!m_active || !m_plan || status.planId != planId())
-        return; // an earlier plan's last words
+    if (!m_active || !m_plan || status.planId != planId() || m_legEnded == planId())
+        return; // an earlier plan's last words, or a leg's whose ride is under way
     // The step is progress, not the clock: a robot may run ahead of or behind its plan.
     if (m_progress.unit == Progress::Unit::RoomsSearched) {
         // Rooms searched: the plan's searches begun by the robot's step.
@@ -263,7 +298,10 @@ void SearchSession::onStatus(const PlanStatus &status)
     case PlanStatus::State::Running:
         break;
     case PlanStatus::State::Done:
-        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+        if (m_leg) // at the lift's door: the ride is the app's
+            beginRide();
+        else
+            finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
         break;
     case PlanStatus::State::Cancelled:
         finish(Outcome::Stopped, QStringLiteral("the robot cancelled the plan"));
@@ -295,11 +333,15 @@ void SearchSession::onFeedback(const QString &goalId, const QJsonObject &values)
 
 void SearchSession::onGoalEnded(const GoalOutcome &outcome)
 {
-    if (!m_active || !m_plan || outcome.goalId != RosbridgeClient::goalIdFor(planId()))
-        return; // an earlier plan's goal
+    if (!m_active || !m_plan || outcome.goalId != RosbridgeClient::goalIdFor(planId()) || m_legEnded == planId())
+        return; // an earlier plan's goal, or a leg's whose ride is under way
     if (outcome.kind == GoalOutcome::Kind::Succeeded) {
         m_goalFailuresInRow = 0;
         setProgress(m_progress.total);
+        if (m_leg) { // at the lift's door: the ride is the app's
+            beginRide();
+            return;
+        }
         // The route is done before the plan's time is up (nav2 keeps its own pace): the next
         // part of the search is a new plan from here, unless that would be a moment's worth.
         const Seconds routeStart = m_plan->query.start;
@@ -348,8 +390,8 @@ void SearchSession::onPose(const RobotPose &pose)
 
 void SearchSession::onReady()
 {
-    if (!m_active || !m_redispatch)
-        return;
+    if (!m_active || !m_redispatch || (m_ride && m_ride->isActive()))
+        return; // a ride under way goes on (or goes stale); its end plans anew
     m_redispatch = false;
     // The robot's clock has moved on past the plan's first step: sent again, the plan would
     // restart a robot that lost it (a restarted robot) from its own start. Plan from now instead.
@@ -398,6 +440,8 @@ void SearchSession::finish(Outcome outcome, const QString &reason)
     m_replanPending = false;
     m_wallDeadline.stop();
     m_endReason = reason;
+    if (m_ride && m_ride->isActive())
+        m_ride->abort(reason);
     if (m_plan)
         m_client.cancel(planId()); // the robot stops searching; the staff take over
     say(outcome == Outcome::RobotFailed ? LogLevel::Error : LogLevel::Info, QStringLiteral("search ended: %1").arg(reason));
@@ -414,7 +458,109 @@ SearchSession::Report SearchSession::report() const
     r.reason = m_endReason;
     r.plans = m_plans;
     r.goalFailures = m_goalFailures;
+    r.rides = m_rides;
     return r;
+}
+
+bool SearchSession::ridesLifts() const
+{
+    return m_options.rideLifts && m_pre->floor().isMultiLevel();
+}
+
+QString SearchSession::liftActivity() const
+{
+    return m_ride && m_ride->isActive() ? m_ride->describe() : QString();
+}
+
+void SearchSession::beginRide()
+{
+    if (!m_leg || (m_ride && m_ride->isActive()))
+        return;
+    const PlanLeg leg = *std::exchange(m_leg, std::nullopt);
+    m_legEnded = planId(); // its status and its goal's end may both say so: one ride
+    const Home &home = m_pre->home();
+    const Connector &lift = home.connectors[size_t(leg.connector)];
+    const auto stopOn = [&](int level) -> const ConnectorStop * {
+        for (const ConnectorStop &s : lift.stops)
+            if (home.levelIndex(s.level) == level)
+                return &s;
+        return nullptr;
+    };
+    const ConnectorStop *there = stopOn(leg.toLevel);
+    LiftRide::Request r;
+    r.lift = qs(lift.id);
+    r.liftLabel = liftName(home, leg.connector);
+    r.fromFloor = qs(m_pre->floor().levelId(leg.level));
+    r.toFloor = qs(m_pre->floor().levelId(leg.toLevel));
+    r.fromFloorName = qs(home.levelName(leg.level));
+    r.toFloorName = qs(home.levelName(leg.toLevel));
+    if (size_t(leg.toLevel) < home.levels.size())
+        r.mapUrl = qs(home.levels[size_t(leg.toLevel)].map);
+    if (size_t(leg.level) < home.levels.size())
+        r.fromMapUrl = qs(home.levels[size_t(leg.level)].map);
+    if (there)
+        r.arrival = {there->door.x(), there->door.y(), 0};
+    const Seconds fixed = lift.fixedSeconds(leg.level, leg.toLevel);
+    r.waitLimit = m_options.liftWaitFactor * std::max<Real>(lift.meanWaitSeconds, 1);
+    r.doorSeconds = lift.doorSeconds;
+    r.rideLimit = m_options.liftWaitFactor * std::max<Real>(fixed, 10);
+    if (!m_ride) {
+        m_ride = std::make_unique<LiftRide>(m_client, QStringLiteral("musb-") + m_session);
+        connect(m_ride.get(), &LiftRide::log, this, &SearchSession::log);
+        connect(m_ride.get(), &LiftRide::stageChanged, this, [this](LiftRide::Stage, const QString &text) {
+            emit liftChanged(text);
+        });
+        connect(m_ride.get(), &LiftRide::finished, this, &SearchSession::onRideFinished);
+    }
+    m_ride->setLimits(m_options.liftLimits);
+    m_rideStart = m_robotTime;
+    m_rideExecuted = m_plan ? m_plan->query.start + leg.endStep * m_plan->dt : m_robotTime;
+    m_rideLeg = leg;
+    m_ride->start(r, m_client.hasPose() ? m_client.latestPose().stamp : 0);
+}
+
+void SearchSession::onRideFinished(const LiftRide::Result &result)
+{
+    const PlanLeg leg = m_rideLeg;
+    const LiftRide::Request &r = m_ride->request();
+    m_rides.push_back({r.liftLabel, r.fromFloorName, r.toFloorName, m_rideStart, m_robotTime, result.ok, result.why});
+    if (result.failure == LiftRide::Failure::Stopped || !m_active)
+        return;
+    const Home &home = m_pre->home();
+    const Floor &floor = m_pre->floor();
+    if (result.ok) {
+        m_level = leg.toLevel;
+        m_pose = Point(r.arrival.x, r.arrival.y);
+        emit levelChanged(m_level);
+        say(LogLevel::Info, QStringLiteral("on %1 at %2: planning from %3")
+                                .arg(r.toFloorName, timeText(m_robotTime), qs(floor.regionId(leg.rideTo))));
+        replan(m_robotTime, leg.rideTo, m_rideExecuted);
+        return;
+    }
+    if (!result.whereabouts) {
+        finish(Outcome::RobotFailed, QStringLiteral("%1; the robot may be in %2 between floors, and the staff take over")
+                                         .arg(result.why, r.liftLabel));
+        return;
+    }
+    // Where it started, at the lift's door: on without that lift.
+    m_level = leg.level;
+    m_pose.reset();
+    excludeLift(leg.connector);
+    say(LogLevel::Warning, QStringLiteral("%1: planning again without %2").arg(result.why, r.liftLabel));
+    if (replan(m_robotTime, leg.rideFrom, m_rideExecuted) && m_plan)
+        for (const Issue &w : m_plan->warnings)
+            say(LogLevel::Warning, QStringLiteral("without %1: %2").arg(r.liftLabel, qs(w.message)));
+    Q_UNUSED(home);
+}
+
+void SearchSession::excludeLift(int connector)
+{
+    Home home = m_pre->home();
+    home.connectors[size_t(connector)].robotAllowed = false;
+    auto amended = std::make_unique<Precomputation>(home, m_pre->date(), &m_pre->learned());
+    m_planner = std::make_unique<SearchPlanner>(*amended, m_options.planner);
+    m_pre = amended.get();
+    m_amended = std::move(amended);
 }
 
 } // namespace musb::robot

@@ -7,9 +7,11 @@
 // robot's last pose a few times, then hand the rest to the staff); work out the progress; and end
 // with a report of who was found, where and when, who was not, and why the search ended.
 
+#include "liftride.h"
 #include "plandispatch.h"
 #include "rosbridgeclient.h"
 
+#include "planning/planlegs.h"
 #include "planning/planner.h"
 #include "planning/searchplanner.h"
 
@@ -41,6 +43,12 @@ public:
         /// staff take over; each failure before that replans from the robot's last pose.
         int maxGoalFailures = 3;
         PlannerId planner = PlannerId::MusbBelief; ///< SPEC §13: musb-belief unless told otherwise
+        /// SPEC §14: a building's plan goes to the robot a leg per level and the app rides the
+        /// lifts between legs (LiftRide); false: the robot's own fleet adapter rides them, and
+        /// the whole plan goes at once.
+        bool rideLifts = true;
+        LiftRide::Limits liftLimits;
+        double liftWaitFactor = 3; ///< a lift must come within this × its mean wait
     };
 
     /// One resident found: where and when.
@@ -69,6 +77,18 @@ public:
         QString why;      ///< "nav2 aborted the goal (error 9103: …)", "no feedback or result for 10 s …"
     };
 
+    /// One lift ride, done or failed.
+    struct Ride final
+    {
+        QString lift;      ///< the lift's name
+        QString from;      ///< level names
+        QString to;
+        Seconds start = 0; ///< the robot's clock
+        Seconds end = 0;
+        bool ok = false;
+        QString why;       ///< a failure's reason
+    };
+
     /// The outcome, for the staff to take over.
     struct Report final
     {
@@ -79,6 +99,7 @@ public:
         QString reason;                    ///< "everyone was found", "the deadline passed", …
         int plans = 0;                     ///< plans dispatched
         std::vector<GoalFailure> goalFailures;
+        std::vector<Ride> rides;
         /// Whether the robot let the search down (the command exits non-zero).
         bool failed() const { return outcome == Outcome::RobotFailed; }
     };
@@ -117,6 +138,12 @@ public:
     const std::vector<PlanarPose> &goalPoses() const { return m_goalPoses; }
     /// The robot's clock as its messages tell it (detections, status steps, pose stamps).
     Seconds robotTime() const { return m_robotTime; }
+    /// The level the robot is on (index into Home::levels); what it is doing with a lift, if
+    /// anything ("waiting for Lift A at Ground floor, 35 s", "riding Lift A to First floor").
+    int robotLevel() const { return m_level; }
+    QString liftActivity() const;
+    /// The home as the search now plans it: the session's own, less the lifts that failed it.
+    const Precomputation &precomputation() const { return *m_pre; }
     Progress progress() const { return m_progress; }
     /// Per replan: from the detection arriving to the new plan handed to the socket.
     const std::vector<double> &replanMilliseconds() const { return m_replanMs; }
@@ -146,6 +173,9 @@ signals:
     void progressChanged(const musb::robot::SearchSession::Progress &progress);
     void finished(const musb::robot::SearchSession::Report &report);
     void log(musb::robot::LogLevel level, const QString &line);
+    /// The robot's lift activity changed (liftActivity()), or it arrived on another level.
+    void liftChanged(const QString &activity);
+    void levelChanged(int level);
 
 private:
     void onDetection(const DetectionReport &report);
@@ -167,8 +197,15 @@ private:
     void finish(Outcome outcome, const QString &reason);
     void keepDetection(const Detection &d);
     void say(LogLevel level, const QString &line) { emit log(level, line); }
+    bool ridesLifts() const;
+    void beginRide();
+    void onRideFinished(const LiftRide::Result &result);
+    /// Plans on without a lift that failed the robot: a copy of the home where it may not ride it.
+    void excludeLift(int connector);
 
-    const Precomputation &m_pre;
+    const Precomputation *m_base;  ///< the session's home
+    const Precomputation *m_pre;
+    std::unique_ptr<Precomputation> m_amended; ///< the home less the lifts that failed, if any did
     RosbridgeClient &m_client;
     FollowerStore *m_store;
     std::unique_ptr<SearchPlanner> m_planner;
@@ -198,6 +235,14 @@ private:
     Outcome m_outcome = Outcome::Running;
     QString m_endReason;
     QTimer m_wallDeadline;         ///< the deadline by the wall clock, for a robot that goes silent
+    int m_level = 0;               ///< the robot's level
+    std::optional<PlanLeg> m_leg;  ///< the dispatched leg ends in this ride
+    std::unique_ptr<LiftRide> m_ride;
+    PlanLeg m_rideLeg;             ///< the leg whose ride is under way
+    QString m_legEnded;            ///< the plan id of the leg that ended at the lift
+    Seconds m_rideStart = 0;       ///< the robot's clock as the ride began
+    Seconds m_rideExecuted = 0;    ///< the plan's clock at the ride: what the robot carried out
+    std::vector<Ride> m_rides;
 };
 
 } // namespace musb::robot

@@ -176,8 +176,26 @@ void SimRobot::halt(Seconds now)
         finishActivity(now, false);
 }
 
+void SimRobot::board(Seconds now)
+{
+    halt(now);
+    m_hops.clear();
+    m_point.reset();
+    m_aboard = true;
+}
+
+void SimRobot::alight(RegionIndex region, const Point &p, Seconds now)
+{
+    m_aboard = false;
+    m_region = region;
+    moveTo(p);
+    m_visits.push_back({region, now});
+}
+
 int SimRobot::sensingLevel() const
 {
+    if (m_aboard)
+        return -1;
     if (m_activity == Activity::Drive && m_follower.inTransit())
         return -1;
     return m_world->floor().level(m_region);

@@ -68,6 +68,11 @@ public:
     bool goToPoint(const Point &target, Seconds now);
     /// Ends the activity under way (cut short).
     void halt(Seconds now);
+    /// A lift's cabin (robot-sim's, SPEC §14) takes the robot aboard: it stops and sees nobody
+    /// until the cabin sets it down at p, the lift's door in region, on that region's level.
+    void board(Seconds now);
+    void alight(RegionIndex region, const Point &p, Seconds now);
+    bool aboard() const { return m_aboard; }
 
     /// Stops for a found resident at t for `duration`; unless `resume`, the interrupted activity
     /// ends when the stop does.
@@ -115,6 +120,7 @@ private:
     RegionIndex m_region = -1;
     bool m_stopInside = false; ///< the drive under way ends at its crossing (Enter)
     bool m_sweeping = false; ///< the search under way follows a sweep, not a random walk
+    bool m_aboard = false;   ///< in a lift's cabin that robot-sim moves
     Activity m_activity = Activity::Idle;
     Seconds m_activityEnd = 0;
     PathFollower m_follower;

@@ -531,7 +531,11 @@ bool RobotPanel::dispatchSearch()
     robot::FollowerStore *store = nullptr;
     store = m_recorder.get();
     m_session = std::make_unique<robot::SearchSession>(*m_pre, *m_client, store);
-    m_session->setOptions({formSettings().nav2, m_autoReplan->isChecked(), m_pre->milliseconds()});
+    robot::SearchSession::Options options;
+    options.nav2 = formSettings().nav2;
+    options.autoReplan = m_autoReplan->isChecked();
+    options.precomputeMs = m_pre->milliseconds();
+    m_session->setOptions(options);
     // After the follower's own handler: a dispatch in between was the replan of this detection.
     connect(m_client.get(), &RosbridgeClient::detectionReceived, m_session.get(), [this] { m_detectionClock.invalidate(); });
     connect(m_session.get(), &robot::SearchSession::dispatched, this, &RobotPanel::onDispatched);

@@ -1,9 +1,11 @@
 // `musb dispatch HOME --robot ws://HOST:PORT --find … --at … --deadline … [--follow] [--token T]
-// [--ca F] [--pin SHA256] [--nav2 off|humble|kilted] [--goal-silence S]` (SPEC §10–§11): plan,
+// [--ca F] [--pin SHA256] [--nav2 off|humble|kilted] [--goal-silence S] [--lifts app|robot]
+// [--lift-requests TOPIC] [--lift-states TOPIC]` (SPEC §10–§11, §14): plan,
 // send the plan to the robot and, with --follow, follow it through a robot::SearchSession — the
 // same class the studio's robot panel drives — printing its events, until everyone is found, the
 // deadline passes, the robot keeps failing its goals, or Ctrl-C; then who was found, where and
-// when, and who was not. Exit codes (docs/robotlink.md): 0 the search ran with the robot in
+// when, and who was not, and every lift ride. In a building the app rides the lifts between the
+// plan's legs (robot::LiftRide) unless --lifts robot leaves that to the robot's fleet adapter. Exit codes (docs/robotlink.md): 0 the search ran with the robot in
 // contact; 1 input faults, or the robot let the search down; 3 the robot was never reached
 // (within --connect-timeout); 4 contact was lost and not back when the search ended, or the robot
 // took the link and never said anything (no pose, no status); 5 the robot
@@ -66,6 +68,13 @@ void declareOptions(Context &ctx)
                        QStringLiteral("give up (exit 3) if the robot cannot be reached in this time"), QStringLiteral("30"));
     ctx.addValueOption(QStringLiteral("silence"), QStringLiteral("SECONDS"),
                        QStringLiteral("with --follow: warn when the robot sends nothing for this long"), QStringLiteral("30"));
+    ctx.addValueOption(QStringLiteral("lifts"), QStringLiteral("app|robot"),
+                       QStringLiteral("in a building, who rides the lifts: the app, a leg per level (rmf_lift_msgs), or the robot's own fleet adapter"),
+                       QStringLiteral("app"));
+    ctx.addValueOption(QStringLiteral("lift-requests"), QStringLiteral("TOPIC"),
+                       QStringLiteral("the lift adapter's request topic"), QString::fromLatin1(robot::topic::liftRequests));
+    ctx.addValueOption(QStringLiteral("lift-states"), QStringLiteral("TOPIC"),
+                       QStringLiteral("the lift adapter's state topic"), QString::fromLatin1(robot::topic::liftStates));
     ctx.addJsonOption();
 }
 
@@ -88,6 +97,12 @@ void printReport(QTextStream &out, const Home &home, const SearchSession::Report
         out << "The robot's goals that failed (" << report.goalFailures.size() << "):\n";
         for (const SearchSession::GoalFailure &f : report.goalFailures)
             out << "  " << timeString(f.time) << " plan " << f.planId << ": " << f.why << '\n';
+    }
+    if (!report.rides.empty()) {
+        out << "Lift rides (" << report.rides.size() << "):\n";
+        for (const SearchSession::Ride &r : report.rides)
+            out << "  " << timeString(r.start) << "–" << timeString(r.end) << "  " << r.lift << ", " << r.from << " → "
+                << r.to << (r.ok ? QString() : QStringLiteral(": failed: ") + r.why) << '\n';
     }
     out << "Not found (" << report.notFound.size() << "), for the staff to look for:\n";
     for (const std::string &id : report.notFound)
@@ -123,7 +138,17 @@ QJsonObject reportJson(const Home &home, const SearchSession &session, const Sea
         failures.append(QJsonObject{{QStringLiteral("plan_id"), f.planId},
                                     {QStringLiteral("time"), timeString(f.time)},
                                     {QStringLiteral("why"), f.why}});
+    QJsonArray rides;
+    for (const SearchSession::Ride &r : report.rides)
+        rides.append(QJsonObject{{QStringLiteral("lift"), r.lift},
+                                 {QStringLiteral("from_level"), r.from},
+                                 {QStringLiteral("to_level"), r.to},
+                                 {QStringLiteral("start"), timeString(r.start)},
+                                 {QStringLiteral("end"), timeString(r.end)},
+                                 {QStringLiteral("ok"), r.ok},
+                                 {QStringLiteral("why"), r.why}});
     return {{QStringLiteral("found"), found},
+            {QStringLiteral("rides"), rides},
             {QStringLiteral("not_found"), notFound},
             {QStringLiteral("reason"), report.reason},
             {QStringLiteral("robot_failed"), report.failed()},
@@ -153,6 +178,12 @@ RosbridgeClient::Settings clientSettings(const Context &ctx)
     if (!(silence >= 0.1 && silence <= 3600))
         throw CommandExit::usage(QStringLiteral("--goal-silence must be a number of seconds in [0.1, 3600]"));
     s.goalSilenceMs = int(silence * 1000);
+    s.liftRequestsTopic = ctx.value(QStringLiteral("lift-requests"));
+    s.liftStatesTopic = ctx.value(QStringLiteral("lift-states"));
+    if (!robot::isLiftRequestTopic(s.liftRequestsTopic))
+        throw CommandExit::usage(QStringLiteral("--lift-requests must be a topic whose last name is lift_requests or adapter_lift_requests"));
+    if (!robot::isLiftStateTopic(s.liftStatesTopic))
+        throw CommandExit::usage(QStringLiteral("--lift-states must be a topic whose last name is lift_states"));
     return s;
 }
 
@@ -185,6 +216,14 @@ void printEvents(QTextStream &out, QTextStream &err, RosbridgeClient &client, Se
     QObject::connect(&session, &SearchSession::residentFound, &session, [&](const QString &r, const QString &region, Seconds t) {
         out << timeString(t) << "  found " << r << " in " << region << Qt::endl;
     });
+    QObject::connect(&session, &SearchSession::liftChanged, &session, [&](const QString &activity) {
+        if (!activity.isEmpty())
+            out << timeString(session.robotTime()) << "  lift: " << activity << Qt::endl;
+    });
+    QObject::connect(&session, &SearchSession::levelChanged, &session, [&](int level) {
+        out << timeString(session.robotTime()) << "  the robot is on " << qs(session.precomputation().home().levelName(level))
+            << Qt::endl;
+    });
 }
 
 } // namespace
@@ -196,7 +235,10 @@ int dispatchCommand(Context &ctx)
     const Date date = ctx.date();
     ctx.checkQueryUsage();
     const PlannerId kind = plannerOption(ctx); // exit 2 for the oracle or a walk
-    const RosbridgeClient::Settings settings = clientSettings(ctx);
+    RosbridgeClient::Settings settings = clientSettings(ctx);
+    const QString lifts = ctx.value(QStringLiteral("lifts"));
+    if (lifts != u"app" && lifts != u"robot")
+        throw CommandExit::usage(QStringLiteral("--lifts must be app or robot"));
     const bool follow = ctx.isSet(QStringLiteral("follow"));
     const double connectTimeout = ctx.number(QStringLiteral("connect-timeout"), 30);
     const double silence = ctx.number(QStringLiteral("silence"), 30);
@@ -215,6 +257,9 @@ int dispatchCommand(Context &ctx)
                                                             settings.url.toDisplayString());
         query.seen = ctx.seen(loaded.home());
     }
+    const Home &home = loaded.home();
+    settings.lifts = lifts == u"app" && home.isMultiLevel()
+                     && std::any_of(home.connectors.begin(), home.connectors.end(), [](const Connector &c) { return c.isLift(); });
     PlanningContext planning(loaded.home(), loaded.learned);
     const Precomputation &pre = *planning.precomputation(date);
     RosbridgeClient client;
@@ -224,6 +269,7 @@ int dispatchCommand(Context &ctx)
     options.nav2 = settings.nav2;
     options.precomputeMs = pre.milliseconds();
     options.planner = kind;
+    options.rideLifts = lifts == u"app";
     session.setOptions(options);
     // With --json the report alone goes to stdout; the events then go to stderr.
     printEvents(ctx.json() ? ctx.err() : ctx.out(), ctx.err(), client, session);
@@ -245,6 +291,7 @@ int dispatchCommand(Context &ctx)
     QObject::connect(&client, &RosbridgeClient::detectionReceived, &session, hear);
     QObject::connect(&client, &RosbridgeClient::feedbackReceived, &session, hear);
     QObject::connect(&client, &RosbridgeClient::robotStatus, &session, hear);
+    QObject::connect(&client, &RosbridgeClient::liftStateReceived, &session, hear);
     QObject::connect(&client, &RosbridgeClient::ready, &session, [&] {
         contact = true;
         if (!heard)

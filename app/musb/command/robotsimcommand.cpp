@@ -1,7 +1,8 @@
 // `musb robot-sim HOME --listen HOST:PORT [--speedup N] [--seed S] [--token T] [--cert F --key F]
-// [--nav2 any|humble|jazzy|kilted] [--goals-in-new-thread] [--status-ops] [--goal-fault F]`
-// (SPEC §10–§11): a simulated robot speaking rosbridge v2 as ROS 2's rosbridge_server and nav2 do,
-// until Ctrl-C.
+// [--nav2 any|humble|jazzy|kilted] [--goals-in-new-thread] [--status-ops] [--goal-fault F]
+// [--lift-fault none|never|stale|door|map] [--lift-requests TOPIC] [--lift-states TOPIC]`
+// (SPEC §10–§11, §14): a simulated robot speaking rosbridge v2 as ROS 2's rosbridge_server and
+// nav2 do, in a building with the lifts a lift adapter serves over rmf_lift_msgs, until Ctrl-C.
 
 #include "command/context.h"
 #include "command/signalquit.h"
@@ -43,6 +44,27 @@ void declareOptions(Context &ctx)
     ctx.addValueOption(QStringLiteral("goal-fault"), QStringLiteral("none|reject|abort:SECONDS"),
                        QStringLiteral("play a failing nav2: reject every goal (no answer), or abort each after SECONDS of simulated time"),
                        QStringLiteral("none"));
+    ctx.addValueOption(QStringLiteral("lift-fault"), QStringLiteral("none|never|stale|door|map"),
+                       QStringLiteral("play a failing lift: it never comes, its states stop, its door shuts before the robot is in, or nav2's map does not load"),
+                       QStringLiteral("none"));
+    ctx.addValueOption(QStringLiteral("lift-requests"), QStringLiteral("TOPIC"), QStringLiteral("where the lifts read requests"),
+                       QString::fromLatin1(robot::topic::liftRequests));
+    ctx.addValueOption(QStringLiteral("lift-states"), QStringLiteral("TOPIC"), QStringLiteral("where the lifts publish their states"),
+                       QString::fromLatin1(robot::topic::liftStates));
+}
+
+void liftOptions(const Context &ctx, robot::RobotSimServer::Options &options)
+{
+    const auto fault = robot::parseLiftFault(ctx.value(QStringLiteral("lift-fault")));
+    if (!fault)
+        throw CommandExit::usage(QStringLiteral("--lift-fault must be none, never, stale, door or map"));
+    options.liftFault = *fault;
+    options.liftRequestsTopic = ctx.value(QStringLiteral("lift-requests"));
+    options.liftStatesTopic = ctx.value(QStringLiteral("lift-states"));
+    if (!robot::isLiftRequestTopic(options.liftRequestsTopic))
+        throw CommandExit::usage(QStringLiteral("--lift-requests must be a topic whose last name is lift_requests or adapter_lift_requests"));
+    if (!robot::isLiftStateTopic(options.liftStatesTopic))
+        throw CommandExit::usage(QStringLiteral("--lift-states must be a topic whose last name is lift_states"));
 }
 
 void goalFault(const Context &ctx, robot::RobotSimServer::Options &options)
@@ -123,6 +145,7 @@ int robotSimCommand(Context &ctx)
         throw CommandExit::usage(QStringLiteral("--nav2 must be any, humble, jazzy or kilted"));
     options.nav2 = *release;
     goalFault(ctx, options);
+    liftOptions(ctx, options);
     options.date = date;
     if (ctx.isSet(QStringLiteral("cert")) != ctx.isSet(QStringLiteral("key")))
         throw CommandExit::usage(QStringLiteral("--cert and --key go together"));
