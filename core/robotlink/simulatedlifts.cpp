@@ -14,8 +14,6 @@ namespace {
 constexpr Seconds kNever = std::numeric_limits<Seconds>::infinity();
 /// The robot is aboard when the door closes if it stands this close to the lift's door.
 constexpr Real kBoardingMetres = 1.0;
-/// The door fault: the door closes this long after it opened for the robot.
-constexpr Seconds kFaultyDoorSeconds = 1.0;
 
 } // namespace
 
@@ -130,7 +128,8 @@ void SimulatedLifts::advance(Seconds now, LiveSimulation &sim)
         while (c.phase != Phase::Idle && c.phase != Phase::Open && now >= c.until)
             step(c, now, sim);
     for (Cabin &c : m_cabins)
-        if (c.phase == Phase::Open && m_fault == Fault::Door && !c.doorFaulted && now >= c.until + kFaultyDoorSeconds) {
+        // The door fault: the door shuts after half its time, before a robot could be in.
+        if (c.phase == Phase::Open && m_fault == Fault::Door && !c.doorFaulted && now >= c.until + lift(c).doorSeconds / 2) {
             c.doorFaulted = true; // the door shuts on its own, the session still held
             c.phase = Phase::Idle;
             m_changed = true;

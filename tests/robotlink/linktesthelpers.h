@@ -23,6 +23,19 @@ inline Home defaultHome()
     return r.document->home;
 }
 
+/// The shipped three-floor home, each level with a nav2 map named after it (SPEC §14): what a
+/// robot that rides its lifts switches between.
+inline Home buildingWithMaps()
+{
+    doc::LoadResult r = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json"));
+    if (!r.ok())
+        qFatal("the three-floor home does not load");
+    Home home = r.document->home;
+    for (Level &level : home.levels)
+        level.map = level.id + ".yaml";
+    return home;
+}
+
 inline Date testDate()
 {
     return *Date::parse("2024-03-12"); // a Tuesday

@@ -49,11 +49,13 @@ public:
             return *it;
         const QStringList parts = key.split(u'#');
         const QStringList name = parts.at(0).split(u'/');
-        const bool action = parts.size() == 2;
+        // "pkg/srv/Name#request" or "#response": a service; nav2's services are kept once.
+        const bool service = name.size() == 3 && name.at(1) == u"srv";
+        const bool action = parts.size() == 2 && !service;
         const QString pkg = name.value(0), base = name.value(name.size() - 1);
-        const QString dir = pkg == QLatin1String("nav2_msgs") ? pkg + u'/' + m_release : pkg;
-        QFile f(m_root + u'/' + dir + (action ? QStringLiteral("/action/") : QStringLiteral("/msg/")) + base
-                + (action ? QStringLiteral(".action") : QStringLiteral(".msg")));
+        const QString dir = pkg == QLatin1String("nav2_msgs") && !service ? pkg + u'/' + m_release : pkg;
+        const QString kind = service ? QStringLiteral("srv") : action ? QStringLiteral("action") : QStringLiteral("msg");
+        QFile f(m_root + u'/' + dir + u'/' + kind + u'/' + base + u'.' + kind);
         if (!f.open(QIODevice::ReadOnly)) {
             if (error)
                 *error = QStringLiteral("no definition of %1 kept (%2)").arg(type, f.fileName());
@@ -64,6 +66,8 @@ public:
         int index = 0;
         if (action)
             index = parts.at(1) == u"goal" ? 0 : parts.at(1) == u"result" ? 1 : 2;
+        else if (service)
+            index = parts.value(1) == u"response" ? 1 : 0;
         const QList<Ros2Field> list = parse(sections.value(index), pkg);
         m_cache.insert(key, list);
         return list;

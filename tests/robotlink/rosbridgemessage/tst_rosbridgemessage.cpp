@@ -58,6 +58,19 @@ void TestRosbridgeMessage::goodFrames_data()
     QTest::newRow("cancel goal")
         << QByteArray(R"({"op":"cancel_action_goal","id":"g1","action":"/navigate_through_poses"})")
         << int(Op::CancelActionGoal) << "";
+    // SPEC §14: a lift adapter's topics, under any namespace, and Open-RMF's adapter topic.
+    QTest::newRow("lift state")
+        << QByteArray(R"({"op":"publish","topic":"/lift_states","msg":{"lift_time":{"sec":5,"nanosec":0},"lift_name":"lift-a","available_floors":["L0","L1"],"current_floor":"L0","destination_floor":"L1","door_state":2,"motion_state":0,"available_modes":[1,2],"current_mode":2,"session_id":"s"}})")
+        << int(Op::Publish) << "/lift_states";
+    QTest::newRow("lift request, namespaced")
+        << QByteArray(R"({"op":"publish","topic":"/building/adapter_lift_requests","msg":{"lift_name":"lift-a","session_id":"s","request_type":1,"destination_floor":"L1","door_state":2}})")
+        << int(Op::Publish) << "/building/adapter_lift_requests";
+    QTest::newRow("end of session without a floor")
+        << QByteArray(R"({"op":"publish","topic":"/lift_requests","msg":{"lift_name":"lift-a","session_id":"s","request_type":0}})")
+        << int(Op::Publish) << "/lift_requests";
+    QTest::newRow("load map")
+        << QByteArray(R"({"op":"call_service","id":"m1","service":"/map_server/load_map","type":"nav2_msgs/srv/LoadMap","args":{"map_url":"first.yaml"}})")
+        << int(Op::CallService) << "";
 }
 
 void TestRosbridgeMessage::goodFrames()
@@ -117,6 +130,21 @@ void TestRosbridgeMessage::badFrames_data()
     QTest::newRow("status bad state")
         << QByteArray(R"({"op":"publish","topic":"/musb/status","msg":{"data":"{\"plan_id\":\"p\",\"step\":1,\"state\":\"lost\"}"}})")
         << "status.state \"lost\"";
+    QTest::newRow("lift state door a string")
+        << QByteArray(R"({"op":"publish","topic":"/lift_states","msg":{"lift_name":"lift-a","current_floor":"L0","door_state":"open"}})")
+        << "msg.door_state must be an integer";
+    QTest::newRow("lift state no floor")
+        << QByteArray(R"({"op":"publish","topic":"/lift_states","msg":{"lift_name":"lift-a","door_state":2}})")
+        << "msg.current_floor is missing";
+    QTest::newRow("lift state door out of range")
+        << QByteArray(R"({"op":"publish","topic":"/lift_states","msg":{"lift_name":"lift-a","current_floor":"L0","door_state":300}})")
+        << "msg.door_state must be at most 255";
+    QTest::newRow("lift request without a floor")
+        << QByteArray(R"({"op":"publish","topic":"/lift_requests","msg":{"lift_name":"lift-a","session_id":"s","request_type":1}})")
+        << "msg.destination_floor must name a floor";
+    QTest::newRow("lift request without a session")
+        << QByteArray(R"({"op":"publish","topic":"/lift_requests","msg":{"lift_name":"lift-a","request_type":1,"destination_floor":"L1"}})")
+        << "msg.session_id is missing";
     QTest::newRow("status negative step")
         << QByteArray(R"({"op":"publish","topic":"/musb/status","msg":{"data":"{\"plan_id\":\"p\",\"step\":-2,\"state\":\"running\"}"}})")
         << "status.step must be at least 0";
