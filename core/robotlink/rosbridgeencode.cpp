@@ -293,9 +293,10 @@ QJsonObject encodeLiftRequest(const LiftRequest &r)
 
 QJsonObject encodeLiftState(const LiftState &s)
 {
-    QJsonArray modes;
+    // uint8[] goes as rosbridge sends it: base64.
+    QByteArray modes;
     for (int m : s.availableModes)
-        modes.append(m);
+        modes.append(char(m));
     return {{QStringLiteral("lift_time"), encodeTime(s.liftTime)},
             {QStringLiteral("lift_name"), s.liftName},
             {QStringLiteral("available_floors"), QJsonArray::fromStringList(s.availableFloors)},
@@ -303,7 +304,7 @@ QJsonObject encodeLiftState(const LiftState &s)
             {QStringLiteral("destination_floor"), s.destinationFloor},
             {QStringLiteral("door_state"), s.doorState},
             {QStringLiteral("motion_state"), s.motionState},
-            {QStringLiteral("available_modes"), modes},
+            {QStringLiteral("available_modes"), QString::fromLatin1(modes.toBase64())},
             {QStringLiteral("current_mode"), s.currentMode},
             {QStringLiteral("session_id"), s.sessionId}};
 }

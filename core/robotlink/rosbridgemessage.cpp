@@ -377,7 +377,11 @@ LiftState readLiftState(const QJsonObject &msg)
     s.destinationFloor = optionalString(msg, "destination_floor", path);
     s.doorState = readByte(msg, "door_state", path);
     s.motionState = msg.contains(QLatin1String("motion_state")) ? readByte(msg, "motion_state", path) : lift::motionUnknown;
+    // uint8[]: a base64 string as rosbridge sends it, or a list of bytes.
     const QJsonValue modes = msg.value(QLatin1String("available_modes"));
+    if (modes.isString())
+        for (char m : QByteArray::fromBase64(modes.toString().toLatin1()))
+            s.availableModes.push_back(static_cast<unsigned char>(m));
     for (const QJsonValue &m : modes.toArray())
         if (m.isDouble())
             s.availableModes.push_back(m.toInt());

@@ -161,6 +161,21 @@ private:
                 checkScalar(a.at(i), f.type, QStringLiteral("%1[%2]").arg(path).arg(i), faults);
             return;
         }
+        if (f.array) {
+            // uint8[] and byte[]: rosbridge sends a base64 string and takes that or a list of bytes.
+            if (v.isString()) {
+                if (QByteArray::fromBase64Encoding(v.toString().toLatin1(), QByteArray::AbortOnBase64DecodingErrors).decodingStatus
+                    != QByteArray::Base64DecodingStatus::Ok)
+                    faults << QStringLiteral("%1 is not base64 (%2[])").arg(path, f.type);
+            } else if (v.isArray()) {
+                const QJsonArray a = v.toArray();
+                for (qsizetype i = 0; i < a.size(); ++i)
+                    checkScalar(a.at(i), f.type, QStringLiteral("%1[%2]").arg(path).arg(i), faults);
+            } else {
+                faults << QStringLiteral("%1 must be a base64 string or a list of bytes (%2[])").arg(path, f.type);
+            }
+            return;
+        }
         checkScalar(v, f.type, path, faults);
     }
 

@@ -1,8 +1,9 @@
 // Every frame the app sends, checked against the ROS 2 interface definitions it claims (kept as
 // test data with where they came from: tests/data/ros2-interfaces/SOURCES.md): std_msgs/String,
 // nav_msgs/Path with its PoseStamped, the NavigateThroughPoses goal in the Humble/Jazzy and the
-// Kilted layout — field names, JSON types, integer sec/nanosec, no goal without poses. And the
-// frames robot-sim sends back (pose, feedback, result) against the same definitions per release.
+// Kilted layout — field names, JSON types, integer sec/nanosec, no goal without poses; a lift ride's
+// rmf_lift_msgs requests, nav2's LoadMap call and /initialpose. And the frames robot-sim sends back
+// (pose, feedback, result, lift states) against the same definitions per release.
 
 #include "../linktesthelpers.h"
 #include "../ros2interfaces.h"
@@ -81,6 +82,8 @@ private slots:
     void everyFrameTheAppSends();
     void robotSimFramesConform_data();
     void robotSimFramesConform();
+    void aLiftRideConforms();
+    void robotSimLiftStatesConform();
 
 private:
     /// Checks one frame the app sent; the topics' types come from the advertisements seen so far.
@@ -172,6 +175,13 @@ QStringList TestConformance::checkAppFrame(const QByteArray &frame, Ros2Interfac
         const QJsonArray list = poses.isObject() ? poses.toObject().value(QLatin1String("goals")).toArray() : poses.toArray();
         if (list.isEmpty())
             faults << QStringLiteral("send_action_goal %1 has no poses").arg(o.value(QLatin1String("id")).toString());
+    } else if (op == u"call_service") {
+        // SPEC §14: nav2's map switch after a ride.
+        if (o.value(QLatin1String("service")).toString() != u"/map_server/load_map")
+            faults << QStringLiteral("call_service: service %1").arg(o.value(QLatin1String("service")).toString());
+        if (o.value(QLatin1String("type")).toString() != u"nav2_msgs/srv/LoadMap")
+            faults << QStringLiteral("call_service: type %1").arg(o.value(QLatin1String("type")).toString());
+        faults << defs.check(o.value(QLatin1String("args")), QStringLiteral("nav2_msgs/srv/LoadMap#request"), QStringLiteral("call_service: args"));
     } else if (op == u"cancel_action_goal") {
         need("id", &QJsonValue::isString, "a string");
         need("action", &QJsonValue::isString, "a string");
@@ -308,6 +318,138 @@ void TestConformance::robotSimFramesConform()
         }
     }
     QVERIFY2(faults.isEmpty(), qPrintable(faults.join(u'\n')));
+}
+
+void TestConformance::aLiftRideConforms()
+{
+    // A building's search through one ride, the lift played by the test: every frame the app
+    // sends — the leg, the lift requests, the map's call_service, /initialpose, the end of the
+    // session, the next leg — against rmf_lift_msgs' and nav2's definitions.
+    const Home home = buildingWithMaps();
+    const Precomputation pre(home, *Date::parse("2024-03-04"));
+    Recorder robot;
+    RosbridgeClient client;
+    RosbridgeClient::Settings s;
+    s.url = robot.url();
+    s.nav2 = Nav2Layout::Humble;
+    s.goalSilenceMs = 600000;
+    s.lifts = true;
+    client.setSettings(s);
+    SearchSession session(pre, client);
+    SearchSession::Options o;
+    o.nav2 = Nav2Layout::Humble;
+    session.setOptions(o);
+    QSignalSpy dispatched(&session, &SearchSession::dispatched);
+    Query q;
+    q.find = {"r25"};
+    q.start = 13.5 * kHour;
+    q.deadline = q.start + 40 * 60;
+    q.from = "hall";
+    q.date = *Date::parse("2024-03-04");
+    session.start(q);
+    client.open();
+    const auto published = [&robot](const QString &topicName) {
+        QList<QJsonObject> msgs;
+        for (const QByteArray &f : robot.frames) {
+            const QJsonObject o = QJsonDocument::fromJson(f).object();
+            if (o.value(QLatin1String("op")).toString() == u"publish" && o.value(QLatin1String("topic")).toString() == topicName)
+                msgs << o.value(QLatin1String("msg")).toObject();
+        }
+        return msgs;
+    };
+    const auto say = [&robot](const RosbridgeMessage &m) { robot.sockets.first()->sendTextMessage(QString::fromUtf8(toFrame(m))); };
+    QTRY_VERIFY_WITH_TIMEOUT(!published(QStringLiteral("/musb/plan")).isEmpty(), 20000);
+    const QJsonObject plan = QJsonDocument::fromJson(published(QStringLiteral("/musb/plan")).first().value(QLatin1String("data")).toString().toUtf8()).object();
+    const QJsonObject leg = plan.value(QLatin1String("leg")).toObject();
+    QVERIFY2(!leg.isEmpty(), "a building's plan goes a leg at a time");
+    const QString lift = leg.value(QLatin1String("lift")).toString();
+    const QString from = leg.value(QLatin1String("level")).toString(), to = leg.value(QLatin1String("to_level")).toString();
+    // The leg done at the lift's door: the app calls the lift.
+    say(makePublish(QLatin1String(topic::status), encodeStatus({plan.value(QLatin1String("plan_id")).toString(), 5, PlanStatus::State::Done})));
+    QTRY_VERIFY_WITH_TIMEOUT(!published(QStringLiteral("/lift_requests")).isEmpty(), 20000);
+    const QJsonObject call = published(QStringLiteral("/lift_requests")).first();
+    QCOMPARE(call.value(QLatin1String("lift_name")).toString(), lift);
+    QCOMPARE(call.value(QLatin1String("destination_floor")).toString(), from);
+    QCOMPARE(call.value(QLatin1String("request_type")).toInt(), lift::requestAgvMode);
+    const QString sessionId = call.value(QLatin1String("session_id")).toString();
+    const auto state = [&](const QString &floor, double t) {
+        LiftState st;
+        st.liftTime = 1.7e9 + t;
+        st.liftName = lift;
+        st.availableFloors = {from, to};
+        st.currentFloor = floor;
+        st.destinationFloor = floor;
+        st.doorState = lift::doorOpen;
+        st.sessionId = sessionId;
+        say(makePublish(QStringLiteral("/lift_states"), encodeLiftState(st)));
+    };
+    state(from, 0);
+    state(from, 20); // the door open long enough: the robot is in, the app asks for its floor
+    QTRY_VERIFY_WITH_TIMEOUT(published(QStringLiteral("/lift_requests")).last().value(QLatin1String("destination_floor")).toString() == to, 20000);
+    state(to, 40);
+    QTRY_VERIFY_WITH_TIMEOUT(robot.count("call_service") == 1, 20000);
+    QString callId;
+    for (const QByteArray &f : robot.frames)
+        if (QJsonDocument::fromJson(f).object().value(QLatin1String("op")).toString() == u"call_service")
+            callId = QJsonDocument::fromJson(f).object().value(QLatin1String("id")).toString();
+    say(makeServiceResponse(QLatin1String(topic::loadMap), true,
+                            QJsonObject{{QStringLiteral("map"), QJsonObject()}, {QStringLiteral("result"), 0}}, callId));
+    QTRY_VERIFY_WITH_TIMEOUT(!published(QStringLiteral("/initialpose")).isEmpty(), 20000);
+    QTRY_COMPARE_WITH_TIMEOUT(dispatched.count(), 2, 20000); // the next leg, planned on arrival
+    QTRY_VERIFY_WITH_TIMEOUT(published(QStringLiteral("/lift_requests")).last().value(QLatin1String("request_type")).toInt()
+                                 == lift::requestEndSession, 20000);
+    session.stop();
+    QTRY_VERIFY_WITH_TIMEOUT(robot.count("publish") >= 8, 20000);
+
+    Ros2Interfaces defs(interfaces(), QStringLiteral("humble"));
+    QHash<QString, QString> advertised;
+    QStringList faults;
+    for (const QByteArray &frame : robot.frames)
+        faults << checkAppFrame(frame, defs, advertised);
+    QVERIFY2(faults.isEmpty(), qPrintable(faults.join(u'\n')));
+    QCOMPARE(advertised.value(QStringLiteral("/lift_requests")), QStringLiteral("rmf_lift_msgs/msg/LiftRequest"));
+    QCOMPARE(advertised.value(QStringLiteral("/initialpose")), QStringLiteral("geometry_msgs/msg/PoseWithCovarianceStamped"));
+    client.close();
+}
+
+void TestConformance::robotSimLiftStatesConform()
+{
+    // robot-sim's lifts publish LiftState as a lift adapter does, and answer a request.
+    RobotSimServer sim(buildingWithMaps());
+    RobotSimServer::Options o;
+    o.server.port = freePort();
+    o.speedup = 30;
+    o.date = *Date::parse("2024-03-04");
+    QVERIFY(sim.start(o));
+    QWebSocket ws;
+    QList<QByteArray> frames;
+    connect(&ws, &QWebSocket::textMessageReceived, this, [&frames](const QString &t) { frames.append(t.toUtf8()); });
+    ws.open(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(o.server.port)));
+    QTRY_VERIFY_WITH_TIMEOUT(ws.state() == QAbstractSocket::ConnectedState, 20000);
+    ws.sendTextMessage(QString::fromUtf8(toFrame(makeSubscribe(QStringLiteral("/lift_states")))));
+    ws.sendTextMessage(QString::fromUtf8(toFrame(makeAdvertise(QStringLiteral("/lift_requests")))));
+    const LiftRequest r{QStringLiteral("lift-a"), 0, QStringLiteral("conformance"), lift::requestAgvMode, QStringLiteral("L1"), lift::doorOpen};
+    ws.sendTextMessage(QString::fromUtf8(toFrame(makePublish(QStringLiteral("/lift_requests"), encodeLiftRequest(r)))));
+    const auto states = [&frames] {
+        QList<QJsonObject> list;
+        for (const QByteArray &f : frames) {
+            const QJsonObject o = QJsonDocument::fromJson(f).object();
+            if (o.value(QLatin1String("topic")).toString() == u"/lift_states")
+                list << o.value(QLatin1String("msg")).toObject();
+        }
+        return list;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(std::any_of(states().begin(), states().end(), [](const QJsonObject &s) {
+                                 return s.value(QLatin1String("session_id")).toString() == u"conformance";
+                             }), 20000);
+    Ros2Interfaces defs(interfaces(), QStringLiteral("humble"));
+    QStringList faults;
+    for (const QByteArray &frame : frames)
+        faults << test::nonIntegerStamps(frame);
+    for (const QJsonObject &st : states())
+        faults << defs.check(st, QStringLiteral("rmf_lift_msgs/msg/LiftState"), QStringLiteral("lift state"));
+    QVERIFY2(faults.isEmpty(), qPrintable(faults.join(u'\n')));
+    QVERIFY(states().size() >= 2); // both lifts
 }
 
 QTEST_GUILESS_MAIN(TestConformance)

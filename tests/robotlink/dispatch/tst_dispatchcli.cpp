@@ -106,6 +106,8 @@ class TestDispatchCli : public QObject
 private slots:
     void initTestCase();
     void followsToTheEnd();
+    void ridesTheLiftInABuilding_data();
+    void ridesTheLiftInABuilding();
     void robotKilledAndBack();
     void wrongToken();
     void rejectedGoalFails();
@@ -191,6 +193,48 @@ void TestDispatchCli::followsToTheEnd()
     const auto detections = store.detections(homeName, *musb::Date::parse(kDate.toStdString()));
     QVERIFY(detections.size() >= 3);
     QCOMPARE(store.plans(homeName).size(), size_t(3));
+}
+
+void TestDispatchCli::ridesTheLiftInABuilding_data()
+{
+    QTest::addColumn<QString>("nav2");
+    QTest::newRow("plan followed by the robot") << "off";
+    QTest::newRow("nav2 goals") << "humble";
+}
+
+void TestDispatchCli::ridesTheLiftInABuilding()
+{
+    // SPEC §14: the shipped three-floor home; r25 is upstairs in her room. The robot rides a lift
+    // the way Open-RMF fleets do and every ride is in the report.
+    QFETCH(QString, nav2);
+    const QString building = QStringLiteral(MUSB_FLOORPLANS "/three-floors.json");
+    const quint16 port = freePort();
+    Child sim({QStringLiteral("robot-sim"), building, QStringLiteral("--listen"), QStringLiteral("127.0.0.1:%1").arg(port),
+               QStringLiteral("--speedup"), QStringLiteral("120"), QStringLiteral("--seed"), QStringLiteral("2"),
+               QStringLiteral("--date"), QStringLiteral("2024-03-04")});
+    QTRY_VERIFY_WITH_TIMEOUT(sim.out().contains(QStringLiteral("listening on")), 80000);
+    Child dispatch({QStringLiteral("dispatch"), building, QStringLiteral("--robot"), QStringLiteral("ws://127.0.0.1:%1").arg(port),
+                    QStringLiteral("--find"), QStringLiteral("r25"), QStringLiteral("--at"), QStringLiteral("13:30"),
+                    QStringLiteral("--deadline"), QStringLiteral("+40"), QStringLiteral("--date"), QStringLiteral("2024-03-04"),
+                    QStringLiteral("--nav2"), nav2, QStringLiteral("--follow"), QStringLiteral("--json")});
+    QVERIFY2(dispatch.finished(120000), qPrintable(dispatch.err()));
+    QVERIFY2(dispatch.process().exitCode() == 0, qPrintable(dispatch.err()));
+    const QJsonObject report = QJsonDocument::fromJson(dispatch.out().toUtf8()).object();
+    QCOMPARE(report.value(QStringLiteral("reason")).toString(), QStringLiteral("everyone was found"));
+    QCOMPARE(report.value(QStringLiteral("found")).toArray().first().toObject().value(QStringLiteral("region")).toString(),
+             QStringLiteral("p25"));
+    const QJsonArray rides = report.value(QStringLiteral("rides")).toArray();
+    QVERIFY(!rides.isEmpty());
+    for (const QJsonValue &r : rides) {
+        QVERIFY(r.toObject().value(QStringLiteral("ok")).toBool());
+        QVERIFY(r.toObject().value(QStringLiteral("lift")).toString().startsWith(u"Lift "));
+        QVERIFY(r.toObject().value(QStringLiteral("to_level")).toString() != r.toObject().value(QStringLiteral("from_level")).toString());
+    }
+    // The events say what the lift did, and the robot's level.
+    QVERIFY2(dispatch.err().contains(QStringLiteral("lift: waiting for Lift")), qPrintable(dispatch.err()));
+    QVERIFY2(dispatch.err().contains(QStringLiteral("lift: riding Lift")), qPrintable(dispatch.err()));
+    QVERIFY2(dispatch.err().contains(QStringLiteral("the robot is on Second floor")), qPrintable(dispatch.err()));
+    QTRY_VERIFY2_WITH_TIMEOUT((sim.out() + sim.err()).contains(QStringLiteral("end of session")), qPrintable(sim.err()), 5000);
 }
 
 void TestDispatchCli::robotKilledAndBack()
@@ -370,6 +414,12 @@ void TestDispatchCli::usageErrors_data()
                                       << 2 << "--cert and --key go together";
     QTest::newRow("speedup zero") << QStringList{QStringLiteral("robot-sim"), kHome, QStringLiteral("--speedup"), QStringLiteral("0")}
                                   << 2 << "--speedup";
+    QTest::newRow("lift fault nonsense") << QStringList{QStringLiteral("robot-sim"), kHome, QStringLiteral("--lift-fault"), QStringLiteral("fire")}
+                                         << 2 << "--lift-fault must be none, never, stale, door or map";
+    QTest::newRow("lifts nonsense") << dispatchArgs(QStringLiteral("ws://127.0.0.1:1"), QStringLiteral("r24"), 10) + QStringList{QStringLiteral("--lifts"), QStringLiteral("stairs")}
+                                    << 2 << "--lifts must be app or robot";
+    QTest::newRow("lift states topic") << dispatchArgs(QStringLiteral("ws://127.0.0.1:1"), QStringLiteral("r24"), 10) + QStringList{QStringLiteral("--lift-states"), QStringLiteral("/lifts")}
+                                       << 2 << "--lift-states must be a topic whose last name is lift_states";
 }
 
 void TestDispatchCli::usageErrors()
