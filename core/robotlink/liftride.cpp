@@ -101,7 +101,7 @@ QString LiftRide::describe() const
     switch (m_stage) {
     case Stage::Calling:
         return QStringLiteral("waiting for %1 at %2, %3").arg(m_request.liftLabel, m_request.fromFloorName,
-                                                             seconds(m_started < 0 ? 0 : since(m_started)));
+                                                             seconds(waitedSoFar()));
     case Stage::Boarding:
         return QStringLiteral("boarding %1").arg(m_request.liftLabel);
     case Stage::Riding:

@@ -83,6 +83,8 @@ public:
     QString sessionId() const { return m_session; }
     /// For people: "waiting for Lift A, 35 s", "riding Lift A to First floor", …
     QString describe() const;
+    /// Seconds since the lift was first heard from after the call (the lift's clock).
+    Seconds waitedSoFar() const { return m_started < 0 ? 0 : since(m_started); }
 
 signals:
     void stageChanged(musb::robot::LiftRide::Stage stage, const QString &text);

@@ -335,17 +335,30 @@ void RosbridgeClient::onConnected()
         sendNow(toFrame(makeAdvertise(QLatin1String(t))));
     for (const char *t : {topic::pose, topic::detections, topic::status})
         sendNow(toFrame(makeSubscribe(QLatin1String(t), QStringLiteral("musb:") + QLatin1String(t))));
-    if (m_settings.lifts) {
-        for (const QString &t : {m_settings.liftRequestsTopic, QString::fromLatin1(topic::initialPose)})
-            sendNow(toFrame(makeAdvertise(t)));
-        sendNow(toFrame(makeSubscribe(m_settings.liftStatesTopic, QStringLiteral("musb:") + m_settings.liftStatesTopic)));
-    }
+    if (m_settings.lifts)
+        sendLiftTopics();
     say(LogLevel::Info, QStringLiteral("connected to %1").arg(m_settings.url.toDisplayString()));
     setState(State::Ready);
     flush();
     if (!m_pendingGoal.isEmpty() && !m_goalId.isEmpty())
         openGoal(m_goalId, std::exchange(m_pendingGoal, {}));
     emit ready();
+}
+
+void RosbridgeClient::sendLiftTopics()
+{
+    for (const QString &t : {m_settings.liftRequestsTopic, QString::fromLatin1(topic::initialPose)})
+        sendNow(toFrame(makeAdvertise(t)));
+    sendNow(toFrame(makeSubscribe(m_settings.liftStatesTopic, QStringLiteral("musb:") + m_settings.liftStatesTopic)));
+}
+
+void RosbridgeClient::enableLifts()
+{
+    if (m_settings.lifts)
+        return;
+    m_settings.lifts = true;
+    if (m_state == State::Ready)
+        sendLiftTopics();
 }
 
 void RosbridgeClient::onSocketError()

@@ -168,6 +168,9 @@ public:
     QString currentGoal() const { return m_goalId; }
     /// Goal connections open (the current goal's and those of cancelled goals not yet ended).
     int goalConnections() const { return static_cast<int>(m_goals.size()); }
+    /// Rides lifts over this link from now on (Settings::lifts): advertises and subscribes the
+    /// lift topics at once if the link is up, and on every connection after.
+    void enableLifts();
     /// Sends any message (queued while not Ready); false if its frame is over 1 MiB.
     bool send(const RosbridgeMessage &message, const QString &replaceKey = {});
 
@@ -204,6 +207,7 @@ private:
     void connectNow();
     QWebSocket *newSocket(QString *failure);
     void onConnected();
+    void sendLiftTopics();
     void onDisconnected();
     void onSocketError();
     void onSslErrors(QWebSocket *socket, const QList<QSslError> &errors, LinkFailure *into);

@@ -96,6 +96,8 @@ void SearchSession::start(Query query)
     m_level = std::max(0, m_pre->floor().level(plan.from));
     m_pose.reset();
     m_active = true;
+    if (ridesLifts())
+        m_client.enableLifts(); // before the first leg: its ride needs the lift's states
     dispatchPlan(std::move(plan));
 
     // A robot that goes silent must not keep the search open past the deadline on the wall clock.

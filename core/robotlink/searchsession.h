@@ -142,6 +142,8 @@ public:
     /// anything ("waiting for Lift A at Ground floor, 35 s", "riding Lift A to First floor").
     int robotLevel() const { return m_level; }
     QString liftActivity() const;
+    /// The lift ride under way, or null.
+    const LiftRide *ride() const { return m_ride && m_ride->isActive() ? m_ride.get() : nullptr; }
     /// The home as the search now plans it: the session's own, less the lifts that failed it.
     const Precomputation &precomputation() const { return *m_pre; }
     Progress progress() const { return m_progress; }

@@ -321,6 +321,7 @@ RosbridgeClient::Settings RobotPanel::clientSettings(const RobotLinkSettings &fo
     s.caFile = form.caFile;
     s.pinnedSha256 = RobotLinkSettings::pinnedCertificate(s.url);
     s.nav2 = form.nav2;
+    s.lifts = m_client && m_client->settings().lifts; // a building's search enabled them
     return s;
 }
 
@@ -547,6 +548,11 @@ bool RobotPanel::dispatchSearch()
     connect(m_session.get(), &robot::SearchSession::finished, this, &RobotPanel::onFinished);
     connect(m_session.get(), &robot::SearchSession::log, this, &RobotPanel::say);
     connect(m_session.get(), &robot::SearchSession::progressChanged, this, &RobotPanel::showProgress);
+    connect(m_session.get(), &robot::SearchSession::liftChanged, this, [this] { showProgress(m_session->progress()); });
+    connect(m_session.get(), &robot::SearchSession::levelChanged, this, [this](int level) {
+        say(LogLevel::Info, tr("the robot is on %1").arg(QString::fromStdString(m_pre->home().levelName(level))));
+        showProgress(m_session->progress());
+    });
     connect(m_session.get(), &robot::SearchSession::goalFailed, this, [this](const robot::SearchSession::GoalFailure &f) {
         m_outcome->setText(tr("The robot did not carry out plan %1: %2. Planning again from where it is.").arg(f.planId, f.why));
     });
@@ -639,9 +645,34 @@ void RobotPanel::showProgress(const robot::SearchSession::Progress &p)
                        : tr("%1 of %n room(s) searched", nullptr, p.total).arg(p.done);
     if (m_session)
         text += tr(" · robot's clock %1").arg(localeformat::timeOfDay(m_session->robotTime(), localeformat::Precision::Seconds));
+    if (m_session && m_pre && m_pre->floor().isMultiLevel()) {
+        text += tr(" · on %1").arg(QString::fromStdString(m_pre->home().levelName(m_session->robotLevel())));
+        if (const robot::LiftRide *ride = m_session->ride())
+            text += QStringLiteral(" · ") + liftActivity(*ride);
+    }
     if (m_session && !m_session->isActive()) // the count is the last plan's, not the search's
         text = tr("Search over; its last plan: %1").arg(text);
     m_progressText->setText(text);
+}
+
+QString RobotPanel::liftActivity(const robot::LiftRide &ride) const
+{
+    using Stage = robot::LiftRide::Stage;
+    const robot::LiftRide::Request &r = ride.request();
+    switch (ride.stage()) {
+    case Stage::Calling:
+        return tr("waiting for %1 at %2, %3 s").arg(r.liftLabel, r.fromFloorName).arg(qRound(ride.waitedSoFar()));
+    case Stage::Boarding:
+        return tr("boarding %1").arg(r.liftLabel);
+    case Stage::Riding:
+        return tr("riding %1 to %2").arg(r.liftLabel, r.toFloorName);
+    case Stage::LoadingMap:
+        return tr("loading the map of %1").arg(r.toFloorName);
+    case Stage::Returning:
+        return tr("%1 takes the robot back to %2").arg(r.liftLabel, r.fromFloorName);
+    default:
+        return {};
+    }
 }
 
 void RobotPanel::onFound(const QString &resident, const QString &region, Seconds time)

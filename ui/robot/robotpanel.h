@@ -115,6 +115,8 @@ private:
     void onDetectionArrived();
     void onDispatched(const QString &planId, int number);
     void showProgress(const robot::SearchSession::Progress &progress);
+    /// What the robot does with a lift, for people ("waiting for Lift A at Ground floor, 35 s").
+    QString liftActivity(const robot::LiftRide &ride) const;
     void onFound(const QString &resident, const QString &region, Seconds time);
     void onReplanWaiting(const QString &resident);
     void onFinished(const robot::SearchSession::Report &report);

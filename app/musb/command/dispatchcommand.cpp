@@ -235,7 +235,7 @@ int dispatchCommand(Context &ctx)
     const Date date = ctx.date();
     ctx.checkQueryUsage();
     const PlannerId kind = plannerOption(ctx); // exit 2 for the oracle or a walk
-    RosbridgeClient::Settings settings = clientSettings(ctx);
+    const RosbridgeClient::Settings settings = clientSettings(ctx);
     const QString lifts = ctx.value(QStringLiteral("lifts"));
     if (lifts != u"app" && lifts != u"robot")
         throw CommandExit::usage(QStringLiteral("--lifts must be app or robot"));
@@ -257,9 +257,6 @@ int dispatchCommand(Context &ctx)
                                                             settings.url.toDisplayString());
         query.seen = ctx.seen(loaded.home());
     }
-    const Home &home = loaded.home();
-    settings.lifts = lifts == u"app" && home.isMultiLevel()
-                     && std::any_of(home.connectors.begin(), home.connectors.end(), [](const Connector &c) { return c.isLift(); });
     PlanningContext planning(loaded.home(), loaded.learned);
     const Precomputation &pre = *planning.precomputation(date);
     RosbridgeClient client;

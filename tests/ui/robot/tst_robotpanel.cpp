@@ -82,6 +82,7 @@ private slots:
     void robotKilledMidPlan();
     void replanWaitsForUser();
     void progressFromNav2Feedback();
+    void aBuildingsSearchShowsTheLevelAndTheLift();
     void progressFollowsThePlan_data();
     void progressFollowsThePlan();
     void selfSignedCertificatePinned();
@@ -372,6 +373,34 @@ void TestRobotPanel::progressFromNav2Feedback()
     QVERIFY(m.captured(1).toInt() < m.captured(2).toInt());
     QCOMPARE(panel->progressValue(), m.captured(1).toInt());
     panel->grab().save(shotsDir() + QStringLiteral("/robot-nav2-progress.png"));
+    panel->cancelSearch();
+}
+
+void TestRobotPanel::aBuildingsSearchShowsTheLevelAndTheLift()
+{
+    // SPEC §14: in a building the panel says which floor the robot is on and what it does with
+    // the lift, as it does it.
+    const quint16 port = freePort();
+    RobotSimServer sim(buildingWithMaps());
+    RobotSimServer::Options o = simOptions(port, 60);
+    o.seed = 2;
+    o.date = *Date::parse("2024-03-04");
+    QVERIFY(sim.start(o));
+    std::unique_ptr<RobotPanel> panel = newPanel(port);
+    const auto pre = std::make_shared<const Precomputation>(buildingWithMaps(), *Date::parse("2024-03-04"));
+    Query q;
+    q.find = {"r25"};
+    q.start = 13.5 * kHour;
+    q.deadline = q.start + 40 * 60;
+    q.from = "hall";
+    q.date = *Date::parse("2024-03-04");
+    const SnapshotPtr snap = snapshot(pre, q);
+    panel->setSnapshotSource([snap] { return snap; });
+    QVERIFY(panel->dispatchSearch());
+    QTRY_VERIFY_WITH_TIMEOUT(panel->progressText().contains(QLatin1String("on Ground floor")), 15000);
+    QTRY_VERIFY_WITH_TIMEOUT(panel->progressText().contains(QLatin1String("waiting for Lift")), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(panel->progressText().contains(QLatin1String("on Second floor")), 30000);
+    panel->grab().save(shotsDir() + QStringLiteral("/robot-building.png"));
     panel->cancelSearch();
 }
 
