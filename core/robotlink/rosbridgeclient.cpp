@@ -82,6 +82,11 @@ GoalOutcome GoalOutcome::fromResult(const QString &goalId, int status, bool resu
         o.kind = Kind::Refused;
         const QString text = values.isString() ? values.toString() : QString::fromUtf8(QJsonDocument(QJsonArray{values}).toJson(QJsonDocument::Compact));
         o.why = QStringLiteral("rosbridge could not send the goal: %1").arg(text);
+        // The goal's layout is the other release's: say which nav2 setting fits the robot.
+        if (text.contains(QLatin1String("nav_msgs/Goals")))
+            o.why += QStringLiteral(" — the robot's nav2 is Kilted or later: set nav2 to kilted");
+        else if (text.contains(QLatin1String("sequence<geometry_msgs/PoseStamped>")))
+            o.why += QStringLiteral(" — the robot's nav2 is Humble or Jazzy: set nav2 to humble");
         return o;
     }
     const QString error = nav2Error(values);

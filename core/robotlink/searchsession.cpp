@@ -56,6 +56,10 @@ SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client,
         advanceClock(m_query.deadline);
         finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
     });
+    connect(&m_wallClock, &QTimer::timeout, this, [this] {
+        if (m_active && !m_clockHeard)
+            advanceClock(m_query.start + double(m_sinceStart.elapsed()) / 1000.0);
+    });
 }
 
 SearchSession::~SearchSession() = default;
@@ -95,6 +99,9 @@ void SearchSession::start(Query query)
     m_leg.reset();
     m_level = std::max(0, m_pre->floor().level(plan.from));
     m_pose.reset();
+    m_clockHeard = false;
+    m_sinceStart.start();
+    m_wallClock.start(1000);
     m_active = true;
     if (ridesLifts())
         m_client.enableLifts(); // before the first leg: its ride needs the lift's states
@@ -183,6 +190,7 @@ void SearchSession::onDetection(const DetectionReport &report)
         return;
     }
     const Detection d{report.resident.toStdString(), report.region.toStdString(), report.time};
+    m_clockHeard = true; // a detection carries the robot's time
     m_seen.push_back(d);
     emit detected(d);
     const auto it = std::find(m_remaining.begin(), m_remaining.end(), d.resident);
@@ -386,8 +394,10 @@ void SearchSession::onPose(const RobotPose &pose)
     // The robot's clock: its stamp as local time, when it falls on the query's date.
     const QDateTime when = QDateTime::fromMSecsSinceEpoch(qint64(pose.stamp * 1000));
     const Date &d = m_query.date;
-    if (when.date() == QDate(d.year, d.month, d.day))
+    if (when.date() == QDate(d.year, d.month, d.day)) {
+        m_clockHeard = true;
         advanceClock(when.time().msecsSinceStartOfDay() / 1000.0);
+    }
 }
 
 void SearchSession::onReady()
@@ -441,6 +451,7 @@ void SearchSession::finish(Outcome outcome, const QString &reason)
     m_outcome = outcome;
     m_replanPending = false;
     m_wallDeadline.stop();
+    m_wallClock.stop();
     m_endReason = reason;
     if (m_ride && m_ride->isActive())
         m_ride->abort(reason);
@@ -462,6 +473,13 @@ SearchSession::Report SearchSession::report() const
     r.goalFailures = m_goalFailures;
     r.rides = m_rides;
     return r;
+}
+
+Seconds SearchSession::robotTime() const
+{
+    if (m_clockHeard || !m_active || !m_sinceStart.isValid())
+        return m_robotTime;
+    return std::max(m_robotTime, std::min(m_query.deadline, m_query.start + double(m_sinceStart.elapsed()) / 1000.0));
 }
 
 bool SearchSession::ridesLifts() const

@@ -136,11 +136,14 @@ public:
     bool planHasGoal() const { return !m_dispatch.goal.isEmpty(); }
     /// The nav2 poses of the current plan (empty with nav2 off).
     const std::vector<PlanarPose> &goalPoses() const { return m_goalPoses; }
-    /// The robot's clock as its messages tell it (detections, status steps, pose stamps).
-    Seconds robotTime() const { return m_robotTime; }
+    /// The robot's clock as its messages tell it (detections, pose stamps); for a robot that
+    /// sends none, the start plus the wall time since.
+    Seconds robotTime() const;
     /// The level the robot is on (index into Home::levels); what it is doing with a lift, if
     /// anything ("waiting for Lift A at Ground floor, 35 s", "riding Lift A to First floor").
     int robotLevel() const { return m_level; }
+    /// The search's deadline (its query's).
+    Seconds deadline() const { return m_query.deadline; }
     QString liftActivity() const;
     /// The lift ride under way, or null.
     const LiftRide *ride() const { return m_ride && m_ride->isActive() ? m_ride.get() : nullptr; }
@@ -237,6 +240,11 @@ private:
     Outcome m_outcome = Outcome::Running;
     QString m_endReason;
     QTimer m_wallDeadline;         ///< the deadline by the wall clock, for a robot that goes silent
+    /// A robot that sends no clock (no stamped pose, no detection): its time is the wall's since
+    /// the start, so that what happens is stamped when it happens.
+    QTimer m_wallClock;
+    QElapsedTimer m_sinceStart;
+    bool m_clockHeard = false;
     int m_level = 0;               ///< the robot's level
     std::optional<PlanLeg> m_leg;  ///< the dispatched leg ends in this ride
     std::unique_ptr<LiftRide> m_ride;

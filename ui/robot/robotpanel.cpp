@@ -279,6 +279,7 @@ QWidget *RobotPanel::buildSearchBox()
     m_progress->setMaximumHeight(10);
     m_progressText = new QLabel(box);
     m_progressText->setObjectName(QStringLiteral("robotProgressText"));
+    m_progressText->setWordWrap(true); // never wider than the panel
     layout->addWidget(m_progress);
     layout->addWidget(m_progressText);
 
@@ -638,11 +639,21 @@ QPolygonF RobotPanel::robotPath() const
 
 void RobotPanel::showProgress(const robot::SearchSession::Progress &p)
 {
-    m_progress->setRange(0, std::max(1, p.total));
-    m_progress->setValue(std::clamp(p.done, 0, std::max(1, p.total)));
-    QString text = p.unit == robot::SearchSession::Progress::Unit::Waypoints
-                       ? tr("%1 of %n waypoint(s)", nullptr, p.total).arg(p.done)
-                       : tr("%1 of %n room(s) searched", nullptr, p.total).arg(p.done);
+    // What the search is about: the residents found of those sought, and the time left; the
+    // current plan's rooms or waypoints are its detail.
+    const robot::SearchSession::Report r = m_session ? m_session->report() : robot::SearchSession::Report();
+    const int sought = int(r.found.size() + r.notFound.size());
+    m_progress->setRange(0, std::max(1, sought));
+    m_progress->setValue(int(r.found.size()));
+    const QString plan = p.unit == robot::SearchSession::Progress::Unit::Waypoints
+                             ? tr("%1 of %n waypoint(s)", nullptr, p.total).arg(p.done)
+                             : tr("%1 of %n room(s) searched", nullptr, p.total).arg(p.done);
+    QString text = tr("Found %1 of %2").arg(r.found.size()).arg(sought);
+    if (m_session && m_session->isActive() && m_pre) {
+        const Seconds left = std::max<Seconds>(0, m_session->deadline() - m_session->robotTime());
+        text += tr(" · %n min left", nullptr, int(std::ceil(left / 60)));
+    }
+    text += tr(" · this plan: %1").arg(plan);
     if (m_session)
         text += tr(" · robot's clock %1").arg(localeformat::timeOfDay(m_session->robotTime(), localeformat::Precision::Seconds));
     if (m_session && m_pre && m_pre->floor().isMultiLevel()) {
@@ -650,8 +661,8 @@ void RobotPanel::showProgress(const robot::SearchSession::Progress &p)
         if (const robot::LiftRide *ride = m_session->ride())
             text += QStringLiteral(" · ") + liftActivity(*ride);
     }
-    if (m_session && !m_session->isActive()) // the count is the last plan's, not the search's
-        text = tr("Search over; its last plan: %1").arg(text);
+    if (m_session && !m_session->isActive())
+        text = tr("Search over: %1").arg(text);
     m_progressText->setText(text);
 }
 

@@ -17,6 +17,8 @@
 #include <QElapsedTimer>
 #include <QTest>
 
+#include <QRegularExpression>
+
 #include <memory>
 
 namespace {
@@ -362,6 +364,13 @@ void TestDispatchCli::silentRobotIsNoContact()
     QVERIFY2(dispatch.err().contains(QStringLiteral("never sent a pose or a status")), qPrintable(dispatch.err()));
     // The deadline passed at the deadline, not at the start where the silent robot's clock stood.
     QVERIFY2(dispatch.out().contains(QStringLiteral("Search ended at 14:00:09: the deadline passed")), qPrintable(dispatch.out()));
+    // A robot that sends no clock: each line is stamped with the time it happens (the start plus
+    // the wall time since), not all with the start.
+    static const QRegularExpression warned(QStringLiteral("^(\\d\\d:\\d\\d:\\d\\d)  warning: the robot has sent nothing"),
+                                           QRegularExpression::MultilineOption);
+    const QRegularExpressionMatch first = warned.match(dispatch.err());
+    QVERIFY2(first.hasMatch(), qPrintable(dispatch.err()));
+    QVERIFY2(first.captured(1) > QStringLiteral("14:00:01"), qPrintable(dispatch.err()));
 }
 
 void TestDispatchCli::wssWithCaFile()

@@ -287,6 +287,8 @@ void TestNav2Goals::unconvertibleGoalRefusedWithText()
     QCOMPARE(report.outcome, Outcome::RobotFailed);
     QVERIFY2(report.reason.contains(QStringLiteral("rosbridge could not send the goal: nav2_msgs/action/NavigateThroughPoses_Goal message requires")),
              qPrintable(report.reason));
+    // And what to do about it: the robot's release takes the other layout.
+    QVERIFY2(report.reason.contains(QStringLiteral("set nav2 to kilted")), qPrintable(report.reason));
     QCOMPARE(s.client.stats().malformedDropped, quint64(0));
     QVERIFY2(s.warnings.isEmpty(), qPrintable(s.warnings.join(u'\n')));
     s.client.close();

@@ -227,7 +227,9 @@ void TestRobotPanel::findsResidentsEndToEnd()
     }
     QVERIFY(!panel->findChild<QPushButton *>(QStringLiteral("robotCancel"))->isEnabled());
     // The progress line no longer reads as if the search were under way: its count is the last plan's.
-    QVERIFY2(panel->progressText().startsWith(QStringLiteral("Search over; its last plan: ")), qPrintable(panel->progressText()));
+    QVERIFY2(panel->progressText().startsWith(QStringLiteral("Search over: Found 3 of 3 · this plan: ")), qPrintable(panel->progressText()));
+    // The bar counts what the search is about: everyone sought was found.
+    QCOMPARE(panel->progressValue(), 3);
 
     // The database holds the detections and the three plans.
     store::Store db(dbPath);
@@ -365,13 +367,15 @@ void TestRobotPanel::progressFromNav2Feedback()
     nav2->setCurrentIndex(nav2->findData(QStringLiteral("humble")));
     useSnapshot(*panel, query({"r13", "r25"}, 14 * kHour, 30));
     QVERIFY(panel->dispatchSearch());
-    static const QRegularExpression counted(QStringLiteral("^(\\d+) of (\\d+) waypoint"));
+    static const QRegularExpression counted(QStringLiteral("this plan: (\\d+) of (\\d+) waypoint"));
     QTRY_VERIFY_WITH_TIMEOUT(counted.match(panel->progressText()).hasMatch()
                                  && counted.match(panel->progressText()).captured(1).toInt() >= 2, 15000);
     const QRegularExpressionMatch m = counted.match(panel->progressText());
     QVERIFY2(m.captured(2).toInt() > 10, qPrintable(panel->progressText()));
     QVERIFY(m.captured(1).toInt() < m.captured(2).toInt());
-    QCOMPARE(panel->progressValue(), m.captured(1).toInt());
+    QVERIFY2(panel->progressText().startsWith(QStringLiteral("Found 0 of 2 · ")), qPrintable(panel->progressText()));
+    QVERIFY2(panel->progressText().contains(QStringLiteral(" min left")), qPrintable(panel->progressText()));
+    QCOMPARE(panel->progressValue(), 0); // nobody found yet
     panel->grab().save(shotsDir() + QStringLiteral("/robot-nav2-progress.png"));
     panel->cancelSearch();
 }
@@ -443,7 +447,7 @@ void TestRobotPanel::progressFollowsThePlan()
     const robot::SearchSession::Progress start = session->progress();
     QVERIFY(start.total >= 2);
     QCOMPARE(start.done, 0);
-    static const QRegularExpression counted(QStringLiteral("^(\\d+) of (\\d+) "));
+    static const QRegularExpression counted(QStringLiteral("this plan: (\\d+) of (\\d+) "));
     QCOMPARE(counted.match(panel->progressText()).captured(1), QStringLiteral("0"));
     QCOMPARE(pathItem->plansShown(), 1);
     QVERIFY(pathItem->isVisible());
@@ -474,7 +478,7 @@ void TestRobotPanel::progressFollowsThePlan()
         }
         QTRY_COMPARE_WITH_TIMEOUT(session->progress().done, k, 20000);
         QCOMPARE(counted.match(panel->progressText()).captured(1).toInt(), k);
-        QCOMPARE(panel->progressValue(), k);
+        QCOMPARE(panel->progressValue(), 0); // the bar is the residents found, none yet
     }
     panel->grab().save(shotsDir() + QStringLiteral("/robot-progress-%1.png").arg(nav2));
 
