@@ -1,6 +1,7 @@
 #include "simulation/residentagent.h"
 
 #include "model/floor.h"
+#include "planning/planner.h"
 #include "simulation/simworld.h"
 
 #include <cmath>
@@ -17,6 +18,12 @@ ResidentAgent::ResidentAgent(const SimWorld &world, int resident, const Resident
     // Skips are drawn once for the whole day, so that every run's day is one coherent day.
     for (size_t i = 0; i < m_world.resident(resident).appointments.size(); ++i)
         m_skip.push_back(m_random.chance(behaviour.pMiss));
+    if (behaviour.habits) {
+        const Weekday today = m_world.precomputation().date().weekday();
+        for (const Habit &h : drawHabits(world, resident, behaviour.habitSeed))
+            if (h.on(today))
+                m_habits.push_back(h);
+    }
 }
 
 bool ResidentAgent::available(Seconds t) const
@@ -48,8 +55,12 @@ std::optional<size_t> ResidentAgent::agenda(Seconds t) const
     return std::nullopt;
 }
 
-RegionIndex ResidentAgent::drawSpareRegion()
+RegionIndex ResidentAgent::drawSpareRegion(Seconds t)
 {
+    // A habit under way draws her there with its strength (a draw only in a world with habits).
+    for (const Habit &h : m_habits)
+        if (h.window.contains(t) && m_random.chance(m_behaviour.habitStrength))
+            return h.region;
     const Floor &floor = m_world.floor();
     const std::vector<Real> &weights = m_world.resident(m_resident).spareWeights;
     for (int attempt = 0; attempt < 100; ++attempt) {
@@ -88,7 +99,7 @@ void ResidentAgent::start(Seconds t)
         settle(profile.appointments[*m_heading].region);
     } else {
         m_heading.reset();
-        settle(drawSpareRegion());
+        settle(drawSpareRegion(t));
     }
     m_nextSpareChoice = t + m_random.exponential(m_behaviour.spareDwellMean);
 }
@@ -121,7 +132,7 @@ void ResidentAgent::update(Seconds t, Seconds dt)
         m_nextSpareChoice = t;
     }
     if (!m_heading && !m_walking && t >= m_nextSpareChoice) {
-        goTo(drawSpareRegion(), t);
+        goTo(drawSpareRegion(t), t);
         if (!m_walking) // stays where it is: the next choice after another dwell
             m_nextSpareChoice = t + m_random.exponential(m_behaviour.spareDwellMean);
     }

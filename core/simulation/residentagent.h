@@ -2,6 +2,7 @@
 // One simulated resident living the day (SPEC §7, paper §3): appointments kept or skipped with
 // p_miss, spare time spent in rooms chosen at random times, walking along the doorway graph.
 
+#include "simulation/habits.h"
 #include "planning/pathfollower.h"
 #include "simulation/simrandom.h"
 #include "model/types.h"
@@ -21,6 +22,11 @@ struct ResidentBehaviour final
     Seconds appointmentLead = 60;  ///< arrive this early for an appointment
     /// Spare-time destinations uniform over all regions instead of weighted like L_env's classes.
     bool uniformSpareTime = false;
+    /// SPEC §15 `--world habits`: each resident keeps habits drawn from habitSeed; inside one's
+    /// window (and weekday) a spare-time choice is its region with habitStrength. Off: §7 exactly.
+    bool habits = false;
+    Real habitStrength = 0.7;
+    std::uint64_t habitSeed = 1;
 };
 
 /// A resident's state and movement; update() advances it by one tick.
@@ -49,7 +55,7 @@ public:
     std::optional<size_t> agenda(Seconds t) const;
 
 private:
-    RegionIndex drawSpareRegion();
+    RegionIndex drawSpareRegion(Seconds t);
     void goTo(RegionIndex target, Seconds t);
     void settle(RegionIndex r);
 
@@ -58,6 +64,7 @@ private:
     ResidentBehaviour m_behaviour;
     SimRandom m_random;
     std::vector<bool> m_skip;
+    std::vector<Habit> m_habits; ///< today's (their weekday the date's); empty in the paper's world
 
     Point m_position;
     RegionIndex m_region = -1;

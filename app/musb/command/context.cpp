@@ -1,5 +1,7 @@
 #include "command/context.h"
 
+#include "simulation/residentagent.h"
+
 #include "document/homefile.h"
 #include "document/qtstring.h"
 #include "store/location.h"
@@ -138,6 +140,30 @@ void Context::addDateOption()
 {
     addValueOption(QStringLiteral("date"), QStringLiteral("YYYY-MM-DD"),
                    QStringLiteral("the day whose schedule items apply (default today)"));
+}
+
+void Context::addWorldOptions()
+{
+    addValueOption(QStringLiteral("world"), QStringLiteral("paper|habits"),
+                   QStringLiteral("the simulated residents: the paper's (§7), or with habits a schedule does not say"),
+                   QStringLiteral("paper"));
+    addValueOption(QStringLiteral("world-seed"), QStringLiteral("S"), QStringLiteral("with --world habits: whose habits"),
+                   QStringLiteral("1"));
+    addValueOption(QStringLiteral("habit-strength"), QStringLiteral("P"),
+                   QStringLiteral("with --world habits: how often a habit wins a spare-time choice in its window"),
+                   QStringLiteral("0.7"));
+}
+
+void Context::applyWorld(ResidentBehaviour &residents) const
+{
+    const QString world = value(QStringLiteral("world"));
+    if (world != u"paper" && world != u"habits")
+        throw CommandExit::usage(QStringLiteral("--world must be paper or habits, not '%1'").arg(world));
+    residents.habits = world == u"habits";
+    residents.habitSeed = seed(QStringLiteral("world-seed"), 1);
+    residents.habitStrength = number(QStringLiteral("habit-strength"), 0.7);
+    if (!(residents.habitStrength >= 0 && residents.habitStrength <= 1))
+        throw CommandExit::usage(QStringLiteral("--habit-strength must be a probability in [0, 1]"));
 }
 
 void Context::addSeenOption()

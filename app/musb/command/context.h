@@ -26,6 +26,10 @@ namespace musb {
 class LearnedBehaviour;
 }
 
+namespace musb {
+struct ResidentBehaviour;
+}
+
 namespace musb::command {
 
 /// A seed in JSON: a number while a double holds it exactly (up to 2^53), else its digits as a
@@ -91,6 +95,8 @@ public:
     void addPositional(const QString &name, const QString &description, bool repeatable = false);
     void addJsonOption();
     void addDateOption();
+    /// --world paper|habits, --world-seed S, --habit-strength P (SPEC §15).
+    void addWorldOptions();
     void addSeenOption();
     /// --find, --at, --deadline, --from, --seen: the query options of plan, simulate, dispatch.
     void addQueryOptions();
@@ -117,6 +123,8 @@ public:
     int integer(const QString &name, int fallback, int minimum) const;
     /// A random seed, 0 … 2^64 − 1 (the experiment's run seeds use the whole range).
     std::uint64_t seed(const QString &name, std::uint64_t fallback) const;
+    /// The simulated world of the --world options into residents' behaviour (exit 2 if unknown).
+    void applyWorld(ResidentBehaviour &residents) const;
     bool onOff(const QString &name, bool fallback) const; ///< on|off
     /// --seen RESIDENT@REGION@TIME…, checked against home.
     std::vector<Detection> seen(const Home &home) const;

@@ -25,6 +25,7 @@ namespace {
 void declareOptions(Context &ctx)
 {
     ctx.addHomeOptions();
+    ctx.addWorldOptions();
     ctx.addValueOption(QStringLiteral("runs"), QStringLiteral("N"), QStringLiteral("runs per N and deadline"), QStringLiteral("20"));
     ctx.addValueOption(QStringLiteral("n"), QStringLiteral("LIST"), QStringLiteral("numbers of residents to find"), QStringLiteral("5,10,15"));
     ctx.addValueOption(QStringLiteral("deadlines"), QStringLiteral("LIST"), QStringLiteral("deadlines in minutes after --at"),
@@ -226,6 +227,7 @@ int experimentCommand(Context &ctx)
     const Precomputation &pre = *planning.precomputation(date);
     options.from = pre.floor().indexOf(from);
     options.simulation = SimulationOptions::forHome(home);
+    ctx.applyWorld(options.simulation.residents);
     QTextStream &err = ctx.err();
     const auto started = std::chrono::steady_clock::now();
     // On a terminal one line rewritten in place; into a file or a pipe (CI logs) a line per tenth.

@@ -40,6 +40,7 @@ void declareOptions(Context &ctx)
 {
     ctx.addHomeOptions();
     ctx.addQueryOptions();
+    ctx.addWorldOptions();
     ctx.addValueOption(QStringLiteral("strategy"), QStringLiteral("NAME"),
                        QStringLiteral("one of %1").arg(qs(planners::describe())), qs(planners::defaultPlanner().name));
     ctx.addValueOption(QStringLiteral("seed"), QStringLiteral("S"), QStringLiteral("the run's seed: the same seed, the same run"), QStringLiteral("1"));
@@ -198,6 +199,7 @@ int simulateCommand(Context &ctx)
     SimulationOptions options = SimulationOptions::forHome(home);
     options.traceInterval = traceStep;
     options.recordPath = ctx.isSet(QStringLiteral("png"));
+    ctx.applyWorld(options.residents);
     SimulationResult result;
     try {
         if (draw)
