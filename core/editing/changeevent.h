@@ -20,6 +20,8 @@ struct ChangeEvent final
         ResidentRemoved,
         HomeChanged,      ///< name, parameters, robot start
         MapChanged,       ///< musb.map (the underlay's yaml)
+        LevelsChanged,    ///< musb.levels (and which level features name): rebuild per level
+        ConnectorsChanged, ///< the lifts and stairs
     };
     Kind kind = Kind::Reset;
     int index = -1;

@@ -21,7 +21,8 @@ ChangeResident::ChangeResident(EditorDocument *doc, const QString &text, int ind
         });
     };
     setObsolete(m_before.id == m_after.id && m_before.name == m_after.name && m_before.room == m_after.room
-                && m_before.speed == m_after.speed && sameAbsences(m_before.absent, m_after.absent));
+                && m_before.speed == m_after.speed
+                && m_before.stairs == m_after.stairs && sameAbsences(m_before.absent, m_after.absent));
 }
 
 void ChangeResident::apply(const musb::Resident &resident)

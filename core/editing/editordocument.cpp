@@ -152,6 +152,8 @@ QString EditorDocument::uniqueFeatureId(const QString &prefix) const
         used.insert(r.id);
     for (const auto &d : m_doc.home.doorways)
         used.insert(d.id);
+    for (const auto &c : m_doc.home.connectors)
+        used.insert(c.id);
     return firstFreeId(prefix, used);
 }
 
@@ -264,10 +266,16 @@ musb::Resident EditorDocument::takeResident(int index)
     return resident;
 }
 
-void EditorDocument::setHome(musb::Home home)
+void EditorDocument::setHome(musb::Home home, ChangeEvent::Kind kind)
 {
     m_doc.home = std::move(home);
-    emitChange(ChangeEvent::Kind::Reset);
+    emitChange(kind);
+}
+
+void EditorDocument::setConnectors(std::vector<musb::Connector> connectors)
+{
+    m_doc.home.connectors = std::move(connectors);
+    emitChange(ChangeEvent::Kind::ConnectorsChanged);
 }
 
 void EditorDocument::setContent(HomeDocument document)

@@ -79,8 +79,10 @@ public:
     void setResident(int index, musb::Resident resident);
     void insertResident(int index, musb::Resident resident);
     musb::Resident takeResident(int index);
-    /// Replaces the whole Home (renames that touch references everywhere); emits Reset.
-    void setHome(musb::Home home);
+    /// Replaces the whole Home (renames that touch references everywhere); emits Reset, or kind
+    /// where the caller knows what changed (the levels).
+    void setHome(musb::Home home, ChangeEvent::Kind kind = ChangeEvent::Kind::Reset);
+    void setConnectors(std::vector<musb::Connector> connectors);
     /// Replaces the home with its unknown members (a bulk edit such as a schedule import); emits Reset.
     void setContent(HomeDocument document);
     /// musb.map and the map's bytes the home carries (nullopt: it refers to the file alone).

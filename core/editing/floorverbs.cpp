@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -57,6 +58,13 @@ const std::string &ownerOf(const musb::Doorway &door, const musb::Home &home, co
     return touched.count(home.regionIndex(door.between[0])) ? door.between[0] : door.between[1];
 }
 
+/// The level index of region r (an unknown level: the first): corners and walls are shared
+/// within one level only, since the levels' plans overlap (SPEC §14).
+int levelOfRegion(const musb::Home &home, size_t r)
+{
+    return std::max(0, home.levelIndex(home.regions[r].level));
+}
+
 } // namespace
 
 FloorVerbs::FloorVerbs(EditorDocument *document)
@@ -71,15 +79,16 @@ QPointF FloorVerbs::vertexAt(const VertexRef &v) const
 VertexSet FloorVerbs::withShared(const VertexSet &vertices) const
 {
     VertexSet out = vertices;
-    std::vector<QPointF> points;
-    for (const VertexRef &v : vertices)
-        points.push_back(vertexAt(v));
     const musb::Home &home = m_doc->home();
+    std::vector<std::pair<QPointF, int>> points; // with its level
+    for (const VertexRef &v : vertices)
+        points.emplace_back(vertexAt(v), levelOfRegion(home, static_cast<size_t>(v.first)));
     for (size_t r = 0; r < home.regions.size(); ++r) {
         const QPolygonF ring = openRing(home.regions[r]);
+        const int level = levelOfRegion(home, r);
         for (int v = 0; v < ring.size(); ++v)
-            for (QPointF p : points)
-                if (coincide(ring[v], p))
+            for (const auto &[p, pointLevel] : points)
+                if (pointLevel == level && coincide(ring[v], p))
                     out.insert({static_cast<int>(r), v});
     }
     return out;
@@ -165,13 +174,15 @@ bool FloorVerbs::moveVertex(VertexRef vertex, QPointF p, bool detach) const
     return true;
 }
 
-std::optional<VertexRef> FloorVerbs::insertVertexNear(QPointF p, double tolerance) const
+std::optional<VertexRef> FloorVerbs::insertVertexNear(QPointF p, double tolerance, int level) const
 {
     const musb::Home &home = m_doc->home();
     int bestRegion = -1, bestEdge = -1;
     QPointF at;
     double best = tolerance;
     for (size_t r = 0; r < home.regions.size(); ++r) {
+        if (level >= 0 && levelOfRegion(home, r) != level)
+            continue;
         const QPolygonF ring = openRing(home.regions[r]);
         for (int i = 0; i < ring.size(); ++i) {
             const QPointF q = project(p, edgeOf(ring, i));
@@ -203,7 +214,7 @@ std::optional<VertexRef> FloorVerbs::insertVertex(int region, int edge, QPointF 
     std::vector<FeatureEdit::RegionAfter> regions;
     regions.emplace_back(region, withRing(home.regions[static_cast<size_t>(region)], own));
     for (size_t r = 0; r < home.regions.size(); ++r) {
-        if (static_cast<int>(r) == region)
+        if (static_cast<int>(r) == region || levelOfRegion(home, r) != levelOfRegion(home, static_cast<size_t>(region)))
             continue;
         QPolygonF ring = openRing(home.regions[r]);
         for (int i = 0; i < ring.size(); ++i) {

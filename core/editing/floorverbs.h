@@ -72,8 +72,9 @@ public:
 
     /// Inserts a vertex at the point of the edge nearest to p (within tolerance metres), and
     /// into every other region with an edge through that point (a shared wall). Returns the new
-    /// vertex of the nearest edge's region.
-    std::optional<VertexRef> insertVertexNear(QPointF p, double tolerance) const;
+    /// vertex of the nearest edge's region. level ≥ 0: only that level's rooms (walls are shared
+    /// within a level).
+    std::optional<VertexRef> insertVertexNear(QPointF p, double tolerance, int level = -1) const;
     /// Inserts a vertex at `at` into region's edge from vertex `edge` to the next, and into the
     /// other regions' edges through `at` (the neighbour's side of a shared wall).
     std::optional<VertexRef> insertVertex(int region, int edge, QPointF at) const;
