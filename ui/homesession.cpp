@@ -455,13 +455,24 @@ void HomeSession::removeUnderlay()
         m_doc->undoStack()->push(new doc::SetMapUnderlay(m_doc, QString()));
 }
 
-void HomeSession::reloadUnderlay()
+void HomeSession::reloadUnderlay(int level)
 {
     emit underlayChanged(nullptr); // before the old map goes
     m_map.reset();
     // A home's own copy of the map (from the database) wherever the studio runs; else the yaml
     // relative to the home file. A fault is also listed in the Problems panel.
-    doc::NavMapResult loaded = doc::loadUnderlay(m_doc->document(), m_doc->filePath());
+    const auto &levels = m_doc->home().levels;
+    const std::string levelMap = level >= 0 && level < int(levels.size()) ? levels[size_t(level)].map : std::string();
+    doc::NavMapResult loaded;
+    if (!levelMap.empty()) {
+        QString why;
+        if (const auto map = doc::readMapUnderlay(m_doc->filePath(), QString::fromStdString(levelMap), &why))
+            loaded = doc::loadNavMap(map->yaml, map->image, QString::fromStdString(levelMap));
+        else
+            loaded.error = why;
+    } else if (level <= 0) {
+        loaded = doc::loadUnderlay(m_doc->document(), m_doc->filePath());
+    }
     if (loaded.map)
         m_map = std::make_unique<doc::NavMap>(std::move(*loaded.map));
     else if (!loaded.error.isEmpty())

@@ -83,8 +83,9 @@ public:
     bool maybeSave();
     /// The map underlay from a nav2 map.yaml, as Open map underlay does after its dialog.
     bool setUnderlayFile(const QString &yamlPath);
-    /// Reads the map underlay of the open home again (after a reset or a map edit).
-    void reloadUnderlay();
+    /// Reads the map underlay of the open home's level again (after a reset, a map edit or a
+    /// switch of level): the ground floor's is musb.map unless its level names one (SPEC §14).
+    void reloadUnderlay(int level = 0);
 
 public slots:
     void newHome();

@@ -7,11 +7,14 @@
 #include "gettingstarted.h"
 #include "homesession.h"
 #include "canvas/floorscene.h"
+#include "canvas/levelbar.h"
 #include "canvas/floorview.h"
 #include "canvas/regionitem.h"
+#include "canvas/shownlevel.h"
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
 #include "studiosession.h"
+#include "panels/levelspanel.h"
 #include "panels/problemspanel.h"
 #include "preferencesdialog.h"
 #include "panels/propertiespanel.h"
@@ -19,6 +22,7 @@
 #include "panels/roomclassespanel.h"
 #include "panels/scheduleeditor.h"
 #include "preview/heatlegend.h"
+#include "preview/leveloverview.h"
 #include "preview/previewactions.h"
 #include "preview/previewcontroller.h"
 #include "schedules/scheduleimportdialog.h"
@@ -27,6 +31,7 @@
 #include "preview/timebar.h"
 #include "robot/robotdock.h"
 #include "robot/robotpanel.h"
+#include "tools/connectortool.h"
 #include "tools/doorwaytool.h"
 #include "tools/floortoolbars.h"
 #include "tools/measuretool.h"
@@ -95,8 +100,9 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_doc, &doc::EditorDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &doc::EditorDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &doc::EditorDocument::changed, this, [this](const doc::ChangeEvent &e) {
-        if (e.kind == doc::ChangeEvent::Kind::MapChanged || e.kind == doc::ChangeEvent::Kind::Reset)
-            m_session->reloadUnderlay();
+        if (e.kind == doc::ChangeEvent::Kind::MapChanged || e.kind == doc::ChangeEvent::Kind::Reset
+            || e.kind == doc::ChangeEvent::Kind::LevelsChanged)
+            m_session->reloadUnderlay(m_scene->currentLevel());
         if (e.kind == doc::ChangeEvent::Kind::ClassesChanged || e.kind == doc::ChangeEvent::Kind::Reset)
             m_floorBars->refreshClassCombo();
     });
@@ -139,7 +145,9 @@ void MainWindow::createTools()
 {
     EditorContext ctx{m_doc, m_scene, m_view, m_snapper, m_overlay, &m_settings};
     m_tools = {new SelectTool(ctx, this), new PolygonTool(ctx, this), new RectangleTool(ctx, this),
-               new VertexTool(ctx, this), new DoorwayTool(ctx, this), new MeasureTool(ctx, this)};
+               new VertexTool(ctx, this), new DoorwayTool(ctx, this), new MeasureTool(ctx, this),
+               new ConnectorTool(ctx, musb::Connector::Kind::Lift, this),
+               new ConnectorTool(ctx, musb::Connector::Kind::Stairs, this)};
     for (AbstractTool *t : m_tools)
         connect(t, &AbstractTool::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 8000); });
 }
@@ -195,7 +203,8 @@ void MainWindow::createActions()
     edit->addAction(tr("Select &all rooms"), QKeySequence::SelectAll, this, [this] {
         QSet<QString> all;
         for (const musb::Region &r : m_doc->home().regions)
-            all.insert(QString::fromStdString(r.id));
+            if (shownLevel(m_doc->home(), r.level, m_scene->currentLevel()))
+                all.insert(QString::fromStdString(r.id));
         m_scene->setSelection(all, {});
     });
     edit->addAction(tr("&Delete selection"), this, [this] { tool<SelectTool>()->deleteSelection(); });
@@ -210,6 +219,15 @@ void MainWindow::createActions()
     m_viewMenu->addAction(QIcon(QStringLiteral(":/icons/zoom-fit.svg")), tr("&Fit to floor"), QKeySequence(Qt::Key_F), this, &MainWindow::fitToFloor);
     m_viewMenu->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { m_view->zoomBy(1.25, m_view->viewport()->rect().center()); });
     m_viewMenu->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { m_view->zoomBy(0.8, m_view->viewport()->rect().center()); });
+    m_viewMenu->addSeparator();
+    // Page Up / Page Down go up and down the building (SPEC §14); a one-level home has one level.
+    m_viewMenu->addAction(tr("Level &up"), QKeySequence(Qt::Key_PageUp), this,
+                          [this] { m_scene->setCurrentLevel(m_scene->currentLevel() + 1); });
+    m_viewMenu->addAction(tr("Level &down"), QKeySequence(Qt::Key_PageDown), this,
+                          [this] { m_scene->setCurrentLevel(m_scene->currentLevel() - 1); });
+    m_onionAction = m_viewMenu->addAction(tr("Show &other levels faintly"));
+    m_onionAction->setCheckable(true);
+    connect(m_onionAction, &QAction::toggled, m_scene, &FloorScene::setOnionSkin);
     m_viewMenu->addSeparator();
 
     QMenu *tools = menuBar()->addMenu(tr("&Tools"));
@@ -265,13 +283,16 @@ void MainWindow::createDocks()
     m_residents = new ResidentsPanel(m_doc, m_scene);
     m_schedule = new ScheduleEditor(m_doc);
     m_problems = new ProblemsPanel(m_doc, m_scene);
+    m_levelsPanel = new LevelsPanel(m_doc, m_scene);
     auto *history = new QUndoView(m_doc->undoStack());
     history->setEmptyLabel(tr("<opened>"));
 
     QDockWidget *props = dock(m_properties, tr("Properties"), QStringLiteral("PropertiesDock"), Qt::RightDockWidgetArea);
     QDockWidget *classes = dock(m_classes, tr("Room classes"), QStringLiteral("ClassesDock"), Qt::RightDockWidgetArea);
     QDockWidget *hist = dock(history, tr("History"), QStringLiteral("HistoryDock"), Qt::RightDockWidgetArea);
+    QDockWidget *levels = dock(m_levelsPanel, tr("Levels"), QStringLiteral("LevelsDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(props, classes);
+    tabifyDockWidget(classes, levels);
     tabifyDockWidget(classes, hist);
     props->raise();
     QDockWidget *residents = dock(m_residents, tr("Residents"), QStringLiteral("ResidentsDock"), Qt::LeftDockWidgetArea);
@@ -286,6 +307,46 @@ void MainWindow::createDocks()
     connect(m_residents, &ResidentsPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
     connect(m_properties, &PropertiesPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
     connect(m_classes, &RoomClassesPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+    connect(m_levelsPanel, &LevelsPanel::message, this, [this](const QString &m) { statusBar()->showMessage(m, 10000); });
+}
+
+// The current level: the switcher, the snapper, the underlay and the panels follow the scene's.
+void MainWindow::connectLevels()
+{
+    connect(m_scene, &FloorScene::currentLevelChanged, this, [this](int level) {
+        m_snapper->setLevel(level);
+        m_session->reloadUnderlay(level);
+        statusBar()->showMessage(tr("Level: %1").arg(QString::fromStdString(m_doc->home().levelName(level))), 4000);
+    });
+    connect(m_problems, &ProblemsPanel::validated, m_levelBar, &LevelBar::setIssues);
+    connect(m_levelBar->onionSkin(), &QCheckBox::toggled, m_onionAction, &QAction::setChecked);
+    connect(m_onionAction, &QAction::toggled, m_levelBar->onionSkin(), &QCheckBox::setChecked);
+    const QList<AbstractTool *> all = m_tools;
+    for (AbstractTool *t : all)
+        if (auto *place = qobject_cast<ConnectorTool *>(t))
+            connect(m_levelsPanel, place->kind() == musb::Connector::Kind::Lift ? &LevelsPanel::placeLiftRequested
+                                                                                : &LevelsPanel::placeStairsRequested,
+                    this, [this, place] { setCurrentTool(place); });
+    // Lifts and stairs join levels: their tools show once the home has two.
+    auto showConnectorTools = [this] {
+        const bool building = m_doc->home().levelCount() > 1;
+        for (QAction *a : m_toolGroup->actions())
+            if (qobject_cast<ConnectorTool *>(a->data().value<QObject *>()))
+                a->setVisible(building);
+    };
+    connect(m_doc, &doc::EditorDocument::changed, this, showConnectorTools);
+    showConnectorTools();
+    // The overview of all levels is there while the home has several, as a tab beside the schedule.
+    auto *overview = findChild<QDockWidget *>(QStringLiteral("LevelOverviewDock"));
+    auto showOverview = [this, overview](const doc::ChangeEvent &e) {
+        if (e.kind != doc::ChangeEvent::Kind::Reset && e.kind != doc::ChangeEvent::Kind::LevelsChanged)
+            return;
+        const bool building = m_doc->home().levelCount() > 1;
+        if (building != overview->isVisible())
+            overview->setVisible(building);
+    };
+    connect(m_doc, &doc::EditorDocument::changed, this, showOverview);
+    showOverview(doc::ChangeEvent{});
 }
 
 void MainWindow::createPreview()
@@ -302,6 +363,8 @@ void MainWindow::createPreview()
     column->setSpacing(0);
     m_gettingStarted = new GettingStarted(m_doc);
     column->addWidget(m_gettingStarted);
+    m_levelBar = new LevelBar(m_doc, m_scene);
+    column->addWidget(m_levelBar);
     column->addWidget(takeCentralWidget(), 1);
     column->addWidget(m_previewOverlay->legend());
     column->addWidget(m_timeBar);
@@ -341,8 +404,18 @@ void MainWindow::createPreview()
     QDockWidget *robot = installRobotDock(*this, *m_scene, *m_preview, *m_session);
     if (auto *panel = robot->findChild<RobotPanel *>())
         connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
+    auto *overview = new LevelOverview(m_preview, m_previewOverlay);
+    auto *overviewDock = new QDockWidget(tr("All levels"), this);
+    overviewDock->setObjectName(QStringLiteral("LevelOverviewDock"));
+    overviewDock->setWidget(overview);
+    addDockWidget(Qt::BottomDockWidgetArea, overviewDock);
+    if (auto *schedule = findChild<QDockWidget *>(QStringLiteral("ScheduleDock")))
+        tabifyDockWidget(schedule, overviewDock);
+    m_viewMenu->addAction(overviewDock->toggleViewAction());
+    connect(overview, &LevelOverview::levelRequested, m_scene, &FloorScene::setCurrentLevel);
     arrangeFirstScreen();
     connectSimulation();
+    connectLevels();
 
     connect(m_gettingStarted, &GettingStarted::drawRoomRequested, this, [this] { setCurrentTool(tool<RectangleTool>()); });
     connect(m_gettingStarted, &GettingStarted::openFileRequested, m_session, &HomeSession::open);
@@ -514,7 +587,19 @@ void MainWindow::showFeature(const QString &id)
 {
     const int region = m_doc->regionIndex(id);
     const int door = m_doc->doorwayIndex(id);
-    if (region >= 0) {
+    const musb::Home &home = m_doc->home();
+    if (region >= 0)
+        m_scene->setCurrentLevel(levelOf(home, home.regions[static_cast<size_t>(region)].level));
+    else if (door >= 0)
+        m_scene->setCurrentLevel(levelOf(home, home.doorways[static_cast<size_t>(door)].level));
+    if (const musb::Connector *c = home.findConnector(id.toStdString()); c && !c->stops.empty()) {
+        m_levelsPanel->setCurrentConnector(static_cast<int>(c - home.connectors.data()));
+        const musb::ConnectorStop &stop = c->stops.front();
+        m_scene->setCurrentLevel(levelOf(home, stop.level));
+        m_view->fitRect(QRectF(stop.door.x() - 5, stop.door.y() - 5, 10, 10));
+        if (auto *levels = findChild<QDockWidget *>(QStringLiteral("LevelsDock")))
+            levels->raise();
+    } else if (region >= 0) {
         m_scene->setSelection({id}, {});
         m_view->fitRect(m_scene->regionItem(region)->boundingRect().adjusted(-3, -3, 3, 3));
     } else if (door >= 0) {

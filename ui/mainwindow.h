@@ -41,6 +41,8 @@ class Snapper;
 class ToolOverlay;
 class FloorToolBars;
 class GettingStarted;
+class LevelBar;
+class LevelsPanel;
 class HomeSession;
 
 /// Tiled's MainWindow in small: owns the document, the scene and view, the tools and the docks.
@@ -78,6 +80,10 @@ public:
     TimeBar *timeBar() const { return m_timeBar; }
     GettingStarted *gettingStarted() const { return m_gettingStarted; }
     QToolBar *previewToolBar() const { return m_previewToolBar; }
+    /// The level switcher above the canvas (hidden for a one-level home) and the Levels panel.
+    LevelBar *levelBar() const { return m_levelBar; }
+    LevelsPanel *levelsPanel() const { return m_levelsPanel; }
+    QAction *onionSkinAction() const { return m_onionAction; }
 
     /// The open home and where it came from: opening, saving, recovery, its database.
     HomeSession *session() const { return m_session; }
@@ -114,6 +120,7 @@ private:
     void updateRecentMenu();
     void report(const QString &title, const QString &message);
     void adoptDocument(const QString &path);
+    void connectLevels();
 
     doc::EditorDocument *m_doc;
     FloorScene *m_scene;
@@ -137,6 +144,9 @@ private:
     TimeBar *m_timeBar = nullptr;
     GettingStarted *m_gettingStarted = nullptr;
     QToolBar *m_previewToolBar = nullptr;
+    LevelBar *m_levelBar = nullptr;
+    LevelsPanel *m_levelsPanel = nullptr;
+    QAction *m_onionAction = nullptr;
 
     QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;

@@ -305,7 +305,10 @@ void PlanRenderer::paintFloor(QPainter &p, const Layout &l) const
             if (box.isNull())
                 continue;
             const QRectF label(box.left(), box.top() - kLevelLabelHeight, std::max(box.width(), 200.0), kLevelLabelHeight);
-            p.drawText(label, Qt::AlignLeft | Qt::AlignVCenter, qs(m_floor->levelName(level)));
+            QString text = qs(m_floor->levelName(level));
+            if (size_t(level) < m_levelNotes.size() && !m_levelNotes[size_t(level)].isEmpty())
+                text += QStringLiteral("  ·  ") + m_levelNotes[size_t(level)];
+            p.drawText(label.adjusted(0, 0, std::max(0.0, box.width() * 0.6), 0), Qt::AlignLeft | Qt::AlignVCenter, text);
         }
     }
 }

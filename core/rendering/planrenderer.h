@@ -49,6 +49,9 @@ public:
     /// Which level of a building to draw (index into Home::levels); −1, the default: every level,
     /// side by side, bottom floor first (SPEC §14). A one-level home has only level 0.
     void setLevel(int level);
+    /// A line per level drawn after its name (the studio's overview: the chance that the sought
+    /// residents are on it); empty or missing entries draw nothing.
+    void setLevelNotes(std::vector<QString> notes) { m_levelNotes = std::move(notes); }
     int level() const { return m_level; }
     int levelCount() const { return m_floor ? m_floor->levelCount() : 1; }
 
@@ -86,6 +89,7 @@ private:
     QString m_title;
     HeatLayer m_layer;
     int m_level = -1;
+    std::vector<QString> m_levelNotes;
 };
 
 /// Renders to a file: PNG (kSceneWidth pixels wide, antialiased), SVG or PDF. False and *error on

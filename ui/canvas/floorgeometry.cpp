@@ -73,7 +73,7 @@ std::optional<QLineF> sharedWith(const QLineF &e, const musb::Region &b, QPointF
 
 } // namespace
 
-std::optional<SharedWall> sharedWallNear(const musb::Home &home, QPointF p, double tolerance)
+std::optional<SharedWall> sharedWallNear(const musb::Home &home, int level, QPointF p, double tolerance)
 {
     std::optional<SharedWall> best;
     double bestDistance = tolerance;
@@ -81,7 +81,7 @@ std::optional<SharedWall> sharedWallNear(const musb::Home &home, QPointF p, doub
     for (const musb::Region &r : home.regions)
         boxes.push_back(boxOf(r));
     for (size_t a = 0; a < home.regions.size(); ++a) {
-        if (!near(boxes[a], p, tolerance) || !shownLevel(home, home.regions[a].level))
+        if (!near(boxes[a], p, tolerance) || !shownLevel(home, home.regions[a].level, level))
             continue;
         const musb::Region &ra = home.regions[a];
         for (size_t i = 0; i + 1 < ra.polygon.outer().size(); ++i) {

@@ -29,8 +29,8 @@ struct SharedWall final
     QLineF segment;
 };
 
-/// The shared wall nearest to p within tolerance metres, between two rooms of the level shown.
-std::optional<SharedWall> sharedWallNear(const musb::Home &home, QPointF p, double tolerance);
+/// The shared wall nearest to p within tolerance metres, between two rooms of that level.
+std::optional<SharedWall> sharedWallNear(const musb::Home &home, int level, QPointF p, double tolerance);
 /// The shared wall of regions a and b that passes within tolerance of p (for doorway ends).
 std::optional<SharedWall> sharedWallOf(const musb::Home &home, int a, int b, QPointF p, double tolerance);
 

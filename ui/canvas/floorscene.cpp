@@ -1,5 +1,6 @@
 #include "floorscene.h"
 
+#include "connectoritem.h"
 #include "doorwayitem.h"
 #include "shownlevel.h"
 #include "regionitem.h"
@@ -43,6 +44,9 @@ void FloorScene::onChanged(const doc::ChangeEvent &event)
     case Kind::HomeChanged:
     case Kind::MapChanged:
         break;
+    case Kind::ConnectorsChanged:
+        rebuildConnectors();
+        break;
     default:
         rebuild();
     }
@@ -67,6 +71,11 @@ void FloorScene::rebuild()
         addItem(m_doorways.back());
         syncDoorway(static_cast<int>(i));
     }
+    const int level = std::clamp(m_level, 0, home.levelCount() - 1);
+    const bool levelChanged = level != m_level;
+    m_level = level;
+    rebuildConnectors();
+    showLevel();
     // Forget selected ids that no longer exist.
     QSet<QString> regions, doorways;
     for (const QString &id : std::as_const(m_selRegions))
@@ -84,6 +93,73 @@ void FloorScene::rebuild()
     setSceneRect(bounds.adjusted(-margin, -margin, margin, margin));
     if (changed)
         emit featureSelectionChanged();
+    if (levelChanged)
+        emit currentLevelChanged(m_level);
+}
+
+std::string FloorScene::currentLevelId() const
+{
+    return levelIdFor(m_doc->home(), m_level);
+}
+
+void FloorScene::setCurrentLevel(int level)
+{
+    level = std::clamp(level, 0, m_doc->home().levelCount() - 1);
+    if (level == m_level)
+        return;
+    m_level = level;
+    showLevel();
+    clearFeatureSelection();
+    emit currentLevelChanged(m_level);
+}
+
+void FloorScene::setOnionSkin(bool shown)
+{
+    if (m_onion == shown)
+        return;
+    m_onion = shown;
+    showLevel();
+}
+
+// Only the current level's rooms, doors and stops are drawn and edited; with the onion skin the
+// other levels' rooms lie faintly underneath.
+void FloorScene::showLevel()
+{
+    const musb::Home &home = m_doc->home();
+    for (size_t i = 0; i < m_regions.size(); ++i) {
+        const bool here = shownLevel(home, home.regions[i].level, m_level);
+        m_regions[i]->setGhost(!here);
+        m_regions[i]->setVisible(here || m_onion);
+    }
+    for (size_t i = 0; i < m_doorways.size(); ++i)
+        m_doorways[i]->setVisible(shownLevel(home, home.doorways[i].level, m_level));
+    for (ConnectorItem *item : m_connectors)
+        item->setVisible(item->level() == m_level);
+}
+
+void FloorScene::rebuildConnectors()
+{
+    for (ConnectorItem *item : m_connectors)
+        delete item;
+    m_connectors.clear();
+    const musb::Home &home = m_doc->home();
+    for (const musb::Connector &c : home.connectors)
+        for (size_t s = 0; s < c.stops.size(); ++s) {
+            auto *item = new ConnectorItem;
+            item->sync(home, c, static_cast<int>(s));
+            item->setVisible(item->level() == m_level);
+            addItem(item);
+            m_connectors.push_back(item);
+        }
+}
+
+std::vector<ConnectorItem *> FloorScene::connectorItems() const
+{
+    std::vector<ConnectorItem *> shown;
+    for (ConnectorItem *item : m_connectors)
+        if (item->level() == m_level)
+            shown.push_back(item);
+    return shown;
 }
 
 QString FloorScene::subtitleFor(const std::string &regionId) const
@@ -107,8 +183,9 @@ void FloorScene::syncRegion(int index)
     const QString oldId = item->regionId();
     item->sync(region, classColor(QString::fromStdString(region.classId)), subtitleFor(region.id));
     item->setOverlayFill(m_overlay.value(item->regionId()));
-    // The studio shows a building's first level (SPEC §14); the other levels are kept, not drawn.
-    item->setVisible(shownLevel(m_doc->home(), region.level));
+    const bool here = shownLevel(m_doc->home(), region.level, m_level);
+    item->setGhost(!here);
+    item->setVisible(here || m_onion);
     if (oldId != item->regionId())
         applySelectionAndIssues();
 }
@@ -118,13 +195,14 @@ void FloorScene::syncDoorway(int index)
     const musb::Doorway &door = m_doc->home().doorways.at(static_cast<size_t>(index));
     DoorwayItem *item = m_doorways.at(static_cast<size_t>(index));
     item->sync(door);
-    item->setVisible(shownLevel(m_doc->home(), door.level));
+    item->setVisible(shownLevel(m_doc->home(), door.level, m_level));
 }
 
 int FloorScene::regionAt(QPointF p) const
 {
     for (int i = static_cast<int>(m_regions.size()) - 1; i >= 0; --i)
-        if (m_regions[static_cast<size_t>(i)]->isVisible() && m_regions[static_cast<size_t>(i)]->contains(p))
+        if (!m_regions[static_cast<size_t>(i)]->isGhost() && m_regions[static_cast<size_t>(i)]->isVisible()
+            && m_regions[static_cast<size_t>(i)]->contains(p))
             return i;
     return -1;
 }
@@ -154,7 +232,8 @@ QRectF FloorScene::floorBounds() const
 {
     QRectF bounds;
     for (const RegionItem *item : m_regions)
-        bounds = bounds.united(item->polygon().boundingRect());
+        if (!item->isGhost())
+            bounds = bounds.united(item->polygon().boundingRect());
     if (m_underlay)
         bounds = bounds.united(m_underlay->sceneBoundingRect());
     return bounds.isNull() ? QRectF(0, 0, 20, 15) : bounds;

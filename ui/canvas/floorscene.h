@@ -21,6 +21,7 @@ struct NavMap;
 
 namespace musb::ui {
 
+class ConnectorItem;
 class DoorwayItem;
 class RegionItem;
 
@@ -37,11 +38,23 @@ public:
     static QString roomSubtitle(const musb::Home &home, const std::string &regionId);
     RegionItem *regionItem(int index) const { return m_regions.at(static_cast<size_t>(index)); }
 
-    /// The region containing p (topmost, i.e. the last in file order), or −1.
+    /// The level shown and edited (index into Home::levels; 0 for a home without levels).
+    int currentLevel() const { return m_level; }
+    /// The id new rooms and doors get (empty for a home without levels).
+    std::string currentLevelId() const;
+    /// Shows another level (clamped to the building); the selection is cleared.
+    void setCurrentLevel(int level);
+    /// Other levels' rooms drawn faintly under the current one, to line walls up (off by default).
+    void setOnionSkin(bool shown);
+    bool onionSkin() const { return m_onion; }
+    /// The lift doors and stair ends drawn on the current level.
+    std::vector<ConnectorItem *> connectorItems() const;
+
+    /// The region of the current level containing p (topmost, i.e. the last in file order), or −1.
     int regionAt(QPointF p) const;
     /// The doorway nearest to p within tolerance metres, or −1.
     int doorwayNear(QPointF p, double tolerance) const;
-    /// The bounding rectangle of all regions (and the underlay, if any).
+    /// The bounding rectangle of the current level's regions (and the underlay, if any).
     QRectF floorBounds() const;
     QColor classColor(const QString &classId) const;
 
@@ -66,18 +79,24 @@ public:
 
 signals:
     void featureSelectionChanged();
+    void currentLevelChanged(int level);
 
 private:
     void onChanged(const doc::ChangeEvent &event);
     void rebuild();
     void syncRegion(int index);
     void syncDoorway(int index);
+    void rebuildConnectors();
+    void showLevel();
     void applySelectionAndIssues();
     QString subtitleFor(const std::string &regionId) const;
 
     doc::EditorDocument *m_doc;
     std::vector<RegionItem *> m_regions;
     std::vector<DoorwayItem *> m_doorways;
+    std::vector<ConnectorItem *> m_connectors;
+    int m_level = 0;
+    bool m_onion = false;
     QGraphicsPixmapItem *m_underlay = nullptr;
     double m_underlayOpacity = 0.6;
     QSet<QString> m_selRegions, m_selDoorways;

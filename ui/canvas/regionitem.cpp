@@ -98,8 +98,25 @@ QPainterPath RegionItem::shape() const
     return path;
 }
 
+void RegionItem::setGhost(bool ghost)
+{
+    if (m_ghost == ghost)
+        return;
+    m_ghost = ghost;
+    setZValue(ghost ? -20 : 0);
+    update();
+}
+
 void RegionItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
 {
+    if (m_ghost) {
+        QPen pen(QColor(90, 110, 160, 150), 1.5, Qt::DashLine);
+        pen.setCosmetic(true);
+        painter->setPen(pen);
+        painter->setBrush(QColor(120, 140, 190, 28));
+        painter->drawPolygon(m_polygon);
+        return;
+    }
     painter->setBrush(fill());
     QPen pen(QColor(60, 60, 60), 1);
     pen.setCosmetic(true);

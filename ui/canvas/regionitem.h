@@ -35,6 +35,9 @@ public:
     static QRectF labelRect(const QRectF &device, const QFontMetricsF &fm, const QString &label,
                             const QString &subtitle, bool *twoLines = nullptr);
     void setSelectedState(bool selected);
+    /// Drawn as another level's room under the current one ("onion skin"): its outline only.
+    void setGhost(bool ghost);
+    bool isGhost() const { return m_ghost; }
     void setProblem(Problem problem);
     /// A preview overlay (the heatmap) fills the room instead of its class colour; an invalid
     /// colour restores the class colour. sync() keeps it.
@@ -62,6 +65,7 @@ private:
     bool m_barred = false;
     bool m_quiet = false;
     bool m_selected = false;
+    bool m_ghost = false;
     Problem m_problem = Problem::None;
 };
 

@@ -70,7 +70,7 @@ SnapResult Snapper::snap(const musb::Home &home, QPointF p, double pixelsPerMetr
     double bestVertex = tol, bestEdge = tol;
     SnapResult vertex{p, SnapResult::Kind::None}, edge{p, SnapResult::Kind::None};
     for (const musb::Region &region : home.regions) {
-        if (!shownLevel(home, region.level))
+        if (!shownLevel(home, region.level, m_level))
             continue; // another level's corners are not on this drawing
         const auto &ring = region.polygon.outer();
         for (size_t i = 0; i + 1 < ring.size(); ++i) {

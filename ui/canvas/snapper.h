@@ -38,6 +38,9 @@ public:
     void setVertexEnabled(bool on);
     void setEdgeEnabled(bool on);
     void setGridSize(double metres);
+    /// The level whose corners and walls one snaps to (SPEC §14: the level being drawn).
+    void setLevel(int level) { m_level = level; }
+    int level() const { return m_level; }
 
     /// Whether snapping applies for these modifiers (Ctrl alone inverts; Ctrl+Shift is the
     /// vertex tool's detach and leaves snapping as it is).
@@ -61,6 +64,7 @@ private:
     bool m_vertex = true;
     bool m_edge = true;
     double m_gridSize = 0.5;
+    int m_level = 0;
     double m_tolerance = 10;
 };
 

@@ -1,5 +1,7 @@
 #include "problemspanel.h"
 
+#include "canvas/shownlevel.h"
+
 #include "canvas/floorscene.h"
 #include "editing/editordocument.h"
 
@@ -44,8 +46,25 @@ ProblemsPanel::ProblemsPanel(doc::EditorDocument *document, FloorScene *scene, Q
             m_timer.start();
     });
     connect(m_list, &QTreeWidget::itemClicked, this,
-            [this](QTreeWidgetItem *item) { emit featureActivated(item->text(1)); });
+            [this](QTreeWidgetItem *item) { emit featureActivated(item->data(1, Qt::UserRole).toString()); });
     validateNow();
+}
+
+QString ProblemsPanel::featureLabel(const musb::Home &home, const std::string &feature)
+{
+    const QString id = QString::fromStdString(feature);
+    if (const musb::Connector *c = home.findConnector(feature)) {
+        const QString name = QString::fromStdString(c->name.empty() ? c->id : c->name);
+        return c->isLift() ? tr("%1 (lift %2)").arg(name, id) : tr("%1 (stairs %2)").arg(name, id);
+    }
+    if (!home.isMultiLevel())
+        return id;
+    if (const musb::Region *r = home.findRegion(feature))
+        return tr("%1, %2").arg(id, QString::fromStdString(home.levelName(levelOf(home, r->level))));
+    for (const musb::Doorway &d : home.doorways)
+        if (d.id == feature)
+            return tr("%1, %2").arg(id, QString::fromStdString(home.levelName(levelOf(home, d.level))));
+    return id;
 }
 
 void ProblemsPanel::validateNow()
@@ -53,6 +72,7 @@ void ProblemsPanel::validateNow()
     m_timer.stop();
     m_issues = m_doc->validate(&m_ms);
     m_scene->setIssues(m_issues);
+    emit validated(m_issues);
     m_list->setUpdatesEnabled(false);
     m_list->clear();
     int errors = 0;
@@ -63,7 +83,8 @@ void ProblemsPanel::validateNow()
         errors += error ? 1 : 0;
         item->setText(0, error ? tr("error") : tr("warning"));
         item->setIcon(0, QIcon(error ? QStringLiteral(":/icons/error.svg") : QStringLiteral(":/icons/warning.svg")));
-        item->setText(1, QString::fromStdString(issue.feature));
+        item->setText(1, featureLabel(m_doc->home(), issue.feature));
+        item->setData(1, Qt::UserRole, QString::fromStdString(issue.feature));
         item->setText(2, QString::fromStdString(issue.message));
         item->setToolTip(1, item->text(1));
         item->setToolTip(2, item->text(2));

@@ -4,11 +4,17 @@
 #include "editing/changeevent.h"
 #include "model/issue.h"
 
+#include <string>
+
 #include <QTimer>
 #include <QWidget>
 
 class QLabel;
 class QTreeWidget;
+
+namespace musb {
+struct Home;
+}
 
 namespace musb::doc {
 class EditorDocument;
@@ -30,9 +36,14 @@ public:
     void validateNow();
     const musb::Issues &issues() const { return m_issues; }
     QTreeWidget *list() const { return m_list; }
+    /// How the list names a feature: its id; a lift's or staircase's name too, and on several
+    /// levels a room's or door's level.
+    static QString featureLabel(const musb::Home &home, const std::string &feature);
 
 signals:
     void featureActivated(const QString &id);
+    /// After each validation, with what it found.
+    void validated(const musb::Issues &issues);
 
 private:
     doc::EditorDocument *m_doc;

@@ -278,6 +278,7 @@ std::optional<musb::Region> ResidentsPanel::newPrivateRoom() const
     room.id = m_doc->uniqueFeatureId(QStringLiteral("room-")).toStdString();
     room.name = m_doc->uniqueRegionName(tr("Private room %1")).toStdString();
     room.classId = cls->id;
+    room.level = m_scene->currentLevelId();
     room.polygon.outer() = {{x0, y0}, {x0, y0 + 4}, {x0 + 4, y0 + 4}, {x0 + 4, y0}, {x0, y0}};
     return room;
 }

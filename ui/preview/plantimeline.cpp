@@ -77,9 +77,15 @@ QString PlanTimeline::label(const doc::PlanSequence &s, bool longForm) const
         const Region &region = home.regions[size_t(r)];
         return QString::fromStdString(longForm && !region.name.empty() ? region.name : floor.regionId(r));
     };
+    const QString when = tr("%1–%2").arg(hhmm(s.start), hhmm(s.end));
+    if (s.connector >= 0 && s.connector < int(home.connectors.size())) { // a lift ride
+        const Connector &c = home.connectors[size_t(s.connector)];
+        const QString lift = QString::fromStdString(c.name.empty() ? c.id : c.name);
+        const QString to = QString::fromStdString(home.levelName(s.to >= 0 ? floor.level(s.to) : 0));
+        return longForm ? tr("%1 → %2, %3").arg(lift, to, when) : tr("%1 → %2").arg(lift, to);
+    }
     if (!longForm)
         return s.kind == ActionKind::Drive ? QStringLiteral("→") + name(s.to) : name(s.region);
-    const QString when = tr("%1–%2").arg(hhmm(s.start), hhmm(s.end));
     switch (s.kind) {
     case ActionKind::Drive: return tr("drive %1 → %2, %3").arg(name(s.region), name(s.to), when);
     case ActionKind::Search: return tr("search %1, %2%3").arg(name(s.region), when, s.isCut() ? tr(" (cut at the deadline)") : QString());
@@ -111,7 +117,7 @@ void PlanTimeline::paintEvent(QPaintEvent *)
     for (const doc::PlanSequence &s : m_sequences) {
         const QRectF r(QPointF(xAt(s.start), bar.top()), QPointF(xAt(s.end), bar.bottom()));
         p.setPen(QPen(Qt::white, 1));
-        p.setBrush(doc::palette::action(s.kind));
+        p.setBrush(s.connector >= 0 ? QColor(150, 120, 220) : doc::palette::action(s.kind));
         p.drawRect(r);
         const QString text = label(s, false);
         if (fm.horizontalAdvance(text) + 6 < r.width()) {

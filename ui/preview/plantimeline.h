@@ -24,6 +24,10 @@ public:
     /// The time at a widget x (clamped to the plan's window), and back.
     Seconds timeAt(qreal x) const;
     qreal xAt(Seconds t) const;
+    /// The plan's sequences as the strip shows them, and how it names one: short in the bar,
+    /// long in its tooltip ("Lift A → First floor, 13:42–13:44" for a ride).
+    const std::vector<doc::PlanSequence> &sequences() const { return m_sequences; }
+    QString label(const doc::PlanSequence &s, bool longForm) const;
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -40,7 +44,6 @@ private:
     QRectF barRect() const;
     Seconds start() const;
     Seconds end() const;
-    QString label(const doc::PlanSequence &s, bool longForm) const;
     const doc::PlanSequence *sequenceAt(qreal x) const;
 
     SnapshotPtr m_snapshot;

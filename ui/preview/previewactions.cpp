@@ -118,6 +118,12 @@ PreviewActions::PreviewActions(PreviewController *controller, PreviewOverlay *ov
     m_menu->addSeparator();
     QAction *play = m_menu->addAction(tr("&Play / pause"), timeBar, &TimeBar::togglePlaying);
     play->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
+    QAction *follow = m_menu->addAction(tr("&Follow the robot's level"));
+    follow->setObjectName(QStringLiteral("followLevel"));
+    follow->setToolTip(tr("On several floors: scrubbing, playing or a click in the timeline shows the level the robot is on"));
+    follow->setCheckable(true);
+    follow->setChecked(overlay->follows());
+    connect(follow, &QAction::toggled, overlay, &PreviewOverlay::setFollow);
     m_menu->addSeparator();
     QAction *exportImage = m_menu->addAction(tr("&Export image (PNG, SVG, PDF)…"), this, &PreviewActions::exportPreview);
     exportImage->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));

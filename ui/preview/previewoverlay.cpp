@@ -26,6 +26,8 @@ PreviewOverlay::PreviewOverlay(PreviewController *controller, FloorScene *scene,
     connect(controller, &PreviewController::snapshotChanged, this, &PreviewOverlay::onSnapshot);
     connect(controller, &PreviewController::timeChanged, this, &PreviewOverlay::onTime);
     connect(controller, &PreviewController::planningStarted, this, [this] { m_legend->setNote(note()); });
+    m_trajectory->setLevel(m_scene->currentLevel());
+    connect(scene, &FloorScene::currentLevelChanged, this, [this](int level) { m_trajectory->setLevel(level); });
     onSnapshot();
 }
 
@@ -81,8 +83,23 @@ void PreviewOverlay::onSnapshot()
     refreshHeat(true);
 }
 
+void PreviewOverlay::setFollow(bool follow)
+{
+    m_follow = follow;
+    m_followedTime = -1;
+    if (follow)
+        onTime();
+}
+
 void PreviewOverlay::onTime()
 {
+    const SnapshotPtr s = m_controller->current();
+    // Only a move of the time follows the robot: a replan after an edit leaves the level alone.
+    if (m_follow && s && s->plan && m_scene && s->pre->home().levelCount() > 1
+        && m_controller->time() != m_followedTime) {
+        m_followedTime = m_controller->time();
+        m_scene->setCurrentLevel(s->plan->levelAt(m_followedTime));
+    }
     m_trajectory->setTime(m_controller->time());
     m_legend->setTime(m_controller->time());
     refreshHeat(false);

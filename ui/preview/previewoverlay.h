@@ -46,6 +46,11 @@ public slots:
     /// A simulated run is drawn on the floor (what: which one; empty: none): the plan's path and
     /// robot step aside so that one robot and one clock are shown, and the legend says so.
     void setSimulationShown(const QString &what);
+    /// On several levels: as the scrubbed time moves (scrubbing, a click in the timeline,
+    /// playback) the canvas shows the level the robot is on then. On by default.
+    void setFollow(bool follow);
+public:
+    bool follows() const { return m_follow; }
 
 private:
     void onSnapshot();
@@ -62,6 +67,8 @@ private:
     int m_resident = -1;
     bool m_shown = true;
     QString m_simulation;
+    bool m_follow = true;
+    Seconds m_followedTime = -1;
     HeatValues m_heat;
     long long m_heatStep = -1; ///< the plan step the heat was evaluated for
 };

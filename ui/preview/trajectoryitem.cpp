@@ -62,6 +62,7 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
     const Floor &floor = snapshot->pre->floor();
     m_track = plan.track.empty() ? plan.waypoints : plan.track;
     m_start = plan.from >= 0 ? doc::qtPoint(floor.rep(plan.from)) : QPointF();
+    m_startLevel = plan.from >= 0 ? floor.level(plan.from) : 0;
     std::vector<int> badgeOf(size_t(floor.regionCount()), -1);
     int number = 0;
     for (const doc::PlanSequence &s : doc::planSequences(plan)) {
@@ -77,6 +78,7 @@ void TrajectoryItem::setSnapshot(const SnapshotPtr &snapshot)
             badge.label = RegionItem::labelOf(region);
             badge.subtitle = FloorScene::roomSubtitle(snapshot->pre->home(), region.id);
             badge.firstStart = s.start;
+            badge.level = floor.level(s.region);
             m_badges.push_back(badge);
         }
         Badge &badge = m_badges[size_t(b)];
@@ -137,6 +139,51 @@ void TrajectoryItem::setTime(Seconds t)
         update();
 }
 
+void TrajectoryItem::setLevel(int level)
+{
+    if (assignChanged(m_level, level))
+        update();
+}
+
+bool TrajectoryItem::robotShown() const
+{
+    return hasPlan() && m_snapshot->plan->levelAt(m_time) == m_level;
+}
+
+std::pair<std::vector<QPolygonF>, std::vector<QPolygonF>> TrajectoryItem::pathPieces() const
+{
+    struct Point { Seconds t; QPointF at; int level; };
+    std::vector<Point> points;
+    points.reserve(m_track.size() + 1);
+    const Point now{m_time, robotPosition(), hasPlan() ? m_snapshot->plan->levelAt(m_time) : 0};
+    bool nowAdded = false;
+    for (const Waypoint &w : m_track) {
+        if (!nowAdded && w.time > m_time) {
+            points.push_back(now);
+            nowAdded = true;
+        }
+        points.push_back({w.time, doc::qtPoint(w.position), w.level});
+    }
+    if (!nowAdded)
+        points.push_back(now);
+    // A ride (its ends on two levels) breaks the path: each level draws its own pieces.
+    std::vector<QPolygonF> passed, ahead;
+    for (size_t i = 0; i + 1 < points.size(); ++i) {
+        const Point &a = points[i], &b = points[i + 1];
+        if (a.level != m_level || b.level != m_level)
+            continue;
+        std::vector<QPolygonF> &pieces = b.t <= m_time ? passed : ahead;
+        if (pieces.empty() || pieces.back().isEmpty() || pieces.back().back() != a.at)
+            pieces.push_back(QPolygonF{a.at});
+        pieces.back() << b.at;
+    }
+    if (passed.empty() && now.level == m_level)
+        passed.push_back(QPolygonF{now.at}); // the path's first mark before the robot moves
+    if (ahead.empty() && now.level == m_level)
+        ahead.push_back(QPolygonF{now.at});
+    return {passed, ahead};
+}
+
 QPointF TrajectoryItem::robotPosition() const
 {
     return hasPlan() ? doc::qtPoint(m_snapshot->plan->positionAt(m_time)) : QPointF();
@@ -161,30 +208,37 @@ void TrajectoryItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, 
 
 void TrajectoryItem::paintPath(QPainter *p, const QTransform &toDevice) const
 {
-    const QPointF now = toDevice.map(robotPosition());
-    QPolygonF passed, ahead;
-    for (const Waypoint &w : m_track)
-        (w.time <= m_time ? passed : ahead) << toDevice.map(doc::qtPoint(w.position));
-    passed << now;
-    ahead.prepend(now);
+    auto [passedWorld, aheadWorld] = pathPieces();
+    std::vector<QPolygonF> passed, ahead;
+    for (const QPolygonF &piece : passedWorld)
+        passed.push_back(toDevice.map(piece));
+    for (const QPolygonF &piece : aheadWorld)
+        ahead.push_back(toDevice.map(piece));
 
     p->setBrush(Qt::NoBrush);
     p->setPen(QPen(kPassed, 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    p->drawPolyline(passed);
+    for (const QPolygonF &piece : passed)
+        p->drawPolyline(piece);
     p->setPen(QPen(QColor(255, 255, 255, 210), 7.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    p->drawPolyline(ahead);
+    for (const QPolygonF &piece : ahead)
+        p->drawPolyline(piece);
     p->setPen(QPen(doc::palette::path, 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    p->drawPolyline(ahead);
+    for (const QPolygonF &piece : ahead)
+        p->drawPolyline(piece);
 
     p->setPen(QPen(Qt::white, 1));
     p->setBrush(kPassed);
-    arrows(p, passed, 11);
+    for (const QPolygonF &piece : passed)
+        arrows(p, piece, 11);
     p->setBrush(doc::palette::path);
-    arrows(p, ahead, 14);
+    for (const QPolygonF &piece : ahead)
+        arrows(p, piece, 14);
 
-    p->setPen(QPen(doc::palette::start, 3.5));
-    p->setBrush(Qt::NoBrush);
-    p->drawEllipse(toDevice.map(m_start), 13, 13);
+    if (m_startLevel == m_level) {
+        p->setPen(QPen(doc::palette::start, 3.5));
+        p->setBrush(Qt::NoBrush);
+        p->drawEllipse(toDevice.map(m_start), 13, 13);
+    }
 }
 
 std::vector<QRectF> TrajectoryItem::badgeRects(const QTransform &toDevice, const QFont &font) const
@@ -229,6 +283,8 @@ void TrajectoryItem::paintBadges(QPainter *p, const QTransform &toDevice) const
     const std::vector<QRectF> rects = badgeRects(toDevice, f);
     for (size_t i = 0; i < m_badges.size(); ++i) {
         const Badge &b = m_badges[i];
+        if (b.level != m_level)
+            continue;
         const QRectF &r = rects[i];
         const bool done = b.lastEnd <= m_time;
         const bool active = b.firstStart <= m_time && m_time < b.lastEnd;
@@ -243,6 +299,8 @@ void TrajectoryItem::paintBadges(QPainter *p, const QTransform &toDevice) const
 
 void TrajectoryItem::paintRobot(QPainter *p, const QTransform &toDevice) const
 {
+    if (!robotShown())
+        return;
     const QPointF at = toDevice.map(robotPosition());
     p->setPen(QPen(QColor(255, 255, 255, 230), 3));
     p->setBrush(doc::palette::robot);

@@ -12,6 +12,7 @@
 #include <QPolygonF>
 #include <QStringList>
 
+#include <utility>
 #include <vector>
 
 namespace musb::ui {
@@ -28,6 +29,12 @@ public:
     /// The plan to draw (none: the item draws nothing).
     void setSnapshot(const SnapshotPtr &snapshot);
     void setTime(Seconds t);
+    /// The level drawn (SPEC §14): the path's parts on it, its rooms' badges, and the robot
+    /// while it is there.
+    void setLevel(int level);
+    int level() const { return m_level; }
+    /// Whether the robot at the scrubbed time is on the level drawn.
+    bool robotShown() const;
     /// The view's zoom: the path, badges and robot are sized in pixels, so the bounding
     /// rectangle's margin in metres grows as the view zooms out (0: not known, a 5 m margin).
     void setPixelsPerMetre(qreal pixelsPerMetre);
@@ -41,6 +48,8 @@ public:
     /// it would hide it and the room has space; those the robot marker would cover sit just above
     /// the marker instead, stacked kBadgeGap apart.
     std::vector<QRectF> badgeRects(const QTransform &toDevice, const QFont &font) const;
+    /// The path drawn on the level, in world metres: the passed pieces and those ahead.
+    std::pair<std::vector<QPolygonF>, std::vector<QPolygonF>> pathPieces() const;
     /// The robot marker's outer radius in device pixels (its ring and the white around it).
     static constexpr qreal kRobotRing = 16;
     static constexpr qreal kBadgeGap = 2;
@@ -60,6 +69,7 @@ private:
         Seconds lastEnd = 0;
         bool cut = false;
         QString text; ///< what the badge shows, made from numbers once
+        int level = 0;
     };
     /// A badge's size in device pixels for its text.
     static QSizeF badgeSize(const QFontMetricsF &fm, const QString &text);
@@ -73,6 +83,8 @@ private:
     std::vector<Waypoint> m_track;
     std::vector<Badge> m_badges;
     QPointF m_start;
+    int m_startLevel = 0;
+    int m_level = 0;
     QRectF m_content; ///< the track, the start and the badges' rooms, in metres
     QRectF m_bounds;  ///< m_content with the pixels' margin at m_pixelsPerMetre
     qreal m_pixelsPerMetre = 0;

@@ -3,6 +3,8 @@
 #include "canvas/floorgeometry.h"
 #include "canvas/floorview.h"
 #include "canvas/snapper.h"
+#include "canvas/floorscene.h"
+#include "canvas/shownlevel.h"
 #include "canvas/tooloverlay.h"
 #include "editing/additem.h"
 #include "editing/editordocument.h"
@@ -91,6 +93,7 @@ bool AbstractTool::addRoom(const QPolygonF &vertices)
     region.id = document->uniqueFeatureId(QStringLiteral("room-")).toStdString();
     region.name = document->uniqueRegionName(tr("Room %1"), QString::fromStdString(region.id).mid(5).toInt()).toStdString();
     region.classId = m_ctx.settings->newRoomClass.toStdString();
+    region.level = m_ctx.scene->currentLevelId();
     if (region.classId.empty() && !document->home().classes.empty())
         region.classId = document->home().classes.front().id;
     document->undoStack()->push(new doc::AddRegion(document, std::move(region)));

@@ -1,5 +1,7 @@
 #include "doorwaytool.h"
 
+#include "canvas/floorscene.h"
+#include "canvas/shownlevel.h"
 #include "canvas/tooloverlay.h"
 #include "editing/additem.h"
 #include "editing/editordocument.h"
@@ -15,7 +17,7 @@ DoorwayTool::DoorwayTool(EditorContext context, QObject *parent)
 std::optional<musb::Doorway> DoorwayTool::doorwayAt(QPointF p, double tolerance, bool wholeEdge) const
 {
     const musb::Home &home = m_ctx.document->home();
-    const auto wall = sharedWallNear(home, p, tolerance);
+    const auto wall = sharedWallNear(home, m_ctx.scene->currentLevel(), p, tolerance);
     if (!wall)
         return std::nullopt;
     const QLineF s = wall->segment;
@@ -35,6 +37,7 @@ std::optional<musb::Doorway> DoorwayTool::doorwayAt(QPointF p, double tolerance,
     door.between[1] = home.regions[static_cast<size_t>(wall->b)].id;
     door.a = musb::Point(a.x(), a.y());
     door.b = musb::Point(b.x(), b.y());
+    door.level = m_ctx.scene->currentLevelId();
     const QString base = QStringLiteral("door-%1-%2").arg(QString::fromStdString(door.between[0]),
                                                            QString::fromStdString(door.between[1]));
     door.id = (m_ctx.document->doorwayIndex(base) < 0 && m_ctx.document->regionIndex(base) < 0
@@ -50,7 +53,7 @@ std::optional<DoorwayTool::EndRef> DoorwayTool::endNear(QPointF p, double tolera
     double bestDistance = tolerance;
     const auto &doors = m_ctx.document->home().doorways;
     for (size_t d = 0; d < doors.size(); ++d)
-        for (int end = 0; end < 2; ++end) {
+        for (int end = 0; end < 2 && shownLevel(m_ctx.document->home(), doors[d].level, m_ctx.scene->currentLevel()); ++end) {
             const musb::Point &q = end == 0 ? doors[d].a : doors[d].b;
             const double dist = distance(p, QPointF(q.x(), q.y()));
             if (dist < bestDistance) {
@@ -134,7 +137,7 @@ void DoorwayTool::redraw(QPointF cursor, double tolerance, bool wholeEdge)
         const musb::Doorway &door = m_ctx.document->home().doorways[static_cast<size_t>(end->doorway)];
         const musb::Point &q = end->end == 0 ? door.a : door.b;
         o->addHandle(QPointF(q.x(), q.y()), ToolOverlay::HandleStyle::Hover);
-    } else if (const auto wall = sharedWallNear(m_ctx.document->home(), cursor, tolerance)) {
+    } else if (const auto wall = sharedWallNear(m_ctx.document->home(), m_ctx.scene->currentLevel(), cursor, tolerance)) {
         o->addLine(QPolygonF({wall->segment.p1(), wall->segment.p2()}), QColor(255, 150, 0), false, false, 5);
         if (const auto door = doorwayAt(cursor, tolerance, wholeEdge))
             o->addLine(QPolygonF({QPointF(door->a.x(), door->a.y()), QPointF(door->b.x(), door->b.y())}),

@@ -2,6 +2,7 @@
 
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
+#include "canvas/shownlevel.h"
 #include "canvas/regionitem.h"
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
@@ -129,7 +130,8 @@ void SelectTool::finishRubberBand(Qt::KeyboardModifiers modifiers)
     const QPolygonF band(m_band);
     for (size_t i = 0; i < home.regions.size(); ++i) {
         const QPolygonF ring = openRing(home.regions[i]);
-        if (!ring.boundingRect().intersects(m_band) || ring.intersected(band).isEmpty())
+        if (!shownLevel(home, home.regions[i].level, scene->currentLevel()) || !ring.boundingRect().intersects(m_band)
+            || ring.intersected(band).isEmpty())
             continue;
         const QString id = QString::fromStdString(home.regions[i].id);
         if (modifiers & Qt::ControlModifier)

@@ -4,6 +4,7 @@
 
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
+#include "canvas/shownlevel.h"
 #include "canvas/tooloverlay.h"
 #include "editing/editordocument.h"
 #include "editing/featureedit.h"
@@ -64,6 +65,8 @@ std::optional<VertexTool::VertexRef> VertexTool::vertexNear(QPointF p, double to
     double bestDistance = tolerance;
     const musb::Home &home = m_ctx.document->home();
     for (size_t r = 0; r < home.regions.size(); ++r) {
+        if (!shownLevel(home, home.regions[r].level, m_ctx.scene->currentLevel()))
+            continue;
         const auto &ring = home.regions[r].polygon.outer();
         for (size_t v = 0; v + 1 < ring.size(); ++v) {
             const double d = std::hypot(ring[v].x() - p.x(), ring[v].y() - p.y());
@@ -139,7 +142,7 @@ void VertexTool::mouseReleased(const ToolEvent &event)
         const musb::Home &home = m_ctx.document->home();
         for (size_t r = 0; r < home.regions.size(); ++r) {
             const QPolygonF ring = openRing(home.regions[r]);
-            for (int v = 0; v < ring.size(); ++v)
+            for (int v = 0; v < ring.size() && shownLevel(home, home.regions[r].level, m_ctx.scene->currentLevel()); ++v)
                 if (band.contains(ring[v]))
                     m_selected.insert({static_cast<int>(r), v});
         }
@@ -161,7 +164,7 @@ void VertexTool::mouseDoubleClicked(const ToolEvent &event)
 
 void VertexTool::insertVertexAt(QPointF p, double tolerance)
 {
-    const std::optional<VertexRef> inserted = m_verbs.insertVertexNear(p, tolerance);
+    const std::optional<VertexRef> inserted = m_verbs.insertVertexNear(p, tolerance, m_ctx.scene->currentLevel());
     if (!inserted)
         return;
     m_selected = {*inserted};

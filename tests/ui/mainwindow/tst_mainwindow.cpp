@@ -198,8 +198,8 @@ private slots:
         QVERIFY(picked < 0 || home.levelIndex(home.regions[static_cast<size_t>(picked)].level) == 0);
         // The wall between rooms 101 and 102 upstairs lies inside the dining hall below: no door
         // can go there on the ground floor's drawing; the corridor's walls below can take one.
-        QVERIFY(!musb::ui::sharedWallNear(home, QPointF(3.5, 9.5), 0.3));
-        const auto corridor = musb::ui::sharedWallNear(home, QPointF(3.25, 5.0), 0.3);
+        QVERIFY(!musb::ui::sharedWallNear(home, 0, QPointF(3.5, 9.5), 0.3));
+        const auto corridor = musb::ui::sharedWallNear(home, 0, QPointF(3.25, 5.0), 0.3);
         QVERIFY(corridor);
         QCOMPARE(home.levelIndex(home.regions[static_cast<size_t>(corridor->a)].level), 0);
         QCOMPARE(home.levelIndex(home.regions[static_cast<size_t>(corridor->b)].level), 0);
