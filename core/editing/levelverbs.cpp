@@ -75,10 +75,9 @@ int LevelVerbs::addLevel(const QString &name) const
     level.id = "L" + std::to_string(n);
     level.name = (name.isEmpty() ? defaultLevelName(index) : name).toStdString();
     level.elevation = home.levels.back().elevation + 3.0;
+    const QString text = verbText(QT_TRANSLATE_NOOP("musb::doc::LevelVerbs", "Add level %1")).arg(QString::fromStdString(level.name));
     home.levels.push_back(std::move(level));
-    m_doc->undoStack()->push(new ChangeLevels(m_doc, verbText(QT_TRANSLATE_NOOP("musb::doc::LevelVerbs", "Add level %1"))
-                                                         .arg(QString::fromStdString(home.levels.back().name)),
-                                              std::move(home)));
+    m_doc->undoStack()->push(new ChangeLevels(m_doc, text, std::move(home)));
     return index;
 }
 

@@ -8,6 +8,7 @@
 #include "editing/featureedit.h"
 #include "editing/removeresident.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -37,6 +38,7 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
     , m_id(new QLineEdit)
     , m_name(new QLineEdit)
     , m_speed(new QDoubleSpinBox)
+    , m_stairs(new QCheckBox(tr("Can use stairs")))
     , m_room(new QComboBox)
     , m_pick(new QToolButton)
     , m_absences(new QTableWidget(0, 3))
@@ -66,6 +68,8 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
     form->addRow(tr("Id"), m_id);
     form->addRow(tr("Name"), m_name);
     form->addRow(tr("Speed"), m_speed);
+    m_stairs->setToolTip(tr("Off: this resident changes floors by lift only"));
+    form->addRow(QString(), m_stairs);
     form->addRow(tr("Private room"), roomRow);
     QHBoxLayout *absenceButtons = buttonRow({addAbsence, removeAbsence});
     auto *layout = new QVBoxLayout(this);
@@ -99,6 +103,9 @@ ResidentsPanel::ResidentsPanel(doc::EditorDocument *document, FloorScene *scene,
     const int speedKey = doc::FeatureEdit::newMergeKey();
     connect(m_speed, &QDoubleSpinBox::valueChanged, this, [this, speedKey](double v) {
         commit(tr("Change walking speed"), [&](musb::Resident &r) { r.speed = v; }, speedKey + 1000000 * m_current);
+    });
+    connect(m_stairs, &QCheckBox::toggled, this, [this](bool on) {
+        commit(tr("Change stairs use"), [&](musb::Resident &r) { r.stairs = on; });
     });
     connect(m_room, &QComboBox::activated, this, [this] {
         if (m_room->currentData().toString() == QLatin1String(kNewRoom))
@@ -174,8 +181,9 @@ void ResidentsPanel::refreshForm()
     m_updating = true;
     const musb::Home &home = m_doc->home();
     const bool valid = m_current >= 0;
-    for (QWidget *w : std::initializer_list<QWidget *>{m_id, m_name, m_speed, m_room, m_pick, m_absences})
+    for (QWidget *w : std::initializer_list<QWidget *>{m_id, m_name, m_speed, m_stairs, m_room, m_pick, m_absences})
         w->setEnabled(valid);
+    m_stairs->setVisible(home.levelCount() > 1);
     m_room->clear();
     m_absences->setRowCount(0);
     if (valid) {
@@ -183,6 +191,7 @@ void ResidentsPanel::refreshForm()
         m_id->setText(QString::fromStdString(r.id));
         m_name->setText(QString::fromStdString(r.name));
         m_speed->setValue(r.speed);
+        m_stairs->setChecked(r.stairs);
         m_room->addItem(tr("(none)"), QString());
         // Only private rooms: a resident's room must be of the private class (SPEC §4); rooms
         // another resident has are shown but cannot be chosen.

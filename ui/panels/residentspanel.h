@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLineEdit;
@@ -29,6 +30,7 @@ class ResidentsPanel final : public QWidget
 {
     Q_OBJECT
 public:
+    QCheckBox *stairsBox() const { return m_stairs; }
     enum AbsenceColumn { From, To, Reason };
 
     ResidentsPanel(doc::EditorDocument *document, FloorScene *scene, QWidget *parent = nullptr);
@@ -64,6 +66,7 @@ private:
     QLineEdit *m_id;
     QLineEdit *m_name;
     QDoubleSpinBox *m_speed;
+    QCheckBox *m_stairs; ///< "can use stairs": shown for a home with several levels (SPEC §14)
     QComboBox *m_room;
     QToolButton *m_pick;
     QTableWidget *m_absences;
