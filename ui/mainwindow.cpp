@@ -466,6 +466,15 @@ void MainWindow::connectSimulation()
     if (!simulation || !simulation->overlay())
         return;
     connect(simulation, &SimulationPanel::playbackTimeChanged, m_preview, &PreviewController::setTime);
+    // Playback on a building shows the level the simulated robot is on (after the preview has
+    // followed its plan's robot: the simulated one may be elsewhere).
+    connect(simulation, &SimulationPanel::playbackTimeChanged, this, [this, simulation] {
+        const auto run = simulation->currentRun();
+        if (!m_previewOverlay->follows() || !run || run->floor().levelCount() < 2 || !simulation->overlay()->isVisible())
+            return;
+        if (const TraceFrame *f = simulation->overlay()->frame(); f && f->robotRegion >= 0)
+            m_scene->setCurrentLevel(run->floor().level(f->robotRegion));
+    });
     auto follow = [this, simulation] {
         const auto run = simulation->currentRun();
         const bool shown = simulation->overlay() && simulation->overlay()->isVisible() && run;

@@ -31,10 +31,13 @@ void SimulationOverlayItem::setRun(std::shared_ptr<const SimulationRun> run)
     prepareGeometryChange();
     m_run = std::move(run);
     m_trail.clear();
+    m_trailLevel.clear();
     m_bounds = {};
     if (m_run) {
-        for (const TraceFrame &f : m_run->result.trace)
+        for (const TraceFrame &f : m_run->result.trace) {
             m_trail << doc::qtPoint(f.robot);
+            m_trailLevel.push_back(f.robotRegion >= 0 ? m_run->floor().level(f.robotRegion) : -1);
+        }
         for (const Region &r : m_run->home().regions)
             for (const Point &p : r.polygon.outer())
                 m_bounds |= QRectF(doc::qtPoint(p), QSizeF(0.01, 0.01));
@@ -48,6 +51,25 @@ void SimulationOverlayItem::setTime(Seconds t)
 {
     m_time = t;
     update();
+}
+
+void SimulationOverlayItem::setLevel(int level)
+{
+    m_level = level;
+    update();
+}
+
+bool SimulationOverlayItem::onLevel(RegionIndex region) const
+{
+    if (region < 0)
+        return m_run && m_run->floor().levelCount() == 1;
+    return m_run && m_run->floor().level(region) == m_level;
+}
+
+bool SimulationOverlayItem::robotShown() const
+{
+    const TraceFrame *f = frame();
+    return f && onLevel(f->robotRegion);
 }
 
 const TraceFrame *SimulationOverlayItem::frame() const
@@ -109,7 +131,16 @@ void SimulationOverlayItem::paint(QPainter *painter, const QStyleOptionGraphicsI
     trail.setCosmetic(true);
     painter->setPen(trail);
     painter->setBrush(Qt::NoBrush);
-    painter->drawPolyline(m_trail.constData(), int(std::min(shown, m_trail.size())));
+    // On a building, each level draws the trail's pieces on it (a ride breaks it).
+    const qsizetype count = std::min(shown, m_trail.size());
+    for (qsizetype from = 0; from < count;) {
+        qsizetype to = from;
+        while (to + 1 < count && m_trailLevel[size_t(to + 1)] == m_trailLevel[size_t(from)])
+            ++to;
+        if (m_trailLevel[size_t(from)] == m_level || m_run->floor().levelCount() == 1)
+            painter->drawPolyline(m_trail.constData() + from, int(to - from + 1));
+        from = to + 1;
+    }
     paintEvents(painter);
     paintResidents(painter, *f);
     paintRobot(painter, *f);
@@ -126,12 +157,16 @@ void SimulationOverlayItem::paintEvents(QPainter *p) const
         if (!d.queried || d.available || d.first > m_time)
             continue;
         const TraceFrame *at = m_run->frameAt(d.first);
+        if (!onLevel(at->residentRegions[size_t(d.resident)]))
+            continue;
         ring.setColor(statusColour(Status::MetUnavailable));
         p->setPen(ring);
         p->drawEllipse(doc::qtPoint(at->residents[size_t(d.resident)]), 0.7, 0.7);
     }
     for (const SimFound &found : m_run->result.found) {
         if (found.time > m_time)
+            continue;
+        if (const TraceFrame *at = m_run->frameAt(found.time); at && !onLevel(at->robotRegion))
             continue;
         ring.setColor(statusColour(Status::Found));
         p->setPen(ring);
@@ -145,8 +180,8 @@ void SimulationOverlayItem::paintResidents(QPainter *p, const TraceFrame &f) con
     outline.setCosmetic(true);
     p->setPen(outline);
     for (size_t i = 0; i < f.residents.size(); ++i) {
-        if (f.residentRegions[i] < 0)
-            continue; // absent that day
+        if (f.residentRegions[i] < 0 || !onLevel(f.residentRegions[i]))
+            continue; // absent that day, or on another level
         const Status s = status(int(i));
         p->setBrush(statusColour(s));
         const qreal radius = s == Status::NotQueried ? kResidentRadius * 0.75 : kResidentRadius;
@@ -156,6 +191,8 @@ void SimulationOverlayItem::paintResidents(QPainter *p, const TraceFrame &f) con
 
 void SimulationOverlayItem::paintRobot(QPainter *p, const TraceFrame &f) const
 {
+    if (!onLevel(f.robotRegion))
+        return;
     const qreal range = m_run->home().params.sensingRange;
     QPen dashed(QColor(0x1f, 0x4f, 0xd0, 160), 1.5, Qt::DashLine);
     dashed.setCosmetic(true);
@@ -183,7 +220,7 @@ void SimulationOverlayItem::paintLabels(QPainter *p, const TraceFrame &f) const
     const qreal offset = std::max(6.0, toDevice.m11() * kResidentRadius + 3);
     const Home &home = m_run->home();
     for (size_t i = 0; i < f.residents.size(); ++i) {
-        if (f.residentRegions[i] < 0)
+        if (f.residentRegions[i] < 0 || !onLevel(f.residentRegions[i]))
             continue;
         const Status s = status(int(i));
         const Resident &r = home.residents[i];
@@ -196,9 +233,11 @@ void SimulationOverlayItem::paintLabels(QPainter *p, const TraceFrame &f) const
         doc::haloText(*p, at, label, s == Status::NotQueried ? other : wanted,
                       s == Status::NotQueried ? QColor(0x55, 0x55, 0x55) : statusColour(s).darker(130), halo);
     }
-    const QPointF robot = toDevice.map(doc::qtPoint(f.robot));
-    doc::haloText(*p, robot + QPointF(-fm.horizontalAdvance(tr("Robot")) / 2, -toDevice.m11() * kRobotRadius - 5),
-                  tr("Robot"), wanted, kRobot, halo);
+    if (onLevel(f.robotRegion)) {
+        const QPointF robot = toDevice.map(doc::qtPoint(f.robot));
+        doc::haloText(*p, robot + QPointF(-fm.horizontalAdvance(tr("Robot")) / 2, -toDevice.m11() * kRobotRadius - 5),
+                      tr("Robot"), wanted, kRobot, halo);
+    }
     p->restore();
 }
 

@@ -9,6 +9,7 @@
 #include <QPolygonF>
 
 #include <memory>
+#include <vector>
 
 namespace musb::ui {
 
@@ -22,6 +23,12 @@ public:
     void setRun(std::shared_ptr<const SimulationRun> run);
     const SimulationRun *run() const { return m_run.get(); }
     void setTime(Seconds t);
+    /// The level drawn (SPEC §14): the robot, residents and trail on it; someone in a lift or on
+    /// the stairs (no region) is on none.
+    void setLevel(int level);
+    int level() const { return m_level; }
+    /// Whether the robot of the frame shown is on the level drawn.
+    bool robotShown() const;
     Seconds time() const { return m_time; }
     /// The frame drawn (null without a run).
     const TraceFrame *frame() const;
@@ -45,6 +52,9 @@ private:
     std::shared_ptr<const SimulationRun> m_run;
     Seconds m_time = 0;
     QPolygonF m_trail; ///< the robot at every trace frame
+    std::vector<int> m_trailLevel; ///< and its level there (-1: riding)
+    int m_level = 0;
+    bool onLevel(RegionIndex region) const;
     QRectF m_bounds;
 };
 

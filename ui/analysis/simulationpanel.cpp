@@ -107,6 +107,11 @@ SimulationPanel::SimulationPanel(FloorScene *scene, QWidget *parent)
         m_overlay = new SimulationOverlayItem;
         m_overlay->setVisible(false);
         m_scene->addItem(m_overlay);
+        m_overlay->setLevel(m_scene->currentLevel());
+        connect(m_scene, &FloorScene::currentLevelChanged, this, [this](int level) {
+            if (m_overlay)
+                m_overlay->setLevel(level);
+        });
     }
     connect(m_run, &QPushButton::clicked, this, &SimulationPanel::runSimulation);
     connect(m_play, &QToolButton::toggled, this, &SimulationPanel::setPlaying);

@@ -55,6 +55,10 @@ QDockWidget *installRobotDock(QMainWindow &window, FloorScene &scene, PreviewCon
     scene.addItem(pose);
     QObject::connect(panel, &RobotPanel::robotPoseChanged, pose, &RobotPoseItem::setPose);
     QObject::connect(panel, &RobotPanel::linkLive, pose, &RobotPoseItem::setLive);
+    // Drawn on the level the robot is on, in that level's frame.
+    auto showPose = [&scene, panel, pose] { pose->setOnShownLevel(panel->robotLevel() == scene.currentLevel()); };
+    QObject::connect(panel, &RobotPanel::robotLevelChanged, pose, showPose);
+    QObject::connect(&scene, &FloorScene::currentLevelChanged, pose, showPose);
     auto *path = new RobotPlanItem;
     scene.addItem(path);
     QObject::connect(panel, &RobotPanel::robotPathChanged, pose, [path](const QPolygonF &p) { path->setPlanPath(p); });

@@ -466,7 +466,7 @@ void RobotPanel::onPose(const robot::RobotPose &pose)
     if (!m_pre)
         return;
     const Floor &floor = m_pre->floor();
-    const RegionIndex r = floor.regionAt(Point(pose.pose.x, pose.pose.y));
+    const RegionIndex r = floor.regionAt(Point(pose.pose.x, pose.pose.y), std::min(m_level, floor.levelCount() - 1));
     if (r < 0)
         return; // between maps or off the floor: still in the last region as far as we know
     const QString id = qs(floor.regionId(r));
@@ -474,6 +474,15 @@ void RobotPanel::onPose(const robot::RobotPose &pose)
         m_region = id;
         emit robotRegionChanged(id);
     }
+}
+
+void RobotPanel::setRobotLevel(int level)
+{
+    if (level == m_level)
+        return;
+    m_level = level;
+    m_region.clear();
+    emit robotLevelChanged(level);
 }
 
 // --- the search ---------------------------------------------------------------------------------

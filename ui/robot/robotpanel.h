@@ -92,8 +92,15 @@ public slots:
     /// Trusts the certificate shown (remembered for this host and port) and connects again.
     void acceptCertificate();
     void rejectCertificate();
+    /// The level the robot is on (SPEC §14): its poses are in that level's map frame. A ride
+    /// changes it; the link reports that, until then the robot stays where it was.
+    void setRobotLevel(int level);
+
+public:
+    int robotLevel() const { return m_level; }
 
 signals:
+    void robotLevelChanged(int level);
     /// The robot's pose entered another region of the floor.
     void robotRegionChanged(const QString &regionId);
     /// Every pose the link passes on (already coalesced by the client), map frame.
@@ -166,6 +173,7 @@ private:
     std::unique_ptr<robot::DatabaseRecorder> m_recorder;
     std::unique_ptr<robot::SearchSession> m_session;
     QString m_region;                                   ///< the region the robot was last in
+    int m_level = 0;                                    ///< the level it is on
     QElapsedTimer m_detectionClock;                     ///< since the last detection arrived
     std::vector<double> m_replanMs;
 };

@@ -132,8 +132,15 @@ void RobotPoseItem::applyPending()
     // The scene's y axis is the map's (the view flips it), so a rotation by yaw turns +x to heading.
     setRotation(m_pendingYaw * 180.0 / std::numbers::pi);
     m_marker->setState(m_shownYaw, m_live, label());
-    setVisible(true);
+    m_hasPose = true;
+    setVisible(m_onLevel);
     ++m_moves;
+}
+
+void RobotPoseItem::setOnShownLevel(bool on)
+{
+    m_onLevel = on;
+    setVisible(m_hasPose && on);
 }
 
 void RobotPoseItem::setLive(bool live)

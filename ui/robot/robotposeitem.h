@@ -29,6 +29,9 @@ public:
     int moves() const { return m_moves; }
     /// A live link draws the robot solid; without one, its last known pose is drawn hollow.
     void setLive(bool live);
+    /// Whether the robot is on the level the canvas shows (SPEC §14); drawn only there.
+    void setOnShownLevel(bool on);
+    bool isOnShownLevel() const { return m_onLevel; }
     bool isLive() const { return m_live; }
     /// The marker's label ("Robot", "Robot (last seen)"): what the user reads beside it.
     QString label() const;
@@ -44,6 +47,8 @@ private:
     double m_pendingYaw = 0;
     double m_shownYaw = 0;
     bool m_live = false;
+    bool m_onLevel = true;
+    bool m_hasPose = false;
     int m_moves = 0;
     QTimer m_frame;
     RobotMarker *m_marker = nullptr;

@@ -6,12 +6,18 @@
 #include "../studiotesthomes.h"
 #include "../studiotestsupport.h"
 
+#include "analysis/experimentdialog.h"
+#include "analysis/simulationoverlayitem.h"
+#include "analysis/simulationpanel.h"
+#include "analysis/simulationrun.h"
 #include "canvas/connectoritem.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "canvas/levelbar.h"
 #include "canvas/regionitem.h"
+#include "document/homefile.h"
 #include "document/plansequence.h"
+#include "planning/planner.h"
 #include "editing/editordocument.h"
 #include "homesession.h"
 #include "mainwindow.h"
@@ -33,11 +39,15 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QLineEdit>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QTabBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -336,6 +346,59 @@ private slots:
         QCOMPARE(chance.size(), size_t(3));
         QVERIFY(std::abs(chance[0] + chance[1] + chance[2] - 1) < 1e-6);
         QVERIFY(chance[1] > 0.5); // both sought residents are in their rooms on the first floor
+    }
+
+    void simulationPlaysOnTheRobotsLevel()
+    {
+        auto w = buildingWithPlan();
+        QVERIFY(w);
+        SimulationPanel *panel = w->findChild<SimulationPanel *>();
+        QVERIFY(panel && panel->overlay());
+        if (auto *dock = w->findChild<QDockWidget *>(QStringLiteral("simulationDock")))
+            dock->show();
+        panel->setSnapshot(w->preview()->current());
+        QSignalSpy done(panel, &SimulationPanel::simulationFinished);
+        panel->runSimulation();
+        QVERIFY(done.wait(120000));
+        const auto run = panel->currentRun();
+        QVERIFY(run);
+        // Some frame of the run is upstairs: playing to it shows that level, robot drawn there.
+        const TraceFrame *upstairs = nullptr;
+        for (const TraceFrame &f : run->result.trace)
+            if (f.robotRegion >= 0 && run->floor().level(f.robotRegion) > 0) {
+                upstairs = &f;
+                break;
+            }
+        QVERIFY2(upstairs, "the simulated robot never left the ground floor");
+        panel->overlay()->setVisible(true);
+        panel->setTime(upstairs->time);
+        QCOMPARE(w->scene()->currentLevel(), run->floor().level(upstairs->robotRegion));
+        QCOMPARE(panel->overlay()->level(), w->scene()->currentLevel());
+        QVERIFY(panel->overlay()->robotShown());
+        w->previewOverlay()->setFollow(false);
+        w->scene()->setCurrentLevel(run->floor().level(upstairs->robotRegion) == 0 ? 1 : 0);
+        QVERIFY(!panel->overlay()->robotShown());
+    }
+
+    void experimentTakesABuilding()
+    {
+        doc::LoadResult loaded = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json"));
+        QVERIFY(loaded.ok());
+        auto pre = std::make_shared<Precomputation>(loaded.document->home, *Date::parse("2024-03-04"));
+        ExperimentDialog dialog(pre);
+        dialog.nsEdit()->setText(QStringLiteral("2"));
+        dialog.deadlinesEdit()->setText(QStringLiteral("10"));
+        dialog.runsBox()->setValue(1);
+        for (const char *name : {"musb-belief", "random", "wiw"})
+            if (QCheckBox *box = dialog.strategyBox(QString::fromLatin1(name)))
+                box->setChecked(false);
+        QVERIFY(dialog.strategyBox(QStringLiteral("musb"))->isChecked());
+        QSignalSpy done(&dialog, &ExperimentDialog::experimentFinished);
+        QTest::mouseClick(dialog.runButton(), Qt::LeftButton);
+        QVERIFY(done.wait(120000));
+        QVERIFY(dialog.result());
+        QCOMPARE(dialog.result()->runs.size(), size_t(1));
+        QCOMPARE(dialog.table()->rowCount(), 1);
     }
 
     void exportedPdfHasAPagePerLevel()
