@@ -62,6 +62,10 @@
         <source>there is no plan to export yet</source>
         <translation>es gibt noch keinen Plan zum Exportieren</translation>
     </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -249,6 +253,85 @@
     </message>
 </context>
 <context>
+    <name>musb::doc::LevelVerbs</name>
+    <message>
+        <source>lift</source>
+        <translation>Aufzug</translation>
+    </message>
+    <message>
+        <source>stairs</source>
+        <translation>Treppe</translation>
+    </message>
+    <message>
+        <source>Ground floor</source>
+        <translation>Erdgeschoss</translation>
+    </message>
+    <message>
+        <source>First floor</source>
+        <translation>Erster Stock</translation>
+    </message>
+    <message>
+        <source>Second floor</source>
+        <translation>Zweiter Stock</translation>
+    </message>
+    <message>
+        <source>Third floor</source>
+        <translation>Dritter Stock</translation>
+    </message>
+    <message>
+        <source>Fourth floor</source>
+        <translation>Vierter Stock</translation>
+    </message>
+    <message>
+        <source>Floor %1</source>
+        <translation>Etage %1</translation>
+    </message>
+    <message>
+        <source>Add level %1</source>
+        <translation>Etage %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Rename level</source>
+        <translation>Etage umbenennen</translation>
+    </message>
+    <message>
+        <source>Change a level&apos;s elevation</source>
+        <translation>Höhe einer Etage ändern</translation>
+    </message>
+    <message>
+        <source>Remove a level&apos;s map underlay</source>
+        <translation>Hintergrundkarte einer Etage entfernen</translation>
+    </message>
+    <message>
+        <source>Set a level&apos;s map underlay</source>
+        <translation>Hintergrundkarte einer Etage setzen</translation>
+    </message>
+    <message>
+        <source>Move level up</source>
+        <translation>Etage nach oben verschieben</translation>
+    </message>
+    <message>
+        <source>Move level down</source>
+        <translation>Etage nach unten verschieben</translation>
+    </message>
+    <message>
+        <source>Remove level %1</source>
+        <translation>Etage %1 entfernen</translation>
+    </message>
+    <message>
+        <source>Add %1</source>
+        <translation>%1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>%1 ändern</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>%1 entfernen</translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::AbstractTool</name>
     <message>
         <source>A room needs at least three corners and some area.</source>
@@ -316,6 +399,60 @@
     <message>
         <source>Refused: %1.</source>
         <translation>Abgelehnt: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::ConnectorTool</name>
+    <message>
+        <source>Lift</source>
+        <translation>Aufzug</translation>
+    </message>
+    <message>
+        <source>Stairs</source>
+        <translation>Treppe</translation>
+    </message>
+    <message>
+        <source>Stairs: click inside the room at one end of the stairs.</source>
+        <translation>Treppe: in den Raum an einem Ende der Treppe klicken.</translation>
+    </message>
+    <message>
+        <source>Stairs: go to the other level (Page Up / Page Down) and click the other end.</source>
+        <translation>Treppe: zur anderen Etage wechseln (Bild auf / Bild ab) und das andere Ende anklicken.</translation>
+    </message>
+    <message>
+        <source>Lift: click inside the room at the lift&apos;s door.</source>
+        <translation>Aufzug: in den Raum an der Aufzugstür klicken.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Lift: %n stop(s) placed. Go to another level (Page Up / Page Down) and click its door there; Enter when done, Esc cancels.</source>
+        <translation>
+            <numerusform>Aufzug: %n Halt platziert. Zu einer anderen Etage wechseln (Bild auf / Bild ab) und dort die Tür anklicken; Eingabe beendet, Esc bricht ab.</numerusform>
+            <numerusform>Aufzug: %n Halte platziert. Zu einer anderen Etage wechseln (Bild auf / Bild ab) und dort die Tür anklicken; Eingabe beendet, Esc bricht ab.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Click inside a room: the stop&apos;s door opens into it.</source>
+        <translation>In einen Raum klicken: die Tür des Halts öffnet sich in ihn.</translation>
+    </message>
+    <message>
+        <source>A lift or stairs needs stops on two levels at least.</source>
+        <translation>Ein Aufzug oder eine Treppe braucht Halte auf mindestens zwei Etagen.</translation>
+    </message>
+    <message>
+        <source>Lift %1</source>
+        <translation>Aufzug %1</translation>
+    </message>
+    <message>
+        <source>Stairs %1</source>
+        <translation>Treppe %1</translation>
+    </message>
+    <message>
+        <source>%1 placed: set its times in the Levels panel.</source>
+        <translation>%1 platziert: die Zeiten im Bereich „Etagen“ einstellen.</translation>
+    </message>
+    <message>
+        <source>stop %1</source>
+        <translation>Halt %1</translation>
     </message>
 </context>
 <context>
@@ -940,6 +1077,197 @@ Bereiche</translation>
     </message>
 </context>
 <context>
+    <name>musb::ui::LevelBar</name>
+    <message>
+        <source>Show other levels faintly</source>
+        <translation>Andere Etagen blass zeigen</translation>
+    </message>
+    <message>
+        <source>Level:</source>
+        <translation>Etage:</translation>
+    </message>
+    <message>
+        <source>The level shown and edited (Page Up / Page Down)</source>
+        <translation>Die gezeigte und bearbeitete Etage (Bild auf / Bild ab)</translation>
+    </message>
+    <message>
+        <source>Draws the other levels&apos; rooms faintly under this one, to line up the walls</source>
+        <translation>Zeigt die Räume der anderen Etagen blass unter dieser, um Wände auszurichten</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%n problem(s))</source>
+        <translation>
+            <numerusform>%1 (%n Problem)</numerusform>
+            <numerusform>%1 (%n Probleme)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1, elevation %2 m</source>
+        <translation>%1, Höhe %2 m</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::LevelOverview</name>
+    <message>
+        <source>No plan to show yet: choose residents to find in the Search panel.</source>
+        <translation>Noch kein Plan: Wählen Sie im Bereich „Suche“ die zu suchenden Bewohner:innen.</translation>
+    </message>
+    <message>
+        <source>This home has one level: the canvas shows all of it.</source>
+        <translation>Diese Einrichtung hat eine Etage: die Zeichenfläche zeigt sie ganz.</translation>
+    </message>
+    <message>
+        <source>sought residents here: %1%</source>
+        <translation>Gesuchte hier: %1 %</translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::LevelsPanel</name>
+    <message>
+        <source>Add level</source>
+        <translation>Etage hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Hoch</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Runter</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Wählen…</translation>
+    </message>
+    <message>
+        <source>The robot may ride it</source>
+        <translation>Der Roboter darf ihn benutzen</translation>
+    </message>
+    <message>
+        <source>Levels (top floor first)</source>
+        <translation>Etagen (oberste zuerst)</translation>
+    </message>
+    <message>
+        <source>Adds a floor above the top one; draw its rooms once it is shown</source>
+        <translation>Fügt über der obersten eine Etage hinzu; sobald sie gezeigt wird, ihre Räume zeichnen</translation>
+    </message>
+    <message>
+        <source>Moves the level up the building</source>
+        <translation>Verschiebt die Etage im Gebäude nach oben</translation>
+    </message>
+    <message>
+        <source>Moves the level down the building</source>
+        <translation>Verschiebt die Etage im Gebäude nach unten</translation>
+    </message>
+    <message>
+        <source>Removes a level with nothing on it</source>
+        <translation>Entfernt eine leere Etage</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Elevation</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <source>Map underlay</source>
+        <translation>Hintergrundkarte</translation>
+    </message>
+    <message>
+        <source>Lifts and stairs</source>
+        <translation>Aufzüge und Treppen</translation>
+    </message>
+    <message>
+        <source>Place lift</source>
+        <translation>Aufzug platzieren</translation>
+    </message>
+    <message>
+        <source>Place stairs</source>
+        <translation>Treppe platzieren</translation>
+    </message>
+    <message>
+        <source>Click the lift&apos;s door on each level in turn (Page Up / Page Down between them), then Enter</source>
+        <translation>Die Aufzugstür auf jeder Etage nacheinander anklicken (dazwischen Bild auf / Bild ab), dann Eingabe</translation>
+    </message>
+    <message>
+        <source>Click the stairs&apos; lower end, change level, click its upper end</source>
+        <translation>Unteres Treppenende anklicken, Etage wechseln, oberes Ende anklicken</translation>
+    </message>
+    <message>
+        <source>e.g. 10:00–10:30, 14:00–14:15</source>
+        <translation>z. B. 10:00–10:30, 14:00–14:15</translation>
+    </message>
+    <message>
+        <source>Mean wait</source>
+        <translation>Mittlere Wartezeit</translation>
+    </message>
+    <message>
+        <source>Doors</source>
+        <translation>Türen</translation>
+    </message>
+    <message>
+        <source>Ride per level</source>
+        <translation>Fahrt je Etage</translation>
+    </message>
+    <message>
+        <source>Per flight</source>
+        <translation>Je Treppenlauf</translation>
+    </message>
+    <message>
+        <source>Out of service</source>
+        <translation>Außer Betrieb</translation>
+    </message>
+    <message>
+        <source>%1 added: draw its rooms, then place a lift or stairs to join it.</source>
+        <translation>%1 hinzugefügt: ihre Räume zeichnen, dann einen Aufzug oder eine Treppe zur Verbindung platzieren.</translation>
+    </message>
+    <message>
+        <source>Only an empty level can be removed: delete its rooms, doors and stops first.</source>
+        <translation>Nur eine leere Etage kann entfernt werden: zuerst ihre Räume, Durchgänge und Halte löschen.</translation>
+    </message>
+    <message>
+        <source>Open nav2 map</source>
+        <translation>nav2-Karte öffnen</translation>
+    </message>
+    <message>
+        <source>nav2 maps (*.yaml *.yml)</source>
+        <translation>nav2-Karten (*.yaml *.yml)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 — %n room(s)</source>
+        <translation>
+            <numerusform>%1 — %n Raum</numerusform>
+            <numerusform>%1 — %n Räume</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>lift</source>
+        <translation>Aufzug</translation>
+    </message>
+    <message>
+        <source>stairs</source>
+        <translation>Treppe</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>Out of service: give times as 10:00–10:30, separated by commas.</source>
+        <translation>Außer Betrieb: Zeiten als 10:00–10:30 angeben, durch Kommas getrennt.</translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::MainWindow</name>
     <message>
         <source>x %1 m  y %2 m</source>
@@ -1125,6 +1453,30 @@ Bereiche</translation>
         <source>%1, seed %2</source>
         <translation>%1, Startwert %2</translation>
     </message>
+    <message>
+        <source>Level &amp;up</source>
+        <translation>Etage &amp;hoch</translation>
+    </message>
+    <message>
+        <source>Level &amp;down</source>
+        <translation>Etage &amp;runter</translation>
+    </message>
+    <message>
+        <source>Show &amp;other levels faintly</source>
+        <translation>&amp;Andere Etagen blass zeigen</translation>
+    </message>
+    <message>
+        <source>Levels</source>
+        <translation>Etagen</translation>
+    </message>
+    <message>
+        <source>Level: %1</source>
+        <translation>Etage: %1</translation>
+    </message>
+    <message>
+        <source>All levels</source>
+        <translation>Alle Etagen</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::MeasureTool</name>
@@ -1166,6 +1518,14 @@ Bereiche</translation>
     <message>
         <source>No plan to show yet: choose residents to find in the Search panel.</source>
         <translation>Noch kein Plan: Wählen Sie im Bereich „Suche“ die zu suchenden Bewohner:innen.</translation>
+    </message>
+    <message>
+        <source>%1 → %2, %3</source>
+        <translation>%1 → %2, %3</translation>
+    </message>
+    <message>
+        <source>%1 → %2</source>
+        <translation>%1 → %2</translation>
     </message>
 </context>
 <context>
@@ -1382,6 +1742,14 @@ Bereiche</translation>
         <source>The printer could not be opened.</source>
         <translation>Der Drucker konnte nicht geöffnet werden.</translation>
     </message>
+    <message>
+        <source>&amp;Follow the robot&apos;s level</source>
+        <translation>Der Etage des Roboters &amp;folgen</translation>
+    </message>
+    <message>
+        <source>On several floors: scrubbing, playing or a click in the timeline shows the level the robot is on</source>
+        <translation>Bei mehreren Etagen: Schieben, Abspielen oder ein Klick in die Zeitleiste zeigt die Etage, auf der der Roboter ist</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::PreviewOverlay</name>
@@ -1448,6 +1816,18 @@ Bereiche</translation>
     <message>
         <source> (checked in %1 ms)</source>
         <translation> (geprüft in %1 ms)</translation>
+    </message>
+    <message>
+        <source>%1 (lift %2)</source>
+        <translation>%1 (Aufzug %2)</translation>
+    </message>
+    <message>
+        <source>%1 (stairs %2)</source>
+        <translation>%1 (Treppe %2)</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
     </message>
 </context>
 <context>
@@ -1784,6 +2164,18 @@ Bereiche</translation>
     <message>
         <source>No private room was free: %1 was added beside the floor. Move it into place and give it a doorway.</source>
         <translation>Kein Privatzimmer war frei: %1 wurde neben dem Grundriss angelegt. Verschieben Sie den Raum an seinen Platz und geben Sie ihm einen Durchgang.</translation>
+    </message>
+    <message>
+        <source>Can use stairs</source>
+        <translation>Kann Treppen gehen</translation>
+    </message>
+    <message>
+        <source>Off: this resident changes floors by lift only</source>
+        <translation>Aus: diese Person wechselt die Etage nur mit dem Aufzug</translation>
+    </message>
+    <message>
+        <source>Change stairs use</source>
+        <translation>Treppennutzung ändern</translation>
     </message>
 </context>
 <context>

@@ -29,6 +29,16 @@
     </message>
 </context>
 <context>
+    <name>musb::ui::ConnectorTool</name>
+    <message numerus="yes">
+        <source>Lift: %n stop(s) placed. Go to another level (Page Up / Page Down) and click its door there; Enter when done, Esc cancels.</source>
+        <translation>
+            <numerusform>Lift: %n stop placed. Go to another level (Page Up / Page Down) and click its door there; Enter when done, Esc cancels.</numerusform>
+            <numerusform>Lift: %n stops placed. Go to another level (Page Up / Page Down) and click its door there; Enter when done, Esc cancels.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::ExperimentDialog</name>
     <message numerus="yes">
         <source>Running %n simulation(s)…</source>
@@ -49,6 +59,26 @@
         <translation>
             <numerusform>%n run in %1 s; %2 plans, %3 ms each on average.</numerusform>
             <numerusform>%n runs in %1 s; %2 plans, %3 ms each on average.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::LevelBar</name>
+    <message numerus="yes">
+        <source>%1 (%n problem(s))</source>
+        <translation>
+            <numerusform>%1 (%n problem)</numerusform>
+            <numerusform>%1 (%n problems)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::LevelsPanel</name>
+    <message numerus="yes">
+        <source>%1 — %n room(s)</source>
+        <translation>
+            <numerusform>%1 — %n room</numerusform>
+            <numerusform>%1 — %n rooms</numerusform>
         </translation>
     </message>
 </context>
