@@ -80,7 +80,10 @@ void GettingStarted::refresh()
         m_text->setText(tr("<b>This home has no rooms yet.</b> Draw the floor with the Rectangle (R) or "
                            "Polygon (P) tool — over the robot's map if you have one (File → Open map "
                            "underlay) — then add doorways (D) and the residents. Or open a home that "
-                           "exists: a home file, or the care home's database."));
+                           "exists: a home file, or the care home's database.")
+                        + QLatin1Char(' ')
+                        + tr("<b>Several floors?</b> Add each with <i>Levels</i> → Add level, switch between "
+                             "them with Page Up / Page Down, and join them with the Lift (L) or Stairs (T) tool."));
     else if (m_page == Page::Tour)
         m_text->setText(tr("<b>Getting started:</b> <b>1</b> tick whom to find in <i>Search</i>, in order; "
                            "<b>2</b> set start and deadline; <b>3</b> the plan appears on the floor (red: worth "

@@ -102,6 +102,16 @@ void PlanRenderer::setTitle(const QString &title) { m_title = title; }
 void PlanRenderer::setHeatLayer(HeatLayer layer) { m_layer = std::move(layer); }
 void PlanRenderer::setLevel(int level) { m_level = level; }
 
+QRectF PlanRenderer::floorArea() const
+{
+    const Layout l = layout();
+    QRectF area;
+    for (const QRectF &box : l.levelBox)
+        if (!box.isNull())
+            area |= box.adjusted(0, -kLevelLabelHeight, 0, 0);
+    return area.isNull() ? l.floor : area.adjusted(-8, -4, 8, 8);
+}
+
 bool PlanRenderer::shows(RegionIndex r) const
 {
     return m_level < 0 || m_floor->level(r) == m_level;

@@ -56,6 +56,9 @@ public:
     int levelCount() const { return m_floor ? m_floor->levelCount() : 1; }
 
     QSizeF sceneSize() const;
+    /// Where the floor (every level drawn, with its name) lies in the scene: what an overview
+    /// crops to when the title, legend and timeline are shown elsewhere.
+    QRectF floorArea() const;
     /// Paints the whole scene scaled into target (aspect kept, centred).
     void paint(QPainter &painter, const QRectF &target) const;
 

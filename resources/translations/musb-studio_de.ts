@@ -804,6 +804,10 @@ Bereiche</translation>
         <source>&lt;b&gt;Getting started:&lt;/b&gt; &lt;b&gt;1&lt;/b&gt; tick whom to find in &lt;i&gt;Search&lt;/i&gt;, in order; &lt;b&gt;2&lt;/b&gt; set start and deadline; &lt;b&gt;3&lt;/b&gt; the plan appears on the floor (red: worth searching, blue: the robot&apos;s path) — drag the time below it; &lt;b&gt;4&lt;/b&gt; try it in &lt;i&gt;Simulation&lt;/i&gt; or send it in &lt;i&gt;Robot&lt;/i&gt;.</source>
         <translation>&lt;b&gt;Erste Schritte:&lt;/b&gt; &lt;b&gt;1&lt;/b&gt; unter &lt;i&gt;Suche&lt;/i&gt; der Reihe nach ankreuzen, wer gefunden werden soll; &lt;b&gt;2&lt;/b&gt; Beginn und Frist festlegen; &lt;b&gt;3&lt;/b&gt; der Plan erscheint auf dem Grundriss (rot: lohnt die Suche, blau: Weg des Roboters) — die Zeit darunter verschieben; &lt;b&gt;4&lt;/b&gt; unter &lt;i&gt;Simulation&lt;/i&gt; ausprobieren oder unter &lt;i&gt;Roboter&lt;/i&gt; senden.</translation>
     </message>
+    <message>
+        <source>&lt;b&gt;Several floors?&lt;/b&gt; Add each with &lt;i&gt;Levels&lt;/i&gt; → Add level, switch between them with Page Up / Page Down, and join them with the Lift (L) or Stairs (T) tool.</source>
+        <translation>&lt;b&gt;Mehrere Etagen?&lt;/b&gt; Jede unter &lt;i&gt;Etagen&lt;/i&gt; → Etage hinzufügen anlegen, mit Bild auf / Bild ab zwischen ihnen wechseln und sie mit dem Werkzeug Aufzug (L) oder Treppe (T) verbinden.</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::HeatLegend</name>

@@ -83,7 +83,9 @@ LevelsPanel::LevelsPanel(doc::EditorDocument *document, FloorScene *scene, QWidg
     m_up->setToolTip(tr("Moves the level up the building"));
     m_down->setToolTip(tr("Moves the level down the building"));
     m_remove->setToolTip(tr("Removes a level with nothing on it"));
-    lv->addLayout(buttonRow({m_add, m_up, m_down, m_remove}));
+    // Two short rows: the panel shares a 1366-pixel screen with the canvas.
+    lv->addLayout(buttonRow({m_add, m_remove}));
+    lv->addLayout(buttonRow({m_up, m_down}));
     auto *form = new QFormLayout;
     m_elevation->setRange(-100, 1000);
     m_elevation->setDecimals(2);
@@ -105,7 +107,8 @@ LevelsPanel::LevelsPanel(doc::EditorDocument *document, FloorScene *scene, QWidg
     auto *placeStairs = new QPushButton(tr("Place stairs"));
     placeLift->setToolTip(tr("Click the lift's door on each level in turn (Page Up / Page Down between them), then Enter"));
     placeStairs->setToolTip(tr("Click the stairs' lower end, change level, click its upper end"));
-    cv->addLayout(buttonRow({placeLift, placeStairs, m_removeConnector}));
+    cv->addLayout(buttonRow({placeLift, placeStairs}));
+    cv->addLayout(buttonRow({m_removeConnector}));
     auto *cform = new QFormLayout(m_connectorForm);
     cform->setContentsMargins(0, 0, 0, 0);
     m_outOfService->setPlaceholderText(tr("e.g. 10:00–10:30, 14:00–14:15"));
@@ -216,8 +219,9 @@ void LevelsPanel::refresh()
         for (const musb::ConnectorStop &s : c.stops)
             levels << QString::fromStdString(home.levelName(levelOf(home, s.level)));
         const QString name = QString::fromStdString(c.name.empty() ? c.id : c.name);
-        m_connectors->addItem(QStringLiteral("%1 (%2): %3").arg(name, c.isLift() ? tr("lift") : tr("stairs"),
-                                                                levels.join(QStringLiteral(", "))));
+        auto *item = new QListWidgetItem(QStringLiteral("%1 (%2)").arg(name, c.isLift() ? tr("lift") : tr("stairs")));
+        item->setToolTip(levels.join(QStringLiteral(", ")));
+        m_connectors->addItem(item);
     }
     if (m_connector >= int(home.connectors.size()))
         m_connector = int(home.connectors.size()) - 1;

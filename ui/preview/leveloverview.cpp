@@ -92,7 +92,15 @@ void LevelOverview::paintEvent(QPaintEvent *)
         notes.push_back(tr("sought residents here: %1%").arg(c * 100, 0, 'f', 0));
     renderer.setLevelNotes(std::move(notes));
     p.setRenderHint(QPainter::Antialiasing);
-    renderer.paint(p, QRectF(rect()));
+    // The levels only: the legend and the timeline are under the canvas already. The scene is
+    // scaled so that its floor fills the widget, the rest clipped away.
+    const QRectF area = renderer.floorArea();
+    const QSizeF scene = renderer.sceneSize();
+    const qreal scale = std::min(width() / area.width(), height() / area.height());
+    const QPointF offset = QPointF((width() - area.width() * scale) / 2, (height() - area.height() * scale) / 2)
+                           - area.topLeft() * scale;
+    p.setClipRect(rect());
+    renderer.paint(p, QRectF(offset, scene * scale));
 }
 
 void LevelOverview::mousePressEvent(QMouseEvent *event)
@@ -100,7 +108,7 @@ void LevelOverview::mousePressEvent(QMouseEvent *event)
     const SnapshotPtr s = m_controller->current();
     if (!s || !s->pre || event->button() != Qt::LeftButton)
         return;
-    // The levels lie side by side, bottom floor first: the column clicked is the level.
+    // The levels lie side by side, bottom floor first, filling the width: the column clicked.
     const int levels = s->pre->floor().levelCount();
     if (levels > 1)
         emit levelRequested(std::clamp(int(event->position().x() / width() * levels), 0, levels - 1));

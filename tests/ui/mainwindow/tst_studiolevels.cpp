@@ -20,6 +20,7 @@
 #include "planning/planner.h"
 #include "editing/editordocument.h"
 #include "homesession.h"
+#include "language.h"
 #include "mainwindow.h"
 #include "panels/levelspanel.h"
 #include "panels/problemspanel.h"
@@ -419,6 +420,48 @@ private slots:
         auto one = newWindow();
         one->document()->reset(test::twoRooms());
         QVERIFY(!one->document()->home().isMultiLevel());
+    }
+
+    // The shipped building at the two screen sizes, in English and German, for a look by eye
+    // (build/shots/levels-*.png): the level switcher, the Levels panel and the overview in sight.
+    void screenshots_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QSize>("size");
+        for (const char *language : {"en", "de"})
+            for (QSize size : {QSize(1366, 768), QSize(1920, 1080)})
+                QTest::newRow(qPrintable(QStringLiteral("%1-%2x%3").arg(QLatin1String(language)).arg(size.width()).arg(size.height())))
+                    << QString::fromLatin1(language) << size;
+    }
+
+    void screenshots()
+    {
+        QFETCH(QString, language);
+        QFETCH(QSize, size);
+        Language::setChosen(language);
+        QCOMPARE(Language::install(*qApp), language);
+        auto w = test::shownWindow(size);
+        QVERIFY(w->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json")));
+        w->preview()->setQuery(test::mondayQuery({"r04", "r05"}, 20));
+        QVERIFY(QTest::qWaitFor([&] { return !w->preview()->isPlanning() && w->preview()->current()
+                                             && w->preview()->current()->plan; }, 60000));
+        const std::vector<doc::PlanSequence> &sequences = w->timeBar()->timeline()->sequences();
+        const auto ride = std::find_if(sequences.begin(), sequences.end(), [](const doc::PlanSequence &s) { return s.connector >= 0; });
+        QVERIFY(ride != sequences.end());
+        w->preview()->setTime(ride->end + 20);
+        if (auto *levels = w->findChild<QDockWidget *>(QStringLiteral("LevelsDock")))
+            levels->raise();
+        if (auto *overview = w->findChild<QDockWidget *>(QStringLiteral("LevelOverviewDock")))
+            overview->raise();
+        w->fitToFloor();
+        QTest::qWait(100);
+        QVERIFY(w->levelBar()->isVisible());
+        // Every level's tab fits: no scroll buttons hide one.
+        const QRect tabs = w->levelBar()->tabs()->tabRect(w->levelBar()->tabs()->count() - 1);
+        QVERIFY(tabs.right() <= w->levelBar()->tabs()->width());
+        QVERIFY(w->grab().save(test::shotsDir() + QStringLiteral("/levels-%1-%2x%3.png").arg(language).arg(size.width()).arg(size.height())));
+        Language::setChosen(QStringLiteral("en"));
+        Language::install(*qApp);
     }
 };
 
