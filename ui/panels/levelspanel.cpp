@@ -77,7 +77,7 @@ LevelsPanel::LevelsPanel(doc::EditorDocument *document, FloorScene *scene, QWidg
     auto *column = new QVBoxLayout(this);
     auto *levels = new QGroupBox(tr("Levels (top floor first)"));
     auto *lv = new QVBoxLayout(levels);
-    m_levels->setMaximumHeight(120);
+    m_levels->setMaximumHeight(90);
     lv->addWidget(m_levels);
     m_add->setToolTip(tr("Adds a floor above the top one; draw its rooms once it is shown"));
     m_up->setToolTip(tr("Moves the level up the building"));
@@ -87,6 +87,7 @@ LevelsPanel::LevelsPanel(doc::EditorDocument *document, FloorScene *scene, QWidg
     lv->addLayout(buttonRow({m_add, m_remove}));
     lv->addLayout(buttonRow({m_up, m_down}));
     auto *form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // German labels are long; the dock is narrow
     m_elevation->setRange(-100, 1000);
     m_elevation->setDecimals(2);
     m_elevation->setSuffix(tr(" m"));
@@ -95,13 +96,13 @@ LevelsPanel::LevelsPanel(doc::EditorDocument *document, FloorScene *scene, QWidg
     form->addRow(tr("Name"), m_name);
     form->addRow(tr("Elevation"), m_elevation);
     form->addRow(tr("Map underlay"), m_map);
-    form->addRow(QString(), buttonRow({m_chooseMap, m_clearMap}));
     lv->addLayout(form);
+    lv->addLayout(buttonRow({m_chooseMap, m_clearMap}));
     column->addWidget(levels);
 
     auto *connectors = new QGroupBox(tr("Lifts and stairs"));
     auto *cv = new QVBoxLayout(connectors);
-    m_connectors->setMaximumHeight(110);
+    m_connectors->setMaximumHeight(90);
     cv->addWidget(m_connectors);
     auto *placeLift = new QPushButton(tr("Place lift"));
     auto *placeStairs = new QPushButton(tr("Place stairs"));
@@ -110,6 +111,7 @@ LevelsPanel::LevelsPanel(doc::EditorDocument *document, FloorScene *scene, QWidg
     cv->addLayout(buttonRow({placeLift, placeStairs}));
     cv->addLayout(buttonRow({m_removeConnector}));
     auto *cform = new QFormLayout(m_connectorForm);
+    cform->setRowWrapPolicy(QFormLayout::WrapLongRows);
     cform->setContentsMargins(0, 0, 0, 0);
     m_outOfService->setPlaceholderText(tr("e.g. 10:00–10:30, 14:00–14:15"));
     cform->addRow(tr("Name"), m_cName);

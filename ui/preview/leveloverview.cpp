@@ -57,6 +57,9 @@ std::vector<double> LevelOverview::soughtChance(const PreviewSnapshot &s, Second
 
 void LevelOverview::refresh()
 {
+    // Only what is seen costs: a hidden overview (a one-level home's) is not worked out at all.
+    if (!isVisible())
+        return;
     const SnapshotPtr s = m_controller->current();
     if (!s || !s->plan) {
         m_chances.clear();
@@ -101,6 +104,13 @@ void LevelOverview::paintEvent(QPaintEvent *)
                            - area.topLeft() * scale;
     p.setClipRect(rect());
     renderer.paint(p, QRectF(offset, scene * scale));
+}
+
+void LevelOverview::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    m_step = -1;
+    refresh();
 }
 
 void LevelOverview::mousePressEvent(QMouseEvent *event)

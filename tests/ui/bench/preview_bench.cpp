@@ -1,6 +1,7 @@
-// The search preview's speed on the default home (issue 6 "Speed"): from an edit (or a query
-// change) to the updated heatmap and trajectory on screen ≤ 100 ms; scrubbing and playback at
-// 60 fps. Medians of repeated runs; prints the figures and asserts nothing about time.
+// The search preview's speed (issue 6 "Speed", issue 31): from an edit (or a query change) to the
+// updated heatmap and trajectory on screen, on the default home and on the shipped three-floor
+// building side by side in one run (targets 50 and 80 ms); scrubbing and playback at 60 fps on
+// both. Medians of repeated runs; prints the figures and asserts nothing about time.
 
 #include "benchtiming.h"
 
@@ -40,6 +41,11 @@ Query query(int k, Seconds minutes)
     q.deadline = q.start + minutes * 60;
     return q;
 }
+const char *homeFile(const QString &home)
+{
+    return home == QLatin1String("building") ? MUSB_FLOORPLANS "/three-floors.json" : MUSB_FLOORPLANS "/default-home.json";
+}
+
 } // namespace
 
 class PreviewBench : public QObject
@@ -48,6 +54,20 @@ class PreviewBench : public QObject
 
     std::unique_ptr<MainWindow> m_w;
     PreviewController *preview() const { return m_w->preview(); }
+    QString m_home;
+
+    /// Opens "default" (the default home) or "building" (three-floors.json) unless it is open.
+    bool useHome(const QString &home)
+    {
+        if (home == m_home)
+            return true;
+        if (!m_w->session()->openFile(QString::fromLatin1(homeFile(home))))
+            return false;
+        m_home = home;
+        qInfo("%s: %zu regions on %d level(s), %zu residents", qPrintable(home), m_w->document()->home().regions.size(),
+              m_w->document()->home().levelCount(), m_w->document()->home().residents.size());
+        return QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000);
+    }
 
     /// Time from `change` until the new snapshot is on screen (the canvas and time bar repainted).
     double onScreenAfter(const std::function<void()> &change, SnapshotPtr *out = nullptr)
@@ -96,25 +116,27 @@ private slots:
         m_w->resize(1600, 1000);
         m_w->show();
         QVERIFY(QTest::qWaitForWindowExposed(m_w.get()));
-        QVERIFY(m_w->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
-        QVERIFY(QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000));
-        qInfo("default home: %zu regions, %zu residents", m_w->document()->home().regions.size(),
-              m_w->document()->home().residents.size());
+        QVERIFY(useHome(QStringLiteral("default")));
     }
 
     void editAndQueryToScreen_data()
     {
+        QTest::addColumn<QString>("home");
         QTest::addColumn<int>("k");
         QTest::addColumn<double>("minutes");
-        QTest::newRow("K=3, 60 min") << 3 << 60.0;
-        QTest::newRow("K=5, 60 min") << 5 << 60.0;
-        QTest::newRow("K=10, 120 min") << 10 << 120.0;
+        for (const char *home : {"default", "building"}) {
+            QTest::addRow("%s K=3, 60 min", home) << QString::fromLatin1(home) << 3 << 60.0;
+            QTest::addRow("%s K=5, 60 min", home) << QString::fromLatin1(home) << 5 << 60.0;
+            QTest::addRow("%s K=10, 120 min", home) << QString::fromLatin1(home) << 10 << 120.0;
+        }
     }
 
     void editAndQueryToScreen()
     {
+        QFETCH(QString, home);
         QFETCH(int, k);
         QFETCH(double, minutes);
+        QVERIFY(useHome(home));
         preview()->setQuery(query(k, minutes));
         QVERIFY(QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000));
         QVERIFY(preview()->current()->hasPlan());
@@ -135,24 +157,29 @@ private slots:
             queryChange.push_back(onScreenAfter([&] { preview()->setQuery(q); }, &s));
             queryPlan.push_back(s->planMs);
         }
-        qInfo("%-14s edit → on screen: median %.1f ms (pre-computation %.1f ms, plan %.1f ms, worker done at %.1f ms; "
+        qInfo("%-24s edit → on screen: median %.1f ms (pre-computation %.1f ms, plan %.1f ms, worker done at %.1f ms; "
               "includes the %d ms coalescing)",
               QTest::currentDataTag(), median(edit), median(pre), median(plan), median(latency), 30);
-        qInfo("%-14s query change → on screen: median %.1f ms (plan %.1f ms)", QTest::currentDataTag(),
+        qInfo("%-24s query change → on screen: median %.1f ms (plan %.1f ms)", QTest::currentDataTag(),
               median(queryChange), median(queryPlan));
     }
 
     void scrubbing_data()
     {
+        QTest::addColumn<QString>("home");
         QTest::addColumn<int>("mode");
-        QTest::newRow("reward") << int(HeatMode::Reward);
-        QTest::newRow("combined likelihood") << int(HeatMode::Combined);
-        QTest::newRow("availability") << int(HeatMode::Availability);
+        for (const char *home : {"default", "building"}) {
+            QTest::addRow("%s, reward", home) << QString::fromLatin1(home) << int(HeatMode::Reward);
+            QTest::addRow("%s, combined likelihood", home) << QString::fromLatin1(home) << int(HeatMode::Combined);
+            QTest::addRow("%s, availability", home) << QString::fromLatin1(home) << int(HeatMode::Availability);
+        }
     }
 
     void scrubbing()
     {
+        QFETCH(QString, home);
         QFETCH(int, mode);
+        QVERIFY(useHome(home));
         preview()->setQuery(query(5, 60));
         QVERIFY(QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000));
         m_w->previewOverlay()->setMode(HeatMode(mode));
@@ -164,8 +191,17 @@ private slots:
         m_w->previewOverlay()->setMode(HeatMode::Reward);
     }
 
+    void playback_data()
+    {
+        QTest::addColumn<QString>("home");
+        QTest::newRow("default") << QStringLiteral("default");
+        QTest::newRow("building") << QStringLiteral("building");
+    }
+
     void playback()
     {
+        QFETCH(QString, home);
+        QVERIFY(useHome(home));
         preview()->setQuery(query(5, 60));
         QVERIFY(QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 10000));
         preview()->setTime(preview()->query().start);
@@ -175,7 +211,7 @@ private slots:
         m_w->timeBar()->setPlaying(true);
         QTest::qWait(2000);
         m_w->timeBar()->setPlaying(false);
-        qInfo("playback at ×%.0f: %.1f frames/s over %.1f s", m_w->timeBar()->speed(), ticks.count() / (ms(t) / 1000),
+        qInfo("%s: playback at ×%.0f: %.1f frames/s over %.1f s", qPrintable(home), m_w->timeBar()->speed(), ticks.count() / (ms(t) / 1000),
               ms(t) / 1000);
     }
 };

@@ -46,6 +46,8 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStandardPaths>
 #include <QTabBar>
 #include <QTableWidget>
@@ -459,6 +461,13 @@ private slots:
         // Every level's tab fits: no scroll buttons hide one.
         const QRect tabs = w->levelBar()->tabs()->tabRect(w->levelBar()->tabs()->count() - 1);
         QVERIFY(tabs.right() <= w->levelBar()->tabs()->width());
+        // The Levels panel does not scroll sideways (SPEC's layouts: nothing cut off at 1366×768).
+        QScrollArea *scroll = nullptr;
+        for (QWidget *p = w->levelsPanel()->parentWidget(); p && !scroll; p = p->parentWidget())
+            scroll = qobject_cast<QScrollArea *>(p);
+        QVERIFY(scroll);
+        QVERIFY2(!scroll->horizontalScrollBar()->isVisible(), qPrintable(QStringLiteral("panel %1 px wide, viewport %2 px")
+                     .arg(w->levelsPanel()->minimumSizeHint().width()).arg(scroll->viewport()->width())));
         QVERIFY(w->grab().save(test::shotsDir() + QStringLiteral("/levels-%1-%2x%3.png").arg(language).arg(size.width()).arg(size.height())));
         Language::setChosen(QStringLiteral("en"));
         Language::install(*qApp);
