@@ -136,6 +136,13 @@ std::optional<QString> writeMapBeside(const QString &homeFile, const MapUnderlay
 
 bool placeMapFor(HomeDocument &document, const QString &fromFile, const QString &homeFile, QString *error)
 {
+    // Each level's map (SPEC §14) is a path relative to the home file as musb.map is: rebased too.
+    for (musb::Level &level : document.home.levels) {
+        const QString path = QString::fromStdString(level.map);
+        if (path.isEmpty() || (fromFile.isEmpty() && !QFileInfo(path).isAbsolute()))
+            continue;
+        level.map = QFileInfo(homeFile).absoluteDir().relativeFilePath(yamlPathOf(fromFile, path)).toStdString();
+    }
     if (document.map && !document.map->image.isEmpty()) {
         const std::optional<QString> written = writeMapBeside(homeFile, *document.map, error);
         if (!written)

@@ -46,8 +46,8 @@ std::optional<QString> writeMapBeside(const QString &homeFile, const MapUnderlay
 
 /// Makes the document's map reachable from a home file about to be written at homeFile: a copy it
 /// carries goes beside it (writeMapBeside); a path relative to the file it came from (fromFile)
-/// or an absolute one becomes relative to homeFile (SPEC §9). False, with *error, if the map
-/// cannot be written.
+/// or an absolute one becomes relative to homeFile (SPEC §9), and so does every level's map
+/// (SPEC §14). False, with *error, if the map cannot be written.
 bool placeMapFor(HomeDocument &document, const QString &fromFile, const QString &homeFile, QString *error);
 
 } // namespace musb::doc

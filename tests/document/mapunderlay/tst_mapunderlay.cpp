@@ -225,6 +225,17 @@ private slots:
         QCOMPARE(d.mapPath, QStringLiteral("b.map.yaml"));
         QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("out/b.map.pgm"))));
     }
+
+    void levelMapsAreRebasedToo()
+    {
+        QTemporaryDir dir;
+        HomeDocument d = homeWithMap(dir);
+        d.home.levels = {musb::Level{"L0", "Ground floor", 0, {}}, musb::Level{"L1", "First floor", 3, "maps/floor.yaml"}};
+        QString error;
+        QVERIFY(placeMapFor(d, dir.filePath(QStringLiteral("home.json")), dir.filePath(QStringLiteral("sub/copy.json")), &error));
+        QCOMPARE(d.home.levels[1].map, std::string("../maps/floor.yaml"));
+        QVERIFY(d.home.levels[0].map.empty());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestMapUnderlay)
