@@ -102,6 +102,16 @@ void PlanRenderer::setTitle(const QString &title) { m_title = title; }
 void PlanRenderer::setHeatLayer(HeatLayer layer) { m_layer = std::move(layer); }
 void PlanRenderer::setLevel(int level) { m_level = level; }
 
+QRectF PlanRenderer::floorArea() const
+{
+    const Layout l = layout();
+    QRectF area;
+    for (const QRectF &box : l.levelBox)
+        if (!box.isNull())
+            area |= box.adjusted(0, -kLevelLabelHeight, 0, 0);
+    return area.isNull() ? l.floor : area.adjusted(-8, -4, 8, 8);
+}
+
 bool PlanRenderer::shows(RegionIndex r) const
 {
     return m_level < 0 || m_floor->level(r) == m_level;
@@ -305,7 +315,10 @@ void PlanRenderer::paintFloor(QPainter &p, const Layout &l) const
             if (box.isNull())
                 continue;
             const QRectF label(box.left(), box.top() - kLevelLabelHeight, std::max(box.width(), 200.0), kLevelLabelHeight);
-            p.drawText(label, Qt::AlignLeft | Qt::AlignVCenter, qs(m_floor->levelName(level)));
+            QString text = qs(m_floor->levelName(level));
+            if (size_t(level) < m_levelNotes.size() && !m_levelNotes[size_t(level)].isEmpty())
+                text += QStringLiteral("  ·  ") + m_levelNotes[size_t(level)];
+            p.drawText(label.adjusted(0, 0, std::max(0.0, box.width() * 0.6), 0), Qt::AlignLeft | Qt::AlignVCenter, text);
         }
     }
 }
