@@ -2465,12 +2465,55 @@ Bereiche</translation>
         <translation>Der Roboter konnte die Suche nicht ausführen: das Personal übernimmt.</translation>
     </message>
     <message>
-        <source>Search over; its last plan: %1</source>
-        <translation>Suche beendet; ihr letzter Plan: %1</translation>
-    </message>
-    <message>
         <source>the home is not in a database: detections and plans are not kept</source>
         <translation>die Einrichtung liegt in keiner Datenbank: Sichtungen und Pläne werden nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>the robot is on %1</source>
+        <translation>der Roboter ist im %1</translation>
+    </message>
+    <message>
+        <source>Found %1 of %2</source>
+        <translation>%1 von %2 gefunden</translation>
+    </message>
+    <message numerus="yes">
+        <source> · %n min left</source>
+        <translation>
+            <numerusform> · noch %n Minute</numerusform>
+            <numerusform> · noch %n Minuten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> · this plan: %1</source>
+        <translation> · dieser Plan: %1</translation>
+    </message>
+    <message>
+        <source> · on %1</source>
+        <translation> · im %1</translation>
+    </message>
+    <message>
+        <source>Search over: %1</source>
+        <translation>Suche beendet: %1</translation>
+    </message>
+    <message>
+        <source>waiting for %1 at %2, %3 s</source>
+        <translation>wartet auf %1 im %2, %3 s</translation>
+    </message>
+    <message>
+        <source>boarding %1</source>
+        <translation>steigt in %1 ein</translation>
+    </message>
+    <message>
+        <source>riding %1 to %2</source>
+        <translation>fährt mit %1 ins %2</translation>
+    </message>
+    <message>
+        <source>loading the map of %1</source>
+        <translation>lädt die Karte des %1</translation>
+    </message>
+    <message>
+        <source>%1 takes the robot back to %2</source>
+        <translation>%1 bringt den Roboter zurück ins %2</translation>
     </message>
 </context>
 <context>

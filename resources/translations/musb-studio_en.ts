@@ -163,6 +163,13 @@
             <numerusform>&lt;b&gt;Search ended at %1: %2.&lt;/b&gt; Found %3, not found %4 (%n plans sent).</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source> · %n min left</source>
+        <translation>
+            <numerusform> · %n min left</numerusform>
+            <numerusform> · %n min left</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::RoomClassesPanel</name>

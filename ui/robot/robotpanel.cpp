@@ -560,6 +560,7 @@ bool RobotPanel::dispatchSearch()
     connect(m_session.get(), &robot::SearchSession::progressChanged, this, &RobotPanel::showProgress);
     connect(m_session.get(), &robot::SearchSession::liftChanged, this, [this] { showProgress(m_session->progress()); });
     connect(m_session.get(), &robot::SearchSession::levelChanged, this, [this](int level) {
+        setRobotLevel(level); // the live robot is drawn on the level it rode to
         say(LogLevel::Info, tr("the robot is on %1").arg(QString::fromStdString(m_pre->home().levelName(level))));
         showProgress(m_session->progress());
     });
@@ -571,6 +572,7 @@ bool RobotPanel::dispatchSearch()
     m_outcome->setText(tr("Searching for %n resident(s)…", nullptr, int(snap->query.find.size())));
     try {
         m_session->start(snap->query);
+        setRobotLevel(m_session->robotLevel());
     } catch (const std::exception &e) {
         say(LogLevel::Error, tr("cannot plan the search: %1").arg(QString::fromUtf8(e.what())));
         m_outcome->setText(tr("Not dispatched: %1").arg(QString::fromUtf8(e.what())));
