@@ -89,6 +89,69 @@ void LearnedBehaviour::update(const std::string &residentId, const std::vector<D
     update(residentId, residentDetections<Observation>(residentId, day, floor), alpha);
 }
 
+namespace {
+
+// Eq. 5–6 into one table for the slots with a sighting; the looks that missed her lower the
+// regions they covered in the slots without one.
+void learnInto(Matrix &table, const Matrix &g, const Matrix &missed, Real alpha)
+{
+    for (Eigen::Index k = 0; k < table.rows(); ++k) {
+        const Real f = g.row(k).sum(); // Eq. 5
+        if (f >= 1) {
+            table.row(k) = alpha * g.row(k) / f + (1 - alpha) * table.row(k); // Eq. 6
+        } else if (missed.row(k).sum() > 0) {
+            const Real keep = 1 - alpha * LearnedBehaviour::kLookWeight;
+            for (Eigen::Index r = 0; r < table.cols(); ++r)
+                if (missed(k, r) > 0)
+                    table(k, r) *= keep;
+            table.row(k) /= table.row(k).sum();
+        }
+    }
+}
+
+} // namespace
+
+void LearnedBehaviour::learnDay(const std::string &residentId, Weekday day, const std::vector<Observation> &seen,
+                                const std::vector<Look> &missed, Real alpha)
+{
+    const int regions = regionCount();
+    Matrix g = Matrix::Zero(m_slotCount, regions);
+    for (const Observation &o : seen)
+        if (o.region >= 0 && o.region < regions)
+            g(slotOf(o.time), o.region) = 1;
+    Matrix m = Matrix::Zero(m_slotCount, regions);
+    for (const Look &l : missed) {
+        if (l.region < 0 || l.region >= regions || l.end <= l.start)
+            continue;
+        // Every slot the look overlaps (its last instant excluded).
+        for (int k = slotOf(l.start); k <= slotOf(std::max(l.start, l.end - 1e-6)); ++k)
+            m(k, l.region) = 1;
+    }
+    if (g.sum() == 0 && m.sum() == 0)
+        return; // no evidence: no table is created
+    for (std::map<std::string, Matrix> *tables : {&m_tables, &m_weekdayTables[static_cast<size_t>(day)]}) {
+        auto [it, inserted] = tables->try_emplace(residentId);
+        if (inserted)
+            it->second = m_uniform.replicate(m_slotCount, 1);
+        learnInto(it->second, g, m, alpha);
+    }
+}
+
+bool LearnedBehaviour::hasWeekdayTable(const std::string &residentId, Weekday day) const
+{
+    return m_weekdayTables[static_cast<size_t>(day)].count(residentId) > 0;
+}
+
+LearnedBehaviour LearnedBehaviour::forWeekday(Weekday day, int minDays) const
+{
+    LearnedBehaviour view = *this;
+    if (daysSeen(day) < minDays)
+        return view;
+    for (const auto &[resident, table] : m_weekdayTables[static_cast<size_t>(day)])
+        view.m_tables[resident] = table;
+    return view;
+}
+
 std::vector<std::string> LearnedBehaviour::residents() const
 {
     std::vector<std::string> ids;

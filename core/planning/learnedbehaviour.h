@@ -1,9 +1,11 @@
 #pragma once
 // L_l (Eq. 5–6): what the robot has learned about where each resident spends each 5-minute slot.
 
+#include "model/date.h"
 #include "model/home.h"
 #include "model/types.h"
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,7 +14,9 @@ namespace musb {
 
 class Floor;
 
-/// Per resident a (slots × E) table of L_l, uniform until learned, updated once a day by Eq. 6.
+/// Per resident a (slots × E) table of L_l, uniform until learned, updated once a day by Eq. 6;
+/// and the same per weekday (SPEC §15), which the planner takes once that weekday has been seen
+/// often enough.
 class LearnedBehaviour final
 {
 public:
@@ -22,6 +26,17 @@ public:
         Seconds time = 0;
         RegionIndex region = -1;
     };
+    /// A search of a region by the robot that did not see the resident (SPEC §15): evidence
+    /// that she was elsewhere then.
+    struct Look final
+    {
+        Seconds start = 0;
+        Seconds end = 0;
+        RegionIndex region = -1;
+    };
+    /// How much a look that missed her lowers its slot, relative to α: a look may miss someone
+    /// (coverage, a person behind a door); a sighting does not see someone who is not there.
+    static constexpr Real kLookWeight = 0.5;
 
     /// Tables are keyed by region index of one floor with regionCount regions; slot in seconds.
     /// Regions known by index alone: covers() any floor of regionCount regions (tests, tools).
@@ -52,6 +67,20 @@ public:
     /// unknown region.
     void update(const std::string &residentId, const std::vector<Detection> &day, const Floor &floor, Real alpha);
 
+    /// One night's learning from a day of weekday `day` (SPEC §15), into the all-days table and
+    /// that weekday's: Eq. 5–6 for the slots she was seen in; in a slot she was not seen in, each
+    /// region a look covered keeps 1 − α·kLookWeight of its value and the row is normalised again
+    /// (the mass goes to the other regions; every row stays a distribution).
+    void learnDay(const std::string &residentId, Weekday day, const std::vector<Observation> &seen,
+                  const std::vector<Look> &missed, Real alpha);
+    /// A day of that weekday learned (once per day, for all residents).
+    void countDay(Weekday day) { ++m_daysSeen[static_cast<size_t>(day)]; }
+    int daysSeen(Weekday day) const { return m_daysSeen[static_cast<size_t>(day)]; }
+    bool hasWeekdayTable(const std::string &residentId, Weekday day) const;
+    /// What a planner uses on a day of weekday `day`: that weekday's tables once it has been seen
+    /// on at least minDays days (learned_min_days), else the all-days tables.
+    LearnedBehaviour forWeekday(Weekday day, int minDays) const;
+
     /// For persistence: the residents with a table, and each table (slots × E).
     std::vector<std::string> residents() const;
     bool hasTable(const std::string &residentId) const { return m_tables.count(residentId) > 0; }
@@ -67,6 +96,8 @@ private:
     std::vector<std::string> m_regionIds;
     RowVector m_uniform;
     std::map<std::string, Matrix> m_tables;
+    std::array<std::map<std::string, Matrix>, 7> m_weekdayTables;
+    std::array<int, 7> m_daysSeen{};
 };
 
 } // namespace musb

@@ -33,12 +33,21 @@ SimResidents::SimResidents(const SimWorld &world, const ResidentBehaviour &behav
 
 void SimResidents::warmUp(Seconds t, Seconds warmup, Seconds tick)
 {
+    warmUp(t, warmup, tick, {}, {});
+}
+
+void SimResidents::warmUp(Seconds t, Seconds warmup, Seconds tick, const std::vector<Seconds> &stops,
+                          const std::function<void(size_t)> &seen)
+{
     const Seconds warmStart = std::max(0.0, t - warmup);
     for (ResidentAgent &r : m_agents)
         if (m_present[static_cast<size_t>(r.index())])
             r.start(warmStart);
+    size_t stop = 0;
     for (long k = 0;; ++k) {
         const Seconds s = warmStart + static_cast<double>(k) * tick;
+        for (; stop < stops.size() && stops[stop] <= s + kTimeEpsilon; ++stop)
+            seen(stop);
         if (s >= t - kTimeEpsilon)
             break;
         update(s, std::min(tick, t - s));

@@ -4,6 +4,8 @@
 // it, so both follow one rule.
 
 #include "simulation/residentagent.h"
+
+#include <functional>
 #include "model/types.h"
 
 #include <cstdint>
@@ -31,6 +33,10 @@ public:
     /// Places everyone as at `warmup` before t and lives the day up to t, in ticks counted from
     /// that start (not summed, so that t is met exactly).
     void warmUp(Seconds t, Seconds warmup, Seconds tick);
+    /// The same, calling seen(i) as the warm-up reaches stops[i] (sorted): what someone who looks
+    /// then would see (SPEC §15's staff sightings).
+    void warmUp(Seconds t, Seconds warmup, Seconds tick, const std::vector<Seconds> &stops,
+                const std::function<void(size_t)> &seen);
     /// Advances the present residents from t to t + dt.
     void update(Seconds t, Seconds dt);
 
@@ -43,6 +49,8 @@ public:
     /// Whom the robot looks for; residents found before stay found.
     void setQueried(const std::vector<int> &residents);
     bool queried(int r) const { return m_queried[static_cast<size_t>(r)]; }
+    /// Whether she is in the home today (not away all day).
+    bool present(int r) const { return m_present[static_cast<size_t>(r)]; }
     bool found(int r) const { return m_found[static_cast<size_t>(r)]; }
     /// SPEC §7: a queried resident not found yet who is seen available is found now. Returns whether.
     bool find(const SimSighting &s);

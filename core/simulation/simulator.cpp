@@ -96,7 +96,10 @@ SimulationResult Simulator::run(Strategy &strategy)
         oracle->see(&truth);
     m_result = SimulationResult();
     m_result.query = m_query;
-    m_residents.warmUp(m_query.start, m_options.warmup, m_options.tick);
+    if (m_options.staffSightings > 0)
+        warmUpWithStaff();
+    else
+        m_residents.warmUp(m_query.start, m_options.warmup, m_options.tick);
     m_robot.emplace(m_world, m_query.from, m_seed, m_options.recordPath);
     m_seen = m_query.seen;
     m_nextFrame = m_query.start;
@@ -145,6 +148,30 @@ RobotView Simulator::view(Seconds t) const
             v.remaining.push_back(r);
     v.detections = &m_seen;
     return v;
+}
+
+void Simulator::warmUpWithStaff()
+{
+    // Who and when from a stream of their own, so that the residents' days stay the same.
+    SimRandom random(mixSeed(m_seed, 0x7374616666ULL));
+    const Seconds from = std::max(0.0, m_query.start - m_options.warmup);
+    std::vector<std::pair<Seconds, int>> looks;
+    for (int i = 0; i < m_options.staffSightings; ++i)
+        looks.emplace_back(random.uniform(from, m_query.start), random.below(m_residents.count()));
+    std::sort(looks.begin(), looks.end());
+    std::vector<Seconds> stops;
+    for (const auto &look : looks)
+        stops.push_back(look.first);
+    const Home &home = m_world.home();
+    m_residents.warmUp(m_query.start, m_options.warmup, m_options.tick, stops, [&](size_t i) {
+        const int r = looks[i].second;
+        const ResidentAgent &agent = m_residents.agent(r);
+        if (!m_residents.present(r) || agent.inTransit() || agent.region() < 0)
+            return; // away for the day, or in a lift: nobody sees her
+        m_query.seen.push_back({home.residents[static_cast<size_t>(r)].id, m_world.floor().regionId(agent.region()),
+                                looks[i].first});
+    });
+    m_result.query.seen = m_query.seen;
 }
 
 void Simulator::detect(Seconds t)

@@ -26,6 +26,10 @@ struct SimulationOptions final
     ResidentBehaviour residents;
     Seconds traceInterval = 0; ///< a TraceFrame every this many seconds; 0: none
     bool recordPath = false;   ///< keep the robot's whole path (every vertex and tick)
+    /// SPEC §15: staff who see residents in passing. This many sightings of true positions
+    /// during the warm-up (a present resident each, at a uniform time), told to the strategies
+    /// as the day's detections; drawn from a stream of their own. 0: none, §7 exactly.
+    int staffSightings = 0;
 
     /// The defaults with p_miss = 1 − p_a of the home.
     static SimulationOptions forHome(const Home &home);
@@ -113,6 +117,7 @@ public:
 private:
     bool next(SimRobot &robot, Seconds now) override;
     void detect(Seconds t);
+    void warmUpWithStaff();
     void record(Seconds t);
     RobotView view(Seconds t) const;
 

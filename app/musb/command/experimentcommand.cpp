@@ -2,6 +2,7 @@
 // Walk and the Random Walk — Table 2, the success rates of Fig. 5, a CSV of every run and a chart.
 
 #include "command/context.h"
+#include "command/experimentdays.h"
 
 #include "rendering/experimentchart.h"
 #include "simulation/experiment.h"
@@ -39,6 +40,14 @@ void declareOptions(Context &ctx)
     ctx.addValueOption(QStringLiteral("threads"), QStringLiteral("N"), QStringLiteral("worker threads (default: all cores); the results do not depend on it"));
     ctx.addValueOption(QStringLiteral("csv"), QStringLiteral("FILE"), QStringLiteral("one row per run"));
     ctx.addValueOption(QStringLiteral("png"), QStringLiteral("FILE"), QStringLiteral("the success rates as a chart (Fig. 5)"));
+    ctx.addValueOption(QStringLiteral("staff-sightings"), QStringLiteral("K"),
+                       QStringLiteral("K staff sightings of true positions in the hour before each search (SPEC §15)"), QStringLiteral("0"));
+    ctx.addValueOption(QStringLiteral("days"), QStringLiteral("D"),
+                       QStringLiteral("run the grid on D days from --date in a home that learns each night (SPEC §15)"));
+    ctx.addValueOption(QStringLiteral("learn"), QStringLiteral("LIST"),
+                       QStringLiteral("with --days: the strategies that also run as <name>+learned"), QStringLiteral("musb-belief"));
+    ctx.addValueOption(QStringLiteral("min-days"), QStringLiteral("N"),
+                       QStringLiteral("with --days: a weekday's own table once that weekday was learned N times"), QStringLiteral("3"));
     ctx.addDateOption();
     ctx.addJsonOption();
 }
@@ -228,6 +237,12 @@ int experimentCommand(Context &ctx)
     options.from = pre.floor().indexOf(from);
     options.simulation = SimulationOptions::forHome(home);
     ctx.applyWorld(options.simulation.residents);
+    options.simulation.staffSightings = ctx.integer(QStringLiteral("staff-sightings"), 0, 0);
+    if (ctx.isSet(QStringLiteral("days"))) {
+        if (ctx.isSet(QStringLiteral("csv")) || ctx.isSet(QStringLiteral("png")))
+            throw CommandExit::usage(QStringLiteral("--days prints its days (text or --json); --csv and --png are for one day's grid"));
+        return experimentDays(ctx, home, date, std::move(options));
+    }
     QTextStream &err = ctx.err();
     const auto started = std::chrono::steady_clock::now();
     // On a terminal one line rewritten in place; into a file or a pipe (CI logs) a line per tenth.

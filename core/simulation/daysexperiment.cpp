@@ -1,0 +1,158 @@
+#include "simulation/daysexperiment.h"
+
+#include "model/error.h"
+#include "model/floor.h"
+#include "model/issue.h"
+#include "planning/planner.h"
+#include "simulation/simrandom.h"
+#include "simulation/simulate.h"
+#include "simulation/simworld.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace musb {
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// A day's evidence per resident: where she was seen, and the searches that missed her.
+struct Evidence final
+{
+    std::vector<std::vector<LearnedBehaviour::Observation>> seen;
+    std::vector<std::vector<LearnedBehaviour::Look>> missed;
+    int sightings = 0;
+    int missedLooks = 0;
+};
+
+void addRun(Evidence &e, const SimulationResult &run, const Floor &floor, const Home &home, Seconds slot)
+{
+    // A sighting counts in every slot it lasted through (first, every slot after, last).
+    for (const SimDetection &d : run.detections) {
+        auto &seen = e.seen[static_cast<size_t>(d.resident)];
+        for (Seconds t = d.first; t < d.last; t += slot)
+            seen.push_back({t, d.region});
+        seen.push_back({d.last, d.region});
+        ++e.sightings;
+    }
+    for (const Detection &d : run.query.seen) { // the staff's, before the search
+        const int r = home.residentIndex(d.resident);
+        const RegionIndex region = floor.indexOf(d.region);
+        if (r >= 0 && region >= 0) {
+            e.seen[static_cast<size_t>(r)].push_back({d.time, region});
+            ++e.sightings;
+        }
+    }
+    // A search of a region that did not see her there is a look that missed her.
+    for (const SimAction &a : run.actions) {
+        if (a.kind != SimAction::Kind::Search || a.end <= a.start)
+            continue;
+        for (size_t r = 0; r < e.missed.size(); ++r) {
+            const bool seenThere = std::any_of(run.detections.begin(), run.detections.end(), [&](const SimDetection &d) {
+                return static_cast<size_t>(d.resident) == r && d.region == a.region && d.first <= a.end && d.last >= a.start;
+            });
+            if (!seenThere) {
+                e.missed[r].push_back({a.start, a.end, a.region});
+                ++e.missedLooks;
+            }
+        }
+    }
+}
+
+std::vector<Table2Row> rowsOf(const ExperimentResult &result, const std::string &suffix)
+{
+    std::vector<Table2Row> rows = result.table2;
+    for (Table2Row &r : rows)
+        r.strategy += suffix;
+    return rows;
+}
+
+} // namespace
+
+std::string learnedName(const std::string &strategy)
+{
+    return strategy + "+learned";
+}
+
+DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options)
+{
+    const auto started = std::chrono::steady_clock::now();
+    Issues issues;
+    if (options.days < 1 || options.days > 366)
+        issues.push_back(Issue::error("days", "the days must be between 1 and 366"));
+    for (const std::string &l : options.learners)
+        if (std::find(options.grid.strategies.begin(), options.grid.strategies.end(), l) == options.grid.strategies.end())
+            issues.push_back(Issue::error(l, "the learner " + l + " is not one of the strategies"));
+    if (!issues.empty())
+        throw InputError(std::move(issues));
+
+    DaysExperimentResult result;
+    result.options = options;
+    result.options.progress = nullptr;
+    result.strategies = options.grid.strategies;
+    for (const std::string &l : options.learners)
+        result.strategies.push_back(learnedName(l));
+    LearnedBehaviour learned(home);
+
+    for (int day = 0; day < options.days; ++day) {
+        const Date date = Date::fromDaysSinceEpoch(options.first.daysSinceEpoch() + day);
+        const Weekday weekday = date.weekday();
+        DayResult out;
+        out.date = date;
+        out.weekdayTable = learned.daysSeen(weekday) >= options.minDays;
+        // Every strategy on the day's draws without learning, the learners again with it.
+        ExperimentOptions grid = options.grid;
+        grid.seed = day == 0 ? options.grid.seed : mixSeed(options.grid.seed, static_cast<std::uint64_t>(day));
+        const Precomputation fresh(home, date);
+        const ExperimentResult plain = Experiment(fresh, grid).run();
+        out.rows = rowsOf(plain, "");
+        const LearnedBehaviour today = learned.forWeekday(weekday, options.minDays);
+        const Precomputation taught(home, date, &today);
+        if (!options.learners.empty()) {
+            ExperimentOptions learning = grid;
+            learning.strategies = options.learners;
+            const ExperimentResult withLearning = Experiment(taught, learning).run();
+            const std::vector<Table2Row> rows = rowsOf(withLearning, "+learned");
+            out.rows.insert(out.rows.end(), rows.begin(), rows.end());
+        }
+
+        // The night: what the robot's real day saw — its first searches with what it knew — and
+        // the staff's sightings, learned per weekday and for all days.
+        if (!options.learners.empty()) {
+            const SimWorld world(taught);
+            Planner planner(taught);
+            const Experiment draws(taught, grid);
+            Evidence e;
+            e.seen.resize(home.residents.size());
+            e.missed.resize(home.residents.size());
+            for (int s = 0; s < options.searchesPerDay; ++s) {
+                const int n = grid.ns.front();
+                const int deadline = grid.deadlinesMin.back();
+                const SimulationResult run = simulate(world, planner, draws.query(n, deadline, s), options.learners.front(),
+                                                      draws.runSeed(n, deadline, s), grid.simulation);
+                addRun(e, run, taught.floor(), home, home.params.learnedSlot);
+            }
+            const auto learning = std::chrono::steady_clock::now();
+            for (size_t r = 0; r < home.residents.size(); ++r)
+                if (!taught.isAbsent(static_cast<int>(r)))
+                    learned.learnDay(home.residents[r].id, weekday, e.seen[r], e.missed[r], home.params.alpha);
+            learned.countDay(weekday);
+            out.learnMs = millisecondsSince(learning);
+            out.sightings = e.sightings;
+            out.missedLooks = e.missedLooks;
+        }
+        result.days.push_back(std::move(out));
+        if (options.progress)
+            options.progress(day + 1, options.days);
+    }
+    result.learned = std::move(learned);
+    result.seconds = millisecondsSince(started) / 1000;
+    return result;
+}
+
+} // namespace musb
