@@ -26,6 +26,9 @@ private slots:
     void fromDetections();
     void tablesRoundTrip();
     void copyable();
+    void aFailedLookLowersItsSlot();
+    void aSightingOutweighsALook();
+    void weekdayTableOnlyAfterEnoughDays();
 };
 
 namespace {
@@ -121,6 +124,73 @@ void TestLearnedBehaviour::copyable()
     LearnedBehaviour copy = learned;
     learned.update("p", std::vector<LearnedBehaviour::Observation>{{3000, 1}}, 0.1);
     QVERIFY(near(copy.distribution("p", 3000), {0.4, 0.3, 0.3}));
+}
+
+void TestLearnedBehaviour::aFailedLookLowersItsSlot()
+{
+    // SPEC §15: the robot searched r0 in slot 10 and did not see p: r0 keeps 1 − α·½ of its value
+    // in that slot, the rest goes to the other regions, and the row stays a distribution.
+    LearnedBehaviour learned(3, 300);
+    learned.learnDay("p", Weekday::Tue, {}, {{3000, 3200, 0}}, 0.1);
+    const auto row = learned.distribution("p", 3100);
+    const double r0 = (1.0 / 3) * 0.95, rest = 1.0 / 3;
+    const double sum = r0 + 2 * rest;
+    QVERIFY(near(row, {r0 / sum, rest / sum, rest / sum}));
+    QCOMPARE(row[0] + row[1] + row[2], 1.0);
+    QVERIFY(row[0] < 1.0 / 3);
+    // The slots the look did not cover stay as they were.
+    QVERIFY(near(learned.distribution("p", 3300), {1.0 / 3, 1.0 / 3, 1.0 / 3}));
+    // Every day it misses her there, a little lower, never to zero; every row sums to one.
+    for (int day = 0; day < 50; ++day)
+        learned.learnDay("p", Weekday::Tue, {}, {{3000, 3200, 0}}, 0.1);
+    QVERIFY(learned.distribution("p", 3100)[0] > 0);
+    QVERIFY(learned.distribution("p", 3100)[0] < 0.05);
+    for (int k = 0; k < learned.slotCount(); ++k) {
+        const auto r = learned.distribution("p", k * 300.0);
+        QVERIFY(std::abs(r[0] + r[1] + r[2] - 1) < 1e-12);
+    }
+}
+
+void TestLearnedBehaviour::aSightingOutweighsALook()
+{
+    // Seen in r1 in the slot a look at r0 missed her: Eq. 6 alone (she was seen; the look is moot).
+    LearnedBehaviour withLook(3, 300), without(3, 300);
+    withLook.learnDay("p", Weekday::Mon, {{3100, 1}}, {{3000, 3200, 0}}, 0.1);
+    without.learnDay("p", Weekday::Mon, {{3100, 1}}, {}, 0.1);
+    QVERIFY(near(withLook.distribution("p", 3100), {0.3, 0.4, 0.3}));
+    QVERIFY(near(without.distribution("p", 3100), {0.3, 0.4, 0.3}));
+}
+
+void TestLearnedBehaviour::weekdayTableOnlyAfterEnoughDays()
+{
+    // Tuesdays in r2, every other day in r0: the all-days table mixes them; the Tuesday table is
+    // used on a Tuesday only once three Tuesdays have been learned.
+    LearnedBehaviour learned(3, 300);
+    const auto day = [&](Weekday d, RegionIndex where) {
+        learned.learnDay("p", d, {{3100, where}}, {}, 0.3);
+        learned.countDay(d);
+    };
+    for (int week = 0; week < 3; ++week) {
+        day(Weekday::Mon, 0);
+        day(Weekday::Tue, 2);
+        day(Weekday::Wed, 0);
+        if (week < 2) {
+            QVERIFY(learned.daysSeen(Weekday::Tue) < 3);
+            const LearnedBehaviour tuesday = learned.forWeekday(Weekday::Tue, 3);
+            // Not enough Tuesdays: the all-days table, where r0 leads.
+            QVERIFY(tuesday.distribution("p", 3100)[0] > tuesday.distribution("p", 3100)[2]);
+        }
+    }
+    QCOMPARE(learned.daysSeen(Weekday::Tue), 3);
+    QVERIFY(learned.hasWeekdayTable("p", Weekday::Tue));
+    const LearnedBehaviour tuesday = learned.forWeekday(Weekday::Tue, 3);
+    QVERIFY(tuesday.distribution("p", 3100)[2] > 0.6); // the habit, findable
+    QVERIFY(tuesday.distribution("p", 3100)[2] > learned.distribution("p", 3100)[2]);
+    const LearnedBehaviour monday = learned.forWeekday(Weekday::Mon, 3);
+    QVERIFY(monday.distribution("p", 3100)[0] > monday.distribution("p", 3100)[2]);
+    // A weekday never seen keeps the all-days table.
+    QVERIFY(near(learned.forWeekday(Weekday::Sun, 3).distribution("p", 3100),
+                 {learned.distribution("p", 3100)[0], learned.distribution("p", 3100)[1], learned.distribution("p", 3100)[2]}));
 }
 
 QTEST_GUILESS_MAIN(TestLearnedBehaviour)
