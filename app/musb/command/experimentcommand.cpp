@@ -239,8 +239,8 @@ int experimentCommand(Context &ctx)
     ctx.applyWorld(options.simulation.residents);
     options.simulation.staffSightings = ctx.integer(QStringLiteral("staff-sightings"), 0, 0);
     if (ctx.isSet(QStringLiteral("days"))) {
-        if (ctx.isSet(QStringLiteral("csv")) || ctx.isSet(QStringLiteral("png")))
-            throw CommandExit::usage(QStringLiteral("--days prints its days (text or --json); --csv and --png are for one day's grid"));
+        if (ctx.isSet(QStringLiteral("csv")))
+            throw CommandExit::usage(QStringLiteral("--days prints its days (text, --json, --png); --csv is for one day's grid"));
         return experimentDays(ctx, home, date, std::move(options));
     }
     QTextStream &err = ctx.err();

@@ -1,5 +1,6 @@
 #include "command/experimentdays.h"
 
+#include "rendering/dayschart.h"
 #include "simulation/daysexperiment.h"
 
 #include <QJsonArray>
@@ -83,6 +84,11 @@ int experimentDays(Context &ctx, const Home &home, const Date &date, ExperimentO
     grid.progress = nullptr;
     options.grid = std::move(grid);
     const DaysExperimentResult result = runDays(home, options); // InputError: exit 1
+    if (ctx.isSet(QStringLiteral("png"))) {
+        QString error;
+        if (!doc::DaysChart(result).writePng(ctx.value(QStringLiteral("png")), &error))
+            throw CommandExit::input(ctx.value(QStringLiteral("png")) + QStringLiteral(": ") + error);
+    }
     if (ctx.json()) {
         ctx.writeJson(toJson(result));
         return ExitOk;
