@@ -94,12 +94,18 @@ DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options)
     DaysExperimentResult result;
     result.options = options;
     result.options.progress = nullptr;
+    result.options.cancelled = nullptr;
+    options.grid.cancelled = options.cancelled;
     result.strategies = options.grid.strategies;
     for (const std::string &l : options.learners)
         result.strategies.push_back(learnedName(l));
     LearnedBehaviour learned(home);
 
     for (int day = 0; day < options.days; ++day) {
+        if (options.cancelled && options.cancelled()) {
+            result.cancelled = true;
+            break;
+        }
         const Date date = Date::fromDaysSinceEpoch(options.first.daysSinceEpoch() + day);
         const Weekday weekday = date.weekday();
         DayResult out;
@@ -145,6 +151,10 @@ DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options)
             out.learnMs = millisecondsSince(learning);
             out.sightings = e.sightings;
             out.missedLooks = e.missedLooks;
+        }
+        if (options.cancelled && options.cancelled()) { // the day's grid was cut short: not a day
+            result.cancelled = true;
+            break;
         }
         result.days.push_back(std::move(out));
         if (options.progress)

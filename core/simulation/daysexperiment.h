@@ -29,6 +29,8 @@ struct DaysExperimentOptions final
     int minDays = 3;               ///< learned_min_days: a weekday's table once seen this often
     /// Called after each day with (days done, days in all), from the calling thread.
     std::function<void(int, int)> progress;
+    /// Asked before each day (and by each day's grid): once true, the days done are returned.
+    std::function<bool()> cancelled;
 };
 
 /// One day: its date, a Table2Row per strategy and N (the learned ones named "<name>+learned"),
@@ -50,6 +52,7 @@ struct DaysExperimentResult final
     std::vector<DayResult> days;
     LearnedBehaviour learned{0};         ///< what the last night left
     double seconds = 0;
+    bool cancelled = false;              ///< stopped by DaysExperimentOptions::cancelled
 };
 
 /// Runs the days; throws InputError as Experiment does.

@@ -695,6 +695,63 @@ Bereiche</translation>
             <numerusform>%n Durchläufe in %1 s; %2 Pläne, im Mittel je %3 ms.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Run the grid on this many days from the preview&apos;s date in a home that learns each night; the planner that learns also runs without learning, on the same draws</source>
+        <translation>Das Raster an so vielen Tagen ab dem Datum der Vorschau in einem Heim durchlaufen, das jede Nacht lernt; der lernende Planer läuft auch ohne Lernen, mit denselben Zufallszügen</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s</source>
+        <translation>Wie im Artikel</translation>
+    </message>
+    <message>
+        <source>With habits</source>
+        <translation>Mit Gewohnheiten</translation>
+    </message>
+    <message>
+        <source>Staff sightings of true positions in the hour before each search</source>
+        <translation>Sichtungen durch das Personal (wahre Orte) in der Stunde vor jeder Suche</translation>
+    </message>
+    <message>
+        <source>Da&amp;ys:</source>
+        <translation>&amp;Tage:</translation>
+    </message>
+    <message>
+        <source>&amp;World:</source>
+        <translation>&amp;Welt:</translation>
+    </message>
+    <message>
+        <source>S&amp;taff sightings:</source>
+        <translation>Sichtungen durch &amp;Personal:</translation>
+    </message>
+    <message>
+        <source>%v of %m days</source>
+        <translation>%v von %m Tagen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Running %n day(s), each night learning what the robot saw…</source>
+        <translation>
+            <numerusform>Läuft %n Tag, jede Nacht lernend, was der Roboter sah…</numerusform>
+            <numerusform>Läuft %n Tage, jede Nacht lernend, was der Roboter sah…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled after %n day(s): the chart shows those.</source>
+        <translation>
+            <numerusform>Nach %n Tag abgebrochen: das Diagramm zeigt ihn.</numerusform>
+            <numerusform>Nach %n Tagen abgebrochen: das Diagramm zeigt diese.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n day(s) in %1 s; the table shows the last day.</source>
+        <translation>
+            <numerusform>%n Tag in %1 s; die Tabelle zeigt den letzten Tag.</numerusform>
+            <numerusform>%n Tage in %1 s; die Tabelle zeigt den letzten Tag.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>With habits, each resident keeps 1–3 habits that no schedule says</source>
+        <translation>Mit Gewohnheiten hat jede Bewohnerin 1–3 Gewohnheiten, die kein Terminplan nennt</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::FloorToolBars</name>

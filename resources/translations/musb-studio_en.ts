@@ -61,6 +61,27 @@
             <numerusform>%n runs in %1 s; %2 plans, %3 ms each on average.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Running %n day(s), each night learning what the robot saw…</source>
+        <translation>
+            <numerusform>Running %n day, each night learning what the robot saw…</numerusform>
+            <numerusform>Running %n days, each night learning what the robot saw…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled after %n day(s): the chart shows those.</source>
+        <translation>
+            <numerusform>Cancelled after %n day: the chart shows those.</numerusform>
+            <numerusform>Cancelled after %n days: the chart shows those.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n day(s) in %1 s; the table shows the last day.</source>
+        <translation>
+            <numerusform>%n day in %1 s; the table shows the last day.</numerusform>
+            <numerusform>%n days in %1 s; the table shows the last day.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::LevelBar</name>

@@ -1,6 +1,7 @@
 #pragma once
 // The paper's Fig. 5 in a widget: doc::ExperimentChart scaled into the widget's rectangle.
 
+#include "simulation/daysexperiment.h"
 #include "simulation/experiment.h"
 
 #include <QWidget>
@@ -17,6 +18,8 @@ public:
     explicit ExperimentChartWidget(QWidget *parent = nullptr);
 
     void setResult(std::shared_ptr<const ExperimentResult> result);
+    /// Many days instead (SPEC §15): success and censored time by day.
+    void setDays(std::shared_ptr<const DaysExperimentResult> days);
     QSize sizeHint() const override { return {900, 330}; }
     QSize minimumSizeHint() const override { return {400, 200}; }
 
@@ -25,6 +28,7 @@ protected:
 
 private:
     std::shared_ptr<const ExperimentResult> m_result;
+    std::shared_ptr<const DaysExperimentResult> m_days;
 };
 
 } // namespace musb::ui

@@ -3,6 +3,7 @@
 #include "planning/plannerregistry.h"
 #include "localeformat.h"
 
+#include "rendering/dayschart.h"
 #include "rendering/experimentchart.h"
 #include "experimentchartwidget.h"
 #include "workerthread.h"
@@ -81,6 +82,9 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     , m_deadlines(new QLineEdit(this))
     , m_runs(new QSpinBox(this))
     , m_seed(new QSpinBox(this))
+    , m_days(new QSpinBox(this))
+    , m_world(new QComboBox(this))
+    , m_staff(new QSpinBox(this))
     , m_at(new QTimeEdit(this))
     , m_from(new QComboBox(this))
     , m_runButton(new QPushButton(tr("&Run"), this))
@@ -102,6 +106,15 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     m_runs->setValue(defaults.runs);
     m_seed->setRange(0, 1'000'000'000);
     m_seed->setValue(int(defaults.seed));
+    m_days->setRange(1, 366);
+    m_days->setValue(1);
+    m_days->setToolTip(tr("Run the grid on this many days from the preview's date in a home that learns each night; "
+                          "the planner that learns also runs without learning, on the same draws"));
+    m_world->addItem(tr("The paper's"), QStringLiteral("paper"));
+    m_world->addItem(tr("With habits"), QStringLiteral("habits"));
+    m_world->setToolTip(tr("With habits, each resident keeps 1–3 habits that no schedule says"));
+    m_staff->setRange(0, 100);
+    m_staff->setToolTip(tr("Staff sightings of true positions in the hour before each search"));
     m_at->setDisplayFormat(localeformat::timeEditFormat());
     m_at->setTime(QTime(0, 0).addSecs(int(defaults.at)));
     const Home &home = m_pre->home();
@@ -128,6 +141,9 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     form->addRow(tr("Start &at:"), m_at);
     form->addRow(tr("Robot &from:"), m_from);
     form->addRow(tr("S&eed:"), m_seed);
+    form->addRow(tr("Da&ys:"), m_days);
+    form->addRow(tr("&World:"), m_world);
+    form->addRow(tr("S&taff sightings:"), m_staff);
     auto *left = new QVBoxLayout;
     left->addWidget(settings);
     left->addWidget(m_runButton);
@@ -221,6 +237,8 @@ std::optional<ExperimentOptions> ExperimentDialog::options(QString *error) const
     o.at = m_at->time().msecsSinceStartOfDay() / 1000.0;
     o.from = m_pre->floor().indexOf(m_from->currentData().toString().toStdString());
     o.simulation = SimulationOptions::forHome(m_pre->home());
+    o.simulation.residents.habits = m_world->currentData().toString() == u"habits";
+    o.simulation.staffSightings = m_staff->value();
     return o;
 }
 
@@ -232,6 +250,10 @@ void ExperimentDialog::start()
     std::optional<ExperimentOptions> o = options(&error);
     if (!o) {
         m_status->setText(error);
+        return;
+    }
+    if (m_days->value() > 1) {
+        startDays(*o);
         return;
     }
     m_cancel = std::make_shared<std::atomic<bool>>(false);
@@ -274,11 +296,95 @@ void ExperimentDialog::start()
         },
         [this, outcome] { finished(outcome->result, outcome->error); });
     const int total = int(o->strategies.size() * o->ns.size() * o->deadlinesMin.size()) * o->runs;
+    m_progress->setFormat(tr("%v of %m runs"));
     m_progress->setRange(0, total);
     m_progress->setValue(0);
     m_status->setText(tr("Running %n simulation(s)…", nullptr, total));
     setRunning(true);
     thread->start();
+}
+
+void ExperimentDialog::startDays(const ExperimentOptions &grid)
+{
+    DaysExperimentOptions o;
+    o.grid = grid;
+    o.first = m_pre->date();
+    o.days = m_days->value();
+    o.learners.clear();
+    if (std::find(grid.strategies.begin(), grid.strategies.end(), planners::defaultPlanner().name) != grid.strategies.end())
+        o.learners.push_back(std::string(planners::defaultPlanner().name));
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    const std::shared_ptr<std::atomic<bool>> cancelFlag = m_cancel;
+    o.cancelled = [cancelFlag] { return cancelFlag->load(); };
+    o.progress = [this](int done, int total) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, done, total] {
+                m_progress->setRange(0, total);
+                m_progress->setValue(done);
+            },
+            Qt::QueuedConnection);
+    };
+    struct Outcome final
+    {
+        std::shared_ptr<const DaysExperimentResult> result;
+        QString error;
+    };
+    auto outcome = std::make_shared<Outcome>();
+    const std::shared_ptr<const Precomputation> pre = m_pre; // its home, kept alive for the worker
+    QThread *thread = workerThread(
+        this, &m_thread,
+        [outcome, o, pre] {
+            try {
+                outcome->result = std::make_shared<DaysExperimentResult>(runDays(pre->home(), o));
+            } catch (const InputError &e) {
+                QStringList lines;
+                for (const Issue &issue : e.issues())
+                    lines << QString::fromStdString(issue.message);
+                outcome->error = lines.join(QLatin1Char(' '));
+            } catch (const std::exception &e) {
+                outcome->error = QString::fromUtf8(e.what());
+            }
+        },
+        [this, outcome] { daysFinished(outcome->result, outcome->error); });
+    m_progress->setFormat(tr("%v of %m days"));
+    m_progress->setRange(0, o.days);
+    m_progress->setValue(0);
+    m_status->setText(tr("Running %n day(s), each night learning what the robot saw…", nullptr, o.days));
+    setRunning(true);
+    thread->start();
+}
+
+void ExperimentDialog::daysFinished(std::shared_ptr<const DaysExperimentResult> result, const QString &error)
+{
+    setRunning(false);
+    if (!result) {
+        m_status->setText(tr("The experiment failed: %1").arg(error));
+        return;
+    }
+    m_daysResult = std::move(result);
+    m_result.reset();
+    m_chart->setDays(m_daysResult);
+    // The table: the last day's rows, with and without learning.
+    const std::vector<Table2Row> rows = m_daysResult->days.empty() ? std::vector<Table2Row>() : m_daysResult->days.back().rows;
+    m_table->setRowCount(int(rows.size()));
+    for (int i = 0; i < int(rows.size()); ++i) {
+        const Table2Row &t = rows[size_t(i)];
+        m_table->setItem(i, 0, cell(QString::fromStdString(t.strategy), false));
+        m_table->setItem(i, 1, cell(QString::number(t.n)));
+        m_table->setItem(i, 2, cell(decimal(t.meanSearchTimeMin, 1)));
+        m_table->setItem(i, 3, cell(decimal(t.visitedRegions, 1)));
+        m_table->setItem(i, 4, cell(QStringLiteral("%1 %").arg(decimal(100 * t.successRate, 0))));
+        m_table->setItem(i, 5, cell(QStringLiteral("–")));
+        m_table->setItem(i, 6, cell(QStringLiteral("–")));
+    }
+    m_csvButton->setEnabled(false); // a CSV is one day's runs
+    m_pngButton->setEnabled(!m_daysResult->days.empty());
+    m_status->setText(m_daysResult->cancelled
+                          ? tr("Cancelled after %n day(s): the chart shows those.", nullptr, int(m_daysResult->days.size()))
+                          : tr("%n day(s) in %1 s; the table shows the last day.", nullptr, int(m_daysResult->days.size()))
+                                .arg(m_daysResult->seconds, 0, 'f', 1));
+    emit experimentFinished();
 }
 
 void ExperimentDialog::cancel()
@@ -304,6 +410,7 @@ void ExperimentDialog::finished(std::shared_ptr<const ExperimentResult> result, 
         return;
     }
     m_result = std::move(result);
+    m_daysResult.reset();
     m_chart->setResult(m_result);
     fillTable();
     m_csvButton->setEnabled(true);
@@ -344,7 +451,7 @@ void ExperimentDialog::setRunning(bool running)
     m_cancelButton->setEnabled(running);
     m_csvButton->setEnabled(!running && m_result);
     m_pngButton->setEnabled(!running && m_result && !m_result->cells.empty());
-    for (QWidget *w : std::initializer_list<QWidget *>{m_ns, m_deadlines, m_runs, m_seed, m_at, m_from})
+    for (QWidget *w : std::initializer_list<QWidget *>{m_ns, m_deadlines, m_runs, m_seed, m_at, m_from, m_days, m_world, m_staff})
         w->setEnabled(!running);
     for (QCheckBox *box : m_strategies)
         box->setEnabled(!running);
@@ -368,11 +475,13 @@ bool ExperimentDialog::exportCsv(const QString &path, QString *error) const
 
 bool ExperimentDialog::exportPng(const QString &path, QString *error) const
 {
-    if (!m_result) {
+    if (!m_result && !m_daysResult) {
         if (error)
             *error = tr("no experiment yet");
         return false;
     }
+    if (m_daysResult && !m_result)
+        return doc::DaysChart(*m_daysResult).writePng(path, error);
     return doc::ExperimentChart(*m_result).writePng(path, error);
 }
 

@@ -3,6 +3,7 @@
 // strategies, run in the background with progress and Cancel, then Fig. 5 and Table 2, exportable
 // as the CSV of `musb experiment --csv` and as a PNG.
 
+#include "simulation/daysexperiment.h"
 #include "simulation/experiment.h"
 
 #include <QDialog>
@@ -38,6 +39,11 @@ public:
     QLineEdit *deadlinesEdit() const { return m_deadlines; }
     QSpinBox *runsBox() const { return m_runs; }
     QSpinBox *seedBox() const { return m_seed; }
+    /// SPEC §15: the days in a home that learns (1: one day's grid), the world, staff sightings.
+    QSpinBox *daysBox() const { return m_days; }
+    QComboBox *worldBox() const { return m_world; }
+    QSpinBox *staffBox() const { return m_staff; }
+    std::shared_ptr<const DaysExperimentResult> daysResult() const { return m_daysResult; }
     QCheckBox *strategyBox(const QString &name) const;
     QPushButton *runButton() const { return m_runButton; }
     QPushButton *cancelButton() const { return m_cancelButton; }
@@ -68,6 +74,8 @@ protected:
 
 private:
     void finished(std::shared_ptr<const ExperimentResult> result, const QString &error);
+    void startDays(const ExperimentOptions &grid);
+    void daysFinished(std::shared_ptr<const DaysExperimentResult> result, const QString &error);
     void fillTable();
     void setRunning(bool running);
     void chooseCsv();
@@ -80,11 +88,15 @@ private:
     std::shared_ptr<std::atomic<bool>> m_cancel;
     QThread *m_thread = nullptr;
     std::shared_ptr<const ExperimentResult> m_result;
+    std::shared_ptr<const DaysExperimentResult> m_daysResult;
 
     QLineEdit *m_ns;
     QLineEdit *m_deadlines;
     QSpinBox *m_runs;
     QSpinBox *m_seed;
+    QSpinBox *m_days;
+    QComboBox *m_world;
+    QSpinBox *m_staff;
     QTimeEdit *m_at;
     QComboBox *m_from;
     std::vector<QCheckBox *> m_strategies;

@@ -34,6 +34,8 @@
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QSignalSpy>
+#include <QImage>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -296,6 +298,44 @@ private slots:
         QCOMPARE(written.count('\n'), 5);
         QVERIFY(dialog.exportPng(dir.filePath(QStringLiteral("chart.png"))));
         QVERIFY(!QImage(dir.filePath(QStringLiteral("chart.png"))).isNull());
+    }
+
+    void experimentManyDays()
+    {
+        // SPEC §15 in the studio: days, a world with habits and staff sightings; the chart by
+        // day, the learner run with and without its learning, the last day in the table.
+        ExperimentDialog dialog(m_pre);
+        dialog.nsEdit()->setText(QStringLiteral("3"));
+        dialog.deadlinesEdit()->setText(QStringLiteral("20"));
+        dialog.runsBox()->setValue(2);
+        for (const char *s : {"musb", "random"})
+            dialog.strategyBox(QLatin1String(s))->setChecked(false);
+        QVERIFY(dialog.strategyBox(QStringLiteral("musb-belief"))->isChecked());
+        dialog.daysBox()->setValue(3);
+        dialog.worldBox()->setCurrentIndex(dialog.worldBox()->findData(QStringLiteral("habits")));
+        dialog.staffBox()->setValue(5);
+        dialog.resize(1366, 740);
+        dialog.show();
+        QTest::mouseClick(dialog.runButton(), Qt::LeftButton);
+        QVERIFY(dialog.isRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 120000);
+        QVERIFY2(dialog.daysResult(), qPrintable(dialog.statusLabel()->text()));
+        QCOMPARE(dialog.daysResult()->days.size(), size_t(3));
+        QCOMPARE(dialog.daysResult()->options.grid.simulation.staffSightings, 5);
+        QVERIFY(dialog.daysResult()->options.grid.simulation.residents.habits);
+        QCOMPARE(dialog.progressBar()->value(), 3);
+        QCOMPARE(dialog.progressBar()->text(), QStringLiteral("3 of 3 days"));
+        // The last day: wiw, musb-belief and musb-belief+learned, one N each.
+        QStringList names;
+        for (int r = 0; r < dialog.table()->rowCount(); ++r)
+            names << dialog.table()->item(r, 0)->text();
+        QVERIFY2(names.contains(QStringLiteral("musb-belief+learned")), qPrintable(names.join(u',')));
+        QVERIFY(names.contains(QStringLiteral("musb-belief")));
+        QTemporaryDir dir;
+        const QString png = dir.filePath(QStringLiteral("days.png"));
+        QVERIFY(dialog.exportPng(png));
+        QVERIFY(QImage(png).width() > 500 && QImage(png).height() > 700); // one N: two panels, one above the other
+        QVERIFY(dialog.grab().save(shot(QStringLiteral("experiment-days.png"))));
     }
 
     void experimentBadInput()
