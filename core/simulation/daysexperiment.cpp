@@ -119,6 +119,18 @@ DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options)
         out.rows = rowsOf(plain, "");
         const LearnedBehaviour today = learned.forWeekday(weekday, options.minDays);
         const Precomputation taught(home, date, &today);
+        {
+            double sum = 0;
+            int count = 0;
+            const Seconds end = grid.at + 60.0 * *std::max_element(grid.deadlinesMin.begin(), grid.deadlinesMin.end());
+            for (int r = 0; r < static_cast<int>(home.residents.size()); ++r)
+                if (!taught.isAbsent(r))
+                    for (Seconds t = grid.at; t < end; t += 600) {
+                        sum += taught.likelihood(r, t, {}).weights[2];
+                        ++count;
+                    }
+            out.learnedWeight = count > 0 ? sum / count : 0;
+        }
         if (!options.learners.empty()) {
             ExperimentOptions learning = grid;
             learning.strategies = options.learners;

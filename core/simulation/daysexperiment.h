@@ -43,6 +43,9 @@ struct DayResult final
     int missedLooks = 0;           ///< looks that missed a resident, learned that night
     double learnMs = 0;            ///< the night's learning for every resident
     bool weekdayTable = false;     ///< whether the day planned with its weekday's tables
+    /// How much the learning counted: w_l of Eq. 11, the learned table's weight in L, mean over
+    /// the present residents and the grid's window (every 10 min), as the day planned.
+    double learnedWeight = 0;
 };
 
 struct DaysExperimentResult final

@@ -33,6 +33,7 @@ QJsonObject toJson(const DaysExperimentResult &r)
                                 {QStringLiteral("sightings_learned"), d.sightings},
                                 {QStringLiteral("missed_looks_learned"), d.missedLooks},
                                 {QStringLiteral("learn_ms"), d.learnMs},
+                                {QStringLiteral("learned_weight"), d.learnedWeight},
                                 {QStringLiteral("rows"), rows}});
     }
     QJsonArray strategies;
@@ -100,12 +101,13 @@ int experimentDays(Context &ctx, const Home &home, const Date &date, ExperimentO
         << options.grid.runs << " runs a cell, seed " << options.grid.seed << "\n\n";
     printByDay(out, result, "Mean success", &Table2Row::successRate, 3);
     printByDay(out, result, "Censored time to find (min)", &Table2Row::censoredTimeMin, 1);
-    out << "Nights (sightings and missed looks learned, learning time):";
+    out << "Nights (sightings and missed looks learned, learning time; w_l, the learned table's weight in L, as the day planned):";
     for (size_t d = 0; d < result.days.size(); ++d) {
         const DayResult &day = result.days[d];
         out << "\n  d" << d + 1 << ' ' << qs(day.date.toString()) << ' ' << qs(std::string(weekdayName(day.date.weekday())))
             << (day.weekdayTable ? " (its weekday's table)" : "") << ": " << day.sightings << " sightings, "
-            << day.missedLooks << " missed looks, " << QString::number(day.learnMs, 'f', 1) << " ms";
+            << day.missedLooks << " missed looks, " << QString::number(day.learnMs, 'f', 1) << " ms; w_l "
+            << QString::number(day.learnedWeight, 'f', 4);
     }
     out << "\n\n" << QString::number(result.seconds, 'f', 1) << " s in all\n";
     return ExitOk;
