@@ -249,38 +249,37 @@ void LiftRide::succeed()
 {
     const RobotPose pose{m_request.arrival, QStringLiteral("map"), m_stamp};
     m_client.send(makePublish(QLatin1String(topic::initialPose), encodeInitialPose(pose)));
-    endSession();
-    m_repeat.stop();
-    m_stale.stop();
-    m_mapTimer.stop();
     Result r;
     r.ok = true;
     r.onDestination = true;
-    r.waited = m_waited;
-    r.took = m_started < 0 ? 0 : since(m_started);
-    m_stage = Stage::Done;
-    emit stageChanged(m_stage, describe());
-    emit log(LogLevel::Info, QStringLiteral("rode %1 to %2 (waited %3, %4 in all)")
-                                 .arg(m_request.liftLabel, m_request.toFloorName, seconds(r.waited), seconds(r.took)));
-    emit finished(r);
+    end(r);
 }
 
 void LiftRide::fail(Failure failure, const QString &why, bool onDestination, bool whereabouts)
 {
-    endSession();
-    m_repeat.stop();
-    m_stale.stop();
-    m_mapTimer.stop();
     Result r;
     r.failure = failure;
     r.why = why;
     r.onDestination = onDestination;
     r.whereabouts = whereabouts;
+    end(r);
+}
+
+void LiftRide::end(Result r)
+{
+    endSession();
+    m_repeat.stop();
+    m_stale.stop();
+    m_mapTimer.stop();
     r.waited = m_waited;
     r.took = m_started < 0 ? 0 : since(m_started);
-    m_stage = Stage::Failed;
-    emit stageChanged(m_stage, why);
-    emit log(failure == Failure::Stopped ? LogLevel::Info : LogLevel::Warning, why);
+    m_stage = r.ok ? Stage::Done : Stage::Failed;
+    emit stageChanged(m_stage, r.ok ? describe() : r.why);
+    if (r.ok)
+        emit log(LogLevel::Info, QStringLiteral("rode %1 to %2 (waited %3, %4 in all)")
+                                     .arg(m_request.liftLabel, m_request.toFloorName, seconds(r.waited), seconds(r.took)));
+    else
+        emit log(r.failure == Failure::Stopped ? LogLevel::Info : LogLevel::Warning, r.why);
     emit finished(r);
 }
 

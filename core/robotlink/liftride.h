@@ -100,6 +100,8 @@ private:
     void loadMap();
     void succeed();
     void fail(Failure failure, const QString &why, bool onDestination = false, bool whereabouts = true);
+    /// Either way: the session ended, the timers stopped, the times filled in, finished().
+    void end(Result result);
     Seconds clock() const;
     Seconds since(Seconds t) const { return clock() - t; }
 

@@ -592,6 +592,15 @@ bool isLiftRequestTopic(const QString &topicName)
     return topicName.startsWith(u'/') && (last == u"lift_requests" || last == u"adapter_lift_requests");
 }
 
+QString liftTopicsProblem(const QString &requests, const QString &states)
+{
+    if (!isLiftRequestTopic(requests))
+        return QStringLiteral("--lift-requests must be a topic whose last name is lift_requests or adapter_lift_requests");
+    if (!isLiftStateTopic(states))
+        return QStringLiteral("--lift-states must be a topic whose last name is lift_states");
+    return {};
+}
+
 bool isLiftStateTopic(const QString &topicName)
 {
     return topicName.startsWith(u'/') && QStringView(topicName).mid(topicName.lastIndexOf(u'/') + 1) == u"lift_states";

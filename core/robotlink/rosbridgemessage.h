@@ -91,6 +91,9 @@ QString topicType(const QString &topicName);
 /// LiftState (lift_states).
 bool isLiftRequestTopic(const QString &topicName);
 bool isLiftStateTopic(const QString &topicName);
+/// What is wrong with a pair of lift topics given on a command line or in settings ("" if
+/// nothing), naming the option: "--lift-requests must be a topic whose last name is …".
+QString liftTopicsProblem(const QString &requests, const QString &states);
 /// Whether two spellings name the same interface: "std_msgs/String" (ROS 1 style, which rosbridge
 /// still accepts) is "std_msgs/msg/String", "nav2_msgs/NavigateThroughPoses" is
 /// "nav2_msgs/action/NavigateThroughPoses".

@@ -36,6 +36,25 @@ inline Home buildingWithMaps()
     return home;
 }
 
+/// The building's day: a Monday.
+inline Date buildingDate()
+{
+    return *Date::parse("2024-03-04");
+}
+
+/// r25 lives on the second floor of the three-floor home and is in her room after lunch: a
+/// search from the ground floor's hall at 13:30 for 40 min must go upstairs.
+inline Query upstairsQuery()
+{
+    Query q;
+    q.find = {"r25"};
+    q.start = 13.5 * 3600;
+    q.deadline = q.start + 40 * 60;
+    q.from = "hall";
+    q.date = buildingDate();
+    return q;
+}
+
 inline Date testDate()
 {
     return *Date::parse("2024-03-12"); // a Tuesday

@@ -366,18 +366,7 @@ void ExperimentDialog::daysFinished(std::shared_ptr<const DaysExperimentResult> 
     m_result.reset();
     m_chart->setDays(m_daysResult);
     // The table: the last day's rows, with and without learning.
-    const std::vector<Table2Row> rows = m_daysResult->days.empty() ? std::vector<Table2Row>() : m_daysResult->days.back().rows;
-    m_table->setRowCount(int(rows.size()));
-    for (int i = 0; i < int(rows.size()); ++i) {
-        const Table2Row &t = rows[size_t(i)];
-        m_table->setItem(i, 0, cell(QString::fromStdString(t.strategy), false));
-        m_table->setItem(i, 1, cell(QString::number(t.n)));
-        m_table->setItem(i, 2, cell(decimal(t.meanSearchTimeMin, 1)));
-        m_table->setItem(i, 3, cell(decimal(t.visitedRegions, 1)));
-        m_table->setItem(i, 4, cell(QStringLiteral("%1 %").arg(decimal(100 * t.successRate, 0))));
-        m_table->setItem(i, 5, cell(QStringLiteral("–")));
-        m_table->setItem(i, 6, cell(QStringLiteral("–")));
-    }
+    fillTable(m_daysResult->days.empty() ? std::vector<Table2Row>() : m_daysResult->days.back().rows);
     m_csvButton->setEnabled(false); // a CSV is one day's runs
     m_pngButton->setEnabled(!m_daysResult->days.empty());
     m_status->setText(m_daysResult->cancelled
@@ -412,7 +401,7 @@ void ExperimentDialog::finished(std::shared_ptr<const ExperimentResult> result, 
     m_result = std::move(result);
     m_daysResult.reset();
     m_chart->setResult(m_result);
-    fillTable();
+    fillTable(m_result->table2);
     m_csvButton->setEnabled(true);
     m_pngButton->setEnabled(!m_result->cells.empty());
     m_status->setText(m_result->cancelled
@@ -424,9 +413,8 @@ void ExperimentDialog::finished(std::shared_ptr<const ExperimentResult> result, 
     emit experimentFinished();
 }
 
-void ExperimentDialog::fillTable()
+void ExperimentDialog::fillTable(const std::vector<Table2Row> &rows)
 {
-    const std::vector<Table2Row> &rows = m_result->table2;
     m_table->setRowCount(int(rows.size()));
     for (int i = 0; i < int(rows.size()); ++i) {
         const Table2Row &t = rows[size_t(i)];

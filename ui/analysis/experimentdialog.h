@@ -76,7 +76,8 @@ private:
     void finished(std::shared_ptr<const ExperimentResult> result, const QString &error);
     void startDays(const ExperimentOptions &grid);
     void daysFinished(std::shared_ptr<const DaysExperimentResult> result, const QString &error);
-    void fillTable();
+    /// Table 2's rows, with the paper's figures where it has them.
+    void fillTable(const std::vector<Table2Row> &rows);
     void setRunning(bool running);
     void chooseCsv();
     void choosePng();

@@ -180,10 +180,8 @@ RosbridgeClient::Settings clientSettings(const Context &ctx)
     s.goalSilenceMs = int(silence * 1000);
     s.liftRequestsTopic = ctx.value(QStringLiteral("lift-requests"));
     s.liftStatesTopic = ctx.value(QStringLiteral("lift-states"));
-    if (!robot::isLiftRequestTopic(s.liftRequestsTopic))
-        throw CommandExit::usage(QStringLiteral("--lift-requests must be a topic whose last name is lift_requests or adapter_lift_requests"));
-    if (!robot::isLiftStateTopic(s.liftStatesTopic))
-        throw CommandExit::usage(QStringLiteral("--lift-states must be a topic whose last name is lift_states"));
+    if (const QString problem = robot::liftTopicsProblem(s.liftRequestsTopic, s.liftStatesTopic); !problem.isEmpty())
+        throw CommandExit::usage(problem);
     return s;
 }
 

@@ -61,10 +61,8 @@ void liftOptions(const Context &ctx, robot::RobotSimServer::Options &options)
     options.liftFault = *fault;
     options.liftRequestsTopic = ctx.value(QStringLiteral("lift-requests"));
     options.liftStatesTopic = ctx.value(QStringLiteral("lift-states"));
-    if (!robot::isLiftRequestTopic(options.liftRequestsTopic))
-        throw CommandExit::usage(QStringLiteral("--lift-requests must be a topic whose last name is lift_requests or adapter_lift_requests"));
-    if (!robot::isLiftStateTopic(options.liftStatesTopic))
-        throw CommandExit::usage(QStringLiteral("--lift-states must be a topic whose last name is lift_states"));
+    if (const QString problem = robot::liftTopicsProblem(options.liftRequestsTopic, options.liftStatesTopic); !problem.isEmpty())
+        throw CommandExit::usage(problem);
 }
 
 void goalFault(const Context &ctx, robot::RobotSimServer::Options &options)

@@ -326,7 +326,7 @@ void TestConformance::aLiftRideConforms()
     // sends — the leg, the lift requests, the map's call_service, /initialpose, the end of the
     // session, the next leg — against rmf_lift_msgs' and nav2's definitions.
     const Home home = buildingWithMaps();
-    const Precomputation pre(home, *Date::parse("2024-03-04"));
+    const Precomputation pre(home, buildingDate());
     Recorder robot;
     RosbridgeClient client;
     RosbridgeClient::Settings s;
@@ -340,13 +340,7 @@ void TestConformance::aLiftRideConforms()
     o.nav2 = Nav2Layout::Humble;
     session.setOptions(o);
     QSignalSpy dispatched(&session, &SearchSession::dispatched);
-    Query q;
-    q.find = {"r25"};
-    q.start = 13.5 * kHour;
-    q.deadline = q.start + 40 * 60;
-    q.from = "hall";
-    q.date = *Date::parse("2024-03-04");
-    session.start(q);
+    session.start(upstairsQuery());
     client.open();
     const auto published = [&robot](const QString &topicName) {
         QList<QJsonObject> msgs;
@@ -419,7 +413,7 @@ void TestConformance::robotSimLiftStatesConform()
     RobotSimServer::Options o;
     o.server.port = freePort();
     o.speedup = 30;
-    o.date = *Date::parse("2024-03-04");
+    o.date = buildingDate();
     QVERIFY(sim.start(o));
     QWebSocket ws;
     QList<QByteArray> frames;

@@ -29,31 +29,19 @@ namespace {
 
 constexpr double kSpeedup = 120;
 
-/// r25 lives on the second floor and is in her room after lunch: the robot must go upstairs.
-Query upstairsQuery()
-{
-    Query q;
-    q.find = {"r25"};
-    q.start = 13.5 * kHour;
-    q.deadline = q.start + 40 * 60;
-    q.from = "hall";
-    q.date = *Date::parse("2024-03-04");
-    return q;
-}
-
 /// A robot-sim, a client and a search session over them.
 struct Rig
 {
     explicit Rig(SimulatedLifts::Fault fault, Nav2Layout nav2 = Nav2Layout::Off, std::uint64_t seed = 2)
         : home(buildingWithMaps())
         , sim(home)
-        , pre(std::make_unique<Precomputation>(home, *Date::parse("2024-03-04")))
+        , pre(std::make_unique<Precomputation>(home, buildingDate()))
     {
         RobotSimServer::Options o;
         o.server.port = freePort();
         o.speedup = kSpeedup;
         o.seed = seed;
-        o.date = *Date::parse("2024-03-04");
+        o.date = buildingDate();
         o.liftFault = fault;
         if (!sim.start(o))
             qFatal("robot-sim does not start");
@@ -96,7 +84,7 @@ void TestLifts::aPlanGoesALegAtATime()
     // The legs of a plan: each on one level, each but the last ended by a ride; the first leg as
     // sent keeps the ride's actions and ends its path at the lift's door on its own level.
     const Home home = buildingWithMaps();
-    const Precomputation pre(home, *Date::parse("2024-03-04"));
+    const Precomputation pre(home, buildingDate());
     Planner planner(pre);
     Query q = upstairsQuery();
     q.find = {"r05", "r25"};
