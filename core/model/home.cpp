@@ -33,6 +33,20 @@ std::vector<ScheduleItem> Resident::itemsOn(const Date &d) const
     return items;
 }
 
+const char *detectionSourceName(DetectionSource source)
+{
+    return source == DetectionSource::Staff ? "staff" : "robot";
+}
+
+std::optional<DetectionSource> parseDetectionSource(const std::string &name)
+{
+    if (name == "robot")
+        return DetectionSource::Robot;
+    if (name == "staff")
+        return DetectionSource::Staff;
+    return std::nullopt;
+}
+
 const Region *Home::findRegion(const std::string &id) const
 {
     const int i = regionIndex(id);

@@ -184,12 +184,23 @@ struct Home final
     int residentIndex(const std::string &id) const; ///< -1 if unknown
 };
 
-/// A detection of a resident in a region at a time of the query's date (SPEC §4).
+/// Who saw a resident: the robot's camera, or staff in passing (SPEC §15). Both count alike.
+enum class DetectionSource { Robot, Staff };
+
+/// "robot" or "staff", as files, the database and the command line spell it.
+const char *detectionSourceName(DetectionSource source);
+/// The source a name spells, nullopt for any other text.
+std::optional<DetectionSource> parseDetectionSource(const std::string &name);
+
+/// A detection of a resident in a region at a time of the query's date (SPEC §4, §15).
 struct Detection final
 {
     std::string resident;
     std::string region;
     Seconds time = 0;
+    DetectionSource source = DetectionSource::Robot;
+
+    bool operator==(const Detection &) const = default;
 };
 
 /// Whom to find, in this order, between start and deadline, from a region (SPEC §4).

@@ -275,13 +275,20 @@ QSet<QString> keys(const Connection &c, const QString &sql, qint64 id)
 
 std::vector<Detection> readDetections(const Connection &c, qint64 id, const Date &date)
 {
-    QSqlQuery q = c.exec(QStringLiteral("SELECT resident, region, time_of_day FROM detections WHERE home_id = ? "
-                                        "AND day = ? ORDER BY time_of_day, id"),
+    QSqlQuery q = c.exec(QStringLiteral("SELECT resident, region, time_of_day, source, id FROM detections "
+                                        "WHERE home_id = ? AND day = ? ORDER BY time_of_day, id"),
                          {id, dayText(date)});
     std::vector<Detection> detections;
-    while (q.next())
+    while (q.next()) {
+        const QString name = q.value(3).toString();
+        const std::optional<DetectionSource> source = parseDetectionSource(name.toStdString());
+        if (!source)
+            throw StoreError(StoreError::Kind::Damaged,
+                             QStringLiteral("%1: detection %2 of %3 has the source \"%4\": neither \"robot\" nor \"staff\"")
+                                 .arg(c.location().display(), q.value(4).toString(), dayText(date), name));
         detections.push_back({q.value(0).toString().toStdString(), q.value(1).toString().toStdString(),
-                              q.value(2).toDouble()});
+                              q.value(2).toDouble(), *source});
+    }
     return detections;
 }
 
@@ -299,7 +306,8 @@ void Store::addDetections(const QString &home, const Date &date, const std::vect
     const QSet<QString> residents = keys(*m_connection, QStringLiteral("SELECT resident_key FROM residents WHERE home_id = ?"), id);
     const QSet<QString> regions = keys(*m_connection, QStringLiteral("SELECT region_key FROM regions WHERE home_id = ?"), id);
     QSqlQuery insert = m_connection->prepare(QStringLiteral(
-        "INSERT INTO detections (home_id, resident, region, day, time_of_day, recorded_at) VALUES (?, ?, ?, ?, ?, ?)"));
+        "INSERT INTO detections (home_id, resident, region, day, time_of_day, recorded_at, source) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?)"));
     const qint64 now = QDateTime::currentMSecsSinceEpoch();
     for (const Detection &d : detections) {
         if (!residents.contains(qs(d.resident)))
@@ -309,7 +317,8 @@ void Store::addDetections(const QString &home, const Date &date, const std::vect
         if (!std::isfinite(d.time) || d.time < 0 || d.time > kDaySeconds)
             throw StoreError(StoreError::Kind::Invalid, QStringLiteral("a detection of %1 at %2 s is not inside the day")
                                                             .arg(qs(d.resident)).arg(d.time));
-        for (const QVariant &value : QVariantList{id, qs(d.resident), qs(d.region), dayText(date), d.time, now})
+        for (const QVariant &value : QVariantList{id, qs(d.resident), qs(d.region), dayText(date), d.time, now,
+                                                  QLatin1String(detectionSourceName(d.source))})
             insert.addBindValue(value);
         m_connection->exec(insert);
     }
@@ -322,6 +331,23 @@ std::vector<Detection> Store::detections(const QString &home, const Date &date) 
     std::vector<Detection> result = readDetections(*m_connection, homeId(home), date);
     snapshot.commit();
     return result;
+}
+
+bool Store::removeDetection(const QString &home, const Date &date, const Detection &detection)
+{
+    Transaction transaction(*m_connection);
+    const qint64 id = homeId(home);
+    // Equal rows are interchangeable: remove the newest of them, so an undone add leaves the rest.
+    const QVariant row = m_connection->scalar(
+        QStringLiteral("SELECT MAX(id) FROM detections WHERE home_id = ? AND day = ? AND resident = ? AND region = ? "
+                       "AND time_of_day = ? AND source = ?"),
+        {id, dayText(date), qs(detection.resident), qs(detection.region), detection.time,
+         QLatin1String(detectionSourceName(detection.source))});
+    if (row.isNull())
+        return false;
+    m_connection->exec(QStringLiteral("DELETE FROM detections WHERE id = ?"), {row});
+    transaction.commit();
+    return true;
 }
 
 LearnedBehaviour Store::learnedBehaviour(const QString &name, const Home &home) const

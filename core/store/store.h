@@ -144,6 +144,9 @@ public:
     /// Appends detections of date; each names a resident and a region of the home, and date is
     /// not older than the retention (it would be purged at once).
     void addDetections(const QString &home, const Date &date, const std::vector<Detection> &detections);
+    /// Removes one detection of date equal to detection (resident, region, time and source);
+    /// false if the day holds none.
+    bool removeDetection(const QString &home, const Date &date, const Detection &detection);
     /// The day's detections, oldest first (L_lkr takes the newest with t_d ≤ t).
     std::vector<Detection> detections(const QString &home, const Date &date) const;
     /// L_l for planning over home's regions (home: the stored one, as loadHome() gives it).

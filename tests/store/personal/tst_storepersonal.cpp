@@ -83,6 +83,31 @@ private slots:
         QCOMPARE(store->detections(kHome, Date{2024, 3, 6}).size(), size_t(0));
     }
 
+    void staffSightingsKeepTheirSource_data() { storetest::addBackendRows(); }
+    void staffSightingsKeepTheirSource()
+    {
+        STORETEST_DATABASE(db);
+        auto store = openWithHome(db);
+        const Date day{2024, 3, 4};
+        const Detection staff{"r1", "lounge", at(13, 40), DetectionSource::Staff};
+        store->addDetections(kHome, day, {{"r1", "lounge", at(13, 40)}, staff, staff});
+        std::vector<Detection> seen = store->detections(kHome, day);
+        QCOMPARE(seen.size(), size_t(3));
+        QCOMPARE(seen[0].source, DetectionSource::Robot);
+        QCOMPARE(seen[1], staff);
+        QCOMPARE(seen[2], staff);
+        // Removing one sighting leaves its twin and the robot's detection at the same time.
+        QVERIFY(store->removeDetection(kHome, day, staff));
+        seen = store->detections(kHome, day);
+        QCOMPARE(seen.size(), size_t(2));
+        QCOMPARE(seen[0].source, DetectionSource::Robot);
+        QCOMPARE(seen[1], staff);
+        QVERIFY(store->removeDetection(kHome, day, staff));
+        QVERIFY(!store->removeDetection(kHome, day, staff));
+        QCOMPARE(store->detections(kHome, day).size(), size_t(1));
+        QVERIFY(!store->removeDetection(kHome, Date{2024, 3, 5}, {"r1", "lounge", at(13, 40)}));
+    }
+
     void aBadDetectionWritesNoneOfItsBatch_data()
     {
         QTest::addColumn<QString>("backend");
@@ -194,6 +219,8 @@ private slots:
         }
         const Date day{2024, 3, 4};
         store->addDetections(kHome, day, {{"r1", "lounge", at(10, 2)}, {"r2", "p2", at(10, 2)}, {"r1", "p1", at(22, 0)}});
+        store->addDetections(kHome, Date{2024, 3, 5}, {{"r1", "lounge", at(13, 40), DetectionSource::Staff},
+                                                       {"r2", "lounge", at(13, 40), DetectionSource::Staff}});
         store->learn(kHome, day);
         store->recordPlan(kHome, day, {"r1"}, R"({"plan": 1})", QStringLiteral("ws://robot:9090"));
         store->recordPlan(kHome, day, {"r2"}, R"({"plan": 2})", QStringLiteral("ws://robot:9090"));
@@ -202,7 +229,7 @@ private slots:
 
         const Forgotten gone = store->forget(kHome, QStringLiteral("r1"));
         QVERIFY(gone.resident);
-        QCOMPARE(gone.detections, 2);
+        QCOMPARE(gone.detections, 3); // the robot's two and the staff's one
         QVERIFY(gone.learned);
         QCOMPARE(gone.plans, 2);
 
@@ -215,6 +242,9 @@ private slots:
         const std::vector<Detection> left = store->detections(kHome, day);
         QCOMPARE(left.size(), size_t(1));
         QCOMPARE(left[0].resident, std::string("r2"));
+        const std::vector<Detection> staffLeft = store->detections(kHome, Date{2024, 3, 5});
+        QCOMPARE(staffLeft.size(), size_t(1));
+        QCOMPARE(staffLeft[0].resident, std::string("r2"));
         const std::vector<PlanRecord> plans = store->plans(kHome);
         QCOMPARE(plans.size(), size_t(1));
         QCOMPARE(plans[0].plan, QByteArray(R"({"plan": 2})"));
@@ -241,7 +271,7 @@ private slots:
         QCOMPARE(store->retentionDays(), 30);
         const QDateTime now = QDateTime::currentDateTime();
         const auto daysAgo = [&](int n) { return storetest::dateOf(now.date().addDays(-n)); };
-        store->addDetections(kHome, daysAgo(11), {{"r1", "lounge", at(10, 0)}});
+        store->addDetections(kHome, daysAgo(11), {{"r1", "lounge", at(10, 0), DetectionSource::Staff}});
         store->addDetections(kHome, daysAgo(10), {{"r1", "lounge", at(10, 0)}});
         store->addDetections(kHome, daysAgo(0), {{"r2", "p2", at(1, 0)}});
         store->recordPlan(kHome, daysAgo(0), {"r1"}, "{}", QStringLiteral("ws://robot"));

@@ -332,6 +332,67 @@ private slots:
                  doc::serializeHome(*three.document));
     }
 
+    void aVersion4DatabaseKeepsItsDetectionsAsTheRobots_data() { storetest::addBackendRows(); }
+    void aVersion4DatabaseKeepsItsDetectionsAsTheRobots()
+    {
+        STORETEST_DATABASE(db);
+        const Backend backend = Location::parse(db).backend;
+        const QString today = QDate::currentDate().toString(Qt::ISODate);
+        {
+            // Version 4 as it shipped: its scripts, a home and two detections in its layout.
+            RawDatabase raw(db);
+            for (int v = 1; v <= 4; ++v)
+                for (const QString &statement : Schema::statements(v, backend))
+                    QVERIFY(raw.exec(statement));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('schema_version', '4')")));
+            QVERIFY(raw.exec(QStringLiteral(
+                "INSERT INTO homes (name, own_room_weight, robot_start_region, robot_speed, sensing_range, dt, "
+                "analyzer_dt, learned_slot, p_a, a, b, gamma, alpha, cooldown, search_seconds_per_m2, h_drives, "
+                "map_path, created_at) VALUES ('Old home', 0.4, 'hall', 0.6, 1.8, 10, 30, 300, 0.9, 0.7, 0.9, 0.99, "
+                "0.1, 4, 1, 1, '', 1700000000000)")));
+            const QVariant id = raw.scalar(QStringLiteral("SELECT id FROM homes"));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'common', 0, 'Common', 0.4, 0, '', NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions (home_id, region_key, ord, name, class_key, polygon, "
+                                            "robot_allowed, robot_quiet) VALUES (?, 'hall', 0, 'Hall', 'common', "
+                                            "'[[0,0],[5,0],[5,4],[0,4],[0,0]]', 1, '[]')"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO residents (home_id, resident_key, ord, name, room, speed) "
+                                            "VALUES (?, 'r1', 0, 'Alice', 'hall', 0.15)"), {id}));
+            for (const char *time : {"36000", "39600"})
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO detections (home_id, resident, region, day, time_of_day, "
+                                                "recorded_at) VALUES (?, 'r1', 'hall', ?, ?, 1700000000000)"),
+                                 {id, today, QString::fromLatin1(time).toDouble()}));
+        }
+        {
+            Store store(db);
+            QCOMPARE(store.openedVersion(), 4);
+            QCOMPARE(store.schemaVersion(), Schema::latest());
+            const Date day = storetest::dateOf(QDate::currentDate());
+            std::vector<Detection> seen = store.detections(QStringLiteral("Old home"), day);
+            QCOMPARE(seen.size(), size_t(2));
+            for (const Detection &d : seen)
+                QCOMPARE(d.source, DetectionSource::Robot);
+            QCOMPARE(seen[1].time, 39600.0);
+            // The migrated table takes a staff sighting beside them.
+            store.addDetections(QStringLiteral("Old home"), day, {{"r1", "hall", 40000, DetectionSource::Staff}});
+            seen = store.detections(QStringLiteral("Old home"), day);
+            QCOMPARE(seen.size(), size_t(3));
+            QCOMPARE(seen[2].source, DetectionSource::Staff);
+        }
+        {
+            // A source no program writes is a fault that names it, not a robot's detection.
+            RawDatabase raw(db);
+            QVERIFY(raw.exec(QStringLiteral("UPDATE detections SET source = 'camera' WHERE time_of_day = 39600")));
+        }
+        Store store(db);
+        try {
+            store.detections(QStringLiteral("Old home"), storetest::dateOf(QDate::currentDate()));
+            QFAIL("a detection of an unknown source was read");
+        } catch (const StoreError &e) {
+            QCOMPARE(e.kind(), StoreError::Kind::Damaged);
+            QVERIFY2(e.message().contains(u"\"camera\"") && e.message().contains(today), qPrintable(e.message()));
+        }
+    }
+
     void aNewerDatabaseIsRefusedAndLeftUntouched_data() { storetest::addBackendRows(); }
     void aNewerDatabaseIsRefusedAndLeftUntouched()
     {
