@@ -37,7 +37,7 @@
     X(simulateCommand, "simulate", "HOME --strategy NAME --find IDS --at TIME --deadline TIME [--seed S] [--png F]", "Simulate one search run: its trace and metrics.") \
     X(experimentCommand, "experiment", "HOME [--runs 20] [--n 5,10,15] [--deadlines …] [--csv F] [--png F]", "Compare M-USB with the walks (the paper's Table 2, Fig. 5).") \
     X(dbCommand, "db", "init|import|export|list|forget [--db DB] …", "The care home's database (musb db --help).") \
-    X(detectCommand, "detect", "[--db DB] --home NAME RESIDENT@REGION@TIME… [--date D]", "Record detections.") \
+    X(detectCommand, "detect", "[--db DB] --home NAME RESIDENT@REGION@TIME… [--source robot|staff] [--date D] [--list]", "Record detections, the robot's or staff's; list the day's.") \
     X(robotSimCommand, "robot-sim", "HOME [--listen 127.0.0.1:9090] [--speedup N] [--seed S] [--token T] [--cert F --key F]", "A simulated robot speaking rosbridge v2 (SPEC §11).") \
     X(dispatchCommand, "dispatch", "HOME --robot ws://HOST:PORT --find IDS --at TIME --deadline TIME [--follow] [--token T] [--ca F] [--nav2 L]", "Send a plan to the robot and follow it, replanning on detections.") \
     X(learnCommand, "learn", "[--db DB] --home NAME --date D", "Learn a day's detections into L_l (Eq. 5–6), once.") \

@@ -180,6 +180,58 @@ private slots:
         QVERIFY(std::abs(run.json()[QStringLiteral("values")][QStringLiteral("garden")].toDouble() - 1 / regions) < 1e-9);
     }
 
+    void staffSightingsKeepTheirSource_data() { storetest::addBackendRows(); }
+    void staffSightingsKeepTheirSource()
+    {
+        STORETEST_DATABASE(db);
+        importDefault(db);
+        musbtest::Run run = cli({"detect", "--db", db, "--home", m_name, "r01@tv@13:10", "--date", today()});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        run = cli({"detect", "--db", db, "--home", m_name, "r02@garden@13:40", "--source", "staff", "--date", today(), "--json"});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        QCOMPARE(run.json()[QStringLiteral("source")].toString(), QStringLiteral("staff"));
+        QCOMPARE(run.json()[QStringLiteral("day_total")].toInt(), 2);
+
+        run = cli({"detect", "--db", db, "--home", m_name, "--list", "--date", today(), "--json"});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        QCOMPARE(run.json()[QStringLiteral("recorded")].toInt(), 0);
+        const QJsonArray listed = run.json()[QStringLiteral("detections")].toArray();
+        QCOMPARE(listed.size(), 2);
+        QCOMPARE(listed[0][QStringLiteral("resident")].toString(), QStringLiteral("r01"));
+        QCOMPARE(listed[0][QStringLiteral("source")].toString(), QStringLiteral("robot"));
+        QCOMPARE(listed[1][QStringLiteral("resident")].toString(), QStringLiteral("r02"));
+        QCOMPARE(listed[1][QStringLiteral("region")].toString(), QStringLiteral("garden"));
+        QCOMPARE(listed[1][QStringLiteral("time")].toString(), QStringLiteral("13:40:00"));
+        QCOMPARE(listed[1][QStringLiteral("source")].toString(), QStringLiteral("staff"));
+        run = cli({"detect", "--db", db, "--home", m_name, "--list", "--date", today()});
+        QVERIFY2(run.out.contains("r02 in garden  (staff)") && run.out.contains("r01 in tv  (robot)"), run.out.constData());
+
+        // A staff sighting counts in the plan as the robot's detection does.
+        const QStringList query{"--find", "r02,r05", "--at", "13:45", "--deadline", "14:15", "--date", today(), "--json"};
+        const musbtest::Run fromDb = cli(QStringList{"plan", "--db", db, "--home", m_name} + query);
+        const musbtest::Run fromFile = cli(QStringList{"plan", musbtest::defaultHome(), "--seen", "r01@tv@13:10",
+                                                        "--seen", "r02@garden@13:40"} + query);
+        QVERIFY2(fromDb.exitCode == 0 && fromFile.exitCode == 0, fromDb.err.constData());
+        QCOMPARE(fromDb.json()[QStringLiteral("actions")], fromFile.json()[QStringLiteral("actions")]);
+
+        // A bad source is a usage error that records nothing.
+        run = cli({"detect", "--db", db, "--home", m_name, "r03@dining@08:30", "--source", "nurse", "--date", today()});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(stderrOf(run).contains(u"'nurse'") && stderrOf(run).contains(u"staff"), run.err.constData());
+        run = cli({"detect", "--db", db, "--home", m_name, "--list", "--date", today(), "--json"});
+        QCOMPARE(run.json()[QStringLiteral("day_total")].toInt(), 2);
+        run = cli({"detect", "--help"});
+        QVERIFY2(run.exitCode == 0 && run.out.contains("--source") && run.out.contains("staff"), run.out.constData());
+
+        // forget removes the staff's sightings of a resident with the robot's.
+        run = cli({"db", "forget", "--db", db, "--home", m_name, "r02", "--json"});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        QCOMPARE(run.json()[QStringLiteral("detections")].toInt(), 1);
+        run = cli({"detect", "--db", db, "--home", m_name, "--list", "--date", today(), "--json"});
+        QCOMPARE(run.json()[QStringLiteral("detections")].toArray().size(), 1);
+        QCOMPARE(run.json()[QStringLiteral("detections")][0][QStringLiteral("source")].toString(), QStringLiteral("robot"));
+    }
+
     void forgetAResident_data() { storetest::addBackendRows(); }
     void forgetAResident()
     {
