@@ -181,49 +181,76 @@ void SearchSession::onDetection(const DetectionReport &report)
 {
     QElapsedTimer clock;
     clock.start();
-    const Home &home = m_pre->home();
-    const int resident = home.residentIndex(report.resident.toStdString());
     const RegionIndex region = m_pre->floor().indexOf(report.region.toStdString());
-    if (resident < 0 || region < 0) {
+    if (m_pre->home().residentIndex(report.resident.toStdString()) < 0 || region < 0) {
         say(LogLevel::Warning, QStringLiteral("ignored a detection of %1 in %2: not in this home")
                                    .arg(report.resident, report.region));
         return;
     }
-    const Detection d{report.resident.toStdString(), report.region.toStdString(), report.time};
+    const Detection d{report.resident.toStdString(), report.region.toStdString(), report.time, DetectionSource::Robot};
     m_clockHeard = true; // a detection carries the robot's time
+    // The replan starts where the robot met them, at its time.
+    if (takeDetection(d, clock, d.time, robotRegion(region)))
+        return; // kept before the report
+    // Kept after the replan: the database's transaction is not on the way to the robot.
+    keepDetection(d);
+    advanceClock(d.time);
+}
+
+void SearchSession::addSighting(const Detection &sighting)
+{
+    QElapsedTimer clock;
+    clock.start();
+    if (m_pre->home().residentIndex(sighting.resident) < 0 || m_pre->floor().indexOf(sighting.region) < 0) {
+        say(LogLevel::Warning, QStringLiteral("ignored a sighting of %1 in %2: not in this home")
+                                   .arg(qs(sighting.resident), qs(sighting.region)));
+        return;
+    }
+    // Staff were elsewhere, perhaps minutes ago: their time is not the robot's clock, and the
+    // replan starts from where the robot is now.
+    takeDetection(sighting, clock, std::max(m_robotTime, m_query.start), lastKnownRegion());
+}
+
+bool SearchSession::takeDetection(const Detection &d, const QElapsedTimer &clock, Seconds replanAt, RegionIndex from)
+{
     m_seen.push_back(d);
     emit detected(d);
+    const int resident = m_pre->home().residentIndex(d.resident);
+    const RegionIndex region = m_pre->floor().indexOf(d.region);
     const auto it = std::find(m_remaining.begin(), m_remaining.end(), d.resident);
     // Found: queried, not found yet, available (a resident met while unavailable is only seen;
     // one met away from such an appointment's room has skipped it and is free).
     const bool found = m_active && it != m_remaining.end() && d.time < m_query.deadline
                        && m_pre->availableWhenSeen(resident, d.time, region);
-    if (found) {
+    if (!found)
+        return false;
+    const bool byRobot = d.source == DetectionSource::Robot;
+    if (byRobot)
         advanceClock(d.time); // the replan it causes comes after it, and is stamped so
-        m_remaining.erase(it);
-        m_found.push_back({d.resident, d.region, d.time});
-        say(LogLevel::Info, QStringLiteral("found %1 in %2 at %3").arg(report.resident, report.region, timeText(d.time)));
-        emit residentFound(report.resident, report.region, d.time);
-        if (m_remaining.empty()) {
+    m_remaining.erase(it);
+    m_found.push_back({d.resident, d.region, d.time});
+    say(LogLevel::Info, QString::fromLatin1(byRobot ? "found %1 in %2 at %3" : "staff saw %1 in %2 at %3")
+                            .arg(qs(d.resident), qs(d.region), timeText(d.time)));
+    emit residentFound(qs(d.resident), qs(d.region), d.time);
+    if (m_remaining.empty()) {
+        if (byRobot) {
             keepDetection(d);
             advanceClock(d.time);
-            finish(Outcome::EveryoneFound, QStringLiteral("everyone was found"));
-            return;
         }
-        if (m_options.autoReplan) {
-            if (replan(d.time, robotRegion(region))) {
-                m_replanMs.push_back(double(clock.nsecsElapsed()) / 1e6);
-                m_replanPlannerMs.push_back(m_plan->planMs);
-            }
-        } else {
-            m_replanPending = true;
-            m_pendingRegion = robotRegion(region);
-            emit replanWaiting(report.resident);
-        }
+        finish(Outcome::EveryoneFound, QStringLiteral("everyone was found"));
+        return true;
     }
-    // Kept after the replan: the database's transaction is not on the way to the robot.
-    keepDetection(d);
-    advanceClock(d.time);
+    if (m_options.autoReplan) {
+        if (replan(replanAt, from)) {
+            m_replanMs.push_back(double(clock.nsecsElapsed()) / 1e6);
+            m_replanPlannerMs.push_back(m_plan->planMs);
+        }
+    } else {
+        m_replanPending = true;
+        m_pendingRegion = from;
+        emit replanWaiting(qs(d.resident));
+    }
+    return false;
 }
 
 void SearchSession::keepDetection(const Detection &d)

@@ -161,6 +161,12 @@ public:
     const LookMemory &looks() const { return m_looks; }
     Report report() const;
 
+    /// A sighting by staff (SPEC §15) during the search, as the robot's detection counts: it is
+    /// kept in detections() and the belief, and a find of a queried, available resident removes
+    /// them from the query and replans from the robot's last known region and time. The caller
+    /// keeps it in the database (the session keeps only what the robot reports).
+    void addSighting(const Detection &sighting);
+
     /// With autoReplan off: whether a replan waits for the user, and going ahead with it.
     bool replanPending() const { return m_replanPending; }
     void confirmReplan();
@@ -184,6 +190,9 @@ signals:
 
 private:
     void onDetection(const DetectionReport &report);
+    /// A detection from either source: kept, and a find replans at replanAt from the region from.
+    /// True if it was the last one sought: the search has ended (with a robot's detection kept).
+    bool takeDetection(const Detection &d, const QElapsedTimer &clock, Seconds replanAt, RegionIndex from);
     void onStatus(const PlanStatus &status);
     void onPose(const RobotPose &pose);
     void onReady();

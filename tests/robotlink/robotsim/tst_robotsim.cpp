@@ -80,6 +80,7 @@ private slots:
     void badPlanRefused();
     void nav2GoalDriven();
     void unavailableResidentOnlySeen();
+    void aStaffSightingReplans();
     void severalClients();
 
 private:
@@ -357,6 +358,50 @@ void TestRobotSim::unavailableResidentOnlySeen()
     QTRY_COMPARE_WITH_TIMEOUT(found.count(), 2, 20000);
     QCOMPARE(found.at(1).at(0).toString(), QStringLiteral("r03"));
     follower.stop();
+    client.close();
+}
+
+void TestRobotSim::aStaffSightingReplans()
+{
+    // Staff see r13 in the garden while the robot looks for r13 and r25 (SPEC §15): she is found,
+    // the search replans for r25 alone from the robot's time, and the robot takes the new plan.
+    RobotSimServer sim(defaultHome());
+    RosbridgeClient client;
+    QVERIFY(serve(sim, 1, {&client}));
+    SearchSession follower(*m_pre, client);
+    QSignalSpy found(&follower, &SearchSession::residentFound);
+    QSignalSpy dispatched(&follower, &SearchSession::dispatched);
+    follower.start(query({"r13", "r25"}, 14 * kHour, 60)); // neither has an appointment today
+    client.open();
+    QTRY_COMPARE_WITH_TIMEOUT(sim.planId(), follower.planId(), 20000);
+    QCOMPARE(dispatched.count(), 1);
+    const QString first = follower.planId();
+
+    // Someone not sought, and someone not in the home: kept or ignored, no replan.
+    follower.addSighting({"r01", "garden", 14 * kHour, DetectionSource::Staff});
+    follower.addSighting({"r99", "garden", 14 * kHour, DetectionSource::Staff});
+    QCOMPARE(dispatched.count(), 1);
+    QCOMPARE(follower.detections().size(), size_t(1));
+
+    const Detection staff{"r13", "garden", 14 * kHour - 120, DetectionSource::Staff};
+    follower.addSighting(staff);
+    QCOMPARE(found.count(), 1);
+    QCOMPARE(found.at(0).at(0).toString(), QStringLiteral("r13"));
+    QCOMPARE(dispatched.count(), 2);
+    QVERIFY(follower.planId() != first);
+    QCOMPARE(follower.plan()->query.find, std::vector<std::string>{"r25"});
+    QVERIFY(follower.plan()->query.start >= 14 * kHour); // the robot's time, not the sighting's
+    QCOMPARE(follower.detections().back(), staff);
+    QCOMPARE(follower.replanMilliseconds().size(), size_t(1));
+    QCOMPARE(follower.report().notFound, std::vector<std::string>{"r25"});
+    QTRY_COMPARE_WITH_TIMEOUT(sim.planId(), follower.planId(), 20000); // the robot follows the new plan
+    QVERIFY(follower.isActive());
+
+    // The last one sought, seen by staff: the search ends with everyone found.
+    QSignalSpy finished(&follower, &SearchSession::finished);
+    follower.addSighting({"r25", "tv", 14 * kHour + 60, DetectionSource::Staff});
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(follower.report().outcome, SearchSession::Outcome::EveryoneFound);
     client.close();
 }
 
