@@ -21,6 +21,7 @@
 #include "panels/residentspanel.h"
 #include "panels/roomclassespanel.h"
 #include "panels/scheduleeditor.h"
+#include "preview/daysightings.h"
 #include "preview/heatlegend.h"
 #include "preview/leveloverview.h"
 #include "preview/previewactions.h"
@@ -349,11 +350,40 @@ void MainWindow::connectLevels()
     showOverview(doc::ChangeEvent{});
 }
 
+QMenu *MainWindow::floorMenu(QPointF mapPosition)
+{
+    const int region = m_scene->regionAt(mapPosition);
+    if (region < 0)
+        return nullptr;
+    const Region &r = m_doc->home().regions[std::size_t(region)];
+    const QString id = QString::fromStdString(r.id);
+    auto *menu = new QMenu(this);
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    menu->addSection(QString::fromStdString(r.name.empty() ? r.id : r.name));
+    QAction *seen = menu->addAction(tr("Seen…"), this, [this, id] { m_search->recordSighting(id); });
+    seen->setObjectName(QStringLiteral("SeenAction"));
+    seen->setToolTip(tr("Record that staff saw a resident in this room"));
+    return menu;
+}
+
+void MainWindow::showFloorMenu(QPointF mapPosition, QPoint globalPosition)
+{
+    if (QMenu *menu = floorMenu(mapPosition))
+        menu->popup(globalPosition);
+}
+
 void MainWindow::createPreview()
 {
     m_preview = new PreviewController(m_doc, this);
     m_previewOverlay = new PreviewOverlay(m_preview, m_scene, m_view, this);
     m_search = new SearchPanel(m_preview, m_scene);
+    // The day's sightings live in the open home's own database (SPEC §15), as its detections do.
+    m_sightings = new DaySightings(m_preview, this);
+    m_sightings->setDatabase(m_session->store(), m_session->storeHome());
+    connect(m_session, &HomeSession::storeChanged, m_sightings,
+            [this] { m_sightings->setDatabase(m_session->store(), m_session->storeHome()); });
+    m_search->setSightings(m_sightings);
+    connect(m_view, &FloorView::contextMenuRequested, this, &MainWindow::showFloorMenu);
     m_timeBar = new TimeBar(m_preview);
     // The legend with the scale bar, the time bar and the plan's timeline sit under the canvas,
     // never over the floor, so that Fit to floor has the whole canvas.
@@ -402,8 +432,11 @@ void MainWindow::createPreview()
     // reported position can be the search's start region.
     installAnalysisDocks(*this, *m_scene, *m_preview);
     QDockWidget *robot = installRobotDock(*this, *m_scene, *m_preview, *m_session);
-    if (auto *panel = robot->findChild<RobotPanel *>())
+    if (auto *panel = robot->findChild<RobotPanel *>()) {
         connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
+        connect(m_sightings, &DaySightings::sightingRecorded, panel, &RobotPanel::addSighting);
+        connect(panel, &RobotPanel::robotDetected, m_sightings, &DaySightings::noteRobotDetection);
+    }
     auto *overview = new LevelOverview(m_preview, m_previewOverlay);
     auto *overviewDock = new QDockWidget(tr("All levels"), this);
     overviewDock->setObjectName(QStringLiteral("LevelOverviewDock"));

@@ -35,6 +35,7 @@ class PropertiesPanel;
 class ResidentsPanel;
 class RoomClassesPanel;
 class ScheduleEditor;
+class DaySightings;
 class SearchPanel;
 class TimeBar;
 class Snapper;
@@ -76,6 +77,10 @@ public:
     /// The search preview: the query, the background plan and the scrubbed time.
     PreviewController *preview() const { return m_preview; }
     SearchPanel *searchPanel() const { return m_search; }
+    /// The preview date's detections and staff sightings (SPEC §15).
+    DaySightings *daySightings() const { return m_sightings; }
+    /// The floor canvas's context menu at a map position (null where there is no room): "Seen…".
+    QMenu *floorMenu(QPointF mapPosition);
     PreviewOverlay *previewOverlay() const { return m_previewOverlay; }
     TimeBar *timeBar() const { return m_timeBar; }
     GettingStarted *gettingStarted() const { return m_gettingStarted; }
@@ -121,6 +126,7 @@ private:
     void report(const QString &title, const QString &message);
     void adoptDocument(const QString &path);
     void connectLevels();
+    void showFloorMenu(QPointF mapPosition, QPoint globalPosition);
 
     doc::EditorDocument *m_doc;
     FloorScene *m_scene;
@@ -141,6 +147,7 @@ private:
     PreviewController *m_preview = nullptr;
     PreviewOverlay *m_previewOverlay = nullptr;
     SearchPanel *m_search = nullptr;
+    DaySightings *m_sightings = nullptr;
     TimeBar *m_timeBar = nullptr;
     GettingStarted *m_gettingStarted = nullptr;
     QToolBar *m_previewToolBar = nullptr;

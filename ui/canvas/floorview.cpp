@@ -3,6 +3,7 @@
 #include "snapper.h"
 #include "tools/abstracttool.h"
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QScrollBar>
@@ -113,6 +114,14 @@ void FloorView::mousePressEvent(QMouseEvent *event)
     }
     if (m_tool)
         m_tool->mousePressed(ToolEvent::from(*this, *event));
+}
+
+void FloorView::contextMenuEvent(QContextMenuEvent *event)
+{
+    event->accept();
+    if (m_tool && m_tool->usesRightButton())
+        return;
+    emit contextMenuRequested(mapToScene(event->pos()), event->globalPos());
 }
 
 void FloorView::mouseMoveEvent(QMouseEvent *event)

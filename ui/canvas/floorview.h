@@ -33,6 +33,8 @@ public:
 signals:
     void cursorMoved(QPointF mapPosition);
     void zoomChanged(double pixelsPerMetre);
+    /// A right-click the tool does not use: the window shows the menu of what is there.
+    void contextMenuRequested(QPointF mapPosition, QPoint globalPosition);
 
 protected:
     void wheelEvent(QWheelEvent *event) override;
@@ -43,6 +45,7 @@ protected:
     void keyPressEvent(QKeyEvent *event) override;
     void keyReleaseEvent(QKeyEvent *event) override;
     void leaveEvent(QEvent *event) override;
+    void contextMenuEvent(QContextMenuEvent *event) override;
     void drawBackground(QPainter *painter, const QRectF &rect) override;
     void drawForeground(QPainter *painter, const QRectF &rect) override;
 

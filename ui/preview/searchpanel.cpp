@@ -2,7 +2,9 @@
 
 #include "localeformat.h"
 
+#include "daysightings.h"
 #include "previewcontroller.h"
+#include "sightingdialog.h"
 
 #include "canvas/floorscene.h"
 #include "editing/editordocument.h"
@@ -24,6 +26,8 @@
 #include <QSpinBox>
 #include <QTimeEdit>
 #include <QToolButton>
+#include <QTreeWidget>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <cmath>
@@ -142,13 +146,46 @@ void SearchPanel::buildUi()
     form->addRow(tr("Robot starts in"), fromRow);
     form->addRow(QString(), m_useRobot);
 
+    // The day's sightings: who, where, when, by whom; a few rows, scrolling beyond.
+    m_sightingList = new QTreeWidget;
+    m_sightingList->setObjectName(QStringLiteral("Sightings"));
+    m_sightingList->setRootIsDecorated(false);
+    m_sightingList->setHeaderLabels({tr("Time"), tr("Resident"), tr("Room"), tr("Seen by")});
+    m_sightingList->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    m_sightingList->setFixedHeight(5 * m_sightingList->fontMetrics().height() + 10);
+    m_sightingList->setToolTip(tr("The day's detections: the robot's and those staff reported"));
+    m_seen = new QPushButton(tr("Seen…"));
+    m_seen->setObjectName(QStringLiteral("SeenButton"));
+    m_seen->setToolTip(tr("Record that staff saw a resident in a room (also on a room's context menu)"));
+    m_removeSighting = new QPushButton(tr("Remove"));
+    m_removeSighting->setToolTip(tr("Remove the selected sighting (it can be undone)"));
+    m_removeSighting->setEnabled(false);
+    m_undoSighting = new QToolButton;
+    m_redoSighting = new QToolButton;
+    m_undoSighting->setEnabled(false);
+    m_redoSighting->setEnabled(false);
+    auto *sightingRow = new QHBoxLayout;
+    sightingRow->addWidget(m_seen);
+    sightingRow->addWidget(m_removeSighting);
+    sightingRow->addStretch(1);
+    sightingRow->addWidget(m_undoSighting);
+    sightingRow->addWidget(m_redoSighting);
+
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(new QLabel(tr("<b>Find</b> (checked, top to bottom)")));
     layout->addWidget(m_filter);
     layout->addWidget(m_list, 1);
     layout->addWidget(m_suggest);
     layout->addLayout(form);
+    layout->addWidget(new QLabel(tr("<b>Seen today</b>")));
+    layout->addWidget(m_sightingList);
+    layout->addLayout(sightingRow);
     layout->addWidget(m_status);
+    connect(m_seen, &QPushButton::clicked, this, [this] { recordSighting(); });
+    connect(m_removeSighting, &QPushButton::clicked, this, &SearchPanel::removeSelectedSighting);
+    connect(m_sightingList, &QTreeWidget::itemSelectionChanged, this, [this] {
+        m_removeSighting->setEnabled(m_sightings && !m_sightingList->selectedItems().isEmpty());
+    });
 
     connect(m_filter, &QLineEdit::textChanged, this, &SearchPanel::applyFilter);
     connect(m_list, &QListWidget::itemChanged, this, &SearchPanel::pushQuery);
@@ -405,6 +442,84 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
                      .arg(i.isError() ? QStringLiteral("error") : QStringLiteral("warning"), text.toHtmlEscaped());
     }
     m_status->setText(lines.join(QStringLiteral("<br>")));
+}
+
+void SearchPanel::setSightings(DaySightings *sightings)
+{
+    m_sightings = sightings;
+    QUndoStack *undo = sightings->undoStack();
+    QAction *undoAction = undo->createUndoAction(this, tr("Undo"));
+    QAction *redoAction = undo->createRedoAction(this, tr("Redo"));
+    undoAction->setIcon(QIcon::fromTheme(QStringLiteral("edit-undo")));
+    redoAction->setIcon(QIcon::fromTheme(QStringLiteral("edit-redo")));
+    m_undoSighting->setDefaultAction(undoAction);
+    m_redoSighting->setDefaultAction(redoAction);
+    connect(sightings, &DaySightings::changed, this, &SearchPanel::showSightings);
+    connect(sightings, &DaySightings::failed, this, &SearchPanel::message);
+    showSightings();
+}
+
+void SearchPanel::showSightings()
+{
+    m_sightingList->clear();
+    if (!m_sightings)
+        return;
+    const Home &home = m_controller->document()->home();
+    const auto nameOf = [](const auto *feature, const std::string &id) {
+        return qs(feature && !feature->name.empty() ? feature->name : id);
+    };
+    const std::vector<Detection> &day = m_sightings->detections();
+    for (std::size_t i = 0; i < day.size(); ++i) {
+        const Detection &d = day[i];
+        auto *item = new QTreeWidgetItem(m_sightingList);
+        item->setText(0, localeformat::timeOfDay(d.time));
+        item->setText(1, nameOf(home.findResident(d.resident), d.resident));
+        item->setText(2, nameOf(home.findRegion(d.region), d.region));
+        item->setText(3, d.source == DetectionSource::Staff ? tr("staff") : tr("robot"));
+        item->setData(0, kIdRole, int(i));
+    }
+    for (int c = 0; c < m_sightingList->columnCount(); ++c)
+        m_sightingList->resizeColumnToContents(c);
+    m_sightingList->scrollToBottom();
+    m_removeSighting->setEnabled(false);
+}
+
+SightingDialog *SearchPanel::sightingDialog() const
+{
+    return m_dialog;
+}
+
+void SearchPanel::recordSighting(const QString &regionId)
+{
+    if (!m_sightings)
+        return;
+    QString region = regionId;
+    if (region.isEmpty() && !m_scene->selectedRegions().isEmpty())
+        region = *m_scene->selectedRegions().begin();
+    if (region.isEmpty())
+        region = m_from->currentData().toString();
+    const Home &home = m_controller->document()->home();
+    if (region.isEmpty() && !home.regions.empty())
+        region = qs(home.robotStartRegion);
+    if (m_dialog)
+        m_dialog->close();
+    m_dialog = new SightingDialog(home, region.toStdString(), m_controller->time(), m_sightings->isKept(), window());
+    m_dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(m_dialog, &QDialog::accepted, this, [this, dialog = m_dialog.data()] {
+        if (const std::optional<Detection> seen = dialog->sighting())
+            if (m_sightings->record(*seen))
+                emit message(tr("Recorded: %1 seen in %2 at %3").arg(dialog->residentBox()->currentText(),
+                                                                     dialog->regionBox()->currentText(),
+                                                                     localeformat::timeOfDay(dialog->timeEdit()->time().msecsSinceStartOfDay() / 1000.0)));
+    });
+    m_dialog->open();
+}
+
+void SearchPanel::removeSelectedSighting()
+{
+    const QList<QTreeWidgetItem *> selected = m_sightingList->selectedItems();
+    if (m_sightings && !selected.isEmpty())
+        m_sightings->remove(selected.first()->data(0, kIdRole).toInt());
 }
 
 } // namespace musb::ui

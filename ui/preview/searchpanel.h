@@ -3,6 +3,7 @@
 
 #include "previewsnapshot.h"
 
+#include <QPointer>
 #include <QWidget>
 
 class QCheckBox;
@@ -17,14 +18,18 @@ class QRadioButton;
 class QSpinBox;
 class QTimeEdit;
 class QToolButton;
+class QTreeWidget;
 
 namespace musb::ui {
 
+class DaySightings;
 class FloorScene;
 class PreviewController;
+class SightingDialog;
 
 /// Edits PreviewController's query: residents (checked, in list order, drag to reorder, or
-/// "Suggest order": earliest available first), date, start, deadline and the robot's start region.
+/// "Suggest order": earliest available first), date, start, deadline and the robot's start region;
+/// lists the day's sightings (the robot's and staff's) and records one with "Seen…".
 class SearchPanel final : public QWidget
 {
     Q_OBJECT
@@ -43,12 +48,25 @@ public:
     DeadlineMode deadlineMode() const;
     void setDeadlineMode(DeadlineMode mode);
 
+    /// The day's sightings the panel lists and records into (SPEC §15).
+    void setSightings(DaySightings *sightings);
+    QTreeWidget *sightingList() const { return m_sightingList; }
+    QPushButton *seenButton() const { return m_seen; }
+    QPushButton *removeSightingButton() const { return m_removeSighting; }
+    /// The "Seen…" dialog while it is open.
+    SightingDialog *sightingDialog() const;
+
 public slots:
     /// The robot's reported region (the robot panel calls it); enables "use the robot's position".
     void setRobotRegion(const QString &regionId);
     /// Orders the checked residents earliest available first (core/planning/queryorder.h).
     void suggestOrder();
     void setStartNow();
+    /// "Seen…": asks who was seen in region (empty: the selected room, else the robot's start)
+    /// and when, and records it as a staff sighting of the preview's date.
+    void recordSighting(const QString &regionId = {});
+    /// Removes the sighting selected in the list (undoable).
+    void removeSelectedSighting();
 
 signals:
     void message(const QString &text);
@@ -66,6 +84,7 @@ private:
     void showSnapshot(const SnapshotPtr &snapshot);
     void onSelectionForPick();
     QListWidgetItem *itemFor(const QString &id) const;
+    void showSightings();
 
     PreviewController *m_controller;
     FloorScene *m_scene;
@@ -82,6 +101,13 @@ private:
     QToolButton *m_pick = nullptr;
     QCheckBox *m_useRobot = nullptr;
     QLabel *m_status = nullptr;
+    QTreeWidget *m_sightingList = nullptr;
+    QPushButton *m_seen = nullptr;
+    QPushButton *m_removeSighting = nullptr;
+    QToolButton *m_undoSighting = nullptr;
+    QToolButton *m_redoSighting = nullptr;
+    DaySightings *m_sightings = nullptr;
+    QPointer<SightingDialog> m_dialog;
     QString m_robotRegion;
     bool m_updating = false;
 };

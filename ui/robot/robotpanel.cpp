@@ -526,6 +526,12 @@ QString RobotPanel::regionName(const std::string &id) const
     return r && !r->name.empty() ? qs(r->name) : qs(id);
 }
 
+void RobotPanel::addSighting(const Detection &sighting)
+{
+    if (m_session && m_session->isActive())
+        m_session->addSighting(sighting);
+}
+
 bool RobotPanel::dispatchSearch()
 {
     const SnapshotPtr snap = m_source ? m_source() : nullptr;
@@ -554,6 +560,10 @@ bool RobotPanel::dispatchSearch()
         say(LogLevel::Info, tr("plan %1 sent again after reconnecting").arg(id));
     });
     connect(m_session.get(), &robot::SearchSession::residentFound, this, &RobotPanel::onFound);
+    connect(m_session.get(), &robot::SearchSession::detected, this, [this](const Detection &d) {
+        if (d.source == DetectionSource::Robot)
+            emit robotDetected(d);
+    });
     connect(m_session.get(), &robot::SearchSession::replanWaiting, this, &RobotPanel::onReplanWaiting);
     connect(m_session.get(), &robot::SearchSession::finished, this, &RobotPanel::onFinished);
     connect(m_session.get(), &robot::SearchSession::log, this, &RobotPanel::say);
@@ -571,7 +581,11 @@ bool RobotPanel::dispatchSearch()
     m_replanMs.clear();
     m_outcome->setText(tr("Searching for %n resident(s)…", nullptr, int(snap->query.find.size())));
     try {
-        m_session->start(snap->query);
+        // With a database the search reads the day's detections from it; the preview's are those.
+        Query query = snap->query;
+        if (store)
+            query.seen.clear();
+        m_session->start(query);
         setRobotLevel(m_session->robotLevel());
     } catch (const std::exception &e) {
         say(LogLevel::Error, tr("cannot plan the search: %1").arg(QString::fromUtf8(e.what())));

@@ -85,6 +85,8 @@ public:
 
 public slots:
     void connectToRobot();
+    /// A sighting by staff (SPEC §15): a running search takes it at once and replans on a find.
+    void addSighting(const musb::Detection &sighting);
     void disconnectFromRobot();
     /// Plans the preview's query and sends it (connecting first if needed); false if it cannot.
     bool dispatchSearch();
@@ -109,6 +111,8 @@ signals:
     /// The path of the plan the robot follows now (map frame): the first plan and every replan.
     void robotPathChanged(const QPolygonF &path);
     void searchFinished(const musb::robot::SearchSession::Report &report);
+    /// A detection the robot reported during a search (the search keeps it in the database).
+    void robotDetected(const musb::Detection &detection);
 
 private:
     void buildForm();

@@ -54,6 +54,8 @@ public:
     virtual void cursorLeft();
     /// Cancels the action in progress (a drag, a polygon being drawn), leaving the model as before.
     virtual void abort() = 0;
+    /// Whether the tool uses the right button itself (then the canvas shows no context menu).
+    virtual bool usesRightButton() const { return false; }
 
 signals:
     void statusMessage(const QString &message);

@@ -30,6 +30,7 @@ public:
     void mouseDoubleClicked(const ToolEvent &event) override;
     bool keyPressed(QKeyEvent *event) override;
     void abort() override;
+    bool usesRightButton() const override { return true; } ///< right-click ends or cancels
     /// Adds the connector of the stops placed so far (a lift: two or more); false if too few.
     bool finish();
 

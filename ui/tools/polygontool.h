@@ -25,6 +25,7 @@ public:
     void mouseDoubleClicked(const ToolEvent &event) override;
     bool keyPressed(QKeyEvent *event) override;
     void abort() override;
+    bool usesRightButton() const override { return true; } ///< right-click ends or cancels
 
     const QPolygonF &points() const { return m_points; }
     /// What has been typed for the next corner.

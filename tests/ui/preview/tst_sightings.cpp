@@ -1,0 +1,237 @@
+// Staff sightings in the studio (SPEC §15): "Seen…" on a room's context menu and in the Search
+// panel, two clicks and Enter; the preview replans with the sighting; a home from a database keeps
+// it there, a home from a file for the session only; the day's list removes one, undoably.
+
+#include "../studiotestsupport.h"
+
+#include "canvas/floorscene.h"
+#include "canvas/regionitem.h"
+#include "homesession.h"
+#include "preview/daysightings.h"
+#include "preview/previewcontroller.h"
+#include "preview/searchpanel.h"
+#include "preview/sightingdialog.h"
+#include "store/store.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTimeEdit>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QUndoStack>
+
+using namespace musb;
+using namespace musb::ui;
+
+class TestSightings : public QObject
+{
+    Q_OBJECT
+
+    std::unique_ptr<MainWindow> m_window;
+    QTemporaryDir m_dir;
+
+    PreviewController *preview() const { return m_window->preview(); }
+    SearchPanel *panel() const { return m_window->searchPanel(); }
+    bool waitShown() { return QTest::qWaitFor([&] { return !preview()->isPlanning(); }, 20000); }
+
+    /// A point inside a room, in map coordinates (its centre if the room is convex).
+    QPointF inside(const char *region) const
+    {
+        const int index = m_window->document()->home().regionIndex(region);
+        const QRectF box = m_window->scene()->regionItem(index)->sceneBoundingRect();
+        for (int step = 2; step <= 64; step *= 2)
+            for (int i = 1; i < step; i += 2)
+                for (int j = 1; j < step; j += 2) {
+                    const QPointF p(box.left() + box.width() * i / step, box.top() + box.height() * j / step);
+                    if (m_window->scene()->regionAt(p) == index)
+                        return p;
+                }
+        return box.center();
+    }
+
+    /// Right-click on the room, "Seen…": the dialog it opens.
+    SightingDialog *seenOnRoom(const char *region)
+    {
+        QMenu *menu = m_window->floorMenu(inside(region));
+        if (!menu)
+            return nullptr;
+        QAction *seen = menu->findChild<QAction *>(QStringLiteral("SeenAction"));
+        if (!seen)
+            return nullptr;
+        seen->trigger();
+        menu->close();
+        return panel()->sightingDialog();
+    }
+
+    /// Types into the resident field, then Enter: what the user does after the two clicks.
+    static void typeAndEnter(SightingDialog *dialog, const QString &text)
+    {
+        QLineEdit *edit = dialog->residentBox()->lineEdit();
+        QTest::keyClicks(edit, text);
+        QWidget *focus = QApplication::focusWidget() ? QApplication::focusWidget() : edit;
+        QTest::keyClick(focus, Qt::Key_Return);
+        if (dialog->isVisible()) // the completer's popup took the first Enter
+            QTest::keyClick(edit, Qt::Key_Return);
+    }
+
+    /// The rooms the plan searches, in order.
+    static std::vector<std::string> searched(const SnapshotPtr &s)
+    {
+        std::vector<std::string> rooms;
+        for (const PlannedAction &a : s->plan->actions)
+            if (a.kind == ActionKind::Search && a.phase == 0)
+                rooms.push_back(s->pre->floor().regionId(a.region));
+        return rooms;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(m_dir.isValid());
+        m_window = test::shownWindow(QSize(1366, 768));
+    }
+
+    void aSightingInTheDialogChangesThePlan()
+    {
+        QVERIFY(m_window->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
+        QVERIFY(!m_window->daySightings()->isKept());
+        preview()->setQuery(test::mondayQuery({"r13", "r25"}, 45));
+        QVERIFY(waitShown());
+        QVERIFY(preview()->current()->hasPlan());
+        const SnapshotPtr before = preview()->current();
+
+        SightingDialog *dialog = seenOnRoom("garden");
+        QVERIFY(dialog);
+        QVERIFY(dialog->isVisible());
+        QCOMPARE(dialog->regionBox()->currentData().toString(), QStringLiteral("garden")); // the room clicked
+        QCOMPARE(dialog->timeEdit()->time(), QTime(13, 30));                                // the preview's time
+        QVERIFY(dialog->findChild<QLabel *>(QStringLiteral("notKept"))); // a file keeps nothing: it says so
+        QVERIFY(!dialog->sighting());
+        dialog->timeEdit()->setTime(QTime(13, 25));
+        typeAndEnter(dialog, QStringLiteral("charles"));
+        QTRY_VERIFY(!dialog->isVisible());
+
+        const std::vector<Detection> expected{{"r13", "garden", 13 * 3600 + 25 * 60, DetectionSource::Staff}};
+        QCOMPARE(m_window->daySightings()->detections(), expected);
+        QCOMPARE(preview()->query().seen, expected);
+        QVERIFY(waitShown());
+        const SnapshotPtr after = preview()->current();
+        QVERIFY(after->generation > before->generation);
+        QVERIFY(after->hasPlan());
+        QCOMPARE(after->query.seen, expected);
+        // Charles seen in the garden five minutes ago: the plan goes there first.
+        const std::vector<std::string> was = searched(before), now = searched(after);
+        const auto text = [](const std::vector<std::string> &rooms) {
+            std::string t;
+            for (const std::string &r : rooms)
+                t += r + ' ';
+            return t;
+        };
+        qInfo("searched before: %s; after the sighting: %s", text(was).c_str(), text(now).c_str());
+        QVERIFY(!now.empty());
+        QCOMPARE(now.front(), std::string("garden"));
+        QVERIFY(was != now);
+
+        // The list shows who, where, when and by whom.
+        QTreeWidget *list = panel()->sightingList();
+        QCOMPARE(list->topLevelItemCount(), 1);
+        QCOMPARE(list->topLevelItem(0)->text(1), QStringLiteral("Charles Baker"));
+        QCOMPARE(list->topLevelItem(0)->text(2), QStringLiteral("Garden"));
+        QCOMPARE(list->topLevelItem(0)->text(3), QStringLiteral("staff"));
+        QVERIFY(m_window->document()->undoStack()->count() == 0); // not an edit of the home
+        QVERIFY(!m_window->document()->isModified());
+    }
+
+    void aSightingIsKeptInTheHomesDatabaseAndRemovedUndoably()
+    {
+        const QString db = m_dir.filePath(QStringLiteral("home.sqlite"));
+        const doc::HomeDocument document = *doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")).document;
+        const QString name = QString::fromStdString(document.home.name);
+        {
+            store::Store store(db, store::OpenOptions{true, {}, true});
+            store.setRetentionDays(36500); // the test's Monday of 2024
+            store.importHome(document);
+        }
+        QVERIFY(m_window->session()->openDatabase(db, QString(), name));
+        DaySightings *sightings = m_window->daySightings();
+        QVERIFY(sightings->isKept());
+        QVERIFY(sightings->detections().empty()); // the file's session sighting stayed with the file
+        preview()->setQuery(test::mondayQuery({"r13", "r25"}, 45));
+        QVERIFY(waitShown());
+
+        // The panel's button: the selected room, else where the robot starts.
+        m_window->scene()->setSelection({QStringLiteral("tv")}, {});
+        panel()->seenButton()->click();
+        SightingDialog *dialog = panel()->sightingDialog();
+        QVERIFY(dialog && dialog->isVisible());
+        QCOMPARE(dialog->regionBox()->currentData().toString(), QStringLiteral("tv"));
+        QVERIFY(!dialog->findChild<QLabel *>(QStringLiteral("notKept")));
+        typeAndEnter(dialog, QStringLiteral("yvonne"));
+        QTRY_VERIFY(!dialog->isVisible());
+        const Detection seen{"r25", "tv", 13.5 * 3600, DetectionSource::Staff};
+        const Date day = test::mondayQuery({}, 1).date;
+        const auto stored = [&] { return m_window->session()->store()->detections(name, day); };
+        QCOMPARE(stored(), std::vector<Detection>{seen});
+        QCOMPARE(preview()->query().seen, std::vector<Detection>{seen});
+
+        // Removed from the list, and back with undo.
+        QTreeWidget *list = panel()->sightingList();
+        QCOMPARE(list->topLevelItemCount(), 1);
+        list->setCurrentItem(list->topLevelItem(0));
+        QVERIFY(panel()->removeSightingButton()->isEnabled());
+        panel()->removeSightingButton()->click();
+        QVERIFY(stored().empty());
+        QCOMPARE(list->topLevelItemCount(), 0);
+        QVERIFY(preview()->query().seen.empty());
+        QUndoStack *undo = sightings->undoStack();
+        QCOMPARE(undo->count(), 2); // recorded, removed
+        undo->undo();
+        QCOMPARE(stored(), std::vector<Detection>{seen});
+        QCOMPARE(list->topLevelItemCount(), 1);
+        QCOMPARE(preview()->query().seen, std::vector<Detection>{seen});
+        undo->undo(); // the recording itself
+        QVERIFY(stored().empty());
+        undo->redo();
+        QCOMPARE(stored(), std::vector<Detection>{seen});
+
+        // Another day lists that day's; the robot's detections are listed as the robot's.
+        {
+            store::Store store(db);
+            store.addDetections(name, day, {{"r01", "dining", 12 * 3600}});
+        }
+        Query other = preview()->query();
+        other.date = Date{2024, 3, 5};
+        preview()->setQuery(other);
+        QCOMPARE(list->topLevelItemCount(), 0);
+        other.date = day;
+        preview()->setQuery(other);
+        QCOMPARE(list->topLevelItemCount(), 2);
+        QCOMPARE(list->topLevelItem(0)->text(3), QStringLiteral("robot"));
+        QCOMPARE(list->topLevelItem(1)->text(3), QStringLiteral("staff"));
+    }
+
+    void screenshots()
+    {
+        QVERIFY(waitShown());
+        m_window->grab().save(test::shotsDir() + QStringLiteral("/sightings-panel.png"));
+        SightingDialog *dialog = seenOnRoom("garden");
+        QVERIFY(dialog);
+        QTest::keyClicks(dialog->residentBox()->lineEdit(), QStringLiteral("ba"));
+        QTest::qWait(100);
+        m_window->grab().save(test::shotsDir() + QStringLiteral("/sightings-window.png"));
+        dialog->grab().save(test::shotsDir() + QStringLiteral("/sightings-dialog.png"));
+        dialog->reject();
+    }
+
+    void cleanupTestCase() { m_window.reset(); }
+};
+
+QTEST_MAIN(TestSightings)
+#include "tst_sightings.moc"
