@@ -24,6 +24,7 @@
 #include <QRadioButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTimeEdit>
 #include <QToolButton>
 #include <QTreeWidget>
@@ -151,9 +152,7 @@ void SearchPanel::buildUi()
     m_sightingList->setObjectName(QStringLiteral("Sightings"));
     m_sightingList->setRootIsDecorated(false);
     m_sightingList->setHeaderLabels({tr("Time"), tr("Resident"), tr("Room"), tr("Seen by")});
-    m_sightingList->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
-    m_sightingList->setFixedHeight(5 * m_sightingList->fontMetrics().height() + 10);
-    m_sightingList->setToolTip(tr("The day's detections: the robot's and those staff reported"));
+    m_sightingList->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
     m_seen = new QPushButton(tr("Seen…"));
     m_seen->setObjectName(QStringLiteral("SeenButton"));
     m_seen->setToolTip(tr("Record that staff saw a resident in a room (also on a room's context menu)"));
@@ -162,24 +161,42 @@ void SearchPanel::buildUi()
     m_removeSighting->setEnabled(false);
     m_undoSighting = new QToolButton;
     m_redoSighting = new QToolButton;
+    m_undoSighting->setObjectName(QStringLiteral("UndoSighting"));
+    m_redoSighting->setObjectName(QStringLiteral("RedoSighting"));
     m_undoSighting->setEnabled(false);
     m_redoSighting->setEnabled(false);
+    // The day's sightings share the height the residents' list takes, as a tab beside it: on a
+    // 768-pixel screen the dock has no room for both lists and the plan's summary under them.
+    auto *sightingPage = new QWidget;
+    auto *sightingColumn = new QVBoxLayout(sightingPage);
+    sightingColumn->setContentsMargins(0, 0, 0, 0);
+    sightingColumn->addWidget(m_sightingList, 1);
     auto *sightingRow = new QHBoxLayout;
-    sightingRow->addWidget(m_seen);
     sightingRow->addWidget(m_removeSighting);
     sightingRow->addStretch(1);
     sightingRow->addWidget(m_undoSighting);
     sightingRow->addWidget(m_redoSighting);
+    sightingColumn->addLayout(sightingRow);
+    auto *findPage = new QWidget;
+    auto *findColumn = new QVBoxLayout(findPage);
+    findColumn->setContentsMargins(0, 0, 0, 0);
+    findColumn->addWidget(m_filter);
+    findColumn->addWidget(m_list, 1);
+    m_lists = new QTabWidget;
+    m_lists->setObjectName(QStringLiteral("SearchLists"));
+    m_lists->setDocumentMode(true);
+    m_lists->addTab(findPage, tr("Find"));
+    m_lists->setTabToolTip(0, tr("Whom to find: the checked residents, top to bottom"));
+    m_lists->addTab(sightingPage, tr("Sightings"));
+    m_lists->setTabToolTip(1, tr("The day's detections: who was seen where, when, by the robot or by staff"));
+    auto *buttonRow = new QHBoxLayout;
+    buttonRow->addWidget(m_suggest, 1);
+    buttonRow->addWidget(m_seen, 1);
 
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(new QLabel(tr("<b>Find</b> (checked, top to bottom)")));
-    layout->addWidget(m_filter);
-    layout->addWidget(m_list, 1);
-    layout->addWidget(m_suggest);
+    layout->addWidget(m_lists, 1);
+    layout->addLayout(buttonRow);
     layout->addLayout(form);
-    layout->addWidget(new QLabel(tr("<b>Seen today</b>")));
-    layout->addWidget(m_sightingList);
-    layout->addLayout(sightingRow);
     layout->addWidget(m_status);
     connect(m_seen, &QPushButton::clicked, this, [this] { recordSighting(); });
     connect(m_removeSighting, &QPushButton::clicked, this, &SearchPanel::removeSelectedSighting);
@@ -447,13 +464,16 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
 void SearchPanel::setSightings(DaySightings *sightings)
 {
     m_sightings = sightings;
+    // Short buttons that name what they take back in their tooltips: the dock is narrow.
     QUndoStack *undo = sightings->undoStack();
-    QAction *undoAction = undo->createUndoAction(this, tr("Undo"));
-    QAction *redoAction = undo->createRedoAction(this, tr("Redo"));
-    undoAction->setIcon(QIcon::fromTheme(QStringLiteral("edit-undo")));
-    redoAction->setIcon(QIcon::fromTheme(QStringLiteral("edit-redo")));
-    m_undoSighting->setDefaultAction(undoAction);
-    m_redoSighting->setDefaultAction(redoAction);
+    m_undoSighting->setText(tr("Undo"));
+    m_redoSighting->setText(tr("Redo"));
+    connect(m_undoSighting, &QToolButton::clicked, undo, &QUndoStack::undo);
+    connect(m_redoSighting, &QToolButton::clicked, undo, &QUndoStack::redo);
+    connect(undo, &QUndoStack::canUndoChanged, m_undoSighting, &QWidget::setEnabled);
+    connect(undo, &QUndoStack::canRedoChanged, m_redoSighting, &QWidget::setEnabled);
+    connect(undo, &QUndoStack::undoTextChanged, m_undoSighting, &QWidget::setToolTip);
+    connect(undo, &QUndoStack::redoTextChanged, m_redoSighting, &QWidget::setToolTip);
     connect(sightings, &DaySightings::changed, this, &SearchPanel::showSightings);
     connect(sightings, &DaySightings::failed, this, &SearchPanel::message);
     showSightings();
@@ -482,6 +502,7 @@ void SearchPanel::showSightings()
         m_sightingList->resizeColumnToContents(c);
     m_sightingList->scrollToBottom();
     m_removeSighting->setEnabled(false);
+    m_lists->setTabText(1, day.empty() ? tr("Sightings") : tr("Sightings (%1)").arg(day.size()));
 }
 
 SightingDialog *SearchPanel::sightingDialog() const
@@ -506,11 +527,17 @@ void SearchPanel::recordSighting(const QString &regionId)
     m_dialog = new SightingDialog(home, region.toStdString(), m_controller->time(), m_sightings->isKept(), window());
     m_dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(m_dialog, &QDialog::accepted, this, [this, dialog = m_dialog.data()] {
-        if (const std::optional<Detection> seen = dialog->sighting())
-            if (m_sightings->record(*seen))
-                emit message(tr("Recorded: %1 seen in %2 at %3").arg(dialog->residentBox()->currentText(),
-                                                                     dialog->regionBox()->currentText(),
-                                                                     localeformat::timeOfDay(dialog->timeEdit()->time().msecsSinceStartOfDay() / 1000.0)));
+        const std::optional<Detection> seen = dialog->sighting();
+        if (!seen || !m_sightings->record(*seen))
+            return;
+        const Home &now = m_controller->document()->home();
+        const Resident *who = now.findResident(seen->resident);
+        const Region *where = now.findRegion(seen->region);
+        const QString text = tr("Recorded: %1 seen in %2 at %3")
+                                 .arg(qs(who && !who->name.empty() ? who->name : seen->resident),
+                                      qs(where && !where->name.empty() ? where->name : seen->region),
+                                      localeformat::timeOfDay(seen->time));
+        emit message(m_sightings->isKept() ? text : text + tr(" (for this session only)"));
     });
     m_dialog->open();
 }

@@ -16,6 +16,7 @@ class QListWidgetItem;
 class QPushButton;
 class QRadioButton;
 class QSpinBox;
+class QTabWidget;
 class QTimeEdit;
 class QToolButton;
 class QTreeWidget;
@@ -101,6 +102,7 @@ private:
     QToolButton *m_pick = nullptr;
     QCheckBox *m_useRobot = nullptr;
     QLabel *m_status = nullptr;
+    QTabWidget *m_lists = nullptr; ///< the residents to find, the day's sightings
     QTreeWidget *m_sightingList = nullptr;
     QPushButton *m_seen = nullptr;
     QPushButton *m_removeSighting = nullptr;

@@ -18,8 +18,10 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QPainter>
 #include <QPushButton>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTimeEdit>
 #include <QToolButton>
@@ -192,7 +194,10 @@ private slots:
         QVERIFY(preview()->query().seen.empty());
         QUndoStack *undo = sightings->undoStack();
         QCOMPARE(undo->count(), 2); // recorded, removed
-        undo->undo();
+        auto *undoButton = panel()->findChild<QToolButton *>(QStringLiteral("UndoSighting"));
+        QVERIFY(undoButton && undoButton->isEnabled());
+        QVERIFY(undoButton->toolTip().contains(QStringLiteral("Yvonne Taylor")));
+        undoButton->click();
         QCOMPARE(stored(), std::vector<Detection>{seen});
         QCOMPARE(list->topLevelItemCount(), 1);
         QCOMPARE(preview()->query().seen, std::vector<Detection>{seen});
@@ -220,13 +225,22 @@ private slots:
     void screenshots()
     {
         QVERIFY(waitShown());
+        auto *lists = panel()->findChild<QTabWidget *>(QStringLiteral("SearchLists"));
+        QVERIFY(lists);
+        QCOMPARE(lists->tabText(1), QStringLiteral("Sightings (2)"));
+        lists->setCurrentIndex(1);
         m_window->grab().save(test::shotsDir() + QStringLiteral("/sightings-panel.png"));
+        lists->setCurrentIndex(0);
         SightingDialog *dialog = seenOnRoom("garden");
         QVERIFY(dialog);
         QTest::keyClicks(dialog->residentBox()->lineEdit(), QStringLiteral("ba"));
         QTest::qWait(100);
-        m_window->grab().save(test::shotsDir() + QStringLiteral("/sightings-window.png"));
-        dialog->grab().save(test::shotsDir() + QStringLiteral("/sightings-dialog.png"));
+        // The dialog is a window of its own: drawn over the studio where it opens, as a user sees it.
+        QPixmap shot = m_window->grab();
+        const QPixmap box = dialog->grab();
+        QPainter(&shot).drawPixmap(QRect(QPoint((shot.width() - box.width()) / 2, (shot.height() - box.height()) / 2), box.size()), box);
+        shot.save(test::shotsDir() + QStringLiteral("/sightings-window.png"));
+        box.save(test::shotsDir() + QStringLiteral("/sightings-dialog.png"));
         dialog->reject();
     }
 
