@@ -495,6 +495,29 @@
     </message>
 </context>
 <context>
+    <name>musb::ui::DaySightings</name>
+    <message>
+        <source>Record sighting of %1</source>
+        <translation>Sichtung von %1 erfassen</translation>
+    </message>
+    <message>
+        <source>Remove sighting of %1</source>
+        <translation>Sichtung von %1 entfernen</translation>
+    </message>
+    <message>
+        <source>The sighting was not recorded: %1</source>
+        <translation>Die Sichtung wurde nicht erfasst: %1</translation>
+    </message>
+    <message>
+        <source>The sighting was not removed: %1</source>
+        <translation>Die Sichtung wurde nicht entfernt: %1</translation>
+    </message>
+    <message>
+        <source>The day&apos;s detections could not be read: %1</source>
+        <translation>Die Sichtungen des Tages konnten nicht gelesen werden: %1</translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::DoorwayTool</name>
     <message>
         <source>Doorway</source>
@@ -1480,6 +1503,14 @@ Bereiche</translation>
     <message>
         <source>All levels</source>
         <translation>Alle Etagen</translation>
+    </message>
+    <message>
+        <source>Seen…</source>
+        <translation>Gesehen…</translation>
+    </message>
+    <message>
+        <source>Record that staff saw a resident in this room</source>
+        <translation>Erfassen, dass das Personal eine Bewohnerin oder einen Bewohner in diesem Raum gesehen hat</translation>
     </message>
 </context>
 <context>
@@ -3081,10 +3112,6 @@ Bereiche</translation>
         <translation>Roboter startet in</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Find&lt;/b&gt; (checked, top to bottom)</source>
-        <translation>&lt;b&gt;Finden&lt;/b&gt; (angekreuzt, von oben nach unten)</translation>
-    </message>
-    <message>
         <source>%1  (%2, %3)</source>
         <translation>%1  (%2, %3)</translation>
     </message>
@@ -3122,6 +3149,82 @@ Bereiche</translation>
             <numerusform>Plan von %1: %n Raum betreten, %2 durchsucht bis %3; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
             <numerusform>Plan von %1: %n Räume betreten, %2 durchsucht bis %3; geplant in %4 ms (%5 ms nach der Änderung).</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>Resident</source>
+        <translation>Bewohner:in</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Seen by</source>
+        <translation>Gesehen von</translation>
+    </message>
+    <message>
+        <source>Seen…</source>
+        <translation>Gesehen…</translation>
+    </message>
+    <message>
+        <source>Record that staff saw a resident in a room (also on a room&apos;s context menu)</source>
+        <translation>Erfassen, dass das Personal eine Bewohnerin oder einen Bewohner in einem Raum gesehen hat (auch im Kontextmenü eines Raums)</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Remove the selected sighting (it can be undone)</source>
+        <translation>Die ausgewählte Sichtung entfernen (lässt sich rückgängig machen)</translation>
+    </message>
+    <message>
+        <source>Find</source>
+        <translation>Finden</translation>
+    </message>
+    <message>
+        <source>Whom to find: the checked residents, top to bottom</source>
+        <translation>Wen finden: die angekreuzten Bewohner:innen, von oben nach unten</translation>
+    </message>
+    <message>
+        <source>Sightings</source>
+        <translation>Sichtungen</translation>
+    </message>
+    <message>
+        <source>The day&apos;s detections: who was seen where, when, by the robot or by staff</source>
+        <translation>Die Sichtungen des Tages: wer wo wann gesehen wurde, vom Roboter oder vom Personal</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>staff</source>
+        <translation>Personal</translation>
+    </message>
+    <message>
+        <source>robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Sightings (%1)</source>
+        <translation>Sichtungen (%1)</translation>
+    </message>
+    <message>
+        <source>Recorded: %1 seen in %2 at %3</source>
+        <translation>Erfasst: %1 gesehen in %2 um %3</translation>
+    </message>
+    <message>
+        <source> (for this session only)</source>
+        <translation> (nur für diese Sitzung)</translation>
     </message>
 </context>
 <context>
@@ -3175,6 +3278,37 @@ Bereiche</translation>
             <numerusform>%n Raum verschieben</numerusform>
             <numerusform>%n Räume verschieben</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>musb::ui::SightingDialog</name>
+    <message>
+        <source>Seen by staff</source>
+        <translation>Vom Personal gesehen</translation>
+    </message>
+    <message>
+        <source>Type a name or id</source>
+        <translation>Name oder Kennung eingeben</translation>
+    </message>
+    <message>
+        <source>&amp;Resident:</source>
+        <translation>&amp;Bewohner:in:</translation>
+    </message>
+    <message>
+        <source>R&amp;oom:</source>
+        <translation>R&amp;aum:</translation>
+    </message>
+    <message>
+        <source>&amp;Time:</source>
+        <translation>&amp;Zeit:</translation>
+    </message>
+    <message>
+        <source>This home is not in a database: the sighting applies to the preview for this session only and is not kept.</source>
+        <translation>Diese Einrichtung liegt in keiner Datenbank: Die Sichtung gilt nur für die Vorschau dieser Sitzung und wird nicht gespeichert.</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Erfassen</translation>
     </message>
 </context>
 <context>
