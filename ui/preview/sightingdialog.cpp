@@ -3,7 +3,9 @@
 #include <QComboBox>
 #include <QCompleter>
 #include <QDialogButtonBox>
+#include <QAbstractItemView>
 #include <QFormLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -43,6 +45,7 @@ SightingDialog::SightingDialog(const Home &home, const std::string &region, Seco
     m_resident->completer()->setCompletionMode(QCompleter::PopupCompletion);
     m_resident->completer()->setFilterMode(Qt::MatchContains);
     m_resident->completer()->setCaseSensitivity(Qt::CaseInsensitive);
+    m_resident->completer()->popup()->installEventFilter(this); // before the completer's own filter
     for (const Region &r : home.regions)
         m_region->addItem(label(r.name, r.id), QString::fromStdString(r.id));
     m_region->setCurrentIndex(std::max(0, m_region->findData(QString::fromStdString(region))));
@@ -73,6 +76,26 @@ SightingDialog::SightingDialog(const Home &home, const std::string &region, Seco
     connect(m_resident, &QComboBox::currentTextChanged, this, &SightingDialog::updateOk);
     updateOk();
     m_resident->setFocus();
+}
+
+bool SightingDialog::eventFilter(QObject *watched, QEvent *event)
+{
+    QAbstractItemView *popup = m_resident->completer()->popup();
+    if (watched != popup || event->type() != QEvent::KeyPress)
+        return QDialog::eventFilter(watched, event);
+    const int key = static_cast<QKeyEvent *>(event)->key();
+    if (key != Qt::Key_Return && key != Qt::Key_Enter)
+        return false;
+    // The popup's highlighted entry, else what was typed if it names one resident: the user's
+    // Enter records at once, rather than only closing the popup.
+    if (popup->currentIndex().isValid())
+        m_resident->setEditText(popup->currentIndex().data().toString());
+    popup->hide();
+    if (residentIndex() < 0)
+        return true;
+    m_resident->setCurrentIndex(residentIndex());
+    accept();
+    return true;
 }
 
 int SightingDialog::residentIndex() const

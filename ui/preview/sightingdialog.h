@@ -30,6 +30,10 @@ public:
     QComboBox *regionBox() const { return m_region; }
     QTimeEdit *timeEdit() const { return m_time; }
 
+protected:
+    /// Enter in the completer's popup takes its choice (or the text typed) and records.
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
 private:
     int residentIndex() const;
     void updateOk();

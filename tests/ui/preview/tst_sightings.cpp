@@ -15,6 +15,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QCompleter>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -76,10 +77,10 @@ class TestSightings : public QObject
     {
         QLineEdit *edit = dialog->residentBox()->lineEdit();
         QTest::keyClicks(edit, text);
-        QWidget *focus = QApplication::focusWidget() ? QApplication::focusWidget() : edit;
-        QTest::keyClick(focus, Qt::Key_Return);
-        if (dialog->isVisible()) // the completer's popup took the first Enter
-            QTest::keyClick(edit, Qt::Key_Return);
+        // Enter goes where the user's key would: to the completer's popup.
+        QWidget *popup = dialog->residentBox()->completer()->popup();
+        QVERIFY(popup->isVisible()); // the type-ahead offers the residents the text fits
+        QTest::keyClick(popup, Qt::Key_Return);
     }
 
     /// The rooms the plan searches, in order.
@@ -220,6 +221,21 @@ private slots:
         QCOMPARE(list->topLevelItemCount(), 2);
         QCOMPARE(list->topLevelItem(0)->text(3), QStringLiteral("robot"));
         QCOMPARE(list->topLevelItem(1)->text(3), QStringLiteral("staff"));
+    }
+
+    void enterRecordsWithoutThePopupToo()
+    {
+        SightingDialog *dialog = seenOnRoom("dining");
+        QVERIFY(dialog);
+        dialog->residentBox()->setEditText(QStringLiteral("r02")); // an id, as typed and the popup closed
+        QVERIFY(!dialog->residentBox()->completer()->popup()->isVisible());
+        const std::size_t before = m_window->daySightings()->detections().size();
+        QTest::keyClick(dialog->residentBox()->lineEdit(), Qt::Key_Return);
+        QTRY_VERIFY(!dialog->isVisible());
+        QCOMPARE(m_window->daySightings()->detections().size(), before + 1);
+        QCOMPARE(m_window->daySightings()->undoStack()->undoText(), QStringLiteral("Record sighting of Rudolf Brown"));
+        m_window->daySightings()->undoStack()->undo();
+        QCOMPARE(m_window->daySightings()->detections().size(), before);
     }
 
     void screenshots()
