@@ -78,7 +78,7 @@ void SearchPanel::buildUi()
     // The list takes the height the fields below leave (scrolling its residents), so that the
     // plan's summary under them is on a 768-pixel screen too.
     m_list->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
-    m_list->setMinimumHeight(6 * m_list->fontMetrics().height());
+    m_list->setMinimumHeight(3 * m_list->fontMetrics().height());
     m_suggest = new QPushButton(tr("Suggest order"));
     m_suggest->setToolTip(tr("Earliest available first, from their schedules (as the paper orders its queries)"));
 
@@ -185,6 +185,9 @@ void SearchPanel::buildUi()
     m_lists = new QTabWidget;
     m_lists->setObjectName(QStringLiteral("SearchLists"));
     m_lists->setDocumentMode(true);
+    // The tabs take what the fields and the plan's summary leave, never the summary's lines.
+    m_lists->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+    m_lists->setMinimumHeight(6 * m_list->fontMetrics().height());
     m_lists->addTab(findPage, tr("Find"));
     m_lists->setTabToolTip(0, tr("Whom to find: the checked residents, top to bottom"));
     m_lists->addTab(sightingPage, tr("Sightings"));

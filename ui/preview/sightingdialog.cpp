@@ -41,6 +41,7 @@ SightingDialog::SightingDialog(const Home &home, const std::string &region, Seco
         m_resident->addItem(label(r.name, r.id), QString::fromStdString(r.id));
     m_resident->setCurrentIndex(-1);
     m_resident->lineEdit()->setPlaceholderText(tr("Type a name or id"));
+    m_resident->setMinimumContentsLength(24); // the placeholder whole, in German too
     // Type-ahead on any part of the name: "ali" and "b." both find "Alice B. (r01)".
     m_resident->completer()->setCompletionMode(QCompleter::PopupCompletion);
     m_resident->completer()->setFilterMode(Qt::MatchContains);

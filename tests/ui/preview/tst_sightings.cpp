@@ -7,6 +7,7 @@
 #include "canvas/floorscene.h"
 #include "canvas/regionitem.h"
 #include "homesession.h"
+#include "language.h"
 #include "preview/daysightings.h"
 #include "preview/previewcontroller.h"
 #include "preview/searchpanel.h"
@@ -258,6 +259,33 @@ private slots:
         shot.save(test::shotsDir() + QStringLiteral("/sightings-window.png"));
         box.save(test::shotsDir() + QStringLiteral("/sightings-dialog.png"));
         dialog->reject();
+    }
+
+    void inGerman()
+    {
+        // The German words must fit the dialog and the Sightings tab at 1366×768 too.
+        m_window.reset();
+        Language::setChosen(QStringLiteral("de"));
+        QCOMPARE(Language::install(*qApp), QStringLiteral("de"));
+        m_window = test::shownWindow(QSize(1366, 768));
+        QVERIFY(m_window->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
+        preview()->setQuery(test::mondayQuery({"r13", "r25"}, 45));
+        QVERIFY(waitShown());
+        QVERIFY(m_window->daySightings()->record({"r13", "garden", 13 * 3600 + 25 * 60, DetectionSource::Staff}));
+        QCOMPARE(panel()->sightingList()->topLevelItem(0)->text(3), QStringLiteral("Personal"));
+        auto *lists = panel()->findChild<QTabWidget *>(QStringLiteral("SearchLists"));
+        lists->setCurrentIndex(1);
+        SightingDialog *dialog = seenOnRoom("tv");
+        QVERIFY(dialog);
+        QCOMPARE(dialog->windowTitle(), QStringLiteral("Vom Personal gesehen"));
+        QTest::qWait(100); // the layouts settle, as they have before a user looks
+        QPixmap shot = m_window->grab();
+        const QPixmap box = dialog->grab();
+        QPainter(&shot).drawPixmap(QRect(QPoint((shot.width() - box.width()) / 2, (shot.height() - box.height()) / 2), box.size()), box);
+        shot.save(test::shotsDir() + QStringLiteral("/sightings-window-de.png"));
+        dialog->reject();
+        Language::setChosen(QStringLiteral("en"));
+        Language::install(*qApp);
     }
 
     void cleanupTestCase() { m_window.reset(); }
