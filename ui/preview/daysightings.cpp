@@ -9,6 +9,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <utility>
 
 namespace musb::ui {
 
@@ -72,10 +73,16 @@ DaySightings::DaySightings(PreviewController *preview, QObject *parent)
     , m_undo(new QUndoStack(this))
     , m_date(preview->query().date)
 {
+    // A query set from elsewhere (another date, a search restored at start) plans with that
+    // day's detections: the day's list is the one place they come from.
     connect(preview, &PreviewController::queryChanged, this, [this](const Query &q) {
+        if (m_applying)
+            return;
         if (q.date != m_date) {
             m_date = q.date;
             reload();
+        } else if (q.seen != m_list) {
+            showInPreview();
         }
     });
 }
@@ -179,7 +186,9 @@ void DaySightings::showInPreview()
     if (m_preview->query().seen != m_list) {
         Query q = m_preview->query();
         q.seen = m_list;
+        const bool was = std::exchange(m_applying, true);
         m_preview->setQuery(q);
+        m_applying = was;
     }
     emit changed();
 }

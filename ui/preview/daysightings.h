@@ -74,6 +74,7 @@ private:
     Date m_date;
     std::vector<Detection> m_list;
     std::map<Date, std::vector<Detection>> m_session; ///< without a database: the session's own
+    bool m_applying = false; ///< handing the list to the preview (its queryChanged is ours)
 };
 
 } // namespace musb::ui

@@ -184,6 +184,10 @@ private slots:
         const auto stored = [&] { return m_window->session()->store()->detections(name, day); };
         QCOMPARE(stored(), std::vector<Detection>{seen});
         QCOMPARE(preview()->query().seen, std::vector<Detection>{seen});
+        // A query set from elsewhere (a search restored at start) still plans with the day's.
+        preview()->setQuery(test::mondayQuery({"r13"}, 30));
+        QCOMPARE(preview()->query().seen, std::vector<Detection>{seen});
+        preview()->setQuery(test::mondayQuery({"r13", "r25"}, 45));
 
         // Removed from the list, and back with undo.
         QTreeWidget *list = panel()->sightingList();
