@@ -439,9 +439,14 @@ void TestConformance::robotSimLiftStatesConform()
         }
         return list;
     };
-    QTRY_VERIFY_WITH_TIMEOUT(std::any_of(states().begin(), states().end(), [](const QJsonObject &s) {
-                                 return s.value(QLatin1String("session_id")).toString() == u"conformance";
-                             }), 20000);
+    // One list to search: begin() and end() of two calls' lists would walk between two buffers.
+    const auto answered = [&states] {
+        const QList<QJsonObject> list = states();
+        return std::any_of(list.begin(), list.end(), [](const QJsonObject &s) {
+            return s.value(QLatin1String("session_id")).toString() == u"conformance";
+        });
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(answered(), 20000);
     Ros2Interfaces defs(interfaces(), QStringLiteral("humble"));
     QStringList faults;
     for (const QByteArray &frame : frames)
