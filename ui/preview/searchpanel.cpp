@@ -2,7 +2,9 @@
 
 #include "localeformat.h"
 
+#include "daysightings.h"
 #include "previewcontroller.h"
+#include "sightingdialog.h"
 
 #include "canvas/floorscene.h"
 #include "editing/editordocument.h"
@@ -22,8 +24,11 @@
 #include <QRadioButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTimeEdit>
 #include <QToolButton>
+#include <QTreeWidget>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <cmath>
@@ -73,7 +78,7 @@ void SearchPanel::buildUi()
     // The list takes the height the fields below leave (scrolling its residents), so that the
     // plan's summary under them is on a 768-pixel screen too.
     m_list->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
-    m_list->setMinimumHeight(6 * m_list->fontMetrics().height());
+    m_list->setMinimumHeight(3 * m_list->fontMetrics().height());
     m_suggest = new QPushButton(tr("Suggest order"));
     m_suggest->setToolTip(tr("Earliest available first, from their schedules (as the paper orders its queries)"));
 
@@ -142,13 +147,65 @@ void SearchPanel::buildUi()
     form->addRow(tr("Robot starts in"), fromRow);
     form->addRow(QString(), m_useRobot);
 
+    // The day's sightings: who, where, when, by whom; a few rows, scrolling beyond.
+    m_sightingList = new QTreeWidget;
+    m_sightingList->setObjectName(QStringLiteral("Sightings"));
+    m_sightingList->setRootIsDecorated(false);
+    m_sightingList->setHeaderLabels({tr("Time"), tr("Resident"), tr("Room"), tr("Seen by")});
+    m_sightingList->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+    m_seen = new QPushButton(tr("Seen…"));
+    m_seen->setObjectName(QStringLiteral("SeenButton"));
+    m_seen->setToolTip(tr("Record that staff saw a resident in a room (also on a room's context menu)"));
+    m_removeSighting = new QPushButton(tr("Remove"));
+    m_removeSighting->setToolTip(tr("Remove the selected sighting (it can be undone)"));
+    m_removeSighting->setEnabled(false);
+    m_undoSighting = new QToolButton;
+    m_redoSighting = new QToolButton;
+    m_undoSighting->setObjectName(QStringLiteral("UndoSighting"));
+    m_redoSighting->setObjectName(QStringLiteral("RedoSighting"));
+    m_undoSighting->setEnabled(false);
+    m_redoSighting->setEnabled(false);
+    // The day's sightings share the height the residents' list takes, as a tab beside it: on a
+    // 768-pixel screen the dock has no room for both lists and the plan's summary under them.
+    auto *sightingPage = new QWidget;
+    auto *sightingColumn = new QVBoxLayout(sightingPage);
+    sightingColumn->setContentsMargins(0, 0, 0, 0);
+    sightingColumn->addWidget(m_sightingList, 1);
+    auto *sightingRow = new QHBoxLayout;
+    sightingRow->addWidget(m_removeSighting);
+    sightingRow->addStretch(1);
+    sightingRow->addWidget(m_undoSighting);
+    sightingRow->addWidget(m_redoSighting);
+    sightingColumn->addLayout(sightingRow);
+    auto *findPage = new QWidget;
+    auto *findColumn = new QVBoxLayout(findPage);
+    findColumn->setContentsMargins(0, 0, 0, 0);
+    findColumn->addWidget(m_filter);
+    findColumn->addWidget(m_list, 1);
+    m_lists = new QTabWidget;
+    m_lists->setObjectName(QStringLiteral("SearchLists"));
+    m_lists->setDocumentMode(true);
+    // The tabs take what the fields and the plan's summary leave, never the summary's lines.
+    m_lists->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+    m_lists->setMinimumHeight(6 * m_list->fontMetrics().height());
+    m_lists->addTab(findPage, tr("Find"));
+    m_lists->setTabToolTip(0, tr("Whom to find: the checked residents, top to bottom"));
+    m_lists->addTab(sightingPage, tr("Sightings"));
+    m_lists->setTabToolTip(1, tr("The day's detections: who was seen where, when, by the robot or by staff"));
+    auto *buttonRow = new QHBoxLayout;
+    buttonRow->addWidget(m_suggest, 1);
+    buttonRow->addWidget(m_seen, 1);
+
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(new QLabel(tr("<b>Find</b> (checked, top to bottom)")));
-    layout->addWidget(m_filter);
-    layout->addWidget(m_list, 1);
-    layout->addWidget(m_suggest);
+    layout->addWidget(m_lists, 1);
+    layout->addLayout(buttonRow);
     layout->addLayout(form);
     layout->addWidget(m_status);
+    connect(m_seen, &QPushButton::clicked, this, [this] { recordSighting(); });
+    connect(m_removeSighting, &QPushButton::clicked, this, &SearchPanel::removeSelectedSighting);
+    connect(m_sightingList, &QTreeWidget::itemSelectionChanged, this, [this] {
+        m_removeSighting->setEnabled(m_sightings && !m_sightingList->selectedItems().isEmpty());
+    });
 
     connect(m_filter, &QLineEdit::textChanged, this, &SearchPanel::applyFilter);
     connect(m_list, &QListWidget::itemChanged, this, &SearchPanel::pushQuery);
@@ -405,6 +462,94 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
                      .arg(i.isError() ? QStringLiteral("error") : QStringLiteral("warning"), text.toHtmlEscaped());
     }
     m_status->setText(lines.join(QStringLiteral("<br>")));
+}
+
+void SearchPanel::setSightings(DaySightings *sightings)
+{
+    m_sightings = sightings;
+    // Short buttons that name what they take back in their tooltips: the dock is narrow.
+    QUndoStack *undo = sightings->undoStack();
+    m_undoSighting->setText(tr("Undo"));
+    m_redoSighting->setText(tr("Redo"));
+    connect(m_undoSighting, &QToolButton::clicked, undo, &QUndoStack::undo);
+    connect(m_redoSighting, &QToolButton::clicked, undo, &QUndoStack::redo);
+    connect(undo, &QUndoStack::canUndoChanged, m_undoSighting, &QWidget::setEnabled);
+    connect(undo, &QUndoStack::canRedoChanged, m_redoSighting, &QWidget::setEnabled);
+    connect(undo, &QUndoStack::undoTextChanged, m_undoSighting, &QWidget::setToolTip);
+    connect(undo, &QUndoStack::redoTextChanged, m_redoSighting, &QWidget::setToolTip);
+    connect(sightings, &DaySightings::changed, this, &SearchPanel::showSightings);
+    connect(sightings, &DaySightings::failed, this, &SearchPanel::message);
+    showSightings();
+}
+
+void SearchPanel::showSightings()
+{
+    m_sightingList->clear();
+    if (!m_sightings)
+        return;
+    const Home &home = m_controller->document()->home();
+    const auto nameOf = [](const auto *feature, const std::string &id) {
+        return qs(feature && !feature->name.empty() ? feature->name : id);
+    };
+    const std::vector<Detection> &day = m_sightings->detections();
+    for (std::size_t i = 0; i < day.size(); ++i) {
+        const Detection &d = day[i];
+        auto *item = new QTreeWidgetItem(m_sightingList);
+        item->setText(0, localeformat::timeOfDay(d.time));
+        item->setText(1, nameOf(home.findResident(d.resident), d.resident));
+        item->setText(2, nameOf(home.findRegion(d.region), d.region));
+        item->setText(3, d.source == DetectionSource::Staff ? tr("staff") : tr("robot"));
+        item->setData(0, kIdRole, int(i));
+    }
+    for (int c = 0; c < m_sightingList->columnCount(); ++c)
+        m_sightingList->resizeColumnToContents(c);
+    m_sightingList->scrollToBottom();
+    m_removeSighting->setEnabled(false);
+    m_lists->setTabText(1, day.empty() ? tr("Sightings") : tr("Sightings (%1)").arg(day.size()));
+}
+
+SightingDialog *SearchPanel::sightingDialog() const
+{
+    return m_dialog;
+}
+
+void SearchPanel::recordSighting(const QString &regionId)
+{
+    if (!m_sightings)
+        return;
+    QString region = regionId;
+    if (region.isEmpty() && !m_scene->selectedRegions().isEmpty())
+        region = *m_scene->selectedRegions().begin();
+    if (region.isEmpty())
+        region = m_from->currentData().toString();
+    const Home &home = m_controller->document()->home();
+    if (region.isEmpty() && !home.regions.empty())
+        region = qs(home.robotStartRegion);
+    if (m_dialog)
+        m_dialog->close();
+    m_dialog = new SightingDialog(home, region.toStdString(), m_controller->time(), m_sightings->isKept(), window());
+    m_dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(m_dialog, &QDialog::accepted, this, [this, dialog = m_dialog.data()] {
+        const std::optional<Detection> seen = dialog->sighting();
+        if (!seen || !m_sightings->record(*seen))
+            return;
+        const Home &now = m_controller->document()->home();
+        const Resident *who = now.findResident(seen->resident);
+        const Region *where = now.findRegion(seen->region);
+        const QString text = tr("Recorded: %1 seen in %2 at %3")
+                                 .arg(qs(who && !who->name.empty() ? who->name : seen->resident),
+                                      qs(where && !where->name.empty() ? where->name : seen->region),
+                                      localeformat::timeOfDay(seen->time));
+        emit message(m_sightings->isKept() ? text : text + tr(" (for this session only)"));
+    });
+    m_dialog->open();
+}
+
+void SearchPanel::removeSelectedSighting()
+{
+    const QList<QTreeWidgetItem *> selected = m_sightingList->selectedItems();
+    if (m_sightings && !selected.isEmpty())
+        m_sightings->remove(selected.first()->data(0, kIdRole).toInt());
 }
 
 } // namespace musb::ui
