@@ -169,7 +169,7 @@ void Simulator::warmUpWithStaff()
         if (!m_residents.present(r) || agent.inTransit() || agent.region() < 0)
             return; // away for the day, or in a lift: nobody sees her
         m_query.seen.push_back({home.residents[static_cast<size_t>(r)].id, m_world.floor().regionId(agent.region()),
-                                looks[i].first});
+                                looks[i].first, DetectionSource::Staff});
     });
     m_result.query.seen = m_query.seen;
 }

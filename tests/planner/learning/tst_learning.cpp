@@ -118,6 +118,7 @@ void TestLearning::staffSightingsAreTrueAndBeforeTheSearch()
             QVERIFY(d.time >= someQuery().start - o.warmup && d.time < someQuery().start);
             QVERIFY(pre.floor().indexOf(d.region) >= 0);
             QVERIFY(home.residentIndex(d.resident) >= 0);
+            QCOMPARE(d.source, DetectionSource::Staff);
         }
     }
 }

@@ -9,6 +9,10 @@
 #include "robotlink/rosbridgeclient.h"
 #include "robotlink/searchsession.h"
 
+#include "robotlink/livesimulation.h"
+#include "robotlink/simulatedlifts.h"
+#include "simulation/simworld.h"
+
 #include "model/floor.h"
 #include "planning/planlegs.h"
 #include "planning/planner.h"
@@ -17,6 +21,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <functional>
 #include <memory>
 
 using namespace musb;
@@ -75,6 +80,7 @@ private slots:
     void aPlanGoesALegAtATime();
     void theRobotRidesUpstairsAndFindsHer_data();
     void theRobotRidesUpstairsAndFindsHer();
+    void robotSimsLiftsServeOneSessionAtATime();
     void eachLiftFaultEndsItsLeg_data();
     void eachLiftFaultEndsItsLeg();
 };
@@ -161,6 +167,62 @@ void TestLifts::theRobotRidesUpstairsAndFindsHer()
         said << a.first().toString();
     QVERIFY2(said.join(u'|').contains(QLatin1String("waiting for Lift")), qPrintable(said.join(u'|')));
     QVERIFY2(said.join(u'|').contains(QLatin1String("riding Lift")), qPrintable(said.join(u'|')));
+}
+
+void TestLifts::robotSimsLiftsServeOneSessionAtATime()
+{
+    // robot-sim's lifts: one session at a time, the next queued until the first ends; a lift
+    // out of service comes only after; the cabin takes the robot standing at its door along.
+    const Home home = buildingWithMaps();
+    const Precomputation pre(home, buildingDate());
+    const SimWorld world(pre);
+    LiveSimulation sim(world, SimulationOptions::forHome(home), 1);
+    const Floor &floor = pre.floor();
+    const ConnectorStop &ground = home.findConnector("lift-a")->stops.front();
+    sim.reset(13.5 * kHour, floor.indexOf(ground.region));
+    SimulatedLifts lifts(home, floor, 1);
+    const auto state = [&](const char *lift) {
+        for (const LiftState &s : lifts.states(0))
+            if (s.liftName == QLatin1String(lift))
+                return s;
+        return LiftState();
+    };
+    Seconds t = 13.5 * kHour;
+    const auto runUntil = [&](const std::function<bool()> &done, Seconds limit) {
+        for (const Seconds end = t + limit; t < end && !done(); t += 1) {
+            sim.advance(1);
+            lifts.advance(t, sim);
+        }
+        return done();
+    };
+    QVERIFY(lifts.request({QStringLiteral("lift-a"), 0, QStringLiteral("first"), lift::requestAgvMode, QStringLiteral("L0"), lift::doorOpen}, t));
+    QVERIFY(lifts.request({QStringLiteral("lift-a"), 0, QStringLiteral("second"), lift::requestAgvMode, QStringLiteral("L2"), lift::doorOpen}, t));
+    QCOMPARE(state("lift-a").sessionId, QStringLiteral("first"));
+    QVERIFY(runUntil([&] { return state("lift-a").doorState == lift::doorOpen; }, 3600));
+    QCOMPARE(state("lift-a").currentFloor, QStringLiteral("L0"));
+    QCOMPARE(state("lift-a").sessionId, QStringLiteral("first")); // the second waits
+    // The robot stands at the door; the first session rides to L1 and takes it along.
+    sim.followPoses({ground.door});
+    QVERIFY(runUntil([&] { return !sim.busy(); }, 120));
+    QVERIFY(lifts.request({QStringLiteral("lift-a"), 0, QStringLiteral("first"), lift::requestAgvMode, QStringLiteral("L1"), lift::doorOpen}, t));
+    QVERIFY(runUntil([&] { return state("lift-a").currentFloor == u"L1" && state("lift-a").doorState == lift::doorOpen; }, 600));
+    QCOMPARE(floor.level(sim.region()), home.levelIndex("L1"));
+    QVERIFY(lifts.request({QStringLiteral("lift-a"), 0, QStringLiteral("first"), lift::requestEndSession, QString(), lift::doorClosed}, t));
+    QCOMPARE(state("lift-a").sessionId, QStringLiteral("second")); // now the second's turn
+    // Lift B is out of service 10:00–11:00: asked at 10:05 it comes after 11:00.
+    SimulatedLifts morning(home, floor, 1);
+    QVERIFY(morning.request({QStringLiteral("lift-b"), 0, QStringLiteral("early"), lift::requestAgvMode, QStringLiteral("L0"), lift::doorOpen}, 10 * kHour + 300));
+    morning.advance(11 * kHour - 1, sim);
+    bool open = false;
+    for (const LiftState &s : morning.states(0))
+        open = open || (s.liftName == u"lift-b" && s.doorState == lift::doorOpen);
+    QVERIFY(!open);
+    // A lift or a floor the home has not is refused with its reason.
+    QString error;
+    QVERIFY(!lifts.request({QStringLiteral("lift-z"), 0, QStringLiteral("x"), lift::requestAgvMode, QStringLiteral("L0"), lift::doorOpen}, t, &error));
+    QVERIFY2(error.contains(QLatin1String("no lift lift-z")), qPrintable(error));
+    QVERIFY(!lifts.request({QStringLiteral("lift-a"), 0, QStringLiteral("x"), lift::requestAgvMode, QStringLiteral("L9"), lift::doorOpen}, t, &error));
+    QVERIFY2(error.contains(QLatin1String("does not stop at L9")), qPrintable(error));
 }
 
 void TestLifts::eachLiftFaultEndsItsLeg_data()
