@@ -43,14 +43,6 @@ QPen linePen(const std::string &strategy, const std::vector<std::string> &learne
     return pen;
 }
 
-const Table2Row *rowOf(const DayResult &d, const std::string &strategy, int n)
-{
-    for (const Table2Row &r : d.rows)
-        if (r.strategy == strategy && r.n == n)
-            return &r;
-    return nullptr;
-}
-
 } // namespace
 
 QSizeF DaysChart::sceneSize() const
@@ -140,7 +132,7 @@ void DaysChart::paintPanel(QPainter &p, const QRectF &frame, int n, bool success
         QPainterPath line;
         bool first = true;
         for (int d = 0; d < days; ++d) {
-            const Table2Row *r = rowOf(m_result.days[size_t(d)], strategy, n);
+            const Table2Row *r = m_result.days[size_t(d)].row(strategy, n);
             const double v = r ? (success ? r->successRate : r->censoredTimeMin) : NAN;
             if (!std::isfinite(v))
                 continue;

@@ -44,7 +44,7 @@ LiftRide::LiftRide(RosbridgeClient &client, const QString &requester, QObject *p
         const bool inCabin = m_stage == Stage::Riding || m_stage == Stage::Returning;
         fail(Failure::Stale,
              QStringLiteral("%1's state went stale: no word from it for %2").arg(m_request.liftLabel, seconds(m_limits.staleMs / 1000.0)),
-             false, !inCabin);
+             !inCabin);
     });
     connect(&m_mapTimer, &QTimer::timeout, this, [this] {
         m_mapFailure = QStringLiteral("the map of %1 did not load: no answer from %2 in %3")
@@ -93,7 +93,7 @@ void LiftRide::start(const Request &request, double stamp)
 void LiftRide::abort(const QString &why)
 {
     if (isActive())
-        fail(Failure::Stopped, why, m_stage == Stage::LoadingMap, m_stage != Stage::Riding && m_stage != Stage::Returning);
+        fail(Failure::Stopped, why, m_stage != Stage::Riding && m_stage != Stage::Returning);
 }
 
 QString LiftRide::describe() const
@@ -157,7 +157,7 @@ void LiftRide::onState(const LiftState &s)
     if (m_sessionOurs && !ours) {
         fail(Failure::SessionTaken,
              QStringLiteral("%1 was taken by another session (%2)").arg(m_request.liftLabel, s.sessionId.isEmpty() ? QStringLiteral("none") : s.sessionId),
-             false, m_stage == Stage::Calling || m_stage == Stage::Boarding);
+             m_stage == Stage::Calling || m_stage == Stage::Boarding);
         return;
     }
     m_sessionOurs = m_sessionOurs || ours;
@@ -192,7 +192,7 @@ void LiftRide::onState(const LiftState &s)
         } else if (since(m_stageStart) > m_request.rideLimit) {
             fail(Failure::NeverCame, QStringLiteral("%1 did not reach %2 within %3")
                                          .arg(m_request.liftLabel, m_request.toFloorName, seconds(m_request.rideLimit)),
-                 false, false);
+                 false);
         }
         break;
     case Stage::Returning:
@@ -201,7 +201,7 @@ void LiftRide::onState(const LiftState &s)
         else if (since(m_stageStart) > m_request.rideLimit)
             fail(Failure::MapFailed, m_mapFailure + QStringLiteral("; and %1 did not take the robot back to %2 within %3")
                                                         .arg(m_request.liftLabel, m_request.fromFloorName, seconds(m_request.rideLimit)),
-                 false, false);
+                 false);
         break;
     default:
         break;
@@ -251,16 +251,14 @@ void LiftRide::succeed()
     m_client.send(makePublish(QLatin1String(topic::initialPose), encodeInitialPose(pose)));
     Result r;
     r.ok = true;
-    r.onDestination = true;
     end(r);
 }
 
-void LiftRide::fail(Failure failure, const QString &why, bool onDestination, bool whereabouts)
+void LiftRide::fail(Failure failure, const QString &why, bool whereabouts)
 {
     Result r;
     r.failure = failure;
     r.why = why;
-    r.onDestination = onDestination;
     r.whereabouts = whereabouts;
     end(r);
 }

@@ -37,7 +37,6 @@ public:
         QString fromFloorName; ///< "Ground floor"
         QString toFloorName;
         QString mapUrl;        ///< the destination level's map for nav2; empty: no map switch
-        QString fromMapUrl;    ///< the origin level's (to say which map nav2 still has)
         PlanarPose arrival;    ///< the lift's door on the destination level, in its frame
         Seconds waitLimit = 120; ///< the lift must come within this (3 × its mean wait)
         Seconds doorSeconds = 8; ///< the door open this long at our floor: the robot is in
@@ -62,8 +61,8 @@ public:
         bool ok = false;
         Failure failure = Failure::None;
         QString why;           ///< "Lift A did not come to Ground floor within 120 s", …
-        bool onDestination = false; ///< where the robot is: the destination (ok) or where it started
-        bool whereabouts = true;    ///< false: the robot may be in the cabin between floors
+        /// Failed: false if the robot may be in the cabin between floors (else it is where it started).
+        bool whereabouts = true;
         Seconds waited = 0;    ///< from the first request to the door open at our floor
         Seconds took = 0;      ///< from the first request to the end
     };
@@ -99,7 +98,7 @@ private:
     void setStage(Stage stage);
     void loadMap();
     void succeed();
-    void fail(Failure failure, const QString &why, bool onDestination = false, bool whereabouts = true);
+    void fail(Failure failure, const QString &why, bool whereabouts = true);
     /// Either way: the session ended, the timers stopped, the times filled in, finished().
     void end(Result result);
     Seconds clock() const;

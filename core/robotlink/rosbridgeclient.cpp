@@ -340,7 +340,7 @@ void RosbridgeClient::onConnected()
         sendNow(toFrame(makeAdvertise(QLatin1String(t))));
     for (const char *t : {topic::pose, topic::detections, topic::status})
         sendNow(toFrame(makeSubscribe(QLatin1String(t), QStringLiteral("musb:") + QLatin1String(t))));
-    if (m_settings.lifts)
+    if (m_settings.lifts || m_liftsEnabled)
         sendLiftTopics();
     say(LogLevel::Info, QStringLiteral("connected to %1").arg(m_settings.url.toDisplayString()));
     setState(State::Ready);
@@ -359,10 +359,9 @@ void RosbridgeClient::sendLiftTopics()
 
 void RosbridgeClient::enableLifts()
 {
-    if (m_settings.lifts)
-        return;
-    m_settings.lifts = true;
-    if (m_state == State::Ready)
+    const bool before = m_settings.lifts || m_liftsEnabled;
+    m_liftsEnabled = true;
+    if (!before && m_state == State::Ready)
         sendLiftTopics();
 }
 

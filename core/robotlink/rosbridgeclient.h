@@ -168,8 +168,9 @@ public:
     QString currentGoal() const { return m_goalId; }
     /// Goal connections open (the current goal's and those of cancelled goals not yet ended).
     int goalConnections() const { return static_cast<int>(m_goals.size()); }
-    /// Rides lifts over this link from now on (Settings::lifts): advertises and subscribes the
-    /// lift topics at once if the link is up, and on every connection after.
+    /// Rides lifts over this link from now on, as Settings::lifts does from the start, and keeps
+    /// doing so whatever settings come after: advertises and subscribes the lift topics at once
+    /// if the link is up, and on every connection after.
     void enableLifts();
     /// Sends any message (queued while not Ready); false if its frame is over 1 MiB.
     bool send(const RosbridgeMessage &message, const QString &replaceKey = {});
@@ -239,6 +240,7 @@ private:
     LinkFailure m_lastFailure;
     LinkFailure m_failure;          ///< why the current connection is failing, once known
     bool m_wanted = false;          ///< open() was called and close() not since
+    bool m_liftsEnabled = false;    ///< enableLifts() was called: a building's search rides lifts
     int m_attempt = 0;              ///< failed attempts since the link was last Ready
     int m_retryDelayMs = 0;
     QTimer m_retryTimer;

@@ -514,11 +514,6 @@ bool SearchSession::ridesLifts() const
     return m_options.rideLifts && m_pre->floor().isMultiLevel();
 }
 
-QString SearchSession::liftActivity() const
-{
-    return m_ride && m_ride->isActive() ? m_ride->describe() : QString();
-}
-
 void SearchSession::beginRide()
 {
     if (!m_leg || (m_ride && m_ride->isActive()))
@@ -543,8 +538,6 @@ void SearchSession::beginRide()
     r.toFloorName = qs(home.levelName(leg.toLevel));
     if (size_t(leg.toLevel) < home.levels.size())
         r.mapUrl = qs(home.levels[size_t(leg.toLevel)].map);
-    if (size_t(leg.level) < home.levels.size())
-        r.fromMapUrl = qs(home.levels[size_t(leg.level)].map);
     if (there)
         r.arrival = {there->door.x(), there->door.y(), 0};
     const Seconds fixed = lift.fixedSeconds(leg.level, leg.toLevel);
@@ -573,7 +566,6 @@ void SearchSession::onRideFinished(const LiftRide::Result &result)
     m_rides.push_back({r.liftLabel, r.fromFloorName, r.toFloorName, m_rideStart, m_robotTime, result.ok, result.why});
     if (result.failure == LiftRide::Failure::Stopped || !m_active)
         return;
-    const Home &home = m_pre->home();
     const Floor &floor = m_pre->floor();
     if (result.ok) {
         m_level = leg.toLevel;
@@ -597,7 +589,6 @@ void SearchSession::onRideFinished(const LiftRide::Result &result)
     if (replan(m_robotTime, leg.rideFrom, m_rideExecuted) && m_plan)
         for (const Issue &w : m_plan->warnings)
             say(LogLevel::Warning, QStringLiteral("without %1: %2").arg(r.liftLabel, qs(w.message)));
-    Q_UNUSED(home);
 }
 
 void SearchSession::excludeLift(int connector)

@@ -139,13 +139,11 @@ public:
     /// The robot's clock as its messages tell it (detections, pose stamps); for a robot that
     /// sends none, the start plus the wall time since.
     Seconds robotTime() const;
-    /// The level the robot is on (index into Home::levels); what it is doing with a lift, if
-    /// anything ("waiting for Lift A at Ground floor, 35 s", "riding Lift A to First floor").
+    /// The level the robot is on (index into Home::levels).
     int robotLevel() const { return m_level; }
     /// The search's deadline (its query's).
     Seconds deadline() const { return m_query.deadline; }
-    QString liftActivity() const;
-    /// The lift ride under way, or null.
+    /// The lift ride under way (its stage and request say what the robot does with the lift), or null.
     const LiftRide *ride() const { return m_ride && m_ride->isActive() ? m_ride.get() : nullptr; }
     /// The home as the search now plans it: the session's own, less the lifts that failed it.
     const Precomputation &precomputation() const { return *m_pre; }
@@ -184,7 +182,7 @@ signals:
     void progressChanged(const musb::robot::SearchSession::Progress &progress);
     void finished(const musb::robot::SearchSession::Report &report);
     void log(musb::robot::LogLevel level, const QString &line);
-    /// The robot's lift activity changed (liftActivity()), or it arrived on another level.
+    /// The robot's lift ride changed stage (the text: LiftRide::describe()), or it arrived on another level.
     void liftChanged(const QString &activity);
     void levelChanged(int level);
 

@@ -126,7 +126,7 @@ void SimulatedLifts::advance(Seconds now, LiveSimulation &sim)
 {
     for (Cabin &c : m_cabins)
         while (c.phase != Phase::Idle && c.phase != Phase::Open && now >= c.until)
-            step(c, now, sim);
+            step(c, sim);
     for (Cabin &c : m_cabins)
         // The door fault: the door shuts after half its time, before a robot could be in.
         if (c.phase == Phase::Open && m_fault == Fault::Door && !c.doorFaulted && now >= c.until + lift(c).doorSeconds / 2) {
@@ -136,9 +136,8 @@ void SimulatedLifts::advance(Seconds now, LiveSimulation &sim)
         }
 }
 
-void SimulatedLifts::step(Cabin &c, Seconds now, LiveSimulation &sim)
+void SimulatedLifts::step(Cabin &c, LiveSimulation &sim)
 {
-    Q_UNUSED(now);
     const Connector &l = lift(c);
     const Seconds t = c.until;
     switch (c.phase) {

@@ -61,7 +61,8 @@ private:
     };
 
     void grant(Cabin &c, const QString &session, int stop, Seconds now);
-    void step(Cabin &c, Seconds now, LiveSimulation &sim);
+    /// Ends the cabin's phase at its time and starts the next.
+    void step(Cabin &c, LiveSimulation &sim);
     Seconds serviceResumes(const Connector &lift, Seconds t) const;
     int stopOf(const Connector &lift, const QString &floor) const;
     const Connector &lift(const Cabin &c) const { return m_home.connectors[static_cast<size_t>(c.connector)]; }

@@ -72,7 +72,66 @@ std::vector<Table2Row> rowsOf(const ExperimentResult &result, const std::string 
     return rows;
 }
 
+/// A day of the learners: what they knew, their grid with it, and the night after (SPEC §15).
+void learnersDay(const Home &home, const DaysExperimentOptions &options, const ExperimentOptions &grid, const Date &date,
+             LearnedBehaviour &learned, DayResult &out)
+{
+    const Weekday weekday = date.weekday();
+    const LearnedBehaviour today = learned.forWeekday(weekday, options.minDays);
+    const Precomputation taught(home, date, &today);
+    {
+        double sum = 0;
+        int count = 0;
+        const Seconds end = grid.at + 60.0 * *std::max_element(grid.deadlinesMin.begin(), grid.deadlinesMin.end());
+        for (int r = 0; r < static_cast<int>(home.residents.size()); ++r)
+            if (!taught.isAbsent(r))
+                for (Seconds t = grid.at; t < end; t += 600) {
+                    sum += taught.likelihood(r, t, {}).weights[2];
+                    ++count;
+                }
+        out.learnedWeight = count > 0 ? sum / count : 0;
+    }
+    ExperimentOptions learning = grid;
+    learning.strategies = options.learners;
+    Experiment draws(taught, learning);
+    const std::vector<Table2Row> rows = rowsOf(draws.run(), "+learned");
+    out.rows.insert(out.rows.end(), rows.begin(), rows.end());
+
+    // The night: what the robot's real day saw — its first searches with what it knew — and
+    // the staff's sightings, learned per weekday and for all days.
+    {
+        const SimWorld &world = draws.world();
+        Planner planner(taught);
+        Evidence e;
+        e.seen.resize(home.residents.size());
+        e.missed.resize(home.residents.size());
+        for (int s = 0; s < options.searchesPerDay; ++s) {
+            const int n = grid.ns.front();
+            const int deadline = grid.deadlinesMin.back();
+            const SimulationResult run = simulate(world, planner, draws.query(n, deadline, s), options.learners.front(),
+                                                  draws.runSeed(n, deadline, s), grid.simulation);
+            addRun(e, run, taught.floor(), home, home.params.learnedSlot);
+        }
+        const auto learning = std::chrono::steady_clock::now();
+        for (size_t r = 0; r < home.residents.size(); ++r)
+            if (!taught.isAbsent(static_cast<int>(r)))
+                learned.learnDay(home.residents[r].id, weekday, e.seen[r], e.missed[r], home.params.alpha);
+        learned.countDay(weekday);
+        out.learnMs = millisecondsSince(learning);
+        out.sightings = e.sightings;
+        out.missedLooks = e.missedLooks;
+    }
+}
+
 } // namespace
+
+const Table2Row *DayResult::row(const std::string &strategy, int n) const
+{
+    for (const Table2Row &r : rows)
+        if (r.strategy == strategy && r.n == n)
+            return &r;
+    return nullptr;
+}
 
 std::string learnedName(const std::string &strategy)
 {
@@ -117,53 +176,8 @@ DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options)
         const Precomputation fresh(home, date);
         const ExperimentResult plain = Experiment(fresh, grid).run();
         out.rows = rowsOf(plain, "");
-        const LearnedBehaviour today = learned.forWeekday(weekday, options.minDays);
-        const Precomputation taught(home, date, &today);
-        {
-            double sum = 0;
-            int count = 0;
-            const Seconds end = grid.at + 60.0 * *std::max_element(grid.deadlinesMin.begin(), grid.deadlinesMin.end());
-            for (int r = 0; r < static_cast<int>(home.residents.size()); ++r)
-                if (!taught.isAbsent(r))
-                    for (Seconds t = grid.at; t < end; t += 600) {
-                        sum += taught.likelihood(r, t, {}).weights[2];
-                        ++count;
-                    }
-            out.learnedWeight = count > 0 ? sum / count : 0;
-        }
-        if (!options.learners.empty()) {
-            ExperimentOptions learning = grid;
-            learning.strategies = options.learners;
-            const ExperimentResult withLearning = Experiment(taught, learning).run();
-            const std::vector<Table2Row> rows = rowsOf(withLearning, "+learned");
-            out.rows.insert(out.rows.end(), rows.begin(), rows.end());
-        }
-
-        // The night: what the robot's real day saw — its first searches with what it knew — and
-        // the staff's sightings, learned per weekday and for all days.
-        if (!options.learners.empty()) {
-            const SimWorld world(taught);
-            Planner planner(taught);
-            const Experiment draws(taught, grid);
-            Evidence e;
-            e.seen.resize(home.residents.size());
-            e.missed.resize(home.residents.size());
-            for (int s = 0; s < options.searchesPerDay; ++s) {
-                const int n = grid.ns.front();
-                const int deadline = grid.deadlinesMin.back();
-                const SimulationResult run = simulate(world, planner, draws.query(n, deadline, s), options.learners.front(),
-                                                      draws.runSeed(n, deadline, s), grid.simulation);
-                addRun(e, run, taught.floor(), home, home.params.learnedSlot);
-            }
-            const auto learning = std::chrono::steady_clock::now();
-            for (size_t r = 0; r < home.residents.size(); ++r)
-                if (!taught.isAbsent(static_cast<int>(r)))
-                    learned.learnDay(home.residents[r].id, weekday, e.seen[r], e.missed[r], home.params.alpha);
-            learned.countDay(weekday);
-            out.learnMs = millisecondsSince(learning);
-            out.sightings = e.sightings;
-            out.missedLooks = e.missedLooks;
-        }
+        if (!options.learners.empty())
+            learnersDay(home, options, grid, date, learned, out);
         if (options.cancelled && options.cancelled()) { // the day's grid was cut short: not a day
             result.cancelled = true;
             break;

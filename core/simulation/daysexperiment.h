@@ -46,6 +46,9 @@ struct DayResult final
     /// How much the learning counted: w_l of Eq. 11, the learned table's weight in L, mean over
     /// the present residents and the grid's window (every 10 min), as the day planned.
     double learnedWeight = 0;
+
+    /// The row of strategy and N, or null.
+    const Table2Row *row(const std::string &strategy, int n) const;
 };
 
 struct DaysExperimentResult final

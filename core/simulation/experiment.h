@@ -145,6 +145,8 @@ public:
     std::uint64_t runSeed(int n, int deadlineMin, int run) const;
     /// The query of one (N, deadline, run): N residents drawn at random, earliest available first.
     SimQuery query(int n, int deadlineMin, int run) const;
+    /// The simulated world every run shares.
+    const SimWorld &world() const { return *m_world; }
 
 private:
     static std::vector<ExperimentCell> summarise(const std::vector<ExperimentRun> &runs);

@@ -95,11 +95,11 @@ SimulationResult Simulator::run(Strategy &strategy)
     if (oracle)
         oracle->see(&truth);
     m_result = SimulationResult();
-    m_result.query = m_query;
     if (m_options.staffSightings > 0)
         warmUpWithStaff();
     else
         m_residents.warmUp(m_query.start, m_options.warmup, m_options.tick);
+    m_result.query = m_query; // with the staff's sightings, if any
     m_robot.emplace(m_world, m_query.from, m_seed, m_options.recordPath);
     m_seen = m_query.seen;
     m_nextFrame = m_query.start;
@@ -171,7 +171,6 @@ void Simulator::warmUpWithStaff()
         m_query.seen.push_back({home.residents[static_cast<size_t>(r)].id, m_world.floor().regionId(agent.region()),
                                 looks[i].first, DetectionSource::Staff});
     });
-    m_result.query.seen = m_query.seen;
 }
 
 void Simulator::detect(Seconds t)

@@ -71,6 +71,15 @@ QTableWidgetItem *cell(const QString &text, bool number = true)
     return item;
 }
 
+/// An InputError's issues, one after the other.
+QString issuesText(const InputError &e, QChar separator)
+{
+    QStringList lines;
+    for (const Issue &issue : e.issues())
+        lines << QString::fromStdString(issue.message);
+    return lines.join(separator);
+}
+
 QString decimal(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–"); }
 
 } // namespace
@@ -256,26 +265,13 @@ void ExperimentDialog::start()
         startDays(*o);
         return;
     }
-    m_cancel = std::make_shared<std::atomic<bool>>(false);
-    const std::shared_ptr<std::atomic<bool>> cancelFlag = m_cancel;
-    o->cancelled = [cancelFlag] { return cancelFlag->load(); };
-    o->progress = [this](int done, int total) {
-        QMetaObject::invokeMethod(
-            this,
-            [this, done, total] {
-                m_progress->setRange(0, total);
-                m_progress->setValue(done);
-            },
-            Qt::QueuedConnection);
-    };
+    o->cancelled = newCancelFlag();
+    o->progress = progressToBar();
     std::shared_ptr<Experiment> experiment;
     try {
         experiment = std::make_shared<Experiment>(*m_pre, *o); // checks the grid before the thread starts
     } catch (const InputError &e) {
-        QStringList lines;
-        for (const Issue &issue : e.issues())
-            lines << QString::fromStdString(issue.message);
-        m_status->setText(lines.join(QLatin1Char('\n')));
+        m_status->setText(issuesText(e, QLatin1Char('\n')));
         return;
     }
     struct Outcome final
@@ -304,6 +300,26 @@ void ExperimentDialog::start()
     thread->start();
 }
 
+std::function<bool()> ExperimentDialog::newCancelFlag()
+{
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    return [flag = m_cancel] { return flag->load(); };
+}
+
+std::function<void(int, int)> ExperimentDialog::progressToBar()
+{
+    // Called from the worker: the bar is set on the GUI thread.
+    return [this](int done, int total) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, done, total] {
+                m_progress->setRange(0, total);
+                m_progress->setValue(done);
+            },
+            Qt::QueuedConnection);
+    };
+}
+
 void ExperimentDialog::startDays(const ExperimentOptions &grid)
 {
     DaysExperimentOptions o;
@@ -313,18 +329,8 @@ void ExperimentDialog::startDays(const ExperimentOptions &grid)
     o.learners.clear();
     if (std::find(grid.strategies.begin(), grid.strategies.end(), planners::defaultPlanner().name) != grid.strategies.end())
         o.learners.push_back(std::string(planners::defaultPlanner().name));
-    m_cancel = std::make_shared<std::atomic<bool>>(false);
-    const std::shared_ptr<std::atomic<bool>> cancelFlag = m_cancel;
-    o.cancelled = [cancelFlag] { return cancelFlag->load(); };
-    o.progress = [this](int done, int total) {
-        QMetaObject::invokeMethod(
-            this,
-            [this, done, total] {
-                m_progress->setRange(0, total);
-                m_progress->setValue(done);
-            },
-            Qt::QueuedConnection);
-    };
+    o.cancelled = newCancelFlag();
+    o.progress = progressToBar();
     struct Outcome final
     {
         std::shared_ptr<const DaysExperimentResult> result;
@@ -338,10 +344,7 @@ void ExperimentDialog::startDays(const ExperimentOptions &grid)
             try {
                 outcome->result = std::make_shared<DaysExperimentResult>(runDays(pre->home(), o));
             } catch (const InputError &e) {
-                QStringList lines;
-                for (const Issue &issue : e.issues())
-                    lines << QString::fromStdString(issue.message);
-                outcome->error = lines.join(QLatin1Char(' '));
+                outcome->error = issuesText(e, QLatin1Char(' '));
             } catch (const std::exception &e) {
                 outcome->error = QString::fromUtf8(e.what());
             }

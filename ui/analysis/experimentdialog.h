@@ -9,6 +9,7 @@
 #include <QDialog>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 
 class QCheckBox;
@@ -75,6 +76,9 @@ protected:
 private:
     void finished(std::shared_ptr<const ExperimentResult> result, const QString &error);
     void startDays(const ExperimentOptions &grid);
+    /// A new run's cancel flag (m_cancel) as the run asks it, and its progress onto the bar.
+    std::function<bool()> newCancelFlag();
+    std::function<void(int, int)> progressToBar();
     void daysFinished(std::shared_ptr<const DaysExperimentResult> result, const QString &error);
     /// Table 2's rows, with the paper's figures where it has them.
     void fillTable(const std::vector<Table2Row> &rows);

@@ -322,7 +322,6 @@ RosbridgeClient::Settings RobotPanel::clientSettings(const RobotLinkSettings &fo
     s.caFile = form.caFile;
     s.pinnedSha256 = RobotLinkSettings::pinnedCertificate(s.url);
     s.nav2 = form.nav2;
-    s.lifts = m_client && m_client->settings().lifts; // a building's search enabled them
     return s;
 }
 

@@ -12,11 +12,13 @@
 #include <QCommandLineParser>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QJsonValue>
 #include <QList>
 #include <QString>
 #include <QStringList>
 #include <QTextStream>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -31,6 +33,12 @@ struct ResidentBehaviour;
 }
 
 namespace musb::command {
+
+/// A number for JSON output: null where it is not finite (a mean over nobody).
+inline QJsonValue jsonNumber(double value)
+{
+    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
 
 /// A seed in JSON: a number while a double holds it exactly (up to 2^53), else its digits as a
 /// string, so that no reader rounds it.

@@ -65,11 +65,6 @@ std::vector<std::string> strategies(const Context &ctx)
     return chosen;
 }
 
-QJsonValue number(double value)
-{
-    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
-}
-
 QJsonObject toJson(const ExperimentResult &r)
 {
     QJsonArray rows;
@@ -80,17 +75,17 @@ QJsonObject toJson(const ExperimentResult &r)
                                 {QStringLiteral("runs"), c.runs},
                                 {QStringLiteral("success_rate"), c.successRate},
                                 {QStringLiteral("success_rate_se"), c.successRateSe},
-                                {QStringLiteral("mean_search_time_min"), number(c.meanSearchTimeMin)},
+                                {QStringLiteral("mean_search_time_min"), jsonNumber(c.meanSearchTimeMin)},
                                 {QStringLiteral("visited_regions"), c.visitedRegions},
-                                {QStringLiteral("censored_time_min"), number(c.censoredTimeMin)}});
+                                {QStringLiteral("censored_time_min"), jsonNumber(c.censoredTimeMin)}});
     QJsonArray table2;
     for (const Table2Row &t : r.table2)
         table2.append(QJsonObject{{QStringLiteral("strategy"), qs(t.strategy)},
                                   {QStringLiteral("n"), t.n},
-                                  {QStringLiteral("mean_search_time_min"), number(t.meanSearchTimeMin)},
+                                  {QStringLiteral("mean_search_time_min"), jsonNumber(t.meanSearchTimeMin)},
                                   {QStringLiteral("visited_regions"), t.visitedRegions},
                                   {QStringLiteral("success_rate"), t.successRate},
-                                  {QStringLiteral("censored_time_min"), number(t.censoredTimeMin)}});
+                                  {QStringLiteral("censored_time_min"), jsonNumber(t.censoredTimeMin)}});
     QJsonObject timing;
     for (const StrategyTiming &t : r.timing)
         timing.insert(qs(t.strategy), QJsonObject{{QStringLiteral("plans"), t.plans},

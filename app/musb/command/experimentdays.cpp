@@ -11,11 +11,6 @@ namespace musb::command {
 
 namespace {
 
-QJsonValue finite(double value)
-{
-    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
-}
-
 QJsonObject toJson(const DaysExperimentResult &r)
 {
     QJsonArray days;
@@ -24,10 +19,10 @@ QJsonObject toJson(const DaysExperimentResult &r)
         for (const Table2Row &row : d.rows)
             rows.append(QJsonObject{{QStringLiteral("strategy"), qs(row.strategy)},
                                     {QStringLiteral("n"), row.n},
-                                    {QStringLiteral("success_rate"), finite(row.successRate)},
-                                    {QStringLiteral("censored_time_min"), finite(row.censoredTimeMin)},
-                                    {QStringLiteral("mean_search_time_min"), finite(row.meanSearchTimeMin)},
-                                    {QStringLiteral("visited_regions"), finite(row.visitedRegions)}});
+                                    {QStringLiteral("success_rate"), jsonNumber(row.successRate)},
+                                    {QStringLiteral("censored_time_min"), jsonNumber(row.censoredTimeMin)},
+                                    {QStringLiteral("mean_search_time_min"), jsonNumber(row.meanSearchTimeMin)},
+                                    {QStringLiteral("visited_regions"), jsonNumber(row.visitedRegions)}});
         days.append(QJsonObject{{QStringLiteral("date"), qs(d.date.toString())},
                                 {QStringLiteral("weekday_table"), d.weekdayTable},
                                 {QStringLiteral("sightings_learned"), d.sightings},
@@ -42,14 +37,6 @@ QJsonObject toJson(const DaysExperimentResult &r)
     return {{QStringLiteral("strategies"), strategies}, {QStringLiteral("days"), days}, {QStringLiteral("seconds"), r.seconds}};
 }
 
-const Table2Row *rowOf(const DayResult &d, const std::string &strategy, int n)
-{
-    for (const Table2Row &r : d.rows)
-        if (r.strategy == strategy && r.n == n)
-            return &r;
-    return nullptr;
-}
-
 void printByDay(QTextStream &out, const DaysExperimentResult &r, const char *title, double Table2Row::*value, int decimals)
 {
     for (int n : r.options.grid.ns) {
@@ -60,7 +47,7 @@ void printByDay(QTextStream &out, const DaysExperimentResult &r, const char *tit
         for (const std::string &s : r.strategies) {
             out << "  " << QStringLiteral("%1").arg(qs(s), -22);
             for (const DayResult &d : r.days) {
-                const Table2Row *row = rowOf(d, s, n);
+                const Table2Row *row = d.row(s, n);
                 out << QStringLiteral("%1").arg(row ? QString::number(row->*value, 'f', decimals) : QStringLiteral("–"), 7);
             }
             out << '\n';

@@ -130,7 +130,7 @@ QJsonObject toJson(const SimulationResult &r, const Query &query, const std::str
             {QStringLiteral("end"), timeString(r.end)},
             {QStringLiteral("found"), found},
             {QStringLiteral("success_rate"), r.successRate()},
-            {QStringLiteral("mean_search_time_min"), std::isfinite(mean) ? QJsonValue(mean) : QJsonValue(QJsonValue::Null)},
+            {QStringLiteral("mean_search_time_min"), jsonNumber(mean)},
             {QStringLiteral("visited_regions"), r.visitedRegions()},
             {QStringLiteral("plans"), r.plans},
             {QStringLiteral("plan_ms"), r.planMs},
