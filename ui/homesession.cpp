@@ -139,8 +139,7 @@ bool HomeSession::saveToFile(const QString &path)
     m_doc->setFilePath(QFileInfo(path).absoluteFilePath());
     // The map now lies beside the file, or is named from it; a home file refers to its map by
     // that path alone, so a later save never writes a carried copy over the user's map files.
-    if (saved.mapPath != m_doc->document().mapPath || m_doc->document().map)
-        m_doc->setMapUnderlay(saved.mapPath, std::nullopt);
+    m_doc->adoptPlacedMaps(saved);
     m_doc->markSaved();
     m_autosaver->discard();
     m_autosaver->setSourcePath(m_doc->filePath());
@@ -461,18 +460,7 @@ void HomeSession::reloadUnderlay(int level)
     m_map.reset();
     // A home's own copy of the map (from the database) wherever the studio runs; else the yaml
     // relative to the home file. A fault is also listed in the Problems panel.
-    const auto &levels = m_doc->home().levels;
-    const std::string levelMap = level >= 0 && level < int(levels.size()) ? levels[size_t(level)].map : std::string();
-    doc::NavMapResult loaded;
-    if (!levelMap.empty()) {
-        QString why;
-        if (const auto map = doc::readMapUnderlay(m_doc->filePath(), QString::fromStdString(levelMap), &why))
-            loaded = doc::loadNavMap(map->yaml, map->image, QString::fromStdString(levelMap));
-        else
-            loaded.error = why;
-    } else if (level <= 0) {
-        loaded = doc::loadUnderlay(m_doc->document(), m_doc->filePath());
-    }
+    const doc::NavMapResult loaded = doc::loadLevelUnderlay(m_doc->document(), level, m_doc->filePath());
     if (loaded.map)
         m_map = std::make_unique<doc::NavMap>(std::move(*loaded.map));
     else if (!loaded.error.isEmpty())

@@ -52,6 +52,11 @@ struct HomeDocument final
     /// or taken when the map was chosen in the studio; saved with the home to the database. A
     /// home file refers to its map by mapPath alone (documentDifference compares mapPath only).
     std::optional<MapUnderlay> map;
+    /// Each level's own map (musb.levels[].map, SPEC §14) as bytes, by level id, where the home
+    /// carries them as it carries `map`: from the database, or chosen in the studio. A level
+    /// without an entry is drawn from its path; an entry for a level that names no map, or for
+    /// no level of the home, is dropped on save.
+    QHash<QString, MapUnderlay> levelMaps;
 
     /// The key of an indexed sub-object in the extra* hashes: "owner#index".
     static QString itemKey(const std::string &owner, qsizetype index)

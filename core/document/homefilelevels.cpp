@@ -8,12 +8,6 @@
 
 namespace musb::doc {
 
-namespace {
-
-QString q(const std::string &s) { return QString::fromStdString(s); }
-
-} // namespace
-
 void HomeFileReader::readLevels(const QJsonValue &value)
 {
     if (value.isUndefined())

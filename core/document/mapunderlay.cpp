@@ -101,6 +101,40 @@ NavMapResult loadUnderlay(const HomeDocument &document, const QString &homeFile)
     return loadNavMap(yamlPathOf(homeFile, document.mapPath));
 }
 
+NavMapResult loadLevelUnderlay(const HomeDocument &document, int level, const QString &homeFile)
+{
+    const auto &levels = document.home.levels;
+    const bool known = level >= 0 && level < int(levels.size());
+    const QString path = known ? QString::fromStdString(levels[size_t(level)].map) : QString();
+    if (path.isEmpty())
+        return level <= 0 ? loadUnderlay(document, homeFile) : NavMapResult{};
+    const auto copy = document.levelMaps.constFind(QString::fromStdString(levels[size_t(level)].id));
+    if (copy != document.levelMaps.cend())
+        return loadNavMap(copy->yaml, copy->image, tr("%1 (the copy stored with the home)").arg(path));
+    QString why;
+    if (const std::optional<MapUnderlay> map = readMapUnderlay(homeFile, path, &why))
+        return loadNavMap(map->yaml, map->image, path);
+    NavMapResult failed;
+    failed.error = why;
+    return failed;
+}
+
+QStringList readLevelMaps(HomeDocument &document, const QString &homeFile)
+{
+    QStringList faults;
+    for (const musb::Level &level : document.home.levels) {
+        const QString id = QString::fromStdString(level.id);
+        if (level.map.empty() || document.levelMaps.contains(id))
+            continue;
+        QString why;
+        if (std::optional<MapUnderlay> map = readMapUnderlay(homeFile, QString::fromStdString(level.map), &why))
+            document.levelMaps.insert(id, std::move(*map));
+        else
+            faults << tr("level %1 (%2): %3").arg(id, QString::fromStdString(level.name), why);
+    }
+    return faults;
+}
+
 Issues checkMap(const HomeDocument &document, const QString &homeFile)
 {
     if (document.mapPath.isEmpty() && !document.map)
@@ -116,7 +150,8 @@ Issues checkMap(const HomeDocument &document, const QString &homeFile)
     return {Issue::warning(kMapFeature, (loaded.error + tr("; no underlay is drawn")).toStdString())};
 }
 
-std::optional<QString> writeMapBeside(const QString &homeFile, const MapUnderlay &map, QString *error)
+std::optional<QString> writeMapBeside(const QString &homeFile, const MapUnderlay &map, QString *error,
+                                      const QString &tag)
 {
     const QFileInfo home(homeFile);
     const QDir dir = home.absoluteDir();
@@ -126,8 +161,12 @@ std::optional<QString> writeMapBeside(const QString &homeFile, const MapUnderlay
     }
     const QString suffix = QFileInfo(map.imageName).suffix().isEmpty() ? QStringLiteral("pgm")
                                                                          : QFileInfo(map.imageName).suffix();
-    const QString yamlName = home.completeBaseName() + QStringLiteral(".map.yaml");
-    const QString imageName = home.completeBaseName() + QStringLiteral(".map.") + suffix;
+    // A level's id may hold any character: in the file name only those safe in every file system.
+    static const QRegularExpression unsafe(QStringLiteral("[^A-Za-z0-9_-]"));
+    const QString base = tag.isEmpty() ? home.completeBaseName()
+                                       : home.completeBaseName() + u'.' + QString(tag).replace(unsafe, QStringLiteral("_"));
+    const QString yamlName = base + QStringLiteral(".map.yaml");
+    const QString imageName = base + QStringLiteral(".map.") + suffix;
     if (!writeFile(dir.filePath(imageName), map.image, error)
         || !writeFile(dir.filePath(yamlName), withImage(map.yaml, imageName), error))
         return std::nullopt;
@@ -139,6 +178,15 @@ bool placeMapFor(HomeDocument &document, const QString &fromFile, const QString 
     // Each level's map (SPEC §14) is a path relative to the home file as musb.map is: rebased too.
     for (musb::Level &level : document.home.levels) {
         const QString path = QString::fromStdString(level.map);
+        const QString id = QString::fromStdString(level.id);
+        const auto copy = document.levelMaps.constFind(id);
+        if (!path.isEmpty() && copy != document.levelMaps.cend() && !copy->image.isEmpty()) {
+            const std::optional<QString> written = writeMapBeside(homeFile, *copy, error, id);
+            if (!written)
+                return false;
+            level.map = written->toStdString();
+            continue;
+        }
         if (path.isEmpty() || (fromFile.isEmpty() && !QFileInfo(path).isAbsolute()))
             continue;
         level.map = QFileInfo(homeFile).absoluteDir().relativeFilePath(yamlPathOf(fromFile, path)).toStdString();

@@ -1,9 +1,12 @@
 #pragma once
-// The undo commands ChangeLevels and ChangeConnectors.
+// The undo commands ChangeLevels, ChangeLevelMaps and ChangeConnectors.
 
 #include "editing/snapshotedit.h"
 
+#include "document/mapunderlay.h"
 #include "model/home.h"
+
+#include <QHash>
 
 #include <vector>
 
@@ -21,6 +24,19 @@ public:
 
 private:
     void apply(const musb::Home &home) override;
+};
+
+/// Changes the copies of the levels' maps the home carries (HomeDocument::levelMaps), beside the
+/// ChangeLevels that sets a level's map path, in one undo step.
+class ChangeLevelMaps final : public SnapshotEdit<QHash<QString, MapUnderlay>>
+{
+public:
+    ChangeLevelMaps(EditorDocument *doc, const QString &text, QHash<QString, MapUnderlay> after,
+                    QUndoCommand *parent = nullptr);
+    int id() const override { return 42; }
+
+private:
+    void apply(const QHash<QString, MapUnderlay> &maps) override;
 };
 
 /// Adds, changes or removes lifts and stairs (SPEC §14): the list before and after.

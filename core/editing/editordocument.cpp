@@ -292,6 +292,24 @@ void EditorDocument::setMapUnderlay(const QString &path, std::optional<MapUnderl
     emitChange(ChangeEvent::Kind::MapChanged);
 }
 
+void EditorDocument::setLevelMaps(QHash<QString, MapUnderlay> maps)
+{
+    m_doc.levelMaps = std::move(maps);
+    m_mapIssues.reset();
+    emitChange(ChangeEvent::Kind::MapChanged);
+}
+
+void EditorDocument::adoptPlacedMaps(const HomeDocument &saved)
+{
+    m_doc.mapPath = saved.mapPath;
+    m_doc.map.reset();
+    m_doc.levelMaps.clear();
+    for (size_t i = 0; i < m_doc.home.levels.size() && i < saved.home.levels.size(); ++i)
+        m_doc.home.levels[i].map = saved.home.levels[i].map;
+    m_mapIssues.reset();
+    emitChange(ChangeEvent::Kind::MapChanged);
+}
+
 void EditorDocument::renameExtraKey(const QString &from, const QString &to)
 {
     m_doc.renameFeatureExtras(from, to);

@@ -87,6 +87,12 @@ public:
     void setContent(HomeDocument document);
     /// musb.map and the map's bytes the home carries (nullopt: it refers to the file alone).
     void setMapUnderlay(const QString &path, std::optional<MapUnderlay> map);
+    /// The copies of the levels' maps the home carries (HomeDocument::levelMaps).
+    void setLevelMaps(QHash<QString, MapUnderlay> maps);
+    /// After a save to a file that placed the maps (placeMapFor): musb.map and each level's map
+    /// are saved's paths and the home carries no copies, so that a later save never writes one
+    /// over the user's map files.
+    void adoptPlacedMaps(const HomeDocument &saved);
     /// Moves the unknown members kept under one key to another (an id changed).
     void renameExtraKey(const QString &from, const QString &to);
     /// Schedule items keep their unknown members (keyed "resident-id#index") as indices shift.

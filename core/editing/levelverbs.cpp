@@ -4,6 +4,7 @@
 #include "editing/editordocument.h"
 
 #include <QCoreApplication>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <set>
@@ -103,17 +104,26 @@ void LevelVerbs::setElevation(int index, double elevation, int mergeKey) const
                                               std::move(home), mergeKey));
 }
 
-void LevelVerbs::setLevelMap(int index, const QString &mapPath) const
+void LevelVerbs::setLevelMap(int index, const QString &mapPath, std::optional<MapUnderlay> copy) const
 {
     musb::Home home = withExplicitLevels(m_doc->home());
     musb::Level &level = home.levels.at(size_t(index));
-    if (level.map == mapPath.toStdString())
+    const QString id = QString::fromStdString(level.id);
+    QHash<QString, MapUnderlay> maps = m_doc->document().levelMaps;
+    if (copy)
+        maps.insert(id, std::move(*copy));
+    else
+        maps.remove(id);
+    if (level.map == mapPath.toStdString() && maps == m_doc->document().levelMaps)
         return;
     level.map = mapPath.toStdString();
-    m_doc->undoStack()->push(new ChangeLevels(m_doc, mapPath.isEmpty()
-                                                         ? verbText(QT_TRANSLATE_NOOP("musb::doc::LevelVerbs", "Remove a level's map underlay"))
-                                                         : verbText(QT_TRANSLATE_NOOP("musb::doc::LevelVerbs", "Set a level's map underlay")),
-                                              std::move(home)));
+    const QString text = mapPath.isEmpty() ? verbText(QT_TRANSLATE_NOOP("musb::doc::LevelVerbs", "Remove a level's map underlay"))
+                                           : verbText(QT_TRANSLATE_NOOP("musb::doc::LevelVerbs", "Set a level's map underlay"));
+    // The copy first: the level's new path is drawn from it when the levels change.
+    auto *step = new QUndoCommand(text);
+    new ChangeLevelMaps(m_doc, text, std::move(maps), step);
+    new ChangeLevels(m_doc, text, std::move(home), -1, step);
+    m_doc->undoStack()->push(step);
 }
 
 bool LevelVerbs::moveLevel(int index, int delta) const

@@ -1,9 +1,12 @@
 #pragma once
 // The building's verbs (SPEC §14): levels and their lifts and stairs, each one undo step.
 
+#include "document/mapunderlay.h"
 #include "model/home.h"
 
 #include <QString>
+
+#include <optional>
 
 namespace musb::doc {
 
@@ -22,8 +25,10 @@ public:
     /// Edits with the same merge key (typing in one field) merge into one undo step.
     void renameLevel(int index, const QString &name, int mergeKey = -1) const;
     void setElevation(int index, double elevation, int mergeKey = -1) const;
-    /// That level's nav2 map.yaml (relative to the home file; empty: none).
-    void setLevelMap(int index, const QString &mapPath) const;
+    /// That level's nav2 map.yaml (relative to the home file; empty: none), with the copy of its
+    /// bytes the home then carries (so that a home of the database keeps its map; nullopt: none,
+    /// the level is drawn from the path). One undo step.
+    void setLevelMap(int index, const QString &mapPath, std::optional<MapUnderlay> copy = std::nullopt) const;
     /// Moves a level up (delta +1) or down (−1) the building; false at the top or the bottom.
     bool moveLevel(int index, int delta) const;
     /// Removes a level with nothing on it (no room, doorway or connector stop); false otherwise.

@@ -299,6 +299,26 @@ std::optional<MapUnderlay> HomeTables::readMap(qint64 id) const
     return MapUnderlay{q.value(0).toByteArray(), q.value(1).toString(), q.value(2).toByteArray()};
 }
 
+void HomeTables::writeLevelMaps(qint64 id, const QHash<QString, MapUnderlay> &maps) const
+{
+    m_connection.exec(QStringLiteral("DELETE FROM level_map_underlays WHERE home_id = ?"), {id});
+    for (auto m = maps.cbegin(); m != maps.cend(); ++m)
+        m_connection.exec(QStringLiteral("INSERT INTO level_map_underlays (home_id, level_key, yaml, image_name, image) "
+                                         "VALUES (?, ?, ?, ?, ?)"),
+                          {id, m.key(), m->yaml.isNull() ? QByteArray("") : m->yaml, nonNull(m->imageName), m->image});
+}
+
+QHash<QString, MapUnderlay> HomeTables::readLevelMaps(qint64 id) const
+{
+    QSqlQuery q = m_connection.exec(
+        QStringLiteral("SELECT level_key, yaml, image_name, image FROM level_map_underlays WHERE home_id = ?"), {id});
+    QHash<QString, MapUnderlay> maps;
+    while (q.next())
+        maps.insert(q.value(0).toString(),
+                    MapUnderlay{q.value(1).toByteArray(), q.value(2).toString(), q.value(3).toByteArray()});
+    return maps;
+}
+
 HomeDocument HomeTables::read(qint64 id) const
 {
     HomeDocument d;

@@ -1,12 +1,14 @@
 #pragma once
 // The home model in normalised tables (homes, levels, room_classes, regions, doorways, connectors
-// with connector_stops, residents, schedule_items, absences, map_underlays), written and read back
+// with connector_stops, residents, schedule_items, absences, map_underlays,
+// level_map_underlays), written and read back
 // losslessly.
 
 #include "mapunderlay.h"
 
 #include "document/homedocument.h"
 
+#include <QHash>
 #include <QString>
 
 #include <functional>
@@ -36,10 +38,13 @@ public:
     void writeContents(qint64 id, const doc::HomeDocument &document, const Progress &progress = {}) const;
     /// Replaces (or, with nullopt, removes) the home's map underlay.
     void writeMap(qint64 id, const std::optional<MapUnderlay> &map) const;
+    /// Replaces the copies of the levels' own maps (SPEC §14), by level id.
+    void writeLevelMaps(qint64 id, const QHash<QString, MapUnderlay> &maps) const;
 
     /// The document of home id; throws StoreError (Damaged) for rows that do not hold.
     doc::HomeDocument read(qint64 id) const;
     std::optional<MapUnderlay> readMap(qint64 id) const;
+    QHash<QString, MapUnderlay> readLevelMaps(qint64 id) const;
 
 private:
     // Levels, lifts and stairs (SPEC §14), in hometableslevels.cpp.

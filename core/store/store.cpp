@@ -26,6 +26,24 @@ namespace musb::store {
 
 namespace {
 
+/// The levels' map copies a save leaves in the database: for each level that names a map, the
+/// copy the document carries, else the one stored (a document loaded before it was stored carries
+/// none); nothing for a level that names none or is gone.
+QHash<QString, MapUnderlay> levelMapsOf(const doc::HomeDocument &document, const QHash<QString, MapUnderlay> &stored)
+{
+    QHash<QString, MapUnderlay> maps;
+    for (const musb::Level &level : document.home.levels) {
+        if (level.map.empty())
+            continue;
+        const QString id = qs(level.id);
+        if (const auto carried = document.levelMaps.constFind(id); carried != document.levelMaps.cend())
+            maps.insert(id, *carried);
+        else if (const auto kept = stored.constFind(id); kept != stored.cend())
+            maps.insert(id, *kept);
+    }
+    return maps;
+}
+
 constexpr int kDefaultRetentionDays = 30;
 constexpr int kMaxRetentionDays = 36500;
 constexpr qint64 kDayMs = 24LL * 3600 * 1000;
@@ -110,6 +128,7 @@ std::unique_ptr<Store> Store::openDefault(const QString &seedHomeFile, OpenOptio
         QString why; // a seed without its map is still a seed
         if (!seed.document->mapPath.isEmpty())
             import.map = readMapUnderlay(seedHomeFile, seed.document->mapPath, &why);
+        doc::readLevelMaps(*seed.document, seedHomeFile);
         store->importHome(*seed.document, import);
     }
     return store;
@@ -188,6 +207,7 @@ qint64 Store::importHome(const doc::HomeDocument &document, const ImportOptions 
     }
     tables.writeContents(id, document, options.progress);
     tables.writeMap(id, options.map ? options.map : document.map);
+    tables.writeLevelMaps(id, levelMapsOf(document, {}));
     const qint64 version = m_connection->scalar(QStringLiteral("SELECT row_version FROM homes WHERE id = ?"), {id}).toLongLong();
     transaction.commit();
     return version;
@@ -200,6 +220,7 @@ StoredHome Store::loadHome(const QString &name) const
     StoredHome stored;
     stored.document = HomeTables(*m_connection).read(id);
     stored.document.map = HomeTables(*m_connection).readMap(id); // the map lives with the home
+    stored.document.levelMaps = HomeTables(*m_connection).readLevelMaps(id); // and each level's
     QSqlQuery q = m_connection->exec(QStringLiteral("SELECT row_version, updated_by, updated_at FROM homes WHERE id = ?"), {id});
     if (q.next()) {
         stored.version = q.value(0).toLongLong();
@@ -249,6 +270,10 @@ qint64 Store::saveHome(const QString &storedName, const doc::HomeDocument &docum
     // no copy (loaded before it was stored) keeps the stored one while it names a map at all.
     if ((document.map || document.mapPath.isEmpty()) && tables.readMap(id) != document.map)
         tables.writeMap(id, document.map);
+    const QHash<QString, MapUnderlay> storedLevelMaps = tables.readLevelMaps(id);
+    const QHash<QString, MapUnderlay> levelMaps = levelMapsOf(document, storedLevelMaps);
+    if (levelMaps != storedLevelMaps)
+        tables.writeLevelMaps(id, levelMaps);
     transaction.commit();
     return baseVersion + 1;
 }

@@ -215,6 +215,10 @@
         <source>cannot create the folder %1</source>
         <translation>der Ordner %1 kann nicht angelegt werden</translation>
     </message>
+    <message>
+        <source>level %1 (%2): %3</source>
+        <translation>Ebene %1 (%2): %3</translation>
+    </message>
 </context>
 <context>
     <name>musb::doc::EditorDocument</name>

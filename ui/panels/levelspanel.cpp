@@ -289,7 +289,7 @@ void LevelsPanel::refreshConnectorForm()
     m_robot->setChecked(c.robotAllowed);
     QStringList windows;
     for (const musb::TimeWindow &w : c.outOfService)
-        windows << QStringLiteral("%1–%2").arg(shortTime((long long)w.start), shortTime((long long)w.end));
+        windows << QStringLiteral("%1–%2").arg(shortTime(static_cast<long long>(w.start)), shortTime(static_cast<long long>(w.end)));
     m_outOfService->setText(windows.join(QStringLiteral(", ")));
     for (QWidget *lift : std::initializer_list<QWidget *>{m_wait, m_door, m_ride, m_robot, m_outOfService})
         lift->setEnabled(c.isLift());
@@ -310,7 +310,7 @@ std::optional<std::vector<std::pair<long long, long long>>> LevelsPanel::parseWi
         const auto end = musb::parseTimeOfDay(ends[1].trimmed().toStdString());
         if (!start || !end || *end <= *start)
             return std::nullopt;
-        out.emplace_back((long long)*start, (long long)*end);
+        out.emplace_back(static_cast<long long>(*start), static_cast<long long>(*end));
     }
     return out;
 }
@@ -354,13 +354,19 @@ bool LevelsPanel::setLevelMapFile(const QString &yamlPath)
         return false;
     const QString path = QFileInfo(yamlPath).absoluteFilePath();
     QString why;
-    if (!doc::readMapUnderlay(QString(), path, &why)) {
+    std::optional<doc::MapUnderlay> copy = doc::readMapUnderlay(QString(), path, &why);
+    if (!copy) {
         emit message(why);
         return false;
     }
-    // Relative to the home file as musb.map is (SPEC §9); absolute for a home not saved yet.
-    const QString stored = m_doc->filePath().isEmpty() ? path : QFileInfo(m_doc->filePath()).absoluteDir().relativeFilePath(path);
-    doc::LevelVerbs(m_doc).setLevelMap(m_scene->currentLevel(), stored);
+    // As musb.map (HomeSession::setUnderlayFile): a home file refers to the map relative to itself
+    // (SPEC §9); any other home (from the database, or not saved yet) carries the bytes, and the
+    // database stores them (SPEC §14).
+    if (!m_doc->filePath().isEmpty())
+        doc::LevelVerbs(m_doc).setLevelMap(m_scene->currentLevel(),
+                                           QFileInfo(m_doc->filePath()).absoluteDir().relativeFilePath(path));
+    else
+        doc::LevelVerbs(m_doc).setLevelMap(m_scene->currentLevel(), QFileInfo(path).fileName(), std::move(copy));
     return true;
 }
 

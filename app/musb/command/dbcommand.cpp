@@ -78,7 +78,7 @@ int importCommand(Context &ctx)
     }
     if (!loaded.document || !faults.isEmpty())
         throw CommandExit::input(faults.isEmpty() ? QStringList{file + QStringLiteral(": the home could not be read")} : faults);
-    const doc::HomeDocument &home = *loaded.document;
+    doc::HomeDocument &home = *loaded.document;
 
     store::ImportOptions options;
     options.replace = ctx.isSet(QStringLiteral("replace"));
@@ -88,6 +88,8 @@ int importCommand(Context &ctx)
         if (!options.map)
             ctx.printWarning(file, Issue::warning("musb.map", (why + QStringLiteral("; imported without its map")).toStdString()));
     }
+    for (const QString &why : doc::readLevelMaps(home, file))
+        ctx.printWarning(file, Issue::warning("musb.levels", (why + QStringLiteral("; imported without that map")).toStdString()));
 
     const std::unique_ptr<Store> db = openStore(ctx, Access::Create);
     const QString name = qs(home.home.name);
@@ -110,6 +112,34 @@ int importCommand(Context &ctx)
               << version << ", " << homeText(home.home) << (options.map ? ", with its map" : "") << ") in "
               << QString::number(ms, 'f', 1) << " ms\n";
     return ExitOk;
+}
+
+/// Each level's map copy goes beside the output as musb.map's does, under the level's id
+/// (SPEC §14); a level whose map the database holds no copy of keeps its path, with a warning.
+/// Returns how many were written.
+int placeLevelMaps(Context &ctx, doc::HomeDocument &home, const QString &output)
+{
+    int written = 0;
+    for (musb::Level &level : home.home.levels) {
+        if (level.map.empty())
+            continue;
+        const auto copy = home.levelMaps.constFind(qs(level.id));
+        if (copy == home.levelMaps.cend() || copy->image.isEmpty()) {
+            ctx.printWarning(output, Issue::warning("musb.levels", QStringLiteral("the database holds no copy of the map %1 "
+                                                                                 "of level %2: the home file names it as it is")
+                                                                       .arg(qs(level.map), qs(level.id))
+                                                                       .toStdString()));
+            continue;
+        }
+        QString error;
+        const std::optional<QString> path = doc::writeMapBeside(output, *copy, &error, qs(level.id));
+        if (!path)
+            throw CommandExit::input(output + QStringLiteral(": ") + error);
+        level.map = path->toStdString();
+        ++written;
+    }
+    home.levelMaps.clear();
+    return written;
 }
 
 int exportCommand(Context &ctx)
@@ -139,15 +169,19 @@ int exportCommand(Context &ctx)
                                                                 .arg(home.mapPath)
                                                                 .toStdString()));
     }
+    const int levelMaps = placeLevelMaps(ctx, home, output);
     if (!doc::saveHomeFile(home, output, &error))
         throw CommandExit::input(output + QStringLiteral(": ") + error);
     if (ctx.json()) {
         ctx.writeJson({{QStringLiteral("home"), name}, {QStringLiteral("version"), stored.version},
+                       {QStringLiteral("level_maps"), levelMaps},
                        {QStringLiteral("output"), QFileInfo(output).absoluteFilePath()}, {QStringLiteral("map"), bool(map)}});
         return ExitOk;
     }
     ctx.out() << "exported \"" << name << "\" (version " << stored.version << ", " << homeText(stored.document.home)
-              << ") to " << output << (map ? " with its map" : "") << '\n';
+              << ") to " << output << (map ? " with its map" : "")
+              << (levelMaps > 0 ? QStringLiteral(" and %1 %2").arg(levelMaps).arg(levelMaps == 1 ? "level map" : "level maps")
+                                 : QString()) << '\n';
     return ExitOk;
 }
 

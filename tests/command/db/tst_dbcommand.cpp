@@ -12,6 +12,8 @@
 #include <QDate>
 #include <QDirIterator>
 #include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRandomGenerator>
 #include <QTest>
 
@@ -322,6 +324,57 @@ private slots:
             QVERIFY2(!stderrOf(run).contains(u"topsecret"), qPrintable(stderrOf(run)));
         }
         QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("never.json"))));
+    }
+
+    // SPEC §14: each level's map lives with the home as musb.map does — read at import (a map
+    // that cannot be read is a warning naming the level, the home imported without it), written
+    // at export beside the output under the level's id, and read back from there.
+    void eachLevelsMapTravelsWithTheHome_data() { storetest::addBackendRows(); }
+    void eachLevelsMapTravelsWithTheHome()
+    {
+        STORETEST_DATABASE(db);
+        QTemporaryDir source, work;
+        writeFloorMap(source.path());
+        QFile in(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonObject home = QJsonDocument::fromJson(in.readAll()).object();
+        QJsonObject musb = home[QStringLiteral("musb")].toObject();
+        QJsonArray levels = musb[QStringLiteral("levels")].toArray();
+        QJsonObject ground = levels[0].toObject(), second = levels[2].toObject();
+        ground[QStringLiteral("map")] = QStringLiteral("maps/floor.yaml");
+        second[QStringLiteral("map")] = QStringLiteral("maps/gone.yaml");
+        levels[0] = ground;
+        levels[2] = second;
+        musb[QStringLiteral("levels")] = levels;
+        home[QStringLiteral("musb")] = musb;
+        const QString file = source.filePath(QStringLiteral("building.json"));
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QJsonDocument(home).toJson());
+        out.close();
+        const QString name = musb[QStringLiteral("name")].toString();
+
+        musbtest::Run run = cli({"db", "import", "--db", db, file});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        QVERIFY2(run.err.contains("L2") && run.err.contains("gone.yaml") && run.err.contains("imported without that map"),
+                 run.err.constData());
+        QCOMPARE(store::Store(db).loadHome(name).document.levelMaps.keys(), QList<QString>{QStringLiteral("L0")});
+
+        const QString output = work.filePath(QStringLiteral("b.json"));
+        run = cli({"db", "export", "--db", db, "--home", name, "--output", output});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        QVERIFY2(run.out.contains("and 1 level map"), run.out.constData());
+        QVERIFY2(run.err.contains("gone.yaml") && run.err.contains("L2"), run.err.constData()); // no copy: named as it is
+        QCOMPARE(filesUnder(work.path()), QStringList({"b.L0.map.pgm", "b.L0.map.yaml", "b.json"}));
+        QCOMPARE(storetest::fileHash(work.filePath(QStringLiteral("b.L0.map.pgm"))),
+                 storetest::fileHash(source.filePath(QStringLiteral("maps/floor.pgm"))));
+        const doc::LoadResult exported = doc::loadHomeFile(output);
+        QVERIFY(exported.ok());
+        QCOMPARE(QString::fromStdString(exported.document->home.levels[0].map), QStringLiteral("b.L0.map.yaml"));
+        QCOMPARE(QString::fromStdString(exported.document->home.levels[2].map), QStringLiteral("maps/gone.yaml"));
+        const doc::NavMapResult drawn = doc::loadLevelUnderlay(*exported.document, 0, output);
+        QVERIFY2(drawn.map, qPrintable(drawn.error));
+        QCOMPARE(drawn.map->worldBounds(), QRectF(-2, -1, 10, 7.5));
     }
 
     // Issue 17: the map lives with the home. Export writes it beside the output under a name of

@@ -4,6 +4,7 @@
 #include "storetestsupport.h"
 
 #include "document/homefile.h"
+#include "document/qtstring.h"
 #include "store/store.h"
 #include "store/storeerror.h"
 
@@ -236,6 +237,90 @@ private slots:
         store->saveHome(name, loaded.document, loaded.version);
         QVERIFY(!store->mapUnderlay(name));
         QVERIFY(!store->loadHome(name).document.map);
+    }
+
+    void eachLevelsMapIsKeptByteForByte_data() { storetest::addBackendRows(); }
+    void eachLevelsMapIsKeptByteForByte()
+    {
+        STORETEST_DATABASE(db);
+        QTemporaryDir source, target;
+        const QString homeFile = source.filePath(QStringLiteral("building.json"));
+        doc::LoadResult file = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json"));
+        QVERIFY(file.ok());
+        doc::HomeDocument home = *file.document;
+        QCOMPARE(int(home.home.levels.size()), 3);
+        // L0 and L2 have maps of their own (different images), L1 none.
+        QVERIFY(QDir(source.path()).mkpath(QStringLiteral("maps")));
+        auto writeMap = [&](const QString &stem, char shade) {
+            const QByteArray yaml = "image: " + stem.toUtf8() + ".pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\n"
+                                    "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+            QByteArray pgm = "P5\n4 3\n255\n";
+            for (int i = 0; i < 12; ++i)
+                pgm.append(char(shade + i));
+            for (const auto &[name, bytes] : {std::pair{QStringLiteral("maps/%1.yaml").arg(stem), yaml},
+                                              {QStringLiteral("maps/%1.pgm").arg(stem), pgm}}) {
+                QFile f(source.filePath(name));
+                QVERIFY(f.open(QIODevice::WriteOnly));
+                f.write(bytes);
+            }
+        };
+        writeMap(QStringLiteral("ground"), 10);
+        writeMap(QStringLiteral("second"), 90);
+        home.home.levels[0].map = "maps/ground.yaml";
+        home.home.levels[2].map = "maps/second.yaml";
+        home.home.levels[1].map = "maps/missing.yaml"; // named, not there: a fault, not imported
+        const QStringList faults = doc::readLevelMaps(home, homeFile);
+        QCOMPARE(faults.size(), 1);
+        QVERIFY2(faults.front().contains(QStringLiteral("L1")) && faults.front().contains(QStringLiteral("missing.yaml")),
+                 qPrintable(faults.front()));
+        QCOMPARE(home.levelMaps.size(), 2);
+        QVERIFY(!home.levelMaps.contains(QStringLiteral("L1")));
+
+        const QString name = qs(home.home.name);
+        {
+            auto store = open(db);
+            store->importHome(home);
+        }
+        auto store = open(db); // a new connection: the copies come from the rows
+        StoredHome loaded = store->loadHome(name);
+        QCOMPARE(loaded.document.levelMaps.size(), 2);
+        QVERIFY(loaded.document.levelMaps.value(QStringLiteral("L0")) == home.levelMaps.value(QStringLiteral("L0")));
+        QVERIFY(loaded.document.levelMaps.value(QStringLiteral("L2")) == home.levelMaps.value(QStringLiteral("L2")));
+        // Each level draws its own copy, wherever the studio runs (no home file at all).
+        for (int level : {0, 2}) {
+            const doc::NavMapResult drawn = doc::loadLevelUnderlay(loaded.document, level, QString());
+            QVERIFY2(drawn.map, qPrintable(drawn.error));
+        }
+        QVERIFY(!doc::loadLevelUnderlay(loaded.document, 1, QString()).map); // missing.yaml, no copy
+
+        // Written out beside a new home file under names of their own, byte for byte.
+        doc::HomeDocument out = loaded.document;
+        const QString output = target.filePath(QStringLiteral("out.json"));
+        QString error;
+        QVERIFY2(doc::placeMapFor(out, QString(), output, &error), qPrintable(error));
+        QCOMPARE(qs(out.home.levels[0].map), QStringLiteral("out.L0.map.yaml"));
+        QCOMPARE(qs(out.home.levels[2].map), QStringLiteral("out.L2.map.yaml"));
+        QCOMPARE(storetest::fileHash(target.filePath(QStringLiteral("out.L2.map.pgm"))),
+                 storetest::fileHash(source.filePath(QStringLiteral("maps/second.pgm"))));
+        QVERIFY(doc::loadNavMap(target.filePath(QStringLiteral("out.L0.map.yaml"))).map);
+
+        // A copy of the document that never had the bytes keeps them; a new copy replaces its
+        // level's; a level that stops naming a map loses its copy.
+        doc::HomeDocument plain = loaded.document;
+        plain.levelMaps.clear();
+        loaded.version = store->saveHome(name, plain, loaded.version);
+        QCOMPARE(store->loadHome(name).document.levelMaps.size(), 2);
+        MapUnderlay other = loaded.document.levelMaps.value(QStringLiteral("L2"));
+        other.image[15] = char(255);
+        plain.levelMaps.insert(QStringLiteral("L2"), other);
+        loaded.version = store->saveHome(name, plain, loaded.version);
+        QVERIFY(store->loadHome(name).document.levelMaps.value(QStringLiteral("L2")) == other);
+        plain.levelMaps.clear();
+        plain.home.levels[0].map.clear();
+        loaded.version = store->saveHome(name, plain, loaded.version);
+        QCOMPARE(store->loadHome(name).document.levelMaps.keys(), QList<QString>{QStringLiteral("L2")});
+        store->removeHome(name);
+        QVERIFY(!store->hasHome(name));
     }
 
     void listAndRemove_data() { storetest::addBackendRows(); }

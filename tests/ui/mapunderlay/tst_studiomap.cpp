@@ -1,6 +1,7 @@
 // The map underlay in the studio (issue 17, issue 15 item 9): a database home draws the copy stored
 // with it from any working folder, a new underlay replaces the stored one in the same save, a
-// database home saved as a file takes its map along, and a missing map is listed as a problem.
+// database home saved as a file takes its map along, a level's map is stored with the home too,
+// and a missing map is listed as a problem.
 
 #include "canvas/floorscene.h"
 #include "editing/editordocument.h"
@@ -9,6 +10,7 @@
 #include "document/mapunderlay.h"
 #include "homesession.h"
 #include "mainwindow.h"
+#include "panels/levelspanel.h"
 #include "panels/problemspanel.h"
 #include "store/store.h"
 #include "../studiotestsupport.h"
@@ -200,6 +202,60 @@ private slots:
         QCOMPARE(w->document()->document().mapPath, QStringLiteral("maps/floor.yaml"));
         QVERIFY(w->scene()->hasUnderlay());
         QVERIFY(!w->document()->isModified());
+    }
+
+    // A building in a database file (SPEC §14): a level's map chosen in the studio is stored
+    // with the home, drawn on that level from any folder once its files are gone, undone in one
+    // step, and written beside a home file the building is saved as.
+    void aLevelsMapIsStoredWithTheHome()
+    {
+        QTemporaryDir dir, maps, elsewhere;
+        const QString dbFile = dir.filePath(QStringLiteral("building.sqlite"));
+        {
+            doc::LoadResult home = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json"));
+            QVERIFY(home.ok());
+            store::OpenOptions create;
+            create.create = true;
+            store::Store(dbFile, create).importHome(*home.document);
+        }
+        const QString yaml = writeMap(maps.path(), QStringLiteral("first"), 120, 80, 0.1, -1, -1);
+        {
+            auto w = newWindow();
+            QVERIFY(w->session()->openDatabase(dbFile, QString()));
+            w->scene()->setCurrentLevel(1);
+            QVERIFY(!w->scene()->hasUnderlay());
+            const int steps = w->document()->undoStack()->count();
+            QVERIFY(w->levelsPanel()->setLevelMapFile(yaml));
+            QCOMPARE(w->document()->undoStack()->count(), steps + 1);
+            QVERIFY(w->scene()->hasUnderlay());
+            QVERIFY(w->document()->document().levelMaps.contains(QStringLiteral("L1")));
+            w->document()->undoStack()->undo(); // path and copy go together
+            QVERIFY(!w->scene()->hasUnderlay());
+            QVERIFY(w->document()->document().levelMaps.isEmpty());
+            QVERIFY(w->document()->home().levels[1].map.empty());
+            w->document()->undoStack()->redo();
+            QVERIFY(w->scene()->hasUnderlay());
+            QVERIFY(w->session()->save());
+        }
+        QVERIFY(QDir(maps.path()).removeRecursively());
+        QVERIFY(QDir::setCurrent(elsewhere.path()));
+        auto w = newWindow();
+        QVERIFY(w->session()->openDatabase(dbFile, QString()));
+        w->scene()->setCurrentLevel(0);
+        QVERIFY(!w->scene()->hasUnderlay());
+        w->scene()->setCurrentLevel(1);
+        QVERIFY(w->scene()->hasUnderlay());
+        QVERIFY(w->scene()->floorBounds().contains(QRectF(-1, -1, 12, 8)));
+
+        const QString copy = elsewhere.filePath(QStringLiteral("building.json"));
+        QVERIFY(w->session()->saveToFile(copy));
+        QCOMPARE(QString::fromStdString(w->document()->home().levels[1].map), QStringLiteral("building.L1.map.yaml"));
+        QVERIFY(w->document()->document().levelMaps.isEmpty()); // a home file refers to its maps by path
+        QCOMPARE(QFile(elsewhere.filePath(QStringLiteral("building.L1.map.pgm"))).size(), qint64(pgm(120, 80, 254).size()));
+        auto reopened = newWindow();
+        QVERIFY(reopened->session()->openFile(copy));
+        reopened->scene()->setCurrentLevel(1);
+        QVERIFY(reopened->scene()->hasUnderlay());
     }
 
     void aMissingMapIsListedAsAProblem()
