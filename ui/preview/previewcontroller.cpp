@@ -36,6 +36,9 @@ PreviewController::PreviewController(doc::EditorDocument *document, QObject *par
     m_coalesce.setSingleShot(true);
     m_coalesce.setInterval(30);
     connect(&m_coalesce, &QTimer::timeout, this, &PreviewController::dispatch);
+    m_afterEvent.setSingleShot(true);
+    m_afterEvent.setInterval(0);
+    connect(&m_afterEvent, &QTimer::timeout, this, &PreviewController::dispatch);
     connect(m_doc, &doc::EditorDocument::changed, this, &PreviewController::onDocumentChanged);
     inputChanged(true);
 }
@@ -123,7 +126,19 @@ void PreviewController::inputChanged(bool homeChanged)
     ++m_generation;
     if (homeChanged)
         ++m_homeRevision;
+    const qint64 previousNs = m_changedNs;
     m_changedNs = m_clock.nsecsElapsed();
+    if (m_afterEvent.isActive())
+        return; // the dispatch it waits for takes this change too
+    // One edit of the home after a rest (a rename, a class, a door): planned at once, since a
+    // single edit is what the preview follows most; a burst of edits (a drag, typing: changes
+    // closer together than the coalescing pause) and every query change (a deadline typed key by
+    // key) rest the pause first.
+    const bool rested = m_burstStartNs < 0 && (m_changedNs - previousNs) / 1000000 >= m_coalesce.interval();
+    if (homeChanged && rested) {
+        m_afterEvent.start();
+        return;
+    }
     if (m_burstStartNs < 0)
         m_burstStartNs = m_changedNs;
     // A continuous drag postpones planning by at most m_maxDelay, then shows an intermediate plan.
@@ -149,6 +164,7 @@ void PreviewController::replanNow()
 void PreviewController::dispatch()
 {
     m_coalesce.stop();
+    m_afterEvent.stop();
     m_burstStartNs = -1;
     PreviewJob job;
     job.generation = m_generation;

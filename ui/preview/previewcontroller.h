@@ -90,6 +90,9 @@ private:
     quint64 m_generation = 0;
     quint64 m_homeRevision = 0;
     QTimer m_coalesce;
+    /// An edit of the home after a rest is planned as soon as the event that made it is done
+    /// (all the changes of that event together), not after the coalescing pause.
+    QTimer m_afterEvent;
     int m_maxDelay = 250; ///< ms: the longest a burst of changes (a drag) may postpone planning
     QElapsedTimer m_clock;      ///< one clock for change and result times
     qint64 m_changedNs = 0;     ///< when the newest input change happened

@@ -145,6 +145,33 @@ private slots:
         QVERIFY(waitShown());
     }
 
+    // One edit after a rest is planned as soon as the event that made it is done, not after the
+    // coalescing pause; an edit right after it waits for the pause (it may begin a burst).
+    void anEditAfterARestIsPlannedAtOnce()
+    {
+        QVERIFY(waitShown());
+        doc::EditorDocument *document = m_window->document();
+        const int index = document->regionIndex(QStringLiteral("games"));
+        QVERIFY(index >= 0);
+        auto rename = [&](const std::string &name) {
+            musb::Region r = document->home().regions[size_t(index)];
+            r.name = name;
+            document->undoStack()->push(new doc::ChangeRegion(document, QStringLiteral("rename"), {{index, r}}, {}));
+        };
+        preview()->setCoalesceInterval(1000);
+        QTest::qWait(1100); // a rest longer than the pause
+        QSignalSpy started(preview(), &PreviewController::planningStarted);
+        rename("Games room A");
+        QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 800); // the pause would take 1000 ms
+        rename("Games room B");
+        QTest::qWait(300);
+        QCOMPARE(started.count(), 1); // within the pause of the first: coalesced
+        QTRY_COMPARE_WITH_TIMEOUT(started.count(), 2, 5000);
+        QVERIFY(waitShown());
+        preview()->setCoalesceInterval(30);
+        QCOMPARE(preview()->current()->pre->home().regions[size_t(index)].name, std::string("Games room B"));
+    }
+
     void burstOfEditsProducesOnePlanForTheLastState()
     {
         QVERIFY(waitShown());
