@@ -144,12 +144,39 @@ bool LearnedBehaviour::hasWeekdayTable(const std::string &residentId, Weekday da
 
 LearnedBehaviour LearnedBehaviour::forWeekday(Weekday day, int minDays) const
 {
-    LearnedBehaviour view = *this;
+    LearnedBehaviour view(regionCount(), m_slot);
+    view.m_regionIds = m_regionIds;
+    view.m_tables = m_tables;
+    view.m_daysSeen = m_daysSeen;
     if (daysSeen(day) < minDays)
         return view;
     for (const auto &[resident, table] : m_weekdayTables[static_cast<size_t>(day)])
         view.m_tables[resident] = table;
     return view;
+}
+
+std::vector<std::string> LearnedBehaviour::weekdayResidents(Weekday day) const
+{
+    std::vector<std::string> ids;
+    for (const auto &entry : m_weekdayTables[static_cast<size_t>(day)])
+        ids.push_back(entry.first);
+    return ids;
+}
+
+Matrix LearnedBehaviour::weekdayTable(const std::string &residentId, Weekday day) const
+{
+    const auto &tables = m_weekdayTables[static_cast<size_t>(day)];
+    const auto it = tables.find(residentId);
+    return it == tables.end() ? m_uniform.replicate(m_slotCount, 1) : it->second;
+}
+
+void LearnedBehaviour::setWeekdayTable(const std::string &residentId, Weekday day, Matrix table)
+{
+    if (table.rows() != m_slotCount || table.cols() != regionCount())
+        throw std::invalid_argument("learned behaviour of " + residentId + " on " + std::string(weekdayName(day)) +
+                                    ": expected a " + std::to_string(m_slotCount) + " × " +
+                                    std::to_string(regionCount()) + " table");
+    m_weekdayTables[static_cast<size_t>(day)][residentId] = std::move(table);
 }
 
 std::vector<std::string> LearnedBehaviour::residents() const

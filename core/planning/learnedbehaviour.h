@@ -77,8 +77,11 @@ public:
     void countDay(Weekday day) { ++m_daysSeen[static_cast<size_t>(day)]; }
     int daysSeen(Weekday day) const { return m_daysSeen[static_cast<size_t>(day)]; }
     bool hasWeekdayTable(const std::string &residentId, Weekday day) const;
+    /// learned_min_days' default (SPEC §15): a weekday's tables are used once it was seen this often.
+    static constexpr int kMinDays = 3;
     /// What a planner uses on a day of weekday `day`: that weekday's tables once it has been seen
-    /// on at least minDays days (learned_min_days), else the all-days tables.
+    /// on at least minDays days (learned_min_days), else the all-days tables. The view holds no
+    /// weekday tables of its own, so that taking it again is the same view.
     LearnedBehaviour forWeekday(Weekday day, int minDays) const;
 
     /// For persistence: the residents with a table, and each table (slots × E).
@@ -89,6 +92,11 @@ public:
     /// Installs a stored table; it must be slotCount() × regionCount() (std::invalid_argument if not).
     void setTable(const std::string &residentId, Matrix table);
     void clear(const std::string &residentId) { m_tables.erase(residentId); }
+    /// The same for the tables of one weekday, and how many days of it were learned.
+    std::vector<std::string> weekdayResidents(Weekday day) const;
+    Matrix weekdayTable(const std::string &residentId, Weekday day) const;
+    void setWeekdayTable(const std::string &residentId, Weekday day, Matrix table);
+    void setDaysSeen(Weekday day, int days) { m_daysSeen[static_cast<size_t>(day)] = days; }
 
 private:
     Seconds m_slot = 300;

@@ -106,7 +106,8 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
         throw InputError("learned", "the learned behaviour was made for other regions than this floor's (" +
                                         std::to_string(learned->regionCount()) + " regions, this one has " +
                                         std::to_string(regions) + "): plan without it");
-    m_learned = learned ? std::make_unique<LearnedBehaviour>(*learned)
+    // The day's weekday's tables once that weekday was learned often enough (SPEC §15).
+    m_learned = learned ? std::make_unique<LearnedBehaviour>(learned->forWeekday(date.weekday(), LearnedBehaviour::kMinDays))
                         : std::make_unique<LearnedBehaviour>(regions, m_home.params.learnedSlot);
     for (const Resident &r : m_home.residents) {
         m_absent.push_back(r.isAbsentOn(m_date));

@@ -52,18 +52,44 @@ QString regionsJson(const Home &home)
 
 LearnedState LearnedTable::read(qint64 homeId, const Home &home) const
 {
-    const int regions = int(home.regions.size());
-    LearnedState state{LearnedBehaviour(home), {}};
-    if (regions == 0)
+    LearnedState state{LearnedBehaviour(home), {}, {}};
+    if (home.regions.empty())
         return state;
+    readTables(homeId, home, std::nullopt, state);
+    for (int w = 0; w < 7; ++w)
+        readTables(homeId, home, Weekday(w), state);
+    const std::array<int, 7> days = daysSeen(homeId);
+    for (int w = 0; w < 7; ++w)
+        state.behaviour.setDaysSeen(Weekday(w), days[size_t(w)]);
+    return state;
+}
+
+std::array<int, 7> LearnedTable::daysSeen(qint64 homeId) const
+{
+    // A weekday is seen on the days learned into its tables (not those an older program learned).
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT day FROM learned_days WHERE home_id = ? AND weekday_learned = 1"),
+                                    {homeId});
+    std::array<int, 7> days{};
+    while (q.next())
+        if (const std::optional<Date> day = Date::parse(q.value(0).toString().toStdString()))
+            ++days[size_t(day->weekday())];
+    return days;
+}
+
+void LearnedTable::readTables(qint64 homeId, const Home &home, std::optional<Weekday> weekday, LearnedState &state) const
+{
+    const int regions = int(home.regions.size());
     std::unordered_map<std::string, int> regionIndex;
     for (int r = 0; r < regions; ++r)
         regionIndex.emplace(home.regions[size_t(r)].id, r);
     const int slotCount = state.behaviour.slotCount();
 
-    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT resident, slot_seconds, regions, slot_indices, slot_values "
-                                                   "FROM learned WHERE home_id = ?"),
-                                    {homeId});
+    QSqlQuery q = weekday ? m_connection.exec(QStringLiteral("SELECT resident, slot_seconds, regions, slot_indices, slot_values "
+                                                             "FROM learned_weekdays WHERE home_id = ? AND weekday = ?"),
+                                              {homeId, int(*weekday)})
+                          : m_connection.exec(QStringLiteral("SELECT resident, slot_seconds, regions, slot_indices, slot_values "
+                                                             "FROM learned WHERE home_id = ?"),
+                                              {homeId});
     while (q.next()) {
         const std::string resident = q.value(0).toString().toStdString();
         if (!home.findResident(resident) || q.value(1).toDouble() != home.params.learnedSlot)
@@ -85,23 +111,37 @@ LearnedState LearnedTable::read(qint64 homeId, const Home &home) const
                 learned[size_t(k)] = true;
             }
         }
-        state.behaviour.setTable(resident, std::move(table));
-        state.learnedSlots.emplace(resident, std::move(learned));
+        if (weekday) {
+            state.behaviour.setWeekdayTable(resident, *weekday, std::move(table));
+            state.weekdaySlots[size_t(*weekday)].emplace(resident, std::move(learned));
+        } else {
+            state.behaviour.setTable(resident, std::move(table));
+            state.learnedSlots.emplace(resident, std::move(learned));
+        }
     }
-    return state;
 }
 
 void LearnedTable::write(qint64 homeId, const Home &home, const LearnedState &state, const std::string &resident) const
 {
     const QString key = QString::fromStdString(resident);
     m_connection.exec(QStringLiteral("DELETE FROM learned WHERE home_id = ? AND resident = ?"), {homeId, key});
-    const auto learned = state.learnedSlots.find(resident);
-    if (learned == state.learnedSlots.end())
-        return;
-    const Matrix table = state.behaviour.table(resident);
+    m_connection.exec(QStringLiteral("DELETE FROM learned_weekdays WHERE home_id = ? AND resident = ?"), {homeId, key});
+    if (const auto learned = state.learnedSlots.find(resident); learned != state.learnedSlots.end())
+        writeTable(homeId, home, state.behaviour.table(resident), learned->second, resident, std::nullopt);
+    for (int w = 0; w < 7; ++w) {
+        const LearnedState::Slots &kept = state.weekdaySlots[size_t(w)];
+        if (const auto learned = kept.find(resident); learned != kept.end())
+            writeTable(homeId, home, state.behaviour.weekdayTable(resident, Weekday(w)), learned->second, resident,
+                       Weekday(w));
+    }
+}
+
+void LearnedTable::writeTable(qint64 homeId, const Home &home, const Matrix &table, const std::vector<bool> &learnedSlots,
+                              const std::string &resident, std::optional<Weekday> weekday) const
+{
     QByteArray slotIndices, values;
     for (Eigen::Index k = 0; k < table.rows(); ++k) {
-        if (!learned->second[size_t(k)])
+        if (!learnedSlots[size_t(k)])
             continue;
         uchar slot[2];
         qToLittleEndian<quint16>(quint16(k), slot);
@@ -114,9 +154,15 @@ void LearnedTable::write(qint64 homeId, const Home &home, const LearnedState &st
     }
     if (slotIndices.isEmpty())
         return;
-    m_connection.exec(QStringLiteral("INSERT INTO learned (home_id, resident, slot_seconds, regions, slot_indices, "
-                                     "slot_values) VALUES (?, ?, ?, ?, ?, ?)"),
-                      {homeId, key, home.params.learnedSlot, regionsJson(home), slotIndices, values});
+    const QString key = QString::fromStdString(resident);
+    if (weekday)
+        m_connection.exec(QStringLiteral("INSERT INTO learned_weekdays (home_id, resident, weekday, slot_seconds, regions, "
+                                         "slot_indices, slot_values) VALUES (?, ?, ?, ?, ?, ?, ?)"),
+                          {homeId, key, int(*weekday), home.params.learnedSlot, regionsJson(home), slotIndices, values});
+    else
+        m_connection.exec(QStringLiteral("INSERT INTO learned (home_id, resident, slot_seconds, regions, slot_indices, "
+                                         "slot_values) VALUES (?, ?, ?, ?, ?, ?)"),
+                          {homeId, key, home.params.learnedSlot, regionsJson(home), slotIndices, values});
 }
 
 } // namespace musb::store

@@ -399,7 +399,7 @@ LearnOutcome Store::learn(const QString &home, const Date &date)
     if (claim.numRowsAffected() == 0) {
         const QVariant at = m_connection->scalar(
             QStringLiteral("SELECT learned_at FROM learned_days WHERE home_id = ? AND day = ?"), {id, dayText(date)});
-        return LearnOutcome{false, 0, 0, instant(at)}; // nothing changed: the guard rolls back
+        return LearnOutcome{false, 0, 0, instant(at), LearnedTable(*m_connection).daysSeen(id)}; // the guard rolls back
     }
     const doc::HomeDocument stored = HomeTables(*m_connection).read(id);
     const Home &h = stored.home;
@@ -415,18 +415,23 @@ LearnOutcome Store::learn(const QString &home, const Date &date)
         days[d.resident].push_back({d.time, region});
         ++counted;
     }
+    const Weekday weekday = date.weekday();
     for (const auto &[resident, observations] : days) {
-        std::vector<bool> &learned = state.learnedSlots[resident];
-        learned.resize(size_t(state.behaviour.slotCount()), false);
-        for (const LearnedBehaviour::Observation &o : observations)
-            learned[size_t(state.behaviour.slotOf(o.time))] = true;
-        state.behaviour.update(resident, observations, h.params.alpha); // Eq. 5–6
+        for (LearnedState::Slots *slotsOf : {&state.learnedSlots, &state.weekdaySlots[size_t(weekday)]}) {
+            std::vector<bool> &learned = (*slotsOf)[resident];
+            learned.resize(size_t(state.behaviour.slotCount()), false);
+            for (const LearnedBehaviour::Observation &o : observations)
+                learned[size_t(state.behaviour.slotOf(o.time))] = true;
+        }
+        // Eq. 5–6 into the all-days table and the weekday's (SPEC §15).
+        state.behaviour.learnDay(resident, weekday, observations, {}, h.params.alpha);
         table.write(id, h, state, resident);
     }
-    m_connection->exec(QStringLiteral("UPDATE learned_days SET detections = ? WHERE home_id = ? AND day = ?"),
+    m_connection->exec(QStringLiteral("UPDATE learned_days SET detections = ?, weekday_learned = 1 WHERE home_id = ? AND day = ?"),
                        {counted, id, dayText(date)});
+    const std::array<int, 7> seen = table.daysSeen(id);
     transaction.commit();
-    return LearnOutcome{true, counted, int(days.size()), instant(now)};
+    return LearnOutcome{true, counted, int(days.size()), instant(now), seen};
 }
 
 // ---- plans -----------------------------------------------------------------------------------
@@ -572,6 +577,9 @@ Forgotten Store::forget(const QString &home, const QString &resident)
                           .numRowsAffected();
     gone.learned = c.exec(QStringLiteral("DELETE FROM learned WHERE home_id = ? AND resident = ?"), {id, resident})
                        .numRowsAffected() > 0;
+    gone.learned = c.exec(QStringLiteral("DELETE FROM learned_weekdays WHERE home_id = ? AND resident = ?"), {id, resident})
+                       .numRowsAffected() > 0
+                   || gone.learned;
     gone.plans = c.exec(QStringLiteral("DELETE FROM plan_history WHERE home_id = ? AND id IN "
                                        "(SELECT plan_id FROM plan_residents WHERE resident = ?)"),
                         {id, resident})

@@ -13,6 +13,7 @@
 #include <QDateTime>
 #include <QString>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -73,8 +74,9 @@ struct LearnOutcome final
 {
     bool learned = false;  ///< false: the day had been learned before, nothing changed
     int detections = 0;    ///< the day's detections that counted
-    int residents = 0;     ///< residents whose L_l changed
+    int residents = 0;     ///< residents whose L_l changed (their all-days and weekday rows)
     QDateTime learnedAt;   ///< when the day was learned (now, or the earlier time)
+    std::array<int, 7> daysSeen{}; ///< per weekday (Mon first), the days learned into its tables
 };
 
 /// What purge() removed.

@@ -1,9 +1,14 @@
-// `musb learn --db DB --home NAME --date D` (SPEC §10): the day's detections update L_l (Eq. 5–6).
+// `musb learn --db DB --home NAME --date D` (SPEC §10, §15): the day's detections update L_l (Eq. 5–6),
+// the all-days tables and the day's weekday's.
 
 #include "command/context.h"
 #include "command/storeaccess.h"
 
+#include "planning/learnedbehaviour.h"
 #include "store/store.h"
+
+#include <QJsonObject>
+#include <QStringList>
 
 namespace musb::command {
 
@@ -19,19 +24,31 @@ int learnCommand(Context &ctx)
     const std::unique_ptr<store::Store> db = openStore(ctx, Access::Write);
     const store::LearnOutcome outcome = storeCall([&] { return db->learn(name, date); });
     const QString day = qs(date.toString());
+    const QString weekday = qs(std::string(weekdayName(date.weekday())));
     if (ctx.json()) {
-        ctx.writeJson({{QStringLiteral("home"), name}, {QStringLiteral("date"), day},
+        QJsonObject seen;
+        for (int w = 0; w < 7; ++w)
+            seen.insert(qs(std::string(weekdayName(Weekday(w)))), outcome.daysSeen[size_t(w)]);
+        ctx.writeJson({{QStringLiteral("home"), name}, {QStringLiteral("date"), day}, {QStringLiteral("weekday"), weekday},
                        {QStringLiteral("learned"), outcome.learned}, {QStringLiteral("detections"), outcome.detections},
-                       {QStringLiteral("residents"), outcome.residents},
+                       {QStringLiteral("residents"), outcome.residents}, {QStringLiteral("days_seen"), seen},
+                       {QStringLiteral("min_days"), LearnedBehaviour::kMinDays},
                        {QStringLiteral("learned_at"), outcome.learnedAt.toString(Qt::ISODate)}});
         return ExitOk;
     }
     if (outcome.learned)
-        ctx.out() << "learned " << day << " in \"" << name << "\": " << outcome.detections << " detections updated the "
-                  << "learned behaviour of " << outcome.residents << (outcome.residents == 1 ? " resident\n" : " residents\n");
+        ctx.out() << "learned " << day << " (" << weekday << ") in \"" << name << "\": " << outcome.detections
+                  << " detections updated the learned behaviour of " << outcome.residents
+                  << (outcome.residents == 1 ? " resident" : " residents") << " (all days and " << weekday << ")\n";
     else
         ctx.out() << day << " was learned already at " << outcome.learnedAt.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"))
                   << ": nothing changed\n";
+    // What a plan on each weekday uses: that weekday's tables once it was learned often enough.
+    QStringList seen;
+    for (int w = 0; w < 7; ++w)
+        seen << QStringLiteral("%1 %2").arg(qs(std::string(weekdayName(Weekday(w))))).arg(outcome.daysSeen[size_t(w)]);
+    ctx.out() << "days learned per weekday: " << seen.join(QStringLiteral(", ")) << "; a weekday's own tables are used from "
+              << LearnedBehaviour::kMinDays << " days, before that the all-days tables\n";
     return ExitOk;
 }
 

@@ -10,6 +10,7 @@
 #include "store/store.h"
 
 #include <QDate>
+#include <QLocale>
 #include <QDirIterator>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -165,8 +166,16 @@ private slots:
         QVERIFY2(run.exitCode == 0, run.err.constData());
         run = cli({"learn", "--db", db, "--home", m_name, "--date", today(-1), "--json"});
         QVERIFY2(run.exitCode == 0 && run.json()[QStringLiteral("learned")].toBool(), run.err.constData());
-        run = cli({"learn", "--db", db, "--home", m_name, "--date", today(-1), "--json"});
-        QVERIFY2(run.exitCode == 0 && !run.json()[QStringLiteral("learned")].toBool(), run.err.constData());
+        // What it learned, per weekday (SPEC §15): one day of yesterday's weekday, none of another.
+        const QString weekday = QLocale::c().toString(QDate::currentDate().addDays(-1), QStringLiteral("ddd")).toLower();
+        QCOMPARE(run.json()[QStringLiteral("weekday")].toString(), weekday);
+        QCOMPARE(run.json()[QStringLiteral("days_seen")].toObject()[weekday].toInt(), 1);
+        const QString thisDay = QLocale::c().toString(QDate::currentDate(), QStringLiteral("ddd")).toLower();
+        QCOMPARE(run.json()[QStringLiteral("days_seen")].toObject()[thisDay].toInt(), 0);
+        run = cli({"learn", "--db", db, "--home", m_name, "--date", today(-1)});
+        QVERIFY2(run.exitCode == 0 && run.out.contains("nothing changed") && run.out.contains(weekday.toUtf8() + " 1")
+                     && run.out.contains("used from 3 days"),
+                 run.out.constData());
 
         run = cli({"inspect", "--db", db, "--home", m_name, "--resident", "r02", "--at", "10:04", "--component", "learned",
                     "--date", today(), "--json"});
@@ -289,7 +298,8 @@ private slots:
             QSqlDatabase raw = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("newer"));
             raw.setDatabaseName(db);
             QVERIFY(raw.open());
-            QVERIFY(QSqlQuery(raw).exec(QStringLiteral("UPDATE musb_meta SET value = '7' WHERE key = 'schema_version'")));
+            QVERIFY(QSqlQuery(raw).exec(QStringLiteral("UPDATE musb_meta SET value = '%1' WHERE key = 'schema_version'")
+                                            .arg(store::Schema::latest() + 1)));
             raw.close();
             raw = QSqlDatabase();
             QSqlDatabase::removeDatabase(QStringLiteral("newer"));

@@ -4,6 +4,7 @@
 #include "storetestsupport.h"
 
 #include "planning/learnedbehaviour.h"
+#include "planning/planner.h"
 #include "store/store.h"
 #include "store/storeerror.h"
 
@@ -176,6 +177,53 @@ private slots:
         Store reopened(db);
         QVERIFY(!reopened.learn(kHome, monday).learned);
         compareRow(learnedRow(reopened, "r1", at(10, 3)), slot120);
+    }
+
+    // SPEC §15: each night also learns the day's weekday's tables; a plan on a weekday learned
+    // on kMinDays days takes its tables, another weekday the all-days tables.
+    void weekdaysAreLearnedAndUsedOnceSeenOftenEnough_data() { storetest::addBackendRows(); }
+    void weekdaysAreLearnedAndUsedOnceSeenOftenEnough()
+    {
+        STORETEST_DATABASE(db);
+        auto store = openWithHome(db);
+        // Three Mondays r1 is in p1 at 14:00; two Tuesdays in the lounge.
+        const std::vector<Date> mondays{{2024, 3, 4}, {2024, 3, 11}, {2024, 3, 18}};
+        const std::vector<Date> tuesdays{{2024, 3, 5}, {2024, 3, 12}};
+        for (const Date &d : mondays)
+            store->addDetections(kHome, d, {{"r1", "p1", at(14, 1)}});
+        for (const Date &d : tuesdays)
+            store->addDetections(kHome, d, {{"r1", "lounge", at(14, 1)}});
+        LearnOutcome last;
+        for (const Date &d : {mondays[0], tuesdays[0], mondays[1], tuesdays[1], mondays[2]})
+            last = store->learn(kHome, d);
+        QCOMPARE(last.daysSeen[size_t(Weekday::Mon)], 3);
+        QCOMPARE(last.daysSeen[size_t(Weekday::Tue)], 2);
+        QCOMPARE(last.daysSeen[size_t(Weekday::Wed)], 0);
+        QCOMPARE(store->learn(kHome, mondays[2]).daysSeen[size_t(Weekday::Mon)], 3); // once per day, also when told again
+
+        const Home home = store->loadHome(kHome).document.home;
+        const LearnedBehaviour learned = store->learnedBehaviour(kHome, home);
+        QCOMPARE(learned.daysSeen(Weekday::Mon), 3);
+        QVERIFY(learned.hasWeekdayTable("r1", Weekday::Mon));
+        // Mondays' table: three times Eq. 6 towards p1 from uniform (α = 0.1); the lounge untouched.
+        const double p1 = 1 - 0.75 * std::pow(0.9, 3);
+        compareRow(learned.weekdayTable("r1", Weekday::Mon).row(learned.slotOf(at(14, 1))),
+                   {(1 - p1) / 3, (1 - p1) / 3, p1, (1 - p1) / 3});
+        // All days: the five days in the order learned, lounge twice and p1 three times.
+        const RowVector all = learned.distribution("r1", at(14, 1));
+        QVERIFY(all[2] > 0.25 && all[1] > 0.25);
+
+        // What a plan uses: Mondays' table on a Monday (seen 3 times), all days on a Tuesday (2).
+        const Precomputation monday(home, Date{2024, 3, 25}, &learned);
+        compareRow(monday.learned().distribution("r1", at(14, 1)), {(1 - p1) / 3, (1 - p1) / 3, p1, (1 - p1) / 3});
+        const Precomputation tuesday(home, Date{2024, 3, 26}, &learned);
+        compareRow(tuesday.learned().distribution("r1", at(14, 1)),
+                   std::vector<double>(all.data(), all.data() + all.size()));
+
+        // Forgetting r1 removes the weekday rows too.
+        QVERIFY(store->forget(kHome, QStringLiteral("r1")).learned);
+        const Home after = store->loadHome(kHome).document.home;
+        QVERIFY(!store->learnedBehaviour(kHome, after).hasWeekdayTable("r1", Weekday::Mon));
     }
 
     void learningSurvivesAnEditedFloor_data() { storetest::addBackendRows(); }

@@ -4,6 +4,7 @@
 #include "storetestsupport.h"
 
 #include "document/homefile.h"
+#include "planning/learnedbehaviour.h"
 #include "store/location.h"
 #include "store/schema.h"
 #include "store/store.h"
@@ -391,6 +392,51 @@ private slots:
             QCOMPARE(e.kind(), StoreError::Kind::Damaged);
             QVERIFY2(e.message().contains(u"\"camera\"") && e.message().contains(today), qPrintable(e.message()));
         }
+    }
+
+    // Version 7 (SPEC §15): the days an older program learned went into the all-days tables only,
+    // so they do not count as days seen of their weekday; a day learned now does.
+    void aVersion6DatabasesLearnedDaysAreNotWeekdaysSeen_data() { storetest::addBackendRows(); }
+    void aVersion6DatabasesLearnedDaysAreNotWeekdaysSeen()
+    {
+        STORETEST_DATABASE(db);
+        const Backend backend = Location::parse(db).backend;
+        {
+            RawDatabase raw(db);
+            for (int v = 1; v <= 6; ++v)
+                for (const QString &statement : Schema::statements(v, backend))
+                    QVERIFY(raw.exec(statement));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('schema_version', '6')")));
+            QVERIFY(raw.exec(QStringLiteral(
+                "INSERT INTO homes (name, own_room_weight, robot_start_region, robot_speed, sensing_range, dt, "
+                "analyzer_dt, learned_slot, p_a, a, b, gamma, alpha, cooldown, search_seconds_per_m2, h_drives, "
+                "map_path, created_at) VALUES ('Old home', 0.4, 'hall', 0.6, 1.8, 10, 30, 300, 0.9, 0.7, 0.9, 0.99, "
+                "0.1, 4, 1, 1, '', 1700000000000)")));
+            const QVariant id = raw.scalar(QStringLiteral("SELECT id FROM homes"));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'common', 0, 'Common', 0.4, 0, '', NULL)"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions (home_id, region_key, ord, name, class_key, polygon, "
+                                            "robot_allowed, robot_quiet) VALUES (?, 'hall', 0, 'Hall', 'common', "
+                                            "'[[0,0],[5,0],[5,4],[0,4],[0,0]]', 1, '[]')"), {id}));
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO residents (home_id, resident_key, ord, name, room, speed) "
+                                            "VALUES (?, 'r1', 0, 'Alice', 'hall', 0.15)"), {id}));
+            for (const char *monday : {"2024-03-04", "2024-03-11", "2024-03-18"})
+                QVERIFY(raw.exec(QStringLiteral("INSERT INTO learned_days (home_id, day, learned_at, detections) "
+                                                "VALUES (?, ?, 1700000000000, 1)"),
+                                 {id, QString::fromLatin1(monday)}));
+        }
+        Store store(db);
+        QCOMPARE(store.openedVersion(), 6);
+        store.setRetentionDays(36500);
+        const QString home = QStringLiteral("Old home");
+        const Home h = store.loadHome(home).document.home;
+        QCOMPARE(store.learnedBehaviour(home, h).daysSeen(Weekday::Mon), 0);
+        QVERIFY(!store.learn(home, Date{2024, 3, 4}).learned); // learned before: still once
+        store.addDetections(home, Date{2024, 3, 25}, {{"r1", "hall", 36000}});
+        const LearnOutcome now = store.learn(home, Date{2024, 3, 25});
+        QVERIFY(now.learned);
+        QCOMPARE(now.daysSeen[size_t(Weekday::Mon)], 1);
+        QCOMPARE(store.learnedBehaviour(home, h).daysSeen(Weekday::Mon), 1);
+        QVERIFY(store.learnedBehaviour(home, h).hasWeekdayTable("r1", Weekday::Mon));
     }
 
     void aNewerDatabaseIsRefusedAndLeftUntouched_data() { storetest::addBackendRows(); }

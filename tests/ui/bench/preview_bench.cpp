@@ -158,10 +158,10 @@ private slots:
             queryPlan.push_back(s->planMs);
         }
         qInfo("%-24s edit → on screen: median %.1f ms (pre-computation %.1f ms, plan %.1f ms, worker done at %.1f ms; "
-              "includes the %d ms coalescing)",
-              QTest::currentDataTag(), median(edit), median(pre), median(plan), median(latency), 30);
-        qInfo("%-24s query change → on screen: median %.1f ms (plan %.1f ms)", QTest::currentDataTag(),
-              median(queryChange), median(queryPlan));
+              "one edit after a rest: no coalescing pause)",
+              QTest::currentDataTag(), median(edit), median(pre), median(plan), median(latency));
+        qInfo("%-24s query change → on screen: median %.1f ms (plan %.1f ms; includes the %d ms coalescing)",
+              QTest::currentDataTag(), median(queryChange), median(queryPlan), 30);
     }
 
     void scrubbing_data()
