@@ -65,6 +65,7 @@
 #include <QToolBar>
 #include <QUndoView>
 
+#include <algorithm>
 #include <utility>
 
 static void initStudioResources()
@@ -486,8 +487,24 @@ void MainWindow::arrangeFirstScreen()
         props->raise();
     if (QDockWidget *search = dock("SearchDock"))
         search->raise();
-    resizeDocks({dock("SearchDock"), props}, {320, 320}, Qt::Horizontal);
-    resizeDocks({schedule}, {170}, Qt::Vertical);
+}
+
+// The docks' first sizes, set once the window has its own (before, the layout has no room to
+// share out and the side docks opened about 110 px wide): the side docks as wide as their
+// content asks, within a third of the window each, the bottom ones a few rows high.
+void MainWindow::sizeFirstScreenDocks()
+{
+    auto dock = [this](const char *name) { return findChild<QDockWidget *>(QLatin1String(name)); };
+    QList<QDockWidget *> sides;
+    QList<int> widths;
+    for (const char *name : {"SearchDock", "PropertiesDock"})
+        if (QDockWidget *d = dock(name)) {
+            sides << d;
+            widths << std::clamp(d->widget()->sizeHint().width() + 24, 340, width() / 3);
+        }
+    resizeDocks(sides, widths, Qt::Horizontal);
+    if (QDockWidget *schedule = dock("ScheduleDock"))
+        resizeDocks({schedule}, {170}, Qt::Vertical);
 }
 
 // One robot and one clock on the floor: a simulated run drawn there follows the preview's time
@@ -553,6 +570,8 @@ void MainWindow::showEvent(QShowEvent *event)
 {
     QMainWindow::showEvent(event);
     fitToolBars(); // the bars' sizes are known once shown
+    if (!std::exchange(m_shownBefore, true) && !m_stateRestored)
+        sizeFirstScreenDocks();
 }
 
 void MainWindow::createStatusBar()
@@ -594,17 +613,13 @@ void MainWindow::report(const QString &title, const QString &message)
     statusBar()->showMessage(message, 15000);
 }
 
-// A home was opened, recovered or replaced: the view it had last time, or the whole floor.
+// A home was opened, recovered or replaced: the whole floor, fitted to the canvas once the
+// window is shown (a home opened before it would be fitted to a canvas a few pixels wide).
 void MainWindow::adoptDocument(const QString &path)
 {
     if (!path.isEmpty())
         addRecentFile(path);
     fitToFloor();
-    const QList<QVariant> last = QSettings().value(QStringLiteral("view/") + QString::fromUtf8(m_doc->displayName().toUtf8().toBase64())).toList();
-    if (last.size() == 3) {
-        m_view->setPixelsPerMetre(last[2].toDouble());
-        m_view->centerOn(last[0].toDouble(), last[1].toDouble());
-    }
 }
 
 bool MainWindow::restoreSession()
@@ -690,7 +705,7 @@ void MainWindow::readSettings()
 {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_stateRestored = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     m_snapper->setGridSize(settings.value(QStringLiteral("snap/grid"), 0.5).toDouble());
     m_settings.doorWidth = settings.value(QStringLiteral("doorWidth"), 0.9).toDouble();
     m_floorBars->syncDoorWidth();
@@ -704,10 +719,6 @@ void MainWindow::writeSettings()
     settings.setValue(QStringLiteral("window/state"), saveState());
     settings.setValue(QStringLiteral("snap/grid"), m_snapper->gridSize());
     settings.setValue(QStringLiteral("doorWidth"), m_settings.doorWidth);
-    // The last view, per home, so that reopening shows the same part of the floor.
-    const QString key = QStringLiteral("view/") + QString::fromUtf8(m_doc->displayName().toUtf8().toBase64());
-    const QPointF c = m_view->viewCentre();
-    settings.setValue(key, QList<QVariant>{c.x(), c.y(), m_view->pixelsPerMetre()});
 }
 
 } // namespace musb::ui

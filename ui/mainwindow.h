@@ -115,6 +115,7 @@ private:
     void createStatusBar();
     void createPreview();
     void arrangeFirstScreen();
+    void sizeFirstScreenDocks();
     void connectSimulation();
     void fitToolBars();
     void readSettings();
@@ -151,6 +152,8 @@ private:
     TimeBar *m_timeBar = nullptr;
     GettingStarted *m_gettingStarted = nullptr;
     QToolBar *m_previewToolBar = nullptr;
+    bool m_shownBefore = false;
+    bool m_stateRestored = false; ///< the docks as the user left them
     LevelBar *m_levelBar = nullptr;
     LevelsPanel *m_levelsPanel = nullptr;
     QAction *m_onionAction = nullptr;

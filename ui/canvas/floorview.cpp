@@ -29,6 +29,9 @@ FloorView::FloorView(QWidget *parent)
     setDragMode(QGraphicsView::NoDrag);
     setFocusPolicy(Qt::StrongFocus);
     setTransform(QTransform::fromScale(20, -20)); // world y up
+    // Scrolling by hand keeps what the user scrolled to, as zooming and panning do.
+    for (QScrollBar *bar : {horizontalScrollBar(), verticalScrollBar()})
+        connect(bar, &QScrollBar::actionTriggered, this, [this] { m_fitted = {}; });
 }
 
 void FloorView::setTool(AbstractTool *tool)
@@ -49,6 +52,7 @@ void FloorView::setSnapper(Snapper *snapper)
 
 void FloorView::setPixelsPerMetre(double ppm)
 {
+    m_fitted = {};
     ppm = std::clamp(ppm, kMinPpm, kMaxPpm);
     const QPointF centre = viewCentre();
     setTransform(QTransform::fromScale(ppm, -ppm));
@@ -58,6 +62,7 @@ void FloorView::setPixelsPerMetre(double ppm)
 
 void FloorView::zoomBy(double factor, QPoint anchor)
 {
+    m_fitted = {};
     const QPointF before = mapToScene(anchor);
     const double ppm = std::clamp(pixelsPerMetre() * factor, kMinPpm, kMaxPpm);
     setTransform(QTransform::fromScale(ppm, -ppm));
@@ -73,6 +78,13 @@ void FloorView::fitRect(const QRectF &rect)
 {
     if (rect.isEmpty())
         return;
+    m_fitted = rect;
+    applyFit();
+}
+
+void FloorView::applyFit()
+{
+    const QRectF &rect = m_fitted;
     const QSizeF area = viewport()->size() - QSize(40, 40);
     const double ppm = std::clamp(std::min(area.width() / rect.width(), area.height() / rect.height()),
                                   kMinPpm, kMaxPpm);
@@ -99,8 +111,16 @@ void FloorView::wheelEvent(QWheelEvent *event)
     event->accept();
 }
 
+void FloorView::resizeEvent(QResizeEvent *event)
+{
+    QGraphicsView::resizeEvent(event);
+    if (isFitted())
+        applyFit();
+}
+
 void FloorView::startPan(QPoint at)
 {
+    m_fitted = {};
     m_panning = true;
     m_panLast = at;
     viewport()->setCursor(Qt::ClosedHandCursor);

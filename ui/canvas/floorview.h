@@ -25,7 +25,10 @@ public:
     /// Zoom so that 1 m is this many pixels, keeping the view centre.
     void setPixelsPerMetre(double ppm);
     void zoomBy(double factor, QPoint anchor);
+    /// Shows the rect whole; until the user zooms or pans, the view fits it again whenever it
+    /// is resized (a home opened before the window is shown is fitted to the shown canvas).
     void fitRect(const QRectF &rect);
+    bool isFitted() const { return !m_fitted.isEmpty(); }
     QPointF viewCentre() const;
     /// Off when the window shows the scale beside the canvas instead of over the floor.
     void setScaleBarShown(bool shown);
@@ -38,6 +41,7 @@ signals:
 
 protected:
     void wheelEvent(QWheelEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
@@ -51,6 +55,7 @@ protected:
 
 private:
     void startPan(QPoint at);
+    void applyFit();
     void drawScaleBar(QPainter *painter);
 
     QPointer<AbstractTool> m_tool;
@@ -59,6 +64,7 @@ private:
     bool m_spaceHeld = false;
     bool m_scaleBar = true;
     QPoint m_panLast;
+    QRectF m_fitted; ///< kept fitted while not empty
 };
 
 } // namespace musb::ui
