@@ -8,6 +8,7 @@
 
 #include "canvas/floorscene.h"
 #include "editing/editordocument.h"
+#include "document/plansequence.h"
 #include "document/qtstring.h"
 #include "planning/queryorder.h"
 
@@ -22,6 +23,9 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QScrollBar>
+#include <QResizeEvent>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -32,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
 
 namespace musb::ui {
@@ -120,18 +125,33 @@ void SearchPanel::buildUi()
     m_status->setTextFormat(Qt::RichText);
     m_status->setObjectName(QStringLiteral("SearchStatus"));
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_status->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    // The summary and the warnings scroll beyond a few lines: however many warnings there are,
+    // they never take the form's rows (three of them crushed Start and Deadline at 1366×768).
+    m_statusArea = new QScrollArea;
+    m_statusArea->setObjectName(QStringLiteral("SearchStatusArea"));
+    m_statusArea->setWidget(m_status);
+    m_statusArea->setWidgetResizable(true);
+    m_statusArea->setFrameShape(QFrame::NoFrame);
+    m_statusArea->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_statusArea->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
 
     auto *startRow = new QHBoxLayout;
     startRow->addWidget(m_start, 1);
     startRow->addWidget(now);
     // "after" and "at" one under the other: side by side they need more than a 1366 px
     // screen's dock (the "at" field was cut off), and German's words are longer.
-    auto *deadlineRow = new QGridLayout;
-    deadlineRow->addWidget(m_byMinutes, 0, 0);
-    deadlineRow->addWidget(m_minutes, 0, 1);
-    deadlineRow->addWidget(m_byTime, 1, 0);
-    deadlineRow->addWidget(m_deadline, 1, 1);
-    deadlineRow->setColumnStretch(1, 1);
+    // Two form rows (a grid nested in one row was squeezed to the radio buttons' height, the
+    // fields cut at the bottom), the fields aligned behind radio buttons of one width.
+    const int radioWidth = std::max(m_byMinutes->sizeHint().width(), m_byTime->sizeHint().width());
+    auto *afterRow = new QHBoxLayout;
+    auto *atRow = new QHBoxLayout;
+    for (auto [row, radio, field] : {std::tuple<QHBoxLayout *, QRadioButton *, QWidget *>{afterRow, m_byMinutes, m_minutes},
+                                     {atRow, m_byTime, m_deadline}}) {
+        radio->setMinimumWidth(radioWidth);
+        row->addWidget(radio);
+        row->addWidget(field, 1);
+    }
     // The start room's name is elided rather than widening the dock ("Home's start: Games room").
     m_from->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_from->setMinimumContentsLength(10);
@@ -143,7 +163,8 @@ void SearchPanel::buildUi()
     form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a field too wide goes under its label
     form->addRow(tr("Date"), m_date);
     form->addRow(tr("Start"), startRow);
-    form->addRow(tr("Deadline"), deadlineRow);
+    form->addRow(tr("Deadline"), afterRow);
+    form->addRow(QString(), atRow);
     form->addRow(tr("Robot starts in"), fromRow);
     form->addRow(QString(), m_useRobot);
 
@@ -200,7 +221,8 @@ void SearchPanel::buildUi()
     layout->addWidget(m_lists, 1);
     layout->addLayout(buttonRow);
     layout->addLayout(form);
-    layout->addWidget(m_status);
+    layout->addWidget(m_statusArea);
+    fitStatus();
     connect(m_seen, &QPushButton::clicked, this, [this] { recordSighting(); });
     connect(m_removeSighting, &QPushButton::clicked, this, &SearchPanel::removeSelectedSighting);
     connect(m_sightingList, &QTreeWidget::itemSelectionChanged, this, [this] {
@@ -449,6 +471,12 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
                      .arg(searches)
                      .arg(localeformat::timeOfDay(until))
                      .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
+        // A long last rest reads as a robot that gives up; it is not (as `musb plan` says too).
+        if (const auto rest = doc::trailingRest(*s->plan); rest && s->planner != PlannerId::Musb)
+            lines << tr("From %1 the plan rests: by then it expects to have found whom it can. On the robot, "
+                        "the search replans after every look and every sighting, so whoever is still missing "
+                        "is looked for again.")
+                         .arg(localeformat::timeOfDay(*rest));
     }
     // Icons as images, not as emoji: DejaVu, the fonts of a plain X server, has no ⛔.
     for (QString &line : lines)
@@ -462,6 +490,22 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
                      .arg(i.isError() ? QStringLiteral("error") : QStringLiteral("warning"), text.toHtmlEscaped());
     }
     m_status->setText(lines.join(QStringLiteral("<br>")));
+    fitStatus();
+}
+
+// As high as the text, up to five lines; beyond that the area scrolls.
+void SearchPanel::fitStatus()
+{
+    const int width = std::max(1, m_statusArea->width() - m_statusArea->verticalScrollBar()->sizeHint().width());
+    const int needed = m_status->heightForWidth(width);
+    const int cap = 5 * m_status->fontMetrics().lineSpacing();
+    m_statusArea->setFixedHeight(std::clamp(needed, m_status->fontMetrics().lineSpacing(), cap));
+}
+
+void SearchPanel::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    fitStatus();
 }
 
 void SearchPanel::setSightings(DaySightings *sightings)

@@ -15,6 +15,7 @@ class QListWidget;
 class QListWidgetItem;
 class QPushButton;
 class QRadioButton;
+class QScrollArea;
 class QSpinBox;
 class QTabWidget;
 class QTimeEdit;
@@ -72,6 +73,9 @@ public slots:
 signals:
     void message(const QString &text);
 
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     void buildUi();
     void refillResidents();
@@ -83,6 +87,7 @@ private:
     void chooseDeadlineMode(DeadlineMode mode);
     void applyFilter();
     void showSnapshot(const SnapshotPtr &snapshot);
+    void fitStatus();
     void onSelectionForPick();
     QListWidgetItem *itemFor(const QString &id) const;
     void showSightings();
@@ -102,6 +107,7 @@ private:
     QToolButton *m_pick = nullptr;
     QCheckBox *m_useRobot = nullptr;
     QLabel *m_status = nullptr;
+    QScrollArea *m_statusArea = nullptr; ///< the summary and warnings, scrolling beyond a few lines
     QTabWidget *m_lists = nullptr; ///< the residents to find, the day's sightings
     QTreeWidget *m_sightingList = nullptr;
     QPushButton *m_seen = nullptr;
