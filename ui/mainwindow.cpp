@@ -627,12 +627,26 @@ bool MainWindow::restoreSession()
     // Read the search before opening anything: opening prunes and re-emits the query.
     const std::optional<StudioSession::Search> search = StudioSession::lastSearch();
     const bool reopened = m_session->reopenLast();
-    if (search) {
-        m_search->setDeadlineMode(search->afterMinutes ? SearchPanel::DeadlineMode::AfterMinutes
-                                                       : SearchPanel::DeadlineMode::AtTime);
-        m_preview->setQuery(search->query);
-    }
+    showSearch(search);
     return reopened;
+}
+
+bool MainWindow::offerRecovery()
+{
+    const std::optional<StudioSession::Search> search = StudioSession::lastSearch(); // as above
+    if (!m_session->offerRecovery())
+        return false;
+    showSearch(search);
+    return true;
+}
+
+void MainWindow::showSearch(const std::optional<StudioSession::Search> &search)
+{
+    if (!search)
+        return;
+    m_search->setDeadlineMode(search->afterMinutes ? SearchPanel::DeadlineMode::AfterMinutes
+                                                   : SearchPanel::DeadlineMode::AtTime);
+    m_preview->setQuery(search->query);
 }
 
 void MainWindow::fitToFloor()

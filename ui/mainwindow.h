@@ -2,6 +2,7 @@
 // The studio's main window: the floor canvas, the tools, the panels, the File menu.
 
 #include "editorcontext.h"
+#include "studiosession.h"
 
 #include <QMainWindow>
 #include <QPointer>
@@ -99,6 +100,9 @@ public:
     /// A start without a file: reopens what was open last (a file, or a database) with the
     /// last search, else the default home. True if the last source could be reopened.
     bool restoreSession();
+    /// Offers the unsaved changes of a session that crashed; when they are opened, the last
+    /// search comes back with them, as after a clean restart.
+    bool offerRecovery();
     /// Selects the feature (region, doorway or resident) with this id and frames it.
     void showFeature(const QString &id);
 
@@ -126,6 +130,7 @@ private:
     void updateRecentMenu();
     void report(const QString &title, const QString &message);
     void adoptDocument(const QString &path);
+    void showSearch(const std::optional<StudioSession::Search> &search);
     void connectLevels();
     void showFloorMenu(QPointF mapPosition, QPoint globalPosition);
 

@@ -30,7 +30,7 @@ int main(int argc, char *argv[])
     // The recovery question comes before the window, so that no empty home with its errors
     // waits behind it; a start without a file continues the last session.
     const QStringList files = parser.positionalArguments();
-    if (!window.session()->offerRecovery()) {
+    if (!window.offerRecovery()) {
         if (files.isEmpty())
             window.restoreSession();
         else if (!window.session()->openFile(files.front()))

@@ -2,6 +2,7 @@
 // last (or the database's home) together with the last search — whom, when, from where, and
 // whether the deadline was "after N min" or "at HH:MM".
 
+#include "autosaver.h"
 #include "editing/editordocument.h"
 #include "homesession.h"
 #include "mainwindow.h"
@@ -12,6 +13,9 @@
 
 #include <QComboBox>
 #include <QFile>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTimer>
 #include <QRadioButton>
 #include <QSettings>
 #include <QSpinBox>
@@ -131,6 +135,56 @@ private slots:
         auto w = newWindow();
         QVERIFY(!w->restoreSession());
         QVERIFY(!w->document()->home().regions.empty());
+    }
+
+    // Issue 29, item 3: quit cleanly with a search, restart, draw a room, the autosave, a crash,
+    // restart and Open: the room and the search both come back.
+    void recoveryRestoresTheSearch()
+    {
+        const QString path = copyOfDefaultHome(QStringLiteral("recovered.json"));
+        for (const Autosaver::Recovery &r : Autosaver::leftOver())
+            Autosaver::remove(r);
+        {
+            auto w = newWindow();
+            QVERIFY(w->session()->openFile(path));
+            w->searchPanel()->setResidents({QStringLiteral("r07"), QStringLiteral("r03")});
+            child<QTimeEdit>(*w, "SearchStart")->setTime(QTime(14, 10));
+            QVERIFY(w->close());
+        }
+        {
+            auto w = newWindow(); // the session that crashes: autosaved, never closed
+            QVERIFY(w->restoreSession());
+            doc::HomeDocument drawn = w->document()->document();
+            Region room = drawn.home.regions.front();
+            room.id = "drawn-room";
+            room.name = "Drawn room";
+            drawn.home.regions.push_back(room);
+            w->document()->reset(std::move(drawn), path);
+            w->document()->markUnsaved();
+            Autosaver saver(w->document());
+            saver.setSourcePath(path);
+            QVERIFY(saver.writeNow());
+        }
+        QVERIFY(!Autosaver::leftOver().empty());
+        auto w = newWindow();
+        w->setInteractive(true);
+        bool answered = false;
+        QTimer::singleShot(0, this, [&] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            if (box && box->button(QMessageBox::Open)) {
+                answered = true;
+                box->button(QMessageBox::Open)->click();
+            }
+        });
+        QVERIFY(w->offerRecovery());
+        w->setInteractive(false);
+        QVERIFY(answered);
+        QVERIFY(w->document()->regionIndex(QStringLiteral("drawn-room")) >= 0);
+        const Query &q = w->preview()->query();
+        QCOMPARE(q.find, (std::vector<std::string>{"r07", "r03"}));
+        QCOMPARE(q.start, 14 * 3600 + 600.0);
+        QCOMPARE(w->searchPanel()->checkedResidents(), (QStringList{QStringLiteral("r07"), QStringLiteral("r03")}));
+        w->session()->closed();
     }
 
     // Settings are input: a broken search entry is ignored.
