@@ -61,6 +61,7 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
+#include <QTabBar>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoView>
@@ -437,6 +438,21 @@ void MainWindow::createPreview()
         connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
         connect(m_sightings, &DaySightings::sightingRecorded, panel, &RobotPanel::addSighting);
         connect(panel, &RobotPanel::robotDetected, m_sightings, &DaySightings::noteRobotDetection);
+        // One robot on the floor: once the live one connects or is sent a search, a finished
+        // simulation's steps aside; the path it was sent (each replan's) is in the legend.
+        auto liveRobot = [this] {
+            if (auto *simulation = findChild<SimulationPanel *>())
+                simulation->stepAside();
+        };
+        connect(panel, &RobotPanel::linkLive, this, [liveRobot](bool live) {
+            if (live)
+                liveRobot();
+        });
+        connect(panel, &RobotPanel::robotPathChanged, this, [this, liveRobot](const QPolygonF &path) {
+            m_previewOverlay->legend()->setRobotPathShown(path.size() >= 2);
+            if (path.size() >= 2)
+                liveRobot();
+        });
     }
     auto *overview = new LevelOverview(m_preview, m_previewOverlay);
     auto *overviewDock = new QDockWidget(tr("All levels"), this);
@@ -497,10 +513,18 @@ void MainWindow::sizeFirstScreenDocks()
     auto dock = [this](const char *name) { return findChild<QDockWidget *>(QLatin1String(name)); };
     QList<QDockWidget *> sides;
     QList<int> widths;
+    // A dock's tabs when it shares its place (Properties, Room classes, …, Robot) count too.
+    auto tabsWidth = [this](const QDockWidget *d) {
+        for (const QTabBar *bar : findChildren<QTabBar *>(QString(), Qt::FindDirectChildrenOnly))
+            for (int i = 0; i < bar->count(); ++i)
+                if (bar->tabText(i) == d->windowTitle())
+                    return bar->sizeHint().width();
+        return 0;
+    };
     for (const char *name : {"SearchDock", "PropertiesDock"})
         if (QDockWidget *d = dock(name)) {
             sides << d;
-            widths << std::clamp(d->widget()->sizeHint().width() + 24, 340, width() / 3);
+            widths << std::clamp(std::max(d->widget()->sizeHint().width() + 24, tabsWidth(d)), 340, width() / 3);
         }
     resizeDocks(sides, widths, Qt::Horizontal);
     if (QDockWidget *schedule = dock("ScheduleDock"))

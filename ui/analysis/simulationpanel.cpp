@@ -289,10 +289,19 @@ void SimulationPanel::setPlaying(bool playing)
     playing = playing && m_current;
     if (playing && m_slider->value() >= m_slider->maximum())
         setTime(m_slider->minimum()); // play again from the start
+    if (playing && m_overlay)
+        m_overlay->setVisible(true); // back on the floor if a live robot had taken its place
     playing ? m_timer->start() : m_timer->stop();
     const QSignalBlocker block(m_play);
     m_play->setChecked(playing);
     m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+void SimulationPanel::stepAside()
+{
+    setPlaying(false);
+    if (m_overlay)
+        m_overlay->setVisible(false);
 }
 
 void SimulationPanel::advance()

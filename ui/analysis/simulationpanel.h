@@ -53,7 +53,11 @@ public slots:
     void setTime(musb::Seconds t);
     /// Runs the current snapshot's query with the chosen strategy and seed in the background.
     void runSimulation();
+    /// Playing shows the run on the floor again after stepAside().
     void setPlaying(bool playing);
+    /// Takes the run off the floor (and stops it): a live robot is there now, and two robots
+    /// on one floor would mislead. The run stays in the panel.
+    void stepAside();
 
 signals:
     void simulationFinished();

@@ -5,6 +5,7 @@
 
 #include "rendering/painting.h"
 #include "rendering/planrenderer.h"
+#include "robot/robotplanitem.h"
 
 #include <QLinearGradient>
 #include <QPainter>
@@ -25,7 +26,9 @@ HeatLegend::HeatLegend(QWidget *parent)
     : QWidget(parent)
 {
     setObjectName(QStringLiteral("HeatLegend"));
-    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    policy.setHeightForWidth(true); // the path's entries go under the scale on a narrow canvas
+    setSizePolicy(policy);
     setAutoFillBackground(false);
 }
 
@@ -43,8 +46,51 @@ void HeatLegend::setTime(Seconds t)
 
 void HeatLegend::setPathShown(bool shown)
 {
-    m_path = shown;
+    if (assignChanged(m_path, shown))
+        updateGeometry();
     update();
+}
+
+void HeatLegend::setRobotPathShown(bool shown)
+{
+    if (!assignChanged(m_robotPath, shown))
+        return;
+    updateGeometry(); // a fourth line while it is shown
+    update();
+}
+
+std::vector<HeatLegend::PathEntry> HeatLegend::pathSymbols() const
+{
+    std::vector<PathEntry> entries;
+    if (m_path) {
+        entries.push_back({tr("planned path (passed: grey)"), PathEntry::Symbol::Path});
+        entries.push_back({tr("searches, in order"), PathEntry::Symbol::Badge});
+        entries.push_back({tr("robot at this time"), PathEntry::Symbol::Robot});
+    }
+    if (m_robotPath)
+        entries.push_back({tr("robot's plan, replanned after each find"), PathEntry::Symbol::RobotPlan});
+    return entries;
+}
+
+QStringList HeatLegend::pathEntries() const
+{
+    QStringList texts;
+    for (const PathEntry &e : pathSymbols())
+        texts << e.text;
+    return texts;
+}
+
+bool HeatLegend::pathBelow(int width) const
+{
+    return m_heatShown && !pathSymbols().empty() && width < kTextMin + kBarWidth + kPathWidth + kScaleWidth;
+}
+
+int HeatLegend::heightForWidth(int width) const
+{
+    // Beside the colour scale, the entries take a line each; under it (a narrow canvas), two a line.
+    const int entries = int(pathSymbols().size());
+    const int lines = pathBelow(width) ? 3 + (entries + 1) / 2 : std::max(3, m_heatShown ? entries : 0);
+    return lines * (fontMetrics().height() + 2) + (pathBelow(width) ? 14 : 10);
 }
 
 void HeatLegend::setNote(const QString &note)
@@ -58,6 +104,7 @@ void HeatLegend::setNote(const QString &note)
 void HeatLegend::setHeatShown(bool shown)
 {
     m_heatShown = shown;
+    updateGeometry();
     update();
 }
 
@@ -71,8 +118,7 @@ void HeatLegend::setPixelsPerMetre(double ppm)
 
 QSize HeatLegend::sizeHint() const
 {
-    const int line = fontMetrics().height() + 2;
-    return QSize(kTextMin + kBarWidth + kPathWidth + kScaleWidth, 3 * line + 10);
+    return QSize(kTextMin + kBarWidth + kPathWidth + kScaleWidth, heightForWidth(width()));
 }
 
 QSize HeatLegend::minimumSizeHint() const
@@ -129,41 +175,55 @@ void HeatLegend::paintEvent(QPaintEvent *)
     QFont bold = font();
     bold.setBold(true);
     const QString title = tr("%1 at %2").arg(m_heat.title, localeformat::timeOfDay(m_time, localeformat::Precision::Seconds));
-    const QString pathTexts[] = {tr("planned path (passed: grey)"), tr("searches, in order"), tr("robot at this time")};
-    const bool path = m_path && width() >= kTextMin + kBarWidth + kPathWidth + kScaleWidth;
-    if (path) {
+    const std::vector<PathEntry> entries = pathSymbols();
+    const bool below = pathBelow(width());
+    auto drawEntries = [&](int x0, int y0, int columnWidth, int columns) {
+        for (size_t i = 0; i < entries.size(); ++i) {
+            const int x = x0 + int(i % size_t(columns)) * columnWidth;
+            const int y = y0 + int(i / size_t(columns)) * line;
+            const QPointF c(x + 14, y + line / 2.0);
+            p.save();
+            switch (entries[i].symbol) {
+            case PathEntry::Symbol::Path:
+                p.setPen(QPen(doc::palette::path, 3.5));
+                p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
+                break;
+            case PathEntry::Symbol::Badge: {
+                p.setPen(QPen(doc::palette::path, 2));
+                p.setBrush(Qt::white);
+                const QRectF badge(c - QPointF(10, line / 2.0 - 1), QSizeF(20, line - 2));
+                p.drawRoundedRect(badge, 7, 7);
+                p.drawText(badge, Qt::AlignCenter, QStringLiteral("1"));
+                break;
+            }
+            case PathEntry::Symbol::Robot:
+                p.setPen(QPen(Qt::white, 2));
+                p.setBrush(doc::palette::robot);
+                p.drawEllipse(c, 6, 6);
+                break;
+            case PathEntry::Symbol::RobotPlan:
+                p.setPen(RobotPlanItem::linePen());
+                p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
+                break;
+            }
+            p.restore();
+            p.setPen(palette().windowText().color());
+            p.setFont(font());
+            p.drawText(QRect(x + 32, y, columnWidth - 36, line), Qt::AlignLeft | Qt::AlignVCenter,
+                       fm.elidedText(entries[i].text, Qt::ElideRight, columnWidth - 36));
+        }
+    };
+    if (!entries.empty() && below) {
+        drawEntries(10, top + 3 * line + 6, (width() - 20) / 2, 2);
+    } else if (!entries.empty()) {
         int need = 0;
-        for (const QString &t : pathTexts)
-            need = std::max(need, 32 + fm.horizontalAdvance(t) + 4);
+        for (const PathEntry &e : entries)
+            need = std::max(need, 32 + fm.horizontalAdvance(e.text) + 4);
         const int titleWidth = QFontMetrics(bold).horizontalAdvance(title);
         const int titleNeed = 22 + std::max(m_note.isEmpty() ? titleWidth * 3 / 5 : titleWidth, fm.horizontalAdvance(m_heat.unit));
         const int pathWidth = std::clamp(right - kBarWidth - titleNeed, kPathWidth, std::max(kPathWidth, need));
         const int x = right - pathWidth;
-        int y = top;
-        auto entry = [&](const QString &text, auto &&symbol) {
-            symbol(QPointF(x + 14, y + line / 2.0));
-            p.setPen(palette().windowText().color());
-            p.setFont(font());
-            p.drawText(QRect(x + 32, y, pathWidth - 32, line), Qt::AlignLeft | Qt::AlignVCenter,
-                       fm.elidedText(text, Qt::ElideRight, pathWidth - 32));
-            y += line;
-        };
-        entry(pathTexts[0], [&](QPointF c) {
-            p.setPen(QPen(doc::palette::path, 3.5));
-            p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
-        });
-        entry(pathTexts[1], [&](QPointF c) {
-            p.setPen(QPen(doc::palette::path, 2));
-            p.setBrush(Qt::white);
-            const QRectF badge(c - QPointF(10, line / 2.0 - 1), QSizeF(20, line - 2));
-            p.drawRoundedRect(badge, 7, 7);
-            p.drawText(badge, Qt::AlignCenter, QStringLiteral("1"));
-        });
-        entry(pathTexts[2], [&](QPointF c) {
-            p.setPen(QPen(Qt::white, 2));
-            p.setBrush(doc::palette::robot);
-            p.drawEllipse(c, 6, 6);
-        });
+        drawEntries(x, top, pathWidth, 1);
         right = x - 8;
     }
 

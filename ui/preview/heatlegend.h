@@ -20,6 +20,11 @@ public:
     void setHeat(const HeatValues &heat);
     void setTime(Seconds t);
     void setPathShown(bool shown);
+    /// Whether the live robot's plan (a replanned path, drawn over the preview's) is on the floor.
+    void setRobotPathShown(bool shown);
+    bool isRobotPathShown() const { return m_robotPath; }
+    /// The texts of the path's entries shown now, top to bottom.
+    QStringList pathEntries() const;
     /// A line under the title: "planning…", "no plan: …" (empty: none).
     void setNote(const QString &note);
     /// Whether the heatmap part is shown (the scale bar always is).
@@ -39,17 +44,28 @@ public:
     /// where they fit side by side with a space between, else every other one, else the ends.
     static std::vector<TickLabel> tickLabels(double max, const QRect &bar, const QFontMetrics &fm);
     QSize sizeHint() const override;
+    bool hasHeightForWidth() const override { return true; }
+    int heightForWidth(int width) const override;
+    /// Whether, this wide, the path's entries go under the colour scale rather than beside it.
+    bool pathBelow(int width) const;
     QSize minimumSizeHint() const override;
 
 protected:
     void paintEvent(QPaintEvent *event) override;
 
 private:
+    struct PathEntry
+    {
+        QString text;
+        enum class Symbol { Path, Badge, Robot, RobotPlan } symbol;
+    };
+    std::vector<PathEntry> pathSymbols() const;
     void paintScale(QPainter &p, const QRect &box) const;
 
     HeatValues m_heat;
     Seconds m_time = 0;
     bool m_path = false;
+    bool m_robotPath = false;
     bool m_heatShown = true;
     double m_ppm = 20;
     QString m_note;

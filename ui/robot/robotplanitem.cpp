@@ -8,13 +8,18 @@ namespace musb::ui {
 RobotPlanItem::RobotPlanItem(QGraphicsItem *parent)
     : QGraphicsPathItem(parent)
 {
-    QPen pen(QColor(0x7b, 0x2f, 0xbf), 3, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin);
-    pen.setCosmetic(true); // the same width at any zoom
-    setPen(pen);
+    setPen(linePen());
     setBrush(Qt::NoBrush);
     setAcceptedMouseButtons(Qt::NoButton);
     setZValue(490); // over the preview's path, under the robot
     setVisible(false);
+}
+
+QPen RobotPlanItem::linePen()
+{
+    QPen pen(QColor(0x7b, 0x2f, 0xbf), 3, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin);
+    pen.setCosmetic(true); // the same width at any zoom
+    return pen;
 }
 
 void RobotPlanItem::setPlanPath(const QPolygonF &path)

@@ -16,6 +16,8 @@ public:
     /// Shows path (map frame, metres); an empty path hides the item.
     void setPlanPath(const QPolygonF &path);
     const QPolygonF &planPath() const { return m_path; }
+    /// Its dashed purple line, which the legend under the canvas shows too.
+    static QPen linePen();
     /// How many plans it has shown (the first and each replan).
     int plansShown() const { return m_plans; }
 

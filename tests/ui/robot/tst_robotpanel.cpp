@@ -7,10 +7,16 @@
 #include "../../robotlink/processmemory.h"
 #include "../studiotestsupport.h"
 
+#include "analysis/simulationoverlayitem.h"
+#include "analysis/simulationpanel.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "editing/editordocument.h"
 #include "homesession.h"
+#include "language.h"
+#include "mainwindow.h"
+#include "preview/heatlegend.h"
+#include "preview/previewoverlay.h"
 #include "robot/linklogview.h"
 #include "preview/previewcontroller.h"
 #include "robot/robotdock.h"
@@ -89,6 +95,8 @@ private slots:
     void poseFloodKeepsGuiResponsive();
     void settingsPersist();
     void dockInstalled();
+    void aLiveRobotTakesTheFloorFromASimulation_data();
+    void aLiveRobotTakesTheFloorFromASimulation();
 
 private:
     std::unique_ptr<RobotPanel> newPanel(quint16 port, const QString &scheme = QStringLiteral("ws"));
@@ -658,6 +666,69 @@ void TestRobotPanel::dockInstalled()
     QTRY_VERIFY_WITH_TIMEOUT(preview.current() && preview.current()->hasPlan() && preview.current()->query.find == q.find, 80000);
     QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QLabel *>(QStringLiteral("robotQuery"))->text().contains(QStringLiteral("14:30")), 20000); // in the locale's time format
     QVERIFY(panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"))->isEnabled());
+}
+
+void TestRobotPanel::aLiveRobotTakesTheFloorFromASimulation_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("de") << QStringLiteral("de");
+}
+
+// Issue 29, item 4: a finished simulation was left drawn over the live robot (two "Robot" labels),
+// and the robot's replanned path, purple, was not in the legend.
+void TestRobotPanel::aLiveRobotTakesTheFloorFromASimulation()
+{
+    QFETCH(QString, language);
+    Language::setChosen(language);
+    QCOMPARE(Language::install(*qApp), language);
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 20)));
+    MainWindow window;
+    window.setInteractive(false);
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.document()->reset(doc::documentFor(defaultHome()));
+    window.fitToFloor();
+    window.preview()->setQuery(query({"r24", "r23", "r17"}, 14 * kHour, 45));
+    QTRY_VERIFY_WITH_TIMEOUT(window.preview()->current() && window.preview()->current()->hasPlan(), 80000);
+
+    auto *simulation = window.findChild<SimulationPanel *>();
+    QVERIFY(simulation && simulation->overlay());
+    simulation->runSimulation();
+    QTRY_VERIFY_WITH_TIMEOUT(simulation->currentRun() != nullptr, 30000);
+    QVERIFY(simulation->overlay()->isVisible());
+
+    auto *panel = window.findChild<RobotPanel *>();
+    QVERIFY(panel);
+    panel->setLinkTimings(fastLink());
+    panel->findChild<QLineEdit *>(QStringLiteral("robotUrl"))->setText(QStringLiteral("ws://127.0.0.1:%1").arg(port));
+    QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("robotConnect")), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+    QVERIFY2(!simulation->overlay()->isVisible(), "the simulation is still drawn beside the live robot");
+    QVERIFY(!window.previewOverlay()->isSimulationShown());
+    HeatLegend *legend = window.previewOverlay()->legend();
+    QVERIFY(!legend->isRobotPathShown());
+
+    QPushButton *dispatch = panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"));
+    QTRY_VERIFY_WITH_TIMEOUT(dispatch->isEnabled(), 20000);
+    QTest::mouseClick(dispatch, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(legend->isRobotPathShown(), 20000);
+    const QString entry = QCoreApplication::translate("musb::ui::HeatLegend", "robot's plan, replanned after each find");
+    QVERIFY2(legend->pathEntries().contains(entry), qPrintable(legend->pathEntries().join(QStringLiteral(" / "))));
+    // shown beside the colour scale, or under it on a narrow canvas, never cut off
+    QVERIFY(legend->width() < legend->sizeHint().width() ? legend->pathBelow(legend->width()) : !legend->pathBelow(legend->width()));
+    QTRY_VERIFY(legend->height() >= legend->heightForWidth(legend->width()));
+    QTest::qWait(200);
+    QVERIFY(window.grab().save(shotsDir() + QStringLiteral("/robot-legend-%1-1366x768.png").arg(language)));
+    // Playing the simulation again brings it back.
+    simulation->setPlaying(true);
+    QVERIFY(simulation->overlay()->isVisible());
+    simulation->setPlaying(false);
+    panel->cancelSearch();
+    Language::setChosen(QString());
 }
 
 QTEST_MAIN(TestRobotPanel)
