@@ -236,21 +236,39 @@ void ResidentsPanel::commit(const QString &text, const std::function<void(musb::
     m_doc->undoStack()->push(new doc::ChangeResident(m_doc, text, m_current, std::move(r), mergeKey));
 }
 
-void ResidentsPanel::commitAbsences()
+// An absence's From moved past its To takes the To along, keeping the absence as long as it was
+// (as a calendar moves an event's end with its start), and says so; a To before its From is
+// refused with the reason.
+void ResidentsPanel::commitAbsences(int editedRow, int editedColumn)
 {
     if (m_updating || m_current < 0)
         return;
+    const musb::Resident &before = m_doc->home().residents[static_cast<size_t>(m_current)];
+    QString moved;
     std::vector<musb::Absence> absences;
     for (int row = 0; row < m_absences->rowCount(); ++row) {
         const auto from = musb::Date::parse(m_absences->item(row, From)->text().trimmed().toStdString());
-        const auto to = musb::Date::parse(m_absences->item(row, To)->text().trimmed().toStdString());
-        if (!from || !to || *to < *from) {
-            emit message(tr("Absences run from a date to a date, YYYY-MM-DD, the end not before the start."));
+        auto to = musb::Date::parse(m_absences->item(row, To)->text().trimmed().toStdString());
+        if (!from || !to) {
+            emit message(tr("Absences run from a date to a date, written YYYY-MM-DD."));
+            return refreshForm();
+        }
+        if (*to < *from && row == editedRow && editedColumn == From && size_t(row) < before.absent.size()) {
+            const musb::Absence &was = before.absent[size_t(row)];
+            to = musb::Date::fromDaysSinceEpoch(from->daysSinceEpoch() + (was.to.daysSinceEpoch() - was.from.daysSinceEpoch()));
+            moved = tr("The absence now ends on %1: its end moved with its start, keeping its length.")
+                        .arg(QString::fromStdString(to->toString()));
+        }
+        if (*to < *from) {
+            emit message(tr("An absence cannot end before it starts: %1 is before %2. The dates were put back.")
+                             .arg(QString::fromStdString(to->toString()), QString::fromStdString(from->toString())));
             return refreshForm();
         }
         absences.push_back({*from, *to, m_absences->item(row, Reason)->text().trimmed().toStdString()});
     }
     commit(tr("Change absences"), [&](musb::Resident &r) { r.absent = absences; });
+    if (!moved.isEmpty())
+        emit message(moved);
 }
 
 QString ResidentsPanel::freePrivateRoom() const

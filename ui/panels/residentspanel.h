@@ -49,7 +49,7 @@ private:
     void refreshList();
     void refreshForm();
     void commit(const QString &text, const std::function<void(musb::Resident &)> &change, int mergeKey = -1);
-    void commitAbsences();
+    void commitAbsences(int row, int column);
     /// The first private room no resident has (empty: none).
     QString freePrivateRoom() const;
     /// A new 4 m × 4 m private room beside the floor, with an id and a name no feature has;

@@ -14,6 +14,9 @@
 #include "tools/rectangletool.h"
 
 #include <QComboBox>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QUndoStack>
 #include <QPushButton>
 #include <QStandardItemModel>
 #include <QStandardPaths>
@@ -144,6 +147,38 @@ private slots:
         for (const Region &r : home().regions)
             QVERIFY2(names.insert(r.name).second, r.name.c_str());
         QVERIFY(doc()->uniqueRegionName(QStringLiteral("Room %1"), 1) != QStringLiteral("Room 1"));
+    }
+
+    // Issue 29, item 6: a From typed past its To was silently undone. The To moves along, the
+    // absence keeping its length, and the panel says so; a To before its From is refused, with why.
+    void anAbsencesFromPastItsToTakesTheToAlong()
+    {
+        doc::HomeDocument d = doc()->document();
+        d.home.residents[0].absent = {{Date{2024, 3, 4}, Date{2024, 3, 6}, "hospital"}};
+        doc()->reset(std::move(d));
+        panel()->setCurrentResident(0);
+        auto *table = panel()->findChild<QTableWidget *>();
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), 1);
+        QSignalSpy said(panel(), &ResidentsPanel::message);
+        const int steps = doc()->undoStack()->count();
+        table->item(0, 0)->setText(QStringLiteral("2024-03-10")); // as typed into the cell
+        const Absence &moved = home().residents[0].absent.at(0);
+        QCOMPARE(moved.from.toString(), std::string("2024-03-10"));
+        QCOMPARE(moved.to.toString(), std::string("2024-03-12"));
+        QCOMPARE(moved.reason, std::string("hospital"));
+        QCOMPARE(doc()->undoStack()->count(), steps + 1);
+        QCOMPARE(table->item(0, 1)->text(), QStringLiteral("2024-03-12"));
+        QVERIFY(!said.isEmpty());
+        QVERIFY2(said.last().at(0).toString().contains(QStringLiteral("2024-03-12")), qPrintable(said.last().at(0).toString()));
+        // an end before the start: refused, the reason given, nothing changed
+        table->item(0, 1)->setText(QStringLiteral("2024-03-01"));
+        QCOMPARE(home().residents[0].absent.at(0).to.toString(), std::string("2024-03-12"));
+        QCOMPARE(doc()->undoStack()->count(), steps + 1);
+        QVERIFY2(said.last().at(0).toString().contains(QStringLiteral("cannot end before it starts")), qPrintable(said.last().at(0).toString()));
+        QCOMPARE(table->item(0, 1)->text(), QStringLiteral("2024-03-12"));
+        doc()->undoStack()->undo();
+        QCOMPARE(home().residents[0].absent.at(0).from.toString(), std::string("2024-03-04"));
     }
 };
 
