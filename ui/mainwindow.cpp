@@ -14,6 +14,7 @@
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
 #include "studiosession.h"
+#include "wheelguard.h"
 #include "panels/levelspanel.h"
 #include "panels/problemspanel.h"
 #include "preferencesdialog.h"
@@ -85,6 +86,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_overlay(new ToolOverlay)
 {
     initStudioResources();
+    WheelGuard::install();
     setObjectName(QStringLiteral("MainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/musb-studio.svg")));
     m_scene->addItem(m_overlay);

@@ -73,6 +73,7 @@ SimulationPanel::SimulationPanel(FloorScene *scene, QWidget *parent)
                               "robot looked); musb: the planner as the paper has it; musb-memory: the paper's with a "
                               "memory of where it looked; wiw: Weighted Informed Walk; random: Random Walk; oracle: "
                               "sees where everyone truly is — the limit, in simulation only"));
+    m_seed->setObjectName(QStringLiteral("SimulationSeed"));
     m_seed->setRange(0, 1'000'000'000);
     m_seed->setValue(1);
     m_seed->setToolTip(tr("The same seed gives the same run (as musb simulate --seed)"));

@@ -1,6 +1,7 @@
 musb_add_test(tst_mainwindow SOURCES tst_mainwindow.cpp LIBS musb_ui)
 musb_add_test(tst_session SOURCES tst_session.cpp LIBS musb_ui)
 musb_add_test(tst_firstview SOURCES tst_firstview.cpp LIBS musb_ui)
+musb_add_test(tst_wheel SOURCES tst_wheel.cpp LIBS musb_ui)
 musb_add_test(tst_studiolevels SOURCES tst_studiolevels.cpp LIBS musb_ui TIMEOUT 180)
 musb_add_test(tst_firsthour SOURCES tst_firsthour.cpp LIBS musb_ui TIMEOUT 180)
 if(TARGET musb_store)
