@@ -26,6 +26,7 @@ DatabaseDialog::DatabaseDialog(QWidget *parent)
     , m_location(new QLineEdit)
     , m_password(new QLineEdit)
     , m_passwordLabel(new QLabel(tr("Password")))
+    , m_error(new QLabel)
 {
     setWindowTitle(tr("Open from database"));
     setObjectName(QStringLiteral("DatabaseDialog"));
@@ -34,7 +35,12 @@ DatabaseDialog::DatabaseDialog(QWidget *parent)
     m_location->setMinimumWidth(420);
     m_password->setObjectName(QStringLiteral("DatabasePassword"));
     m_password->setEchoMode(QLineEdit::Password);
-    m_password->setPlaceholderText(tr("only if the server asks for one; not stored"));
+    m_password->setPlaceholderText(tr("only if the server asks for one"));
+    m_error->setObjectName(QStringLiteral("DatabaseError"));
+    m_error->setWordWrap(true);
+    m_error->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_error->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_error->hide();
     auto *browse = new QPushButton(tr("Browse…"));
     auto *row = new QHBoxLayout;
     row->addWidget(m_location, 1);
@@ -50,6 +56,7 @@ DatabaseDialog::DatabaseDialog(QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(hint);
+    layout->addWidget(m_error);
     layout->addWidget(buttons);
 
     connect(browse, &QPushButton::clicked, this, [this] {
@@ -98,10 +105,20 @@ bool DatabaseDialog::asksPassword() const
     return isPostgresUrl(m_location->text());
 }
 
+void DatabaseDialog::showError(const QString &error)
+{
+    m_error->setText(error);
+    m_error->setVisible(!error.isEmpty());
+}
+
 void DatabaseDialog::update()
 {
-    m_password->setVisible(asksPassword());
-    m_passwordLabel->setVisible(asksPassword());
+    // Always there, so that a PostgreSQL user sees where the password goes before typing the URL.
+    m_password->setEnabled(asksPassword() || m_location->text().trimmed().isEmpty());
+    m_passwordLabel->setEnabled(m_password->isEnabled());
+    m_password->setPlaceholderText(m_location->text().trimmed().isEmpty() || asksPassword()
+                                       ? tr("for PostgreSQL, if the server asks for one")
+                                       : tr("a SQLite file needs none"));
 }
 
 } // namespace musb::ui

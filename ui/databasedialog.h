@@ -22,8 +22,11 @@ public:
     /// The database without its password: a file path or postgresql://user@host:port/db.
     QString location() const;
     QString password() const;
-    /// Whether the password field is offered (PostgreSQL URLs only).
+    /// Whether the password is asked for (PostgreSQL URLs only; the field is always shown, and
+    /// enabled for those).
     bool asksPassword() const;
+    /// Why the last try failed, shown above the buttons; the fields keep what was typed.
+    void showError(const QString &error);
     /// A URL with its password removed (the text as typed otherwise), and that password.
     static QString withoutPassword(const QString &text, QString *password = nullptr);
 
@@ -33,6 +36,7 @@ private:
     QLineEdit *m_location;
     QLineEdit *m_password;
     QLabel *m_passwordLabel;
+    QLabel *m_error;
 };
 
 } // namespace musb::ui

@@ -302,9 +302,21 @@ void HomeSession::openFromDatabase()
     const StudioSession::Source last = StudioSession::lastSource();
     if (last.kind == StudioSession::Source::Kind::Database)
         dialog.setLocation(last.location);
-    if (dialog.exec() != QDialog::Accepted || dialog.location().isEmpty())
-        return;
-    openDatabase(dialog.location(), dialog.password());
+    askForDatabase(dialog);
+}
+
+// Until it opens or the user gives up: after a failure the dialog comes back with the reason and
+// with what was typed, the URL and the password too.
+bool HomeSession::askForDatabase(DatabaseDialog &dialog)
+{
+    while (dialog.exec() == QDialog::Accepted && !dialog.location().isEmpty()) {
+        QString error;
+        std::unique_ptr<DatabaseHome> db = DatabaseHome::connect(dialog.location(), dialog.password(), &error);
+        if (db)
+            return adoptDatabase(std::move(db), QString());
+        dialog.showError(tr("Cannot open the database: %1").arg(error));
+    }
+    return false;
 }
 
 bool HomeSession::openDatabase(const QString &location, const QString &password, const QString &homeName)
@@ -384,8 +396,7 @@ bool HomeSession::reopenLast()
         if (!reopened && m_interactive) {
             DatabaseDialog dialog(m_window);
             dialog.setLocation(source.location);
-            if (dialog.exec() == QDialog::Accepted)
-                reopened = openDatabase(dialog.location(), dialog.password());
+            reopened = askForDatabase(dialog);
         }
     }
     if (!reopened && !openedDefault)

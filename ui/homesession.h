@@ -26,6 +26,7 @@ class Store;
 namespace musb::ui {
 
 class Autosaver;
+class DatabaseDialog;
 class DatabaseHome;
 
 class HomeSession final : public QObject
@@ -111,6 +112,7 @@ signals:
 
 private:
     bool adoptDatabase(std::unique_ptr<DatabaseHome> db, const QString &homeName);
+    bool askForDatabase(DatabaseDialog &dialog);
     bool offerReload(const QString &why);
     void forgetDatabase();
     void adopt(const QString &path);

@@ -6,6 +6,7 @@
 #include "editing/editordocument.h"
 #include "document/homefile.h"
 #include "homesession.h"
+#include "language.h"
 #include "mainwindow.h"
 #include "../studiotestsupport.h"
 #include "store/store.h"
@@ -13,7 +14,11 @@
 
 #include <QDirIterator>
 #include <QFile>
+#include <QDialogButtonBox>
+#include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
+#include <QTimer>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -104,6 +109,64 @@ private slots:
         const QString settings = allSettings();
         QVERIFY(!settings.isEmpty());
         QVERIFY2(!settings.contains(QLatin1String("typed-Pw")) && !settings.contains(QLatin1String("s3cret")), qPrintable(settings));
+    }
+
+    // Issue 29, item 6: the password field is there before a URL is typed, and after a failure the
+    // dialog comes back with the reason and with what was typed, the password too.
+    void theDialogKeepsWhatWasTypedAfterAnError_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("de") << QStringLiteral("de");
+    }
+    void theDialogKeepsWhatWasTypedAfterAnError()
+    {
+        QFETCH(QString, language);
+        Language::setChosen(language);
+        QCOMPARE(Language::install(*qApp), language);
+        const QString url = QStringLiteral("postgresql://nurse@127.0.0.1:1/care");
+        QSettings().remove(QStringLiteral("session/source")); // a first database: the dialog opens empty
+        auto w = newWindow();
+        w->setInteractive(true);
+        int shown = 0;
+        QStringList seen; // what the second showing held
+        bool answered = false; // this showing of the dialog
+        QTimer poll;
+        connect(&poll, &QTimer::timeout, this, [&] {
+            auto *dialog = qobject_cast<DatabaseDialog *>(QApplication::activeModalWidget());
+            if (!dialog || !dialog->isVisible() || answered)
+                return;
+            answered = true;
+            if (!dialog->property("watched").toBool()) {
+                dialog->setProperty("watched", true);
+                connect(dialog, &QDialog::finished, this, [&] { answered = false; });
+            }
+            auto *location = dialog->findChild<QLineEdit *>(QStringLiteral("DatabaseLocation"));
+            auto *password = dialog->findChild<QLineEdit *>(QStringLiteral("DatabasePassword"));
+            auto *error = dialog->findChild<QLabel *>(QStringLiteral("DatabaseError"));
+            if (++shown == 1) {
+                seen << (password->isVisible() && password->isEnabled() ? QStringLiteral("field") : QStringLiteral("no field"));
+                location->setText(url);
+                password->setText(QStringLiteral("typed-Pw"));
+                dialog->accept();
+            } else {
+                seen << location->text() << password->text() << (error->isVisible() ? error->text() : QString());
+                dialog->grab().save(test::shotsDir() + QStringLiteral("/database-error-%1.png").arg(language));
+                dialog->reject();
+            }
+        });
+        poll.start(50);
+        w->session()->openFromDatabase();
+        poll.stop();
+        w->setInteractive(false);
+        QCOMPARE(shown, 2);
+        QCOMPARE(seen.value(0), QStringLiteral("field"));
+        QCOMPARE(seen.value(1), url);
+        QCOMPARE(seen.value(2), QStringLiteral("typed-Pw"));
+        QVERIFY2(seen.value(3).contains(QLatin1String("127.0.0.1")) || seen.value(3).contains(QLatin1String("connect")),
+                 qPrintable(seen.value(3)));
+        QVERIFY(!seen.value(3).contains(QLatin1String("typed-Pw")));
+        Language::setChosen(QString());
     }
 
     // Two workstations on one home: the second save is refused; "copy" keeps both, "reload" takes
