@@ -198,6 +198,15 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     connect(close, &QPushButton::clicked, this, &ExperimentDialog::reject);
     m_runButton->setDefault(true);
     setRunning(false);
+    // The bar shows the count of the grid about to run, and follows the fields (it said "0 of 100
+    // runs", its default range, before a run of thousands).
+    connect(m_ns, &QLineEdit::textChanged, this, &ExperimentDialog::showGridCount);
+    connect(m_deadlines, &QLineEdit::textChanged, this, &ExperimentDialog::showGridCount);
+    connect(m_runs, &QSpinBox::valueChanged, this, &ExperimentDialog::showGridCount);
+    connect(m_days, &QSpinBox::valueChanged, this, &ExperimentDialog::showGridCount);
+    for (QCheckBox *box : m_strategies)
+        connect(box, &QCheckBox::toggled, this, &ExperimentDialog::showGridCount);
+    showGridCount();
     resize(1200, 760);
 }
 
@@ -291,7 +300,7 @@ void ExperimentDialog::start()
             }
         },
         [this, outcome] { finished(outcome->result, outcome->error); });
-    const int total = int(o->strategies.size() * o->ns.size() * o->deadlinesMin.size()) * o->runs;
+    const int total = gridRuns(*o);
     m_progress->setFormat(tr("%v of %m runs"));
     m_progress->setRange(0, total);
     m_progress->setValue(0);
@@ -433,6 +442,29 @@ void ExperimentDialog::fillTable(const std::vector<Table2Row> &rows)
         m_table->setItem(i, 6, cell(known ? QString::number(paper->regions[column]) : QStringLiteral("–")));
         const QColor colour = doc::ExperimentChart::strategyColour(t.strategy);
         m_table->item(i, 0)->setForeground(colour.darker(120));
+    }
+}
+
+int ExperimentDialog::gridRuns(const ExperimentOptions &grid)
+{
+    return int(grid.strategies.size() * grid.ns.size() * grid.deadlinesMin.size()) * grid.runs;
+}
+
+void ExperimentDialog::showGridCount()
+{
+    if (m_thread)
+        return;
+    const std::optional<ExperimentOptions> o = options(nullptr);
+    m_progress->setValue(0);
+    if (!o) {
+        m_progress->setRange(0, 1);
+        m_progress->setFormat(tr("the grid's fields are not complete"));
+    } else if (m_days->value() > 1) {
+        m_progress->setRange(0, m_days->value());
+        m_progress->setFormat(tr("%v of %m days, %n run(s) a day", nullptr, gridRuns(*o)));
+    } else {
+        m_progress->setRange(0, gridRuns(*o));
+        m_progress->setFormat(tr("%v of %m runs"));
     }
 }
 

@@ -57,6 +57,8 @@ public:
     std::shared_ptr<const ExperimentResult> result() const { return m_result; }
     /// The options the fields describe; nullopt and *error when a field does not parse.
     std::optional<ExperimentOptions> options(QString *error) const;
+    /// The simulations one day of this grid runs: strategies × N × deadlines × runs.
+    static int gridRuns(const ExperimentOptions &grid);
 
     /// The CSV of `musb experiment --csv` (one row per run); false and *error on failure.
     bool exportCsv(const QString &path, QString *error = nullptr) const;
@@ -83,6 +85,8 @@ private:
     /// Table 2's rows, with the paper's figures where it has them.
     void fillTable(const std::vector<Table2Row> &rows);
     void setRunning(bool running);
+    /// Before a run, the bar counts what the grid in the fields is about to run.
+    void showGridCount();
     void chooseCsv();
     void choosePng();
     /// Asks for a file (title, suggested name, filter) and writes it with write; says so if that fails.

@@ -11,6 +11,7 @@
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "editing/editordocument.h"
+#include "language.h"
 #include "document/homefile.h"
 #include "simulation/experiment.h"
 #include "preview/previewcontroller.h"
@@ -246,6 +247,35 @@ private slots:
         panel.show();
         QVERIFY(QTest::qWaitForWindowExposed(&panel));
         QVERIFY(panel.grab().save(shot(QStringLiteral("playback-panel.png"))));
+    }
+
+    // Issue 29, item 6: before a run the bar said "0 of 100 runs" (its default range) whatever
+    // the grid; it counts the grid in the fields, and follows them.
+    void experimentShowsTheGridsCountBeforeARun()
+    {
+        Language::setChosen(QStringLiteral("en")); // as the studio starts: "6 runs", not "6 run(s)"
+        QCOMPARE(Language::install(*qApp), QStringLiteral("en"));
+        ExperimentDialog dialog(m_pre);
+        const auto expected = [&dialog] {
+            QString error;
+            const std::optional<ExperimentOptions> o = dialog.options(&error);
+            return o ? int(o->strategies.size() * o->ns.size() * o->deadlinesMin.size()) * o->runs : -1;
+        };
+        const int paper = expected();
+        QVERIFY(paper > 100);
+        QCOMPARE(dialog.progressBar()->maximum(), paper);
+        QCOMPARE(dialog.progressBar()->text(), QStringLiteral("0 of %1 runs").arg(paper));
+        dialog.nsEdit()->setText(QStringLiteral("5, 10"));
+        dialog.runsBox()->setValue(7);
+        dialog.strategyBox(QStringLiteral("oracle"))->setChecked(true);
+        const int changed = expected();
+        QVERIFY(changed != paper);
+        QCOMPARE(dialog.progressBar()->text(), QStringLiteral("0 of %1 runs").arg(changed));
+        dialog.deadlinesEdit()->setText(QStringLiteral("ten"));
+        QCOMPARE(dialog.progressBar()->text(), QStringLiteral("the grid's fields are not complete"));
+        dialog.deadlinesEdit()->setText(QStringLiteral("10, 20"));
+        dialog.daysBox()->setValue(3);
+        QCOMPARE(dialog.progressBar()->text(), QStringLiteral("0 of 3 days, %1 runs a day").arg(expected()));
     }
 
     void experimentSmallGrid()
