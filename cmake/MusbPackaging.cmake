@@ -26,6 +26,6 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/musb-studio")
 # Debian 12's own package names, listed rather than taken from dpkg-shlibdeps so that a build
 # with sanitizers or from a non-Debian Qt still yields the dependencies of the Debian build.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libqt6core6 (>= 6.4), libqt6gui6 (>= 6.4), libqt6widgets6 (>= 6.4), libqt6svg6 (>= 6.4), libqt6sql6 (>= 6.4), libqt6sql6-sqlite (>= 6.4), libqt6network6 (>= 6.4), libqt6websockets6 (>= 6.4), libqt6printsupport6 (>= 6.4), libical3 (>= 3.0)")
+    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libqt6core6 (>= 6.4), libqt6gui6 (>= 6.4), libqt6widgets6 (>= 6.4), libqt6svg6 (>= 6.4), libqt6sql6 (>= 6.4), libqt6sql6-sqlite (>= 6.4), libqt6network6 (>= 6.4), libqt6websockets6 (>= 6.4), libqt6printsupport6 (>= 6.4), libical3 (>= 3.0), libqt6keychain1 (>= 0.13)")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libqt6sql6-psql, qt6-translations-l10n") # Qt's own dialogs in German
 include(CPack)

@@ -7,8 +7,11 @@ file(GLOB MUSB_UI_SOURCES CONFIGURE_DEPENDS
 add_library(musb_ui STATIC ${MUSB_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/musb-studio.qrc)
 set_target_properties(musb_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(musb_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
+# QtKeychain keeps the robot's token and database passwords in the desktop's keychain (Secret
+# Service, KWallet), never in the settings file; without one the studio remembers none (ui/keychain.h).
+find_package(Qt6Keychain REQUIRED)
 target_link_libraries(musb_ui PUBLIC musb_editing musb_rendering musb_calendar musb_store musb_robotlink
-                      Qt6::Widgets Qt6::PrintSupport)
+                      Qt6::Widgets Qt6::PrintSupport qt6keychain)
 # Boost.Geometry and Qt Widgets headers dominate compile time on this 2-core machine.
 musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} ${MUSB_PCH_WIDGETS})
 

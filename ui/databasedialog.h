@@ -1,7 +1,7 @@
 #pragma once
 // File → Open from database…: a SQLite file or a postgresql:// URL, and the password when the
-// server wants one. The password is kept only while connecting: never in the settings, the
-// recent list or the URL shown again.
+// server wants one. The password is never in the settings, the recent list or the URL shown
+// again; once the database opens it goes to the desktop's keychain, if there is one (HomeSession).
 
 #include <QDialog>
 
@@ -11,7 +11,7 @@ class QLineEdit;
 namespace musb::ui {
 
 /// Asks where the database is. location() is what the user typed with any password taken out of
-/// it (remembered in the settings); password() is the one typed or in the URL (not remembered).
+/// it (remembered in the settings); password() is the one typed or in the URL (kept only in the keychain).
 class DatabaseDialog final : public QDialog
 {
     Q_OBJECT

@@ -3,6 +3,7 @@
 #include "autosaver.h"
 #include "databasedialog.h"
 #include "databasehome.h"
+#include "keychain.h"
 #include "studiosession.h"
 
 #include "document/homefile.h"
@@ -312,8 +313,12 @@ bool HomeSession::askForDatabase(DatabaseDialog &dialog)
     while (dialog.exec() == QDialog::Accepted && !dialog.location().isEmpty()) {
         QString error;
         std::unique_ptr<DatabaseHome> db = DatabaseHome::connect(dialog.location(), dialog.password(), &error);
-        if (db)
-            return adoptDatabase(std::move(db), QString());
+        if (db) {
+            const bool opened = adoptDatabase(std::move(db), QString());
+            if (opened && !dialog.password().isEmpty())
+                rememberPassword(m_database->display(), dialog.password()); // the key a restart reopens
+            return opened;
+        }
         dialog.showError(tr("Cannot open the database: %1").arg(error));
     }
     return false;
@@ -328,6 +333,31 @@ bool HomeSession::openDatabase(const QString &location, const QString &password,
         return false;
     }
     return adoptDatabase(std::move(db), homeName);
+}
+
+namespace {
+QString passwordKey(const QString &location)
+{
+    return QStringLiteral("database/") + location;
+}
+} // namespace
+
+void HomeSession::rememberPassword(const QString &location, const QString &password)
+{
+    Keychain::write(passwordKey(location), password, this, [this](const QString &why) {
+        if (!why.isEmpty())
+            emit message(tr("The database password is not remembered: the desktop's keychain cannot be reached (%1). "
+                            "It will be asked for again after a restart.")
+                             .arg(why),
+                         15000);
+    });
+}
+
+QString HomeSession::rememberedPassword(const QString &location)
+{
+    if (!DatabaseDialog::withoutPassword(location).startsWith(QLatin1String("postgres"), Qt::CaseInsensitive))
+        return {};
+    return Keychain::readNow(passwordKey(location)).value_or(QString());
 }
 
 bool HomeSession::reloadFromDatabase()
@@ -389,9 +419,10 @@ bool HomeSession::reopenLast()
     else if (source.kind == StudioSession::Source::Kind::Database && source.location == store::HomeLoader::defaultDatabase())
         reopened = (openedDefault = openDefault()) && m_database;
     else if (source.kind == StudioSession::Source::Kind::Database) {
-        // A password is never remembered: the URL may work without (PGPASSWORD, trust), else ask.
+        // The password from the keychain, if the desktop has one; else the URL may work without
+        // (PGPASSWORD, trust); else ask.
         const bool interactive = std::exchange(m_interactive, false);
-        reopened = openDatabase(source.location, QString());
+        reopened = openDatabase(source.location, rememberedPassword(source.location));
         m_interactive = interactive;
         if (!reopened && m_interactive) {
             DatabaseDialog dialog(m_window);

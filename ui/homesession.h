@@ -73,6 +73,11 @@ public:
     /// Opens a home of a database (a SQLite file or a postgresql:// URL; password may be empty,
     /// and is kept nowhere): the one named, the only one, or (interactive) the one the user picks.
     bool openDatabase(const QString &location, const QString &password, const QString &homeName = {});
+    /// Keeps a database's password in the desktop's keychain, by its location (no password in it);
+    /// without a keychain it is not remembered, and message() says so.
+    void rememberPassword(const QString &location, const QString &password);
+    /// What the keychain holds for the location; "" when nothing, or there is no keychain.
+    static QString rememberedPassword(const QString &location);
     /// The home opened from the database, as stored now; the unsaved edits are dropped.
     bool reloadFromDatabase();
     /// A start without a file: reopens what was open last (a file or a database), else

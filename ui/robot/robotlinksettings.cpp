@@ -21,7 +21,6 @@ RobotLinkSettings RobotLinkSettings::load()
     RobotLinkSettings r;
     r.url = s.value(QStringLiteral("robot/url"), r.url).toString();
     r.nav2 = robot::parseNav2Layout(s.value(QStringLiteral("robot/nav2")).toString()).value_or(robot::Nav2Layout::Off);
-    r.token = s.value(QStringLiteral("robot/token")).toString();
     r.caFile = s.value(QStringLiteral("robot/ca_file")).toString();
     r.autoReplan = s.value(QStringLiteral("robot/auto_replan"), true).toBool();
     return r;
@@ -32,9 +31,23 @@ void RobotLinkSettings::save() const
     QSettings s;
     s.setValue(QStringLiteral("robot/url"), url);
     s.setValue(QStringLiteral("robot/nav2"), robot::nav2LayoutName(nav2));
-    s.setValue(QStringLiteral("robot/token"), token);
+    s.remove(QStringLiteral("robot/token")); // never in plain text
     s.setValue(QStringLiteral("robot/ca_file"), caFile);
     s.setValue(QStringLiteral("robot/auto_replan"), autoReplan);
+}
+
+QString RobotLinkSettings::tokenKey()
+{
+    return QStringLiteral("robot/token");
+}
+
+QString RobotLinkSettings::takeLegacyToken()
+{
+    QSettings s;
+    const QString token = s.value(QStringLiteral("robot/token")).toString();
+    s.remove(QStringLiteral("robot/token"));
+    s.sync();
+    return token;
 }
 
 QString RobotLinkSettings::urlProblem() const

@@ -1,6 +1,7 @@
 #pragma once
 // What the robot panel remembers between sessions (QSettings, group "robot"): the robot's URL,
-// the nav2 layout, the bearer token, the CA file, replanning, and the certificates the user accepted.
+// the nav2 layout, the CA file, replanning, and the certificates the user accepted. The bearer
+// token is not among them: it lives in the desktop's keychain (ui/keychain.h).
 
 #include "robotlink/rosbridgeclient.h"
 
@@ -15,12 +16,18 @@ struct RobotLinkSettings final
 {
     QString url = QStringLiteral("ws://127.0.0.1:9090");
     robot::Nav2Layout nav2 = robot::Nav2Layout::Off;
-    QString token;
+    QString token; ///< never saved with the rest: see tokenKey
+
     QString caFile;
     bool autoReplan = true;
 
     static RobotLinkSettings load();
     void save() const;
+
+    /// The token's key in the keychain.
+    static QString tokenKey();
+    /// A token an older version left in the settings file in plain text, removed from it; "" if none.
+    static QString takeLegacyToken();
 
     /// "" when the URL is usable, else what is wrong with it.
     QString urlProblem() const;

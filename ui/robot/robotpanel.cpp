@@ -3,6 +3,7 @@
 #include "buttonrows.h"
 #include "localeformat.h"
 
+#include "keychain.h"
 #include "linklogview.h"
 #include "searchreportview.h"
 
@@ -143,7 +144,7 @@ void RobotPanel::buildForm()
     const RobotLinkSettings s = RobotLinkSettings::load();
     m_url->setText(s.url);
     m_nav2->setCurrentIndex(m_nav2->findData(robot::nav2LayoutName(s.nav2)));
-    m_token->setText(s.token);
+    loadToken();
     m_caFile->setText(s.caFile);
     m_autoReplan->setChecked(s.autoReplan);
     // Saved as the user goes: the settings survive a crash of the session.
@@ -182,6 +183,12 @@ QWidget *RobotPanel::buildConnectionBox()
     m_token->setEchoMode(QLineEdit::PasswordEchoOnEdit);
     m_token->setPlaceholderText(tr("none"));
     form->addRow(tr("&Token"), m_token);
+    m_tokenNote = new QLabel(box);
+    m_tokenNote->setObjectName(QStringLiteral("robotTokenNote"));
+    m_tokenNote->setWordWrap(true);
+    m_tokenNote->setStyleSheet(QStringLiteral("color: #9a4000;"));
+    m_tokenNote->hide();
+    form->addRow(QString(), m_tokenNote);
 
     m_caFile = new QLineEdit(box);
     m_caFile->setObjectName(QStringLiteral("robotCaFile"));
@@ -306,7 +313,62 @@ RobotLinkSettings RobotPanel::formSettings() const
 
 void RobotPanel::saveForm()
 {
-    formSettings().save();
+    formSettings().save(); // without the token
+    if (m_token->text() != m_keptToken)
+        storeToken(m_token->text(), false);
+}
+
+// The token from the keychain; one an older version left in the settings file in plain text
+// leaves that file at once and goes to the keychain, or, without one, is kept for this session.
+void RobotPanel::loadToken()
+{
+    if (const QString legacy = RobotLinkSettings::takeLegacyToken(); !legacy.isEmpty()) {
+        m_token->setText(legacy);
+        storeToken(legacy, true);
+        return;
+    }
+    Keychain::read(RobotLinkSettings::tokenKey(), this, [this](const std::optional<QString> &token, const QString &) {
+        if (!token)
+            return; // nothing could have been remembered; the note shows once a token is typed
+        m_keptToken = *token;
+        if (m_token->text().isEmpty())
+            m_token->setText(*token);
+    });
+}
+
+void RobotPanel::storeToken(const QString &token, bool fromSettingsFile)
+{
+    if (token.isEmpty()) {
+        Keychain::forget(RobotLinkSettings::tokenKey());
+        m_keptToken.clear();
+        showTokenNote({});
+        return;
+    }
+    Keychain::write(RobotLinkSettings::tokenKey(), token, this, [this, token, fromSettingsFile](const QString &why) {
+        if (why.isEmpty()) {
+            m_keptToken = token;
+            showTokenNote({});
+            if (fromSettingsFile)
+                say(LogLevel::Info, tr("The robot's token was moved from the settings file, where it was in plain text, "
+                                       "to the desktop's keychain."));
+            return;
+        }
+        const QString note = fromSettingsFile
+                                 ? tr("The robot's token was in the settings file in plain text and is no longer stored there. "
+                                      "The desktop's keychain cannot be reached (%1), so the token is kept only until the "
+                                      "studio closes; type it again after a restart.")
+                                 : tr("Not remembered: the desktop's keychain cannot be reached (%1). The token is kept "
+                                      "only until the studio closes.");
+        showTokenNote(note.arg(why));
+        if (fromSettingsFile)
+            say(LogLevel::Warning, note.arg(why));
+    });
+}
+
+void RobotPanel::showTokenNote(const QString &note)
+{
+    m_tokenNote->setText(note);
+    m_tokenNote->setVisible(!note.isEmpty());
 }
 
 void RobotPanel::setLinkTimings(const RosbridgeClient::Settings &timings)

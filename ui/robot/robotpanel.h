@@ -120,6 +120,9 @@ private:
     QWidget *buildSearchBox();
     RobotLinkSettings formSettings() const;
     void saveForm();
+    void loadToken();
+    void storeToken(const QString &token, bool fromSettingsFile);
+    void showTokenNote(const QString &note);
     robot::RosbridgeClient::Settings clientSettings(const RobotLinkSettings &form) const;
     void onState(robot::RosbridgeClient::State state);
     void onPose(const robot::RobotPose &pose);
@@ -144,6 +147,8 @@ private:
     QLineEdit *m_url = nullptr;
     QComboBox *m_nav2 = nullptr;
     QLineEdit *m_token = nullptr;
+    QLabel *m_tokenNote = nullptr; ///< where the token is (not) remembered
+    QString m_keptToken;           ///< what the keychain holds
     QLineEdit *m_caFile = nullptr;
     QLabel *m_pinned = nullptr;
     QPushButton *m_forgetPin = nullptr;

@@ -13,6 +13,7 @@
 #include "studiosession.h"
 
 #include <QDirIterator>
+#include <QSignalSpy>
 #include <QFile>
 #include <QDialogButtonBox>
 #include <QLabel>
@@ -167,6 +168,23 @@ private slots:
                  qPrintable(seen.value(3)));
         QVERIFY(!seen.value(3).contains(QLatin1String("typed-Pw")));
         Language::setChosen(QString());
+    }
+
+    // Issue 29, item 7: a database password goes to the desktop's keychain or nowhere. Here, as
+    // on a desktop without one (no session bus), it is not remembered, and the status bar says so.
+    void aPasswordGoesToTheKeychainOrNowhere()
+    {
+        qunsetenv("DBUS_SESSION_BUS_ADDRESS");
+        const QString location = QStringLiteral("postgresql://nurse@127.0.0.1:1/care");
+        auto w = newWindow();
+        QSignalSpy said(w->session(), &HomeSession::message);
+        w->session()->rememberPassword(location, QStringLiteral("kc-Pw"));
+        QTRY_VERIFY(!said.isEmpty());
+        QVERIFY2(said.last().at(0).toString().contains(QLatin1String("not remembered")), qPrintable(said.last().at(0).toString()));
+        QCOMPARE(HomeSession::rememberedPassword(location), QString());
+        QVERIFY(w->close());
+        QSettings().sync();
+        QVERIFY2(!allSettings().contains(QLatin1String("kc-Pw")), qPrintable(allSettings()));
     }
 
     // Two workstations on one home: the second save is refused; "copy" keeps both, "reload" takes

@@ -94,6 +94,8 @@ private slots:
     void selfSignedCertificatePinned();
     void poseFloodKeepsGuiResponsive();
     void settingsPersist();
+    void theTokenIsNeverInTheSettingsFile();
+    void aPlainTextTokenLeavesTheSettingsFile();
     void dockInstalled();
     void aLiveRobotTakesTheFloorFromASimulation_data();
     void aLiveRobotTakesTheFloorFromASimulation();
@@ -109,6 +111,8 @@ private:
 
 void TestRobotPanel::initTestCase()
 {
+    // No session bus, hence no keychain: the token's fallback is what these tests see and check.
+    qunsetenv("DBUS_SESSION_BUS_ADDRESS");
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("musb-tests"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_robotpanel"));
@@ -628,7 +632,6 @@ void TestRobotPanel::settingsPersist()
     {
         RobotPanel panel;
         panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->setText(QStringLiteral("wss://robot.local:9443"));
-        panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->setText(QStringLiteral("t0ken"));
         panel.findChild<QLineEdit *>(QStringLiteral("robotCaFile"))->setText(QStringLiteral("/etc/robot/ca.pem"));
         auto *nav2 = panel.findChild<QComboBox *>(QStringLiteral("robotNav2"));
         nav2->setCurrentIndex(nav2->findData(QStringLiteral("kilted")));
@@ -637,10 +640,68 @@ void TestRobotPanel::settingsPersist()
     }
     RobotPanel panel;
     QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->text(), QStringLiteral("wss://robot.local:9443"));
-    QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text(), QStringLiteral("t0ken"));
     QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotCaFile"))->text(), QStringLiteral("/etc/robot/ca.pem"));
     QCOMPARE(panel.findChild<QComboBox *>(QStringLiteral("robotNav2"))->currentData().toString(), QStringLiteral("kilted"));
     QVERIFY(!panel.findChild<QCheckBox *>(QStringLiteral("robotAutoReplan"))->isChecked());
+}
+
+static QString settingsFileText()
+{
+    QSettings().sync();
+    QFile file(QSettings().fileName());
+    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+// Issue 29, item 7: the token is never in the settings file. Here, as on a desktop without a
+// keychain (no session bus), it is not remembered, and the panel says so beside the field.
+void TestRobotPanel::theTokenIsNeverInTheSettingsFile()
+{
+    {
+        RobotPanel panel;
+        panel.resize(440, 980);
+        panel.show();
+        auto *token = panel.findChild<QLineEdit *>(QStringLiteral("robotToken"));
+        auto *note = panel.findChild<QLabel *>(QStringLiteral("robotTokenNote"));
+        QVERIFY(token && note);
+        QVERIFY(!note->isVisible());
+        token->setText(QStringLiteral("t0ken-in-the-clear"));
+        emit token->editingFinished();
+        QTRY_VERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QLatin1String("keychain")), qPrintable(note->text()));
+        QVERIFY(panel.grab().save(shotsDir() + QStringLiteral("/robot-token-not-remembered.png")));
+        QCOMPARE(token->text(), QStringLiteral("t0ken-in-the-clear")); // kept for the session
+        const QString file = settingsFileText();
+        QVERIFY(!file.isEmpty());
+        QVERIFY2(!file.contains(QLatin1String("t0ken-in-the-clear")), qPrintable(file));
+    }
+    RobotPanel panel;
+    QTest::qWait(50); // the keychain's answer
+    QVERIFY(panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text().isEmpty());
+}
+
+// A token an older version wrote in plain text leaves the file at once; without a keychain it is
+// kept for this session only, and the panel says so once.
+void TestRobotPanel::aPlainTextTokenLeavesTheSettingsFile()
+{
+    QSettings().setValue(QStringLiteral("robot/token"), QStringLiteral("old-t0ken"));
+    QVERIFY(settingsFileText().contains(QLatin1String("old-t0ken")));
+    {
+        RobotPanel panel;
+        panel.show();
+        QVERIFY(!settingsFileText().contains(QLatin1String("old-t0ken")));
+        QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text(), QStringLiteral("old-t0ken"));
+        auto *note = panel.findChild<QLabel *>(QStringLiteral("robotTokenNote"));
+        QTRY_VERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QLatin1String("no longer stored there")), qPrintable(note->text()));
+        panel.logView()->flush();
+        QVERIFY(panel.logView()->toPlainText().contains(QLatin1String("no longer stored there")));
+        emit panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->editingFinished(); // a save
+        QVERIFY(!settingsFileText().contains(QLatin1String("old-t0ken")));
+    }
+    RobotPanel again; // said once: nothing is left to move
+    QTest::qWait(50);
+    QVERIFY(!again.findChild<QLabel *>(QStringLiteral("robotTokenNote"))->isVisibleTo(&again));
+    QVERIFY(again.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text().isEmpty());
 }
 
 void TestRobotPanel::dockInstalled()
