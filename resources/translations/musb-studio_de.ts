@@ -470,10 +470,6 @@
         <translation>eine SQLite-Datei oder postgresql://benutzer@host:5432/datenbank</translation>
     </message>
     <message>
-        <source>only if the server asks for one; not stored</source>
-        <translation>nur, wenn der Server danach fragt; wird nicht gespeichert</translation>
-    </message>
-    <message>
         <source>Browse…</source>
         <translation>Durchsuchen…</translation>
     </message>
@@ -492,6 +488,18 @@
     <message>
         <source>SQLite databases (*.sqlite *.db *.sqlite3);;All files (*)</source>
         <translation>SQLite-Datenbanken (*.sqlite *.db *.sqlite3);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>only if the server asks for one</source>
+        <translation>nur, wenn der Server danach fragt</translation>
+    </message>
+    <message>
+        <source>for PostgreSQL, if the server asks for one</source>
+        <translation>für PostgreSQL, wenn der Server danach fragt</translation>
+    </message>
+    <message>
+        <source>a SQLite file needs none</source>
+        <translation>eine SQLite-Datei braucht keines</translation>
     </message>
 </context>
 <context>
@@ -775,6 +783,17 @@ Bereiche</translation>
         <source>With habits, each resident keeps 1–3 habits that no schedule says</source>
         <translation>Mit Gewohnheiten hat jede Bewohnerin 1–3 Gewohnheiten, die kein Terminplan nennt</translation>
     </message>
+    <message>
+        <source>the grid&apos;s fields are not complete</source>
+        <translation>die Felder des Rasters sind nicht vollständig</translation>
+    </message>
+    <message numerus="yes">
+        <source>%v of %m days, %n run(s) a day</source>
+        <translation>
+            <numerusform>%v von %m Tagen, %n Lauf pro Tag</numerusform>
+            <numerusform>%v von %m Tagen, %n Läufe pro Tag</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::FloorToolBars</name>
@@ -918,6 +937,10 @@ Bereiche</translation>
     <message>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>robot&apos;s plan, replanned after each find</source>
+        <translation>Plan des Roboters, nach jedem Fund neu geplant</translation>
     </message>
 </context>
 <context>
@@ -1158,6 +1181,14 @@ Bereiche</translation>
     <message>
         <source>Cannot open the map</source>
         <translation>Die Karte kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Cannot open the database: %1</source>
+        <translation>Die Datenbank lässt sich nicht öffnen: %1</translation>
+    </message>
+    <message>
+        <source>The database password is not remembered: the desktop&apos;s keychain cannot be reached (%1). It will be asked for again after a restart.</source>
+        <translation>Das Datenbankpasswort wird nicht gespeichert: Der Schlüsselbund des Desktops ist nicht erreichbar (%1). Nach einem Neustart wird es erneut abgefragt.</translation>
     </message>
 </context>
 <context>
@@ -2198,10 +2229,6 @@ Bereiche</translation>
         <translation>(keins)</translation>
     </message>
     <message>
-        <source>Absences run from a date to a date, YYYY-MM-DD, the end not before the start.</source>
-        <translation>Abwesenheiten reichen von einem Datum bis zu einem Datum (JJJJ-MM-TT), das Ende nicht vor dem Beginn.</translation>
-    </message>
-    <message>
         <source>Change absences</source>
         <translation>Abwesenheiten ändern</translation>
     </message>
@@ -2268,6 +2295,18 @@ Bereiche</translation>
     <message>
         <source>Change stairs use</source>
         <translation>Treppennutzung ändern</translation>
+    </message>
+    <message>
+        <source>Absences run from a date to a date, written YYYY-MM-DD.</source>
+        <translation>Abwesenheiten reichen von einem Datum bis zu einem Datum, geschrieben JJJJ-MM-TT.</translation>
+    </message>
+    <message>
+        <source>The absence now ends on %1: its end moved with its start, keeping its length.</source>
+        <translation>Die Abwesenheit endet jetzt am %1: Ihr Ende wurde mit dem Beginn verschoben, die Dauer bleibt gleich.</translation>
+    </message>
+    <message>
+        <source>An absence cannot end before it starts: %1 is before %2. The dates were put back.</source>
+        <translation>Eine Abwesenheit kann nicht vor ihrem Beginn enden: %1 liegt vor %2. Die Daten wurden zurückgesetzt.</translation>
     </message>
 </context>
 <context>
@@ -2602,6 +2641,18 @@ Bereiche</translation>
     <message>
         <source>%1 takes the robot back to %2</source>
         <translation>%1 bringt den Roboter zurück ins %2</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s token was moved from the settings file, where it was in plain text, to the desktop&apos;s keychain.</source>
+        <translation>Das Token des Roboters stand im Klartext in der Einstellungsdatei; es liegt jetzt im Schlüsselbund des Desktops.</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s token was in the settings file in plain text and is no longer stored there. The desktop&apos;s keychain cannot be reached (%1), so the token is kept only until the studio closes; type it again after a restart.</source>
+        <translation>Das Token des Roboters stand im Klartext in der Einstellungsdatei und wird dort nicht mehr gespeichert. Der Schlüsselbund des Desktops ist nicht erreichbar (%1), daher bleibt das Token nur bis zum Schließen des Studios erhalten; geben Sie es nach einem Neustart erneut ein.</translation>
+    </message>
+    <message>
+        <source>Not remembered: the desktop&apos;s keychain cannot be reached (%1). The token is kept only until the studio closes.</source>
+        <translation>Nicht gespeichert: Der Schlüsselbund des Desktops ist nicht erreichbar (%1). Das Token bleibt nur bis zum Schließen des Studios erhalten.</translation>
     </message>
 </context>
 <context>
@@ -3282,6 +3333,10 @@ Bereiche</translation>
     <message>
         <source> (for this session only)</source>
         <translation> (nur für diese Sitzung)</translation>
+    </message>
+    <message>
+        <source>From %1 the plan rests: by then it expects to have found whom it can. On the robot, the search replans after every look and every sighting, so whoever is still missing is looked for again.</source>
+        <translation>Ab %1 ruht der Plan: Bis dahin erwartet er, alle Bewohner:innen gefunden zu haben, die er finden kann. Auf dem Roboter plant die Suche nach jedem Nachsehen und jeder Sichtung neu, sodass nach allen, die dann noch fehlen, erneut gesucht wird.</translation>
     </message>
 </context>
 <context>

@@ -82,6 +82,13 @@
             <numerusform>%n days in %1 s; the table shows the last day.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%v of %m days, %n run(s) a day</source>
+        <translation>
+            <numerusform>%v of %m days, %n run a day</numerusform>
+            <numerusform>%v of %m days, %n runs a day</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::LevelBar</name>
