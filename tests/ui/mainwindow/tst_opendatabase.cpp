@@ -167,6 +167,8 @@ private slots:
         QVERIFY2(seen.value(3).contains(QLatin1String("127.0.0.1")) || seen.value(3).contains(QLatin1String("connect")),
                  qPrintable(seen.value(3)));
         QVERIFY(!seen.value(3).contains(QLatin1String("typed-Pw")));
+        Language::setChosen(QStringLiteral("en")); // the next tests read English
+        Language::install(*qApp);
         Language::setChosen(QString());
     }
 

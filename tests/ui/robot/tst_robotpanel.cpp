@@ -789,6 +789,8 @@ void TestRobotPanel::aLiveRobotTakesTheFloorFromASimulation()
     QVERIFY(simulation->overlay()->isVisible());
     simulation->setPlaying(false);
     panel->cancelSearch();
+    Language::setChosen(QStringLiteral("en")); // any test after this one reads English
+    Language::install(*qApp);
     Language::setChosen(QString());
 }
 
