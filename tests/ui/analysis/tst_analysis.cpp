@@ -271,6 +271,10 @@ private slots:
         const int changed = expected();
         QVERIFY(changed != paper);
         QCOMPARE(dialog.progressBar()->text(), QStringLiteral("0 of %1 runs").arg(changed));
+        dialog.resize(1366, 740);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QVERIFY(dialog.grab().save(shot(QStringLiteral("experiment-grid-count.png"))));
         dialog.deadlinesEdit()->setText(QStringLiteral("ten"));
         QCOMPARE(dialog.progressBar()->text(), QStringLiteral("the grid's fields are not complete"));
         dialog.deadlinesEdit()->setText(QStringLiteral("10, 20"));
