@@ -9,11 +9,14 @@
 #include "editing/additem.h"
 #include "editing/editordocument.h"
 #include "editing/featureedit.h"
+#include "language.h"
 #include "mainwindow.h"
 #include "panels/residentspanel.h"
 #include "tools/rectangletool.h"
 
 #include <QComboBox>
+#include <QDockWidget>
+#include <QStatusBar>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QUndoStack>
@@ -151,8 +154,20 @@ private slots:
 
     // Issue 29, item 6: a From typed past its To was silently undone. The To moves along, the
     // absence keeping its length, and the panel says so; a To before its From is refused, with why.
+    void anAbsencesFromPastItsToTakesTheToAlong_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("de") << QStringLiteral("de");
+    }
     void anAbsencesFromPastItsToTakesTheToAlong()
     {
+        QFETCH(QString, language);
+        Language::setChosen(language);
+        QCOMPARE(Language::install(*qApp), language);
+        m_window = test::shownWindow(QSize(1366, 768)); // in the language
+        doc()->reset(test::twoRooms());
+        m_window->findChild<QDockWidget *>(QStringLiteral("ResidentsDock"))->raise();
         doc::HomeDocument d = doc()->document();
         d.home.residents[0].absent = {{Date{2024, 3, 4}, Date{2024, 3, 6}, "hospital"}};
         doc()->reset(std::move(d));
@@ -171,14 +186,22 @@ private slots:
         QCOMPARE(table->item(0, 1)->text(), QStringLiteral("2024-03-12"));
         QVERIFY(!said.isEmpty());
         QVERIFY2(said.last().at(0).toString().contains(QStringLiteral("2024-03-12")), qPrintable(said.last().at(0).toString()));
+        QCOMPARE(m_window->statusBar()->currentMessage(), said.last().at(0).toString());
+        QTest::qWait(30);
+        QVERIFY(m_window->grab().save(test::shotsDir() + QStringLiteral("/absence-moved-%1-1366x768.png").arg(language)));
         // an end before the start: refused, the reason given, nothing changed
         table->item(0, 1)->setText(QStringLiteral("2024-03-01"));
         QCOMPARE(home().residents[0].absent.at(0).to.toString(), std::string("2024-03-12"));
         QCOMPARE(doc()->undoStack()->count(), steps + 1);
-        QVERIFY2(said.last().at(0).toString().contains(QStringLiteral("cannot end before it starts")), qPrintable(said.last().at(0).toString()));
+        const QString refused = QCoreApplication::translate("musb::ui::ResidentsPanel",
+                                                            "An absence cannot end before it starts: %1 is before %2. The dates were put back.");
+        QCOMPARE(said.last().at(0).toString(), refused.arg(QStringLiteral("2024-03-01"), QStringLiteral("2024-03-10")));
         QCOMPARE(table->item(0, 1)->text(), QStringLiteral("2024-03-12"));
         doc()->undoStack()->undo();
         QCOMPARE(home().residents[0].absent.at(0).from.toString(), std::string("2024-03-04"));
+        Language::setChosen(QStringLiteral("en"));
+        Language::install(*qApp);
+        Language::setChosen(QString());
     }
 };
 
