@@ -16,8 +16,7 @@ struct RobotLinkSettings final
 {
     QString url = QStringLiteral("ws://127.0.0.1:9090");
     robot::Nav2Layout nav2 = robot::Nav2Layout::Off;
-    QString token; ///< never saved with the rest: see tokenKey
-
+    QString token; ///< never saved with the rest: it goes to the keychain under tokenKey()
     QString caFile;
     bool autoReplan = true;
 
