@@ -14,6 +14,7 @@
 #include "canvas/snapper.h"
 #include "canvas/tooloverlay.h"
 #include "studiosession.h"
+#include "wheelguard.h"
 #include "panels/levelspanel.h"
 #include "panels/problemspanel.h"
 #include "preferencesdialog.h"
@@ -61,10 +62,12 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
+#include <QTabBar>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoView>
 
+#include <algorithm>
 #include <utility>
 
 static void initStudioResources()
@@ -83,6 +86,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_overlay(new ToolOverlay)
 {
     initStudioResources();
+    WheelGuard::install();
     setObjectName(QStringLiteral("MainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/musb-studio.svg")));
     m_scene->addItem(m_overlay);
@@ -436,6 +440,21 @@ void MainWindow::createPreview()
         connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
         connect(m_sightings, &DaySightings::sightingRecorded, panel, &RobotPanel::addSighting);
         connect(panel, &RobotPanel::robotDetected, m_sightings, &DaySightings::noteRobotDetection);
+        // One robot on the floor: once the live one connects or is sent a search, a finished
+        // simulation's steps aside; the path it was sent (each replan's) is in the legend.
+        auto liveRobot = [this] {
+            if (auto *simulation = findChild<SimulationPanel *>())
+                simulation->stepAside();
+        };
+        connect(panel, &RobotPanel::linkLive, this, [liveRobot](bool live) {
+            if (live)
+                liveRobot();
+        });
+        connect(panel, &RobotPanel::robotPathChanged, this, [this, liveRobot](const QPolygonF &path) {
+            m_previewOverlay->legend()->setRobotPathShown(path.size() >= 2);
+            if (path.size() >= 2)
+                liveRobot();
+        });
     }
     auto *overview = new LevelOverview(m_preview, m_previewOverlay);
     auto *overviewDock = new QDockWidget(tr("All levels"), this);
@@ -486,8 +505,32 @@ void MainWindow::arrangeFirstScreen()
         props->raise();
     if (QDockWidget *search = dock("SearchDock"))
         search->raise();
-    resizeDocks({dock("SearchDock"), props}, {320, 320}, Qt::Horizontal);
-    resizeDocks({schedule}, {170}, Qt::Vertical);
+}
+
+// The docks' first sizes, set once the window has its own (before, the layout has no room to
+// share out and the side docks opened about 110 px wide): the side docks as wide as their
+// content asks, within a third of the window each, the bottom ones a few rows high.
+void MainWindow::sizeFirstScreenDocks()
+{
+    auto dock = [this](const char *name) { return findChild<QDockWidget *>(QLatin1String(name)); };
+    QList<QDockWidget *> sides;
+    QList<int> widths;
+    // A dock's tabs when it shares its place (Properties, Room classes, …, Robot) count too.
+    auto tabsWidth = [this](const QDockWidget *d) {
+        for (const QTabBar *bar : findChildren<QTabBar *>(QString(), Qt::FindDirectChildrenOnly))
+            for (int i = 0; i < bar->count(); ++i)
+                if (bar->tabText(i) == d->windowTitle())
+                    return bar->sizeHint().width();
+        return 0;
+    };
+    for (const char *name : {"SearchDock", "PropertiesDock"})
+        if (QDockWidget *d = dock(name)) {
+            sides << d;
+            widths << std::clamp(std::max(d->widget()->sizeHint().width() + 24, tabsWidth(d)), 340, width() / 3);
+        }
+    resizeDocks(sides, widths, Qt::Horizontal);
+    if (QDockWidget *schedule = dock("ScheduleDock"))
+        resizeDocks({schedule}, {170}, Qt::Vertical);
 }
 
 // One robot and one clock on the floor: a simulated run drawn there follows the preview's time
@@ -553,6 +596,8 @@ void MainWindow::showEvent(QShowEvent *event)
 {
     QMainWindow::showEvent(event);
     fitToolBars(); // the bars' sizes are known once shown
+    if (!std::exchange(m_shownBefore, true) && !m_stateRestored)
+        sizeFirstScreenDocks();
 }
 
 void MainWindow::createStatusBar()
@@ -594,17 +639,13 @@ void MainWindow::report(const QString &title, const QString &message)
     statusBar()->showMessage(message, 15000);
 }
 
-// A home was opened, recovered or replaced: the view it had last time, or the whole floor.
+// A home was opened, recovered or replaced: the whole floor, fitted to the canvas once the
+// window is shown (a home opened before it would be fitted to a canvas a few pixels wide).
 void MainWindow::adoptDocument(const QString &path)
 {
     if (!path.isEmpty())
         addRecentFile(path);
     fitToFloor();
-    const QList<QVariant> last = QSettings().value(QStringLiteral("view/") + QString::fromUtf8(m_doc->displayName().toUtf8().toBase64())).toList();
-    if (last.size() == 3) {
-        m_view->setPixelsPerMetre(last[2].toDouble());
-        m_view->centerOn(last[0].toDouble(), last[1].toDouble());
-    }
 }
 
 bool MainWindow::restoreSession()
@@ -612,12 +653,26 @@ bool MainWindow::restoreSession()
     // Read the search before opening anything: opening prunes and re-emits the query.
     const std::optional<StudioSession::Search> search = StudioSession::lastSearch();
     const bool reopened = m_session->reopenLast();
-    if (search) {
-        m_search->setDeadlineMode(search->afterMinutes ? SearchPanel::DeadlineMode::AfterMinutes
-                                                       : SearchPanel::DeadlineMode::AtTime);
-        m_preview->setQuery(search->query);
-    }
+    showSearch(search);
     return reopened;
+}
+
+bool MainWindow::offerRecovery()
+{
+    const std::optional<StudioSession::Search> search = StudioSession::lastSearch(); // as above
+    if (!m_session->offerRecovery())
+        return false;
+    showSearch(search);
+    return true;
+}
+
+void MainWindow::showSearch(const std::optional<StudioSession::Search> &search)
+{
+    if (!search)
+        return;
+    m_search->setDeadlineMode(search->afterMinutes ? SearchPanel::DeadlineMode::AfterMinutes
+                                                   : SearchPanel::DeadlineMode::AtTime);
+    m_preview->setQuery(search->query);
 }
 
 void MainWindow::fitToFloor()
@@ -690,7 +745,7 @@ void MainWindow::readSettings()
 {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_stateRestored = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     m_snapper->setGridSize(settings.value(QStringLiteral("snap/grid"), 0.5).toDouble());
     m_settings.doorWidth = settings.value(QStringLiteral("doorWidth"), 0.9).toDouble();
     m_floorBars->syncDoorWidth();
@@ -704,10 +759,6 @@ void MainWindow::writeSettings()
     settings.setValue(QStringLiteral("window/state"), saveState());
     settings.setValue(QStringLiteral("snap/grid"), m_snapper->gridSize());
     settings.setValue(QStringLiteral("doorWidth"), m_settings.doorWidth);
-    // The last view, per home, so that reopening shows the same part of the floor.
-    const QString key = QStringLiteral("view/") + QString::fromUtf8(m_doc->displayName().toUtf8().toBase64());
-    const QPointF c = m_view->viewCentre();
-    settings.setValue(key, QList<QVariant>{c.x(), c.y(), m_view->pixelsPerMetre()});
 }
 
 } // namespace musb::ui

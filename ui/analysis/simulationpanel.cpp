@@ -73,6 +73,7 @@ SimulationPanel::SimulationPanel(FloorScene *scene, QWidget *parent)
                               "robot looked); musb: the planner as the paper has it; musb-memory: the paper's with a "
                               "memory of where it looked; wiw: Weighted Informed Walk; random: Random Walk; oracle: "
                               "sees where everyone truly is — the limit, in simulation only"));
+    m_seed->setObjectName(QStringLiteral("SimulationSeed"));
     m_seed->setRange(0, 1'000'000'000);
     m_seed->setValue(1);
     m_seed->setToolTip(tr("The same seed gives the same run (as musb simulate --seed)"));
@@ -289,10 +290,19 @@ void SimulationPanel::setPlaying(bool playing)
     playing = playing && m_current;
     if (playing && m_slider->value() >= m_slider->maximum())
         setTime(m_slider->minimum()); // play again from the start
+    if (playing && m_overlay)
+        m_overlay->setVisible(true); // back on the floor if a live robot had taken its place
     playing ? m_timer->start() : m_timer->stop();
     const QSignalBlocker block(m_play);
     m_play->setChecked(playing);
     m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+void SimulationPanel::stepAside()
+{
+    setPlaying(false);
+    if (m_overlay)
+        m_overlay->setVisible(false);
 }
 
 void SimulationPanel::advance()

@@ -7,10 +7,16 @@
 #include "../../robotlink/processmemory.h"
 #include "../studiotestsupport.h"
 
+#include "analysis/simulationoverlayitem.h"
+#include "analysis/simulationpanel.h"
 #include "canvas/floorscene.h"
 #include "canvas/floorview.h"
 #include "editing/editordocument.h"
 #include "homesession.h"
+#include "language.h"
+#include "mainwindow.h"
+#include "preview/heatlegend.h"
+#include "preview/previewoverlay.h"
 #include "robot/linklogview.h"
 #include "preview/previewcontroller.h"
 #include "robot/robotdock.h"
@@ -88,7 +94,11 @@ private slots:
     void selfSignedCertificatePinned();
     void poseFloodKeepsGuiResponsive();
     void settingsPersist();
+    void theTokenIsNeverInTheSettingsFile();
+    void aPlainTextTokenLeavesTheSettingsFile();
     void dockInstalled();
+    void aLiveRobotTakesTheFloorFromASimulation_data();
+    void aLiveRobotTakesTheFloorFromASimulation();
 
 private:
     std::unique_ptr<RobotPanel> newPanel(quint16 port, const QString &scheme = QStringLiteral("ws"));
@@ -101,6 +111,8 @@ private:
 
 void TestRobotPanel::initTestCase()
 {
+    // No session bus, hence no keychain: the token's fallback is what these tests see and check.
+    qunsetenv("DBUS_SESSION_BUS_ADDRESS");
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("musb-tests"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_robotpanel"));
@@ -620,7 +632,6 @@ void TestRobotPanel::settingsPersist()
     {
         RobotPanel panel;
         panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->setText(QStringLiteral("wss://robot.local:9443"));
-        panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->setText(QStringLiteral("t0ken"));
         panel.findChild<QLineEdit *>(QStringLiteral("robotCaFile"))->setText(QStringLiteral("/etc/robot/ca.pem"));
         auto *nav2 = panel.findChild<QComboBox *>(QStringLiteral("robotNav2"));
         nav2->setCurrentIndex(nav2->findData(QStringLiteral("kilted")));
@@ -629,10 +640,68 @@ void TestRobotPanel::settingsPersist()
     }
     RobotPanel panel;
     QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->text(), QStringLiteral("wss://robot.local:9443"));
-    QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text(), QStringLiteral("t0ken"));
     QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotCaFile"))->text(), QStringLiteral("/etc/robot/ca.pem"));
     QCOMPARE(panel.findChild<QComboBox *>(QStringLiteral("robotNav2"))->currentData().toString(), QStringLiteral("kilted"));
     QVERIFY(!panel.findChild<QCheckBox *>(QStringLiteral("robotAutoReplan"))->isChecked());
+}
+
+static QString settingsFileText()
+{
+    QSettings().sync();
+    QFile file(QSettings().fileName());
+    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+// Issue 29, item 7: the token is never in the settings file. Here, as on a desktop without a
+// keychain (no session bus), it is not remembered, and the panel says so beside the field.
+void TestRobotPanel::theTokenIsNeverInTheSettingsFile()
+{
+    {
+        RobotPanel panel;
+        panel.resize(440, 980);
+        panel.show();
+        auto *token = panel.findChild<QLineEdit *>(QStringLiteral("robotToken"));
+        auto *note = panel.findChild<QLabel *>(QStringLiteral("robotTokenNote"));
+        QVERIFY(token && note);
+        QVERIFY(!note->isVisible());
+        token->setText(QStringLiteral("t0ken-in-the-clear"));
+        emit token->editingFinished();
+        QTRY_VERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QLatin1String("keychain")), qPrintable(note->text()));
+        QVERIFY(panel.grab().save(shotsDir() + QStringLiteral("/robot-token-not-remembered.png")));
+        QCOMPARE(token->text(), QStringLiteral("t0ken-in-the-clear")); // kept for the session
+        const QString file = settingsFileText();
+        QVERIFY(!file.isEmpty());
+        QVERIFY2(!file.contains(QLatin1String("t0ken-in-the-clear")), qPrintable(file));
+    }
+    RobotPanel panel;
+    QTest::qWait(50); // the keychain's answer
+    QVERIFY(panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text().isEmpty());
+}
+
+// A token an older version wrote in plain text leaves the file at once; without a keychain it is
+// kept for this session only, and the panel says so once.
+void TestRobotPanel::aPlainTextTokenLeavesTheSettingsFile()
+{
+    QSettings().setValue(QStringLiteral("robot/token"), QStringLiteral("old-t0ken"));
+    QVERIFY(settingsFileText().contains(QLatin1String("old-t0ken")));
+    {
+        RobotPanel panel;
+        panel.show();
+        QVERIFY(!settingsFileText().contains(QLatin1String("old-t0ken")));
+        QCOMPARE(panel.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text(), QStringLiteral("old-t0ken"));
+        auto *note = panel.findChild<QLabel *>(QStringLiteral("robotTokenNote"));
+        QTRY_VERIFY(note->isVisible());
+        QVERIFY2(note->text().contains(QLatin1String("no longer stored there")), qPrintable(note->text()));
+        panel.logView()->flush();
+        QVERIFY(panel.logView()->toPlainText().contains(QLatin1String("no longer stored there")));
+        emit panel.findChild<QLineEdit *>(QStringLiteral("robotUrl"))->editingFinished(); // a save
+        QVERIFY(!settingsFileText().contains(QLatin1String("old-t0ken")));
+    }
+    RobotPanel again; // said once: nothing is left to move
+    QTest::qWait(50);
+    QVERIFY(!again.findChild<QLabel *>(QStringLiteral("robotTokenNote"))->isVisibleTo(&again));
+    QVERIFY(again.findChild<QLineEdit *>(QStringLiteral("robotToken"))->text().isEmpty());
 }
 
 void TestRobotPanel::dockInstalled()
@@ -658,6 +727,71 @@ void TestRobotPanel::dockInstalled()
     QTRY_VERIFY_WITH_TIMEOUT(preview.current() && preview.current()->hasPlan() && preview.current()->query.find == q.find, 80000);
     QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QLabel *>(QStringLiteral("robotQuery"))->text().contains(QStringLiteral("14:30")), 20000); // in the locale's time format
     QVERIFY(panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"))->isEnabled());
+}
+
+void TestRobotPanel::aLiveRobotTakesTheFloorFromASimulation_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("de") << QStringLiteral("de");
+}
+
+// Issue 29, item 4: a finished simulation was left drawn over the live robot (two "Robot" labels),
+// and the robot's replanned path, purple, was not in the legend.
+void TestRobotPanel::aLiveRobotTakesTheFloorFromASimulation()
+{
+    QFETCH(QString, language);
+    Language::setChosen(language);
+    QCOMPARE(Language::install(*qApp), language);
+    const quint16 port = freePort();
+    RobotSimServer sim(defaultHome());
+    QVERIFY(sim.start(simOptions(port, 20)));
+    MainWindow window;
+    window.setInteractive(false);
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.document()->reset(doc::documentFor(defaultHome()));
+    window.fitToFloor();
+    window.preview()->setQuery(query({"r24", "r23", "r17"}, 14 * kHour, 45));
+    QTRY_VERIFY_WITH_TIMEOUT(window.preview()->current() && window.preview()->current()->hasPlan(), 80000);
+
+    auto *simulation = window.findChild<SimulationPanel *>();
+    QVERIFY(simulation && simulation->overlay());
+    simulation->runSimulation();
+    QTRY_VERIFY_WITH_TIMEOUT(simulation->currentRun() != nullptr, 30000);
+    QVERIFY(simulation->overlay()->isVisible());
+
+    auto *panel = window.findChild<RobotPanel *>();
+    QVERIFY(panel);
+    panel->setLinkTimings(fastLink());
+    panel->findChild<QLineEdit *>(QStringLiteral("robotUrl"))->setText(QStringLiteral("ws://127.0.0.1:%1").arg(port));
+    QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("robotConnect")), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(panel->light(), Light::Ready, 20000);
+    QVERIFY2(!simulation->overlay()->isVisible(), "the simulation is still drawn beside the live robot");
+    QVERIFY(!window.previewOverlay()->isSimulationShown());
+    HeatLegend *legend = window.previewOverlay()->legend();
+    QVERIFY(!legend->isRobotPathShown());
+
+    QPushButton *dispatch = panel->findChild<QPushButton *>(QStringLiteral("robotDispatch"));
+    QTRY_VERIFY_WITH_TIMEOUT(dispatch->isEnabled(), 20000);
+    QTest::mouseClick(dispatch, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(legend->isRobotPathShown(), 20000);
+    const QString entry = QCoreApplication::translate("musb::ui::HeatLegend", "robot's plan, replanned after each find");
+    QVERIFY2(legend->pathEntries().contains(entry), qPrintable(legend->pathEntries().join(QStringLiteral(" / "))));
+    // shown beside the colour scale, or under it on a narrow canvas, never cut off
+    QVERIFY(legend->width() < legend->sizeHint().width() ? legend->pathBelow(legend->width()) : !legend->pathBelow(legend->width()));
+    QTRY_VERIFY(legend->height() >= legend->heightForWidth(legend->width()));
+    QTest::qWait(200);
+    QVERIFY(window.grab().save(shotsDir() + QStringLiteral("/robot-legend-%1-1366x768.png").arg(language)));
+    // Playing the simulation again brings it back.
+    simulation->setPlaying(true);
+    QVERIFY(simulation->overlay()->isVisible());
+    simulation->setPlaying(false);
+    panel->cancelSearch();
+    Language::setChosen(QStringLiteral("en")); // any test after this one reads English
+    Language::install(*qApp);
+    Language::setChosen(QString());
 }
 
 QTEST_MAIN(TestRobotPanel)
