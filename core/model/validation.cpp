@@ -28,6 +28,30 @@ namespace bgi = boost::geometry::index;
 namespace {
 
 using namespace validationtext;
+namespace arg = issuearg;
+
+IssueText say(const char *source, std::vector<IssueArg> args = {}) { return {source, std::move(args)}; }
+
+/// A weekday as validation names it ("mon" … "sun"), in words the studio translates.
+IssueArg weekdayText(Weekday day)
+{
+    static const char *const names[] = {QT_TRANSLATE_NOOP("Issue", "mon"), QT_TRANSLATE_NOOP("Issue", "tue"),
+                                        QT_TRANSLATE_NOOP("Issue", "wed"), QT_TRANSLATE_NOOP("Issue", "thu"),
+                                        QT_TRANSLATE_NOOP("Issue", "fri"), QT_TRANSLATE_NOOP("Issue", "sat"),
+                                        QT_TRANSLATE_NOOP("Issue", "sun")};
+    return arg::text(say(names[static_cast<int>(day)]));
+}
+
+/// "a", "a and b", "a, b and c", as validationtext::listing, in words the studio translates.
+IssueText listingText(std::vector<IssueArg> items)
+{
+    if (items.size() <= 1)
+        return say("%1", std::move(items));
+    IssueText head = say("%1", {items.front()});
+    for (size_t i = 1; i + 1 < items.size(); ++i)
+        head = say(QT_TRANSLATE_NOOP("Issue", "%1, %2"), {arg::text(std::move(head)), items[i]});
+    return say(QT_TRANSLATE_NOOP("Issue", "%1 and %2"), {arg::text(std::move(head)), items.back()});
+}
 
 using Tree = bgi::rtree<std::pair<Box, int>, bgi::rstar<16>>;
 using MultiPolygon = bg::model::multi_polygon<Polygon>;
@@ -42,6 +66,8 @@ public:
 private:
     void error(const std::string &feature, std::string message) { m_issues.push_back(Issue::error(feature, std::move(message))); }
     void warning(const std::string &feature, std::string message) { m_issues.push_back(Issue::warning(feature, std::move(message))); }
+    void error(const std::string &feature, IssueText text) { m_issues.push_back(Issue::error(feature, std::move(text))); }
+    void warning(const std::string &feature, IssueText text) { m_issues.push_back(Issue::warning(feature, std::move(text))); }
 
     bool checkSizes();
     void checkParameters();
@@ -238,8 +264,9 @@ void Validator::checkRegions()
         const Region &region = m_home.regions[r];
         if (!m_home.findClass(region.classId))
             error(region.id, region.classId.empty()
-                                 ? "Region " + inQuotes(region.id) + " has no room class."
-                                 : "Region " + inQuotes(region.id) + " has the unknown room class " + inQuotes(region.classId) + ".");
+                                 ? say(QT_TRANSLATE_NOOP("Issue", "Region %1 has no room class."), {arg::quoted(region.id)})
+                                 : say(QT_TRANSLATE_NOOP("Issue", "Region %1 has the unknown room class %2."),
+                                       {arg::quoted(region.id), arg::quoted(region.classId)}));
         checkQuietWindows(region);
         checkRegionGeometry(r);
         if (m_rings[r].size() >= 3)
@@ -252,8 +279,9 @@ void Validator::checkRegionGeometry(size_t r)
 {
     const Region &region = m_home.regions[r];
     const std::string name = "Region " + inQuotes(region.id);
+    const IssueArg named = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Region %1"), {arg::quoted(region.id)}));
     if (!isFinite(region.polygon.outer())) {
-        error(region.id, name + " has a coordinate that is not a finite number.");
+        error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has a coordinate that is not a finite number."), {named}));
         return;
     }
     if (region.polygon.outer().size() > kMaxPolygonVertices + 1) { // the ring repeats its first corner
@@ -269,11 +297,12 @@ void Validator::checkRegionGeometry(size_t r)
             return;
         }
     if (!region.polygon.inners().empty())
-        error(region.id, name + " has a hole; regions with holes are not supported, split it into simple polygons.");
+        error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has a hole; regions with holes are not supported, split it into simple polygons."),
+                             {named}));
     const std::vector<Point> ring = openVertices(region.polygon.outer());
     if (ring.size() < 3) {
-        error(region.id, name + " has " + std::to_string(ring.size())
-                             + " distinct corner points; a region needs at least 3 (it is degenerate).");
+        error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has %2 distinct corner points; a region needs at least 3 (it is degenerate)."),
+                             {named, arg::count(ring.size())}));
         return;
     }
     m_rings[r] = ring;
@@ -287,26 +316,27 @@ void Validator::checkRegionGeometry(size_t r)
     for (size_t i = 1; i + 1 < ring.size(); ++i)
         fan += std::abs(cross(ring[0], ring[i], ring[i + 1])) / 2;
     if (fan < kOverlapTolerance) {
-        error(region.id, name + " has an area of " + number(fan, 4) + " m²; it is degenerate (at least "
-                             + number(kOverlapTolerance) + " m² are needed).");
+        error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has an area of %2 m²; it is degenerate (at least %3 m² are needed)."),
+                             {named, arg::number(fan, 4), arg::number(kOverlapTolerance, 2)}));
         return;
     }
     bg::validity_failure_type failure = bg::no_failure;
     const bool valid = bg::is_valid(clean, failure);
     if (selfIntersects(ring) || failure == bg::failure_self_intersections) {
-        error(region.id, name + " is self-intersecting: its outline crosses or touches itself; it must be a simple polygon.");
+        error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 is self-intersecting: its outline crosses or touches itself; it must be a simple polygon."),
+                             {named}));
         return;
     }
     const Real area = std::abs(bg::area(clean));
     if (area < kOverlapTolerance) {
-        error(region.id, name + " has an area of " + number(area, 4) + " m²; it is degenerate (at least "
-                             + number(kOverlapTolerance) + " m² are needed).");
+        error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has an area of %2 m²; it is degenerate (at least %3 m² are needed)."),
+                             {named, arg::number(area, 4), arg::number(kOverlapTolerance, 2)}));
         return;
     }
     if (!valid && failure != bg::failure_duplicate_points) {
         error(region.id, failure == bg::failure_spikes
-                             ? name + " has a spike (an edge that turns back on itself); its outline must be a simple polygon."
-                             : name + " is not a simple polygon (its outline touches itself).");
+                             ? say(QT_TRANSLATE_NOOP("Issue", "%1 has a spike (an edge that turns back on itself); its outline must be a simple polygon."), {named})
+                             : say(QT_TRANSLATE_NOOP("Issue", "%1 is not a simple polygon (its outline touches itself)."), {named}));
         return;
     }
     m_validGeometry[r] = true;
@@ -347,10 +377,10 @@ void Validator::checkOverlaps()
             }
             const Real area = std::abs(bg::area(shared));
             if (area > kOverlapTolerance)
-                error(m_home.regions[r].id, "Regions " + inQuotes(m_home.regions[r].id) + " and "
-                                                + inQuotes(m_home.regions[s].id) + " overlap by " + number(area)
-                                                + " m²; regions must not overlap (at most "
-                                                + number(kOverlapTolerance) + " m² shared).");
+                error(m_home.regions[r].id,
+                      say(QT_TRANSLATE_NOOP("Issue", "Regions %1 and %2 overlap by %3 m²; regions must not overlap (at most %4 m² shared)."),
+                          {arg::quoted(m_home.regions[r].id), arg::quoted(m_home.regions[s].id), arg::number(area, 2),
+                           arg::number(kOverlapTolerance, 2)}));
         }
     }
 }
@@ -380,28 +410,28 @@ std::vector<int> Validator::doorwayRegions(const Doorway &door) const
 void Validator::checkDoorways()
 {
     for (const Doorway &door : m_home.doorways) {
-        const std::string name = "Doorway " + inQuotes(door.id);
+        const IssueArg name = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Doorway %1"), {arg::quoted(door.id)}));
         if (!finitePoint(door.a) || !finitePoint(door.b)) {
-            error(door.id, name + " has a coordinate that is not a finite number.");
+            error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has a coordinate that is not a finite number."), {name}));
             continue;
         }
         const Real len = distance(door.a, door.b);
         if (len < kMinDoorLength)
-            error(door.id, name + " is " + number(len) + " m long; a doorway must be at least "
-                               + number(kMinDoorLength) + " m.");
+            error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 is %2 m long; a doorway must be at least %3 m."),
+                               {name, arg::number(len, 2), arg::number(kMinDoorLength, 2)}));
         std::vector<int> named;
         for (const std::string &id : door.between) {
             const auto it = m_regionIndex.find(id);
             if (id.empty())
-                error(door.id, name + " does not name the two regions it joins (\"between\" is incomplete).");
+                error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 does not name the two regions it joins (\"between\" is incomplete)."), {name}));
             else if (it == m_regionIndex.end())
-                error(door.id, name + " names the unknown region " + inQuotes(id) + ".");
+                error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 names the unknown region %2."), {name, arg::quoted(id)}));
             else
                 named.push_back(it->second);
         }
         if (named.size() == 2 && named[0] == named[1]) {
-            error(door.id, name + " names region " + inQuotes(door.between[0])
-                               + " twice; a doorway joins two different regions.");
+            error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 names region %2 twice; a doorway joins two different regions."),
+                               {name, arg::quoted(door.between[0])}));
             named.pop_back();
         }
         if (!levelchecks::checkDoorwayLevels(m_home, m_levelOf, door, named, m_issues))
@@ -412,7 +442,7 @@ void Validator::checkDoorways()
 
 void Validator::checkDoorwayGeometry(const Doorway &door, const std::vector<int> &named)
 {
-    const std::string name = "Doorway " + inQuotes(door.id);
+    const IssueArg name = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Doorway %1"), {arg::quoted(door.id)}));
     for (int r : named) {
         const std::vector<Point> &ring = m_rings[static_cast<size_t>(r)];
         if (ring.empty())
@@ -420,23 +450,26 @@ void Validator::checkDoorwayGeometry(const Doorway &door, const std::vector<int>
         const Real da = distanceToRing(door.a, ring);
         const Real db = distanceToRing(door.b, ring);
         if (da > kDoorTolerance + 1e-9 || db > kDoorTolerance + 1e-9)
-            error(door.id, name + " is not on the boundary of region " + inQuotes(m_home.regions[static_cast<size_t>(r)].id)
-                               + ": its ends are " + number(da) + " m and " + number(db)
-                               + " m away from it; both must be within " + number(kDoorTolerance) + " m.");
+            error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 is not on the boundary of region %2: its ends are %3 m and %4 m away from it; both must be within %5 m."),
+                               {name, arg::quoted(m_home.regions[static_cast<size_t>(r)].id), arg::number(da, 2),
+                                arg::number(db, 2), arg::number(kDoorTolerance, 2)}));
     }
     const std::vector<int> on = doorwayRegions(door);
-    std::vector<std::string> onIds;
+    std::vector<IssueArg> onIds;
     for (int r : on)
-        onIds.push_back(inQuotes(m_home.regions[static_cast<size_t>(r)].id));
+        onIds.push_back(arg::quoted(m_home.regions[static_cast<size_t>(r)].id));
     std::vector<int> sortedNamed = named;
     std::sort(sortedNamed.begin(), sortedNamed.end());
     if (on.size() > 2)
-        error(door.id, name + " lies on the boundaries of " + std::to_string(on.size()) + " regions (" + listing(onIds)
-                           + "); it is not on the shared boundary of exactly two regions.");
+        error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 lies on the boundaries of %2 regions (%3); it is not on the shared boundary of exactly two regions."),
+                           {name, arg::count(on.size()), arg::text(listingText(onIds))}));
     else if (on != sortedNamed && named.size() == 2)
-        error(door.id, name + " is said to join " + inQuotes(door.between[0]) + " and " + inQuotes(door.between[1])
-                           + (on.empty() ? ", but it lies on no region's boundary."
-                                         : ", but it lies on the boundary of " + listing(onIds) + "."));
+        error(door.id, on.empty()
+                           ? say(QT_TRANSLATE_NOOP("Issue", "%1 is said to join %2 and %3, but it lies on no region's boundary."),
+                                 {name, arg::quoted(door.between[0]), arg::quoted(door.between[1])})
+                           : say(QT_TRANSLATE_NOOP("Issue", "%1 is said to join %2 and %3, but it lies on the boundary of %4."),
+                                 {name, arg::quoted(door.between[0]), arg::quoted(door.between[1]),
+                                  arg::text(listingText(onIds))}));
 }
 
 void Validator::checkStartRegion()
@@ -444,9 +477,11 @@ void Validator::checkStartRegion()
     const std::string &start = m_home.robotStartRegion;
     if (start.empty()) {
         if (!m_home.regions.empty())
-            error("musb.robot.start_region", "robot.start_region is missing; name the region where the robot waits.");
+            error("musb.robot.start_region",
+                  say(QT_TRANSLATE_NOOP("Issue", "robot.start_region is missing; name the region where the robot waits.")));
     } else if (!m_regionIndex.count(start)) {
-        error("musb.robot.start_region", "robot.start_region names the unknown region " + inQuotes(start) + ".");
+        error("musb.robot.start_region",
+              say(QT_TRANSLATE_NOOP("Issue", "robot.start_region names the unknown region %1."), {arg::quoted(start)}));
     }
 }
 
@@ -457,32 +492,35 @@ void Validator::checkResidents()
     std::map<std::string, std::string> owner; // private room → first resident living there
     for (const Resident &resident : m_home.residents) {
         const std::string name = "Resident " + inQuotes(resident.id);
+        const IssueArg named = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Resident %1"), {arg::quoted(resident.id)}));
         if (!(resident.speed > 0) || !std::isfinite(resident.speed))
-            error(resident.id, name + " has the speed " + plain(resident.speed) + " m/s; it must be positive.");
+            error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has the speed %2 m/s; it must be positive."),
+                                   {named, arg::number(resident.speed)}));
         else
             within(resident.id, name + "'s speed", resident.speed, 0.01, 10, "m/s");
         const Region *room = m_home.findRegion(resident.room);
         const RoomClass *cls = room ? m_home.findClass(room->classId) : nullptr;
         if (resident.room.empty())
-            error(resident.id, name + " has no private room.");
+            error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has no private room."), {named}));
         else if (!room)
-            error(resident.id, name + "'s room " + inQuotes(resident.room) + " is not a region of the floor.");
+            error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1's room %2 is not a region of the floor."),
+                                   {named, arg::quoted(resident.room)}));
         else if (cls && !cls->isPrivate)
-            error(resident.id, name + "'s room " + inQuotes(resident.room) + " is of class " + inQuotes(cls->id)
-                                   + ", not the private class.");
+            error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1's room %2 is of class %3, not the private class."),
+                                   {named, arg::quoted(resident.room), arg::quoted(cls->id)}));
         else if (const auto [it, fresh] = owner.emplace(resident.room, resident.id); !fresh)
-            error(resident.id, "Residents " + inQuotes(it->second) + " and " + inQuotes(resident.id)
-                                   + " share the private room " + inQuotes(resident.room) + "; each resident has a room of their own.");
+            error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "Residents %1 and %2 share the private room %3; each resident has a room of their own."),
+                                   {arg::quoted(it->second), arg::quoted(resident.id), arg::quoted(resident.room)}));
         for (const Absence &a : resident.absent)
             if (a.to < a.from)
-                error(resident.id, name + "'s absence from " + a.from.toString() + " to " + a.to.toString()
-                                       + " ends before it starts.");
+                error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1's absence from %2 to %3 ends before it starts."),
+                                       {named, arg::words(a.from.toString()), arg::words(a.to.toString())}));
         checkSchedule(resident);
     }
     for (const Region &region : m_home.regions) {
         const RoomClass *cls = m_home.findClass(region.classId);
         if (cls && cls->isPrivate && !owner.count(region.id))
-            warning(region.id, "Private room " + inQuotes(region.id) + " has no resident.");
+            warning(region.id, say(QT_TRANSLATE_NOOP("Issue", "Private room %1 has no resident."), {arg::quoted(region.id)}));
     }
 }
 
@@ -491,23 +529,26 @@ bool usableItem(const ScheduleItem &item)
     return std::isfinite(item.start) && std::isfinite(item.end) && item.start < item.end;
 }
 
-std::string itemText(const ScheduleItem &item)
+IssueArg itemText(const ScheduleItem &item)
 {
-    const std::string title = item.title.empty() ? std::string("an appointment") : inQuotes(item.title);
-    return title + " (" + timeText(item.start) + "–" + timeText(item.end) + ")";
+    const std::string times = timeText(item.start) + "–" + timeText(item.end);
+    return arg::text(item.title.empty()
+                         ? say(QT_TRANSLATE_NOOP("Issue", "an appointment (%1)"), {arg::words(times)})
+                         : say(QT_TRANSLATE_NOOP("Issue", "%1 (%2)"), {arg::words(inQuotes(item.title)), arg::words(times)}));
 }
 
 void Validator::checkSchedule(const Resident &resident)
 {
-    const std::string name = "Resident " + inQuotes(resident.id);
     for (const ScheduleItem &item : resident.schedule) {
-        const std::string what = name + "'s " + itemText(item);
+        const IssueArg what = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Resident %1's %2"), {arg::quoted(resident.id), itemText(item)}));
         if (!m_regionIndex.count(item.region))
-            error(resident.id, what + (item.region.empty() ? " has no region." : " is in the unknown region " + inQuotes(item.region) + "."));
+            error(resident.id, item.region.empty()
+                                   ? say(QT_TRANSLATE_NOOP("Issue", "%1 has no region."), {what})
+                                   : say(QT_TRANSLATE_NOOP("Issue", "%1 is in the unknown region %2."), {what, arg::quoted(item.region)}));
         if (!(item.start < item.end))
-            error(resident.id, what + " does not end after it starts.");
+            error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1 does not end after it starts."), {what}));
         else if (!(item.start >= 0 && item.end <= kDaySeconds))
-            error(resident.id, what + " lies outside the day (00:00–24:00).");
+            error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1 lies outside the day (00:00–24:00)."), {what}));
     }
     checkItemOverlaps(resident);
 }
@@ -540,17 +581,19 @@ void Validator::checkItemOverlaps(const Resident &resident)
             }
         return overlappingPairs(items, ids);
     };
-    const auto report = [&](const std::pair<size_t, size_t> &p, const std::string &when) {
-        error(resident.id, "Resident " + inQuotes(resident.id) + "'s " + itemText(schedule[p.first]) + " and "
-                               + itemText(schedule[p.second]) + " overlap " + when + ".");
+    const auto report = [&](const std::pair<size_t, size_t> &p, IssueText when) {
+        error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "Resident %1's %2 and %3 overlap %4."),
+                               {arg::quoted(resident.id), itemText(schedule[p.first]), itemText(schedule[p.second]),
+                                arg::text(std::move(when))}));
     };
     // Recurring items, weekday by weekday; one message per pair naming the weekdays.
-    std::map<std::pair<size_t, size_t>, std::vector<std::string>> weekly;
+    std::map<std::pair<size_t, size_t>, std::vector<IssueArg>> weekly;
     for (int d = 0; d < 7; ++d)
         for (const auto &p : pairsOn(static_cast<Weekday>(d), std::nullopt))
-            weekly[p].push_back(std::string(weekdayName(static_cast<Weekday>(d))));
+            weekly[p].push_back(weekdayText(static_cast<Weekday>(d)));
     for (const auto &[p, days] : weekly)
-        report(p, days.size() == 7 ? "every day" : "on " + listing(days));
+        report(p, days.size() == 7 ? say(QT_TRANSLATE_NOOP("Issue", "every day"))
+                                   : say(QT_TRANSLATE_NOOP("Issue", "on %1"), {arg::text(listingText(days))}));
     // Dated items, with the recurring items of their weekday.
     std::set<Date> dates;
     for (const ScheduleItem &item : schedule)
@@ -559,7 +602,7 @@ void Validator::checkItemOverlaps(const Resident &resident)
     for (const Date &date : dates)
         for (const auto &p : pairsOn(date.weekday(), date))
             if (schedule[p.first].date || schedule[p.second].date)
-                report(p, "on " + date.toString());
+                report(p, say(QT_TRANSLATE_NOOP("Issue", "on %1"), {arg::words(date.toString())}));
 }
 
 // --- graph -----------------------------------------------------------------------------------
@@ -629,22 +672,24 @@ void Validator::checkConnectivity()
             main = i;
     if (start != m_regionIndex.end())
         main = static_cast<size_t>(label[static_cast<size_t>(start->second)]);
-    std::vector<std::string> sizes;
+    std::vector<IssueArg> sizes;
     for (const auto &part : parts)
-        sizes.push_back(std::to_string(part.size()));
+        sizes.push_back(arg::count(part.size()));
     for (size_t i = 0; i < parts.size(); ++i) {
         if (i == main)
             continue;
         const std::string &first = m_home.regions[static_cast<size_t>(parts[i].front())].id;
         if (parts[i].size() == 1 && adjacency[static_cast<size_t>(parts[i].front())].empty()) {
-            warning(first, "Region " + inQuotes(first) + " has no doorway; nobody can reach it.");
+            warning(first, say(QT_TRANSLATE_NOOP("Issue", "Region %1 has no doorway; nobody can reach it."), {arg::quoted(first)}));
             continue;
         }
-        std::vector<std::string> ids;
+        std::vector<IssueArg> ids;
         for (int r : parts[i])
-            ids.push_back(inQuotes(m_home.regions[static_cast<size_t>(r)].id));
-        warning(first, "The doorway graph is not connected (parts of " + listing(sizes) + " regions): "
-                           + listing(ids) + (ids.size() == 1 ? " is" : " are") + " cut off from the rest of the floor.");
+            ids.push_back(arg::quoted(m_home.regions[static_cast<size_t>(r)].id));
+        const size_t cut = ids.size();
+        warning(first, say(cut == 1 ? QT_TRANSLATE_NOOP("Issue", "The doorway graph is not connected (parts of %1 regions): %2 is cut off from the rest of the floor.")
+                                    : QT_TRANSLATE_NOOP("Issue", "The doorway graph is not connected (parts of %1 regions): %2 are cut off from the rest of the floor."),
+                           {arg::text(listingText(sizes)), arg::text(listingText(std::move(ids)))}));
     }
 }
 
@@ -663,9 +708,8 @@ void Validator::checkReachability()
             continue;
         const size_t r = static_cast<size_t>(room->second);
         if (label[r] != home || (!allowed(room->second) && room->second != start->second))
-            warning(resident.id, "Resident " + inQuotes(resident.id) + "'s room " + inQuotes(resident.room)
-                                     + " cannot be reached by the robot from " + inQuotes(m_home.robotStartRegion)
-                                     + " (closed doorways, regions the robot may not enter, or no doorway in between).");
+            warning(resident.id, say(QT_TRANSLATE_NOOP("Issue", "Resident %1's room %2 cannot be reached by the robot from %3 (closed doorways, regions the robot may not enter, or no doorway in between)."),
+                                     {arg::quoted(resident.id), arg::quoted(resident.room), arg::quoted(m_home.robotStartRegion)}));
     }
     std::vector<bool> reached(m_home.regions.size());
     for (size_t r = 0; r < reached.size(); ++r)

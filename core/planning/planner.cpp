@@ -66,11 +66,6 @@ Point lerp(const Waypoint &a, const Waypoint &b, Seconds t)
             a.position.y() + f * (b.position.y() - a.position.y())};
 }
 
-std::string window(Seconds start, Seconds end)
-{
-    return formatTimeOfDay(start) + " and " + formatTimeOfDay(end);
-}
-
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -280,21 +275,22 @@ CheckedQuery checkQuery(const Precomputation &pre, const Query &query)
     Issues issues;
     CheckedQuery checked;
     if (query.find.empty())
-        issues.push_back(Issue::error("query", "no residents to find"));
+        issues.push_back(Issue::error("query", IssueText{QT_TRANSLATE_NOOP("Issue", "no residents to find")}));
     std::set<std::string> listed;
     for (const std::string &id : query.find) {
         const int r = home.residentIndex(id);
         if (r < 0) {
-            issues.push_back(Issue::error(id, "unknown resident: " + id));
+            issues.push_back(Issue::error(id, IssueText{QT_TRANSLATE_NOOP("Issue", "unknown resident: %1"), {issuearg::words(id)}}));
             continue;
         }
         if (!listed.insert(id).second) {
-            issues.push_back(Issue::error(id, "resident " + id + " is listed twice"));
+            issues.push_back(Issue::error(id, IssueText{QT_TRANSLATE_NOOP("Issue", "resident %1 is listed twice"), {issuearg::id(id)}}));
             continue;
         }
         if (pre.isAbsent(r)) {
-            issues.push_back(Issue::error(id, "resident " + id + " is absent on " + pre.date().toString() +
-                                                  " and cannot be searched for"));
+            issues.push_back(Issue::error(
+                id, IssueText{QT_TRANSLATE_NOOP("Issue", "resident %1 is absent on %2 and cannot be searched for"),
+                     {issuearg::id(id), issuearg::words(pre.date().toString())}}));
             continue;
         }
         checked.residents.push_back(r);
@@ -302,18 +298,21 @@ CheckedQuery checkQuery(const Precomputation &pre, const Query &query)
     const std::string &fromId = query.from.empty() ? home.robotStartRegion : query.from;
     checked.from = pre.floor().indexOf(fromId);
     if (checked.from < 0)
-        issues.push_back(Issue::error(fromId.empty() ? "query" : fromId, "unknown start region: " + fromId));
+        issues.push_back(Issue::error(fromId.empty() ? "query" : fromId,
+                                      IssueText{QT_TRANSLATE_NOOP("Issue", "unknown start region: %1"), {issuearg::words(fromId)}}));
     if (query.start < 0 || query.start >= kDaySeconds)
-        issues.push_back(Issue::error("query", "the start must lie within the day"));
+        issues.push_back(Issue::error("query", IssueText{QT_TRANSLATE_NOOP("Issue", "the start must lie within the day")}));
     if (!(query.deadline > query.start))
-        issues.push_back(Issue::error("query", "the deadline must be after the start"));
+        issues.push_back(Issue::error("query", IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline must be after the start")}));
     else if (query.deadline > kDaySeconds)
-        issues.push_back(Issue::error("query", "the deadline is after 24:00"));
+        issues.push_back(Issue::error("query", IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline is after 24:00")}));
     for (const Detection &d : query.seen) {
         if (home.residentIndex(d.resident) < 0)
-            issues.push_back(Issue::error(d.resident, "detection of an unknown resident: " + d.resident));
+            issues.push_back(Issue::error(d.resident, IssueText{QT_TRANSLATE_NOOP("Issue", "detection of an unknown resident: %1"),
+                                                    {issuearg::words(d.resident)}}));
         if (pre.floor().indexOf(d.region) < 0)
-            issues.push_back(Issue::error(d.region, "detection in an unknown region: " + d.region));
+            issues.push_back(Issue::error(d.region, IssueText{QT_TRANSLATE_NOOP("Issue", "detection in an unknown region: %1"),
+                                                  {issuearg::words(d.region)}}));
     }
     if (!issues.empty())
         throw InputError(std::move(issues));
@@ -439,14 +438,17 @@ void fillWarnings(const Precomputation &pre, Plan &plan)
         const RegionIndex room = floor.indexOf(who.room);
         if (room >= 0 && !std::isfinite(floor.robotDistance(plan.from, room)))
             plan.warnings.push_back(Issue::warning(
-                who.id, "the private room " + who.room + " of " + who.id + " cannot be reached by the robot from " +
-                            floor.regionId(plan.from)));
+                who.id, IssueText{QT_TRANSLATE_NOOP("Issue", "the private room %1 of %2 cannot be reached by the robot from %3"),
+                         {issuearg::id(who.room), issuearg::id(who.id), issuearg::id(floor.regionId(plan.from))}}));
         else if (room >= 0 && !home.regions[static_cast<size_t>(room)].robotAllowed)
             plan.warnings.push_back(Issue::warning(
-                who.id, "the robot may never enter the private room " + who.room + " of " + who.id));
+                who.id, IssueText{QT_TRANSLATE_NOOP("Issue", "the robot may never enter the private room %1 of %2"),
+                         {issuearg::id(who.room), issuearg::id(who.id)}}));
         if (plan.availability.row(static_cast<Eigen::Index>(q)).sum() == 0)
             plan.warnings.push_back(Issue::warning(
-                who.id, who.id + " is not available at any time between " + window(plan.query.start, end)));
+                who.id, IssueText{QT_TRANSLATE_NOOP("Issue", "%1 is not available at any time between %2 and %3"),
+                         {issuearg::id(who.id), issuearg::words(formatTimeOfDay(plan.query.start)),
+                          issuearg::words(formatTimeOfDay(end))}}));
     }
 }
 
