@@ -54,7 +54,7 @@ SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client,
         // The deadline is here by the wall clock: the search ends at it, and says so at its time
         // (a silent robot's clock stood still at the start).
         advanceClock(m_query.deadline);
-        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+        finish(Outcome::DeadlinePassed, IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline passed")});
     });
     connect(&m_wallClock, &QTimer::timeout, this, [this] {
         if (m_active && !m_clockHeard)
@@ -94,7 +94,7 @@ void SearchSession::start(Query query)
     m_goalFailuresInRow = 0;
     m_goalFailures.clear();
     m_outcome = Outcome::Running;
-    m_endReason.clear();
+    m_endReason = {};
     m_rides.clear();
     m_leg.reset();
     m_level = std::max(0, m_pre->floor().level(plan.from));
@@ -122,7 +122,7 @@ void SearchSession::start(Query query)
 void SearchSession::stop(const QString &reason)
 {
     if (m_active)
-        finish(Outcome::Stopped, reason);
+        finish(Outcome::Stopped, IssueText{"%1", {issuearg::words(reason.toStdString())}});
 }
 
 void SearchSession::dispatchPlan(Plan plan)
@@ -237,7 +237,7 @@ bool SearchSession::takeDetection(const Detection &d, const QElapsedTimer &clock
             keepDetection(d);
             advanceClock(d.time);
         }
-        finish(Outcome::EveryoneFound, QStringLiteral("everyone was found"));
+        finish(Outcome::EveryoneFound, IssueText{QT_TRANSLATE_NOOP("Issue", "everyone was found")});
         return true;
     }
     if (m_options.autoReplan) {
@@ -295,7 +295,7 @@ RegionIndex SearchSession::lastKnownRegion() const
 bool SearchSession::replan(Seconds t, RegionIndex at, std::optional<Seconds> executed)
 {
     if (t >= m_query.deadline) {
-        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+        finish(Outcome::DeadlinePassed, IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline passed")});
         return false;
     }
     LookMemory looks = m_looks; // the current plan's looks are added once, with the plan replacing it
@@ -338,13 +338,13 @@ void SearchSession::onStatus(const PlanStatus &status)
         if (m_leg) // at the lift's door: the ride is the app's
             beginRide();
         else
-            finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+            finish(Outcome::DeadlinePassed, IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline passed")});
         break;
     case PlanStatus::State::Cancelled:
-        finish(Outcome::Stopped, QStringLiteral("the robot cancelled the plan"));
+        finish(Outcome::Stopped, IssueText{QT_TRANSLATE_NOOP("Issue", "the robot cancelled the plan")});
         break;
     case PlanStatus::State::Aborted:
-        finish(Outcome::RobotFailed, QStringLiteral("the robot aborted the plan"));
+        finish(Outcome::RobotFailed, IssueText{QT_TRANSLATE_NOOP("Issue", "the robot aborted the plan")});
         break;
     }
 }
@@ -383,14 +383,14 @@ void SearchSession::onGoalEnded(const GoalOutcome &outcome)
         // part of the search is a new plan from here, unless that would be a moment's worth.
         const Seconds routeStart = m_plan->query.start;
         if (m_query.deadline - m_robotTime <= m_plan->dt || m_robotTime <= routeStart) {
-            finish(Outcome::RouteCompleted, QStringLiteral("the robot completed its route"));
+            finish(Outcome::RouteCompleted, IssueText{QT_TRANSLATE_NOOP("Issue", "the robot completed its route")});
             return;
         }
         say(LogLevel::Info, QStringLiteral("the robot completed the route of plan %1 at %2: planning the next part")
                                 .arg(planId(), timeText(m_robotTime)));
         // The whole route is driven, every search of it done, whatever the plan's clock says.
         if (!replan(m_robotTime, lastKnownRegion(), std::numeric_limits<Seconds>::infinity()) && m_active)
-            finish(Outcome::RouteCompleted, QStringLiteral("the robot completed its route"));
+            finish(Outcome::RouteCompleted, IssueText{QT_TRANSLATE_NOOP("Issue", "the robot completed its route")});
         return;
     }
     // Aborted, refused, or cancelled by someone else: replan from the last pose, a few times.
@@ -403,14 +403,16 @@ void SearchSession::onGoalEnded(const GoalOutcome &outcome)
     emit goalFailed(failure);
     if (m_goalFailuresInRow > m_options.maxGoalFailures) {
         finish(Outcome::RobotFailed,
-               QStringLiteral("the robot failed %1 goals in a row (the last: %2); the staff take over the search")
-                   .arg(m_goalFailuresInRow).arg(why));
+               IssueText{QT_TRANSLATE_NOOP("Issue", "the robot failed %1 goals in a row (the last: %2); the staff take over the search"),
+                         {issuearg::count(size_t(m_goalFailuresInRow)), issuearg::words(why.toStdString())}});
         return;
     }
     say(LogLevel::Warning, QStringLiteral("plan %1: %2; replanning from the robot's last pose (retry %3 of %4)")
                                .arg(planId(), why).arg(m_goalFailuresInRow).arg(m_options.maxGoalFailures));
     if (!replan(m_robotTime, lastKnownRegion()) && m_active)
-        finish(Outcome::RobotFailed, QStringLiteral("%1, and no new plan could be made; the staff take over the search").arg(why));
+        finish(Outcome::RobotFailed,
+               IssueText{QT_TRANSLATE_NOOP("Issue", "%1, and no new plan could be made; the staff take over the search"),
+                         {issuearg::words(why.toStdString())}});
 }
 
 void SearchSession::onPose(const RobotPose &pose)
@@ -450,7 +452,8 @@ void SearchSession::onRobotStatus(const QString &level, const QString &text)
 {
     // A refused plan (or goal) never runs: the search is over, the staff take over.
     if (m_active && level == u"error" && text.contains(planId()))
-        finish(Outcome::RobotFailed, QStringLiteral("the robot refused the plan: %1").arg(text));
+        finish(Outcome::RobotFailed, IssueText{QT_TRANSLATE_NOOP("Issue", "the robot refused the plan: %1"),
+                                               {issuearg::words(text.toStdString())}});
 }
 
 void SearchSession::onState(RosbridgeClient::State state)
@@ -467,11 +470,12 @@ void SearchSession::advanceClock(Seconds t)
     if (newSecond)
         emit progressChanged(m_progress);
     if (m_active && m_robotTime >= m_query.deadline)
-        finish(Outcome::DeadlinePassed, QStringLiteral("the deadline passed"));
+        finish(Outcome::DeadlinePassed, IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline passed")});
 }
 
-void SearchSession::finish(Outcome outcome, const QString &reason)
+void SearchSession::finish(Outcome outcome, IssueText reasonText)
 {
+    const QString reason = qs(reasonText.english());
     if (!m_active)
         return;
     m_active = false;
@@ -479,7 +483,7 @@ void SearchSession::finish(Outcome outcome, const QString &reason)
     m_replanPending = false;
     m_wallDeadline.stop();
     m_wallClock.stop();
-    m_endReason = reason;
+    m_endReason = std::move(reasonText);
     if (m_ride && m_ride->isActive())
         m_ride->abort(reason);
     if (m_plan)
@@ -495,7 +499,8 @@ SearchSession::Report SearchSession::report() const
     r.notFound = m_remaining;
     r.end = std::min(m_robotTime, m_query.deadline);
     r.outcome = m_outcome;
-    r.reason = m_endReason;
+    r.reason = qs(m_endReason.english());
+    r.reasonText = m_endReason;
     r.plans = m_plans;
     r.goalFailures = m_goalFailures;
     r.rides = m_rides;
@@ -577,8 +582,9 @@ void SearchSession::onRideFinished(const LiftRide::Result &result)
         return;
     }
     if (!result.whereabouts) {
-        finish(Outcome::RobotFailed, QStringLiteral("%1; the robot may be in %2 between floors, and the staff take over")
-                                         .arg(result.why, r.liftLabel));
+        finish(Outcome::RobotFailed,
+               IssueText{QT_TRANSLATE_NOOP("Issue", "%1; the robot may be in %2 between floors, and the staff take over"),
+                         {issuearg::words(result.why.toStdString()), issuearg::words(r.liftLabel.toStdString())}});
         return;
     }
     // Where it started, at the lift's door: on without that lift.

@@ -96,7 +96,8 @@ public:
         std::vector<std::string> notFound; ///< in the query's order
         Seconds end = 0;                   ///< the robot's time when the search ended
         Outcome outcome = Outcome::Running;
-        QString reason;                    ///< "everyone was found", "the deadline passed", …
+        QString reason;                    ///< "everyone was found", "the deadline passed", … in English
+        IssueText reasonText;              ///< the reason's template (context "Issue"), for the studio's language
         int plans = 0;                     ///< plans dispatched
         std::vector<GoalFailure> goalFailures;
         std::vector<Ride> rides;
@@ -206,7 +207,7 @@ private:
     RegionIndex robotRegion(RegionIndex fallback) const;
     RegionIndex lastKnownRegion() const;
     void setProgress(int done);
-    void finish(Outcome outcome, const QString &reason);
+    void finish(Outcome outcome, IssueText reason);
     void keepDetection(const Detection &d);
     void say(LogLevel level, const QString &line) { emit log(level, line); }
     bool ridesLifts() const;
@@ -245,7 +246,7 @@ private:
     std::vector<GoalFailure> m_goalFailures;
     Progress m_progress;
     Outcome m_outcome = Outcome::Running;
-    QString m_endReason;
+    IssueText m_endReason;
     QTimer m_wallDeadline;         ///< the deadline by the wall clock, for a robot that goes silent
     /// A robot that sends no clock (no stamped pose, no detection): its time is the wall's since
     /// the start, so that what happens is stamped when it happens.

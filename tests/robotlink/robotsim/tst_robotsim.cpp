@@ -183,6 +183,9 @@ void TestRobotSim::findsResidentsAndReplans()
         qInfo("  replan: detection to new plan sent %.2f ms, of which the planner %.2f ms", ms[i], planner[i]);
 
     QCOMPARE(report.reason, QStringLiteral("everyone was found"));
+    // The reason's template, for the studio to say in its language: the same English words.
+    QCOMPARE(QString::fromUtf8(report.reasonText.source ? report.reasonText.source : ""), report.reason);
+    QCOMPARE(QString::fromStdString(report.reasonText.english()), report.reason);
     QCOMPARE(report.found.size(), size_t(3));
     QVERIFY(report.notFound.empty());
     // One plan at the start and one after each find but the last.
