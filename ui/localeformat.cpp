@@ -53,6 +53,11 @@ QString timeOfDay(Seconds t, Precision precision)
     return QLocale().toString(time, localeTimeFormat(precision));
 }
 
+QString number(double x, int decimals)
+{
+    return decimals < 0 ? QLocale().toString(x, 'g', QLocale::FloatingPointShortest) : QLocale().toString(x, 'f', decimals);
+}
+
 QString date(const QDate &d)
 {
     return QLocale().toString(d, localeDateFormat());

@@ -21,6 +21,9 @@ namespace localeformat {
 enum class Precision { Minutes, Seconds };
 
 QString timeOfDay(Seconds t, Precision precision = Precision::Minutes);
+// A number in QLocale()'s form, as the spin boxes show it (de_DE 0,5; en_US 0.5): `decimals`
+// decimals, or its shortest form for −1.
+QString number(double x, int decimals = -1);
 QString date(const QDate &d);
 QString date(const musb::Date &d);
 // Display formats for QTimeEdit and QDateEdit (the date with its weekday).

@@ -1,4 +1,5 @@
 #include "mainwindow.h"
+#include "localeformat.h"
 
 #include "analysis/analysisdocks.h"
 #include "analysis/simulationoverlayitem.h"
@@ -112,7 +113,7 @@ MainWindow::MainWindow(QWidget *parent)
         updateStatus();
     });
     connect(m_view, &FloorView::cursorMoved, this, [this](QPointF p) {
-        m_cursorLabel->setText(tr("x %1 m  y %2 m").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2));
+        m_cursorLabel->setText(tr("x %1 m  y %2 m").arg(localeformat::number(p.x(), 2), localeformat::number(p.y(), 2)));
     });
     connect(m_snapper, &Snapper::changed, this, &MainWindow::updateStatus);
     connect(m_session, &HomeSession::opened, this, &MainWindow::adoptDocument);
@@ -568,7 +569,7 @@ void MainWindow::createStatusBar()
 
 void MainWindow::updateStatus()
 {
-    m_zoomLabel->setText(tr("zoom %1 px/m").arg(m_view->pixelsPerMetre(), 0, 'f', 1));
+    m_zoomLabel->setText(tr("zoom %1 px/m").arg(localeformat::number(m_view->pixelsPerMetre(), 1)));
     m_snapLabel->setText(tr("snap: %1").arg(m_snapper->describe()));
     if (m_floorBars)
         m_floorBars->syncGridSize();

@@ -80,7 +80,7 @@ QString issuesText(const InputError &e, QChar separator)
     return lines.join(separator);
 }
 
-QString decimal(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–"); }
+QString decimal(double v, int decimals) { return std::isfinite(v) ? localeformat::number(v, decimals) : QStringLiteral("–"); }
 
 } // namespace
 
@@ -375,7 +375,7 @@ void ExperimentDialog::daysFinished(std::shared_ptr<const DaysExperimentResult> 
     m_status->setText(m_daysResult->cancelled
                           ? tr("Cancelled after %n day(s): the chart shows those.", nullptr, int(m_daysResult->days.size()))
                           : tr("%n day(s) in %1 s; the table shows the last day.", nullptr, int(m_daysResult->days.size()))
-                                .arg(m_daysResult->seconds, 0, 'f', 1));
+                                .arg(localeformat::number(m_daysResult->seconds, 1)));
     emit experimentFinished();
 }
 
@@ -410,9 +410,9 @@ void ExperimentDialog::finished(std::shared_ptr<const ExperimentResult> result, 
     m_status->setText(m_result->cancelled
                           ? tr("Cancelled after %n run(s): the chart and table show those.", nullptr, int(m_result->runs.size()))
                           : tr("%n run(s) in %1 s; %2 plans, %3 ms each on average.", nullptr, int(m_result->runs.size()))
-                                .arg(m_result->seconds, 0, 'f', 1)
+                                .arg(localeformat::number(m_result->seconds, 1))
                                 .arg(m_result->plans)
-                                .arg(m_result->meanPlanMs, 0, 'f', 2));
+                                .arg(localeformat::number(m_result->meanPlanMs, 2)));
     emit experimentFinished();
 }
 
@@ -429,7 +429,7 @@ void ExperimentDialog::fillTable(const std::vector<Table2Row> &rows)
         const PaperTable2Row *paper = paperTable2Row(t.strategy);
         const int column = PaperTable2Row::column(t.n);
         const bool known = paper && column >= 0;
-        m_table->setItem(i, 5, cell(known ? QString::number(paper->timeMin[column], 'f', 1) : QStringLiteral("–")));
+        m_table->setItem(i, 5, cell(known ? localeformat::number(paper->timeMin[column], 1) : QStringLiteral("–")));
         m_table->setItem(i, 6, cell(known ? QString::number(paper->regions[column]) : QStringLiteral("–")));
         const QColor colour = doc::ExperimentChart::strategyColour(t.strategy);
         m_table->item(i, 0)->setForeground(colour.darker(120));

@@ -1,4 +1,5 @@
 #include "simulationpanel.h"
+#include "localeformat.h"
 
 #include "canvas/floorscene.h"
 #include "document/qtstring.h"
@@ -227,7 +228,7 @@ void SimulationPanel::showRun(std::shared_ptr<const SimulationRun> run)
                            .arg(m_current->seed)
                            .arg(r.found.size())
                            .arg(r.query.residents.size())
-                           .arg(std::isfinite(mean) ? tr("%1 min").arg(mean, 0, 'f', 1) : tr("–")));
+                           .arg(std::isfinite(mean) ? tr("%1 min").arg(localeformat::number(mean, 1)) : tr("–")));
     setTime(r.query.start);
 }
 
@@ -248,7 +249,7 @@ void SimulationPanel::fillEvents()
     for (const SimFound &f : r.found)
         events.push_back({f.time, tr("found %1 in %2 (after %3 min)")
                                       .arg(residentName(home, f.resident), regionName(home, f.region))
-                                      .arg((f.time - r.query.start) / 60, 0, 'f', 1),
+                                      .arg(localeformat::number((f.time - r.query.start) / 60, 1)),
                           SimulationOverlayItem::Status::Found});
     for (const SimDetection &d : r.detections)
         if (d.queried && !d.available)

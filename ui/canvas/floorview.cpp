@@ -1,4 +1,5 @@
 #include "floorview.h"
+#include "localeformat.h"
 
 #include "snapper.h"
 #include "tools/abstracttool.h"
@@ -233,7 +234,7 @@ void FloorView::drawScaleBar(QPainter *painter)
     painter->drawLine(origin, origin + QPoint(length, 0));
     painter->drawLine(origin, origin + QPoint(0, -6));
     painter->drawLine(origin + QPoint(length, 0), origin + QPoint(length, -6));
-    const QString label = metres >= 1 ? tr("%1 m").arg(metres) : tr("%1 cm").arg(metres * 100);
+    const QString label = metres >= 1 ? tr("%1 m").arg(localeformat::number(metres)) : tr("%1 cm").arg(localeformat::number(metres * 100));
     painter->drawText(QRect(origin.x(), origin.y() - 22, length, 16), Qt::AlignCenter, label);
 }
 

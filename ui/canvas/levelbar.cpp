@@ -1,4 +1,5 @@
 #include "levelbar.h"
+#include "localeformat.h"
 
 #include "floorscene.h"
 #include "shownlevel.h"
@@ -101,7 +102,7 @@ void LevelBar::refresh()
     for (int i = 0; i < count; ++i) {
         m_tabs->setTabText(i, tabText(i));
         m_tabs->setTabToolTip(i, tr("%1, elevation %2 m").arg(QString::fromStdString(home.levelName(i)))
-                                     .arg(home.levels.empty() ? 0.0 : home.levels[size_t(i)].elevation, 0, 'f', 1));
+                                     .arg(localeformat::number(home.levels.empty() ? 0.0 : home.levels[size_t(i)].elevation, 1)));
         const int problems = i < int(m_problems.size()) ? m_problems[size_t(i)] : 0;
         m_tabs->setTabTextColor(i, problems > 0 ? QColor(190, 40, 20) : palette().color(QPalette::WindowText));
     }

@@ -1,4 +1,5 @@
 #include "snapper.h"
+#include "localeformat.h"
 
 #include "shownlevel.h"
 
@@ -107,7 +108,7 @@ QString Snapper::describe() const
         return tr("off");
     QStringList parts;
     if (m_grid)
-        parts << tr("grid %1 m").arg(m_gridSize);
+        parts << tr("grid %1 m").arg(localeformat::number(m_gridSize));
     if (m_vertex)
         parts << tr("vertices");
     if (m_edge)

@@ -1,4 +1,5 @@
 #include "problemspanel.h"
+#include "localeformat.h"
 
 #include "canvas/shownlevel.h"
 
@@ -93,9 +94,9 @@ void ProblemsPanel::validateNow()
     m_list->addTopLevelItems(items);
     m_list->setUpdatesEnabled(true);
     const int warnings = static_cast<int>(m_issues.size()) - errors;
-    m_summary->setText(m_issues.empty() ? tr("No problems (checked in %1 ms).").arg(m_ms, 0, 'f', 1)
+    m_summary->setText(m_issues.empty() ? tr("No problems (checked in %1 ms).").arg(localeformat::number(m_ms, 1))
                                         : tr("%n error(s), ", nullptr, errors) + tr("%n warning(s)", nullptr, warnings)
-                                              + tr(" (checked in %1 ms)").arg(m_ms, 0, 'f', 1));
+                                              + tr(" (checked in %1 ms)").arg(localeformat::number(m_ms, 1)));
 }
 
 } // namespace musb::ui

@@ -1,4 +1,5 @@
 #include "propertiespanel.h"
+#include "localeformat.h"
 
 #include "canvas/floorgeometry.h"
 #include "canvas/floorscene.h"
@@ -242,7 +243,7 @@ void PropertiesPanel::showRegion(int index)
     if (m_class->findData(QString::fromStdString(r.classId)) < 0)
         m_class->addItem(tr("%1 (unknown class)").arg(QString::fromStdString(r.classId)), QString::fromStdString(r.classId));
     m_class->setCurrentIndex(m_class->findData(QString::fromStdString(r.classId)));
-    m_area->setText(tr("%1 m²").arg(polygonArea(r), 0, 'f', 2));
+    m_area->setText(tr("%1 m²").arg(localeformat::number(polygonArea(r), 2)));
     m_resident->clear();
     m_resident->addItem(tr("(nobody)"), QString());
     for (const musb::Resident &p : home.residents)
@@ -268,7 +269,7 @@ void PropertiesPanel::showDoorway(int index)
     if (!m_doorId->hasFocus())
         m_doorId->setText(QString::fromStdString(d.id));
     m_between->setText(tr("%1 and %2").arg(QString::fromStdString(d.between[0]), QString::fromStdString(d.between[1])));
-    m_doorLength->setText(tr("%1 m").arg(std::hypot(d.b.x() - d.a.x(), d.b.y() - d.a.y()), 0, 'f', 2));
+    m_doorLength->setText(tr("%1 m").arg(localeformat::number(std::hypot(d.b.x() - d.a.x(), d.b.y() - d.a.y()), 2)));
     m_closed->setChecked(d.closed);
     fillTable(m_ends, QPolygonF({QPointF(d.a.x(), d.a.y()), QPointF(d.b.x(), d.b.y())}));
     m_stack->setCurrentIndex(2);

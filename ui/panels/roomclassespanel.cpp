@@ -1,4 +1,5 @@
 #include "roomclassespanel.h"
+#include "localeformat.h"
 
 #include "buttonrows.h"
 #include "editing/editordocument.h"
@@ -103,12 +104,12 @@ void RoomClassesPanel::refresh()
         auto *priv = set(Private, QString(), false);
         priv->setFlags((priv->flags() | Qt::ItemIsUserCheckable) & ~Qt::ItemIsEditable);
         priv->setCheckState(c.isPrivate ? Qt::Checked : Qt::Unchecked);
-        set(Normalised, present(c) && sum > 0 ? QString::number(c.spareTimeWeight / sum, 'f', 3) : tr("—"), false)
+        set(Normalised, present(c) && sum > 0 ? localeformat::number(c.spareTimeWeight / sum, 3) : tr("—"), false)
             ->setToolTip(tr("p_C normalised over the classes present on the floor (Eq. 8)"));
         set(Rooms, QString::number(rooms[c.id]), false);
     }
     m_ownRoom->setValue(home.ownRoomWeight);
-    m_ownRoom->setSuffix(sum > 0 ? tr("   (normalised %1)").arg(home.ownRoomWeight / sum, 0, 'f', 3) : QString());
+    m_ownRoom->setSuffix(sum > 0 ? tr("   (normalised %1)").arg(localeformat::number(home.ownRoomWeight / sum, 3)) : QString());
     m_updating = false;
 }
 

@@ -7,6 +7,7 @@
 #include "rendering/planrenderer.h"
 
 #include <QLinearGradient>
+#include <QLocale>
 #include <QPainter>
 
 #include <algorithm>
@@ -87,7 +88,7 @@ std::vector<HeatLegend::TickLabel> HeatLegend::tickLabels(double max, const QRec
     for (int i = 0; i <= 4; ++i) {
         const int tx = bar.left() + bar.width() * i / 4;
         TickLabel label;
-        label.text = max < 0 ? QStringLiteral("–") : QString::number(max * i / 4, 'g', 2);
+        label.text = max < 0 ? QStringLiteral("–") : QLocale().toString(max * i / 4, 'g', 2);
         label.width = fm.horizontalAdvance(label.text);
         label.left = std::clamp(tx - label.width / 2, bar.left() - 6, bar.right() + 6 - label.width);
         all.push_back(label);
@@ -233,7 +234,7 @@ void HeatLegend::paintScale(QPainter &p, const QRect &box) const
     p.drawLine(origin, origin + QPoint(length, 0));
     p.drawLine(origin, origin + QPoint(0, -6));
     p.drawLine(origin + QPoint(length, 0), origin + QPoint(length, -6));
-    const QString label = metres >= 1 ? tr("%1 m").arg(metres) : tr("%1 cm").arg(metres * 100);
+    const QString label = metres >= 1 ? tr("%1 m").arg(localeformat::number(metres)) : tr("%1 cm").arg(localeformat::number(metres * 100));
     p.drawText(QRect(origin.x() - 20, origin.y() - 6 - line, length + 40, line), Qt::AlignCenter, label);
     p.restore();
 }

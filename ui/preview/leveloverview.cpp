@@ -1,4 +1,5 @@
 #include "leveloverview.h"
+#include "localeformat.h"
 
 #include "heatmap.h"
 #include "previewcontroller.h"
@@ -92,7 +93,7 @@ void LevelOverview::paintEvent(QPaintEvent *)
     PreviewExport::setUp(renderer, *s, m_controller->time(), &m_overlay->heat());
     std::vector<QString> notes;
     for (double c : m_chances)
-        notes.push_back(tr("sought residents here: %1%").arg(c * 100, 0, 'f', 0));
+        notes.push_back(tr("sought residents here: %1%").arg(localeformat::number(c * 100, 0)));
     renderer.setLevelNotes(std::move(notes));
     p.setRenderHint(QPainter::Antialiasing);
     // The levels only: the legend and the timeline are under the canvas already. The scene is

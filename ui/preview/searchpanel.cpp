@@ -448,7 +448,7 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
                      .arg(qs(planners::info(s->planner).name))
                      .arg(searches)
                      .arg(localeformat::timeOfDay(until))
-                     .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
+                     .arg(localeformat::number(s->planMs, 1), localeformat::number(s->latencyMs, 0));
     }
     // Icons as images, not as emoji: DejaVu, the fonts of a plain X server, has no ⛔.
     for (QString &line : lines)

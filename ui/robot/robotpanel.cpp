@@ -420,7 +420,7 @@ void RobotPanel::onState(RosbridgeClient::State state)
         return;
     }
     const int retry = m_client->retryDelayMs();
-    setLight(Light::Failed, retry > 0 ? tr("Disconnected: %1 — retrying in %2 s").arg(why).arg(retry / 1000.0, 0, 'f', 1)
+    setLight(Light::Failed, retry > 0 ? tr("Disconnected: %1 — retrying in %2 s").arg(why).arg(localeformat::number(retry / 1000.0, 1))
                                       : tr("Disconnected: %1").arg(why));
 }
 

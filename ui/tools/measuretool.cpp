@@ -1,4 +1,5 @@
 #include "measuretool.h"
+#include "localeformat.h"
 
 #include "canvas/floorgeometry.h"
 #include "canvas/tooloverlay.h"
@@ -64,12 +65,12 @@ void MeasureTool::redraw()
         o->addLine(QPolygonF({m_from, m_to}), QColor(200, 0, 160), false, false, 2);
         o->addHandle(m_from);
         o->addHandle(m_to);
-        const QString text = tr("%1 m").arg(length(), 0, 'f', 2);
+        const QString text = tr("%1 m").arg(localeformat::number(length(), 2));
         o->addLabel(m_to, text);
         emit statusMessage(tr("Distance: %1 (Δx %2 m, Δy %3 m)")
                                .arg(text)
-                               .arg(m_to.x() - m_from.x(), 0, 'f', 2)
-                               .arg(m_to.y() - m_from.y(), 0, 'f', 2));
+                               .arg(localeformat::number(m_to.x() - m_from.x(), 2))
+                               .arg(localeformat::number(m_to.y() - m_from.y(), 2)));
     }
     showSnapMarker(true);
     o->commit();

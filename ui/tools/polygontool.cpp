@@ -1,4 +1,5 @@
 #include "polygontool.h"
+#include "localeformat.h"
 
 #include "canvas/floorgeometry.h"
 #include "canvas/tooloverlay.h"
@@ -195,7 +196,7 @@ void PolygonTool::redraw()
             o->addHandle(m_points[i], i == 0 && m_overFirst ? ToolOverlay::HandleStyle::Hover
                                                             : ToolOverlay::HandleStyle::Normal);
         if (m_points.size() >= 1 && m_typed.isEmpty())
-            o->addLabel(m_cursor, tr("%1 m").arg(distance(m_points.back(), m_cursor), 0, 'f', 2));
+            o->addLabel(m_cursor, tr("%1 m").arg(localeformat::number(distance(m_points.back(), m_cursor), 2)));
     }
     if (!m_typed.isEmpty())
         o->addLabel(m_cursor, tr("Next corner: %1").arg(m_typed));

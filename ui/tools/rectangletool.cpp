@@ -1,4 +1,5 @@
 #include "rectangletool.h"
+#include "localeformat.h"
 
 #include "canvas/floorgeometry.h"
 #include "canvas/tooloverlay.h"
@@ -62,7 +63,7 @@ void RectangleTool::redraw()
     if (m_state != State::Idle) {
         const QRectF r = QRectF(m_first, m_cursor).normalized();
         o->addLine(QPolygonF(r), QColor(30, 100, 255), true, false, 2);
-        o->addLabel(m_cursor, tr("%1 × %2 m").arg(r.width(), 0, 'f', 2).arg(r.height(), 0, 'f', 2));
+        o->addLabel(m_cursor, tr("%1 × %2 m").arg(localeformat::number(r.width(), 2), localeformat::number(r.height(), 2)));
     }
     showSnapMarker(true);
     o->commit();

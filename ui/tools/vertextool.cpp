@@ -1,4 +1,5 @@
 #include "vertextool.h"
+#include "localeformat.h"
 
 #include "canvas/floorview.h"
 
@@ -228,7 +229,7 @@ void VertexTool::redraw()
         o->addLine(QPolygonF(QRectF(m_press, m_bandEnd).normalized()), QColor(30, 100, 255), true, true, 1);
     if (m_state == State::Dragging) {
         const QPointF now = m_grab + (m_lastSnap - m_grab);
-        o->addLabel(now, tr("%1, %2").arg(now.x(), 0, 'f', 2).arg(now.y(), 0, 'f', 2));
+        o->addLabel(now, tr("%1, %2").arg(localeformat::number(now.x(), 2), localeformat::number(now.y(), 2)));
     }
     showSnapMarker(m_state == State::Dragging);
     o->commit();
