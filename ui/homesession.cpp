@@ -1,4 +1,5 @@
 #include "homesession.h"
+#include "document/issuetranslation.h"
 
 #include "autosaver.h"
 #include "databasedialog.h"
@@ -31,12 +32,13 @@ namespace musb::ui {
 namespace {
 
 /// "feature: message" per fault.
-QStringList issueLines(const musb::Issues &issues)
+QStringList issueLines(const musb::Issues &issues, const musb::Home &home)
 {
     QStringList lines;
     for (const musb::Issue &i : issues)
-        lines << (i.feature.empty() ? QString::fromStdString(i.message)
-                                    : QStringLiteral("%1: %2").arg(QString::fromStdString(i.feature), QString::fromStdString(i.message)));
+        lines << (i.feature.empty() || !i.text.empty()
+                      ? doc::issueLine(i, home)
+                      : QStringLiteral("%1: %2").arg(QString::fromStdString(i.feature), QString::fromStdString(i.message)));
     return lines;
 }
 
@@ -108,7 +110,7 @@ void HomeSession::forgetDatabase()
 bool HomeSession::openFile(const QString &path)
 {
     doc::LoadResult loaded = doc::loadHomeFile(path);
-    const QStringList faults = issueLines(loaded.issues);
+    const QStringList faults = issueLines(loaded.issues, loaded.document ? loaded.document->home : musb::Home{});
     if (!loaded.document) {
         report(tr("Cannot open %1").arg(QFileInfo(path).fileName()), faults.join(QLatin1Char('\n')));
         return false;

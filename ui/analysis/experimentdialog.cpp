@@ -1,4 +1,5 @@
 #include "experimentdialog.h"
+#include "document/issuetranslation.h"
 
 #include "planning/plannerregistry.h"
 #include "localeformat.h"
@@ -72,11 +73,11 @@ QTableWidgetItem *cell(const QString &text, bool number = true)
 }
 
 /// An InputError's issues, one after the other.
-QString issuesText(const InputError &e, QChar separator)
+QString issuesText(const InputError &e, const Home &home, QChar separator)
 {
     QStringList lines;
     for (const Issue &issue : e.issues())
-        lines << QString::fromStdString(issue.message);
+        lines << doc::issueLine(issue, home);
     return lines.join(separator);
 }
 
@@ -271,7 +272,7 @@ void ExperimentDialog::start()
     try {
         experiment = std::make_shared<Experiment>(*m_pre, *o); // checks the grid before the thread starts
     } catch (const InputError &e) {
-        m_status->setText(issuesText(e, QLatin1Char('\n')));
+        m_status->setText(issuesText(e, m_pre->home(), QLatin1Char('\n')));
         return;
     }
     struct Outcome final
@@ -344,7 +345,7 @@ void ExperimentDialog::startDays(const ExperimentOptions &grid)
             try {
                 outcome->result = std::make_shared<DaysExperimentResult>(runDays(pre->home(), o));
             } catch (const InputError &e) {
-                outcome->error = issuesText(e, QLatin1Char(' '));
+                outcome->error = issuesText(e, pre->home(), QLatin1Char(' '));
             } catch (const std::exception &e) {
                 outcome->error = QString::fromUtf8(e.what());
             }

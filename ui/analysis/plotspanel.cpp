@@ -1,5 +1,6 @@
 #include "plotspanel.h"
 
+#include "document/issuetranslation.h"
 #include "rendering/analysisplots.h"
 #include "timeplotwidget.h"
 
@@ -105,7 +106,11 @@ void PlotsPanel::updatePriority()
                                    doc::TimePlot::clockText(m_snapshot->query.deadline)));
     } else {
         const bool failed = m_snapshot && !m_snapshot->issues.empty();
-        plot.setMessage(failed ? tr("No plan: %1").arg(QString::fromStdString(m_snapshot->issues.front().message))
+        const auto why = [&] {
+            const Issue &issue = m_snapshot->issues.front();
+            return m_snapshot->pre ? doc::issueLine(issue, m_snapshot->pre->home()) : QString::fromStdString(issue.message);
+        };
+        plot.setMessage(failed ? tr("No plan: %1").arg(why())
                                : tr("No plan yet."));
         if (m_snapshot)
             plot.setTimeRange(m_snapshot->query.start, m_snapshot->query.deadline);

@@ -1,5 +1,6 @@
 #include "simulationpanel.h"
 #include "localeformat.h"
+#include "document/issuetranslation.h"
 
 #include "canvas/floorscene.h"
 #include "document/qtstring.h"
@@ -177,7 +178,7 @@ void SimulationPanel::runSimulation()
             } catch (const InputError &e) {
                 QStringList lines;
                 for (const Issue &issue : e.issues())
-                    lines << QString::fromStdString(issue.message);
+                    lines << doc::issueLine(issue, snapshot->pre->home());
                 outcome->error = lines.join(QLatin1Char('\n'));
             } catch (const std::exception &e) {
                 outcome->error = QString::fromUtf8(e.what());

@@ -4,6 +4,7 @@
 #include "canvas/shownlevel.h"
 
 #include "canvas/floorscene.h"
+#include "document/issuetranslation.h"
 #include "editing/editordocument.h"
 
 #include <QHeaderView>
@@ -53,11 +54,12 @@ ProblemsPanel::ProblemsPanel(doc::EditorDocument *document, FloorScene *scene, Q
 
 QString ProblemsPanel::featureLabel(const musb::Home &home, const std::string &feature)
 {
-    const QString id = QString::fromStdString(feature);
     if (const musb::Connector *c = home.findConnector(feature)) {
+        const QString id = QString::fromStdString(feature);
         const QString name = QString::fromStdString(c->name.empty() ? c->id : c->name);
         return c->isLift() ? tr("%1 (lift %2)").arg(name, id) : tr("%1 (stairs %2)").arg(name, id);
     }
+    const QString id = doc::featureName(home, feature); // the name on the floor; the id in its tooltip
     if (!home.isMultiLevel())
         return id;
     if (const musb::Region *r = home.findRegion(feature))
@@ -86,8 +88,8 @@ void ProblemsPanel::validateNow()
         item->setIcon(0, QIcon(error ? QStringLiteral(":/icons/error.svg") : QStringLiteral(":/icons/warning.svg")));
         item->setText(1, featureLabel(m_doc->home(), issue.feature));
         item->setData(1, Qt::UserRole, QString::fromStdString(issue.feature));
-        item->setText(2, QString::fromStdString(issue.message));
-        item->setToolTip(1, item->text(1));
+        item->setText(2, doc::issueText(issue, m_doc->home()));
+        item->setToolTip(1, QString::fromStdString(issue.feature));
         item->setToolTip(2, item->text(2));
         items << item;
     }

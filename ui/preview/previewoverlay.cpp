@@ -1,4 +1,5 @@
 #include "previewoverlay.h"
+#include "document/issuetranslation.h"
 
 #include "heatlegend.h"
 #include "previewcontroller.h"
@@ -139,7 +140,7 @@ QString PreviewOverlay::note() const
     if (s && !s->plan)
         for (const Issue &issue : s->issues)
             if (issue.isError() || s->issues.size() == 1) {
-                lines << QString::fromStdString(issue.message);
+                lines << (s->pre ? doc::issueLine(issue, s->pre->home()) : QString::fromStdString(issue.message));
                 break;
             }
     return lines.join(QLatin1Char('\n'));

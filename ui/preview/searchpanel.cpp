@@ -8,6 +8,7 @@
 
 #include "canvas/floorscene.h"
 #include "editing/editordocument.h"
+#include "document/issuetranslation.h"
 #include "document/qtstring.h"
 #include "planning/queryorder.h"
 
@@ -457,7 +458,7 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
     for (const Issue &i : s->issues) {
         if (++shown > 6)
             break;
-        const QString text = i.feature.empty() ? qs(i.message) : tr("%1: %2").arg(qs(i.feature), qs(i.message));
+        const QString text = doc::issueLine(i, m_controller->document()->home());
         lines << QStringLiteral("<img src=\":/icons/%1.svg\" width=\"14\" height=\"14\"> %2")
                      .arg(i.isError() ? QStringLiteral("error") : QStringLiteral("warning"), text.toHtmlEscaped());
     }

@@ -6,6 +6,7 @@
 #include "linklogview.h"
 #include "searchreportview.h"
 
+#include "document/issuetranslation.h"
 #include "document/qtstring.h"
 #include "model/floor.h"
 
@@ -519,6 +520,12 @@ QString RobotPanel::residentName(const std::string &id) const
     return r && !r->name.empty() ? qs(r->name) : qs(id);
 }
 
+QString RobotPanel::endReason(const robot::SearchSession::Report &report)
+{
+    // The reasons name no feature of the home: an empty one does for the names.
+    return report.reasonText.empty() ? report.reason : doc::translatedText(report.reasonText, Home{});
+}
+
 QString RobotPanel::regionName(const std::string &id) const
 {
     const Region *r = m_pre ? m_pre->home().findRegion(id) : nullptr;
@@ -734,7 +741,7 @@ void RobotPanel::onFinished(const robot::SearchSession::Report &report)
     if (m_session)
         showProgress(m_session->progress());
     QString text = tr("<b>Search ended at %1: %2.</b> Found %3, not found %4 (%n plan(s) sent).", nullptr, report.plans)
-                       .arg(localeformat::timeOfDay(report.end), report.reason.toHtmlEscaped())
+                       .arg(localeformat::timeOfDay(report.end), endReason(report).toHtmlEscaped())
                        .arg(report.found.size())
                        .arg(report.notFound.size());
     if (report.failed())

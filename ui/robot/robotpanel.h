@@ -82,6 +82,8 @@ public:
     SearchReportView *reportView() const { return m_report; }
     /// detection handled by the panel → new plan handed to the socket, per replan (ms).
     const std::vector<double> &replanLatencies() const { return m_replanMs; }
+    /// Why the search ended, in the studio's language (the session's reasons are English).
+    static QString endReason(const robot::SearchSession::Report &report);
 
 public slots:
     void connectToRobot();
