@@ -1,5 +1,7 @@
 #include "rendering/analysisplots.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 
 namespace musb::doc {
@@ -16,15 +18,17 @@ QString residentLabel(const Home &home, int resident)
 
 TimePlot weightsPlot(const Precomputation &pre, int resident, const Query &query, Seconds sampleStep)
 {
-    static const char *const kNames[4] = {"schedule w_s", "last seen w_lkr", "learned w_l", "environment w_env"};
+    // Words in the legend; the formula's names (w_s, w_lkr, w_l, w_env of Eq. 10–11) are in weightSymbol().
+    static const char *const kNames[4] = {QT_TRANSLATE_NOOP("musb::doc", "schedule"), QT_TRANSLATE_NOOP("musb::doc", "last seen"),
+                                          QT_TRANSLATE_NOOP("musb::doc", "learned"), QT_TRANSLATE_NOOP("musb::doc", "environment")};
     static const QColor kColours[4] = {{0x1f, 0x5f, 0xbf}, {0xd6, 0x27, 0x28}, {0x2c, 0xa0, 0x2c}, {0xe6, 0x7e, 0x22}};
     TimePlot plot;
-    plot.setTitle(QStringLiteral("Weights of the likelihoods for %1 (Eq. 10–11)").arg(residentLabel(pre.home(), resident)));
-    plot.setValueLabel(QStringLiteral("weight"));
+    plot.setTitle(QCoreApplication::translate("musb::doc", "Weights of the likelihoods for %1 (Eq. 10–11)").arg(residentLabel(pre.home(), resident)));
+    plot.setValueLabel(QCoreApplication::translate("musb::doc", "weight"));
     plot.setTimeRange(query.start, query.deadline);
     TimeSeries series[4];
     for (int k = 0; k < 4; ++k) {
-        series[k].name = QString::fromLatin1(kNames[k]);
+        series[k].name = QCoreApplication::translate("musb::doc", kNames[k]);
         series[k].colour = kColours[k];
     }
     series[1].style = Qt::DashLine; // w_s and w_lkr often coincide: keep both visible
@@ -44,8 +48,8 @@ TimePlot weightsPlot(const Precomputation &pre, int resident, const Query &query
 TimePlot priorityPlot(const Plan &plan, const Home &home)
 {
     TimePlot plot;
-    plot.setTitle(QStringLiteral("Priorities of the residents to find (Eq. 15–16); dotted: not available"));
-    plot.setValueLabel(QStringLiteral("priority"));
+    plot.setTitle(QCoreApplication::translate("musb::doc", "Priorities of the residents to find (Eq. 15–16); dotted: not available"));
+    plot.setValueLabel(QCoreApplication::translate("musb::doc", "priority"));
     plot.setTimeRange(plan.query.start, plan.query.deadline);
     for (int q = 0; q < int(plan.residents.size()) && q < plan.priority.rows(); ++q) {
         TimeSeries s;

@@ -1,5 +1,7 @@
 #include "rendering/dayschart.h"
 
+#include <QCoreApplication>
+
 #include "rendering/experimentchart.h"
 #include "rendering/painting.h"
 #include "rendering/pngimage.h"
@@ -63,7 +65,7 @@ void DaysChart::paint(QPainter &p, const QRectF &target) const
     p.setPen(kText);
     p.setFont(pixelFont(20, true));
     const QString title = m_title.isEmpty()
-        ? QStringLiteral("Day by day in a home that learns: mean success and censored time, %1 runs a cell").arg(m_result.options.grid.runs)
+        ? QCoreApplication::translate("musb::doc", "Day by day in a home that learns: mean success and censored time, %1 runs a cell").arg(m_result.options.grid.runs)
         : m_title;
     p.drawText(QRectF(kMargin, 0, scene.width() - 2 * kMargin, kTitleHeight), Qt::AlignVCenter | Qt::AlignLeft | Qt::TextWordWrap, title);
     const std::vector<int> &ns = m_result.options.grid.ns;
@@ -107,7 +109,7 @@ void DaysChart::paintPanel(QPainter &p, const QRectF &frame, int n, bool success
     p.setFont(pixelFont(17, true));
     p.setPen(kText);
     p.drawText(QRectF(plot.left(), frame.top(), plot.width(), 34), Qt::AlignCenter,
-               success ? QStringLiteral("N = %1: mean success").arg(n) : QStringLiteral("N = %1: censored time to find (min)").arg(n));
+               success ? QCoreApplication::translate("musb::doc", "N = %1: mean success").arg(n) : QCoreApplication::translate("musb::doc", "N = %1: censored time to find (min)").arg(n));
     p.setFont(pixelFont(14));
     for (int k = 0; k <= 5; ++k) {
         const qreal yy = plot.bottom() - plot.height() * k / 5;
@@ -127,7 +129,7 @@ void DaysChart::paintPanel(QPainter &p, const QRectF &frame, int n, bool success
     p.drawLine(plot.bottomLeft(), plot.bottomRight());
     p.drawLine(plot.bottomLeft(), plot.topLeft());
     p.setFont(pixelFont(15));
-    p.drawText(QRectF(plot.left(), plot.bottom() + 24, plot.width(), 22), Qt::AlignCenter, QStringLiteral("day"));
+    p.drawText(QRectF(plot.left(), plot.bottom() + 24, plot.width(), 22), Qt::AlignCenter, QCoreApplication::translate("musb::doc", "day"));
     for (const std::string &strategy : m_result.strategies) {
         QPainterPath line;
         bool first = true;

@@ -1,5 +1,7 @@
 #include "rendering/experimentchart.h"
 
+#include <QCoreApplication>
+
 #include "planning/plannerregistry.h"
 #include "rendering/painting.h"
 #include "rendering/pngimage.h"
@@ -71,7 +73,7 @@ void ExperimentChart::paint(QPainter &p, const QRectF &target) const
     p.fillRect(QRectF(QPointF(0, 0), scene), Qt::white);
     p.setPen(kText);
     const QString title = m_title.isEmpty()
-        ? QStringLiteral("Success rate over the deadline (the paper's Fig. 5), %1 runs per point, ± 1 standard error")
+        ? QCoreApplication::translate("musb::doc", "Success rate over the deadline (the paper's Fig. 5), %1 runs per point, ± 1 standard error")
               .arg(m_result.options.runs)
         : m_title;
     // A chart of one or two panels is narrower than its title: smaller type on two lines, not cut.
@@ -123,11 +125,11 @@ void ExperimentChart::paintPanel(QPainter &p, const QRectF &frame, int n) const
     p.drawLine(plot.bottomLeft(), plot.bottomRight());
     p.drawLine(plot.bottomLeft(), plot.topLeft());
     p.setFont(pixelFont(16));
-    p.drawText(QRectF(plot.left(), plot.bottom() + 26, plot.width(), 24), Qt::AlignCenter, QStringLiteral("deadline (min)"));
+    p.drawText(QRectF(plot.left(), plot.bottom() + 26, plot.width(), 24), Qt::AlignCenter, QCoreApplication::translate("musb::doc", "deadline (min)"));
     p.save();
     p.translate(frame.left() + 16, plot.center().y());
     p.rotate(-90);
-    p.drawText(QRectF(-plot.height() / 2, -12, plot.height(), 24), Qt::AlignCenter, QStringLiteral("success rate"));
+    p.drawText(QRectF(-plot.height() / 2, -12, plot.height(), 24), Qt::AlignCenter, QCoreApplication::translate("musb::doc", "success rate"));
     p.restore();
 
     for (const std::string &strategy : m_result.options.strategies) {

@@ -1,5 +1,7 @@
 #include "rendering/planrenderer.h"
 
+#include <QCoreApplication>
+
 #include "rendering/painting.h"
 #include "rendering/pngimage.h"
 #include "document/plansequence.h"
@@ -115,6 +117,14 @@ QRectF PlanRenderer::floorArea() const
 bool PlanRenderer::shows(RegionIndex r) const
 {
     return m_level < 0 || m_floor->level(r) == m_level;
+}
+
+Seconds PlanRenderer::shownTime() const
+{
+    if (!m_plan)
+        return 0;
+    const Seconds start = m_plan->query.start;
+    return std::clamp(m_time.value_or(start), start, std::max(start, m_plan->query.start + m_plan->steps * m_plan->dt));
 }
 
 int PlanRenderer::step() const
@@ -237,9 +247,9 @@ QString PlanRenderer::title(bool idsOnly) const
         const Resident *r = m_home ? m_home->findResident(id) : nullptr;
         names << (r && !r->name.empty() && !idsOnly ? qs(r->name) + QStringLiteral(" (") + qs(id) + u')' : qs(id));
     }
-    const Seconds t = m_plan->query.start + step() * m_plan->dt;
-    const QString shown = m_layer.values.empty() ? QStringLiteral("reward") : m_layer.title;
-    return QStringLiteral("Find %1 · %2 %3–%4 from %5 · %6 at %7")
+    const Seconds t = shownTime(); // the time the studio shows, not its step's start
+    const QString shown = m_layer.values.empty() ? QCoreApplication::translate("musb::doc", "reward") : m_layer.title;
+    return QCoreApplication::translate("musb::doc", "Find %1 · %2 %3–%4 from %5 · %6 at %7")
         .arg(names.join(QStringLiteral(", ")), qs(m_plan->query.date.toString()), hhmm(m_plan->query.start),
              hhmm(m_plan->query.deadline), m_floor && m_plan->from >= 0 ? qs(m_floor->regionId(m_plan->from)) : QString(),
              shown, qs(formatTimeOfDay(t)));
@@ -518,6 +528,26 @@ void PlanRenderer::paintLabels(QPainter &p, const Layout &l) const
     }
 }
 
+namespace {
+
+/// font, smaller until every word of text fits in width: a long word ("Aufenthaltswahrscheinlichkeit,")
+/// cannot wrap, and would run past the image's edge.
+QFont fittingWords(QFont font, const QString &text, qreal width)
+{
+    const QStringList words = text.split(u' ', Qt::SkipEmptyParts);
+    const auto widest = [&] {
+        qreal most = 0;
+        for (const QString &word : words)
+            most = std::max(most, QFontMetricsF(font).horizontalAdvance(word));
+        return most;
+    };
+    while (font.pixelSize() > 9 && widest() > width)
+        font.setPixelSize(font.pixelSize() - 1);
+    return font;
+}
+
+} // namespace
+
 void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
 {
     const QFont f = pixelFont(14);
@@ -527,18 +557,38 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
     const qreal x = l.legend.left();
     if (!l.heat.empty()) {
         const bool reward = m_layer.values.empty();
-        const QString heading = reward ? QStringLiteral("search reward") : m_layer.title;
-        const QString unit = reward ? QStringLiteral("r(R,t) / A(R), per m²") : m_layer.unit;
-        p.setFont(bold);
-        p.setPen(kText);
+        const QString heading = reward ? QCoreApplication::translate("musb::doc", "search reward") : m_layer.title;
+        const QString unit = reward ? QCoreApplication::translate("musb::doc", "r(R,t) / A(R), per m²") : m_layer.unit;
         const qreal w = l.legend.width();
-        const QRectF titleBox = QFontMetricsF(bold).boundingRect(QRectF(x, y, w, 200), Qt::TextWordWrap, heading);
-        p.drawText(QRectF(x, y, w, titleBox.height()), Qt::TextWordWrap, heading);
-        y += titleBox.height() + 2;
+        p.setPen(kText);
+        const auto wrapped = [&](const QString &text, const QFont &font) {
+            const QFont fitted = fittingWords(font, text, w);
+            p.setFont(fitted);
+            const QRectF box = QFontMetricsF(fitted).boundingRect(QRectF(x, y, w, 200), Qt::TextWordWrap, text);
+            p.drawText(QRectF(x, y, w, box.height()), Qt::TextWordWrap, text);
+            y += box.height();
+        };
+        wrapped(heading, bold);
+        y += 2;
+        wrapped(unit, f);
         p.setFont(f);
-        const QRectF unitBox = fm.boundingRect(QRectF(x, y, w, 200), Qt::TextWordWrap, unit);
-        p.drawText(QRectF(x, y, w, unitBox.height()), Qt::TextWordWrap, unit);
-        y += unitBox.height();
+        const auto [low, high] = std::minmax_element(l.heat.begin(), l.heat.end());
+        if (*low == *high) {
+            // One value everywhere: a scale of equal ticks ("0 0 0 0 0") would say nothing.
+            const QRectF swatch(x, y + 10, 26, 26);
+            p.setPen(QPen(kOutline, 1));
+            p.setBrush(heatColour(*high, l.heatMax));
+            p.drawRect(swatch);
+            p.setPen(kText);
+            const QString flat = QCoreApplication::translate("musb::doc", "%1 in every room: the map is flat")
+                                     .arg(QString::number(*high, 'g', 2));
+            const QRectF flatBox(swatch.right() + 10, swatch.top(), w - swatch.width() - 10, 200);
+            const QRectF used = fm.boundingRect(flatBox, Qt::TextWordWrap, flat);
+            p.drawText(flatBox, Qt::TextWordWrap, flat);
+            y = std::max(swatch.bottom(), used.bottom()) + 36;
+            paintLegendEntries(p, l, y);
+            return;
+        }
         const QRectF bar(x, y + 10, 26, 240);
         QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
         for (int i = 0; i <= 12; ++i)
@@ -554,22 +604,38 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
         }
         y = bar.bottom() + 36;
     }
+    paintLegendEntries(p, l, y);
+}
+
+void PlanRenderer::paintLegendEntries(QPainter &p, const Layout &l, qreal y) const
+{
+    const QFont f = pixelFont(14);
+    const QFontMetricsF fm(f);
+    const qreal x = l.legend.left();
     p.setFont(f);
+    const qreal w = l.legend.width() - 34;
     auto entry = [&](const QString &text, auto &&symbol) {
         symbol(QPointF(x + 13, y));
         p.setPen(kText);
-        p.drawText(QPointF(x + 34, y + fm.ascent() / 2 - 1), text);
-        y += 30;
+        // A line longer than the column ("Durchsuchungen, der Reihe nach") wraps under itself.
+        const QRectF box = fm.boundingRect(QRectF(x + 34, 0, w, 200), Qt::TextWordWrap, text);
+        if (box.height() < 1.5 * fm.height()) {
+            p.drawText(QPointF(x + 34, y + fm.ascent() / 2 - 1), text);
+            y += 30;
+        } else {
+            p.drawText(QRectF(x + 34, y - fm.height() / 2 - 1, w, box.height()), Qt::TextWordWrap, text);
+            y += 30 + box.height() - fm.height();
+        }
     };
     if (m_plan) {
-        entry(QStringLiteral("planned path"), [&](QPointF c) {
+        entry(QCoreApplication::translate("musb::doc", "planned path"), [&](QPointF c) {
             p.setPen(QPen(palette::path, 3.5));
             p.drawLine(c - QPointF(12, 0), c + QPointF(12, 0));
             p.setPen(QPen(Qt::white, 1.2));
             p.setBrush(palette::path);
             arrowHead(p, c + QPointF(3, 0), QPointF(1, 0), 15);
         });
-        entry(QStringLiteral("searches, in order"), [&](QPointF c) {
+        entry(QCoreApplication::translate("musb::doc", "searches, in order"), [&](QPointF c) {
             p.setPen(QPen(palette::path, 3));
             p.setBrush(Qt::white);
             p.drawEllipse(c, 12, 12);
@@ -578,18 +644,18 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
             p.drawText(QRectF(c - QPointF(12, 12), QSizeF(24, 24)), Qt::AlignCenter, QStringLiteral("1"));
             p.setFont(f);
         });
-        entry(QStringLiteral("start"), [&](QPointF c) {
+        entry(QCoreApplication::translate("musb::doc", "start"), [&](QPointF c) {
             p.setPen(QPen(palette::start, 4));
             p.setBrush(Qt::NoBrush);
             p.drawEllipse(c, 11, 11);
         });
-        entry(QStringLiteral("end"), [&](QPointF c) {
+        entry(QCoreApplication::translate("musb::doc", "end"), [&](QPointF c) {
             p.setPen(QPen(Qt::white, 1.5));
             p.setBrush(palette::robot);
             p.drawRect(QRectF(c - QPointF(7, 7), QSizeF(14, 14)));
         });
     }
-    entry(QStringLiteral("robot not allowed"), [&](QPointF c) {
+    entry(QCoreApplication::translate("musb::doc", "robot not allowed"), [&](QPointF c) {
         const QRectF r(c - QPointF(12, 10), QSizeF(24, 20));
         p.setPen(QPen(kOutline, 1));
         p.setBrush(Qt::white);
@@ -610,18 +676,22 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
 
     p.setFont(pixelFont(15, true));
     p.setPen(kText);
-    p.drawText(QPointF(bar.left(), l.timeline.top() + 16), QStringLiteral("Plan timeline"));
+    const QString heading = QCoreApplication::translate("musb::doc", "Plan timeline");
+    p.drawText(QPointF(bar.left(), l.timeline.top() + 16), heading);
+    qreal kx = bar.left() + std::max<qreal>(150, QFontMetricsF(p.font()).horizontalAdvance(heading) + 24);
     p.setFont(f);
-    qreal kx = bar.left() + 150;
     const std::pair<QColor, const char *> keys[] = {
-        {palette::drive, "drive"}, {palette::search, "search"}, {palette::rest, "rest"}};
+        {palette::drive, QT_TRANSLATE_NOOP("musb::doc", "drive")},
+        {palette::search, QT_TRANSLATE_NOOP("musb::doc", "search")},
+        {palette::rest, QT_TRANSLATE_NOOP("musb::doc", "rest")}};
     for (const auto &[colour, name] : keys) {
         p.setPen(Qt::NoPen);
         p.setBrush(colour);
         p.drawRect(QRectF(kx, l.timeline.top() + 4, 16, 14));
         p.setPen(kText);
-        p.drawText(QPointF(kx + 22, l.timeline.top() + 16), QString::fromLatin1(name));
-        kx += 36 + fm.horizontalAdvance(QString::fromLatin1(name));
+        const QString text = QCoreApplication::translate("musb::doc", name);
+        p.drawText(QPointF(kx + 22, l.timeline.top() + 16), text);
+        kx += 36 + fm.horizontalAdvance(text);
     }
 
     for (const PlanSequence &s : planSequences(*m_plan)) {
@@ -649,8 +719,8 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
         const qreal w = fm.horizontalAdvance(text);
         p.drawText(QPointF(std::clamp(x - w / 2, bar.left(), bar.right() - w), bar.bottom() + 9 + fm.ascent()), text);
     }
-    // The heatmap's time.
-    const qreal x = xAt(t0 + step() * m_plan->dt);
+    // The time shown, as the title says it.
+    const qreal x = xAt(shownTime());
     p.setPen(QPen(palette::now, 2.5));
     p.drawLine(QPointF(x, bar.top() - 6), QPointF(x, bar.bottom() + 6));
 }
@@ -675,7 +745,8 @@ bool writePlanImage(const PlanRenderer &renderer, const QString &path, ImageForm
         svg.setOutputDevice(&file);
         svg.setSize(size);
         svg.setViewBox(QRectF(QPointF(0, 0), scene));
-        svg.setTitle(QStringLiteral("M-USB plan"));
+        svg.setTitle(QCoreApplication::translate("musb::doc", "M-USB plan"));
+        svg.setDescription(QCoreApplication::translate("musb::doc", "The robot's search plan, drawn by M-USB"));
         QPainter p;
         if (!p.begin(&svg))
             return fail(QStringLiteral("cannot write the SVG image"));
@@ -694,7 +765,7 @@ bool writePlanImage(const PlanRenderer &renderer, const QString &path, ImageForm
         QPdfWriter pdf(&file);
         pdf.setPageSize(QPageSize(pages.front().sceneSize() * 0.5, QPageSize::Point)); // 1600 units → 800 pt wide
         pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-        pdf.setTitle(QStringLiteral("M-USB plan"));
+        pdf.setTitle(QCoreApplication::translate("musb::doc", "M-USB plan"));
         QPainter p;
         if (!p.begin(&pdf))
             return fail(QStringLiteral("cannot write the PDF"));

@@ -73,12 +73,15 @@ private:
     struct Layout;
     Layout layout() const;
     int step() const;
+    /// The time set, within the plan's window: what the title and the timeline's mark show.
+    Seconds shownTime() const;
     QString title(bool idsOnly = false) const;
     void paintFloor(QPainter &p, const Layout &l) const;
     void paintLabels(QPainter &p, const Layout &l) const;
     void paintMarkers(QPainter &p, const Layout &l) const;
     void paintTrajectory(QPainter &p, const Layout &l) const;
     void paintLegend(QPainter &p, const Layout &l) const;
+    void paintLegendEntries(QPainter &p, const Layout &l, qreal y) const; ///< the path's symbols, from y down
     void paintTimeline(QPainter &p, const Layout &l) const;
     /// The planned path in scene points: one piece per level it passes (a ride starts a new one).
     std::vector<std::vector<QPointF>> trajectory(const Layout &l) const;

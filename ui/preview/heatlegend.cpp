@@ -107,6 +107,16 @@ std::vector<HeatLegend::TickLabel> HeatLegend::tickLabels(double max, const QRec
     return shown;
 }
 
+QString HeatLegend::flatText(const HeatValues &heat)
+{
+    if (heat.values.empty())
+        return {};
+    const auto [low, high] = std::minmax_element(heat.values.begin(), heat.values.end());
+    if (*low != *high)
+        return {};
+    return tr("%1 in every room: the map is flat").arg(localeformat::number(*high, 2));
+}
+
 void HeatLegend::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
@@ -169,21 +179,29 @@ void HeatLegend::paintEvent(QPaintEvent *)
     }
 
     const QRect bar(right - kBarWidth + 6, top + 4, kBarWidth - 12, 14);
-    QLinearGradient gradient(bar.topLeft(), bar.topRight());
-    for (int i = 0; i <= 12; ++i)
-        gradient.setColorAt(i / 12.0, doc::PlanRenderer::heatColour(i, 12));
-    p.setPen(QPen(QColor(80, 80, 80), 1));
-    p.setBrush(gradient);
-    p.drawRect(bar);
-    p.setPen(palette().windowText().color());
-    for (int i = 0; i <= 4; ++i) {
-        const int tx = bar.left() + bar.width() * i / 4;
-        p.drawLine(tx, bar.bottom() + 1, tx, bar.bottom() + 5);
+    if (const QString flat = flatText(m_heat); !flat.isEmpty()) {
+        p.setPen(QPen(QColor(80, 80, 80), 1));
+        p.setBrush(doc::PlanRenderer::heatColour(m_heat.values.front(), m_heat.max));
+        p.drawRect(bar);
+        p.setPen(palette().windowText().color());
+        p.drawText(QRect(bar.left() - 6, bar.bottom() + 4, bar.width() + 12, 2 * line), Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap, flat);
+    } else {
+        QLinearGradient gradient(bar.topLeft(), bar.topRight());
+        for (int i = 0; i <= 12; ++i)
+            gradient.setColorAt(i / 12.0, doc::PlanRenderer::heatColour(i, 12));
+        p.setPen(QPen(QColor(80, 80, 80), 1));
+        p.setBrush(gradient);
+        p.drawRect(bar);
+        p.setPen(palette().windowText().color());
+        for (int i = 0; i <= 4; ++i) {
+            const int tx = bar.left() + bar.width() * i / 4;
+            p.drawLine(tx, bar.bottom() + 1, tx, bar.bottom() + 5);
+        }
+        for (const TickLabel &label : tickLabels(m_heat.values.empty() ? -1 : m_heat.max, bar, fm))
+            p.drawText(label.left, bar.bottom() + 6 + fm.ascent(), label.text);
+        p.drawText(QRect(bar.left(), bar.bottom() + 6 + line, bar.width(), line), Qt::AlignCenter,
+                   fm.elidedText(tr("white low · red high"), Qt::ElideRight, bar.width()));
     }
-    for (const TickLabel &label : tickLabels(m_heat.values.empty() ? -1 : m_heat.max, bar, fm))
-        p.drawText(label.left, bar.bottom() + 6 + fm.ascent(), label.text);
-    p.drawText(QRect(bar.left(), bar.bottom() + 6 + line, bar.width(), line), Qt::AlignCenter,
-               fm.elidedText(tr("white low · red high"), Qt::ElideRight, bar.width()));
 
     const int x = 10;
     const int w = std::max(0, bar.left() - 12 - x);

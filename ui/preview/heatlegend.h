@@ -38,6 +38,9 @@ public:
     /// The values under a bar of five ticks from 0 to max (max < 0: no values, dashes): all five
     /// where they fit side by side with a space between, else every other one, else the ends.
     static std::vector<TickLabel> tickLabels(double max, const QRect &bar, const QFontMetrics &fm);
+    /// For a map with one value in every region ("0 0 0 0 0" on a scale would say nothing), the
+    /// words the legend shows instead of the scale; empty when the values differ.
+    static QString flatText(const HeatValues &heat);
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
