@@ -10,6 +10,9 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QTimer>
+
+#include <memory>
 
 namespace musb::ui {
 
@@ -56,6 +59,26 @@ void installAnalysisDocks(QMainWindow &window, FloorScene &scene, PreviewControl
     QDockWidget *plotsDock = addDock(window, QObject::tr("Plots"), QStringLiteral("plotsDock"), plots);
     QDockWidget *simulationDock = addDock(window, QObject::tr("Simulation"), QStringLiteral("simulationDock"), simulation);
     window.tabifyDockWidget(plotsDock, simulationDock);
+    // Tabbed beside the schedule at the bottom, the plots would open a few dozen pixels high: the
+    // area grows while they show, and gives the room back to the canvas and the side docks after.
+    auto lowered = std::make_shared<int>(0); // the area's height before the plots grew it
+    QObject::connect(plotsDock, &QDockWidget::visibilityChanged, plotsDock, [&window, plotsDock, lowered](bool visible) {
+        if (plotsDock->isFloating())
+            return;
+        if (visible && plotsDock->height() < PlotsPanel::kReadableHeight) {
+            *lowered = plotsDock->height();
+            window.resizeDocks({plotsDock}, {PlotsPanel::kReadableHeight}, Qt::Vertical);
+        } else if (!visible && *lowered > 0) {
+            QTimer::singleShot(0, plotsDock, [&window, plotsDock, lowered] {
+                for (QDockWidget *other : window.tabifiedDockWidgets(plotsDock))
+                    if (other->isVisible() && !other->visibleRegion().isEmpty()) {
+                        window.resizeDocks({other}, {*lowered}, Qt::Vertical);
+                        break;
+                    }
+                *lowered = 0;
+            });
+        }
+    });
 
     QObject::connect(&preview, &PreviewController::snapshotChanged, plots, &PlotsPanel::setSnapshot);
     QObject::connect(&preview, &PreviewController::snapshotChanged, simulation, &SimulationPanel::setSnapshot);

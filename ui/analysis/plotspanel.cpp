@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -18,6 +19,7 @@ PlotsPanel::PlotsPanel(QWidget *parent)
     , m_status(new QLabel(this))
     , m_weights(new TimePlotWidget(this))
     , m_priority(new TimePlotWidget(this))
+    , m_splitter(new QSplitter(Qt::Vertical, this))
 {
     auto *top = new QHBoxLayout;
     auto *label = new QLabel(tr("&Weights of:"), this);
@@ -28,19 +30,29 @@ PlotsPanel::PlotsPanel(QWidget *parent)
     top->addWidget(m_chooser);
     top->addSpacing(12);
     top->addWidget(m_status, 1);
-    auto *splitter = new QSplitter(Qt::Vertical, this);
-    splitter->addWidget(m_weights);
-    splitter->addWidget(m_priority);
-    splitter->setChildrenCollapsible(false);
+    m_weights->setToolTip(tr("The weights w_k(t) of Eq. 10–11: schedule w_s, last seen w_lkr, learned w_l, environment w_env"));
+    m_priority->setToolTip(tr("The priorities π_p(t) of Eq. 15–16"));
+    m_splitter->addWidget(m_weights);
+    m_splitter->addWidget(m_priority);
+    m_splitter->setChildrenCollapsible(false);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addLayout(top);
-    layout->addWidget(splitter, 1);
+    layout->addWidget(m_splitter, 1);
 
     connect(m_chooser, &QComboBox::currentIndexChanged, this, [this] { updateWeights(); });
     connect(m_weights, &TimePlotWidget::timeRequested, this, &PlotsPanel::timeRequested);
     connect(m_priority, &TimePlotWidget::timeRequested, this, &PlotsPanel::timeRequested);
     setSnapshot(nullptr);
+}
+
+// A wide, low dock (the bottom one) shows the plots side by side, a tall one above each other.
+void PlotsPanel::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    const QSize size = event->size();
+    const bool wide = size.width() >= 2 * m_weights->minimumSizeHint().width() + 16 && size.width() > size.height() * 3 / 2;
+    m_splitter->setOrientation(wide ? Qt::Horizontal : Qt::Vertical);
 }
 
 void PlotsPanel::setSnapshot(const SnapshotPtr &snapshot)

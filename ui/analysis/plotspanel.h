@@ -8,6 +8,7 @@
 
 class QComboBox;
 class QLabel;
+class QSplitter;
 
 namespace musb::ui {
 
@@ -25,6 +26,8 @@ public:
     TimePlotWidget *priorityWidget() const { return m_priority; }
     /// Seconds between the weights' samples (30: the schedule analyzer's grid).
     static constexpr Seconds kWeightsStep = 30;
+    /// The height the plots' dock opens with: both plots readable, side by side in a wide dock.
+    static constexpr int kReadableHeight = 290;
 
 public slots:
     void setSnapshot(const musb::ui::SnapshotPtr &snapshot);
@@ -33,6 +36,9 @@ public slots:
 signals:
     /// The user clicked a time in one of the plots.
     void timeRequested(musb::Seconds t);
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
     void fillChooser();
@@ -44,6 +50,7 @@ private:
     QLabel *m_status;
     TimePlotWidget *m_weights;
     TimePlotWidget *m_priority;
+    QSplitter *m_splitter;
 };
 
 } // namespace musb::ui
