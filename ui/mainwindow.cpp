@@ -297,6 +297,9 @@ void MainWindow::createDocks()
     tabifyDockWidget(classes, levels);
     tabifyDockWidget(classes, hist);
     props->raise();
+    // Five tabs (with the robot's) side by side need more than the dock's width, in German most:
+    // along its outer edge each title has room to be read whole.
+    setTabPosition(Qt::RightDockWidgetArea, QTabWidget::East);
     QDockWidget *residents = dock(m_residents, tr("Residents"), QStringLiteral("ResidentsDock"), Qt::LeftDockWidgetArea);
     QDockWidget *schedule = dock(m_schedule, tr("Schedule"), QStringLiteral("ScheduleDock"), Qt::BottomDockWidgetArea);
     QDockWidget *problems = dock(m_problems, tr("Problems"), QStringLiteral("ProblemsDock"), Qt::BottomDockWidgetArea);

@@ -112,6 +112,9 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     m_ns->setToolTip(tr("How many residents each query asks for, e.g. 5, 10, 15"));
     m_deadlines->setText(listText(defaults.deadlinesMin));
     m_deadlines->setToolTip(tr("Minutes after the start, e.g. 10, 20, 30, 45, 60, 90, 120"));
+    // The paper's deadlines whole, not scrolled to their end, whatever the labels beside take.
+    for (QLineEdit *list : {m_ns, m_deadlines})
+        list->setMinimumWidth(list->fontMetrics().horizontalAdvance(list->text() + QStringLiteral("  ")) + 12);
     m_runs->setRange(1, 1000);
     m_runs->setValue(defaults.runs);
     m_seed->setRange(0, 1'000'000'000);

@@ -133,7 +133,8 @@ void SearchPanel::buildUi()
     deadlineRow->addWidget(m_byTime, 1, 0);
     deadlineRow->addWidget(m_deadline, 1, 1);
     deadlineRow->setColumnStretch(1, 1);
-    // The start room's name is elided rather than widening the dock ("Home's start: Games room").
+    // The start room's name is elided rather than widening the dock; it comes first, so that what
+    // is cut is the note "(home's start)", not the room ("Games room (home's start)").
     m_from->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_from->setMinimumContentsLength(10);
     auto *fromRow = new QHBoxLayout;
@@ -281,7 +282,7 @@ void SearchPanel::refillRegions()
     const bool was = std::exchange(m_updating, true);
     m_from->clear();
     const Region *start = home.findRegion(home.robotStartRegion);
-    m_from->addItem(start ? tr("Home's start: %1").arg(qs(start->name.empty() ? start->id : start->name))
+    m_from->addItem(start ? tr("%1 (home's start)").arg(qs(start->name.empty() ? start->id : start->name))
                           : tr("Home's start (none set)"),
                     QString());
     for (const Region &r : home.regions)

@@ -247,7 +247,9 @@ QWidget *RobotPanel::buildSearchBox()
     m_query->setWordWrap(true);
     layout->addWidget(m_query);
 
-    m_autoReplan = new QCheckBox(tr("Replan &automatically when someone is found"), box);
+    // Short enough for the panel's width in German too; a check box does not wrap.
+    m_autoReplan = new QCheckBox(tr("Replan &automatically"), box);
+    m_autoReplan->setToolTip(tr("As soon as the robot finds someone, plan anew for those still missing; off, the panel asks first"));
     m_autoReplan->setObjectName(QStringLiteral("robotAutoReplan"));
     layout->addWidget(m_autoReplan);
 
