@@ -6,6 +6,9 @@
 
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QRegularExpression>
+
+#include <map>
 
 #include <set>
 #include <vector>
@@ -176,6 +179,25 @@ QString EditorDocument::uniqueRegionName(const QString &pattern, int preferred) 
     for (int n = 1;; ++n)
         if (free(n))
             return pattern.arg(n);
+}
+
+QString EditorDocument::newRoomName(const QString &pattern, int preferred) const
+{
+    static const QRegularExpression numbered(QStringLiteral(R"(^(\S.*?)\s+(\d+)$)"));
+    std::map<QString, std::pair<int, int>> prefixes; // word → (rooms, highest number)
+    for (const auto &r : m_doc.home.regions) {
+        const QRegularExpressionMatch m = numbered.match(QString::fromStdString(r.name).trimmed());
+        if (!m.hasMatch())
+            continue;
+        auto &[rooms, highest] = prefixes[m.captured(1)];
+        ++rooms;
+        highest = std::max(highest, m.captured(2).toInt());
+    }
+    const auto most = std::max_element(prefixes.begin(), prefixes.end(),
+                                       [](const auto &a, const auto &b) { return a.second.first < b.second.first; });
+    if (most == prefixes.end())
+        return uniqueRegionName(pattern, preferred);
+    return uniqueRegionName(most->first + QStringLiteral(" %1"), most->second.second + 1);
 }
 
 QString EditorDocument::uniqueClassId(const QString &prefix) const

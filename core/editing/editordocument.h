@@ -64,6 +64,9 @@ public:
     /// pattern (with %1) filled with the smallest number ≥ preferred, or else ≥ 1, that gives a
     /// name no region has: no second "Room 1" in lists and exports.
     QString uniqueRegionName(const QString &pattern, int preferred = 1) const;
+    /// A drawn room's name: the numbering most of the home's numbered rooms share, continued
+    /// ("Room 12" after "Room 11", whatever language the studio speaks), else uniqueRegionName().
+    QString newRoomName(const QString &pattern, int preferred = 1) const;
     /// Every fault and warning of SPEC §3–§4 for the current state (musb::validate), timed, and
     /// the map underlay's (checkMap; read again only when the map or the file path changed).
     musb::Issues validate(double *milliseconds = nullptr) const;

@@ -91,7 +91,7 @@ bool AbstractTool::addRoom(const QPolygonF &vertices)
     }
     doc::EditorDocument *document = m_ctx.document;
     region.id = document->uniqueFeatureId(QStringLiteral("room-")).toStdString();
-    region.name = document->uniqueRegionName(tr("Room %1"), QString::fromStdString(region.id).mid(5).toInt()).toStdString();
+    region.name = document->newRoomName(tr("Room %1"), QString::fromStdString(region.id).mid(5).toInt()).toStdString();
     region.classId = m_ctx.settings->newRoomClass.toStdString();
     region.level = m_ctx.scene->currentLevelId();
     if (region.classId.empty() && !document->home().classes.empty())
