@@ -14,11 +14,15 @@ musb_build_speed(musb_ui PCH ${MUSB_PCH_QT} ${MUSB_PCH_WIDGETS})
 
 # The studio's translations (resources/translations/*.ts), kept with lupdate (`ninja
 # update_translations`) and compiled by lrelease into the library's resources (:/i18n/*.qm).
-# core/editing's undo texts and core/document's messages reach the studio's screen, so lupdate reads them too;
+# core/editing's undo texts, core/document's messages and core/rendering's exports reach the studio's
+# screen, and so do validation's, the planner's and the robot link's messages, marked
+# QT_TRANSLATE_NOOP("Issue", …) (core/model/issuetext.h): lupdate reads them all.
 # `musb` installs no translator and stays English.
 find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
 file(GLOB MUSB_TR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/document/*.cpp
-     ${PROJECT_SOURCE_DIR}/core/editing/*.cpp ${PROJECT_SOURCE_DIR}/core/rendering/*.cpp)
+     ${PROJECT_SOURCE_DIR}/core/editing/*.cpp ${PROJECT_SOURCE_DIR}/core/rendering/*.cpp
+     ${PROJECT_SOURCE_DIR}/core/model/*.cpp ${PROJECT_SOURCE_DIR}/core/planning/*.cpp
+     ${PROJECT_SOURCE_DIR}/core/robotlink/*.cpp)
 qt_add_translations(musb_ui
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/musb-studio_de.ts
   SOURCES ${MUSB_UI_SOURCES} ${MUSB_TR_SOURCES} ${PROJECT_SOURCE_DIR}/app/studio/main.cpp

@@ -17,6 +17,314 @@
     </message>
 </context>
 <context>
+    <name>Issue</name>
+    <message>
+        <source>%1: %2</source>
+        <extracomment>a problem after the name of the feature it is about</extracomment>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>mon</source>
+        <translation>Mo</translation>
+    </message>
+    <message>
+        <source>tue</source>
+        <translation>Di</translation>
+    </message>
+    <message>
+        <source>wed</source>
+        <translation>Mi</translation>
+    </message>
+    <message>
+        <source>thu</source>
+        <translation>Do</translation>
+    </message>
+    <message>
+        <source>fri</source>
+        <translation>Fr</translation>
+    </message>
+    <message>
+        <source>sat</source>
+        <translation>Sa</translation>
+    </message>
+    <message>
+        <source>sun</source>
+        <translation>So</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 und %2</translation>
+    </message>
+    <message>
+        <source>Region %1 has no room class.</source>
+        <translation>Bereich %1 hat keine Raumart.</translation>
+    </message>
+    <message>
+        <source>Region %1 has the unknown room class %2.</source>
+        <translation>Bereich %1 hat die unbekannte Raumart %2.</translation>
+    </message>
+    <message>
+        <source>Region %1</source>
+        <translation>Bereich %1</translation>
+    </message>
+    <message>
+        <source>%1 has a coordinate that is not a finite number.</source>
+        <translation>%1 hat eine Koordinate, die keine endliche Zahl ist.</translation>
+    </message>
+    <message>
+        <source>%1 has a hole; regions with holes are not supported, split it into simple polygons.</source>
+        <translation>%1 hat ein Loch; Bereiche mit Löchern werden nicht unterstützt, teilen Sie ihn in einfache Polygone.</translation>
+    </message>
+    <message>
+        <source>%1 has %2 distinct corner points; a region needs at least 3 (it is degenerate).</source>
+        <translation>%1 hat %2 verschiedene Eckpunkte; ein Bereich braucht mindestens 3 (er ist entartet).</translation>
+    </message>
+    <message>
+        <source>%1 has an area of %2 m²; it is degenerate (at least %3 m² are needed).</source>
+        <translation>%1 hat eine Fläche von %2 m²; er ist entartet (mindestens %3 m² sind nötig).</translation>
+    </message>
+    <message>
+        <source>%1 is self-intersecting: its outline crosses or touches itself; it must be a simple polygon.</source>
+        <translation>%1 überschneidet sich selbst: sein Umriss kreuzt oder berührt sich; er muss ein einfaches Polygon sein.</translation>
+    </message>
+    <message>
+        <source>%1 has a spike (an edge that turns back on itself); its outline must be a simple polygon.</source>
+        <translation>%1 hat eine Spitze (eine Kante, die auf sich selbst zurückläuft); sein Umriss muss ein einfaches Polygon sein.</translation>
+    </message>
+    <message>
+        <source>%1 is not a simple polygon (its outline touches itself).</source>
+        <translation>%1 ist kein einfaches Polygon (sein Umriss berührt sich selbst).</translation>
+    </message>
+    <message>
+        <source>Regions %1 and %2 overlap by %3 m²; regions must not overlap (at most %4 m² shared).</source>
+        <translation>Die Bereiche %1 und %2 überlappen sich um %3 m²; Bereiche dürfen sich nicht überlappen (höchstens %4 m² gemeinsam).</translation>
+    </message>
+    <message>
+        <source>Doorway %1</source>
+        <translation>Durchgang %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2 m long; a doorway must be at least %3 m.</source>
+        <translation>%1 ist %2 m lang; ein Durchgang muss mindestens %3 m lang sein.</translation>
+    </message>
+    <message>
+        <source>%1 does not name the two regions it joins (&quot;between&quot; is incomplete).</source>
+        <translation>%1 nennt nicht die zwei Bereiche, die er verbindet („between“ ist unvollständig).</translation>
+    </message>
+    <message>
+        <source>%1 names the unknown region %2.</source>
+        <translation>%1 nennt den unbekannten Bereich %2.</translation>
+    </message>
+    <message>
+        <source>%1 names region %2 twice; a doorway joins two different regions.</source>
+        <translation>%1 nennt den Bereich %2 zweimal; ein Durchgang verbindet zwei verschiedene Bereiche.</translation>
+    </message>
+    <message>
+        <source>%1 is not on the boundary of region %2: its ends are %3 m and %4 m away from it; both must be within %5 m.</source>
+        <translation>%1 liegt nicht auf dem Rand des Bereichs %2: seine Enden sind %3 m und %4 m davon entfernt; beide müssen innerhalb von %5 m liegen.</translation>
+    </message>
+    <message>
+        <source>%1 lies on the boundaries of %2 regions (%3); it is not on the shared boundary of exactly two regions.</source>
+        <translation>%1 liegt auf den Rändern von %2 Bereichen (%3); er liegt nicht auf der gemeinsamen Grenze von genau zwei Bereichen.</translation>
+    </message>
+    <message>
+        <source>%1 is said to join %2 and %3, but it lies on no region&apos;s boundary.</source>
+        <translation>%1 soll %2 und %3 verbinden, liegt aber auf keinem Bereichsrand.</translation>
+    </message>
+    <message>
+        <source>%1 is said to join %2 and %3, but it lies on the boundary of %4.</source>
+        <translation>%1 soll %2 und %3 verbinden, liegt aber auf dem Rand von %4.</translation>
+    </message>
+    <message>
+        <source>robot.start_region is missing; name the region where the robot waits.</source>
+        <translation>robot.start_region fehlt; nennen Sie den Bereich, in dem der Roboter wartet.</translation>
+    </message>
+    <message>
+        <source>robot.start_region names the unknown region %1.</source>
+        <translation>robot.start_region nennt den unbekannten Bereich %1.</translation>
+    </message>
+    <message>
+        <source>Resident %1</source>
+        <translation>Bewohner:in %1</translation>
+    </message>
+    <message>
+        <source>%1 has the speed %2 m/s; it must be positive.</source>
+        <translation>%1 hat die Geschwindigkeit %2 m/s; sie muss positiv sein.</translation>
+    </message>
+    <message>
+        <source>%1 has no private room.</source>
+        <translation>%1 hat kein Privatzimmer.</translation>
+    </message>
+    <message>
+        <source>%1&apos;s room %2 is not a region of the floor.</source>
+        <translation>Das Zimmer %2 von %1 ist kein Bereich des Grundrisses.</translation>
+    </message>
+    <message>
+        <source>%1&apos;s room %2 is of class %3, not the private class.</source>
+        <translation>Das Zimmer %2 von %1 hat die Raumart %3, nicht die der Privatzimmer.</translation>
+    </message>
+    <message>
+        <source>Residents %1 and %2 share the private room %3; each resident has a room of their own.</source>
+        <translation>Die Bewohner:innen %1 und %2 teilen sich das Privatzimmer %3; jede:r Bewohner:in hat ein eigenes Zimmer.</translation>
+    </message>
+    <message>
+        <source>%1&apos;s absence from %2 to %3 ends before it starts.</source>
+        <translation>Die Abwesenheit von %1 vom %2 bis %3 endet, bevor sie beginnt.</translation>
+    </message>
+    <message>
+        <source>Private room %1 has no resident.</source>
+        <translation>Privatzimmer %1 hat keine Bewohner:in.</translation>
+    </message>
+    <message>
+        <source>an appointment (%1)</source>
+        <translation>ein Termin (%1)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Resident %1&apos;s %2</source>
+        <translation>%2 von Bewohner:in %1</translation>
+    </message>
+    <message>
+        <source>%1 has no region.</source>
+        <translation>%1 hat keinen Bereich.</translation>
+    </message>
+    <message>
+        <source>%1 is in the unknown region %2.</source>
+        <translation>%1 liegt im unbekannten Bereich %2.</translation>
+    </message>
+    <message>
+        <source>%1 does not end after it starts.</source>
+        <translation>%1 endet nicht nach seinem Beginn.</translation>
+    </message>
+    <message>
+        <source>%1 lies outside the day (00:00–24:00).</source>
+        <translation>%1 liegt außerhalb des Tages (00:00–24:00).</translation>
+    </message>
+    <message>
+        <source>Resident %1&apos;s %2 and %3 overlap %4.</source>
+        <translation>%2 und %3 von Bewohner:in %1 überschneiden sich %4.</translation>
+    </message>
+    <message>
+        <source>every day</source>
+        <translation>jeden Tag</translation>
+    </message>
+    <message>
+        <source>on %1</source>
+        <translation>am %1</translation>
+    </message>
+    <message>
+        <source>Region %1 has no doorway; nobody can reach it.</source>
+        <translation>Bereich %1 hat keinen Durchgang; niemand kann ihn erreichen.</translation>
+    </message>
+    <message>
+        <source>The doorway graph is not connected (parts of %1 regions): %2 is cut off from the rest of the floor.</source>
+        <translation>Die Durchgänge verbinden nicht alle Bereiche (Teile mit %1 Bereichen): %2 ist vom übrigen Grundriss abgeschnitten.</translation>
+    </message>
+    <message>
+        <source>The doorway graph is not connected (parts of %1 regions): %2 are cut off from the rest of the floor.</source>
+        <translation>Die Durchgänge verbinden nicht alle Bereiche (Teile mit %1 Bereichen): %2 sind vom übrigen Grundriss abgeschnitten.</translation>
+    </message>
+    <message>
+        <source>Resident %1&apos;s room %2 cannot be reached by the robot from %3 (closed doorways, regions the robot may not enter, or no doorway in between).</source>
+        <translation>Das Zimmer %2 von Bewohner:in %1 ist für den Roboter von %3 aus nicht erreichbar (geschlossene Durchgänge, Bereiche, die der Roboter nicht betreten darf, oder kein Durchgang dazwischen).</translation>
+    </message>
+    <message>
+        <source>no residents to find</source>
+        <translation>keine Bewohner:innen zu suchen</translation>
+    </message>
+    <message>
+        <source>unknown resident: %1</source>
+        <translation>unbekannte Bewohner:in: %1</translation>
+    </message>
+    <message>
+        <source>resident %1 is listed twice</source>
+        <translation>Bewohner:in %1 ist zweimal aufgeführt</translation>
+    </message>
+    <message>
+        <source>resident %1 is absent on %2 and cannot be searched for</source>
+        <translation>Bewohner:in %1 ist am %2 abwesend und kann nicht gesucht werden</translation>
+    </message>
+    <message>
+        <source>unknown start region: %1</source>
+        <translation>unbekannter Startbereich: %1</translation>
+    </message>
+    <message>
+        <source>the start must lie within the day</source>
+        <translation>der Beginn muss innerhalb des Tages liegen</translation>
+    </message>
+    <message>
+        <source>the deadline must be after the start</source>
+        <translation>die Frist muss nach dem Beginn liegen</translation>
+    </message>
+    <message>
+        <source>the deadline is after 24:00</source>
+        <translation>die Frist liegt nach 24:00</translation>
+    </message>
+    <message>
+        <source>detection of an unknown resident: %1</source>
+        <translation>Sichtung einer unbekannten Bewohner:in: %1</translation>
+    </message>
+    <message>
+        <source>detection in an unknown region: %1</source>
+        <translation>Sichtung in einem unbekannten Bereich: %1</translation>
+    </message>
+    <message>
+        <source>the private room %1 of %2 cannot be reached by the robot from %3</source>
+        <translation>das Privatzimmer %1 von %2 ist für den Roboter von %3 aus nicht erreichbar</translation>
+    </message>
+    <message>
+        <source>the robot may never enter the private room %1 of %2</source>
+        <translation>der Roboter darf das Privatzimmer %1 von %2 nie betreten</translation>
+    </message>
+    <message>
+        <source>%1 is not available at any time between %2 and %3</source>
+        <translation>%1 ist zwischen %2 und %3 zu keiner Zeit verfügbar</translation>
+    </message>
+    <message>
+        <source>the deadline passed</source>
+        <translation>die Frist ist abgelaufen</translation>
+    </message>
+    <message>
+        <source>everyone was found</source>
+        <translation>alle wurden gefunden</translation>
+    </message>
+    <message>
+        <source>the robot cancelled the plan</source>
+        <translation>der Roboter hat den Plan abgebrochen</translation>
+    </message>
+    <message>
+        <source>the robot aborted the plan</source>
+        <translation>der Roboter hat den Plan aufgegeben</translation>
+    </message>
+    <message>
+        <source>the robot completed its route</source>
+        <translation>der Roboter hat seine Route beendet</translation>
+    </message>
+    <message>
+        <source>the robot failed %1 goals in a row (the last: %2); the staff take over the search</source>
+        <translation>der Roboter ist an %1 Zielen in Folge gescheitert (zuletzt: %2); das Personal übernimmt die Suche</translation>
+    </message>
+    <message>
+        <source>%1, and no new plan could be made; the staff take over the search</source>
+        <translation>%1, und es ließ sich kein neuer Plan erstellen; das Personal übernimmt die Suche</translation>
+    </message>
+    <message>
+        <source>the robot refused the plan: %1</source>
+        <translation>der Roboter hat den Plan abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>%1; the robot may be in %2 between floors, and the staff take over</source>
+        <translation>%1; der Roboter ist womöglich in %2 zwischen den Ebenen, und das Personal übernimmt</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>Experiment</source>
@@ -214,6 +522,130 @@
     <message>
         <source>cannot create the folder %1</source>
         <translation>der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>schedule</source>
+        <translation>Tagesablauf</translation>
+    </message>
+    <message>
+        <source>last seen</source>
+        <translation>zuletzt gesehen</translation>
+    </message>
+    <message>
+        <source>learned</source>
+        <translation>gelernt</translation>
+    </message>
+    <message>
+        <source>environment</source>
+        <translation>Umgebung</translation>
+    </message>
+    <message>
+        <source>Weights of the likelihoods for %1 (Eq. 10–11)</source>
+        <translation>Gewichte der Aufenthaltswahrscheinlichkeiten von %1 (Gl. 10–11)</translation>
+    </message>
+    <message>
+        <source>weight</source>
+        <translation>Gewicht</translation>
+    </message>
+    <message>
+        <source>Priorities of the residents to find (Eq. 15–16); dotted: not available</source>
+        <translation>Prioritäten der gesuchten Bewohner:innen (Gl. 15–16); gepunktet: nicht verfügbar</translation>
+    </message>
+    <message>
+        <source>priority</source>
+        <translation>Priorität</translation>
+    </message>
+    <message>
+        <source>Day by day in a home that learns: mean success and censored time, %1 runs a cell</source>
+        <translation>Tag für Tag in einer lernenden Einrichtung: mittlerer Erfolg und zensierte Zeit, %1 Läufe je Zelle</translation>
+    </message>
+    <message>
+        <source>N = %1: mean success</source>
+        <translation>N = %1: mittlerer Erfolg</translation>
+    </message>
+    <message>
+        <source>N = %1: censored time to find (min)</source>
+        <translation>N = %1: zensierte Zeit bis zum Finden (min)</translation>
+    </message>
+    <message>
+        <source>day</source>
+        <translation>Tag</translation>
+    </message>
+    <message>
+        <source>Success rate over the deadline (the paper&apos;s Fig. 5), %1 runs per point, ± 1 standard error</source>
+        <translation>Erfolgsquote über der Frist (Abb. 5 des Artikels), %1 Läufe je Punkt, ± 1 Standardfehler</translation>
+    </message>
+    <message>
+        <source>deadline (min)</source>
+        <translation>Frist (min)</translation>
+    </message>
+    <message>
+        <source>success rate</source>
+        <translation>Erfolgsquote</translation>
+    </message>
+    <message>
+        <source>reward</source>
+        <translation>Belohnung</translation>
+    </message>
+    <message>
+        <source>Find %1 · %2 %3–%4 from %5 · %6 at %7</source>
+        <translation>Suche %1 · %2 %3–%4 ab %5 · %6 um %7</translation>
+    </message>
+    <message>
+        <source>search reward</source>
+        <translation>Suchbelohnung</translation>
+    </message>
+    <message>
+        <source>r(R,t) / A(R), per m²</source>
+        <translation>r(R,t) / A(R), je m²</translation>
+    </message>
+    <message>
+        <source>%1 in every room: the map is flat</source>
+        <translation>%1 in jedem Raum: die Karte ist flach</translation>
+    </message>
+    <message>
+        <source>planned path</source>
+        <translation>geplanter Weg</translation>
+    </message>
+    <message>
+        <source>searches, in order</source>
+        <translation>Durchsuchungen, der Reihe nach</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>Beginn</translation>
+    </message>
+    <message>
+        <source>end</source>
+        <translation>Ende</translation>
+    </message>
+    <message>
+        <source>robot not allowed</source>
+        <translation>Roboter nicht erlaubt</translation>
+    </message>
+    <message>
+        <source>Plan timeline</source>
+        <translation>Zeitleiste des Plans</translation>
+    </message>
+    <message>
+        <source>drive</source>
+        <translation>fahren</translation>
+    </message>
+    <message>
+        <source>search</source>
+        <translation>suchen</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>warten</translation>
+    </message>
+    <message>
+        <source>M-USB plan</source>
+        <translation>M-USB-Plan</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s search plan, drawn by M-USB</source>
+        <translation>Der Suchplan des Roboters, gezeichnet von M-USB</translation>
     </message>
 </context>
 <context>
@@ -617,7 +1049,7 @@
         <source>Mean search time
 per found (min)</source>
         <translation>Mittlere Suchzeit
-je gefundene Person (min)</translation>
+je Fund (min)</translation>
     </message>
     <message>
         <source>Visited regions
@@ -918,6 +1350,10 @@ Bereiche</translation>
     <message>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>%1 in every room: the map is flat</source>
+        <translation>%1 in jedem Raum: die Karte ist flach</translation>
     </message>
 </context>
 <context>
@@ -1666,6 +2102,14 @@ Bereiche</translation>
         <source>No plan</source>
         <translation>Kein Plan</translation>
     </message>
+    <message>
+        <source>The weights w_k(t) of Eq. 10–11: schedule w_s, last seen w_lkr, learned w_l, environment w_env</source>
+        <translation>Die Gewichte w_k(t) aus Gl. 10–11: Tagesablauf w_s, zuletzt gesehen w_lkr, gelernt w_l, Umgebung w_env</translation>
+    </message>
+    <message>
+        <source>The priorities π_p(t) of Eq. 15–16</source>
+        <translation>Die Prioritäten π_p(t) aus Gl. 15–16</translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::PolygonTool</name>
@@ -1744,11 +2188,11 @@ Bereiche</translation>
     </message>
     <message>
         <source>Show or hide the heatmap, the planned path and the legend</source>
-        <translation>Heatmap, geplanten Weg und Legende ein- oder ausblenden</translation>
+        <translation>Farbkarte, geplanten Weg und Legende ein- oder ausblenden</translation>
     </message>
     <message>
         <source>&amp;Heatmap</source>
-        <translation>&amp;Heatmap</translation>
+        <translation>&amp;Farbkarte</translation>
     </message>
     <message>
         <source>What the rooms are coloured by (red high, white low)</source>
@@ -1756,7 +2200,7 @@ Bereiche</translation>
     </message>
     <message>
         <source>Whose likelihood the heatmap shows</source>
-        <translation>Wessen Aufenthaltswahrscheinlichkeit die Heatmap zeigt</translation>
+        <translation>Wessen Aufenthaltswahrscheinlichkeit die Farbkarte zeigt</translation>
     </message>
     <message>
         <source>&amp;Play / pause</source>
@@ -1772,7 +2216,7 @@ Bereiche</translation>
     </message>
     <message>
         <source> Heatmap: </source>
-        <translation> Heatmap: </translation>
+        <translation> Farbkarte: </translation>
     </message>
     <message>
         <source>first to find</source>
@@ -2371,10 +2815,6 @@ Bereiche</translation>
         <translation>Suche</translation>
     </message>
     <message>
-        <source>Replan &amp;automatically when someone is found</source>
-        <translation>&amp;Automatisch neu planen, wenn jemand gefunden wird</translation>
-    </message>
-    <message>
         <source>&amp;Dispatch</source>
         <translation>&amp;Auftrag senden</translation>
     </message>
@@ -2602,6 +3042,14 @@ Bereiche</translation>
     <message>
         <source>%1 takes the robot back to %2</source>
         <translation>%1 bringt den Roboter zurück ins %2</translation>
+    </message>
+    <message>
+        <source>As soon as the robot finds someone, plan anew for those still missing; off, the panel asks first</source>
+        <translation>Sobald der Roboter jemanden findet, für die noch Gesuchten neu planen; aus: erst nach Rückfrage</translation>
+    </message>
+    <message>
+        <source>Replan &amp;automatically</source>
+        <translation>&amp;Automatisch neu planen</translation>
     </message>
 </context>
 <context>
@@ -3173,12 +3621,8 @@ Bereiche</translation>
         <translation>%1  (%2, %3)</translation>
     </message>
     <message>
-        <source>Home&apos;s start: %1</source>
-        <translation>Start der Einrichtung: %1</translation>
-    </message>
-    <message>
         <source>Home&apos;s start (none set)</source>
-        <translation>Start der Einrichtung (nicht festgelegt)</translation>
+        <translation>Standard (nicht festgelegt)</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
@@ -3195,10 +3639,6 @@ Bereiche</translation>
     <message>
         <source>Use the robot&apos;s position (%1)</source>
         <translation>Position des Roboters verwenden (%1)</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
     </message>
     <message numerus="yes">
         <source>Plan by %1: %n room(s) entered, %2 searched until %3; planned in %4 ms (%5 ms after the change).</source>
@@ -3282,6 +3722,10 @@ Bereiche</translation>
     <message>
         <source> (for this session only)</source>
         <translation> (nur für diese Sitzung)</translation>
+    </message>
+    <message>
+        <source>%1 (home&apos;s start)</source>
+        <translation>%1 (Standard)</translation>
     </message>
 </context>
 <context>
@@ -3497,7 +3941,7 @@ Die Suchanfrage hat sich seit diesem Durchlauf geändert: erneut starten, um ihr
     </message>
     <message>
         <source>The time shown on the floor: heatmap and robot position</source>
-        <translation>Die auf dem Grundriss gezeigte Zeit: Heatmap und Position des Roboters</translation>
+        <translation>Die auf dem Grundriss gezeigte Zeit: Farbkarte und Position des Roboters</translation>
     </message>
     <message>
         <source>×%1</source>

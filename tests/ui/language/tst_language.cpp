@@ -117,7 +117,7 @@ private slots:
         QVERIFY(english.contains(QStringLiteral("&File")));
         const QSet<QString> shared = {QStringLiteral("Simulation"), QStringLiteral("&Simulation"), QStringLiteral("Start"),
                                       QStringLiteral("Status"), QStringLiteral("Export"), QStringLiteral("Plan"),
-                                      QStringLiteral("&Heatmap"), QStringLiteral("Experiment"), QStringLiteral("&Experiment…"),
+                                      QStringLiteral("Experiment"), QStringLiteral("&Experiment…"),
                                       // the planners' names, as musb --strategy spells them
                                       QStringLiteral("musb-belief"), QStringLiteral("musb")};
         QStringList same;

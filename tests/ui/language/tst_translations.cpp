@@ -22,7 +22,8 @@ const QString catalogue = sourceDir + QStringLiteral("/resources/translations/mu
 const QString pluralCatalogue = sourceDir + QStringLiteral("/resources/translations/musb-studio_en.ts");
 // What lupdate reads: the same as the build's update_translations target.
 const QStringList translatedDirs = {QStringLiteral("ui"), QStringLiteral("core/document"), QStringLiteral("core/editing"),
-                                    QStringLiteral("core/rendering"), QStringLiteral("app/studio")};
+                                    QStringLiteral("core/rendering"), QStringLiteral("core/model"), QStringLiteral("core/planning"),
+                                    QStringLiteral("core/robotlink"), QStringLiteral("app/studio")};
 
 struct CatalogueReport
 {
@@ -309,7 +310,9 @@ QStringList unseenByLupdate(const QString &source, const QList<Message> &catalog
 QStringList translatedSources()
 {
     QStringList files{sourceDir + QStringLiteral("/app/studio/main.cpp")};
-    for (const QString &d : {QStringLiteral("ui"), QStringLiteral("core/document"), QStringLiteral("core/editing"), QStringLiteral("core/rendering")}) {
+    for (const QString &d : translatedDirs) {
+        if (d == QLatin1String("app/studio"))
+            continue;
         QDirIterator it(sourceDir + u'/' + d, {QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files, QDirIterator::Subdirectories);
         while (it.hasNext())
             files << it.next();
