@@ -10,3 +10,7 @@ musb_add_test(tst_translations SOURCES tst_translations.cpp LIBS Qt6::Core)
 target_compile_definitions(tst_translations PRIVATE
   MUSB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MUSB_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" MUSB_LRELEASE="$<TARGET_FILE:Qt6::lrelease>")
+
+# Everything a German user sees, on screen and in the exports, is German (issue 29, item 5).
+musb_add_test(tst_german SOURCES tst_german.cpp LIBS musb_ui TIMEOUT 120)
+target_compile_definitions(tst_german PRIVATE MUSB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
