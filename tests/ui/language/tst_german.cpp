@@ -220,6 +220,11 @@ private slots:
         QVERIFY2(text.contains(QString::fromStdString(r01->name)) && text.contains(QString::fromStdString(room->name)), qPrintable(text));
         QVERIFY2(!text.contains(QLatin1String("the robot may never enter")), qPrintable(text));
         QVERIFY2(!text.contains(QString::fromStdString(room->id) + u' '), qPrintable(text));
+        // As a user sees both: the warnings in Search and in Problems.
+        window().findChild<QDockWidget *>(QStringLiteral("SearchDock"))->raise();
+        window().findChild<QDockWidget *>(QStringLiteral("ProblemsDock"))->raise();
+        QTest::qWait(50);
+        QVERIFY(window().grab().save(musb::test::shotsDir() + QStringLiteral("/german-warnings.png")));
     }
 
     // The export in German says nothing in English: every text the English export has in words
