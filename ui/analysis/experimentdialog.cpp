@@ -1,4 +1,5 @@
 #include "experimentdialog.h"
+#include "document/issuetranslation.h"
 
 #include "planning/plannerregistry.h"
 #include "localeformat.h"
@@ -72,15 +73,15 @@ QTableWidgetItem *cell(const QString &text, bool number = true)
 }
 
 /// An InputError's issues, one after the other.
-QString issuesText(const InputError &e, QChar separator)
+QString issuesText(const InputError &e, const Home &home, QChar separator)
 {
     QStringList lines;
     for (const Issue &issue : e.issues())
-        lines << QString::fromStdString(issue.message);
+        lines << doc::issueLine(issue, home);
     return lines.join(separator);
 }
 
-QString decimal(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–"); }
+QString decimal(double v, int decimals) { return std::isfinite(v) ? localeformat::number(v, decimals) : QStringLiteral("–"); }
 
 } // namespace
 
@@ -111,6 +112,9 @@ ExperimentDialog::ExperimentDialog(std::shared_ptr<const Precomputation> pre, QW
     m_ns->setToolTip(tr("How many residents each query asks for, e.g. 5, 10, 15"));
     m_deadlines->setText(listText(defaults.deadlinesMin));
     m_deadlines->setToolTip(tr("Minutes after the start, e.g. 10, 20, 30, 45, 60, 90, 120"));
+    // The paper's deadlines whole, not scrolled to their end, whatever the labels beside take.
+    for (QLineEdit *list : {m_ns, m_deadlines})
+        list->setMinimumWidth(list->fontMetrics().horizontalAdvance(list->text() + QStringLiteral("  ")) + 12);
     m_runs->setRange(1, 1000);
     m_runs->setValue(defaults.runs);
     m_seed->setRange(0, 1'000'000'000);
@@ -280,7 +284,7 @@ void ExperimentDialog::start()
     try {
         experiment = std::make_shared<Experiment>(*m_pre, *o); // checks the grid before the thread starts
     } catch (const InputError &e) {
-        m_status->setText(issuesText(e, QLatin1Char('\n')));
+        m_status->setText(issuesText(e, m_pre->home(), QLatin1Char('\n')));
         return;
     }
     struct Outcome final
@@ -353,7 +357,7 @@ void ExperimentDialog::startDays(const ExperimentOptions &grid)
             try {
                 outcome->result = std::make_shared<DaysExperimentResult>(runDays(pre->home(), o));
             } catch (const InputError &e) {
-                outcome->error = issuesText(e, QLatin1Char(' '));
+                outcome->error = issuesText(e, pre->home(), QLatin1Char(' '));
             } catch (const std::exception &e) {
                 outcome->error = QString::fromUtf8(e.what());
             }
@@ -384,7 +388,7 @@ void ExperimentDialog::daysFinished(std::shared_ptr<const DaysExperimentResult> 
     m_status->setText(m_daysResult->cancelled
                           ? tr("Cancelled after %n day(s): the chart shows those.", nullptr, int(m_daysResult->days.size()))
                           : tr("%n day(s) in %1 s; the table shows the last day.", nullptr, int(m_daysResult->days.size()))
-                                .arg(m_daysResult->seconds, 0, 'f', 1));
+                                .arg(localeformat::number(m_daysResult->seconds, 1)));
     emit experimentFinished();
 }
 
@@ -419,9 +423,9 @@ void ExperimentDialog::finished(std::shared_ptr<const ExperimentResult> result, 
     m_status->setText(m_result->cancelled
                           ? tr("Cancelled after %n run(s): the chart and table show those.", nullptr, int(m_result->runs.size()))
                           : tr("%n run(s) in %1 s; %2 plans, %3 ms each on average.", nullptr, int(m_result->runs.size()))
-                                .arg(m_result->seconds, 0, 'f', 1)
+                                .arg(localeformat::number(m_result->seconds, 1))
                                 .arg(m_result->plans)
-                                .arg(m_result->meanPlanMs, 0, 'f', 2));
+                                .arg(localeformat::number(m_result->meanPlanMs, 2)));
     emit experimentFinished();
 }
 
@@ -438,7 +442,7 @@ void ExperimentDialog::fillTable(const std::vector<Table2Row> &rows)
         const PaperTable2Row *paper = paperTable2Row(t.strategy);
         const int column = PaperTable2Row::column(t.n);
         const bool known = paper && column >= 0;
-        m_table->setItem(i, 5, cell(known ? QString::number(paper->timeMin[column], 'f', 1) : QStringLiteral("–")));
+        m_table->setItem(i, 5, cell(known ? localeformat::number(paper->timeMin[column], 1) : QStringLiteral("–")));
         m_table->setItem(i, 6, cell(known ? QString::number(paper->regions[column]) : QStringLiteral("–")));
         const QColor colour = doc::ExperimentChart::strategyColour(t.strategy);
         m_table->item(i, 0)->setForeground(colour.darker(120));

@@ -1,4 +1,6 @@
 #include "simulationpanel.h"
+#include "localeformat.h"
+#include "document/issuetranslation.h"
 
 #include "canvas/floorscene.h"
 #include "document/qtstring.h"
@@ -177,7 +179,7 @@ void SimulationPanel::runSimulation()
             } catch (const InputError &e) {
                 QStringList lines;
                 for (const Issue &issue : e.issues())
-                    lines << QString::fromStdString(issue.message);
+                    lines << doc::issueLine(issue, snapshot->pre->home());
                 outcome->error = lines.join(QLatin1Char('\n'));
             } catch (const std::exception &e) {
                 outcome->error = QString::fromUtf8(e.what());
@@ -228,7 +230,7 @@ void SimulationPanel::showRun(std::shared_ptr<const SimulationRun> run)
                            .arg(m_current->seed)
                            .arg(r.found.size())
                            .arg(r.query.residents.size())
-                           .arg(std::isfinite(mean) ? tr("%1 min").arg(mean, 0, 'f', 1) : tr("–")));
+                           .arg(std::isfinite(mean) ? tr("%1 min").arg(localeformat::number(mean, 1)) : tr("–")));
     setTime(r.query.start);
 }
 
@@ -249,7 +251,7 @@ void SimulationPanel::fillEvents()
     for (const SimFound &f : r.found)
         events.push_back({f.time, tr("found %1 in %2 (after %3 min)")
                                       .arg(residentName(home, f.resident), regionName(home, f.region))
-                                      .arg((f.time - r.query.start) / 60, 0, 'f', 1),
+                                      .arg(localeformat::number((f.time - r.query.start) / 60, 1)),
                           SimulationOverlayItem::Status::Found});
     for (const SimDetection &d : r.detections)
         if (d.queried && !d.available)

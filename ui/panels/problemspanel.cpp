@@ -1,8 +1,10 @@
 #include "problemspanel.h"
+#include "localeformat.h"
 
 #include "canvas/shownlevel.h"
 
 #include "canvas/floorscene.h"
+#include "document/issuetranslation.h"
 #include "editing/editordocument.h"
 
 #include <QHeaderView>
@@ -52,11 +54,12 @@ ProblemsPanel::ProblemsPanel(doc::EditorDocument *document, FloorScene *scene, Q
 
 QString ProblemsPanel::featureLabel(const musb::Home &home, const std::string &feature)
 {
-    const QString id = QString::fromStdString(feature);
     if (const musb::Connector *c = home.findConnector(feature)) {
+        const QString id = QString::fromStdString(feature);
         const QString name = QString::fromStdString(c->name.empty() ? c->id : c->name);
         return c->isLift() ? tr("%1 (lift %2)").arg(name, id) : tr("%1 (stairs %2)").arg(name, id);
     }
+    const QString id = doc::featureName(home, feature); // the name on the floor; the id in its tooltip
     if (!home.isMultiLevel())
         return id;
     if (const musb::Region *r = home.findRegion(feature))
@@ -85,17 +88,17 @@ void ProblemsPanel::validateNow()
         item->setIcon(0, QIcon(error ? QStringLiteral(":/icons/error.svg") : QStringLiteral(":/icons/warning.svg")));
         item->setText(1, featureLabel(m_doc->home(), issue.feature));
         item->setData(1, Qt::UserRole, QString::fromStdString(issue.feature));
-        item->setText(2, QString::fromStdString(issue.message));
-        item->setToolTip(1, item->text(1));
+        item->setText(2, doc::issueText(issue, m_doc->home()));
+        item->setToolTip(1, QString::fromStdString(issue.feature));
         item->setToolTip(2, item->text(2));
         items << item;
     }
     m_list->addTopLevelItems(items);
     m_list->setUpdatesEnabled(true);
     const int warnings = static_cast<int>(m_issues.size()) - errors;
-    m_summary->setText(m_issues.empty() ? tr("No problems (checked in %1 ms).").arg(m_ms, 0, 'f', 1)
+    m_summary->setText(m_issues.empty() ? tr("No problems (checked in %1 ms).").arg(localeformat::number(m_ms, 1))
                                         : tr("%n error(s), ", nullptr, errors) + tr("%n warning(s)", nullptr, warnings)
-                                              + tr(" (checked in %1 ms)").arg(m_ms, 0, 'f', 1));
+                                              + tr(" (checked in %1 ms)").arg(localeformat::number(m_ms, 1)));
 }
 
 } // namespace musb::ui

@@ -8,6 +8,7 @@
 #include "robot/robotplanitem.h"
 
 #include <QLinearGradient>
+#include <QLocale>
 #include <QPainter>
 
 #include <algorithm>
@@ -133,7 +134,7 @@ std::vector<HeatLegend::TickLabel> HeatLegend::tickLabels(double max, const QRec
     for (int i = 0; i <= 4; ++i) {
         const int tx = bar.left() + bar.width() * i / 4;
         TickLabel label;
-        label.text = max < 0 ? QStringLiteral("–") : QString::number(max * i / 4, 'g', 2);
+        label.text = max < 0 ? QStringLiteral("–") : QLocale().toString(max * i / 4, 'g', 2);
         label.width = fm.horizontalAdvance(label.text);
         label.left = std::clamp(tx - label.width / 2, bar.left() - 6, bar.right() + 6 - label.width);
         all.push_back(label);
@@ -150,6 +151,16 @@ std::vector<HeatLegend::TickLabel> HeatLegend::tickLabels(double max, const QRec
     for (size_t i = 0; i < all.size(); i += step)
         shown.push_back(all[i]);
     return shown;
+}
+
+QString HeatLegend::flatText(const HeatValues &heat)
+{
+    if (heat.values.empty())
+        return {};
+    const auto [low, high] = std::minmax_element(heat.values.begin(), heat.values.end());
+    if (*low != *high)
+        return {};
+    return tr("%1 in every room: the map is flat").arg(localeformat::number(*high, 2));
 }
 
 void HeatLegend::paintEvent(QPaintEvent *)
@@ -228,21 +239,29 @@ void HeatLegend::paintEvent(QPaintEvent *)
     }
 
     const QRect bar(right - kBarWidth + 6, top + 4, kBarWidth - 12, 14);
-    QLinearGradient gradient(bar.topLeft(), bar.topRight());
-    for (int i = 0; i <= 12; ++i)
-        gradient.setColorAt(i / 12.0, doc::PlanRenderer::heatColour(i, 12));
-    p.setPen(QPen(QColor(80, 80, 80), 1));
-    p.setBrush(gradient);
-    p.drawRect(bar);
-    p.setPen(palette().windowText().color());
-    for (int i = 0; i <= 4; ++i) {
-        const int tx = bar.left() + bar.width() * i / 4;
-        p.drawLine(tx, bar.bottom() + 1, tx, bar.bottom() + 5);
+    if (const QString flat = flatText(m_heat); !flat.isEmpty()) {
+        p.setPen(QPen(QColor(80, 80, 80), 1));
+        p.setBrush(doc::PlanRenderer::heatColour(m_heat.values.front(), m_heat.max));
+        p.drawRect(bar);
+        p.setPen(palette().windowText().color());
+        p.drawText(QRect(bar.left() - 6, bar.bottom() + 4, bar.width() + 12, 2 * line), Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap, flat);
+    } else {
+        QLinearGradient gradient(bar.topLeft(), bar.topRight());
+        for (int i = 0; i <= 12; ++i)
+            gradient.setColorAt(i / 12.0, doc::PlanRenderer::heatColour(i, 12));
+        p.setPen(QPen(QColor(80, 80, 80), 1));
+        p.setBrush(gradient);
+        p.drawRect(bar);
+        p.setPen(palette().windowText().color());
+        for (int i = 0; i <= 4; ++i) {
+            const int tx = bar.left() + bar.width() * i / 4;
+            p.drawLine(tx, bar.bottom() + 1, tx, bar.bottom() + 5);
+        }
+        for (const TickLabel &label : tickLabels(m_heat.values.empty() ? -1 : m_heat.max, bar, fm))
+            p.drawText(label.left, bar.bottom() + 6 + fm.ascent(), label.text);
+        p.drawText(QRect(bar.left(), bar.bottom() + 6 + line, bar.width(), line), Qt::AlignCenter,
+                   fm.elidedText(tr("white low · red high"), Qt::ElideRight, bar.width()));
     }
-    for (const TickLabel &label : tickLabels(m_heat.values.empty() ? -1 : m_heat.max, bar, fm))
-        p.drawText(label.left, bar.bottom() + 6 + fm.ascent(), label.text);
-    p.drawText(QRect(bar.left(), bar.bottom() + 6 + line, bar.width(), line), Qt::AlignCenter,
-               fm.elidedText(tr("white low · red high"), Qt::ElideRight, bar.width()));
 
     const int x = 10;
     const int w = std::max(0, bar.left() - 12 - x);
@@ -293,7 +312,7 @@ void HeatLegend::paintScale(QPainter &p, const QRect &box) const
     p.drawLine(origin, origin + QPoint(length, 0));
     p.drawLine(origin, origin + QPoint(0, -6));
     p.drawLine(origin + QPoint(length, 0), origin + QPoint(length, -6));
-    const QString label = metres >= 1 ? tr("%1 m").arg(metres) : tr("%1 cm").arg(metres * 100);
+    const QString label = metres >= 1 ? tr("%1 m").arg(localeformat::number(metres)) : tr("%1 cm").arg(localeformat::number(metres * 100));
     p.drawText(QRect(origin.x() - 20, origin.y() - 6 - line, length + 40, line), Qt::AlignCenter, label);
     p.restore();
 }

@@ -8,6 +8,7 @@
 
 #include "canvas/floorscene.h"
 #include "editing/editordocument.h"
+#include "document/issuetranslation.h"
 #include "document/plansequence.h"
 #include "document/qtstring.h"
 #include "planning/queryorder.h"
@@ -152,7 +153,8 @@ void SearchPanel::buildUi()
         row->addWidget(radio);
         row->addWidget(field, 1);
     }
-    // The start room's name is elided rather than widening the dock ("Home's start: Games room").
+    // The start room's name is elided rather than widening the dock; it comes first, so that what
+    // is cut is the note "(home's start)", not the room ("Games room (home's start)").
     m_from->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_from->setMinimumContentsLength(10);
     auto *fromRow = new QHBoxLayout;
@@ -302,7 +304,7 @@ void SearchPanel::refillRegions()
     const bool was = std::exchange(m_updating, true);
     m_from->clear();
     const Region *start = home.findRegion(home.robotStartRegion);
-    m_from->addItem(start ? tr("Home's start: %1").arg(qs(start->name.empty() ? start->id : start->name))
+    m_from->addItem(start ? tr("%1 (home's start)").arg(qs(start->name.empty() ? start->id : start->name))
                           : tr("Home's start (none set)"),
                     QString());
     for (const Region &r : home.regions)
@@ -470,7 +472,7 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
                      .arg(qs(planners::info(s->planner).name))
                      .arg(searches)
                      .arg(localeformat::timeOfDay(until))
-                     .arg(s->planMs, 0, 'f', 1).arg(s->latencyMs, 0, 'f', 0);
+                     .arg(localeformat::number(s->planMs, 1), localeformat::number(s->latencyMs, 0));
         // A long last rest reads as a robot that gives up; it is not (as `musb plan` says too).
         if (const auto rest = doc::trailingRest(*s->plan); rest && s->planner != PlannerId::Musb)
             lines << tr("From %1 the plan rests: by then it expects to have found whom it can. On the robot, "
@@ -485,7 +487,7 @@ void SearchPanel::showSnapshot(const SnapshotPtr &s)
     for (const Issue &i : s->issues) {
         if (++shown > 6)
             break;
-        const QString text = i.feature.empty() ? qs(i.message) : tr("%1: %2").arg(qs(i.feature), qs(i.message));
+        const QString text = doc::issueLine(i, m_controller->document()->home());
         lines << QStringLiteral("<img src=\":/icons/%1.svg\" width=\"14\" height=\"14\"> %2")
                      .arg(i.isError() ? QStringLiteral("error") : QStringLiteral("warning"), text.toHtmlEscaped());
     }

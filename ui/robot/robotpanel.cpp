@@ -7,6 +7,7 @@
 #include "linklogview.h"
 #include "searchreportview.h"
 
+#include "document/issuetranslation.h"
 #include "document/qtstring.h"
 #include "model/floor.h"
 
@@ -253,7 +254,9 @@ QWidget *RobotPanel::buildSearchBox()
     m_query->setWordWrap(true);
     layout->addWidget(m_query);
 
-    m_autoReplan = new QCheckBox(tr("Replan &automatically when someone is found"), box);
+    // Short enough for the panel's width in German too; a check box does not wrap.
+    m_autoReplan = new QCheckBox(tr("Replan &automatically"), box);
+    m_autoReplan->setToolTip(tr("As soon as the robot finds someone, plan anew for those still missing; off, the panel asks first"));
     m_autoReplan->setObjectName(QStringLiteral("robotAutoReplan"));
     layout->addWidget(m_autoReplan);
 
@@ -482,7 +485,7 @@ void RobotPanel::onState(RosbridgeClient::State state)
         return;
     }
     const int retry = m_client->retryDelayMs();
-    setLight(Light::Failed, retry > 0 ? tr("Disconnected: %1 — retrying in %2 s").arg(why).arg(retry / 1000.0, 0, 'f', 1)
+    setLight(Light::Failed, retry > 0 ? tr("Disconnected: %1 — retrying in %2 s").arg(why).arg(localeformat::number(retry / 1000.0, 1))
                                       : tr("Disconnected: %1").arg(why));
 }
 
@@ -579,6 +582,12 @@ QString RobotPanel::residentName(const std::string &id) const
 {
     const Resident *r = m_pre ? m_pre->home().findResident(id) : nullptr;
     return r && !r->name.empty() ? qs(r->name) : qs(id);
+}
+
+QString RobotPanel::endReason(const robot::SearchSession::Report &report)
+{
+    // The reasons name no feature of the home: an empty one does for the names.
+    return report.reasonText.empty() ? report.reason : doc::translatedText(report.reasonText, Home{});
 }
 
 QString RobotPanel::regionName(const std::string &id) const
@@ -796,7 +805,7 @@ void RobotPanel::onFinished(const robot::SearchSession::Report &report)
     if (m_session)
         showProgress(m_session->progress());
     QString text = tr("<b>Search ended at %1: %2.</b> Found %3, not found %4 (%n plan(s) sent).", nullptr, report.plans)
-                       .arg(localeformat::timeOfDay(report.end), report.reason.toHtmlEscaped())
+                       .arg(localeformat::timeOfDay(report.end), endReason(report).toHtmlEscaped())
                        .arg(report.found.size())
                        .arg(report.notFound.size());
     if (report.failed())
