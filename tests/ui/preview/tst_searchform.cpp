@@ -103,7 +103,7 @@ private slots:
         QVERIFY2(area->viewport()->height() + area->verticalScrollBar()->maximum() >= needed,
                  qPrintable(QStringLiteral("%1 px shown, %2 scrollable, %3 needed").arg(area->viewport()->height())
                                 .arg(area->verticalScrollBar()->maximum()).arg(needed)));
-        QVERIFY(warnings == 0 || status->text().contains(QStringLiteral("loose-0")));
+        QVERIFY(warnings == 0 || status->text().contains(QStringLiteral("Loose room 0"))); // by its name on the floor
         // and the form, the status under it, stays inside the dock
         auto *dockArea = qobject_cast<QScrollArea *>(m_window->findChild<QDockWidget *>(QStringLiteral("SearchDock"))->widget());
         QVERIFY(dockArea);
