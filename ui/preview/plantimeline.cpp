@@ -69,13 +69,13 @@ qreal PlanTimeline::xAt(Seconds t) const
     return bar.left() + (t - start()) / (end() - start()) * bar.width();
 }
 
-QString PlanTimeline::label(const doc::PlanSequence &s, bool longForm) const
+QString PlanTimeline::label(const doc::PlanSequence &s, bool longForm, bool named) const
 {
     const Floor &floor = m_snapshot->pre->floor();
     const Home &home = m_snapshot->pre->home();
     auto name = [&](RegionIndex r) {
         const Region &region = home.regions[size_t(r)];
-        return QString::fromStdString(longForm && !region.name.empty() ? region.name : floor.regionId(r));
+        return QString::fromStdString((longForm || named) && !region.name.empty() ? region.name : floor.regionId(r));
     };
     const QString when = tr("%1–%2").arg(hhmm(s.start), hhmm(s.end));
     if (s.connector >= 0 && s.connector < int(home.connectors.size())) { // a lift ride
@@ -119,7 +119,10 @@ void PlanTimeline::paintEvent(QPaintEvent *)
         p.setPen(QPen(Qt::white, 1));
         p.setBrush(s.connector >= 0 ? QColor(150, 120, 220) : doc::palette::action(s.kind));
         p.drawRect(r);
-        const QString text = label(s, false);
+        // The room's name where it fits the bar, else its short id (the tooltip names it).
+        QString text = label(s, false, true);
+        if (fm.horizontalAdvance(text) + 6 >= r.width())
+            text = label(s, false);
         if (fm.horizontalAdvance(text) + 6 < r.width()) {
             p.setPen(QColor(20, 20, 20));
             p.drawText(r, Qt::AlignCenter, text);

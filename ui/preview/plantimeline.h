@@ -27,7 +27,9 @@ public:
     /// The plan's sequences as the strip shows them, and how it names one: short in the bar,
     /// long in its tooltip ("Lift A → First floor, 13:42–13:44" for a ride).
     const std::vector<doc::PlanSequence> &sequences() const { return m_sequences; }
-    QString label(const doc::PlanSequence &s, bool longForm) const;
+    /// longForm: what, where (by name) and when, for the tooltip; else where alone, by name when
+    /// named, else by id.
+    QString label(const doc::PlanSequence &s, bool longForm, bool named = false) const;
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 

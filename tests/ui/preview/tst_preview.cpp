@@ -244,6 +244,26 @@ private slots:
         QCOMPARE(m_window->timeBar()->slider()->value(), int(std::lround(preview()->time() - plan().query.start)));
     }
 
+    // The strip names a room as the floor does where the name fits its bar ("Main wing corridor
+    // 1", not "c02"), its id where only that fits.
+    void timelineNamesRoomsByTheirNames()
+    {
+        preview()->setQuery(mondayQuery({"r01", "r02", "r03"}, 60));
+        QVERIFY(waitShown());
+        PlanTimeline *timeline = m_window->timeBar()->timeline();
+        const Home &home = preview()->current()->pre->home();
+        int searches = 0;
+        for (const doc::PlanSequence &s : timeline->sequences()) {
+            if (s.kind != ActionKind::Search || s.connector >= 0)
+                continue;
+            ++searches;
+            const Region &region = home.regions[size_t(s.region)];
+            QCOMPARE(timeline->label(s, false, true), QString::fromStdString(region.name));
+            QCOMPARE(timeline->label(s, false), QString::fromStdString(region.id));
+        }
+        QVERIFY(searches > 0);
+    }
+
     void heatmapColourOrderFollowsReward_data()
     {
         QTest::addColumn<double>("minutes");
