@@ -58,9 +58,21 @@ void PlotsPanel::resizeEvent(QResizeEvent *event)
 void PlotsPanel::setSnapshot(const SnapshotPtr &snapshot)
 {
     m_snapshot = snapshot;
+    // Behind another tab of a shown window the plots wait: computing them for every edit cost
+    // the preview a few milliseconds between the plan and the screen.
+    m_stale = window()->isVisible() && !isVisible();
+    if (m_stale)
+        return;
     fillChooser();
     updateWeights();
     updatePriority();
+}
+
+void PlotsPanel::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    if (m_stale)
+        setSnapshot(m_snapshot);
 }
 
 void PlotsPanel::setTime(Seconds t)

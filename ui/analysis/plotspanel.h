@@ -39,6 +39,7 @@ signals:
 
 protected:
     void resizeEvent(QResizeEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     void fillChooser();
@@ -46,6 +47,7 @@ private:
     void updatePriority();
 
     SnapshotPtr m_snapshot;
+    bool m_stale = false; ///< a snapshot came while hidden: drawn when shown, not for every edit
     QComboBox *m_chooser;
     QLabel *m_status;
     TimePlotWidget *m_weights;

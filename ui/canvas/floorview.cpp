@@ -27,6 +27,8 @@ FloorView::FloorView(QWidget *parent)
     setTransformationAnchor(QGraphicsView::NoAnchor);
     setResizeAnchor(QGraphicsView::AnchorViewCenter);
     setViewportUpdateMode(QGraphicsView::SmartViewportUpdate);
+    // The grid is drawn once per zoom and scroll, not for every repaint of the plan over it.
+    setCacheMode(QGraphicsView::CacheBackground);
     setDragMode(QGraphicsView::NoDrag);
     setFocusPolicy(Qt::StrongFocus);
     setTransform(QTransform::fromScale(20, -20)); // world y up
@@ -48,7 +50,10 @@ void FloorView::setTool(AbstractTool *tool)
 void FloorView::setSnapper(Snapper *snapper)
 {
     m_snapper = snapper;
-    connect(snapper, &Snapper::changed, viewport(), qOverload<>(&QWidget::update));
+    connect(snapper, &Snapper::changed, this, [this] {
+        resetCachedContent(); // the grid's size or its being shown changed
+        viewport()->update();
+    });
 }
 
 void FloorView::setPixelsPerMetre(double ppm)

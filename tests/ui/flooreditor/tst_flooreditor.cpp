@@ -77,6 +77,23 @@ class TestFloorEditor : public QObject
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
+    // The grid is drawn from a cache: turning it off, or changing its size, draws anew.
+    void theGridFollowsItsSettings()
+    {
+        const QImage on = viewport()->grab().toImage();
+        m_window->snapper()->setGridEnabled(false);
+        QTest::qWait(20);
+        const QImage off = viewport()->grab().toImage();
+        QVERIFY(on != off);
+        m_window->snapper()->setGridEnabled(true);
+        QTest::qWait(20);
+        QCOMPARE(viewport()->grab().toImage(), on);
+        m_window->snapper()->setGridSize(1.0);
+        QTest::qWait(20);
+        QVERIFY(viewport()->grab().toImage() != on);
+        m_window->snapper()->setGridSize(0.5);
+    }
+
     void init()
     {
         m_window = test::shownWindow(QSize(1280, 860));
