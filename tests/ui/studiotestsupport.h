@@ -9,6 +9,9 @@
 #include "model/home.h"
 
 #include <QDir>
+#include <QFile>
+#include <QStringList>
+#include <QXmlStreamReader>
 #include <QSize>
 #include <QTest>
 
@@ -58,6 +61,20 @@ inline QString shotsDir()
     const QString dir = QStringLiteral(MUSB_BINARY_DIR "/shots");
     QDir().mkpath(dir);
     return dir;
+}
+
+/// Every piece of text an SVG draws, one per text node, each simplified.
+inline QStringList svgTexts(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    QXmlStreamReader xml(&file);
+    QStringList parts;
+    while (!xml.atEnd())
+        if (xml.readNext() == QXmlStreamReader::Characters && !xml.isWhitespace())
+            parts << xml.text().toString().simplified();
+    return parts;
 }
 
 } // namespace musb::test

@@ -81,6 +81,37 @@ private:
     static inline int s_count = 0;
 };
 
+/// The schema as version `version` shipped it: its scripts and its version number.
+bool createAtVersion(RawDatabase &raw, Backend backend, int version)
+{
+    for (int v = 1; v <= version; ++v)
+        for (const QString &statement : Schema::statements(v, backend))
+            if (!raw.exec(statement))
+                return false;
+    return raw.exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('schema_version', '%1')").arg(version));
+}
+
+/// "Old home" in the layout of versions 4 to 6: a hall, a class, a resident r1; its row id (null
+/// when a row could not be written).
+QVariant oldHome(RawDatabase &raw)
+{
+    const bool ok = raw.exec(QStringLiteral(
+        "INSERT INTO homes (name, own_room_weight, robot_start_region, robot_speed, sensing_range, dt, "
+        "analyzer_dt, learned_slot, p_a, a, b, gamma, alpha, cooldown, search_seconds_per_m2, h_drives, "
+        "map_path, created_at) VALUES ('Old home', 0.4, 'hall', 0.6, 1.8, 10, 30, 300, 0.9, 0.7, 0.9, 0.99, "
+        "0.1, 4, 1, 1, '', 1700000000000)"));
+    const QVariant id = raw.scalar(QStringLiteral("SELECT id FROM homes"));
+    if (!ok || id.isNull()
+        || !raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'common', 0, 'Common', 0.4, 0, '', NULL)"), {id})
+        || !raw.exec(QStringLiteral("INSERT INTO regions (home_id, region_key, ord, name, class_key, polygon, "
+                                    "robot_allowed, robot_quiet) VALUES (?, 'hall', 0, 'Hall', 'common', "
+                                    "'[[0,0],[5,0],[5,4],[0,4],[0,0]]', 1, '[]')"), {id})
+        || !raw.exec(QStringLiteral("INSERT INTO residents (home_id, resident_key, ord, name, room, speed) "
+                                    "VALUES (?, 'r1', 0, 'Alice', 'hall', 0.15)"), {id}))
+        return {};
+    return id;
+}
+
 QByteArray readFile(const QString &path)
 {
     QFile f(path);
@@ -342,22 +373,9 @@ private slots:
         {
             // Version 4 as it shipped: its scripts, a home and two detections in its layout.
             RawDatabase raw(db);
-            for (int v = 1; v <= 4; ++v)
-                for (const QString &statement : Schema::statements(v, backend))
-                    QVERIFY(raw.exec(statement));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('schema_version', '4')")));
-            QVERIFY(raw.exec(QStringLiteral(
-                "INSERT INTO homes (name, own_room_weight, robot_start_region, robot_speed, sensing_range, dt, "
-                "analyzer_dt, learned_slot, p_a, a, b, gamma, alpha, cooldown, search_seconds_per_m2, h_drives, "
-                "map_path, created_at) VALUES ('Old home', 0.4, 'hall', 0.6, 1.8, 10, 30, 300, 0.9, 0.7, 0.9, 0.99, "
-                "0.1, 4, 1, 1, '', 1700000000000)")));
-            const QVariant id = raw.scalar(QStringLiteral("SELECT id FROM homes"));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'common', 0, 'Common', 0.4, 0, '', NULL)"), {id}));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions (home_id, region_key, ord, name, class_key, polygon, "
-                                            "robot_allowed, robot_quiet) VALUES (?, 'hall', 0, 'Hall', 'common', "
-                                            "'[[0,0],[5,0],[5,4],[0,4],[0,0]]', 1, '[]')"), {id}));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO residents (home_id, resident_key, ord, name, room, speed) "
-                                            "VALUES (?, 'r1', 0, 'Alice', 'hall', 0.15)"), {id}));
+            QVERIFY(createAtVersion(raw, backend, 4));
+            const QVariant id = oldHome(raw);
+            QVERIFY(!id.isNull());
             for (const char *time : {"36000", "39600"})
                 QVERIFY(raw.exec(QStringLiteral("INSERT INTO detections (home_id, resident, region, day, time_of_day, "
                                                 "recorded_at) VALUES (?, 'r1', 'hall', ?, ?, 1700000000000)"),
@@ -403,22 +421,9 @@ private slots:
         const Backend backend = Location::parse(db).backend;
         {
             RawDatabase raw(db);
-            for (int v = 1; v <= 6; ++v)
-                for (const QString &statement : Schema::statements(v, backend))
-                    QVERIFY(raw.exec(statement));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO musb_meta (key, value) VALUES ('schema_version', '6')")));
-            QVERIFY(raw.exec(QStringLiteral(
-                "INSERT INTO homes (name, own_room_weight, robot_start_region, robot_speed, sensing_range, dt, "
-                "analyzer_dt, learned_slot, p_a, a, b, gamma, alpha, cooldown, search_seconds_per_m2, h_drives, "
-                "map_path, created_at) VALUES ('Old home', 0.4, 'hall', 0.6, 1.8, 10, 30, 300, 0.9, 0.7, 0.9, 0.99, "
-                "0.1, 4, 1, 1, '', 1700000000000)")));
-            const QVariant id = raw.scalar(QStringLiteral("SELECT id FROM homes"));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO room_classes VALUES (?, 'common', 0, 'Common', 0.4, 0, '', NULL)"), {id}));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO regions (home_id, region_key, ord, name, class_key, polygon, "
-                                            "robot_allowed, robot_quiet) VALUES (?, 'hall', 0, 'Hall', 'common', "
-                                            "'[[0,0],[5,0],[5,4],[0,4],[0,0]]', 1, '[]')"), {id}));
-            QVERIFY(raw.exec(QStringLiteral("INSERT INTO residents (home_id, resident_key, ord, name, room, speed) "
-                                            "VALUES (?, 'r1', 0, 'Alice', 'hall', 0.15)"), {id}));
+            QVERIFY(createAtVersion(raw, backend, 6));
+            const QVariant id = oldHome(raw);
+            QVERIFY(!id.isNull());
             for (const char *monday : {"2024-03-04", "2024-03-11", "2024-03-18"})
                 QVERIFY(raw.exec(QStringLiteral("INSERT INTO learned_days (home_id, day, learned_at, detections) "
                                                 "VALUES (?, ?, 1700000000000, 1)"),

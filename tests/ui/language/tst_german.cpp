@@ -54,19 +54,7 @@ namespace {
 
 const QString kCatalogue = QStringLiteral(MUSB_SOURCE_DIR "/resources/translations/musb-studio_de.ts");
 
-/// Every piece of text an SVG draws, one per text node.
-QStringList svgTexts(const QString &path)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    QXmlStreamReader xml(&file);
-    QStringList parts;
-    while (!xml.atEnd())
-        if (xml.readNext() == QXmlStreamReader::Characters && !xml.isWhitespace())
-            parts << xml.text().toString().simplified();
-    return parts;
-}
+using test::svgTexts;
 
 /// The catalogue's English sources that German says otherwise, as patterns (%1 stands for anything).
 QList<QRegularExpression> englishSources()

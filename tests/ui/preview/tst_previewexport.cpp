@@ -27,15 +27,7 @@ namespace {
 /// Every piece of text the SVG draws, joined by spaces (word-wrapped lines come back together).
 QString svgText(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    QXmlStreamReader xml(&file);
-    QStringList parts;
-    while (!xml.atEnd())
-        if (xml.readNext() == QXmlStreamReader::Characters && !xml.isWhitespace())
-            parts << xml.text().toString();
-    return parts.join(u' ').simplified();
+    return test::svgTexts(path).join(u' ');
 }
 
 } // namespace
