@@ -4,6 +4,7 @@
 
 #include "editing/editordocument.h"
 #include "document/homefile.h"
+#include "language.h"
 #include "mainwindow.h"
 #include "model/date.h"
 #include "model/home.h"
@@ -13,6 +14,7 @@
 #include <QStringList>
 #include <QXmlStreamReader>
 #include <QSize>
+#include <QApplication>
 #include <QTest>
 
 #include <memory>
@@ -61,6 +63,21 @@ inline QString shotsDir()
     const QString dir = QStringLiteral(MUSB_BINARY_DIR "/shots");
     QDir().mkpath(dir);
     return dir;
+}
+
+/// The rows "en" and "de" of a column "language", for a test run in both.
+inline void addLanguageRows()
+{
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("de") << QStringLiteral("de");
+}
+
+/// Chooses and installs a language as the preference would; returns the one installed.
+inline QString useLanguage(const QString &language)
+{
+    ui::Language::setChosen(language);
+    return ui::Language::install(*qApp);
 }
 
 /// Every piece of text an SVG draws, one per text node, each simplified.

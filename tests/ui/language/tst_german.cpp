@@ -400,18 +400,12 @@ private slots:
 
     // Every dock raised in turn, the robot panel at its width and the experiment dialog, in
     // German and in English at 1366×768: shots/german-*.png and shots/english-*.png to look at.
-    void screenshots_data()
-    {
-        QTest::addColumn<QString>("language");
-        QTest::newRow("de") << QStringLiteral("de");
-        QTest::newRow("en") << QStringLiteral("en");
-    }
+    void screenshots_data() { test::addLanguageRows(); }
 
     void screenshots()
     {
         QFETCH(QString, language);
-        Language::setChosen(language);
-        QCOMPARE(Language::install(*qApp), language);
+        QCOMPARE(test::useLanguage(language), language);
         const QString prefix = musb::test::shotsDir() + (language == u"de" ? QStringLiteral("/german-") : QStringLiteral("/english-"));
         auto w = musb::test::shownWindow(QSize(1366, 768));
         QVERIFY(w->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));

@@ -90,19 +90,13 @@ private slots:
     }
     void init() { QSettings().clear(); }
 
-    void freshStartIsFittedAndTheDocksShowTheirContent_data()
-    {
-        QTest::addColumn<QString>("language");
-        QTest::newRow("en") << QStringLiteral("en");
-        QTest::newRow("de") << QStringLiteral("de");
-    }
+    void freshStartIsFittedAndTheDocksShowTheirContent_data() { test::addLanguageRows(); }
 
     // As app/studio/main.cpp does it: the home is opened before the window is shown.
     void freshStartIsFittedAndTheDocksShowTheirContent()
     {
         QFETCH(QString, language);
-        Language::setChosen(language);
-        QCOMPARE(Language::install(*qApp), language);
+        QCOMPARE(test::useLanguage(language), language);
         MainWindow w;
         w.setInteractive(false);
         w.resize(1366, 768);

@@ -114,17 +114,11 @@ private slots:
 
     // Issue 29, item 6: the password field is there before a URL is typed, and after a failure the
     // dialog comes back with the reason and with what was typed, the password too.
-    void theDialogKeepsWhatWasTypedAfterAnError_data()
-    {
-        QTest::addColumn<QString>("language");
-        QTest::newRow("en") << QStringLiteral("en");
-        QTest::newRow("de") << QStringLiteral("de");
-    }
+    void theDialogKeepsWhatWasTypedAfterAnError_data() { test::addLanguageRows(); }
     void theDialogKeepsWhatWasTypedAfterAnError()
     {
         QFETCH(QString, language);
-        Language::setChosen(language);
-        QCOMPARE(Language::install(*qApp), language);
+        QCOMPARE(test::useLanguage(language), language);
         const QString url = QStringLiteral("postgresql://nurse@127.0.0.1:1/care");
         QSettings().remove(QStringLiteral("session/source")); // a first database: the dialog opens empty
         auto w = newWindow();

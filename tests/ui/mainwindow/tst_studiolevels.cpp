@@ -440,8 +440,7 @@ private slots:
     {
         QFETCH(QString, language);
         QFETCH(QSize, size);
-        Language::setChosen(language);
-        QCOMPARE(Language::install(*qApp), language);
+        QCOMPARE(test::useLanguage(language), language);
         auto w = test::shownWindow(size);
         QVERIFY(w->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json")));
         w->preview()->setQuery(test::mondayQuery({"r04", "r05"}, 20));

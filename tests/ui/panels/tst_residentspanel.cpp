@@ -154,17 +154,11 @@ private slots:
 
     // Issue 29, item 6: a From typed past its To was silently undone. The To moves along, the
     // absence keeping its length, and the panel says so; a To before its From is refused, with why.
-    void anAbsencesFromPastItsToTakesTheToAlong_data()
-    {
-        QTest::addColumn<QString>("language");
-        QTest::newRow("en") << QStringLiteral("en");
-        QTest::newRow("de") << QStringLiteral("de");
-    }
+    void anAbsencesFromPastItsToTakesTheToAlong_data() { test::addLanguageRows(); }
     void anAbsencesFromPastItsToTakesTheToAlong()
     {
         QFETCH(QString, language);
-        Language::setChosen(language);
-        QCOMPARE(Language::install(*qApp), language);
+        QCOMPARE(test::useLanguage(language), language);
         m_window = test::shownWindow(QSize(1366, 768)); // in the language
         doc()->reset(test::twoRooms());
         m_window->findChild<QDockWidget *>(QStringLiteral("ResidentsDock"))->raise();

@@ -74,8 +74,7 @@ private slots:
     {
         QFETCH(QString, language);
         QFETCH(int, warnings);
-        Language::setChosen(language);
-        QCOMPARE(Language::install(*qApp), language);
+        QCOMPARE(test::useLanguage(language), language);
         m_window = test::shownWindow(QSize(1366, 768));
         QVERIFY(m_window->session()->openFile(QStringLiteral(MUSB_FLOORPLANS "/default-home.json")));
         m_window->document()->reset(withLooseRooms(m_window->document()->document(), warnings),

@@ -741,8 +741,7 @@ void TestRobotPanel::aLiveRobotTakesTheFloorFromASimulation_data()
 void TestRobotPanel::aLiveRobotTakesTheFloorFromASimulation()
 {
     QFETCH(QString, language);
-    Language::setChosen(language);
-    QCOMPARE(Language::install(*qApp), language);
+    QCOMPARE(test::useLanguage(language), language);
     const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
     QVERIFY(sim.start(simOptions(port, 20)));
