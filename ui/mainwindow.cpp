@@ -350,8 +350,10 @@ void MainWindow::connectLevels()
     auto showOverview = [this, overview](const doc::ChangeEvent &e) {
         if (e.kind != doc::ChangeEvent::Kind::Reset && e.kind != doc::ChangeEvent::Kind::LevelsChanged)
             return;
+        // isHidden, not isVisible: a home opened before the window is shown (the studio's start)
+        // must hide it too, or a one-level home shows an "All levels" tab.
         const bool building = m_doc->home().levelCount() > 1;
-        if (building != overview->isVisible())
+        if (building == overview->isHidden())
             overview->setVisible(building);
     };
     connect(m_doc, &doc::EditorDocument::changed, this, showOverview);

@@ -25,14 +25,20 @@ bool inside(const Point &p, const std::vector<Point> &ring)
     return in;
 }
 
-std::string levelText(const Home &home, const std::string &level)
+namespace arg = issuearg;
+
+IssueText say(const char *source, std::vector<IssueArg> args = {}) { return {source, std::move(args)}; }
+
+/// A level by id, in quotes (the studio shows its name).
+IssueArg levelArg(const Home &home, const std::string &level)
 {
-    return inQuotes(level.empty() ? home.firstLevelId() : level);
+    return arg::quoted(level.empty() ? home.firstLevelId() : level);
 }
 
-std::string connectorName(const Connector &c)
+IssueArg connectorName(const Connector &c)
 {
-    return (c.isLift() ? "Lift " : "Stairs ") + inQuotes(c.id);
+    return arg::text(c.isLift() ? say(QT_TRANSLATE_NOOP("Issue", "Lift %1"), {arg::quoted(c.id)})
+                                : say(QT_TRANSLATE_NOOP("Issue", "Stairs %1"), {arg::quoted(c.id)}));
 }
 
 class ConnectorChecker final
@@ -45,53 +51,55 @@ public:
 
     void check(const Connector &c)
     {
-        const std::string name = connectorName(c);
+        const IssueArg name = connectorName(c);
+        const IssueArg stops = arg::count(c.stops.size());
         if (c.isLift() && c.stops.size() < 2)
-            error(c.id, name + " has " + std::to_string(c.stops.size())
-                            + (c.stops.size() == 1 ? " stop" : " stops") + "; a lift needs at least two.");
+            error(c.id, c.stops.size() == 1 ? say(QT_TRANSLATE_NOOP("Issue", "%1 has %2 stop; a lift needs at least two."), {name, stops})
+                                            : say(QT_TRANSLATE_NOOP("Issue", "%1 has %2 stops; a lift needs at least two."), {name, stops}));
         if (!c.isLift() && c.stops.size() != 2)
-            error(c.id, name + " has " + std::to_string(c.stops.size())
-                            + (c.stops.size() == 1 ? " stop" : " stops") + "; a staircase has exactly two.");
+            error(c.id, c.stops.size() == 1
+                            ? say(QT_TRANSLATE_NOOP("Issue", "%1 has %2 stop; a staircase has exactly two."), {name, stops})
+                            : say(QT_TRANSLATE_NOOP("Issue", "%1 has %2 stops; a staircase has exactly two."), {name, stops}));
         std::set<int> levels;
         for (size_t i = 0; i < c.stops.size(); ++i) {
             const int level = m_home.levelIndex(c.stops[i].level);
             if (level >= 0 && !levels.insert(level).second)
-                error(c.id, name + " has two stops on level " + levelText(m_home, c.stops[i].level)
-                                + "; it has at most one stop per level.");
+                error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has two stops on level %2; it has at most one stop per level."),
+                                {name, levelArg(m_home, c.stops[i].level)}));
             stop(c, i, level);
         }
         times(c);
     }
 
 private:
-    void error(const std::string &feature, std::string message) { m_issues.push_back(Issue::error(feature, std::move(message))); }
+    void error(const std::string &feature, IssueText text) { m_issues.push_back(Issue::error(feature, std::move(text))); }
 
     void stop(const Connector &c, size_t i, int level)
     {
         const ConnectorStop &s = c.stops[i];
-        const std::string name = connectorName(c) + "'s stop " + std::to_string(i + 1);
+        const IssueArg name = arg::text(say(QT_TRANSLATE_NOOP("Issue", "%1's stop %2"), {connectorName(c), arg::count(i + 1)}));
         if (level < 0) {
-            error(c.id, name + " is on the unknown level " + inQuotes(s.level) + ".");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 is on the unknown level %2."), {name, arg::quoted(s.level)}));
             return;
         }
         const auto it = m_regionIndex.find(s.region);
         if (s.region.empty()) {
-            error(c.id, name + " names no region.");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 names no region."), {name}));
             return;
         }
         if (it == m_regionIndex.end()) {
-            error(c.id, name + " names the unknown region " + inQuotes(s.region) + ".");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 names the unknown region %2."), {name, arg::quoted(s.region)}));
             return;
         }
         const Region &region = m_home.regions[static_cast<size_t>(it->second)];
         const int regionLevel = m_home.levelIndex(region.level);
         if (regionLevel != level) {
-            error(c.id, name + " is on level " + levelText(m_home, s.level) + ", but its region " + inQuotes(s.region)
-                            + " is on level " + levelText(m_home, region.level) + ".");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 is on level %2, but its region %3 is on level %4."),
+                            {name, levelArg(m_home, s.level), arg::quoted(s.region), levelArg(m_home, region.level)}));
             return;
         }
         if (!finitePoint(s.door)) {
-            error(c.id, name + " has a door position that is not a finite number.");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has a door position that is not a finite number."), {name}));
             return;
         }
         const std::vector<Point> &ring = m_rings[static_cast<size_t>(it->second)];
@@ -99,16 +107,16 @@ private:
             return; // the region's own error says why
         const Real away = inside(s.door, ring) ? 0 : distanceToRing(s.door, ring);
         if (away > kStopDoorTolerance + 1e-9)
-            error(c.id, name + "'s door (" + plain(s.door.x()) + ", " + plain(s.door.y()) + ") is " + number(away)
-                            + " m from its region " + inQuotes(s.region) + "; it must be within "
-                            + number(kStopDoorTolerance) + " m.");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1's door (%2, %3) is %4 m from its region %5; it must be within %6 m."),
+                            {name, arg::number(s.door.x()), arg::number(s.door.y()), arg::number(away, 2),
+                             arg::quoted(s.region), arg::number(kStopDoorTolerance, 2)}));
     }
 
     void time(const Connector &c, const char *what, Real seconds)
     {
         if (!(seconds >= 0) || !std::isfinite(seconds))
-            error(c.id, connectorName(c) + "'s " + what + " is " + plain(seconds)
-                            + " s; it must be a number of seconds, 0 or more.");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1's %2 is %3 s; it must be a number of seconds, 0 or more."),
+                            {connectorName(c), arg::words(what), arg::number(seconds)}));
     }
 
     void times(const Connector &c)
@@ -121,12 +129,12 @@ private:
         time(c, "door_seconds", c.doorSeconds);
         time(c, "mean_wait_seconds", c.meanWaitSeconds);
         for (const TimeWindow &w : c.outOfService) {
-            const std::string window = "The out_of_service window " + timeText(w.start) + "–" + timeText(w.end)
-                                       + " of lift " + inQuotes(c.id);
+            const IssueArg window = arg::text(say(QT_TRANSLATE_NOOP("Issue", "The out_of_service window %1–%2 of lift %3"),
+                                                  {arg::words(timeText(w.start)), arg::words(timeText(w.end)), arg::quoted(c.id)}));
             if (!(w.start < w.end))
-                error(c.id, window + " does not end after it starts.");
+                error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 does not end after it starts."), {window}));
             else if (!(w.start >= 0 && w.end <= kDaySeconds))
-                error(c.id, window + " lies outside the day (00:00–24:00).");
+                error(c.id, say(QT_TRANSLATE_NOOP("Issue", "%1 lies outside the day (00:00–24:00)."), {window}));
         }
     }
 
@@ -167,54 +175,50 @@ void addConnectorEdges(const Home &home, const std::unordered_map<std::string, i
 
 void checkLevels(const Home &home, Issues &issues)
 {
-    const auto error = [&](const std::string &feature, std::string message) {
-        issues.push_back(Issue::error(feature, std::move(message)));
-    };
+    const auto error = [&](const std::string &feature, IssueText text) { issues.push_back(Issue::error(feature, std::move(text))); };
     std::set<std::string> ids;
     for (const Level &level : home.levels) {
         if (level.id.empty())
-            error("musb.levels", "A level" + (level.name.empty() ? std::string() : " (" + level.name + ")")
-                                     + " has no id.");
+            error("musb.levels", level.name.empty() ? say(QT_TRANSLATE_NOOP("Issue", "A level has no id."))
+                                                    : say(QT_TRANSLATE_NOOP("Issue", "A level (%1) has no id."), {arg::words(level.name)}));
         else if (!ids.insert(level.id).second)
-            error(level.id, "The level id " + inQuotes(level.id) + " is used more than once.");
+            error(level.id, say(QT_TRANSLATE_NOOP("Issue", "The level id %1 is used more than once."), {arg::words(inQuotes(level.id))}));
         if (!std::isfinite(level.elevation))
-            error(level.id, "Level " + inQuotes(level.id) + " has the elevation " + plain(level.elevation)
-                                + "; it must be a number of metres.");
+            error(level.id, say(QT_TRANSLATE_NOOP("Issue", "Level %1 has the elevation %2; it must be a number of metres."),
+                                {arg::quoted(level.id), arg::number(level.elevation)}));
     }
     for (const Region &r : home.regions)
         if (home.levelIndex(r.level) < 0)
-            error(r.id, "Region " + inQuotes(r.id) + " is on the unknown level " + inQuotes(r.level) + ".");
+            error(r.id, say(QT_TRANSLATE_NOOP("Issue", "Region %1 is on the unknown level %2."), {arg::quoted(r.id), arg::quoted(r.level)}));
     for (const Doorway &d : home.doorways)
         if (home.levelIndex(d.level) < 0)
-            error(d.id, "Doorway " + inQuotes(d.id) + " is on the unknown level " + inQuotes(d.level) + ".");
+            error(d.id, say(QT_TRANSLATE_NOOP("Issue", "Doorway %1 is on the unknown level %2."), {arg::quoted(d.id), arg::quoted(d.level)}));
 }
 
 bool checkDoorwayLevels(const Home &home, const std::vector<int> &levelOf, const Doorway &door,
                         const std::vector<int> &named, Issues &issues)
 {
-    const auto error = [&](const std::string &feature, std::string message) {
-        issues.push_back(Issue::error(feature, std::move(message)));
-    };
+    const auto error = [&](const std::string &feature, IssueText text) { issues.push_back(Issue::error(feature, std::move(text))); };
     const int level = home.levelIndex(door.level);
     if (level < 0)
         return false; // reported with the levels
     for (int r : named)
         if (levelOf[static_cast<size_t>(r)] < 0)
             return false; // likewise
-    const auto levelId = [&](const std::string &id) { return levelText(home, id); };
-    const std::string name = "Doorway " + inQuotes(door.id);
+    const auto levelId = [&](const std::string &id) { return levelArg(home, id); };
+    const IssueArg name = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Doorway %1"), {arg::quoted(door.id)}));
     if (named.size() == 2 && levelOf[static_cast<size_t>(named[0])] != levelOf[static_cast<size_t>(named[1])]) {
         const Region &a = home.regions[static_cast<size_t>(named[0])], &b = home.regions[static_cast<size_t>(named[1])];
-        error(door.id, name + " joins " + inQuotes(a.id) + " on level " + levelId(a.level) + " and " + inQuotes(b.id)
-                           + " on level " + levelId(b.level)
-                           + ": a doorway across levels; join levels with a lift or stairs.");
+        error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 joins %2 on level %3 and %4 on level %5: a doorway across levels; "
+                                                      "join levels with a lift or stairs."),
+                           {name, arg::quoted(a.id), levelId(a.level), arg::quoted(b.id), levelId(b.level)}));
         return false;
     }
     for (int r : named) {
         const Region &region = home.regions[static_cast<size_t>(r)];
         if (levelOf[static_cast<size_t>(r)] != level) {
-            error(door.id, name + " is on level " + levelId(door.level) + ", but its region " + inQuotes(region.id)
-                               + " is on level " + levelId(region.level) + ".");
+            error(door.id, say(QT_TRANSLATE_NOOP("Issue", "%1 is on level %2, but its region %3 is on level %4."),
+                               {name, levelId(door.level), arg::quoted(region.id), levelId(region.level)}));
             return false;
         }
     }
@@ -244,11 +248,12 @@ void warnUnreachableLevels(const Home &home, const std::vector<int> &levelOf, co
     for (size_t l = 0; l < regions.size(); ++l) {
         const std::string &id = home.levels[l].id;
         if (regions[l] == 0)
-            issues.push_back(Issue::warning(id, "Level " + inQuotes(id) + " has no region."));
+            issues.push_back(Issue::warning(id, say(QT_TRANSLATE_NOOP("Issue", "Level %1 has no region."), {arg::quoted(id)})));
         else if (hits[l] == 0)
             issues.push_back(Issue::warning(
-                id, "Level " + inQuotes(id) + " cannot be reached by the robot from " + inQuotes(home.robotStartRegion)
-                        + " (no lift it may ride stops there, or the way to one is closed; the robot never takes stairs)."));
+                id, say(QT_TRANSLATE_NOOP("Issue", "Level %1 cannot be reached by the robot from %2 (no lift it may ride stops "
+                                                   "there, or the way to one is closed; the robot never takes stairs)."),
+                        {arg::quoted(id), arg::quoted(home.robotStartRegion)})));
     }
 }
 

@@ -71,10 +71,11 @@ private:
 
     bool checkSizes();
     void checkParameters();
-    void positive(const std::string &feature, const std::string &what, Real value);
-    void within(const std::string &feature, const std::string &what, Real value, Real low, Real high,
+    void positive(const std::string &feature, const char *what, Real value);
+    void within(const std::string &feature, const char *what, Real value, Real low, Real high,
                 const char *unit);
-    void unitInterval(const std::string &feature, const std::string &what, Real value);
+    void within(const std::string &feature, IssueArg what, Real value, Real low, Real high, const char *unit);
+    void unitInterval(const std::string &feature, const char *what, Real value);
     void checkClasses();
     void checkIds();
     void checkRegions();
@@ -125,19 +126,25 @@ Issues Validator::run()
 
 // --- parameters ------------------------------------------------------------------------------
 
-void Validator::positive(const std::string &feature, const std::string &what, Real value)
+void Validator::positive(const std::string &feature, const char *what, Real value)
 {
     if (!(value > 0) || !std::isfinite(value))
-        error(feature, what + " is " + plain(value) + "; it must be a positive number.");
+        error(feature, say(QT_TRANSLATE_NOOP("Issue", "%1 is %2; it must be a positive number."),
+                           {arg::text(say(what)), arg::number(value)}));
 }
 
 /// A number that must lie in [low, high]: beyond, steps or sequences would not fit in memory or int.
-void Validator::within(const std::string &feature, const std::string &what, Real value, Real low, Real high,
+void Validator::within(const std::string &feature, const char *what, Real value, Real low, Real high,
                        const char *unit)
 {
+    within(feature, arg::text(say(what)), value, low, high, unit);
+}
+
+void Validator::within(const std::string &feature, IssueArg what, Real value, Real low, Real high, const char *unit)
+{
     if (value > 0 && std::isfinite(value) && !(value >= low && value <= high))
-        error(feature, what + " is " + plain(value) + " " + unit + "; it must lie between " + plain(low) + " and "
-                           + plain(high) + " " + unit + ".");
+        error(feature, say(QT_TRANSLATE_NOOP("Issue", "%1 is %2 %3; it must lie between %4 and %5 %3."),
+                           {std::move(what), arg::number(value), arg::words(unit), arg::number(low), arg::number(high)}));
 }
 
 bool Validator::checkSizes()
@@ -145,109 +152,111 @@ bool Validator::checkSizes()
     const auto tooMany = [&](const std::string &feature, size_t count, size_t limit, const char *what) {
         if (count <= limit)
             return false;
-        error(feature, "The home has " + std::to_string(count) + " " + what + "; at most " + std::to_string(limit)
-                           + " are supported.");
+        error(feature, say(QT_TRANSLATE_NOOP("Issue", "The home has %1 %2; at most %3 are supported."),
+                           {arg::count(count), arg::text(say(what)), arg::count(limit)}));
         return true;
     };
-    const bool regions = tooMany("features", m_home.regions.size(), kMaxRegions, "regions");
-    const bool residents = tooMany("residents", m_home.residents.size(), kMaxResidents, "residents");
+    const bool regions = tooMany("features", m_home.regions.size(), kMaxRegions, QT_TRANSLATE_NOOP("Issue", "regions"));
+    const bool residents = tooMany("residents", m_home.residents.size(), kMaxResidents, QT_TRANSLATE_NOOP("Issue", "residents"));
     return !regions && !residents;
 }
 
-void Validator::unitInterval(const std::string &feature, const std::string &what, Real value)
+void Validator::unitInterval(const std::string &feature, const char *what, Real value)
 {
     if (!(value >= 0 && value <= 1))
-        error(feature, what + " is " + plain(value) + "; it must lie between 0 and 1.");
+        error(feature, say(QT_TRANSLATE_NOOP("Issue", "%1 is %2; it must lie between 0 and 1."), {arg::text(say(what)), arg::number(value)}));
 }
 
 void Validator::checkParameters()
 {
     const Parameters &p = m_home.params;
-    positive("musb.parameters.dt", "The planner step dt", p.dt);
-    positive("musb.parameters.analyzer_dt", "The schedule analyzer step analyzer_dt", p.analyzerDt);
-    positive("musb.parameters.learned_slot", "The learned-behaviour slot learned_slot", p.learnedSlot);
-    positive("musb.parameters.search_seconds_per_m2", "The search time search_seconds_per_m2", p.searchSecondsPerM2);
-    positive("musb.robot.speed", "The robot speed", p.robotSpeed);
-    positive("musb.robot.sensing_range", "The robot's sensing range", p.sensingRange);
-    within("musb.parameters.dt", "The planner step dt", p.dt, 1, 3600, "s");
-    within("musb.parameters.analyzer_dt", "The schedule analyzer step analyzer_dt", p.analyzerDt, 1, 3600, "s");
-    within("musb.parameters.learned_slot", "The learned-behaviour slot learned_slot", p.learnedSlot, 1, kDaySeconds, "s");
-    within("musb.parameters.search_seconds_per_m2", "The search time search_seconds_per_m2", p.searchSecondsPerM2,
+    positive("musb.parameters.dt", QT_TRANSLATE_NOOP("Issue", "The planner step dt"), p.dt);
+    positive("musb.parameters.analyzer_dt", QT_TRANSLATE_NOOP("Issue", "The schedule analyzer step analyzer_dt"), p.analyzerDt);
+    positive("musb.parameters.learned_slot", QT_TRANSLATE_NOOP("Issue", "The learned-behaviour slot learned_slot"), p.learnedSlot);
+    positive("musb.parameters.search_seconds_per_m2", QT_TRANSLATE_NOOP("Issue", "The search time search_seconds_per_m2"), p.searchSecondsPerM2);
+    positive("musb.robot.speed", QT_TRANSLATE_NOOP("Issue", "The robot speed"), p.robotSpeed);
+    positive("musb.robot.sensing_range", QT_TRANSLATE_NOOP("Issue", "The robot's sensing range"), p.sensingRange);
+    within("musb.parameters.dt", QT_TRANSLATE_NOOP("Issue", "The planner step dt"), p.dt, 1, 3600, "s");
+    within("musb.parameters.analyzer_dt", QT_TRANSLATE_NOOP("Issue", "The schedule analyzer step analyzer_dt"), p.analyzerDt, 1, 3600, "s");
+    within("musb.parameters.learned_slot", QT_TRANSLATE_NOOP("Issue", "The learned-behaviour slot learned_slot"), p.learnedSlot, 1, kDaySeconds, "s");
+    within("musb.parameters.search_seconds_per_m2", QT_TRANSLATE_NOOP("Issue", "The search time search_seconds_per_m2"), p.searchSecondsPerM2,
            1e-3, 3600, "s/m²");
-    within("musb.robot.speed", "The robot speed", p.robotSpeed, 0.01, 10, "m/s");
-    within("musb.robot.sensing_range", "The robot's sensing range", p.sensingRange, 1e-3, 1000, "m");
-    unitInterval("musb.parameters.p_a", "The probability p_a of keeping an appointment", p.pA);
-    unitInterval("musb.parameters.a", "The rest attractivity factor a", p.a);
-    unitInterval("musb.parameters.b", "The drive attractivity factor b", p.b);
-    unitInterval("musb.parameters.gamma", "The discount factor gamma", p.gamma);
-    unitInterval("musb.parameters.alpha", "The learning rate alpha", p.alpha);
+    within("musb.robot.speed", QT_TRANSLATE_NOOP("Issue", "The robot speed"), p.robotSpeed, 0.01, 10, "m/s");
+    within("musb.robot.sensing_range", QT_TRANSLATE_NOOP("Issue", "The robot's sensing range"), p.sensingRange, 1e-3, 1000, "m");
+    unitInterval("musb.parameters.p_a", QT_TRANSLATE_NOOP("Issue", "The probability p_a of keeping an appointment"), p.pA);
+    unitInterval("musb.parameters.a", QT_TRANSLATE_NOOP("Issue", "The rest attractivity factor a"), p.a);
+    unitInterval("musb.parameters.b", QT_TRANSLATE_NOOP("Issue", "The drive attractivity factor b"), p.b);
+    unitInterval("musb.parameters.gamma", QT_TRANSLATE_NOOP("Issue", "The discount factor gamma"), p.gamma);
+    unitInterval("musb.parameters.alpha", QT_TRANSLATE_NOOP("Issue", "The learning rate alpha"), p.alpha);
     // musb-belief's (SPEC §13): a search sees someone there at most always, and a dwell lasts.
-    unitInterval("musb.parameters.search_detect_prob", "musb-belief's search detection probability search_detect_prob",
+    unitInterval("musb.parameters.search_detect_prob", QT_TRANSLATE_NOOP("Issue", "musb-belief's search detection probability search_detect_prob"),
                  p.searchDetectProb);
-    positive("musb.parameters.dwell_minutes", "musb-belief's dwell time dwell_minutes", p.dwellMinutes);
-    within("musb.parameters.dwell_minutes", "musb-belief's dwell time dwell_minutes", p.dwellMinutes, 0.1, 1440, "min");
+    positive("musb.parameters.dwell_minutes", QT_TRANSLATE_NOOP("Issue", "musb-belief's dwell time dwell_minutes"), p.dwellMinutes);
+    within("musb.parameters.dwell_minutes", QT_TRANSLATE_NOOP("Issue", "musb-belief's dwell time dwell_minutes"), p.dwellMinutes, 0.1, 1440, "min");
     if (p.cooldown < 0)
-        error("musb.parameters.cooldown",
-              "The search cool-down is " + std::to_string(p.cooldown) + "; it must be 0 or more.");
+        error("musb.parameters.cooldown", say(QT_TRANSLATE_NOOP("Issue", "The search cool-down is %1; it must be 0 or more."),
+                                              {arg::number(p.cooldown, 0)}));
 }
 
 // --- classes and ids -------------------------------------------------------------------------
 
 void Validator::checkClasses()
 {
-    std::vector<std::string> privates;
+    std::vector<IssueArg> privates;
     std::set<std::string> seen;
     Real sum = m_home.ownRoomWeight;
     bool weightsFinite = std::isfinite(m_home.ownRoomWeight);
     if (!(m_home.ownRoomWeight >= 0))
-        error("musb.own_room_weight", "The own-room weight is " + plain(m_home.ownRoomWeight)
-                                          + "; a spare-time weight must not be negative.");
+        error("musb.own_room_weight", say(QT_TRANSLATE_NOOP("Issue", "The own-room weight is %1; a spare-time weight must not be negative."),
+                                          {arg::number(m_home.ownRoomWeight)}));
     for (const RoomClass &c : m_home.classes) {
         if (c.id.empty())
-            error("musb.room_classes", "A room class has no id.");
+            error("musb.room_classes", say(QT_TRANSLATE_NOOP("Issue", "A room class has no id.")));
         else if (!seen.insert(c.id).second)
-            error(c.id, "The room class id " + inQuotes(c.id) + " is used more than once.");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "The room class id %1 is used more than once."), {arg::words(inQuotes(c.id))}));
         if (c.isPrivate)
-            privates.push_back(inQuotes(c.id));
+            privates.push_back(arg::quoted(c.id));
         if (!(c.spareTimeWeight >= 0))
-            error(c.id, "Room class " + inQuotes(c.id) + " has the spare-time weight " + plain(c.spareTimeWeight)
-                            + "; a spare-time weight must not be negative.");
+            error(c.id, say(QT_TRANSLATE_NOOP("Issue", "Room class %1 has the spare-time weight %2; a spare-time weight must not be negative."),
+                            {arg::quoted(c.id), arg::number(c.spareTimeWeight)}));
         weightsFinite = weightsFinite && std::isfinite(c.spareTimeWeight);
         sum += c.spareTimeWeight;
     }
     if (privates.empty())
-        error("musb.room_classes", "No room class is marked private; exactly one class must be the residents' private rooms.");
+        error("musb.room_classes", say(QT_TRANSLATE_NOOP("Issue", "No room class is marked private; exactly one class must be the residents' private rooms.")));
     else if (privates.size() > 1)
-        error("musb.room_classes", "The room classes " + listing(privates)
-                                       + " are all marked private; exactly one class may be.");
+        error("musb.room_classes", say(QT_TRANSLATE_NOOP("Issue", "The room classes %1 are all marked private; exactly one class may be."),
+                                       {arg::text(listingText(std::move(privates)))}));
     if (weightsFinite && !(sum > 0))
-        error("musb.room_classes", "The spare-time weights (own-room weight included) sum to " + plain(sum)
-                                       + "; they must sum to more than 0.");
+        error("musb.room_classes", say(QT_TRANSLATE_NOOP("Issue", "The spare-time weights (own-room weight included) sum to %1; they must sum to more than 0."),
+                                       {arg::number(sum)}));
 }
 
 void Validator::checkIds()
 {
     std::set<std::string> features;
-    const std::string kinds = m_home.connectors.empty() ? "region and doorway" : "region, doorway, lift and staircase";
-    const std::string some = m_home.connectors.empty() ? "region or doorway" : "feature";
+    const bool building = !m_home.connectors.empty();
     const auto check = [&](const std::string &id, const char *what) {
         if (id.empty())
-            error("musb.features", std::string("A ") + what + " has no id; every " + kinds + " needs one.");
+            error("musb.features", building ? say(QT_TRANSLATE_NOOP("Issue", "A %1 has no id; every region, doorway, lift and staircase needs one."), {arg::text(say(what))})
+                                            : say(QT_TRANSLATE_NOOP("Issue", "A %1 has no id; every region and doorway needs one."), {arg::text(say(what))}));
         else if (!features.insert(id).second)
-            error(id, "The id " + inQuotes(id) + " is used by more than one " + some + "; ids must be unique.");
+            error(id, building ? say(QT_TRANSLATE_NOOP("Issue", "The id %1 is used by more than one feature; ids must be unique."), {arg::words(inQuotes(id))})
+                               : say(QT_TRANSLATE_NOOP("Issue", "The id %1 is used by more than one region or doorway; ids must be unique."), {arg::words(inQuotes(id))}));
     };
     for (const Region &r : m_home.regions)
-        check(r.id, "region");
+        check(r.id, QT_TRANSLATE_NOOP("Issue", "region"));
     for (const Doorway &d : m_home.doorways)
-        check(d.id, "doorway");
+        check(d.id, QT_TRANSLATE_NOOP("Issue", "doorway"));
     for (const Connector &c : m_home.connectors)
-        check(c.id, c.isLift() ? "lift" : "staircase");
+        check(c.id, c.isLift() ? QT_TRANSLATE_NOOP("Issue", "lift") : QT_TRANSLATE_NOOP("Issue", "staircase"));
     std::set<std::string> residents;
     for (const Resident &r : m_home.residents) {
         if (r.id.empty())
-            error("residents", "A resident" + (r.name.empty() ? std::string() : " (" + r.name + ")") + " has no id.");
+            error("residents", r.name.empty() ? say(QT_TRANSLATE_NOOP("Issue", "A resident has no id."))
+                                              : say(QT_TRANSLATE_NOOP("Issue", "A resident (%1) has no id."), {arg::words(r.name)}));
         else if (!residents.insert(r.id).second)
-            error(r.id, "The resident id " + inQuotes(r.id) + " is used more than once.");
+            error(r.id, say(QT_TRANSLATE_NOOP("Issue", "The resident id %1 is used more than once."), {arg::words(inQuotes(r.id))}));
     }
 }
 
@@ -278,22 +287,20 @@ void Validator::checkRegions()
 void Validator::checkRegionGeometry(size_t r)
 {
     const Region &region = m_home.regions[r];
-    const std::string name = "Region " + inQuotes(region.id);
     const IssueArg named = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Region %1"), {arg::quoted(region.id)}));
     if (!isFinite(region.polygon.outer())) {
         error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has a coordinate that is not a finite number."), {named}));
         return;
     }
     if (region.polygon.outer().size() > kMaxPolygonVertices + 1) { // the ring repeats its first corner
-        error(region.id, name + " has " + std::to_string(region.polygon.outer().size()) + " corner points; at most "
-                             + std::to_string(kMaxPolygonVertices) + " are supported.");
+        error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has %2 corner points; at most %3 are supported."),
+                             {named, arg::count(region.polygon.outer().size()), arg::count(kMaxPolygonVertices)}));
         return;
     }
     for (const Point &p : region.polygon.outer())
         if (std::abs(p.x()) > kMaxCoordinate || std::abs(p.y()) > kMaxCoordinate) {
-            error(region.id, name + " has the corner (" + plain(p.x()) + ", " + plain(p.y())
-                                 + "), farther than " + plain(kMaxCoordinate / 1000)
-                                 + " km from the origin; coordinates are metres on one floor.");
+            error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has the corner (%2, %3), farther than %4 km from the origin; coordinates are metres on one floor."),
+                                 {named, arg::number(p.x()), arg::number(p.y()), arg::number(kMaxCoordinate / 1000)}));
             return;
         }
     if (!region.polygon.inners().empty())
@@ -345,13 +352,12 @@ void Validator::checkRegionGeometry(size_t r)
 void Validator::checkQuietWindows(const Region &region)
 {
     for (const TimeWindow &w : region.robotQuiet) {
-        const std::string window = timeText(w.start) + "–" + timeText(w.end);
+        const IssueArg window = arg::text(say(QT_TRANSLATE_NOOP("Issue", "The robot_quiet window %1–%2 of region %3"),
+                                              {arg::words(timeText(w.start)), arg::words(timeText(w.end)), arg::quoted(region.id)}));
         if (!(w.start < w.end))
-            error(region.id, "The robot_quiet window " + window + " of region " + inQuotes(region.id)
-                                 + " does not end after it starts.");
+            error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 does not end after it starts."), {window}));
         else if (!(w.start >= 0 && w.end <= kDaySeconds))
-            error(region.id, "The robot_quiet window " + window + " of region " + inQuotes(region.id)
-                                 + " lies outside the day (00:00–24:00).");
+            error(region.id, say(QT_TRANSLATE_NOOP("Issue", "%1 lies outside the day (00:00–24:00)."), {window}));
     }
 }
 
@@ -491,13 +497,12 @@ void Validator::checkResidents()
 {
     std::map<std::string, std::string> owner; // private room → first resident living there
     for (const Resident &resident : m_home.residents) {
-        const std::string name = "Resident " + inQuotes(resident.id);
         const IssueArg named = arg::text(say(QT_TRANSLATE_NOOP("Issue", "Resident %1"), {arg::quoted(resident.id)}));
         if (!(resident.speed > 0) || !std::isfinite(resident.speed))
             error(resident.id, say(QT_TRANSLATE_NOOP("Issue", "%1 has the speed %2 m/s; it must be positive."),
                                    {named, arg::number(resident.speed)}));
         else
-            within(resident.id, name + "'s speed", resident.speed, 0.01, 10, "m/s");
+            within(resident.id, arg::text(say(QT_TRANSLATE_NOOP("Issue", "%1's speed"), {named})), resident.speed, 0.01, 10, "m/s");
         const Region *room = m_home.findRegion(resident.room);
         const RoomClass *cls = room ? m_home.findClass(room->classId) : nullptr;
         if (resident.room.empty())

@@ -321,7 +321,271 @@
     </message>
     <message>
         <source>%1; the robot may be in %2 between floors, and the staff take over</source>
-        <translation>%1; der Roboter ist womöglich in %2 zwischen den Ebenen, und das Personal übernimmt</translation>
+        <translation>%1; der Roboter ist womöglich in %2 zwischen den Etagen, und das Personal übernimmt</translation>
+    </message>
+    <message>
+        <source>Lift %1</source>
+        <translation>Aufzug %1</translation>
+    </message>
+    <message>
+        <source>Stairs %1</source>
+        <translation>Treppe %1</translation>
+    </message>
+    <message>
+        <source>%1 has %2 stop; a lift needs at least two.</source>
+        <translation>%1 hat %2 Haltepunkt; ein Aufzug braucht mindestens zwei.</translation>
+    </message>
+    <message>
+        <source>%1 has %2 stops; a lift needs at least two.</source>
+        <translation>%1 hat %2 Haltepunkte; ein Aufzug braucht mindestens zwei.</translation>
+    </message>
+    <message>
+        <source>%1 has %2 stop; a staircase has exactly two.</source>
+        <translation>%1 hat %2 Haltepunkt; eine Treppe hat genau zwei.</translation>
+    </message>
+    <message>
+        <source>%1 has %2 stops; a staircase has exactly two.</source>
+        <translation>%1 hat %2 Haltepunkte; eine Treppe hat genau zwei.</translation>
+    </message>
+    <message>
+        <source>%1 has two stops on level %2; it has at most one stop per level.</source>
+        <translation>%1 hat zwei Haltepunkte auf Etage %2; je Etage ist höchstens einer erlaubt.</translation>
+    </message>
+    <message>
+        <source>%1&apos;s stop %2</source>
+        <translation>Haltepunkt %2 von %1</translation>
+    </message>
+    <message>
+        <source>%1 is on the unknown level %2.</source>
+        <translation>%1 liegt auf der unbekannten Etage %2.</translation>
+    </message>
+    <message>
+        <source>%1 names no region.</source>
+        <translation>%1 nennt keinen Bereich.</translation>
+    </message>
+    <message>
+        <source>%1 is on level %2, but its region %3 is on level %4.</source>
+        <translation>%1 liegt auf Etage %2, sein Bereich %3 aber auf Etage %4.</translation>
+    </message>
+    <message>
+        <source>%1 has a door position that is not a finite number.</source>
+        <translation>%1 hat eine Türposition, die keine endliche Zahl ist.</translation>
+    </message>
+    <message>
+        <source>%1&apos;s door (%2, %3) is %4 m from its region %5; it must be within %6 m.</source>
+        <translation>Die Tür von %1 (%2, %3) ist %4 m von ihrem Bereich %5 entfernt; erlaubt sind höchstens %6 m.</translation>
+    </message>
+    <message>
+        <source>%1&apos;s %2 is %3 s; it must be a number of seconds, 0 or more.</source>
+        <translation>%2 von %1 ist %3 s; es muss eine Zahl von Sekunden sein, 0 oder mehr.</translation>
+    </message>
+    <message>
+        <source>The out_of_service window %1–%2 of lift %3</source>
+        <translation>Das Außer-Betrieb-Fenster %1–%2 von Aufzug %3</translation>
+    </message>
+    <message>
+        <source>A level has no id.</source>
+        <translation>Eine Etage hat keine Kennung.</translation>
+    </message>
+    <message>
+        <source>A level (%1) has no id.</source>
+        <translation>Eine Etage (%1) hat keine Kennung.</translation>
+    </message>
+    <message>
+        <source>The level id %1 is used more than once.</source>
+        <translation>Die Etagenkennung %1 wird mehrfach verwendet.</translation>
+    </message>
+    <message>
+        <source>Level %1 has the elevation %2; it must be a number of metres.</source>
+        <translation>Etage %1 hat die Höhe %2; sie muss eine Zahl von Metern sein.</translation>
+    </message>
+    <message>
+        <source>Region %1 is on the unknown level %2.</source>
+        <translation>Bereich %1 liegt auf der unbekannten Etage %2.</translation>
+    </message>
+    <message>
+        <source>Doorway %1 is on the unknown level %2.</source>
+        <translation>Durchgang %1 liegt auf der unbekannten Etage %2.</translation>
+    </message>
+    <message>
+        <source>%1 joins %2 on level %3 and %4 on level %5: a doorway across levels; join levels with a lift or stairs.</source>
+        <translation>%1 verbindet %2 auf Etage %3 mit %4 auf Etage %5: ein Durchgang über Etagen hinweg; Etagen verbindet ein Aufzug oder eine Treppe.</translation>
+    </message>
+    <message>
+        <source>Level %1 has no region.</source>
+        <translation>Etage %1 hat keinen Bereich.</translation>
+    </message>
+    <message>
+        <source>Level %1 cannot be reached by the robot from %2 (no lift it may ride stops there, or the way to one is closed; the robot never takes stairs).</source>
+        <translation>Etage %1 ist für den Roboter von %2 aus nicht erreichbar (dort hält kein Aufzug, den er benutzen darf, oder der Weg dorthin ist gesperrt; der Roboter nimmt nie die Treppe).</translation>
+    </message>
+    <message>
+        <source>%1 is %2; it must be a positive number.</source>
+        <translation>%1 ist %2; es muss eine positive Zahl sein.</translation>
+    </message>
+    <message>
+        <source>%1 is %2 %3; it must lie between %4 and %5 %3.</source>
+        <translation>%1 ist %2 %3; erlaubt sind %4 bis %5 %3.</translation>
+    </message>
+    <message>
+        <source>The home has %1 %2; at most %3 are supported.</source>
+        <translation>Die Einrichtung hat %1 %2; höchstens %3 werden unterstützt.</translation>
+    </message>
+    <message>
+        <source>regions</source>
+        <translation>Bereiche</translation>
+    </message>
+    <message>
+        <source>residents</source>
+        <translation>Bewohner:innen</translation>
+    </message>
+    <message>
+        <source>%1 is %2; it must lie between 0 and 1.</source>
+        <translation>%1 ist %2; erlaubt sind Werte von 0 bis 1.</translation>
+    </message>
+    <message>
+        <source>The planner step dt</source>
+        <translation>Der Planungsschritt dt</translation>
+    </message>
+    <message>
+        <source>The schedule analyzer step analyzer_dt</source>
+        <translation>Der Schritt der Tagesablauf-Analyse analyzer_dt</translation>
+    </message>
+    <message>
+        <source>The learned-behaviour slot learned_slot</source>
+        <translation>Das Zeitfenster des gelernten Verhaltens learned_slot</translation>
+    </message>
+    <message>
+        <source>The search time search_seconds_per_m2</source>
+        <translation>Die Suchzeit search_seconds_per_m2</translation>
+    </message>
+    <message>
+        <source>The robot speed</source>
+        <translation>Die Geschwindigkeit des Roboters</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s sensing range</source>
+        <translation>Die Sensorreichweite des Roboters</translation>
+    </message>
+    <message>
+        <source>The probability p_a of keeping an appointment</source>
+        <translation>Die Wahrscheinlichkeit p_a, einen Termin einzuhalten</translation>
+    </message>
+    <message>
+        <source>The rest attractivity factor a</source>
+        <translation>Der Attraktivitätsfaktor a fürs Warten</translation>
+    </message>
+    <message>
+        <source>The drive attractivity factor b</source>
+        <translation>Der Attraktivitätsfaktor b fürs Fahren</translation>
+    </message>
+    <message>
+        <source>The discount factor gamma</source>
+        <translation>Der Diskontfaktor gamma</translation>
+    </message>
+    <message>
+        <source>The learning rate alpha</source>
+        <translation>Die Lernrate alpha</translation>
+    </message>
+    <message>
+        <source>musb-belief&apos;s search detection probability search_detect_prob</source>
+        <translation>Die Entdeckungswahrscheinlichkeit search_detect_prob von musb-belief</translation>
+    </message>
+    <message>
+        <source>musb-belief&apos;s dwell time dwell_minutes</source>
+        <translation>Die Verweildauer dwell_minutes von musb-belief</translation>
+    </message>
+    <message>
+        <source>The search cool-down is %1; it must be 0 or more.</source>
+        <translation>Die Sperrzeit zwischen Durchsuchungen ist %1; sie muss 0 oder mehr sein.</translation>
+    </message>
+    <message>
+        <source>The own-room weight is %1; a spare-time weight must not be negative.</source>
+        <translation>Das Gewicht des eigenen Zimmers ist %1; ein Freizeitgewicht darf nicht negativ sein.</translation>
+    </message>
+    <message>
+        <source>A room class has no id.</source>
+        <translation>Eine Raumart hat keine Kennung.</translation>
+    </message>
+    <message>
+        <source>The room class id %1 is used more than once.</source>
+        <translation>Die Raumart-Kennung %1 wird mehrfach verwendet.</translation>
+    </message>
+    <message>
+        <source>Room class %1 has the spare-time weight %2; a spare-time weight must not be negative.</source>
+        <translation>Raumart %1 hat das Freizeitgewicht %2; ein Freizeitgewicht darf nicht negativ sein.</translation>
+    </message>
+    <message>
+        <source>No room class is marked private; exactly one class must be the residents&apos; private rooms.</source>
+        <translation>Keine Raumart ist als privat markiert; genau eine Raumart muss die der Privatzimmer der Bewohner:innen sein.</translation>
+    </message>
+    <message>
+        <source>The room classes %1 are all marked private; exactly one class may be.</source>
+        <translation>Die Raumarten %1 sind alle als privat markiert; das darf nur eine sein.</translation>
+    </message>
+    <message>
+        <source>The spare-time weights (own-room weight included) sum to %1; they must sum to more than 0.</source>
+        <translation>Die Freizeitgewichte (mit dem des eigenen Zimmers) ergeben zusammen %1; die Summe muss größer als 0 sein.</translation>
+    </message>
+    <message>
+        <source>A %1 has no id; every region, doorway, lift and staircase needs one.</source>
+        <translation>Ohne Kennung: %1; jeder Bereich, jeder Durchgang, jeder Aufzug und jede Treppe braucht eine.</translation>
+    </message>
+    <message>
+        <source>A %1 has no id; every region and doorway needs one.</source>
+        <translation>Ohne Kennung: %1; jeder Bereich und jeder Durchgang braucht eine.</translation>
+    </message>
+    <message>
+        <source>The id %1 is used by more than one feature; ids must be unique.</source>
+        <translation>Die Kennung %1 wird von mehr als einem Element verwendet; Kennungen müssen eindeutig sein.</translation>
+    </message>
+    <message>
+        <source>The id %1 is used by more than one region or doorway; ids must be unique.</source>
+        <translation>Die Kennung %1 wird von mehr als einem Bereich oder Durchgang verwendet; Kennungen müssen eindeutig sein.</translation>
+    </message>
+    <message>
+        <source>region</source>
+        <translation>ein Bereich</translation>
+    </message>
+    <message>
+        <source>doorway</source>
+        <translation>ein Durchgang</translation>
+    </message>
+    <message>
+        <source>lift</source>
+        <translation>ein Aufzug</translation>
+    </message>
+    <message>
+        <source>staircase</source>
+        <translation>eine Treppe</translation>
+    </message>
+    <message>
+        <source>A resident has no id.</source>
+        <translation>Ein:e Bewohner:in hat keine Kennung.</translation>
+    </message>
+    <message>
+        <source>A resident (%1) has no id.</source>
+        <translation>Ein:e Bewohner:in (%1) hat keine Kennung.</translation>
+    </message>
+    <message>
+        <source>The resident id %1 is used more than once.</source>
+        <translation>Die Bewohner:innen-Kennung %1 wird mehrfach verwendet.</translation>
+    </message>
+    <message>
+        <source>%1 has %2 corner points; at most %3 are supported.</source>
+        <translation>%1 hat %2 Eckpunkte; höchstens %3 werden unterstützt.</translation>
+    </message>
+    <message>
+        <source>%1 has the corner (%2, %3), farther than %4 km from the origin; coordinates are metres on one floor.</source>
+        <translation>%1 hat den Eckpunkt (%2, %3), weiter als %4 km vom Ursprung entfernt; Koordinaten sind Meter auf einem Grundriss.</translation>
+    </message>
+    <message>
+        <source>The robot_quiet window %1–%2 of region %3</source>
+        <translation>Das Ruhezeiten-Fenster %1–%2 von Bereich %3</translation>
+    </message>
+    <message>
+        <source>%1&apos;s speed</source>
+        <translation>Die Gehgeschwindigkeit von %1</translation>
     </message>
 </context>
 <context>
@@ -649,7 +913,7 @@
     </message>
     <message>
         <source>level %1 (%2): %3</source>
-        <translation>Ebene %1 (%2): %3</translation>
+        <translation>Etage %1 (%2): %3</translation>
     </message>
 </context>
 <context>

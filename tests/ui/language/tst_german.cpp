@@ -191,6 +191,42 @@ private slots:
         QVERIFY2(rows.join(u'\n').contains(QStringLiteral("„Wintergarten“")), qPrintable(rows.join(u'\n')));
     }
 
+    // A building's problems (levels, lifts, stairs) in German, naming the lift and the levels as
+    // the home does: a lift with one stop, another whose door is far from its room, a level no
+    // lift the robot may ride reaches, a parameter out of range.
+    void buildingProblemsInGermanWithNames()
+    {
+        doc::LoadResult loaded = doc::loadHomeFile(QStringLiteral(MUSB_FLOORPLANS "/three-floors.json"));
+        QVERIFY(loaded.document);
+        Home &home = loaded.document->home;
+        QVERIFY(home.connectors.size() >= 2);
+        Connector &a = home.connectors[0];
+        a.stops.resize(1);
+        Connector &b = home.connectors[1];
+        b.stops[1].door = Point(b.stops[1].door.x() + 30, b.stops[1].door.y() + 20);
+        home.params.dt = 0;
+        const QString path = m_dir.path() + QStringLiteral("/building-problems.json");
+        QVERIFY(doc::saveHomeFile(*loaded.document, path));
+        QVERIFY(window().session()->openFile(path));
+        window().problemsPanel()->validateNow();
+        auto *list = window().problemsPanel()->findChild<QTreeWidget *>();
+        QVERIFY(list);
+        QStringList rows;
+        for (int i = 0; i < list->topLevelItemCount(); ++i)
+            rows << list->topLevelItem(i)->text(2);
+        const QString all = rows.join(u'\n');
+        const QString liftA = QStringLiteral("Aufzug „%1“ hat 1 Haltepunkt").arg(QString::fromStdString(a.name));
+        QVERIFY2(all.contains(liftA), qPrintable(all));
+        QVERIFY2(all.contains(QStringLiteral("Die Tür von Haltepunkt 2 von Aufzug „%1“").arg(QString::fromStdString(b.name))),
+                 qPrintable(all));
+        QVERIFY2(all.contains(QStringLiteral("Der Planungsschritt dt ist 0")), qPrintable(all));
+        for (const QString &row : rows) {
+            QVERIFY2(!row.contains(QLatin1String(" has ")) && !row.contains(QLatin1String(" must ")), qPrintable(row));
+            QVERIFY2(!row.contains(QString::fromStdString(a.id)), qPrintable(row)); // named, not by id
+        }
+        QVERIFY(window().session()->openFile(m_dir.path() + QStringLiteral("/warnings.json"))); // as the next test expects
+    }
+
     // The planner's warning in the Search panel: German, with the resident's and room's names.
     void plannerWarningsInGerman()
     {

@@ -114,6 +114,11 @@ private slots:
         }
         verifyNothingCut(w.findChild<QDockWidget *>(QStringLiteral("ResidentsDock")));
         verifyNothingCut(w.findChild<QDockWidget *>(QStringLiteral("SearchDock")));
+        // A one-level home has no overview of levels, also when it was opened before the window
+        // was shown (it had an "All levels" tab).
+        auto *overview = w.findChild<QDockWidget *>(QStringLiteral("LevelOverviewDock"));
+        QVERIFY(overview);
+        QVERIFY(!overview->isVisible());
         // The canvas stays fitted as the window changes size, until the user zooms.
         w.resize(1600, 1000);
         QTest::qWait(50);
