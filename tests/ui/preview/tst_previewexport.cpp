@@ -3,6 +3,7 @@
 // the canvas shows, not by the search reward.
 
 #include "../studiotestsupport.h"
+#include "document/plansequence.h"
 #include "editing/editordocument.h"
 #include "preview/heatmap.h"
 #include "preview/previewcontroller.h"
@@ -125,6 +126,23 @@ private slots:
             }
             QVERIFY2(matches > 0, qPrintable(QString::fromStdString(s.pre->floor().regionId(r)) + u' ' + want.name()));
         }
+    }
+
+    // The exported timeline names the room of its longest bar as the floor does, not by its id.
+    void timelineNamesTheRooms()
+    {
+        const PreviewSnapshot &s = *m_preview->current();
+        QVERIFY(s.hasPlan());
+        const std::vector<doc::PlanSequence> sequences = doc::planSequences(*s.plan);
+        const auto longest = std::max_element(sequences.begin(), sequences.end(), [](const auto &a, const auto &b) {
+            return (a.kind == ActionKind::Drive ? 0 : a.end - a.start) < (b.kind == ActionKind::Drive ? 0 : b.end - b.start);
+        });
+        QVERIFY(longest != sequences.end() && longest->kind != ActionKind::Drive);
+        const Region &region = s.pre->home().regions[size_t(longest->region)];
+        const QString svg = m_dir.filePath(QStringLiteral("timeline.svg"));
+        QVERIFY(PreviewExport::write(s, m_preview->time(), svg, doc::ImageFormat::Svg));
+        const QStringList texts = test::svgTexts(svg);
+        QVERIFY2(texts.contains(QString::fromStdString(region.name)), qPrintable(texts.join(u'|')));
     }
 
     // The printed page goes through the same set-up: one function decides what is drawn.
