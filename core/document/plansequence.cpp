@@ -1,5 +1,7 @@
 #include "plansequence.h"
 
+#include "document/qtstring.h"
+
 namespace musb::doc {
 
 const char *actionName(ActionKind kind)
@@ -10,6 +12,16 @@ const char *actionName(ActionKind kind)
     case ActionKind::Drive: return "drive";
     }
     return "rest";
+}
+
+QString sequencePlace(const PlanSequence &s, const Home *home, const Floor &floor, bool named)
+{
+    const auto place = [&](RegionIndex r) {
+        const bool hasName = named && home && r >= 0 && r < RegionIndex(home->regions.size())
+                             && !home->regions[size_t(r)].name.empty();
+        return qs(hasName ? home->regions[size_t(r)].name : floor.regionId(r));
+    };
+    return s.kind == ActionKind::Drive ? QStringLiteral("→") + place(s.to) : place(s.region);
 }
 
 const char *actionName(ActionKind kind, int connector)

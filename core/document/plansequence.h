@@ -4,6 +4,8 @@
 
 #include "planning/planner.h"
 
+#include <QString>
+
 #include <optional>
 #include <vector>
 
@@ -42,6 +44,10 @@ bool drivesInToSearch(const std::vector<Sequence> &sequences, size_t i)
 /// that rest begins. The planner expects to have found whom it can by then; a robot following
 /// the search replans after every look and sighting, so the rest is no giving up.
 std::optional<Seconds> trailingRest(const Plan &plan);
+
+/// Where a sequence happens as a timeline's bar says it: the room, for a drive "→" and the room it
+/// goes to; by the room's name when named and it has one (home may be null), else by its id.
+QString sequencePlace(const PlanSequence &s, const Home *home, const Floor &floor, bool named);
 
 /// "rest", "search" or "drive".
 const char *actionName(ActionKind kind);

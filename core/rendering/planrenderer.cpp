@@ -700,17 +700,9 @@ void PlanRenderer::paintTimeline(QPainter &p, const Layout &l) const
         p.setBrush(palette::action(s.kind));
         p.drawRect(r);
         // The room's name where it fits its bar (as the studio's timeline), else its short id.
-        const auto place = [&](RegionIndex region, bool named) {
-            const bool hasName = named && m_home && region >= 0 && region < RegionIndex(m_home->regions.size())
-                                 && !m_home->regions[size_t(region)].name.empty();
-            return hasName ? qs(m_home->regions[size_t(region)].name) : qs(m_floor->regionId(region));
-        };
-        const auto labelOf = [&](bool named) {
-            return s.kind == ActionKind::Drive ? QStringLiteral("→") + place(s.to, named) : place(s.region, named);
-        };
-        QString label = labelOf(true);
+        QString label = sequencePlace(s, m_home, *m_floor, true);
         if (fm.horizontalAdvance(label) + 6 >= r.width())
-            label = labelOf(false);
+            label = sequencePlace(s, m_home, *m_floor, false);
         if (fm.horizontalAdvance(label) + 6 < r.width()) {
             p.setPen(kText);
             p.drawText(r, Qt::AlignCenter, label);

@@ -55,9 +55,12 @@ LearnedState LearnedTable::read(qint64 homeId, const Home &home) const
     LearnedState state{LearnedBehaviour(home), {}, {}};
     if (home.regions.empty())
         return state;
-    readTables(homeId, home, std::nullopt, state);
+    std::unordered_map<std::string, int> regionIndex;
+    for (int r = 0; r < int(home.regions.size()); ++r)
+        regionIndex.emplace(home.regions[size_t(r)].id, r);
+    readTables(homeId, home, regionIndex, std::nullopt, state);
     for (int w = 0; w < 7; ++w)
-        readTables(homeId, home, Weekday(w), state);
+        readTables(homeId, home, regionIndex, Weekday(w), state);
     const std::array<int, 7> days = daysSeen(homeId);
     for (int w = 0; w < 7; ++w)
         state.behaviour.setDaysSeen(Weekday(w), days[size_t(w)]);
@@ -76,12 +79,10 @@ std::array<int, 7> LearnedTable::daysSeen(qint64 homeId) const
     return days;
 }
 
-void LearnedTable::readTables(qint64 homeId, const Home &home, std::optional<Weekday> weekday, LearnedState &state) const
+void LearnedTable::readTables(qint64 homeId, const Home &home, const std::unordered_map<std::string, int> &regionIndex,
+                              std::optional<Weekday> weekday, LearnedState &state) const
 {
     const int regions = int(home.regions.size());
-    std::unordered_map<std::string, int> regionIndex;
-    for (int r = 0; r < regions; ++r)
-        regionIndex.emplace(home.regions[size_t(r)].id, r);
     const int slotCount = state.behaviour.slotCount();
 
     QSqlQuery q = weekday ? m_connection.exec(QStringLiteral("SELECT resident, slot_seconds, regions, slot_indices, slot_values "

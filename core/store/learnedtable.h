@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace musb::store {
@@ -44,7 +45,8 @@ public:
 
 private:
     /// The rows of learned (weekday nullopt) or of learned_weekdays for that weekday.
-    void readTables(qint64 homeId, const Home &home, std::optional<Weekday> weekday, LearnedState &state) const;
+    void readTables(qint64 homeId, const Home &home, const std::unordered_map<std::string, int> &regionIndex,
+                    std::optional<Weekday> weekday, LearnedState &state) const;
     void writeTable(qint64 homeId, const Home &home, const Matrix &table, const std::vector<bool> &learnedSlots,
                     const std::string &resident, std::optional<Weekday> weekday) const;
 

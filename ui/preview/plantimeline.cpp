@@ -75,7 +75,7 @@ QString PlanTimeline::label(const doc::PlanSequence &s, bool longForm, bool name
     const Home &home = m_snapshot->pre->home();
     auto name = [&](RegionIndex r) {
         const Region &region = home.regions[size_t(r)];
-        return QString::fromStdString((longForm || named) && !region.name.empty() ? region.name : floor.regionId(r));
+        return QString::fromStdString(!region.name.empty() ? region.name : floor.regionId(r));
     };
     const QString when = tr("%1–%2").arg(hhmm(s.start), hhmm(s.end));
     if (s.connector >= 0 && s.connector < int(home.connectors.size())) { // a lift ride
@@ -85,7 +85,7 @@ QString PlanTimeline::label(const doc::PlanSequence &s, bool longForm, bool name
         return longForm ? tr("%1 → %2, %3").arg(lift, to, when) : tr("%1 → %2").arg(lift, to);
     }
     if (!longForm)
-        return s.kind == ActionKind::Drive ? QStringLiteral("→") + name(s.to) : name(s.region);
+        return doc::sequencePlace(s, &home, floor, named);
     switch (s.kind) {
     case ActionKind::Drive: return tr("drive %1 → %2, %3").arg(name(s.region), name(s.to), when);
     case ActionKind::Search: return tr("search %1, %2%3").arg(name(s.region), when, s.isCut() ? tr(" (cut at the deadline)") : QString());

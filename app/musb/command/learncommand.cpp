@@ -24,11 +24,11 @@ int learnCommand(Context &ctx)
     const std::unique_ptr<store::Store> db = openStore(ctx, Access::Write);
     const store::LearnOutcome outcome = storeCall([&] { return db->learn(name, date); });
     const QString day = qs(date.toString());
-    const QString weekday = qs(std::string(weekdayName(date.weekday())));
+    const QString weekday = qs(weekdayName(date.weekday()));
     if (ctx.json()) {
         QJsonObject seen;
         for (int w = 0; w < 7; ++w)
-            seen.insert(qs(std::string(weekdayName(Weekday(w)))), outcome.daysSeen[size_t(w)]);
+            seen.insert(qs(weekdayName(Weekday(w))), outcome.daysSeen[size_t(w)]);
         ctx.writeJson({{QStringLiteral("home"), name}, {QStringLiteral("date"), day}, {QStringLiteral("weekday"), weekday},
                        {QStringLiteral("learned"), outcome.learned}, {QStringLiteral("detections"), outcome.detections},
                        {QStringLiteral("residents"), outcome.residents}, {QStringLiteral("days_seen"), seen},
@@ -46,7 +46,7 @@ int learnCommand(Context &ctx)
     // What a plan on each weekday uses: that weekday's tables once it was learned often enough.
     QStringList seen;
     for (int w = 0; w < 7; ++w)
-        seen << QStringLiteral("%1 %2").arg(qs(std::string(weekdayName(Weekday(w))))).arg(outcome.daysSeen[size_t(w)]);
+        seen << QStringLiteral("%1 %2").arg(qs(weekdayName(Weekday(w)))).arg(outcome.daysSeen[size_t(w)]);
     ctx.out() << "days learned per weekday: " << seen.join(QStringLiteral(", ")) << "; a weekday's own tables are used from "
               << LearnedBehaviour::kMinDays << " days, before that the all-days tables\n";
     return ExitOk;
