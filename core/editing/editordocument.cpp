@@ -323,11 +323,16 @@ void EditorDocument::setLevelMaps(QHash<QString, MapUnderlay> maps)
 
 void EditorDocument::adoptPlacedMaps(const HomeDocument &saved)
 {
+    bool changed = m_doc.mapPath != saved.mapPath || m_doc.map || !m_doc.levelMaps.isEmpty();
     m_doc.mapPath = saved.mapPath;
     m_doc.map.reset();
     m_doc.levelMaps.clear();
-    for (size_t i = 0; i < m_doc.home.levels.size() && i < saved.home.levels.size(); ++i)
+    for (size_t i = 0; i < m_doc.home.levels.size() && i < saved.home.levels.size(); ++i) {
+        changed = changed || m_doc.home.levels[i].map != saved.home.levels[i].map;
         m_doc.home.levels[i].map = saved.home.levels[i].map;
+    }
+    if (!changed)
+        return; // a save that moved no map: nothing to draw again
     m_mapIssues.reset();
     emitChange(ChangeEvent::Kind::MapChanged);
 }
