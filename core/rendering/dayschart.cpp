@@ -1,6 +1,7 @@
 #include "rendering/dayschart.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include "rendering/experimentchart.h"
 #include "rendering/painting.h"
@@ -116,7 +117,7 @@ void DaysChart::paintPanel(QPainter &p, const QRectF &frame, int n, bool success
         p.setPen(QPen(kGrid, 1));
         p.drawLine(QPointF(plot.left(), yy), QPointF(plot.right(), yy));
         p.setPen(kText);
-        const QString label = success ? QStringLiteral("%1 %").arg(20 * k) : QString::number(maxY * k / 5, 'f', 0);
+        const QString label = success ? QStringLiteral("%1 %").arg(20 * k) : QLocale().toString(maxY * k / 5, 'f', 0);
         p.drawText(QRectF(plot.left() - 58, yy - 10, 50, 20), Qt::AlignRight | Qt::AlignVCenter, label);
     }
     for (int d = 1; d <= days; ++d) {

@@ -1,6 +1,7 @@
 #include "rendering/planrenderer.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include "rendering/painting.h"
 #include "rendering/pngimage.h"
@@ -581,7 +582,7 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
             p.drawRect(swatch);
             p.setPen(kText);
             const QString flat = QCoreApplication::translate("musb::doc", "%1 in every room: the map is flat")
-                                     .arg(QString::number(*high, 'g', 2));
+                                     .arg(QLocale().toString(*high, 'g', 2));
             const QRectF flatBox(swatch.right() + 10, swatch.top(), w - swatch.width() - 10, 200);
             const QRectF used = fm.boundingRect(flatBox, Qt::TextWordWrap, flat);
             p.drawText(flatBox, Qt::TextWordWrap, flat);
@@ -600,7 +601,7 @@ void PlanRenderer::paintLegend(QPainter &p, const Layout &l) const
             const qreal ty = bar.bottom() - bar.height() * i / 4;
             p.drawLine(QPointF(bar.right(), ty), QPointF(bar.right() + 6, ty));
             p.drawText(QPointF(bar.right() + 10, ty + fm.ascent() / 2 - 1),
-                       QString::number(l.heatMax * i / 4, 'g', 2));
+                       QLocale().toString(l.heatMax * i / 4, 'g', 2));
         }
         y = bar.bottom() + 36;
     }

@@ -5,6 +5,7 @@
 #include <QFont>
 #include <QFontMetricsF>
 #include <QImage>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPen>
@@ -97,7 +98,7 @@ QString TimePlot::legendText(const TimeSeries &s) const
     if (!m_cursor)
         return s.name;
     const std::optional<double> v = s.valueAt(*m_cursor);
-    return s.name + QStringLiteral("  ") + (v ? QString::number(*v, 'f', 2) : QStringLiteral("–"));
+    return s.name + QStringLiteral("  ") + (v ? QLocale().toString(*v, 'f', 2) : QStringLiteral("–"));
 }
 
 int TimePlot::legendRows(qreal width) const
@@ -190,7 +191,7 @@ void TimePlot::paintGrid(QPainter &p, const QRectF &target) const
         p.drawLine(QPointF(a.left(), y), QPointF(a.right(), y));
         p.setPen(kText);
         p.drawText(QRectF(a.left() - m_fontPixels * 3.4, y - fm.height() / 2, m_fontPixels * 3, fm.height()),
-                   Qt::AlignRight | Qt::AlignVCenter, QString::number(v, 'f', step < 0.1 ? 2 : 1));
+                   Qt::AlignRight | Qt::AlignVCenter, QLocale().toString(v, 'f', step < 0.1 ? 2 : 1));
     }
     const int maxTicks = int(a.width() / (fm.horizontalAdvance(QStringLiteral("00:00")) * 2.2));
     for (Seconds t : timeTicks(m_from, m_to, maxTicks)) {

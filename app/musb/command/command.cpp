@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFile>
 #include <QGuiApplication>
+#include <QLocale>
 #include <QTextStream>
 
 #include <exception>
@@ -165,6 +166,9 @@ int run(int argc, char *argv[])
     QGuiApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("musb"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MUSB_VERSION));
+    // What musb writes (text, JSON, the images' numbers) is the same on every system: "0.5",
+    // never the system's "0,5". The studio draws the same images in its own language's numbers.
+    QLocale::setDefault(QLocale::c());
     QTextStream out(stdout);
     QTextStream err(stderr);
     return dispatch(QCoreApplication::arguments().mid(1), out, err);

@@ -10,8 +10,10 @@
 #include <QFile>
 #include <QHash>
 #include <QImage>
+#include <QLocale>
 #include <QPainter>
 #include <QPolygonF>
+#include <QRegularExpression>
 #include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
@@ -34,6 +36,7 @@ private slots:
     void heatmapOrder();
     void floorOnly();
     void files();
+    void scaleNumbersAreTheLocales();
     void strategyColoursApart();
 
 private:
@@ -192,6 +195,39 @@ void TestPlanRenderer::files()
     error.clear();
     QVERIFY(!musb::doc::writePlanImage(renderer, "/nonexistent/p.svg", musb::doc::ImageFormat::Svg, &error));
     QVERIFY(!error.isEmpty());
+}
+
+void TestPlanRenderer::scaleNumbersAreTheLocales()
+{
+    // The colour scale's numbers in the default locale's form: the German studio's "0,011", and
+    // musb's "0.011" (it makes the C locale the default).
+    PlanRenderer renderer;
+    renderer.setHome(m_home, m_pre->floor());
+    renderer.setPlan(&m_plan);
+    const auto scaleTexts = [&](const QLocale &locale) {
+        const QLocale before;
+        QLocale::setDefault(locale);
+        QTemporaryDir dir;
+        QString error;
+        const bool written = musb::doc::writePlanImage(renderer, dir.filePath("p.svg"), musb::doc::ImageFormat::Svg, &error);
+        QLocale::setDefault(before);
+        QFile svg(dir.filePath("p.svg"));
+        if (!written || !svg.open(QIODevice::ReadOnly))
+            return QStringList{error};
+        static const QRegularExpression number(QStringLiteral(">\\s*(0[.,][0-9]+)\\s*<"));
+        QStringList found;
+        for (auto it = number.globalMatch(QString::fromUtf8(svg.readAll())); it.hasNext();)
+            found << it.next().captured(1);
+        return found;
+    };
+    const QStringList german = scaleTexts(QLocale(QLocale::German, QLocale::Germany));
+    const QStringList c = scaleTexts(QLocale::c());
+    QVERIFY2(german.size() >= 3, qPrintable(german.join(u' ')));
+    QCOMPARE(german.size(), c.size());
+    for (qsizetype i = 0; i < german.size(); ++i) {
+        QVERIFY2(german[i].contains(u',') && !german[i].contains(u'.'), qPrintable(german[i]));
+        QCOMPARE(QString(german[i]).replace(u',', u'.'), c[i]);
+    }
 }
 
 // Painting text needs a QGuiApplication (fonts); QT_QPA_PLATFORM=offscreen is set by musb_add_test.
