@@ -445,6 +445,7 @@ void MainWindow::createPreview()
     if (auto *panel = robot->findChild<RobotPanel *>()) {
         connect(panel, &RobotPanel::robotRegionChanged, m_search, &SearchPanel::setRobotRegion);
         connect(m_sightings, &DaySightings::sightingRecorded, panel, &RobotPanel::addSighting);
+        connect(m_sightings, &DaySightings::sightingRemoved, panel, &RobotPanel::removeSighting);
         connect(panel, &RobotPanel::robotDetected, m_sightings, &DaySightings::noteRobotDetection);
         // One robot on the floor: once the live one connects or is sent a search, a finished
         // simulation's steps aside; the path it was sent (each replan's) is in the legend.

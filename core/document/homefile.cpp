@@ -30,7 +30,7 @@ const QStringList &memberOrder()
         "own_room_weight", "robot", "parameters", "levels", "map", "properties", "geometry", "coordinates",
         "musb", "features", "residents",
         "dt", "analyzer_dt", "learned_slot", "p_a", "a", "b", "gamma", "alpha", "cooldown",
-        "search_seconds_per_m2", "h_drives", "search_detect_prob", "dwell_minutes"};
+        "search_seconds_per_m2", "h_drives", "search_detect_prob", "dwell_minutes", "learned_min_days"};
     return order;
 }
 
@@ -101,7 +101,7 @@ QJsonObject musbObject(const HomeDocument &doc)
                              {"p_a", p.pA}, {"a", p.a}, {"b", p.b}, {"gamma", p.gamma}, {"alpha", p.alpha},
                              {"cooldown", p.cooldown}, {"search_seconds_per_m2", p.searchSecondsPerM2},
                              {"h_drives", p.hDrives}, {"search_detect_prob", p.searchDetectProb},
-                             {"dwell_minutes", p.dwellMinutes}};
+                             {"dwell_minutes", p.dwellMinutes}, {"learned_min_days", p.learnedMinDays}};
     QJsonObject musb{{"format", "musb-home"}, {"version", 1}, {"name", q(home.name)},
                      {"room_classes", classes}, {"own_room_weight", home.ownRoomWeight},
                      {"robot", withExtra(robot, doc.extraRobot)},

@@ -232,17 +232,18 @@ void HomeFileReader::readParameters(const QJsonObject &params)
     for (const auto &[key, target] : numbers)
         if (const auto v = number(member(key), params, key))
             *target = *v;
-    if (const auto v = number(member("cooldown"), params, "cooldown")) {
-        if (*v != std::trunc(*v) || std::abs(*v) > 1e6)
-            fault(member("cooldown"), QStringLiteral("\"cooldown\" must be a whole number, not %1").arg(*v));
-        else
-            p.cooldown = static_cast<int>(*v);
-    }
+    for (const auto &[key, target] : {std::pair{"cooldown", &p.cooldown}, std::pair{"learned_min_days", &p.learnedMinDays}})
+        if (const auto v = number(member(key), params, key)) {
+            if (*v != std::trunc(*v) || std::abs(*v) > 1e6)
+                fault(member(key), QStringLiteral("\"%1\" must be a whole number, not %2").arg(QLatin1String(key)).arg(*v));
+            else
+                *target = static_cast<int>(*v);
+        }
     if (const auto v = boolean(member("h_drives"), params, "h_drives"))
         p.hDrives = *v;
     m_doc.extraParameters = unknownMembers(params, {"dt", "analyzer_dt", "learned_slot", "p_a", "a", "b", "gamma",
                                                     "alpha", "cooldown", "search_seconds_per_m2", "h_drives",
-                                                    "search_detect_prob", "dwell_minutes"});
+                                                    "search_detect_prob", "dwell_minutes", "learned_min_days"});
 }
 
 void HomeFileReader::readFeatures(const QJsonArray &features)

@@ -150,6 +150,7 @@ struct Parameters final
     bool hDrives = true;        ///< this project's reading of h for drives (SPEC §6)
     Real searchDetectProb = 0.9; ///< musb-belief's q: a whole search's chance to see who is there (SPEC §13)
     Real dwellMinutes = 10;      ///< musb-belief's τ: a sighting's dwell, and the relaxation to the prior (SPEC §13)
+    int learnedMinDays = 3;      ///< a weekday's own L_l once that weekday was learned this often (SPEC §15)
 };
 
 /// A whole home: what a home file or a database row holds, minus unknown members.
@@ -201,6 +202,17 @@ struct Detection final
     DetectionSource source = DetectionSource::Robot;
 
     bool operator==(const Detection &) const = default;
+};
+
+/// A search of a region by the robot from start to end of a day (SPEC §15): whom it did not see
+/// there was elsewhere then, which the night learns from.
+struct RegionSearch final
+{
+    std::string region;
+    Seconds start = 0;
+    Seconds end = 0;
+
+    bool operator==(const RegionSearch &) const = default;
 };
 
 /// Whom to find, in this order, between start and deadline, from a region (SPEC §4).

@@ -49,6 +49,7 @@ public:
         same("gamma", x.gamma, y.gamma);
         same("alpha", x.alpha, y.alpha);
         same("cooldown", x.cooldown, y.cooldown);
+        same("learned_min_days", x.learnedMinDays, y.learnedMinDays);
         same("search_seconds_per_m2", x.searchSecondsPerM2, y.searchSecondsPerM2);
         same("robot speed", x.robotSpeed, y.robotSpeed);
         same("sensing_range", x.sensingRange, y.sensingRange);

@@ -196,6 +196,11 @@ void Validator::checkParameters()
     if (p.cooldown < 0)
         error("musb.parameters.cooldown", say(QT_TRANSLATE_NOOP("Issue", "The search cool-down is %1; it must be 0 or more."),
                                               {arg::number(p.cooldown, 0)}));
+    // SPEC §15: a weekday's own table needs at least one day of that weekday behind it.
+    if (p.learnedMinDays < 1 || p.learnedMinDays > 366)
+        error("musb.parameters.learned_min_days",
+              say(QT_TRANSLATE_NOOP("Issue", "A weekday's learned table is used after %1 days of it; it must be from 1 to 366."),
+                  {arg::number(p.learnedMinDays, 0)}));
 }
 
 // --- classes and ids -------------------------------------------------------------------------

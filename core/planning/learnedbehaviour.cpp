@@ -111,8 +111,9 @@ void learnInto(Matrix &table, const Matrix &g, const Matrix &missed, Real alpha)
 
 } // namespace
 
-void LearnedBehaviour::learnDay(const std::string &residentId, Weekday day, const std::vector<Observation> &seen,
-                                const std::vector<Look> &missed, Real alpha)
+std::vector<int> LearnedBehaviour::learnDay(const std::string &residentId, Weekday day,
+                                            const std::vector<Observation> &seen, const std::vector<Look> &missed,
+                                            Real alpha)
 {
     const int regions = regionCount();
     Matrix g = Matrix::Zero(m_slotCount, regions);
@@ -127,14 +128,33 @@ void LearnedBehaviour::learnDay(const std::string &residentId, Weekday day, cons
         for (int k = slotOf(l.start); k <= slotOf(std::max(l.start, l.end - 1e-6)); ++k)
             m(k, l.region) = 1;
     }
-    if (g.sum() == 0 && m.sum() == 0)
-        return; // no evidence: no table is created
+    std::vector<int> learned;
+    for (int k = 0; k < m_slotCount; ++k)
+        if (g.row(k).sum() > 0 || m.row(k).sum() > 0)
+            learned.push_back(k);
+    if (learned.empty())
+        return learned; // no evidence: no table is created
     for (std::map<std::string, Matrix> *tables : {&m_tables, &m_weekdayTables[static_cast<size_t>(day)]}) {
         auto [it, inserted] = tables->try_emplace(residentId);
         if (inserted)
             it->second = m_uniform.replicate(m_slotCount, 1);
         learnInto(it->second, g, m, alpha);
     }
+    return learned;
+}
+
+std::vector<LearnedBehaviour::Look> LearnedBehaviour::missedBy(const std::vector<Look> &looks,
+                                                               const std::vector<Look> &seen)
+{
+    std::vector<Look> missed;
+    for (const Look &look : looks) {
+        const bool seenThere = std::any_of(seen.begin(), seen.end(), [&](const Look &s) {
+            return s.region == look.region && s.start <= look.end && s.end >= look.start;
+        });
+        if (!seenThere)
+            missed.push_back(look);
+    }
+    return missed;
 }
 
 bool LearnedBehaviour::hasWeekdayTable(const std::string &residentId, Weekday day) const

@@ -71,8 +71,12 @@ public:
     /// that weekday's: Eq. 5–6 for the slots she was seen in; in a slot she was not seen in, each
     /// region a look covered keeps 1 − α·kLookWeight of its value and the row is normalised again
     /// (the mass goes to the other regions; every row stays a distribution).
-    void learnDay(const std::string &residentId, Weekday day, const std::vector<Observation> &seen,
-                  const std::vector<Look> &missed, Real alpha);
+    /// Returns the slots it learned (ascending): where she was seen or a look missed her.
+    std::vector<int> learnDay(const std::string &residentId, Weekday day, const std::vector<Observation> &seen,
+                              const std::vector<Look> &missed, Real alpha);
+    /// The looks that missed a resident: each of `looks` in whose region she was not seen while it
+    /// lasted. `seen` are her sightings as spans (an instant's start and end are equal).
+    static std::vector<Look> missedBy(const std::vector<Look> &looks, const std::vector<Look> &seen);
     /// A day of that weekday learned (once per day, for all residents).
     void countDay(Weekday day) { ++m_daysSeen[static_cast<size_t>(day)]; }
     int daysSeen(Weekday day) const { return m_daysSeen[static_cast<size_t>(day)]; }

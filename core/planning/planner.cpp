@@ -102,7 +102,7 @@ Precomputation::Precomputation(const Home &home, const Date &date, const Learned
                                         std::to_string(learned->regionCount()) + " regions, this one has " +
                                         std::to_string(regions) + "): plan without it");
     // The day's weekday's tables once that weekday was learned often enough (SPEC §15).
-    m_learned = learned ? std::make_unique<LearnedBehaviour>(learned->forWeekday(date.weekday(), LearnedBehaviour::kMinDays))
+    m_learned = learned ? std::make_unique<LearnedBehaviour>(learned->forWeekday(date.weekday(), m_home.params.learnedMinDays))
                         : std::make_unique<LearnedBehaviour>(regions, m_home.params.learnedSlot);
     for (const Resident &r : m_home.residents) {
         m_absent.push_back(r.isAbsentOn(m_date));

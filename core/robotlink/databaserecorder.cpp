@@ -21,6 +21,11 @@ void DatabaseRecorder::addDetection(const Date &date, const Detection &detection
     m_store.addDetections(m_home, date, {detection});
 }
 
+void DatabaseRecorder::addSearches(const Date &date, const std::vector<RegionSearch> &searches)
+{
+    m_store.addSearches(m_home, date, searches);
+}
+
 void DatabaseRecorder::recordPlan(const Date &date, const std::vector<std::string> &residents,
                                   const QByteArray &planJson)
 {

@@ -1,6 +1,6 @@
 #pragma once
-// The care home's database as the follower's memory: detections appended, plans kept in the
-// plan history (musb::store::Store).
+// The care home's database as the follower's memory: detections and the robot's searches appended,
+// plans kept in the plan history (musb::store::Store).
 
 #include "followerstore.h"
 
@@ -21,6 +21,7 @@ public:
 
     std::vector<Detection> detections(const Date &date) override;
     void addDetection(const Date &date, const Detection &detection) override;
+    void addSearches(const Date &date, const std::vector<RegionSearch> &searches) override;
     void recordPlan(const Date &date, const std::vector<std::string> &residents,
                     const QByteArray &planJson) override;
 

@@ -85,6 +85,7 @@ void SearchSession::start(Query query)
     m_query = query;
     m_seen = query.seen;
     m_looks = m_planner->noLooks();
+    m_searchesKept = query.start;
     m_remaining = query.find;
     m_found.clear();
     m_replanMs.clear();
@@ -211,6 +212,32 @@ void SearchSession::addSighting(const Detection &sighting)
     takeDetection(sighting, clock, std::max(m_robotTime, m_query.start), lastKnownRegion());
 }
 
+bool SearchSession::removeSighting(const Detection &sighting)
+{
+    const auto seen = std::find(m_seen.begin(), m_seen.end(), sighting);
+    if (seen == m_seen.end())
+        return false;
+    m_seen.erase(seen);
+    const auto found = std::find_if(m_found.begin(), m_found.end(), [&](const Found &f) {
+        return f.resident == sighting.resident && f.region == sighting.region && f.time == sighting.time;
+    });
+    if (found == m_found.end() || !m_active) {
+        if (m_active)
+            replan(std::max(m_robotTime, m_query.start), lastKnownRegion()); // the belief without it
+        return true;
+    }
+    m_found.erase(found);
+    // Back into the query where it had her: before the first still sought who came after her.
+    const auto order = [&](const std::string &id) { return std::find(m_query.find.begin(), m_query.find.end(), id); };
+    const auto at = std::find_if(m_remaining.begin(), m_remaining.end(),
+                                 [&](const std::string &id) { return order(id) > order(sighting.resident); });
+    m_remaining.insert(at, sighting.resident);
+    say(LogLevel::Info, QStringLiteral("the sighting of %1 in %2 at %3 was taken back: %1 is sought again")
+                            .arg(qs(sighting.resident), qs(sighting.region), timeText(sighting.time)));
+    replan(std::max(m_robotTime, m_query.start), lastKnownRegion());
+    return true;
+}
+
 bool SearchSession::takeDetection(const Detection &d, const QElapsedTimer &clock, Seconds replanAt, RegionIndex from)
 {
     m_seen.push_back(d);
@@ -301,6 +328,7 @@ bool SearchSession::replan(Seconds t, RegionIndex at, std::optional<Seconds> exe
     LookMemory looks = m_looks; // the current plan's looks are added once, with the plan replacing it
     if (m_plan)
         m_planner->recordPlan(*m_plan, executed.value_or(t), looks);
+    keepSearches(executed.value_or(t), When::Later);
     Query q = m_query;
     q.find = m_remaining;
     q.start = t;
@@ -473,6 +501,35 @@ void SearchSession::advanceClock(Seconds t)
         finish(Outcome::DeadlinePassed, IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline passed")});
 }
 
+void SearchSession::keepSearches(Seconds until, When when)
+{
+    if (!m_plan || !m_store)
+        return;
+    std::vector<RegionSearch> searches;
+    for (const Visit &v : m_plan->visits) {
+        if (!v.searchStart || !v.searchEnd)
+            continue;
+        const Seconds start = std::max(*v.searchStart, m_searchesKept);
+        const Seconds end = std::min(*v.searchEnd, until);
+        if (end > start)
+            searches.push_back({m_pre->floor().regionId(v.region), start, end});
+    }
+    m_searchesKept = std::max(m_searchesKept, until);
+    if (searches.empty())
+        return;
+    const auto keep = [this, date = m_query.date, searches = std::move(searches)] {
+        try {
+            m_store->addSearches(date, searches);
+        } catch (const std::exception &e) {
+            say(LogLevel::Error, QStringLiteral("could not keep the robot's searches: %1").arg(QString::fromUtf8(e.what())));
+        }
+    };
+    if (when == When::Now)
+        keep();
+    else
+        QTimer::singleShot(0, this, keep);
+}
+
 void SearchSession::finish(Outcome outcome, IssueText reasonText)
 {
     const QString reason = qs(reasonText.english());
@@ -486,8 +543,10 @@ void SearchSession::finish(Outcome outcome, IssueText reasonText)
     m_endReason = std::move(reasonText);
     if (m_ride && m_ride->isActive())
         m_ride->abort(reason);
-    if (m_plan)
+    if (m_plan) {
+        keepSearches(std::min(m_robotTime, m_query.deadline), When::Now);
         m_client.cancel(planId()); // the robot stops searching; the staff take over
+    }
     say(outcome == Outcome::RobotFailed ? LogLevel::Error : LogLevel::Info, QStringLiteral("search ended: %1").arg(reason));
     emit finished(report());
 }

@@ -165,6 +165,11 @@ public:
     /// them from the query and replans from the robot's last known region and time. The caller
     /// keeps it in the database (the session keeps only what the robot reports).
     void addSighting(const Detection &sighting);
+    /// A sighting taken back (staff removed it, or the robot's was wrong): it leaves detections()
+    /// and the belief; a resident it had found is sought again, in the query's order, and the
+    /// search replans from the robot's last known region and time. False if the search did not
+    /// hold it.
+    bool removeSighting(const Detection &sighting);
 
     /// With autoReplan off: whether a replan waits for the user, and going ahead with it.
     bool replanPending() const { return m_replanPending; }
@@ -209,6 +214,11 @@ private:
     void setProgress(int done);
     void finish(Outcome outcome, IssueText reason);
     void keepDetection(const Detection &d);
+    /// Keeps the current plan's searches the robot carried out up to `until` on the plan's clock,
+    /// each span once (SPEC §15): while the search runs once this event is handled (the database
+    /// is not on the way to the robot), at its end at once.
+    enum class When { Later, Now };
+    void keepSearches(Seconds until, When when);
     void say(LogLevel level, const QString &line) { emit log(level, line); }
     bool ridesLifts() const;
     void beginRide();
@@ -234,6 +244,7 @@ private:
     std::vector<Detection> m_seen; ///< the day's detections, the store's and this search's
     LookMemory m_looks;
     std::optional<Plan> m_plan;
+    Seconds m_searchesKept = 0;    ///< the robot's searches before this time are kept already
     PlanDispatch m_dispatch;
     std::vector<PlanarPose> m_goalPoses;
     Seconds m_robotTime = 0;

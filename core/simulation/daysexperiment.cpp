@@ -49,18 +49,17 @@ void addRun(Evidence &e, const SimulationResult &run, const Floor &floor, const 
         }
     }
     // A search of a region that did not see her there is a look that missed her.
-    for (const SimAction &a : run.actions) {
-        if (a.kind != SimAction::Kind::Search || a.end <= a.start)
-            continue;
-        for (size_t r = 0; r < e.missed.size(); ++r) {
-            const bool seenThere = std::any_of(run.detections.begin(), run.detections.end(), [&](const SimDetection &d) {
-                return static_cast<size_t>(d.resident) == r && d.region == a.region && d.first <= a.end && d.last >= a.start;
-            });
-            if (!seenThere) {
-                e.missed[r].push_back({a.start, a.end, a.region});
-                ++e.missedLooks;
-            }
-        }
+    std::vector<LearnedBehaviour::Look> looks;
+    for (const SimAction &a : run.actions)
+        if (a.kind == SimAction::Kind::Search && a.end > a.start)
+            looks.push_back({a.start, a.end, a.region});
+    std::vector<std::vector<LearnedBehaviour::Look>> spans(e.missed.size());
+    for (const SimDetection &d : run.detections)
+        spans[static_cast<size_t>(d.resident)].push_back({d.first, d.last, d.region});
+    for (size_t r = 0; r < e.missed.size(); ++r) {
+        const std::vector<LearnedBehaviour::Look> missed = LearnedBehaviour::missedBy(looks, spans[r]);
+        e.missed[r].insert(e.missed[r].end(), missed.begin(), missed.end());
+        e.missedLooks += static_cast<int>(missed.size());
     }
 }
 
@@ -77,7 +76,7 @@ void learnersDay(const Home &home, const DaysExperimentOptions &options, const E
              LearnedBehaviour &learned, DayResult &out)
 {
     const Weekday weekday = date.weekday();
-    const LearnedBehaviour today = learned.forWeekday(weekday, options.minDays);
+    const LearnedBehaviour today = learned.forWeekday(weekday, options.minDays.value_or(home.params.learnedMinDays));
     const Precomputation taught(home, date, &today);
     {
         double sum = 0;
@@ -169,7 +168,7 @@ DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options)
         const Weekday weekday = date.weekday();
         DayResult out;
         out.date = date;
-        out.weekdayTable = learned.daysSeen(weekday) >= options.minDays;
+        out.weekdayTable = learned.daysSeen(weekday) >= options.minDays.value_or(home.params.learnedMinDays);
         // Every strategy on the day's draws without learning, the learners again with it.
         ExperimentOptions grid = options.grid;
         grid.seed = day == 0 ? options.grid.seed : mixSeed(options.grid.seed, static_cast<std::uint64_t>(day));

@@ -12,6 +12,7 @@
 #include "model/home.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ struct DaysExperimentOptions final
     /// and as "<name>+learned" with what the nights taught.
     std::vector<std::string> learners{"musb-belief"};
     int searchesPerDay = 3;        ///< the robot's real day: whose sightings and looks are learned
-    int minDays = 3;               ///< learned_min_days: a weekday's table once seen this often
+    /// learned_min_days: a weekday's table once seen this often; unset, the home's.
+    std::optional<int> minDays;
     /// Called after each day with (days done, days in all), from the calling thread.
     std::function<void(int, int)> progress;
     /// Asked before each day (and by each day's grid): once true, the days done are returned.

@@ -113,7 +113,7 @@ const QStringList kHomeColumns{
     QStringLiteral("a"),           QStringLiteral("b"),               QStringLiteral("gamma"),
     QStringLiteral("alpha"),       QStringLiteral("cooldown"),        QStringLiteral("search_seconds_per_m2"),
     QStringLiteral("h_drives"),    QStringLiteral("search_detect_prob"), QStringLiteral("dwell_minutes"),
-    QStringLiteral("map_path"),    QStringLiteral("extra_top"),
+    QStringLiteral("learned_min_days"), QStringLiteral("map_path"),    QStringLiteral("extra_top"),
     QStringLiteral("extra_musb"),  QStringLiteral("extra_robot"),     QStringLiteral("extra_parameters"),
     QStringLiteral("extra_other"),
 };
@@ -125,7 +125,7 @@ QVariantList homeValues(const HomeDocument &d)
     const Parameters &p = h.params;
     return {sqlText(h.name), h.ownRoomWeight, sqlText(h.robotStartRegion), p.robotSpeed, p.sensingRange, p.dt,
             p.analyzerDt, p.learnedSlot, p.pA, p.a, p.b, p.gamma, p.alpha, p.cooldown, p.searchSecondsPerM2,
-            int(p.hDrives), p.searchDetectProb, p.dwellMinutes, nonNull(d.mapPath), objectColumn(d.extraTop), objectColumn(d.extraMusb),
+            int(p.hDrives), p.searchDetectProb, p.dwellMinutes, p.learnedMinDays, nonNull(d.mapPath), objectColumn(d.extraTop), objectColumn(d.extraMusb),
             objectColumn(d.extraRobot), objectColumn(d.extraParameters), objectColumn(otherExtras(d))};
 }
 
@@ -146,6 +146,7 @@ void readHomeRow(const QSqlQuery &q, HomeDocument &d)
     p.hDrives = q.value(c++).toInt() != 0;
     p.searchDetectProb = q.value(c++).toDouble();
     p.dwellMinutes = q.value(c++).toDouble();
+    p.learnedMinDays = q.value(c++).toInt();
     d.mapPath = q.value(c++).toString();
     d.extraTop = objectFrom(q.value(c++), name, QStringLiteral("extra_top"));
     d.extraMusb = objectFrom(q.value(c++), name, QStringLiteral("extra_musb"));

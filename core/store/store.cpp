@@ -317,15 +317,32 @@ std::vector<Detection> readDetections(const Connection &c, qint64 id, const Date
     return detections;
 }
 
+std::vector<RegionSearch> readSearches(const Connection &c, qint64 id, const Date &date)
+{
+    QSqlQuery q = c.exec(QStringLiteral("SELECT region, start_time, end_time FROM searches "
+                                        "WHERE home_id = ? AND day = ? ORDER BY start_time, id"),
+                         {id, dayText(date)});
+    std::vector<RegionSearch> searches;
+    while (q.next())
+        searches.push_back({q.value(0).toString().toStdString(), q.value(1).toDouble(), q.value(2).toDouble()});
+    return searches;
+}
+
+bool insideTheDay(Seconds t) { return std::isfinite(t) && t >= 0 && t <= kDaySeconds; }
+
 } // namespace
 
-void Store::addDetections(const QString &home, const Date &date, const std::vector<Detection> &detections)
+void Store::requireKept(const Date &date, const char *what) const
 {
     const int days = retentionDays();
     if (date < firstKeptDay(QDate::currentDate(), days))
-        throw StoreError(StoreError::Kind::Invalid,
-                         QStringLiteral("detections of %1 are older than the %2 days %3 keeps them: not recorded")
-                             .arg(dayText(date)).arg(days).arg(display()));
+        throw StoreError(StoreError::Kind::Invalid, QStringLiteral("%1 of %2 are older than the %3 days %4 keeps them: not recorded")
+                                                        .arg(QLatin1String(what), dayText(date)).arg(days).arg(display()));
+}
+
+void Store::addDetections(const QString &home, const Date &date, const std::vector<Detection> &detections)
+{
+    requireKept(date, "detections");
     Transaction transaction(*m_connection);
     const qint64 id = homeId(home);
     const QSet<QString> residents = keys(*m_connection, QStringLiteral("SELECT resident_key FROM residents WHERE home_id = ?"), id);
@@ -339,7 +356,7 @@ void Store::addDetections(const QString &home, const Date &date, const std::vect
             throw StoreError(StoreError::Kind::Invalid, QStringLiteral("home \"%1\" has no resident \"%2\"").arg(home, qs(d.resident)));
         if (!regions.contains(qs(d.region)))
             throw StoreError(StoreError::Kind::Invalid, QStringLiteral("home \"%1\" has no region \"%2\"").arg(home, qs(d.region)));
-        if (!std::isfinite(d.time) || d.time < 0 || d.time > kDaySeconds)
+        if (!insideTheDay(d.time))
             throw StoreError(StoreError::Kind::Invalid, QStringLiteral("a detection of %1 at %2 s is not inside the day")
                                                             .arg(qs(d.resident)).arg(d.time));
         for (const QVariant &value : QVariantList{id, qs(d.resident), qs(d.region), dayText(date), d.time, now,
@@ -348,6 +365,36 @@ void Store::addDetections(const QString &home, const Date &date, const std::vect
         m_connection->exec(insert);
     }
     transaction.commit();
+}
+
+void Store::addSearches(const QString &home, const Date &date, const std::vector<RegionSearch> &searches)
+{
+    requireKept(date, "searches");
+    Transaction transaction(*m_connection);
+    const qint64 id = homeId(home);
+    const QSet<QString> regions = keys(*m_connection, QStringLiteral("SELECT region_key FROM regions WHERE home_id = ?"), id);
+    QSqlQuery insert = m_connection->prepare(QStringLiteral(
+        "INSERT INTO searches (home_id, region, day, start_time, end_time, recorded_at) VALUES (?, ?, ?, ?, ?, ?)"));
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    for (const RegionSearch &search : searches) {
+        if (!regions.contains(qs(search.region)))
+            throw StoreError(StoreError::Kind::Invalid, QStringLiteral("home \"%1\" has no region \"%2\"").arg(home, qs(search.region)));
+        if (!insideTheDay(search.start) || !insideTheDay(search.end) || search.end < search.start)
+            throw StoreError(StoreError::Kind::Invalid, QStringLiteral("a search of %1 from %2 s to %3 s is not a span inside the day")
+                                                            .arg(qs(search.region)).arg(search.start).arg(search.end));
+        for (const QVariant &value : QVariantList{id, qs(search.region), dayText(date), search.start, search.end, now})
+            insert.addBindValue(value);
+        m_connection->exec(insert);
+    }
+    transaction.commit();
+}
+
+std::vector<RegionSearch> Store::searches(const QString &home, const Date &date) const
+{
+    Transaction snapshot(*m_connection, Transaction::Mode::Read);
+    std::vector<RegionSearch> result = readSearches(*m_connection, homeId(home), date);
+    snapshot.commit();
+    return result;
 }
 
 std::vector<Detection> Store::detections(const QString &home, const Date &date) const
@@ -399,39 +446,55 @@ LearnOutcome Store::learn(const QString &home, const Date &date)
     if (claim.numRowsAffected() == 0) {
         const QVariant at = m_connection->scalar(
             QStringLiteral("SELECT learned_at FROM learned_days WHERE home_id = ? AND day = ?"), {id, dayText(date)});
-        return LearnOutcome{false, 0, 0, instant(at), LearnedTable(*m_connection).daysSeen(id)}; // the guard rolls back
+        const int minDays = m_connection->scalar(QStringLiteral("SELECT learned_min_days FROM homes WHERE id = ?"), {id}).toInt();
+        return LearnOutcome{false, 0, 0, 0, 0, instant(at), LearnedTable(*m_connection).daysSeen(id), minDays}; // the guard rolls back
     }
     const doc::HomeDocument stored = HomeTables(*m_connection).read(id);
     const Home &h = stored.home;
     const LearnedTable table(*m_connection);
     LearnedState state = table.read(id, h);
 
-    std::map<std::string, std::vector<LearnedBehaviour::Observation>> days;
+    // Her sightings (each an instant) and the robot's searches, by region index.
+    std::map<std::string, std::vector<LearnedBehaviour::Observation>> seen;
+    std::map<std::string, std::vector<LearnedBehaviour::Look>> seenSpans;
     int counted = 0;
     for (const Detection &d : readDetections(*m_connection, id, date)) {
         const int region = h.regionIndex(d.region);
         if (region < 0 || !h.findResident(d.resident))
             continue; // a room or resident removed since: nothing to learn about them
-        days[d.resident].push_back({d.time, region});
+        seen[d.resident].push_back({d.time, region});
+        seenSpans[d.resident].push_back({d.time, d.time, region});
         ++counted;
     }
+    std::vector<LearnedBehaviour::Look> looks;
+    for (const RegionSearch &search : readSearches(*m_connection, id, date))
+        if (const int region = h.regionIndex(search.region); region >= 0 && search.end > search.start)
+            looks.push_back({search.start, search.end, region});
     const Weekday weekday = date.weekday();
-    for (const auto &[resident, observations] : days) {
+    int residents = 0, missedLooks = 0;
+    for (const Resident &resident : h.residents) {
+        const std::vector<LearnedBehaviour::Observation> &observations = seen[resident.id];
+        const std::vector<LearnedBehaviour::Look> missed = LearnedBehaviour::missedBy(looks, seenSpans[resident.id]);
+        // Eq. 5–6 and the searches that missed her, into the all-days table and the weekday's (SPEC §15).
+        const std::vector<int> taught = state.behaviour.learnDay(resident.id, weekday, observations, missed, h.params.alpha);
+        if (taught.empty())
+            continue;
         for (LearnedState::Slots *slotsOf : {&state.learnedSlots, &state.weekdaySlots[size_t(weekday)]}) {
-            std::vector<bool> &learned = (*slotsOf)[resident];
+            std::vector<bool> &learned = (*slotsOf)[resident.id];
             learned.resize(size_t(state.behaviour.slotCount()), false);
-            for (const LearnedBehaviour::Observation &o : observations)
-                learned[size_t(state.behaviour.slotOf(o.time))] = true;
+            for (const int k : taught)
+                learned[size_t(k)] = true;
         }
-        // Eq. 5–6 into the all-days table and the weekday's (SPEC §15).
-        state.behaviour.learnDay(resident, weekday, observations, {}, h.params.alpha);
-        table.write(id, h, state, resident);
+        table.write(id, h, state, resident.id);
+        ++residents;
+        missedLooks += int(missed.size());
     }
-    m_connection->exec(QStringLiteral("UPDATE learned_days SET detections = ?, weekday_learned = 1 WHERE home_id = ? AND day = ?"),
-                       {counted, id, dayText(date)});
-    const std::array<int, 7> seen = table.daysSeen(id);
+    m_connection->exec(QStringLiteral("UPDATE learned_days SET detections = ?, searches = ?, weekday_learned = 1 "
+                                      "WHERE home_id = ? AND day = ?"),
+                       {counted, int(looks.size()), id, dayText(date)});
+    const std::array<int, 7> days = table.daysSeen(id);
     transaction.commit();
-    return LearnOutcome{true, counted, int(days.size()), instant(now), seen};
+    return LearnOutcome{true, counted, int(looks.size()), missedLooks, residents, instant(now), days, h.params.learnedMinDays};
 }
 
 // ---- plans -----------------------------------------------------------------------------------
@@ -523,12 +586,14 @@ Purged Store::purge(const QDateTime &now)
     // Look before writing: most opens have nothing to purge and should not take the write lock.
     const bool expired =
         !m_connection->scalar(QStringLiteral("SELECT 1 FROM detections WHERE day < ? LIMIT 1"), {firstKept}).isNull()
+        || !m_connection->scalar(QStringLiteral("SELECT 1 FROM searches WHERE day < ? LIMIT 1"), {firstKept}).isNull()
         || !m_connection->scalar(QStringLiteral("SELECT 1 FROM plan_history WHERE sent_at < ? LIMIT 1"), {firstKeptMs}).isNull();
     if (!expired)
         return {};
     Transaction transaction(*m_connection);
     Purged purged;
     purged.detections = m_connection->exec(QStringLiteral("DELETE FROM detections WHERE day < ?"), {firstKept}).numRowsAffected();
+    purged.searches = m_connection->exec(QStringLiteral("DELETE FROM searches WHERE day < ?"), {firstKept}).numRowsAffected();
     purged.plans = m_connection->exec(QStringLiteral("DELETE FROM plan_history WHERE sent_at < ?"), {firstKeptMs}).numRowsAffected();
     transaction.commit();
     return purged;

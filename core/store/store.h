@@ -74,15 +74,19 @@ struct LearnOutcome final
 {
     bool learned = false;  ///< false: the day had been learned before, nothing changed
     int detections = 0;    ///< the day's detections that counted
+    int searches = 0;      ///< the day's searches by the robot that counted (SPEC §15)
+    int missedLooks = 0;   ///< of them, per resident, the searches that did not see her
     int residents = 0;     ///< residents whose L_l changed (their all-days and weekday rows)
     QDateTime learnedAt;   ///< when the day was learned (now, or the earlier time)
     std::array<int, 7> daysSeen{}; ///< per weekday (Mon first), the days learned into its tables
+    int minDays = 3;               ///< the home's learned_min_days: a weekday's tables from so many days
 };
 
 /// What purge() removed.
 struct Purged final
 {
     int detections = 0;
+    int searches = 0;
     int plans = 0;
 };
 
@@ -151,9 +155,15 @@ public:
     bool removeDetection(const QString &home, const Date &date, const Detection &detection);
     /// The day's detections, oldest first (L_lkr takes the newest with t_d ≤ t).
     std::vector<Detection> detections(const QString &home, const Date &date) const;
+    /// Appends the robot's searches of date (SPEC §15); each names a region of the home and lies
+    /// inside the day, its end not before its start, and date is not older than the retention.
+    void addSearches(const QString &home, const Date &date, const std::vector<RegionSearch> &searches);
+    /// The day's searches by the robot, by their start.
+    std::vector<RegionSearch> searches(const QString &home, const Date &date) const;
     /// L_l for planning over home's regions (home: the stored one, as loadHome() gives it).
     LearnedBehaviour learnedBehaviour(const QString &name, const Home &home) const;
-    /// Updates L_l from date's detections with the home's α, once per day.
+    /// Updates L_l from date's detections and the robot's searches that missed each resident
+    /// (SPEC §15) with the home's α, once per day.
     LearnOutcome learn(const QString &home, const Date &date);
 
     // Plans sent to the robot.
@@ -172,6 +182,8 @@ public:
 
 private:
     qint64 homeId(const QString &name) const;
+    /// Throws Invalid when date is older than the retention: what of it would be purged at once.
+    void requireKept(const Date &date, const char *what) const;
     void open(const OpenOptions &options);
 
     std::unique_ptr<Connection> m_connection;

@@ -31,9 +31,7 @@ public:
     {}
     void redo() override
     {
-        if (m_sightings.insert(m_date, m_sighting))
-            emit m_sightings.sightingRecorded(m_sighting);
-        else
+        if (!m_sightings.insert(m_date, m_sighting))
             setObsolete(true);
     }
     void undo() override { m_sightings.erase(m_date, m_sighting); }
@@ -140,6 +138,7 @@ bool DaySightings::insert(const Date &date, const Detection &detection)
     }
     if (date == m_date)
         reload();
+    emit sightingRecorded(detection);
     return true;
 }
 
@@ -162,6 +161,7 @@ bool DaySightings::erase(const Date &date, const Detection &detection)
     }
     if (date == m_date)
         reload();
+    emit sightingRemoved(detection);
     return true;
 }
 

@@ -58,8 +58,11 @@ public:
 signals:
     /// The list changed (a sighting, an undo, another date or home).
     void changed();
-    /// A sighting was recorded (also when an undone one is redone): a running search takes it.
+    /// A sighting was recorded (also when an undone one is redone, or a removal undone): a running
+    /// search takes it.
     void sightingRecorded(const musb::Detection &sighting);
+    /// A sighting was taken out (removed, or its recording undone): a running search lets go of it.
+    void sightingRemoved(const musb::Detection &sighting);
     /// A database refused a change or could not be read; a message the user can act on.
     void failed(const QString &message);
 

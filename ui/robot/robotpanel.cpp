@@ -602,6 +602,12 @@ void RobotPanel::addSighting(const Detection &sighting)
         m_session->addSighting(sighting);
 }
 
+void RobotPanel::removeSighting(const Detection &sighting)
+{
+    if (m_session && m_session->isActive())
+        m_session->removeSighting(sighting);
+}
+
 bool RobotPanel::dispatchSearch()
 {
     const SnapshotPtr snap = m_source ? m_source() : nullptr;

@@ -89,6 +89,9 @@ public slots:
     void connectToRobot();
     /// A sighting by staff (SPEC §15): a running search takes it at once and replans on a find.
     void addSighting(const musb::Detection &sighting);
+    /// A sighting taken back in the studio: a running search lets go of it (and seeks again
+    /// whom it had found).
+    void removeSighting(const musb::Detection &sighting);
     void disconnectFromRobot();
     /// Plans the preview's query and sends it (connecting first if needed); false if it cannot.
     bool dispatchSearch();

@@ -47,7 +47,8 @@ void declareOptions(Context &ctx)
     ctx.addValueOption(QStringLiteral("learn"), QStringLiteral("LIST"),
                        QStringLiteral("with --days: the strategies that also run as <name>+learned"), QStringLiteral("musb-belief"));
     ctx.addValueOption(QStringLiteral("min-days"), QStringLiteral("N"),
-                       QStringLiteral("with --days: a weekday's own table once that weekday was learned N times"), QStringLiteral("3"));
+                       QStringLiteral("with --days: a weekday's own table once that weekday was learned N times"),
+                       QStringLiteral("the home's learned_min_days, 3 unless it says"));
     ctx.addDateOption();
     ctx.addJsonOption();
 }

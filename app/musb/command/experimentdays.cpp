@@ -66,7 +66,8 @@ int experimentDays(Context &ctx, const Home &home, const Date &date, ExperimentO
     options.learners.clear();
     for (const QString &l : ctx.list(QStringLiteral("learn")))
         options.learners.push_back(l.toStdString());
-    options.minDays = ctx.integer(QStringLiteral("min-days"), 3, 1);
+    if (ctx.isSet(QStringLiteral("min-days")))
+        options.minDays = ctx.integer(QStringLiteral("min-days"), home.params.learnedMinDays, 1);
     QTextStream &err = ctx.err();
     options.progress = [&err](int done, int total) { err << "experiment: day " << done << '/' << total << '\n' << Qt::flush; };
     grid.progress = nullptr;

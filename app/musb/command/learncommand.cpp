@@ -32,13 +32,16 @@ int learnCommand(Context &ctx)
         ctx.writeJson({{QStringLiteral("home"), name}, {QStringLiteral("date"), day}, {QStringLiteral("weekday"), weekday},
                        {QStringLiteral("learned"), outcome.learned}, {QStringLiteral("detections"), outcome.detections},
                        {QStringLiteral("residents"), outcome.residents}, {QStringLiteral("days_seen"), seen},
-                       {QStringLiteral("min_days"), LearnedBehaviour::kMinDays},
+                       {QStringLiteral("searches"), outcome.searches}, {QStringLiteral("missed_looks"), outcome.missedLooks},
+                       {QStringLiteral("min_days"), outcome.minDays},
                        {QStringLiteral("learned_at"), outcome.learnedAt.toString(Qt::ISODate)}});
         return ExitOk;
     }
     if (outcome.learned)
         ctx.out() << "learned " << day << " (" << weekday << ") in \"" << name << "\": " << outcome.detections
-                  << " detections updated the learned behaviour of " << outcome.residents
+                  << " detections and " << outcome.searches << (outcome.searches == 1 ? " search" : " searches")
+                  << " by the robot (" << outcome.missedLooks << " that did not see a resident)"
+                  << " updated the learned behaviour of " << outcome.residents
                   << (outcome.residents == 1 ? " resident" : " residents") << " (all days and " << weekday << ")\n";
     else
         ctx.out() << day << " was learned already at " << outcome.learnedAt.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"))
@@ -48,7 +51,7 @@ int learnCommand(Context &ctx)
     for (int w = 0; w < 7; ++w)
         seen << QStringLiteral("%1 %2").arg(qs(weekdayName(Weekday(w)))).arg(outcome.daysSeen[size_t(w)]);
     ctx.out() << "days learned per weekday: " << seen.join(QStringLiteral(", ")) << "; a weekday's own tables are used from "
-              << LearnedBehaviour::kMinDays << " days, before that the all-days tables\n";
+              << outcome.minDays << " days (the home's learned_min_days), before that the all-days tables\n";
     return ExitOk;
 }
 

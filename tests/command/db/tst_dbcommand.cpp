@@ -172,6 +172,9 @@ private slots:
         QCOMPARE(run.json()[QStringLiteral("days_seen")].toObject()[weekday].toInt(), 1);
         const QString thisDay = QLocale::c().toString(QDate::currentDate(), QStringLiteral("ddd")).toLower();
         QCOMPARE(run.json()[QStringLiteral("days_seen")].toObject()[thisDay].toInt(), 0);
+        QCOMPARE(run.json()[QStringLiteral("min_days")].toInt(), 3); // the home's learned_min_days
+        QCOMPARE(run.json()[QStringLiteral("detections")].toInt(), 1);
+        QCOMPARE(run.json()[QStringLiteral("searches")].toInt(), 0); // no robot searched that day
         run = cli({"learn", "--db", db, "--home", m_name, "--date", today(-1)});
         QVERIFY2(run.exitCode == 0 && run.out.contains("nothing changed") && run.out.contains(weekday.toUtf8() + " 1")
                      && run.out.contains("used from 3 days"),

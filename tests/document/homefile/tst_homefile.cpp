@@ -327,6 +327,7 @@ void TestHomeFile::unknownMembersSurviveAtEveryLevel()
     QCOMPARE(home.params.hDrives, false);
     QCOMPARE(home.params.searchDetectProb, 0.8);
     QCOMPARE(home.params.dwellMinutes, 20.0);
+    QCOMPARE(home.params.learnedMinDays, 5);
     QCOMPARE(home.params.robotSpeed, 0.5);
     QCOMPARE(home.params.sensingRange, 2.25);
     QVERIFY(home.regions[1].robotAllowed == false);
@@ -459,6 +460,9 @@ void TestHomeFile::parseFault_data()
         << replaced(R"("dt": 10)", R"("dt": "ten")") << "musb.parameters.dt" << "\"dt\" must be a number";
     QTest::newRow("cooldown not whole")
         << replaced(R"("cooldown": 4)", R"("cooldown": 2.5)") << "musb.parameters.cooldown" << "whole number";
+    QTest::newRow("learned_min_days not whole")
+        << replaced(R"("cooldown": 4)", R"("cooldown": 4, "learned_min_days": 2.5)") << "musb.parameters.learned_min_days"
+        << "\"learned_min_days\" must be a whole number, not 2.5";
     QTest::newRow("h_drives a string")
         << replaced(R"("cooldown": 4)", R"("cooldown": 4, "h_drives": "on")") << "musb.parameters.h_drives"
         << "\"h_drives\" must be true or false";

@@ -165,6 +165,7 @@ const std::vector<Fault> &faults()
         {"gamma above 1", [](Home &h) { h.params.gamma = 1.01; }, "musb.parameters.gamma", "between 0 and 1"},
         {"alpha NaN", [](Home &h) { h.params.alpha = kNaN; }, "musb.parameters.alpha", "between 0 and 1"},
         {"cooldown negative", [](Home &h) { h.params.cooldown = -1; }, "musb.parameters.cooldown", "must be 0 or more"},
+        {"learned_min_days 0", [](Home &h) { h.params.learnedMinDays = 0; }, "musb.parameters.learned_min_days", "from 1 to 366"},
         {"search detection above 1", [](Home &h) { h.params.searchDetectProb = 1.2; }, "musb.parameters.search_detect_prob",
          "is 1.2; it must lie between 0 and 1"},
         {"dwell 0", [](Home &h) { h.params.dwellMinutes = 0; }, "musb.parameters.dwell_minutes", "positive"},

@@ -219,6 +219,21 @@ void TestRobotSim::findsResidentsAndReplans()
         sizes.push_back(p.residents.size());
     std::sort(sizes.begin(), sizes.end());
     QCOMPARE(sizes, (std::vector<size_t>{1, 2, 3}));
+
+    // And the regions the robot searched (SPEC §15): spans of the search's window, each once.
+    const std::vector<RegionSearch> searches = db.searches(homeName, testDate());
+    QVERIFY(!searches.empty());
+    for (size_t i = 0; i < searches.size(); ++i) {
+        const RegionSearch &s = searches[i];
+        QVERIFY2(s.start >= 14 * kHour && s.end > s.start && s.end <= report.end + 1e-6, s.region.c_str());
+        QVERIFY(m_pre->floor().indexOf(s.region) >= 0);
+        if (i > 0)
+            QVERIFY(s.start >= searches[i - 1].end - 1e-6); // no span kept twice
+    }
+    // The night learns from them: every search missed someone of the home.
+    const store::LearnOutcome night = db.learn(homeName, testDate());
+    QCOMPARE(night.searches, int(searches.size()));
+    QVERIFY(night.missedLooks >= night.searches);
     client.close();
 }
 
@@ -399,6 +414,24 @@ void TestRobotSim::aStaffSightingReplans()
     QCOMPARE(follower.report().notFound, std::vector<std::string>{"r25"});
     QTRY_COMPARE_WITH_TIMEOUT(sim.planId(), follower.planId(), 20000); // the robot follows the new plan
     QVERIFY(follower.isActive());
+
+    // Staff take the sighting back (it was not her): r13 is sought again, first as the query has
+    // her, and the robot is sent the new plan; seen again, she is found again.
+    const int plans = dispatched.count();
+    QVERIFY(follower.removeSighting(staff));
+    QVERIFY(!follower.removeSighting(staff)); // it was held once
+    QCOMPARE(dispatched.count(), plans + 1);
+    QCOMPARE(follower.plan()->query.find, (std::vector<std::string>{"r13", "r25"}));
+    QCOMPARE(follower.report().notFound, (std::vector<std::string>{"r13", "r25"}));
+    QVERIFY(follower.report().found.empty());
+    QVERIFY(std::find(follower.detections().begin(), follower.detections().end(), staff) == follower.detections().end());
+    QTRY_COMPARE_WITH_TIMEOUT(sim.planId(), follower.planId(), 20000);
+    follower.addSighting(staff);
+    QCOMPARE(follower.plan()->query.find, std::vector<std::string>{"r25"});
+    // One not sought taken back: the belief changes, the query does not.
+    QVERIFY(follower.removeSighting({"r01", "garden", 14 * kHour, DetectionSource::Staff}));
+    QCOMPARE(follower.plan()->query.find, std::vector<std::string>{"r25"});
+    QCOMPARE(dispatched.count(), plans + 3);
 
     // The last one sought, seen by staff: the search ends with everyone found.
     QSignalSpy finished(&follower, &SearchSession::finished);

@@ -226,6 +226,95 @@ private slots:
         QVERIFY(!store->learnedBehaviour(kHome, after).hasWeekdayTable("r1", Weekday::Mon));
     }
 
+    void aSearchThatMissedSomeoneLowersHerSlot_data() { storetest::addBackendRows(); }
+    void aSearchThatMissedSomeoneLowersHerSlot()
+    {
+        STORETEST_DATABASE(db);
+        auto store = openWithHome(db);
+        const Date day{2024, 3, 4};
+        // The robot searched the lounge 14:00–14:04 and p1 15:00–15:03; it saw r1 in the lounge.
+        store->addSearches(kHome, day, {{"lounge", at(14, 0), at(14, 4)}, {"p1", at(15, 0), at(15, 3)}});
+        store->addDetections(kHome, day, {{"r1", "lounge", at(14, 2)}});
+        const std::vector<RegionSearch> kept = store->searches(kHome, day);
+        QCOMPARE(kept.size(), size_t(2));
+        QCOMPARE(kept[0], (RegionSearch{"lounge", at(14, 0), at(14, 4)}));
+
+        const LearnOutcome outcome = store->learn(kHome, day);
+        QCOMPARE(outcome.detections, 1);
+        QCOMPARE(outcome.searches, 2);
+        QCOMPARE(outcome.missedLooks, 3); // r1 in p1; r2 in the lounge and in p1
+        QCOMPARE(outcome.residents, 2);
+        QCOMPARE(outcome.minDays, 3);
+        // α = 0.1, a look weighs ½: the region missed keeps 0.95 of its 0.25, the row is normalised.
+        const double low = 0.25 * 0.95 / (0.75 + 0.25 * 0.95), other = 0.25 / (0.75 + 0.25 * 0.95);
+        compareRow(learnedRow(*store, "r2", at(14, 1)), {other, low, other, other});
+        compareRow(learnedRow(*store, "r2", at(15, 1)), {other, other, low, other});
+        compareRow(learnedRow(*store, "r1", at(15, 1)), {other, other, low, other});
+        // Seen where the robot searched: Eq. 6 alone, the search does not count against her.
+        compareRow(learnedRow(*store, "r1", at(14, 1)), {0.225, 0.325, 0.225, 0.225});
+        compareRow(learnedRow(*store, "r2", at(16, 0)), {0.25, 0.25, 0.25, 0.25}); // nothing then
+        // The weekday's table took the same night.
+        const Home home = store->loadHome(kHome).document.home;
+        const LearnedBehaviour learned = store->learnedBehaviour(kHome, home);
+        QCOMPARE(learned.weekdayTable("r2", Weekday::Mon)(learned.slotOf(at(15, 1)), 2), low);
+    }
+
+    void aSearchThatIsNoSpanOfTheHomeIsRefused_data() { storetest::addBackendRows(); }
+    void aSearchThatIsNoSpanOfTheHomeIsRefused()
+    {
+        STORETEST_DATABASE(db);
+        auto store = openWithHome(db);
+        const Date day{2024, 3, 4};
+        const auto refused = [&](const std::vector<RegionSearch> &searches, const QString &words) {
+            try {
+                store->addSearches(kHome, day, searches);
+            } catch (const StoreError &e) {
+                QVERIFY2(QString::fromUtf8(e.what()).contains(words), e.what());
+                return;
+            }
+            QFAIL(qPrintable(QStringLiteral("accepted, expected: ") + words));
+        };
+        // One bad search refuses the whole call: the good one before it is not kept either.
+        refused({{"lounge", at(14, 0), at(14, 4)}, {"garden", at(14, 5), at(14, 9)}}, QStringLiteral("no region \"garden\""));
+        refused({{"lounge", at(14, 4), at(14, 0)}}, QStringLiteral("not a span inside the day"));
+        refused({{"lounge", at(23, 58), at(24, 5)}}, QStringLiteral("not a span inside the day"));
+        refused({{"lounge", std::nan(""), at(14, 0)}}, QStringLiteral("not a span inside the day"));
+        QVERIFY(store->searches(kHome, day).empty());
+        store->setRetentionDays(30);
+        refused({{"lounge", at(14, 0), at(14, 4)}}, QStringLiteral("searches of 2024-03-04 are older than the 30 days"));
+    }
+
+    void theHomesLearnedMinDaysDecidesWhenAWeekdaysTableIsUsed_data() { storetest::addBackendRows(); }
+    void theHomesLearnedMinDaysDecidesWhenAWeekdaysTableIsUsed()
+    {
+        STORETEST_DATABASE(db);
+        auto store = std::make_unique<Store>(db, OpenOptions{true, {}, true});
+        store->setRetentionDays(36500);
+        doc::HomeDocument two = smallHome();
+        two.home.params.learnedMinDays = 2;
+        store->importHome(two);
+        // Two Tuesdays in the lounge, one Wednesday in p1.
+        for (const Date &d : {Date{2024, 3, 5}, Date{2024, 3, 12}}) {
+            store->addDetections(kHome, d, {{"r1", "lounge", at(14, 1)}});
+            store->learn(kHome, d);
+        }
+        store->addDetections(kHome, Date{2024, 3, 6}, {{"r1", "p1", at(14, 1)}});
+        const LearnOutcome last = store->learn(kHome, Date{2024, 3, 6});
+        QCOMPARE(last.minDays, 2);
+        const Home home = store->loadHome(kHome).document.home;
+        QCOMPARE(home.params.learnedMinDays, 2); // kept by the database
+        const LearnedBehaviour learned = store->learnedBehaviour(kHome, home);
+        // A Tuesday (seen twice) plans with Tuesdays' table, which never saw p1.
+        const Precomputation tuesday(home, Date{2024, 3, 19}, &learned);
+        const double lounge = 1 - 0.75 * std::pow(0.9, 2);
+        compareRow(tuesday.learned().distribution("r1", at(14, 1)), {(1 - lounge) / 3, lounge, (1 - lounge) / 3, (1 - lounge) / 3});
+        // With SPEC's default of 3 the same Tuesday takes the all-days table, which saw p1.
+        Home three = home;
+        three.params.learnedMinDays = 3;
+        const Precomputation byDefault(three, Date{2024, 3, 19}, &learned);
+        QVERIFY(byDefault.learned().distribution("r1", at(14, 1))[2] > 0.25);
+    }
+
     void learningSurvivesAnEditedFloor_data() { storetest::addBackendRows(); }
     void learningSurvivesAnEditedFloor()
     {
@@ -323,6 +412,8 @@ private slots:
         store->addDetections(kHome, daysAgo(10), {{"r1", "lounge", at(10, 0)}});
         store->addDetections(kHome, daysAgo(0), {{"r2", "p2", at(1, 0)}});
         store->recordPlan(kHome, daysAgo(0), {"r1"}, "{}", QStringLiteral("ws://robot"));
+        store->addSearches(kHome, daysAgo(11), {{"lounge", at(10, 0), at(10, 3)}});
+        store->addSearches(kHome, daysAgo(0), {{"p1", at(1, 0), at(1, 3)}});
         QVERIFY_THROWS_EXCEPTION(StoreError, store->addDetections(kHome, daysAgo(31), {{"r1", "lounge", at(10, 0)}}));
 
         store->setRetentionDays(10);
@@ -335,12 +426,16 @@ private slots:
         const Purged first = store->purge(now);
         QCOMPARE(first.detections, 1); // 11 days ago; 10 days ago is the first day kept
         QCOMPARE(first.plans, 0);
+        QCOMPARE(first.searches, 1); // the robot's searches are kept as long as the detections
+        QVERIFY(store->searches(kHome, daysAgo(11)).empty());
+        QCOMPARE(store->searches(kHome, daysAgo(0)).size(), size_t(1));
         QCOMPARE(store->detections(kHome, daysAgo(10)).size(), size_t(1));
         QCOMPARE(store->purge(now).detections, 0);
 
         const Purged later = store->purge(now.addDays(11));
         QCOMPARE(later.detections, 2);
         QCOMPARE(later.plans, 1);
+        QCOMPARE(later.searches, 1);
         QVERIFY(store->plans(kHome).empty());
 
         // Opening the store purges too.

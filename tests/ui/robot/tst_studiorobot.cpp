@@ -13,6 +13,7 @@
 #include "document/homelocation.h"
 #include "homesession.h"
 #include "mainwindow.h"
+#include "preview/daysightings.h"
 #include "preview/previewcontroller.h"
 #include "robot/robotpanel.h"
 #include "robotlink/searchsession.h"
@@ -119,6 +120,22 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(dispatch->isEnabled(), 20000);
         QTest::mouseClick(dispatch, Qt::LeftButton);
         QVERIFY(panel->session() && panel->session()->isActive());
+
+        // Staff see r17 in the garden (SPEC §15): the running search takes it and seeks the two
+        // others; the sighting undone, she is sought again.
+        auto *sightings = window.findChild<ui::DaySightings *>();
+        QVERIFY(sightings);
+        const auto sought = [&] {
+            const std::vector<std::string> ids = panel->session()->report().notFound;
+            return std::find(ids.begin(), ids.end(), "r17") != ids.end();
+        };
+        QVERIFY(sought());
+        QVERIFY(sightings->record({"r17", "garden", 14 * kHour, DetectionSource::Staff}));
+        QVERIFY(!sought());
+        sightings->undoStack()->undo();
+        QVERIFY(sought());
+        QCOMPARE(panel->session()->plan()->query.find.back(), std::string("r17")); // last, as asked
+
         QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 360000);
         const auto report = finished.at(0).at(0).value<robot::SearchSession::Report>();
         QVERIFY2(!report.found.empty(), qPrintable(report.reason));
@@ -128,6 +145,8 @@ private slots:
             store::Store db(url);
             QVERIFY(keepsEveryFind(db.detections(homeName, testDate()), panel->session()->detections(), report));
             QTRY_COMPARE_WITH_TIMEOUT(int(db.plans(homeName).size()), report.plans, 8000);
+            // And the regions the robot searched, for the night to learn from (SPEC §15).
+            QTRY_VERIFY_WITH_TIMEOUT(!db.searches(homeName, testDate()).empty(), 8000);
         }
         // The local file has none of them.
         {
