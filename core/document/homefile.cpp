@@ -229,20 +229,22 @@ LoadResult loadHomeFile(const QString &path)
 {
     const QFileInfo info(path);
     if (info.isDir())
-        return {std::nullopt, {Issue::error("", "cannot read the home file: it is a folder")}};
+        return {std::nullopt, {Issue::error("", IssueText{QT_TRANSLATE_NOOP("Issue", "cannot read the home file: it is a folder")})}};
     if (info.exists() && info.size() > kMaxHomeFileBytes)
-        return {std::nullopt,
-                {Issue::error("", QStringLiteral("the file is %1 MiB; home files over %2 MiB are refused")
-                                      .arg(double(info.size()) / (1024 * 1024), 0, 'f', 1)
-                                      .arg(kMaxHomeFileBytes / (1024 * 1024))
-                                      .toStdString())}};
+        return {std::nullopt, {Issue::error("", fileTooLarge(info.size()))}};
+    const auto unreadable = [](const QFile &file) {
+        //: %1 is the system's reason ("No such file or directory")
+        IssueText why{QT_TRANSLATE_NOOP("Issue", "cannot read the home file: %1"),
+                      {issuearg::words(file.errorString().toStdString())}};
+        return LoadResult{std::nullopt, {Issue::error("", std::move(why))}};
+    };
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return {std::nullopt, {Issue::error("", "cannot read the home file: " + file.errorString().toStdString())}};
+        return unreadable(file);
     // Read at most one byte more than allowed: a file that grew since the check is still refused.
     const QByteArray bytes = file.read(kMaxHomeFileBytes + 1);
     if (file.error() != QFileDevice::NoError)
-        return {std::nullopt, {Issue::error("", "cannot read the home file: " + file.errorString().toStdString())}};
+        return unreadable(file);
     return parseHome(bytes, path);
 }
 

@@ -8,11 +8,15 @@
 
 namespace musb::doc {
 
+using musb::issuearg::count;
+using musb::issuearg::text;
+
 void HomeFileReader::readLevels(const QJsonValue &value)
 {
     if (value.isUndefined())
         return;
-    readIdentified(value, QStringLiteral("musb.levels"), "an array of levels", "level",
+    readIdentified(value, QStringLiteral("musb.levels"), QT_TRANSLATE_NOOP("Issue", "an array of levels"),
+                   QT_TRANSLATE_NOOP("Issue", "level %1"),
                    [this](const QString &id, const QJsonObject &o, const Context &c) {
         Level level;
         level.id = id.toStdString();
@@ -31,7 +35,8 @@ void HomeFileReader::readConnector(const QString &id, const QJsonObject &feature
                                    Connector::Kind kind)
 {
     const bool lift = kind == Connector::Kind::Lift;
-    const Context c{id, QStringLiteral("%1 %2").arg(QLatin1String(lift ? "lift" : "stairs"), quote(id))};
+    const char *noun = lift ? QT_TRANSLATE_NOOP("Issue", "lift %1") : QT_TRANSLATE_NOOP("Issue", "stairs %1");
+    const Context c{id, text({noun, {quotedId(id)}})};
     Connector connector;
     connector.id = id.toStdString();
     connector.kind = kind;
@@ -50,7 +55,7 @@ void HomeFileReader::readConnector(const QString &id, const QJsonObject &feature
                 *target = *v;
         if (const auto allowed = boolean(c, props, "robot_allowed"))
             connector.robotAllowed = *allowed;
-        readWindows(QStringLiteral("lift"), "out_of_service", connector.id, props.value(QLatin1String("out_of_service")),
+        readWindows(noun, "out_of_service", connector.id, props.value(QLatin1String("out_of_service")),
                     m_doc.extraOutOfService, connector.outOfService);
     } else if (const auto seconds = number(c, props, "seconds")) {
         connector.seconds = *seconds;
@@ -61,10 +66,9 @@ void HomeFileReader::readConnector(const QString &id, const QJsonObject &feature
                 for (size_t i = 0; i < doors->size(); ++i)
                     connector.stops[i].door = (*doors)[i];
             } else {
-                fault(c, QStringLiteral("the geometry has %1 positions for %2 stops; it needs one door per stop, in "
-                                        "the order of \"stops\"")
-                             .arg(doors->size())
-                             .arg(connector.stops.size()));
+                fault(c, {QT_TRANSLATE_NOOP("Issue", "the geometry has %1 positions for %2 stops; it needs one door per "
+                                                     "stop, in the order of \"stops\""),
+                          {count(doors->size()), count(connector.stops.size())}});
             }
         }
         keep(m_doc.extraGeometry, id, unknownMembers(*geometry, {"type", "coordinates"}));
@@ -85,9 +89,10 @@ void HomeFileReader::readStops(Connector &connector, const Context &c, const QJs
     for (qsizetype i = 0; i < stops.size(); ++i) {
         // Every entry takes its place, faulty or not, so that the doors of the geometry stay in step.
         ConnectorStop stop{{}, {}, Point(nan, nan)};
-        const Context s{c.feature, c.object + QStringLiteral(", stop %1").arg(i + 1)};
+        //: %1 is a lift or stairs, %2 the stop's number
+        const Context s{c.feature, text({QT_TRANSLATE_NOOP("Issue", "%1, stop %2"), {c.object, count(size_t(i + 1))}})};
         if (!stops[i].isObject()) {
-            fault(s, QStringLiteral("must be an object {\"level\", \"region\"}, not %1").arg(describeJsonType(stops[i])));
+            fault(s, {QT_TRANSLATE_NOOP("Issue", "must be an object {\"level\", \"region\"}, not %1"), {jsonTypeArg(stops[i])}});
         } else {
             const QJsonObject o = stops[i].toObject();
             if (const auto level = string(s, o, "level"))
@@ -106,23 +111,25 @@ std::optional<std::vector<Point>> HomeFileReader::readDoors(const Context &c, co
     const bool lift = kind == Connector::Kind::Lift;
     const QString type = geometry.value(QLatin1String("type")).toString();
     if (type != QLatin1String("MultiPoint") && (lift || type != QLatin1String("LineString"))) {
-        fault(c, QStringLiteral("the geometry must be %1, not %2")
-                     .arg(lift ? QStringLiteral("a MultiPoint of the stops' doors")
-                               : QStringLiteral("a LineString or MultiPoint of the two ends"),
-                          type.isEmpty() ? describeJsonType(geometry.value(QLatin1String("type"))) : quote(type)));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the geometry must be %1, not %2"),
+                  {text({lift ? QT_TRANSLATE_NOOP("Issue", "a MultiPoint of the stops' doors")
+                              : QT_TRANSLATE_NOOP("Issue", "a LineString or MultiPoint of the two ends")}),
+                   type.isEmpty() ? jsonTypeArg(geometry.value(QLatin1String("type"))) : words(quote(type))}});
         return std::nullopt;
     }
     const QJsonValue coordinates = geometry.value(QLatin1String("coordinates"));
     if (!coordinates.isArray()) {
-        fault(c, QStringLiteral("the %1's \"coordinates\" must be an array of [x, y], not %2")
-                     .arg(type, describeJsonType(coordinates)));
+        //: %1 is the geometry's GeoJSON type: MultiPoint or LineString
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the %1's \"coordinates\" must be an array of [x, y], not %2"),
+                  {words(type), jsonTypeArg(coordinates)}});
         return std::nullopt;
     }
     std::vector<Point> doors;
     bool complete = true;
     const QJsonArray positions = coordinates.toArray();
     for (qsizetype i = 0; i < positions.size(); ++i) {
-        if (const auto p = readPosition(c, positions[i], QStringLiteral("position %1 of the %2").arg(i + 1).arg(type)))
+        if (const auto p = readPosition(c, positions[i], {QT_TRANSLATE_NOOP("Issue", "position %1 of the %2"),
+                                                          {count(size_t(i + 1)), words(type)}}))
             doors.push_back(*p);
         else
             complete = false;

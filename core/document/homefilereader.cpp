@@ -18,6 +18,9 @@ namespace {
 
 QString q(const std::string &s) { return QString::fromStdString(s); }
 
+using musb::issuearg::count;
+using musb::issuearg::text;
+
 /// Line and column (both 1-based) of a byte offset, for JSON syntax errors.
 std::pair<int, int> lineAndColumn(const QByteArray &text, qsizetype offset)
 {
@@ -43,18 +46,36 @@ double fileCoordinate(double v)
     return r == 0 ? 0 : r; // no "-0"
 }
 
-QString describeJsonType(const QJsonValue &v)
+IssueText jsonType(const QJsonValue &v)
 {
     switch (v.type()) {
-    case QJsonValue::Null: return QStringLiteral("null");
-    case QJsonValue::Bool: return QStringLiteral("a boolean");
-    case QJsonValue::Double: return QStringLiteral("a number");
-    case QJsonValue::String: return QStringLiteral("a string");
-    case QJsonValue::Array: return QStringLiteral("an array");
-    case QJsonValue::Object: return QStringLiteral("an object");
+    //: JSON's null, as it is written in the file
+    case QJsonValue::Null: return {QT_TRANSLATE_NOOP("Issue", "null")};
+    case QJsonValue::Bool: return {QT_TRANSLATE_NOOP("Issue", "a boolean")};
+    case QJsonValue::Double: return {QT_TRANSLATE_NOOP("Issue", "a number")};
+    case QJsonValue::String: return {QT_TRANSLATE_NOOP("Issue", "a string")};
+    case QJsonValue::Array: return {QT_TRANSLATE_NOOP("Issue", "an array")};
+    case QJsonValue::Object: return {QT_TRANSLATE_NOOP("Issue", "an object")};
     case QJsonValue::Undefined: break;
     }
-    return QStringLiteral("nothing");
+    //: what a home file has where a member is missing
+    return {QT_TRANSLATE_NOOP("Issue", "nothing")};
+}
+
+QString describeJsonType(const QJsonValue &v)
+{
+    return QString::fromStdString(jsonType(v).english());
+}
+
+IssueText fileTooLarge(qint64 bytes)
+{
+    return {QT_TRANSLATE_NOOP("Issue", "the file is %1 MiB; home files over %2 MiB are refused"),
+            {musb::issuearg::number(double(bytes) / (1024 * 1024), 1), count(size_t(kMaxHomeFileBytes / (1024 * 1024)))}};
+}
+
+HomeFileReader::Context HomeFileReader::at(const QString &feature, const QString &object)
+{
+    return Context{feature, words(object)};
 }
 
 LoadResult HomeFileReader::read(const QByteArray &json)
@@ -62,26 +83,25 @@ LoadResult HomeFileReader::read(const QByteArray &json)
     m_doc = HomeDocument{};
     m_issues.clear();
     if (json.size() > kMaxHomeFileBytes) {
-        fault(QString(), QStringLiteral("the file is %1 MiB; home files over %2 MiB are refused")
-                             .arg(double(json.size()) / (1024 * 1024), 0, 'f', 1)
-                             .arg(kMaxHomeFileBytes / (1024 * 1024)));
+        fault(QString(), fileTooLarge(json.size()));
         return {std::nullopt, m_issues};
     }
     if (json.trimmed().isEmpty()) {
-        fault(QString(), QStringLiteral("the file is empty; a home file is a GeoJSON FeatureCollection"));
+        fault(QString(), {QT_TRANSLATE_NOOP("Issue", "the file is empty; a home file is a GeoJSON FeatureCollection")});
         return {std::nullopt, m_issues};
     }
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
     if (error.error != QJsonParseError::NoError) {
         const auto [line, column] = lineAndColumn(json, error.offset);
-        fault(QString(), QStringLiteral("not valid JSON: %1 at line %2, column %3")
-                             .arg(error.errorString()).arg(line).arg(column));
+        //: %1 is the JSON parser's own words ("unterminated object")
+        fault(QString(), {QT_TRANSLATE_NOOP("Issue", "not valid JSON: %1 at line %2, column %3"),
+                          {words(error.errorString()), count(size_t(line)), count(size_t(column))}});
         return {std::nullopt, m_issues};
     }
     if (!doc.isObject()) {
-        fault(QString(), QStringLiteral("not a GeoJSON FeatureCollection: the top level is %1, not an object")
-                             .arg(describeJsonType(doc.isArray() ? QJsonValue(doc.array()) : QJsonValue())));
+        fault(QString(), {QT_TRANSLATE_NOOP("Issue", "not a GeoJSON FeatureCollection: the top level is %1, not an object"),
+                          {jsonTypeArg(doc.isArray() ? QJsonValue(doc.array()) : QJsonValue())}});
         return {std::nullopt, m_issues};
     }
     if (!readTop(doc.object()))
@@ -93,26 +113,30 @@ bool HomeFileReader::readTop(const QJsonObject &top)
 {
     const QJsonValue type = top.value(QLatin1String("type"));
     if (type.toString() != QLatin1String("FeatureCollection")) {
-        fault(QStringLiteral("type"), type.isUndefined()
-                  ? QStringLiteral("not a GeoJSON FeatureCollection: the member \"type\" is missing")
-                  : QStringLiteral("not a GeoJSON FeatureCollection: \"type\" is %1").arg(shortValue(type)));
+        fault(QStringLiteral("type"),
+              type.isUndefined()
+                  ? IssueText{QT_TRANSLATE_NOOP("Issue", "not a GeoJSON FeatureCollection: the member \"type\" is missing")}
+                  : IssueText{QT_TRANSLATE_NOOP("Issue", "not a GeoJSON FeatureCollection: \"type\" is %1"),
+                              {shortValueArg(type)}});
         return false;
     }
     const QJsonValue musb = top.value(QLatin1String("musb"));
     if (!musb.isObject()) {
-        fault(QStringLiteral("musb"), musb.isUndefined()
-                  ? QStringLiteral("not a musb home file: the FeatureCollection has no member \"musb\"")
-                  : QStringLiteral("not a musb home file: \"musb\" is %1, not an object").arg(describeJsonType(musb)));
+        fault(QStringLiteral("musb"),
+              musb.isUndefined()
+                  ? IssueText{QT_TRANSLATE_NOOP("Issue", "not a musb home file: the FeatureCollection has no member \"musb\"")}
+                  : IssueText{QT_TRANSLATE_NOOP("Issue", "not a musb home file: \"musb\" is %1, not an object"),
+                              {jsonTypeArg(musb)}});
         return false;
     }
     if (!readMusb(musb.toObject()))
         return false;
     m_doc.extraTop = unknownMembers(top, {"type", "musb", "features", "residents"});
-    const Context c{QStringLiteral("features"), QStringLiteral("the FeatureCollection")};
+    const Context c{QStringLiteral("features"), text({QT_TRANSLATE_NOOP("Issue", "the FeatureCollection")})};
     if (const auto features = array(c, top, "features"))
         readFeatures(*features);
     else if (!top.contains(QLatin1String("features")))
-        fault(QStringLiteral("features"), QStringLiteral("the FeatureCollection has no member \"features\""));
+        fault(QStringLiteral("features"), {QT_TRANSLATE_NOOP("Issue", "the FeatureCollection has no member \"features\"")});
     readResidents(top.value(QLatin1String("residents")));
     return true;
 }
@@ -122,28 +146,30 @@ bool HomeFileReader::readMusb(const QJsonObject &musb)
     const QJsonValue format = musb.value(QLatin1String("format"));
     if (format.toString() != QLatin1String("musb-home")) {
         fault(QStringLiteral("musb.format"),
-              format.isUndefined() ? QStringLiteral("musb.format is missing; it must be \"musb-home\"")
-                                   : QStringLiteral("musb.format is %1; it must be \"musb-home\"").arg(shortValue(format)));
+              format.isUndefined()
+                  ? IssueText{QT_TRANSLATE_NOOP("Issue", "musb.format is missing; it must be \"musb-home\"")}
+                  : IssueText{QT_TRANSLATE_NOOP("Issue", "musb.format is %1; it must be \"musb-home\""), {shortValueArg(format)}});
         return false;
     }
     const QJsonValue version = musb.value(QLatin1String("version"));
     if (!version.isDouble() || version.toDouble() != 1) {
         fault(QStringLiteral("musb.version"),
-              version.isUndefined() ? QStringLiteral("musb.version is missing; this program reads version 1")
-                                    : QStringLiteral("musb.version %1 is not supported; this program reads version 1")
-                                          .arg(shortValue(version)));
+              version.isUndefined()
+                  ? IssueText{QT_TRANSLATE_NOOP("Issue", "musb.version is missing; this program reads version 1")}
+                  : IssueText{QT_TRANSLATE_NOOP("Issue", "musb.version %1 is not supported; this program reads version 1"),
+                              {shortValueArg(version)}});
         return false;
     }
-    if (const auto name = string({QStringLiteral("musb.name"), QStringLiteral("musb")}, musb, "name"))
+    if (const auto name = string(at(QStringLiteral("musb.name"), QStringLiteral("musb")), musb, "name"))
         m_doc.home.name = name->toStdString();
     readClasses(musb.value(QLatin1String("room_classes")));
-    if (const auto w = number({QStringLiteral("musb.own_room_weight"), QStringLiteral("musb")}, musb, "own_room_weight"))
+    if (const auto w = number(at(QStringLiteral("musb.own_room_weight"), QStringLiteral("musb")), musb, "own_room_weight"))
         m_doc.home.ownRoomWeight = *w;
-    if (const auto robot = object({QStringLiteral("musb.robot"), QStringLiteral("musb")}, musb, "robot"))
+    if (const auto robot = object(at(QStringLiteral("musb.robot"), QStringLiteral("musb")), musb, "robot"))
         readRobot(*robot);
-    if (const auto params = object({QStringLiteral("musb.parameters"), QStringLiteral("musb")}, musb, "parameters"))
+    if (const auto params = object(at(QStringLiteral("musb.parameters"), QStringLiteral("musb")), musb, "parameters"))
         readParameters(*params);
-    if (const auto map = string({QStringLiteral("musb.map"), QStringLiteral("musb")}, musb, "map"))
+    if (const auto map = string(at(QStringLiteral("musb.map"), QStringLiteral("musb")), musb, "map"))
         m_doc.mapPath = *map;
     readLevels(musb.value(QLatin1String("levels")));
     m_doc.extraMusb = unknownMembers(musb, {"format", "version", "name", "room_classes", "own_room_weight",
@@ -155,36 +181,37 @@ void HomeFileReader::readIdentified(const QJsonValue &value, const QString &memb
                                     const IdentifiedReader &read)
 {
     if (!value.isArray()) {
-        fault(member, QStringLiteral("%1 must be %2, not %3").arg(member, QLatin1String(what), describeJsonType(value)));
+        fault(member, {QT_TRANSLATE_NOOP("Issue", "%1 must be %2, not %3"), {words(member), text({what}), jsonTypeArg(value)}});
         return;
     }
     const QJsonArray items = value.toArray();
     for (qsizetype i = 0; i < items.size(); ++i) {
         const QString path = QStringLiteral("%1[%2]").arg(member).arg(i);
         if (!items[i].isObject()) {
-            fault(path, QStringLiteral("%1 must be an object, not %2").arg(path, describeJsonType(items[i])));
+            fault(path, {QT_TRANSLATE_NOOP("Issue", "%1 must be an object, not %2"), {words(path), jsonTypeArg(items[i])}});
             continue;
         }
         const QJsonObject o = items[i].toObject();
-        const auto id = string({path, path}, o, "id");
+        const auto id = string(at(path, path), o, "id");
         if (!id || id->isEmpty()) {
             if (!o.contains(QLatin1String("id")))
-                fault(path, QStringLiteral("%1 has no \"id\"").arg(path));
+                fault(path, {QT_TRANSLATE_NOOP("Issue", "%1 has no \"id\""), {words(path)}});
             else if (id)
-                fault(path, QStringLiteral("%1 has an empty \"id\"").arg(path));
+                fault(path, {QT_TRANSLATE_NOOP("Issue", "%1 has an empty \"id\""), {words(path)}});
             continue;
         }
-        read(*id, o, Context{*id, QStringLiteral("%1 %2").arg(QLatin1String(noun), quote(*id))});
+        read(*id, o, Context{*id, text({noun, {quotedId(*id)}})});
     }
 }
 
 void HomeFileReader::readClasses(const QJsonValue &value)
 {
     if (value.isUndefined()) {
-        fault(QStringLiteral("musb.room_classes"), QStringLiteral("musb.room_classes is missing"));
+        fault(QStringLiteral("musb.room_classes"), {QT_TRANSLATE_NOOP("Issue", "musb.room_classes is missing")});
         return;
     }
-    readIdentified(value, QStringLiteral("musb.room_classes"), "an array", "room class",
+    readIdentified(value, QStringLiteral("musb.room_classes"), QT_TRANSLATE_NOOP("Issue", "an array"),
+                   QT_TRANSLATE_NOOP("Issue", "room class %1"),
                    [this](const QString &id, const QJsonObject &o, const Context &c) {
         RoomClass rc;
         rc.id = id.toStdString();
@@ -206,7 +233,7 @@ void HomeFileReader::readClasses(const QJsonValue &value)
 void HomeFileReader::readRobot(const QJsonObject &robot)
 {
     const auto member = [](const char *key) {
-        return Context{QStringLiteral("musb.robot.") + QLatin1String(key), QStringLiteral("musb.robot")};
+        return at(QStringLiteral("musb.robot.") + QLatin1String(key), QStringLiteral("musb.robot"));
     };
     if (const auto v = number(member("speed"), robot, "speed"))
         m_doc.home.params.robotSpeed = *v;
@@ -227,14 +254,15 @@ void HomeFileReader::readParameters(const QJsonObject &params)
         {"search_detect_prob", &p.searchDetectProb}, {"dwell_minutes", &p.dwellMinutes},
     };
     const auto member = [](const char *key) {
-        return Context{QStringLiteral("musb.parameters.") + QLatin1String(key), QStringLiteral("musb.parameters")};
+        return at(QStringLiteral("musb.parameters.") + QLatin1String(key), QStringLiteral("musb.parameters"));
     };
     for (const auto &[key, target] : numbers)
         if (const auto v = number(member(key), params, key))
             *target = *v;
     if (const auto v = number(member("cooldown"), params, "cooldown")) {
         if (*v != std::trunc(*v) || std::abs(*v) > 1e6)
-            fault(member("cooldown"), QStringLiteral("\"cooldown\" must be a whole number, not %1").arg(*v));
+            fault(member("cooldown"), {QT_TRANSLATE_NOOP("Issue", "\"cooldown\" must be a whole number, not %1"),
+                                       {words(QStringLiteral("%1").arg(*v))}}); // the number as the file has it
         else
             p.cooldown = static_cast<int>(*v);
     }
@@ -250,8 +278,8 @@ void HomeFileReader::readFeatures(const QJsonArray &features)
     for (qsizetype i = 0; i < features.size(); ++i) {
         if (!features[i].isObject()) {
             const QString path = QStringLiteral("features[%1]").arg(i);
-            fault(path, QStringLiteral("%1 must be a GeoJSON Feature object, not %2")
-                            .arg(path, describeJsonType(features[i])));
+            fault(path, {QT_TRANSLATE_NOOP("Issue", "%1 must be a GeoJSON Feature object, not %2"),
+                         {words(path), jsonTypeArg(features[i])}});
             continue;
         }
         readFeature(features[i].toObject(), i);
@@ -268,18 +296,21 @@ void HomeFileReader::readFeature(const QJsonObject &feature, qsizetype index)
     else if (idValue.isDouble() && idValue.toDouble() == std::trunc(idValue.toDouble()))
         id = QString::number(idValue.toInteger()); // GeoJSON allows numeric ids
     if (id.isEmpty()) {
-        fault(path, idValue.isUndefined() ? QStringLiteral("%1 has no \"id\"; every region and doorway needs one").arg(path)
-                                          : QStringLiteral("%1 has the id %2; an id must be a non-empty string")
-                                                .arg(path, shortValue(idValue)));
+        fault(path, idValue.isUndefined()
+                        ? IssueText{QT_TRANSLATE_NOOP("Issue", "%1 has no \"id\"; every region and doorway needs one"),
+                                    {words(path)}}
+                        : IssueText{QT_TRANSLATE_NOOP("Issue", "%1 has the id %2; an id must be a non-empty string"),
+                                    {words(path), shortValueArg(idValue)}});
         return;
     }
     const QJsonValue type = feature.value(QLatin1String("type"));
     if (type.toString() != QLatin1String("Feature"))
-        fault(id, QStringLiteral("feature %1: \"type\" must be \"Feature\", not %2").arg(quote(id), shortValue(type)));
+        fault(id, {QT_TRANSLATE_NOOP("Issue", "feature %1: \"type\" must be \"Feature\", not %2"),
+                   {quotedId(id), shortValueArg(type)}});
     const QJsonValue propsValue = feature.value(QLatin1String("properties"));
     if (!propsValue.isObject()) {
-        fault(id, QStringLiteral("feature %1 has %2 as \"properties\"; it needs an object with \"kind\"")
-                      .arg(quote(id), propsValue.isUndefined() ? QStringLiteral("nothing") : describeJsonType(propsValue)));
+        fault(id, {QT_TRANSLATE_NOOP("Issue", "feature %1 has %2 as \"properties\"; it needs an object with \"kind\""),
+                   {quotedId(id), jsonTypeArg(propsValue)}}); // "nothing" when it is missing
         return;
     }
     const QJsonObject props = propsValue.toObject();
@@ -293,17 +324,18 @@ void HomeFileReader::readFeature(const QJsonObject &feature, qsizetype index)
     else if (kind.toString() == QLatin1String("stairs"))
         readConnector(id, feature, props, Connector::Kind::Stairs);
     else if (kind.isUndefined())
-        fault(id, QStringLiteral("feature %1 has no \"kind\"; it must be \"region\", \"doorway\", \"lift\" or \"stairs\"")
-                      .arg(quote(id)));
+        fault(id, {QT_TRANSLATE_NOOP("Issue",
+                                     "feature %1 has no \"kind\"; it must be \"region\", \"doorway\", \"lift\" or \"stairs\""),
+                   {quotedId(id)}});
     else
-        fault(id, QStringLiteral("feature %1 has the unknown kind %2; it must be \"region\", \"doorway\", \"lift\" or "
-                                 "\"stairs\"")
-                      .arg(quote(id), shortValue(kind)));
+        fault(id, {QT_TRANSLATE_NOOP("Issue", "feature %1 has the unknown kind %2; it must be \"region\", \"doorway\", "
+                                              "\"lift\" or \"stairs\""),
+                   {quotedId(id), shortValueArg(kind)}});
 }
 
 void HomeFileReader::readRegion(const QString &id, const QJsonObject &feature, const QJsonObject &props)
 {
-    const Context c{id, QStringLiteral("region %1").arg(quote(id))};
+    const Context c{id, text({QT_TRANSLATE_NOOP("Issue", "region %1"), {quotedId(id)}})};
     Region r;
     r.id = id.toStdString();
     if (const auto name = string(c, props, "name"))
@@ -314,7 +346,7 @@ void HomeFileReader::readRegion(const QString &id, const QJsonObject &feature, c
         r.level = level->toStdString();
     if (const auto allowed = boolean(c, props, "robot_allowed"))
         r.robotAllowed = *allowed;
-    readWindows(QStringLiteral("region"), "robot_quiet", r.id, props.value(QLatin1String("robot_quiet")), m_doc.extraQuiet,
+    readWindows(QT_TRANSLATE_NOOP("Issue", "region %1"), "robot_quiet", r.id, props.value(QLatin1String("robot_quiet")), m_doc.extraQuiet,
                 r.robotQuiet);
     if (const auto geometry = object(c, feature, "geometry")) {
         if (auto polygon = readPolygon(c, *geometry))
@@ -331,7 +363,7 @@ void HomeFileReader::readRegion(const QString &id, const QJsonObject &feature, c
 
 void HomeFileReader::readDoorway(const QString &id, const QJsonObject &feature, const QJsonObject &props)
 {
-    const Context c{id, QStringLiteral("doorway %1").arg(quote(id))};
+    const Context c{id, text({QT_TRANSLATE_NOOP("Issue", "doorway %1"), {quotedId(id)}})};
     Doorway d;
     d.id = id.toStdString();
     // Without readable geometry the ends are NaN (Point does not initialise itself), so that
@@ -343,7 +375,7 @@ void HomeFileReader::readDoorway(const QString &id, const QJsonObject &feature, 
             d.between[0] = between->at(0).toString().toStdString();
             d.between[1] = between->at(1).toString().toStdString();
         } else {
-            fault(c, QStringLiteral("\"between\" must list exactly two region ids"));
+            fault(c, {QT_TRANSLATE_NOOP("Issue", "\"between\" must list exactly two region ids")});
         }
     } // a missing "between" is validate()'s to report
     if (const auto closed = boolean(c, props, "closed"))
@@ -368,37 +400,39 @@ std::optional<Polygon> HomeFileReader::readPolygon(const Context &c, const QJson
 {
     const QString type = geometry.value(QLatin1String("type")).toString();
     if (type != QLatin1String("Polygon")) {
-        fault(c, QStringLiteral("the geometry must be a Polygon, not %1")
-                     .arg(type.isEmpty() ? describeJsonType(geometry.value(QLatin1String("type"))) : quote(type)));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the geometry must be a Polygon, not %1"),
+                  {type.isEmpty() ? jsonTypeArg(geometry.value(QLatin1String("type"))) : words(quote(type))}});
         return std::nullopt;
     }
     const QJsonValue coordinates = geometry.value(QLatin1String("coordinates"));
     if (!coordinates.isArray() || coordinates.toArray().isEmpty() || !coordinates.toArray().at(0).isArray()) {
-        fault(c, QStringLiteral("the Polygon's \"coordinates\" must be an array of rings, each an array of [x, y]"));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the Polygon's \"coordinates\" must be an array of rings, each an array of [x, y]")});
         return std::nullopt;
     }
     const QJsonArray rings = coordinates.toArray();
     if (rings.size() > 1)
-        fault(c, (rings.size() == 2 ? QStringLiteral("the polygon has a hole")
-                                    : QStringLiteral("the polygon has %1 holes").arg(rings.size() - 1))
-                     + QStringLiteral("; holes are not supported in version 1"));
+        fault(c, rings.size() == 2
+                     ? IssueText{QT_TRANSLATE_NOOP("Issue", "the polygon has a hole; holes are not supported in version 1")}
+                     : IssueText{QT_TRANSLATE_NOOP("Issue", "the polygon has %1 holes; holes are not supported in version 1"),
+                                 {count(size_t(rings.size() - 1))}});
     const QJsonArray outer = rings.at(0).toArray();
     if (outer.size() > qsizetype(kMaxPolygonVertices) + 1) { // the ring repeats its first position
-        fault(c, QStringLiteral("the outer ring has %1 positions; a region may have at most %2 corners")
-                     .arg(outer.size()).arg(kMaxPolygonVertices));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the outer ring has %1 positions; a region may have at most %2 corners"),
+                  {count(size_t(outer.size())), count(kMaxPolygonVertices)}});
         return std::nullopt;
     }
     Polygon polygon;
     bool complete = true;
     for (qsizetype i = 0; i < outer.size(); ++i) {
-        if (const auto p = readPosition(c, outer[i], QStringLiteral("position %1 of the outer ring").arg(i + 1)))
+        if (const auto p = readPosition(c, outer[i], {QT_TRANSLATE_NOOP("Issue", "position %1 of the outer ring"),
+                                                      {count(size_t(i + 1))}}))
             polygon.outer().push_back(*p);
         else
             complete = false;
     }
     if (outer.size() < 4) {
-        fault(c, QStringLiteral("the outer ring has %1 positions; a ring needs at least 4 (the first repeated last)")
-                     .arg(outer.size()));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the outer ring has %1 positions; a ring needs at least 4 (the first repeated last)"),
+                  {count(size_t(outer.size()))}});
         return std::nullopt;
     }
     if (!complete)
@@ -411,55 +445,57 @@ std::optional<std::pair<Point, Point>> HomeFileReader::readSegment(const Context
 {
     const QString type = geometry.value(QLatin1String("type")).toString();
     if (type != QLatin1String("LineString")) {
-        fault(c, QStringLiteral("the geometry must be a LineString of 2 positions, not %1")
-                     .arg(type.isEmpty() ? describeJsonType(geometry.value(QLatin1String("type"))) : quote(type)));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the geometry must be a LineString of 2 positions, not %1"),
+                  {type.isEmpty() ? jsonTypeArg(geometry.value(QLatin1String("type"))) : words(quote(type))}});
         return std::nullopt;
     }
     const QJsonValue coordinates = geometry.value(QLatin1String("coordinates"));
     if (!coordinates.isArray() || coordinates.toArray().size() != 2) {
-        fault(c, QStringLiteral("the LineString must have exactly 2 positions, not %1")
-                     .arg(coordinates.isArray() ? QString::number(coordinates.toArray().size())
-                                                : describeJsonType(coordinates)));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "the LineString must have exactly 2 positions, not %1"),
+                  {coordinates.isArray() ? count(size_t(coordinates.toArray().size())) : jsonTypeArg(coordinates)}});
         return std::nullopt;
     }
     const QJsonArray line = coordinates.toArray();
-    const auto a = readPosition(c, line[0], QStringLiteral("position 1 of the LineString"));
-    const auto b = readPosition(c, line[1], QStringLiteral("position 2 of the LineString"));
+    const auto a = readPosition(c, line[0], {QT_TRANSLATE_NOOP("Issue", "position 1 of the LineString")});
+    const auto b = readPosition(c, line[1], {QT_TRANSLATE_NOOP("Issue", "position 2 of the LineString")});
     if (!a || !b)
         return std::nullopt;
     return std::pair{*a, *b};
 }
 
-std::optional<Point> HomeFileReader::readPosition(const Context &c, const QJsonValue &v, const QString &what)
+std::optional<Point> HomeFileReader::readPosition(const Context &c, const QJsonValue &v, const IssueText &what)
 {
     // RFC 7946 allows a third (altitude) value; a floor is planar, so it is ignored.
     const QJsonArray a = v.toArray();
     if (!v.isArray() || a.size() < 2 || !a[0].isDouble() || !a[1].isDouble()) {
-        fault(c, QStringLiteral("%1 must be [x, y] with two numbers, not %2")
-                     .arg(what, v.isArray() ? QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact))
-                                            : describeJsonType(v)));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "%1 must be [x, y] with two numbers, not %2"),
+                  {text(what), v.isArray() ? words(QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact)))
+                                           : jsonTypeArg(v)}});
         return std::nullopt;
     }
     return Point(fileCoordinate(a[0].toDouble()), fileCoordinate(a[1].toDouble()));
 }
 
-void HomeFileReader::readWindows(const QString &owner, const char *member, const std::string &ownerId,
+void HomeFileReader::readWindows(const char *owner, const char *member, const std::string &ownerId,
                                  const QJsonValue &value, QHash<QString, QJsonObject> &extras,
                                  std::vector<TimeWindow> &windows)
 {
     const QString id = q(ownerId);
     if (value.isUndefined())
         return;
+    const IssueArg ownerArg = text({owner, {quotedId(id)}});
     if (!value.isArray()) {
-        fault(id, QStringLiteral("%1 %2: \"%3\" must be an array of {\"start\", \"end\"}, not %4")
-                      .arg(owner, quote(id), QLatin1String(member), describeJsonType(value)));
+        fault(Context{id, ownerArg}, {QT_TRANSLATE_NOOP("Issue", "\"%1\" must be an array of {\"start\", \"end\"}, not %2"),
+                                      {words(QLatin1String(member)), jsonTypeArg(value)}});
         return;
     }
     const QJsonArray items = value.toArray();
     for (qsizetype i = 0; i < items.size(); ++i) {
-        const Context c{id, QStringLiteral("%1 %2, %3 window %4").arg(owner, quote(id), QLatin1String(member)).arg(i + 1)};
+        //: %1 is a region or a lift, %2 the member of the file ("robot_quiet"), %3 the window's number
+        const Context c{id, text({QT_TRANSLATE_NOOP("Issue", "%1, %2 window %3"),
+                                  {ownerArg, words(QLatin1String(member)), count(size_t(i + 1))}})};
         if (!items[i].isObject()) {
-            fault(c, QStringLiteral("must be an object {\"start\", \"end\"}, not %1").arg(describeJsonType(items[i])));
+            fault(c, {QT_TRANSLATE_NOOP("Issue", "must be an object {\"start\", \"end\"}, not %1"), {jsonTypeArg(items[i])}});
             continue;
         }
         const QJsonObject o = items[i].toObject();
@@ -477,14 +513,15 @@ void HomeFileReader::readResidents(const QJsonValue &value)
     if (value.isUndefined())
         return;
     if (!value.isArray()) {
-        fault(QStringLiteral("residents"), QStringLiteral("\"residents\" must be an array, not %1").arg(describeJsonType(value)));
+        fault(QStringLiteral("residents"),
+              {QT_TRANSLATE_NOOP("Issue", "\"residents\" must be an array, not %1"), {jsonTypeArg(value)}});
         return;
     }
     const QJsonArray residents = value.toArray();
     for (qsizetype i = 0; i < residents.size(); ++i) {
         if (!residents[i].isObject()) {
             const QString path = QStringLiteral("residents[%1]").arg(i);
-            fault(path, QStringLiteral("%1 must be an object, not %2").arg(path, describeJsonType(residents[i])));
+            fault(path, {QT_TRANSLATE_NOOP("Issue", "%1 must be an object, not %2"), {words(path), jsonTypeArg(residents[i])}});
             continue;
         }
         readResident(residents[i].toObject(), i);
@@ -494,15 +531,15 @@ void HomeFileReader::readResidents(const QJsonValue &value)
 void HomeFileReader::readResident(const QJsonObject &o, qsizetype index)
 {
     const QString path = QStringLiteral("residents[%1]").arg(index);
-    const auto id = string({path, path}, o, "id");
+    const auto id = string(at(path, path), o, "id");
     if (!id || id->isEmpty()) {
         if (!id && !o.contains(QLatin1String("id")))
-            fault(path, QStringLiteral("%1 has no \"id\"").arg(path));
+            fault(path, {QT_TRANSLATE_NOOP("Issue", "%1 has no \"id\""), {words(path)}});
         else if (id)
-            fault(path, QStringLiteral("%1 has an empty \"id\"").arg(path));
+            fault(path, {QT_TRANSLATE_NOOP("Issue", "%1 has an empty \"id\""), {words(path)}});
         return;
     }
-    const Context c{*id, QStringLiteral("resident %1").arg(quote(*id))};
+    const Context c{*id, text({QT_TRANSLATE_NOOP("Issue", "resident %1"), {quotedId(*id)}})};
     Resident p;
     p.id = id->toStdString();
     if (const auto name = string(c, o, "name"))
@@ -518,8 +555,8 @@ void HomeFileReader::readResident(const QJsonObject &o, qsizetype index)
             if (schedule->at(i).isObject())
                 readScheduleItem(p, schedule->at(i).toObject(), i);
             else
-                fault(c, QStringLiteral("schedule item %1 must be an object, not %2")
-                             .arg(i + 1).arg(describeJsonType(schedule->at(i))));
+                fault(c, {QT_TRANSLATE_NOOP("Issue", "schedule item %1 must be an object, not %2"),
+                          {count(size_t(i + 1)), jsonTypeArg(schedule->at(i))}});
         }
     }
     if (const auto absent = array(c, o, "absent")) {
@@ -527,8 +564,8 @@ void HomeFileReader::readResident(const QJsonObject &o, qsizetype index)
             if (absent->at(i).isObject())
                 readAbsence(p, absent->at(i).toObject(), i);
             else
-                fault(c, QStringLiteral("absence %1 must be an object, not %2")
-                             .arg(i + 1).arg(describeJsonType(absent->at(i))));
+                fault(c, {QT_TRANSLATE_NOOP("Issue", "absence %1 must be an object, not %2"),
+                          {count(size_t(i + 1)), jsonTypeArg(absent->at(i))}});
         }
     }
     keep(m_doc.extraResident, *id, unknownMembers(o, {"id", "name", "room", "speed", "stairs", "schedule", "absent"}));
@@ -538,9 +575,12 @@ void HomeFileReader::readResident(const QJsonObject &o, qsizetype index)
 void HomeFileReader::readScheduleItem(Resident &p, const QJsonObject &o, qsizetype index)
 {
     const QString title = o.value(QLatin1String("title")).toString();
-    const Context c{q(p.id), QStringLiteral("resident %1, schedule item %2%3")
-                                 .arg(quote(q(p.id))).arg(index + 1)
-                                 .arg(title.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(title))};
+    const IssueArg resident = quotedId(q(p.id));
+    const Context c{q(p.id), title.isEmpty()
+                                 ? text({QT_TRANSLATE_NOOP("Issue", "resident %1, schedule item %2"),
+                                         {resident, count(size_t(index + 1))}})
+                                 : text({QT_TRANSLATE_NOOP("Issue", "resident %1, schedule item %2 (%3)"),
+                                         {resident, count(size_t(index + 1)), words(title)}})};
     ScheduleItem item;
     const auto start = time(c, o, "start", true);
     const auto end = time(c, o, "end", true);
@@ -556,13 +596,14 @@ void HomeFileReader::readScheduleItem(Resident &p, const QJsonObject &o, qsizety
             if (day)
                 item.days.push_back(*day);
             else
-                fault(c, QStringLiteral("%1 is not a weekday; use \"mon\", \"tue\", \"wed\", \"thu\", \"fri\", \"sat\" or \"sun\"")
-                             .arg(shortValue(d)));
+                fault(c, {QT_TRANSLATE_NOOP("Issue", "%1 is not a weekday; use \"mon\", \"tue\", \"wed\", \"thu\", \"fri\", "
+                                                     "\"sat\" or \"sun\""),
+                          {shortValueArg(d)}});
         }
     }
     item.date = date(c, o, "date", false);
     if (o.contains(QLatin1String("days")) && o.contains(QLatin1String("date")))
-        fault(c, QStringLiteral("has both \"days\" and \"date\"; an item recurs on weekdays or falls on one date"));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "has both \"days\" and \"date\"; an item recurs on weekdays or falls on one date")});
     if (!start || !end)
         return; // without its times the item cannot be placed in the day
     item.start = *start;
@@ -574,7 +615,8 @@ void HomeFileReader::readScheduleItem(Resident &p, const QJsonObject &o, qsizety
 
 void HomeFileReader::readAbsence(Resident &p, const QJsonObject &o, qsizetype index)
 {
-    const Context c{q(p.id), QStringLiteral("resident %1, absence %2").arg(quote(q(p.id))).arg(index + 1)};
+    const Context c{q(p.id), text({QT_TRANSLATE_NOOP("Issue", "resident %1, absence %2"),
+                                   {quotedId(q(p.id)), count(size_t(index + 1))}})};
     const auto from = date(c, o, "from", true);
     const auto to = date(c, o, "to", true);
     Absence a;
@@ -595,7 +637,7 @@ std::optional<QString> HomeFileReader::string(const Context &c, const QJsonObjec
     if (v.isUndefined())
         return std::nullopt;
     if (!v.isString()) {
-        wrongType(c, key, "a string", v);
+        wrongType(c, key, QT_TRANSLATE_NOOP("Issue", "a string"), v);
         return std::nullopt;
     }
     return v.toString();
@@ -607,7 +649,7 @@ std::optional<double> HomeFileReader::number(const Context &c, const QJsonObject
     if (v.isUndefined())
         return std::nullopt;
     if (!v.isDouble()) {
-        wrongType(c, key, "a number", v);
+        wrongType(c, key, QT_TRANSLATE_NOOP("Issue", "a number"), v);
         return std::nullopt;
     }
     return v.toDouble();
@@ -619,7 +661,7 @@ std::optional<bool> HomeFileReader::boolean(const Context &c, const QJsonObject 
     if (v.isUndefined())
         return std::nullopt;
     if (!v.isBool()) {
-        wrongType(c, key, "true or false", v);
+        wrongType(c, key, QT_TRANSLATE_NOOP("Issue", "true or false"), v);
         return std::nullopt;
     }
     return v.toBool();
@@ -631,7 +673,7 @@ std::optional<QJsonArray> HomeFileReader::array(const Context &c, const QJsonObj
     if (v.isUndefined())
         return std::nullopt;
     if (!v.isArray()) {
-        wrongType(c, key, "an array", v);
+        wrongType(c, key, QT_TRANSLATE_NOOP("Issue", "an array"), v);
         return std::nullopt;
     }
     return v.toArray();
@@ -643,7 +685,7 @@ std::optional<QJsonObject> HomeFileReader::object(const Context &c, const QJsonO
     if (v.isUndefined())
         return std::nullopt;
     if (!v.isObject()) {
-        wrongType(c, key, "an object", v);
+        wrongType(c, key, QT_TRANSLATE_NOOP("Issue", "an object"), v);
         return std::nullopt;
     }
     return v.toObject();
@@ -659,8 +701,8 @@ std::optional<Seconds> HomeFileReader::time(const Context &c, const QJsonObject 
     }
     const auto t = v.isString() ? parseTimeOfDay(v.toString().toStdString()) : std::nullopt;
     if (!t)
-        fault(c, QStringLiteral("\"%1\" is %2; a time is \"HH:MM\" or \"HH:MM:SS\" between 00:00 and 24:00")
-                     .arg(QLatin1String(key), shortValue(v)));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "\"%1\" is %2; a time is \"HH:MM\" or \"HH:MM:SS\" between 00:00 and 24:00"),
+                  {words(QLatin1String(key)), shortValueArg(v)}});
     return t;
 }
 
@@ -674,32 +716,40 @@ std::optional<Date> HomeFileReader::date(const Context &c, const QJsonObject &o,
     }
     const auto d = v.isString() ? Date::parse(v.toString().toStdString()) : std::nullopt;
     if (!d)
-        fault(c, QStringLiteral("\"%1\" is %2; a date is \"YYYY-MM-DD\" and must exist in the calendar")
-                     .arg(QLatin1String(key), shortValue(v)));
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "\"%1\" is %2; a date is \"YYYY-MM-DD\" and must exist in the calendar"),
+                  {words(QLatin1String(key)), shortValueArg(v)}});
     return d;
 }
 
 void HomeFileReader::missing(const Context &c, const char *key)
 {
-    fault(c, QStringLiteral("\"%1\" is missing").arg(QLatin1String(key)));
+    fault(c, {QT_TRANSLATE_NOOP("Issue", "\"%1\" is missing"), {words(QLatin1String(key))}});
 }
 
 void HomeFileReader::wrongType(const Context &c, const char *key, const char *expected, const QJsonValue &v)
 {
-    fault(c, QStringLiteral("\"%1\" must be %2, not %3")
-                 .arg(QLatin1String(key), QLatin1String(expected),
-                      v.isString() || v.isDouble() || v.isBool() ? describeJsonType(v) + QLatin1Char(' ') + shortValue(v)
-                                                                  : describeJsonType(v)));
+    if (v.isString() || v.isDouble() || v.isBool())
+        //: %3 is the type the file has and %4 its value: "a string "1""
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "\"%1\" must be %2, not %3 %4"),
+                  {words(QLatin1String(key)), text({expected}), jsonTypeArg(v), words(shortValue(v))}});
+    else
+        fault(c, {QT_TRANSLATE_NOOP("Issue", "\"%1\" must be %2, not %3"),
+                  {words(QLatin1String(key)), text({expected}), jsonTypeArg(v)}});
 }
 
-void HomeFileReader::fault(const QString &feature, const QString &message)
+void HomeFileReader::fault(const QString &feature, IssueText message)
 {
-    m_issues.push_back(Issue::error(feature.toStdString(), message.toStdString()));
+    m_issues.push_back(Issue::error(feature.toStdString(), std::move(message)));
 }
 
-void HomeFileReader::fault(const Context &c, const QString &message)
+void HomeFileReader::fault(const Context &c, IssueText message)
 {
-    fault(c.feature, c.object.isEmpty() ? message : c.object + QStringLiteral(": ") + message);
+    if (c.object.kind == IssueArg::Kind::Words && c.object.value.empty()) {
+        fault(c.feature, std::move(message));
+        return;
+    }
+    //: a fault after the part of the home file it is in: "region "hall": …"
+    fault(c.feature, {QT_TRANSLATE_NOOP("Issue", "%1: %2"), {c.object, text(std::move(message))}});
 }
 
 } // namespace musb::doc

@@ -6,11 +6,21 @@
 #include <QJsonValue>
 #include <QString>
 
+#include "model/issuetext.h"
+
 #include <initializer_list>
 
 namespace musb::doc {
 
 QString describeJsonType(const QJsonValue &v);
+/// describeJsonType() as a template: "a string", "a number", … in the studio's language.
+musb::IssueText jsonType(const QJsonValue &v);
+
+/// Text for an issue's template as it is: a value, id or member name copied from the file.
+inline musb::IssueArg words(const QString &s) { return musb::issuearg::words(s.toStdString()); }
+/// A feature's id in quotes (the studio shows its name).
+inline musb::IssueArg quotedId(const QString &id) { return musb::issuearg::quoted(id.toStdString()); }
+inline musb::IssueArg jsonTypeArg(const QJsonValue &v) { return musb::issuearg::text(jsonType(v)); }
 
 inline QString quote(const QString &s) { return QLatin1Char('"') + s + QLatin1Char('"'); }
 
@@ -42,6 +52,12 @@ inline QString shortValue(const QJsonValue &v)
     if (v.isBool())
         return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     return describeJsonType(v);
+}
+
+/// shortValue() for an issue's template: the value as the file has it, or its type in words.
+inline musb::IssueArg shortValueArg(const QJsonValue &v)
+{
+    return v.isString() || v.isDouble() || v.isBool() ? words(shortValue(v)) : jsonTypeArg(v);
 }
 
 } // namespace musb::doc
