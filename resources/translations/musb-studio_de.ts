@@ -20,7 +20,9 @@
     <name>Issue</name>
     <message>
         <source>%1: %2</source>
-        <extracomment>a problem after the name of the feature it is about</extracomment>
+        <extracomment>a fault after the part of the home file it is in: &quot;region &quot;hall&quot;: …&quot;
+----------
+a problem after the name of the feature it is about</extracomment>
         <translation>%1: %2</translation>
     </message>
     <message>
@@ -586,6 +588,342 @@
     <message>
         <source>%1&apos;s speed</source>
         <translation>Die Gehgeschwindigkeit von %1</translation>
+    </message>
+    <message>
+        <source>cannot read the home file: it is a folder</source>
+        <translation>die Einrichtungsdatei kann nicht gelesen werden: sie ist ein Ordner</translation>
+    </message>
+    <message>
+        <source>cannot read the home file: %1</source>
+        <extracomment>%1 is the system&apos;s reason (&quot;No such file or directory&quot;)</extracomment>
+        <translation>die Einrichtungsdatei kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>an array of levels</source>
+        <translation>eine Liste von Etagen</translation>
+    </message>
+    <message>
+        <source>level %1</source>
+        <translation>Etage %1</translation>
+    </message>
+    <message>
+        <source>lift %1</source>
+        <translation>Aufzug %1</translation>
+    </message>
+    <message>
+        <source>stairs %1</source>
+        <translation>Treppe %1</translation>
+    </message>
+    <message>
+        <source>the geometry has %1 positions for %2 stops; it needs one door per stop, in the order of &quot;stops&quot;</source>
+        <translation>die Geometrie hat %1 Positionen für %2 Haltepunkte; nötig ist eine Tür je Haltepunkt, in der Reihenfolge von „stops“</translation>
+    </message>
+    <message>
+        <source>%1, stop %2</source>
+        <extracomment>%1 is a lift or stairs, %2 the stop&apos;s number</extracomment>
+        <translation>%1, Haltepunkt %2</translation>
+    </message>
+    <message>
+        <source>must be an object {&quot;level&quot;, &quot;region&quot;}, not %1</source>
+        <translation>muss ein Objekt {&quot;level&quot;, &quot;region&quot;} sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>the geometry must be %1, not %2</source>
+        <translation>die Geometrie muss %1 sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>a MultiPoint of the stops&apos; doors</source>
+        <translation>ein MultiPoint der Türen der Haltepunkte</translation>
+    </message>
+    <message>
+        <source>a LineString or MultiPoint of the two ends</source>
+        <translation>ein LineString oder MultiPoint der beiden Enden</translation>
+    </message>
+    <message>
+        <source>the %1&apos;s &quot;coordinates&quot; must be an array of [x, y], not %2</source>
+        <extracomment>%1 is the geometry&apos;s GeoJSON type: MultiPoint or LineString</extracomment>
+        <translation>die „coordinates“ des %1 müssen eine Liste von [x, y] sein, sind aber %2</translation>
+    </message>
+    <message>
+        <source>position %1 of the %2</source>
+        <translation>Position %1 des %2</translation>
+    </message>
+    <message>
+        <source>null</source>
+        <extracomment>JSON&apos;s null, as it is written in the file</extracomment>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>a boolean</source>
+        <translation>ein Wahrheitswert</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>ein Text</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>eine Liste</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <extracomment>what a home file has where a member is missing</extracomment>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>the file is %1 MiB; home files over %2 MiB are refused</source>
+        <translation>die Datei ist %1 MiB groß; Einrichtungsdateien über %2 MiB werden abgelehnt</translation>
+    </message>
+    <message>
+        <source>the file is empty; a home file is a GeoJSON FeatureCollection</source>
+        <translation>die Datei ist leer; eine Einrichtungsdatei ist eine GeoJSON-FeatureCollection</translation>
+    </message>
+    <message>
+        <source>not valid JSON: %1 at line %2, column %3</source>
+        <extracomment>%1 is the JSON parser&apos;s own words (&quot;unterminated object&quot;)</extracomment>
+        <translation>kein gültiges JSON: %1 in Zeile %2, Spalte %3</translation>
+    </message>
+    <message>
+        <source>not a GeoJSON FeatureCollection: the top level is %1, not an object</source>
+        <translation>keine GeoJSON-FeatureCollection: die oberste Ebene ist %1, kein Objekt</translation>
+    </message>
+    <message>
+        <source>not a GeoJSON FeatureCollection: the member &quot;type&quot; is missing</source>
+        <translation>keine GeoJSON-FeatureCollection: das Element „type“ fehlt</translation>
+    </message>
+    <message>
+        <source>not a GeoJSON FeatureCollection: &quot;type&quot; is %1</source>
+        <translation>keine GeoJSON-FeatureCollection: „type“ ist %1</translation>
+    </message>
+    <message>
+        <source>not a musb home file: the FeatureCollection has no member &quot;musb&quot;</source>
+        <translation>keine musb-Einrichtungsdatei: die FeatureCollection hat kein Element „musb“</translation>
+    </message>
+    <message>
+        <source>not a musb home file: &quot;musb&quot; is %1, not an object</source>
+        <translation>keine musb-Einrichtungsdatei: „musb“ ist %1, kein Objekt</translation>
+    </message>
+    <message>
+        <source>the FeatureCollection</source>
+        <translation>die FeatureCollection</translation>
+    </message>
+    <message>
+        <source>the FeatureCollection has no member &quot;features&quot;</source>
+        <translation>die FeatureCollection hat kein Element „features“</translation>
+    </message>
+    <message>
+        <source>musb.format is missing; it must be &quot;musb-home&quot;</source>
+        <translation>musb.format fehlt; es muss &quot;musb-home&quot; sein</translation>
+    </message>
+    <message>
+        <source>musb.format is %1; it must be &quot;musb-home&quot;</source>
+        <translation>musb.format ist %1; es muss &quot;musb-home&quot; sein</translation>
+    </message>
+    <message>
+        <source>musb.version is missing; this program reads version 1</source>
+        <translation>musb.version fehlt; dieses Programm liest Version 1</translation>
+    </message>
+    <message>
+        <source>musb.version %1 is not supported; this program reads version 1</source>
+        <translation>musb.version %1 wird nicht unterstützt; dieses Programm liest Version 1</translation>
+    </message>
+    <message>
+        <source>%1 must be %2, not %3</source>
+        <translation>%1 muss %2 sein, ist aber %3</translation>
+    </message>
+    <message>
+        <source>%1 must be an object, not %2</source>
+        <translation>%1 muss ein Objekt sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>%1 has no &quot;id&quot;</source>
+        <translation>%1 hat keine Kennung („id“)</translation>
+    </message>
+    <message>
+        <source>%1 has an empty &quot;id&quot;</source>
+        <translation>%1 hat eine leere Kennung („id“)</translation>
+    </message>
+    <message>
+        <source>musb.room_classes is missing</source>
+        <translation>musb.room_classes fehlt</translation>
+    </message>
+    <message>
+        <source>room class %1</source>
+        <translation>Raumart %1</translation>
+    </message>
+    <message>
+        <source>&quot;cooldown&quot; must be a whole number, not %1</source>
+        <translation>„cooldown“ muss eine ganze Zahl sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>%1 must be a GeoJSON Feature object, not %2</source>
+        <translation>%1 muss ein GeoJSON-Feature-Objekt sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>%1 has no &quot;id&quot;; every region and doorway needs one</source>
+        <translation>%1 hat keine Kennung („id“); jeder Bereich und jeder Durchgang braucht eine</translation>
+    </message>
+    <message>
+        <source>%1 has the id %2; an id must be a non-empty string</source>
+        <translation>%1 hat die Kennung %2; eine Kennung muss ein nicht leerer Text sein</translation>
+    </message>
+    <message>
+        <source>feature %1: &quot;type&quot; must be &quot;Feature&quot;, not %2</source>
+        <translation>Element %1: „type“ muss &quot;Feature&quot; sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>feature %1 has %2 as &quot;properties&quot;; it needs an object with &quot;kind&quot;</source>
+        <translation>Element %1 hat %2 als „properties“; nötig ist ein Objekt mit „kind“</translation>
+    </message>
+    <message>
+        <source>feature %1 has no &quot;kind&quot;; it must be &quot;region&quot;, &quot;doorway&quot;, &quot;lift&quot; or &quot;stairs&quot;</source>
+        <translation>Element %1 hat kein „kind“; es muss &quot;region&quot;, &quot;doorway&quot;, &quot;lift&quot; oder &quot;stairs&quot; sein</translation>
+    </message>
+    <message>
+        <source>feature %1 has the unknown kind %2; it must be &quot;region&quot;, &quot;doorway&quot;, &quot;lift&quot; or &quot;stairs&quot;</source>
+        <translation>Element %1 hat die unbekannte Art %2; sie muss &quot;region&quot;, &quot;doorway&quot;, &quot;lift&quot; oder &quot;stairs&quot; sein</translation>
+    </message>
+    <message>
+        <source>region %1</source>
+        <translation>Bereich %1</translation>
+    </message>
+    <message>
+        <source>doorway %1</source>
+        <translation>Durchgang %1</translation>
+    </message>
+    <message>
+        <source>&quot;between&quot; must list exactly two region ids</source>
+        <translation>„between“ muss genau zwei Bereichskennungen nennen</translation>
+    </message>
+    <message>
+        <source>the geometry must be a Polygon, not %1</source>
+        <translation>die Geometrie muss ein Polygon sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>the Polygon&apos;s &quot;coordinates&quot; must be an array of rings, each an array of [x, y]</source>
+        <translation>die „coordinates“ des Polygons müssen eine Liste von Ringen sein, jeder eine Liste von [x, y]</translation>
+    </message>
+    <message>
+        <source>the polygon has a hole; holes are not supported in version 1</source>
+        <translation>das Polygon hat ein Loch; Löcher werden in Version 1 nicht unterstützt</translation>
+    </message>
+    <message>
+        <source>the polygon has %1 holes; holes are not supported in version 1</source>
+        <translation>das Polygon hat %1 Löcher; Löcher werden in Version 1 nicht unterstützt</translation>
+    </message>
+    <message>
+        <source>the outer ring has %1 positions; a region may have at most %2 corners</source>
+        <translation>der äußere Ring hat %1 Positionen; ein Bereich darf höchstens %2 Ecken haben</translation>
+    </message>
+    <message>
+        <source>position %1 of the outer ring</source>
+        <translation>Position %1 des äußeren Rings</translation>
+    </message>
+    <message>
+        <source>the outer ring has %1 positions; a ring needs at least 4 (the first repeated last)</source>
+        <translation>der äußere Ring hat %1 Positionen; ein Ring braucht mindestens 4 (die erste am Ende wiederholt)</translation>
+    </message>
+    <message>
+        <source>the geometry must be a LineString of 2 positions, not %1</source>
+        <translation>die Geometrie muss ein LineString aus 2 Positionen sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>the LineString must have exactly 2 positions, not %1</source>
+        <translation>der LineString muss genau 2 Positionen haben, nicht %1</translation>
+    </message>
+    <message>
+        <source>position 1 of the LineString</source>
+        <translation>Position 1 des LineString</translation>
+    </message>
+    <message>
+        <source>position 2 of the LineString</source>
+        <translation>Position 2 des LineString</translation>
+    </message>
+    <message>
+        <source>%1 must be [x, y] with two numbers, not %2</source>
+        <translation>%1 muss [x, y] mit zwei Zahlen sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be an array of {&quot;start&quot;, &quot;end&quot;}, not %2</source>
+        <translation>„%1“ muss eine Liste von {&quot;start&quot;, &quot;end&quot;} sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>%1, %2 window %3</source>
+        <extracomment>%1 is a region or a lift, %2 the member of the file (&quot;robot_quiet&quot;), %3 the window&apos;s number</extracomment>
+        <translation>%1, %2-Fenster %3</translation>
+    </message>
+    <message>
+        <source>must be an object {&quot;start&quot;, &quot;end&quot;}, not %1</source>
+        <translation>muss ein Objekt {&quot;start&quot;, &quot;end&quot;} sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>&quot;residents&quot; must be an array, not %1</source>
+        <translation>„residents“ muss eine Liste sein, ist aber %1</translation>
+    </message>
+    <message>
+        <source>resident %1</source>
+        <translation>Bewohner:in %1</translation>
+    </message>
+    <message>
+        <source>schedule item %1 must be an object, not %2</source>
+        <translation>Termin %1 muss ein Objekt sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>absence %1 must be an object, not %2</source>
+        <translation>Abwesenheit %1 muss ein Objekt sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>resident %1, schedule item %2</source>
+        <translation>Bewohner:in %1, Termin %2</translation>
+    </message>
+    <message>
+        <source>resident %1, schedule item %2 (%3)</source>
+        <translation>Bewohner:in %1, Termin %2 (%3)</translation>
+    </message>
+    <message>
+        <source>%1 is not a weekday; use &quot;mon&quot;, &quot;tue&quot;, &quot;wed&quot;, &quot;thu&quot;, &quot;fri&quot;, &quot;sat&quot; or &quot;sun&quot;</source>
+        <translation>%1 ist kein Wochentag; möglich sind &quot;mon&quot;, &quot;tue&quot;, &quot;wed&quot;, &quot;thu&quot;, &quot;fri&quot;, &quot;sat&quot; und &quot;sun&quot;</translation>
+    </message>
+    <message>
+        <source>has both &quot;days&quot; and &quot;date&quot;; an item recurs on weekdays or falls on one date</source>
+        <translation>hat „days“ und „date“; ein Termin wiederholt sich an Wochentagen oder liegt an einem Datum</translation>
+    </message>
+    <message>
+        <source>resident %1, absence %2</source>
+        <translation>Bewohner:in %1, Abwesenheit %2</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true oder false</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is %2; a time is &quot;HH:MM&quot; or &quot;HH:MM:SS&quot; between 00:00 and 24:00</source>
+        <translation>„%1“ ist %2; eine Uhrzeit ist &quot;HH:MM&quot; oder &quot;HH:MM:SS&quot; zwischen 00:00 und 24:00</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is %2; a date is &quot;YYYY-MM-DD&quot; and must exist in the calendar</source>
+        <translation>„%1“ ist %2; ein Datum ist &quot;YYYY-MM-DD&quot; und muss im Kalender vorkommen</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is missing</source>
+        <translation>„%1“ fehlt</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be %2, not %3 %4</source>
+        <extracomment>%3 is the type the file has and %4 its value: &quot;a string &quot;1&quot;&quot;</extracomment>
+        <translation>„%1“ muss %2 sein, ist aber %3: %4</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be %2, not %3</source>
+        <translation>„%1“ muss %2 sein, ist aber %3</translation>
     </message>
 </context>
 <context>

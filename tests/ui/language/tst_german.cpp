@@ -3,8 +3,9 @@
 // export's title, legend and timeline (checked against the same export in English and against
 // the catalogue's English sources); the robot's end report; lengths in the status bar as the spin
 // boxes write them; a drawn room named as the home numbers its rooms; a flat heatmap's legend;
-// and the export's time the one the time bar shows.
+// and the export's time the one the time bar shows; and a broken home file's faults.
 
+#include "../../brokenhomes.h"
 #include "../studiotestsupport.h"
 
 #include "analysis/experimentdialog.h"
@@ -33,6 +34,8 @@
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
+#include <QTimer>
 #include <QTabBar>
 #include <QPainter>
 #include <QSlider>
@@ -432,6 +435,92 @@ private slots:
         varied.values = {0.0, 0.5, 1.0};
         varied.max = 1;
         QVERIFY(HeatLegend::flatText(varied).isEmpty());
+    }
+
+    // A broken home file's faults in German (issue 29, item 5): File › Open shows them in its
+    // message box, naming rooms and residents as the floor does, and no line of it is English:
+    // neither the message musb prints for it nor a source of the catalogue.
+    void readerFaultsInGerman_data()
+    {
+        QTest::addColumn<QString>("variant");
+        for (const char *name : {"everything", "double-comma", "version-2", "classes-object", "class-items",
+                                 "feature-items", "region-positions", "region-holes", "door-three", "quiet-items",
+                                 "lift-stop-items", "lift-out-of-service-items", "lift-doors-two", "stairs-polygon",
+                                 "levels-string", "resident-items", "schedule-days-items", "absence-dates"})
+            QTest::newRow(name) << QString::fromLatin1(name);
+    }
+
+    void readerFaultsInGerman()
+    {
+        QFETCH(QString, variant);
+        const QList<test::BrokenHome> homes = test::brokenHomes(QStringLiteral(MUSB_TEST_DATA "/homefile"));
+        const auto broken = std::find_if(homes.begin(), homes.end(), [&](const test::BrokenHome &h) { return h.name == variant; });
+        QVERIFY(broken != homes.end());
+        const QString path = m_dir.filePath(variant + QStringLiteral(".json"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly) && f.write(broken->json) == broken->json.size());
+        }
+        const doc::LoadResult english = doc::loadHomeFile(path); // its messages are what musb prints
+        QVERIFY(!english.issues.empty());
+
+        // Opened as a user does, the message box read as it shows.
+        window().setInteractive(true);
+        QString title, text;
+        QTimer poll;
+        connect(&poll, &QTimer::timeout, this, [&] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            if (!box)
+                return;
+            poll.stop();
+            title = box->windowTitle();
+            text = box->text();
+            if (variant == u"everything" || variant == u"double-comma") {
+                QImage shot = window().grab().toImage();
+                const QPixmap boxShot = box->grab();
+                QPainter painter(&shot);
+                painter.drawPixmap((window().width() - boxShot.width() / int(boxShot.devicePixelRatio())) / 2,
+                                   (window().height() - boxShot.height() / int(boxShot.devicePixelRatio())) / 2, boxShot);
+                painter.end();
+                shot.save(test::shotsDir() + QStringLiteral("/german-reader-faults-") + variant + QStringLiteral(".png"));
+            }
+            box->accept();
+        });
+        poll.start(10);
+        window().session()->openFile(path);
+        poll.stop();
+        window().setInteractive(false);
+        QVERIFY2(!text.isEmpty(), "no message box");
+        QVERIFY2(!title.contains(QLatin1String("Cannot")) && !title.contains(QLatin1String("faults")), qPrintable(title));
+
+        const QList<QRegularExpression> sources = englishSources();
+        QVERIFY(sources.size() > 100);
+        QStringList english2;
+        for (const Issue &i : english.issues)
+            if (text.contains(QString::fromStdString(i.message)))
+                english2 << QString::fromStdString(i.message);
+        // Each line and each of its parts ("Bereich „Halle“: …") is in no English of the catalogue.
+        const QStringList lines = text.split(u'\n', Qt::SkipEmptyParts);
+        for (const QString &line : lines) {
+            QStringList pieces{line};
+            pieces << line.split(QStringLiteral(": ")) << line.split(QStringLiteral(", "));
+            for (const QString &piece : pieces)
+                for (const QRegularExpression &source : sources)
+                    if (hasWords(piece) && source.match(piece).hasMatch())
+                        english2 << piece + QStringLiteral(" ~ ") + source.pattern();
+            for (const char *word : {" must ", " is missing", " has no ", " not ", "resident ", "region ", "schedule item",
+                                     " position ", "a string", "a number", "an array"})
+                if (line.contains(QLatin1String(word)))
+                    english2 << line + QStringLiteral(" ~ ") + QLatin1String(word);
+        }
+        QVERIFY2(english2.isEmpty(), qPrintable(text + QStringLiteral("\n---\n") + english2.join(u'\n')));
+        if (variant == u"everything") {
+            // Named as the floor names them, in the locale's quotes; the file's own words as it has them.
+            QVERIFY2(text.contains(QStringLiteral("Bewohner:in „Alice B.“, Termin 1 (Breakfast): „end“ ist \"25:61\"")),
+                     qPrintable(text));
+            QVERIFY2(text.contains(QStringLiteral("musb.robot: „speed“ muss eine Zahl sein, ist aber ein Text: \"1\"")),
+                     qPrintable(text));
+        }
     }
 
     // Every dock raised in turn, the robot panel at its width and the experiment dialog, in
