@@ -508,9 +508,12 @@ private slots:
                 for (const QRegularExpression &source : sources)
                     if (hasWords(piece) && source.match(piece).hasMatch())
                         english2 << piece + QStringLiteral(" ~ ") + source.pattern();
+            // English words, besides what the file says in its straight quotes ("a very long day name…").
+            QString own = line;
+            own.remove(QRegularExpression(QStringLiteral("\"[^\"]*\"")));
             for (const char *word : {" must ", " is missing", " has no ", " not ", "resident ", "region ", "schedule item",
-                                     " position ", "a string", "a number", "an array"})
-                if (line.contains(QLatin1String(word)))
+                                     " position", "a string", "a number", "an array", " the ", " of ", " and "})
+                if (own.contains(QLatin1String(word)))
                     english2 << line + QStringLiteral(" ~ ") + QLatin1String(word);
         }
         QVERIFY2(english2.isEmpty(), qPrintable(text + QStringLiteral("\n---\n") + english2.join(u'\n')));
