@@ -149,6 +149,40 @@ class TestGerman : public QObject
                                 20000));
     }
 
+    /// Opens path as File › Open does and returns the message box's title and text; the box of
+    /// "everything" and "double-comma" drawn over the window in shots/<language>-reader-faults-*.png.
+    std::pair<QString, QString> openShowingTheBox(const QString &path, const QString &variant)
+    {
+        window().setInteractive(true);
+        QString title, text;
+        QTimer poll;
+        connect(&poll, &QTimer::timeout, this, [&] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            if (!box)
+                return;
+            poll.stop();
+            title = box->windowTitle();
+            text = box->text();
+            if (variant == u"everything" || variant == u"double-comma") {
+                QImage shot = window().grab().toImage();
+                const QPixmap boxShot = box->grab();
+                const QSize boxSize = boxShot.size() / boxShot.devicePixelRatio();
+                QPainter painter(&shot);
+                painter.drawPixmap((window().width() - boxSize.width()) / 2, (window().height() - boxSize.height()) / 2, boxShot);
+                painter.end();
+                const QString language = Language::effectiveLocale().language() == QLocale::German ? QStringLiteral("german")
+                                                                                                   : QStringLiteral("english");
+                shot.save(test::shotsDir() + u'/' + language + QStringLiteral("-reader-faults-") + variant + QStringLiteral(".png"));
+            }
+            box->accept();
+        });
+        poll.start(10);
+        window().session()->openFile(path);
+        poll.stop();
+        window().setInteractive(false);
+        return {title, text};
+    }
+
 private slots:
     void initTestCase()
     {
@@ -465,31 +499,7 @@ private slots:
         QVERIFY(!english.issues.empty());
 
         // Opened as a user does, the message box read as it shows.
-        window().setInteractive(true);
-        QString title, text;
-        QTimer poll;
-        connect(&poll, &QTimer::timeout, this, [&] {
-            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
-            if (!box)
-                return;
-            poll.stop();
-            title = box->windowTitle();
-            text = box->text();
-            if (variant == u"everything" || variant == u"double-comma") {
-                QImage shot = window().grab().toImage();
-                const QPixmap boxShot = box->grab();
-                QPainter painter(&shot);
-                painter.drawPixmap((window().width() - boxShot.width() / int(boxShot.devicePixelRatio())) / 2,
-                                   (window().height() - boxShot.height() / int(boxShot.devicePixelRatio())) / 2, boxShot);
-                painter.end();
-                shot.save(test::shotsDir() + QStringLiteral("/german-reader-faults-") + variant + QStringLiteral(".png"));
-            }
-            box->accept();
-        });
-        poll.start(10);
-        window().session()->openFile(path);
-        poll.stop();
-        window().setInteractive(false);
+        const auto [title, text] = openShowingTheBox(path, variant);
         QVERIFY2(!text.isEmpty(), "no message box");
         QVERIFY2(!title.contains(QLatin1String("Cannot")) && !title.contains(QLatin1String("faults")), qPrintable(title));
 
@@ -523,6 +533,12 @@ private slots:
                      qPrintable(text));
             QVERIFY2(text.contains(QStringLiteral("musb.robot: „speed“ muss eine Zahl sein, ist aber ein Text: \"1\"")),
                      qPrintable(text));
+            // The English studio says musb's words.
+            QCOMPARE(test::useLanguage(QStringLiteral("en")), QStringLiteral("en"));
+            const QString inEnglish = openShowingTheBox(path, variant).second;
+            QCOMPARE(test::useLanguage(QStringLiteral("de")), QStringLiteral("de"));
+            QVERIFY2(inEnglish.contains(QStringLiteral("musb.robot: \"speed\" must be a number, not a string \"1\"")),
+                     qPrintable(inEnglish));
         }
     }
 
