@@ -760,10 +760,6 @@ a problem after the name of the feature it is about</extracomment>
         <translation>Raumart %1</translation>
     </message>
     <message>
-        <source>&quot;cooldown&quot; must be a whole number, not %1</source>
-        <translation>„cooldown“ muss eine ganze Zahl sein, ist aber %1</translation>
-    </message>
-    <message>
         <source>%1 must be a GeoJSON Feature object, not %2</source>
         <translation>%1 muss ein GeoJSON-Feature-Objekt sein, ist aber %2</translation>
     </message>
@@ -924,6 +920,14 @@ a problem after the name of the feature it is about</extracomment>
     <message>
         <source>&quot;%1&quot; must be %2, not %3</source>
         <translation>„%1“ muss %2 sein, ist aber %3</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be a whole number, not %2</source>
+        <translation>„%1“ muss eine ganze Zahl sein, ist aber %2</translation>
+    </message>
+    <message>
+        <source>A weekday&apos;s learned table is used after %1 days of it; it must be from 1 to 366.</source>
+        <translation>Die gelernte Tabelle eines Wochentags gilt nach %1 Tagen dieses Wochentags; der Wert muss zwischen 1 und 366 liegen.</translation>
     </message>
 </context>
 <context>
