@@ -108,12 +108,28 @@ void HomeSession::forgetDatabase()
     m_database.reset();
 }
 
+namespace {
+
+/// One fault a line, each with a bullet, so that a fault that wraps is still seen as one; at most
+/// `most`, then how many more.
+QString faultList(const QStringList &faults, qsizetype most)
+{
+    QStringList lines;
+    for (const QString &f : faults.mid(0, most))
+        lines << QStringLiteral("• ") + f;
+    if (faults.size() > most)
+        lines << HomeSession::tr("… and %n more", nullptr, int(faults.size() - most));
+    return lines.join(QLatin1Char('\n'));
+}
+
+} // namespace
+
 bool HomeSession::openFile(const QString &path)
 {
     doc::LoadResult loaded = doc::loadHomeFile(path);
     const QStringList faults = issueLines(loaded.issues, loaded.document ? loaded.document->home : musb::Home{});
     if (!loaded.document) {
-        report(tr("Cannot open %1").arg(QFileInfo(path).fileName()), faults.join(QLatin1Char('\n')));
+        report(tr("Cannot open %1").arg(QFileInfo(path).fileName()), faultList(faults, 30));
         return false;
     }
     forgetDatabase();
@@ -123,7 +139,7 @@ bool HomeSession::openFile(const QString &path)
     if (!faults.isEmpty())
         report(tr("%1 has faults").arg(QFileInfo(path).fileName()),
                tr("The home was opened as far as it could be read; fix these and save:\n%1")
-                   .arg(faults.mid(0, 30).join(QLatin1Char('\n'))));
+                   .arg(faultList(faults, 30)));
     else
         emit message(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
     return true;

@@ -2236,6 +2236,13 @@ Bereiche</translation>
         <source>The database password is not remembered: the desktop&apos;s keychain cannot be reached (%1). It will be asked for again after a restart.</source>
         <translation>Das Datenbankpasswort wird nicht gespeichert: Der Schlüsselbund des Desktops ist nicht erreichbar (%1). Nach einem Neustart wird es erneut abgefragt.</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… und %n weiterer Fehler</numerusform>
+            <numerusform>… und %n weitere Fehler</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>musb::ui::LevelBar</name>

@@ -91,6 +91,16 @@
     </message>
 </context>
 <context>
+    <name>musb::ui::HomeSession</name>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more fault</numerusform>
+            <numerusform>… and %n more faults</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>musb::ui::LevelBar</name>
     <message numerus="yes">
         <source>%1 (%n problem(s))</source>

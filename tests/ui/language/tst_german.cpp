@@ -533,6 +533,8 @@ private slots:
                      qPrintable(text));
             QVERIFY2(text.contains(QStringLiteral("musb.robot: „speed“ muss eine Zahl sein, ist aber ein Text: \"1\"")),
                      qPrintable(text));
+            // One fault a line, each marked, so that a fault that wraps is still seen as one.
+            QCOMPARE(int(text.count(QStringLiteral("\n• "))), int(std::min<size_t>(english.issues.size(), 30)));
             // The English studio says musb's words.
             QCOMPARE(test::useLanguage(QStringLiteral("en")), QStringLiteral("en"));
             const QString inEnglish = openShowingTheBox(path, variant).second;
