@@ -715,6 +715,19 @@ void MainWindow::showFeature(const QString &id)
     }
 }
 
+void MainWindow::childEvent(QChildEvent *event)
+{
+    QMainWindow::childEvent(event);
+    // A tab bar of docks sharing a place (the right-hand five along the edge) elides its titles
+    // once the docks are short, as they are when a bottom dock is raised high: "Eigenscha…". Whole
+    // titles with scroll arrows read better. Polished, the layout has set the bar up already.
+    if (event->type() == QEvent::ChildPolished)
+        if (auto *bar = qobject_cast<QTabBar *>(event->child())) {
+            bar->setElideMode(Qt::ElideNone);
+            bar->setUsesScrollButtons(true);
+        }
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     if (!m_session->maybeSave()) {

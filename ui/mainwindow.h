@@ -108,6 +108,8 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    /// The docks' tab bars, as the layout makes them: whole titles, scrolled when they do not fit.
+    void childEvent(QChildEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void showEvent(QShowEvent *event) override;
 

@@ -36,6 +36,7 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QTimer>
+#include <QStyle>
 #include <QTabBar>
 #include <QPainter>
 #include <QSlider>
@@ -569,9 +570,14 @@ private slots:
                     right = bar;
         QVERIFY(right);
         QCOMPARE(right->count(), 5);
-        for (int i = 0; i < right->count(); ++i)
-            QVERIFY2(right->tabRect(i).height() >= right->fontMetrics().horizontalAdvance(right->tabText(i)),
-                     qPrintable(right->tabText(i)));
+        const auto wholeTitles = [&](const QString &raised) {
+            // A title is elided unless its tab holds it and the style's space around it.
+            const int space = right->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, nullptr, right);
+            for (int i = 0; i < right->count(); ++i)
+                QVERIFY2(right->tabRect(i).height() >= right->fontMetrics().horizontalAdvance(right->tabText(i)) + space,
+                         qPrintable(right->tabText(i) + QStringLiteral(" with ") + raised + QStringLiteral(" raised")));
+        };
+        wholeTitles(QStringLiteral("nothing"));
         for (QDockWidget *dock : w->findChildren<QDockWidget *>()) {
             if (dock->isFloating())
                 continue;
@@ -579,6 +585,7 @@ private slots:
             dock->raise();
             QTest::qWait(50);
             QVERIFY(w->grab().save(prefix + dock->objectName() + QStringLiteral(".png")));
+            wholeTitles(dock->objectName()); // also while a bottom dock (the plots) takes its height
         }
         ExperimentDialog dialog(w->preview()->current()->pre, w.get());
         dialog.show();
