@@ -39,7 +39,7 @@ int learnCommand(Context &ctx)
     }
     if (outcome.learned)
         ctx.out() << "learned " << day << " (" << weekday << ") in \"" << name << "\": " << outcome.detections
-                  << " detections and " << outcome.searches << (outcome.searches == 1 ? " search" : " searches")
+                  << (outcome.detections == 1 ? " detection and " : " detections and ") << outcome.searches << (outcome.searches == 1 ? " search" : " searches")
                   << " by the robot (" << outcome.missedLooks << " that did not see a resident)"
                   << " updated the learned behaviour of " << outcome.residents
                   << (outcome.residents == 1 ? " resident" : " residents") << " (all days and " << weekday << ")\n";
