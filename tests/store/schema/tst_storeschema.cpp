@@ -444,6 +444,34 @@ private slots:
         QVERIFY(store.learnedBehaviour(home, h).hasWeekdayTable("r1", Weekday::Mon));
     }
 
+    void aVersion7HomePlansAsBeforeAndKeepsTheRobotsSearches_data() { storetest::addBackendRows(); }
+    void aVersion7HomePlansAsBeforeAndKeepsTheRobotsSearches()
+    {
+        STORETEST_DATABASE(db);
+        const Backend backend = Location::parse(db).backend;
+        {
+            RawDatabase raw(db);
+            QVERIFY(createAtVersion(raw, backend, 7));
+            QVERIFY(!oldHome(raw).isNull());
+        }
+        Store store(db);
+        QCOMPARE(store.openedVersion(), 7);
+        QCOMPARE(store.schemaVersion(), Schema::latest());
+        store.setRetentionDays(36500);
+        const QString home = QStringLiteral("Old home");
+        // learned_min_days was SPEC's default before it was the home's.
+        QCOMPARE(store.loadHome(home).document.home.params.learnedMinDays, 3);
+        // The new table takes the robot's searches, and the night learns from them.
+        const Date day{2024, 3, 4};
+        QVERIFY(store.searches(home, day).empty());
+        store.addSearches(home, day, {{"hall", 36000, 36200}});
+        QCOMPARE(store.searches(home, day).size(), size_t(1));
+        const LearnOutcome night = store.learn(home, day);
+        QCOMPARE(night.searches, 1);
+        QCOMPARE(night.missedLooks, 1); // r1 was not seen in the hall then
+        QCOMPARE(night.minDays, 3);
+    }
+
     void aNewerDatabaseIsRefusedAndLeftUntouched_data() { storetest::addBackendRows(); }
     void aNewerDatabaseIsRefusedAndLeftUntouched()
     {
