@@ -28,18 +28,11 @@ constexpr qreal kLegendHeight = 44;
 const QColor kText(0x22, 0x22, 0x22);
 const QColor kGrid(0xdd, 0xdd, 0xdd);
 
-const std::string kLearned = "+learned";
-
-bool isLearned(const std::string &s)
-{
-    return s.size() > kLearned.size() && s.compare(s.size() - kLearned.size(), kLearned.size(), kLearned) == 0;
-}
-
 /// A learner's two runs share its colour; the learning one is solid, the other dashed.
 QPen linePen(const std::string &strategy, const std::vector<std::string> &learners, qreal width)
 {
-    const bool learned = isLearned(strategy);
-    const std::string base = learned ? strategy.substr(0, strategy.size() - kLearned.size()) : strategy;
+    const bool learned = isLearnedName(strategy);
+    const std::string base = strategyOfRow(strategy);
     const bool learner = std::find(learners.begin(), learners.end(), base) != learners.end();
     QPen pen(ExperimentChart::strategyColour(base), width, learner && !learned ? Qt::DashLine : Qt::SolidLine,
              Qt::RoundCap, Qt::RoundJoin);

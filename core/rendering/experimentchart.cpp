@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 
 #include "planning/plannerregistry.h"
+#include "simulation/daysexperiment.h"
 #include "rendering/painting.h"
 #include "rendering/pngimage.h"
 #include <QFont>
@@ -36,7 +37,8 @@ ExperimentChart::ExperimentChart(const ExperimentResult &result)
 
 QColor ExperimentChart::strategyColour(const std::string &strategy)
 {
-    if (const PlannerInfo *p = planners::find(strategy)) {
+    // A learner's learning run ("musb-belief+learned") in its learner's colour, as the days chart draws it.
+    if (const PlannerInfo *p = planners::find(strategyOfRow(strategy))) {
         switch (p->id) {
         case PlannerId::Musb:
             return QColor(0x1f, 0x5f, 0xbf);

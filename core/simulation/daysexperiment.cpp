@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string_view>
 
 namespace musb {
 
@@ -132,9 +133,23 @@ const Table2Row *DayResult::row(const std::string &strategy, int n) const
     return nullptr;
 }
 
+namespace {
+constexpr std::string_view kLearnedSuffix = "+learned";
+} // namespace
+
 std::string learnedName(const std::string &strategy)
 {
-    return strategy + "+learned";
+    return strategy + std::string(kLearnedSuffix);
+}
+
+bool isLearnedName(const std::string &row)
+{
+    return row.size() > kLearnedSuffix.size() && std::string_view(row).substr(row.size() - kLearnedSuffix.size()) == kLearnedSuffix;
+}
+
+std::string strategyOfRow(const std::string &row)
+{
+    return isLearnedName(row) ? row.substr(0, row.size() - kLearnedSuffix.size()) : row;
 }
 
 DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options)

@@ -68,5 +68,9 @@ DaysExperimentResult runDays(const Home &home, DaysExperimentOptions options);
 
 /// The name of a learner's learning run.
 std::string learnedName(const std::string &strategy);
+/// Whether a row's strategy is a learner's learning run ("musb-belief+learned").
+bool isLearnedName(const std::string &row);
+/// The strategy a row is of: "musb-belief" for "musb-belief+learned", else the name itself.
+std::string strategyOfRow(const std::string &row);
 
 } // namespace musb

@@ -5,6 +5,7 @@
 #include "rendering/experimentchart.h"
 #include "rendering/planrenderer.h"
 #include "planning/planner.h"
+#include "simulation/daysexperiment.h"
 #include "simulation/strategy.h"
 
 #include <QFile>
@@ -246,6 +247,11 @@ void TestPlanRenderer::strategyColoursApart()
                                                      .arg(QString::fromStdString(names[i]), QString::fromStdString(names[j]))
                                                      .arg(distance)));
         }
+    // A learner's learning run of the many-days experiment is in its learner's colour, in the
+    // dialog's table as on the chart (where it is the solid line beside the dashed one).
+    for (const std::string &name : names)
+        QCOMPARE(musb::doc::ExperimentChart::strategyColour(musb::learnedName(name)),
+                 musb::doc::ExperimentChart::strategyColour(name));
 }
 
 QTEST_MAIN(TestPlanRenderer)
