@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace musb::robot {
 
@@ -56,6 +57,7 @@ SearchSession::SearchSession(const Precomputation &pre, RosbridgeClient &client,
         advanceClock(m_query.deadline);
         finish(Outcome::DeadlinePassed, IssueText{QT_TRANSLATE_NOOP("Issue", "the deadline passed")});
     });
+    connect(&m_storePoll, &QTimer::timeout, this, &SearchSession::pollStore);
     connect(&m_wallClock, &QTimer::timeout, this, [this] {
         if (m_active && !m_clockHeard)
             advanceClock(m_query.start + double(m_sinceStart.elapsed()) / 1000.0);
@@ -66,10 +68,11 @@ SearchSession::~SearchSession() = default;
 
 void SearchSession::start(Query query)
 {
+    std::vector<Detection> stored;
     if (m_store) {
         try {
-            std::vector<Detection> known = m_store->detections(query.date);
-            query.seen.insert(query.seen.begin(), known.begin(), known.end());
+            stored = m_store->detections(query.date);
+            query.seen.insert(query.seen.begin(), stored.begin(), stored.end());
         } catch (const std::exception &e) {
             say(LogLevel::Error, QStringLiteral("could not read the day's detections: %1").arg(QString::fromUtf8(e.what())));
         }
@@ -103,6 +106,9 @@ void SearchSession::start(Query query)
     m_clockHeard = false;
     m_sinceStart.start();
     m_wallClock.start(1000);
+    m_stored = std::move(stored);
+    if (m_store && m_options.storePollMs > 0)
+        m_storePoll.start(m_options.storePollMs);
     m_active = true;
     if (ridesLifts())
         m_client.enableLifts(); // before the first leg: its ride needs the lift's states
@@ -236,6 +242,34 @@ bool SearchSession::removeSighting(const Detection &sighting)
                             .arg(qs(sighting.resident), qs(sighting.region), timeText(sighting.time)));
     replan(std::max(m_robotTime, m_query.start), lastKnownRegion());
     return true;
+}
+
+void SearchSession::pollStore()
+{
+    if (!m_active || !m_store)
+        return;
+    std::vector<Detection> now;
+    try {
+        now = m_store->detections(m_query.date);
+    } catch (const std::exception &e) {
+        say(LogLevel::Warning, QStringLiteral("could not read the day's detections again: %1").arg(QString::fromUtf8(e.what())));
+        return;
+    }
+    const std::vector<Detection> before = std::exchange(m_stored, now);
+    // Taken back elsewhere: in the store at the last read, gone now.
+    for (const Detection &d : before)
+        if (m_active && std::find(now.begin(), now.end(), d) == now.end())
+            removeSighting(d);
+    // Recorded elsewhere: in the store, unknown to the search (its own robot's it knows before
+    // they are kept, the studio's it was given before they were read back).
+    for (const Detection &d : now)
+        if (m_active && std::find(m_seen.begin(), m_seen.end(), d) == m_seen.end()) {
+            say(LogLevel::Info, QStringLiteral("%1 recorded elsewhere: %2 in %3 at %4")
+                                    .arg(d.source == DetectionSource::Staff ? QStringLiteral("a staff sighting")
+                                                                            : QStringLiteral("a detection"),
+                                         qs(d.resident), qs(d.region), timeText(d.time)));
+            addSighting(d);
+        }
 }
 
 bool SearchSession::takeDetection(const Detection &d, const QElapsedTimer &clock, Seconds replanAt, RegionIndex from)
@@ -540,6 +574,7 @@ void SearchSession::finish(Outcome outcome, IssueText reasonText)
     m_replanPending = false;
     m_wallDeadline.stop();
     m_wallClock.stop();
+    m_storePoll.stop();
     m_endReason = std::move(reasonText);
     if (m_ride && m_ride->isActive())
         m_ride->abort(reason);

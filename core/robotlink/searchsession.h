@@ -49,6 +49,10 @@ public:
         bool rideLifts = true;
         LiftRide::Limits liftLimits;
         double liftWaitFactor = 3; ///< a lift must come within this × its mean wait
+        /// How often the store's detections of the day are read again while the search runs, so
+        /// that a sighting staff record elsewhere (another workstation, `musb detect`) or take
+        /// back reaches it (SPEC §15); 0: never.
+        int storePollMs = 5000;
     };
 
     /// One resident found: where and when.
@@ -214,6 +218,9 @@ private:
     void setProgress(int done);
     void finish(Outcome outcome, IssueText reason);
     void keepDetection(const Detection &d);
+    /// The store's detections of the day read again: new ones are taken as addSighting() does,
+    /// those gone since the last read are let go as removeSighting() does.
+    void pollStore();
     /// Keeps the current plan's searches the robot carried out up to `until` on the plan's clock,
     /// each span once (SPEC §15): while the search runs once this event is handled (the database
     /// is not on the way to the robot), at its end at once.
@@ -262,6 +269,8 @@ private:
     /// A robot that sends no clock (no stamped pose, no detection): its time is the wall's since
     /// the start, so that what happens is stamped when it happens.
     QTimer m_wallClock;
+    QTimer m_storePoll;
+    std::vector<Detection> m_stored; ///< the store's detections of the day at the last read
     QElapsedTimer m_sinceStart;
     bool m_clockHeard = false;
     int m_level = 0;               ///< the robot's level

@@ -5,6 +5,7 @@
 #include "store/store.h"
 
 #include <QCoreApplication>
+#include <QTimer>
 #include <QUndoCommand>
 #include <QUndoStack>
 
@@ -70,7 +71,10 @@ DaySightings::DaySightings(PreviewController *preview, QObject *parent)
     , m_preview(preview)
     , m_undo(new QUndoStack(this))
     , m_date(preview->query().date)
+    , m_poll(new QTimer(this))
 {
+    m_poll->setInterval(5000);
+    connect(m_poll, &QTimer::timeout, this, &DaySightings::refresh);
     // A query set from elsewhere (another date, a search restored at start) plans with that
     // day's detections: the day's list is the one place they come from.
     connect(preview, &PreviewController::queryChanged, this, [this](const Query &q) {
@@ -95,6 +99,31 @@ void DaySightings::setDatabase(std::shared_ptr<store::Store> store, const QStrin
     m_undo->clear();
     m_date = m_preview->query().date;
     reload();
+    if (m_store)
+        m_poll->start();
+    else
+        m_poll->stop();
+}
+
+void DaySightings::setPollInterval(int ms)
+{
+    m_poll->setInterval(ms);
+}
+
+void DaySightings::refresh()
+{
+    if (!m_store)
+        return;
+    std::vector<Detection> now;
+    try {
+        now = m_store->detections(m_home, m_date);
+    } catch (const std::exception &) {
+        return; // the next open or change of date says why; a poll every few seconds would not
+    }
+    if (now == m_list)
+        return;
+    m_list = std::move(now);
+    showInPreview();
 }
 
 bool DaySightings::record(const Detection &sighting)

@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+class QTimer;
 class QUndoStack;
 
 namespace musb::store {
@@ -38,6 +39,9 @@ public:
     void setDatabase(std::shared_ptr<store::Store> store, const QString &home);
     /// Whether the sightings are kept in a database (else for this session only).
     bool isKept() const { return m_store != nullptr; }
+    /// With a database, how often the day's detections are read again, so that those recorded or
+    /// taken back elsewhere (another workstation, `musb detect`) reach the list and the preview.
+    void setPollInterval(int ms);
     Date date() const { return m_date; }
     /// The day's detections, oldest first.
     const std::vector<Detection> &detections() const { return m_list; }
@@ -68,6 +72,8 @@ signals:
 
 private:
     void reload();
+    /// reload() for the poll: quiet when the database cannot be read, and nothing when unchanged.
+    void refresh();
     void showInPreview();
 
     PreviewController *m_preview;
@@ -78,6 +84,7 @@ private:
     std::vector<Detection> m_list;
     std::map<Date, std::vector<Detection>> m_session; ///< without a database: the session's own
     bool m_applying = false; ///< handing the list to the preview (its queryChanged is ours)
+    QTimer *m_poll;
 };
 
 } // namespace musb::ui

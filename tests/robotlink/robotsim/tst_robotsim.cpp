@@ -81,6 +81,7 @@ private slots:
     void nav2GoalDriven();
     void unavailableResidentOnlySeen();
     void aStaffSightingReplans();
+    void aSightingRecordedElsewhereReachesTheSearch();
     void severalClients();
 
 private:
@@ -438,6 +439,52 @@ void TestRobotSim::aStaffSightingReplans()
     follower.addSighting({"r25", "tv", 14 * kHour + 60, DetectionSource::Staff});
     QCOMPARE(finished.count(), 1);
     QCOMPARE(follower.report().outcome, SearchSession::Outcome::EveryoneFound);
+    client.close();
+}
+
+void TestRobotSim::aSightingRecordedElsewhereReachesTheSearch()
+{
+    // Staff record a sighting on another workstation (`musb detect --source staff`) while the
+    // robot looks for r13 and r25: the search reads the day's detections again and takes it; taken
+    // back there, it lets go of it and looks for r13 again.
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("musb.sqlite"));
+    store::OpenOptions open;
+    open.create = true;
+    store::Store db(file, open);
+    db.setRetentionDays(36500); // the test's fixed date would be purged as personal data otherwise
+    const doc::HomeDocument document = doc::documentFor(defaultHome());
+    db.importHome(document);
+    const QString homeName = QString::fromStdString(document.home.name);
+    DatabaseRecorder recorder(db, homeName, QStringLiteral("ws://test"));
+
+    RobotSimServer sim(defaultHome());
+    RosbridgeClient client;
+    QVERIFY(serve(sim, 1, {&client}));
+    SearchSession follower(*m_pre, client, &recorder);
+    SearchSession::Options options = follower.options();
+    options.storePollMs = 50;
+    follower.setOptions(options);
+    QSignalSpy dispatched(&follower, &SearchSession::dispatched);
+    follower.start(query({"r13", "r25"}, 14 * kHour, 60));
+    client.open();
+    QTRY_COMPARE_WITH_TIMEOUT(sim.planId(), follower.planId(), 20000);
+    const int plans = dispatched.count();
+
+    const Detection staff{"r13", "garden", 14 * kHour - 120, DetectionSource::Staff};
+    {
+        store::Store elsewhere(file);
+        elsewhere.addDetections(homeName, testDate(), {staff});
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(follower.report().notFound, std::vector<std::string>{"r25"}, 5000);
+    QCOMPARE(dispatched.count(), plans + 1);
+    QCOMPARE(follower.detections().back(), staff);
+    {
+        store::Store elsewhere(file);
+        QVERIFY(elsewhere.removeDetection(homeName, testDate(), staff));
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(follower.report().notFound, (std::vector<std::string>{"r13", "r25"}), 5000);
+    QCOMPARE(dispatched.count(), plans + 2);
     client.close();
 }
 

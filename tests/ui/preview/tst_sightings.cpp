@@ -30,6 +30,8 @@
 #include <QTreeWidget>
 #include <QUndoStack>
 
+#include <algorithm>
+
 using namespace musb;
 using namespace musb::ui;
 
@@ -226,6 +228,28 @@ private slots:
         QCOMPARE(list->topLevelItemCount(), 2);
         QCOMPARE(list->topLevelItem(0)->text(3), QStringLiteral("robot"));
         QCOMPARE(list->topLevelItem(1)->text(3), QStringLiteral("staff"));
+
+        // Recorded, then taken back, elsewhere (another workstation, `musb detect`): the list and
+        // the preview follow within the poll.
+        sightings->setPollInterval(50);
+        const Detection elsewhere{"r13", "garden", 13.6 * 3600, DetectionSource::Staff};
+        const auto planned = [&] {
+            const std::vector<Detection> &seen = preview()->query().seen;
+            return std::find(seen.begin(), seen.end(), elsewhere) != seen.end();
+        };
+        {
+            store::Store store(db);
+            store.addDetections(name, day, {elsewhere});
+        }
+        QTRY_COMPARE(list->topLevelItemCount(), 3);
+        QVERIFY(planned());
+        {
+            store::Store store(db);
+            QVERIFY(store.removeDetection(name, day, elsewhere));
+        }
+        QTRY_COMPARE(list->topLevelItemCount(), 2);
+        QVERIFY(!planned());
+        sightings->setPollInterval(5000);
     }
 
     void enterRecordsWithoutThePopupToo()
