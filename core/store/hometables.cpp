@@ -5,6 +5,7 @@
 #include "connection.h"
 #include "storeerror.h"
 
+#include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSet>
@@ -284,12 +285,36 @@ void HomeTables::writeContents(qint64 id, const HomeDocument &d, const Progress 
     }
 }
 
+namespace {
+
+QByteArray sha256Hex(const QByteArray &bytes)
+{
+    return QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex();
+}
+
+} // namespace
+
+bool HomeTables::MapDigest::isOf(const MapUnderlay &map) const
+{
+    return !imageSha256.isEmpty() && yaml == map.yaml && imageName == map.imageName && imageSha256 == sha256Hex(map.image);
+}
+
 void HomeTables::writeMap(qint64 id, const std::optional<MapUnderlay> &map) const
 {
     m_connection.exec(QStringLiteral("DELETE FROM map_underlays WHERE home_id = ?"), {id});
     if (map)
-        m_connection.exec(QStringLiteral("INSERT INTO map_underlays (home_id, yaml, image_name, image) VALUES (?, ?, ?, ?)"),
-                          {id, map->yaml.isNull() ? QByteArray("") : map->yaml, nonNull(map->imageName), map->image});
+        m_connection.exec(QStringLiteral("INSERT INTO map_underlays (home_id, yaml, image_name, image, image_sha256) "
+                                         "VALUES (?, ?, ?, ?, ?)"),
+                          {id, map->yaml.isNull() ? QByteArray("") : map->yaml, nonNull(map->imageName), map->image,
+                           QString::fromLatin1(sha256Hex(map->image))});
+}
+
+std::optional<HomeTables::MapDigest> HomeTables::mapDigest(qint64 id) const
+{
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT yaml, image_name, image_sha256 FROM map_underlays WHERE home_id = ?"), {id});
+    if (!q.next())
+        return std::nullopt;
+    return MapDigest{q.value(0).toByteArray(), q.value(1).toString(), q.value(2).toString().toLatin1()};
 }
 
 std::optional<MapUnderlay> HomeTables::readMap(qint64 id) const
@@ -304,9 +329,39 @@ void HomeTables::writeLevelMaps(qint64 id, const QHash<QString, MapUnderlay> &ma
 {
     m_connection.exec(QStringLiteral("DELETE FROM level_map_underlays WHERE home_id = ?"), {id});
     for (auto m = maps.cbegin(); m != maps.cend(); ++m)
-        m_connection.exec(QStringLiteral("INSERT INTO level_map_underlays (home_id, level_key, yaml, image_name, image) "
-                                         "VALUES (?, ?, ?, ?, ?)"),
-                          {id, m.key(), m->yaml.isNull() ? QByteArray("") : m->yaml, nonNull(m->imageName), m->image});
+        writeLevelMap(id, m.key(), *m);
+}
+
+void HomeTables::writeLevelMap(qint64 id, const QString &level, const MapUnderlay &map) const
+{
+    m_connection.exec(QStringLiteral("DELETE FROM level_map_underlays WHERE home_id = ? AND level_key = ?"), {id, level});
+    m_connection.exec(QStringLiteral("INSERT INTO level_map_underlays (home_id, level_key, yaml, image_name, image, image_sha256) "
+                                     "VALUES (?, ?, ?, ?, ?, ?)"),
+                      {id, level, map.yaml.isNull() ? QByteArray("") : map.yaml, nonNull(map.imageName), map.image,
+                       QString::fromLatin1(sha256Hex(map.image))});
+}
+
+void HomeTables::removeLevelMapsBut(qint64 id, const QSet<QString> &keep) const
+{
+    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT level_key FROM level_map_underlays WHERE home_id = ?"), {id});
+    QStringList gone;
+    while (q.next())
+        if (!keep.contains(q.value(0).toString()))
+            gone << q.value(0).toString();
+    q.finish();
+    for (const QString &level : gone)
+        m_connection.exec(QStringLiteral("DELETE FROM level_map_underlays WHERE home_id = ? AND level_key = ?"), {id, level});
+}
+
+QHash<QString, HomeTables::MapDigest> HomeTables::levelMapDigests(qint64 id) const
+{
+    QSqlQuery q = m_connection.exec(
+        QStringLiteral("SELECT level_key, yaml, image_name, image_sha256 FROM level_map_underlays WHERE home_id = ?"), {id});
+    QHash<QString, MapDigest> digests;
+    while (q.next())
+        digests.insert(q.value(0).toString(),
+                       MapDigest{q.value(1).toByteArray(), q.value(2).toString(), q.value(3).toString().toLatin1()});
+    return digests;
 }
 
 QHash<QString, MapUnderlay> HomeTables::readLevelMaps(qint64 id) const

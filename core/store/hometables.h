@@ -8,7 +8,9 @@
 
 #include "document/homedocument.h"
 
+#include <QByteArray>
 #include <QHash>
+#include <QSet>
 #include <QString>
 
 #include <functional>
@@ -40,6 +42,22 @@ public:
     void writeMap(qint64 id, const std::optional<MapUnderlay> &map) const;
     /// Replaces the copies of the levels' own maps (SPEC §14), by level id.
     void writeLevelMaps(qint64 id, const QHash<QString, MapUnderlay> &maps) const;
+    /// Replaces one level's copy.
+    void writeLevelMap(qint64 id, const QString &level, const MapUnderlay &map) const;
+    /// Removes the levels' copies but those of keep.
+    void removeLevelMapsBut(qint64 id, const QSet<QString> &keep) const;
+
+    /// What a save compares a stored map with, without reading its image.
+    struct MapDigest final
+    {
+        QByteArray yaml;
+        QString imageName;
+        QByteArray imageSha256; ///< hex; empty for a copy an older program stored
+        /// Whether map is this copy (never for a copy without a digest: it is written again).
+        bool isOf(const MapUnderlay &map) const;
+    };
+    std::optional<MapDigest> mapDigest(qint64 id) const;
+    QHash<QString, MapDigest> levelMapDigests(qint64 id) const;
 
     /// The document of home id; throws StoreError (Damaged) for rows that do not hold.
     doc::HomeDocument read(qint64 id) const;

@@ -26,21 +26,15 @@ namespace musb::store {
 
 namespace {
 
-/// The levels' map copies a save leaves in the database: for each level that names a map, the
-/// copy the document carries, else the one stored (a document loaded before it was stored carries
-/// none); nothing for a level that names none or is gone.
-QHash<QString, MapUnderlay> levelMapsOf(const doc::HomeDocument &document, const QHash<QString, MapUnderlay> &stored)
+/// The levels' map copies an import stores: for each level that names a map, the copy the
+/// document carries (saveHome keeps a stored copy where the document carries none).
+QHash<QString, MapUnderlay> levelMapsOf(const doc::HomeDocument &document)
 {
     QHash<QString, MapUnderlay> maps;
-    for (const musb::Level &level : document.home.levels) {
-        if (level.map.empty())
-            continue;
-        const QString id = qs(level.id);
-        if (const auto carried = document.levelMaps.constFind(id); carried != document.levelMaps.cend())
-            maps.insert(id, *carried);
-        else if (const auto kept = stored.constFind(id); kept != stored.cend())
-            maps.insert(id, *kept);
-    }
+    for (const musb::Level &level : document.home.levels)
+        if (const auto carried = document.levelMaps.constFind(qs(level.id));
+            !level.map.empty() && carried != document.levelMaps.cend())
+            maps.insert(qs(level.id), *carried);
     return maps;
 }
 
@@ -207,7 +201,7 @@ qint64 Store::importHome(const doc::HomeDocument &document, const ImportOptions 
     }
     tables.writeContents(id, document, options.progress);
     tables.writeMap(id, options.map ? options.map : document.map);
-    tables.writeLevelMaps(id, levelMapsOf(document, {}));
+    tables.writeLevelMaps(id, levelMapsOf(document));
     const qint64 version = m_connection->scalar(QStringLiteral("SELECT row_version FROM homes WHERE id = ?"), {id}).toLongLong();
     transaction.commit();
     return version;
@@ -268,12 +262,29 @@ qint64 Store::saveHome(const QString &storedName, const doc::HomeDocument &docum
     tables.writeContents(id, document);
     // A new underlay replaces the stored one in the same transaction; a document that carries
     // no copy (loaded before it was stored) keeps the stored one while it names a map at all.
-    if ((document.map || document.mapPath.isEmpty()) && tables.readMap(id) != document.map)
-        tables.writeMap(id, document.map);
-    const QHash<QString, MapUnderlay> storedLevelMaps = tables.readLevelMaps(id);
-    const QHash<QString, MapUnderlay> levelMaps = levelMapsOf(document, storedLevelMaps);
-    if (levelMaps != storedLevelMaps)
-        tables.writeLevelMaps(id, levelMaps);
+    // Compared by digest: a save that changed no map reads no image.
+    if (document.map || document.mapPath.isEmpty()) {
+        const std::optional<HomeTables::MapDigest> stored = tables.mapDigest(id);
+        if (document.map ? !(stored && stored->isOf(*document.map)) : stored.has_value())
+            tables.writeMap(id, document.map);
+    }
+    // Each level's the same way: the document's copy, else the stored one while the level names a map.
+    const QHash<QString, HomeTables::MapDigest> storedLevelMaps = tables.levelMapDigests(id);
+    QSet<QString> kept;
+    for (const musb::Level &level : document.home.levels) {
+        if (level.map.empty())
+            continue;
+        const QString key = qs(level.id);
+        if (const auto carried = document.levelMaps.constFind(key); carried != document.levelMaps.cend()) {
+            if (const auto stored = storedLevelMaps.constFind(key); stored == storedLevelMaps.cend() || !stored->isOf(*carried))
+                tables.writeLevelMap(id, key, *carried);
+            kept << key;
+        } else if (storedLevelMaps.contains(key)) {
+            kept << key;
+        }
+    }
+    if (kept.size() != storedLevelMaps.size())
+        tables.removeLevelMapsBut(id, kept);
     transaction.commit();
     return baseVersion + 1;
 }

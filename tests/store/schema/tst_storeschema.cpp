@@ -10,6 +10,7 @@
 #include "store/store.h"
 #include "store/storeerror.h"
 
+#include <QCryptographicHash>
 #include <QElapsedTimer>
 #include <QRandomGenerator>
 #include <QTemporaryDir>
@@ -470,6 +471,50 @@ private slots:
         QCOMPARE(night.searches, 1);
         QCOMPARE(night.missedLooks, 1); // r1 was not seen in the hall then
         QCOMPARE(night.minDays, 3);
+    }
+
+    void aMapAnOlderProgramStoredGetsItsDigestAndIsThenComparedByIt_data() { storetest::addBackendRows(); }
+    void aMapAnOlderProgramStoredGetsItsDigestAndIsThenComparedByIt()
+    {
+        STORETEST_DATABASE(db);
+        const Backend backend = Location::parse(db).backend;
+        const QByteArray yaml = "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+        const QByteArray image = QByteArray("P5\n2 2\n255\n") + QByteArray(4, char(200));
+        {
+            RawDatabase raw(db);
+            QVERIFY(createAtVersion(raw, backend, 8));
+            const QVariant id = oldHome(raw);
+            QVERIFY(!id.isNull());
+            QVERIFY(raw.exec(QStringLiteral("INSERT INTO map_underlays (home_id, yaml, image_name, image) VALUES (?, ?, 'm.pgm', ?)"),
+                             {id, yaml, image}));
+        }
+        const auto digest = [&] {
+            RawDatabase raw(db);
+            return raw.scalar(QStringLiteral("SELECT image_sha256 FROM map_underlays"));
+        };
+        Store store(db);
+        QCOMPARE(store.openedVersion(), 8);
+        const QString home = QStringLiteral("Old home");
+        StoredHome loaded = store.loadHome(home);
+        QVERIFY(loaded.document.map && loaded.document.map->image == image);
+        QVERIFY(digest().isNull()); // as the older program left it
+        // The next save that carries the map writes it again, with its digest.
+        loaded.version = store.saveHome(home, loaded.document, loaded.version);
+        QCOMPARE(digest().toString().toLatin1(), QCryptographicHash::hash(image, QCryptographicHash::Sha256).toHex());
+        QVERIFY(store.mapUnderlay(home)->image == image);
+        // From then on a save compares the map by its digest and reads no image: bytes changed
+        // behind the program's back (as a read would have found them) stay as they are.
+        {
+            RawDatabase raw(db);
+            QVERIFY(raw.exec(QStringLiteral("UPDATE map_underlays SET image = ?"), {QByteArray("elsewhere")}));
+        }
+        loaded.version = store.saveHome(home, loaded.document, loaded.version);
+        QCOMPARE(store.mapUnderlay(home)->image, QByteArray("elsewhere"));
+        // A changed map is written.
+        loaded.document.map->image[12] = char(10);
+        store.saveHome(home, loaded.document, loaded.version);
+        QCOMPARE(store.mapUnderlay(home)->image, loaded.document.map->image);
     }
 
     void aNewerDatabaseIsRefusedAndLeftUntouched_data() { storetest::addBackendRows(); }
