@@ -3,6 +3,7 @@
 // detections and the plans; the robot killed mid-plan and back; bad plans refused; nav2 goals.
 
 #include "../linktesthelpers.h"
+#include "../storedhome.h"
 
 #include "robotlink/databaserecorder.h"
 #include "robotlink/nav2goal.h"
@@ -147,13 +148,8 @@ void TestRobotSim::nav2Layouts()
 void TestRobotSim::findsResidentsAndReplans()
 {
     QTemporaryDir dir;
-    store::OpenOptions open;
-    open.create = true;
-    store::Store db(dir.filePath(QStringLiteral("musb.sqlite")), open);
-    db.setRetentionDays(36500); // the test's fixed date would be purged as personal data otherwise
-    doc::HomeDocument document = doc::documentFor(defaultHome());
-    db.importHome(document);
-    const QString homeName = QString::fromStdString(document.home.name);
+    const QString homeName = databaseWithDefaultHome(dir.filePath(QStringLiteral("musb.sqlite")));
+    store::Store db(dir.filePath(QStringLiteral("musb.sqlite")));
     DatabaseRecorder recorder(db, homeName, QStringLiteral("ws://test"));
 
     RobotSimServer sim(defaultHome());
@@ -449,13 +445,8 @@ void TestRobotSim::aSightingRecordedElsewhereReachesTheSearch()
     // back there, it lets go of it and looks for r13 again.
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("musb.sqlite"));
-    store::OpenOptions open;
-    open.create = true;
-    store::Store db(file, open);
-    db.setRetentionDays(36500); // the test's fixed date would be purged as personal data otherwise
-    const doc::HomeDocument document = doc::documentFor(defaultHome());
-    db.importHome(document);
-    const QString homeName = QString::fromStdString(document.home.name);
+    const QString homeName = databaseWithDefaultHome(file);
+    store::Store db(file);
     DatabaseRecorder recorder(db, homeName, QStringLiteral("ws://test"));
 
     RobotSimServer sim(defaultHome());

@@ -5,6 +5,7 @@
 
 #include "robottesthelpers.h"
 #include "../../robotlink/processmemory.h"
+#include "../../robotlink/storedhome.h"
 #include "../studiotestsupport.h"
 
 #include "analysis/simulationoverlayitem.h"
@@ -153,16 +154,7 @@ void TestRobotPanel::findsResidentsEndToEnd()
 {
     // The care home's database with the default home in it.
     const QString dbPath = m_dir.filePath(QStringLiteral("e2e.sqlite"));
-    QString homeName;
-    {
-        store::OpenOptions open;
-        open.create = true;
-        store::Store db(dbPath, open);
-        db.setRetentionDays(36500); // the test's fixed date would be purged as personal data otherwise
-        const doc::HomeDocument document = doc::documentFor(defaultHome());
-        db.importHome(document);
-        homeName = QString::fromStdString(document.home.name);
-    }
+    const QString homeName = databaseWithDefaultHome(dbPath);
     const quint16 port = freePort();
     RobotSimServer sim(defaultHome());
     QVERIFY(sim.start(simOptions(port, 120)));
