@@ -172,16 +172,11 @@ void SearchSession::dispatchPlan(Plan plan)
     m_redispatch = false;
     emit dispatched(id, m_plans);
     emit progressChanged(m_progress);
-    if (!m_store)
-        return;
-    // Kept once this event is handled: the database's transaction is not on the way to the robot.
-    QTimer::singleShot(0, this, [this, id, residents = m_remaining, date = m_query.date, json = m_dispatch.plan.plan] {
-        try {
-            m_store->recordPlan(date, residents, QJsonDocument(json).toJson(QJsonDocument::Compact));
-        } catch (const std::exception &e) {
-            say(LogLevel::Error, QStringLiteral("could not keep plan %1: %2").arg(id, QString::fromUtf8(e.what())));
-        }
-    });
+    keep(QStringLiteral("plan %1").arg(id),
+         [this, residents = m_remaining, date = m_query.date, json = m_dispatch.plan.plan] {
+             m_store->recordPlan(date, residents, QJsonDocument(json).toJson(QJsonDocument::Compact));
+         },
+         When::Later);
 }
 
 void SearchSession::onDetection(const DetectionReport &report)
@@ -316,13 +311,24 @@ bool SearchSession::takeDetection(const Detection &d, const QElapsedTimer &clock
 
 void SearchSession::keepDetection(const Detection &d)
 {
+    keep(QStringLiteral("a detection"), [this, d, date = m_query.date] { m_store->addDetection(date, d); }, When::Now);
+}
+
+void SearchSession::keep(const QString &what, std::function<void()> write, When when)
+{
     if (!m_store)
         return;
-    try {
-        m_store->addDetection(m_query.date, d);
-    } catch (const std::exception &e) {
-        say(LogLevel::Error, QStringLiteral("could not keep a detection: %1").arg(QString::fromUtf8(e.what())));
-    }
+    auto attempt = [this, what, write = std::move(write)] {
+        try {
+            write();
+        } catch (const std::exception &e) {
+            say(LogLevel::Error, QStringLiteral("could not keep %1: %2").arg(what, QString::fromUtf8(e.what())));
+        }
+    };
+    if (when == When::Now)
+        attempt();
+    else
+        QTimer::singleShot(0, this, std::move(attempt));
 }
 
 void SearchSession::confirmReplan()
@@ -549,19 +555,9 @@ void SearchSession::keepSearches(Seconds until, When when)
             searches.push_back({m_pre->floor().regionId(v.region), start, end});
     }
     m_searchesKept = std::max(m_searchesKept, until);
-    if (searches.empty())
-        return;
-    const auto keep = [this, date = m_query.date, searches = std::move(searches)] {
-        try {
-            m_store->addSearches(date, searches);
-        } catch (const std::exception &e) {
-            say(LogLevel::Error, QStringLiteral("could not keep the robot's searches: %1").arg(QString::fromUtf8(e.what())));
-        }
-    };
-    if (when == When::Now)
-        keep();
-    else
-        QTimer::singleShot(0, this, keep);
+    if (!searches.empty())
+        keep(QStringLiteral("the robot's searches"),
+             [this, date = m_query.date, searches = std::move(searches)] { m_store->addSearches(date, searches); }, when);
 }
 
 void SearchSession::finish(Outcome outcome, IssueText reasonText)

@@ -19,6 +19,7 @@
 #include <QObject>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -221,10 +222,12 @@ private:
     /// The store's detections of the day read again: new ones are taken as addSighting() does,
     /// those gone since the last read are let go as removeSighting() does.
     void pollStore();
-    /// Keeps the current plan's searches the robot carried out up to `until` on the plan's clock,
-    /// each span once (SPEC §15): while the search runs once this event is handled (the database
-    /// is not on the way to the robot), at its end at once.
+    /// Writes to the store, saying what could not be kept: now, or once this event is handled
+    /// (Later: the database's transaction is not on the way to the robot).
     enum class When { Later, Now };
+    void keep(const QString &what, std::function<void()> write, When when);
+    /// Keeps the current plan's searches the robot carried out up to `until` on the plan's clock,
+    /// each span once (SPEC §15): while the search runs Later, at its end Now.
     void keepSearches(Seconds until, When when);
     void say(LogLevel level, const QString &line) { emit log(level, line); }
     bool ridesLifts() const;

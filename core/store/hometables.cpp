@@ -329,27 +329,26 @@ void HomeTables::writeLevelMaps(qint64 id, const QHash<QString, MapUnderlay> &ma
 {
     m_connection.exec(QStringLiteral("DELETE FROM level_map_underlays WHERE home_id = ?"), {id});
     for (auto m = maps.cbegin(); m != maps.cend(); ++m)
-        writeLevelMap(id, m.key(), *m);
+        insertLevelMap(id, m.key(), *m);
 }
 
 void HomeTables::writeLevelMap(qint64 id, const QString &level, const MapUnderlay &map) const
 {
-    m_connection.exec(QStringLiteral("DELETE FROM level_map_underlays WHERE home_id = ? AND level_key = ?"), {id, level});
+    removeLevelMaps(id, {level});
+    insertLevelMap(id, level, map);
+}
+
+void HomeTables::insertLevelMap(qint64 id, const QString &level, const MapUnderlay &map) const
+{
     m_connection.exec(QStringLiteral("INSERT INTO level_map_underlays (home_id, level_key, yaml, image_name, image, image_sha256) "
                                      "VALUES (?, ?, ?, ?, ?, ?)"),
                       {id, level, map.yaml.isNull() ? QByteArray("") : map.yaml, nonNull(map.imageName), map.image,
                        QString::fromLatin1(sha256Hex(map.image))});
 }
 
-void HomeTables::removeLevelMapsBut(qint64 id, const QSet<QString> &keep) const
+void HomeTables::removeLevelMaps(qint64 id, const QStringList &levels) const
 {
-    QSqlQuery q = m_connection.exec(QStringLiteral("SELECT level_key FROM level_map_underlays WHERE home_id = ?"), {id});
-    QStringList gone;
-    while (q.next())
-        if (!keep.contains(q.value(0).toString()))
-            gone << q.value(0).toString();
-    q.finish();
-    for (const QString &level : gone)
+    for (const QString &level : levels)
         m_connection.exec(QStringLiteral("DELETE FROM level_map_underlays WHERE home_id = ? AND level_key = ?"), {id, level});
 }
 

@@ -10,8 +10,8 @@
 
 #include <QByteArray>
 #include <QHash>
-#include <QSet>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 #include <optional>
@@ -44,8 +44,8 @@ public:
     void writeLevelMaps(qint64 id, const QHash<QString, MapUnderlay> &maps) const;
     /// Replaces one level's copy.
     void writeLevelMap(qint64 id, const QString &level, const MapUnderlay &map) const;
-    /// Removes the levels' copies but those of keep.
-    void removeLevelMapsBut(qint64 id, const QSet<QString> &keep) const;
+    /// Removes these levels' copies.
+    void removeLevelMaps(qint64 id, const QStringList &levels) const;
 
     /// What a save compares a stored map with, without reading its image.
     struct MapDigest final
@@ -65,6 +65,8 @@ public:
     QHash<QString, MapUnderlay> readLevelMaps(qint64 id) const;
 
 private:
+    /// One level's copy, where it has none yet.
+    void insertLevelMap(qint64 id, const QString &level, const MapUnderlay &map) const;
     // Levels, lifts and stairs (SPEC §14), in hometableslevels.cpp.
     void writeLevels(qint64 id, const doc::HomeDocument &document, const std::function<void()> &row) const;
     void readLevels(qint64 id, doc::HomeDocument &document) const;

@@ -283,8 +283,11 @@ qint64 Store::saveHome(const QString &storedName, const doc::HomeDocument &docum
             kept << key;
         }
     }
-    if (kept.size() != storedLevelMaps.size())
-        tables.removeLevelMapsBut(id, kept);
+    QStringList gone;
+    for (auto stored = storedLevelMaps.cbegin(); stored != storedLevelMaps.cend(); ++stored)
+        if (!kept.contains(stored.key()))
+            gone << stored.key();
+    tables.removeLevelMaps(id, gone);
     transaction.commit();
     return baseVersion + 1;
 }
@@ -465,16 +468,14 @@ LearnOutcome Store::learn(const QString &home, const Date &date)
     const LearnedTable table(*m_connection);
     LearnedState state = table.read(id, h);
 
-    // Her sightings (each an instant) and the robot's searches, by region index.
+    // Her sightings and the robot's searches, by region index.
     std::map<std::string, std::vector<LearnedBehaviour::Observation>> seen;
-    std::map<std::string, std::vector<LearnedBehaviour::Look>> seenSpans;
     int counted = 0;
     for (const Detection &d : readDetections(*m_connection, id, date)) {
         const int region = h.regionIndex(d.region);
         if (region < 0 || !h.findResident(d.resident))
             continue; // a room or resident removed since: nothing to learn about them
         seen[d.resident].push_back({d.time, region});
-        seenSpans[d.resident].push_back({d.time, d.time, region});
         ++counted;
     }
     std::vector<LearnedBehaviour::Look> looks;
@@ -485,7 +486,10 @@ LearnOutcome Store::learn(const QString &home, const Date &date)
     int residents = 0, missedLooks = 0;
     for (const Resident &resident : h.residents) {
         const std::vector<LearnedBehaviour::Observation> &observations = seen[resident.id];
-        const std::vector<LearnedBehaviour::Look> missed = LearnedBehaviour::missedBy(looks, seenSpans[resident.id]);
+        std::vector<LearnedBehaviour::Look> spans; // a sighting is an instant
+        for (const LearnedBehaviour::Observation &o : observations)
+            spans.push_back({o.time, o.time, o.region});
+        const std::vector<LearnedBehaviour::Look> missed = LearnedBehaviour::missedBy(looks, spans);
         // Eq. 5–6 and the searches that missed her, into the all-days table and the weekday's (SPEC §15).
         const std::vector<int> taught = state.behaviour.learnDay(resident.id, weekday, observations, missed, h.params.alpha);
         if (taught.empty())

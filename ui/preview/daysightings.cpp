@@ -74,7 +74,7 @@ DaySightings::DaySightings(PreviewController *preview, QObject *parent)
     , m_poll(new QTimer(this))
 {
     m_poll->setInterval(5000);
-    connect(m_poll, &QTimer::timeout, this, &DaySightings::refresh);
+    connect(m_poll, &QTimer::timeout, this, [this] { reload(Reading::Polled); });
     // A query set from elsewhere (another date, a search restored at start) plans with that
     // day's detections: the day's list is the one place they come from.
     connect(preview, &PreviewController::queryChanged, this, [this](const Query &q) {
@@ -110,21 +110,6 @@ void DaySightings::setPollInterval(int ms)
     m_poll->setInterval(ms);
 }
 
-void DaySightings::refresh()
-{
-    if (!m_store)
-        return;
-    std::vector<Detection> now;
-    try {
-        now = m_store->detections(m_home, m_date);
-    } catch (const std::exception &) {
-        return; // the next open or change of date says why; a poll every few seconds would not
-    }
-    if (now == m_list)
-        return;
-    m_list = std::move(now);
-    showInPreview();
-}
 
 bool DaySightings::record(const Detection &sighting)
 {
@@ -194,19 +179,24 @@ bool DaySightings::erase(const Date &date, const Detection &detection)
     return true;
 }
 
-void DaySightings::reload()
+void DaySightings::reload(Reading reading)
 {
-    m_list.clear();
+    std::vector<Detection> list;
     if (m_store) {
         try {
-            m_list = m_store->detections(m_home, m_date);
+            list = m_store->detections(m_home, m_date);
         } catch (const std::exception &e) {
+            if (reading == Reading::Polled)
+                return; // a poll every few seconds would say it every few seconds
             emit failed(tr("The day's detections could not be read: %1").arg(QString::fromUtf8(e.what())));
         }
     } else if (const auto it = m_session.find(m_date); it != m_session.end()) {
-        m_list = it->second;
-        std::stable_sort(m_list.begin(), m_list.end(), [](const Detection &a, const Detection &b) { return a.time < b.time; });
+        list = it->second;
+        std::stable_sort(list.begin(), list.end(), [](const Detection &a, const Detection &b) { return a.time < b.time; });
     }
+    if (reading == Reading::Polled && list == m_list)
+        return;
+    m_list = std::move(list);
     showInPreview();
 }
 

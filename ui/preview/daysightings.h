@@ -71,9 +71,10 @@ signals:
     void failed(const QString &message);
 
 private:
-    void reload();
-    /// reload() for the poll: quiet when the database cannot be read, and nothing when unchanged.
-    void refresh();
+    /// Reads the day's list again. Polled: quiet when the database cannot be read (the next open
+    /// or change of date says why), and nothing when the list is unchanged.
+    enum class Reading { Told, Polled };
+    void reload(Reading reading = Reading::Told);
     void showInPreview();
 
     PreviewController *m_preview;
